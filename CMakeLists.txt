@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(sombra VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SOMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOMBRA_BUILD_BENCH "Build Google Benchmark programs" ON)
+
+# Silhouette kernels must produce bit-identical plane tests on every code path (scalar, SIMD,
+# threads); contraction into FMA would make the scalar and vector paths round differently.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(SOMBRA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(hwy REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+if(SOMBRA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(apps/sombra)
+add_subdirectory(tests)
+if(SOMBRA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

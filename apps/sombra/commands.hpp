@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand lives in its own <name>_command.cpp and registers itself on the app.
+#include <CLI/CLI.hpp>
+
+namespace sombra::cli {
+
+void addInfoCommand(CLI::App& app);
+void addSilhouetteCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+
+}  // namespace sombra::cli

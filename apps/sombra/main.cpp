@@ -1,0 +1,29 @@
+// sombra: pixel-precise hard shadows from point lights on arbitrary triangle soups.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "commands.hpp"
+#include "sombra/util/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sombra: pixel-precise hard shadows from point lights on arbitrary triangle soups"};
+  app.require_subcommand(1);
+  sombra::cli::addInfoCommand(app);
+  sombra::cli::addSilhouetteCommand(app);
+  sombra::cli::addRenderCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const sombra::InputError& e) {
+    fmt::print(stderr, "sombra: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sombra: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,30 @@
+# One static library per module so that a module builds and tests without the ones above it:
+# util <- scene <- topology <- silhouette <- shadow_volume; reference and image beside them.
+function(sombra_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(sources)
+    add_library(sombra_${name} STATIC ${sources})
+    set(scope PUBLIC)
+  else()
+    add_library(sombra_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  add_library(sombra::${name} ALIAS sombra_${name})
+  target_include_directories(sombra_${name} ${scope} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(sombra_${name} ${scope} ${M_DEPS})
+endfunction()
+
+sombra_module(util DEPS glm::glm fmt::fmt spdlog::spdlog Threads::Threads)
+sombra_module(image DEPS sombra::util)
+sombra_module(scene DEPS sombra::util assimp::assimp)
+sombra_module(topology DEPS sombra::scene TBB::tbb)
+sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb)
+sombra_module(shadow_volume DEPS sombra::silhouette)
+sombra_module(octree DEPS sombra::silhouette TBB::tbb)
+sombra_module(reference DEPS sombra::scene sombra::image embree TBB::tbb)
+
+add_library(sombra_core INTERFACE)
+add_library(sombra::core ALIAS sombra_core)
+target_link_libraries(sombra_core INTERFACE sombra::util sombra::image sombra::scene sombra::topology
+  sombra::silhouette sombra::shadow_volume sombra::octree sombra::reference)

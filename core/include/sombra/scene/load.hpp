@@ -1,0 +1,14 @@
+#pragma once
+// Entry point for every command: a spec is either a procedural scene name (see procedural.hpp)
+// or a path to a file that Assimp reads.
+#include <string>
+
+#include "sombra/scene/scene.hpp"
+
+namespace sombra {
+
+// Returns a validated scene (validate.hpp). Throws InputError naming the spec or file and the
+// problem: missing file, unreadable format, empty mesh, NaN/Inf, out-of-range index, bad spec.
+Scene loadScene(const std::string& spec);
+
+}  // namespace sombra

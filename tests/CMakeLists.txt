@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Each tests/<module>/*.cpp is one test program linked against that module.
+# SOMBRA_SCENES_DIR points at ../shared/scenes; tests that need the real scenes skip only when absent.
+get_filename_component(SOMBRA_SCENES_DIR ${CMAKE_SOURCE_DIR}/../shared/scenes ABSOLUTE)
+
+function(sombra_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE SOMBRA_SCENES_DIR="${SOMBRA_SCENES_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+  endforeach()
+endfunction()
+
+sombra_tests(util sombra::util)
+sombra_tests(image sombra::image)
+sombra_tests(scene sombra::scene)
+sombra_tests(topology sombra::topology)
+sombra_tests(silhouette sombra::silhouette)
+sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
+sombra_tests(reference sombra::reference sombra::topology)
+sombra_tests(octree sombra::octree)
