@@ -7,5 +7,6 @@ namespace sombra::cli {
 void addInfoCommand(CLI::App& app);
 void addSilhouetteCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addOctreeCommand(CLI::App& app);
 
 }  // namespace sombra::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   sombra::cli::addInfoCommand(app);
   sombra::cli::addSilhouetteCommand(app);
   sombra::cli::addRenderCommand(app);
+  sombra::cli::addOctreeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

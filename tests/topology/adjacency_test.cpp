@@ -90,6 +90,33 @@ TEST(Adjacency, NonManifoldEdgeIsSplitIntoInstances) {
   }
 }
 
+// A closed fan of 100 triangles: the centre's bucket is larger than the insertion-sort limit.
+TEST(Adjacency, LargeFanCentre) {
+  std::vector<glm::vec3> p{{0, 0, 0}};
+  std::vector<glm::uvec3> t;
+  const uint32_t n = 100;
+  for (uint32_t k = 0; k < n; ++k) {
+    const float a = 6.2831853f * static_cast<float>(k) / static_cast<float>(n);
+    p.push_back({std::cos(a), std::sin(a), 0.0f});
+  }
+  for (uint32_t k = 0; k < n; ++k) t.push_back({0, 1 + k, 1 + (k + 1) % n});
+  const Scene s = soup(p, t);
+  const EdgeAdjacency adj = buildAdjacency(s);
+  const TopologyReport r = analyzeTopology(s, adj);
+  EXPECT_EQ(r.uniqueEdges, 2u * n);
+  EXPECT_EQ(r.manifoldEdges, n);
+  EXPECT_EQ(r.boundaryEdges, n);
+  EXPECT_EQ(r.sameWindingEdges, 0u);
+  for (uint32_t e = 0; e < adj.edgeCount(); ++e) {
+    if (e > 0) {
+      EXPECT_TRUE(adj.edgeA[e - 1] < adj.edgeA[e] || (adj.edgeA[e - 1] == adj.edgeA[e] && adj.edgeB[e - 1] < adj.edgeB[e]));
+    }
+    if (adj.oppositeCount(e) == 2) {
+      EXPECT_LT(adj.oppositeTriangle[adj.oppositeOffset[e]], adj.oppositeTriangle[adj.oppositeOffset[e] + 1]);
+    }
+  }
+}
+
 TEST(Adjacency, RejectsZeroMaxOpposite) {
   EXPECT_THROW(buildAdjacency(soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}), {0}), std::invalid_argument);
 }

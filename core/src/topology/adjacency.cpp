@@ -148,7 +148,18 @@ EdgeAdjacency buildAdjacency(const Scene& scene, const AdjacencyOptions& options
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, vertexCount, 1024), [&](const auto& r) {
     for (uint32_t v = r.begin(); v != r.end(); ++v) {
       auto first = records.begin() + bucketStart[v], last = records.begin() + bucketStart[v + 1];
-      std::stable_sort(first, last, [](const EdgeRecord& x, const EdgeRecord& y) { return x.b < y.b; });
+      const auto byB = [](const EdgeRecord& x, const EdgeRecord& y) { return x.b < y.b; };
+      if (last - first > 32) {
+        std::stable_sort(first, last, byB);  // a fan centre; rare
+      } else {
+        // Buckets hold a handful of records: a stable insertion sort avoids stable_sort's buffer.
+        for (auto it = first + (first != last); it < last; ++it) {
+          const EdgeRecord rec = *it;
+          auto hole = it;
+          for (; hole != first && byB(rec, *(hole - 1)); --hole) *hole = *(hole - 1);
+          *hole = rec;
+        }
+      }
       uint32_t unique = 0;
       for (auto it = first; it != last; ++it)
         if (it == first || it->b != (it - 1)->b) ++unique;

@@ -12,6 +12,9 @@ constexpr uint32_t bitsPerMultiplicity(uint32_t maxOppositeVertices) {
   return bits;
 }
 
+// Instance IDs must be below this to leave room for `bpm` multiplicity bits.
+constexpr uint64_t encodableInstances(uint32_t bpm) { return bpm >= 32 ? 0 : uint64_t{1} << (32 - bpm); }
+
 constexpr uint32_t encodeEdge(uint32_t instance, int multiplicity, uint32_t bpm) {
   return (instance << bpm) | (static_cast<uint32_t>(multiplicity) & ((1u << bpm) - 1u));
 }

@@ -25,7 +25,8 @@ struct Silhouette {
 };
 
 // Throws std::invalid_argument for a kernel the algorithm does not have (Simd and Threads exist
-// for ReferenceEdge only).
+// for ReferenceEdge only) and for a light that is not finite or has w < 0. For repeated
+// extraction on one adjacency use SilhouetteExtractor (extractor.hpp), which keeps its buffers.
 Silhouette extractSilhouette(const EdgeAdjacency& adjacency, const glm::vec4& light,
                              MultiplicityAlgorithm algorithm = MultiplicityAlgorithm::ReferenceEdge,
                              SilhouetteKernel kernel = SilhouetteKernel::Threads);

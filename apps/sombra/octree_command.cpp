@@ -1,0 +1,155 @@
+// sombra octree build|info|analyze SCENE: the HSSV octree of Ch. 7, its cache file and Table 7.1.
+#include <cctype>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <fmt/core.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "options.hpp"
+#include "sombra/octree/analyze.hpp"
+#include "sombra/octree/build.hpp"
+#include "sombra/octree/cache.hpp"
+#include "sombra/scene/load.hpp"
+#include "sombra/scene/procedural.hpp"
+#include "sombra/topology/adjacency.hpp"
+#include "sombra/util/timer.hpp"
+
+namespace sombra::cli {
+namespace {
+
+enum class OctreeAction { Build, Info, Analyze };
+
+struct OctreeOptions {
+  std::string scene;
+  uint32_t depth = 4;
+  float scale = 1.0f;
+  uint64_t budget = 0;
+  std::string compression = "bitmask8";
+  uint32_t smallGroups = 0;
+  std::string cache;
+  bool json = false;
+};
+
+// <scene stem>.d<depth>.s<scale>.<compression>.octree in the current directory.
+std::string defaultCachePath(const OctreeOptions& o) {
+  std::string stem = isProceduralSpec(o.scene) ? o.scene : std::filesystem::path(o.scene).stem().string();
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return fmt::format("{}.d{}.s{}.{}{}.octree", stem, o.depth, o.scale, o.compression,
+                     o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string());
+}
+
+void runOctree(OctreeAction action, const OctreeOptions& o) {
+  // The build's estimate and cache warnings go to stderr, so stdout holds only the report (or JSON).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("octree"));
+  OctreeParameters parameters;
+  parameters.depth = o.depth;
+  parameters.scale = o.scale;
+  parameters.compression = parseCompression(o.compression);
+  parameters.smallGroupThreshold = o.smallGroups;
+  const std::string cachePath = o.cache.empty() ? defaultCachePath(o) : o.cache;
+
+  const Scene scene = loadScene(o.scene);
+  const EdgeAdjacency adjacency = buildAdjacency(scene);
+  OctreeBuildOptions buildOptions;
+  buildOptions.budgetBytes = o.budget;
+
+  Timer timer;
+  std::optional<double> buildSeconds;
+  Octree octree;
+  if (action == OctreeAction::Build) {
+    octree = buildOctree(adjacency, scene.bounds(), parameters, buildOptions);
+    buildSeconds = timer.milliseconds() / 1000.0;
+    writeOctreeFile(cachePath, octree, octreeKey(adjacency, scene.bounds(), parameters));
+  } else {
+    OctreeSource source = OctreeSource::Cache;
+    octree = loadOrBuildOctree(adjacency, scene.bounds(), parameters, cachePath, buildOptions, &source);
+    if (source == OctreeSource::Built) buildSeconds = timer.milliseconds() / 1000.0;
+  }
+
+  nlohmann::json j = {
+      {"scene", scene.name},
+      {"edges", adjacency.edgeCount()},
+      {"edge_instances", adjacency.instanceCount()},
+      {"depth", parameters.depth},
+      {"scale", parameters.scale},
+      {"compression", toString(parameters.compression)},
+      {"small_group_threshold", parameters.smallGroupThreshold},
+      {"root_min", toJson(glm::vec3(octree.geometry.rootMin()))},
+      {"root_max", toJson(glm::vec3(octree.geometry.rootMax()))},
+      {"nodes", octree.geometry.nodeCount()},
+      {"groups", octree.groups.size()},
+      {"stored_ids", octree.storedIds()},
+      {"size_mb", octree.bytes() / 1048576.0},
+      {"estimate_mb", estimateOctreeBytes(adjacency.edgeCount(), parameters) / 1048576.0},
+      {"cache", cachePath},
+      {"build_s", buildSeconds ? nlohmann::json(*buildSeconds) : nlohmann::json(nullptr)},
+  };
+  if (action == OctreeAction::Analyze) {
+    const OctreeAnalysis a = analyzeOctree(OctreeExtractor(octree, adjacency));
+    j["voxels"] = a.voxels;
+    j["pot_avg"] = a.potentialAverage;
+    j["sil_avg"] = a.silhouetteAverage;
+    j["pot_percent"] = a.potentialPercent;
+    j["sil_percent"] = a.silhouettePercent;
+  }
+  if (o.json) {
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  fmt::print("scene              {}\n", scene.name);
+  fmt::print("edges / instances  {} / {}\n", adjacency.edgeCount(), adjacency.instanceCount());
+  fmt::print("octree             depth {}, scale {}, {}{}\n", parameters.depth, parameters.scale,
+             toString(parameters.compression),
+             parameters.smallGroupThreshold ? fmt::format(", groups < {} moved down", parameters.smallGroupThreshold) : "");
+  fmt::print("root box           ({:.6g}, {:.6g}, {:.6g}) .. ({:.6g}, {:.6g}, {:.6g})\n", octree.geometry.rootMin().x,
+             octree.geometry.rootMin().y, octree.geometry.rootMin().z, octree.geometry.rootMax().x,
+             octree.geometry.rootMax().y, octree.geometry.rootMax().z);
+  fmt::print("nodes / groups     {} / {}\n", octree.geometry.nodeCount(), octree.groups.size());
+  fmt::print("stored IDs         {}\n", octree.storedIds());
+  fmt::print("size               {:.2f} MB (Eq. 7.4 estimate {:.2f} MB)\n", octree.bytes() / 1048576.0,
+             estimateOctreeBytes(adjacency.edgeCount(), parameters) / 1048576.0);
+  fmt::print("build              {}\n", buildSeconds ? fmt::format("{:.2f} s", *buildSeconds) : "read from cache");
+  fmt::print("cache              {}\n", cachePath);
+  if (action == OctreeAction::Analyze)
+    fmt::print("Table 7.1          Pot Avg {:.0f}  Sil Avg {:.0f}  Pot % {:.2f}  Sil % {:.2f}  ({} voxel centres)\n",
+               j["pot_avg"].get<double>(), j["sil_avg"].get<double>(), j["pot_percent"].get<double>(),
+               j["sil_percent"].get<double>(), j["voxels"].get<uint64_t>());
+}
+
+void addAction(CLI::App& octree, OctreeAction action, const char* name, const char* description) {
+  auto options = std::make_shared<OctreeOptions>();
+  CLI::App* cmd = octree.add_subcommand(name, description);
+  cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
+      ->required();
+  cmd->add_option("--octree-depth", options->depth, "Deepest level (root = 0)")->check(CLI::Range(3u, kMaxOctreeDepth));
+  cmd->add_option("--octree-scale", options->scale, "Multiplier of the scene AABB (Sec. 7.2)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--octree-budget", options->budget,
+                  "Refuse a build whose Eq. 7.4 estimate exceeds this many bytes (e.g. 4GB; default half of memory)")
+      ->transform(CLI::AsSizeValue(false));
+  cmd->add_option("--compression", options->compression, "all-siblings | bitmask8")
+      ->check(CLI::IsMember({"all-siblings", "bitmask8"}));
+  cmd->add_option("--small-groups", options->smallGroups,
+                  "Third pass: move partial-mask groups with fewer IDs down to the children (0: off)");
+  cmd->add_option("--cache", options->cache, "Cache file (default <scene>.d<D>.s<S>.<compression>.octree here)");
+  cmd->add_flag("--json", options->json, "Print JSON");
+  cmd->callback([action, options] { runOctree(action, *options); });
+}
+
+}  // namespace
+
+void addOctreeCommand(CLI::App& app) {
+  CLI::App* octree = app.add_subcommand("octree", "HSSV octree of potentially silhouette edges (Ch. 7)");
+  octree->require_subcommand(1);
+  addAction(*octree, OctreeAction::Build, "build", "Build the octree and write its cache file");
+  addAction(*octree, OctreeAction::Info, "info", "Octree size and layout (from the cache when it is valid)");
+  addAction(*octree, OctreeAction::Analyze, "analyze",
+            "Table 7.1: PE and SE acquired with each lowest-level voxel centre as the light");
+}
+
+}  // namespace sombra::cli

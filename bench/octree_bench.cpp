@@ -1,0 +1,150 @@
+// HSSV octree: build time, size and Table 7.1 traversal shares (Pot %, Sil %) per scene and depth,
+// and CPU traversal against brute-force ReferenceEdge extraction over the same 1000 lights.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+
+#include "sombra/octree/analyze.hpp"
+#include "sombra/octree/build.hpp"
+#include "sombra/octree/traversal.hpp"
+#include "sombra/scene/load.hpp"
+#include "sombra/topology/adjacency.hpp"
+
+namespace {
+
+struct Prepared {
+  sombra::Scene scene;
+  sombra::EdgeAdjacency adjacency;
+};
+
+const Prepared* prepared(const std::string& spec) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  auto& slot = cache[spec];
+  if (!slot) {
+    slot = std::make_unique<Prepared>();
+    slot->scene = sombra::loadScene(spec);
+    slot->adjacency = sombra::buildAdjacency(slot->scene);
+  }
+  return slot.get();
+}
+
+sombra::OctreeParameters parameters(uint32_t depth,
+                                    sombra::OctreeCompression compression = sombra::OctreeCompression::Bitmask8) {
+  sombra::OctreeParameters p;
+  p.depth = depth;
+  p.scale = 1.0f;
+  p.compression = compression;
+  return p;
+}
+
+bool present(benchmark::State& state, const std::string& path) {
+  if (std::filesystem::exists(path)) return true;
+  state.SkipWithError(("missing " + path).c_str());
+  return false;
+}
+
+// One build per depth (Iterations(1)); the counters are Table 7.1's and Table 7.5's columns.
+void octreeBuild(benchmark::State& state, const std::string& path, sombra::OctreeCompression compression) {
+  if (!present(state, path)) return;
+  const Prepared* p = prepared(path);
+  const sombra::OctreeParameters params = parameters(static_cast<uint32_t>(state.range(0)), compression);
+  std::unique_ptr<sombra::Octree> octree;
+  for (auto _ : state)
+    octree = std::make_unique<sombra::Octree>(sombra::buildOctree(p->adjacency, p->scene.bounds(), params));
+  const sombra::OctreeAnalysis a = sombra::analyzeOctree(sombra::OctreeExtractor(*octree, p->adjacency));
+  state.counters["edges"] = p->adjacency.edgeCount();
+  state.counters["instances"] = p->adjacency.instanceCount();
+  state.counters["size_MB"] = octree->bytes() / 1048576.0;
+  state.counters["ids_M"] = octree->storedIds() / 1e6;
+  state.counters["groups"] = static_cast<double>(octree->groups.size());
+  state.counters["estimate_MB"] = sombra::estimateOctreeBytes(p->adjacency.edgeCount(), params) / 1048576.0;
+  state.counters["pot_avg"] = a.potentialAverage;
+  state.counters["sil_avg"] = a.silhouetteAverage;
+  state.counters["pot_pct"] = a.potentialPercent;
+  state.counters["sil_pct"] = a.silhouettePercent;
+}
+
+std::vector<glm::vec4> randomLights(const sombra::Octree& octree, uint32_t count) {
+  std::mt19937 rng(1000);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const glm::dvec3 lo = octree.geometry.rootMin(), hi = octree.geometry.rootMax();
+  std::vector<glm::vec4> lights;
+  for (uint32_t i = 0; i < count; ++i)
+    lights.emplace_back(glm::vec3(lo + glm::dvec3(unit(rng), unit(rng), unit(rng)) * (hi - lo) * 0.999), 1.0f);
+  return lights;
+}
+
+struct TraversalFixture {
+  const Prepared* scene;
+  sombra::Octree octree;
+  std::unique_ptr<sombra::OctreeExtractor> extractor;
+  std::vector<glm::vec4> lights;
+};
+
+TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
+  static std::map<std::pair<std::string, uint32_t>, std::unique_ptr<TraversalFixture>> cache;
+  auto& slot = cache[{path, depth}];
+  if (!slot) {
+    slot = std::make_unique<TraversalFixture>();
+    slot->scene = prepared(path);
+    slot->octree = sombra::buildOctree(slot->scene->adjacency, slot->scene->scene.bounds(), parameters(depth));
+    slot->extractor = std::make_unique<sombra::OctreeExtractor>(slot->octree, slot->scene->adjacency);
+    slot->lights = randomLights(slot->octree, 1000);
+  }
+  return slot.get();
+}
+
+// One iteration = the silhouette for each of the 1000 lights, one after another.
+void octreeTraversal(benchmark::State& state, const std::string& path) {
+  if (!present(state, path)) return;
+  TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+  size_t edges = 0;
+  for (auto _ : state) {
+    edges = 0;
+    for (const glm::vec4& light : f->lights) edges += f->extractor->extract(light).encoded.size();
+  }
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
+  state.counters["us_per_light"] = benchmark::Counter(f->lights.size() * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void bruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
+  if (!present(state, path)) return;
+  TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+  size_t edges = 0;
+  for (auto _ : state) {
+    edges = 0;
+    for (const glm::vec4& light : f->lights)
+      edges += sombra::extractSilhouette(f->scene->adjacency, light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel)
+                   .encoded.size();
+  }
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
+  state.counters["us_per_light"] = benchmark::Counter(f->lights.size() * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// SOMBRA_SCENES_DIR in the environment overrides the compiled-in location (a copy elsewhere).
+const std::string kScenes = std::getenv("SOMBRA_SCENES_DIR") ? std::getenv("SOMBRA_SCENES_DIR") : SOMBRA_SCENES_DIR;
+const std::string kSibenik = kScenes + "/sibenik/sibenik.obj";
+const std::string kConference = kScenes + "/conference/conference.obj";
+const std::string kSponza = kScenes + "/sponza-dabrovic/sponza.obj";
+const std::string kDragon = kScenes + "/stanford-dragon/dragon_vrip_res2.ply";
+
+constexpr auto kMasks = sombra::OctreeCompression::Bitmask8;
+constexpr auto kAllSiblings = sombra::OctreeCompression::AllSiblings;
+BENCHMARK_CAPTURE(octreeBuild, sibenik, kSibenik, kMasks)->DenseRange(3, 5)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(octreeBuild, sibenik_all_siblings, kSibenik, kAllSiblings)->DenseRange(3, 4)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(octreeBuild, sponza, kSponza, kMasks)->DenseRange(3, 5)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(octreeBuild, conference, kConference, kMasks)->DenseRange(3, 5)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(octreeBuild, dragon_res2, kDragon, kMasks)->DenseRange(3, 4)->Iterations(1)->Unit(benchmark::kSecond);
+
+BENCHMARK_CAPTURE(octreeTraversal, conference, kConference)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, sibenik, kSibenik)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
+
+}  // namespace

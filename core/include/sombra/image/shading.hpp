@@ -1,0 +1,26 @@
+#pragma once
+// Lambert + ambient shading of a G-buffer under a shadow mask, for looking at results.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "sombra/image/gbuffer.hpp"
+#include "sombra/image/image.hpp"
+
+namespace sombra {
+
+inline constexpr float kAmbient = 0.15f;
+inline constexpr glm::vec3 kBackground{0.02f};  // linear dark grey
+
+// Returns an RGB image, sRGB-encoded, where each surface pixel is
+//   base * (kAmbient + (1 - kAmbient) * mask * max(0, n . normalize(towards light)))
+// with base = triangleBaseColor[triangle] (linear), and background pixels are kBackground.
+// `light` is homogeneous (w != 0 point light at xyz / w, w = 0 direction towards it).
+// mask.size() must be width * height; every hit triangle must index triangleBaseColor.
+Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<uint8_t>& mask,
+                   const std::vector<glm::vec3>& triangleBaseColor, const glm::vec4& light);
+
+// Linear [0, 1] (clamped) to an 8-bit sRGB value.
+uint8_t linearToSrgb8(float linear);
+
+}  // namespace sombra

@@ -1,0 +1,41 @@
+#pragma once
+// Bottom-up octree traversal (Ch. 7.4): from the light's lowest voxel to the root, SE groups are
+// output as they are and PE groups are tested at the light with the reference-edge kernel. The
+// result equals extractSilhouette(adjacency, light, ReferenceEdge) exactly, ascending instance IDs.
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "sombra/octree/instance_planes.hpp"
+#include "sombra/octree/octree.hpp"
+#include "sombra/silhouette/silhouette.hpp"
+
+namespace sombra {
+
+struct TraversalCounts {
+  uint32_t potential = 0;            // PE IDs read and tested
+  uint32_t silhouette = 0;           // SE IDs read
+  uint32_t potentialSilhouette = 0;  // PE that turned out to have a non-zero multiplicity
+};
+
+class OctreeExtractor {
+ public:
+  // `octree` must have been built from `adjacency`; both must outlive the extractor.
+  OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency);
+
+  // True when the light is a point light (w == 1) inside the octree's closed root box.
+  bool covers(const glm::vec4& light) const;
+
+  // The silhouette towards any light: traversal where covers(light), brute force otherwise.
+  Silhouette extract(const glm::vec4& light, TraversalCounts* counts = nullptr) const;
+
+  const Octree& octree() const { return octree_; }
+  const InstancePlanes& planes() const { return planes_; }
+
+ private:
+  const Octree& octree_;
+  const EdgeAdjacency& adjacency_;
+  InstancePlanes planes_;
+};
+
+}  // namespace sombra

@@ -1,0 +1,31 @@
+#pragma once
+// Primary rays of a pinhole camera: the view convention every renderer of sombra shares.
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "sombra/scene/scene.hpp"
+
+namespace sombra {
+
+class PinholeRays {
+ public:
+  // An image width x height (both > 0) with square pixels, vertical field of view
+  // camera.fovYDegrees, camera.up pointing to the top row (row 0).
+  PinholeRays(const Camera& camera, uint32_t width, uint32_t height);
+
+  const glm::vec3& origin() const { return origin_; }
+
+  // Direction through the image point (x, y), in pixels from the top-left image corner (pixel
+  // (i, j) has its centre at (i + 0.5, j + 0.5)). Not normalized: its component along the unit
+  // view direction is 1.
+  glm::vec3 direction(float x, float y) const {
+    return forward_ + (x * pixelScale_ - halfWidth_) * right_ + (halfHeight_ - y * pixelScale_) * up_;
+  }
+
+ private:
+  glm::vec3 origin_, forward_, right_, up_;
+  float pixelScale_, halfWidth_, halfHeight_;
+};
+
+}  // namespace sombra

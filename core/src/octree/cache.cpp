@@ -1,0 +1,263 @@
+#include "sombra/octree/cache.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <type_traits>
+
+#include <fmt/core.h>
+#include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
+
+#include "fnv_hash.hpp"
+#include "sombra/octree/instance_planes.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'O', 'M', 'B', 'R', 'A', 'O', 'T'};
+
+struct FileHeader {
+  char magic[8];
+  uint32_t version;
+  uint32_t headerBytes;
+  uint64_t key;
+  uint64_t payloadBytes;
+  uint64_t checksum;
+};
+static_assert(sizeof(FileHeader) == 40);
+static_assert(std::is_trivially_copyable_v<OctreeGroup> && sizeof(OctreeGroup) == 16);
+
+struct PayloadHead {
+  uint32_t depth;
+  float scale;
+  uint32_t compression;
+  uint32_t smallGroupThreshold;
+  double rootMin[3];
+  double rootMax[3];
+  uint32_t instanceCount;
+  uint32_t bitsPerMultiplicity;
+  uint64_t nodeEntries;
+  uint64_t groupCount;
+  uint64_t byteCount;
+};
+
+uint64_t checksum(const std::vector<uint8_t>& payload) {
+  Fnv1a64 hash;
+  hash.add(payload.data(), payload.size());
+  return hash.value();
+}
+
+template <class T>
+void appendArray(std::vector<uint8_t>& out, const T* data, size_t count) {
+  const auto* bytes = reinterpret_cast<const uint8_t*>(data);
+  out.insert(out.end(), bytes, bytes + count * sizeof(T));
+}
+
+class PayloadReader {
+ public:
+  PayloadReader(const std::string& path, const std::vector<uint8_t>& payload) : path_(path), payload_(payload) {}
+  template <class T>
+  void read(T* out, size_t count) {
+    if (count > (payload_.size() - offset_) / sizeof(T)) throw InputError(path_, "octree payload is shorter than its header says");
+    std::memcpy(static_cast<void*>(out), payload_.data() + offset_, count * sizeof(T));
+    offset_ += count * sizeof(T);
+  }
+  bool atEnd() const { return offset_ == payload_.size(); }
+
+ private:
+  const std::string& path_;
+  const std::vector<uint8_t>& payload_;
+  size_t offset_ = 0;
+};
+
+// Everything traversal relies on: node ranges, masks, multiplicities, and that every group's
+// varints decode to ascending IDs below instanceCount and end where the next group starts.
+void checkConsistency(const std::string& path, const Octree& octree) {
+  const auto bad = [&](const std::string& problem) { throw InputError(path, "inconsistent octree: " + problem); };
+  if (octree.nodeFirstGroup.size() != octree.geometry.nodeCount() + 1) bad("node count does not match its depth");
+  if (octree.nodeFirstGroup.front() != 0 || octree.nodeFirstGroup.back() != octree.groups.size()) bad("node ranges");
+  for (size_t n = 0; n + 1 < octree.nodeFirstGroup.size(); ++n)
+    if (octree.nodeFirstGroup[n] > octree.nodeFirstGroup[n + 1]) bad("node ranges are not ascending");
+  const uint64_t lowest = OctreeGeometry::levelOffset(octree.geometry.depth());
+  const int maxMultiplicity = (1 << (octree.bitsPerMultiplicity - 1)) - 1;
+  for (uint64_t n = 0; n < octree.geometry.nodeCount(); ++n)
+    for (uint64_t g = octree.nodeFirstGroup[n]; g < octree.nodeFirstGroup[n + 1]; ++g) {
+      const OctreeGroup& group = octree.groups[g];
+      if (group.mask == 0 || (n >= lowest && group.mask != 0xFF)) bad("a group mask");
+      if (group.count == 0 || std::abs(group.multiplicity) > maxMultiplicity) bad("a group count or multiplicity");
+    }
+  if (octree.idBytes.size() < kIdBytesPadding) bad("the ID bytes lack their padding");
+  const uint64_t idEnd = octree.idBytes.size() - kIdBytesPadding;
+  std::atomic<bool> ok{true};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, octree.groups.size(), 1024), [&](const auto& range) {
+    for (size_t g = range.begin(); g != range.end() && ok; ++g) {
+      const OctreeGroup& group = octree.groups[g];
+      const uint64_t end = g + 1 < octree.groups.size() ? octree.groups[g + 1].byteOffset : idEnd;
+      if (group.byteOffset > end || end > idEnd) {
+        ok = false;
+        break;
+      }
+      const uint8_t* p = octree.idBytes.data() + group.byteOffset;
+      const uint8_t* stop = octree.idBytes.data() + end;
+      int64_t previous = -1;
+      for (uint32_t k = 0; k < group.count && ok; ++k) {
+        uint64_t delta = 0;
+        for (uint32_t shift = 0;; shift += 7) {
+          if (p == stop || shift > 28) {
+            ok = false;
+            break;
+          }
+          delta |= uint64_t{*p & 0x7Fu} << shift;
+          if (!(*p++ & 0x80)) break;
+        }
+        previous += static_cast<int64_t>(delta) + 1;
+        if (previous >= static_cast<int64_t>(octree.instanceCount)) ok = false;
+      }
+      if (p != stop) ok = false;
+    }
+  });
+  if (!ok) bad("a group's edge IDs do not decode");
+}
+
+}  // namespace
+
+uint64_t octreeKey(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters) {
+  const InstancePlanes planes(adjacency);
+  Fnv1a64 hash;
+  hash.addValue(kOctreeFileVersion);
+  hash.addValue(planes.instanceCount());
+  hash.addValue(planes.slotCount());
+  hash.addValue(adjacency.maxOppositeVertices);
+  if (planes.instanceCount() > 0) hash.add(planes.slots(0), sizeof(glm::vec4) * planes.instanceCount() * planes.slotCount());
+  hash.addValue(sceneBounds.min);
+  hash.addValue(sceneBounds.max);
+  hash.addValue(parameters.depth);
+  hash.addValue(parameters.scale);
+  hash.addValue(static_cast<uint32_t>(parameters.compression));
+  hash.addValue(parameters.smallGroupThreshold);
+  return hash.value();
+}
+
+void writeOctreeFile(const std::string& path, const Octree& octree, uint64_t key) {
+  PayloadHead head{};
+  head.depth = octree.parameters.depth;
+  head.scale = octree.parameters.scale;
+  head.compression = static_cast<uint32_t>(octree.parameters.compression);
+  head.smallGroupThreshold = octree.parameters.smallGroupThreshold;
+  for (int a = 0; a < 3; ++a) {
+    head.rootMin[a] = octree.geometry.rootMin()[a];
+    head.rootMax[a] = octree.geometry.rootMax()[a];
+  }
+  head.instanceCount = octree.instanceCount;
+  head.bitsPerMultiplicity = octree.bitsPerMultiplicity;
+  head.nodeEntries = octree.nodeFirstGroup.size();
+  head.groupCount = octree.groups.size();
+  head.byteCount = octree.idBytes.size();
+  std::vector<uint8_t> payload;
+  payload.reserve(sizeof head + octree.bytes());
+  appendArray(payload, &head, 1);
+  appendArray(payload, octree.nodeFirstGroup.data(), octree.nodeFirstGroup.size());
+  appendArray(payload, octree.groups.data(), octree.groups.size());
+  appendArray(payload, octree.idBytes.data(), octree.idBytes.size());
+
+  FileHeader header{};
+  std::memcpy(header.magic, kMagic, sizeof kMagic);
+  header.version = kOctreeFileVersion;
+  header.headerBytes = sizeof header;
+  header.key = key;
+  header.payloadBytes = payload.size();
+  header.checksum = checksum(payload);
+
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    file.write(reinterpret_cast<const char*>(&header), sizeof header);
+    file.write(reinterpret_cast<const char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
+    if (!file) throw InputError(path, "cannot write the octree cache file");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw InputError(path, "cannot write the octree cache file: " + error.message());
+}
+
+Octree readOctreeFile(const std::string& path, uint64_t expectedKey) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, "cannot open the octree cache file");
+  FileHeader header{};
+  if (!file.read(reinterpret_cast<char*>(&header), sizeof header)) throw InputError(path, "truncated octree header");
+  if (std::memcmp(header.magic, kMagic, sizeof kMagic) != 0) throw InputError(path, "not a sombra octree file");
+  if (header.version != kOctreeFileVersion || header.headerBytes != sizeof header)
+    throw InputError(path, fmt::format("octree file version {} (expected {})", header.version, kOctreeFileVersion));
+  if (header.key != expectedKey)
+    throw InputError(path, "octree was built for other geometry or parameters (key mismatch)");
+  file.seekg(0, std::ios::end);
+  const uint64_t fileBytes = static_cast<uint64_t>(file.tellg());
+  if (fileBytes != sizeof header + header.payloadBytes)
+    throw InputError(path, fmt::format("octree file is {} bytes, its header says {}", fileBytes,
+                                       sizeof header + header.payloadBytes));
+  std::vector<uint8_t> payload(header.payloadBytes);
+  file.seekg(sizeof header);
+  if (!file.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size())))
+    throw InputError(path, "truncated octree payload");
+  if (checksum(payload) != header.checksum) throw InputError(path, "octree checksum mismatch (corrupted file)");
+
+  PayloadReader reader(path, payload);
+  PayloadHead head{};
+  reader.read(&head, 1);
+  Octree octree;
+  octree.parameters.depth = head.depth;
+  octree.parameters.scale = head.scale;
+  if (head.compression > static_cast<uint32_t>(OctreeCompression::Bitmask8)) throw InputError(path, "unknown octree compression");
+  octree.parameters.compression = static_cast<OctreeCompression>(head.compression);
+  octree.parameters.smallGroupThreshold = head.smallGroupThreshold;
+  try {
+    validate(octree.parameters);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, e.what());
+  }
+  if (head.bitsPerMultiplicity < 2 || head.bitsPerMultiplicity > 8) throw InputError(path, "bad bits per multiplicity");
+  octree.geometry = OctreeGeometry(glm::dvec3(head.rootMin[0], head.rootMin[1], head.rootMin[2]),
+                                   glm::dvec3(head.rootMax[0], head.rootMax[1], head.rootMax[2]), head.depth);
+  octree.instanceCount = head.instanceCount;
+  octree.bitsPerMultiplicity = head.bitsPerMultiplicity;
+  if (head.nodeEntries != octree.geometry.nodeCount() + 1) throw InputError(path, "octree node count does not match its depth");
+  octree.nodeFirstGroup.resize(head.nodeEntries);
+  reader.read(octree.nodeFirstGroup.data(), octree.nodeFirstGroup.size());
+  if (head.groupCount > payload.size() / sizeof(OctreeGroup) || head.byteCount > payload.size())
+    throw InputError(path, "octree payload is shorter than its header says");
+  octree.groups.resize(head.groupCount);
+  reader.read(octree.groups.data(), octree.groups.size());
+  octree.idBytes.resize(head.byteCount);
+  reader.read(octree.idBytes.data(), octree.idBytes.size());
+  if (!reader.atEnd()) throw InputError(path, "octree payload is longer than its header says");
+  checkConsistency(path, octree);
+  return octree;
+}
+
+Octree loadOrBuildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters,
+                         const std::string& path, const OctreeBuildOptions& options, OctreeSource* source) {
+  const uint64_t key = octreeKey(adjacency, sceneBounds, parameters);
+  if (std::filesystem::exists(path)) {
+    try {
+      Octree octree = readOctreeFile(path, key);
+      if (source) *source = OctreeSource::Cache;
+      return octree;
+    } catch (const InputError& e) {
+      spdlog::warn("{}; rebuilding the octree", e.what());
+    }
+  }
+  Octree octree = buildOctree(adjacency, sceneBounds, parameters, options);
+  try {
+    writeOctreeFile(path, octree, key);
+  } catch (const InputError& e) {
+    spdlog::warn("{}", e.what());
+  }
+  if (source) *source = OctreeSource::Built;
+  return octree;
+}
+
+}  // namespace sombra

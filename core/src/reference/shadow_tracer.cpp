@@ -1,0 +1,186 @@
+#include "sombra/reference/shadow_tracer.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "flush_denormals.hpp"
+#include "packet_tiles.hpp"
+
+namespace sombra {
+namespace {
+
+// A ray starts on a rounded point of its own triangle, so without any offset it may hit that
+// triangle, a coplanar neighbour, or a neighbour bending away from the light, at t ~ 1e-7 next
+// to an edge. None of them can occlude the exact point: the exact segment leaves the point's
+// plane at once. The filter below rejects such hits instead of moving the ray.
+//
+// Tolerances are in ulps of EmbreeScene::coordinateScale(). A G-buffer point is off its plane by
+// about one ulp of the scene scale plus ulps of its distance from the camera.
+//
+// Rounding band: a hit within kRoundingUlps of the origin's plane has not left the point's own
+// surface, as long as it is within kRoundingUlps / kCoplanarSine of the origin along the ray
+// (past that, a neighbour at a dihedral angle of at least kCoplanarSine has left the band). The
+// second bound keeps real occluders of a light in, or nearly in, the point's plane.
+constexpr float kRoundingUlps = 4.0f;
+// Coplanar contact: the origin may lie this far off a coplanar triangle's plane; 64 covers
+// cameras up to about 12 scene sizes away, at any light angle.
+constexpr float kCoplanarUlps = 64.0f;
+// Largest angle between two triangle planes that still counts as coplanar: well above the
+// direction error of float normals of small triangles (~1e-5 rad for the dragon's), well below
+// the dihedral angles across which a neighbour really shadows (a terminator edge).
+constexpr float kCoplanarSine = 1e-3f;
+
+// Embree hands the filter the context it was given; the extension rides behind it.
+struct ContactFilterContext {
+  RTCIntersectContext embree;
+  const EmbreeScene* scene = nullptr;
+  const uint32_t* originTriangle = nullptr;  // per packet lane
+  float roundingTolerance = 0.0f;            // world units
+  float coplanarTolerance = 0.0f;
+};
+static_assert(offsetof(ContactFilterContext, embree) == 0);
+
+// Rejects a hit at t (tfar = t during the filter) when it is on the ray's own triangle; when it
+// lies within roundingTolerance of the own triangle's plane (t * |n_own . dir|) and within
+// roundingTolerance / kCoplanarSine of the origin (t * |dir|); or when its triangle is coplanar
+// with the own one and its plane passes within coplanarTolerance of the origin
+// (t * |n_hit . dir| / |n_hit|). Embree may split or regroup a packet before calling the filter,
+// so the packet lane is read from the ray id rather than from the filter's lane.
+void rejectContacts(const RTCFilterFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const ContactFilterContext*>(args->context);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned lane = RTCRayN_id(args->ray, n, i);
+    if (RTCHitN_primID(args->hit, n, i) == context->originTriangle[lane]) {
+      args->valid[i] = 0;
+      continue;
+    }
+    // Only hits on other triangles get here, at most a few per ray: the normal is made on demand.
+    const glm::vec3 own = context->scene->unitNormal(context->originTriangle[lane]);
+    const glm::vec3 hit(RTCHitN_Ng_x(args->hit, n, i), RTCHitN_Ng_y(args->hit, n, i), RTCHitN_Ng_z(args->hit, n, i));
+    const glm::vec3 dir(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+    const float t = RTCRayN_tfar(args->ray, n, i);
+    const float tolerance = context->roundingTolerance;
+    if (t * std::abs(glm::dot(own, dir)) <= tolerance && t * glm::length(dir) * kCoplanarSine <= tolerance &&
+        glm::dot(own, own) > 0.0f) {
+      args->valid[i] = 0;
+      continue;
+    }
+    const float hitLength = glm::length(hit);
+    if (t * std::abs(glm::dot(hit, dir)) <= context->coplanarTolerance * hitLength &&
+        glm::dot(own, own) > 0.0f && glm::length(glm::cross(own, hit)) <= kCoplanarSine * hitLength)
+      args->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
+std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vector<glm::vec3>& points,
+                                     const std::vector<uint32_t>& ignoreTriangle, const glm::vec4& light,
+                                     ShadowTraceStats* stats, uint32_t imageWidth) {
+  if (points.size() != ignoreTriangle.size())
+    throw std::invalid_argument(fmt::format("traceShadowMask: {} points but {} ignore-triangle ids", points.size(),
+                                            ignoreTriangle.size()));
+  if (imageWidth > 0 && points.size() % imageWidth != 0)
+    throw std::invalid_argument(
+        fmt::format("traceShadowMask: {} points do not form an image {} wide", points.size(), imageWidth));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<uint8_t> mask(points.size(), 1);
+  const size_t count = points.size();
+  // A flat list is an image 16 wide traced in one-row tiles, so lane k of packet p is point 16p + k.
+  const uint32_t width = imageWidth > 0 ? imageWidth : PacketTiles::kLanes;
+  const auto height = uint32_t((count + width - 1) / width);
+  const PacketTiles tiles{width, height, imageWidth > 0 ? 4u : PacketTiles::kLanes};
+  const bool pointLight = light.w != 0.0f;
+  const glm::vec3 lightPoint = pointLight ? glm::vec3(light) / light.w : glm::vec3(light);
+  const float tfar = pointLight ? 1.0f : std::numeric_limits<float>::infinity();
+  std::atomic<uint64_t> rays{0};
+  const float ulp = std::numeric_limits<float>::epsilon() * embree.coordinateScale();
+  const auto setRay = [&](RTCRay16& packet, uint32_t lane, const glm::vec3& p) {
+    const glm::vec3 d = pointLight ? lightPoint - p : lightPoint;
+    packet.org_x[lane] = p.x;
+    packet.org_y[lane] = p.y;
+    packet.org_z[lane] = p.z;
+    packet.dir_x[lane] = d.x;
+    packet.dir_y[lane] = d.y;
+    packet.dir_z[lane] = d.z;
+    packet.tnear[lane] = 0.0f;
+    packet.tfar[lane] = tfar;
+    packet.time[lane] = 0.0f;
+    packet.mask[lane] = ~0u;
+    packet.id[lane] = lane;
+    packet.flags[lane] = 0;
+  };
+
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, tiles.count()), [&](const tbb::blocked_range<uint32_t>& range) {
+    const ScopedFlushDenormals flushDenormals;
+    uint32_t origin[PacketTiles::kLanes];
+    ContactFilterContext context;
+    rtcInitIntersectContext(&context.embree);
+    context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    context.embree.filter = &rejectContacts;
+    context.originTriangle = origin;
+    context.scene = &embree;
+    context.roundingTolerance = kRoundingUlps * ulp;
+    context.coplanarTolerance = kCoplanarUlps * ulp;
+    uint64_t traced = 0;
+    for (uint32_t tile = range.begin(); tile != range.end(); ++tile) {
+      alignas(64) int valid[PacketTiles::kLanes];
+      size_t index[PacketTiles::kLanes];
+      RTCRay16 packet;
+      const uint32_t x0 = tiles.x0(tile), y0 = tiles.y0(tile);
+      uint32_t lanes = 0;
+      for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane) {
+        const uint32_t x = x0 + tiles.laneX[lane];
+        const size_t i = size_t(y0 + tiles.laneY[lane]) * width + x;
+        const bool sample = x < width && i < count && ignoreTriangle[i] != GBuffer::kNoHit;
+        valid[lane] = sample ? -1 : 0;
+        index[lane] = i;
+        if (!sample) continue;
+        ++lanes;
+        origin[lane] = ignoreTriangle[i];
+        if (origin[lane] >= embree.triangleCount())
+          throw std::invalid_argument(fmt::format("traceShadowMask: point {} lies on triangle {}, scene has {}", i,
+                                                  origin[lane], embree.triangleCount()));
+        setRay(packet, lane, points[i]);
+      }
+      if (lanes == 0) continue;  // background only
+      // Embree reads every lane of a packet; give the idle ones defined values.
+      for (uint32_t lane = 0; lane < PacketTiles::kLanes && lanes < PacketTiles::kLanes; ++lane)
+        if (!valid[lane]) setRay(packet, lane, glm::vec3(0.0f));
+      traced += lanes;
+      rtcOccluded16(valid, embree.handle(), &context.embree, &packet);
+      // Occluded rays come back with tfar = -inf.
+      for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane)
+        if (valid[lane] && packet.tfar[lane] < 0.0f) mask[index[lane]] = 0;
+    }
+    rays += traced;
+  });
+  embree.throwIfError("rtcOccluded16");
+
+  if (stats) {
+    stats->rays = rays;
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->raysPerSecond = stats->seconds > 0.0 ? double(stats->rays) / stats->seconds : 0.0;
+  }
+  return mask;
+}
+
+std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const GBuffer& gbuffer, const glm::vec4& light,
+                                     ShadowTraceStats* stats) {
+  if (gbuffer.position.size() != size_t(gbuffer.width) * gbuffer.height)
+    throw std::invalid_argument(fmt::format("traceShadowMask: {}x{} G-buffer holds {} positions", gbuffer.width,
+                                            gbuffer.height, gbuffer.position.size()));
+  return traceShadowMask(embree, gbuffer.position, gbuffer.triangle, light, stats, gbuffer.width);
+}
+
+}  // namespace sombra

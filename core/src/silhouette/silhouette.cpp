@@ -1,0 +1,46 @@
+#include "sombra/silhouette/silhouette.hpp"
+
+#include "sombra/silhouette/extractor.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra {
+
+Silhouette extractSilhouette(const EdgeAdjacency& adjacency, const glm::vec4& light,
+                             MultiplicityAlgorithm algorithm, SilhouetteKernel kernel) {
+  SilhouetteExtractor extractor(adjacency);
+  return extractor.extract(light, algorithm, kernel);
+}
+
+MultiplicityAlgorithm parseAlgorithm(const std::string& name) {
+  if (name == "naive") return MultiplicityAlgorithm::Naive;
+  if (name == "robust3") return MultiplicityAlgorithm::Robust3;
+  if (name == "reference-edge") return MultiplicityAlgorithm::ReferenceEdge;
+  throw InputError("algorithm '" + name + "'", "unknown (expected naive, robust3 or reference-edge)");
+}
+
+SilhouetteKernel parseKernel(const std::string& name) {
+  if (name == "scalar") return SilhouetteKernel::Scalar;
+  if (name == "simd") return SilhouetteKernel::Simd;
+  if (name == "threads") return SilhouetteKernel::Threads;
+  throw InputError("kernel '" + name + "'", "unknown (expected scalar, simd or threads)");
+}
+
+const char* toString(MultiplicityAlgorithm algorithm) {
+  switch (algorithm) {
+    case MultiplicityAlgorithm::Naive: return "naive";
+    case MultiplicityAlgorithm::Robust3: return "robust3";
+    case MultiplicityAlgorithm::ReferenceEdge: return "reference-edge";
+  }
+  return "?";
+}
+
+const char* toString(SilhouetteKernel kernel) {
+  switch (kernel) {
+    case SilhouetteKernel::Scalar: return "scalar";
+    case SilhouetteKernel::Simd: return "simd";
+    case SilhouetteKernel::Threads: return "threads";
+  }
+  return "?";
+}
+
+}  // namespace sombra
