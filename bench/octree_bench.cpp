@@ -12,6 +12,7 @@
 #include "sombra/octree/build.hpp"
 #include "sombra/octree/traversal.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/silhouette/extractor.hpp"
 #include "sombra/topology/adjacency.hpp"
 
 namespace {
@@ -82,6 +83,7 @@ struct TraversalFixture {
   const Prepared* scene;
   sombra::Octree octree;
   std::unique_ptr<sombra::OctreeExtractor> extractor;
+  std::unique_ptr<sombra::SilhouetteExtractor> bruteForce;  // planes built once, as every frame would reuse them
   std::vector<glm::vec4> lights;
 };
 
@@ -93,6 +95,8 @@ TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
     slot->scene = prepared(path);
     slot->octree = sombra::buildOctree(slot->scene->adjacency, slot->scene->scene.bounds(), parameters(depth));
     slot->extractor = std::make_unique<sombra::OctreeExtractor>(slot->octree, slot->scene->adjacency);
+    slot->bruteForce = std::make_unique<sombra::SilhouetteExtractor>(slot->scene->adjacency);
+    slot->bruteForce->planes();
     slot->lights = randomLights(slot->octree, 1000);
   }
   return slot.get();
@@ -108,7 +112,7 @@ void octreeTraversal(benchmark::State& state, const std::string& path) {
     for (const glm::vec4& light : f->lights) edges += f->extractor->extract(light).encoded.size();
   }
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
-  state.counters["us_per_light"] = benchmark::Counter(f->lights.size() * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void bruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
@@ -118,11 +122,10 @@ void bruteForce(benchmark::State& state, const std::string& path, sombra::Silhou
   for (auto _ : state) {
     edges = 0;
     for (const glm::vec4& light : f->lights)
-      edges += sombra::extractSilhouette(f->scene->adjacency, light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel)
-                   .encoded.size();
+      edges += f->bruteForce->extract(light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel).encoded.size();
   }
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
-  state.counters["us_per_light"] = benchmark::Counter(f->lights.size() * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // SOMBRA_SCENES_DIR in the environment overrides the compiled-in location (a copy elsewhere).

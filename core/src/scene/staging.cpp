@@ -42,9 +42,13 @@ void addGround(Scene& scene, float groundY) {
 }
 
 void stageObjects(Scene& scene, float groundY) {
-  scene.light = overheadLight(scene.bounds());
+  const Bounds objects = scene.bounds();
+  scene.light = overheadLight(objects);
   addGround(scene, groundY);
-  scene.camera = defaultCamera(scene.bounds());
+  // Framed on the objects, not the ground: the ground is sized for shadows and would shrink them.
+  Bounds framed = objects;
+  framed.extend(glm::vec3(objects.center().x, groundY, objects.center().z));
+  scene.camera = defaultCamera(framed);
 }
 
 glm::vec3 paletteColor(uint64_t i) {
