@@ -75,7 +75,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Conservation,
                                          SceneCase{"stanford-dragon/dragon_vrip_res3.ply", 40},
                                          SceneCase{"sibenik/sibenik.obj", 30},
                                          SceneCase{"sponza-dabrovic/sponza.obj", 30},
-                                         SceneCase{"conference/conference.obj", 30}),
+                                         SceneCase{"conference/conference.obj", 30},
+                                         SceneCase{"stanford-dragon/dragon_vrip_res2.ply", 10},
+                                         SceneCase{"stanford-dragon/dragon_vrip.ply", 3},
+                                         SceneCase{"stanford-bunny/bunny-glmark2-closed.obj", 15},
+                                         SceneCase{"default", 40}, SceneCase{"spheres:3x3:segments=16", 40},
+                                         SceneCase{"random-spheres:12", 40}, SceneCase{"hairball:16", 30}),
                          [](const auto& info) { return test::testNameOf(info.param.scene); });
 
 // Fig. 5.2: Kim's per-edge light planes put a triangle's three edges on different sides when the
