@@ -42,6 +42,7 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(gpu)
 add_subdirectory(apps/sombra)
 add_subdirectory(tests)
 if(SOMBRA_BUILD_BENCH)

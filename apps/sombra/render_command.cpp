@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "options.hpp"
+#include "sombra/gpu/renderer.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/reference/embree_scene.hpp"
@@ -30,6 +31,10 @@ struct RenderOptions {
   std::string method = "rt-cpu";
   std::string size = "1280x720";
   std::string out = "out";
+  std::string device;               // GPU methods: device name substring
+  std::string rtRebuild = "once";   // rt: once | every-frame
+  std::string algorithm = "reference-edge";  // cpusv
+  std::string kernel = "threads";            // cpusv
   ViewOptions view;
 };
 
@@ -40,11 +45,14 @@ struct Rendering {
   nlohmann::json timeMs = nlohmann::json::object();  // per stage, besides scene loading
   uint64_t shadowRays = 0;
   double shadowRaysPerSecond = 0.0;
+  // GPU methods only: the device and the bytes each owner's buffers and images take.
+  std::string device;
+  nlohmann::json memoryBytes;
 };
 
-using Method = std::function<Rendering(const Scene&, uint32_t width, uint32_t height)>;
+using Method = std::function<Rendering(const Scene&, uint32_t width, uint32_t height, const RenderOptions&)>;
 
-Rendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height) {
+Rendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions&) {
   Rendering r;
   const EmbreeScene embree(scene);
   r.timeMs["bvh_build"] = embree.buildSeconds() * 1e3;
@@ -59,8 +67,47 @@ Rendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height) {
   return r;
 }
 
+// Validation layers are on in debug builds; any error they report fails the command.
+#ifdef NDEBUG
+constexpr bool kValidation = false;
+#else
+constexpr bool kValidation = true;
+#endif
+
+// The GPU methods on the Vulkan renderer: warm-up frames, then mean stage times over measured ones.
+Rendering renderGpu(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& o) {
+  if (o.rtRebuild != "once" && o.rtRebuild != "every-frame")
+    throw InputError("--rt-rebuild", fmt::format("expected once or every-frame, got '{}'", o.rtRebuild));
+  gpu::Renderer renderer(gpu::DeviceOptions{o.device, kValidation});
+  gpu::MethodOptions options;
+  options.method = o.method;
+  options.rebuildEveryFrame = o.rtRebuild == "every-frame";
+  options.algorithm = o.algorithm;
+  options.kernel = o.kernel;
+  gpu::Rendering g = renderer.render(scene, width, height, options);
+  if (renderer.validationErrors() > 0)
+    throw std::runtime_error(fmt::format("{} Vulkan validation errors, the first: {}", renderer.validationErrors(),
+                                         renderer.validationMessages().front()));
+  Rendering r;
+  r.gbuffer = std::move(g.gbuffer);
+  r.mask = std::move(g.mask);
+  for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
+  r.device = renderer.deviceName();
+  r.memoryBytes = g.memoryBytes;
+  const auto rays = g.stageMs.find("shadow_rays");
+  if (rays != g.stageMs.end()) {
+    for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += t != GBuffer::kNoHit;
+    r.shadowRaysPerSecond = rays->second > 0.0 ? double(r.shadowRays) / (rays->second * 1e-3) : 0.0;
+  }
+  return r;
+}
+
 const std::map<std::string, Method>& methods() {
-  static const std::map<std::string, Method> all = {{"rt-cpu", renderRtCpu}};
+  static const std::map<std::string, Method> all = [] {
+    std::map<std::string, Method> m = {{"rt-cpu", renderRtCpu}};
+    for (const std::string& name : gpu::methodNames()) m[name] = renderGpu;
+    return m;
+  }();
   return all;
 }
 
@@ -104,7 +151,7 @@ void runRender(const RenderOptions& o) {
   applyView(o.view, scene);
   const double loadMs = loadTimer.milliseconds();
 
-  const Rendering r = method(scene, width, height);
+  const Rendering r = method(scene, width, height, o);
   uint64_t surface = 0, lit = 0;
   for (size_t i = 0; i < r.mask.size(); ++i) {
     if (r.gbuffer.triangle[i] == GBuffer::kNoHit) continue;
@@ -117,7 +164,7 @@ void runRender(const RenderOptions& o) {
   writePng((dir / "mask.png").string(), maskImage(width, height, r.mask));
   nlohmann::json timeMs = r.timeMs;
   timeMs["load"] = loadMs;
-  const nlohmann::json report = {
+  nlohmann::json report = {
       {"scene", scene.name},
       {"method", o.method},
       {"size", {width, height}},
@@ -135,13 +182,18 @@ void runRender(const RenderOptions& o) {
       {"lit_fraction", litFraction},  // of the surface pixels
       {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
   };
+  if (!r.device.empty()) {
+    report["device"] = r.device;
+    report["memory_bytes"] = r.memoryBytes;
+  }
   writeText(dir / "render.json", report.dump(2) + "\n");
 
   std::string stages;
   for (const auto& [stage, ms] : r.timeMs.items()) stages += fmt::format(", {} {:.1f} ms", stage, ms.get<double>());
-  fmt::print("{} {} {}x{}: {} triangles, {:.1f}% of {} surface pixels lit, {:.1f} M shadow rays/s{} -> {}\n", o.method,
-             scene.name, width, height, scene.triangles.size(), 100.0 * litFraction, surface,
-             r.shadowRaysPerSecond * 1e-6, stages, dir.string());
+  // Stencil methods trace no rays: a rate of 0 would read as a measurement.
+  const std::string rays = r.shadowRays > 0 ? fmt::format(", {:.1f} M shadow rays/s", r.shadowRaysPerSecond * 1e-6) : "";
+  fmt::print("{} {} {}x{}: {} triangles, {:.1f}% of {} surface pixels lit{}{} -> {}\n", o.method, scene.name, width,
+             height, scene.triangles.size(), 100.0 * litFraction, surface, rays, stages, dir.string());
 }
 
 }  // namespace
@@ -152,7 +204,16 @@ void addRenderCommand(CLI::App& app) {
       app.add_subcommand("render", "Shadow mask and shaded image of a view: shaded.png, mask.png, render.json");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
-  cmd->add_option("--method", options->method, "Shadow method: rt-cpu (exact, Embree ray tracing)")
+  cmd->add_option("--method", options->method,
+                  "Shadow method: rt-cpu (exact, Embree ray tracing), rt (Vulkan ray query), cssv (compute-shader "
+                  "silhouette), cpusv (CPU silhouette); cssv and cpusv draw z-fail stencil shadow volumes")
+      ->capture_default_str();
+  cmd->add_option("--device", options->device, "GPU methods: use the Vulkan device whose name contains this");
+  cmd->add_option("--rt-rebuild", options->rtRebuild, "rt: build the acceleration structures once or every-frame")
+      ->capture_default_str();
+  cmd->add_option("--algorithm", options->algorithm, "cpusv: silhouette algorithm naive | robust3 | reference-edge")
+      ->capture_default_str();
+  cmd->add_option("--kernel", options->kernel, "cpusv: silhouette kernel scalar | simd | threads")
       ->capture_default_str();
   cmd->add_option("--size", options->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--out", options->out, "Output directory, created if missing")->capture_default_str();

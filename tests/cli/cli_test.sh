@@ -41,6 +41,15 @@ for file in sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference
   check_scene "$scenes/$file" "$(basename "$file")"
 done
 
+# The Vulkan methods give one mask per method; the two stencil methods must agree exactly.
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
+mkdir -p "$XDG_RUNTIME_DIR"
+for method in rt cssv cpusv; do
+  if "$sombra" render default --method "$method" --size 96x64 --out "$tmp/gpu_$method" > /dev/null &&
+     [ -s "$tmp/gpu_$method/mask.png" ]; then pass; else fail "render --method $method"; fi
+done
+if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
+
 # Exact counts for the default scene: 3x3 spheres of 960 triangles, fin, open box, ground.
 if [ "$(json_field "$tmp/default.info.json" triangles)" = 8658 ]; then pass; else fail "default triangles"; fi
 if [ -f "$scenes/utah-teapot/teapot.obj" ]; then

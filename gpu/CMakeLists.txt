@@ -1,0 +1,47 @@
+# The Vulkan renderer: one G-buffer, one shadow mask, every GPU method in src/methods/<name>/.
+find_package(Vulkan REQUIRED)
+if(NOT Vulkan_GLSLC_EXECUTABLE)
+  message(FATAL_ERROR "glslc not found: the GPU shaders are compiled at build time")
+endif()
+
+set(SOMBRA_SHADER_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+
+# Compiles one GLSL file to SPIR-V and embeds it as `const std::vector<uint32_t>& shader_<symbol>()`
+# in a generated .cpp appended to the list named by `out_sources`.
+function(sombra_embed_shader out_sources glsl symbol)
+  set(spv ${SOMBRA_SHADER_DIR}/${symbol}.spv)
+  set(cpp ${SOMBRA_SHADER_DIR}/${symbol}.cpp)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SOMBRA_SHADER_DIR}
+    COMMAND ${Vulkan_GLSLC_EXECUTABLE} --target-env=vulkan1.3 -O -Werror -fshader-stage=${ARGN}
+            ${glsl} -o ${spv}
+    DEPENDS ${glsl}
+    COMMENT "glslc ${symbol}")
+  add_custom_command(
+    OUTPUT ${cpp}
+    COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DCPP=${cpp} -DSYMBOL=${symbol}
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cmake/embed_spirv.cmake
+    DEPENDS ${spv} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cmake/embed_spirv.cmake
+    COMMENT "embed ${symbol}")
+  set(${out_sources} ${${out_sources}} ${cpp} PARENT_SCOPE)
+endfunction()
+
+# Every .glsl file under src/ is named <name>.<stage>.glsl and embedded as shader_<name>_<stage>.
+file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.glsl)
+set(embedded)
+foreach(glsl ${shader_files})
+  get_filename_component(file_name ${glsl} NAME)
+  string(REGEX MATCH "^([a-z0-9_]+)\\.(vert|frag|comp)\\.glsl$" matched ${file_name})
+  if(NOT matched)
+    message(FATAL_ERROR "shader ${glsl} must be named <name>.<vert|frag|comp>.glsl")
+  endif()
+  sombra_embed_shader(embedded ${glsl} ${CMAKE_MATCH_1}_${CMAKE_MATCH_2} ${CMAKE_MATCH_2})
+endforeach()
+
+file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(sombra_gpu STATIC ${sources} ${embedded})
+add_library(sombra::gpu ALIAS sombra_gpu)
+target_include_directories(sombra_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume Vulkan::Vulkan)

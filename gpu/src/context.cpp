@@ -1,0 +1,253 @@
+#include "context.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/core.h>
+
+#include "sombra/util/error.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr size_t kKeptMessages = 20;
+
+// Higher is preferred: real GPUs before virtual ones before CPU implementations.
+int typeRank(vk::PhysicalDeviceType type) {
+  switch (type) {
+    case vk::PhysicalDeviceType::eDiscreteGpu: return 3;
+    case vk::PhysicalDeviceType::eIntegratedGpu: return 2;
+    case vk::PhysicalDeviceType::eVirtualGpu: return 1;
+    default: return 0;
+  }
+}
+
+bool hasExtension(const std::vector<vk::ExtensionProperties>& extensions, const char* name) {
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [&](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+}  // namespace
+
+VKAPI_ATTR VkBool32 VKAPI_CALL Context::countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                    VkDebugUtilsMessageTypeFlagsEXT,
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+    auto* log = static_cast<ValidationLog*>(user);
+    ++log->errors;
+    if (log->messages.size() < kKeptMessages) log->messages.emplace_back(data->pMessage);
+  }
+  return VK_FALSE;
+}
+
+Context::Context(const DeviceOptions& options) {
+  const vk::ApplicationInfo app("sombra", 1, "sombra", 1, VK_API_VERSION_1_3);
+  std::vector<const char*> layers, instanceExtensions;
+  if (options.validation) {
+    const auto available = context_.enumerateInstanceLayerProperties();
+    const bool found = std::any_of(available.begin(), available.end(), [](const vk::LayerProperties& l) {
+      return std::strcmp(l.layerName, kValidationLayer) == 0;
+    });
+    if (!found) throw std::runtime_error(fmt::format("validation requested but {} is not installed", kValidationLayer));
+    layers.push_back(kValidationLayer);
+    instanceExtensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  instance_ = vk::raii::Instance(context_, vk::InstanceCreateInfo({}, &app, layers, instanceExtensions));
+  if (options.validation) {
+    using Severity = vk::DebugUtilsMessageSeverityFlagBitsEXT;
+    using Type = vk::DebugUtilsMessageTypeFlagBitsEXT;
+    messenger_ = vk::raii::DebugUtilsMessengerEXT(
+        instance_, vk::DebugUtilsMessengerCreateInfoEXT({}, Severity::eError | Severity::eWarning,
+                                                        Type::eGeneral | Type::eValidation, &countErrors, log_.get()));
+  }
+
+  vk::raii::PhysicalDevices devices(instance_);
+  std::string names;
+  int bestRank = -1;
+  for (auto& candidate : devices) {
+    const auto properties = candidate.getProperties();
+    const std::string name = properties.deviceName.data();
+    names += (names.empty() ? "" : ", ") + name;
+    if (properties.apiVersion < VK_API_VERSION_1_3) continue;
+    const int rank = options.deviceName.empty() ? typeRank(properties.deviceType)
+                                                : (name.find(options.deviceName) != std::string::npos ? 0 : -1);
+    if (rank > bestRank) {
+      bestRank = rank;
+      physical_ = std::move(candidate);
+      name_ = name;
+    }
+  }
+  if (bestRank < 0) {
+    if (!options.deviceName.empty())
+      throw InputError("--device", fmt::format("no Vulkan 1.3 device matches '{}'; devices: {}", options.deviceName,
+                                               names.empty() ? "none" : names));
+    throw std::runtime_error(fmt::format("no Vulkan 1.3 device found; devices: {}", names.empty() ? "none" : names));
+  }
+  timestampPeriod_ = physical_.getProperties().limits.timestampPeriod;
+
+  const auto families = physical_.getQueueFamilyProperties();
+  const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
+  const auto family = std::find_if(families.begin(), families.end(), [&](const vk::QueueFamilyProperties& f) {
+    return (f.queueFlags & wanted) == wanted && f.timestampValidBits > 0;
+  });
+  if (family == families.end())
+    throw std::runtime_error(name_ + " has no graphics and compute queue with timestamps");
+  queueFamily_ = uint32_t(family - families.begin());
+
+  const auto extensions = physical_.enumerateDeviceExtensionProperties();
+  const auto supported = physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
+                                                vk::PhysicalDeviceVulkan13Features,
+                                                vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
+                                                vk::PhysicalDeviceRayQueryFeaturesKHR>();
+  const auto& core = supported.get<vk::PhysicalDeviceFeatures2>().features;
+  const auto& v12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
+  const auto& v13 = supported.get<vk::PhysicalDeviceVulkan13Features>();
+  if (!v13.dynamicRendering || !v13.synchronization2)
+    throw std::runtime_error(name_ + " lacks dynamicRendering or synchronization2");
+  features_.depthClamp = core.depthClamp;
+  features_.bufferDeviceAddress = v12.bufferDeviceAddress;
+  features_.accelerationStructure = hasExtension(extensions, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
+                                    hasExtension(extensions, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&
+                                    supported.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure;
+  features_.rayQuery = hasExtension(extensions, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
+                       supported.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery;
+  const auto r8 = physical_.getFormatProperties(vk::Format::eR8Unorm).optimalTilingFeatures;
+  // The r8 image format in shaders is an extended storage format.
+  features_.r8StorageImage = bool(r8 & vk::FormatFeatureFlagBits::eStorageImage) && core.shaderStorageImageExtendedFormats;
+  for (const vk::Format format : {vk::Format::eD32SfloatS8Uint, vk::Format::eD24UnormS8Uint}) {
+    const auto f = physical_.getFormatProperties(format).optimalTilingFeatures;
+    if (f & vk::FormatFeatureFlagBits::eDepthStencilAttachment) {
+      features_.depthStencilFormat = format;
+      break;
+    }
+  }
+
+  vk::PhysicalDeviceFeatures enabledCore;
+  enabledCore.depthClamp = features_.depthClamp;
+  enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
+  enabledCore.geometryShader = features_.geometryShader = core.geometryShader;
+  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features,
+                     vk::PhysicalDeviceAccelerationStructureFeaturesKHR, vk::PhysicalDeviceRayQueryFeaturesKHR>
+      enabled;
+  enabled.get<vk::PhysicalDeviceFeatures2>().features = enabledCore;
+  enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = features_.bufferDeviceAddress;
+  // glslc's Vulkan 1.3 SPIR-V declares work-group sizes with LocalSizeId (maintenance4, required in 1.3).
+  enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(true).setSynchronization2(true).setMaintenance4(
+      v13.maintenance4);
+  std::vector<const char*> deviceExtensions;
+  const bool rayTracing = features_.accelerationStructure && features_.rayQuery && features_.bufferDeviceAddress;
+  if (rayTracing) {
+    deviceExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
+                        VK_KHR_RAY_QUERY_EXTENSION_NAME};
+    enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = true;
+    enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = true;
+  } else {
+    features_.accelerationStructure = features_.rayQuery = false;
+    enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
+    enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
+  }
+  const float priority = 1.0f;
+  const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
+  vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, deviceExtensions);
+  deviceInfo.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>();
+  device_ = vk::raii::Device(physical_, deviceInfo);
+  queue_ = *device_.getQueue(queueFamily_, 0);
+  pool_ = vk::raii::CommandPool(
+      device_, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queueFamily_));
+}
+
+void Context::require(bool supported, const std::string& who, const std::string& feature) {
+  if (!supported) throw std::runtime_error(fmt::format("{} needs {}", who, feature));
+}
+
+uint32_t Context::memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const {
+  const auto properties = physical_.getMemoryProperties();
+  for (uint32_t i = 0; i < properties.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & required) == required) return i;
+  throw std::runtime_error(fmt::format("{} has no memory type with {}", name_, vk::to_string(required)));
+}
+
+vk::raii::DeviceMemory Context::allocate(const vk::MemoryRequirements& requirements, Memory memory,
+                                         bool deviceAddress) const {
+  const auto flags = memory == Memory::HostVisible
+                         ? vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent
+                         : vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eDeviceLocal);
+  vk::MemoryAllocateInfo info(requirements.size, memoryType(requirements.memoryTypeBits, flags));
+  const vk::MemoryAllocateFlagsInfo addressInfo(vk::MemoryAllocateFlagBits::eDeviceAddress);
+  if (deviceAddress) info.pNext = &addressInfo;
+  return vk::raii::DeviceMemory(device_, info);
+}
+
+Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const {
+  Buffer b;
+  b.size = size;
+  b.buffer = vk::raii::Buffer(device_, vk::BufferCreateInfo({}, size, usage));
+  const bool deviceAddress = bool(usage & vk::BufferUsageFlagBits::eShaderDeviceAddress);
+  b.memory = allocate(b.buffer.getMemoryRequirements(), memory, deviceAddress);
+  b.buffer.bindMemory(*b.memory, 0);
+  if (memory == Memory::HostVisible) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
+  if (deviceAddress) b.address = device_.getBufferAddress(vk::BufferDeviceAddressInfo(*b.buffer));
+  return b;
+}
+
+Buffer Context::uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const {
+  const Buffer staging = createBuffer(size, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible);
+  std::memcpy(staging.mapped, bytes, size);
+  Buffer b = createBuffer(size, usage | vk::BufferUsageFlagBits::eTransferDst, Memory::DeviceLocal);
+  submitAndWait([&](vk::CommandBuffer cmd) { cmd.copyBuffer(*staging.buffer, *b.buffer, vk::BufferCopy(0, 0, size)); });
+  return b;
+}
+
+Image Context::createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
+                           vk::ImageAspectFlags viewAspect) const {
+  Image image;
+  image.format = format;
+  image.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1),
+                                                             1, 1, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
+                                                             usage));
+  const auto requirements = image.image.getMemoryRequirements();
+  image.bytes = requirements.size;
+  image.memory = allocate(requirements, Memory::DeviceLocal, false);
+  image.image.bindMemory(*image.memory, 0);
+  image.view = vk::raii::ImageView(device_, vk::ImageViewCreateInfo({}, *image.image, vk::ImageViewType::e2D, format, {},
+                                                                    vk::ImageSubresourceRange(viewAspect, 0, 1, 0, 1)));
+  return image;
+}
+
+vk::raii::ShaderModule Context::shaderModule(const std::vector<uint32_t>& spirv) const {
+  return vk::raii::ShaderModule(device_, vk::ShaderModuleCreateInfo({}, spirv));
+}
+
+vk::raii::CommandBuffer Context::beginOneTime() const {
+  vk::raii::CommandBuffers buffers(device_, vk::CommandBufferAllocateInfo(*pool_, vk::CommandBufferLevel::ePrimary, 1));
+  vk::raii::CommandBuffer cmd = std::move(buffers.front());
+  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  return cmd;
+}
+
+void Context::endOneTime(vk::raii::CommandBuffer& cmd) const {
+  cmd.end();
+  const vk::raii::Fence fence(device_, vk::FenceCreateInfo());
+  const vk::CommandBuffer handle = *cmd;
+  queue_.submit(vk::SubmitInfo({}, {}, handle), *fence);
+  if (device_.waitForFences(*fence, true, UINT64_MAX) != vk::Result::eSuccess)
+    throw std::runtime_error("waiting for a one-time command failed");
+}
+
+void imageBarrier(vk::CommandBuffer cmd, vk::Image image, vk::ImageAspectFlags aspect, vk::ImageLayout from,
+                  vk::ImageLayout to, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
+                  vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess) {
+  const vk::ImageMemoryBarrier2 barrier(srcStage, srcAccess, dstStage, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED,
+                                        VK_QUEUE_FAMILY_IGNORED, image, vk::ImageSubresourceRange(aspect, 0, 1, 0, 1));
+  cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, barrier));
+}
+
+void memoryBarrier(vk::CommandBuffer cmd, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
+                   vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess) {
+  const vk::MemoryBarrier2 barrier(srcStage, srcAccess, dstStage, dstAccess);
+  cmd.pipelineBarrier2(vk::DependencyInfo({}, barrier));
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,111 @@
+#pragma once
+// Instance, device, queue and the helpers every pass shares: memory, buffers, images, one-time
+// command submission and the features the device offers.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "sombra/gpu/renderer.hpp"
+
+namespace sombra::gpu {
+
+// What the device supports among the features some method needs; all supported ones are enabled.
+struct DeviceFeatures {
+  bool rayQuery = false;
+  bool accelerationStructure = false;
+  bool bufferDeviceAddress = false;
+  bool depthClamp = false;
+  bool geometryShader = false;  // also what gl_PrimitiveID in fragment shaders needs
+  bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
+  vk::Format depthStencilFormat = vk::Format::eUndefined;
+};
+
+struct Buffer {
+  vk::raii::Buffer buffer{nullptr};
+  vk::raii::DeviceMemory memory{nullptr};
+  vk::DeviceSize size = 0;
+  void* mapped = nullptr;         // host-visible buffers stay mapped
+  vk::DeviceAddress address = 0;  // with eShaderDeviceAddress usage
+};
+
+struct Image {
+  vk::raii::Image image{nullptr};
+  vk::raii::DeviceMemory memory{nullptr};
+  vk::raii::ImageView view{nullptr};
+  vk::Format format = vk::Format::eUndefined;
+  vk::DeviceSize bytes = 0;
+};
+
+enum class Memory { DeviceLocal, HostVisible };
+
+class Context {
+ public:
+  explicit Context(const DeviceOptions& options);
+
+  // Throws std::runtime_error("<who> needs <feature>") unless `supported`.
+  static void require(bool supported, const std::string& who, const std::string& feature);
+
+  Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const;
+  // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy).
+  Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const;
+  Image createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
+                    vk::ImageAspectFlags viewAspect) const;
+  vk::raii::ShaderModule shaderModule(const std::vector<uint32_t>& spirv) const;
+  // Records with `record` into a fresh command buffer, submits it and waits for it.
+  template <typename Record>
+  void submitAndWait(Record&& record) const {
+    vk::raii::CommandBuffer cmd = beginOneTime();
+    record(*cmd);
+    endOneTime(cmd);
+  }
+
+  const vk::raii::Device& device() const { return device_; }
+  const vk::raii::PhysicalDevice& physicalDevice() const { return physical_; }
+  vk::Queue queue() const { return queue_; }
+  const vk::raii::CommandPool& commandPool() const { return pool_; }
+  const DeviceFeatures& features() const { return features_; }
+  const std::string& name() const { return name_; }
+  float timestampPeriodNs() const { return timestampPeriod_; }
+  uint64_t validationErrors() const { return log_->errors; }
+  const std::vector<std::string>& validationMessages() const { return log_->messages; }
+
+ private:
+  static VKAPI_ATTR VkBool32 VKAPI_CALL countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                    VkDebugUtilsMessageTypeFlagsEXT type,
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+  vk::raii::CommandBuffer beginOneTime() const;
+  void endOneTime(vk::raii::CommandBuffer& cmd) const;
+  uint32_t memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const;
+  vk::raii::DeviceMemory allocate(const vk::MemoryRequirements& requirements, Memory memory, bool deviceAddress) const;
+
+  struct ValidationLog {
+    uint64_t errors = 0;
+    std::vector<std::string> messages;  // the first few
+  };
+  // On the heap: the messenger keeps a pointer to it.
+  std::unique_ptr<ValidationLog> log_ = std::make_unique<ValidationLog>();
+  vk::raii::Context context_;
+  vk::raii::Instance instance_{nullptr};
+  vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};
+  vk::raii::PhysicalDevice physical_{nullptr};
+  vk::raii::Device device_{nullptr};
+  vk::Queue queue_;
+  uint32_t queueFamily_ = 0;
+  vk::raii::CommandPool pool_{nullptr};
+  DeviceFeatures features_;
+  std::string name_;
+  float timestampPeriod_ = 1.0f;
+};
+
+// Layout transition of all of `image` with a synchronization2 barrier.
+void imageBarrier(vk::CommandBuffer cmd, vk::Image image, vk::ImageAspectFlags aspect, vk::ImageLayout from,
+                  vk::ImageLayout to, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
+                  vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess);
+// Global memory dependency between two stages.
+void memoryBarrier(vk::CommandBuffer cmd, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
+                   vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess);
+
+}  // namespace sombra::gpu

@@ -1,0 +1,227 @@
+#include "methods/rt/rt_method.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "shaders.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+// The CPU reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale.
+constexpr float kRoundingUlps = 4.0f;
+constexpr float kCoplanarUlps = 64.0f;
+
+struct LightConstants {
+  glm::vec4 light;
+  glm::uvec2 size;
+  float roundingTolerance;
+  float coplanarTolerance;
+};
+
+// Largest absolute coordinate: the scale of the rounding of points on the scene.
+float coordinateScale(const Scene& scene) {
+  float scale = 0.0f;
+  for (const glm::vec3& p : scene.positions) scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return scale;
+}
+
+struct AccelerationStructure {
+  Buffer storage;
+  vk::raii::AccelerationStructureKHR handle{nullptr};
+};
+
+class RtMethod final : public ShadowMethod {
+ public:
+  RtMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, bool rebuildEveryFrame)
+      : context_(context), gbuffer_(gbuffer), rebuildEveryFrame_(rebuildEveryFrame) {
+    const auto& f = context.features();
+    Context::require(f.rayQuery, "method rt", "VK_KHR_ray_query");
+    Context::require(f.accelerationStructure, "method rt", "VK_KHR_acceleration_structure");
+    Context::require(f.bufferDeviceAddress, "method rt", "bufferDeviceAddress");
+    const float ulp = std::numeric_limits<float>::epsilon() * coordinateScale(scene);
+    constants_ = {scene.light, {gbuffer.targets().width, gbuffer.targets().height}, kRoundingUlps * ulp,
+                  kCoplanarUlps * ulp};
+    createAccelerationStructures();
+    context.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
+    createPipeline();
+  }
+
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) override {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    if (rebuildEveryFrame_) {
+      recordBuild(cmd);
+      memoryBarrier(cmd, Stage::eAccelerationStructureBuildKHR, Access::eAccelerationStructureWriteKHR,
+                    Stage::eComputeShader, Access::eAccelerationStructureReadKHR);
+      timer.mark(cmd, slot, "as_build");
+    }
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *descriptorSet_, {});
+    cmd.pushConstants<LightConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, constants_);
+    cmd.dispatch((constants_.size.x + 7) / 8, (constants_.size.y + 7) / 8, 1);
+    timer.mark(cmd, slot, "shadow_rays");
+  }
+
+  uint64_t memoryBytes() const override {
+    return blas_.storage.size + tlas_.storage.size + instances_.size + scratch_.size;
+  }
+
+ private:
+  void createAccelerationStructures() {
+    const auto& device = context_.device();
+    using Usage = vk::BufferUsageFlagBits;
+    // No OPAQUE flag: the shader must see every candidate to skip the sample's own triangle.
+    blasGeometry_ = vk::AccelerationStructureGeometryKHR(
+        vk::GeometryTypeKHR::eTriangles,
+        vk::AccelerationStructureGeometryTrianglesDataKHR(vk::Format::eR32G32B32Sfloat, gbuffer_.positions().address,
+                                                          sizeof(glm::vec3), maxVertex(), vk::IndexType::eUint32,
+                                                          gbuffer_.triangles().address));
+    triangleCount_ = gbuffer_.indexCount() / 3;
+    const auto blasSizes = sizes(vk::AccelerationStructureTypeKHR::eBottomLevel, blasGeometry_, triangleCount_);
+    blas_ = create(vk::AccelerationStructureTypeKHR::eBottomLevel, blasSizes.accelerationStructureSize);
+
+    vk::AccelerationStructureInstanceKHR instance;
+    instance.transform.matrix = std::array<std::array<float, 4>, 3>{
+        std::array<float, 4>{1, 0, 0, 0}, std::array<float, 4>{0, 1, 0, 0}, std::array<float, 4>{0, 0, 1, 0}};
+    instance.mask = 0xff;
+    instance.flags = VkGeometryInstanceFlagsKHR(vk::GeometryInstanceFlagBitsKHR::eTriangleFacingCullDisable);
+    instance.accelerationStructureReference =
+        device.getAccelerationStructureAddressKHR(vk::AccelerationStructureDeviceAddressInfoKHR(*blas_.handle));
+    instances_ = context_.uploadBuffer(&instance, sizeof(instance),
+                                       Usage::eShaderDeviceAddress | Usage::eAccelerationStructureBuildInputReadOnlyKHR);
+    tlasGeometry_ = vk::AccelerationStructureGeometryKHR(
+        vk::GeometryTypeKHR::eInstances, vk::AccelerationStructureGeometryInstancesDataKHR(false, instances_.address));
+    const auto tlasSizes = sizes(vk::AccelerationStructureTypeKHR::eTopLevel, tlasGeometry_, 1);
+    tlas_ = create(vk::AccelerationStructureTypeKHR::eTopLevel, tlasSizes.accelerationStructureSize);
+
+    const auto alignment = context_.physicalDevice()
+                               .getProperties2<vk::PhysicalDeviceProperties2,
+                                               vk::PhysicalDeviceAccelerationStructurePropertiesKHR>()
+                               .get<vk::PhysicalDeviceAccelerationStructurePropertiesKHR>()
+                               .minAccelerationStructureScratchOffsetAlignment;
+    scratchAlignment_ = std::max<vk::DeviceSize>(alignment, 1);
+    const vk::DeviceSize scratch = std::max(blasSizes.buildScratchSize, tlasSizes.buildScratchSize) + scratchAlignment_;
+    scratch_ = context_.createBuffer(scratch, Usage::eStorageBuffer | Usage::eShaderDeviceAddress, Memory::DeviceLocal);
+  }
+
+  uint32_t maxVertex() const { return uint32_t(gbuffer_.positions().size / sizeof(glm::vec3)) - 1; }
+
+  vk::AccelerationStructureBuildSizesInfoKHR sizes(vk::AccelerationStructureTypeKHR type,
+                                                   const vk::AccelerationStructureGeometryKHR& geometry,
+                                                   uint32_t primitives) const {
+    const vk::AccelerationStructureBuildGeometryInfoKHR info(
+        type, vk::BuildAccelerationStructureFlagBitsKHR::ePreferFastTrace, vk::BuildAccelerationStructureModeKHR::eBuild,
+        {}, {}, geometry);
+    return context_.device().getAccelerationStructureBuildSizesKHR(vk::AccelerationStructureBuildTypeKHR::eDevice, info,
+                                                                   primitives);
+  }
+
+  AccelerationStructure create(vk::AccelerationStructureTypeKHR type, vk::DeviceSize size) const {
+    AccelerationStructure as;
+    as.storage = context_.createBuffer(
+        size, vk::BufferUsageFlagBits::eAccelerationStructureStorageKHR | vk::BufferUsageFlagBits::eShaderDeviceAddress,
+        Memory::DeviceLocal);
+    as.handle = vk::raii::AccelerationStructureKHR(
+        context_.device(), vk::AccelerationStructureCreateInfoKHR({}, *as.storage.buffer, 0, size, type));
+    return as;
+  }
+
+  void recordBuild(vk::CommandBuffer cmd) const {
+    const vk::DeviceAddress scratch = (scratch_.address + scratchAlignment_ - 1) / scratchAlignment_ * scratchAlignment_;
+    const auto build = [&](vk::AccelerationStructureTypeKHR type, const AccelerationStructure& as,
+                           const vk::AccelerationStructureGeometryKHR& geometry, uint32_t primitives) {
+      const vk::AccelerationStructureBuildGeometryInfoKHR info(
+          type, vk::BuildAccelerationStructureFlagBitsKHR::ePreferFastTrace,
+          vk::BuildAccelerationStructureModeKHR::eBuild, {}, *as.handle, geometry, {}, scratch);
+      const vk::AccelerationStructureBuildRangeInfoKHR range(primitives, 0, 0, 0);
+      cmd.buildAccelerationStructuresKHR(info, &range, *context_.device().getDispatcher());
+    };
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    // The previous frame's ray queries are done before the structures are rebuilt.
+    memoryBarrier(cmd, Stage::eComputeShader, Access::eAccelerationStructureReadKHR,
+                  Stage::eAccelerationStructureBuildKHR,
+                  Access::eAccelerationStructureWriteKHR | Access::eAccelerationStructureReadKHR);
+    build(vk::AccelerationStructureTypeKHR::eBottomLevel, blas_, blasGeometry_, triangleCount_);
+    // The TLAS build reads the BLAS and reuses the scratch buffer.
+    memoryBarrier(cmd, Stage::eAccelerationStructureBuildKHR, Access::eAccelerationStructureWriteKHR,
+                  Stage::eAccelerationStructureBuildKHR,
+                  Access::eAccelerationStructureReadKHR | Access::eAccelerationStructureWriteKHR);
+    build(vk::AccelerationStructureTypeKHR::eTopLevel, tlas_, tlasGeometry_, 1);
+  }
+
+  void createPipeline() {
+    const auto& device = context_.device();
+    const auto compute = vk::ShaderStageFlagBits::eCompute;
+    const std::array bindings = {
+        vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eAccelerationStructureKHR, 1, compute),
+        vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
+        vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute),
+        vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageImage, 1, compute),
+        vk::DescriptorSetLayoutBinding(4, vk::DescriptorType::eStorageBuffer, 1, compute),
+        vk::DescriptorSetLayoutBinding(5, vk::DescriptorType::eStorageBuffer, 1, compute)};
+    setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+    const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eAccelerationStructureKHR, 1),
+                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
+                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
+    pool_ = vk::raii::DescriptorPool(
+        device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
+    descriptorSet_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
+
+    const auto& t = gbuffer_.targets();
+    const vk::AccelerationStructureKHR tlas = *tlas_.handle;
+    const vk::WriteDescriptorSetAccelerationStructureKHR tlasInfo(tlas);
+    const vk::DescriptorImageInfo position({}, *t.position.view, vk::ImageLayout::eGeneral);
+    const vk::DescriptorImageInfo triangle({}, *t.triangle.view, vk::ImageLayout::eGeneral);
+    const vk::DescriptorImageInfo mask({}, *t.mask.view, vk::ImageLayout::eGeneral);
+    const vk::DescriptorBufferInfo positions(*gbuffer_.positions().buffer, 0, VK_WHOLE_SIZE);
+    const vk::DescriptorBufferInfo triangles(*gbuffer_.triangles().buffer, 0, VK_WHOLE_SIZE);
+    vk::WriteDescriptorSet tlasWrite(*descriptorSet_, 0, 0, 1, vk::DescriptorType::eAccelerationStructureKHR);
+    tlasWrite.pNext = &tlasInfo;
+    device.updateDescriptorSets(
+        {tlasWrite, vk::WriteDescriptorSet(*descriptorSet_, 1, 0, vk::DescriptorType::eStorageImage, position),
+         vk::WriteDescriptorSet(*descriptorSet_, 2, 0, vk::DescriptorType::eStorageImage, triangle),
+         vk::WriteDescriptorSet(*descriptorSet_, 3, 0, vk::DescriptorType::eStorageImage, mask),
+         vk::WriteDescriptorSet(*descriptorSet_, 4, 0, vk::DescriptorType::eStorageBuffer, {}, positions),
+         vk::WriteDescriptorSet(*descriptorSet_, 5, 0, vk::DescriptorType::eStorageBuffer, {}, triangles)},
+        {});
+
+    const vk::PushConstantRange push(compute, 0, sizeof(LightConstants));
+    const vk::DescriptorSetLayout setLayout = *setLayout_;
+    layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+    const vk::raii::ShaderModule shader = context_.shaderModule(shader_rt_shadow_comp());
+    pipeline_ = vk::raii::Pipeline(
+        device, nullptr,
+        vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
+  }
+
+  const Context& context_;
+  const GBufferPass& gbuffer_;
+  bool rebuildEveryFrame_;
+  LightConstants constants_{};
+  uint32_t triangleCount_ = 0;
+  vk::AccelerationStructureGeometryKHR blasGeometry_;
+  vk::AccelerationStructureGeometryKHR tlasGeometry_;
+  AccelerationStructure blas_;
+  AccelerationStructure tlas_;
+  Buffer instances_;
+  Buffer scratch_;
+  vk::DeviceSize scratchAlignment_ = 1;
+  vk::raii::DescriptorSetLayout setLayout_{nullptr};
+  vk::raii::DescriptorPool pool_{nullptr};
+  vk::raii::DescriptorSet descriptorSet_{nullptr};
+  vk::raii::PipelineLayout layout_{nullptr};
+  vk::raii::Pipeline pipeline_{nullptr};
+};
+
+}  // namespace
+
+std::unique_ptr<ShadowMethod> createRtMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+                                             bool rebuildEveryFrame) {
+  return std::make_unique<RtMethod>(context, scene, gbuffer, rebuildEveryFrame);
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,79 @@
+#version 460
+#extension GL_EXT_ray_query : require
+// One shadow ray per G-buffer sample towards the light, tMin 0 and no offset: candidate hits on
+// the sample's own triangle are skipped, and so are the contact hits that only the rounding of the
+// sample point produces, with the rule and tolerances of the CPU reference (shadow_tracer.cpp);
+// any other hit ends the query.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0) uniform accelerationStructureEXT scene;
+layout(set = 0, binding = 1, rgba32f) uniform readonly image2D positions;
+layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
+layout(set = 0, binding = 3, r8) uniform writeonly image2D mask;
+layout(set = 0, binding = 4, std430) readonly buffer Positions { float coordinates[]; };
+layout(set = 0, binding = 5, std430) readonly buffer Triangles { uint indices[]; };
+
+layout(push_constant) uniform Light {
+  vec4 light;  // homogeneous: w != 0 point light at xyz / w, w = 0 direction towards it
+  uvec2 size;
+  float roundingTolerance;  // 4 ulps of the scene's largest coordinate, world units
+  float coplanarTolerance;  // 64 such ulps
+} pc;
+
+const uint kNoHit = 0xffffffffu;
+const float kCoplanarSine = 1e-3;
+
+vec3 corner(uint triangle, uint k) {
+  uint v = indices[3 * triangle + k];
+  return vec3(coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]);
+}
+
+vec3 faceNormal(uint triangle) {
+  vec3 a = corner(triangle, 0);
+  return cross(corner(triangle, 1) - a, corner(triangle, 2) - a);
+}
+
+// A hit at t on triangle `hit` that cannot occlude the exact sample: within the rounding band of
+// the own plane near the origin, or on a coplanar triangle whose plane passes by the origin.
+bool isContact(vec3 ownUnit, uint hit, float t, vec3 direction) {
+  if (dot(ownUnit, ownUnit) == 0.0) return false;
+  if (t * abs(dot(ownUnit, direction)) <= pc.roundingTolerance &&
+      t * length(direction) * kCoplanarSine <= pc.roundingTolerance)
+    return true;
+  vec3 n = faceNormal(hit);
+  float normalLength = length(n);
+  return t * abs(dot(n, direction)) <= pc.coplanarTolerance * normalLength &&
+         length(cross(ownUnit, n)) <= kCoplanarSine * normalLength;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(uvec2(pixel), pc.size))) return;
+  uint own = imageLoad(triangles, pixel).r;
+  if (own == kNoHit) {
+    imageStore(mask, pixel, vec4(1.0));
+    return;
+  }
+  vec3 origin = imageLoad(positions, pixel).xyz;
+  vec3 direction;
+  float tMax;
+  if (pc.light.w != 0.0) {
+    direction = pc.light.xyz / pc.light.w - origin;
+    tMax = 1.0;
+  } else {
+    direction = pc.light.xyz;
+    tMax = 1e30;
+  }
+  vec3 own3 = faceNormal(own);
+  vec3 ownUnit = dot(own3, own3) > 0.0 ? normalize(own3) : vec3(0.0);
+  rayQueryEXT query;
+  rayQueryInitializeEXT(query, scene, gl_RayFlagsTerminateOnFirstHitEXT, 0xff, origin, 0.0, direction, tMax);
+  while (rayQueryProceedEXT(query)) {
+    if (rayQueryGetIntersectionTypeEXT(query, false) != gl_RayQueryCandidateIntersectionTriangleEXT) continue;
+    uint hit = uint(rayQueryGetIntersectionPrimitiveIndexEXT(query, false));
+    if (hit != own && !isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction))
+      rayQueryConfirmIntersectionEXT(query);
+  }
+  bool occluded = rayQueryGetIntersectionTypeEXT(query, true) != gl_RayQueryCommittedIntersectionNoneEXT;
+  imageStore(mask, pixel, vec4(occluded ? 0.0 : 1.0));
+}

@@ -1,0 +1,60 @@
+#include "stage_timer.hpp"
+
+#include <stdexcept>
+
+namespace sombra::gpu {
+namespace {
+
+// Nothing keeps later commands from starting before a timestamp is written (lavapipe runs the next
+// dispatch first and charges it to the stage before); an execution barrier after each timestamp
+// makes every stage start after its start time.
+void orderAfterTimestamp(vk::CommandBuffer cmd) {
+  memoryBarrier(cmd, vk::PipelineStageFlagBits2::eAllCommands, {}, vk::PipelineStageFlagBits2::eAllCommands, {});
+}
+
+}  // namespace
+
+StageTimer::StageTimer(const Context& context, uint32_t slots) : context_(context), slots_(slots) {
+  for (Slot& slot : slots_)
+    slot.pool = vk::raii::QueryPool(context.device(),
+                                    vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, kMaxStages + 1));
+}
+
+void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, bool measured) {
+  Slot& s = slots_[slot];
+  s.stages.clear();
+  s.measured = measured;
+  cmd.resetQueryPool(*s.pool, 0, kMaxStages + 1);
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, 0);
+  orderAfterTimestamp(cmd);
+}
+
+void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage) {
+  Slot& s = slots_[slot];
+  if (s.stages.size() == kMaxStages) throw std::logic_error("too many timed stages in one frame");
+  s.stages.push_back(stage);
+  cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, uint32_t(s.stages.size()));
+  orderAfterTimestamp(cmd);
+}
+
+void StageTimer::collect(uint32_t slot) {
+  Slot& s = slots_[slot];
+  if (!s.measured || s.stages.empty()) return;
+  const uint32_t count = uint32_t(s.stages.size()) + 1;
+  const auto [result, ticks] = s.pool.getResults<uint64_t>(0, count, count * sizeof(uint64_t), sizeof(uint64_t),
+                                                           vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  if (result != vk::Result::eSuccess) throw std::runtime_error("timestamp queries not available");
+  const double msPerTick = double(context_.timestampPeriodNs()) * 1e-6;
+  for (size_t i = 0; i < s.stages.size(); ++i) sumsMs_[s.stages[i]] += double(ticks[i + 1] - ticks[i]) * msPerTick;
+  sumsMs_["total"] += double(ticks.back() - ticks.front()) * msPerTick;
+  ++frames_;
+  s.measured = false;
+}
+
+std::map<std::string, double> StageTimer::meansMs() const {
+  std::map<std::string, double> means;
+  for (const auto& [stage, sum] : sumsMs_) means[stage] = frames_ > 0 ? sum / frames_ : 0.0;
+  return means;
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,28 @@
+#pragma once
+// One validated renderer for a whole test program: device creation is the slow part.
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sombra/gpu/renderer.hpp"
+
+namespace sombra::test {
+
+inline gpu::Renderer& validatedRenderer() {
+  // The Vulkan loader and Mesa want a runtime directory even when headless.
+  setenv("XDG_RUNTIME_DIR", "/tmp/sombra-runtime", 0);
+  std::filesystem::create_directories(std::getenv("XDG_RUNTIME_DIR"));
+  static gpu::Renderer renderer(gpu::DeviceOptions{"", true});
+  return renderer;
+}
+
+// Fails the current test if validation reported errors, printing the first messages.
+inline void expectNoValidationErrors(const gpu::Renderer& renderer) {
+  std::string messages;
+  for (const auto& m : renderer.validationMessages()) messages += m + "\n";
+  EXPECT_EQ(renderer.validationErrors(), 0u) << messages;
+}
+
+}  // namespace sombra::test
