@@ -15,8 +15,9 @@ function(sombra_embed_shader out_sources glsl symbol)
     OUTPUT ${spv}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SOMBRA_SHADER_DIR}
     COMMAND ${Vulkan_GLSLC_EXECUTABLE} --target-env=vulkan1.3 -O -Werror -fshader-stage=${ARGN}
-            ${glsl} -o ${spv}
+            -I${CMAKE_CURRENT_FUNCTION_LIST_DIR}/src/glsl -MD -MF ${spv}.d ${glsl} -o ${spv}
     DEPENDS ${glsl}
+    DEPFILE ${spv}.d
     COMMENT "glslc ${symbol}")
   add_custom_command(
     OUTPUT ${cpp}
@@ -27,7 +28,8 @@ function(sombra_embed_shader out_sources glsl symbol)
   set(${out_sources} ${${out_sources}} ${cpp} PARENT_SCOPE)
 endfunction()
 
-# Every .glsl file under src/ is named <name>.<stage>.glsl and embedded as shader_<name>_<stage>.
+# Every .glsl file under src/ is named <name>.<stage>.glsl and embedded as shader_<name>_<stage>;
+# pieces they #include are src/glsl/*.glslh.
 file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.glsl)
 set(embedded)
 foreach(glsl ${shader_files})

@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // One invocation per triangle with a non-zero facing: its light cap (sorted welded corners,
 // counter-clockwise seen from the light) and, for a point light, the reversed dark cap at infinity.
 layout(local_size_x = 64) in;
@@ -15,17 +16,7 @@ layout(push_constant) uniform Parameters {
   uint count;
 } pc;
 
-int facing(vec4 plane, vec4 light) {
-  precise float s = plane.x * light.x;
-  s = s + plane.y * light.y;
-  s = s + plane.z * light.z;
-  s = s + plane.w * light.w;
-  return int(s > 0.0) - int(s < 0.0);
-}
-
-vec4 extrude(vec3 x) {
-  return pc.light.w == 0.0 ? vec4(-pc.light.xyz, 0.0) : vec4(x * pc.light.w - pc.light.xyz, 0.0);
-}
+#include "shadow_volume_math.glslh"
 
 void main() {
   uint t = gl_GlobalInvocationID.x;
@@ -40,8 +31,8 @@ void main() {
   lightCaps[v + 2] = p2;
   if (pc.light.w != 0.0) {
     uint d = atomicAdd(commands[4], 3u);
-    darkCaps[d] = extrude(p0.xyz);
-    darkCaps[d + 1] = extrude(p2.xyz);
-    darkCaps[d + 2] = extrude(p1.xyz);
+    darkCaps[d] = extrude(p0.xyz, pc.light);
+    darkCaps[d + 1] = extrude(p2.xyz, pc.light);
+    darkCaps[d + 2] = extrude(p1.xyz, pc.light);
   }
 }

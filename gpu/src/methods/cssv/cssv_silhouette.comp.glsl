@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Ch. 8.2: one invocation per edge instance. Its multiplicity is the sum over its opposite
 // triangles of facing(plane, light) times the order sign (reference-edge algorithm, the same
 // float test as the CPU's facing()); a non-zero one appends |m| side quads, wound by its sign.
@@ -16,17 +17,7 @@ layout(push_constant) uniform Parameters {
   uint count;
 } pc;
 
-int facing(vec4 plane, vec4 light) {
-  precise float s = plane.x * light.x;
-  s = s + plane.y * light.y;
-  s = s + plane.z * light.z;
-  s = s + plane.w * light.w;
-  return int(s > 0.0) - int(s < 0.0);
-}
-
-vec4 extrude(vec3 x) {
-  return pc.light.w == 0.0 ? vec4(-pc.light.xyz, 0.0) : vec4(x * pc.light.w - pc.light.xyz, 0.0);
-}
+#include "shadow_volume_math.glslh"
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
@@ -39,7 +30,7 @@ void main() {
   // Against A->B for m > 0 (B, A, A', B'), along it for m < 0 (A, B, B', A'), as buildShadowVolume.
   vec4 p = vertices[m > 0 ? instance.y : instance.x];
   vec4 q = vertices[m > 0 ? instance.x : instance.y];
-  vec4 pInf = extrude(p.xyz), qInf = extrude(q.xyz);
+  vec4 pInf = extrude(p.xyz, pc.light), qInf = extrude(q.xyz, pc.light);
   bool directional = pc.light.w == 0.0;
   uint perCopy = directional ? 3u : 6u;
   uint copies = uint(abs(m));
