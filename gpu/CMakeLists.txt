@@ -32,18 +32,32 @@ endfunction()
 # pieces they #include are src/glsl/*.glslh.
 file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.glsl)
 set(embedded)
+set(declarations)
 foreach(glsl ${shader_files})
   get_filename_component(file_name ${glsl} NAME)
-  string(REGEX MATCH "^([a-z0-9_]+)\\.(vert|frag|comp)\\.glsl$" matched ${file_name})
+  string(REGEX MATCH "^([a-z0-9_]+)\\.(vert|frag|comp|geom|tesc|tese)\\.glsl$" matched ${file_name})
   if(NOT matched)
-    message(FATAL_ERROR "shader ${glsl} must be named <name>.<vert|frag|comp>.glsl")
+    message(FATAL_ERROR "shader ${glsl} must be named <name>.<vert|frag|comp|geom|tesc|tese>.glsl")
   endif()
   sombra_embed_shader(embedded ${glsl} ${CMAKE_MATCH_1}_${CMAKE_MATCH_2} ${CMAKE_MATCH_2})
+  string(APPEND declarations "const std::vector<uint32_t>& shader_${CMAKE_MATCH_1}_${CMAKE_MATCH_2}();\n")
 endforeach()
+# shaders.hpp declares every embedded shader; regenerated whenever the set of GLSL files changes.
+file(CONFIGURE OUTPUT ${SOMBRA_SHADER_DIR}/shaders.hpp CONTENT "#pragma once
+// SPIR-V of the GLSL files under gpu/src/, compiled and embedded at build time (gpu/CMakeLists.txt):
+// <name>.<stage>.glsl becomes shader_<name>_<stage>().
+#include <cstdint>
+#include <vector>
+
+namespace sombra::gpu {
+
+${declarations}
+}  // namespace sombra::gpu
+")
 
 file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sombra_gpu STATIC ${sources} ${embedded})
 add_library(sombra::gpu ALIAS sombra_gpu)
 target_include_directories(sombra_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SOMBRA_SHADER_DIR})
 target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume Vulkan::Vulkan)

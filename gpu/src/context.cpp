@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "sombra/util/error.hpp"
 
@@ -29,7 +30,30 @@ bool hasExtension(const std::vector<vk::ExtensionProperties>& extensions, const 
                      [&](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
+// Pretends the device lacks the named features (DeviceOptions::disabledFeatures).
+void disableFeatures(DeviceFeatures& features, const std::vector<std::string>& names) {
+  const std::map<std::string, bool*> flags = {{"rayQuery", &features.rayQuery},
+                                              {"depthClamp", &features.depthClamp},
+                                              {"geometryShader", &features.geometryShader},
+                                              {"tessellationShader", &features.tessellationShader},
+                                              {"subgroupBallot", &features.subgroupBallot},
+                                              {"subgroupArithmetic", &features.subgroupArithmetic}};
+  for (const std::string& name : names) {
+    const auto found = flags.find(name);
+    if (found == flags.end())
+      throw InputError("--disable-feature", fmt::format("unknown feature '{}'; known: {}", name,
+                                                        fmt::join(deviceFeatureNames(), ", ")));
+    *found->second = false;
+  }
+}
+
 }  // namespace
+
+const std::vector<std::string>& deviceFeatureNames() {
+  static const std::vector<std::string> names = {"rayQuery",       "depthClamp",     "geometryShader",
+                                                 "tessellationShader", "subgroupBallot", "subgroupArithmetic"};
+  return names;
+}
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT,
@@ -124,10 +148,23 @@ Context::Context(const DeviceOptions& options) {
     }
   }
 
+  features_.geometryShader = core.geometryShader;
+  features_.tessellationShader = core.tessellationShader;
+  const auto subgroup =
+      physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>()
+          .get<vk::PhysicalDeviceSubgroupProperties>();
+  const bool computeSubgroups = bool(subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute);
+  features_.subgroupBallot = computeSubgroups && bool(subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBallot);
+  features_.subgroupArithmetic =
+      computeSubgroups && bool(subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
+  features_.subgroupSize = subgroup.subgroupSize;
+  disableFeatures(features_, options.disabledFeatures);
+
   vk::PhysicalDeviceFeatures enabledCore;
   enabledCore.depthClamp = features_.depthClamp;
   enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
-  enabledCore.geometryShader = features_.geometryShader = core.geometryShader;
+  enabledCore.geometryShader = features_.geometryShader;
+  enabledCore.tessellationShader = features_.tessellationShader;
   vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features,
                      vk::PhysicalDeviceAccelerationStructureFeaturesKHR, vk::PhysicalDeviceRayQueryFeaturesKHR>
       enabled;

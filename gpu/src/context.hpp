@@ -19,6 +19,11 @@ struct DeviceFeatures {
   bool bufferDeviceAddress = false;
   bool depthClamp = false;
   bool geometryShader = false;  // also what gl_PrimitiveID in fragment shaders needs
+  bool tessellationShader = false;
+  // Subgroup operations in compute shaders; subgroupSize is the device's (never assume 32 or 64).
+  bool subgroupBallot = false;
+  bool subgroupArithmetic = false;
+  uint32_t subgroupSize = 1;
   bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
   vk::Format depthStencilFormat = vk::Format::eUndefined;
 };

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "gbuffer/gbuffer_pass.hpp"
+#include "sombra/gpu/renderer.hpp"
 #include "stage_timer.hpp"
+#include "view.hpp"
 
 namespace sombra::gpu {
 
@@ -20,10 +22,10 @@ class ShadowMethod {
     (void)cpuMs;
   }
 
-  // Records the method's stages, each followed by timer.mark(). On entry the G-buffer is as
-  // GBufferPass::record() leaves it; on exit the mask (GENERAL) is written by a compute
-  // shader or as a colour attachment.
-  virtual void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) = 0;
+  // Records the method's stages for the frame seen through `view`, each followed by
+  // timer.mark(). On entry the G-buffer is as GBufferPass::record() leaves it; on exit the mask
+  // (GENERAL) is written by a compute shader or as a colour attachment.
+  virtual void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) = 0;
 
   // Bytes of every buffer and image the method owns.
   virtual uint64_t memoryBytes() const = 0;

@@ -20,10 +20,10 @@ StageTimer::StageTimer(const Context& context, uint32_t slots) : context_(contex
                                     vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, kMaxStages + 1));
 }
 
-void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, bool measured) {
+void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame) {
   Slot& s = slots_[slot];
   s.stages.clear();
-  s.measured = measured;
+  s.frame = frame;
   cmd.resetQueryPool(*s.pool, 0, kMaxStages + 1);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, 0);
   orderAfterTimestamp(cmd);
@@ -39,22 +39,31 @@ void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& s
 
 void StageTimer::collect(uint32_t slot) {
   Slot& s = slots_[slot];
-  if (!s.measured || s.stages.empty()) return;
+  if (s.frame == kWarmup || s.stages.empty()) return;
   const uint32_t count = uint32_t(s.stages.size()) + 1;
   const auto [result, ticks] = s.pool.getResults<uint64_t>(0, count, count * sizeof(uint64_t), sizeof(uint64_t),
                                                            vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
   if (result != vk::Result::eSuccess) throw std::runtime_error("timestamp queries not available");
   const double msPerTick = double(context_.timestampPeriodNs()) * 1e-6;
-  for (size_t i = 0; i < s.stages.size(); ++i) sumsMs_[s.stages[i]] += double(ticks[i + 1] - ticks[i]) * msPerTick;
-  sumsMs_["total"] += double(ticks.back() - ticks.front()) * msPerTick;
-  ++frames_;
-  s.measured = false;
+  for (Sums* sums : {&all_, &frames_[s.frame]}) {
+    for (size_t i = 0; i < s.stages.size(); ++i) sums->ms[s.stages[i]] += double(ticks[i + 1] - ticks[i]) * msPerTick;
+    sums->ms["total"] += double(ticks.back() - ticks.front()) * msPerTick;
+    ++sums->submissions;
+  }
+  s.frame = kWarmup;
 }
 
-std::map<std::string, double> StageTimer::meansMs() const {
+std::map<std::string, double> StageTimer::means(const Sums& sums) {
   std::map<std::string, double> means;
-  for (const auto& [stage, sum] : sumsMs_) means[stage] = frames_ > 0 ? sum / frames_ : 0.0;
+  for (const auto& [stage, sum] : sums.ms) means[stage] = sum / sums.submissions;
   return means;
+}
+
+std::map<std::string, double> StageTimer::meansMs() const { return means(all_); }
+
+std::map<std::string, double> StageTimer::frameMeansMs(uint32_t frame) const {
+  const auto found = frames_.find(frame);
+  return found == frames_.end() ? std::map<std::string, double>{} : means(found->second);
 }
 
 }  // namespace sombra::gpu

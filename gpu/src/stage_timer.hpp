@@ -15,28 +15,38 @@ class StageTimer {
  public:
   StageTimer(const Context& context, uint32_t slots);
 
-  // Resets the slot's pool and writes the start timestamp; `measured` says whether this frame's
-  // times count (warm-up frames do not).
-  void begin(vk::CommandBuffer cmd, uint32_t slot, bool measured);
+  // Frame index of a warm-up frame, whose times are not kept.
+  static constexpr uint32_t kWarmup = UINT32_MAX;
+
+  // Resets the slot's pool and writes the start timestamp; the slot's times will be added to
+  // those of measured frame `frame` (several submissions may share one frame index: repeats).
+  void begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame);
   // Writes a timestamp after all previous commands: the time since the previous mark is `stage`'s.
   void mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage);
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
 
-  // Mean ms per measured frame of each stage, and "total" over all stages.
+  // Mean ms of each stage, and "total" over all stages: over every collected submission, and over
+  // those of one frame index (empty if it has none).
   std::map<std::string, double> meansMs() const;
+  std::map<std::string, double> frameMeansMs(uint32_t frame) const;
 
  private:
   static constexpr uint32_t kMaxStages = 16;
   struct Slot {
     vk::raii::QueryPool pool{nullptr};
     std::vector<std::string> stages;
-    bool measured = false;
+    uint32_t frame = kWarmup;
   };
+  struct Sums {
+    std::map<std::string, double> ms;
+    uint32_t submissions = 0;
+  };
+  static std::map<std::string, double> means(const Sums& sums);
   const Context& context_;
   std::vector<Slot> slots_;
-  std::map<std::string, double> sumsMs_;
-  uint32_t frames_ = 0;
+  Sums all_;
+  std::map<uint32_t, Sums> frames_;
 };
 
 }  // namespace sombra::gpu

@@ -24,7 +24,7 @@ gpu::MethodOptions singleFrame(const std::string& method) {
 
 TEST(GpuRenderer, UnknownDeviceNameIsAnInputErrorListingTheDevices) {
   try {
-    gpu::Renderer renderer(gpu::DeviceOptions{"no-such-device-xyz", false});
+    gpu::Renderer renderer(gpu::DeviceOptions{"no-such-device-xyz", false, {}});
     FAIL() << "a renderer was created on " << renderer.deviceName();
   } catch (const InputError& e) {
     EXPECT_EQ(e.source(), "--device");

@@ -14,7 +14,7 @@ inline gpu::Renderer& validatedRenderer() {
   // The Vulkan loader and Mesa want a runtime directory even when headless.
   setenv("XDG_RUNTIME_DIR", "/tmp/sombra-runtime", 0);
   std::filesystem::create_directories(std::getenv("XDG_RUNTIME_DIR"));
-  static gpu::Renderer renderer(gpu::DeviceOptions{"", true});
+  static gpu::Renderer renderer(gpu::DeviceOptions{"", true, {}});
   return renderer;
 }
 

@@ -1,9 +1,11 @@
 #include "stencil/shadow_volume_pass.hpp"
 
 #include <array>
+#include <stdexcept>
 
 #include <fmt/core.h>
 
+#include "compute_stage.hpp"
 #include "shaders.hpp"
 
 namespace sombra::gpu {
@@ -17,6 +19,16 @@ namespace {
 constexpr float kCapBiasConstant = -8.0f;
 constexpr float kCapBiasSlope = -1.0f;
 
+struct CountParameters {
+  glm::vec4 light;
+  glm::vec4 camera;
+  uint32_t triangles;
+  uint32_t finish;
+};
+
+// The camera count buffer: crossings, 3 unused words, then the increments' draw command.
+constexpr vk::DeviceSize kIncrementCommand = 4 * sizeof(uint32_t);
+
 void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
   if (triangles.indirect) {
     cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
@@ -27,24 +39,88 @@ void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
   }
 }
 
+// Stencil operations of the counting: z-fail counts the faces behind the visible surface
+// (reversed depth: depth test fails), z-pass those in front (it passes). Triangles are wound
+// outwards, so behind the sample a back face is an exit (+1) and a front face an entry (-1);
+// in front of it the other way round.
+vk::PipelineDepthStencilStateCreateInfo countingState(StencilCounting counting) {
+  using Op = vk::StencilOp;
+  const bool zFail = counting == StencilCounting::ZFail;
+  const auto ops = [&](Op op) {
+    return vk::StencilOpState(Op::eKeep, zFail ? Op::eKeep : op, zFail ? op : Op::eKeep, vk::CompareOp::eAlways, 0xff,
+                              0xff, 0);
+  };
+  const vk::StencilOpState front = ops(zFail ? Op::eDecrementAndWrap : Op::eIncrementAndWrap);
+  const vk::StencilOpState back = ops(zFail ? Op::eIncrementAndWrap : Op::eDecrementAndWrap);
+  return vk::PipelineDepthStencilStateCreateInfo({}, true, false, vk::CompareOp::eGreater, false, true, front, back);
+}
+
 }  // namespace
 
-ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const ViewConstants& view,
-                                   const char* method)
-    : gbuffer_(gbuffer), viewProjection_(view.viewProjection), mask_(context, gbuffer) {
+ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
+                                   const glm::vec4& light, StencilCounting counting, const char* method)
+    : context_(context), gbuffer_(gbuffer), light_(light), counting_(counting), mask_(context, gbuffer) {
   Context::require(context.features().depthClamp, fmt::format("method {}", method), "depthClamp");
   const auto& device = context.device();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
   const vk::raii::ShaderModule vertex = context.shaderModule(shader_shadow_volume_vert());
   const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
-  const std::array stages = {
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
+  VolumePipelineShaders shaders;
+  shaders.stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
+                    vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
   const vk::VertexInputBindingDescription binding(0, sizeof(glm::vec4));
   const vk::VertexInputAttributeDescription attribute(0, 0, vk::Format::eR32G32B32A32Sfloat, 0);
-  const vk::PipelineVertexInputStateCreateInfo vertexInput({}, binding, attribute);
+  shaders.vertexInput = vk::PipelineVertexInputStateCreateInfo({}, binding, attribute);
+  pipeline_ = createPipeline(*layout_, shaders);
+
+  if (counting_ != StencilCounting::ZPass) return;
+  if (adjacency == nullptr) throw std::logic_error("z-pass needs the adjacency buffers");
+  triangleCount_ = adjacency->triangleCount;
+  count_ = context.createBuffer(8 * sizeof(uint32_t),
+                                vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
+                                    vk::BufferUsageFlagBits::eTransferDst,
+                                Memory::DeviceLocal);
+  ComputeStage stage = computeStage<4>(context, shader_camera_count_comp(),
+                                       {&adjacency->sorted, &adjacency->planes, &adjacency->vertices, &count_},
+                                       sizeof(CountParameters));
+  countSetLayout_ = std::move(stage.setLayout);
+  countPool_ = std::move(stage.pool);
+  countSet_ = std::move(stage.set);
+  countLayout_ = std::move(stage.layout);
+  countPipeline_ = std::move(stage.pipeline);
+
+  // Every pixel's stencil gets 1 per instance, with no depth test.
+  incrementLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo());
+  const vk::raii::ShaderModule incrementVertex = context.shaderModule(shader_stencil_increment_vert());
+  const std::array incrementStages = {
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *incrementVertex, "main"),
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
+  const vk::PipelineVertexInputStateCreateInfo noInput;
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
+  const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
+  const vk::PipelineRasterizationStateCreateInfo raster({}, false, false, vk::PolygonMode::eFill,
+                                                        vk::CullModeFlagBits::eNone, vk::FrontFace::eCounterClockwise,
+                                                        false, 0.0f, 0.0f, 0.0f, 1.0f);
+  const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
+  const vk::StencilOpState add(vk::StencilOp::eKeep, vk::StencilOp::eIncrementAndWrap, vk::StencilOp::eKeep,
+                               vk::CompareOp::eAlways, 0xff, 0xff, 0);
+  const vk::PipelineDepthStencilStateCreateInfo depth({}, false, false, vk::CompareOp::eAlways, false, true, add, add);
+  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
+  const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
+  const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
+  const vk::Format format = context.features().depthStencilFormat;
+  const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
+  vk::GraphicsPipelineCreateInfo info({}, incrementStages, &noInput, &assembly, nullptr, &viewport, &raster,
+                                      &multisample, &depth, &blend, &dynamicState, *incrementLayout_);
+  info.pNext = &rendering;
+  incrementPipeline_ = vk::raii::Pipeline(device, nullptr, info);
+}
+
+vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
+                                                    const VolumePipelineShaders& shaders) const {
+  const vk::PipelineInputAssemblyStateCreateInfo assembly({}, shaders.topology);
+  const vk::PipelineTessellationStateCreateInfo tessellation({}, shaders.patchControlPoints);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   // Depth clamp instead of clipping: dark caps at infinity (depth 0) and volume parts in front
   // of the near plane still count.
@@ -52,55 +128,104 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
                                                         vk::CullModeFlagBits::eNone, vk::FrontFace::eCounterClockwise,
                                                         true, 0.0f, 0.0f, 0.0f, 1.0f);
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-  // Z-fail: count the volume faces behind the visible surface (reversed depth: behind = not
-  // greater). Triangles are wound outwards: a back face seen behind the sample is an exit
-  // behind it, i.e. the sample is inside one more volume.
-  const vk::StencilOpState front(vk::StencilOp::eKeep, vk::StencilOp::eKeep, vk::StencilOp::eDecrementAndWrap,
-                                 vk::CompareOp::eAlways, 0xff, 0xff, 0);
-  const vk::StencilOpState back(vk::StencilOp::eKeep, vk::StencilOp::eKeep, vk::StencilOp::eIncrementAndWrap,
-                                vk::CompareOp::eAlways, 0xff, 0xff, 0);
-  const vk::PipelineDepthStencilStateCreateInfo depth({}, true, false, vk::CompareOp::eGreater, false, true, front, back);
+  const vk::PipelineDepthStencilStateCreateInfo depth = countingState(counting_);
   const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eDepthBias};
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
-  const vk::Format format = context.features().depthStencilFormat;
+  const vk::Format format = context_.features().depthStencilFormat;
   const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
-  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample,
-                                      &depth, &blend, &dynamicState, *layout_);
+  vk::GraphicsPipelineCreateInfo info({}, shaders.stages, &shaders.vertexInput, &assembly,
+                                      shaders.patchControlPoints > 0 ? &tessellation : nullptr, &viewport, &raster,
+                                      &multisample, &depth, &blend, &dynamicState, layout);
   info.pNext = &rendering;
-  pipeline_ = vk::raii::Pipeline(device, nullptr, info);
+  return vk::raii::Pipeline(context_.device(), nullptr, info);
 }
 
-void ShadowVolumePass::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const VolumeTriangles& sides,
-                              const VolumeTriangles& darkCaps, const VolumeTriangles& lightCaps) const {
+float ShadowVolumePass::capBiasConstant() { return kCapBiasConstant; }
+float ShadowVolumePass::capBiasSlope() { return kCapBiasSlope; }
+
+void ShadowVolumePass::recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer,
+                                           const ViewConstants& view) const {
+  if (counting_ != StencilCounting::ZPass) return;
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  // The previous frame's increments have read the command before it is reset.
+  memoryBarrier(cmd, Stage::eDrawIndirect, Access::eIndirectCommandRead, Stage::eTransfer, Access::eTransferWrite);
+  const std::array<uint32_t, 8> reset = {0, 0, 0, 0, 3, 0, 0, 0};
+  cmd.updateBuffer<uint32_t>(*count_.buffer, 0, reset);
+  memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                Access::eShaderStorageRead | Access::eShaderStorageWrite);
+  cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *countPipeline_);
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *countLayout_, 0, *countSet_, {});
+  const glm::vec4 camera(glm::vec3(view.origin), 1.0f);
+  if (triangleCount_ > 0) {
+    cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
+                                       CountParameters{light_, camera, triangleCount_, 0});
+    cmd.dispatch((triangleCount_ + 63) / 64, 1, 1);
+  }
+  memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
+                Access::eShaderStorageRead | Access::eShaderStorageWrite);
+  cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
+                                     CountParameters{light_, camera, triangleCount_, 1});
+  cmd.dispatch(1, 1, 1);
+  memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect,
+                Access::eIndirectCommandRead);
+  timer.mark(cmd, slot, "camera_count");
+}
+
+void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd) const {
   const auto& t = gbuffer_.targets();
   const vk::RenderingAttachmentInfo depthStencil(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal,
                                                  {}, {}, {}, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);
   const vk::Rect2D area({0, 0}, {t.width, t.height});
-  // Two render pass instances, so that the timestamp between them is followed by its barrier
-  // (not allowed inside dynamic rendering).
-  const auto begin = [&](float biasConstant, float biasSlope) {
-    // Set one by one: the constructor taking an empty colour list would bind these as colours.
-    cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depthStencil)
-                           .setPStencilAttachment(&depthStencil));
-    cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f));
-    cmd.setScissor(0, area);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-    cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, viewProjection_);
-    cmd.setDepthBias(biasConstant, 0.0f, biasSlope);
-  };
-  begin(0.0f, 0.0f);
-  draw(cmd, sides);
-  cmd.endRendering();
-  timer.mark(cmd, slot, "sides");
-  begin(0.0f, 0.0f);
-  draw(cmd, darkCaps);
-  cmd.setDepthBias(kCapBiasConstant, 0.0f, kCapBiasSlope);
-  draw(cmd, lightCaps);
-  cmd.endRendering();
-  timer.mark(cmd, slot, "caps");
+  // Set one by one: the constructor taking an empty colour list would bind these as colours.
+  cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depthStencil)
+                         .setPStencilAttachment(&depthStencil));
+  cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f));
+  cmd.setScissor(0, area);
+}
+
+void ShadowVolumePass::beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const {
+  beginRendering(cmd);
+  cmd.setDepthBias(biasConstant, 0.0f, biasSlope);
+}
+
+void ShadowVolumePass::endVolumes(vk::CommandBuffer cmd) const { cmd.endRendering(); }
+
+void ShadowVolumePass::recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) const {
+  if (counting_ == StencilCounting::ZPass) {
+    beginRendering(cmd);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *incrementPipeline_);
+    cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
+    endVolumes(cmd);
+  }
   mask_.record(cmd);
   timer.mark(cmd, slot, "mask");
+}
+
+void ShadowVolumePass::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
+                              const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
+                              const VolumeTriangles& lightCaps) const {
+  recordBeforeVolumes(cmd, slot, timer, view);
+  // Separate rendering instances, so that the timestamp between them is followed by its barrier
+  // (not allowed inside dynamic rendering).
+  beginVolumes(cmd, 0.0f, 0.0f);
+  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+  cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, view.viewProjection);
+  draw(cmd, sides);
+  endVolumes(cmd);
+  timer.mark(cmd, slot, "sides");
+  if (needsCaps()) {
+    beginVolumes(cmd, 0.0f, 0.0f);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+    cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, view.viewProjection);
+    draw(cmd, darkCaps);
+    cmd.setDepthBias(kCapBiasConstant, 0.0f, kCapBiasSlope);
+    draw(cmd, lightCaps);
+    endVolumes(cmd);
+    timer.mark(cmd, slot, "caps");
+  }
+  recordMask(cmd, slot, timer);
 }
 
 }  // namespace sombra::gpu

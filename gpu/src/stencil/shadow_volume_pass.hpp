@@ -1,15 +1,20 @@
 #pragma once
-// The draw path every stencil shadow-volume method shares: z-fail (Carmack's reverse) counting of
-// homogeneous volume triangles against the G-buffer depth, with two-sided stencil and depth clamp,
-// then the stencil-to-mask pass.
+// The draw path every stencil shadow-volume method shares: counting of homogeneous volume faces
+// against the G-buffer depth with two-sided stencil and depth clamp, z-fail (Carmack's reverse,
+// Alg. 3: sides and both caps) or z-pass (Heidmann, Alg. 1: sides only, plus the camera's own
+// count), then the stencil-to-mask pass.
 #include <cstdint>
+#include <vector>
 
+#include "adjacency_buffers.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
 #include "stage_timer.hpp"
 #include "stencil/stencil_mask.hpp"
 #include "view.hpp"
 
 namespace sombra::gpu {
+
+enum class StencilCounting { ZFail, ZPass };
 
 // Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
 // `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
@@ -36,22 +41,72 @@ struct VolumeTriangles {
   }
 };
 
+// The shader stages and input of a pipeline that draws volume faces; the rest of its state
+// (depth clamp, no culling, stencil operations of the counting, dynamic viewport, scissor and
+// depth bias) is the pass's.
+struct VolumePipelineShaders {
+  std::vector<vk::PipelineShaderStageCreateInfo> stages;
+  vk::PipelineVertexInputStateCreateInfo vertexInput;
+  vk::PrimitiveTopology topology = vk::PrimitiveTopology::eTriangleList;
+  uint32_t patchControlPoints = 0;  // > 0 with tessellation stages
+};
+
 class ShadowVolumePass {
  public:
-  // The G-buffer pass must outlive this object. Throws "<method> needs depthClamp" without it.
-  ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const ViewConstants& view, const char* method);
+  // The G-buffer pass and, for z-pass, `adjacency` (whose welded triangles and planes give the
+  // camera's count; may be null under z-fail) must outlive this object. Throws
+  // "method <method> needs depthClamp" without it.
+  ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
+                   const glm::vec4& light, StencilCounting counting, const char* method);
 
-  // Counts sides and dark caps unbiased, light caps pushed away from the camera, then writes the
-  // mask; marks the stages "sides", "caps" and "mask".
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const VolumeTriangles& sides,
-              const VolumeTriangles& darkCaps, const VolumeTriangles& lightCaps) const;
+  StencilCounting counting() const { return counting_; }
+  // Whether the method has to provide caps (z-fail) or only sides (z-pass).
+  bool needsCaps() const { return counting_ == StencilCounting::ZFail; }
+
+  // A pipeline counting faces as this pass does; `layout`'s push constants are the method's.
+  vk::raii::Pipeline createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const;
+
+  // Work before the method's volume draws, outside rendering: z-pass computes the camera's count
+  // (stage "camera_count"); z-fail records nothing.
+  void recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) const;
+  // Begins a rendering instance on the G-buffer's depth-stencil with the given depth bias
+  // (reversed depth: negative pushes away from the camera); ends with endVolumes().
+  void beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const;
+  void endVolumes(vk::CommandBuffer cmd) const;
+  // The bias light caps are drawn with under z-fail (see shadow_volume_pass.cpp).
+  static float capBiasConstant();
+  static float capBiasSlope();
+  // Converts the stencil to the mask (z-pass: after adding the camera's count); stage "mask".
+  void recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) const;
+
+  // The whole path for vec4 triangle lists: recordBeforeVolumes, sides (stage "sides"), caps
+  // under z-fail (stage "caps"; the caps are ignored under z-pass), recordMask.
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
+              const VolumeTriangles& sides, const VolumeTriangles& darkCaps, const VolumeTriangles& lightCaps) const;
+
+  // Bytes of the buffers the pass owns (z-pass's count).
+  uint64_t memoryBytes() const { return count_.size; }
 
  private:
+  void beginRendering(vk::CommandBuffer cmd) const;
+
+  const Context& context_;
   const GBufferPass& gbuffer_;
-  glm::mat4 viewProjection_;
+  glm::vec4 light_;
+  StencilCounting counting_;
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
   vk::raii::Pipeline pipeline_{nullptr};
+  // Z-pass only.
+  uint32_t triangleCount_ = 0;
+  Buffer count_;
+  vk::raii::DescriptorSetLayout countSetLayout_{nullptr};
+  vk::raii::DescriptorPool countPool_{nullptr};
+  vk::raii::DescriptorSet countSet_{nullptr};
+  vk::raii::PipelineLayout countLayout_{nullptr};
+  vk::raii::Pipeline countPipeline_{nullptr};
+  vk::raii::PipelineLayout incrementLayout_{nullptr};
+  vk::raii::Pipeline incrementPipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 #include "sombra/shadow_volume/geometry.hpp"
 #include "sombra/silhouette/extractor.hpp"
@@ -16,23 +17,26 @@ constexpr uint32_t kSlots = 3;  // one upload buffer per frame in flight (Render
 
 class CpusvMethod final : public ShadowMethod {
  public:
-  CpusvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, const ViewConstants& view,
+  CpusvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, StencilCounting counting,
               const std::string& algorithm, const std::string& kernel)
       : context_(context),
         light_(scene.light),
         algorithm_(parseAlgorithm(algorithm)),
         kernel_(parseKernel(kernel)),
-        volumes_(context, gbuffer, view, "cpusv"),
         adjacency_(buildAdjacency(scene)),
         extractor_(adjacency_),
-        slots_(kSlots) {}
+        slots_(kSlots) {
+    // Only z-pass reads the adjacency on the GPU (the camera's count).
+    if (counting == StencilCounting::ZPass) zPassAdjacency_.emplace(context, adjacency_);
+    volumes_.emplace(context, gbuffer, zPassAdjacency_ ? &*zPassAdjacency_ : nullptr, light_, counting, "cpusv");
+  }
 
   void prepare(uint32_t slot, std::map<std::string, double>& cpuMs) override {
     const Timer silhouetteTimer;
     const Silhouette& silhouette = extractor_.extract(light_, algorithm_, kernel_);
     cpuMs["silhouette_cpu"] = silhouetteTimer.milliseconds();
     const Timer volumeTimer;
-    const ShadowVolumeGeometry volume = buildShadowVolume(adjacency_, silhouette, light_, true);
+    const ShadowVolumeGeometry volume = buildShadowVolume(adjacency_, silhouette, light_, volumes_->needsCaps());
     cpuMs["volume_cpu"] = volumeTimer.milliseconds();
 
     const Timer uploadTimer;
@@ -54,16 +58,16 @@ class CpusvMethod final : public ShadowMethod {
     cpuMs["upload_cpu"] = uploadTimer.milliseconds();
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) override {
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
     const Slot& s = slots_[slot];
     const vk::Buffer buffer = *s.vertices.buffer;
-    volumes_.record(cmd, slot, timer, VolumeTriangles::direct(buffer, 0, s.sides),
+    volumes_->record(cmd, slot, timer, view, VolumeTriangles::direct(buffer, 0, s.sides),
                     VolumeTriangles::direct(buffer, s.sides, s.darkCaps),
                     VolumeTriangles::direct(buffer, s.sides + s.darkCaps, s.lightCaps));
   }
 
   uint64_t memoryBytes() const override {
-    uint64_t bytes = 0;
+    uint64_t bytes = volumes_->memoryBytes() + (zPassAdjacency_ ? zPassAdjacency_->bytes() : 0);
     for (const Slot& s : slots_) bytes += s.vertices.size;
     return bytes;
   }
@@ -78,18 +82,19 @@ class CpusvMethod final : public ShadowMethod {
   glm::vec4 light_;
   MultiplicityAlgorithm algorithm_;
   SilhouetteKernel kernel_;
-  ShadowVolumePass volumes_;
   EdgeAdjacency adjacency_;
   SilhouetteExtractor extractor_;
   std::vector<Slot> slots_;
+  std::optional<AdjacencyBuffers> zPassAdjacency_;
+  std::optional<ShadowVolumePass> volumes_;
 };
 
 }  // namespace
 
 std::unique_ptr<ShadowMethod> createCpusvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                                const ViewConstants& view, const std::string& algorithm,
+                                                StencilCounting counting, const std::string& algorithm,
                                                 const std::string& kernel) {
-  return std::make_unique<CpusvMethod>(context, scene, gbuffer, view, algorithm, kernel);
+  return std::make_unique<CpusvMethod>(context, scene, gbuffer, counting, algorithm, kernel);
 }
 
 }  // namespace sombra::gpu

@@ -1,11 +1,11 @@
 #pragma once
 // Method cpusv (Ch. 5.3): silhouette and shadow-volume triangles computed on the CPU each frame,
-// uploaded, and counted by the GPU (ShadowVolumePass: z-fail, two-sided stencil, depth clamp).
+// uploaded, and counted by the GPU (ShadowVolumePass: z-fail or z-pass, two-sided stencil, depth clamp).
 #include <memory>
 #include <string>
 
 #include "shadow_method.hpp"
-#include "view.hpp"
+#include "stencil/shadow_volume_pass.hpp"
 
 namespace sombra::gpu {
 
@@ -13,7 +13,7 @@ namespace sombra::gpu {
 // (parseAlgorithm, parseKernel). Throws "method cpusv needs depthClamp" when the device lacks it,
 // std::invalid_argument for a light with w < 0 or an algorithm without that kernel.
 std::unique_ptr<ShadowMethod> createCpusvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                                const ViewConstants& view, const std::string& algorithm,
+                                                StencilCounting counting, const std::string& algorithm,
                                                 const std::string& kernel);
 
 }  // namespace sombra::gpu

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "shadow_method.hpp"
-#include "view.hpp"
+#include "stencil/shadow_volume_pass.hpp"
 
 namespace sombra::gpu {
 
@@ -12,6 +12,6 @@ namespace sombra::gpu {
 // "method cssv needs depthClamp" when the device lacks it, std::invalid_argument for a light with
 // w < 0.
 std::unique_ptr<ShadowMethod> createCssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               const ViewConstants& view);
+                                               StencilCounting counting);
 
 }  // namespace sombra::gpu

@@ -49,7 +49,7 @@ class RtMethod final : public ShadowMethod {
     createPipeline();
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) override {
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants&) override {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
     if (rebuildEveryFrame_) {

@@ -1,0 +1,69 @@
+#pragma once
+// A compute pipeline over storage buffers: the form of every compute stage of the stencil methods.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "context.hpp"
+
+namespace sombra::gpu {
+
+struct ComputeStage {
+  vk::raii::DescriptorSetLayout setLayout{nullptr};
+  vk::raii::DescriptorPool pool{nullptr};
+  vk::raii::DescriptorSet set{nullptr};
+  vk::raii::PipelineLayout layout{nullptr};
+  vk::raii::Pipeline pipeline{nullptr};
+
+  // Binds the pipeline and its set, pushes `constants` and dispatches `groups` x 1 x 1.
+  template <typename Constants>
+  void dispatch(vk::CommandBuffer cmd, const Constants& constants, uint32_t groups) const {
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *set, {});
+    cmd.pushConstants<Constants>(*layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
+    cmd.dispatch(groups, 1, 1);
+  }
+};
+
+// A compute pipeline whose set 0 binds `buffers` as storage buffers 0, 1, ... and whose push
+// constants are `pushBytes` long; the buffers must outlive the stage.
+template <size_t N>
+ComputeStage computeStage(const Context& context, const std::vector<uint32_t>& spirv,
+                          const std::array<const Buffer*, N>& buffers, uint32_t pushBytes) {
+  const auto& device = context.device();
+  const auto compute = vk::ShaderStageFlagBits::eCompute;
+  ComputeStage s;
+  std::array<vk::DescriptorSetLayoutBinding, N> bindings;
+  std::array<vk::DescriptorBufferInfo, N> infos;
+  std::array<vk::WriteDescriptorSet, N> writes;
+  for (uint32_t i = 0; i < N; ++i) bindings[i] = vk::DescriptorSetLayoutBinding(i, vk::DescriptorType::eStorageBuffer, 1, compute);
+  s.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageBuffer, uint32_t(N));
+  s.pool = vk::raii::DescriptorPool(
+      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
+  s.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*s.pool, *s.setLayout)).front());
+  for (uint32_t i = 0; i < N; ++i) {
+    infos[i] = vk::DescriptorBufferInfo(*buffers[i]->buffer, 0, VK_WHOLE_SIZE);
+    writes[i] = vk::WriteDescriptorSet(*s.set, i, 0, vk::DescriptorType::eStorageBuffer, {}, infos[i]);
+  }
+  device.updateDescriptorSets(writes, {});
+  const vk::PushConstantRange push(compute, 0, pushBytes);
+  const vk::DescriptorSetLayout setLayout = *s.setLayout;
+  s.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const vk::raii::ShaderModule shader = context.shaderModule(spirv);
+  s.pipeline = vk::raii::Pipeline(
+      device, nullptr,
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *s.layout));
+  return s;
+}
+
+// A device-local storage buffer (plus `extraUsage`) holding `values`; an empty table gets one
+// unused element, as a zero-sized buffer is invalid.
+template <typename T>
+Buffer uploadStorage(const Context& context, const std::vector<T>& values, vk::BufferUsageFlags extraUsage = {}) {
+  const std::vector<T> padded = values.empty() ? std::vector<T>(1) : values;
+  return context.uploadBuffer(padded.data(), padded.size() * sizeof(T),
+                              vk::BufferUsageFlagBits::eStorageBuffer | extraUsage);
+}
+
+}  // namespace sombra::gpu

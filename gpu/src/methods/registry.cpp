@@ -1,0 +1,54 @@
+#include "methods/registry.hpp"
+
+#include <fmt/format.h>
+
+#include "methods/cpusv/cpusv_method.hpp"
+#include "methods/cssv/cssv_method.hpp"
+#include "methods/rt/rt_method.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+StencilCounting counting(const MethodOptions& options) {
+  return options.zPass ? StencilCounting::ZPass : StencilCounting::ZFail;
+}
+
+}  // namespace
+
+const std::vector<MethodEntry>& methodRegistry() {
+  static const std::vector<MethodEntry> entries = {
+      {"rt",
+       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
+         return createRtMethod(c, s, g, o.rebuildEveryFrame);
+       }},
+      {"cssv",
+       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
+         return createCssvMethod(c, s, g, counting(o));
+       }},
+      {"cpusv",
+       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
+         return createCpusvMethod(c, s, g, counting(o), o.algorithm, o.kernel);
+       }},
+  };
+  return entries;
+}
+
+std::unique_ptr<ShadowMethod> createMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+                                           const MethodOptions& options) {
+  for (const MethodEntry& entry : methodRegistry())
+    if (entry.name == options.method) return entry.create(context, scene, gbuffer, options);
+  throw InputError("--method", fmt::format("unknown GPU method '{}'; available: {}", options.method,
+                                           fmt::join(methodNames(), ", ")));
+}
+
+const std::vector<std::string>& methodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MethodEntry& entry : methodRegistry()) n.push_back(entry.name);
+    return n;
+  }();
+  return names;
+}
+
+}  // namespace sombra::gpu

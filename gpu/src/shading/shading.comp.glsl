@@ -1,0 +1,40 @@
+#version 460
+// Deferred shading, as image/shading.hpp's shadeGBuffer: base * (ambient + (1 - ambient) * mask *
+// max(0, n . towards light)), sRGB-encoded; the background is dark grey.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
+layout(set = 0, binding = 1, rgba32f) uniform readonly image2D normals;
+layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
+layout(set = 0, binding = 3, r8) uniform readonly image2D mask;
+layout(set = 0, binding = 4, rgba8) uniform writeonly image2D shaded;
+layout(set = 0, binding = 5, std430) readonly buffer Colors { uint colors[]; };  // linear RGBA8 per triangle
+
+layout(push_constant) uniform Parameters {
+  vec4 light;
+  vec4 background;  // linear
+  float ambient;
+} pc;
+
+const uint kNoHit = 0xffffffffu;
+
+vec3 toSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+}
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, imageSize(shaded)))) return;
+  uint triangle = imageLoad(triangles, p).r;
+  vec3 color = pc.background.rgb;
+  if (triangle != kNoHit) {
+    vec3 x = imageLoad(positions, p).xyz;
+    vec3 towardsLight = pc.light.w != 0.0 ? pc.light.xyz / pc.light.w - x : pc.light.xyz;
+    float length = length(towardsLight);
+    float cosine = length > 0.0 ? dot(imageLoad(normals, p).xyz, towardsLight) / length : 0.0;
+    float direct = imageLoad(mask, p).r >= 0.5 ? max(0.0, cosine) : 0.0;
+    color = unpackUnorm4x8(colors[triangle]).rgb * (pc.ambient + (1.0 - pc.ambient) * direct);
+  }
+  imageStore(shaded, p, vec4(toSrgb(color), 1.0));
+}
