@@ -1,7 +1,11 @@
 // HSSV octree: build time, size and Table 7.1 traversal shares (Pot %, Sil %) per scene and depth,
-// and CPU traversal against brute-force ReferenceEdge extraction over the same 1000 lights.
+// CPU traversal against brute-force ReferenceEdge extraction over the same 1000 lights, and the
+// outside hierarchy (build time, size, traversal) for 1000 lights outside the box or directional.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -106,10 +110,14 @@ TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
 void octreeTraversal(benchmark::State& state, const std::string& path) {
   if (!present(state, path)) return;
   TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+  sombra::Silhouette out;  // reused, as brute force reuses its buffers
   size_t edges = 0;
   for (auto _ : state) {
     edges = 0;
-    for (const glm::vec4& light : f->lights) edges += f->extractor->extract(light).encoded.size();
+    for (const glm::vec4& light : f->lights) {
+      f->extractor->extract(light, out);
+      edges += out.encoded.size();
+    }
   }
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
@@ -126,6 +134,92 @@ void bruteForce(benchmark::State& state, const std::string& path, sombra::Silhou
   }
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Lights for the outside hierarchy: half point lights outside the box at box-coordinate distances
+// 1..1000 (log-uniform, random directions), half directional lights.
+std::vector<glm::vec4> outsideLights(const sombra::OutsideGeometry& g, uint32_t count) {
+  std::mt19937 rng(2000);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<glm::vec4> lights;
+  for (uint32_t i = 0; i < count; ++i) {
+    glm::dvec3 d(normal(rng), normal(rng), normal(rng));
+    d /= std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    if (i % 2) {
+      lights.emplace_back(glm::vec3(g.half() * d), 0.0f);
+    } else {
+      const double r = 1.001 * std::pow(1000.0, unit(rng));
+      lights.emplace_back(glm::vec3(g.center() + g.half() * d * r), 1.0f);
+    }
+  }
+  return lights;
+}
+
+struct OutsideFixture {
+  const Prepared* scene;
+  sombra::Octree octree;
+  double buildSeconds = 0.0;
+  std::unique_ptr<sombra::OctreeExtractor> extractor;
+  std::unique_ptr<sombra::SilhouetteExtractor> bruteForce;
+  std::vector<glm::vec4> lights;
+};
+
+// The octree of depth 3 with an outside hierarchy of the given depth (last band from 16 half extents).
+OutsideFixture* outsideFixture(const std::string& path, uint32_t outsideDepth) {
+  static std::map<std::pair<std::string, uint32_t>, std::unique_ptr<OutsideFixture>> cache;
+  auto& slot = cache[{path, outsideDepth}];
+  if (!slot) {
+    slot = std::make_unique<OutsideFixture>();
+    slot->scene = prepared(path);
+    sombra::OctreeParameters params = parameters(3);
+    slot->octree = sombra::buildOctree(slot->scene->adjacency, slot->scene->scene.bounds(), params);
+    params.outsideDepth = outsideDepth;
+    const auto start = std::chrono::steady_clock::now();
+    slot->octree.outside = sombra::buildOutsideHierarchy(slot->scene->adjacency, slot->octree.geometry, params);
+    slot->buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    slot->octree.parameters = params;
+    slot->extractor = std::make_unique<sombra::OctreeExtractor>(slot->octree, slot->scene->adjacency);
+    slot->bruteForce = std::make_unique<sombra::SilhouetteExtractor>(slot->scene->adjacency);
+    slot->bruteForce->planes();
+    slot->lights = outsideLights(slot->octree.outside.geometry, 1000);
+  }
+  return slot.get();
+}
+
+// One iteration = the 1000 outside lights; counters: the hierarchy's build time, size and PE tests.
+void outsideTraversal(benchmark::State& state, const std::string& path) {
+  if (!present(state, path)) return;
+  OutsideFixture* f = outsideFixture(path, static_cast<uint32_t>(state.range(0)));
+  sombra::Silhouette out;
+  size_t edges = 0, potential = 0;
+  for (auto _ : state) {
+    edges = potential = 0;
+    for (const glm::vec4& light : f->lights) {
+      sombra::TraversalCounts counts;
+      f->extractor->extract(light, out, &counts);
+      edges += out.encoded.size();
+      potential += counts.potential;
+    }
+  }
+  state.counters["build_s"] = f->buildSeconds;
+  state.counters["size_MB"] = f->octree.outside.bytes() / 1048576.0;
+  state.counters["ids_M"] = f->octree.outside.storedIds() / 1e6;
+  state.counters["pot_avg"] = static_cast<double>(potential) / f->lights.size();
+  state.counters["pot_pct"] = 100.0 * potential / f->lights.size() / f->octree.instanceCount;
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
+}
+
+void outsideBruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
+  if (!present(state, path)) return;
+  OutsideFixture* f = outsideFixture(path, 1);
+  size_t edges = 0;
+  for (auto _ : state) {
+    edges = 0;
+    for (const glm::vec4& light : f->lights)
+      edges += f->bruteForce->extract(light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel).encoded.size();
+  }
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
 }
 
 // SOMBRA_SCENES_DIR in the environment overrides the compiled-in location (a copy elsewhere).
@@ -147,6 +241,11 @@ BENCHMARK_CAPTURE(octreeTraversal, conference, kConference)->Arg(5)->Unit(benchm
 BENCHMARK_CAPTURE(bruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideTraversal, conference, kConference)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideBruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideBruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideTraversal, sibenik, kSibenik)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideBruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, sibenik, kSibenik)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 

@@ -60,4 +60,4 @@ add_library(sombra_gpu STATIC ${sources} ${embedded})
 add_library(sombra::gpu ALIAS sombra_gpu)
 target_include_directories(sombra_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SOMBRA_SHADER_DIR})
-target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume Vulkan::Vulkan)
+target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume sombra::octree Vulkan::Vulkan)

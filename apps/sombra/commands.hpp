@@ -8,5 +8,7 @@ void addInfoCommand(CLI::App& app);
 void addSilhouetteCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addOctreeCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 }  // namespace sombra::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   sombra::cli::addInfoCommand(app);
   sombra::cli::addSilhouetteCommand(app);
   sombra::cli::addRenderCommand(app);
+  sombra::cli::addCompareCommand(app);
+  sombra::cli::addBenchCommand(app);
   sombra::cli::addOctreeCommand(app);
   try {
     app.parse(argc, argv);

@@ -30,17 +30,27 @@ struct OctreeOptions {
   uint64_t budget = 0;
   std::string compression = "bitmask8";
   uint32_t smallGroups = 0;
+  uint32_t outsideDepth = 0;
+  float outsideFar = 16.0f;
   std::string cache;
   bool json = false;
 };
 
-// <scene stem>.d<depth>.s<scale>.<compression>.octree in the current directory.
+// <scene stem>.d<depth>.s<scale>.<compression>[.g<small groups>][.o<outside depth>f<far>].octree
+// in the current directory.
 std::string defaultCachePath(const OctreeOptions& o) {
   std::string stem = isProceduralSpec(o.scene) ? o.scene : std::filesystem::path(o.scene).stem().string();
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return fmt::format("{}.d{}.s{}.{}{}.octree", stem, o.depth, o.scale, o.compression,
-                     o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string());
+  return fmt::format("{}.d{}.s{}.{}{}{}.octree", stem, o.depth, o.scale, o.compression,
+                     o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string(),
+                     o.outsideDepth ? fmt::format(".o{}f{}", o.outsideDepth, o.outsideFar) : std::string());
+}
+
+uint64_t outsideGroups(const OutsideHierarchy& outside) {
+  uint64_t groups = 0;
+  for (const OutsideFaceTree& face : outside.faces) groups += face.groups.size();
+  return groups;
 }
 
 void runOctree(OctreeAction action, const OctreeOptions& o) {
@@ -51,6 +61,8 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
   parameters.scale = o.scale;
   parameters.compression = parseCompression(o.compression);
   parameters.smallGroupThreshold = o.smallGroups;
+  parameters.outsideDepth = o.outsideDepth;
+  parameters.outsideFar = o.outsideFar;
   const std::string cachePath = o.cache.empty() ? defaultCachePath(o) : o.cache;
 
   const Scene scene = loadScene(o.scene);
@@ -59,11 +71,20 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
   buildOptions.budgetBytes = o.budget;
 
   Timer timer;
-  std::optional<double> buildSeconds;
+  std::optional<double> buildSeconds, outsideSeconds;
   Octree octree;
   if (action == OctreeAction::Build) {
-    octree = buildOctree(adjacency, scene.bounds(), parameters, buildOptions);
+    // Built in two steps to time them apart.
+    OctreeParameters octreeOnly = parameters;
+    octreeOnly.outsideDepth = 0;
+    octree = buildOctree(adjacency, scene.bounds(), octreeOnly, buildOptions);
     buildSeconds = timer.milliseconds() / 1000.0;
+    octree.parameters = parameters;
+    if (parameters.outsideDepth > 0) {
+      Timer outsideTimer;
+      octree.outside = buildOutsideHierarchy(adjacency, octree.geometry, parameters);
+      outsideSeconds = outsideTimer.milliseconds() / 1000.0;
+    }
     writeOctreeFile(cachePath, octree, octreeKey(adjacency, scene.bounds(), parameters));
   } else {
     OctreeSource source = OctreeSource::Cache;
@@ -88,6 +109,13 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
       {"estimate_mb", estimateOctreeBytes(adjacency.edgeCount(), parameters) / 1048576.0},
       {"cache", cachePath},
       {"build_s", buildSeconds ? nlohmann::json(*buildSeconds) : nlohmann::json(nullptr)},
+      {"outside_depth", parameters.outsideDepth},
+      {"outside_far", parameters.outsideFar},
+      {"outside_cells", parameters.outsideDepth ? 6 * (uint64_t{1} << (3 * parameters.outsideDepth)) : 0},
+      {"outside_groups", outsideGroups(octree.outside)},
+      {"outside_stored_ids", octree.outside.storedIds()},
+      {"outside_size_mb", octree.outside.bytes() / 1048576.0},
+      {"outside_build_s", outsideSeconds ? nlohmann::json(*outsideSeconds) : nlohmann::json(nullptr)},
   };
   if (action == OctreeAction::Analyze) {
     const OctreeAnalysis a = analyzeOctree(OctreeExtractor(octree, adjacency));
@@ -114,6 +142,15 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
   fmt::print("size               {:.2f} MB (Eq. 7.4 estimate {:.2f} MB)\n", octree.bytes() / 1048576.0,
              estimateOctreeBytes(adjacency.edgeCount(), parameters) / 1048576.0);
   fmt::print("build              {}\n", buildSeconds ? fmt::format("{:.2f} s", *buildSeconds) : "read from cache");
+  if (parameters.outsideDepth > 0) {
+    fmt::print("outside hierarchy  depth {} ({} lowest cells per face), last band from {} half extents\n",
+               parameters.outsideDepth, uint64_t{1} << (3 * parameters.outsideDepth), parameters.outsideFar);
+    fmt::print("outside groups     {} groups, {} stored IDs, {:.2f} MB{}\n", outsideGroups(octree.outside),
+               octree.outside.storedIds(), octree.outside.bytes() / 1048576.0,
+               outsideSeconds ? fmt::format(", built in {:.2f} s", *outsideSeconds) : std::string());
+  } else {
+    fmt::print("outside hierarchy  none (lights outside the box use brute force)\n");
+  }
   fmt::print("cache              {}\n", cachePath);
   if (action == OctreeAction::Analyze)
     fmt::print("Table 7.1          Pot Avg {:.0f}  Sil Avg {:.0f}  Pot % {:.2f}  Sil % {:.2f}  ({} voxel centres)\n",
@@ -136,7 +173,13 @@ void addAction(CLI::App& octree, OctreeAction action, const char* name, const ch
       ->check(CLI::IsMember({"all-siblings", "bitmask8"}));
   cmd->add_option("--small-groups", options->smallGroups,
                   "Third pass: move partial-mask groups with fewer IDs down to the children (0: off)");
-  cmd->add_option("--cache", options->cache, "Cache file (default <scene>.d<D>.s<S>.<compression>.octree here)");
+  cmd->add_option("--outside-depth", options->outsideDepth,
+                  "Depth of the hierarchy for lights outside the box and directional lights (0: none)")
+      ->check(CLI::Range(0u, kMaxOutsideDepth));
+  cmd->add_option("--outside-far", options->outsideFar,
+                  "Where its last, unbounded distance band begins, in box half extents (> 1)")
+      ->check(CLI::Range(1.0f, 0x1p40f));
+  cmd->add_option("--cache", options->cache, "Cache file (default <scene>.d<D>.s<S>.<compression>[...].octree here)");
   cmd->add_flag("--json", options->json, "Print JSON");
   cmd->callback([action, options] { runOctree(action, *options); });
 }

@@ -1,6 +1,8 @@
 #include "options.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -68,6 +70,39 @@ void applyView(const ViewOptions& view, Scene& scene) {
     scene.camera.fovYDegrees = fov;
   }
   if (view.fov > 0.0f) scene.camera.fovYDegrees = view.fov;
+}
+
+void parseSize(const std::string& text, uint32_t& width, uint32_t& height) {
+  const size_t x = text.find('x');
+  const auto number = [&](const std::string& part) -> uint32_t {
+    if (part.empty() || part.size() > 5 || part.find_first_not_of("0123456789") != std::string::npos) return 0;
+    return uint32_t(std::stoul(part));
+  };
+  width = x == std::string::npos ? 0 : number(text.substr(0, x));
+  height = x == std::string::npos ? 0 : number(text.substr(x + 1));
+  if (width == 0 || height == 0 || width > 16384 || height > 16384)
+    throw InputError("--size", "expected WxH with 1 <= W, H <= 16384, got '" + text + "'");
+}
+
+void createOutputDirectory(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir, "cannot create output directory: " + error.message());
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream file(path);
+  file << text;
+  if (!file.flush()) throw InputError(path, "cannot write file");
+}
+
+nlohmann::json viewJson(const Scene& scene) {
+  return {{"light", toJson(scene.light)},
+          {"camera",
+           {{"position", toJson(scene.camera.position)},
+            {"direction", toJson(scene.camera.direction)},
+            {"up", toJson(scene.camera.up)},
+            {"fov_y_degrees", scene.camera.fovYDegrees}}}};
 }
 
 nlohmann::json toJson(const glm::vec3& v) { return {v.x, v.y, v.z}; }

@@ -1,5 +1,6 @@
 #pragma once
 // Options shared by the subcommands: the scene and overrides of its light and camera.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,15 @@ void applyView(const ViewOptions& view, Scene& scene);
 
 glm::vec4 parseLight(const std::string& text);
 Camera parseCamera(const std::string& text);
+
+// "WxH" with 1 <= W, H <= 16384; throws InputError("--size", ...) otherwise.
+void parseSize(const std::string& text, uint32_t& width, uint32_t& height);
+// Creates `dir` and its parents; throws InputError(dir, ...) when that fails.
+void createOutputDirectory(const std::string& dir);
+// Writes `text` to `path`; throws InputError(path, ...) when that fails.
+void writeText(const std::string& path, const std::string& text);
+// The scene's light and camera as JSON, as every report writes them.
+nlohmann::json viewJson(const Scene& scene);
 
 nlohmann::json toJson(const glm::vec3& v);
 nlohmann::json toJson(const glm::vec4& v);

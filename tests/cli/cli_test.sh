@@ -41,14 +41,43 @@ for file in sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference
   check_scene "$scenes/$file" "$(basename "$file")"
 done
 
-# The Vulkan methods give one mask per method; the two stencil methods must agree exactly.
+# The Vulkan methods give one mask per method; the stencil methods must agree exactly, with
+# z-fail and with z-pass.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR"
 for method in rt cssv cpusv; do
   if "$sombra" render default --method "$method" --size 96x64 --out "$tmp/gpu_$method" > /dev/null &&
-     [ -s "$tmp/gpu_$method/mask.png" ]; then pass; else fail "render --method $method"; fi
+     [ -s "$tmp/gpu_$method/mask.png" ] && [ -s "$tmp/gpu_$method/shaded.png" ]; then pass
+  else fail "render --method $method"; fi
 done
 if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
+if "$sombra" render default --method cssv --zpass --size 96x64 --out "$tmp/gpu_zpass" > /dev/null &&
+   cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zpass/mask.png"; then pass; else fail "cssv --zpass mask differs"; fi
+
+# compare: every method against the reference, exact away from shadow boundaries.
+if "$sombra" compare default --size 128x72 --out "$tmp/compare" > /dev/null; then
+  for method in $(/usr/bin/python3 -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["methods"]))' "$tmp/compare/compare.json"); do
+    elsewhere=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["methods"][sys.argv[2]]["differing_elsewhere"])' "$tmp/compare/compare.json" "$method")
+    if [ "$elsewhere" = 0 ] && [ -s "$tmp/compare/$method/difference.png" ]; then pass
+    else fail "compare $method: $elsewhere pixels differ away from boundaries"; fi
+  done
+else
+  fail "compare default"
+fi
+
+# bench: one CSV row per frame and method, a summary per method.
+printf '# x,y,z,vx,vy,vz,ux,uy,uz
+0,4,12,0,-0.3,-1,0,1,0
+6,4,8,-0.5,-0.3,-1,0,1,0
+8,5,0,-1,-0.4,0,0,1,0
+' > "$tmp/path.csv"
+if "$sombra" bench default --methods rt-cpu,cssv --flythrough "$tmp/path.csv" --frames 5 --repeat 2 --warmup 1 \
+     --size 96x64 --csv "$tmp/bench/frames.csv" > /dev/null &&
+   [ "$(wc -l < "$tmp/bench/frames.csv")" = 11 ] &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(sorted(d["methods"]), d["frames"])' "$tmp/bench/frames.json")" = "['cssv', 'rt-cpu'] 5" ]; then pass
+else fail "bench --flythrough"; fi
+if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
+   [ "$(wc -l < "$tmp/orbit.csv")" = 4 ]; then pass; else fail "bench --orbit"; fi
 
 # Exact counts for the default scene: 3x3 spheres of 960 triangles, fin, open box, ground.
 if [ "$(json_field "$tmp/default.info.json" triangles)" = 8658 ]; then pass; else fail "default triangles"; fi
@@ -75,6 +104,18 @@ expect_error "spheres:0x3" info spheres:0x3
 expect_error "--light" silhouette default --light 1,2
 expect_error "--camera" render default --camera 0,0,0,0,0,0 --out "$tmp/badcam"
 expect_error "rt-cpu" render default --method nothing --out "$tmp/badmethod"
+expect_error "--zpass" render default --method rt --zpass --out "$tmp/badzpass"
+expect_error "--methods" compare default --methods cssv,warp --out "$tmp/badcompare"
+printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
+expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
+expect_error "$tmp/nopath.csv" bench default --methods cssv --flythrough "$tmp/nopath.csv"
+expect_error "--disable-feature" render default --method rt --disable-feature warpDrive --out "$tmp/badfeature"
+
+# A method the device cannot run says which feature it lacks (exit 1), never renders around it.
+rc=0
+"$sombra" render default --method rt --disable-feature rayQuery --size 32x32 --out "$tmp/noray" > /dev/null 2> "$tmp/err.txt" || rc=$?
+if [ "$rc" = 1 ] && grep -q "VK_KHR_ray_query" "$tmp/err.txt" && [ ! -e "$tmp/noray/mask.png" ]; then pass
+else fail "rt without ray queries gave exit $rc and: $(cat "$tmp/err.txt")"; fi
 
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

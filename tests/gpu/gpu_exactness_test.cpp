@@ -1,6 +1,7 @@
 // Every precise GPU method against the CPU reference traced from the GPU G-buffer's own points:
 // among samples whose visible side faces the light, no mismatch away from a reference shadow
 // boundary and fewer than 0.05% of the image next to one.
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
-#include "sombra/image/mask_metrics.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/reference_comparison.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -76,31 +77,37 @@ std::vector<Case> cases() {
     c.file = file;
     return c;
   };
+  // Sibenik's nave: the light in the middle of the church, the camera at one end looking along it.
+  Case sibenik = named("sibenik-light-inside", "sibenik/sibenik.obj", true);
+  if (std::filesystem::exists(std::string(SOMBRA_SCENES_DIR) + "/" + sibenik.spec)) {
+    const Bounds b = loadScene(std::string(SOMBRA_SCENES_DIR) + "/" + sibenik.spec).bounds();
+    const glm::vec3 size = b.max - b.min;
+    sibenik.customView = true;
+    sibenik.light = glm::vec4(b.center() - glm::vec3(0.0f, 0.16f * size.y, 0.0f), 1.0f);
+    const int along = size.x >= size.z ? 0 : 2;
+    sibenik.camera.position = b.center() - glm::vec3(0.0f, 0.26f * size.y, 0.0f);
+    sibenik.camera.position[along] -= 0.35f * size[along];
+    sibenik.camera.direction = glm::vec3(0.0f);
+    sibenik.camera.direction[along] = 1.0f;
+    sibenik.camera.fovYDegrees = 70.0f;
+  }
   return {named("default", "default", false),
           named("cube-edge", "cube-edge", false),
           named("spheres", "spheres:3x3:segments=16", false),
           cameraInShadow(),
           named("teapot", "utah-teapot/teapot.obj", true),
           named("npm-bunny", "stanford-bunny/npm-bunny-converted.obj", true),
-          sponza};
-}
-
-// Whether the side of `triangle` that the camera sees faces the light, by the exact sign of its
-// plane in double precision: a face seen edge-on by the light (cube-edge) faces neither way.
-bool facesLight(const Scene& scene, uint32_t triangle) {
-  const glm::uvec3& t = scene.triangles[triangle];
-  const glm::dvec3 a(scene.positions[t[0]]);
-  const glm::dvec3 n = glm::cross(glm::dvec3(scene.positions[t[1]]) - a, glm::dvec3(scene.positions[t[2]]) - a);
-  const glm::dvec4 light(scene.light);
-  const double towardsLight = glm::dot(n, glm::dvec3(light) - a * light.w);
-  const double towardsCamera = glm::dot(n, glm::dvec3(scene.camera.position) - a);
-  return towardsLight * towardsCamera > 0.0;
+          sponza,
+          sibenik,
+          named("dragon", "stanford-dragon/dragon_vrip.ply", true)};
 }
 
 class GpuExactness : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
   gpu::Renderer& renderer = test::validatedRenderer();
+  const std::string method = GetParam().substr(0, GetParam().find('+'));
+  const bool zPass = GetParam() != method;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     if (c.file && !std::filesystem::exists(std::string(SOMBRA_SCENES_DIR) + "/" + c.spec)) {
@@ -109,7 +116,8 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
     }
     const Scene scene = loadCase(c);
     gpu::MethodOptions options;
-    options.method = GetParam();
+    options.method = method;
+    options.zPass = zPass;
     options.warmupFrames = 0;
     options.measuredFrames = 1;
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, options);
@@ -120,36 +128,44 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
     if (c.cameraInShadow) {
       ASSERT_EQ(traceShadowMask(embree, {scene.camera.position}, {0u}, scene.light)[0], 0) << "camera is lit";
     }
-    const std::vector<uint8_t> reference = traceShadowMask(embree, g.position, g.triangle, scene.light, nullptr, kSize);
-    // Samples whose visible side faces away from the light are shadowed by every method; they
-    // are left out by giving them the reference's value.
-    std::vector<uint8_t> compared = r.mask;
-    uint64_t surface = 0, facing = 0, referenceLit = 0;
-    for (size_t i = 0; i < compared.size(); ++i) {
-      if (g.triangle[i] == GBuffer::kNoHit) continue;
-      ++surface;
-      if (facesLight(scene, g.triangle[i])) {
-        ++facing;
-        referenceLit += reference[i];
-      } else {
-        compared[i] = reference[i];
-      }
-    }
-    const MaskComparison m = compareMasks(kSize, kSize, reference, compared);
-    std::printf("%s %s: %llu surface, %llu facing the light (%llu lit), %llu differ: %llu missing, %llu extra shadow, "
-                "%llu next to a boundary\n",
-                GetParam().c_str(), c.name.c_str(), (unsigned long long)surface, (unsigned long long)facing,
-                (unsigned long long)referenceLit, (unsigned long long)m.differing, (unsigned long long)m.missingShadow,
-                (unsigned long long)m.extraShadow, (unsigned long long)m.differingNearBoundary);
-    EXPECT_GT(facing, 0u);
-    EXPECT_EQ(m.differing - m.differingNearBoundary, 0u);
-    EXPECT_LT(double(m.differingNearBoundary), 0.0005 * double(m.pixels));
+    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, g, r.mask);
+    uint64_t referenceLit = 0;
+    for (size_t i = 0; i < m.reference.size(); ++i) referenceLit += g.triangle[i] != GBuffer::kNoHit && m.reference[i];
+    const uint64_t boundary = m.mask.differingNearBoundary + m.differingBoundaryInPixel;
+    std::printf("%s %s: %llu surface, %llu facing the light, %llu lit, %llu differ: %llu missing, %llu extra shadow; "
+                "%llu next to a boundary, %llu at one inside the pixel, %llu elsewhere\n",
+                GetParam().c_str(), c.name.c_str(), (unsigned long long)m.surfacePixels,
+                (unsigned long long)m.comparedPixels, (unsigned long long)referenceLit,
+                (unsigned long long)m.mask.differing, (unsigned long long)m.mask.missingShadow,
+                (unsigned long long)m.mask.extraShadow, (unsigned long long)m.mask.differingNearBoundary,
+                (unsigned long long)m.differingBoundaryInPixel, (unsigned long long)m.elsewhere.size());
+    EXPECT_GT(m.comparedPixels, 0u);
+    EXPECT_GT(referenceLit, 0u);
+    EXPECT_TRUE(m.elsewhere.empty()) << "first at pixel " << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kSize) << ", "
+                                     << (m.elsewhere.empty() ? 0 : m.elsewhere[0] / kSize);
+    EXPECT_LT(double(boundary), 0.0005 * double(m.mask.pixels));
   }
   test::expectNoValidationErrors(renderer);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, GpuExactness, ::testing::ValuesIn(gpu::methodNames()),
-                         [](const auto& info) { return info.param; });
+// Every method, and every stencil method again with z-pass ("cssv+zpass").
+std::vector<std::string> variants() {
+  std::vector<std::string> all;
+  for (const std::string& method : gpu::methodNames()) {
+    all.push_back(method);
+    if (gpu::isStencilMethod(method)) all.push_back(method + "+zpass");
+  }
+  return all;
+}
+
+std::string testName(const std::string& variant) {
+  std::string name;
+  for (const char c : variant) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, GpuExactness, ::testing::ValuesIn(variants()),
+                         [](const auto& info) { return testName(info.param); });
 
 }  // namespace
 }  // namespace sombra

@@ -1,10 +1,16 @@
 // The renderer's contracts besides exactness: device and method errors, frame rings, rebuilds.
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
+#include "sombra/image/shading.hpp"
+#include "sombra/reference/scene_shading.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 
@@ -84,7 +90,7 @@ TEST(GpuRenderer, CssvAndCpusvCountTheSameVolumes) {
     const gpu::Rendering cpusv = renderer.render(scene, kWidth, kHeight, singleFrame("cpusv"));
     const MaskComparison m = compareMasks(kWidth, kHeight, cpusv.mask, cssv.mask);
     EXPECT_EQ(m.differing, 0u);
-    for (const char* stage : {"silhouette", "cap_geometry", "sides", "caps", "mask"})
+    for (const char* stage : {"silhouette", "sides", "caps", "mask"})
       EXPECT_EQ(cssv.stageMs.count(stage), 1u) << stage;
   }
   test::expectNoValidationErrors(renderer);
@@ -95,6 +101,108 @@ TEST(GpuRenderer, CpusvReportsItsCpuStages) {
   const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("cpusv"));
   for (const char* stage : {"silhouette_cpu", "volume_cpu", "upload_cpu", "sides", "caps", "mask"})
     EXPECT_EQ(r.stageMs.count(stage), 1u) << stage;
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuRenderer, AMissingFeatureIsNamedNotRenderedAround) {
+  // The device has ray queries; the renderer is told to treat them as missing.
+  gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"rayQuery"}});
+  try {
+    renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("rt"));
+    FAIL() << "rt rendered without ray queries";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("method rt needs VK_KHR_ray_query"), std::string::npos) << e.what();
+  }
+  // The stencil methods do not need them.
+  EXPECT_EQ(renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("cssv")).mask.size(),
+            size_t(kWidth) * kHeight);
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuRenderer, UnknownFeatureNameIsAnInputError) {
+  try {
+    gpu::Renderer renderer(gpu::DeviceOptions{"", false, {"warpDrive"}});
+    FAIL() << "a renderer was created";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "--disable-feature");
+    EXPECT_NE(std::string(e.what()).find("warpDrive"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GpuRenderer, ZPassIsOnlyForStencilMethods) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  gpu::MethodOptions options = singleFrame("rt");
+  options.zPass = true;
+  EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), InputError);
+  EXPECT_FALSE(gpu::isStencilMethod("rt"));
+  EXPECT_TRUE(gpu::isStencilMethod("cssv"));
+}
+
+TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  // The camera under the middle sphere of spheres:3x3, between it and the ground, looking
+  // sideways: its stencil count starts at 2 (both sides of the sphere lie between it and the light).
+  Scene scene = loadScene("spheres:3x3:segments=16");
+  const MeshRange& mesh = scene.meshes.at(4);
+  Bounds middle;
+  for (uint32_t t = mesh.firstTriangle; t < mesh.firstTriangle + mesh.triangleCount; ++t)
+    for (int k = 0; k < 3; ++k) middle.extend(scene.positions[scene.triangles[t][k]]);
+  const glm::vec3 away = glm::normalize(middle.center() - glm::vec3(scene.light));
+  scene.camera.position = middle.center() + 1.3f * glm::length(middle.extent()) * 0.5f * away;
+  scene.camera.direction = glm::vec3(1.0f, -0.3f, 0.4f);
+  for (const char* method : {"cssv", "cpusv"}) {
+    SCOPED_TRACE(method);
+    gpu::MethodOptions zFail = singleFrame(method);
+    gpu::MethodOptions zPass = zFail;
+    zPass.zPass = true;
+    const gpu::Rendering fail = renderer.render(scene, kWidth, kHeight, zFail);
+    const gpu::Rendering pass = renderer.render(scene, kWidth, kHeight, zPass);
+    uint64_t shadowed = 0;
+    for (const uint8_t m : fail.mask) shadowed += m == 0;
+    EXPECT_GT(shadowed, 0u);
+    EXPECT_EQ(compareMasks(kWidth, kHeight, fail.mask, pass.mask).differing, 0u);
+    EXPECT_EQ(pass.stageMs.count("camera_count"), 1u);
+    EXPECT_EQ(pass.stageMs.count("caps"), 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuRenderer, ShadesOnTheGpuAsTheCpuShades) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("default");
+  const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, singleFrame("cssv"));
+  const Image cpu = shadeGBuffer(r.gbuffer, r.mask, triangleBaseColors(scene), scene.light);
+  ASSERT_EQ(r.shaded.pixels.size(), cpu.pixels.size());
+  int worst = 0;
+  for (size_t i = 0; i < cpu.pixels.size(); ++i) worst = std::max(worst, std::abs(int(r.shaded.pixels[i]) - int(cpu.pixels[i])));
+  // Float rounding of pow and of the 8-bit base colour may move a value by one step.
+  EXPECT_LE(worst, 1);
+  EXPECT_EQ(r.stageMs.count("shading"), 1u);
+  EXPECT_NEAR(r.stageMs.at("shadow"), r.stageMs.at("total") - r.stageMs.at("gbuffer") - r.stageMs.at("shading"), 1e-9);
+}
+
+TEST(GpuRenderer, CameraPathTimesEveryFrameAndMatchesSingleViews) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("default");
+  std::vector<Camera> cameras(3, scene.camera);
+  cameras[1].position += glm::vec3(0.5f, 0.0f, 0.0f);
+  cameras[2].position += glm::vec3(0.0f, 0.5f, 0.0f);
+  uint32_t calls = 0, lastDone = 0, lastTotal = 0;
+  gpu::MethodOptions options = singleFrame("cssv");
+  options.warmupFrames = 1;
+  const gpu::PathTimes times = renderer.renderPath(scene, kWidth, kHeight, options, cameras, 2, [&](uint32_t done, uint32_t total) {
+    ++calls;
+    lastDone = done;
+    lastTotal = total;
+  });
+  EXPECT_EQ(calls, 1u + 3u * 2u);
+  EXPECT_EQ(lastDone, lastTotal);
+  ASSERT_EQ(times.frameStageMs.size(), 3u);
+  for (const auto& frame : times.frameStageMs)
+    for (const char* stage : {"gbuffer", "silhouette", "sides", "caps", "mask", "shading", "shadow", "total"})
+      EXPECT_EQ(frame.count(stage), 1u) << stage;
+  EXPECT_GT(times.memoryBytes.at("cssv"), 0u);
+  EXPECT_THROW(renderer.renderPath(scene, kWidth, kHeight, options, {}, 1), std::invalid_argument);
   test::expectNoValidationErrors(renderer);
 }
 

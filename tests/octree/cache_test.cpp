@@ -124,6 +124,44 @@ TEST_F(OctreeCache, OtherParametersOrGeometryAreDetected) {
   EXPECT_EQ(rebuilt.geometry.depth(), 4u);
 }
 
+TEST_F(OctreeCache, OutsideHierarchyRoundTripsAndIsNeverMixedUp) {
+  OctreeParameters outside = params_;
+  outside.outsideDepth = 2;
+  const Octree built = buildOctree(scene_.adjacency, scene_.scene.bounds(), outside);
+  const uint64_t outsideKey = octreeKey(scene_.adjacency, scene_.scene.bounds(), outside);
+  writeOctreeFile(path_, built, outsideKey);
+  const Octree read = readOctreeFile(path_, outsideKey);
+  for (uint32_t f = 0; f < 6; ++f) {
+    EXPECT_EQ(read.outside.faces[f].nodeFirstGroup, built.outside.faces[f].nodeFirstGroup) << "face " << f;
+    EXPECT_EQ(read.outside.faces[f].idBytes, built.outside.faces[f].idBytes) << "face " << f;
+    EXPECT_EQ(read.outside.faces[f].groups.size(), built.outside.faces[f].groups.size()) << "face " << f;
+  }
+  EXPECT_EQ(read.outside.geometry.depth(), 2u);
+  const OctreeExtractor a(built, scene_.adjacency), b(read, scene_.adjacency);
+  for (const glm::vec4 light : {glm::vec4(40.0f, 1.0f, -3.0f, 1.0f), glm::vec4(-0.2f, -1.0f, 0.4f, 0.0f)}) {
+    ASSERT_TRUE(b.coversOutside(light)) << test::describe(light);
+    EXPECT_TRUE(test::sameSilhouette(a.extract(light), b.extract(light), light));
+  }
+  // A file with the outside part is not one without it, nor one with other outside settings.
+  EXPECT_THROW(readOctreeFile(path_, key()), InputError);
+  OctreeParameters farther = outside;
+  farther.outsideFar = 32.0f;
+  EXPECT_THROW(readOctreeFile(path_, octreeKey(scene_.adjacency, scene_.scene.bounds(), farther)), InputError);
+  // Corruption in the outside part is detected.
+  std::vector<char> bytes = fileBytes();
+  bytes[bytes.size() - 8] = static_cast<char>(bytes[bytes.size() - 8] ^ 0x01);
+  writeBytes(bytes);
+  EXPECT_THROW(readOctreeFile(path_, outsideKey), InputError);
+  // The file without the outside part is rebuilt when it is asked for, and the other way round.
+  writeOctreeFile(path_, build(), key());
+  OctreeSource source = OctreeSource::Cache;
+  const Octree rebuilt = loadOrBuildOctree(scene_.adjacency, scene_.scene.bounds(), outside, path_, {}, &source);
+  EXPECT_EQ(source, OctreeSource::Built);
+  EXPECT_EQ(rebuilt.outside.faces[3].idBytes, built.outside.faces[3].idBytes);
+  loadOrBuild(source);
+  EXPECT_EQ(source, OctreeSource::Built);
+}
+
 TEST_F(OctreeCache, MissingFileIsAnInputError) { EXPECT_THROW(readOctreeFile(path_, key()), InputError); }
 
 }  // namespace

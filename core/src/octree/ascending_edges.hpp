@@ -26,21 +26,45 @@ class AscendingEdges {
       words[instance >> 6] |= uint64_t{1} << (instance & 63);
       multiplicities[instance] = static_cast<int8_t>(multiplicity);
     }
+    // add() for ascending instances with one multiplicity: the bits of one word gather in a
+    // register, so that neighbouring IDs do not serialize on read-modify-writes of that word.
+    template <class NextId>
+    void addAscending(uint32_t count, int multiplicity, NextId nextId) const {
+      if (count == 0) return;
+      uint32_t instance = nextId();
+      uint32_t word = instance >> 6;
+      uint64_t bits = 0;
+      for (uint32_t k = 0;;) {
+        multiplicities[instance] = static_cast<int8_t>(multiplicity);
+        bits |= uint64_t{1} << (instance & 63);
+        if (++k == count) break;
+        instance = nextId();
+        if ((instance >> 6) != word) {
+          words[word] |= bits;
+          word = instance >> 6;
+          bits = 0;
+        }
+      }
+      words[word] |= bits;
+    }
   };
   Writer writer() { return {words_.data(), multiplicities_.data()}; }
 
-  // Appends the encoded edges in ascending instance order and clears the set.
-  void drain(std::vector<uint32_t>& out, uint32_t bpm) {
+  // Writes the encoded edges in ascending instance order to out (room for every added edge),
+  // clears the set and returns how many.
+  size_t drain(uint32_t* out, uint32_t bpm) {
+    uint32_t* const begin = out;
     for (size_t w = 0; w < words_.size(); ++w) {
       uint64_t bits = words_[w];
       if (!bits) continue;
       words_[w] = 0;
       do {
         const uint32_t instance = static_cast<uint32_t>(w * 64 + static_cast<size_t>(std::countr_zero(bits)));
-        out.push_back(encodeEdge(instance, multiplicities_[instance], bpm));
+        *out++ = encodeEdge(instance, multiplicities_[instance], bpm);
         bits &= bits - 1;
       } while (bits);
     }
+    return static_cast<size_t>(out - begin);
   }
   size_t capacity() const { return multiplicities_.size(); }
 

@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sombra/octree/instance_planes.hpp"
+#include "sombra/octree/outside_cell_test.hpp"
 #include "sombra/octree/voxel_test.hpp"
 #include "sombra/silhouette/encoding.hpp"
 #include "sombra/util/progress.hpp"
@@ -57,24 +58,74 @@ struct CompactNode {
   std::vector<uint8_t> bytes;
 };
 
+// The octree's cells: voxels, each classified for its box grown by the margin.
+class VoxelCells {
+ public:
+  explicit VoxelCells(const OctreeGeometry& geometry) : geometry_(geometry) {}
+  uint32_t depth() const { return geometry_.depth(); }
+  uint64_t nodeCount() const { return geometry_.nodeCount(); }
+  int8_t classifyRoot(const glm::vec4* slots, uint32_t slotCount) const {
+    VoxelBox root = geometry_.box(0);
+    root.half += geometry_.margin();
+    return classifyInstance(slots, slotCount, root);
+  }
+  auto children(uint64_t node) const {
+    return [box = geometry_.box(node), margin = geometry_.margin()](const glm::vec4* slots, uint32_t slotCount) {
+      return classifyChildren(slots, slotCount, box, margin);
+    };
+  }
+
+ private:
+  const OctreeGeometry& geometry_;
+};
+
+// One face tree of the outside hierarchy, each cell classified for its grown region.
+class OutsideCells {
+ public:
+  OutsideCells(const OutsideGeometry& geometry, uint32_t face) : geometry_(geometry), face_(face) {}
+  uint32_t depth() const { return geometry_.depth(); }
+  uint64_t nodeCount() const { return geometry_.nodeCount(); }
+  int8_t classifyRoot(const glm::vec4* slots, uint32_t slotCount) const {
+    return classifyInstance(slots, slotCount, geometry_, geometry_.region(face_, 0));
+  }
+  auto children(uint64_t node) const {
+    std::array<OutsideRegion, 8> regions;
+    for (uint32_t k = 0; k < 8; ++k) regions[k] = geometry_.region(face_, OctreeGeometry::child(node, k));
+    return [regions, &geometry = geometry_](const glm::vec4* slots, uint32_t slotCount) {
+      std::array<int8_t, 8> classes;
+      for (uint32_t k = 0; k < 8; ++k) classes[k] = classifyInstance(slots, slotCount, geometry, regions[k]);
+      return classes;
+    };
+  }
+
+ private:
+  const OutsideGeometry& geometry_;
+  const uint32_t face_;
+};
+
+// The groups of one complete 8-ary tree of cells (octree.hpp), Cells: VoxelCells or OutsideCells.
+struct GroupTree {
+  std::vector<uint64_t>& nodeFirstGroup;
+  std::vector<OctreeGroup>& groups;
+  std::vector<uint8_t>& idBytes;
+};
+
+template <class Cells>
 class Builder {
  public:
-  Builder(const InstancePlanes& planes, const OctreeGeometry& geometry, const OctreeParameters& parameters,
-          Progress& progress)
+  Builder(const InstancePlanes& planes, const Cells& cells, const OctreeParameters& parameters, Progress& progress)
       : planes_(planes),
-        geometry_(geometry),
+        cells_(cells),
         parameters_(parameters),
         minShared_(parameters.compression == OctreeCompression::Bitmask8 ? 2 : 8),
         progress_(progress),
-        sets_(geometry.nodeCount()),
-        compact_(geometry.nodeCount()) {}
+        sets_(cells.nodeCount()),
+        compact_(cells.nodeCount()) {}
 
-  void build(Octree& octree) {
-    VoxelBox root = geometry_.box(0);
-    root.half += geometry_.margin();
+  void build(GroupTree tree) {
     PotentialList potential;
     for (uint32_t id = 0; id < planes_.instanceCount(); ++id) {
-      const int8_t m = classifyInstance(planes_, id, root);
+      const int8_t m = cells_.classifyRoot(planes_.slots(id), planes_.slotCount());
       if (m == kPotential)
         append(potential, id, planes_.slots(id));
       else if (m != 0)
@@ -82,7 +133,7 @@ class Builder {
     }
     processNode(0, 0, std::move(potential));
     compress(0);
-    assemble(octree);
+    assemble(tree);
   }
 
  private:
@@ -92,8 +143,8 @@ class Builder {
   }
 
   void processNode(uint64_t node, uint32_t level, PotentialList potential) {
-    const bool childrenAreLowest = level + 1 == geometry_.depth();
-    const VoxelBox box = geometry_.box(node);
+    const bool childrenAreLowest = level + 1 == cells_.depth();
+    const auto classifyChildren = cells_.children(node);
     const int maxMultiplicity = static_cast<int>(planes_.slotCount());
     const uint32_t width = 2 * planes_.slotCount() + 1;  // multiplicities -slots..slots
     // Flat sets for the loop below, moved into the node maps after it: [mask][m] and [child][m].
@@ -107,7 +158,7 @@ class Builder {
     for (size_t i = 0; i < potential.ids.size(); ++i) {
       const uint32_t id = potential.ids[i];
       const glm::vec4* slots = potential.planes.data() + i * planes_.slotCount();
-      const std::array<int8_t, 8> classes = classifyChildren(slots, planes_.slotCount(), box, geometry_.margin());
+      const std::array<int8_t, 8> classes = classifyChildren(slots, planes_.slotCount());
       uint32_t grouped = 0;
       for (uint32_t k = 0; k < 8; ++k) {
         if (grouped & (1u << k)) continue;
@@ -215,31 +266,31 @@ class Builder {
     NodeSets().swap(sets_[node]);
   }
 
-  void assemble(Octree& octree) {
-    octree.nodeFirstGroup.assign(compact_.size() + 1, 0);
+  void assemble(GroupTree tree) {
+    tree.nodeFirstGroup.assign(compact_.size() + 1, 0);
     uint64_t groupCount = 0, byteCount = 0;
     for (size_t n = 0; n < compact_.size(); ++n) {
-      octree.nodeFirstGroup[n] = groupCount;
+      tree.nodeFirstGroup[n] = groupCount;
       groupCount += compact_[n].groups.size();
       byteCount += compact_[n].bytes.size();
     }
-    octree.nodeFirstGroup.back() = groupCount;
-    octree.groups.reserve(groupCount);
-    octree.idBytes.reserve(byteCount + kIdBytesPadding);
+    tree.nodeFirstGroup.back() = groupCount;
+    tree.groups.reserve(groupCount);
+    tree.idBytes.reserve(byteCount + kIdBytesPadding);
     for (CompactNode& node : compact_) {
       for (OctreeGroup g : node.groups) {
-        g.byteOffset += octree.idBytes.size();
-        octree.groups.push_back(g);
+        g.byteOffset += tree.idBytes.size();
+        tree.groups.push_back(g);
       }
-      octree.idBytes.insert(octree.idBytes.end(), node.bytes.begin(), node.bytes.end());
+      tree.idBytes.insert(tree.idBytes.end(), node.bytes.begin(), node.bytes.end());
       CompactNode().groups.swap(node.groups);
       std::vector<uint8_t>().swap(node.bytes);
     }
-    octree.idBytes.resize(octree.idBytes.size() + kIdBytesPadding, 0);
+    tree.idBytes.resize(tree.idBytes.size() + kIdBytesPadding, 0);
   }
 
   const InstancePlanes& planes_;
-  const OctreeGeometry& geometry_;
+  const Cells& cells_;
   const OctreeParameters& parameters_;
   const uint32_t minShared_;
   Progress& progress_;
@@ -247,7 +298,28 @@ class Builder {
   std::vector<CompactNode> compact_;
 };
 
+OutsideHierarchy buildOutside(const InstancePlanes& planes, const OctreeGeometry& root,
+                              const OctreeParameters& parameters) {
+  OutsideHierarchy outside;
+  outside.geometry = OutsideGeometry(root.rootMin(), root.rootMax(), parameters.outsideDepth, parameters.outsideFar);
+  Progress progress("outside build", 6 * OctreeGeometry::levelOffset(parameters.outsideDepth));
+  for (uint32_t face = 0; face < 6; ++face) {
+    OutsideFaceTree& tree = outside.faces[face];
+    Builder(planes, OutsideCells(outside.geometry, face), parameters, progress)
+        .build({tree.nodeFirstGroup, tree.groups, tree.idBytes});
+  }
+  progress.finish();
+  return outside;
+}
+
 }  // namespace
+
+OutsideHierarchy buildOutsideHierarchy(const EdgeAdjacency& adjacency, const OctreeGeometry& root,
+                                       const OctreeParameters& parameters) {
+  validate(parameters);
+  if (parameters.outsideDepth == 0) throw std::invalid_argument("outside hierarchy: outside depth is 0");
+  return buildOutside(InstancePlanes(adjacency), root, parameters);
+}
 
 uint64_t estimateOctreeBytes(uint32_t edgeCount, const OctreeParameters& parameters) {
   constexpr std::array<double, kMaxOctreeDepth + 1> kVoxelMegabytes = {5.0, 2.86, 1.63, 0.93, 0.53, 0.30, 0.17};
@@ -291,8 +363,10 @@ Octree buildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, co
   octree.instanceCount = planes.instanceCount();
   octree.bitsPerMultiplicity = bpm;
   Progress progress("octree build", OctreeGeometry::levelOffset(parameters.depth));
-  Builder(planes, octree.geometry, parameters, progress).build(octree);
+  Builder(planes, VoxelCells(octree.geometry), parameters, progress)
+      .build({octree.nodeFirstGroup, octree.groups, octree.idBytes});
   progress.finish();
+  if (parameters.outsideDepth > 0) octree.outside = buildOutside(planes, octree.geometry, parameters);
   return octree;
 }
 

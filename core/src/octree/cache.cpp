@@ -43,6 +43,15 @@ struct PayloadHead {
   uint64_t nodeEntries;
   uint64_t groupCount;
   uint64_t byteCount;
+  uint32_t outsideDepth;
+  float outsideFar;
+};
+
+// Sizes of one tree's arrays; the outside hierarchy's six follow the octree's arrays.
+struct TreeHead {
+  uint64_t nodeEntries;
+  uint64_t groupCount;
+  uint64_t byteCount;
 };
 
 uint64_t checksum(const std::vector<uint8_t>& payload) {
@@ -74,35 +83,67 @@ class PayloadReader {
   size_t offset_ = 0;
 };
 
+struct TreeRef {
+  const char* name;  // for messages
+  uint32_t depth;
+  std::vector<uint64_t>& nodeFirstGroup;
+  std::vector<OctreeGroup>& groups;
+  std::vector<uint8_t>& idBytes;
+};
+
+void appendTree(std::vector<uint8_t>& payload, const std::vector<uint64_t>& nodeFirstGroup,
+                const std::vector<OctreeGroup>& groups, const std::vector<uint8_t>& idBytes) {
+  appendArray(payload, nodeFirstGroup.data(), nodeFirstGroup.size());
+  appendArray(payload, groups.data(), groups.size());
+  appendArray(payload, idBytes.data(), idBytes.size());
+}
+
+void readTree(const std::string& path, PayloadReader& reader, size_t payloadBytes, const TreeHead& head,
+              const TreeRef& tree) {
+  if (head.nodeEntries != OctreeGeometry::levelOffset(tree.depth + 1) + 1)
+    throw InputError(path, fmt::format("{} node count does not match its depth", tree.name));
+  if (head.groupCount > payloadBytes / sizeof(OctreeGroup) || head.byteCount > payloadBytes)
+    throw InputError(path, "octree payload is shorter than its header says");
+  tree.nodeFirstGroup.resize(head.nodeEntries);
+  reader.read(tree.nodeFirstGroup.data(), tree.nodeFirstGroup.size());
+  tree.groups.resize(head.groupCount);
+  reader.read(tree.groups.data(), tree.groups.size());
+  tree.idBytes.resize(head.byteCount);
+  reader.read(tree.idBytes.data(), tree.idBytes.size());
+}
+
 // Everything traversal relies on: node ranges, masks, multiplicities, and that every group's
 // varints decode to ascending IDs below instanceCount and end where the next group starts.
-void checkConsistency(const std::string& path, const Octree& octree) {
-  const auto bad = [&](const std::string& problem) { throw InputError(path, "inconsistent octree: " + problem); };
-  if (octree.nodeFirstGroup.size() != octree.geometry.nodeCount() + 1) bad("node count does not match its depth");
-  if (octree.nodeFirstGroup.front() != 0 || octree.nodeFirstGroup.back() != octree.groups.size()) bad("node ranges");
-  for (size_t n = 0; n + 1 < octree.nodeFirstGroup.size(); ++n)
-    if (octree.nodeFirstGroup[n] > octree.nodeFirstGroup[n + 1]) bad("node ranges are not ascending");
-  const uint64_t lowest = OctreeGeometry::levelOffset(octree.geometry.depth());
+void checkConsistency(const std::string& path, const Octree& octree, const TreeRef& tree) {
+  const auto bad = [&](const std::string& problem) {
+    throw InputError(path, fmt::format("inconsistent {}: {}", tree.name, problem));
+  };
+  const uint64_t nodeCount = OctreeGeometry::levelOffset(tree.depth + 1);
+  if (tree.nodeFirstGroup.size() != nodeCount + 1) bad("node count does not match its depth");
+  if (tree.nodeFirstGroup.front() != 0 || tree.nodeFirstGroup.back() != tree.groups.size()) bad("node ranges");
+  for (size_t n = 0; n + 1 < tree.nodeFirstGroup.size(); ++n)
+    if (tree.nodeFirstGroup[n] > tree.nodeFirstGroup[n + 1]) bad("node ranges are not ascending");
+  const uint64_t lowest = OctreeGeometry::levelOffset(tree.depth);
   const int maxMultiplicity = (1 << (octree.bitsPerMultiplicity - 1)) - 1;
-  for (uint64_t n = 0; n < octree.geometry.nodeCount(); ++n)
-    for (uint64_t g = octree.nodeFirstGroup[n]; g < octree.nodeFirstGroup[n + 1]; ++g) {
-      const OctreeGroup& group = octree.groups[g];
+  for (uint64_t n = 0; n < nodeCount; ++n)
+    for (uint64_t g = tree.nodeFirstGroup[n]; g < tree.nodeFirstGroup[n + 1]; ++g) {
+      const OctreeGroup& group = tree.groups[g];
       if (group.mask == 0 || (n >= lowest && group.mask != 0xFF)) bad("a group mask");
       if (group.count == 0 || std::abs(group.multiplicity) > maxMultiplicity) bad("a group count or multiplicity");
     }
-  if (octree.idBytes.size() < kIdBytesPadding) bad("the ID bytes lack their padding");
-  const uint64_t idEnd = octree.idBytes.size() - kIdBytesPadding;
+  if (tree.idBytes.size() < kIdBytesPadding) bad("the ID bytes lack their padding");
+  const uint64_t idEnd = tree.idBytes.size() - kIdBytesPadding;
   std::atomic<bool> ok{true};
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, octree.groups.size(), 1024), [&](const auto& range) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tree.groups.size(), 1024), [&](const auto& range) {
     for (size_t g = range.begin(); g != range.end() && ok; ++g) {
-      const OctreeGroup& group = octree.groups[g];
-      const uint64_t end = g + 1 < octree.groups.size() ? octree.groups[g + 1].byteOffset : idEnd;
+      const OctreeGroup& group = tree.groups[g];
+      const uint64_t end = g + 1 < tree.groups.size() ? tree.groups[g + 1].byteOffset : idEnd;
       if (group.byteOffset > end || end > idEnd) {
         ok = false;
         break;
       }
-      const uint8_t* p = octree.idBytes.data() + group.byteOffset;
-      const uint8_t* stop = octree.idBytes.data() + end;
+      const uint8_t* p = tree.idBytes.data() + group.byteOffset;
+      const uint8_t* stop = tree.idBytes.data() + end;
       int64_t previous = -1;
       for (uint32_t k = 0; k < group.count && ok; ++k) {
         uint64_t delta = 0;
@@ -139,6 +180,8 @@ uint64_t octreeKey(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, co
   hash.addValue(parameters.scale);
   hash.addValue(static_cast<uint32_t>(parameters.compression));
   hash.addValue(parameters.smallGroupThreshold);
+  hash.addValue(parameters.outsideDepth);
+  hash.addValue(parameters.outsideFar);
   return hash.value();
 }
 
@@ -157,12 +200,18 @@ void writeOctreeFile(const std::string& path, const Octree& octree, uint64_t key
   head.nodeEntries = octree.nodeFirstGroup.size();
   head.groupCount = octree.groups.size();
   head.byteCount = octree.idBytes.size();
+  head.outsideDepth = octree.parameters.outsideDepth;
+  head.outsideFar = octree.parameters.outsideFar;
   std::vector<uint8_t> payload;
-  payload.reserve(sizeof head + octree.bytes());
+  payload.reserve(sizeof head + octree.bytes() + octree.outside.bytes() + 6 * sizeof(TreeHead));
   appendArray(payload, &head, 1);
-  appendArray(payload, octree.nodeFirstGroup.data(), octree.nodeFirstGroup.size());
-  appendArray(payload, octree.groups.data(), octree.groups.size());
-  appendArray(payload, octree.idBytes.data(), octree.idBytes.size());
+  appendTree(payload, octree.nodeFirstGroup, octree.groups, octree.idBytes);
+  if (head.outsideDepth > 0)
+    for (const OutsideFaceTree& face : octree.outside.faces) {
+      const TreeHead tree{face.nodeFirstGroup.size(), face.groups.size(), face.idBytes.size()};
+      appendArray(payload, &tree, 1);
+      appendTree(payload, face.nodeFirstGroup, face.groups, face.idBytes);
+    }
 
   FileHeader header{};
   std::memcpy(header.magic, kMagic, sizeof kMagic);
@@ -214,6 +263,8 @@ Octree readOctreeFile(const std::string& path, uint64_t expectedKey) {
   if (head.compression > static_cast<uint32_t>(OctreeCompression::Bitmask8)) throw InputError(path, "unknown octree compression");
   octree.parameters.compression = static_cast<OctreeCompression>(head.compression);
   octree.parameters.smallGroupThreshold = head.smallGroupThreshold;
+  octree.parameters.outsideDepth = head.outsideDepth;
+  octree.parameters.outsideFar = head.outsideFar;
   try {
     validate(octree.parameters);
   } catch (const std::invalid_argument& e) {
@@ -224,17 +275,21 @@ Octree readOctreeFile(const std::string& path, uint64_t expectedKey) {
                                    glm::dvec3(head.rootMax[0], head.rootMax[1], head.rootMax[2]), head.depth);
   octree.instanceCount = head.instanceCount;
   octree.bitsPerMultiplicity = head.bitsPerMultiplicity;
-  if (head.nodeEntries != octree.geometry.nodeCount() + 1) throw InputError(path, "octree node count does not match its depth");
-  octree.nodeFirstGroup.resize(head.nodeEntries);
-  reader.read(octree.nodeFirstGroup.data(), octree.nodeFirstGroup.size());
-  if (head.groupCount > payload.size() / sizeof(OctreeGroup) || head.byteCount > payload.size())
-    throw InputError(path, "octree payload is shorter than its header says");
-  octree.groups.resize(head.groupCount);
-  reader.read(octree.groups.data(), octree.groups.size());
-  octree.idBytes.resize(head.byteCount);
-  reader.read(octree.idBytes.data(), octree.idBytes.size());
+  const TreeRef inside{"octree", head.depth, octree.nodeFirstGroup, octree.groups, octree.idBytes};
+  readTree(path, reader, payload.size(), {head.nodeEntries, head.groupCount, head.byteCount}, inside);
+  std::vector<TreeRef> trees{inside};
+  if (head.outsideDepth > 0) {
+    octree.outside.geometry = OutsideGeometry(octree.geometry.rootMin(), octree.geometry.rootMax(), head.outsideDepth,
+                                              head.outsideFar);
+    for (OutsideFaceTree& face : octree.outside.faces) {
+      TreeHead treeHead{};
+      reader.read(&treeHead, 1);
+      trees.push_back({"outside hierarchy", head.outsideDepth, face.nodeFirstGroup, face.groups, face.idBytes});
+      readTree(path, reader, payload.size(), treeHead, trees.back());
+    }
+  }
   if (!reader.atEnd()) throw InputError(path, "octree payload is longer than its header says");
-  checkConsistency(path, octree);
+  for (const TreeRef& tree : trees) checkConsistency(path, octree, tree);
   return octree;
 }
 

@@ -12,6 +12,12 @@ void validate(const OctreeParameters& parameters) {
     throw std::invalid_argument(fmt::format("octree depth {} is not in 1..{}", parameters.depth, kMaxOctreeDepth));
   if (!std::isfinite(parameters.scale) || parameters.scale <= 0.0f)
     throw std::invalid_argument(fmt::format("octree scale {} is not a finite number > 0", parameters.scale));
+  if (parameters.outsideDepth > kMaxOutsideDepth)
+    throw std::invalid_argument(
+        fmt::format("outside depth {} is not in 0..{}", parameters.outsideDepth, kMaxOutsideDepth));
+  if (!std::isfinite(parameters.outsideFar) || parameters.outsideFar <= 1.0f || parameters.outsideFar > 0x1p40f)
+    throw std::invalid_argument(
+        fmt::format("outside far distance {} is not a finite number in (1, 2^40]", parameters.outsideFar));
 }
 
 OctreeCompression parseCompression(const std::string& name) {

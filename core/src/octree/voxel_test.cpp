@@ -35,9 +35,12 @@ int provenFacing(const glm::vec4& plane, const VoxelBox& box) {
 }
 
 int8_t classifyInstance(const InstancePlanes& planes, uint32_t instance, const VoxelBox& box) {
-  const glm::vec4* slots = planes.slots(instance);
+  return classifyInstance(planes.slots(instance), planes.slotCount(), box);
+}
+
+int8_t classifyInstance(const glm::vec4* slots, uint32_t slotCount, const VoxelBox& box) {
   int m = 0;
-  for (uint32_t s = 0; s < planes.slotCount(); ++s) {
+  for (uint32_t s = 0; s < slotCount; ++s) {
     const int f = provenFacing(slots[s], box);
     if (f == kPotential) return kPotential;
     m += f;

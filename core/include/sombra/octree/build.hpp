@@ -29,9 +29,15 @@ struct OctreeBuildOptions {
   uint64_t budgetBytes = 0;  // 0: defaultOctreeBudget()
 };
 
-// Logs the estimate (spdlog info), then builds with a progress bar (util/progress.hpp). Throws std::invalid_argument for bad parameters
+// Logs the estimate (spdlog info), then builds with a progress bar (util/progress.hpp), the outside
+// hierarchy too when parameters.outsideDepth > 0. Throws std::invalid_argument for bad parameters
 // and std::runtime_error, saying what to lower, when the estimate exceeds the budget.
 Octree buildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters,
                    const OctreeBuildOptions& options = {});
+
+// The outside hierarchy around the root box `root` (outside_geometry.hpp) with the same build
+// passes and compression as the octree: six face trees of depth parameters.outsideDepth (> 0).
+OutsideHierarchy buildOutsideHierarchy(const EdgeAdjacency& adjacency, const OctreeGeometry& root,
+                                       const OctreeParameters& parameters);
 
 }  // namespace sombra

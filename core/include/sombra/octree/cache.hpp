@@ -2,7 +2,8 @@
 // Octree cache files. Layout (little endian): magic "SOMBRAOT", u32 format version, u32 header
 // size, u64 key, u64 payload size, u64 FNV-1a-64 (over 8-byte words) of the payload, payload.
 // The key hashes everything the octree depends on: the instance planes and the parameters with
-// the root box, so a file for other geometry or settings is never used.
+// the root box (outside hierarchy settings included), so a file for other geometry or settings,
+// or one with or without the outside hierarchy where the other is asked for, is never used.
 #include <cstdint>
 #include <string>
 
@@ -11,7 +12,8 @@
 
 namespace sombra {
 
-inline constexpr uint32_t kOctreeFileVersion = 1;
+// 2: the outside hierarchy's six face trees follow the octree's arrays when outsideDepth > 0.
+inline constexpr uint32_t kOctreeFileVersion = 2;
 
 uint64_t octreeKey(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters);
 

@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <array>
+
 #include "sombra/octree/geometry.hpp"
+#include "sombra/octree/outside_geometry.hpp"
 #include "sombra/octree/parameters.hpp"
 
 namespace sombra {
@@ -26,6 +29,24 @@ struct OctreeGroup {
   uint64_t byteOffset = 0;   // first byte of its varints in Octree::idBytes
 };
 
+// One face tree of the outside hierarchy, stored like the octree's nodes (same group semantics:
+// a group of node n applies to the cells of the children of n whose slot bit is set in its mask).
+struct OutsideFaceTree {
+  std::vector<uint64_t> nodeFirstGroup;  // OutsideGeometry::nodeCount() + 1 entries
+  std::vector<OctreeGroup> groups;
+  std::vector<uint8_t> idBytes;          // with kIdBytesPadding bytes at the end
+};
+
+// Cells for lights outside the root box and directional lights (outside_geometry.hpp); absent when
+// geometry.depth() == 0 (faces then empty).
+struct OutsideHierarchy {
+  OutsideGeometry geometry;
+  std::array<OutsideFaceTree, 6> faces;
+
+  uint64_t storedIds() const;
+  uint64_t bytes() const;
+};
+
 struct Octree {
   OctreeParameters parameters;
   OctreeGeometry geometry;
@@ -35,8 +56,11 @@ struct Octree {
   std::vector<OctreeGroup> groups;
   std::vector<uint8_t> idBytes;
 
-  uint64_t storedIds() const;
-  // The octree's own memory: nodes, groups and IDs (the instance planes are shared with brute force).
+  OutsideHierarchy outside;  // parameters.outsideDepth > 0 only
+
+  uint64_t storedIds() const;  // of the octree proper, without the outside hierarchy
+  // The octree's own memory: nodes, groups and IDs (the instance planes are shared with brute
+  // force), without the outside hierarchy (outside.bytes()).
   uint64_t bytes() const {
     return nodeFirstGroup.size() * sizeof(uint64_t) + groups.size() * sizeof(OctreeGroup) + idBytes.size();
   }

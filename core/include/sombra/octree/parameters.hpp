@@ -17,9 +17,15 @@ struct OctreeParameters {
   // Optional third pass of Sec. 7.7.1: a partial-mask group with fewer ids than this moves down
   // into the children it covers. 0 turns the pass off.
   uint32_t smallGroupThreshold = 0;
+  // The hierarchy for lights outside the root box and directional lights (outside_geometry.hpp):
+  // depth of its six face trees, 0..kMaxOutsideDepth (0: none, such lights use brute force), and
+  // where its last, unbounded distance band begins, in root half extents from the centre (> 1).
+  uint32_t outsideDepth = 0;
+  float outsideFar = 16.0f;
 };
 
 inline constexpr uint32_t kMaxOctreeDepth = 6;
+inline constexpr uint32_t kMaxOutsideDepth = 5;
 
 // Throws std::invalid_argument naming the bad field.
 void validate(const OctreeParameters& parameters);

@@ -1,7 +1,9 @@
 #pragma once
 // Bottom-up octree traversal (Ch. 7.4): from the light's lowest voxel to the root, SE groups are
-// output as they are and PE groups are tested at the light with the reference-edge kernel. The
-// result equals extractSilhouette(adjacency, light, ReferenceEdge) exactly, ascending instance IDs.
+// output as they are and PE groups are tested at the light with the reference-edge kernel. Lights
+// outside the root box and directional lights traverse the outside hierarchy's face tree the same
+// way from their lowest cell. The result equals extractSilhouette(adjacency, light, ReferenceEdge)
+// exactly, ascending instance IDs.
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -25,9 +27,15 @@ class OctreeExtractor {
 
   // True when the light is a point light (w == 1) inside the octree's closed root box.
   bool covers(const glm::vec4& light) const;
+  // True when the outside hierarchy holds the light (OutsideGeometry::cell()): a point light
+  // outside the root box or a directional light, within its magnitudes, if it was built.
+  bool coversOutside(const glm::vec4& light) const;
 
-  // The silhouette towards any light: traversal where covers(light), brute force otherwise.
+  // The silhouette towards any light: octree traversal where covers(light), traversal of the
+  // outside hierarchy where coversOutside(light), brute force otherwise. The overload with `out`
+  // reuses its storage.
   Silhouette extract(const glm::vec4& light, TraversalCounts* counts = nullptr) const;
+  void extract(const glm::vec4& light, Silhouette& out, TraversalCounts* counts = nullptr) const;
 
   const Octree& octree() const { return octree_; }
   const InstancePlanes& planes() const { return planes_; }

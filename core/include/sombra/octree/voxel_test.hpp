@@ -29,6 +29,8 @@ int provenFacing(const glm::vec4& plane, const VoxelBox& box);
 
 // The instance's classification for the box.
 int8_t classifyInstance(const InstancePlanes& planes, uint32_t instance, const VoxelBox& box);
+// The same for the instance whose slot planes are slots[0 .. slotCount).
+int8_t classifyInstance(const glm::vec4* slots, uint32_t slotCount, const VoxelBox& box);
 
 // The classification for each of the 8 children (slot order of geometry.hpp) of `parent` of the
 // instance whose slot planes are slots[0 .. slotCount), each child box grown by `margin` on every

@@ -66,6 +66,8 @@ using Progress = std::function<void(uint32_t done, uint32_t total)>;
 
 // The GPU methods: rt, cssv, cpusv, ...
 const std::vector<std::string>& methodNames();
+// Whether `name` is a stencil shadow-volume method (which takes MethodOptions::zPass).
+bool isStencilMethod(const std::string& name);
 
 class Renderer {
  public:

@@ -1,6 +1,7 @@
 #pragma once
-// Method cssv (Ch. 8.2): silhouette extraction and shadow-volume geometry in compute shaders every
-// frame, drawn indirectly by the same stencil path as cpusv (ShadowVolumePass).
+// Method cssv (Ch. 8.2): the silhouette extracted in a compute shader every frame as encoded edge
+// copies (instance, sign of the multiplicity), drawn by SilhouetteVolume with the caps straight
+// from the triangles, counted by ShadowVolumePass.
 #include <memory>
 
 #include "shadow_method.hpp"

@@ -1,0 +1,112 @@
+// sombra compare: several methods on one view, each mask checked pixel by pixel against the exact
+// CPU reference traced from that method's own G-buffer (thesis Fig. 4.10's difference images).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "method_runner.hpp"
+#include "options.hpp"
+#include "sombra/image/image.hpp"
+#include "sombra/image/mask_metrics.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/light_facing.hpp"
+#include "sombra/reference/reference_comparison.hpp"
+#include "sombra/scene/load.hpp"
+
+namespace sombra::cli {
+namespace {
+
+struct CompareOptions {
+  std::string scene;
+  std::string methods;
+  std::string size = "640x360";
+  std::string out = "out/compare";
+  MethodSettings settings;
+  ViewOptions view;
+};
+
+void runCompare(const CompareOptions& o) {
+  const std::vector<std::string> methods = parseMethodList(o.methods.empty() ? fmt::format("{}", fmt::join(allMethodNames(), ",")) : o.methods);
+  uint32_t width = 0, height = 0;
+  parseSize(o.size, width, height);
+  createOutputDirectory(o.out);
+  const std::filesystem::path dir(o.out);
+  Scene scene = loadScene(o.scene);
+  applyView(o.view, scene);
+  const EmbreeScene embree(scene);
+
+  MethodRunner runner(o.settings);
+  nlohmann::json results = nlohmann::json::object();
+  fmt::print("{:<24} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "method", "surface", "compared", "differ",
+             "missing", "extra", "boundary", "elsewhere");
+  bool allExact = true;
+  for (const std::string& method : methods) {
+    const MethodRendering r = runner.render(method, scene, width, height);
+    const ReferenceComparison c = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
+    const MaskComparison& m = c.mask;
+    // Samples whose visible side faces away from the light are in shadow for every method (the
+    // reference ray may still reach the light): the difference image shows them as the reference.
+    std::vector<uint8_t> compared = r.mask;
+    const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, scene.light, scene.camera.position);
+    for (size_t i = 0; i < compared.size(); ++i)
+      if (!facing[i]) compared[i] = c.reference[i];
+    const std::filesystem::path methodDir = dir / method;
+    createOutputDirectory(methodDir.string());
+    writePng((methodDir / "mask.png").string(), maskImage(width, height, r.mask));
+    writePng((methodDir / "shaded.png").string(), r.shaded);
+    writePng((methodDir / "difference.png").string(), maskDifferenceImage(width, height, c.reference, compared));
+    const uint64_t elsewhere = c.elsewhere.size();
+    allExact = allExact && elsewhere == 0;
+    results[method] = {{"surface_pixels", c.surfacePixels},
+                       {"compared_pixels", c.comparedPixels},
+                       {"differing", m.differing},
+                       {"missing_shadow", m.missingShadow},
+                       {"extra_shadow", m.extraShadow},
+                       {"differing_near_boundary", m.differingNearBoundary},
+                       {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
+                       {"differing_elsewhere", elsewhere},
+                       {"differing_fraction", double(m.differing) / double(m.pixels)},
+                       {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
+                       {"time_ms", r.timeMs},
+                       {"memory_bytes", r.memoryBytes}};
+    fmt::print("{:<24} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", method, c.surfacePixels, c.comparedPixels,
+               m.differing, m.missingShadow, m.extraShadow, m.differingNearBoundary + c.differingBoundaryInPixel,
+               elsewhere);
+  }
+  nlohmann::json report = viewJson(scene);
+  report.update({{"scene", scene.name},
+                 {"size", {width, height}},
+                 {"zpass", o.settings.zPass},
+                 {"device", runner.deviceName()},
+                 {"reference", "rt-cpu traced from each method's own G-buffer"},
+                 {"methods", results}});
+  writeText((dir / "compare.json").string(), report.dump(2) + "\n");
+  fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow)\n",
+             allExact ? "all masks exact away from shadow boundaries" : "some masks differ away from shadow boundaries",
+             dir.string());
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Masks of several methods against the exact reference: per method mask.png, shaded.png, "
+                 "difference.png, and compare.json with the counts");
+  cmd->add_option("scene", options->scene, "Scene file or procedural spec")->required();
+  cmd->add_option("--methods", options->methods,
+                  fmt::format("Comma-separated methods (default: all of {})", fmt::join(allMethodNames(), ", ")));
+  cmd->add_option("--size", options->size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--out", options->out, "Output directory, created if missing")->capture_default_str();
+  addMethodOptions(*cmd, options->settings);
+  addLightOption(*cmd, options->view);
+  addCameraOptions(*cmd, options->view);
+  cmd->callback([options] { runCompare(*options); });
+}
+
+}  // namespace sombra::cli

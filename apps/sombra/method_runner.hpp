@@ -1,0 +1,75 @@
+#pragma once
+// What render, compare and bench share: the method options, and running any method (rt-cpu on
+// the CPU, the others on one Vulkan renderer created on first use) for one view or a camera path.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "sombra/gpu/renderer.hpp"
+#include "sombra/image/gbuffer.hpp"
+#include "sombra/image/image.hpp"
+#include "sombra/scene/scene.hpp"
+
+namespace sombra::cli {
+
+struct MethodSettings {
+  std::string device;                        // GPU methods: device name substring
+  std::string rtRebuild = "once";            // rt: once | every-frame
+  std::string algorithm = "reference-edge";  // cpusv
+  std::string kernel = "threads";            // cpusv
+  bool zPass = false;                        // stencil methods
+  std::vector<std::string> disabledFeatures;
+  uint32_t warmup = 2;
+};
+
+// Adds --device, --rt-rebuild, --algorithm, --kernel, --zpass, --disable-feature and --warmup.
+void addMethodOptions(CLI::App& command, MethodSettings& settings);
+
+// rt-cpu and every GPU method, in that order.
+std::vector<std::string> allMethodNames();
+// The comma-separated list as names; throws InputError("--methods", ...) for an unknown or
+// repeated one, or an empty list.
+std::vector<std::string> parseMethodList(const std::string& text);
+
+// What a method produced for one view.
+struct MethodRendering {
+  GBuffer gbuffer;
+  std::vector<uint8_t> mask;
+  Image shaded;                                      // RGB
+  nlohmann::json timeMs = nlohmann::json::object();  // per stage
+  uint64_t shadowRays = 0;                           // ray-traced methods
+  double shadowRaysPerSecond = 0.0;
+  std::string device;                                // GPU methods only
+  nlohmann::json memoryBytes = nlohmann::json::object();
+};
+
+class MethodRunner {
+ public:
+  explicit MethodRunner(MethodSettings settings);
+  ~MethodRunner();
+
+  // Throws InputError("--method", ...) for an unknown method and what the method throws.
+  MethodRendering render(const std::string& method, const Scene& scene, uint32_t width, uint32_t height);
+  // Warm-up frames from cameras.front(), then each camera `repeat` times: the per-camera stage
+  // times (ms) and the method's memory. Progress is shown on the terminal.
+  gpu::PathTimes renderPath(const std::string& method, const Scene& scene, uint32_t width, uint32_t height,
+                            const std::vector<Camera>& cameras, uint32_t repeat);
+
+  // The Vulkan device's name, or "" before a GPU method ran.
+  std::string deviceName() const;
+
+ private:
+  gpu::Renderer& renderer();
+  gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+  void checkValidation() const;
+
+  MethodSettings settings_;
+  std::unique_ptr<gpu::Renderer> renderer_;
+};
+
+}  // namespace sombra::cli

@@ -1,0 +1,25 @@
+#pragma once
+// Method hssv (Ch. 7, Sec. 7.7.2): octree-accelerated silhouette extraction on the GPU. The HSSV
+// octree (depth 4, scale 1, bitmask8) is built on the CPU at creation and uploaded with decoded
+// IDs (HssvOctreeBuffers). Each frame a first kernel writes the edge ranges of the groups on the
+// light's path from its lowest voxel to the root, and a second one outputs their SE IDs with
+// their multiplicity and tests their PE IDs at the light, appending the encoded side copies with
+// subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
+// the volumes hold the same triangles as cssv's (in another order) and the masks are equal.
+//
+// Fallback: a light the octree does not cover (a point light outside the root box, a directional
+// light) is fixed per method, so this is decided at creation: no octree is built and the
+// silhouette is cssv's brute-force kernel over all edge instances.
+#include <memory>
+
+#include "shadow_method.hpp"
+#include "stencil/shadow_volume_pass.hpp"
+
+namespace sombra::gpu {
+
+// The pass must outlive the method. Throws "method hssv needs <feature>" when the device lacks
+// depthClamp, subgroupBallot or subgroupArithmetic, std::invalid_argument for a light with w < 0.
+std::unique_ptr<ShadowMethod> createHssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+                                               StencilCounting counting);
+
+}  // namespace sombra::gpu

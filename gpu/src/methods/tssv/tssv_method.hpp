@@ -1,0 +1,20 @@
+#pragma once
+// Method tssv (Ch. 6.2): the silhouette test in a tessellation control shader over edge patches
+// (reference edge, tessellation factors of Alg. 7), the |m| side quads bent out of the tessellated
+// quad by the evaluation shader (Alg. 11), the caps (z-fail) drawn by a geometry shader.
+#include <memory>
+
+#include "shadow_method.hpp"
+#include "stencil/shadow_volume_pass.hpp"
+
+namespace sombra::gpu {
+
+// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` once, as edge
+// patches of at most maxPatchOpposites(maxTessellationGenerationLevel) opposite vertices. Stages:
+// "sides", "caps" (z-fail), the pass's "camera_count" (z-pass) and "mask". Throws "method tssv
+// needs tessellationShader" (checked first), "... needs geometryShader" or "... needs depthClamp"
+// when the device lacks them, std::invalid_argument for a light with w < 0.
+std::unique_ptr<ShadowMethod> createTssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+                                               StencilCounting counting);
+
+}  // namespace sombra::gpu

@@ -1,0 +1,32 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Ch. 6.2.2: one patch per edge patch (an edge instance, split at the tessellation limit). Its
+// reference-edge multiplicity m gives the tessellation factors of Alg. 7; the corners A, B, C, D
+// of Alg. 11 are the side of cssv_silhouette.comp.glsl: the quad (B, A, C, D) with A = q, B = p,
+// C = q at infinity, D = p at infinity.
+layout(vertices = 1) out;
+
+#include "adjacency_pulling.glslh"
+
+layout(location = 0) patch out vec4 corners[4];
+
+void main() {
+  uvec4 edge = edges[gl_PrimitiveID];
+  int m = edgeMultiplicity(edge);
+  uint copies = uint(abs(m));
+  // Alg. 7: 2|m| - 1 columns along u, one row along v; outer level 0 discards a non-silhouette edge.
+  float factor = float(2u * max(copies, 1u) - 1u);
+  gl_TessLevelOuter[0] = copies > 0u ? 1.0 : 0.0;
+  gl_TessLevelOuter[1] = factor;
+  gl_TessLevelOuter[2] = 1.0;
+  gl_TessLevelOuter[3] = factor;
+  gl_TessLevelInner[0] = factor;
+  gl_TessLevelInner[1] = 1.0;
+  if (copies == 0u) return;
+  vec4 p = vertices[m > 0 ? edge.y : edge.x];
+  vec4 q = vertices[m > 0 ? edge.x : edge.y];
+  corners[0] = q;
+  corners[1] = p;
+  corners[2] = extrude(q.xyz, pc.light);
+  corners[3] = extrude(p.xyz, pc.light);
+}

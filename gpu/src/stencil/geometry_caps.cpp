@@ -1,0 +1,40 @@
+#include "stencil/geometry_caps.hpp"
+
+#include "shaders.hpp"
+
+namespace sombra::gpu {
+
+GeometryCaps::GeometryCaps(const Context& context, const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
+                           uint32_t triangleCount)
+    : volumes_(volumes), pulling_(pulling), triangleCount_(triangleCount) {
+  const vk::raii::ShaderModule vertex = context.shaderModule(shader_vertex_pulling_vert());
+  const vk::raii::ShaderModule geometry = context.shaderModule(shader_geometry_caps_geom());
+  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
+  VolumePipelineShaders shaders;
+  shaders.stages = {shaderStage(vk::ShaderStageFlagBits::eVertex, vertex),
+                    shaderStage(vk::ShaderStageFlagBits::eGeometry, geometry),
+                    shaderStage(vk::ShaderStageFlagBits::eFragment, fragment)};
+  shaders.topology = vk::PrimitiveTopology::ePointList;
+  pipeline_ = volumes.createPipeline(pulling.layout(), shaders);
+}
+
+void GeometryCaps::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, VolumeConstants constants,
+                          bool darkCaps, const char* stage) const {
+  volumes_.beginVolumes(cmd, 0.0f, 0.0f);
+  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+  if (triangleCount_ > 0) {
+    if (darkCaps && constants.light.w != 0.0f) {
+      constants.darkCaps = 1;
+      pulling_.bind(cmd, constants);
+      cmd.draw(triangleCount_, 1, 0, 0);
+    }
+    constants.darkCaps = 0;
+    pulling_.bind(cmd, constants);
+    cmd.setDepthBias(ShadowVolumePass::capBiasConstant(), 0.0f, ShadowVolumePass::capBiasSlope());
+    cmd.draw(triangleCount_, 1, 0, 0);
+  }
+  volumes_.endVolumes(cmd);
+  timer.mark(cmd, slot, stage);
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,31 @@
+#pragma once
+// Light and dark caps drawn by a geometry shader over the triangles (Ch. 5.2: "a separate shader
+// to render front and back caps"): one point per triangle, the caps of cssv_caps.comp.glsl.
+#include <cstdint>
+
+#include "stage_timer.hpp"
+#include "stencil/adjacency_pulling.hpp"
+#include "stencil/shadow_volume_pass.hpp"
+
+namespace sombra::gpu {
+
+class GeometryCaps {
+ public:
+  // `volumes` and `pulling` must outlive this object; `pulling`'s stages include the geometry
+  // stage, and the device must have geometryShader (the caller checks, naming its method).
+  GeometryCaps(const Context& context, const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
+               uint32_t triangleCount);
+
+  // One rendering instance: with `darkCaps` and a point light (constants.light.w != 0) the dark
+  // caps, then the light caps with the pass's cap bias; followed by timer.mark(`stage`).
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, VolumeConstants constants, bool darkCaps,
+              const char* stage) const;
+
+ private:
+  const ShadowVolumePass& volumes_;
+  const AdjacencyPulling& pulling_;
+  uint32_t triangleCount_;
+  vk::raii::Pipeline pipeline_{nullptr};
+};
+
+}  // namespace sombra::gpu

@@ -1,0 +1,156 @@
+// Method hssv against cssv: both count the reference-edge silhouette's volumes, hssv from the
+// octree traversal of the light's path (or, for lights the octree does not cover, from cssv's
+// brute-force kernel), so their masks agree bit for bit wherever the light is.
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test_renderer.hpp"
+#include "sombra/image/mask_metrics.hpp"
+#include "sombra/octree/geometry.hpp"
+#include "sombra/scene/load.hpp"
+
+namespace sombra {
+namespace {
+
+constexpr uint32_t kWidth = 160;
+constexpr uint32_t kHeight = 120;
+constexpr uint32_t kHssvDepth = 4;  // hssv_method.hpp
+
+struct Case {
+  std::string name;
+  std::string spec;  // procedural spec or file under SOMBRA_SCENES_DIR
+  bool file = false;
+  std::optional<Camera> camera;
+  std::optional<glm::vec4> light;  // instead of the scene's
+};
+
+std::vector<Case> cases() {
+  Camera sponzaInside;  // gpu_exactness_test's view of the Sponza atrium, lit from inside
+  sponzaInside.position = glm::vec3(-14.0f, 3.0f, 0.0f);
+  sponzaInside.direction = glm::vec3(1.0f, 0.15f, 0.0f);
+  sponzaInside.fovYDegrees = 70.0f;
+  return {{"default", "default", false, std::nullopt, std::nullopt},
+          {"cube-edge", "cube-edge", false, std::nullopt, std::nullopt},
+          {"spheres", "spheres:3x3:segments=16", false, std::nullopt, std::nullopt},
+          {"teapot", "utah-teapot/teapot.obj", true, std::nullopt, std::nullopt},
+          {"sponza", "sponza-dabrovic/sponza.obj", true, sponzaInside, glm::vec4(0.0f, 12.0f, 0.0f, 1.0f)}};
+}
+
+// Point lights inside hssv's octree: on voxel boundaries of every level (the box centre's planes,
+// 15/16 on the lowest level, 1/4 and 1/8 of higher ones), the root box's max corner (the closed
+// box's last voxel), one off every boundary, and the scene's own light where it is inside.
+std::vector<glm::vec4> lightsInside(const Scene& scene) {
+  const OctreeGeometry geometry(scene.bounds(), kHssvDepth, 1.0f);
+  const glm::dvec3 low = geometry.rootMin(), size = geometry.rootMax() - geometry.rootMin();
+  std::vector<glm::vec4> lights;
+  for (const glm::dvec3& f : {glm::dvec3(0.5, 0.9375, 0.5), glm::dvec3(0.25, 0.75, 0.125), glm::dvec3(1.0),
+                              glm::dvec3(0.3, 0.8, 0.6)})
+    lights.emplace_back(glm::vec3(low + f * size), 1.0f);
+  if (scene.light.w == 1.0f && geometry.lowestVoxel(glm::vec3(scene.light))) lights.push_back(scene.light);
+  for (const glm::vec4& light : lights) EXPECT_TRUE(geometry.lowestVoxel(glm::vec3(light)).has_value());
+  return lights;
+}
+
+// A point light above the root box and a directional light: both take hssv's fallback.
+std::vector<glm::vec4> lightsOutside(const Scene& scene) {
+  const OctreeGeometry geometry(scene.bounds(), kHssvDepth, 1.0f);
+  const glm::dvec3 centre = 0.5 * (geometry.rootMin() + geometry.rootMax());
+  const glm::dvec3 size = geometry.rootMax() - geometry.rootMin();
+  return {glm::vec4(glm::vec3(centre + glm::dvec3(0.1, 2.0, 0.2) * size), 1.0f),
+          glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)};
+}
+
+gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
+  gpu::MethodOptions options;
+  options.method = method;
+  options.zPass = zPass;
+  options.warmupFrames = 0;
+  options.measuredFrames = 1;
+  return options;
+}
+
+uint64_t shadowed(const std::vector<uint8_t>& mask) {
+  uint64_t n = 0;
+  for (const uint8_t m : mask) n += m == 0;
+  return n;
+}
+
+// hssv's and cssv's masks of `scene`; `octree` says whether hssv must have traversed the octree
+// (its stage "edge_ranges") or taken the fallback.
+void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bool zPass = false) {
+  const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, singleFrame("hssv", zPass));
+  const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, singleFrame("cssv", zPass));
+  const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, hssv.mask);
+  std::printf("%s light (%g, %g, %g, %g)%s: %llu of %u pixels shadowed by cssv, %llu differ\n", scene.name.c_str(),
+              scene.light.x, scene.light.y, scene.light.z, scene.light.w, zPass ? " z-pass" : "",
+              (unsigned long long)shadowed(cssv.mask), kWidth * kHeight, (unsigned long long)m.differing);
+  EXPECT_EQ(m.differing, 0u) << m.missingShadow << " missing, " << m.extraShadow << " extra shadow";
+  EXPECT_EQ(hssv.stageMs.count("edge_ranges"), octree ? 1u : 0u);
+  EXPECT_EQ(hssv.stageMs.count("silhouette"), 1u);
+}
+
+TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name);
+    const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
+    if (c.file && !std::filesystem::exists(path)) {
+      std::printf("%s: %s missing, skipped\n", c.name.c_str(), path.c_str());
+      continue;
+    }
+    Scene scene = loadScene(path);
+    if (c.camera) scene.camera = *c.camera;
+    if (c.light) scene.light = *c.light;
+    for (const glm::vec4& light : lightsInside(scene)) {
+      scene.light = light;
+      expectSameMask(renderer, scene, true);
+    }
+    for (const glm::vec4& light : lightsOutside(scene)) {
+      scene.light = light;
+      expectSameMask(renderer, scene, false);
+    }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuHssv, SameMaskAsCssvUnderZPass) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = loadScene("spheres:3x3:segments=16");
+  scene.light = lightsInside(scene).front();
+  expectSameMask(renderer, scene, true, true);
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuHssv, SameMaskOverAFrameRingAsInOneFrame) {
+  // More frames than slots: the ranges and counts of every slot are rewritten.
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = loadScene("spheres:3x3:segments=16");
+  scene.light = lightsInside(scene).front();
+  const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, singleFrame("hssv"));
+  gpu::MethodOptions ring = singleFrame("hssv");
+  ring.warmupFrames = 2;
+  ring.measuredFrames = 5;
+  const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);
+  EXPECT_EQ(compareMasks(kWidth, kHeight, one.mask, many.mask).differing, 0u);
+  EXPECT_EQ(many.stageMs.count("edge_ranges"), 1u);
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuHssv, WithoutSubgroupBallotItNamesTheFeature) {
+  gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"subgroupBallot"}});
+  try {
+    renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("hssv"));
+    FAIL() << "hssv rendered without subgroupBallot";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("method hssv needs subgroupBallot"), std::string::npos) << e.what();
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+}  // namespace
+}  // namespace sombra
