@@ -10,5 +10,6 @@ void addRenderCommand(CLI::App& app);
 void addOctreeCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addMethodsCommand(CLI::App& app);
 
 }  // namespace sombra::cli

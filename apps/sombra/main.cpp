@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   sombra::cli::addRenderCommand(app);
   sombra::cli::addCompareCommand(app);
   sombra::cli::addBenchCommand(app);
+  sombra::cli::addMethodsCommand(app);
   sombra::cli::addOctreeCommand(app);
   try {
     app.parse(argc, argv);

@@ -91,10 +91,16 @@ std::vector<Case> cases() {
     sibenik.camera.direction[along] = 1.0f;
     sibenik.camera.fovYDegrees = 70.0f;
   }
+  // A directional light (w = 0): sides meet at one point at infinity, no dark caps.
+  Case directional = named("spheres-directional", "spheres:3x3:segments=16", false);
+  directional.customView = true;
+  directional.light = glm::vec4(0.4f, 1.0f, 0.3f, 0.0f);
+  directional.camera = loadScene(directional.spec).camera;
   return {named("default", "default", false),
           named("cube-edge", "cube-edge", false),
           named("spheres", "spheres:3x3:segments=16", false),
           cameraInShadow(),
+          directional,
           named("teapot", "utah-teapot/teapot.obj", true),
           named("npm-bunny", "stanford-bunny/npm-bunny-converted.obj", true),
           sponza,

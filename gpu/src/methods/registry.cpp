@@ -4,8 +4,8 @@
 
 #include "methods/cpusv/cpusv_method.hpp"
 #include "methods/cssv/cssv_method.hpp"
-#include "methods/hssv/hssv_method.hpp"
 #include "methods/gssv/gssv_method.hpp"
+#include "methods/hssv/hssv_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
 #include "methods/tssv_triangle/tssv_triangle_method.hpp"
