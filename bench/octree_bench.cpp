@@ -86,9 +86,15 @@ std::vector<glm::vec4> randomLights(const sombra::Octree& octree, uint32_t count
 struct TraversalFixture {
   const Prepared* scene;
   sombra::Octree octree;
-  std::unique_ptr<sombra::OctreeExtractor> extractor;
+  std::unique_ptr<sombra::OctreeExtractor> extractors[3];  // by SilhouetteKernel, built on first use
   std::unique_ptr<sombra::SilhouetteExtractor> bruteForce;  // planes built once, as every frame would reuse them
   std::vector<glm::vec4> lights;
+
+  const sombra::OctreeExtractor& extractor(sombra::SilhouetteKernel kernel) {
+    auto& e = extractors[static_cast<int>(kernel)];
+    if (!e) e = std::make_unique<sombra::OctreeExtractor>(octree, scene->adjacency, kernel);
+    return *e;
+  }
 };
 
 TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
@@ -98,7 +104,6 @@ TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
     slot = std::make_unique<TraversalFixture>();
     slot->scene = prepared(path);
     slot->octree = sombra::buildOctree(slot->scene->adjacency, slot->scene->scene.bounds(), parameters(depth));
-    slot->extractor = std::make_unique<sombra::OctreeExtractor>(slot->octree, slot->scene->adjacency);
     slot->bruteForce = std::make_unique<sombra::SilhouetteExtractor>(slot->scene->adjacency);
     slot->bruteForce->planes();
     slot->lights = randomLights(slot->octree, 1000);
@@ -106,19 +111,36 @@ TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
   return slot.get();
 }
 
+// Groups on the light's path from its lowest voxel to the root that apply to it (PE and SE).
+uint64_t pathGroups(const sombra::Octree& octree, const glm::vec4& light) {
+  uint64_t node = *octree.geometry.lowestVoxel(glm::vec3(light)), groups = 0;
+  uint32_t childBit = 0xFF;
+  for (;;) {
+    for (uint64_t g = octree.nodeFirstGroup[node]; g < octree.nodeFirstGroup[node + 1]; ++g)
+      groups += (octree.groups[g].mask & childBit) != 0;
+    if (node == 0) return groups;
+    childBit = 1u << sombra::OctreeGeometry::childSlot(node);
+    node = sombra::OctreeGeometry::parent(node);
+  }
+}
+
 // One iteration = the silhouette for each of the 1000 lights, one after another.
-void octreeTraversal(benchmark::State& state, const std::string& path) {
+void octreeTraversal(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
   if (!present(state, path)) return;
   TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+  const sombra::OctreeExtractor& extractor = f->extractor(kernel);
   sombra::Silhouette out;  // reused, as brute force reuses its buffers
   size_t edges = 0;
   for (auto _ : state) {
     edges = 0;
     for (const glm::vec4& light : f->lights) {
-      f->extractor->extract(light, out);
+      extractor.extract(light, out);
       edges += out.encoded.size();
     }
   }
+  uint64_t groups = 0;
+  for (const glm::vec4& light : f->lights) groups += pathGroups(f->octree, light);
+  state.counters["groups_avg"] = static_cast<double>(groups) / f->lights.size();
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -237,7 +259,8 @@ BENCHMARK_CAPTURE(octreeBuild, sponza, kSponza, kMasks)->DenseRange(3, 5)->Itera
 BENCHMARK_CAPTURE(octreeBuild, conference, kConference, kMasks)->DenseRange(3, 5)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(octreeBuild, dragon_res2, kDragon, kMasks)->DenseRange(3, 4)->Iterations(1)->Unit(benchmark::kSecond);
 
-BENCHMARK_CAPTURE(octreeTraversal, conference, kConference)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->Unit(benchmark::kMillisecond);
@@ -246,7 +269,7 @@ BENCHMARK_CAPTURE(outsideBruteForce, conference_scalar, kConference, sombra::Sil
 BENCHMARK_CAPTURE(outsideBruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideTraversal, sibenik, kSibenik)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(octreeTraversal, sibenik, kSibenik)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -118,19 +118,24 @@ inline std::vector<glm::vec4> testLights(const Octree& octree, const EdgeAdjacen
   return lights;
 }
 
-// Every light of testLights() must be covered and give exactly the brute-force silhouette.
+// Every light of testLights() must be covered and give exactly the brute-force silhouette, with
+// the scalar and with the SIMD traversal.
 inline void expectExact(const PreparedScene& p, const OctreeParameters& params, uint32_t randomCount,
                         uint32_t boundaryCount, uint32_t seed) {
   const Octree octree = buildOctree(p.adjacency, p.scene.bounds(), params);
-  const OctreeExtractor extractor(octree, p.adjacency);
+  const OctreeExtractor scalar(octree, p.adjacency, SilhouetteKernel::Scalar);
+  const OctreeExtractor simd(octree, p.adjacency, SilhouetteKernel::Simd);
   uint32_t failures = 0;
   for (const glm::vec4& light : testLights(octree, p.adjacency, randomCount, boundaryCount, seed)) {
-    ASSERT_TRUE(extractor.covers(light)) << describe(light);
+    ASSERT_TRUE(simd.covers(light)) << describe(light);
     const Silhouette expected =
         extractSilhouette(p.adjacency, light, MultiplicityAlgorithm::ReferenceEdge, SilhouetteKernel::Scalar);
-    const auto same = sameSilhouette(expected, extractor.extract(light), light);
-    EXPECT_TRUE(same) << p.scene.name << " depth " << params.depth << " scale " << params.scale;
-    if (!same && ++failures >= 5) return;
+    for (const OctreeExtractor* extractor : {&scalar, &simd}) {
+      const auto same = sameSilhouette(expected, extractor->extract(light), light);
+      EXPECT_TRUE(same) << p.scene.name << " depth " << params.depth << " scale " << params.scale << " kernel "
+                        << toString(extractor->kernel());
+      if (!same && ++failures >= 5) return;
+    }
   }
 }
 

@@ -3,10 +3,14 @@
 #include <algorithm>
 
 #include "ascending_edges.hpp"
+#include "traversal_kernels.hpp"
 #include "varint.hpp"
 
 namespace sombra {
 namespace {
+
+// Room past the edges for the vector drain's last store (traversal_kernels.hpp).
+constexpr size_t kDrainSlack = 16;
 
 struct TreeView {
   const uint64_t* nodeFirstGroup;
@@ -14,30 +18,41 @@ struct TreeView {
   const uint8_t* idBytes;
 };
 
-// From `lowest` to the root of the tree: SE groups go to the set as they are, PE groups are tested.
-void traverse(const TreeView& tree, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
-              const AscendingEdges::Writer& writer, TraversalCounts& counts) {
+// From `lowest` to the root of the tree: SE groups go to the set as they are, PE groups are tested
+// (kSimd: a vector of instances at a time). Everything the loops read lives in locals: the set's
+// byte stores may alias any memory, so the compiler would otherwise reload it after each store.
+template <bool kSimd>
+void traverse(const TreeView& view, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
+              const AscendingEdges::Writer writer, TraversalCounts& counts) {
+  const TreeView tree = view;
+  int8_t* const multiplicities = writer.multiplicities;
+  uint8_t* const dirty = writer.dirty;
+  uint32_t potential = 0, silhouette = 0, potentialSilhouette = 0;
   uint64_t node = lowest;
   uint32_t childBit = 0xFF;  // lowest-level groups all cover the whole cell
   for (;;) {
-    for (uint64_t g = tree.nodeFirstGroup[node]; g < tree.nodeFirstGroup[node + 1]; ++g) {
-      const OctreeGroup& group = tree.groups[g];
+    const uint64_t lastGroup = tree.nodeFirstGroup[node + 1];
+    for (uint64_t g = tree.nodeFirstGroup[node]; g < lastGroup; ++g) {
+      const OctreeGroup group = tree.groups[g];
       if (!(group.mask & childBit)) continue;
       const uint8_t* bytes = tree.idBytes + group.byteOffset;
       uint32_t id = UINT32_MAX;
       if (group.multiplicity != 0) {
-        counts.silhouette += group.count;
+        silhouette += group.count;
         for (uint32_t k = 0; k < group.count; ++k) {
           id += varint::readAhead(bytes) + 1;
-          writer.add(id, group.multiplicity);
+          multiplicities[id] = group.multiplicity;
+          dirty[id / AscendingEdges::kChunk] = 1;
         }
         continue;
       }
-      counts.potential += group.count;
+      potential += group.count;
       // PE planes are scattered over the whole InstancePlanes: decode a batch, prefetch its
-      // planes, then test, so that the cache misses overlap.
-      constexpr uint32_t kBatch = 32;
+      // planes, then test, so that the cache misses overlap. Results are stored without a branch
+      // (a zero multiplicity adds nothing), as about 40% of the PE instances are silhouette.
+      constexpr uint32_t kBatch = octree_kernels::kMaxPotentialBatch;
       uint32_t batch[kBatch];
+      int32_t m[kBatch];
       for (uint32_t first = 0; first < group.count; first += kBatch) {
         const uint32_t n = std::min(kBatch, group.count - first);
         for (uint32_t k = 0; k < n; ++k) {
@@ -45,12 +60,16 @@ void traverse(const TreeView& tree, uint64_t lowest, const InstancePlanes& plane
           batch[k] = id;
           __builtin_prefetch(planes.slots(id));
         }
+        if constexpr (kSimd) {
+          for (uint32_t k = n; k < kBatch; ++k) batch[k] = id;  // valid instances for the vector tail
+          octree_kernels::potentialMultiplicities(planes, batch, n, light, m);
+        } else {
+          for (uint32_t k = 0; k < n; ++k) m[k] = planes.multiplicity(batch[k], light);
+        }
         for (uint32_t k = 0; k < n; ++k) {
-          const int m = planes.multiplicity(batch[k], light);
-          if (m != 0) {
-            writer.add(batch[k], m);
-            ++counts.potentialSilhouette;
-          }
+          multiplicities[batch[k]] = static_cast<int8_t>(m[k]);
+          dirty[batch[k] / AscendingEdges::kChunk] = 1;
+          potentialSilhouette += m[k] != 0;
         }
       }
     }
@@ -58,12 +77,13 @@ void traverse(const TreeView& tree, uint64_t lowest, const InstancePlanes& plane
     childBit = 1u << OctreeGeometry::childSlot(node);
     node = OctreeGeometry::parent(node);
   }
+  counts = {potential, silhouette, potentialSilhouette};
 }
 
 }  // namespace
 
-OctreeExtractor::OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency)
-    : octree_(octree), adjacency_(adjacency), planes_(adjacency) {}
+OctreeExtractor::OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency, SilhouetteKernel kernel)
+    : octree_(octree), adjacency_(adjacency), kernel_(kernel), planes_(adjacency) {}
 
 bool OctreeExtractor::covers(const glm::vec4& light) const {
   return light.w == 1.0f && octree_.geometry.lowestVoxel(glm::vec3(light)).has_value();
@@ -98,10 +118,16 @@ void OctreeExtractor::extract(const glm::vec4& light, Silhouette& out, Traversal
   thread_local AscendingEdges edges;
   if (edges.capacity() != octree_.instanceCount) edges.reset(octree_.instanceCount);
   TraversalCounts local;
-  traverse(tree, lowest, planes_, light, edges.writer(), local);
+  const bool simd = kernel_ != SilhouetteKernel::Scalar;
+  if (simd)
+    traverse<true>(tree, lowest, planes_, light, edges.writer(), local);
+  else
+    traverse<false>(tree, lowest, planes_, light, edges.writer(), local);
   out.bitsPerMultiplicity = octree_.bitsPerMultiplicity;
-  out.encoded.resize(local.silhouette + local.potentialSilhouette);
-  edges.drain(out.encoded.data(), out.bitsPerMultiplicity);
+  out.encoded.resize(size_t{local.silhouette} + local.potentialSilhouette + kDrainSlack);
+  const size_t count = simd ? octree_kernels::drainAscending(edges, out.encoded.data(), out.bitsPerMultiplicity)
+                            : edges.drain(out.encoded.data(), out.bitsPerMultiplicity);
+  out.encoded.resize(count);
   if (counts) *counts = local;
 }
 

@@ -22,8 +22,12 @@ struct TraversalCounts {
 
 class OctreeExtractor {
  public:
-  // `octree` must have been built from `adjacency`; both must outlive the extractor.
-  OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency);
+  // `octree` must have been built from `adjacency`; both must outlive the extractor. Every kernel
+  // returns the same silhouette: Scalar is plain C++; Simd tests PE instances a vector at a time
+  // (Highway, their planes gathered) and drains the result with vectors; Threads runs as Simd
+  // (there is no threaded traversal yet).
+  OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency,
+                  SilhouetteKernel kernel = SilhouetteKernel::Simd);
 
   // True when the light is a point light (w == 1) inside the octree's closed root box.
   bool covers(const glm::vec4& light) const;
@@ -39,10 +43,12 @@ class OctreeExtractor {
 
   const Octree& octree() const { return octree_; }
   const InstancePlanes& planes() const { return planes_; }
+  SilhouetteKernel kernel() const { return kernel_; }
 
  private:
   const Octree& octree_;
   const EdgeAdjacency& adjacency_;
+  SilhouetteKernel kernel_;
   InstancePlanes planes_;
 };
 
