@@ -1,6 +1,8 @@
-// The geometry-shader and tessellation stencil methods count the same volumes as cssv: gssv and
-// tssv cast the reference-edge silhouette's sides and caps, tssv-triangle-two-pass per-triangle
-// volumes that sum to it.
+// The geometry-shader and tessellation stencil methods count the volumes of cssv: gssv draws the
+// reference-edge silhouette's sides and caps in cssv's order, so its mask is cssv's; tssv and
+// tssv-triangle-two-pass draw other triangles for the same volumes (tessellated quads, volumes
+// that sum to it), whose depths round differently where a side meets a surface, so they are held
+// to what cssv is: no mismatch against the exact reference away from a shadow boundary.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +11,8 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
 namespace sombra {
@@ -17,7 +21,8 @@ namespace {
 constexpr uint32_t kWidth = 96;
 constexpr uint32_t kHeight = 64;
 
-const std::vector<std::string> kVariants = {"gssv", "tssv", "tssv-triangle-two-pass"};
+const std::vector<std::string> kTessellationMethods = {"tssv", "tssv-triangle-two-pass"};
+const std::vector<const char*> kScenes = {"default", "cube-edge", "spheres:3x3:segments=16"};
 
 gpu::MethodOptions singleFrame(const std::string& method, bool zPass) {
   gpu::MethodOptions options;
@@ -28,26 +33,49 @@ gpu::MethodOptions singleFrame(const std::string& method, bool zPass) {
   return options;
 }
 
-class StencilVariant : public ::testing::TestWithParam<std::string> {};
+void expectStages(const gpu::Rendering& rendering, bool zPass) {
+  EXPECT_EQ(rendering.stageMs.count("mask"), 1u);
+  EXPECT_EQ(rendering.stageMs.count("camera_count"), zPass ? 1u : 0u);
+}
 
-TEST_P(StencilVariant, GivesExactlyTheMaskOfCssv) {
+TEST(GpuStencilVariants, GssvGivesExactlyTheMaskOfCssv) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  for (const char* spec : {"default", "cube-edge", "spheres:3x3:segments=16"}) {
+  for (const char* spec : kScenes) {
     const Scene scene = loadScene(spec);
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
       const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, singleFrame("cssv", zPass));
-      const gpu::Rendering variant = renderer.render(scene, kWidth, kHeight, singleFrame(GetParam(), zPass));
-      const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, variant.mask);
+      const gpu::Rendering gssv = renderer.render(scene, kWidth, kHeight, singleFrame("gssv", zPass));
+      const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, gssv.mask);
       EXPECT_EQ(m.differing, 0u);
-      EXPECT_EQ(variant.stageMs.count("mask"), 1u);
-      EXPECT_EQ(variant.stageMs.count("camera_count"), zPass ? 1u : 0u);
+      expectStages(gssv, zPass);
     }
   }
   test::expectNoValidationErrors(renderer);
 }
 
-INSTANTIATE_TEST_SUITE_P(GpuStencilVariants, StencilVariant, ::testing::ValuesIn(kVariants),
+class TessellationVariant : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TessellationVariant, MatchesReferenceAwayFromShadowBoundaries) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const char* spec : kScenes) {
+    const Scene scene = loadScene(spec);
+    const EmbreeScene embree(scene);
+    for (const bool zPass : {false, true}) {
+      SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
+      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, singleFrame(GetParam(), zPass));
+      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
+      EXPECT_GT(m.comparedPixels, 0u);
+      EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " pixels, first at "
+                                       << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kWidth) << ", "
+                                       << (m.elsewhere.empty() ? 0 : m.elsewhere[0] / kWidth);
+      expectStages(r, zPass);
+    }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+INSTANTIATE_TEST_SUITE_P(GpuStencilVariants, TessellationVariant, ::testing::ValuesIn(kTessellationMethods),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name = info.param;
                            for (char& c : name)
@@ -58,12 +86,12 @@ INSTANTIATE_TEST_SUITE_P(GpuStencilVariants, StencilVariant, ::testing::ValuesIn
 TEST(GpuStencilVariants, TessellationMethodsNameTheMissingTessellationShader) {
   gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"tessellationShader"}});
   const Scene scene = loadScene("cube-edge");
-  for (const char* method : {"tssv", "tssv-triangle-two-pass"}) {
+  for (const std::string& method : kTessellationMethods) {
     try {
       renderer.render(scene, kWidth, kHeight, singleFrame(method, false));
       ADD_FAILURE() << method << " rendered without tessellation shaders";
     } catch (const std::runtime_error& e) {
-      const std::string expected = std::string("method ") + method + " needs tessellationShader";
+      const std::string expected = "method " + method + " needs tessellationShader";
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
   }

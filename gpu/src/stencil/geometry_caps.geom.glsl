@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // One point per triangle: its light cap (pc.darkCaps == 0) or, for a point light, its reversed
-// dark cap at infinity, when its facing is non-zero; the corners of cssv_caps.comp.glsl.
+// dark cap at infinity, when its facing is non-zero; the corners of triangle_caps.vert.glsl.
 layout(points) in;
 layout(triangle_strip, max_vertices = 3) out;
 

@@ -1,6 +1,6 @@
 #pragma once
 // Light and dark caps drawn by a geometry shader over the triangles (Ch. 5.2: "a separate shader
-// to render front and back caps"): one point per triangle, the caps of cssv_caps.comp.glsl.
+// to render front and back caps"): one point per triangle, the caps of triangle_caps.vert.glsl.
 #include <cstdint>
 
 #include "stage_timer.hpp"

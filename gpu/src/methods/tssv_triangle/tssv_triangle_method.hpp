@@ -1,12 +1,14 @@
 #pragma once
-// The per-triangle tessellation methods of Ch. 6.1: every triangle with non-zero facing gets its
-// own closed shadow volume, wound by its facing as the silhouette volume's caps and sides are
-// (the volumes of a mesh sum to its silhouette volume, so the masks are those of cssv).
-//   tssv-triangle-two-pass (Fig. 6.1): a triangle patch tessellated into the three sides and the
-//     dark cap (stage "sides"), the light caps drawn by a geometry shader in a second pass (stage
-//     "caps", z-fail only).
-//   tssv-triangle (Fig. 6.2): one quad patch per triangle tessellated into the whole volume
-//     (stage "volumes"); its light cap fragments are given depth 0 instead of the cap bias.
+// The per-triangle tessellation method of Ch. 6.1 (Fig. 6.1), tssv-triangle-two-pass: every
+// triangle with non-zero facing gets its own closed shadow volume, wound by its facing as the
+// silhouette volume's caps and sides are. One patch per triangle is tessellated into its three
+// sides and its dark cap (stage "sides"); the light caps are drawn by a geometry shader in a second
+// pass (stage "caps", z-fail only). The volumes of a mesh sum to its silhouette volume: the side
+// quads two triangles put on a shared edge are the same two triangles from bit-identical points,
+// wound oppositely. The single-pass variant of Fig. 6.2 is not provided: laid out the same way
+// (the light cap from corners with the cap bias added to their depth) it missed the reference
+// on lavapipe at a few pixels where sides graze a surface, whatever the bias, and the count moved
+// with the order in which the tessellator emits the same triangles, which no layout controls.
 #include <memory>
 
 #include "shadow_method.hpp"
@@ -15,12 +17,10 @@
 namespace sombra::gpu {
 
 // The pass must outlive the method. Uploads the reference-edge adjacency of `scene` (for its
-// triangle planes and sorted corners) once. Both count with the pass's "camera_count" (z-pass) and
-// end with "mask". Throw "method <name> needs tessellationShader" (checked first), for the two-pass
-// method "... needs geometryShader", "... needs depthClamp" when the device lacks them,
+// triangle planes and sorted corners) once. Counts with the pass's "camera_count" (z-pass) and
+// ends with "mask". Throws "method tssv-triangle-two-pass needs tessellationShader" (checked
+// first), "... needs geometryShader", "... needs depthClamp" when the device lacks them,
 // std::invalid_argument for a light with w < 0.
-std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const Context& context, const Scene& scene,
-                                                       const GBufferPass& gbuffer, StencilCounting counting);
 std::unique_ptr<ShadowMethod> createTssvTriangleTwoPassMethod(const Context& context, const Scene& scene,
                                                               const GBufferPass& gbuffer, StencilCounting counting);
 

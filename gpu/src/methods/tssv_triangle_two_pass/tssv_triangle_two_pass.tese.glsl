@@ -1,20 +1,41 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Fig. 6.1 b-d: the outline of the tessellated triangle keeps the corners, its inner triangle is
-// moved onto them and pushed to infinity. The ring between them becomes the three sides, the
-// inner triangle the dark cap, wound against the light cap that the second pass draws: domain
-// corners (1,0,0), (0,1,0), (0,0,1) are the cap's corners 0, 2, 1 (`cw`: Vulkan's domain origin
-// is upper left).
-layout(triangles, fractional_odd_spacing, cw) in;
+// The 9 x 5 grid folded onto the sides and dark cap of the light cap c0 c1 c2 (' at infinity).
+// Every grid cell's four corners get points of which at most three differ, a repeated one only on
+// adjacent corners, so whichever diagonal splits the cell it gives the same single triangle or
+// none. The ring between the outer edges and the inner grid, which the tessellator fans as it
+// likes, gets at most two points per side (c0 c1, c1 c2, c2 c0, c0): it rasterizes nothing, and
+// its outline is the light cap's, which the second pass closes. Columns j = 1..8 of the inner
+// grid rows i = 1..4 (corners of the cells that give a triangle):
+//   i = 4:  c0  c0  c0  c0  c0  c2  c2  c2
+//   i = 3:  c0  c0' c0' c0' c2' c2' Y   c2
+//   i = 2:  c0  c0' c1' c1' c1' c1' X   c1
+//   i = 1:  c0  c0  c0  c1  c1  c1  c1  c1
+// with X = c1, Y = c2' if c1 < c2, else X = c1', Y = c2. The cells give the dark cap and, for
+// each edge AB with A < B (welded), the side quad split along A B' into A B B' and A A' B', the
+// split its other triangles make too, from bit-identical points: opposite side quads cancel.
+// The grid's cells run (j, i), (j+1, i), (j+1, i+1), (j, i+1) against the light cap's order, so
+// `ccw` winds every triangle outwards (Vulkan's domain origin is upper left).
+layout(quads, equal_spacing, ccw) in;
 
 #include "adjacency_pulling.glslh"
 
-layout(location = 0) patch in vec4 corners[3];
+layout(location = 0) patch in uvec3 corners;
+
+const uint kInner[4][8] = uint[4][8](uint[8](0, 0, 0, 1, 1, 1, 1, 1), uint[8](0, 3, 4, 4, 4, 4, 1, 1),
+                                     uint[8](0, 3, 3, 3, 5, 5, 5, 2), uint[8](0, 0, 0, 0, 0, 2, 2, 2));
 
 void main() {
-  vec3 w = gl_TessCoord;
-  uint corner = w.x >= w.y && w.x >= w.z ? 0u : (w.y >= w.z ? 2u : 1u);
-  vec4 x = corners[corner];
-  bool outline = max(w.x, max(w.y, w.z)) > 0.99;
-  gl_Position = toClip(outline ? x : extrude(x.xyz, pc.light));
+  uint j = uint(round(gl_TessCoord.x * 9.0));
+  uint i = uint(round(gl_TessCoord.y * 5.0));
+  uint point;
+  if (i == 0u || i == 5u || j == 0u || j == 9u) {
+    point = j == 0u ? 0u : (i == 0u ? 1u : 2u);  // outer corners: c0, c0 | c1, c2
+  } else {
+    point = kInner[i - 1u][j - 1u];
+    if (j == 7u && corners.y > corners.z && (i == 2u || i == 3u)) point = i == 2u ? 4u : 2u;
+  }
+  // point % 3 is the corner, point / 3 == 1 at infinity; toClip and extrude as the caps use them.
+  vec4 x = vertices[corners[point % 3u]];
+  gl_Position = toClip(point >= 3u ? extrude(x.xyz, pc.light) : x);
 }
