@@ -79,6 +79,19 @@ else fail "bench --flythrough"; fi
 if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
    [ "$(wc -l < "$tmp/orbit.csv")" = 4 ]; then pass; else fail "bench --orbit"; fi
 
+# octree: a build writes its cache, info reads it back with the same counts, a corrupt cache is
+# reported and rebuilt, and analyze gives the Table 7.1 columns.
+if "$sombra" octree build default --octree-depth 3 --cache "$tmp/d3.octree" --json > "$tmp/octree.json" 2> /dev/null &&
+   [ -s "$tmp/d3.octree" ] &&
+   "$sombra" octree info default --octree-depth 3 --cache "$tmp/d3.octree" --json > "$tmp/octree_info.json" 2> /dev/null &&
+   [ "$(json_field "$tmp/octree.json" groups)" = "$(json_field "$tmp/octree_info.json" groups)" ]; then pass
+else fail "octree build/info"; fi
+printf 'garbage' > "$tmp/bad.octree"
+if "$sombra" octree info default --octree-depth 3 --cache "$tmp/bad.octree" > /dev/null 2> "$tmp/err.txt" &&
+   grep -q "bad.octree: truncated" "$tmp/err.txt"; then pass; else fail "corrupt octree cache: $(cat "$tmp/err.txt")"; fi
+if "$sombra" octree analyze default --octree-depth 3 --cache "$tmp/d3.octree" 2> /dev/null | grep -q "Pot %"; then pass
+else fail "octree analyze"; fi
+
 # Exact counts for the default scene: 3x3 spheres of 960 triangles, fin, open box, ground.
 if [ "$(json_field "$tmp/default.info.json" triangles)" = 8658 ]; then pass; else fail "default triangles"; fi
 if [ -f "$scenes/utah-teapot/teapot.obj" ]; then
