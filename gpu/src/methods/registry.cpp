@@ -8,7 +8,7 @@
 #include "methods/hssv/hssv_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
-#include "methods/tssv_triangle/tssv_triangle_method.hpp"
+#include "methods/tssv_triangle_two_pass/tssv_triangle_two_pass_method.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {

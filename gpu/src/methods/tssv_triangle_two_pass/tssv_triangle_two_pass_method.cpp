@@ -1,4 +1,4 @@
-#include "methods/tssv_triangle/tssv_triangle_method.hpp"
+#include "methods/tssv_triangle_two_pass/tssv_triangle_two_pass_method.hpp"
 
 #include <algorithm>
 #include <optional>
