@@ -35,9 +35,4 @@ class AdjacencyPulling {
   vk::raii::PipelineLayout layout_{nullptr};
 };
 
-// A shader stage of `module`'s main.
-inline vk::PipelineShaderStageCreateInfo shaderStage(vk::ShaderStageFlagBits stage, const vk::raii::ShaderModule& module) {
-  return vk::PipelineShaderStageCreateInfo({}, stage, *module, "main");
-}
-
 }  // namespace sombra::gpu

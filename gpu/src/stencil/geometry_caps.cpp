@@ -4,16 +4,12 @@
 
 namespace sombra::gpu {
 
-GeometryCaps::GeometryCaps(const Context& context, const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
+GeometryCaps::GeometryCaps(const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
                            uint32_t triangleCount)
     : volumes_(volumes), pulling_(pulling), triangleCount_(triangleCount) {
-  const vk::raii::ShaderModule vertex = context.shaderModule(shader_vertex_pulling_vert());
-  const vk::raii::ShaderModule geometry = context.shaderModule(shader_geometry_caps_geom());
-  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
   VolumePipelineShaders shaders;
-  shaders.stages = {shaderStage(vk::ShaderStageFlagBits::eVertex, vertex),
-                    shaderStage(vk::ShaderStageFlagBits::eGeometry, geometry),
-                    shaderStage(vk::ShaderStageFlagBits::eFragment, fragment)};
+  shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_vertex_pulling_vert()},
+                    {vk::ShaderStageFlagBits::eGeometry, &shader_geometry_caps_geom()}};
   shaders.topology = vk::PrimitiveTopology::ePointList;
   pipeline_ = volumes.createPipeline(pulling.layout(), shaders);
 }

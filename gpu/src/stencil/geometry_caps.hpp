@@ -13,7 +13,7 @@ class GeometryCaps {
  public:
   // `volumes` and `pulling` must outlive this object; `pulling`'s stages include the geometry
   // stage, and the device must have geometryShader (the caller checks, naming its method).
-  GeometryCaps(const Context& context, const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
+  GeometryCaps(const ShadowVolumePass& volumes, const AdjacencyPulling& pulling,
                uint32_t triangleCount);
 
   // One rendering instance: with `darkCaps` and a point light (constants.light.w != 0) the dark

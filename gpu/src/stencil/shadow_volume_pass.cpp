@@ -64,11 +64,8 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
   const auto& device = context.device();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
-  const vk::raii::ShaderModule vertex = context.shaderModule(shader_shadow_volume_vert());
-  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
   VolumePipelineShaders shaders;
-  shaders.stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
-                    vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
+  shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_shadow_volume_vert()}};
   const vk::VertexInputBindingDescription binding(0, sizeof(glm::vec4));
   const vk::VertexInputAttributeDescription attribute(0, 0, vk::Format::eR32G32B32A32Sfloat, 0);
   shaders.vertexInput = vk::PipelineVertexInputStateCreateInfo({}, binding, attribute);
@@ -93,6 +90,7 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
   // Every pixel's stencil gets 1 per instance, with no depth test.
   incrementLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo());
   const vk::raii::ShaderModule incrementVertex = context.shaderModule(shader_stencil_increment_vert());
+  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
   const std::array incrementStages = {
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *incrementVertex, "main"),
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
@@ -119,6 +117,16 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
 
 vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
                                                     const VolumePipelineShaders& shaders) const {
+  // Volume fragments only run the depth test and the stencil operations; an empty fragment stage
+  // keeps every rasterizer running them.
+  std::vector<vk::raii::ShaderModule> modules;
+  std::vector<vk::PipelineShaderStageCreateInfo> stages;
+  for (const VolumePipelineShaders::Stage& s : shaders.stages) modules.push_back(context_.shaderModule(*s.spirv));
+  modules.push_back(context_.shaderModule(shader_shadow_volume_frag()));
+  for (size_t i = 0; i < modules.size(); ++i)
+    stages.emplace_back(vk::PipelineShaderStageCreateFlags(),
+                        i < shaders.stages.size() ? shaders.stages[i].stage : vk::ShaderStageFlagBits::eFragment,
+                        *modules[i], "main");
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, shaders.topology);
   const vk::PipelineTessellationStateCreateInfo tessellation({}, shaders.patchControlPoints);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
@@ -134,7 +142,7 @@ vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   const vk::Format format = context_.features().depthStencilFormat;
   const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
-  vk::GraphicsPipelineCreateInfo info({}, shaders.stages, &shaders.vertexInput, &assembly,
+  vk::GraphicsPipelineCreateInfo info({}, stages, &shaders.vertexInput, &assembly,
                                       shaders.patchControlPoints > 0 ? &tessellation : nullptr, &viewport, &raster,
                                       &multisample, &depth, &blend, &dynamicState, layout);
   info.pNext = &rendering;

@@ -57,11 +57,8 @@ SilhouetteVolume::Pipeline SilhouetteVolume::pipeline(const Context& context,
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(Parameters));
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   p.layout = vk::raii::PipelineLayout(context.device(), vk::PipelineLayoutCreateInfo({}, setLayout, push));
-  const vk::raii::ShaderModule vertex = context.shaderModule(vertexShader);
-  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
   VolumePipelineShaders shaders;
-  shaders.stages = {vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
-                    vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
+  shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &vertexShader}};
   p.pipeline = volumes_.createPipeline(*p.layout, shaders);
   return p;
 }

@@ -23,14 +23,10 @@ class GssvMethod final : public ShadowMethod {
         volumes_(context, gbuffer, &adjacency_, light_, counting, "gssv"),
         pulling_(context, adjacency_, adjacency_.instances,
                  vk::ShaderStageFlagBits::eGeometry),
-        caps_(context, volumes_, pulling_, adjacency_.triangleCount) {
-    const vk::raii::ShaderModule vertex = context.shaderModule(shader_vertex_pulling_vert());
-    const vk::raii::ShaderModule geometry = context.shaderModule(shader_gssv_sides_geom());
-    const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
+        caps_(volumes_, pulling_, adjacency_.triangleCount) {
     VolumePipelineShaders shaders;
-    shaders.stages = {shaderStage(vk::ShaderStageFlagBits::eVertex, vertex),
-                      shaderStage(vk::ShaderStageFlagBits::eGeometry, geometry),
-                      shaderStage(vk::ShaderStageFlagBits::eFragment, fragment)};
+    shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_vertex_pulling_vert()},
+                      {vk::ShaderStageFlagBits::eGeometry, &shader_gssv_sides_geom()}};
     shaders.topology = vk::PrimitiveTopology::ePointList;
     sides_ = volumes_.createPipeline(pulling_.layout(), shaders);
   }

@@ -24,14 +24,11 @@ class TssvMethod final : public ShadowMethod {
         volumes_(context, gbuffer, &adjacency_, light_, counting, "tssv"),
         pulling_(context, adjacency_, patches_,
                  Stage::eTessellationControl | Stage::eTessellationEvaluation | Stage::eGeometry),
-        caps_(context, volumes_, pulling_, adjacency_.triangleCount) {
-    const vk::raii::ShaderModule vertex = context.shaderModule(shader_vertex_pulling_vert());
-    const vk::raii::ShaderModule control = context.shaderModule(shader_tssv_sides_tesc());
-    const vk::raii::ShaderModule evaluation = context.shaderModule(shader_tssv_sides_tese());
-    const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
+        caps_(volumes_, pulling_, adjacency_.triangleCount) {
     VolumePipelineShaders shaders;
-    shaders.stages = {shaderStage(Stage::eVertex, vertex), shaderStage(Stage::eTessellationControl, control),
-                      shaderStage(Stage::eTessellationEvaluation, evaluation), shaderStage(Stage::eFragment, fragment)};
+    shaders.stages = {{Stage::eVertex, &shader_vertex_pulling_vert()},
+                      {Stage::eTessellationControl, &shader_tssv_sides_tesc()},
+                      {Stage::eTessellationEvaluation, &shader_tssv_sides_tese()}};
     shaders.topology = vk::PrimitiveTopology::ePatchList;
     shaders.patchControlPoints = 1;
     sides_ = volumes_.createPipeline(pulling_.layout(), shaders);

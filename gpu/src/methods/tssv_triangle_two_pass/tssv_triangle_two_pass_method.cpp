@@ -28,17 +28,14 @@ class TssvTriangleTwoPassMethod final : public ShadowMethod {
         volumes_(context, gbuffer, &adjacency_, light_, counting, "tssv-triangle-two-pass"),
         pulling_(context, adjacency_, adjacency_.instances,
                  Stage::eTessellationControl | Stage::eTessellationEvaluation | Stage::eGeometry) {
-    const vk::raii::ShaderModule vertex = context.shaderModule(shader_tssv_triangle_pulling_vert());
-    const vk::raii::ShaderModule control = context.shaderModule(shader_tssv_triangle_two_pass_tesc());
-    const vk::raii::ShaderModule evaluation = context.shaderModule(shader_tssv_triangle_two_pass_tese());
-    const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
     VolumePipelineShaders shaders;
-    shaders.stages = {shaderStage(Stage::eVertex, vertex), shaderStage(Stage::eTessellationControl, control),
-                      shaderStage(Stage::eTessellationEvaluation, evaluation), shaderStage(Stage::eFragment, fragment)};
+    shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
+                      {Stage::eTessellationControl, &shader_tssv_triangle_two_pass_tesc()},
+                      {Stage::eTessellationEvaluation, &shader_tssv_triangle_two_pass_tese()}};
     shaders.topology = vk::PrimitiveTopology::ePatchList;
     shaders.patchControlPoints = 1;
     pipeline_ = volumes_.createPipeline(pulling_.layout(), shaders);
-    if (volumes_.needsCaps()) caps_.emplace(context, volumes_, pulling_, adjacency_.triangleCount);
+    if (volumes_.needsCaps()) caps_.emplace(volumes_, pulling_, adjacency_.triangleCount);
   }
 
   void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
