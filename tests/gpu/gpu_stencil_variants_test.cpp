@@ -1,6 +1,6 @@
 // The geometry-shader and tessellation stencil methods count the volumes of cssv: gssv draws the
 // reference-edge silhouette's sides and caps in cssv's order, so its mask is cssv's; tssv and
-// tssv-triangle-two-pass draw other triangles for the same volumes (tessellated quads, volumes
+// the per-triangle methods draw other triangles for the same volumes (tessellated quads, volumes
 // that sum to it), whose depths round differently where a side meets a surface, so they are held
 // to what cssv is: no mismatch against the exact reference away from a shadow boundary.
 #include <stdexcept>
@@ -21,7 +21,7 @@ namespace {
 constexpr uint32_t kWidth = 96;
 constexpr uint32_t kHeight = 64;
 
-const std::vector<std::string> kTessellationMethods = {"tssv", "tssv-triangle-two-pass"};
+const std::vector<std::string> kTessellationMethods = {"tssv", "tssv-triangle-two-pass", "tssv-triangle-single-pass"};
 const std::vector<const char*> kScenes = {"default", "cube-edge", "spheres:3x3:segments=16"};
 
 gpu::MethodOptions singleFrame(const std::string& method, bool zPass) {

@@ -8,7 +8,7 @@
 #include "methods/hssv/hssv_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
-#include "methods/tssv_triangle_two_pass/tssv_triangle_two_pass_method.hpp"
+#include "methods/tssv_triangle/tssv_triangle_method.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
@@ -53,7 +53,12 @@ const std::vector<MethodEntry>& methodRegistry() {
        true},
       {"tssv-triangle-two-pass",
        [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createTssvTriangleTwoPassMethod(c, s, g, counting(o));
+         return createTssvTriangleMethod(c, s, g, counting(o), TrianglePasses::Two);
+       },
+       true},
+      {"tssv-triangle-single-pass",
+       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
+         return createTssvTriangleMethod(c, s, g, counting(o), TrianglePasses::Single);
        },
        true},
   };

@@ -13,6 +13,8 @@ struct VolumeConstants {
   glm::mat4 viewProjection;
   glm::vec4 light;
   uint32_t darkCaps = 0;  // geometry caps: 0 light caps, 1 dark caps
+  float framebufferWidth = 0.0f;  // pixels, for shaders that compute depths from gl_FragCoord
+  float framebufferHeight = 0.0f;
 };
 
 class AdjacencyPulling {

@@ -1,5 +1,6 @@
 #include "stencil/shadow_volume_pass.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -117,16 +118,18 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
 
 vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
                                                     const VolumePipelineShaders& shaders) const {
-  // Volume fragments only run the depth test and the stencil operations; an empty fragment stage
-  // keeps every rasterizer running them.
+  // Volume fragments only run the depth test and the stencil operations; unless the method writes
+  // their depth, an empty fragment stage keeps every rasterizer running them.
+  std::vector<VolumePipelineShaders::Stage> shaderStages = shaders.stages;
+  if (std::none_of(shaderStages.begin(), shaderStages.end(),
+                   [](const auto& s) { return s.stage == vk::ShaderStageFlagBits::eFragment; }))
+    shaderStages.push_back({vk::ShaderStageFlagBits::eFragment, &shader_shadow_volume_frag()});
   std::vector<vk::raii::ShaderModule> modules;
   std::vector<vk::PipelineShaderStageCreateInfo> stages;
-  for (const VolumePipelineShaders::Stage& s : shaders.stages) modules.push_back(context_.shaderModule(*s.spirv));
-  modules.push_back(context_.shaderModule(shader_shadow_volume_frag()));
-  for (size_t i = 0; i < modules.size(); ++i)
-    stages.emplace_back(vk::PipelineShaderStageCreateFlags(),
-                        i < shaders.stages.size() ? shaders.stages[i].stage : vk::ShaderStageFlagBits::eFragment,
-                        *modules[i], "main");
+  for (const VolumePipelineShaders::Stage& s : shaderStages) {
+    modules.push_back(context_.shaderModule(*s.spirv));
+    stages.emplace_back(vk::PipelineShaderStageCreateFlags(), s.stage, *modules.back(), "main");
+  }
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, shaders.topology);
   const vk::PipelineTessellationStateCreateInfo tessellation({}, shaders.patchControlPoints);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);

@@ -42,14 +42,14 @@ struct VolumeTriangles {
 };
 
 // The shader stages and input of a pipeline that draws volume faces; the rest of its state
-// (the empty fragment stage, depth clamp, no culling, stencil operations of the counting, dynamic
-// viewport, scissor and depth bias) is the pass's.
+// (an empty fragment stage unless one is given, depth clamp, no culling, stencil operations of
+// the counting, dynamic viewport, scissor and depth bias) is the pass's.
 struct VolumePipelineShaders {
   struct Stage {
     vk::ShaderStageFlagBits stage;
     const std::vector<uint32_t>* spirv;  // entry point main
   };
-  std::vector<Stage> stages;  // vertex to geometry or tessellation evaluation
+  std::vector<Stage> stages;  // vertex to geometry or tessellation evaluation, optionally fragment
   vk::PipelineVertexInputStateCreateInfo vertexInput;
   vk::PrimitiveTopology topology = vk::PrimitiveTopology::eTriangleList;
   uint32_t patchControlPoints = 0;  // > 0 with tessellation stages

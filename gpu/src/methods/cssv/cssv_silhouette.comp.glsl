@@ -19,14 +19,12 @@ layout(push_constant) uniform Parameters {
 } pc;
 
 #include "shadow_volume_math.glslh"
+#include "edge_multiplicity.glslh"
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= pc.count) return;
-  uvec4 instance = instances[i];
-  int m = 0;
-  for (uint k = instance.z; k < instance.z + instance.w; ++k)
-    m += opposites[k].y * facing(planes[opposites[k].x], pc.light);
+  int m = edgeMultiplicity(instances[i]);
   if (m == 0) return;
   uint n = uint(abs(m));
   uint first = atomicAdd(command[0], n * pc.verticesPerCopy) / pc.verticesPerCopy;

@@ -28,6 +28,7 @@ layout(push_constant) uniform Parameters {
 } pc;
 
 #include "shadow_volume_math.glslh"
+#include "edge_multiplicity.glslh"
 
 void main() {
   // Uniform over the work group, so every subgroup operation below sees all its invocations.
@@ -39,13 +40,7 @@ void main() {
     int m = 0;
     if (valid) {
       id = ids[range.x + gl_LocalInvocationID.x];
-      if (multiplicity != 0) {
-        m = multiplicity;
-      } else {
-        uvec4 instance = instances[id];
-        for (uint k = instance.z; k < instance.z + instance.w; ++k)
-          m += opposites[k].y * facing(planes[opposites[k].x], pc.light);
-      }
+      m = multiplicity != 0 ? multiplicity : edgeMultiplicity(instances[id]);
     }
     uint n = uint(abs(m));
     uint offset = subgroupExclusiveAdd(n);

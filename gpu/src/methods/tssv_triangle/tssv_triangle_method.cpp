@@ -1,0 +1,100 @@
+#include "methods/tssv_triangle/tssv_triangle_method.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "adjacency_buffers.hpp"
+#include "shaders.hpp"
+#include "sombra/topology/adjacency.hpp"
+#include "stencil/adjacency_pulling.hpp"
+#include "stencil/geometry_caps.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+using Stage = vk::ShaderStageFlagBits;
+
+// lavapipe gives wrong geometry when the vertices it tessellates for one draw pass 65536, so the
+// triangles are drawn in batches of this many patches (36 vertices each for two passes, 84 for
+// one).
+uint32_t patchesPerDraw(TrianglePasses passes) { return passes == TrianglePasses::Two ? 1024 : 512; }
+
+// The geometry stage draws the two-pass light caps.
+vk::ShaderStageFlags pullingStages(TrianglePasses passes) {
+  const vk::ShaderStageFlags stages = Stage::eTessellationControl | Stage::eTessellationEvaluation;
+  return passes == TrianglePasses::Two ? stages | Stage::eGeometry : stages;
+}
+
+const char* methodName(TrianglePasses passes) {
+  return passes == TrianglePasses::Two ? "tssv-triangle-two-pass" : "tssv-triangle-single-pass";
+}
+
+class TssvTriangleMethod final : public ShadowMethod {
+ public:
+  TssvTriangleMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, StencilCounting counting,
+                     TrianglePasses passes)
+      : light_(scene.light), passes_(passes), width_(float(gbuffer.targets().width)),
+        height_(float(gbuffer.targets().height)), adjacency_(context, buildAdjacency(scene)),
+        volumes_(context, gbuffer, &adjacency_, light_, counting, methodName(passes)),
+        pulling_(context, adjacency_, adjacency_.instances, pullingStages(passes)) {
+    VolumePipelineShaders shaders;
+    if (passes == TrianglePasses::Two) {
+      shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
+                        {Stage::eTessellationControl, &shader_tssv_triangle_two_pass_tesc()},
+                        {Stage::eTessellationEvaluation, &shader_tssv_triangle_two_pass_tese()}};
+      if (volumes_.needsCaps()) caps_.emplace(volumes_, pulling_, adjacency_.triangleCount);
+    } else {
+      shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
+                        {Stage::eTessellationControl, &shader_tssv_triangle_single_pass_tesc()},
+                        {Stage::eTessellationEvaluation, &shader_tssv_triangle_single_pass_tese()},
+                        {Stage::eFragment, &shader_tssv_triangle_single_pass_frag()}};
+    }
+    shaders.topology = vk::PrimitiveTopology::ePatchList;
+    shaders.patchControlPoints = 1;
+    pipeline_ = volumes_.createPipeline(pulling_.layout(), shaders);
+  }
+
+  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
+    const VolumeConstants constants{view.viewProjection, light_, 0, width_, height_};
+    volumes_.recordBeforeVolumes(cmd, slot, timer, view);
+    volumes_.beginVolumes(cmd, 0.0f, 0.0f);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+    pulling_.bind(cmd, constants);
+    const uint32_t batch = patchesPerDraw(passes_);
+    for (uint32_t first = 0; first < adjacency_.triangleCount; first += batch)
+      cmd.draw(std::min(batch, adjacency_.triangleCount - first), 1, first, 0);
+    volumes_.endVolumes(cmd);
+    timer.mark(cmd, slot, "sides");
+    if (caps_) caps_->record(cmd, slot, timer, constants, false, "caps");
+    volumes_.recordMask(cmd, slot, timer);
+  }
+
+  uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
+
+ private:
+  glm::vec4 light_;
+  TrianglePasses passes_;
+  float width_;
+  float height_;
+  AdjacencyBuffers adjacency_;
+  ShadowVolumePass volumes_;
+  AdjacencyPulling pulling_;
+  vk::raii::Pipeline pipeline_{nullptr};
+  std::optional<GeometryCaps> caps_;
+};
+
+}  // namespace
+
+std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const Context& context, const Scene& scene,
+                                                       const GBufferPass& gbuffer, StencilCounting counting,
+                                                       TrianglePasses passes) {
+  const std::string who = std::string("method ") + methodName(passes);
+  Context::require(context.features().tessellationShader, who, "tessellationShader");
+  if (passes == TrianglePasses::Two) Context::require(context.features().geometryShader, who, "geometryShader");
+  if (!(scene.light.w >= 0.0f)) throw std::invalid_argument(who + ": the light must have w >= 0");
+  return std::make_unique<TssvTriangleMethod>(context, scene, gbuffer, counting, passes);
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,31 @@
+#pragma once
+// The per-triangle tessellation methods of Ch. 6.1: every triangle with non-zero facing gets its
+// own closed shadow volume, wound by its facing as the silhouette volume's caps and sides are,
+// from one patch per triangle. The volumes of a mesh sum to its silhouette volume because the
+// side quads two triangles put on a shared edge cover the same pixels at the same depths, wound
+// oppositely.
+// - tssv-triangle-two-pass (Fig. 6.1): the patch gives the three sides and the dark cap (stage
+//   "sides"); a geometry shader draws the light caps in a second pass (stage "caps", z-fail only).
+//   Opposite side quads are the same two triangles from bit-identical points.
+// - tssv-triangle-single-pass (Fig. 6.2): the patch gives the whole volume (stage "sides"), and
+//   a fragment stage writes each face's depth from the face's plane, so that opposite side quads
+//   match however the tessellator orders and splits them.
+#include <memory>
+
+#include "shadow_method.hpp"
+#include "stencil/shadow_volume_pass.hpp"
+
+namespace sombra::gpu {
+
+enum class TrianglePasses { Two, Single };
+
+// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` (for its
+// triangle planes and sorted corners) once. Counts with the pass's "camera_count" (z-pass) and
+// ends with "mask". Throws "method <name> needs tessellationShader" (checked first), for two
+// passes "... needs geometryShader", "... needs depthClamp" when the device lacks them, and
+// std::invalid_argument for a light with w < 0.
+std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const Context& context, const Scene& scene,
+                                                       const GBufferPass& gbuffer, StencilCounting counting,
+                                                       TrianglePasses passes);
+
+}  // namespace sombra::gpu
