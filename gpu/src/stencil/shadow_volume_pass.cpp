@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <stdexcept>
 
 #include <fmt/core.h>
@@ -214,29 +215,41 @@ void ShadowVolumePass::recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTim
   timer.mark(cmd, slot, "mask");
 }
 
+void ShadowVolumePass::recordFrame(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
+                                   const std::function<void()>& drawSides,
+                                   const std::function<void()>& drawCaps) const {
+  recordBeforeVolumes(cmd, slot, timer, view);
+  // Caps get rendering instances of their own, so that the timestamp between them is followed by
+  // its barrier (not allowed inside dynamic rendering).
+  beginVolumes(cmd, 0.0f, 0.0f);
+  drawSides();
+  endVolumes(cmd);
+  timer.mark(cmd, slot, "sides");
+  if (needsCaps() && drawCaps) drawCaps();
+  recordMask(cmd, slot, timer);
+}
+
 void ShadowVolumePass::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
                               const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
                               const VolumeTriangles& lightCaps) const {
-  recordBeforeVolumes(cmd, slot, timer, view);
-  // Separate rendering instances, so that the timestamp between them is followed by its barrier
-  // (not allowed inside dynamic rendering).
-  beginVolumes(cmd, 0.0f, 0.0f);
-  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-  cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, view.viewProjection);
-  draw(cmd, sides);
-  endVolumes(cmd);
-  timer.mark(cmd, slot, "sides");
-  if (needsCaps()) {
-    beginVolumes(cmd, 0.0f, 0.0f);
+  const auto bind = [&] {
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
     cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, view.viewProjection);
+  };
+  const auto drawSides = [&] {
+    bind();
+    draw(cmd, sides);
+  };
+  const auto drawCaps = [&] {
+    beginVolumes(cmd, 0.0f, 0.0f);
+    bind();
     draw(cmd, darkCaps);
     cmd.setDepthBias(kCapBiasConstant, 0.0f, kCapBiasSlope);
     draw(cmd, lightCaps);
     endVolumes(cmd);
     timer.mark(cmd, slot, "caps");
-  }
-  recordMask(cmd, slot, timer);
+  };
+  recordFrame(cmd, slot, timer, view, drawSides, drawCaps);
 }
 
 }  // namespace sombra::gpu

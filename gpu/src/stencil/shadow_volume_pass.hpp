@@ -4,6 +4,7 @@
 // Alg. 3: sides and both caps) or z-pass (Heidmann, Alg. 1: sides only, plus the camera's own
 // count), then the stencil-to-mask pass.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "adjacency_buffers.hpp"
@@ -83,8 +84,13 @@ class ShadowVolumePass {
   // Converts the stencil to the mask (z-pass: after adding the camera's count); stage "mask".
   void recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) const;
 
-  // The whole path for vec4 triangle lists: recordBeforeVolumes, sides (stage "sides"), caps
-  // under z-fail (stage "caps"; the caps are ignored under z-pass), recordMask.
+  // A method's whole frame: recordBeforeVolumes; `drawSides` inside a rendering instance without
+  // depth bias, followed by stage "sides"; under z-fail `drawCaps` if given, which records its own
+  // rendering instances and stages; recordMask.
+  void recordFrame(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
+                   const std::function<void()>& drawSides, const std::function<void()>& drawCaps) const;
+  // recordFrame for vec4 triangle lists: sides, then under z-fail the caps (stage "caps"; they are
+  // ignored under z-pass).
   void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
               const VolumeTriangles& sides, const VolumeTriangles& darkCaps, const VolumeTriangles& lightCaps) const;
 

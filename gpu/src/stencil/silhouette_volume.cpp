@@ -78,33 +78,31 @@ void SilhouetteVolume::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& 
   using Access = vk::AccessFlagBits2;
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect | Stage::eVertexShader,
                 Access::eIndirectCommandRead | Access::eShaderStorageRead);
-  volumes_.recordBeforeVolumes(cmd, slot, timer, view);
   const auto bind = [&](const Pipeline& p, uint32_t mode) {
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p.pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *p.layout, 0, *set_, {});
     cmd.pushConstants<Parameters>(*p.layout, vk::ShaderStageFlagBits::eVertex, 0,
                                   Parameters{view.viewProjection, light_, mode});
   };
-  volumes_.beginVolumes(cmd, 0.0f, 0.0f);
-  bind(sides_, verticesPerCopy());
-  cmd.drawIndirect(*command_.buffer, 0, 1, sizeof(vk::DrawIndirectCommand));
-  volumes_.endVolumes(cmd);
-  timer.mark(cmd, slot, "sides");
-  if (volumes_.needsCaps() && adjacency_.triangleCount > 0) {
+  const auto drawSides = [&] {
+    bind(sides_, verticesPerCopy());
+    cmd.drawIndirect(*command_.buffer, 0, 1, sizeof(vk::DrawIndirectCommand));
+  };
+  const auto drawCaps = [&] {
     const uint32_t vertices = 3 * adjacency_.triangleCount;
     volumes_.beginVolumes(cmd, 0.0f, 0.0f);
     // A directional light's dark caps all collapse to its point at infinity.
-    if (light_.w != 0.0f) {
+    if (vertices > 0 && light_.w != 0.0f) {
       bind(caps_, 1);
       cmd.draw(vertices, 1, 0, 0);
     }
     bind(caps_, 0);
     cmd.setDepthBias(ShadowVolumePass::capBiasConstant(), 0.0f, ShadowVolumePass::capBiasSlope());
-    cmd.draw(vertices, 1, 0, 0);
+    if (vertices > 0) cmd.draw(vertices, 1, 0, 0);
     volumes_.endVolumes(cmd);
     timer.mark(cmd, slot, "caps");
-  }
-  volumes_.recordMask(cmd, slot, timer);
+  };
+  volumes_.recordFrame(cmd, slot, timer, view, drawSides, drawCaps);
 }
 
 }  // namespace sombra::gpu

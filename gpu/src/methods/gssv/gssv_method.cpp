@@ -33,15 +33,13 @@ class GssvMethod final : public ShadowMethod {
 
   void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
     const VolumeConstants constants{view.viewProjection, light_, 0};
-    volumes_.recordBeforeVolumes(cmd, slot, timer, view);
-    volumes_.beginVolumes(cmd, 0.0f, 0.0f);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
-    pulling_.bind(cmd, constants);
-    if (adjacency_.instanceCount > 0) cmd.draw(adjacency_.instanceCount, 1, 0, 0);
-    volumes_.endVolumes(cmd);
-    timer.mark(cmd, slot, "sides");
-    if (volumes_.needsCaps()) caps_.record(cmd, slot, timer, constants, true, "caps");
-    volumes_.recordMask(cmd, slot, timer);
+    const auto drawSides = [&] {
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
+      pulling_.bind(cmd, constants);
+      if (adjacency_.instanceCount > 0) cmd.draw(adjacency_.instanceCount, 1, 0, 0);
+    };
+    volumes_.recordFrame(cmd, slot, timer, view, drawSides,
+                         [&] { caps_.record(cmd, slot, timer, constants, true, "caps"); });
   }
 
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }

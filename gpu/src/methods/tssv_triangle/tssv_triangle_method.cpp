@@ -1,6 +1,7 @@
 #include "methods/tssv_triangle/tssv_triangle_method.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -58,17 +59,17 @@ class TssvTriangleMethod final : public ShadowMethod {
 
   void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
     const VolumeConstants constants{view.viewProjection, light_, 0, width_, height_};
-    volumes_.recordBeforeVolumes(cmd, slot, timer, view);
-    volumes_.beginVolumes(cmd, 0.0f, 0.0f);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-    pulling_.bind(cmd, constants);
-    const uint32_t batch = patchesPerDraw(passes_);
-    for (uint32_t first = 0; first < adjacency_.triangleCount; first += batch)
-      cmd.draw(std::min(batch, adjacency_.triangleCount - first), 1, first, 0);
-    volumes_.endVolumes(cmd);
-    timer.mark(cmd, slot, "sides");
-    if (caps_) caps_->record(cmd, slot, timer, constants, false, "caps");
-    volumes_.recordMask(cmd, slot, timer);
+    const auto drawVolumes = [&] {
+      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+      pulling_.bind(cmd, constants);
+      const uint32_t batch = patchesPerDraw(passes_);
+      for (uint32_t first = 0; first < adjacency_.triangleCount; first += batch)
+        cmd.draw(std::min(batch, adjacency_.triangleCount - first), 1, first, 0);
+    };
+    // The single pass's volumes are closed already.
+    std::function<void()> drawLightCaps;
+    if (caps_) drawLightCaps = [&] { caps_->record(cmd, slot, timer, constants, false, "caps"); };
+    volumes_.recordFrame(cmd, slot, timer, view, drawVolumes, drawLightCaps);
   }
 
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
