@@ -99,7 +99,7 @@ void runBench(const BenchOptions& o) {
   writeText(o.csv, csv);
 
   nlohmann::json summary = nlohmann::json::object();
-  fmt::print("{:<24} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12}\n", "shadow mask ms", "mean", "median", "p95", "min",
+  fmt::print("{:<26} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12}\n", "shadow mask ms", "mean", "median", "p95", "min",
              "max", "memory MB");
   for (const std::string& method : methods) {
     std::vector<double> shadow;
@@ -116,7 +116,7 @@ void runBench(const BenchOptions& o) {
                        {"stage_mean_ms", stageSums},
                        {"memory_bytes", times[method].memoryBytes},
                        {"device", method == "rt-cpu" ? std::string("CPU (Embree)") : runner.deviceName()}};
-    fmt::print("{:<24} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>12.1f}\n", method, s.mean, s.median, s.p95,
+    fmt::print("{:<26} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>12.1f}\n", method, s.mean, s.median, s.p95,
                s.min, s.max, double(bytes) / 1e6);
   }
   nlohmann::json report = {{"scene", scene.name},

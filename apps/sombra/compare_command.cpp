@@ -42,7 +42,7 @@ void runCompare(const CompareOptions& o) {
 
   MethodRunner runner(o.settings);
   nlohmann::json results = nlohmann::json::object();
-  fmt::print("{:<24} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "method", "surface", "compared", "differ",
+  fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "method", "surface", "compared", "differ",
              "missing", "extra", "boundary", "elsewhere");
   bool allExact = true;
   for (const std::string& method : methods) {
@@ -74,7 +74,7 @@ void runCompare(const CompareOptions& o) {
                        {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
                        {"time_ms", r.timeMs},
                        {"memory_bytes", r.memoryBytes}};
-    fmt::print("{:<24} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", method, c.surfacePixels, c.comparedPixels,
+    fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", method, c.surfacePixels, c.comparedPixels,
                m.differing, m.missingShadow, m.extraShadow, m.differingNearBoundary + c.differingBoundaryInPixel,
                elsewhere);
   }

@@ -39,7 +39,7 @@ void runMethods(MethodsOptions o) {
                       {"runs", problem.empty()},
                       {"problem", problem}});
     if (!o.json && !o.runnable)
-      fmt::print("{:<24} {}\n", method, problem.empty() ? std::string("runs") : "cannot run: " + problem);
+      fmt::print("{:<26} {}\n", method, problem.empty() ? std::string("runs") : "cannot run: " + problem);
   }
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
