@@ -145,16 +145,22 @@ void octreeTraversal(benchmark::State& state, const std::string& path, sombra::S
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void bruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
-  if (!present(state, path)) return;
-  TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+// Brute-force extraction of every light's silhouette, the baseline the octree is measured against.
+void timeBruteForce(benchmark::State& state, sombra::SilhouetteExtractor& extractor,
+                    const std::vector<glm::vec4>& lights, sombra::SilhouetteKernel kernel) {
   size_t edges = 0;
   for (auto _ : state) {
     edges = 0;
-    for (const glm::vec4& light : f->lights)
-      edges += f->bruteForce->extract(light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel).encoded.size();
+    for (const glm::vec4& light : lights)
+      edges += extractor.extract(light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel).encoded.size();
   }
-  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / lights.size();
+}
+
+void bruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
+  if (!present(state, path)) return;
+  TraversalFixture* f = traversalFixture(path, static_cast<uint32_t>(state.range(0)));
+  timeBruteForce(state, *f->bruteForce, f->lights, kernel);
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -235,13 +241,7 @@ void outsideTraversal(benchmark::State& state, const std::string& path) {
 void outsideBruteForce(benchmark::State& state, const std::string& path, sombra::SilhouetteKernel kernel) {
   if (!present(state, path)) return;
   OutsideFixture* f = outsideFixture(path, 1);
-  size_t edges = 0;
-  for (auto _ : state) {
-    edges = 0;
-    for (const glm::vec4& light : f->lights)
-      edges += f->bruteForce->extract(light, sombra::MultiplicityAlgorithm::ReferenceEdge, kernel).encoded.size();
-  }
-  state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
+  timeBruteForce(state, *f->bruteForce, f->lights, kernel);
 }
 
 // SOMBRA_SCENES_DIR in the environment overrides the compiled-in location (a copy elsewhere).

@@ -121,12 +121,7 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
       continue;
     }
     const Scene scene = loadCase(c);
-    gpu::MethodOptions options;
-    options.method = method;
-    options.zPass = zPass;
-    options.warmupFrames = 0;
-    options.measuredFrames = 1;
-    const gpu::Rendering r = renderer.render(scene, kSize, kSize, options);
+    const gpu::Rendering r = renderer.render(scene, kSize, kSize, test::singleFrame(method, zPass));
     const GBuffer& g = r.gbuffer;
     ASSERT_EQ(r.mask.size(), size_t(kSize) * kSize);
 

@@ -65,15 +65,6 @@ std::vector<glm::vec4> lightsOutside(const Scene& scene) {
           glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)};
 }
 
-gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
-  gpu::MethodOptions options;
-  options.method = method;
-  options.zPass = zPass;
-  options.warmupFrames = 0;
-  options.measuredFrames = 1;
-  return options;
-}
-
 uint64_t shadowed(const std::vector<uint8_t>& mask) {
   uint64_t n = 0;
   for (const uint8_t m : mask) n += m == 0;
@@ -83,8 +74,8 @@ uint64_t shadowed(const std::vector<uint8_t>& mask) {
 // hssv's and cssv's masks of `scene`; `octree` says whether hssv must have traversed the octree
 // (its stage "edge_ranges") or taken the fallback.
 void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bool zPass = false) {
-  const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, singleFrame("hssv", zPass));
-  const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, singleFrame("cssv", zPass));
+  const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv", zPass));
+  const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv", zPass));
   const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, hssv.mask);
   std::printf("%s light (%g, %g, %g, %g)%s: %llu of %u pixels shadowed by cssv, %llu differ\n", scene.name.c_str(),
               scene.light.x, scene.light.y, scene.light.z, scene.light.w, zPass ? " z-pass" : "",
@@ -131,8 +122,8 @@ TEST(GpuHssv, SameMaskOverAFrameRingAsInOneFrame) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:3x3:segments=16");
   scene.light = lightsInside(scene).front();
-  const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, singleFrame("hssv"));
-  gpu::MethodOptions ring = singleFrame("hssv");
+  const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+  gpu::MethodOptions ring = test::singleFrame("hssv");
   ring.warmupFrames = 2;
   ring.measuredFrames = 5;
   const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);
@@ -144,7 +135,7 @@ TEST(GpuHssv, SameMaskOverAFrameRingAsInOneFrame) {
 TEST(GpuHssv, WithoutSubgroupBallotItNamesTheFeature) {
   gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"subgroupBallot"}});
   try {
-    renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("hssv"));
+    renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("hssv"));
     FAIL() << "hssv rendered without subgroupBallot";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("method hssv needs subgroupBallot"), std::string::npos) << e.what();

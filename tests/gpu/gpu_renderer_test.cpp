@@ -20,14 +20,6 @@ namespace {
 constexpr uint32_t kWidth = 96;
 constexpr uint32_t kHeight = 64;
 
-gpu::MethodOptions singleFrame(const std::string& method) {
-  gpu::MethodOptions options;
-  options.method = method;
-  options.warmupFrames = 0;
-  options.measuredFrames = 1;
-  return options;
-}
-
 TEST(GpuRenderer, UnknownDeviceNameIsAnInputErrorListingTheDevices) {
   try {
     gpu::Renderer renderer(gpu::DeviceOptions{"no-such-device-xyz", false, {}});
@@ -41,7 +33,7 @@ TEST(GpuRenderer, UnknownDeviceNameIsAnInputErrorListingTheDevices) {
 TEST(GpuRenderer, UnknownMethodIsAnInputError) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("cube-edge");
-  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, singleFrame("no-such-method")), InputError);
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, test::singleFrame("no-such-method")), InputError);
   test::expectNoValidationErrors(renderer);
 }
 
@@ -50,8 +42,8 @@ TEST(GpuRenderer, EveryMethodGivesTheSameMaskOverAFrameRingAsInOneFrame) {
   const Scene scene = loadScene("default");
   for (const std::string& method : gpu::methodNames()) {
     SCOPED_TRACE(method);
-    const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, singleFrame(method));
-    gpu::MethodOptions ring = singleFrame(method);
+    const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame(method));
+    gpu::MethodOptions ring = test::singleFrame(method);
     ring.warmupFrames = 2;
     ring.measuredFrames = 5;  // more frames than slots: every slot is reused
     const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);
@@ -68,8 +60,8 @@ TEST(GpuRenderer, EveryMethodGivesTheSameMaskOverAFrameRingAsInOneFrame) {
 TEST(GpuRenderer, RtRebuildEveryFrameGivesTheSameMaskAndTimesTheBuild) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::Rendering once = renderer.render(scene, kWidth, kHeight, singleFrame("rt"));
-  gpu::MethodOptions rebuild = singleFrame("rt");
+  const gpu::Rendering once = renderer.render(scene, kWidth, kHeight, test::singleFrame("rt"));
+  gpu::MethodOptions rebuild = test::singleFrame("rt");
   rebuild.rebuildEveryFrame = true;
   rebuild.measuredFrames = 3;
   const gpu::Rendering every = renderer.render(scene, kWidth, kHeight, rebuild);
@@ -86,8 +78,8 @@ TEST(GpuRenderer, CssvAndCpusvCountTheSameVolumes) {
   for (const char* spec : {"default", "cube-edge", "spheres:3x3:segments=16"}) {
     SCOPED_TRACE(spec);
     const Scene scene = loadScene(spec);
-    const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, singleFrame("cssv"));
-    const gpu::Rendering cpusv = renderer.render(scene, kWidth, kHeight, singleFrame("cpusv"));
+    const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
+    const gpu::Rendering cpusv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cpusv"));
     const MaskComparison m = compareMasks(kWidth, kHeight, cpusv.mask, cssv.mask);
     EXPECT_EQ(m.differing, 0u);
     for (const char* stage : {"silhouette", "sides", "caps", "mask"})
@@ -98,7 +90,7 @@ TEST(GpuRenderer, CssvAndCpusvCountTheSameVolumes) {
 
 TEST(GpuRenderer, CpusvReportsItsCpuStages) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("cpusv"));
+  const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cpusv"));
   for (const char* stage : {"silhouette_cpu", "volume_cpu", "upload_cpu", "sides", "caps", "mask"})
     EXPECT_EQ(r.stageMs.count(stage), 1u) << stage;
   test::expectNoValidationErrors(renderer);
@@ -108,13 +100,13 @@ TEST(GpuRenderer, AMissingFeatureIsNamedNotRenderedAround) {
   // The device has ray queries; the renderer is told to treat them as missing.
   gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"rayQuery"}});
   try {
-    renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("rt"));
+    renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("rt"));
     FAIL() << "rt rendered without ray queries";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("method rt needs VK_KHR_ray_query"), std::string::npos) << e.what();
   }
   // The stencil methods do not need them.
-  EXPECT_EQ(renderer.render(loadScene("cube-edge"), kWidth, kHeight, singleFrame("cssv")).mask.size(),
+  EXPECT_EQ(renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv")).mask.size(),
             size_t(kWidth) * kHeight);
   test::expectNoValidationErrors(renderer);
 }
@@ -131,7 +123,7 @@ TEST(GpuRenderer, UnknownFeatureNameIsAnInputError) {
 
 TEST(GpuRenderer, ZPassIsOnlyForStencilMethods) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  gpu::MethodOptions options = singleFrame("rt");
+  gpu::MethodOptions options = test::singleFrame("rt");
   options.zPass = true;
   EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), InputError);
   EXPECT_FALSE(gpu::isStencilMethod("rt"));
@@ -152,7 +144,7 @@ TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
   scene.camera.direction = glm::vec3(1.0f, -0.3f, 0.4f);
   for (const char* method : {"cssv", "cpusv"}) {
     SCOPED_TRACE(method);
-    gpu::MethodOptions zFail = singleFrame(method);
+    gpu::MethodOptions zFail = test::singleFrame(method);
     gpu::MethodOptions zPass = zFail;
     zPass.zPass = true;
     const gpu::Rendering fail = renderer.render(scene, kWidth, kHeight, zFail);
@@ -170,7 +162,7 @@ TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
 TEST(GpuRenderer, ShadesOnTheGpuAsTheCpuShades) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
-  const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, singleFrame("cssv"));
+  const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
   const Image cpu = shadeGBuffer(r.gbuffer, r.mask, triangleBaseColors(scene), scene.light);
   ASSERT_EQ(r.shaded.pixels.size(), cpu.pixels.size());
   int worst = 0;
@@ -188,7 +180,7 @@ TEST(GpuRenderer, CameraPathTimesEveryFrameAndMatchesSingleViews) {
   cameras[1].position += glm::vec3(0.5f, 0.0f, 0.0f);
   cameras[2].position += glm::vec3(0.0f, 0.5f, 0.0f);
   uint32_t calls = 0, lastDone = 0, lastTotal = 0;
-  gpu::MethodOptions options = singleFrame("cssv");
+  gpu::MethodOptions options = test::singleFrame("cssv");
   options.warmupFrames = 1;
   const gpu::PathTimes times = renderer.renderPath(scene, kWidth, kHeight, options, cameras, 2, [&](uint32_t done, uint32_t total) {
     ++calls;

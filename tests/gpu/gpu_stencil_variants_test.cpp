@@ -24,15 +24,6 @@ constexpr uint32_t kHeight = 64;
 const std::vector<std::string> kTessellationMethods = {"tssv", "tssv-triangle-two-pass", "tssv-triangle-single-pass"};
 const std::vector<const char*> kScenes = {"default", "cube-edge", "spheres:3x3:segments=16"};
 
-gpu::MethodOptions singleFrame(const std::string& method, bool zPass) {
-  gpu::MethodOptions options;
-  options.method = method;
-  options.zPass = zPass;
-  options.warmupFrames = 0;
-  options.measuredFrames = 1;
-  return options;
-}
-
 void expectStages(const gpu::Rendering& rendering, bool zPass) {
   EXPECT_EQ(rendering.stageMs.count("mask"), 1u);
   EXPECT_EQ(rendering.stageMs.count("camera_count"), zPass ? 1u : 0u);
@@ -44,8 +35,8 @@ TEST(GpuStencilVariants, GssvGivesExactlyTheMaskOfCssv) {
     const Scene scene = loadScene(spec);
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
-      const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, singleFrame("cssv", zPass));
-      const gpu::Rendering gssv = renderer.render(scene, kWidth, kHeight, singleFrame("gssv", zPass));
+      const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv", zPass));
+      const gpu::Rendering gssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("gssv", zPass));
       const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, gssv.mask);
       EXPECT_EQ(m.differing, 0u);
       expectStages(gssv, zPass);
@@ -63,7 +54,7 @@ TEST_P(TessellationVariant, MatchesReferenceAwayFromShadowBoundaries) {
     const EmbreeScene embree(scene);
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
-      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, singleFrame(GetParam(), zPass));
+      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam(), zPass));
       const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
       EXPECT_GT(m.comparedPixels, 0u);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " pixels, first at "
@@ -88,7 +79,7 @@ TEST(GpuStencilVariants, TessellationMethodsNameTheMissingTessellationShader) {
   const Scene scene = loadScene("cube-edge");
   for (const std::string& method : kTessellationMethods) {
     try {
-      renderer.render(scene, kWidth, kHeight, singleFrame(method, false));
+      renderer.render(scene, kWidth, kHeight, test::singleFrame(method, false));
       ADD_FAILURE() << method << " rendered without tessellation shaders";
     } catch (const std::runtime_error& e) {
       const std::string expected = "method " + method + " needs tessellationShader";
@@ -96,7 +87,7 @@ TEST(GpuStencilVariants, TessellationMethodsNameTheMissingTessellationShader) {
     }
   }
   // The geometry-shader method does not need them.
-  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, singleFrame("gssv", false)).mask.size(), size_t(kWidth) * kHeight);
+  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, test::singleFrame("gssv", false)).mask.size(), size_t(kWidth) * kHeight);
   test::expectNoValidationErrors(renderer);
 }
 

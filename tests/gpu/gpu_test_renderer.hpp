@@ -18,6 +18,16 @@ inline gpu::Renderer& validatedRenderer() {
   return renderer;
 }
 
+// One measured frame of `method`, no warm-up: what a test compares against the reference.
+inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
+  gpu::MethodOptions options;
+  options.method = method;
+  options.zPass = zPass;
+  options.warmupFrames = 0;
+  options.measuredFrames = 1;
+  return options;
+}
+
 // Fails the current test if validation reported errors, printing the first messages.
 inline void expectNoValidationErrors(const gpu::Renderer& renderer) {
   std::string messages;
