@@ -58,6 +58,7 @@ Summary summarize(std::vector<double> values) {
 
 void runBench(const BenchOptions& o) {
   const std::vector<std::string> methods = parseMethodList(o.methods);
+  MethodRunner runner(o.settings, methods);
   if (!o.flythrough.empty() && o.orbit) throw InputError("--orbit", "give either --flythrough or --orbit");
   if (o.frames == 0) throw InputError("--frames", "at least one frame is needed");
   if (o.repeat == 0) throw InputError("--repeat", "every frame must be rendered at least once");
@@ -74,7 +75,6 @@ void runBench(const BenchOptions& o) {
   if (std::filesystem::path(jsonPath).has_parent_path())
     createOutputDirectory(std::filesystem::path(jsonPath).parent_path().string());
 
-  MethodRunner runner(o.settings);
   std::map<std::string, gpu::PathTimes> times;
   std::set<std::string> stages;
   for (const std::string& method : methods) {
@@ -115,7 +115,7 @@ void runBench(const BenchOptions& o) {
     summary[method] = {{"shadow_ms", {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"min", s.min}, {"max", s.max}}},
                        {"stage_mean_ms", stageSums},
                        {"memory_bytes", times[method].memoryBytes},
-                       {"device", method == "rt-cpu" ? std::string("CPU (Embree)") : runner.deviceName()}};
+                       {"device", !gpu::findMethod(method).onDevice ? std::string("CPU (Embree)") : runner.deviceName()}};
     fmt::print("{:<26} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>12.1f}\n", method, s.mean, s.median, s.p95,
                s.min, s.max, double(bytes) / 1e6);
   }

@@ -32,6 +32,7 @@ struct CompareOptions {
 
 void runCompare(const CompareOptions& o) {
   const std::vector<std::string> methods = parseMethodList(o.methods.empty() ? fmt::format("{}", fmt::join(allMethodNames(), ",")) : o.methods);
+  MethodRunner runner(o.settings, methods);
   uint32_t width = 0, height = 0;
   parseSize(o.size, width, height);
   createOutputDirectory(o.out);
@@ -40,7 +41,6 @@ void runCompare(const CompareOptions& o) {
   applyView(o.view, scene);
   const EmbreeScene embree(scene);
 
-  MethodRunner runner(o.settings);
   nlohmann::json results = nlohmann::json::object();
   fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "method", "surface", "compared", "differ",
              "missing", "extra", "boundary", "elsewhere");

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help exits 0; a bad command line is bad input like any other (exit 2).
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const sombra::InputError& e) {
     fmt::print(stderr, "sombra: error: {}\n", e.what());
     return 2;

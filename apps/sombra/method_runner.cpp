@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "sombra/gpu/stages.hpp"
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/scene_shading.hpp"
@@ -25,8 +26,6 @@ constexpr bool kValidation = false;
 #else
 constexpr bool kValidation = true;
 #endif
-
-constexpr const char* kCpuReference = "rt-cpu";
 
 MethodRendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height) {
   MethodRendering r;
@@ -46,27 +45,34 @@ MethodRendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height)
 
 }  // namespace
 
+bool MethodSettings::given(gpu::MethodOption option) const {
+  const auto flag = flags.find(option);
+  return flag != flags.end() && flag->second->count() > 0;
+}
+
 void addMethodOptions(CLI::App& command, MethodSettings& s) {
   command.add_option("--device", s.device, "GPU methods: use the Vulkan device whose name contains this");
-  command.add_option("--rt-rebuild", s.rtRebuild, "rt: build the acceleration structures once or every-frame")
-      ->check(CLI::IsMember({"once", "every-frame"}))
-      ->capture_default_str();
-  command.add_option("--algorithm", s.algorithm, "cpusv: silhouette algorithm naive | robust3 | reference-edge")
-      ->capture_default_str();
-  command.add_option("--kernel", s.kernel, "cpusv: silhouette kernel scalar | simd | threads")->capture_default_str();
-  command.add_flag("--zpass", s.zPass,
-                   "Stencil methods: z-pass (Heidmann, with the camera's own count) instead of z-fail with caps");
+  for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
+    CLI::Option* option = nullptr;
+    if (schema.choices.empty()) {
+      option = command.add_flag(schema.flag, s.zPass, schema.help);
+    } else {
+      std::string* value = schema.option == gpu::MethodOption::RtRebuild ? &s.rtRebuild
+                           : schema.option == gpu::MethodOption::Algorithm ? &s.algorithm
+                                                                           : &s.kernel;
+      *value = schema.defaultValue;
+      option = command.add_option(schema.flag, *value, fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | ")))
+                   ->check(CLI::IsMember(schema.choices))
+                   ->capture_default_str();
+    }
+    s.flags[schema.option] = option;
+  }
   command.add_option("--disable-feature", s.disabledFeatures,
-                     "Treat a device feature as missing (rayQuery, depthClamp, geometryShader, tessellationShader, "
-                     "subgroupBallot, subgroupArithmetic)");
+                     fmt::format("Treat a device feature as missing ({})", fmt::join(gpu::deviceFeatureNames(), ", ")));
   command.add_option("--warmup", s.warmup, "GPU methods: frames rendered first and not timed")->capture_default_str();
 }
 
-std::vector<std::string> allMethodNames() {
-  std::vector<std::string> names = {kCpuReference};
-  for (const std::string& name : gpu::methodNames()) names.push_back(name);
-  return names;
-}
+const std::vector<std::string>& allMethodNames() { return gpu::methodNames(); }
 
 std::vector<std::string> parseMethodList(const std::string& text) {
   const std::vector<std::string> known = allMethodNames();
@@ -84,7 +90,19 @@ std::vector<std::string> parseMethodList(const std::string& text) {
   return names;
 }
 
-MethodRunner::MethodRunner(MethodSettings settings) : settings_(std::move(settings)) {}
+MethodRunner::MethodRunner(MethodSettings settings, const std::vector<std::string>& methods)
+    : settings_(std::move(settings)) {
+  for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
+    if (!settings_.given(schema.option)) continue;
+    const bool taken = std::any_of(methods.begin(), methods.end(), [&](const std::string& m) {
+      return gpu::findMethod(m).takes(schema.option);
+    });
+    if (!taken)
+      throw InputError(schema.flag,
+                       fmt::format("{} {} {} {}", methods.size() == 1 ? "method" : "none of the methods",
+                                   fmt::join(methods, ", "), methods.size() == 1 ? "does not take" : "take", schema.flag));
+  }
+}
 MethodRunner::~MethodRunner() = default;
 
 gpu::Renderer& MethodRunner::renderer() {
@@ -96,13 +114,14 @@ gpu::Renderer& MethodRunner::renderer() {
 std::string MethodRunner::deviceName() const { return renderer_ ? renderer_->deviceName() : std::string(); }
 
 gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t measuredFrames) const {
+  // In a list of methods each gets the options it takes; the others keep their defaults.
+  const gpu::MethodTraits& traits = gpu::findMethod(method);
   gpu::MethodOptions options;
   options.method = method;
-  options.rebuildEveryFrame = settings_.rtRebuild == "every-frame";
-  options.algorithm = settings_.algorithm;
-  options.kernel = settings_.kernel;
-  // Z-pass is a variant of the stencil methods; the others ignore the flag in a list of methods.
-  options.zPass = settings_.zPass && gpu::isStencilMethod(method);
+  if (traits.takes(gpu::MethodOption::RtRebuild)) options.rebuildEveryFrame = settings_.rtRebuild == "every-frame";
+  if (traits.takes(gpu::MethodOption::Algorithm)) options.algorithm = settings_.algorithm;
+  if (traits.takes(gpu::MethodOption::Kernel)) options.kernel = settings_.kernel;
+  options.zPass = settings_.zPass && traits.takes(gpu::MethodOption::ZPass);
   options.warmupFrames = settings_.warmup;
   options.measuredFrames = measuredFrames;
   return options;
@@ -115,17 +134,17 @@ void MethodRunner::checkValidation() const {
 }
 
 MethodRendering MethodRunner::render(const std::string& method, const Scene& scene, uint32_t width, uint32_t height) {
-  if (method == kCpuReference) return renderRtCpu(scene, width, height);
+  if (!gpu::findMethod(method).onDevice) return renderRtCpu(scene, width, height);
   gpu::Rendering g = renderer().render(scene, width, height, gpuOptions(method, 3));
   checkValidation();
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
-  r.mask = std::move(g.mask);
+  r.mask = std::move(g.masks.front());
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   r.device = renderer_->deviceName();
   r.memoryBytes = g.memoryBytes;
-  const auto rays = g.stageMs.find("shadow_rays");
+  const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
   if (rays != g.stageMs.end()) {
     for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += t != GBuffer::kNoHit;
     r.shadowRaysPerSecond = rays->second > 0.0 ? double(r.shadowRays) / (rays->second * 1e-3) : 0.0;
@@ -136,7 +155,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
 gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& scene, uint32_t width, uint32_t height,
                                         const std::vector<Camera>& cameras, uint32_t repeat) {
   gpu::PathTimes times;
-  if (method == kCpuReference) {
+  if (!gpu::findMethod(method).onDevice) {
     // The CPU reference has no warm-up state to discard beyond its BVH, built once.
     Progress progress(method, uint64_t(cameras.size()) * repeat);
     const EmbreeScene embree(scene);
@@ -161,7 +180,9 @@ gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& 
   }
   const gpu::MethodOptions options = gpuOptions(method, 1);
   Progress progress(method, options.warmupFrames + uint64_t(cameras.size()) * repeat);
-  times = renderer().renderPath(scene, width, height, options, cameras, repeat,
+  std::vector<gpu::FrameView> frames;
+  for (const Camera& camera : cameras) frames.push_back({camera, {scene.light}});
+  times = renderer().renderPath(scene, width, height, options, frames, repeat,
                                 [&](uint32_t, uint32_t) { progress.advance(); });
   progress.finish();
   checkValidation();

@@ -2,6 +2,7 @@
 // What render, compare and bench share: the method options, and running any method (rt-cpu on
 // the CPU, the others on one Vulkan renderer created on first use) for one view or a camera path.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,20 +19,26 @@
 namespace sombra::cli {
 
 struct MethodSettings {
-  std::string device;                        // GPU methods: device name substring
-  std::string rtRebuild = "once";            // rt: once | every-frame
-  std::string algorithm = "reference-edge";  // cpusv
-  std::string kernel = "threads";            // cpusv
-  bool zPass = false;                        // stencil methods
+  std::string device;  // GPU methods: device name substring
+  // The method options (gpu::methodOptionSchemas()), as given or their defaults.
+  std::string rtRebuild = "once";
+  std::string algorithm = "reference-edge";
+  std::string kernel = "threads";
+  bool zPass = false;
   std::vector<std::string> disabledFeatures;
   uint32_t warmup = 2;
+  // The method options given on the command line (filled by addMethodOptions).
+  std::map<gpu::MethodOption, const CLI::Option*> flags;
+
+  bool given(gpu::MethodOption option) const;
 };
 
-// Adds --device, --rt-rebuild, --algorithm, --kernel, --zpass, --disable-feature and --warmup.
+// Adds --device, --disable-feature, --warmup and one flag per method option of the schema, with
+// its allowed values.
 void addMethodOptions(CLI::App& command, MethodSettings& settings);
 
 // rt-cpu and every GPU method, in that order.
-std::vector<std::string> allMethodNames();
+const std::vector<std::string>& allMethodNames();
 // The comma-separated list as names; throws InputError("--methods", ...) for an unknown or
 // repeated one, or an empty list.
 std::vector<std::string> parseMethodList(const std::string& text);
@@ -50,7 +57,9 @@ struct MethodRendering {
 
 class MethodRunner {
  public:
-  explicit MethodRunner(MethodSettings settings);
+  // The methods it will run: an option given on the command line that none of them takes is an
+  // InputError naming its flag (each method gets only the options it takes).
+  MethodRunner(MethodSettings settings, const std::vector<std::string>& methods);
   ~MethodRunner();
 
   // Throws InputError("--method", ...) for an unknown method and what the method throws.

@@ -1,15 +1,13 @@
-// sombra methods: every shadow method, and whether this machine's Vulkan device runs it (each is
-// set up and renders one tiny frame; one that cannot says which feature it lacks).
+// sombra methods: every shadow method with its traits, and whether this machine's Vulkan device
+// runs it, decided from the features its traits require (a method that cannot run names them).
 #include <memory>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "method_runner.hpp"
-#include "options.hpp"
-#include "sombra/scene/load.hpp"
 
 namespace sombra::cli {
 namespace {
@@ -17,45 +15,56 @@ namespace {
 struct MethodsOptions {
   bool json = false;
   bool runnable = false;
-  MethodSettings settings;
+  std::string device;
+  std::vector<std::string> disabledFeatures;
 };
 
-void runMethods(MethodsOptions o) {
-  o.settings.warmup = 0;
-  const Scene probe = loadScene("cube-edge");
-  MethodRunner runner(o.settings);
+void runMethods(const MethodsOptions& o) {
+  std::unique_ptr<gpu::Renderer> renderer;
   nlohmann::json report = nlohmann::json::array();
   std::vector<std::string> runs;
-  for (const std::string& method : allMethodNames()) {
-    std::string problem;
-    try {
-      runner.render(method, probe, 16, 16);
-      runs.push_back(method);
-    } catch (const std::runtime_error& e) {
-      problem = e.what();
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    std::vector<std::string> missing;
+    if (method.onDevice) {
+      if (!renderer) renderer = std::make_unique<gpu::Renderer>(gpu::DeviceOptions{o.device, false, o.disabledFeatures});
+      for (const gpu::DeviceFeature f : renderer->missingFeatures(method)) missing.emplace_back(gpu::featureName(f));
     }
-    report.push_back({{"method", method},
-                      {"stencil", gpu::isStencilMethod(method)},
-                      {"runs", problem.empty()},
-                      {"problem", problem}});
+    if (missing.empty()) runs.push_back(method.name);
+    std::vector<std::string> options, features;
+    for (const gpu::MethodOption option : method.options) options.push_back(gpu::optionSchema(option).flag);
+    for (const gpu::DeviceFeature f : method.features) features.emplace_back(gpu::featureName(f));
+    report.push_back({{"method", method.name},
+                      {"family", gpu::familyName(method.family)},
+                      {"precise", method.precise},
+                      {"on_device", method.onDevice},
+                      {"stencil", method.stencil()},
+                      {"features", features},
+                      {"options", options},
+                      {"runs", missing.empty()},
+                      {"missing_features", missing}});
     if (!o.json && !o.runnable)
-      fmt::print("{:<26} {}\n", method, problem.empty() ? std::string("runs") : "cannot run: " + problem);
+      fmt::print("{:<26} {:<14} {:<8} {}\n", method.name, gpu::familyName(method.family),
+                 method.precise ? "precise" : "approx",
+                 missing.empty() ? std::string("runs") : fmt::format("cannot run: needs {}", fmt::join(missing, ", ")));
   }
+  const std::string device = renderer ? renderer->deviceName() : std::string();
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
-    fmt::print("{}\n", nlohmann::json{{"device", runner.deviceName()}, {"methods", report}}.dump(2));
+    fmt::print("{}\n", nlohmann::json{{"device", device}, {"methods", report}}.dump(2));
   else if (!o.runnable)
-    fmt::print("device: {}\n", runner.deviceName());
+    fmt::print("device: {}\n", device);
 }
 
 }  // namespace
 
 void addMethodsCommand(CLI::App& app) {
   auto options = std::make_shared<MethodsOptions>();
-  CLI::App* cmd = app.add_subcommand("methods", "Every shadow method and whether this device runs it");
+  CLI::App* cmd = app.add_subcommand("methods", "Every shadow method, its traits and whether this device runs it");
   cmd->add_flag("--json", options->json, "Print JSON");
   cmd->add_flag("--runnable", options->runnable, "Print only the methods that run, comma-separated");
-  addMethodOptions(*cmd, options->settings);
+  cmd->add_option("--device", options->device, "Use the Vulkan device whose name contains this");
+  cmd->add_option("--disable-feature", options->disabledFeatures,
+                  fmt::format("Treat a device feature as missing ({})", fmt::join(gpu::deviceFeatureNames(), ", ")));
   cmd->callback([options] { runMethods(*options); });
 }
 

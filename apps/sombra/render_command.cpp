@@ -1,5 +1,4 @@
 // sombra render: shadow mask and shaded image of one view, written as PNGs with a JSON report.
-#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -29,11 +28,8 @@ struct RenderOptions {
 };
 
 void runRender(const RenderOptions& o) {
-  const std::vector<std::string> known = allMethodNames();
-  if (std::find(known.begin(), known.end(), o.method) == known.end())
-    throw InputError("--method", fmt::format("unknown method '{}'; available: {}", o.method, fmt::join(known, ", ")));
-  if (o.settings.zPass && !gpu::isStencilMethod(o.method))
-    throw InputError("--zpass", fmt::format("method {} does not count shadow volumes in a stencil buffer", o.method));
+  gpu::findMethod(o.method);
+  MethodRunner runner(o.settings, {o.method});
   uint32_t width = 0, height = 0;
   parseSize(o.size, width, height);
   createOutputDirectory(o.out);
@@ -44,7 +40,6 @@ void runRender(const RenderOptions& o) {
   applyView(o.view, scene);
   const double loadMs = loadTimer.milliseconds();
 
-  MethodRunner runner(o.settings);
   const MethodRendering r = runner.render(o.method, scene, width, height);
   uint64_t surface = 0, lit = 0;
   for (size_t i = 0; i < r.mask.size(); ++i) {

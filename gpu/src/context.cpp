@@ -1,8 +1,9 @@
 #include "context.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
-#include <map>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -30,29 +31,37 @@ bool hasExtension(const std::vector<vk::ExtensionProperties>& extensions, const 
                      [&](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
+// The flag of `feature` in `features` (const or not).
+template <typename Features>
+auto* featureFlag(Features& features, DeviceFeature feature) {
+  switch (feature) {
+    case DeviceFeature::RayQuery: return &features.rayQuery;
+    case DeviceFeature::AccelerationStructure: return &features.accelerationStructure;
+    case DeviceFeature::BufferDeviceAddress: return &features.bufferDeviceAddress;
+    case DeviceFeature::DepthClamp: return &features.depthClamp;
+    case DeviceFeature::GeometryShader: return &features.geometryShader;
+    case DeviceFeature::TessellationShader: return &features.tessellationShader;
+    case DeviceFeature::SubgroupBallot: return &features.subgroupBallot;
+    case DeviceFeature::SubgroupArithmetic: return &features.subgroupArithmetic;
+  }
+  throw std::logic_error("unknown device feature");
+}
+
 // Pretends the device lacks the named features (DeviceOptions::disabledFeatures).
 void disableFeatures(DeviceFeatures& features, const std::vector<std::string>& names) {
-  const std::map<std::string, bool*> flags = {{"rayQuery", &features.rayQuery},
-                                              {"depthClamp", &features.depthClamp},
-                                              {"geometryShader", &features.geometryShader},
-                                              {"tessellationShader", &features.tessellationShader},
-                                              {"subgroupBallot", &features.subgroupBallot},
-                                              {"subgroupArithmetic", &features.subgroupArithmetic}};
   for (const std::string& name : names) {
-    const auto found = flags.find(name);
-    if (found == flags.end())
+    const std::optional<DeviceFeature> feature = parseDeviceFeature(name);
+    if (!feature)
       throw InputError("--disable-feature", fmt::format("unknown feature '{}'; known: {}", name,
                                                         fmt::join(deviceFeatureNames(), ", ")));
-    *found->second = false;
+    *featureFlag(features, *feature) = false;
   }
 }
 
 }  // namespace
 
-const std::vector<std::string>& deviceFeatureNames() {
-  static const std::vector<std::string> names = {"rayQuery",       "depthClamp",     "geometryShader",
-                                                 "tessellationShader", "subgroupBallot", "subgroupArithmetic"};
-  return names;
+bool DeviceFeatures::has(DeviceFeature feature) const {
+  return *featureFlag(*this, feature);
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -78,7 +87,12 @@ Context::Context(const DeviceOptions& options) {
     layers.push_back(kValidationLayer);
     instanceExtensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
-  instance_ = vk::raii::Instance(context_, vk::InstanceCreateInfo({}, &app, layers, instanceExtensions));
+  vk::InstanceCreateInfo instanceInfo({}, &app, layers, instanceExtensions);
+  // Hazards between passes (a missing or too narrow barrier) are errors like any other.
+  const std::array enables = {vk::ValidationFeatureEnableEXT::eSynchronizationValidation};
+  const vk::ValidationFeaturesEXT validationFeatures(enables, {});
+  if (options.validation) instanceInfo.pNext = &validationFeatures;
+  instance_ = vk::raii::Instance(context_, instanceInfo);
   if (options.validation) {
     using Severity = vk::DebugUtilsMessageSeverityFlagBitsEXT;
     using Type = vk::DebugUtilsMessageTypeFlagBitsEXT;
@@ -196,7 +210,7 @@ Context::Context(const DeviceOptions& options) {
 }
 
 void Context::require(bool supported, const std::string& who, const std::string& feature) {
-  if (!supported) throw std::runtime_error(fmt::format("{} needs {}", who, feature));
+  if (!supported) throw UnsupportedError(fmt::format("{} needs {}", who, feature));
 }
 
 uint32_t Context::memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const {
@@ -238,18 +252,20 @@ Buffer Context::uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferU
 }
 
 Image Context::createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
-                           vk::ImageAspectFlags viewAspect) const {
+                           vk::ImageAspectFlags viewAspect, uint32_t layers, bool arrayView) const {
   Image image;
   image.format = format;
+  image.layers = layers;
   image.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1),
-                                                             1, 1, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
-                                                             usage));
+                                                             1, layers, vk::SampleCountFlagBits::e1,
+                                                             vk::ImageTiling::eOptimal, usage));
   const auto requirements = image.image.getMemoryRequirements();
   image.bytes = requirements.size;
   image.memory = allocate(requirements, Memory::DeviceLocal, false);
   image.image.bindMemory(*image.memory, 0);
-  image.view = vk::raii::ImageView(device_, vk::ImageViewCreateInfo({}, *image.image, vk::ImageViewType::e2D, format, {},
-                                                                    vk::ImageSubresourceRange(viewAspect, 0, 1, 0, 1)));
+  image.view = vk::raii::ImageView(
+      device_, vk::ImageViewCreateInfo({}, *image.image, layers > 1 || arrayView ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D,
+                                       format, {}, vk::ImageSubresourceRange(viewAspect, 0, 1, 0, layers)));
   return image;
 }
 
@@ -277,7 +293,8 @@ void imageBarrier(vk::CommandBuffer cmd, vk::Image image, vk::ImageAspectFlags a
                   vk::ImageLayout to, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
                   vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess) {
   const vk::ImageMemoryBarrier2 barrier(srcStage, srcAccess, dstStage, dstAccess, from, to, VK_QUEUE_FAMILY_IGNORED,
-                                        VK_QUEUE_FAMILY_IGNORED, image, vk::ImageSubresourceRange(aspect, 0, 1, 0, 1));
+                                        VK_QUEUE_FAMILY_IGNORED, image,
+                                        vk::ImageSubresourceRange(aspect, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS));
   cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, barrier));
 }
 

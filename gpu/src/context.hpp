@@ -26,6 +26,8 @@ struct DeviceFeatures {
   uint32_t subgroupSize = 1;
   bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
   vk::Format depthStencilFormat = vk::Format::eUndefined;
+
+  bool has(DeviceFeature feature) const;
 };
 
 struct Buffer {
@@ -42,6 +44,7 @@ struct Image {
   vk::raii::ImageView view{nullptr};
   vk::Format format = vk::Format::eUndefined;
   vk::DeviceSize bytes = 0;
+  uint32_t layers = 1;
 };
 
 enum class Memory { DeviceLocal, HostVisible };
@@ -50,14 +53,16 @@ class Context {
  public:
   explicit Context(const DeviceOptions& options);
 
-  // Throws std::runtime_error("<who> needs <feature>") unless `supported`.
+  // Throws UnsupportedError("<who> needs <feature>") unless `supported`.
   static void require(bool supported, const std::string& who, const std::string& feature);
 
   Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const;
   // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy).
   Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const;
+  // An image of `layers` layers whose view covers them all: a 2D array view when `layers` > 1 or
+  // `arrayView`, else a 2D view.
   Image createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
-                    vk::ImageAspectFlags viewAspect) const;
+                    vk::ImageAspectFlags viewAspect, uint32_t layers = 1, bool arrayView = false) const;
   vk::raii::ShaderModule shaderModule(const std::vector<uint32_t>& spirv) const;
   // Records with `record` into a fresh command buffer, submits it and waits for it.
   template <typename Record>
@@ -105,7 +110,7 @@ class Context {
   float timestampPeriod_ = 1.0f;
 };
 
-// Layout transition of all of `image` with a synchronization2 barrier.
+// Layout transition of all of `image` (every layer) with a synchronization2 barrier.
 void imageBarrier(vk::CommandBuffer cmd, vk::Image image, vk::ImageAspectFlags aspect, vk::ImageLayout from,
                   vk::ImageLayout to, vk::PipelineStageFlags2 srcStage, vk::AccessFlags2 srcAccess,
                   vk::PipelineStageFlags2 dstStage, vk::AccessFlags2 dstAccess);

@@ -1,45 +1,60 @@
 #include "sombra/gpu/renderer.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "context.hpp"
+#include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
 #include "methods/registry.hpp"
+#include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
+#include "sombra/gpu/stages.hpp"
+#include "sombra/util/check.hpp"
+#include "sombra/util/error.hpp"
 #include "stage_timer.hpp"
 #include "view.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// Frames in flight: a slot's fence, command buffer and query pool are reused three frames later.
-constexpr uint32_t kSlots = 3;
-
 // Near plane relative to the scene size; the reversed float depth keeps precision far away.
 constexpr float kRelativeNear = 1e-4f;
 
 // The method's own time: everything but the G-buffer and the shading.
 void addShadowTime(std::map<std::string, double>& stageMs) {
-  if (stageMs.count("total") == 0) return;
-  stageMs["shadow"] = stageMs["total"] - stageMs["gbuffer"] - stageMs["shading"];
+  if (stageMs.count(stage::kTotal) == 0) return;
+  stageMs[stage::kShadow] = stageMs[stage::kTotal] - stageMs[stage::kGBuffer] - stageMs[stage::kShading];
 }
 
-// A method set up for one scene and image size, and the ring of frames it renders.
+void validateLights(const std::vector<glm::vec4>& lights) {
+  if (lights.empty()) throw InputError("--light", "a frame needs at least one light");
+  for (const glm::vec4& l : lights)
+    if (!std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z) || !(l.w >= 0.0f) || !std::isfinite(l.w) ||
+        (l.w == 0.0f && l.x == 0.0f && l.y == 0.0f && l.z == 0.0f))
+      throw InputError("--light", fmt::format("light ({}, {}, {}, {}) is not a point (w > 0) or a direction (w = 0)",
+                                              l.x, l.y, l.z, l.w));
+}
+
+// A method set up for one scene, image size and light count, and the ring of frames it renders.
 class FrameLoop {
  public:
-  FrameLoop(const Context& context, const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options)
+  FrameLoop(const Context& context, SceneResources& scene, uint32_t width, uint32_t height, uint32_t lightCount,
+            const MethodOptions& options)
       : context_(context),
         scene_(scene),
         width_(width),
         height_(height),
-        gbuffer_(context, scene, width, height),
+        gbuffer_(context, scene, width, height, lightCount),
         method_(createMethod(context, scene, gbuffer_, options)),
         shading_(context, scene, gbuffer_),
-        commands_(context.device(),
-                  vk::CommandBufferAllocateInfo(*context.commandPool(), vk::CommandBufferLevel::ePrimary, kSlots)),
-        timer_(context, kSlots) {
-    for (uint32_t i = 0; i < kSlots; ++i)
+        commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
+                                                                  vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
+        timer_(context, kFramesInFlight, options.timing) {
+    for (uint32_t i = 0; i < kFramesInFlight; ++i)
       fences_.emplace_back(context.device(), vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
   }
 
@@ -53,20 +68,22 @@ class FrameLoop {
   FrameLoop(const FrameLoop&) = delete;
   FrameLoop& operator=(const FrameLoop&) = delete;
 
-  // Records and submits one frame through `camera`; its times count for `frame`
-  // (StageTimer::kWarmup: not at all).
-  void submit(const Camera& camera, uint32_t frame) {
+  // Records and submits one frame of `frame`; its times count for `index` (StageTimer::kWarmup:
+  // not at all).
+  void submit(const FrameView& frame, uint32_t index) {
+    SOMBRA_CHECK_EQ(frame.lights.size(), gbuffer_.targets().lightCount);
     const float diagonal = scene_.bounds().diagonal();
-    const ViewConstants view = viewConstants(camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
-    const uint32_t slot = submitted_ % kSlots;
+    const ViewConstants view =
+        viewConstants(frame.camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
+    const uint32_t slot = submitted_ % kFramesInFlight;
     ++submitted_;
     wait(slot);
     context_.device().resetFences(*fences_[slot]);
 
     std::map<std::string, double> cpuMs;
-    method_->prepare(slot, cpuMs);
-    if (frame != StageTimer::kWarmup) {
-      CpuSums& sums = cpuSums_[frame];
+    method_->prepare(slot, frame.lights, cpuMs);
+    if (index != StageTimer::kWarmup) {
+      CpuSums& sums = cpuSums_[index];
       for (const auto& [stage, ms] : cpuMs) sums.ms[stage] += ms;
       ++sums.submissions;
     }
@@ -74,12 +91,13 @@ class FrameLoop {
     vk::raii::CommandBuffer& cmd = commands_[slot];
     cmd.reset();
     cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-    timer_.begin(*cmd, slot, frame);
+    timer_.begin(*cmd, slot, index);
     gbuffer_.record(*cmd, view);
-    timer_.mark(*cmd, slot, "gbuffer");
-    method_->record(*cmd, slot, timer_, view);
-    shading_.record(*cmd);
-    timer_.mark(*cmd, slot, "shading");
+    timer_.mark(*cmd, slot, stage::kGBuffer);
+    for (uint32_t light = 0; light < frame.lights.size(); ++light)
+      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light});
+    shading_.record(*cmd, slot, frame.lights);
+    timer_.mark(*cmd, slot, stage::kShading);
     cmd.end();
     const vk::CommandBuffer handle = *cmd;
     context_.queue().submit(vk::SubmitInfo({}, {}, handle), *fences_[slot]);
@@ -87,7 +105,7 @@ class FrameLoop {
 
   // Waits for every submitted frame and collects its times.
   void finish() {
-    for (uint32_t slot = 0; slot < kSlots; ++slot) wait(slot);
+    for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) wait(slot);
   }
 
   // Stage means of one frame index (GPU and CPU stages), after finish().
@@ -101,11 +119,11 @@ class FrameLoop {
   }
 
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
-    return {{"gbuffer", gbuffer_.targets().bytes() + gbuffer_.sceneBytes() + shading_.memoryBytes()},
+    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes()},
             {method, method_->memoryBytes()}};
   }
 
-  // The G-buffer, mask and shaded image of the last frame, after finish().
+  // The G-buffer, masks and shaded image of the last frame, after finish().
   void readBack(Rendering& r) const;
 
  private:
@@ -121,7 +139,7 @@ class FrameLoop {
   }
 
   const Context& context_;
-  const Scene& scene_;
+  const SceneResources& scene_;
   uint32_t width_, height_;
   GBufferPass gbuffer_;
   std::unique_ptr<ShadowMethod> method_;
@@ -140,7 +158,7 @@ void FrameLoop::readBack(Rendering& r) const {
   const Buffer position = context_.createBuffer(pixels * 16, usage, Memory::HostVisible);
   const Buffer normal = context_.createBuffer(pixels * 16, usage, Memory::HostVisible);
   const Buffer triangle = context_.createBuffer(pixels * 4, usage, Memory::HostVisible);
-  const Buffer mask = context_.createBuffer(pixels, usage, Memory::HostVisible);
+  const Buffer mask = context_.createBuffer(pixels * t.lightCount, usage, Memory::HostVisible);
   const Buffer shaded = context_.createBuffer(pixels * 4, usage, Memory::HostVisible);
   context_.submitAndWait([&](vk::CommandBuffer cmd) {
     using Stage = vk::PipelineStageFlagBits2;
@@ -152,7 +170,10 @@ void FrameLoop::readBack(Rendering& r) const {
     cmd.copyImageToBuffer(*t.position.image, vk::ImageLayout::eGeneral, *position.buffer, region);
     cmd.copyImageToBuffer(*t.normal.image, vk::ImageLayout::eGeneral, *normal.buffer, region);
     cmd.copyImageToBuffer(*t.triangle.image, vk::ImageLayout::eGeneral, *triangle.buffer, region);
-    cmd.copyImageToBuffer(*t.mask.image, vk::ImageLayout::eGeneral, *mask.buffer, region);
+    const vk::BufferImageCopy layers(0, 0, 0,
+                                     vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, t.lightCount),
+                                     {0, 0, 0}, {t.width, t.height, 1});
+    cmd.copyImageToBuffer(*t.mask.image, vk::ImageLayout::eGeneral, *mask.buffer, layers);
     cmd.copyImageToBuffer(*shading_.shaded().image, vk::ImageLayout::eGeneral, *shaded.buffer, region);
     memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
   });
@@ -163,7 +184,6 @@ void FrameLoop::readBack(Rendering& r) const {
   g.position.resize(pixels);
   g.normal.resize(pixels);
   g.triangle.resize(pixels);
-  r.mask.resize(pixels);
   r.shaded = sombra::Image(t.width, t.height, 3);
   const auto* positions = static_cast<const glm::vec4*>(position.mapped);
   const auto* normals = static_cast<const glm::vec4*>(normal.mapped);
@@ -173,16 +193,29 @@ void FrameLoop::readBack(Rendering& r) const {
   for (size_t i = 0; i < pixels; ++i) {
     g.position[i] = glm::vec3(positions[i]);
     g.normal[i] = glm::vec3(normals[i]);
-    r.mask[i] = masks[i] >= 128 ? 1 : 0;
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }
+  r.masks.assign(t.lightCount, std::vector<uint8_t>(pixels));
+  for (uint32_t light = 0; light < t.lightCount; ++light)
+    for (size_t i = 0; i < pixels; ++i) r.masks[light][i] = masks[light * pixels + i] >= 128 ? 1 : 0;
 }
 
 }  // namespace
 
 struct Renderer::State {
   explicit State(const DeviceOptions& options) : context(options) {}
+
+  // The resources of `scene`, kept while its content stays the same.
+  SceneResources& resources(const Scene& scene) {
+    if (!cached || cached->fingerprint() != SceneResources::fingerprint(scene)) {
+      cached.reset();
+      cached = std::make_unique<SceneResources>(context, scene);
+    }
+    return *cached;
+  }
+
   Context context;
+  std::unique_ptr<SceneResources> cached;
 };
 
 Renderer::Renderer(const DeviceOptions& options) : state_(std::make_unique<State>(options)) {}
@@ -192,12 +225,22 @@ const std::string& Renderer::deviceName() const { return state_->context.name();
 uint64_t Renderer::validationErrors() const { return state_->context.validationErrors(); }
 const std::vector<std::string>& Renderer::validationMessages() const { return state_->context.validationMessages(); }
 
+std::vector<DeviceFeature> Renderer::missingFeatures(const MethodTraits& method) const {
+  return gpu::missingFeatures(state_->context, method);
+}
+
 Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options) {
+  return render(scene, width, height, options, FrameView{scene.camera, {scene.light}});
+}
+
+Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
+                           const FrameView& view) {
   if (width == 0 || height == 0) throw std::invalid_argument("the image must have at least one pixel");
   if (options.measuredFrames == 0) throw std::invalid_argument("at least one measured frame is needed");
-  FrameLoop loop(state_->context, scene, width, height, options);
-  for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) loop.submit(scene.camera, StageTimer::kWarmup);
-  for (uint32_t frame = 0; frame < options.measuredFrames; ++frame) loop.submit(scene.camera, 0);
+  validateLights(view.lights);
+  FrameLoop loop(state_->context, state_->resources(scene), width, height, uint32_t(view.lights.size()), options);
+  for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) loop.submit(view, StageTimer::kWarmup);
+  for (uint32_t frame = 0; frame < options.measuredFrames; ++frame) loop.submit(view, 0);
   loop.finish();
   Rendering r;
   r.stageMs = loop.frameStageMs(0);
@@ -207,25 +250,32 @@ Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, 
 }
 
 PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
-                               const std::vector<Camera>& cameras, uint32_t repeat, const Progress& progress) {
+                               const std::vector<FrameView>& frames, uint32_t repeat, const Progress& progress) {
   if (width == 0 || height == 0) throw std::invalid_argument("the image must have at least one pixel");
-  if (cameras.empty()) throw std::invalid_argument("a camera path needs at least one camera");
-  if (repeat == 0) throw std::invalid_argument("every camera must be rendered at least once");
-  FrameLoop loop(state_->context, scene, width, height, options);
-  const uint32_t total = options.warmupFrames + uint32_t(cameras.size()) * repeat;
+  if (frames.empty()) throw std::invalid_argument("a camera path needs at least one frame");
+  if (repeat == 0) throw std::invalid_argument("every frame must be rendered at least once");
+  for (const FrameView& frame : frames) {
+    validateLights(frame.lights);
+    if (frame.lights.size() != frames.front().lights.size())
+      throw std::invalid_argument(fmt::format("frames of a path have {} and {} lights", frames.front().lights.size(),
+                                              frame.lights.size()));
+  }
+  FrameLoop loop(state_->context, state_->resources(scene), width, height, uint32_t(frames.front().lights.size()),
+                 options);
+  const uint32_t total = options.warmupFrames + uint32_t(frames.size()) * repeat;
   uint32_t done = 0;
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) {
-    loop.submit(cameras.front(), StageTimer::kWarmup);
+    loop.submit(frames.front(), StageTimer::kWarmup);
     if (progress) progress(++done, total);
   }
-  for (uint32_t frame = 0; frame < cameras.size(); ++frame)
+  for (uint32_t frame = 0; frame < frames.size(); ++frame)
     for (uint32_t r = 0; r < repeat; ++r) {
-      loop.submit(cameras[frame], frame);
+      loop.submit(frames[frame], frame);
       if (progress) progress(++done, total);
     }
   loop.finish();
   PathTimes times;
-  for (uint32_t frame = 0; frame < cameras.size(); ++frame) times.frameStageMs.push_back(loop.frameStageMs(frame));
+  for (uint32_t frame = 0; frame < frames.size(); ++frame) times.frameStageMs.push_back(loop.frameStageMs(frame));
   times.memoryBytes = loop.memoryBytes(options.method);
   return times;
 }

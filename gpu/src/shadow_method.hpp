@@ -1,33 +1,49 @@
 #pragma once
-// What every GPU shadow method does after the G-buffer pass of a frame.
+// What every GPU shadow method does after the G-buffer pass of a frame, once per light.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "scene_resources.hpp"
 #include "sombra/gpu/renderer.hpp"
-#include "stage_timer.hpp"
-#include "view.hpp"
 
 namespace sombra::gpu {
+
+// What a method is made from: the device, the scene's shared resources, the G-buffer it reads and
+// its options. All of them outlive the method. The registry has checked the device features of
+// the method's traits and the options it takes before the method is made.
+struct MethodSetup {
+  const Context& context;
+  SceneResources& scene;
+  const GBufferPass& gbuffer;
+  const MethodOptions& options;
+};
 
 class ShadowMethod {
  public:
   virtual ~ShadowMethod() = default;
 
-  // Host work for the frame about to be recorded in `slot`, whose previous frame has completed
-  // (cpusv: silhouette extraction and upload). Adds its CPU times in ms to `cpuMs`.
-  virtual void prepare(uint32_t slot, std::map<std::string, double>& cpuMs) {
+  // Host work for the frame about to be recorded in `slot` (< kFramesInFlight), whose previous
+  // frame has completed (cpusv: silhouette extraction and upload for each of `lights`). Adds its
+  // CPU times in ms to `cpuMs`.
+  virtual void prepare(uint32_t slot, const std::vector<glm::vec4>& lights, std::map<std::string, double>& cpuMs) {
     (void)slot;
+    (void)lights;
     (void)cpuMs;
   }
 
-  // Records the method's stages for the frame seen through `view`, each followed by
-  // timer.mark(). On entry the G-buffer is as GBufferPass::record() leaves it; on exit the mask
-  // (GENERAL) is written by a compute shader or as a colour attachment.
-  virtual void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) = 0;
+  // Records the method's stages for frame.light, each followed by frame.mark(). On entry the
+  // G-buffer is as GBufferPass::record() leaves it, and earlier lights' passes of the frame may
+  // have run; on exit mask layer frame.lightIndex (GENERAL) is written by a compute shader or as a
+  // colour attachment. Each pass orders itself after the writes it reads with its own barriers.
+  virtual void record(const FrameInputs& frame) = 0;
 
-  // Bytes of every buffer and image the method owns.
+  // Bytes of every buffer and image the method uses, the shared scene resources it asks for
+  // included (what it would cost alone).
   virtual uint64_t memoryBytes() const = 0;
 };
 

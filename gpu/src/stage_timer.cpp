@@ -2,42 +2,38 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace sombra::gpu {
-namespace {
 
-// Nothing keeps later commands from starting before a timestamp is written (lavapipe runs the next
-// dispatch first and charges it to the stage before); an execution barrier after each timestamp
-// makes every stage start after its start time.
-void orderAfterTimestamp(vk::CommandBuffer cmd) {
-  memoryBarrier(cmd, vk::PipelineStageFlagBits2::eAllCommands, {}, vk::PipelineStageFlagBits2::eAllCommands, {});
-}
-
-}  // namespace
-
-StageTimer::StageTimer(const Context& context, uint32_t slots) : context_(context), slots_(slots) {
+StageTimer::StageTimer(const Context& context, uint32_t slots, bool enabled)
+    : context_(context), enabled_(enabled), slots_(slots) {
+  if (!enabled_) return;
   for (Slot& slot : slots_)
     slot.pool = vk::raii::QueryPool(context.device(),
                                     vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, kMaxStages + 1));
 }
 
 void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame) {
+  if (!enabled_) return;
   Slot& s = slots_[slot];
   s.stages.clear();
   s.frame = frame;
   cmd.resetQueryPool(*s.pool, 0, kMaxStages + 1);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, 0);
-  orderAfterTimestamp(cmd);
 }
 
 void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage) {
+  if (!enabled_) return;
   Slot& s = slots_[slot];
-  if (s.stages.size() == kMaxStages) throw std::logic_error("too many timed stages in one frame");
+  if (s.stages.size() == kMaxStages)
+    throw std::runtime_error(fmt::format("more than {} timed stages in one frame (stage {})", kMaxStages, stage));
   s.stages.push_back(stage);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, uint32_t(s.stages.size()));
-  orderAfterTimestamp(cmd);
 }
 
 void StageTimer::collect(uint32_t slot) {
+  if (!enabled_) return;
   Slot& s = slots_[slot];
   if (s.frame == kWarmup || s.stages.empty()) return;
   const uint32_t count = uint32_t(s.stages.size()) + 1;

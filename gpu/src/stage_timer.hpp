@@ -1,7 +1,9 @@
 #pragma once
 // GPU stage times from timestamp queries, one query pool per frame slot of the ring, so that a
 // frame's results are read only once its slot comes round again (its fence has signalled) and
-// reading never stalls the GPU.
+// reading never stalls the GPU. A timestamp adds no barrier: each pass orders itself after what
+// it reads, so stages may overlap on a GPU and a stage's time is from the end of the previous
+// one to its own end. A disabled timer records nothing, and the results are the same.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -13,7 +15,7 @@ namespace sombra::gpu {
 
 class StageTimer {
  public:
-  StageTimer(const Context& context, uint32_t slots);
+  StageTimer(const Context& context, uint32_t slots, bool enabled);
 
   // Frame index of a warm-up frame, whose times are not kept.
   static constexpr uint32_t kWarmup = UINT32_MAX;
@@ -22,6 +24,7 @@ class StageTimer {
   // those of measured frame `frame` (several submissions may share one frame index: repeats).
   void begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame);
   // Writes a timestamp after all previous commands: the time since the previous mark is `stage`'s.
+  // A frame holds at most kMaxStages marks (stages of every light together).
   void mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage);
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
@@ -32,7 +35,7 @@ class StageTimer {
   std::map<std::string, double> frameMeansMs(uint32_t frame) const;
 
  private:
-  static constexpr uint32_t kMaxStages = 16;
+  static constexpr uint32_t kMaxStages = 1023;
   struct Slot {
     vk::raii::QueryPool pool{nullptr};
     std::vector<std::string> stages;
@@ -44,6 +47,7 @@ class StageTimer {
   };
   static std::map<std::string, double> means(const Sums& sums);
   const Context& context_;
+  bool enabled_;
   std::vector<Slot> slots_;
   Sums all_;
   std::map<uint32_t, Sums> frames_;

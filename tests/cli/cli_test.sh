@@ -123,11 +123,19 @@ printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
 expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
 expect_error "$tmp/nopath.csv" bench default --methods cssv --flythrough "$tmp/nopath.csv"
 expect_error "--disable-feature" render default --method rt --disable-feature warpDrive --out "$tmp/badfeature"
+# Options are checked against the schema and against the methods that take them.
+expect_error "--algorithm" render default --method rt-cpu --algorithm bogus --kernel nope --out "$tmp/bogus"
+expect_error "method rt-cpu does not take --kernel" render default --method rt-cpu --kernel simd --out "$tmp/unused"
+expect_error "none of the methods rt, cssv take --algorithm" compare default --methods rt,cssv --algorithm naive --out "$tmp/unused2"
+# sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
+if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass']" ]; then pass
+else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 
 # A method the device cannot run says which feature it lacks (exit 1), never renders around it.
 rc=0
 "$sombra" render default --method rt --disable-feature rayQuery --size 32x32 --out "$tmp/noray" > /dev/null 2> "$tmp/err.txt" || rc=$?
-if [ "$rc" = 1 ] && grep -q "VK_KHR_ray_query" "$tmp/err.txt" && [ ! -e "$tmp/noray/mask.png" ]; then pass
+if [ "$rc" = 1 ] && grep -q "needs rayQuery" "$tmp/err.txt" && [ ! -e "$tmp/noray/mask.png" ]; then pass
 else fail "rt without ray queries gave exit $rc and: $(cat "$tmp/err.txt")"; fi
 
 echo "cli: $passes passed, $failures failed"

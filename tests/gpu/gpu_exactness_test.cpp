@@ -123,13 +123,13 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
     const Scene scene = loadCase(c);
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, test::singleFrame(method, zPass));
     const GBuffer& g = r.gbuffer;
-    ASSERT_EQ(r.mask.size(), size_t(kSize) * kSize);
+    ASSERT_EQ(r.masks.front().size(), size_t(kSize) * kSize);
 
     const EmbreeScene embree(scene);
     if (c.cameraInShadow) {
       ASSERT_EQ(traceShadowMask(embree, {scene.camera.position}, {0u}, scene.light)[0], 0) << "camera is lit";
     }
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, g, r.mask);
+    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, g, r.masks.front());
     uint64_t referenceLit = 0;
     for (size_t i = 0; i < m.reference.size(); ++i) referenceLit += g.triangle[i] != GBuffer::kNoHit && m.reference[i];
     const uint64_t boundary = m.mask.differingNearBoundary + m.differingBoundaryInPixel;
@@ -152,9 +152,10 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
 // Every method, and every stencil method again with z-pass ("cssv+zpass").
 std::vector<std::string> variants() {
   std::vector<std::string> all;
-  for (const std::string& method : gpu::methodNames()) {
-    all.push_back(method);
-    if (gpu::isStencilMethod(method)) all.push_back(method + "+zpass");
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    if (!method.onDevice) continue;
+    all.push_back(method.name);
+    if (method.stencil()) all.push_back(method.name + "+zpass");
   }
   return all;
 }

@@ -13,6 +13,7 @@
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/geometry.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra {
 namespace {
@@ -76,10 +77,10 @@ uint64_t shadowed(const std::vector<uint8_t>& mask) {
 void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bool zPass = false) {
   const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv", zPass));
   const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv", zPass));
-  const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, hssv.mask);
+  const MaskComparison m = compareMasks(kWidth, kHeight, cssv.masks.front(), hssv.masks.front());
   std::printf("%s light (%g, %g, %g, %g)%s: %llu of %u pixels shadowed by cssv, %llu differ\n", scene.name.c_str(),
               scene.light.x, scene.light.y, scene.light.z, scene.light.w, zPass ? " z-pass" : "",
-              (unsigned long long)shadowed(cssv.mask), kWidth * kHeight, (unsigned long long)m.differing);
+              (unsigned long long)shadowed(cssv.masks.front()), kWidth * kHeight, (unsigned long long)m.differing);
   EXPECT_EQ(m.differing, 0u) << m.missingShadow << " missing, " << m.extraShadow << " extra shadow";
   EXPECT_EQ(hssv.stageMs.count("edge_ranges"), octree ? 1u : 0u);
   EXPECT_EQ(hssv.stageMs.count("silhouette"), 1u);
@@ -127,7 +128,7 @@ TEST(GpuHssv, SameMaskOverAFrameRingAsInOneFrame) {
   ring.warmupFrames = 2;
   ring.measuredFrames = 5;
   const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);
-  EXPECT_EQ(compareMasks(kWidth, kHeight, one.mask, many.mask).differing, 0u);
+  EXPECT_EQ(compareMasks(kWidth, kHeight, one.masks.front(), many.masks.front()).differing, 0u);
   EXPECT_EQ(many.stageMs.count("edge_ranges"), 1u);
   test::expectNoValidationErrors(renderer);
 }
@@ -137,7 +138,7 @@ TEST(GpuHssv, WithoutSubgroupBallotItNamesTheFeature) {
   try {
     renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("hssv"));
     FAIL() << "hssv rendered without subgroupBallot";
-  } catch (const std::runtime_error& e) {
+  } catch (const UnsupportedError& e) {
     EXPECT_NE(std::string(e.what()).find("method hssv needs subgroupBallot"), std::string::npos) << e.what();
   }
   test::expectNoValidationErrors(renderer);

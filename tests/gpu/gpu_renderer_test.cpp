@@ -40,14 +40,16 @@ TEST(GpuRenderer, UnknownMethodIsAnInputError) {
 TEST(GpuRenderer, EveryMethodGivesTheSameMaskOverAFrameRingAsInOneFrame) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
-  for (const std::string& method : gpu::methodNames()) {
+  for (const gpu::MethodTraits& traits : gpu::methodTraits()) {
+    if (!traits.onDevice) continue;
+    const std::string& method = traits.name;
     SCOPED_TRACE(method);
     const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame(method));
     gpu::MethodOptions ring = test::singleFrame(method);
     ring.warmupFrames = 2;
     ring.measuredFrames = 5;  // more frames than slots: every slot is reused
     const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);
-    EXPECT_EQ(maskChecksum(one.mask), maskChecksum(many.mask));
+    EXPECT_EQ(maskChecksum(one.masks.front()), maskChecksum(many.masks.front()));
     EXPECT_EQ(one.gbuffer.triangle, many.gbuffer.triangle);
     EXPECT_EQ(many.stageMs.count("gbuffer"), 1u);
     EXPECT_EQ(many.stageMs.count("total"), 1u);
@@ -65,7 +67,7 @@ TEST(GpuRenderer, RtRebuildEveryFrameGivesTheSameMaskAndTimesTheBuild) {
   rebuild.rebuildEveryFrame = true;
   rebuild.measuredFrames = 3;
   const gpu::Rendering every = renderer.render(scene, kWidth, kHeight, rebuild);
-  EXPECT_EQ(maskChecksum(once.mask), maskChecksum(every.mask));
+  EXPECT_EQ(maskChecksum(once.masks.front()), maskChecksum(every.masks.front()));
   EXPECT_EQ(once.stageMs.count("as_build"), 0u);
   EXPECT_EQ(every.stageMs.count("as_build"), 1u);
   test::expectNoValidationErrors(renderer);
@@ -80,7 +82,7 @@ TEST(GpuRenderer, CssvAndCpusvCountTheSameVolumes) {
     const Scene scene = loadScene(spec);
     const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
     const gpu::Rendering cpusv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cpusv"));
-    const MaskComparison m = compareMasks(kWidth, kHeight, cpusv.mask, cssv.mask);
+    const MaskComparison m = compareMasks(kWidth, kHeight, cpusv.masks.front(), cssv.masks.front());
     EXPECT_EQ(m.differing, 0u);
     for (const char* stage : {"silhouette", "sides", "caps", "mask"})
       EXPECT_EQ(cssv.stageMs.count(stage), 1u) << stage;
@@ -102,11 +104,11 @@ TEST(GpuRenderer, AMissingFeatureIsNamedNotRenderedAround) {
   try {
     renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("rt"));
     FAIL() << "rt rendered without ray queries";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("method rt needs VK_KHR_ray_query"), std::string::npos) << e.what();
+  } catch (const UnsupportedError& e) {
+    EXPECT_NE(std::string(e.what()).find("method rt needs rayQuery"), std::string::npos) << e.what();
   }
   // The stencil methods do not need them.
-  EXPECT_EQ(renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv")).mask.size(),
+  EXPECT_EQ(renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv")).masks.front().size(),
             size_t(kWidth) * kHeight);
   test::expectNoValidationErrors(renderer);
 }
@@ -126,8 +128,8 @@ TEST(GpuRenderer, ZPassIsOnlyForStencilMethods) {
   gpu::MethodOptions options = test::singleFrame("rt");
   options.zPass = true;
   EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), InputError);
-  EXPECT_FALSE(gpu::isStencilMethod("rt"));
-  EXPECT_TRUE(gpu::isStencilMethod("cssv"));
+  EXPECT_FALSE(gpu::findMethod("rt").stencil());
+  EXPECT_TRUE(gpu::findMethod("cssv").stencil());
 }
 
 TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
@@ -150,9 +152,9 @@ TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
     const gpu::Rendering fail = renderer.render(scene, kWidth, kHeight, zFail);
     const gpu::Rendering pass = renderer.render(scene, kWidth, kHeight, zPass);
     uint64_t shadowed = 0;
-    for (const uint8_t m : fail.mask) shadowed += m == 0;
+    for (const uint8_t m : fail.masks.front()) shadowed += m == 0;
     EXPECT_GT(shadowed, 0u);
-    EXPECT_EQ(compareMasks(kWidth, kHeight, fail.mask, pass.mask).differing, 0u);
+    EXPECT_EQ(compareMasks(kWidth, kHeight, fail.masks.front(), pass.masks.front()).differing, 0u);
     EXPECT_EQ(pass.stageMs.count("camera_count"), 1u);
     EXPECT_EQ(pass.stageMs.count("caps"), 0u);
   }
@@ -163,7 +165,7 @@ TEST(GpuRenderer, ShadesOnTheGpuAsTheCpuShades) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
   const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
-  const Image cpu = shadeGBuffer(r.gbuffer, r.mask, triangleBaseColors(scene), scene.light);
+  const Image cpu = shadeGBuffer(r.gbuffer, r.masks.front(), triangleBaseColors(scene), scene.light);
   ASSERT_EQ(r.shaded.pixels.size(), cpu.pixels.size());
   int worst = 0;
   for (size_t i = 0; i < cpu.pixels.size(); ++i) worst = std::max(worst, std::abs(int(r.shaded.pixels[i]) - int(cpu.pixels[i])));
@@ -176,9 +178,9 @@ TEST(GpuRenderer, ShadesOnTheGpuAsTheCpuShades) {
 TEST(GpuRenderer, CameraPathTimesEveryFrameAndMatchesSingleViews) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
-  std::vector<Camera> cameras(3, scene.camera);
-  cameras[1].position += glm::vec3(0.5f, 0.0f, 0.0f);
-  cameras[2].position += glm::vec3(0.0f, 0.5f, 0.0f);
+  std::vector<gpu::FrameView> cameras(3, gpu::FrameView{scene.camera, {scene.light}});
+  cameras[1].camera.position += glm::vec3(0.5f, 0.0f, 0.0f);
+  cameras[2].camera.position += glm::vec3(0.0f, 0.5f, 0.0f);
   uint32_t calls = 0, lastDone = 0, lastTotal = 0;
   gpu::MethodOptions options = test::singleFrame("cssv");
   options.warmupFrames = 1;

@@ -14,6 +14,7 @@
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra {
 namespace {
@@ -37,7 +38,7 @@ TEST(GpuStencilVariants, GssvGivesExactlyTheMaskOfCssv) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
       const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv", zPass));
       const gpu::Rendering gssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("gssv", zPass));
-      const MaskComparison m = compareMasks(kWidth, kHeight, cssv.mask, gssv.mask);
+      const MaskComparison m = compareMasks(kWidth, kHeight, cssv.masks.front(), gssv.masks.front());
       EXPECT_EQ(m.differing, 0u);
       expectStages(gssv, zPass);
     }
@@ -55,7 +56,7 @@ TEST_P(TessellationVariant, MatchesReferenceAwayFromShadowBoundaries) {
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam(), zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
+      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, 0u);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " pixels, first at "
                                        << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kWidth) << ", "
@@ -81,13 +82,13 @@ TEST(GpuStencilVariants, TessellationMethodsNameTheMissingTessellationShader) {
     try {
       renderer.render(scene, kWidth, kHeight, test::singleFrame(method, false));
       ADD_FAILURE() << method << " rendered without tessellation shaders";
-    } catch (const std::runtime_error& e) {
+    } catch (const UnsupportedError& e) {
       const std::string expected = "method " + method + " needs tessellationShader";
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
   }
   // The geometry-shader method does not need them.
-  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, test::singleFrame("gssv", false)).mask.size(), size_t(kWidth) * kHeight);
+  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, test::singleFrame("gssv", false)).masks.front().size(), size_t(kWidth) * kHeight);
   test::expectNoValidationErrors(renderer);
 }
 

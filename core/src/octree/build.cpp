@@ -299,10 +299,10 @@ class Builder {
 };
 
 OutsideHierarchy buildOutside(const InstancePlanes& planes, const OctreeGeometry& root,
-                              const OctreeParameters& parameters) {
+                              const OctreeParameters& parameters, bool quiet) {
   OutsideHierarchy outside;
   outside.geometry = OutsideGeometry(root.rootMin(), root.rootMax(), parameters.outsideDepth, parameters.outsideFar);
-  Progress progress("outside build", 6 * OctreeGeometry::levelOffset(parameters.outsideDepth));
+  Progress progress("outside build", 6 * OctreeGeometry::levelOffset(parameters.outsideDepth), !quiet);
   for (uint32_t face = 0; face < 6; ++face) {
     OutsideFaceTree& tree = outside.faces[face];
     Builder(planes, OutsideCells(outside.geometry, face), parameters, progress)
@@ -318,7 +318,7 @@ OutsideHierarchy buildOutsideHierarchy(const EdgeAdjacency& adjacency, const Oct
                                        const OctreeParameters& parameters) {
   validate(parameters);
   if (parameters.outsideDepth == 0) throw std::invalid_argument("outside hierarchy: outside depth is 0");
-  return buildOutside(InstancePlanes(adjacency), root, parameters);
+  return buildOutside(InstancePlanes(adjacency), root, parameters, false);
 }
 
 uint64_t estimateOctreeBytes(uint32_t edgeCount, const OctreeParameters& parameters) {
@@ -343,8 +343,9 @@ Octree buildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, co
   if (sceneBounds.empty()) throw std::invalid_argument("octree: the scene has no bounds");
   const uint64_t estimate = estimateOctreeBytes(adjacency.edgeCount(), parameters);
   const uint64_t budget = options.budgetBytes ? options.budgetBytes : defaultOctreeBudget();
-  spdlog::info("octree: depth {}, scale {}, {} edges: estimated size {:.1f} MB (Eq. 7.4), budget {:.1f} MB",
-               parameters.depth, parameters.scale, adjacency.edgeCount(), estimate / 1048576.0, budget / 1048576.0);
+  if (!options.quiet)
+    spdlog::info("octree: depth {}, scale {}, {} edges: estimated size {:.1f} MB (Eq. 7.4), budget {:.1f} MB",
+                 parameters.depth, parameters.scale, adjacency.edgeCount(), estimate / 1048576.0, budget / 1048576.0);
   if (estimate > budget)
     throw std::runtime_error(fmt::format(
         "octree of depth {} for {} edges is estimated at {:.1f} MB (Eq. 7.4, {} bytes), over the budget of {} bytes; "
@@ -362,11 +363,11 @@ Octree buildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, co
   octree.geometry = OctreeGeometry(sceneBounds, parameters.depth, parameters.scale);
   octree.instanceCount = planes.instanceCount();
   octree.bitsPerMultiplicity = bpm;
-  Progress progress("octree build", OctreeGeometry::levelOffset(parameters.depth));
+  Progress progress("octree build", OctreeGeometry::levelOffset(parameters.depth), !options.quiet);
   Builder(planes, VoxelCells(octree.geometry), parameters, progress)
       .build({octree.nodeFirstGroup, octree.groups, octree.idBytes});
   progress.finish();
-  if (parameters.outsideDepth > 0) octree.outside = buildOutside(planes, octree.geometry, parameters);
+  if (parameters.outsideDepth > 0) octree.outside = buildOutside(planes, octree.geometry, parameters, options.quiet);
   return octree;
 }
 

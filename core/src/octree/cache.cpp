@@ -11,7 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
-#include "fnv_hash.hpp"
+#include "sombra/util/fnv_hash.hpp"
 #include "sombra/octree/instance_planes.hpp"
 #include "sombra/util/error.hpp"
 

@@ -9,8 +9,8 @@
 
 namespace sombra {
 
-Progress::Progress(std::string label, uint64_t total)
-    : label_(std::move(label)), total_(std::max<uint64_t>(total, 1)), enabled_(isatty(STDERR_FILENO) != 0),
+Progress::Progress(std::string label, uint64_t total, bool shown)
+    : label_(std::move(label)), total_(std::max<uint64_t>(total, 1)), enabled_(shown && isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() { finish(); }

@@ -13,7 +13,9 @@ constexpr vk::Format kMaskFormat = vk::Format::eR8Unorm;
 
 }  // namespace
 
-GBufferPass::GBufferPass(const Context& context, const Scene& scene, uint32_t width, uint32_t height) {
+GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
+                         uint32_t lightCount)
+    : scene_(scene) {
   const auto& features = context.features();
   Context::require(features.depthStencilFormat != vk::Format::eUndefined, "the G-buffer",
                    "a D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT depth-stencil attachment");
@@ -24,27 +26,27 @@ GBufferPass::GBufferPass(const Context& context, const Scene& scene, uint32_t wi
   const auto colorUsage = Usage::eColorAttachment | Usage::eStorage | Usage::eTransferSrc;
   targets_.width = width;
   targets_.height = height;
+  targets_.lightCount = lightCount;
   targets_.position = context.createImage(width, height, kPositionFormat, colorUsage, vk::ImageAspectFlagBits::eColor);
   targets_.normal = context.createImage(width, height, kPositionFormat, colorUsage, vk::ImageAspectFlagBits::eColor);
   targets_.triangle = context.createImage(width, height, kTriangleFormat, colorUsage, vk::ImageAspectFlagBits::eColor);
   targets_.depthStencil = context.createImage(width, height, features.depthStencilFormat,
-                                              Usage::eDepthStencilAttachment,
+                                              Usage::eDepthStencilAttachment | Usage::eSampled,
                                               vk::ImageAspectFlagBits::eDepth | vk::ImageAspectFlagBits::eStencil);
-  targets_.mask = context.createImage(width, height, kMaskFormat,
-                                      Usage::eStorage | Usage::eColorAttachment | Usage::eTransferSrc,
-                                      vk::ImageAspectFlagBits::eColor);
-
-  using BufferUsage = vk::BufferUsageFlagBits;
-  const auto geometryUsage = features.accelerationStructure
-                                 ? BufferUsage::eShaderDeviceAddress | BufferUsage::eAccelerationStructureBuildInputReadOnlyKHR
-                                 : vk::BufferUsageFlags();
-  positions_ = context.uploadBuffer(scene.positions.data(), scene.positions.size() * sizeof(glm::vec3),
-                                    BufferUsage::eVertexBuffer | BufferUsage::eStorageBuffer | geometryUsage);
-  triangles_ = context.uploadBuffer(scene.triangles.data(), scene.triangles.size() * sizeof(glm::uvec3),
-                                    BufferUsage::eIndexBuffer | BufferUsage::eStorageBuffer | geometryUsage);
-  indexCount_ = uint32_t(3 * scene.triangles.size());
-
   const auto& device = context.device();
+  targets_.depthView = vk::raii::ImageView(
+      device, vk::ImageViewCreateInfo({}, *targets_.depthStencil.image, vk::ImageViewType::e2D, features.depthStencilFormat,
+                                      {}, vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1)));
+  // An array view even for one light, so that every shader declares the mask as image2DArray.
+  const auto color = vk::ImageAspectFlagBits::eColor;
+  targets_.mask = context.createImage(width, height, kMaskFormat,
+                                      Usage::eStorage | Usage::eColorAttachment | Usage::eTransferSrc, color, lightCount,
+                                      true);
+  for (uint32_t layer = 0; layer < lightCount; ++layer)
+    targets_.maskLayers.emplace_back(device, vk::ImageViewCreateInfo({}, *targets_.mask.image, vk::ImageViewType::e2D,
+                                                                     kMaskFormat, {},
+                                                                     vk::ImageSubresourceRange(color, 0, 1, layer, 1)));
+
   const std::array bindings = {
       vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eFragment),
       vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eFragment)};
@@ -53,8 +55,8 @@ GBufferPass::GBufferPass(const Context& context, const Scene& scene, uint32_t wi
   descriptorPool_ = vk::raii::DescriptorPool(
       device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
   descriptorSet_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*descriptorPool_, *setLayout_)).front());
-  const vk::DescriptorBufferInfo positionInfo(*positions_.buffer, 0, VK_WHOLE_SIZE);
-  const vk::DescriptorBufferInfo triangleInfo(*triangles_.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo positionInfo(*scene.positions().buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo triangleInfo(*scene.triangles().buffer, 0, VK_WHOLE_SIZE);
   device.updateDescriptorSets(
       {vk::WriteDescriptorSet(*descriptorSet_, 0, 0, vk::DescriptorType::eStorageBuffer, {}, positionInfo),
        vk::WriteDescriptorSet(*descriptorSet_, 1, 0, vk::DescriptorType::eStorageBuffer, {}, triangleInfo)},
@@ -133,9 +135,9 @@ void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, *descriptorSet_, {});
   cmd.pushConstants<ViewConstants>(*layout_, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
                                    view);
-  cmd.bindVertexBuffers(0, *positions_.buffer, vk::DeviceSize(0));
-  cmd.bindIndexBuffer(*triangles_.buffer, 0, vk::IndexType::eUint32);
-  cmd.drawIndexed(indexCount_, 1, 0, 0, 0);
+  cmd.bindVertexBuffers(0, *scene_.positions().buffer, vk::DeviceSize(0));
+  cmd.bindIndexBuffer(*scene_.triangles().buffer, 0, vk::IndexType::eUint32);
+  if (scene_.triangleCount() > 0) cmd.drawIndexed(3 * scene_.triangleCount(), 1, 0, 0, 0);
   cmd.endRendering();
 
   for (const Image* image : {&targets_.position, &targets_.normal, &targets_.triangle})

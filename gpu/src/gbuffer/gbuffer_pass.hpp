@@ -1,9 +1,10 @@
 #pragma once
 // The G-buffer every method shades from, the shadow mask it writes, and the pass that fills them.
 #include <cstdint>
+#include <vector>
 
 #include "context.hpp"
-#include "sombra/scene/scene.hpp"
+#include "scene_resources.hpp"
 #include "view.hpp"
 
 namespace sombra::gpu {
@@ -11,19 +12,28 @@ namespace sombra::gpu {
 struct GBufferTargets {
   uint32_t width = 0;
   uint32_t height = 0;
+  uint32_t lightCount = 1;
   Image position;      // RGBA32F world position (w = 1; 0 on the background)
   Image normal;        // RGBA32F unit normal facing the camera
   Image triangle;      // R32_UINT scene triangle index, ~0u on the background
   Image depthStencil;  // reversed depth (cleared to 0) and stencil (cleared to 0); view: both aspects
-  Image mask;          // R8_UNORM, 1 lit, 0 shadow, written by the methods (storage or attachment)
+  // The depth aspect alone, for sampling (methods that read the G-buffer depth in shaders; the
+  // image must then be in DEPTH_STENCIL_READ_ONLY_OPTIMAL or GENERAL).
+  vk::raii::ImageView depthView{nullptr};
+  // R8_UNORM array, one layer per light: 1 lit, 0 shadow, written by the methods (storage image
+  // through mask.view, an image2DArray; colour attachment through maskLayers[light]).
+  Image mask;
+  std::vector<vk::raii::ImageView> maskLayers;
 
   uint64_t bytes() const { return position.bytes + normal.bytes + triangle.bytes + depthStencil.bytes + mask.bytes; }
 };
 
 class GBufferPass {
  public:
-  // Uploads the scene's positions and triangles; the targets are width x height.
-  GBufferPass(const Context& context, const Scene& scene, uint32_t width, uint32_t height);
+  // Draws the scene's uploaded geometry (`scene` must outlive this object) into targets of
+  // width x height with `lightCount` mask layers.
+  GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
+              uint32_t lightCount);
 
   // Records the pass with `view`. Afterwards the colour images are in GENERAL, visible to compute
   // shaders, and depth-stencil in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, visible to later depth tests;
@@ -31,16 +41,10 @@ class GBufferPass {
   void record(vk::CommandBuffer cmd, const ViewConstants& view) const;
 
   const GBufferTargets& targets() const { return targets_; }
-  const Buffer& positions() const { return positions_; }
-  const Buffer& triangles() const { return triangles_; }
-  uint64_t sceneBytes() const { return positions_.size + triangles_.size; }
-  uint32_t indexCount() const { return indexCount_; }
 
  private:
+  const SceneResources& scene_;
   GBufferTargets targets_;
-  Buffer positions_;
-  Buffer triangles_;
-  uint32_t indexCount_ = 0;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool descriptorPool_{nullptr};
   vk::raii::DescriptorSet descriptorSet_{nullptr};

@@ -1,5 +1,7 @@
 #include "methods/registry.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "methods/cpusv/cpusv_method.hpp"
@@ -14,82 +16,99 @@
 namespace sombra::gpu {
 namespace {
 
-StencilCounting counting(const MethodOptions& options) {
-  return options.zPass ? StencilCounting::ZPass : StencilCounting::ZFail;
+using F = DeviceFeature;
+using O = MethodOption;
+
+// Memory estimates (bytes of the method's own buffers) from the layouts in adjacency_buffers.hpp
+// and the methods: a manifold mesh of T triangles has about 1.5 T edge instances of two opposite
+// vertices and T / 2 welded vertices, so the reference-edge adjacency is about 88 bytes per
+// triangle.
+constexpr uint64_t kAdjacencyPerTriangle = 88;
+
+uint64_t noMemory(const WorkloadSize&) { return 0; }
+uint64_t rtMemory(const WorkloadSize& s) { return 160 * s.triangles; }
+// Encoded copies (one uint per opposite vertex).
+uint64_t cssvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + 12) * s.triangles; }
+// Plus the decoded octree: about ten times the adjacency at depth 4 (Ch. 7, Table 7.1).
+uint64_t hssvMemory(const WorkloadSize& s) { return 10 * (kAdjacencyPerTriangle + 12) * s.triangles; }
+uint64_t gssvMemory(const WorkloadSize& s) { return kAdjacencyPerTriangle * s.triangles; }
+// Plus one uvec4 patch per edge instance.
+uint64_t tssvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + 24) * s.triangles; }
+// Caps of every triangle (z-fail) in each frame in flight's upload: 2 x 48 bytes per triangle.
+uint64_t cpusvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + kFramesInFlight * 96) * s.triangles; }
+
+// Every Vulkan method reads the G-buffer, whose fragment stage needs gl_PrimitiveID.
+MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<DeviceFeature> features,
+                          std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
+  std::vector<DeviceFeature> all = {F::GeometryShader};
+  for (const DeviceFeature f : features)
+    if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
+  return {name, family, true, true, std::move(all), std::move(options), memory};
+}
+
+MethodTraits stencilTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
+                           std::vector<MethodOption> extraOptions = {}) {
+  features.insert(features.begin(), F::DepthClamp);
+  std::vector<MethodOption> options = {O::ZPass};
+  options.insert(options.end(), extraOptions.begin(), extraOptions.end());
+  return deviceTraits(name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
+}
+
+// The value of `option` in `options`, as its schema spells it.
+std::string optionValue(const MethodOptions& options, MethodOption option) {
+  switch (option) {
+    case O::ZPass: return options.zPass ? "on" : "";
+    case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
+    case O::Algorithm: return options.algorithm;
+    case O::Kernel: return options.kernel;
+  }
+  throw std::logic_error("unknown method option");
 }
 
 }  // namespace
 
 const std::vector<MethodEntry>& methodRegistry() {
   static const std::vector<MethodEntry> entries = {
-      {"rt",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createRtMethod(c, s, g, o.rebuildEveryFrame);
-       }},
-      {"cssv",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createCssvMethod(c, s, g, counting(o));
-       },
-       true},
-      {"cpusv",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createCpusvMethod(c, s, g, counting(o), o.algorithm, o.kernel);
-       },
-       true},
-      {"hssv",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createHssvMethod(c, s, g, counting(o));
-       },
-       true},
-      {"gssv",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createGssvMethod(c, s, g, counting(o));
-       },
-       true},
-      {"tssv",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createTssvMethod(c, s, g, counting(o));
-       },
-       true},
-      {"tssv-triangle-two-pass",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createTssvTriangleMethod(c, s, g, counting(o), TrianglePasses::Two);
-       },
-       true},
-      {"tssv-triangle-single-pass",
-       [](const Context& c, const Scene& s, const GBufferPass& g, const MethodOptions& o) {
-         return createTssvTriangleMethod(c, s, g, counting(o), TrianglePasses::Single);
-       },
-       true},
+      {{"rt-cpu", MethodFamily::Reference, true, false, {}, {}, noMemory}, nullptr},
+      {deviceTraits("rt", MethodFamily::RayTraced, {F::RayQuery, F::AccelerationStructure, F::BufferDeviceAddress},
+                    {O::RtRebuild}, rtMemory),
+       createRtMethod},
+      {stencilTraits("cssv", {}, cssvMemory), createCssvMethod},
+      {stencilTraits("cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
+      {stencilTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory), createHssvMethod},
+      {stencilTraits("gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
+      {stencilTraits("tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},
+      {stencilTraits("tssv-triangle-two-pass", {F::TessellationShader, F::GeometryShader}, gssvMemory),
+       [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Two); }},
+      {stencilTraits("tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),
+       [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Single); }},
   };
   return entries;
 }
 
-std::unique_ptr<ShadowMethod> createMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+std::vector<DeviceFeature> missingFeatures(const Context& context, const MethodTraits& traits) {
+  std::vector<DeviceFeature> missing;
+  for (const DeviceFeature f : traits.features)
+    if (!context.features().has(f)) missing.push_back(f);
+  return missing;
+}
+
+std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResources& scene, const GBufferPass& gbuffer,
                                            const MethodOptions& options) {
-  for (const MethodEntry& entry : methodRegistry()) {
-    if (entry.name != options.method) continue;
-    if (options.zPass && !entry.stencil)
-      throw InputError("--zpass", fmt::format("method {} does not count shadow volumes in a stencil buffer", entry.name));
-    return entry.create(context, scene, gbuffer, options);
-  }
-  throw InputError("--method", fmt::format("unknown GPU method '{}'; available: {}", options.method,
-                                           fmt::join(methodNames(), ", ")));
-}
-
-bool isStencilMethod(const std::string& name) {
-  for (const MethodEntry& entry : methodRegistry())
-    if (entry.name == name) return entry.stencil;
-  return false;
-}
-
-const std::vector<std::string>& methodNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const MethodEntry& entry : methodRegistry()) n.push_back(entry.name);
-    return n;
-  }();
-  return names;
+  const MethodTraits& traits = findMethod(options.method);
+  const MethodEntry* entry = nullptr;
+  for (const MethodEntry& e : methodRegistry())
+    if (e.traits.name == traits.name) entry = &e;
+  if (!entry->create)
+    throw InputError("--method", fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
+  const MethodOptions defaults;
+  for (const OptionSchema& schema : methodOptionSchemas())
+    if (!traits.takes(schema.option) && optionValue(options, schema.option) != optionValue(defaults, schema.option))
+      throw InputError(schema.flag, fmt::format("method {} does not take {}", traits.name, schema.flag));
+  const std::vector<DeviceFeature> missing = missingFeatures(context, traits);
+  if (!missing.empty())
+    throw UnsupportedError(fmt::format("method {} needs {}", traits.name, featureName(missing.front())));
+  return entry->create(MethodSetup{context, scene, gbuffer, options});
 }
 
 }  // namespace sombra::gpu

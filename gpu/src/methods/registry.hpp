@@ -1,7 +1,6 @@
 #pragma once
-// Every GPU method by name: the one place a new method is added.
+// Every method by name with its traits: the one place a new method is added.
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "shadow_method.hpp"
@@ -9,20 +8,21 @@
 namespace sombra::gpu {
 
 struct MethodEntry {
-  std::string name;
-  // `gbuffer` must outlive the method; throws std::runtime_error naming a missing device feature.
-  std::unique_ptr<ShadowMethod> (*create)(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                          const MethodOptions& options);
-  // Counts shadow volumes in the stencil buffer: takes MethodOptions::zPass.
-  bool stencil = false;
+  MethodTraits traits;
+  // Null for CPU methods (traits.onDevice false), which the renderer does not run.
+  std::unique_ptr<ShadowMethod> (*create)(const MethodSetup& setup) = nullptr;
 };
 
-// In the order methodNames() lists them.
+// In the order methodTraits() lists them.
 const std::vector<MethodEntry>& methodRegistry();
 
-// Throws InputError("--method", ...) listing the methods for an unknown name, and
-// InputError("--zpass", ...) for z-pass with a method that does not count stencils.
-std::unique_ptr<ShadowMethod> createMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
+// Throws InputError("--method", ...) for an unknown or CPU method, InputError naming the option's
+// flag for a non-default value of an option the method does not take, and UnsupportedError
+// ("method <name> needs <feature>") for a device feature it lacks.
+std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResources& scene, const GBufferPass& gbuffer,
                                            const MethodOptions& options);
+
+// The features of `traits` that `context`'s device lacks (or has disabled).
+std::vector<DeviceFeature> missingFeatures(const Context& context, const MethodTraits& traits);
 
 }  // namespace sombra::gpu

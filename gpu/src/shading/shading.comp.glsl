@@ -1,19 +1,22 @@
 #version 460
-// Deferred shading, as image/shading.hpp's shadeGBuffer: base * (ambient + (1 - ambient) * mask *
-// max(0, n . towards light)), sRGB-encoded; the background is dark grey.
+// Deferred shading, as image/shading.hpp's shadeGBuffer for one light: base * (ambient +
+// (1 - ambient) * sum over lights of mask * max(0, n . towards light)), sRGB-encoded; the
+// background is dark grey.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D normals;
 layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
-layout(set = 0, binding = 3, r8) uniform readonly image2D mask;
+layout(set = 0, binding = 3, r8) uniform readonly image2DArray masks;  // one layer per light
 layout(set = 0, binding = 4, rgba8) uniform writeonly image2D shaded;
 layout(set = 0, binding = 5, std430) readonly buffer Colors { uint colors[]; };  // linear RGBA8 per triangle
+layout(set = 0, binding = 6, std430) readonly buffer Lights { vec4 lights[]; };  // homogeneous, per slot and light
 
 layout(push_constant) uniform Parameters {
-  vec4 light;
   vec4 background;  // linear
   float ambient;
+  uint lightCount;
+  uint firstLight;  // this frame's lights are lights[firstLight ..]
 } pc;
 
 const uint kNoHit = 0xffffffffu;
@@ -30,10 +33,15 @@ void main() {
   vec3 color = pc.background.rgb;
   if (triangle != kNoHit) {
     vec3 x = imageLoad(positions, p).xyz;
-    vec3 towardsLight = pc.light.w != 0.0 ? pc.light.xyz / pc.light.w - x : pc.light.xyz;
-    float length = length(towardsLight);
-    float cosine = length > 0.0 ? dot(imageLoad(normals, p).xyz, towardsLight) / length : 0.0;
-    float direct = imageLoad(mask, p).r >= 0.5 ? max(0.0, cosine) : 0.0;
+    vec3 n = imageLoad(normals, p).xyz;
+    float direct = 0.0;
+    for (uint i = 0; i < pc.lightCount; ++i) {
+      if (imageLoad(masks, ivec3(p, i)).r < 0.5) continue;
+      vec4 light = lights[pc.firstLight + i];
+      vec3 towardsLight = light.w != 0.0 ? light.xyz / light.w - x : light.xyz;
+      float length = length(towardsLight);
+      direct += length > 0.0 ? max(0.0, dot(n, towardsLight) / length) : 0.0;
+    }
     color = unpackUnorm4x8(colors[triangle]).rgb * (pc.ambient + (1.0 - pc.ambient) * direct);
   }
   imageStore(shaded, p, vec4(toSrgb(color), 1.0));

@@ -1,51 +1,41 @@
 #include "shading/shading_pass.hpp"
 
-#include <algorithm>
 #include <array>
-#include <cmath>
-#include <vector>
+#include <cstring>
 
-#include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/image/shading.hpp"
+#include "sombra/util/check.hpp"
 
 namespace sombra::gpu {
 namespace {
 
 struct Parameters {
-  glm::vec4 light;
   glm::vec4 background;
   float ambient;
+  uint32_t lightCount;
+  uint32_t firstLight;
 };
-
-uint32_t packLinear(const glm::vec3& color) {
-  uint32_t packed = 0xff000000u;
-  for (int c = 0; c < 3; ++c)
-    packed |= uint32_t(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255.0f)) << (8 * c);
-  return packed;
-}
 
 }  // namespace
 
-ShadingPass::ShadingPass(const Context& context, const Scene& scene, const GBufferPass& gbuffer)
-    : gbuffer_(gbuffer), light_(scene.light) {
+ShadingPass::ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer)
+    : gbuffer_(gbuffer) {
   const auto& t = gbuffer.targets();
   shaded_ = context.createImage(t.width, t.height, vk::Format::eR8G8B8A8Unorm,
                                 vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
                                 vk::ImageAspectFlagBits::eColor);
-  std::vector<uint32_t> colors(scene.triangles.size(), packLinear(glm::vec3(0.8f)));
-  for (const MeshRange& mesh : scene.meshes)
-    std::fill_n(colors.begin() + mesh.firstTriangle, mesh.triangleCount, packLinear(mesh.baseColor));
-  colors_ = uploadStorage(context, colors);
+  lights_ = context.createBuffer(vk::DeviceSize(kFramesInFlight) * t.lightCount * sizeof(glm::vec4),
+                                 vk::BufferUsageFlagBits::eStorageBuffer, Memory::HostVisible);
 
   const auto& device = context.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;
-  std::array<vk::DescriptorSetLayoutBinding, 6> bindings;
+  std::array<vk::DescriptorSetLayoutBinding, 7> bindings;
   for (uint32_t i = 0; i < 5; ++i) bindings[i] = vk::DescriptorSetLayoutBinding(i, vk::DescriptorType::eStorageImage, 1, compute);
-  bindings[5] = vk::DescriptorSetLayoutBinding(5, vk::DescriptorType::eStorageBuffer, 1, compute);
+  for (uint32_t i = 5; i < 7; ++i) bindings[i] = vk::DescriptorSetLayoutBinding(i, vk::DescriptorType::eStorageBuffer, 1, compute);
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const std::array sizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 5),
-                            vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 1)};
+                            vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
   pool_ = vk::raii::DescriptorPool(device,
                                    vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, sizes));
   set_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
@@ -55,10 +45,12 @@ ShadingPass::ShadingPass(const Context& context, const Scene& scene, const GBuff
       vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
       vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral),
       vk::DescriptorImageInfo({}, *shaded_.view, vk::ImageLayout::eGeneral)};
-  const vk::DescriptorBufferInfo colorInfo(*colors_.buffer, 0, VK_WHOLE_SIZE);
-  std::array<vk::WriteDescriptorSet, 6> writes;
+  const vk::DescriptorBufferInfo colorInfo(*scene.triangleColors().buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo lightInfo(*lights_.buffer, 0, VK_WHOLE_SIZE);
+  std::array<vk::WriteDescriptorSet, 7> writes;
   for (uint32_t i = 0; i < 5; ++i) writes[i] = vk::WriteDescriptorSet(*set_, i, 0, vk::DescriptorType::eStorageImage, images[i]);
   writes[5] = vk::WriteDescriptorSet(*set_, 5, 0, vk::DescriptorType::eStorageBuffer, {}, colorInfo);
+  writes[6] = vk::WriteDescriptorSet(*set_, 6, 0, vk::DescriptorType::eStorageBuffer, {}, lightInfo);
   device.updateDescriptorSets(writes, {});
   const vk::PushConstantRange push(compute, 0, sizeof(Parameters));
   const vk::DescriptorSetLayout setLayout = *setLayout_;
@@ -74,19 +66,23 @@ ShadingPass::ShadingPass(const Context& context, const Scene& scene, const GBuff
   });
 }
 
-void ShadingPass::record(vk::CommandBuffer cmd) const {
+void ShadingPass::record(vk::CommandBuffer cmd, uint32_t slot, const std::vector<glm::vec4>& lights) const {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
+  const auto& t = gbuffer_.targets();
+  SOMBRA_CHECK_EQ(lights.size(), t.lightCount);
+  SOMBRA_CHECK_LT(slot, kFramesInFlight);
+  const uint32_t first = slot * t.lightCount;
+  std::memcpy(static_cast<glm::vec4*>(lights_.mapped) + first, lights.data(), lights.size() * sizeof(glm::vec4));
   // The mask is written by a compute shader or as a colour attachment; the previous frame's
   // read-back copy (if any) has read the shaded image.
   memoryBarrier(cmd, Stage::eComputeShader | Stage::eColorAttachmentOutput | Stage::eCopy,
                 Access::eShaderStorageWrite | Access::eColorAttachmentWrite | Access::eTransferRead,
                 Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
-  const auto& t = gbuffer_.targets();
   cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *set_, {});
   cmd.pushConstants<Parameters>(*layout_, vk::ShaderStageFlagBits::eCompute, 0,
-                                Parameters{light_, glm::vec4(kBackground, 1.0f), kAmbient});
+                                Parameters{glm::vec4(kBackground, 1.0f), kAmbient, t.lightCount, first});
   cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
 }
 

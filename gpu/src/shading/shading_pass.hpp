@@ -1,29 +1,31 @@
 #pragma once
-// The last pass of every frame: Lambert + ambient shading of the G-buffer under the shadow mask
-// into an RGBA8 image (shadowed parts keep the ambient term).
+// The last pass of every frame: ambient plus the Lambert term of every light under its shadow
+// mask, into an RGBA8 image (parts in every light's shadow keep the ambient term alone).
 #include <cstdint>
+#include <vector>
 
+#include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
 
 namespace sombra::gpu {
 
 class ShadingPass {
  public:
-  // Uploads the base colour of every triangle of `scene`, the one the G-buffer pass was made from,
-  // which must outlive this object.
-  ShadingPass(const Context& context, const Scene& scene, const GBufferPass& gbuffer);
+  // `scene` (the G-buffer pass's) and `gbuffer` must outlive this object.
+  ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer);
 
-  // Expects the G-buffer and the mask in GENERAL, written; leaves the shaded image in GENERAL.
-  void record(vk::CommandBuffer cmd) const;
+  // Expects the G-buffer and every mask layer in GENERAL, written; leaves the shaded image in
+  // GENERAL. `lights` has one light per mask layer; they are copied into the slot's part of a
+  // host-visible buffer, whose previous frame has completed.
+  void record(vk::CommandBuffer cmd, uint32_t slot, const std::vector<glm::vec4>& lights) const;
 
   const Image& shaded() const { return shaded_; }
-  uint64_t memoryBytes() const { return shaded_.bytes + colors_.size; }
+  uint64_t memoryBytes() const { return shaded_.bytes + lights_.size; }
 
  private:
   const GBufferPass& gbuffer_;
-  glm::vec4 light_;
   Image shaded_;
-  Buffer colors_;
+  Buffer lights_;  // kFramesInFlight x lightCount vec4
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool pool_{nullptr};
   vk::raii::DescriptorSet set_{nullptr};

@@ -1,6 +1,7 @@
 #include "stencil/geometry_caps.hpp"
 
 #include "shaders.hpp"
+#include "sombra/gpu/stages.hpp"
 
 namespace sombra::gpu {
 
@@ -14,8 +15,8 @@ GeometryCaps::GeometryCaps(const ShadowVolumePass& volumes, const AdjacencyPulli
   pipeline_ = volumes.createPipeline(pulling.layout(), shaders);
 }
 
-void GeometryCaps::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, VolumeConstants constants,
-                          bool darkCaps, const char* stage) const {
+void GeometryCaps::record(const FrameInputs& frame, VolumeConstants constants, bool darkCaps) const {
+  const vk::CommandBuffer cmd = frame.cmd;
   volumes_.beginVolumes(cmd, 0.0f, 0.0f);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
   if (triangleCount_ > 0) {
@@ -30,7 +31,7 @@ void GeometryCaps::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& time
     cmd.draw(triangleCount_, 1, 0, 0);
   }
   volumes_.endVolumes(cmd);
-  timer.mark(cmd, slot, stage);
+  frame.mark(stage::kCaps);
 }
 
 }  // namespace sombra::gpu

@@ -3,7 +3,7 @@
 // to render front and back caps"): one point per triangle, the caps of triangle_caps.vert.glsl.
 #include <cstdint>
 
-#include "stage_timer.hpp"
+#include "frame_inputs.hpp"
 #include "stencil/adjacency_pulling.hpp"
 #include "stencil/shadow_volume_pass.hpp"
 
@@ -17,9 +17,8 @@ class GeometryCaps {
                uint32_t triangleCount);
 
   // One rendering instance: with `darkCaps` and a point light (constants.light.w != 0) the dark
-  // caps, then the light caps with the pass's cap bias; followed by timer.mark(`stage`).
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, VolumeConstants constants, bool darkCaps,
-              const char* stage) const;
+  // caps, then the light caps with the pass's cap bias; followed by stage "caps".
+  void record(const FrameInputs& frame, VolumeConstants constants, bool darkCaps) const;
 
  private:
   const ShadowVolumePass& volumes_;

@@ -5,10 +5,11 @@
 #include <functional>
 #include <stdexcept>
 
-#include <fmt/core.h>
+#include "sombra/util/check.hpp"
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
+#include "sombra/gpu/stages.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -30,6 +31,17 @@ struct CountParameters {
 
 // The camera count buffer: crossings, 3 unused words, then the increments' draw command.
 constexpr vk::DeviceSize kIncrementCommand = 4 * sizeof(uint32_t);
+
+// Every rendering instance of the pass reads and writes the stencil (tests and operations run in
+// both fragment-test stages), and so did the one before it: the G-buffer, another instance, or the
+// previous light's mask pass.
+void depthStencilBarrier(vk::CommandBuffer cmd) {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  const auto tests = Stage::eEarlyFragmentTests | Stage::eLateFragmentTests;
+  memoryBarrier(cmd, tests, Access::eDepthStencilAttachmentWrite, tests,
+                Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);
+}
 
 void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
   if (triangles.indirect) {
@@ -60,9 +72,9 @@ vk::PipelineDepthStencilStateCreateInfo countingState(StencilCounting counting) 
 }  // namespace
 
 ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
-                                   const glm::vec4& light, StencilCounting counting, const char* method)
-    : context_(context), gbuffer_(gbuffer), light_(light), counting_(counting), mask_(context, gbuffer) {
-  Context::require(context.features().depthClamp, fmt::format("method {}", method), "depthClamp");
+                                   StencilCounting counting)
+    : context_(context), gbuffer_(gbuffer), counting_(counting), mask_(context, gbuffer) {
+  SOMBRA_CHECK(context.features().depthClamp);
   const auto& device = context.device();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
@@ -74,7 +86,7 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
   pipeline_ = createPipeline(*layout_, shaders);
 
   if (counting_ != StencilCounting::ZPass) return;
-  if (adjacency == nullptr) throw std::logic_error("z-pass needs the adjacency buffers");
+  SOMBRA_CHECK(adjacency != nullptr);
   triangleCount_ = adjacency->triangleCount;
   count_ = context.createBuffer(8 * sizeof(uint32_t),
                                 vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
@@ -156,9 +168,8 @@ vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
 float ShadowVolumePass::capBiasConstant() { return kCapBiasConstant; }
 float ShadowVolumePass::capBiasSlope() { return kCapBiasSlope; }
 
-void ShadowVolumePass::recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer,
-                                           const ViewConstants& view) const {
-  if (counting_ != StencilCounting::ZPass) return;
+void ShadowVolumePass::recordCameraCount(const FrameInputs& frame) const {
+  const vk::CommandBuffer cmd = frame.cmd;
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
   // The previous frame's increments have read the command before it is reset.
@@ -169,72 +180,78 @@ void ShadowVolumePass::recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot,
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
   cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *countPipeline_);
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *countLayout_, 0, *countSet_, {});
-  const glm::vec4 camera(glm::vec3(view.origin), 1.0f);
+  const glm::vec4 camera(glm::vec3(frame.view.origin), 1.0f);
   if (triangleCount_ > 0) {
     cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
-                                       CountParameters{light_, camera, triangleCount_, 0});
+                                       CountParameters{frame.light, camera, triangleCount_, 0});
     cmd.dispatch((triangleCount_ + 63) / 64, 1, 1);
   }
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
   cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
-                                     CountParameters{light_, camera, triangleCount_, 1});
+                                     CountParameters{frame.light, camera, triangleCount_, 1});
   cmd.dispatch(1, 1, 1);
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect,
                 Access::eIndirectCommandRead);
-  timer.mark(cmd, slot, "camera_count");
+  frame.mark(stage::kCameraCount);
 }
 
-void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd) const {
+void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd, bool clearStencil) const {
+  depthStencilBarrier(cmd);
   const auto& t = gbuffer_.targets();
-  const vk::RenderingAttachmentInfo depthStencil(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal,
-                                                 {}, {}, {}, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);
+  const vk::RenderingAttachmentInfo depth(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal, {}, {},
+                                          {}, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);
+  const vk::RenderingAttachmentInfo stencil(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal, {},
+                                            {}, {}, clearStencil ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad,
+                                            vk::AttachmentStoreOp::eStore,
+                                            vk::ClearValue(vk::ClearDepthStencilValue(0.0f, 0)));
   const vk::Rect2D area({0, 0}, {t.width, t.height});
   // Set one by one: the constructor taking an empty colour list would bind these as colours.
-  cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depthStencil)
-                         .setPStencilAttachment(&depthStencil));
+  cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depth)
+                         .setPStencilAttachment(&stencil));
   cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f));
   cmd.setScissor(0, area);
 }
 
 void ShadowVolumePass::beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const {
-  beginRendering(cmd);
+  beginRendering(cmd, false);
   cmd.setDepthBias(biasConstant, 0.0f, biasSlope);
 }
 
 void ShadowVolumePass::endVolumes(vk::CommandBuffer cmd) const { cmd.endRendering(); }
 
-void ShadowVolumePass::recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) const {
+void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
   if (counting_ == StencilCounting::ZPass) {
-    beginRendering(cmd);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *incrementPipeline_);
-    cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
-    endVolumes(cmd);
+    beginRendering(frame.cmd, false);
+    frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *incrementPipeline_);
+    frame.cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
+    endVolumes(frame.cmd);
   }
-  mask_.record(cmd);
-  timer.mark(cmd, slot, "mask");
+  depthStencilBarrier(frame.cmd);
+  mask_.record(frame.cmd, frame.lightIndex);
+  frame.mark(stage::kMask);
 }
 
-void ShadowVolumePass::recordFrame(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
-                                   const std::function<void()>& drawSides,
+void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                                    const std::function<void()>& drawCaps) const {
-  recordBeforeVolumes(cmd, slot, timer, view);
-  // Caps get rendering instances of their own, so that the timestamp between them is followed by
-  // its barrier (not allowed inside dynamic rendering).
-  beginVolumes(cmd, 0.0f, 0.0f);
+  if (counting_ == StencilCounting::ZPass) recordCameraCount(frame);
+  // Caps get rendering instances of their own, so that the stages can be timed apart (no
+  // timestamps inside dynamic rendering on every device).
+  beginRendering(frame.cmd, true);
+  frame.cmd.setDepthBias(0.0f, 0.0f, 0.0f);
   drawSides();
-  endVolumes(cmd);
-  timer.mark(cmd, slot, "sides");
+  endVolumes(frame.cmd);
+  frame.mark(stage::kSides);
   if (needsCaps() && drawCaps) drawCaps();
-  recordMask(cmd, slot, timer);
+  recordMask(frame);
 }
 
-void ShadowVolumePass::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
-                              const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
+void ShadowVolumePass::record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
                               const VolumeTriangles& lightCaps) const {
+  const vk::CommandBuffer cmd = frame.cmd;
   const auto bind = [&] {
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-    cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, view.viewProjection);
+    cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, frame.view.viewProjection);
   };
   const auto drawSides = [&] {
     bind();
@@ -247,9 +264,9 @@ void ShadowVolumePass::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& 
     cmd.setDepthBias(kCapBiasConstant, 0.0f, kCapBiasSlope);
     draw(cmd, lightCaps);
     endVolumes(cmd);
-    timer.mark(cmd, slot, "caps");
+    frame.mark(stage::kCaps);
   };
-  recordFrame(cmd, slot, timer, view, drawSides, drawCaps);
+  recordFrame(frame, drawSides, drawCaps);
 }
 
 }  // namespace sombra::gpu

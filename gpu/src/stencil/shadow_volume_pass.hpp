@@ -8,14 +8,17 @@
 #include <vector>
 
 #include "adjacency_buffers.hpp"
+#include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
-#include "stage_timer.hpp"
 #include "stencil/stencil_mask.hpp"
-#include "view.hpp"
 
 namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
+
+inline StencilCounting stencilCounting(const MethodOptions& options) {
+  return options.zPass ? StencilCounting::ZPass : StencilCounting::ZFail;
+}
 
 // Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
 // `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
@@ -59,10 +62,10 @@ struct VolumePipelineShaders {
 class ShadowVolumePass {
  public:
   // The G-buffer pass and, for z-pass, `adjacency` (whose welded triangles and planes give the
-  // camera's count; may be null under z-fail) must outlive this object. Throws
-  // "method <method> needs depthClamp" without it.
+  // camera's count; may be null under z-fail) must outlive this object. The device has depthClamp
+  // (every stencil method's traits require it).
   ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
-                   const glm::vec4& light, StencilCounting counting, const char* method);
+                   StencilCounting counting);
 
   StencilCounting counting() const { return counting_; }
   // Whether the method has to provide caps (z-fail) or only sides (z-pass).
@@ -71,38 +74,37 @@ class ShadowVolumePass {
   // A pipeline counting faces as this pass does; `layout`'s push constants are the method's.
   vk::raii::Pipeline createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const;
 
-  // Work before the method's volume draws, outside rendering: z-pass computes the camera's count
-  // (stage "camera_count"); z-fail records nothing.
-  void recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) const;
   // Begins a rendering instance on the G-buffer's depth-stencil with the given depth bias
-  // (reversed depth: negative pushes away from the camera); ends with endVolumes().
+  // (reversed depth: negative pushes away from the camera), after the depth-stencil writes of
+  // every earlier instance; ends with endVolumes().
   void beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const;
   void endVolumes(vk::CommandBuffer cmd) const;
   // The bias light caps are drawn with under z-fail (see shadow_volume_pass.cpp).
   static float capBiasConstant();
   static float capBiasSlope();
-  // Converts the stencil to the mask (z-pass: after adding the camera's count); stage "mask".
-  void recordMask(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer) const;
 
-  // A method's whole frame: recordBeforeVolumes; `drawSides` inside a rendering instance without
-  // depth bias, followed by stage "sides"; under z-fail `drawCaps` if given, which records its own
-  // rendering instances and stages; recordMask.
-  void recordFrame(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
-                   const std::function<void()>& drawSides, const std::function<void()>& drawCaps) const;
+  // A method's pass for one light: under z-pass the camera's count (stage "camera_count"); the
+  // stencil cleared and `drawSides` recorded inside a rendering instance without depth bias,
+  // followed by stage "sides"; under z-fail `drawCaps` if given, which records its own rendering
+  // instances (beginVolumes) and stages; the stencil turned into the light's mask layer
+  // (stage "mask").
+  void recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
+                   const std::function<void()>& drawCaps) const;
   // recordFrame for vec4 triangle lists: sides, then under z-fail the caps (stage "caps"; they are
   // ignored under z-pass).
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view,
-              const VolumeTriangles& sides, const VolumeTriangles& darkCaps, const VolumeTriangles& lightCaps) const;
+  void record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
+              const VolumeTriangles& lightCaps) const;
 
   // Bytes of the buffers the pass owns (z-pass's count).
   uint64_t memoryBytes() const { return count_.size; }
 
  private:
-  void beginRendering(vk::CommandBuffer cmd) const;
+  void recordCameraCount(const FrameInputs& frame) const;
+  void beginRendering(vk::CommandBuffer cmd, bool clearStencil) const;
+  void recordMask(const FrameInputs& frame) const;
 
   const Context& context_;
   const GBufferPass& gbuffer_;
-  glm::vec4 light_;
   StencilCounting counting_;
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};

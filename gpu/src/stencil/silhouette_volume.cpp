@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <stdexcept>
 
 #include "shaders.hpp"
+#include "sombra/gpu/stages.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -18,9 +18,8 @@ struct Parameters {
 }  // namespace
 
 SilhouetteVolume::SilhouetteVolume(const Context& context, const ShadowVolumePass& volumes,
-                                   const AdjacencyBuffers& adjacency, const glm::vec4& light)
-    : volumes_(volumes), adjacency_(adjacency), light_(light) {
-  if (!(light.w >= 0.0f)) throw std::invalid_argument("the light must have w >= 0");
+                                   const AdjacencyBuffers& adjacency)
+    : volumes_(volumes), adjacency_(adjacency) {
   using Usage = vk::BufferUsageFlagBits;
   // |multiplicity| of an instance is at most its opposite count.
   copies_ = context.createBuffer(std::max<vk::DeviceSize>(adjacency.oppositeCount, 1) * sizeof(uint32_t),
@@ -73,7 +72,8 @@ void SilhouetteVolume::recordReset(vk::CommandBuffer cmd) const {
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
 }
 
-void SilhouetteVolume::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) const {
+void SilhouetteVolume::record(const FrameInputs& frame) const {
+  const vk::CommandBuffer cmd = frame.cmd;
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect | Stage::eVertexShader,
@@ -82,17 +82,17 @@ void SilhouetteVolume::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& 
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p.pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *p.layout, 0, *set_, {});
     cmd.pushConstants<Parameters>(*p.layout, vk::ShaderStageFlagBits::eVertex, 0,
-                                  Parameters{view.viewProjection, light_, mode});
+                                  Parameters{frame.view.viewProjection, frame.light, mode});
   };
   const auto drawSides = [&] {
-    bind(sides_, verticesPerCopy());
+    bind(sides_, verticesPerCopy(frame.light));
     cmd.drawIndirect(*command_.buffer, 0, 1, sizeof(vk::DrawIndirectCommand));
   };
   const auto drawCaps = [&] {
     const uint32_t vertices = 3 * adjacency_.triangleCount;
     volumes_.beginVolumes(cmd, 0.0f, 0.0f);
     // A directional light's dark caps all collapse to its point at infinity.
-    if (vertices > 0 && light_.w != 0.0f) {
+    if (vertices > 0 && frame.light.w != 0.0f) {
       bind(caps_, 1);
       cmd.draw(vertices, 1, 0, 0);
     }
@@ -100,9 +100,9 @@ void SilhouetteVolume::record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& 
     cmd.setDepthBias(ShadowVolumePass::capBiasConstant(), 0.0f, ShadowVolumePass::capBiasSlope());
     if (vertices > 0) cmd.draw(vertices, 1, 0, 0);
     volumes_.endVolumes(cmd);
-    timer.mark(cmd, slot, "caps");
+    frame.mark(stage::kCaps);
   };
-  volumes_.recordFrame(cmd, slot, timer, view, drawSides, drawCaps);
+  volumes_.recordFrame(frame, drawSides, drawCaps);
 }
 
 }  // namespace sombra::gpu

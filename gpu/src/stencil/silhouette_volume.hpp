@@ -12,9 +12,8 @@ namespace sombra::gpu {
 
 class SilhouetteVolume {
  public:
-  // `volumes` and `adjacency` must outlive this object; the light has w >= 0.
-  SilhouetteVolume(const Context& context, const ShadowVolumePass& volumes, const AdjacencyBuffers& adjacency,
-                   const glm::vec4& light);
+  // `volumes` and `adjacency` must outlive this object.
+  SilhouetteVolume(const Context& context, const ShadowVolumePass& volumes, const AdjacencyBuffers& adjacency);
 
   // What a silhouette shader writes: one uint per side copy, instance << 1 | (multiplicity < 0),
   // |multiplicity| copies per silhouette edge instance (room for every opposite vertex), each
@@ -22,14 +21,15 @@ class SilhouetteVolume {
   // command(), whose value / verticesPerCopy() is the index of the next free copy.
   const Buffer& copies() const { return copies_; }
   const Buffer& command() const { return command_; }
-  uint32_t verticesPerCopy() const { return light_.w == 0.0f ? 3u : 6u; }
+  // A directional light's side quads are triangles: both far corners are its point at infinity.
+  static uint32_t verticesPerCopy(const glm::vec4& light) { return light.w == 0.0f ? 3u : 6u; }
 
   // Resets the command once the previous frame's draw has read it; afterwards compute shaders may
   // append copies.
   void recordReset(vk::CommandBuffer cmd) const;
-  // After the silhouette shaders: the pass's counting of the sides (stage "sides"), under z-fail
-  // the caps (stage "caps"), and the mask.
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) const;
+  // After the silhouette shaders for frame.light: the pass's counting of the sides (stage
+  // "sides"), under z-fail the caps (stage "caps"), and the mask.
+  void record(const FrameInputs& frame) const;
 
   uint64_t memoryBytes() const { return copies_.size + command_.size; }
 
@@ -42,7 +42,6 @@ class SilhouetteVolume {
 
   const ShadowVolumePass& volumes_;
   const AdjacencyBuffers& adjacency_;
-  glm::vec4 light_;
   Buffer copies_;
   Buffer command_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};

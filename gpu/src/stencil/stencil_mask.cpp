@@ -3,6 +3,7 @@
 #include <array>
 
 #include "shaders.hpp"
+#include "sombra/util/check.hpp"
 
 namespace sombra::gpu {
 
@@ -50,10 +51,11 @@ StencilMaskPass::StencilMaskPass(const Context& context, const GBufferPass& gbuf
   pipeline_ = vk::raii::Pipeline(device, nullptr, info);
 }
 
-void StencilMaskPass::record(vk::CommandBuffer cmd) const {
+void StencilMaskPass::record(vk::CommandBuffer cmd, uint32_t layer) const {
   const auto& t = gbuffer_.targets();
+  SOMBRA_CHECK_LT(layer, t.lightCount);
   const vk::ClearValue lit(vk::ClearColorValue(std::array<float, 4>{1.0f, 1.0f, 1.0f, 1.0f}));
-  const vk::RenderingAttachmentInfo mask(*t.mask.view, vk::ImageLayout::eGeneral, {}, {}, {},
+  const vk::RenderingAttachmentInfo mask(*t.maskLayers[layer], vk::ImageLayout::eGeneral, {}, {}, {},
                                          vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, lit);
   const vk::RenderingAttachmentInfo stencil(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal, {}, {},
                                             {}, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);

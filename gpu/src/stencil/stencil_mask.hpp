@@ -12,9 +12,9 @@ class StencilMaskPass {
   // The pass must outlive this object.
   StencilMaskPass(const Context& context, const GBufferPass& gbuffer);
 
-  // Expects the stencil written by depth-stencil attachment writes, in
-  // DEPTH_STENCIL_ATTACHMENT_OPTIMAL, and the mask in GENERAL; writes the whole mask.
-  void record(vk::CommandBuffer cmd) const;
+  // Expects the stencil in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, its writes visible to the fragment
+  // tests, and the mask in GENERAL; writes all of mask layer `layer`.
+  void record(vk::CommandBuffer cmd, uint32_t layer) const;
 
  private:
   const GBufferPass& gbuffer_;

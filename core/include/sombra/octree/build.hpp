@@ -27,10 +27,11 @@ uint64_t defaultOctreeBudget();
 
 struct OctreeBuildOptions {
   uint64_t budgetBytes = 0;  // 0: defaultOctreeBudget()
+  bool quiet = false;        // no estimate in the log and no progress bar (a renderer building its own)
 };
 
-// Logs the estimate (spdlog info), then builds with a progress bar (util/progress.hpp), the outside
-// hierarchy too when parameters.outsideDepth > 0. Throws std::invalid_argument for bad parameters
+// Logs the estimate (spdlog info), then builds with a progress bar (util/progress.hpp), both unless
+// options.quiet, the outside hierarchy too when parameters.outsideDepth > 0. Throws std::invalid_argument for bad parameters
 // and std::runtime_error, saying what to lower, when the estimate exceeds the budget.
 Octree buildOctree(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters,
                    const OctreeBuildOptions& options = {});

@@ -17,4 +17,11 @@ class InputError : public std::runtime_error {
   std::string source_;
 };
 
+// A method or feature that this device (or build) cannot run: names what is missing, never a
+// failure of a run that was possible (device loss and out-of-memory stay std::runtime_error).
+class UnsupportedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace sombra

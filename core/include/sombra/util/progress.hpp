@@ -8,10 +8,11 @@
 namespace sombra {
 
 // Prints "label  42% [=====     ] 1.2 s" on stderr, redrawn at most 10 times a second, only when
-// stderr is a terminal (scripts and CI logs stay clean). advance() may be called from any thread.
+// stderr is a terminal (scripts and CI logs stay clean) and `shown`. advance() may be called from
+// any thread.
 class Progress {
  public:
-  Progress(std::string label, uint64_t total);
+  Progress(std::string label, uint64_t total, bool shown = true);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sombra/gpu/methods.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/scene/scene.hpp"
@@ -18,36 +19,46 @@ struct DeviceOptions {
   // Substring of the device name to use; empty picks a discrete or integrated GPU if there is
   // one, else the first other device (lavapipe, a CPU).
   std::string deviceName;
-  // VK_LAYER_KHRONOS_validation with a messenger that counts its errors (validationErrors()).
+  // VK_LAYER_KHRONOS_validation with a messenger that counts its errors (validationErrors()),
+  // synchronization validation included: every hazard between passes is an error.
   bool validation = false;
   // Features treated as missing even where the device has them, to try the paths of devices
   // without them: any of deviceFeatureNames(). An unknown name is an InputError("--disable-feature").
   std::vector<std::string> disabledFeatures;
 };
 
-// The optional device features methods check: rayQuery, depthClamp, geometryShader,
-// tessellationShader, subgroupBallot, subgroupArithmetic.
-const std::vector<std::string>& deviceFeatureNames();
-
+// A value other than the default of an option the method does not take (MethodTraits::options)
+// is an InputError naming the option's flag.
 struct MethodOptions {
-  std::string method = "rt";                 // one of methodNames()
-  bool rebuildEveryFrame = false;            // rt: rebuild the acceleration structures every frame
-  std::string algorithm = "reference-edge";  // cpusv: CPU silhouette algorithm (parseAlgorithm)
-  std::string kernel = "threads";            // cpusv: CPU kernel (parseKernel)
-  bool zPass = false;                        // stencil methods: z-pass (Alg. 1) instead of z-fail (Alg. 3)
+  std::string method = "rt";                 // one of methodNames(), a Vulkan method
+  bool rebuildEveryFrame = false;            // rt (--rt-rebuild): rebuild the acceleration structures every frame
+  std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
+  std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
+  bool zPass = false;                        // stencil methods (--zpass): z-pass (Alg. 1) instead of z-fail (Alg. 3)
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
+  // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
+  // on the timer for its ordering.
+  bool timing = true;
+};
+
+// What one frame shows: the camera and the lights, each of which gets its own mask.
+struct FrameView {
+  Camera camera;
+  std::vector<glm::vec4> lights;  // homogeneous (w > 0 point, w = 0 directional), at least one
 };
 
 struct Rendering {
   // Read back from the GPU after the last frame: position, normal and triangle ID of every pixel
-  // (triangle kNoHit and zero vectors on the background), and the method's mask.
+  // (triangle kNoHit and zero vectors on the background), and the method's mask of each light,
+  // in the order of FrameView::lights (1 lit, 0 shadow).
   GBuffer gbuffer;
-  std::vector<uint8_t> mask;
-  sombra::Image shaded;  // RGB, Lambert + ambient under the mask, shaded on the GPU
-  // Mean GPU time of each stage in ms (timestamp queries), plus CPU stages of the method
-  // (names ending in "_cpu"). "total" is the GPU time of the whole frame, G-buffer to shading;
-  // "shadow" that of the method's stages alone (total - gbuffer - shading).
+  std::vector<std::vector<uint8_t>> masks;
+  sombra::Image shaded;  // RGB, ambient + Lambert of every light under its mask, shaded on the GPU
+  // Mean GPU time of each stage in ms (timestamp queries; names in stages.hpp), summed over the
+  // lights, plus CPU stages of the method (names ending in "_cpu"). "total" is the GPU time of the
+  // whole frame, G-buffer to shading; "shadow" that of the method's stages alone
+  // (total - gbuffer - shading).
   std::map<std::string, double> stageMs;
   // Bytes of every buffer and image, by owner: "gbuffer" (G-buffer, mask, the scene's vertex and
   // index buffers) and the method's name (acceleration structures, volume geometry, uploads).
@@ -64,11 +75,6 @@ struct PathTimes {
 // Called after each submitted frame with the frames submitted so far and the total.
 using Progress = std::function<void(uint32_t done, uint32_t total)>;
 
-// The GPU methods: rt, cssv, cpusv, ...
-const std::vector<std::string>& methodNames();
-// Whether `name` is a stencil shadow-volume method (which takes MethodOptions::zPass).
-bool isStencilMethod(const std::string& name);
-
 class Renderer {
  public:
   // Creates a headless Vulkan 1.3 instance and device. Throws InputError("--device", ...) when no
@@ -84,18 +90,26 @@ class Renderer {
   uint64_t validationErrors() const;
   const std::vector<std::string>& validationMessages() const;
 
-  // Renders scene.camera's view with scene.light, width x height pixels (both > 0), with the
-  // method's warm-up and measured frames. Throws InputError("--method", ...) for an unknown method
-  // and std::runtime_error naming the missing feature (e.g. "method rt needs VK_KHR_ray_query")
-  // when the device cannot run it.
-  Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options);
+  // The features of `method`'s traits this device lacks (or has disabled); empty: it runs here.
+  std::vector<DeviceFeature> missingFeatures(const MethodTraits& method) const;
 
-  // Renders options.warmupFrames frames from cameras.front(), then every camera `repeat` times
-  // (repeat > 0, cameras not empty) with the method set up once: frames are recorded and
+  // Renders `view` (or scene.camera with scene.light), width x height pixels (both > 0), with the
+  // method's warm-up and measured frames. What depends only on the scene (adjacency, octree,
+  // uploaded buffers) is kept for the next call with the same scene content, by any method.
+  // Throws InputError("--method", ...) for an unknown method or an option it does not take, and
+  // UnsupportedError naming the missing feature (e.g. "method rt needs rayQuery") when the device
+  // cannot run it.
+  Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options);
+  Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
+                   const FrameView& view);
+
+  // Renders options.warmupFrames frames from frames.front(), then every frame `repeat` times
+  // (repeat > 0, frames not empty, every frame with the same number of lights) with the method set
+  // up once: cameras and lights change per frame without any rebuild, frames are recorded and
   // submitted back to back, and their timestamps read when their slot of the ring comes round.
   // options.measuredFrames is not used. Throws as render().
   PathTimes renderPath(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
-                       const std::vector<Camera>& cameras, uint32_t repeat, const Progress& progress = {});
+                       const std::vector<FrameView>& frames, uint32_t repeat, const Progress& progress = {});
 
  private:
   struct State;

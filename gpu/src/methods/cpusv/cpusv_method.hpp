@@ -9,11 +9,9 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method. `algorithm` and `kernel` name the CPU extraction
-// (parseAlgorithm, parseKernel). Throws "method cpusv needs depthClamp" when the device lacks it,
-// std::invalid_argument for a light with w < 0 or an algorithm without that kernel.
-std::unique_ptr<ShadowMethod> createCpusvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                                StencilCounting counting, const std::string& algorithm,
-                                                const std::string& kernel);
+// setup.options.algorithm and .kernel name the CPU extraction (parseAlgorithm, parseKernel); throws
+// std::invalid_argument for an algorithm without that kernel. The adjacency is the scene's shared
+// one; the silhouette of each light is extracted in prepare().
+std::unique_ptr<ShadowMethod> createCpusvMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

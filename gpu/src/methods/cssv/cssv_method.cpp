@@ -1,11 +1,8 @@
 #include "methods/cssv/cssv_method.hpp"
 
-#include <stdexcept>
-
-#include "adjacency_buffers.hpp"
 #include "compute_stage.hpp"
 #include "shaders.hpp"
-#include "sombra/topology/adjacency.hpp"
+#include "sombra/gpu/stages.hpp"
 #include "stencil/silhouette_volume.hpp"
 
 namespace sombra::gpu {
@@ -19,25 +16,25 @@ struct Parameters {
 
 class CssvMethod final : public ShadowMethod {
  public:
-  CssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, StencilCounting counting)
-      : light_(scene.light),
-        adjacency_(context, buildAdjacency(scene)),
-        volumes_(context, gbuffer, &adjacency_, light_, counting, "cssv"),
-        silhouetteVolume_(context, volumes_, adjacency_, light_) {
+  explicit CssvMethod(const MethodSetup& setup)
+      : adjacency_(setup.scene.adjacencyBuffers()),
+        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        silhouetteVolume_(setup.context, volumes_, adjacency_) {
     const AdjacencyBuffers& a = adjacency_;
     silhouette_ = computeStage<5>(
-        context, shader_cssv_silhouette_comp(),
+        setup.context, shader_cssv_silhouette_comp(),
         {&a.instances, &a.opposites, &a.planes, &silhouetteVolume_.command(), &silhouetteVolume_.copies()},
         sizeof(Parameters));
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
-    silhouetteVolume_.recordReset(cmd);
+  void record(const FrameInputs& frame) override {
+    silhouetteVolume_.recordReset(frame.cmd);
     const uint32_t count = adjacency_.instanceCount;
     if (count > 0)
-      silhouette_.dispatch(cmd, Parameters{light_, count, silhouetteVolume_.verticesPerCopy()}, (count + 63) / 64);
-    timer.mark(cmd, slot, "silhouette");
-    silhouetteVolume_.record(cmd, slot, timer, view);
+      silhouette_.dispatch(frame.cmd, Parameters{frame.light, count, SilhouetteVolume::verticesPerCopy(frame.light)},
+                           (count + 63) / 64);
+    frame.mark(stage::kSilhouette);
+    silhouetteVolume_.record(frame);
   }
 
   uint64_t memoryBytes() const override {
@@ -45,8 +42,7 @@ class CssvMethod final : public ShadowMethod {
   }
 
  private:
-  glm::vec4 light_;
-  AdjacencyBuffers adjacency_;
+  const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   SilhouetteVolume silhouetteVolume_;
   ComputeStage silhouette_;
@@ -54,9 +50,6 @@ class CssvMethod final : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createCssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting) {
-  return std::make_unique<CssvMethod>(context, scene, gbuffer, counting);
-}
+std::unique_ptr<ShadowMethod> createCssvMethod(const MethodSetup& setup) { return std::make_unique<CssvMethod>(setup); }
 
 }  // namespace sombra::gpu

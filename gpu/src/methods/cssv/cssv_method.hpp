@@ -9,10 +9,6 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` once. Throws
-// "method cssv needs depthClamp" when the device lacks it, std::invalid_argument for a light with
-// w < 0.
-std::unique_ptr<ShadowMethod> createCssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting);
+std::unique_ptr<ShadowMethod> createCssvMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

@@ -1,10 +1,6 @@
 #include "methods/gssv/gssv_method.hpp"
 
-#include <stdexcept>
-
-#include "adjacency_buffers.hpp"
 #include "shaders.hpp"
-#include "sombra/topology/adjacency.hpp"
 #include "stencil/adjacency_pulling.hpp"
 #include "stencil/geometry_caps.hpp"
 
@@ -17,12 +13,10 @@ constexpr uint32_t kMaxOpposites = 2;
 
 class GssvMethod final : public ShadowMethod {
  public:
-  GssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, const EdgeAdjacency& adjacency,
-             StencilCounting counting)
-      : light_(scene.light), adjacency_(context, adjacency),
-        volumes_(context, gbuffer, &adjacency_, light_, counting, "gssv"),
-        pulling_(context, adjacency_, adjacency_.instances,
-                 vk::ShaderStageFlagBits::eGeometry),
+  explicit GssvMethod(const MethodSetup& setup)
+      : adjacency_(setup.scene.adjacencyBuffers(kMaxOpposites)),
+        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        pulling_(setup.context, adjacency_, adjacency_.instances, vk::ShaderStageFlagBits::eGeometry),
         caps_(volumes_, pulling_, adjacency_.triangleCount) {
     VolumePipelineShaders shaders;
     shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_vertex_pulling_vert()},
@@ -31,22 +25,20 @@ class GssvMethod final : public ShadowMethod {
     sides_ = volumes_.createPipeline(pulling_.layout(), shaders);
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
-    const VolumeConstants constants{view.viewProjection, light_, 0};
+  void record(const FrameInputs& frame) override {
+    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0};
     const auto drawSides = [&] {
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
-      pulling_.bind(cmd, constants);
-      if (adjacency_.instanceCount > 0) cmd.draw(adjacency_.instanceCount, 1, 0, 0);
+      frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
+      pulling_.bind(frame.cmd, constants);
+      if (adjacency_.instanceCount > 0) frame.cmd.draw(adjacency_.instanceCount, 1, 0, 0);
     };
-    volumes_.recordFrame(cmd, slot, timer, view, drawSides,
-                         [&] { caps_.record(cmd, slot, timer, constants, true, "caps"); });
+    volumes_.recordFrame(frame, drawSides, [&] { caps_.record(frame, constants, true); });
   }
 
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
 
  private:
-  glm::vec4 light_;
-  AdjacencyBuffers adjacency_;
+  const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   AdjacencyPulling pulling_;
   GeometryCaps caps_;
@@ -55,12 +47,6 @@ class GssvMethod final : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createGssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting) {
-  Context::require(context.features().geometryShader, "method gssv", "geometryShader");
-  if (!(scene.light.w >= 0.0f)) throw std::invalid_argument("method gssv: the light must have w >= 0");
-  const EdgeAdjacency adjacency = buildAdjacency(scene, AdjacencyOptions{kMaxOpposites});
-  return std::make_unique<GssvMethod>(context, scene, gbuffer, adjacency, counting);
-}
+std::unique_ptr<ShadowMethod> createGssvMethod(const MethodSetup& setup) { return std::make_unique<GssvMethod>(setup); }
 
 }  // namespace sombra::gpu

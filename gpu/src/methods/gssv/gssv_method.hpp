@@ -9,11 +9,8 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` (at most 2
-// opposite vertices per instance) once. Stages: "sides", "caps" (z-fail), the pass's
-// "camera_count" (z-pass) and "mask". Throws "method gssv needs geometryShader" or "... needs
-// depthClamp" when the device lacks them, std::invalid_argument for a light with w < 0.
-std::unique_ptr<ShadowMethod> createGssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting);
+// Reads the scene's shared reference-edge adjacency buffers (at most 2 opposite vertices per
+// instance). Stages: "sides", "caps" (z-fail), the pass's "camera_count" (z-pass) and "mask".
+std::unique_ptr<ShadowMethod> createGssvMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

@@ -1,18 +1,13 @@
 #include "methods/hssv/hssv_method.hpp"
 
-#include <algorithm>
-#include <memory>
 #include <optional>
-#include <stdexcept>
 
-#include <spdlog/spdlog.h>
-
-#include "adjacency_buffers.hpp"
 #include "compute_stage.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "shaders.hpp"
-#include "sombra/octree/build.hpp"
-#include "sombra/topology/adjacency.hpp"
+#include "sombra/gpu/stages.hpp"
+#include "sombra/octree/geometry.hpp"
+#include "sombra/util/check.hpp"
 #include "stencil/silhouette_volume.hpp"
 
 namespace sombra::gpu {
@@ -42,21 +37,9 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// buildOctree() without its info-level size estimate: creating a method prints nothing.
-Octree buildOctreeQuietly(const EdgeAdjacency& adjacency, const Bounds& bounds, const OctreeParameters& parameters) {
-  struct Quiet {
-    std::shared_ptr<spdlog::logger> logger = spdlog::default_logger();
-    spdlog::level::level_enum level = logger->level();
-    Quiet() { logger->set_level(std::max(level, spdlog::level::warn)); }
-    ~Quiet() { logger->set_level(level); }
-  } quiet;
-  return buildOctree(adjacency, bounds, parameters);
-}
-
-// What a light inside the octree needs: the octree, the kernels' buffers and the light's voxel.
+// The octree's kernels and buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
-  OctreePath(const Context& context, const Octree& octree, uint32_t lowestVoxel)
-      : octree(context, octree), lowestVoxel(lowestVoxel) {
+  OctreePath(const Context& context, const Octree& octree) : octree(context, octree) {
     using Usage = vk::BufferUsageFlagBits;
     ranges = context.createBuffer(vk::DeviceSize(this->octree.maxRanges) * sizeof(glm::uvec2), Usage::eStorageBuffer,
                                   Memory::DeviceLocal);
@@ -65,7 +48,6 @@ struct OctreePath {
   }
 
   HssvOctreeBuffers octree;
-  uint32_t lowestVoxel;
   Buffer ranges;  // uvec2 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
   ComputeStage rangesStage;
@@ -74,47 +56,47 @@ struct OctreePath {
 
 class HssvMethod final : public ShadowMethod {
  public:
-  HssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, StencilCounting counting,
-             const EdgeAdjacency& adjacency)
-      : light_(scene.light),
-        adjacency_(context, adjacency),
-        volumes_(context, gbuffer, &adjacency_, light_, counting, "hssv"),
-        silhouetteVolume_(context, volumes_, adjacency_, light_) {
+  explicit HssvMethod(const MethodSetup& setup)
+      : context_(setup.context),
+        scene_(setup.scene),
+        adjacency_(setup.scene.adjacencyBuffers()),
+        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        silhouetteVolume_(setup.context, volumes_, adjacency_),
+        geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
-    const OctreeParameters parameters = octreeParameters();
-    const OctreeGeometry geometry(scene.bounds(), parameters.depth, parameters.scale);
-    const std::optional<uint64_t> lowest = light_.w == 1.0f ? geometry.lowestVoxel(glm::vec3(light_)) : std::nullopt;
-    if (!lowest) {
-      bruteForce_ = computeStage<5>(context, shader_cssv_silhouette_comp(),
-                                    {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
-                                    sizeof(BruteForceParameters));
-      return;
-    }
-    path_.emplace(context, buildOctreeQuietly(adjacency, scene.bounds(), parameters), uint32_t(*lowest));
-    OctreePath& p = *path_;
-    maxWorkGroups_ = context.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
-    p.rangesStage = computeStage<4>(context, shader_hssv_ranges_comp(),
-                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
-                                    sizeof(RangesParameters));
-    p.silhouetteStage = computeStage<8>(
-        context, shader_hssv_silhouette_comp(),
-        {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
-        sizeof(SilhouetteParameters));
+    bruteForce_ = computeStage<5>(context_, shader_cssv_silhouette_comp(),
+                                  {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
+                                  sizeof(BruteForceParameters));
+    maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
+  // The octree is built and uploaded the first time a light is inside its box, so that a scene
+  // only ever lit from outside never pays for it.
+  void prepare(uint32_t, const std::vector<glm::vec4>& lights, std::map<std::string, double>&) override {
+    if (path_) return;
+    for (const glm::vec4& light : lights)
+      if (lowestVoxel(light)) {
+        createPath();
+        return;
+      }
+  }
+
+  void record(const FrameInputs& frame) override {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
+    const vk::CommandBuffer cmd = frame.cmd;
     silhouetteVolume_.recordReset(cmd);
-    const uint32_t perCopy = silhouetteVolume_.verticesPerCopy();
-    if (path_) {
-      // The previous frame's second kernel has read the ranges before they are rewritten (its
+    const uint32_t perCopy = SilhouetteVolume::verticesPerCopy(frame.light);
+    const std::optional<uint64_t> lowest = lowestVoxel(frame.light);
+    if (lowest) {
+      SOMBRA_CHECK(path_.has_value());
+      // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                     Access::eShaderStorageWrite);
-      path_->rangesStage.dispatch(cmd, RangesParameters{path_->lowestVoxel, maxWorkGroups_}, 1);
-      timer.mark(cmd, slot, "edge_ranges");
+      path_->rangesStage.dispatch(cmd, RangesParameters{uint32_t(*lowest), maxWorkGroups_}, 1);
+      frame.mark(stage::kEdgeRanges);
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
                     Access::eShaderStorageRead | Access::eIndirectCommandRead);
@@ -122,13 +104,13 @@ class HssvMethod final : public ShadowMethod {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
-                                              SilhouetteParameters{light_, perCopy});
+                                              SilhouetteParameters{frame.light, perCopy});
       cmd.dispatchIndirect(*path_->header.buffer, 0);
     } else if (const uint32_t count = adjacency_.instanceCount; count > 0) {
-      bruteForce_.dispatch(cmd, BruteForceParameters{light_, count, perCopy}, (count + 63) / 64);
+      bruteForce_.dispatch(cmd, BruteForceParameters{frame.light, count, perCopy}, (count + 63) / 64);
     }
-    timer.mark(cmd, slot, "silhouette");
-    silhouetteVolume_.record(cmd, slot, timer, view);
+    frame.mark(stage::kSilhouette);
+    silhouetteVolume_.record(frame);
   }
 
   uint64_t memoryBytes() const override {
@@ -138,24 +120,37 @@ class HssvMethod final : public ShadowMethod {
   }
 
  private:
-  glm::vec4 light_;
-  AdjacencyBuffers adjacency_;
+  std::optional<uint64_t> lowestVoxel(const glm::vec4& light) const {
+    return light.w != 0.0f ? geometry_.lowestVoxel(glm::vec3(light) / light.w) : std::nullopt;
+  }
+
+  void createPath() {
+    path_.emplace(context_, scene_.octree(octreeParameters()));
+    OctreePath& p = *path_;
+    const AdjacencyBuffers& a = adjacency_;
+    const SilhouetteVolume& v = silhouetteVolume_;
+    p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
+                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
+                                    sizeof(RangesParameters));
+    p.silhouetteStage = computeStage<8>(
+        context_, shader_hssv_silhouette_comp(),
+        {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
+        sizeof(SilhouetteParameters));
+  }
+
+  const Context& context_;
+  SceneResources& scene_;
+  const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   SilhouetteVolume silhouetteVolume_;
-  std::optional<OctreePath> path_;  // lights inside the octree
+  OctreeGeometry geometry_;
+  std::optional<OctreePath> path_;  // once a light was inside the octree
   uint32_t maxWorkGroups_ = 0;
-  ComputeStage bruteForce_;  // the fallback
+  ComputeStage bruteForce_;  // lights outside the octree
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createHssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting) {
-  const DeviceFeatures& features = context.features();
-  Context::require(features.subgroupBallot, "method hssv", "subgroupBallot");
-  Context::require(features.subgroupArithmetic, "method hssv", "subgroupArithmetic");
-  if (!(scene.light.w >= 0.0f)) throw std::invalid_argument("method hssv: the light must have w >= 0");
-  return std::make_unique<HssvMethod>(context, scene, gbuffer, counting, buildAdjacency(scene));
-}
+std::unique_ptr<ShadowMethod> createHssvMethod(const MethodSetup& setup) { return std::make_unique<HssvMethod>(setup); }
 
 }  // namespace sombra::gpu

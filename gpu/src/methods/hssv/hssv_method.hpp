@@ -7,9 +7,10 @@
 // subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
 // the volumes hold the same triangles as cssv's (in another order) and the masks are equal.
 //
-// Fallback: a light the octree does not cover (a point light outside the root box, a directional
-// light) is fixed per method, so this is decided at creation: no octree is built and the
-// silhouette is cssv's brute-force kernel over all edge instances.
+// Fallback: for a light the octree does not cover (a point light outside the root box, a
+// directional light) the silhouette is cssv's brute-force kernel over all edge instances. The
+// light comes per frame and so does the choice; the octree (the scene's shared one) is built at
+// creation.
 #include <memory>
 
 #include "shadow_method.hpp"
@@ -17,9 +18,6 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method. Throws "method hssv needs <feature>" when the device lacks
-// depthClamp, subgroupBallot or subgroupArithmetic, std::invalid_argument for a light with w < 0.
-std::unique_ptr<ShadowMethod> createHssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting);
+std::unique_ptr<ShadowMethod> createHssvMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <limits>
 
 #include "shaders.hpp"
+#include "sombra/gpu/stages.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -19,14 +19,8 @@ struct LightConstants {
   glm::uvec2 size;
   float roundingTolerance;
   float coplanarTolerance;
+  uint32_t maskLayer;
 };
-
-// Largest absolute coordinate: the scale of the rounding of points on the scene.
-float coordinateScale(const Scene& scene) {
-  float scale = 0.0f;
-  for (const glm::vec3& p : scene.positions) scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  return scale;
-}
 
 struct AccelerationStructure {
   Buffer storage;
@@ -35,34 +29,36 @@ struct AccelerationStructure {
 
 class RtMethod final : public ShadowMethod {
  public:
-  RtMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, bool rebuildEveryFrame)
-      : context_(context), gbuffer_(gbuffer), rebuildEveryFrame_(rebuildEveryFrame) {
-    const auto& f = context.features();
-    Context::require(f.rayQuery, "method rt", "VK_KHR_ray_query");
-    Context::require(f.accelerationStructure, "method rt", "VK_KHR_acceleration_structure");
-    Context::require(f.bufferDeviceAddress, "method rt", "bufferDeviceAddress");
-    const float ulp = std::numeric_limits<float>::epsilon() * coordinateScale(scene);
-    constants_ = {scene.light, {gbuffer.targets().width, gbuffer.targets().height}, kRoundingUlps * ulp,
-                  kCoplanarUlps * ulp};
+  explicit RtMethod(const MethodSetup& setup)
+      : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
+        rebuildEveryFrame_(setup.options.rebuildEveryFrame) {
+    const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
+    constants_ = {glm::vec4(0.0f), {gbuffer_.targets().width, gbuffer_.targets().height}, kRoundingUlps * ulp,
+                  kCoplanarUlps * ulp, 0};
     createAccelerationStructures();
-    context.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
+    context_.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
     createPipeline();
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants&) override {
+  void record(const FrameInputs& frame) override {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
-    if (rebuildEveryFrame_) {
+    const vk::CommandBuffer cmd = frame.cmd;
+    // One build per frame serves all its lights.
+    if (rebuildEveryFrame_ && frame.lightIndex == 0) {
       recordBuild(cmd);
       memoryBarrier(cmd, Stage::eAccelerationStructureBuildKHR, Access::eAccelerationStructureWriteKHR,
                     Stage::eComputeShader, Access::eAccelerationStructureReadKHR);
-      timer.mark(cmd, slot, "as_build");
+      frame.mark(stage::kAccelerationBuild);
     }
+    LightConstants constants = constants_;
+    constants.light = frame.light;
+    constants.maskLayer = frame.lightIndex;
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *descriptorSet_, {});
-    cmd.pushConstants<LightConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, constants_);
-    cmd.dispatch((constants_.size.x + 7) / 8, (constants_.size.y + 7) / 8, 1);
-    timer.mark(cmd, slot, "shadow_rays");
+    cmd.pushConstants<LightConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, constants);
+    cmd.dispatch((constants.size.x + 7) / 8, (constants.size.y + 7) / 8, 1);
+    frame.mark(stage::kShadowRays);
   }
 
   uint64_t memoryBytes() const override {
@@ -76,10 +72,10 @@ class RtMethod final : public ShadowMethod {
     // No OPAQUE flag: the shader must see every candidate to skip the sample's own triangle.
     blasGeometry_ = vk::AccelerationStructureGeometryKHR(
         vk::GeometryTypeKHR::eTriangles,
-        vk::AccelerationStructureGeometryTrianglesDataKHR(vk::Format::eR32G32B32Sfloat, gbuffer_.positions().address,
+        vk::AccelerationStructureGeometryTrianglesDataKHR(vk::Format::eR32G32B32Sfloat, scene_.positions().address,
                                                           sizeof(glm::vec3), maxVertex(), vk::IndexType::eUint32,
-                                                          gbuffer_.triangles().address));
-    triangleCount_ = gbuffer_.indexCount() / 3;
+                                                          scene_.triangles().address));
+    triangleCount_ = scene_.triangleCount();
     const auto blasSizes = sizes(vk::AccelerationStructureTypeKHR::eBottomLevel, blasGeometry_, triangleCount_);
     blas_ = create(vk::AccelerationStructureTypeKHR::eBottomLevel, blasSizes.accelerationStructureSize);
 
@@ -107,7 +103,7 @@ class RtMethod final : public ShadowMethod {
     scratch_ = context_.createBuffer(scratch, Usage::eStorageBuffer | Usage::eShaderDeviceAddress, Memory::DeviceLocal);
   }
 
-  uint32_t maxVertex() const { return uint32_t(gbuffer_.positions().size / sizeof(glm::vec3)) - 1; }
+  uint32_t maxVertex() const { return uint32_t(scene_.positions().size / sizeof(glm::vec3)) - 1; }
 
   vk::AccelerationStructureBuildSizesInfoKHR sizes(vk::AccelerationStructureTypeKHR type,
                                                    const vk::AccelerationStructureGeometryKHR& geometry,
@@ -177,8 +173,8 @@ class RtMethod final : public ShadowMethod {
     const vk::DescriptorImageInfo position({}, *t.position.view, vk::ImageLayout::eGeneral);
     const vk::DescriptorImageInfo triangle({}, *t.triangle.view, vk::ImageLayout::eGeneral);
     const vk::DescriptorImageInfo mask({}, *t.mask.view, vk::ImageLayout::eGeneral);
-    const vk::DescriptorBufferInfo positions(*gbuffer_.positions().buffer, 0, VK_WHOLE_SIZE);
-    const vk::DescriptorBufferInfo triangles(*gbuffer_.triangles().buffer, 0, VK_WHOLE_SIZE);
+    const vk::DescriptorBufferInfo positions(*scene_.positions().buffer, 0, VK_WHOLE_SIZE);
+    const vk::DescriptorBufferInfo triangles(*scene_.triangles().buffer, 0, VK_WHOLE_SIZE);
     vk::WriteDescriptorSet tlasWrite(*descriptorSet_, 0, 0, 1, vk::DescriptorType::eAccelerationStructureKHR);
     tlasWrite.pNext = &tlasInfo;
     device.updateDescriptorSets(
@@ -199,6 +195,7 @@ class RtMethod final : public ShadowMethod {
   }
 
   const Context& context_;
+  const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   bool rebuildEveryFrame_;
   LightConstants constants_{};
@@ -219,9 +216,6 @@ class RtMethod final : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createRtMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                             bool rebuildEveryFrame) {
-  return std::make_unique<RtMethod>(context, scene, gbuffer, rebuildEveryFrame);
-}
+std::unique_ptr<ShadowMethod> createRtMethod(const MethodSetup& setup) { return std::make_unique<RtMethod>(setup); }
 
 }  // namespace sombra::gpu

@@ -6,12 +6,9 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method; `scene` is the one the pass was made from. Candidate hits are
-// filtered as the CPU reference filters them (own triangle, rounding contacts). Builds the acceleration structures once (and, with
-// `rebuildEveryFrame`, again at the start of every frame, timed as stage "as_build"). Throws
-// "method rt needs ..." when the device lacks ray query, acceleration structures or buffer
-// device addresses.
-std::unique_ptr<ShadowMethod> createRtMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                             bool rebuildEveryFrame);
+// Candidate hits are filtered as the CPU reference filters them (own triangle, rounding contacts).
+// Builds the acceleration structures once (and, with options.rebuildEveryFrame, again at the start
+// of every frame, timed as stage "as_build"). The light comes per frame.
+std::unique_ptr<ShadowMethod> createRtMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

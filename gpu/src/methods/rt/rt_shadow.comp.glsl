@@ -9,7 +9,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform accelerationStructureEXT scene;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
-layout(set = 0, binding = 3, r8) uniform writeonly image2D mask;
+layout(set = 0, binding = 3, r8) uniform writeonly image2DArray mask;
 layout(set = 0, binding = 4, std430) readonly buffer Positions { float coordinates[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Triangles { uint indices[]; };
 
@@ -18,6 +18,7 @@ layout(push_constant) uniform Light {
   uvec2 size;
   float roundingTolerance;  // 4 ulps of the scene's largest coordinate, world units
   float coplanarTolerance;  // 64 such ulps
+  uint maskLayer;           // the light's
 } pc;
 
 const uint kNoHit = 0xffffffffu;
@@ -51,7 +52,7 @@ void main() {
   if (any(greaterThanEqual(uvec2(pixel), pc.size))) return;
   uint own = imageLoad(triangles, pixel).r;
   if (own == kNoHit) {
-    imageStore(mask, pixel, vec4(1.0));
+    imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(1.0));
     return;
   }
   vec3 origin = imageLoad(positions, pixel).xyz;
@@ -75,5 +76,5 @@ void main() {
       rayQueryConfirmIntersectionEXT(query);
   }
   bool occluded = rayQueryGetIntersectionTypeEXT(query, true) != gl_RayQueryCommittedIntersectionNoneEXT;
-  imageStore(mask, pixel, vec4(occluded ? 0.0 : 1.0));
+  imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(occluded ? 0.0 : 1.0));
 }

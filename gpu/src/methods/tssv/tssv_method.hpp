@@ -9,12 +9,9 @@
 
 namespace sombra::gpu {
 
-// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` once, as edge
+// Uploads the scene's shared reference-edge adjacency once more as edge
 // patches of at most maxPatchOpposites(maxTessellationGenerationLevel) opposite vertices. Stages:
-// "sides", "caps" (z-fail), the pass's "camera_count" (z-pass) and "mask". Throws "method tssv
-// needs tessellationShader" (checked first), "... needs geometryShader" or "... needs depthClamp"
-// when the device lacks them, std::invalid_argument for a light with w < 0.
-std::unique_ptr<ShadowMethod> createTssvMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer,
-                                               StencilCounting counting);
+// "sides", "caps" (z-fail), the pass's "camera_count" (z-pass) and "mask".
+std::unique_ptr<ShadowMethod> createTssvMethod(const MethodSetup& setup);
 
 }  // namespace sombra::gpu

@@ -3,12 +3,8 @@
 #include <algorithm>
 #include <functional>
 #include <optional>
-#include <stdexcept>
-#include <string>
 
-#include "adjacency_buffers.hpp"
 #include "shaders.hpp"
-#include "sombra/topology/adjacency.hpp"
 #include "stencil/adjacency_pulling.hpp"
 #include "stencil/geometry_caps.hpp"
 
@@ -28,18 +24,13 @@ vk::ShaderStageFlags pullingStages(TrianglePasses passes) {
   return passes == TrianglePasses::Two ? stages | Stage::eGeometry : stages;
 }
 
-const char* methodName(TrianglePasses passes) {
-  return passes == TrianglePasses::Two ? "tssv-triangle-two-pass" : "tssv-triangle-single-pass";
-}
-
 class TssvTriangleMethod final : public ShadowMethod {
  public:
-  TssvTriangleMethod(const Context& context, const Scene& scene, const GBufferPass& gbuffer, StencilCounting counting,
-                     TrianglePasses passes)
-      : light_(scene.light), passes_(passes), width_(float(gbuffer.targets().width)),
-        height_(float(gbuffer.targets().height)), adjacency_(context, buildAdjacency(scene)),
-        volumes_(context, gbuffer, &adjacency_, light_, counting, methodName(passes)),
-        pulling_(context, adjacency_, adjacency_.instances, pullingStages(passes)) {
+  TssvTriangleMethod(const MethodSetup& setup, TrianglePasses passes)
+      : passes_(passes), width_(float(setup.gbuffer.targets().width)), height_(float(setup.gbuffer.targets().height)),
+        adjacency_(setup.scene.adjacencyBuffers()),
+        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        pulling_(setup.context, adjacency_, adjacency_.instances, pullingStages(passes)) {
     VolumePipelineShaders shaders;
     if (passes == TrianglePasses::Two) {
       shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
@@ -57,29 +48,28 @@ class TssvTriangleMethod final : public ShadowMethod {
     pipeline_ = volumes_.createPipeline(pulling_.layout(), shaders);
   }
 
-  void record(vk::CommandBuffer cmd, uint32_t slot, StageTimer& timer, const ViewConstants& view) override {
-    const VolumeConstants constants{view.viewProjection, light_, 0, width_, height_};
+  void record(const FrameInputs& frame) override {
+    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, width_, height_};
     const auto drawVolumes = [&] {
-      cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
-      pulling_.bind(cmd, constants);
+      frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+      pulling_.bind(frame.cmd, constants);
       const uint32_t batch = patchesPerDraw(passes_);
       for (uint32_t first = 0; first < adjacency_.triangleCount; first += batch)
-        cmd.draw(std::min(batch, adjacency_.triangleCount - first), 1, first, 0);
+        frame.cmd.draw(std::min(batch, adjacency_.triangleCount - first), 1, first, 0);
     };
     // The single pass's volumes are closed already.
     std::function<void()> drawLightCaps;
-    if (caps_) drawLightCaps = [&] { caps_->record(cmd, slot, timer, constants, false, "caps"); };
-    volumes_.recordFrame(cmd, slot, timer, view, drawVolumes, drawLightCaps);
+    if (caps_) drawLightCaps = [&] { caps_->record(frame, constants, false); };
+    volumes_.recordFrame(frame, drawVolumes, drawLightCaps);
   }
 
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
 
  private:
-  glm::vec4 light_;
   TrianglePasses passes_;
   float width_;
   float height_;
-  AdjacencyBuffers adjacency_;
+  const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   AdjacencyPulling pulling_;
   vk::raii::Pipeline pipeline_{nullptr};
@@ -88,14 +78,8 @@ class TssvTriangleMethod final : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const Context& context, const Scene& scene,
-                                                       const GBufferPass& gbuffer, StencilCounting counting,
-                                                       TrianglePasses passes) {
-  const std::string who = std::string("method ") + methodName(passes);
-  Context::require(context.features().tessellationShader, who, "tessellationShader");
-  if (passes == TrianglePasses::Two) Context::require(context.features().geometryShader, who, "geometryShader");
-  if (!(scene.light.w >= 0.0f)) throw std::invalid_argument(who + ": the light must have w >= 0");
-  return std::make_unique<TssvTriangleMethod>(context, scene, gbuffer, counting, passes);
+std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const MethodSetup& setup, TrianglePasses passes) {
+  return std::make_unique<TssvTriangleMethod>(setup, passes);
 }
 
 }  // namespace sombra::gpu

@@ -19,13 +19,9 @@ namespace sombra::gpu {
 
 enum class TrianglePasses { Two, Single };
 
-// The pass must outlive the method. Uploads the reference-edge adjacency of `scene` (for its
+// Reads the scene's shared reference-edge adjacency buffers (for the
 // triangle planes and sorted corners) once. Counts with the pass's "camera_count" (z-pass) and
-// ends with "mask". Throws "method <name> needs tessellationShader" (checked first), for two
-// passes "... needs geometryShader", "... needs depthClamp" when the device lacks them, and
-// std::invalid_argument for a light with w < 0.
-std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const Context& context, const Scene& scene,
-                                                       const GBufferPass& gbuffer, StencilCounting counting,
-                                                       TrianglePasses passes);
+// ends with "mask".
+std::unique_ptr<ShadowMethod> createTssvTriangleMethod(const MethodSetup& setup, TrianglePasses passes);
 
 }  // namespace sombra::gpu

@@ -1,0 +1,80 @@
+#pragma once
+// What every shadow method is, as data: its family, whether its mask is exact, what it needs of a
+// Vulkan device, which options it takes and about how much memory it uses. The CLI, `sombra
+// methods` and the renderer decide from these traits alone what runs where and which options apply.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sombra::gpu {
+
+// The optional device capabilities methods need; anything else a method uses is core Vulkan 1.3.
+enum class DeviceFeature : uint32_t {
+  RayQuery,
+  AccelerationStructure,
+  BufferDeviceAddress,
+  DepthClamp,
+  GeometryShader,
+  TessellationShader,
+  SubgroupBallot,
+  SubgroupArithmetic,
+};
+
+// Every feature, in the order of the enum.
+const std::vector<DeviceFeature>& deviceFeatures();
+// The name DeviceOptions::disabledFeatures and error messages use: "rayQuery", "depthClamp", ...
+const char* featureName(DeviceFeature feature);
+// The names of deviceFeatures(), in order.
+const std::vector<std::string>& deviceFeatureNames();
+std::optional<DeviceFeature> parseDeviceFeature(const std::string& name);
+
+enum class MethodFamily { Reference, RayTraced, ShadowVolume };
+const char* familyName(MethodFamily family);  // "reference", "ray-traced", "shadow-volume"
+
+// Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
+enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel };
+
+struct OptionSchema {
+  MethodOption option;
+  std::string flag;                  // "--zpass"
+  std::vector<std::string> choices;  // empty: a flag without value
+  std::string defaultValue;          // one of choices, or "" for a flag
+  std::string help;
+};
+
+// Every option, in the order of the enum.
+const std::vector<OptionSchema>& methodOptionSchemas();
+const OptionSchema& optionSchema(MethodOption option);
+
+// The size of a scene and view as a memory estimate needs it.
+struct WorkloadSize {
+  uint64_t triangles = 0;
+  uint64_t positions = 0;  // as stored (not welded)
+  uint32_t width = 0, height = 0;
+};
+
+struct MethodTraits {
+  std::string name;
+  MethodFamily family = MethodFamily::ShadowVolume;
+  bool precise = true;   // the mask equals the exact reference off shadow boundaries
+  bool onDevice = true;  // false: runs on the CPU and needs no Vulkan device (rt-cpu)
+  std::vector<DeviceFeature> features;  // every one is required
+  std::vector<MethodOption> options;    // the options it takes; any other is an error
+  // Bytes of the method's own buffers and images (without the shared G-buffer), within a factor
+  // of about two on manifold scenes; 0 for CPU methods.
+  uint64_t (*memoryEstimate)(const WorkloadSize& size) = nullptr;
+
+  bool takes(MethodOption option) const;
+  // Counts shadow volumes in the stencil buffer (takes MethodOption::ZPass).
+  bool stencil() const { return takes(MethodOption::ZPass); }
+};
+
+// rt-cpu, then every Vulkan method, in the order `sombra methods` lists them.
+const std::vector<MethodTraits>& methodTraits();
+// The names of methodTraits(), in order.
+const std::vector<std::string>& methodNames();
+// Throws InputError("--method", ...) listing the known methods when `name` is none of them.
+const MethodTraits& findMethod(const std::string& name);
+
+}  // namespace sombra::gpu

@@ -1,0 +1,25 @@
+#pragma once
+// The names of the timed stages in Rendering::stageMs and PathTimes: one spelling for the
+// renderer, the methods and every report.
+namespace sombra::gpu::stage {
+
+inline constexpr const char* kTotal = "total";    // the whole frame, G-buffer to shading
+inline constexpr const char* kShadow = "shadow";  // the method's stages: total - gbuffer - shading
+inline constexpr const char* kGBuffer = "gbuffer";
+inline constexpr const char* kShading = "shading";
+// rt
+inline constexpr const char* kAccelerationBuild = "as_build";
+inline constexpr const char* kShadowRays = "shadow_rays";
+// Stencil shadow volumes
+inline constexpr const char* kCameraCount = "camera_count";
+inline constexpr const char* kSilhouette = "silhouette";
+inline constexpr const char* kEdgeRanges = "edge_ranges";
+inline constexpr const char* kSides = "sides";
+inline constexpr const char* kCaps = "caps";
+inline constexpr const char* kMask = "mask";
+// CPU stages of cpusv
+inline constexpr const char* kSilhouetteCpu = "silhouette_cpu";
+inline constexpr const char* kVolumeCpu = "volume_cpu";
+inline constexpr const char* kUploadCpu = "upload_cpu";
+
+}  // namespace sombra::gpu::stage

@@ -1,0 +1,105 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "methods/registry.hpp"
+#include "sombra/gpu/methods.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra::gpu {
+
+const std::vector<DeviceFeature>& deviceFeatures() {
+  static const std::vector<DeviceFeature> features = {
+      DeviceFeature::RayQuery,       DeviceFeature::AccelerationStructure, DeviceFeature::BufferDeviceAddress,
+      DeviceFeature::DepthClamp,     DeviceFeature::GeometryShader,        DeviceFeature::TessellationShader,
+      DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic};
+  return features;
+}
+
+const char* featureName(DeviceFeature feature) {
+  switch (feature) {
+    case DeviceFeature::RayQuery: return "rayQuery";
+    case DeviceFeature::AccelerationStructure: return "accelerationStructure";
+    case DeviceFeature::BufferDeviceAddress: return "bufferDeviceAddress";
+    case DeviceFeature::DepthClamp: return "depthClamp";
+    case DeviceFeature::GeometryShader: return "geometryShader";
+    case DeviceFeature::TessellationShader: return "tessellationShader";
+    case DeviceFeature::SubgroupBallot: return "subgroupBallot";
+    case DeviceFeature::SubgroupArithmetic: return "subgroupArithmetic";
+  }
+  throw std::logic_error("unknown device feature");
+}
+
+const std::vector<std::string>& deviceFeatureNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const DeviceFeature f : deviceFeatures()) n.emplace_back(featureName(f));
+    return n;
+  }();
+  return names;
+}
+
+std::optional<DeviceFeature> parseDeviceFeature(const std::string& name) {
+  for (const DeviceFeature f : deviceFeatures())
+    if (name == featureName(f)) return f;
+  return std::nullopt;
+}
+
+const char* familyName(MethodFamily family) {
+  switch (family) {
+    case MethodFamily::Reference: return "reference";
+    case MethodFamily::RayTraced: return "ray-traced";
+    case MethodFamily::ShadowVolume: return "shadow-volume";
+  }
+  throw std::logic_error("unknown method family");
+}
+
+const std::vector<OptionSchema>& methodOptionSchemas() {
+  static const std::vector<OptionSchema> schemas = {
+      {MethodOption::ZPass, "--zpass", {}, "",
+       "Stencil methods: z-pass (Heidmann, with the camera's own count) instead of z-fail with caps"},
+      {MethodOption::RtRebuild, "--rt-rebuild", {"once", "every-frame"}, "once",
+       "rt: build the acceleration structures once or every frame"},
+      {MethodOption::Algorithm, "--algorithm", {"naive", "robust3", "reference-edge"}, "reference-edge",
+       "cpusv: CPU silhouette algorithm"},
+      {MethodOption::Kernel, "--kernel", {"scalar", "simd", "threads"}, "threads", "cpusv: CPU silhouette kernel"},
+  };
+  return schemas;
+}
+
+const OptionSchema& optionSchema(MethodOption option) {
+  for (const OptionSchema& s : methodOptionSchemas())
+    if (s.option == option) return s;
+  throw std::logic_error("unknown method option");
+}
+
+bool MethodTraits::takes(MethodOption option) const {
+  return std::find(options.begin(), options.end(), option) != options.end();
+}
+
+const std::vector<MethodTraits>& methodTraits() {
+  static const std::vector<MethodTraits> traits = [] {
+    std::vector<MethodTraits> t;
+    for (const MethodEntry& entry : methodRegistry()) t.push_back(entry.traits);
+    return t;
+  }();
+  return traits;
+}
+
+const std::vector<std::string>& methodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MethodTraits& t : methodTraits()) n.push_back(t.name);
+    return n;
+  }();
+  return names;
+}
+
+const MethodTraits& findMethod(const std::string& name) {
+  for (const MethodTraits& t : methodTraits())
+    if (t.name == name) return t;
+  throw InputError("--method", fmt::format("unknown method '{}'; available: {}", name, fmt::join(methodNames(), ", ")));
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,75 @@
+#include "scene_resources.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "compute_stage.hpp"
+#include "sombra/octree/build.hpp"
+#include "sombra/util/fnv_hash.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+uint32_t packLinear(const glm::vec3& color) {
+  uint32_t packed = 0xff000000u;
+  for (int c = 0; c < 3; ++c)
+    packed |= uint32_t(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255.0f)) << (8 * c);
+  return packed;
+}
+
+}  // namespace
+
+uint64_t SceneResources::fingerprint(const Scene& scene) {
+  Fnv1a64 hash;
+  hash.add(scene.positions.data(), scene.positions.size() * sizeof(glm::vec3));
+  hash.add(scene.triangles.data(), scene.triangles.size() * sizeof(glm::uvec3));
+  for (const MeshRange& mesh : scene.meshes) {
+    hash.addValue(mesh.firstTriangle);
+    hash.addValue(mesh.triangleCount);
+    hash.addValue(mesh.baseColor);
+  }
+  return hash.value();
+}
+
+SceneResources::SceneResources(const Context& context, const Scene& scene)
+    : context_(context), scene_(scene), fingerprint_(fingerprint(scene)), bounds_(scene.bounds()) {
+  for (const glm::vec3& p : scene_.positions)
+    coordinateScale_ = std::max({coordinateScale_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  using Usage = vk::BufferUsageFlagBits;
+  const auto features = context.features();
+  const auto geometryUsage = features.accelerationStructure
+                                 ? Usage::eShaderDeviceAddress | Usage::eAccelerationStructureBuildInputReadOnlyKHR
+                                 : vk::BufferUsageFlags();
+  positions_ = uploadStorage(context, scene_.positions, Usage::eVertexBuffer | geometryUsage);
+  triangles_ = uploadStorage(context, scene_.triangles, Usage::eIndexBuffer | geometryUsage);
+  std::vector<uint32_t> colors(scene_.triangles.size(), packLinear(glm::vec3(0.8f)));
+  for (const MeshRange& mesh : scene_.meshes)
+    std::fill_n(colors.begin() + mesh.firstTriangle, mesh.triangleCount, packLinear(mesh.baseColor));
+  colors_ = uploadStorage(context, colors);
+}
+
+const EdgeAdjacency& SceneResources::adjacency(uint32_t maxOppositeVertices) {
+  std::unique_ptr<EdgeAdjacency>& a = adjacency_[maxOppositeVertices];
+  if (!a) a = std::make_unique<EdgeAdjacency>(buildAdjacency(scene_, AdjacencyOptions{maxOppositeVertices}));
+  return *a;
+}
+
+const AdjacencyBuffers& SceneResources::adjacencyBuffers(uint32_t maxOppositeVertices) {
+  std::unique_ptr<AdjacencyBuffers>& b = adjacencyBuffers_[maxOppositeVertices];
+  if (!b) b = std::make_unique<AdjacencyBuffers>(context_, adjacency(maxOppositeVertices));
+  return *b;
+}
+
+const Octree& SceneResources::octree(const OctreeParameters& p) {
+  const OctreeKey key{p.depth, p.scale, int(p.compression), p.smallGroupThreshold, p.outsideDepth, p.outsideFar};
+  std::unique_ptr<Octree>& o = octrees_[key];
+  if (!o) {
+    OctreeBuildOptions options;
+    options.quiet = true;
+    o = std::make_unique<Octree>(buildOctree(adjacency(), bounds_, p, options));
+  }
+  return *o;
+}
+
+}  // namespace sombra::gpu

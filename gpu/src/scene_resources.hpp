@@ -1,0 +1,66 @@
+#pragma once
+// Everything that depends only on the scene, made once and shared by every method and frame: the
+// edge adjacency (per opposite-vertex limit), its GPU buffers, HSSV octrees, and the uploaded
+// positions, triangles and triangle colours. Methods ask for what they need; the first ask builds
+// it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
+// builds the adjacency once for all its methods.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "adjacency_buffers.hpp"
+#include "context.hpp"
+#include "sombra/octree/octree.hpp"
+#include "sombra/octree/parameters.hpp"
+#include "sombra/scene/scene.hpp"
+#include "sombra/topology/adjacency.hpp"
+
+namespace sombra::gpu {
+
+class SceneResources {
+ public:
+  // Copies the scene's geometry and uploads it (waits for the copies). `context` must outlive this
+  // object; references it hands out stay valid as long as it lives.
+  SceneResources(const Context& context, const Scene& scene);
+
+  // A hash of the scene's positions, triangles and mesh colours: equal for equal content.
+  static uint64_t fingerprint(const Scene& scene);
+  uint64_t fingerprint() const { return fingerprint_; }
+
+  const Scene& scene() const { return scene_; }
+  const Bounds& bounds() const { return bounds_; }
+  // Largest absolute coordinate: the scale of the rounding of points on the scene.
+  float coordinateScale() const { return coordinateScale_; }
+
+  const EdgeAdjacency& adjacency(uint32_t maxOppositeVertices = AdjacencyOptions{}.maxOppositeVertices);
+  const AdjacencyBuffers& adjacencyBuffers(uint32_t maxOppositeVertices = AdjacencyOptions{}.maxOppositeVertices);
+  // Built without log output or progress bar.
+  const Octree& octree(const OctreeParameters& parameters);
+
+  // vec3 per stored position; uvec3 per triangle (vertex, index and storage buffer; inputs of
+  // acceleration structure builds where the device has them).
+  const Buffer& positions() const { return positions_; }
+  const Buffer& triangles() const { return triangles_; }
+  uint32_t triangleCount() const { return uint32_t(scene_.triangles.size()); }
+  // Linear RGBA8 base colour per triangle (storage buffer).
+  const Buffer& triangleColors() const { return colors_; }
+  uint64_t geometryBytes() const { return positions_.size + triangles_.size + colors_.size; }
+
+ private:
+  using OctreeKey = std::tuple<uint32_t, float, int, uint32_t, uint32_t, float>;
+
+  const Context& context_;
+  Scene scene_;
+  uint64_t fingerprint_;
+  Bounds bounds_;
+  float coordinateScale_ = 0.0f;
+  Buffer positions_;
+  Buffer triangles_;
+  Buffer colors_;
+  std::map<uint32_t, std::unique_ptr<EdgeAdjacency>> adjacency_;
+  std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
+  std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
+};
+
+}  // namespace sombra::gpu

@@ -1,0 +1,154 @@
+// What changes per frame reaches the methods per frame: several lights in one frame each get their
+// own mask, equal to rendering with that light alone; timers change no result; method traits
+// decide which options a method takes and what it needs.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test_renderer.hpp"
+#include "sombra/image/mask_metrics.hpp"
+#include "sombra/scene/load.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra {
+namespace {
+
+constexpr uint32_t kWidth = 80;
+constexpr uint32_t kHeight = 60;
+
+// The scene's light; a point light inside the scene's box (hssv's octree path) above the spheres;
+// a directional light (hssv's fallback; side quads of three vertices).
+std::vector<glm::vec4> threeLights(const Scene& scene) {
+  const Bounds b = scene.bounds();
+  const glm::vec3 inside = b.min + glm::vec3(0.3f, 0.9f, 0.6f) * b.extent();
+  return {scene.light, glm::vec4(inside, 1.0f), glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)};
+}
+
+std::vector<std::string> deviceMethods() {
+  std::vector<std::string> names;
+  for (const gpu::MethodTraits& t : gpu::methodTraits())
+    if (t.onDevice) names.push_back(t.name);
+  return names;
+}
+
+TEST(GpuFrameInputs, EveryLightOfAFrameGetsTheMaskOfThatLightAlone) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("default");
+  const std::vector<glm::vec4> lights = threeLights(scene);
+  for (const std::string& method : deviceMethods()) {
+    for (const bool zPass : {false, true}) {
+      if (zPass && !gpu::findMethod(method).stencil()) continue;
+      SCOPED_TRACE(method + (zPass ? " z-pass" : ""));
+      const gpu::MethodOptions options = test::singleFrame(method, zPass);
+      const gpu::Rendering all = renderer.render(scene, kWidth, kHeight, options, gpu::FrameView{scene.camera, lights});
+      ASSERT_EQ(all.masks.size(), lights.size());
+      for (size_t i = 0; i < lights.size(); ++i) {
+        const gpu::Rendering alone =
+            renderer.render(scene, kWidth, kHeight, options, gpu::FrameView{scene.camera, {lights[i]}});
+        uint64_t shadowed = 0;
+        for (const uint8_t m : alone.masks.front()) shadowed += m == 0;
+        EXPECT_GT(shadowed, 0u) << "light " << i;
+        EXPECT_EQ(compareMasks(kWidth, kHeight, all.masks[i], alone.masks.front()).differing, 0u) << "light " << i;
+      }
+      // The lights differ, so do their masks: each pass wrote its own layer.
+      EXPECT_GT(compareMasks(kWidth, kHeight, all.masks[0], all.masks[2]).differing, 0u);
+    }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuFrameInputs, TimersOffChangeNoMaskAndRecordNoStage) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("default");
+  for (const std::string& method : deviceMethods()) {
+    SCOPED_TRACE(method);
+    gpu::MethodOptions timed = test::singleFrame(method);
+    timed.measuredFrames = 2;
+    gpu::MethodOptions untimed = timed;
+    untimed.timing = false;
+    const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, timed);
+    const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, untimed);
+    EXPECT_EQ(compareMasks(kWidth, kHeight, a.masks.front(), b.masks.front()).differing, 0u);
+    EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+    EXPECT_GT(a.stageMs.count("total"), 0u);
+    for (const auto& [stage, ms] : b.stageMs) EXPECT_NE(stage.find("_cpu"), std::string::npos) << stage;
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingItsFlag) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("cube-edge");
+  gpu::MethodOptions algorithm = test::singleFrame("rt");
+  algorithm.algorithm = "naive";
+  gpu::MethodOptions rebuild = test::singleFrame("cssv");
+  rebuild.rebuildEveryFrame = true;
+  gpu::MethodOptions cpu = test::singleFrame("rt-cpu");
+  for (const auto& [options, source] : {std::pair{algorithm, "--algorithm"}, std::pair{rebuild, "--rt-rebuild"},
+                                        std::pair{cpu, "--method"}}) {
+    try {
+      renderer.render(scene, kWidth, kHeight, options);
+      ADD_FAILURE() << options.method << " rendered";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), source) << e.what();
+    }
+  }
+  // The options a method takes are accepted.
+  gpu::MethodOptions cpusv = test::singleFrame("cpusv");
+  cpusv.algorithm = "robust3";
+  cpusv.kernel = "scalar";
+  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, cpusv).masks.size(), 1u);
+}
+
+TEST(GpuFrameInputs, LightsThatAreNeitherPointsNorDirectionsAreInputErrors) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("cube-edge");
+  for (const glm::vec4& light : {glm::vec4(0.0f, 5.0f, 0.0f, -1.0f), glm::vec4(0.0f), glm::vec4(NAN, 1.0f, 0.0f, 1.0f)}) {
+    try {
+      renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"), gpu::FrameView{scene.camera, {light}});
+      ADD_FAILURE() << "rendered with light w = " << light.w;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), "--light");
+    }
+  }
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"), gpu::FrameView{scene.camera, {}}),
+               InputError);
+}
+
+TEST(GpuFrameInputs, TraitsNameEveryFeatureTheDeviceMustHave) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  // lavapipe has every feature the methods use.
+  for (const gpu::MethodTraits& t : gpu::methodTraits()) EXPECT_TRUE(renderer.missingFeatures(t).empty()) << t.name;
+  gpu::Renderer limited(gpu::DeviceOptions{"", false, {"tessellationShader", "rayQuery"}});
+  const auto missing = limited.missingFeatures(gpu::findMethod("tssv"));
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing.front(), gpu::DeviceFeature::TessellationShader);
+  // Without ray queries the renderer enables no acceleration structures either.
+  const auto rt = limited.missingFeatures(gpu::findMethod("rt"));
+  EXPECT_NE(std::find(rt.begin(), rt.end(), gpu::DeviceFeature::RayQuery), rt.end());
+  EXPECT_TRUE(limited.missingFeatures(gpu::findMethod("cssv")).empty());
+  EXPECT_TRUE(limited.missingFeatures(gpu::findMethod("rt-cpu")).empty());
+  for (const std::string& name : gpu::deviceFeatureNames())
+    EXPECT_EQ(gpu::featureName(*gpu::parseDeviceFeature(name)), name);
+}
+
+TEST(GpuFrameInputs, MemoryEstimatesAreWithinAFactorOfFourOfWhatIsAllocated) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const gpu::WorkloadSize size{scene.triangles.size(), scene.positions.size(), kWidth, kHeight};
+  // A light inside the scene's box: hssv's octree is in use.
+  const gpu::FrameView view{scene.camera, {threeLights(scene)[1]}};
+  for (const std::string& method : deviceMethods()) {
+    SCOPED_TRACE(method);
+    const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method), view);
+    const double actual = double(r.memoryBytes.at(method));
+    const double estimate = double(gpu::findMethod(method).memoryEstimate(size));
+    EXPECT_GE(estimate, actual / 4.0) << "estimate " << estimate << ", allocated " << actual;
+    EXPECT_LE(estimate, actual * 4.0) << "estimate " << estimate << ", allocated " << actual;
+  }
+}
+
+}  // namespace
+}  // namespace sombra
