@@ -13,6 +13,8 @@
 #include "sombra/octree/analyze.hpp"
 #include "sombra/octree/build.hpp"
 #include "sombra/octree/cache.hpp"
+#include "sombra/util/cache_directory.hpp"
+#include "sombra/util/fnv_hash.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/scene/procedural.hpp"
 #include "sombra/topology/adjacency.hpp"
@@ -36,15 +38,24 @@ struct OctreeOptions {
   bool json = false;
 };
 
-// <scene stem>.d<depth>.s<scale>.<compression>[.g<small groups>][.o<outside depth>f<far>].octree
-// in the current directory.
+// <scene stem>-<hash of its absolute path>.d<depth>.s<scale>.<compression>[.g<small groups>]
+// [.o<outside depth>f<far>].octree in the user's cache directory (created on demand), so that
+// two scenes of the same file name do not share one.
 std::string defaultCachePath(const OctreeOptions& o) {
-  std::string stem = isProceduralSpec(o.scene) ? o.scene : std::filesystem::path(o.scene).stem().string();
+  const bool procedural = isProceduralSpec(o.scene);
+  std::string stem = procedural ? o.scene : std::filesystem::path(o.scene).stem().string();
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return fmt::format("{}.d{}.s{}.{}{}{}.octree", stem, o.depth, o.scale, o.compression,
-                     o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string(),
-                     o.outsideDepth ? fmt::format(".o{}f{}", o.outsideDepth, o.outsideFar) : std::string());
+  const std::string source = procedural ? o.scene : std::filesystem::absolute(o.scene).lexically_normal().string();
+  Fnv1a64 hash;
+  hash.add(source.data(), source.size());
+  const std::filesystem::path dir = cacheDirectory();
+  createOutputDirectory(dir.string());
+  const std::string name =
+      fmt::format("{}-{:08x}.d{}.s{}.{}{}{}.octree", stem, uint32_t(hash.value()), o.depth, o.scale, o.compression,
+                  o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string(),
+                  o.outsideDepth ? fmt::format(".o{}f{}", o.outsideDepth, o.outsideFar) : std::string());
+  return (dir / name).string();
 }
 
 uint64_t outsideGroups(const OutsideHierarchy& outside) {
@@ -179,7 +190,8 @@ void addAction(CLI::App& octree, OctreeAction action, const char* name, const ch
   cmd->add_option("--outside-far", options->outsideFar,
                   "Where its last, unbounded distance band begins, in box half extents (> 1)")
       ->check(CLI::Range(1.0f, 0x1p40f));
-  cmd->add_option("--cache", options->cache, "Cache file (default <scene>.d<D>.s<S>.<compression>[...].octree here)");
+  cmd->add_option("--cache", options->cache, "Cache file (default <scene>-<path hash>.d<D>.s<S>.<compression>[...].octree in $XDG_CACHE_HOME/sombra "
+                  "or ~/.cache/sombra)");
   cmd->add_flag("--json", options->json, "Print JSON");
   cmd->callback([action, options] { runOctree(action, *options); });
 }

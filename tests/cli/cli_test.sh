@@ -86,6 +86,10 @@ if "$sombra" octree build default --octree-depth 3 --cache "$tmp/d3.octree" --js
    "$sombra" octree info default --octree-depth 3 --cache "$tmp/d3.octree" --json > "$tmp/octree_info.json" 2> /dev/null &&
    [ "$(json_field "$tmp/octree.json" groups)" = "$(json_field "$tmp/octree_info.json" groups)" ]; then pass
 else fail "octree build/info"; fi
+# Without --cache the cache goes to the user's cache directory, not the working directory.
+if (cd "$tmp" && XDG_CACHE_HOME="$tmp/xdg" "$sombra" octree build default --octree-depth 3 > /dev/null 2>&1) &&
+   ls "$tmp"/xdg/sombra/default-*.d3.*.octree > /dev/null 2>&1 && ! ls "$tmp"/*.octree 2> /dev/null | grep -qv "d3.octree"; then pass
+else fail "default octree cache not in XDG_CACHE_HOME: $(ls "$tmp" "$tmp/xdg/sombra" 2>&1)"; fi
 printf 'garbage' > "$tmp/bad.octree"
 if "$sombra" octree info default --octree-depth 3 --cache "$tmp/bad.octree" > /dev/null 2> "$tmp/err.txt" &&
    grep -q "bad.octree: truncated" "$tmp/err.txt"; then pass; else fail "corrupt octree cache: $(cat "$tmp/err.txt")"; fi
