@@ -1,5 +1,7 @@
 # One static library per module so that a module builds and tests without the ones above it:
 # util <- scene <- topology <- silhouette <- shadow_volume; reference and image beside them.
+# Each module exports only its own headers (include/sombra/<module>/, reached through a link in
+# the build tree), so a header of a module it does not depend on does not compile.
 function(sombra_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -11,7 +13,14 @@ function(sombra_module name)
     set(scope INTERFACE)
   endif()
   add_library(sombra::${name} ALIAS sombra_${name})
-  target_include_directories(sombra_${name} ${scope} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set(include_root ${CMAKE_CURRENT_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${include_root}/sombra)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/sombra/${name} ${include_root}/sombra/${name} SYMBOLIC)
+  target_include_directories(sombra_${name} ${scope} ${include_root})
+  # Highway's per-target re-inclusion names a module's source file from src/.
+  if(sources)
+    target_include_directories(sombra_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  endif()
   target_link_libraries(sombra_${name} ${scope} ${M_DEPS})
 endfunction()
 

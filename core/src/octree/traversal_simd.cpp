@@ -3,9 +3,9 @@
 // Mul and Add in facing()'s order and never MulAdd, so that every lane rounds exactly like the
 // scalar InstancePlanes::multiplicity() and brute force.
 #undef HWY_TARGET_INCLUDE
-// Found through the module's include directory (core/include); foreach_target.h re-includes
+// Found through the module's private include directory (core/src); foreach_target.h re-includes
 // this file once per target.
-#define HWY_TARGET_INCLUDE "../src/octree/traversal_simd.cpp"
+#define HWY_TARGET_INCLUDE "octree/traversal_simd.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 

@@ -2,9 +2,9 @@
 // up to 16 lanes, Mul and Add in facing()'s order and never MulAdd, so that every lane rounds
 // exactly like facing() and all kernels return the same silhouette.
 #undef HWY_TARGET_INCLUDE
-// Found through the module's include directory (core/include); foreach_target.h re-includes
+// Found through the module's private include directory (core/src); foreach_target.h re-includes
 // this file once per target.
-#define HWY_TARGET_INCLUDE "../src/silhouette/reference_edge_simd.cpp"
+#define HWY_TARGET_INCLUDE "silhouette/reference_edge_simd.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
