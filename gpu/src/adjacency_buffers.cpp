@@ -27,11 +27,11 @@ AdjacencyBuffers::AdjacencyBuffers(const Context& context, const EdgeAdjacency& 
   for (const glm::uvec3& s : adjacency.sortedTriangles) sortedData.emplace_back(s, 0u);
 
   using Usage = vk::BufferUsageFlagBits;
-  instances = uploadStorage(context, instanceData);
-  opposites = uploadStorage(context, oppositeData);
-  planes = uploadStorage(context, adjacency.trianglePlanes);
-  vertices = uploadStorage(context, vertexData, Usage::eVertexBuffer);
-  sorted = uploadStorage(context, sortedData);
+  instances = uploadStorage(context, instanceData, {}, "edge instances");
+  opposites = uploadStorage(context, oppositeData, {}, "opposite vertices");
+  planes = uploadStorage(context, adjacency.trianglePlanes, {}, "triangle planes");
+  vertices = uploadStorage(context, vertexData, Usage::eVertexBuffer, "welded vertices");
+  sorted = uploadStorage(context, sortedData, {}, "sorted triangles");
 }
 
 }  // namespace sombra::gpu

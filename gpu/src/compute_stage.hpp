@@ -58,12 +58,13 @@ ComputeStage computeStage(const Context& context, const std::vector<uint32_t>& s
 }
 
 // A device-local storage buffer (plus `extraUsage`) holding `values`; an empty table gets one
-// unused element, as a zero-sized buffer is invalid.
+// unused element, as a zero-sized buffer is invalid. `what` names it in limit errors.
 template <typename T>
-Buffer uploadStorage(const Context& context, const std::vector<T>& values, vk::BufferUsageFlags extraUsage = {}) {
+Buffer uploadStorage(const Context& context, const std::vector<T>& values, vk::BufferUsageFlags extraUsage = {},
+                     const char* what = "storage buffer") {
   const std::vector<T> padded = values.empty() ? std::vector<T>(1) : values;
   return context.uploadBuffer(padded.data(), padded.size() * sizeof(T),
-                              vk::BufferUsageFlagBits::eStorageBuffer | extraUsage);
+                              vk::BufferUsageFlagBits::eStorageBuffer | extraUsage, what);
 }
 
 }  // namespace sombra::gpu

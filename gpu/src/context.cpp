@@ -217,7 +217,13 @@ vk::raii::DeviceMemory Context::allocate(const vk::MemoryRequirements& requireme
   return vk::raii::DeviceMemory(device_, info);
 }
 
-Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const {
+Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory, const char* what) const {
+  const vk::DeviceSize range = physical_.getProperties().limits.maxStorageBufferRange;
+  if ((usage & vk::BufferUsageFlagBits::eStorageBuffer) && size > range) {
+    constexpr double kMB = 1024.0 * 1024.0;
+    throw std::runtime_error(fmt::format("{}: {:.0f} MB exceed maxStorageBufferRange ({:.0f} MB) of {}", what,
+                                         double(size) / kMB, double(range) / kMB, name_));
+  }
   Buffer b;
   b.size = size;
   b.buffer = vk::raii::Buffer(device_, vk::BufferCreateInfo({}, size, usage));
@@ -229,16 +235,21 @@ Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Me
   return b;
 }
 
-Buffer Context::uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const {
+Buffer Context::uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage,
+                             const char* what) const {
+  Buffer b = createBuffer(size, usage | vk::BufferUsageFlagBits::eTransferDst, Memory::DeviceLocal, what);
   const Buffer staging = createBuffer(size, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible);
   std::memcpy(staging.mapped, bytes, size);
-  Buffer b = createBuffer(size, usage | vk::BufferUsageFlagBits::eTransferDst, Memory::DeviceLocal);
   submitAndWait([&](vk::CommandBuffer cmd) { cmd.copyBuffer(*staging.buffer, *b.buffer, vk::BufferCopy(0, 0, size)); });
   return b;
 }
 
 Image Context::createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
                            vk::ImageAspectFlags viewAspect) const {
+  const uint32_t side = physical_.getProperties().limits.maxImageDimension2D;
+  if (width > side || height > side)
+    throw std::runtime_error(
+        fmt::format("a {}x{} image exceeds maxImageDimension2D ({}) of {}", width, height, side, name_));
   Image image;
   image.format = format;
   image.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1),

@@ -53,9 +53,16 @@ class Context {
   // Throws std::runtime_error("<who> needs <feature>") unless `supported`.
   static void require(bool supported, const std::string& who, const std::string& feature);
 
-  Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const;
-  // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy).
-  Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const;
+  // Throws std::runtime_error naming `what` and the limit when a storage buffer is larger than
+  // maxStorageBufferRange (shaders bind buffers whole), e.g. "silhouette copies: 312 MB exceed
+  // maxStorageBufferRange (128 MB) of <device>".
+  Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory,
+                      const char* what = "storage buffer") const;
+  // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy);
+  // limits as createBuffer().
+  Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage,
+                      const char* what = "storage buffer") const;
+  // Throws std::runtime_error naming the limit when a side exceeds maxImageDimension2D.
   Image createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
                     vk::ImageAspectFlags viewAspect) const;
   vk::raii::ShaderModule shaderModule(const std::vector<uint32_t>& spirv) const;

@@ -24,7 +24,7 @@ SilhouetteVolume::SilhouetteVolume(const Context& context, const ShadowVolumePas
   using Usage = vk::BufferUsageFlagBits;
   // |multiplicity| of an instance is at most its opposite count.
   copies_ = context.createBuffer(std::max<vk::DeviceSize>(adjacency.oppositeCount, 1) * sizeof(uint32_t),
-                                 Usage::eStorageBuffer, Memory::DeviceLocal);
+                                 Usage::eStorageBuffer, Memory::DeviceLocal, "silhouette copies");
   command_ = context.createBuffer(sizeof(vk::DrawIndirectCommand),
                                   Usage::eStorageBuffer | Usage::eIndirectBuffer | Usage::eTransferDst, Memory::DeviceLocal);
 
