@@ -1,5 +1,6 @@
 #pragma once
 // A compute pipeline over storage buffers: the form of every compute stage of the stencil methods.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -15,13 +16,27 @@ struct ComputeStage {
   vk::raii::PipelineLayout layout{nullptr};
   vk::raii::Pipeline pipeline{nullptr};
 
-  // Binds the pipeline and its set, pushes `constants` and dispatches `groups` x 1 x 1.
+  // Binds the pipeline and its set, pushes `constants` and dispatches `groups` work groups,
+  // split into rows (dispatchRows()); shaders index them with linear_invocation.glslh and skip
+  // the invocations of the last row's excess groups.
   template <typename Constants>
   void dispatch(vk::CommandBuffer cmd, const Constants& constants, uint32_t groups) const {
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *set, {});
     cmd.pushConstants<Constants>(*layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
-    cmd.dispatch(groups, 1, 1);
+    dispatchRows(cmd, groups);
+  }
+
+  // The least maxComputeWorkGroupCount every Vulkan device has, in x and y.
+  static constexpr uint32_t kMaxGroupsPerRow = 65535;
+
+  // Dispatches at least `groups` work groups as rows of at most kMaxGroupsPerRow, so that a
+  // scene of any size stays within every device's limits: groups x 1 x 1 up to that, then
+  // kMaxGroupsPerRow x ceil(groups / kMaxGroupsPerRow) x 1.
+  static void dispatchRows(vk::CommandBuffer cmd, uint32_t groups) {
+    if (groups == 0) return;
+    const uint32_t x = std::min(groups, kMaxGroupsPerRow);
+    cmd.dispatch(x, (groups + x - 1) / x, 1);
   }
 };
 

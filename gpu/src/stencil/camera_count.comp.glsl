@@ -20,6 +20,7 @@ layout(push_constant) uniform Parameters {
   uint finish;
 } pc;
 
+#include "linear_invocation.glslh"
 #include "shadow_volume_math.glslh"
 
 // Möller-Trumbore against the segment camera + t * d, 0 < t < tMax.
@@ -44,7 +45,7 @@ void main() {
     count[5] = count[0] & 255u;
     return;
   }
-  uint t = gl_GlobalInvocationID.x;
+  uint t = linearInvocation();
   if (t < pc.triangles && facing(planes[t], pc.light) != 0) {
     uvec4 s = sorted[t];
     bool point = pc.light.w != 0.0;

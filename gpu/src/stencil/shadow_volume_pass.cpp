@@ -173,7 +173,7 @@ void ShadowVolumePass::recordBeforeVolumes(vk::CommandBuffer cmd, uint32_t slot,
   if (triangleCount_ > 0) {
     cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
                                        CountParameters{light_, camera, triangleCount_, 0});
-    cmd.dispatch((triangleCount_ + 63) / 64, 1, 1);
+    ComputeStage::dispatchRows(cmd, (triangleCount_ + 63) / 64);
   }
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);

@@ -18,11 +18,12 @@ layout(push_constant) uniform Parameters {
   uint verticesPerCopy;
 } pc;
 
+#include "linear_invocation.glslh"
 #include "shadow_volume_math.glslh"
 #include "edge_multiplicity.glslh"
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = linearInvocation();
   if (i >= pc.count) return;
   int m = edgeMultiplicity(instances[i]);
   if (m == 0) return;
