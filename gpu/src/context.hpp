@@ -56,9 +56,16 @@ class Context {
   // Throws UnsupportedError("<who> needs <feature>") unless `supported`.
   static void require(bool supported, const std::string& who, const std::string& feature);
 
-  Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory) const;
-  // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy).
-  Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) const;
+  // Throws std::runtime_error naming `what` and the limit when a storage buffer is larger than
+  // maxStorageBufferRange (shaders bind buffers whole), e.g. "silhouette copies: 312 MB exceed
+  // maxStorageBufferRange (128 MB) of <device>".
+  Buffer createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory,
+                      const char* what = "storage buffer") const;
+  // A device-local buffer holding `bytes`, filled through a staging buffer (waits for the copy);
+  // limits as createBuffer().
+  Buffer uploadBuffer(const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage,
+                      const char* what = "storage buffer") const;
+  // Throws std::runtime_error naming the limit when a side exceeds maxImageDimension2D.
   // An image of `layers` layers whose view covers them all: a 2D array view when `layers` > 1 or
   // `arrayView`, else a 2D view.
   Image createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,

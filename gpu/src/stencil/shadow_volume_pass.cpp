@@ -184,7 +184,7 @@ void ShadowVolumePass::recordCameraCount(const FrameInputs& frame) const {
   if (triangleCount_ > 0) {
     cmd.pushConstants<CountParameters>(*countLayout_, vk::ShaderStageFlagBits::eCompute, 0,
                                        CountParameters{frame.light, camera, triangleCount_, 0});
-    cmd.dispatch((triangleCount_ + 63) / 64, 1, 1);
+    ComputeStage::dispatchRows(cmd, (triangleCount_ + 63) / 64);
   }
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
