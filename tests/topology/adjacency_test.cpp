@@ -193,5 +193,27 @@ TEST(Adjacency, PlaneFacingIsWindingIndependent) {
   EXPECT_EQ(facing(p, glm::vec4(glm::vec3(p), 0.0f)), 1);
 }
 
+// Property test: trianglePlane() of a triangle's corners, in any order, is the adjacency's plane
+// bit for bit (up to the sign of zero), on random float corners including -0 and shared ones.
+TEST(Adjacency, TrianglePlaneOfCornersIsTheAdjacencysPlane) {
+  std::mt19937 rng(4321);
+  std::uniform_real_distribution<float> coord(-3.0f, 3.0f);
+  std::vector<glm::vec3> p;
+  for (int i = 0; i < 60; ++i) p.push_back({coord(rng), coord(rng), i % 7 == 0 ? -0.0f : coord(rng)});
+  p.push_back({0.0f, 1.0f, 2.0f});
+  p.push_back({-0.0f, 1.0f, 2.0f});  // welds with the one before: degenerate triangles
+  std::uniform_int_distribution<uint32_t> index(0, static_cast<uint32_t>(p.size() - 1));
+  std::vector<glm::uvec3> t;
+  for (int i = 0; i < 400; ++i) t.push_back({index(rng), index(rng), index(rng)});
+  t.push_back({60, 61, 0});
+  const EdgeAdjacency adj = buildAdjacency(soup(p, t));
+  for (size_t i = 0; i < t.size(); ++i) {
+    const glm::vec3 a = p[t[i].x], b = p[t[i].y], c = p[t[i].z];
+    for (const glm::vec4& plane : {trianglePlane(a, b, c), trianglePlane(c, a, b), trianglePlane(b, a, c)})
+      EXPECT_EQ(plane, adj.trianglePlanes[i]) << "triangle " << i;
+  }
+  EXPECT_EQ(trianglePlane(p[60], p[61], p[0]), glm::vec4(0.0f));
+}
+
 }  // namespace
 }  // namespace sombra

@@ -56,6 +56,14 @@ glm::vec4 referencePlane(const glm::vec3& p0, const glm::vec3& p1, const glm::ve
   return glm::vec4(glm::vec3(n), static_cast<float>(-glm::dot(n, a)));
 }
 
+// Alg. 8 order on positions: lexicographic on (x, y, z) by float comparison, the order of the
+// welded indices (welding merges -0 and +0, as == does).
+bool vertexLess(const glm::vec3& p, const glm::vec3& q) {
+  if (p.x != q.x) return p.x < q.x;
+  if (p.y != q.y) return p.y < q.y;
+  return p.z < q.z;
+}
+
 void classifyTriangles(const Scene& scene, EdgeAdjacency& adj) {
   const size_t t = scene.triangles.size();
   adj.sortedTriangles.resize(t);
@@ -216,6 +224,13 @@ EdgeAdjacency buildAdjacency(const Scene& scene, const AdjacencyOptions& options
     }
   });
   return adj;
+}
+
+glm::vec4 trianglePlane(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  std::array<glm::vec3, 3> p{a, b, c};
+  std::sort(p.begin(), p.end(), vertexLess);
+  if (!vertexLess(p[0], p[1]) || !vertexLess(p[1], p[2])) return glm::vec4(0.0f);
+  return referencePlane(p[0], p[1], p[2]);
 }
 
 }  // namespace sombra

@@ -66,6 +66,12 @@ struct EdgeAdjacency {
 // Builds the adjacency in parallel (oneTBB). The scene must be valid (validate.hpp).
 EdgeAdjacency buildAdjacency(const Scene& scene, const AdjacencyOptions& options = {});
 
+// The plane EdgeAdjacency::trianglePlanes holds for a triangle with corners a, b, c (any order,
+// any winding): the corners sorted in Alg. 8 order and reduced as there, in double, rounded to
+// float; zero when two corners are equal. For shaders and tracers that see a triangle's corners
+// but not the adjacency, so that facing() decides the same everywhere.
+glm::vec4 trianglePlane(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
 // Facing of a triangle plane towards a homogeneous light: +1 front, -1 back, 0 in the plane.
 // The single definition of the test (Eq. 3.7) that every CPU kernel must reproduce bit for bit:
 // ((a*x + b*y) + c*z) + d*w in float, without contraction.
