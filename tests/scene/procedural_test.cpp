@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Formulas, ProceduralCount,
                                          CountCase{"random-spheres:5", 5 * sphereTriangles(32) + 2, 6},
                                          CountCase{"random-spheres:3:segments=6", 3 * sphereTriangles(6) + 2, 4},
                                          CountCase{"hairball:10", 10 * 6 * 48 * 2 + 2, 11},
-                                         CountCase{"hairball:1", 576 + 2, 2}, CountCase{"cube-edge", 12 + 2, 2},
+                                         CountCase{"hairball:1", 576 + 2, 2}, CountCase{"cube-edge", 12 + 2, 2}, CountCase{"box", 12 + 2, 2},
                                          CountCase{"default", 9 * 960 + 6 + 10 + 2, 12}));
 
 // Directed edge (a, b) -> how many triangles traverse it.
@@ -115,6 +115,23 @@ TEST(ProceduralCubeEdge, LightLiesInThePlaneOfASideFace) {
   EXPECT_EQ(sideTriangles, 2);
 }
 
+TEST(ProceduralBox, ClosedBoxStandsOnTheGround) {
+  const Scene scene = makeProceduralScene("box");
+  const MeshRange& box = scene.meshes.front();
+  EXPECT_EQ(box.name, "box");
+  expectClosedOriented(scene, box);
+  EXPECT_DOUBLE_EQ(signedVolume(scene, box), 8.0);
+  // Its bottom face lies in the ground's plane y = 0, exactly.
+  int bottom = 0;
+  for (uint32_t t = 0; t < box.triangleCount; ++t) {
+    const glm::uvec3 tri = scene.triangles[t];
+    bottom += scene.positions[tri.x].y == 0.0f && scene.positions[tri.y].y == 0.0f && scene.positions[tri.z].y == 0.0f;
+  }
+  EXPECT_EQ(bottom, 2);
+  for (uint32_t t = scene.meshes.back().firstTriangle; t < scene.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(scene.positions[scene.triangles[t][k]].y, 0.0f);
+}
+
 TEST(ProceduralDefault, HasANonManifoldFinAndAnOpenBox) {
   const Scene scene = makeProceduralScene("default");
   std::map<std::string, const MeshRange*> byName;
@@ -137,10 +154,11 @@ TEST(ProceduralDefault, HasANonManifoldFinAndAnOpenBox) {
   EXPECT_EQ(boundary, 4);
 }
 
-// Every scene: the light is above everything, the ground is the last mesh and catches the shadow
-// of every object vertex, and the camera has every object vertex in front of it within its fov.
+// Every scene: the light is above everything, the ground is the last mesh, at or below every
+// object vertex (the box stands on it), and catches the shadow of every object vertex, and the
+// camera has every object vertex in front of it within its fov.
 TEST(ProceduralStaging, LightAboveGroundCatchesShadowsCameraSeesObjects) {
-  for (const char* spec : {"spheres:4x3", "random-spheres:20", "hairball:30", "cube-edge", "default"}) {
+  for (const char* spec : {"spheres:4x3", "random-spheres:20", "hairball:30", "cube-edge", "box", "default"}) {
     SCOPED_TRACE(spec);
     const Scene scene = makeProceduralScene(spec);
     const MeshRange& ground = scene.meshes.back();
@@ -163,7 +181,7 @@ TEST(ProceduralStaging, LightAboveGroundCatchesShadowsCameraSeesObjects) {
       for (uint32_t i : {scene.triangles[t].x, scene.triangles[t].y, scene.triangles[t].z}) {
         const glm::vec3 p = scene.positions[i];
         ASSERT_GT(light.y, p.y);
-        ASSERT_GT(p.y, groundBounds.max.y);
+        ASSERT_GE(p.y, groundBounds.max.y);
         const glm::vec3 shadow = light + (p - light) * ((light.y - groundBounds.max.y) / (light.y - p.y));
         ASSERT_TRUE(shadow.x > groundBounds.min.x && shadow.x < groundBounds.max.x && shadow.z > groundBounds.min.z &&
                     shadow.z < groundBounds.max.z)
@@ -200,7 +218,7 @@ TEST(ProceduralDeterminism, RandomSpheresAreTheSameEverywhere) {
 
 TEST(ProceduralSpec, RecognisesTheNames) {
   for (const char* spec :
-       {"spheres:2x2", "spheres:", "spheres", "random-spheres:3", "hairball:", "cube-edge", "default", "default:x"})
+       {"spheres:2x2", "spheres:", "spheres", "random-spheres:3", "hairball:", "cube-edge", "box", "default", "default:x"})
     EXPECT_TRUE(isProceduralSpec(spec)) << spec;
   for (const char* spec : {"teapot.obj", "C:/scenes/a.obj", "sphere:2x2", "", "Default", "../shared/x.ply"})
     EXPECT_FALSE(isProceduralSpec(spec)) << spec;
@@ -235,7 +253,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadSpec{"random-spheres:2:segments=3", "even"}, BadSpec{"hairball:", "expected hairball:N"},
                     BadSpec{"hairball:-1", "not a number"}, BadSpec{"hairball:1:2", "expected hairball:N"},
                     BadSpec{"hairball:4000000", "more than"}, BadSpec{"cube-edge:1", "no parameters"},
-                    BadSpec{"default:x", "no parameters"}, BadSpec{"cubes:3", "unknown procedural scene"},
+                    BadSpec{"default:x", "no parameters"}, BadSpec{"box:2", "no parameters"}, BadSpec{"cubes:3", "unknown procedural scene"},
                     BadSpec{"", "unknown procedural scene"}));
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace {
 constexpr std::string_view kSpheresUsage = "spheres:NxM[:segments=S] with N, M >= 1 and even S >= 4";
 constexpr std::string_view kRandomSpheresUsage = "random-spheres:N[:segments=S] with N >= 1 and even S >= 4";
 constexpr std::string_view kHairballUsage = "hairball:N with N >= 1";
-constexpr std::array<std::string_view, 5> kNames{"spheres", "random-spheres", "hairball", "cube-edge", "default"};
+constexpr std::array<std::string_view, 6> kNames{"spheres", "random-spheres", "hairball", "cube-edge", "box", "default"};
 constexpr uint32_t kDefaultSegments = 32;
 
 std::vector<std::string_view> splitFields(std::string_view spec) {
@@ -98,7 +98,8 @@ Scene makeHairballSpec(const std::string& spec, const std::vector<std::string_vi
 
 Scene makeFixedSpec(const std::string& spec, const std::vector<std::string_view>& fields) {
   if (fields.size() != 1) throw InputError(spec, fmt::format("'{}' takes no parameters", fields[0]));
-  return fields[0] == "cube-edge" ? makeCubeEdge() : makeDefaultScene();
+  if (fields[0] == "cube-edge") return makeCubeEdge();
+  return fields[0] == "box" ? makeBoxOnGround() : makeDefaultScene();
 }
 
 }  // namespace
@@ -119,10 +120,10 @@ Scene makeProceduralScene(const std::string& spec) {
     scene = makeRandomSpheresSpec(spec, fields);
   } else if (fields[0] == "hairball") {
     scene = makeHairballSpec(spec, fields);
-  } else if (fields[0] == "cube-edge" || fields[0] == "default") {
+  } else if (fields[0] == "cube-edge" || fields[0] == "box" || fields[0] == "default") {
     scene = makeFixedSpec(spec, fields);
   } else {
-    throw InputError(spec, fmt::format("unknown procedural scene; expected {}, {}, {}, cube-edge or default",
+    throw InputError(spec, fmt::format("unknown procedural scene; expected {}, {}, {}, cube-edge, box or default",
                                        kSpheresUsage, kRandomSpheresUsage, kHairballUsage));
   }
   scene.name = spec;

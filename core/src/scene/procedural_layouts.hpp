@@ -16,6 +16,7 @@ Scene makeSphereGrid(uint32_t columns, uint32_t rows, uint32_t segments);
 Scene makeRandomSpheres(uint32_t count, uint32_t segments);
 Scene makeHairball(uint32_t tubes);
 Scene makeCubeEdge();
+Scene makeBoxOnGround();
 Scene makeDefaultScene();
 
 // Triangles per hairball tube (6 radial x 48 lengthwise segments, two triangles each).

@@ -10,8 +10,8 @@ namespace sombra {
 // center + (0.2 dx, dy + 0.5 max(dx, dz), 0.3 dz, w = 1), so it is higher than every object.
 glm::vec4 overheadLight(const Bounds& objects);
 
-// Appends the ground quad (last mesh, "ground", facing +y) at height groundY, which must be below
-// every position, covering the objects' footprint and the shadow of their bounding box cast by
+// Appends the ground quad (last mesh, "ground", facing +y) at height groundY, which must be at or
+// below every position, covering the objects' footprint and the shadow of their bounding box cast by
 // scene.light (a point light higher than every position), plus a margin of a quarter of its size.
 void addGround(Scene& scene, float groundY);
 

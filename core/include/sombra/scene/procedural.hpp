@@ -27,6 +27,9 @@
 //                                 top edge x = 1, y = 1, i.e. in the plane of the side face x = 1,
 //                                 so that face is seen edge-on by the light. Camera from the +x, +z
 //                                 side sees that face, the cube and its shadow. T = 14.
+//   box                           A closed box [-1,1] x [0,2] x [-1,1] (12 triangles) standing on
+//                                 the ground (y = 0), its bottom face on the ground's plane: for
+//                                 lights placed on a face, an edge or a vertex. T = 14.
 //   default                       Built-in demo: a 3 x 3 grid of spheres (S = 32) as in spheres:3x3,
 //                                 a non-manifold "fin" at x = 7 (three quads sharing one vertical
 //                                 edge: 6 triangles, that edge has 3), an open box at x = -7 (a box
@@ -42,7 +45,7 @@ namespace sombra {
 inline constexpr uint64_t kMaxProceduralTriangles = uint64_t{1} << 30;
 
 // True when the part of `spec` before the first ':' is one of the names above (the rest is not
-// checked here), so a file literally named "default" or "cube-edge" is not loadable by that name.
+// checked here), so a file literally named "default", "box" or "cube-edge" is not loadable by that name.
 bool isProceduralSpec(const std::string& spec);
 
 // Builds the scene `spec` names (scene.name = spec). Throws InputError(spec, ...) saying what is
