@@ -1,5 +1,6 @@
 # One static library per module so that a module builds and tests without the ones above it:
-# util <- scene <- topology <- silhouette <- shadow_volume; reference and image beside them.
+# util <- scene <- topology <- silhouette <- shadow_volume; reference (on topology, for facing())
+# and image beside them.
 function(sombra_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
@@ -22,7 +23,7 @@ sombra_module(topology DEPS sombra::scene TBB::tbb)
 sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb)
 sombra_module(shadow_volume DEPS sombra::silhouette)
 sombra_module(octree DEPS sombra::silhouette TBB::tbb)
-sombra_module(reference DEPS sombra::scene sombra::image embree TBB::tbb)
+sombra_module(reference DEPS sombra::scene sombra::topology sombra::image embree TBB::tbb)
 
 add_library(sombra_core INTERFACE)
 add_library(sombra::core ALIAS sombra_core)

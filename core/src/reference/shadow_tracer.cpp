@@ -42,14 +42,33 @@ constexpr float kCoplanarSine = 1e-3f;
 struct ContactFilterContext {
   RTCIntersectContext embree;
   const EmbreeScene* scene = nullptr;
-  const uint32_t* originTriangle = nullptr;  // per packet lane
-  float roundingTolerance = 0.0f;            // world units
+  const uint32_t* originTriangle = nullptr;     // per packet lane
+  const uint8_t* originInLightPlane = nullptr;  // per packet lane: facing(own plane, light) == 0
+  glm::vec4 light{0.0f};                        // as given, homogeneous, for facing()
+  bool lightPlaneRule = true;                   // ShadowTraceOptions::lightPlaneRule
+  float roundingTolerance = 0.0f;               // world units
   float coplanarTolerance = 0.0f;
 };
 static_assert(offsetof(ContactFilterContext, embree) == 0);
 
-// Rejects a hit at t (tfar = t during the filter) when it is on the ray's own triangle; when it
-// lies within roundingTolerance of the own triangle's plane (t * |n_own . dir|) and within
+// For a sample whose own plane holds the light: the exact segment lies in that plane, so a
+// triangle with no corner strictly on each side of it meets the segment at most on its own
+// boundary (an edge or corner in the plane) and does not properly cross it.
+bool touchesPlaneOnly(const EmbreeScene& scene, uint32_t triangle, const glm::vec4& plane) {
+  int below = 0, above = 0;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const int side = facing(plane, glm::vec4(scene.corner(triangle, k), 1.0f));
+    below += side < 0;
+    above += side > 0;
+  }
+  return below == 0 || above == 0;
+}
+
+// Rejects a hit at t (tfar = t during the filter) when it is on the ray's own triangle; by the
+// light-plane rules of shadow_tracer.hpp, when facing() puts the light in the hit triangle's
+// plane (a touch at the light's end of the segment, t ~ 1, or a segment along that plane) or the
+// own plane holds the light and the hit triangle only touches that plane; when it lies within
+// roundingTolerance of the own triangle's plane (t * |n_own . dir|) and within
 // roundingTolerance / kCoplanarSine of the origin (t * |dir|); or when its triangle is coplanar
 // with the own one and its plane passes within coplanarTolerance of the origin
 // (t * |n_hit . dir| / |n_hit|). Embree may split or regroup a packet before calling the filter,
@@ -60,12 +79,21 @@ void rejectContacts(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] == 0) continue;
     const unsigned lane = RTCRayN_id(args->ray, n, i);
-    if (RTCHitN_primID(args->hit, n, i) == context->originTriangle[lane]) {
+    const uint32_t hitTriangle = RTCHitN_primID(args->hit, n, i);
+    const uint32_t originTriangle = context->originTriangle[lane];
+    if (hitTriangle == originTriangle) {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (context->lightPlaneRule &&
+        (facing(context->scene->plane(hitTriangle), context->light) == 0 ||
+         (context->originInLightPlane[lane] &&
+          touchesPlaneOnly(*context->scene, hitTriangle, context->scene->plane(originTriangle))))) {
       args->valid[i] = 0;
       continue;
     }
     // Only hits on other triangles get here, at most a few per ray: the normal is made on demand.
-    const glm::vec3 own = context->scene->unitNormal(context->originTriangle[lane]);
+    const glm::vec3 own = context->scene->unitNormal(originTriangle);
     const glm::vec3 hit(RTCHitN_Ng_x(args->hit, n, i), RTCHitN_Ng_y(args->hit, n, i), RTCHitN_Ng_z(args->hit, n, i));
     const glm::vec3 dir(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
     const float t = RTCRayN_tfar(args->ray, n, i);
@@ -86,7 +114,8 @@ void rejectContacts(const RTCFilterFunctionNArguments* args) {
 
 std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vector<glm::vec3>& points,
                                      const std::vector<uint32_t>& ignoreTriangle, const glm::vec4& light,
-                                     ShadowTraceStats* stats, uint32_t imageWidth) {
+                                     ShadowTraceStats* stats, uint32_t imageWidth,
+                                     const ShadowTraceOptions& options) {
   if (points.size() != ignoreTriangle.size())
     throw std::invalid_argument(fmt::format("traceShadowMask: {} points but {} ignore-triangle ids", points.size(),
                                             ignoreTriangle.size()));
@@ -124,11 +153,15 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, tiles.count()), [&](const tbb::blocked_range<uint32_t>& range) {
     const ScopedFlushDenormals flushDenormals;
     uint32_t origin[PacketTiles::kLanes];
+    uint8_t originInLightPlane[PacketTiles::kLanes];
     ContactFilterContext context;
     rtcInitIntersectContext(&context.embree);
     context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     context.embree.filter = &rejectContacts;
     context.originTriangle = origin;
+    context.originInLightPlane = originInLightPlane;
+    context.light = light;
+    context.lightPlaneRule = options.lightPlaneRule;
     context.scene = &embree;
     context.roundingTolerance = kRoundingUlps * ulp;
     context.coplanarTolerance = kCoplanarUlps * ulp;
@@ -151,6 +184,7 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
         if (origin[lane] >= embree.triangleCount())
           throw std::invalid_argument(fmt::format("traceShadowMask: point {} lies on triangle {}, scene has {}", i,
                                                   origin[lane], embree.triangleCount()));
+        originInLightPlane[lane] = facing(embree.plane(origin[lane]), light) == 0;
         setRay(packet, lane, points[i]);
       }
       if (lanes == 0) continue;  // background only
@@ -176,11 +210,11 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
 }
 
 std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const GBuffer& gbuffer, const glm::vec4& light,
-                                     ShadowTraceStats* stats) {
+                                     ShadowTraceStats* stats, const ShadowTraceOptions& options) {
   if (gbuffer.position.size() != size_t(gbuffer.width) * gbuffer.height)
     throw std::invalid_argument(fmt::format("traceShadowMask: {}x{} G-buffer holds {} positions", gbuffer.width,
                                             gbuffer.height, gbuffer.position.size()));
-  return traceShadowMask(embree, gbuffer.position, gbuffer.triangle, light, stats, gbuffer.width);
+  return traceShadowMask(embree, gbuffer.position, gbuffer.triangle, light, stats, gbuffer.width, options);
 }
 
 }  // namespace sombra

@@ -8,6 +8,7 @@
 #include <embree3/rtcore.h>
 
 #include "sombra/scene/scene.hpp"
+#include "sombra/topology/adjacency.hpp"
 
 namespace sombra {
 
@@ -36,6 +37,13 @@ class EmbreeScene {
     const float length = glm::length(n);
     return length > 0.0f ? n / length : glm::vec3(0.0f);
   }
+
+  // Corner k < 3 of triangle t as stored.
+  glm::vec3 corner(uint32_t t, uint32_t k) const { return vertex(indices_[3 * size_t(t) + k]); }
+
+  // Plane of triangle t as topology's trianglePlane() makes it: facing(plane(t), light) is the
+  // facing the shadow-volume methods give t.
+  glm::vec4 plane(uint32_t t) const { return trianglePlane(corner(t, 0), corner(t, 1), corner(t, 2)); }
 
   // Throws std::runtime_error naming `operation` if Embree recorded an error since the last check.
   void throwIfError(const std::string& operation) const;
