@@ -4,8 +4,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "shaders.hpp"
+#include "sombra/topology/adjacency.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -20,6 +22,18 @@ struct LightConstants {
   float roundingTolerance;
   float coplanarTolerance;
 };
+
+// Per triangle, the plane facing() is decided on (topology's trianglePlane()): the same as the
+// stencil methods', so the shader drops a triangle exactly where their volumes have none. It does
+// not depend on the light.
+std::vector<glm::vec4> trianglePlanes(const Scene& scene) {
+  std::vector<glm::vec4> planes(scene.triangles.size());
+  for (size_t t = 0; t < planes.size(); ++t) {
+    const glm::uvec3& i = scene.triangles[t];
+    planes[t] = trianglePlane(scene.positions[i.x], scene.positions[i.y], scene.positions[i.z]);
+  }
+  return planes;
+}
 
 // Largest absolute coordinate: the scale of the rounding of points on the scene.
 float coordinateScale(const Scene& scene) {
@@ -44,6 +58,9 @@ class RtMethod final : public ShadowMethod {
     const float ulp = std::numeric_limits<float>::epsilon() * coordinateScale(scene);
     constants_ = {scene.light, {gbuffer.targets().width, gbuffer.targets().height}, kRoundingUlps * ulp,
                   kCoplanarUlps * ulp};
+    const std::vector<glm::vec4> planes = trianglePlanes(scene);
+    planes_ = context.uploadBuffer(planes.data(), planes.size() * sizeof(glm::vec4),
+                                   vk::BufferUsageFlagBits::eStorageBuffer);
     createAccelerationStructures();
     context.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
     createPipeline();
@@ -66,7 +83,7 @@ class RtMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return blas_.storage.size + tlas_.storage.size + instances_.size + scratch_.size;
+    return blas_.storage.size + tlas_.storage.size + instances_.size + scratch_.size + planes_.size;
   }
 
  private:
@@ -162,11 +179,12 @@ class RtMethod final : public ShadowMethod {
         vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute),
         vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageImage, 1, compute),
         vk::DescriptorSetLayoutBinding(4, vk::DescriptorType::eStorageBuffer, 1, compute),
-        vk::DescriptorSetLayoutBinding(5, vk::DescriptorType::eStorageBuffer, 1, compute)};
+        vk::DescriptorSetLayoutBinding(5, vk::DescriptorType::eStorageBuffer, 1, compute),
+        vk::DescriptorSetLayoutBinding(6, vk::DescriptorType::eStorageBuffer, 1, compute)};
     setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
     const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eAccelerationStructureKHR, 1),
                                   vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
-                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
+                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 3)};
     pool_ = vk::raii::DescriptorPool(
         device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
     descriptorSet_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
@@ -179,6 +197,7 @@ class RtMethod final : public ShadowMethod {
     const vk::DescriptorImageInfo mask({}, *t.mask.view, vk::ImageLayout::eGeneral);
     const vk::DescriptorBufferInfo positions(*gbuffer_.positions().buffer, 0, VK_WHOLE_SIZE);
     const vk::DescriptorBufferInfo triangles(*gbuffer_.triangles().buffer, 0, VK_WHOLE_SIZE);
+    const vk::DescriptorBufferInfo planes(*planes_.buffer, 0, VK_WHOLE_SIZE);
     vk::WriteDescriptorSet tlasWrite(*descriptorSet_, 0, 0, 1, vk::DescriptorType::eAccelerationStructureKHR);
     tlasWrite.pNext = &tlasInfo;
     device.updateDescriptorSets(
@@ -186,7 +205,8 @@ class RtMethod final : public ShadowMethod {
          vk::WriteDescriptorSet(*descriptorSet_, 2, 0, vk::DescriptorType::eStorageImage, triangle),
          vk::WriteDescriptorSet(*descriptorSet_, 3, 0, vk::DescriptorType::eStorageImage, mask),
          vk::WriteDescriptorSet(*descriptorSet_, 4, 0, vk::DescriptorType::eStorageBuffer, {}, positions),
-         vk::WriteDescriptorSet(*descriptorSet_, 5, 0, vk::DescriptorType::eStorageBuffer, {}, triangles)},
+         vk::WriteDescriptorSet(*descriptorSet_, 5, 0, vk::DescriptorType::eStorageBuffer, {}, triangles),
+         vk::WriteDescriptorSet(*descriptorSet_, 6, 0, vk::DescriptorType::eStorageBuffer, {}, planes)},
         {});
 
     const vk::PushConstantRange push(compute, 0, sizeof(LightConstants));
@@ -209,6 +229,7 @@ class RtMethod final : public ShadowMethod {
   AccelerationStructure tlas_;
   Buffer instances_;
   Buffer scratch_;
+  Buffer planes_;
   vk::DeviceSize scratchAlignment_ = 1;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool pool_{nullptr};

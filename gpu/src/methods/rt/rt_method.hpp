@@ -7,7 +7,8 @@
 namespace sombra::gpu {
 
 // The pass must outlive the method; `scene` is the one the pass was made from. Candidate hits are
-// filtered as the CPU reference filters them (own triangle, rounding contacts). Builds the acceleration structures once (and, with
+// filtered as the CPU reference filters them (own triangle, rounding contacts, the light-plane
+// rules of reference/shadow_tracer.hpp on a per-triangle plane buffer made once). Builds the acceleration structures once (and, with
 // `rebuildEveryFrame`, again at the start of every frame, timed as stage "as_build"). Throws
 // "method rt needs ..." when the device lacks ray query, acceleration structures or buffer
 // device addresses.

@@ -1,9 +1,11 @@
 #version 460
 #extension GL_EXT_ray_query : require
+#extension GL_GOOGLE_include_directive : require
 // One shadow ray per G-buffer sample towards the light, tMin 0 and no offset: candidate hits on
 // the sample's own triangle are skipped, and so are the contact hits that only the rounding of the
-// sample point produces, with the rule and tolerances of the CPU reference (shadow_tracer.cpp);
-// any other hit ends the query.
+// sample point produces, with the rule and tolerances of the CPU reference (shadow_tracer.cpp),
+// and the hits that the light-plane rules of shadow_tracer.hpp exclude, decided by facing() on
+// the same planes as the CPU; any other hit ends the query.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0) uniform accelerationStructureEXT scene;
@@ -12,6 +14,8 @@ layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
 layout(set = 0, binding = 3, r8) uniform writeonly image2D mask;
 layout(set = 0, binding = 4, std430) readonly buffer Positions { float coordinates[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Triangles { uint indices[]; };
+// Per triangle, topology's trianglePlane(): the planes the stencil methods decide facing on.
+layout(set = 0, binding = 6, std430) readonly buffer Planes { vec4 planes[]; };
 
 layout(push_constant) uniform Light {
   vec4 light;  // homogeneous: w != 0 point light at xyz / w, w = 0 direction towards it
@@ -19,6 +23,8 @@ layout(push_constant) uniform Light {
   float roundingTolerance;  // 4 ulps of the scene's largest coordinate, world units
   float coplanarTolerance;  // 64 such ulps
 } pc;
+
+#include "shadow_volume_math.glslh"
 
 const uint kNoHit = 0xffffffffu;
 const float kCoplanarSine = 1e-3;
@@ -31,6 +37,18 @@ vec3 corner(uint triangle, uint k) {
 vec3 faceNormal(uint triangle) {
   vec3 a = corner(triangle, 0);
   return cross(corner(triangle, 1) - a, corner(triangle, 2) - a);
+}
+
+// For a sample whose own plane holds the light: triangle `hit` has no corner strictly on one
+// side of that plane, so it meets the segment, which lies in the plane, only on its boundary.
+bool touchesPlaneOnly(uint hit, vec4 plane) {
+  int below = 0, above = 0;
+  for (uint k = 0; k < 3; ++k) {
+    int side = facing(plane, vec4(corner(hit, k), 1.0));
+    below += int(side < 0);
+    above += int(side > 0);
+  }
+  return below == 0 || above == 0;
 }
 
 // A hit at t on triangle `hit` that cannot occlude the exact sample: within the rounding band of
@@ -64,6 +82,8 @@ void main() {
     direction = pc.light.xyz;
     tMax = 1e30;
   }
+  vec4 ownPlane = planes[own];
+  bool inLightPlane = facing(ownPlane, pc.light) == 0;
   vec3 own3 = faceNormal(own);
   vec3 ownUnit = dot(own3, own3) > 0.0 ? normalize(own3) : vec3(0.0);
   rayQueryEXT query;
@@ -71,7 +91,9 @@ void main() {
   while (rayQueryProceedEXT(query)) {
     if (rayQueryGetIntersectionTypeEXT(query, false) != gl_RayQueryCandidateIntersectionTriangleEXT) continue;
     uint hit = uint(rayQueryGetIntersectionPrimitiveIndexEXT(query, false));
-    if (hit != own && !isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction))
+    if (hit == own || facing(planes[hit], pc.light) == 0 || (inLightPlane && touchesPlaneOnly(hit, ownPlane)))
+      continue;
+    if (!isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction))
       rayQueryConfirmIntersectionEXT(query);
   }
   bool occluded = rayQueryGetIntersectionTypeEXT(query, true) != gl_RayQueryCommittedIntersectionNoneEXT;
