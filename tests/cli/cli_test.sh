@@ -31,7 +31,7 @@ check_scene() {
   else fail "render $spec"; fi
 }
 
-for spec in default cube-edge spheres:3x2:segments=8 random-spheres:5 hairball:4; do
+for spec in default cube-edge box spheres:3x2:segments=8 random-spheres:5 hairball:4; do
   check_scene "$spec" "$(echo "$spec" | tr ':' '_')"
 done
 for file in sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference.obj \
@@ -54,16 +54,23 @@ if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fa
 if "$sombra" render default --method cssv --zpass --size 96x64 --out "$tmp/gpu_zpass" > /dev/null &&
    cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zpass/mask.png"; then pass; else fail "cssv --zpass mask differs"; fi
 
-# compare: every method against the reference, exact away from shadow boundaries.
-if "$sombra" compare default --size 128x72 --out "$tmp/compare" > /dev/null; then
-  for method in $(/usr/bin/python3 -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["methods"]))' "$tmp/compare/compare.json"); do
-    elsewhere=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["methods"][sys.argv[2]]["differing_elsewhere"])' "$tmp/compare/compare.json" "$method")
-    if [ "$elsewhere" = 0 ] && [ -s "$tmp/compare/$method/difference.png" ]; then pass
-    else fail "compare $method: $elsewhere pixels differ away from boundaries"; fi
-  done
-else
-  fail "compare default"
-fi
+# compare: every method against the reference, exact away from shadow boundaries; also with the
+# light on an edge of the box (docs/EXACTNESS.md).
+compare_exact() {
+  local out="$1"
+  shift
+  if "$sombra" compare "$@" --out "$out" > /dev/null; then
+    for method in $(/usr/bin/python3 -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["methods"]))' "$out/compare.json"); do
+      elsewhere=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["methods"][sys.argv[2]]["differing_elsewhere"])' "$out/compare.json" "$method")
+      if [ "$elsewhere" = 0 ] && [ -s "$out/$method/difference.png" ]; then pass
+      else fail "compare $* $method: $elsewhere pixels differ away from boundaries"; fi
+    done
+  else
+    fail "compare $*"
+  fi
+}
+compare_exact "$tmp/compare" default --size 128x72
+compare_exact "$tmp/compare_edge" box --light 0,2,1 --size 96x64
 
 # bench: one CSV row per frame and method, a summary per method.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz

@@ -38,9 +38,9 @@ const std::vector<SceneLights>& sceneLights() {
       scenes.push_back({spec, test::lightsOnGeometry(scene, traceGBuffer(embree, scene, scene.camera, kWidth, kHeight))});
       if (scenes.back().spec == "box") {
         auto& lights = scenes.back().lights;
-        lights.push_back({"ground", glm::vec4(2.0f, 0.0f, 2.0f, 1.0f)});
-        lights.push_back({"ground corner", glm::vec4(scene.positions[scene.triangles[12].z], 1.0f)});
-        lights.push_back({"box edge", glm::vec4(0.0f, 2.0f, 1.0f, 1.0f)});
+        lights.push_back({"on the ground", glm::vec4(2.0f, 0.0f, 2.0f, 1.0f)});
+        lights.push_back({"on a ground corner", glm::vec4(scene.positions[scene.triangles[12].z], 1.0f)});
+        lights.push_back({"on a top edge of the box", glm::vec4(0.0f, 2.0f, 1.0f, 1.0f)});
       }
     }
     return scenes;
@@ -64,13 +64,13 @@ TEST_P(GpuLightOnGeometry, MatchesReferenceAwayFromBoundaries) {
     Scene scene = loadScene(c.spec);
     const EmbreeScene embree(scene);
     for (const test::GeometryLight& l : c.lights) {
-      SCOPED_TRACE(c.spec + ", light on a " + l.kind);
+      SCOPED_TRACE(c.spec + ", light " + l.where);
       scene.light = l.light;
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method, zPass));
       const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
-      std::printf("%s %s, light on a %s: %llu compared, %llu differ, %llu next to a boundary, %llu at one inside the "
+      std::printf("%s %s, light %s: %llu compared, %llu differ, %llu next to a boundary, %llu at one inside the "
                   "pixel, %llu elsewhere\n",
-                  GetParam().c_str(), c.spec.c_str(), l.kind.c_str(), (unsigned long long)m.comparedPixels,
+                  GetParam().c_str(), c.spec.c_str(), l.where.c_str(), (unsigned long long)m.comparedPixels,
                   (unsigned long long)m.mask.differing, (unsigned long long)m.mask.differingNearBoundary,
                   (unsigned long long)m.differingBoundaryInPixel, (unsigned long long)m.elsewhere.size());
       compared += m.comparedPixels;

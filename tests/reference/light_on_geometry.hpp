@@ -21,7 +21,7 @@
 namespace sombra::test {
 
 struct GeometryLight {
-  std::string kind;  // "face", "edge" or "vertex"
+  std::string where;  // "in a face", "on an edge" or "on a vertex"
   glm::vec4 light;
 };
 
@@ -114,10 +114,10 @@ inline std::vector<uint32_t> byVisibility(const GBuffer& visible, size_t triangl
 inline constexpr std::ptrdiff_t kMinFacingSamples = 200;
 
 // One clean light of each kind on the triangles `visible` shows, the most visible first, each
-// with at least kMinFacingSamples samples of `visible` facing it (facingLightMask): inside
-// a face (a float point in the float plane, strictly inside the triangle), at the midpoint of
-// one of its edges rounded to float (used only if that is exactly on the edge) and at one of its
-// corners. Kinds for which no visible triangle gives a clean light are left out.
+// with at least kMinFacingSamples samples of `visible` facing it (facingLightMask): inside a
+// face (a float point where the face's facing() is 0, projecting strictly inside it), at the
+// midpoint of one of its edges rounded to float (used only if that is exactly on the edge) and at
+// one of its corners. Kinds for which no visible triangle gives a clean light are left out.
 inline std::vector<GeometryLight> lightsOnGeometry(const Scene& scene, const GBuffer& visible) {
   const TriangleBoxes boxes(scene);
   // Enough samples of `visible` face the light to judge it.
@@ -127,7 +127,7 @@ inline std::vector<GeometryLight> lightsOnGeometry(const Scene& scene, const GBu
   };
   std::vector<GeometryLight> lights;
   const std::vector<uint32_t> order = byVisibility(visible, scene.triangles.size());
-  const auto find = [&](const char* kind, auto candidate) {
+  const auto find = [&](const char* where, auto candidate) {
     for (const uint32_t t : order) {
       const auto c = corners(scene, t);
       for (uint32_t k = 0; k < 3; ++k) {
@@ -135,18 +135,18 @@ inline std::vector<GeometryLight> lightsOnGeometry(const Scene& scene, const GBu
         // Triangle t holds x: it must have facing 0 there before the scan over all of them.
         if (candidate(t, c, k, x) && facingOf(scene, t, glm::vec4(x, 1.0f)) == 0 && seen(x) &&
             isClean(scene, boxes, x)) {
-          lights.push_back({kind, glm::vec4(x, 1.0f)});
+          lights.push_back({where, glm::vec4(x, 1.0f)});
           return;
         }
       }
     }
   };
-  find("face", [&](uint32_t t, const auto&, uint32_t k, glm::vec3& x) { return k == 0 && faceLight(scene, t, x); });
-  find("edge", [&](uint32_t, const auto& c, uint32_t k, glm::vec3& x) {
+  find("in a face", [&](uint32_t t, const auto&, uint32_t k, glm::vec3& x) { return k == 0 && faceLight(scene, t, x); });
+  find("on an edge", [&](uint32_t, const auto& c, uint32_t k, glm::vec3& x) {
     x = glm::vec3(0.5 * (glm::dvec3(c[k]) + glm::dvec3(c[(k + 1) % 3])));
     return x != c[k] && x != c[(k + 1) % 3] && onSegment(x, c[k], c[(k + 1) % 3]);
   });
-  find("vertex", [&](uint32_t, const auto& c, uint32_t k, glm::vec3& x) {
+  find("on a vertex", [&](uint32_t, const auto& c, uint32_t k, glm::vec3& x) {
     x = c[k];
     return true;
   });

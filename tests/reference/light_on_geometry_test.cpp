@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,8 @@ struct SceneCase {
   bool allKinds;  // a clean light of every kind must be found
 };
 
+std::ostream& operator<<(std::ostream& out, const SceneCase& c) { return out << c.spec; }
+
 const SceneCase kScenes[] = {{"box", false, true},
                              {"default", false, true},
                              {"cube-edge", false, true},
@@ -135,10 +138,10 @@ TEST_P(LightOnGeometry, ReferenceMatchesExactPredicates) {
   }
   uint64_t compared = 0;
   for (const test::GeometryLight& l : lights) {
-    SCOPED_TRACE(l.kind);
+    SCOPED_TRACE(l.where);
     const Judged j = judge(scene, embree, g, l.light);
-    std::printf("%s, light on a %s (%a, %a, %a): %llu compared, %llu judged, %llu in shadow, %llu wrong\n", c.spec,
-                l.kind.c_str(), l.light.x, l.light.y, l.light.z, (unsigned long long)j.compared,
+    std::printf("%s, light %s (%a, %a, %a): %llu compared, %llu judged, %llu in shadow, %llu wrong\n", c.spec,
+                l.where.c_str(), l.light.x, l.light.y, l.light.z, (unsigned long long)j.compared,
                 (unsigned long long)j.judged, (unsigned long long)j.shadowed, (unsigned long long)j.mismatches);
     compared += j.compared;
     EXPECT_EQ(j.mismatches, 0u);
