@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace sombra {
 namespace {
@@ -73,6 +75,11 @@ EmbreeScene::EmbreeScene(const Scene& scene) : errors_(std::make_unique<ErrorLog
       std::memcpy(indices, scene.triangles.data(), scene.triangles.size() * sizeof(glm::uvec3));
       vertices_ = vertices;
       indices_ = indices;
+      planes_.resize(triangleCount_);
+      tbb::parallel_for(tbb::blocked_range<uint32_t>(0, triangleCount_, 1 << 14), [&](const auto& r) {
+        for (uint32_t t = r.begin(); t != r.end(); ++t)
+          planes_[t] = trianglePlane(corner(t, 0), corner(t, 1), corner(t, 2));
+      });
       rtcCommitGeometry(geometry);
       rtcAttachGeometry(scene_, geometry);
       rtcReleaseGeometry(geometry);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <embree3/rtcore.h>
 
@@ -15,8 +16,8 @@ namespace sombra {
 class EmbreeScene {
  public:
   // Copies the scene's triangles into one Embree triangle geometry (the scene may be destroyed
-  // afterwards) and builds a high-quality BVH with robust (watertight) intersection and context
-  // filter functions enabled. Throws std::runtime_error carrying Embree's message on failure.
+  // afterwards), makes the triangles' planes and builds a high-quality BVH with robust
+  // (watertight) intersection and context filter functions enabled. Throws std::runtime_error carrying Embree's message on failure.
   explicit EmbreeScene(const Scene& scene);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
@@ -41,9 +42,9 @@ class EmbreeScene {
   // Corner k < 3 of triangle t as stored.
   glm::vec3 corner(uint32_t t, uint32_t k) const { return vertex(indices_[3 * size_t(t) + k]); }
 
-  // Plane of triangle t as topology's trianglePlane() makes it: facing(plane(t), light) is the
-  // facing the shadow-volume methods give t.
-  glm::vec4 plane(uint32_t t) const { return trianglePlane(corner(t, 0), corner(t, 1), corner(t, 2)); }
+  // Plane of triangle t as topology's trianglePlane() makes it, made once with the scene:
+  // facing(plane(t), light) is the facing the shadow-volume methods give t.
+  const glm::vec4& plane(uint32_t t) const { return planes_[t]; }
 
   // Throws std::runtime_error naming `operation` if Embree recorded an error since the last check.
   void throwIfError(const std::string& operation) const;
@@ -60,6 +61,7 @@ class EmbreeScene {
   RTCScene scene_ = nullptr;
   const float* vertices_ = nullptr;   // Embree's copies, owned by the scene's geometry
   const uint32_t* indices_ = nullptr;
+  std::vector<glm::vec4> planes_;
   uint32_t triangleCount_ = 0;
   double buildSeconds_ = 0.0;
   float coordinateScale_ = 0.0f;
