@@ -43,7 +43,7 @@ struct ContactFilterContext {
   RTCIntersectContext embree;
   const EmbreeScene* scene = nullptr;
   const uint32_t* originTriangle = nullptr;     // per packet lane
-  const uint8_t* originInLightPlane = nullptr;  // per packet lane: facing(own plane, light) == 0
+  const uint8_t* originInLightPlane = nullptr;  // per packet lane: own plane holds the light
   glm::vec4 light{0.0f};                        // as given, homogeneous, for facing()
   bool lightPlaneRule = true;                   // ShadowTraceOptions::lightPlaneRule
   float roundingTolerance = 0.0f;               // world units
@@ -184,7 +184,10 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
         if (origin[lane] >= embree.triangleCount())
           throw std::invalid_argument(fmt::format("traceShadowMask: point {} lies on triangle {}, scene has {}", i,
                                                   origin[lane], embree.triangleCount()));
-        originInLightPlane[lane] = facing(embree.plane(origin[lane]), light) == 0;
+        // A degenerate own triangle (zero plane, e.g. a stand-in for a point on no surface) has
+        // no plane to hold the light.
+        const glm::vec4& ownPlane = embree.plane(origin[lane]);
+        originInLightPlane[lane] = ownPlane != glm::vec4(0.0f) && facing(ownPlane, light) == 0;
         setRay(packet, lane, points[i]);
       }
       if (lanes == 0) continue;  // background only

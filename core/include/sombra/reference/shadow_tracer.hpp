@@ -32,9 +32,10 @@ struct ShadowTraceStats {
 //     trianglePlane() gives T): the light lies in T's plane, where the shadow volumes give T no
 //     sides and no caps. The float facing test decides, not a distance: a light on a face, an
 //     edge or a vertex touches those triangles only at the segment's excluded end.
-//  3. When O's plane holds the light (facing 0) the segment lies in that plane; T properly
-//     crosses it only with corners strictly on both sides of the plane (by facing() of O's plane
-//     at them), so triangles standing on the plane along an edge or a corner do not occlude.
+//  3. When O's plane holds the light (facing 0, O not degenerate) the segment lies in that
+//     plane; T properly crosses it only with corners strictly on both sides of the plane (by
+//     facing() of O's plane at them), so triangles standing on the plane along an edge or a
+//     corner do not occlude.
 //  4. Triangles in O's plane (duplicates of O, coplanar neighbours: see the tolerances below) do
 //     not occlude p.
 // Where the segment only meets an occluder's edge the sample is on a shadow boundary and may go

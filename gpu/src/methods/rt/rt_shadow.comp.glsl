@@ -83,7 +83,7 @@ void main() {
     tMax = 1e30;
   }
   vec4 ownPlane = planes[own];
-  bool inLightPlane = facing(ownPlane, pc.light) == 0;
+  bool inLightPlane = ownPlane != vec4(0.0) && facing(ownPlane, pc.light) == 0;
   vec3 own3 = faceNormal(own);
   vec3 ownUnit = dot(own3, own3) > 0.0 ? normalize(own3) : vec3(0.0);
   rayQueryEXT query;
