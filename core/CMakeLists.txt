@@ -1,5 +1,6 @@
 # One static library per module so that a module builds and tests without the ones above it:
-# util <- scene <- topology <- silhouette <- shadow_volume; reference and image beside them.
+# util <- scene <- topology <- silhouette <- shadow_volume; reference (on topology, for facing())
+# and image beside them.
 # Each module exports only its own headers (include/sombra/<module>/, reached through a link in
 # the build tree), so a header of a module it does not depend on does not compile.
 function(sombra_module name)
@@ -31,7 +32,7 @@ sombra_module(topology DEPS sombra::scene TBB::tbb)
 sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb)
 sombra_module(shadow_volume DEPS sombra::silhouette)
 sombra_module(octree DEPS sombra::silhouette TBB::tbb)
-sombra_module(reference DEPS sombra::scene sombra::image embree TBB::tbb)
+sombra_module(reference DEPS sombra::scene sombra::topology sombra::image embree TBB::tbb)
 
 add_library(sombra_core INTERFACE)
 add_library(sombra::core ALIAS sombra_core)
