@@ -24,6 +24,7 @@ namespace {
 
 struct BenchOptions {
   std::string scene;
+  ImportOptions import;
   std::string methods;
   std::string flythrough;
   bool orbit = false;
@@ -63,7 +64,7 @@ void runBench(const BenchOptions& o) {
   if (o.repeat == 0) throw InputError("--repeat", "every frame must be rendered at least once");
   uint32_t width = 0, height = 0;
   parseSize(o.size, width, height);
-  Scene scene = loadScene(o.scene);
+  Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
   const std::vector<Camera> cameras = o.flythrough.empty()
                                           ? orbitPath(scene.bounds(), o.frames, scene.camera.fovYDegrees)
@@ -140,6 +141,7 @@ void addBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Time methods along a camera path: a CSV row per frame and method (every stage in ms) and a JSON summary");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec")->required();
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--methods", options->methods, fmt::format("Comma-separated methods: {}", fmt::join(allMethodNames(), ", ")))
       ->required();
   cmd->add_option("--flythrough", options->flythrough,

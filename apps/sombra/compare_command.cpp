@@ -23,6 +23,7 @@ namespace {
 
 struct CompareOptions {
   std::string scene;
+  ImportOptions import;
   std::string methods;
   std::string size = "640x360";
   std::string out = "out/compare";
@@ -36,7 +37,7 @@ void runCompare(const CompareOptions& o) {
   parseSize(o.size, width, height);
   createOutputDirectory(o.out);
   const std::filesystem::path dir(o.out);
-  Scene scene = loadScene(o.scene);
+  Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
   const EmbreeScene embree(scene);
 
@@ -99,6 +100,7 @@ void addCompareCommand(CLI::App& app) {
       "compare", "Masks of several methods against the exact reference: per method mask.png, shaded.png, "
                  "difference.png, and compare.json with the counts");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec")->required();
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--methods", options->methods,
                   fmt::format("Comma-separated methods (default: all of {})", fmt::join(allMethodNames(), ", ")));
   cmd->add_option("--size", options->size, "Image size WxH")->capture_default_str();

@@ -12,13 +12,14 @@ namespace {
 
 struct InfoOptions {
   std::string scene;
+  ImportOptions import;
   uint32_t maxOpposite = 2;
   bool json = false;
 };
 
 void runInfo(const InfoOptions& o) {
   Timer timer;
-  const Scene scene = loadScene(o.scene);
+  const Scene scene = loadScene(o.scene, o.import);
   const double loadMs = timer.milliseconds();
   timer.reset();
   const EdgeAdjacency adjacency = buildAdjacency(scene, {o.maxOpposite});
@@ -69,6 +70,7 @@ void addInfoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info", "Topology of a scene: triangles, welded vertices, edges by triangle count");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--max-opposite", options->maxOpposite, "Split edges into instances of at most N opposite vertices")
       ->check(CLI::Range(1u, 1024u));
   cmd->add_flag("--json", options->json, "Print JSON");

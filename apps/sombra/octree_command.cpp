@@ -25,6 +25,7 @@ enum class OctreeAction { Build, Info, Analyze };
 
 struct OctreeOptions {
   std::string scene;
+  ImportOptions import;
   uint32_t depth = 4;
   float scale = 1.0f;
   uint64_t budget = 0;
@@ -65,7 +66,7 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
   parameters.outsideFar = o.outsideFar;
   const std::string cachePath = o.cache.empty() ? defaultCachePath(o) : o.cache;
 
-  const Scene scene = loadScene(o.scene);
+  const Scene scene = loadScene(o.scene, o.import);
   const EdgeAdjacency adjacency = buildAdjacency(scene);
   OctreeBuildOptions buildOptions;
   buildOptions.budgetBytes = o.budget;
@@ -163,6 +164,7 @@ void addAction(CLI::App& octree, OctreeAction action, const char* name, const ch
   CLI::App* cmd = octree.add_subcommand(name, description);
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--octree-depth", options->depth, "Deepest level (root = 0)")->check(CLI::Range(3u, kMaxOctreeDepth));
   cmd->add_option("--octree-scale", options->scale, "Multiplier of the scene AABB (Sec. 7.2)")
       ->check(CLI::PositiveNumber);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -55,6 +56,14 @@ Camera parseCamera(const std::string& text) {
 
 void addLightOption(CLI::App& command, ViewOptions& view) {
   command.add_option("--light", view.light, "Light x,y,z[,w] (w = 0: directional, towards x,y,z)");
+}
+
+void addImportOptions(CLI::App& command, ImportOptions& import) {
+  const std::map<std::string, Importer> importers{{"auto", Importer::Automatic}, {"assimp", Importer::Assimp}};
+  command.add_option("--importer", import.importer, "auto: sombra's exact readers for OBJ, PLY, STL, Assimp for the rest; assimp: Assimp for all")
+      ->transform(CLI::CheckedTransformer(importers, CLI::ignore_case));
+  command.add_option("--import-timeout", import.timeoutSeconds, "Seconds an Assimp import may take before it is stopped (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6));
 }
 
 void addCameraOptions(CLI::App& command, ViewOptions& view) {

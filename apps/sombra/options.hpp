@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "sombra/scene/import.hpp"
 #include "sombra/scene/scene.hpp"
 
 namespace sombra::cli {
@@ -18,6 +19,8 @@ struct ViewOptions {
 };
 
 void addLightOption(CLI::App& command, ViewOptions& view);
+// --importer auto|assimp and --import-timeout SECONDS (0: no watchdog) for a file scene.
+void addImportOptions(CLI::App& command, ImportOptions& import);
 void addCameraOptions(CLI::App& command, ViewOptions& view);
 
 // Applies the overrides to the scene; throws sombra::InputError("--light", ...) on a bad value.

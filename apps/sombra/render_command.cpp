@@ -21,6 +21,7 @@ namespace {
 
 struct RenderOptions {
   std::string scene;
+  ImportOptions import;
   std::string method = "rt-cpu";
   std::string size = "1280x720";
   std::string out = "out";
@@ -40,7 +41,7 @@ void runRender(const RenderOptions& o) {
   const std::filesystem::path dir(o.out);
 
   const Timer loadTimer;
-  Scene scene = loadScene(o.scene);
+  Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
   const double loadMs = loadTimer.milliseconds();
 
@@ -94,6 +95,7 @@ void addRenderCommand(CLI::App& app) {
       app.add_subcommand("render", "Shadow mask and shaded image of a view: shaded.png, mask.png, render.json");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--method", options->method,
                   fmt::format("Shadow method: {} (rt-cpu: the exact Embree reference on the CPU; rt: Vulkan ray "
                               "queries; the others: stencil shadow volumes)",

@@ -19,6 +19,7 @@ namespace {
 
 struct SilhouetteOptions {
   std::string scene;
+  ImportOptions import;
   ViewOptions view;
   std::string algorithm = "reference-edge";
   std::string kernel;  // empty: threads for reference-edge, else scalar (the only one they have)
@@ -41,7 +42,7 @@ void runSilhouette(const SilhouetteOptions& o) {
                                                                                       : SilhouetteKernel::Scalar;
   if (algorithm != MultiplicityAlgorithm::ReferenceEdge && kernel != SilhouetteKernel::Scalar)
     throw InputError("--kernel", fmt::format("the {} algorithm has only the scalar kernel", o.algorithm));
-  Scene scene = loadScene(o.scene);
+  Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
   if (scene.light.w < 0.0f) throw InputError("--light", "w must be >= 0 (w < 0 names the same light as -x,-y,-z,-w)");
 
@@ -118,6 +119,7 @@ void addSilhouetteCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("silhouette", "Extract the silhouette towards the light and check its closedness");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
+  addImportOptions(*cmd, options->import);
   addLightOption(*cmd, options->view);
   cmd->add_option("--algorithm", options->algorithm, "Multiplicity algorithm: naive, robust3 or reference-edge")
       ->capture_default_str();

@@ -9,7 +9,7 @@
 
 namespace sombra {
 
-Scene loadScene(const std::string& spec) {
+Scene loadScene(const std::string& spec, const ImportOptions& options) {
   Scene scene;
   if (isProceduralSpec(spec)) {
     scene = makeProceduralScene(spec);
@@ -19,7 +19,7 @@ Scene loadScene(const std::string& spec) {
       throw InputError(spec,
                        "no such file, and not a procedural scene (spheres:NxM[:segments=S], "
                        "random-spheres:N[:segments=S], hairball:N, cube-edge, default)");
-    scene = importScene(spec);
+    scene = importScene(spec, options);
   }
   validateScene(scene);
   return scene;
