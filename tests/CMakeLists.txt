@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # Each tests/<module>/*.cpp is one test program linked against that module.
 # SOMBRA_SCENES_DIR points at ../shared/scenes; tests that need the real scenes skip only when absent.
+# SOMBRA_REGRESSIONS_DIR holds every input that ever crashed or hung an importer (scene/regressions).
 get_filename_component(SOMBRA_SCENES_DIR ${CMAKE_SOURCE_DIR}/../shared/scenes ABSOLUTE)
 
 function(sombra_tests module)
@@ -11,7 +12,8 @@ function(sombra_tests module)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${name} PRIVATE SOMBRA_SCENES_DIR="${SOMBRA_SCENES_DIR}")
+    target_compile_definitions(${name} PRIVATE SOMBRA_SCENES_DIR="${SOMBRA_SCENES_DIR}"
+      SOMBRA_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scene/regressions")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
   endforeach()
 endfunction()

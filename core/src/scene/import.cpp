@@ -6,7 +6,7 @@
 
 #include "assimp_import.hpp"
 #include "mapped_file.hpp"
-#include "import_watchdog.hpp"
+#include "sombra/scene/import_watchdog.hpp"
 #include "readers.hpp"
 #include "sombra/scene/default_view.hpp"
 #include "sombra/util/error.hpp"

@@ -1,4 +1,4 @@
-#include "import_watchdog.hpp"
+#include "sombra/scene/import_watchdog.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

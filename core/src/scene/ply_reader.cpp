@@ -124,9 +124,7 @@ Header parseHeader(const std::string& path, std::string_view bytes) {
       property.name = text.tokenOnLine();
       if (property.name.empty()) fail("property without a name");
       header.elements.back().properties.push_back(std::move(property));
-    } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
-      fail(fmt::format("unknown header line '{}'", keyword));
-    }
+    }  // comment, obj_info and lines unknown to the format are skipped, as Assimp does
     text.nextLine();
   }
   if (!haveFormat) fail("end_header before any format line");

@@ -122,6 +122,7 @@ class AsciiParser {
       corners_.push_back(static_cast<uint32_t>(scene_.positions.size()));
       scene_.positions.emplace_back(c[0], c[1], c[2]);
     }
+    if (t.empty()) fail("the file ends where 'endloop' was expected");
     if (t != "endloop") fail(fmt::format("expected 'vertex' or 'endloop', got '{}'", clip(t)));
     if (corners_.size() < 3) fail(fmt::format("facet with {} vertices", corners_.size()));
     expect("endfacet");
