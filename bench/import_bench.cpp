@@ -30,11 +30,17 @@ const std::string kScenes = SOMBRA_SCENES_DIR;
 constexpr auto kAuto = sombra::Importer::Automatic;
 constexpr auto kAssimp = sombra::Importer::Assimp;
 
-BENCHMARK_CAPTURE(importFile, dragon_ply_auto, kScenes + "/stanford-dragon/dragon_vrip.ply", kAuto)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(importFile, dragon_ply_assimp, kScenes + "/stanford-dragon/dragon_vrip.ply", kAssimp)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(importFile, conference_obj_auto, kScenes + "/conference/conference.obj", kAuto)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(importFile, conference_obj_assimp, kScenes + "/conference/conference.obj", kAssimp)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(importFile, sponza_obj_auto, kScenes + "/sponza-dabrovic/sponza.obj", kAuto)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(importFile, sponza_obj_assimp, kScenes + "/sponza-dabrovic/sponza.obj", kAssimp)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, dragon_ply_auto, kScenes + "/stanford-dragon/dragon_vrip.ply", kAuto)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, dragon_ply_assimp, kScenes + "/stanford-dragon/dragon_vrip.ply", kAssimp)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, conference_obj_auto, kScenes + "/conference/conference.obj", kAuto)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, conference_obj_assimp, kScenes + "/conference/conference.obj", kAssimp)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, sponza_obj_auto, kScenes + "/sponza-dabrovic/sponza.obj", kAuto)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(importFile, sponza_obj_assimp, kScenes + "/sponza-dabrovic/sponza.obj", kAssimp)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

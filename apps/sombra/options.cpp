@@ -60,9 +60,13 @@ void addLightOption(CLI::App& command, ViewOptions& view) {
 
 void addImportOptions(CLI::App& command, ImportOptions& import) {
   const std::map<std::string, Importer> importers{{"auto", Importer::Automatic}, {"assimp", Importer::Assimp}};
-  command.add_option("--importer", import.importer, "auto: sombra's exact readers for OBJ, PLY, STL, Assimp for the rest; assimp: Assimp for all")
+  command
+      .add_option("--importer", import.importer,
+                  "auto: sombra's exact readers for OBJ, PLY, STL, Assimp for the rest; assimp: Assimp for all")
       ->transform(CLI::CheckedTransformer(importers, CLI::ignore_case));
-  command.add_option("--import-timeout", import.timeoutSeconds, "Seconds an Assimp import may take before it is stopped (0: no limit)")
+  command
+      .add_option("--import-timeout", import.timeoutSeconds,
+                  "Seconds an Assimp import may take before it is stopped (0: no limit)")
       ->check(CLI::Range(0.0, 1e6));
 }
 

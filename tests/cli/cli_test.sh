@@ -123,6 +123,12 @@ printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
 expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
 expect_error "$tmp/nopath.csv" bench default --methods cssv --flythrough "$tmp/nopath.csv"
 expect_error "--disable-feature" render default --method rt --disable-feature warpDrive --out "$tmp/badfeature"
+# A PLY header cut short: sombra's reader says where; Assimp's PLY importer never returns on it,
+# and the watchdog stops it.
+truncated="$(dirname "$0")/../scene/regressions/truncated-header.ply"
+expect_error "truncated-header.ply: line 3 of the PLY header: the file ends" info "$truncated"
+expect_error "truncated-header.ply: Assimp's Stanford Polygon Library (PLY) Importer did not return within 1 s" \
+  silhouette "$truncated" --importer assimp --import-timeout 1
 
 # A method the device cannot run says which feature it lacks (exit 1), never renders around it.
 rc=0

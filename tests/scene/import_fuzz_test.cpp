@@ -85,6 +85,10 @@ std::string teapotStart() {
   return vertices + faces;
 }
 
+bool readBySombra(const std::string& extension) {
+  return extension == ".obj" || extension == ".ply" || extension == ".stl";
+}
+
 std::vector<Seed> seeds() {
   const test::TestMesh cube{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
                             {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4}, {2, 3, 7}, {2, 7, 6}}};
@@ -107,8 +111,11 @@ std::vector<Seed> seeds() {
   };
   if (std::filesystem::exists(std::string(SOMBRA_SCENES_DIR) + "/utah-teapot/teapot.obj"))
     all.push_back({"teapot-start.obj", ".obj", teapotStart()});
+  // The corpus files that hang Assimp would make most of their mutations wait for the watchdog;
+  // import_watchdog_test loads them as they are.
   for (const auto& entry : std::filesystem::directory_iterator(SOMBRA_REGRESSIONS_DIR))
-    all.push_back({entry.path().filename().string(), entry.path().extension().string(), readFile(entry.path())});
+    if (readBySombra(entry.path().extension().string()))
+      all.push_back({entry.path().filename().string(), entry.path().extension().string(), readFile(entry.path())});
   return all;
 }
 
@@ -126,8 +133,10 @@ class Mutator {
   uint64_t below(uint64_t n) { return n == 0 ? 0 : rng_() % n; }
 
   void step(std::string& b, const std::string& donor) {
-    static const char* const kTokens[] = {"-1", "nan", "1e39", "-0", "4294967295", "2147483648", "0", "\n",
-                                          " ", "/", "99999999999999999999", "-inf", "1e-50", "end_header\n", "f 1 2 3\n"};
+    static const char* const kTokens[] = {
+        "-1",    "nan",          "1e39",     "-0", "4294967295",           "2147483648",
+        "0",     "\n",           " ",        "/",  "99999999999999999999", "-inf",
+        "1e-50", "end_header\n", "f 1 2 3\n"};
     static const char kBytes[] = {'\0', '\n', '\r', ' ', '-', '9', '.', 'e', '\xff', '\x80', '<', '"'};
     switch (below(8)) {
       case 0:
@@ -195,7 +204,7 @@ TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
   uint64_t loaded = 0, refused = 0, stopped = 0;
   for (size_t s = 0; s < all.size(); ++s) {
     const Seed& seed = all[s];
-    const bool assimp = seed.extension != ".obj" && seed.extension != ".ply" && seed.extension != ".stl";
+    const bool assimp = !readBySombra(seed.extension);
     const std::string& donor = all[(s + 1) % all.size()].bytes;
     Mutator mutator(0x5eed0000u + s);
     for (uint64_t c = 0; c < casesPerSeed(assimp); ++c) {
@@ -212,8 +221,9 @@ TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
                               message.find(" crashed (signal") != std::string::npos;
         stopped += watchdog;
         if (watchdog && keep != nullptr)
-          std::filesystem::copy_file(path, std::filesystem::path(keep) / (seed.name + "." + std::to_string(c) + seed.extension),
-                                     std::filesystem::copy_options::overwrite_existing);
+          std::filesystem::copy_file(
+              path, std::filesystem::path(keep) / (seed.name + "." + std::to_string(c) + seed.extension),
+              std::filesystem::copy_options::overwrite_existing);
       } catch (const std::exception& error) {
         FAIL() << seed.name << " case " << c << " threw a " << typeid(error).name() << ": " << error.what();
       }

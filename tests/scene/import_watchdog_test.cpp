@@ -54,9 +54,8 @@ TEST(ImportWatchdog, TurnsACrashIntoAnError) {
 
 TEST(ImportWatchdog, PassesTheChildsInputErrorOn) {
   try {
-    importWithWatchdog("bad.dae", "Assimp's Test Importer", 30.0, []() -> Scene {
-      throw InputError("bad.dae", "Assimp could not read it: broken");
-    });
+    importWithWatchdog("bad.dae", "Assimp's Test Importer", 30.0,
+                       []() -> Scene { throw InputError("bad.dae", "Assimp could not read it: broken"); });
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()), "bad.dae: Assimp could not read it: broken");
@@ -98,22 +97,28 @@ TEST(ImportWatchdog, OwnPlyReaderRefusesTheTruncatedHeader) {
   expectContains(message, path + ": line 3 of the PLY header: the file ends (at byte 57) before end_header");
 }
 
-// Every file of the corpus, through the automatic choice and through Assimp: a valid scene or an
-// InputError, within the timeout.
+// Every file of the corpus, through the automatic choice and (OBJ, PLY, STL) through Assimp too:
+// a valid scene or an InputError, within the timeout. The corpus holds the Collada files that
+// hung Assimp in the fuzz test.
 TEST(RegressionCorpus, EveryFileEndsWithASceneOrAnError) {
   size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(SOMBRA_REGRESSIONS_DIR)) {
     ++files;
     const std::string path = entry.path().string();
+    const std::string extension = entry.path().extension().string();
+    const bool own = extension == ".obj" || extension == ".ply" || extension == ".stl";
     for (const Importer importer : {Importer::Automatic, Importer::Assimp}) {
+      if (importer == Importer::Assimp && !own) continue;
+      const auto start = std::chrono::steady_clock::now();
       try {
-        validateScene(importScene(path, {importer, 2.0}));
+        validateScene(importScene(path, {importer, 1.0}));
       } catch (const InputError& error) {
         expectContains(error.what(), path + ": ");
       }
+      EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << path;
     }
   }
-  EXPECT_GE(files, 1u);
+  EXPECT_GE(files, 4u);
 }
 
 }  // namespace

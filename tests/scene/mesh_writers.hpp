@@ -37,7 +37,8 @@ inline std::string writeObj(const TestMesh& mesh, const char* format) {
 
 inline std::string plyHeader(const TestMesh& mesh, const char* format) {
   return std::string("ply\nformat ") + format + " 1.0\ncomment sombra test mesh\nelement vertex " +
-         std::to_string(mesh.positions.size()) + "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+         std::to_string(mesh.positions.size()) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
          std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 

@@ -26,14 +26,13 @@ void expectError(const std::string& name, const std::string& content, std::initi
   for (const std::string& part : parts) expectContains(message, part);
 }
 
-TestMesh quad() {
-  return {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
-}
+TestMesh quad() { return {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}}; }
 
 const char* const kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
 TEST(ObjErrors, IndexOutOfRangeNamesTheLine) {
-  expectError("range.obj", std::string(kTriangle) + "f 1 2 3\nf 1 2 4\n", {"line 5: ", "index 4 out of range", "3 vertices"});
+  expectError("range.obj", std::string(kTriangle) + "f 1 2 3\nf 1 2 4\n",
+              {"line 5: ", "index 4 out of range", "3 vertices"});
   expectError("negative.obj", std::string(kTriangle) + "f -1 -2 -4\n", {"line 4: ", "index -4 out of range"});
   expectError("zero.obj", std::string(kTriangle) + "f 0 1 2\n", {"line 4: ", "vertex index 0"});
 }
@@ -71,8 +70,10 @@ TEST(PlyErrors, AsciiProblemsNameTheLine) {
               {"line 16: ", "face 1 vertex index 4 out of range (4 vertices)"});
   expectError("nan.ply", header + "0 0 0\n1 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n3 0 2 3\n",
               {"line 13: ", "vertex 2 coordinate y is not finite"});
-  expectError("word.ply", header + "0 0 0\n1 0 x\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n", {"line 12: ", "'x' is not a number"});
-  expectError("few.ply", header + "0 0 0\n1 0 0\n", {"line 11: ", "'vertex' declares 4 items, more than the rest of the file holds"});
+  expectError("word.ply", header + "0 0 0\n1 0 x\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n",
+              {"line 12: ", "'x' is not a number"});
+  expectError("few.ply", header + "0 0 0\n1 0 0\n",
+              {"line 11: ", "'vertex' declares 4 items, more than the rest of the file holds"});
   expectError("short.ply", header + "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2\n", {"data ends early"});
 }
 
@@ -81,24 +82,32 @@ TEST(PlyErrors, BinaryProblemsNameTheByte) {
   const std::string header = test::plyHeader(mesh, "binary_little_endian");
   const std::string good = test::writePlyBinary(mesh, false);
   const size_t faces = header.size() + 4 * 12;
-  expectError("truncated.ply", good.substr(0, good.size() - 3),
-              {"byte " + std::to_string(faces + 13) + ": ", "face 1 list 'vertex_indices' has 3 items, more than the rest"});
+  expectError(
+      "truncated.ply", good.substr(0, good.size() - 3),
+      {"byte " + std::to_string(faces + 13) + ": ", "face 1 list 'vertex_indices' has 3 items, more than the rest"});
   std::string nan = good;
   const uint32_t bits = std::bit_cast<uint32_t>(std::numeric_limits<float>::quiet_NaN());
   nan.replace(header.size() + 12 + 4, 4, reinterpret_cast<const char*>(&bits), 4);
-  expectError("nan.ply", nan, {"byte " + std::to_string(header.size() + 16) + ": ", "vertex 1 coordinate y is not finite"});
+  expectError("nan.ply", nan,
+              {"byte " + std::to_string(header.size() + 16) + ": ", "vertex 1 coordinate y is not finite"});
   std::string range = good;
   range[faces + 13 + 5] = 9;  // face 1 (after 13 bytes of face 0), low byte of its second index
-  expectError("range.ply", range, {"byte " + std::to_string(faces + 13 + 5) + ": ", "face 1 vertex index 9 out of range"});
+  expectError("range.ply", range,
+              {"byte " + std::to_string(faces + 13 + 5) + ": ", "face 1 vertex index 9 out of range"});
   std::string count = good;
   count[faces] = char(200);  // a 200-corner face in a file far too short for it
-  expectError("count.ply", count, {"byte " + std::to_string(faces) + ": ", "200 items, more than the rest of the file holds"});
+  expectError("count.ply", count,
+              {"byte " + std::to_string(faces) + ": ", "200 items, more than the rest of the file holds"});
 }
 
 TEST(PlyErrors, CountsLargerThanTheFileAreRefusedBeforeReading) {
-  expectError("big.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n",
+  expectError("big.ply",
+              "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float "
+              "y\nproperty float z\nend_header\n",
               {"4000000000 items, more than the rest of the file holds"});
-  expectError("bigger.ply", "ply\nformat ascii 1.0\nelement vertex 5000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n",
+  expectError("bigger.ply",
+              "ply\nformat ascii 1.0\nelement vertex 5000000000\nproperty float x\nproperty float y\nproperty float "
+              "z\nend_header\n",
               {"more than 2^32 - 1"});
 }
 
@@ -116,7 +125,8 @@ TEST(StlErrors, AsciiProblemsNameTheLine) {
   std::string word = stl;
   word.replace(word.find("vertex 1"), 8, "vertex q");
   expectError("word.stl", word, {"line 5: ", "'q' is not a number"});
-  expectError("two.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n",
+  expectError("two.stl",
+              "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n",
               {"line 6: ", "facet with 2 vertices"});
 }
 
@@ -127,7 +137,9 @@ TEST(StlErrors, NeitherBinaryNorAscii) {
 TEST(ReaderErrors, FilesWithoutTrianglesSaySo) {
   expectError("points.obj", kTriangle, {"no triangles"});
   expectError("lines.obj", std::string(kTriangle) + "f 1 2\nl 1 2 3\n", {"no triangles"});
-  expectError("cloud.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n",
+  expectError("cloud.ply",
+              "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float "
+              "z\nend_header\n0 0 0\n",
               {"no triangles"});
   expectError("empty.stl", std::string(80, ' ') + std::string(4, '\0'), {"no triangles"});
 }

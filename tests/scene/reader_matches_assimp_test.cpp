@@ -50,13 +50,16 @@ TEST(ReaderMatchesAssimp, ObjGroupsObjectsAndMaterials) {
 
 TEST(ReaderMatchesAssimp, StlSolidsAndBinaryColour) {
   const TempDir dir;
-  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
-  expectSameScene(dir.write("solids.stl", "solid first one\n" + facet + facet + "endsolid first\nsolid\n" + facet + "endsolid\n"));
+  const std::string facet =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  expectSameScene(
+      dir.write("solids.stl", "solid first one\n" + facet + facet + "endsolid first\nsolid\n" + facet + "endsolid\n"));
   std::string binary = "COLOR=";
   binary += std::string("\xff\x80\x00\xff", 4);
   binary.resize(80, ' ');
   binary += std::string("\x01\0\0\0", 4) + std::string(12, '\0');
-  for (const float v : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) binary.append(reinterpret_cast<const char*>(&v), 4);
+  for (const float v : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f})
+    binary.append(reinterpret_cast<const char*>(&v), 4);
   binary += std::string(2, '\0');
   expectSameScene(dir.write("colour.stl", binary));
 }

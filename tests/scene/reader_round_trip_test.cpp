@@ -48,19 +48,26 @@ std::vector<float> testValues() {
 
 TestMesh meshOf(const std::vector<float>& values) {
   TestMesh mesh;
-  for (size_t i = 0; i + 2 < values.size(); i += 3) mesh.positions.emplace_back(values[i], values[i + 1], values[i + 2]);
+  for (size_t i = 0; i + 2 < values.size(); i += 3)
+    mesh.positions.emplace_back(values[i], values[i + 1], values[i + 2]);
   for (uint32_t v = 0; v + 2 < mesh.positions.size(); v += 3) mesh.triangles.emplace_back(v, v + 1, v + 2);
   return mesh;
 }
 
 std::string write(const TestMesh& mesh, const Case& c) {
   switch (c.format) {
-    case Format::Obj: return test::writeObj(mesh, c.printf);
-    case Format::PlyAscii: return test::writePlyAscii(mesh, c.printf);
-    case Format::PlyLittle: return test::writePlyBinary(mesh, false);
-    case Format::PlyBig: return test::writePlyBinary(mesh, true);
-    case Format::StlAscii: return test::writeStlAscii(mesh, c.printf);
-    case Format::StlBinary: return test::writeStlBinary(mesh);
+    case Format::Obj:
+      return test::writeObj(mesh, c.printf);
+    case Format::PlyAscii:
+      return test::writePlyAscii(mesh, c.printf);
+    case Format::PlyLittle:
+      return test::writePlyBinary(mesh, false);
+    case Format::PlyBig:
+      return test::writePlyBinary(mesh, true);
+    case Format::StlAscii:
+      return test::writeStlAscii(mesh, c.printf);
+    case Format::StlBinary:
+      return test::writeStlBinary(mesh);
   }
   return {};
 }
@@ -105,7 +112,8 @@ TEST_P(RoundTrip, EveryCoordinateIsBitIdentical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Readers, RoundTrip,
-                         testing::Values(Case{Format::Obj, "%.9g", "obj_9_digits"}, Case{Format::Obj, "%.6g", "obj_6_digits"},
+                         testing::Values(Case{Format::Obj, "%.9g", "obj_9_digits"},
+                                         Case{Format::Obj, "%.6g", "obj_6_digits"},
                                          Case{Format::Obj, "%.8e", "obj_9_digits_exponent"},
                                          Case{Format::PlyAscii, "%.9g", "ply_ascii_9_digits"},
                                          Case{Format::PlyAscii, "%.6g", "ply_ascii_6_digits"},

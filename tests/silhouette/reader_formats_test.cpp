@@ -86,7 +86,8 @@ TEST(ReaderFormats, SameMeshGivesTheSameTopologyAndSilhouettes) {
     EXPECT_EQ(r.degenerateTriangles, expected.degenerateTriangles);
     EXPECT_EQ(r.sameWindingEdges, expected.sameWindingEdges);
     EXPECT_EQ(read.scene.light, reference.light);
-    for (size_t l = 0; l < probe.size(); ++l) EXPECT_EQ(silhouetteLines(adjacency, probe[l]), silhouettes[l]) << "light " << l;
+    for (size_t l = 0; l < probe.size(); ++l)
+      EXPECT_EQ(silhouetteLines(adjacency, probe[l]), silhouettes[l]) << "light " << l;
   }
 }
 

@@ -6,9 +6,9 @@
 
 #include "assimp_import.hpp"
 #include "mapped_file.hpp"
-#include "sombra/scene/import_watchdog.hpp"
 #include "readers.hpp"
 #include "sombra/scene/default_view.hpp"
+#include "sombra/scene/import_watchdog.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra {

@@ -150,7 +150,8 @@ Scene importWithWatchdog(const std::string& path, const std::string& importer, d
   close(fds[1]);
 
   using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeoutSeconds));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeoutSeconds));
   std::string bytes;
   bool timedOut = false;
   char chunk[1 << 16];
@@ -178,8 +179,8 @@ Scene importWithWatchdog(const std::string& path, const std::string& importer, d
     throw InputError(path, fmt::format("{} did not return within {} s and was stopped (--import-timeout)", importer,
                                        timeoutSeconds));
   if (WIFSIGNALED(status))
-    throw InputError(path, fmt::format("{} crashed (signal {}: {})", importer, WTERMSIG(status),
-                                       strsignal(WTERMSIG(status))));
+    throw InputError(
+        path, fmt::format("{} crashed (signal {}: {})", importer, WTERMSIG(status), strsignal(WTERMSIG(status))));
   if (bytes.empty()) throw InputError(path, fmt::format("{} ended without a result", importer));
   if (bytes[0] == Ok) return deserialize(bytes);
   const std::string message = bytes.substr(1);

@@ -10,8 +10,8 @@
 
 #include "mapped_file.hpp"
 #include "readers.hpp"
-#include "soup_assembler.hpp"
 #include "sombra/util/error.hpp"
+#include "soup_assembler.hpp"
 #include "text_scanner.hpp"
 
 namespace sombra {

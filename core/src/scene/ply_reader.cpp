@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "readers.hpp"
-#include "soup_assembler.hpp"
 #include "sombra/util/error.hpp"
+#include "soup_assembler.hpp"
 #include "text_scanner.hpp"
 
 namespace sombra {
@@ -151,7 +151,10 @@ Layout findLayout(const std::string& path, const Header& header) {
   if (!layout.vertex) throw InputError(path, "PLY header has no vertex element");
   for (size_t p = 0; p < layout.vertex->properties.size(); ++p) {
     const Property& property = layout.vertex->properties[p];
-    int* slot = property.name == "x" ? &layout.x : property.name == "y" ? &layout.y : property.name == "z" ? &layout.z : nullptr;
+    int* slot = property.name == "x"   ? &layout.x
+                : property.name == "y" ? &layout.y
+                : property.name == "z" ? &layout.z
+                                       : nullptr;
     if (slot && !property.list && *slot < 0) *slot = static_cast<int>(p);
   }
   if (layout.x < 0 || layout.y < 0 || layout.z < 0)
@@ -184,19 +187,29 @@ class BinarySource {
 
   double number(Type type) {
     switch (type) {
-      case Type::I8: return static_cast<int8_t>(raw<uint8_t>());
-      case Type::U8: return raw<uint8_t>();
-      case Type::I16: return static_cast<int16_t>(raw<uint16_t>());
-      case Type::U16: return raw<uint16_t>();
-      case Type::I32: return static_cast<int32_t>(raw<uint32_t>());
-      case Type::U32: return raw<uint32_t>();
-      case Type::F32: return std::bit_cast<float>(raw<uint32_t>());
-      case Type::F64: return std::bit_cast<double>(raw<uint64_t>());
+      case Type::I8:
+        return static_cast<int8_t>(raw<uint8_t>());
+      case Type::U8:
+        return raw<uint8_t>();
+      case Type::I16:
+        return static_cast<int16_t>(raw<uint16_t>());
+      case Type::U16:
+        return raw<uint16_t>();
+      case Type::I32:
+        return static_cast<int32_t>(raw<uint32_t>());
+      case Type::U32:
+        return raw<uint32_t>();
+      case Type::F32:
+        return std::bit_cast<float>(raw<uint32_t>());
+      case Type::F64:
+        return std::bit_cast<double>(raw<uint64_t>());
     }
     return 0.0;
   }
   // A float property is returned as stored (no round trip through double changes it, NaN aside).
-  float coordinate(Type type) { return type == Type::F32 ? std::bit_cast<float>(raw<uint32_t>()) : static_cast<float>(number(type)); }
+  float coordinate(Type type) {
+    return type == Type::F32 ? std::bit_cast<float>(raw<uint32_t>()) : static_cast<float>(number(type));
+  }
   int64_t integer(Type type) { return static_cast<int64_t>(number(type)); }
   void skip(Type type, uint64_t count) {
     const uint64_t size = sizeOf(type) * count;
@@ -302,7 +315,11 @@ void readBody(const std::string& path, const Header& header, const Layout& layou
       float xyz[3] = {0.0f, 0.0f, 0.0f};
       for (size_t p = 0; p < element.properties.size(); ++p) {
         const Property& property = element.properties[p];
-        const int slot = !isVertex ? -1 : p == size_t(layout.x) ? 0 : p == size_t(layout.y) ? 1 : p == size_t(layout.z) ? 2 : -1;
+        const int slot = !isVertex               ? -1
+                         : p == size_t(layout.x) ? 0
+                         : p == size_t(layout.y) ? 1
+                         : p == size_t(layout.z) ? 2
+                                                 : -1;
         if (slot >= 0) {
           const uint64_t at = source.mark();
           xyz[slot] = source.coordinate(property.type);

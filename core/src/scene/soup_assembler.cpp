@@ -8,9 +8,7 @@
 
 namespace sombra {
 
-SoupAssembler::SoupAssembler(const std::string& path, Scene& scene) : path_(path), scene_(scene) {
-  scene_.name = path;
-}
+SoupAssembler::SoupAssembler(const std::string& path, Scene& scene) : path_(path), scene_(scene) { scene_.name = path; }
 
 void SoupAssembler::beginMesh(std::string name, const glm::vec3& baseColor) {
   if (!scene_.meshes.empty() && scene_.meshes.back().triangleCount == 0) scene_.meshes.pop_back();

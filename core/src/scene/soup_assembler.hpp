@@ -36,8 +36,8 @@ class SoupAssembler {
  private:
   const std::string& path_;
   Scene& scene_;
-  std::vector<glm::dvec3> points_;   // of the polygon being split, reused
-  std::vector<glm::uvec3> local_;    // its triangles as corner numbers
+  std::vector<glm::dvec3> points_;  // of the polygon being split, reused
+  std::vector<glm::uvec3> local_;   // its triangles as corner numbers
 };
 
 }  // namespace sombra

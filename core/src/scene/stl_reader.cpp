@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "readers.hpp"
-#include "soup_assembler.hpp"
 #include "sombra/util/error.hpp"
+#include "soup_assembler.hpp"
 #include "text_scanner.hpp"
 
 namespace sombra {
@@ -115,7 +115,8 @@ class AsciiParser {
       for (float& value : c) {
         const std::string_view number = text_.tokenOnLine();
         const NumberStatus status = parseFloat(number, value);
-        if (status == NumberStatus::Malformed) fail(fmt::format("vertex coordinate '{}' is not a number", clip(number)));
+        if (status == NumberStatus::Malformed)
+          fail(fmt::format("vertex coordinate '{}' is not a number", clip(number)));
         if (status == NumberStatus::OutOfRange || !std::isfinite(value))
           fail(fmt::format("vertex {} is not finite: '{}'", scene_.positions.size(), number));
       }
@@ -131,8 +132,9 @@ class AsciiParser {
 
   void expect(std::string_view word) {
     const std::string_view t = text_.token();
-    if (t != word) fail(t.empty() ? fmt::format("the file ends where '{}' was expected", word)
-                                  : fmt::format("expected '{}', got '{}'", word, clip(t)));
+    if (t != word)
+      fail(t.empty() ? fmt::format("the file ends where '{}' was expected", word)
+                     : fmt::format("expected '{}', got '{}'", word, clip(t)));
   }
 
   const std::string& path_;
