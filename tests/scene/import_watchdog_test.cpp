@@ -4,10 +4,10 @@
 #include "sombra/scene/import_watchdog.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -44,12 +44,10 @@ TEST(ImportWatchdog, StopsAnImporterThatNeverReturns) {
 
 TEST(ImportWatchdog, TurnsACrashIntoAnError) {
   const std::string message = inputErrorMessage([] {
-    importWithWatchdog("crash.dae", "Assimp's Test Importer", 30.0, []() -> Scene {
-      raise(SIGSEGV);
-      return {};
-    });
+    // abort(), as a failed assertion inside Assimp would; the sanitizers leave SIGABRT alone.
+    importWithWatchdog("crash.dae", "Assimp's Test Importer", 30.0, []() -> Scene { std::abort(); });
   });
-  expectContains(message, "crash.dae: Assimp's Test Importer crashed (signal 11");
+  expectContains(message, "crash.dae: Assimp's Test Importer crashed (signal 6");
 }
 
 TEST(ImportWatchdog, PassesTheChildsInputErrorOn) {

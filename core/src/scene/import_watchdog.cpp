@@ -181,7 +181,9 @@ Scene importWithWatchdog(const std::string& path, const std::string& importer, d
   if (WIFSIGNALED(status))
     throw InputError(
         path, fmt::format("{} crashed (signal {}: {})", importer, WTERMSIG(status), strsignal(WTERMSIG(status))));
-  if (bytes.empty()) throw InputError(path, fmt::format("{} ended without a result", importer));
+  // A child that exits on its own without sending anything was ended by a sanitizer's report or a fatal error handler.
+  if (bytes.empty())
+    throw InputError(path, fmt::format("{} ended without a result (exit status {})", importer, WEXITSTATUS(status)));
   if (bytes[0] == Ok) return deserialize(bytes);
   const std::string message = bytes.substr(1);
   if (bytes[0] == BadInput) throw InputError(path, message);
