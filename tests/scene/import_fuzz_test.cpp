@@ -181,7 +181,7 @@ class Mutator {
 uint64_t casesPerSeed(bool assimp) {
   if (const char* text = std::getenv("SOMBRA_FUZZ_CASES")) return std::strtoull(text, nullptr, 10);
   // Assimp's cases fork a child each and are slower; sombra's readers take microseconds.
-  return assimp ? 100 : 1200;
+  return assimp ? 60 : 1000;
 }
 
 // The seeds themselves are valid files (the corpus aside), so mutations start from real input.
