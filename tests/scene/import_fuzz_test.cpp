@@ -209,7 +209,8 @@ TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
     Mutator mutator(0x5eed0000u + s);
     for (uint64_t c = 0; c < casesPerSeed(assimp); ++c) {
       const std::string input = mutator.mutate(seed.bytes, donor);
-      const std::string path = dir.write("case" + seed.extension, input);
+      // A fresh name per case: truncating a file that was just mapped is slow on some file systems.
+      const std::string path = dir.write("case" + std::to_string(c) + seed.extension, input);
       try {
         loadScene(path, {Importer::Automatic, 2.0});
         ++loaded;
@@ -227,6 +228,7 @@ TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
       } catch (const std::exception& error) {
         FAIL() << seed.name << " case " << c << " threw a " << typeid(error).name() << ": " << error.what();
       }
+      std::filesystem::remove(path);
     }
   }
   RecordProperty("loaded", std::to_string(loaded));
