@@ -142,6 +142,12 @@ expect_error "none of the methods rt, cssv take --algorithm" compare default --m
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass']" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
+# A PLY header cut short: sombra's reader says where; Assimp's PLY importer never returns on it,
+# and the watchdog stops it.
+truncated="$(dirname "$0")/../scene/regressions/truncated-header.ply"
+expect_error "truncated-header.ply: line 3 of the PLY header: the file ends" info "$truncated"
+expect_error "truncated-header.ply: Assimp's Stanford Polygon Library (PLY) Importer did not return within 1 s" \
+  silhouette "$truncated" --importer assimp --import-timeout 1
 
 # A method the device cannot run says which feature it lacks (exit 1), never renders around it.
 rc=0
