@@ -149,25 +149,8 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
   test::expectNoValidationErrors(renderer);
 }
 
-// Every method, and every stencil method again with z-pass ("cssv+zpass").
-std::vector<std::string> variants() {
-  std::vector<std::string> all;
-  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
-    if (!method.onDevice) continue;
-    all.push_back(method.name);
-    if (method.stencil()) all.push_back(method.name + "+zpass");
-  }
-  return all;
-}
-
-std::string testName(const std::string& variant) {
-  std::string name;
-  for (const char c : variant) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Methods, GpuExactness, ::testing::ValuesIn(variants()),
-                         [](const auto& info) { return testName(info.param); });
+INSTANTIATE_TEST_SUITE_P(Methods, GpuExactness, ::testing::ValuesIn(test::methodVariants()),
+                         [](const auto& info) { return test::variantTestName(info.param); });
 
 }  // namespace
 }  // namespace sombra

@@ -83,22 +83,8 @@ TEST_P(GpuLightOnGeometry, MatchesReferenceAwayFromBoundaries) {
   test::expectNoValidationErrors(renderer);
 }
 
-// Every method, and every stencil method again with z-pass ("cssv+zpass").
-std::vector<std::string> variants() {
-  std::vector<std::string> all;
-  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
-    if (!method.onDevice) continue;
-    all.push_back(method.name);
-    if (method.stencil()) all.push_back(method.name + "+zpass");
-  }
-  return all;
-}
-
-INSTANTIATE_TEST_SUITE_P(Methods, GpuLightOnGeometry, ::testing::ValuesIn(variants()), [](const auto& info) {
-  std::string name;
-  for (const char c : info.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return name;
-});
+INSTANTIATE_TEST_SUITE_P(Methods, GpuLightOnGeometry, ::testing::ValuesIn(test::methodVariants()),
+                         [](const auto& info) { return test::variantTestName(info.param); });
 
 }  // namespace
 }  // namespace sombra

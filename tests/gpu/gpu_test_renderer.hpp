@@ -1,8 +1,10 @@
 #pragma once
 // One validated renderer for a whole test program: device creation is the slow part.
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -26,6 +28,24 @@ inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = fa
   options.warmupFrames = 0;
   options.measuredFrames = 1;
   return options;
+}
+
+// Every Vulkan method, and every stencil method again with z-pass ("cssv+zpass").
+inline std::vector<std::string> methodVariants() {
+  std::vector<std::string> all;
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    if (!method.onDevice) continue;
+    all.push_back(method.name);
+    if (method.stencil()) all.push_back(method.name + "+zpass");
+  }
+  return all;
+}
+
+// A variant as a GoogleTest name: "tssv-triangle-two-pass+zpass" -> "tssv_triangle_two_pass_zpass".
+inline std::string variantTestName(const std::string& variant) {
+  std::string name;
+  for (const char c : variant) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
 }
 
 // Fails the current test if validation reported errors, printing the first messages.
