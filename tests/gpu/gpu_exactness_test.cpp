@@ -1,7 +1,6 @@
 // Every precise GPU method against the CPU reference traced from the GPU G-buffer's own points:
 // among samples whose visible side faces the light, no mismatch away from a reference shadow
 // boundary and fewer than 0.05% of the image next to one.
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <string>

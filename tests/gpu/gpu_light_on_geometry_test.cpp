@@ -2,7 +2,6 @@
 // inside a face, on an edge, on a vertex): against the CPU reference traced from the GPU G-buffer,
 // no mismatch away from a reference shadow boundary. The light-plane rule of shadow_tracer.hpp is
 // what makes them agree.
-#include <cctype>
 #include <cstdio>
 #include <string>
 #include <vector>
