@@ -5,6 +5,14 @@
 #include <fmt/format.h>
 
 namespace sombra::gpu {
+namespace {
+
+// Execution only (no memory access): it orders, it makes nothing visible.
+void orderAfterTimestamp(vk::CommandBuffer cmd) {
+  memoryBarrier(cmd, vk::PipelineStageFlagBits2::eAllCommands, {}, vk::PipelineStageFlagBits2::eAllCommands, {});
+}
+
+}  // namespace
 
 StageTimer::StageTimer(const Context& context, uint32_t slots, bool enabled)
     : context_(context), enabled_(enabled), slots_(slots) {
@@ -21,6 +29,7 @@ void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame) {
   s.frame = frame;
   cmd.resetQueryPool(*s.pool, 0, kMaxStages + 1);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, 0);
+  orderAfterTimestamp(cmd);
 }
 
 void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage) {
@@ -30,6 +39,7 @@ void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& s
     throw std::runtime_error(fmt::format("more than {} timed stages in one frame (stage {})", kMaxStages, stage));
   s.stages.push_back(stage);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, uint32_t(s.stages.size()));
+  orderAfterTimestamp(cmd);
 }
 
 void StageTimer::collect(uint32_t slot) {

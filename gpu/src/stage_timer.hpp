@@ -1,9 +1,11 @@
 #pragma once
 // GPU stage times from timestamp queries, one query pool per frame slot of the ring, so that a
 // frame's results are read only once its slot comes round again (its fence has signalled) and
-// reading never stalls the GPU. A timestamp adds no barrier: each pass orders itself after what
-// it reads, so stages may overlap on a GPU and a stage's time is from the end of the previous
-// one to its own end. A disabled timer records nothing, and the results are the same.
+// reading never stalls the GPU. Each pass orders itself after what it reads with its own
+// barriers; the timer adds only an execution barrier after each timestamp, without which
+// lavapipe charges a stage's work to the stage before (rt's rays to the G-buffer). A disabled
+// timer records neither, and the results are the same (the validated tests run both ways, so no
+// pass relies on the timer's barrier).
 #include <cstdint>
 #include <map>
 #include <string>
