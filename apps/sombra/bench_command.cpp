@@ -128,6 +128,7 @@ void runBench(const BenchOptions& o) {
                            {"repeat", o.repeat},
                            {"warmup", o.settings.warmup},
                            {"zpass", o.settings.zPass},
+                           {"volume_counter", o.settings.volumeCounter},
                            {"device", runner.deviceName()},
                            {"methods", summary}};
   writeText(jsonPath, report.dump(2) + "\n");

@@ -83,6 +83,7 @@ void runCompare(const CompareOptions& o) {
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
                  {"zpass", o.settings.zPass},
+                 {"volume_counter", o.settings.volumeCounter},
                  {"device", runner.deviceName()},
                  {"reference", "rt-cpu traced from each method's own G-buffer"},
                  {"methods", results}});

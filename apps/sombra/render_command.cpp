@@ -59,6 +59,7 @@ void runRender(const RenderOptions& o) {
       {"scene", scene.name},
       {"method", o.method},
       {"zpass", o.settings.zPass},
+      {"volume_counter", o.settings.volumeCounter},
       {"size", {width, height}},
       {"triangles", scene.triangles.size()},
       {"time_ms", timeMs},

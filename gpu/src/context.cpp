@@ -154,6 +154,9 @@ Context::Context(const DeviceOptions& options) {
   const auto r8 = physical_.getFormatProperties(vk::Format::eR8Unorm).optimalTilingFeatures;
   // The r8 image format in shaders is an extended storage format.
   features_.r8StorageImage = bool(r8 & vk::FormatFeatureFlagBits::eStorageImage) && core.shaderStorageImageExtendedFormats;
+  const auto r32f = physical_.getFormatProperties(vk::Format::eR32Sfloat).optimalTilingFeatures;
+  features_.floatCounter = bool(r32f & vk::FormatFeatureFlagBits::eColorAttachmentBlend) &&
+                           bool(r32f & vk::FormatFeatureFlagBits::eStorageImage);
   for (const vk::Format format : {vk::Format::eD32SfloatS8Uint, vk::Format::eD24UnormS8Uint}) {
     const auto f = physical_.getFormatProperties(format).optimalTilingFeatures;
     if (f & vk::FormatFeatureFlagBits::eDepthStencilAttachment) {

@@ -25,6 +25,9 @@ struct DeviceFeatures {
   bool subgroupArithmetic = false;
   uint32_t subgroupSize = 1;
   bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
+  // R32_SFLOAT as blendable colour attachment and storage image: the stencil methods' counter of
+  // more than 255 overlapping volumes.
+  bool floatCounter = false;
   vk::Format depthStencilFormat = vk::Format::eUndefined;
 
   bool has(DeviceFeature feature) const;

@@ -118,6 +118,14 @@ class FrameLoop {
     return ms;
   }
 
+  // Drops the times of frame index `frame`, after frameStageMs().
+  void forget(uint32_t frame) {
+    timer_.forget(frame);
+    cpuSums_.erase(frame);
+  }
+
+  uint32_t lightCount() const { return gbuffer_.targets().lightCount; }
+
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
     return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes()},
             {method, method_->memoryBytes()}};
@@ -200,23 +208,73 @@ void FrameLoop::readBack(Rendering& r) const {
     for (size_t i = 0; i < pixels; ++i) r.masks[light][i] = masks[light * pixels + i] >= 128 ? 1 : 0;
 }
 
+void checkSize(uint32_t width, uint32_t height) {
+  if (width == 0 || height == 0) throw std::invalid_argument("the image must have at least one pixel");
+}
+
 }  // namespace
 
 struct Renderer::State {
   explicit State(const DeviceOptions& options) : context(options) {}
 
-  // The resources of `scene`, kept while its content stays the same.
-  SceneResources& resources(const Scene& scene) {
+  // The resources of `scene`, kept while its content stays the same (and by sessions using them).
+  std::shared_ptr<SceneResources> resources(const Scene& scene) {
     if (!cached || cached->fingerprint() != SceneResources::fingerprint(scene)) {
       cached.reset();
-      cached = std::make_unique<SceneResources>(context, scene);
+      cached = std::make_shared<SceneResources>(context, scene);
     }
-    return *cached;
+    return cached;
   }
 
   Context context;
-  std::unique_ptr<SceneResources> cached;
+  std::shared_ptr<SceneResources> cached;
 };
+
+struct Session::Impl {
+  const Context& context;
+  std::shared_ptr<SceneResources> scene;
+  MethodOptions options;
+  uint32_t width, height;
+  std::unique_ptr<FrameLoop> loop;
+  uint32_t frame = 0;
+
+  void remake(uint32_t lightCount) {
+    loop.reset();
+    loop = std::make_unique<FrameLoop>(context, *scene, width, height, lightCount, options);
+  }
+};
+
+Session::Session(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+Session::~Session() = default;
+
+uint32_t Session::width() const { return impl_->width; }
+uint32_t Session::height() const { return impl_->height; }
+
+void Session::resize(uint32_t width, uint32_t height) {
+  checkSize(width, height);
+  if (width == impl_->width && height == impl_->height) return;
+  const uint32_t lights = impl_->loop->lightCount();
+  impl_->width = width;
+  impl_->height = height;
+  impl_->remake(lights);
+}
+
+Rendering Session::render(const FrameView& view) {
+  validateLights(view.lights);
+  if (view.lights.size() != impl_->loop->lightCount()) impl_->remake(uint32_t(view.lights.size()));
+  FrameLoop& loop = *impl_->loop;
+  const uint32_t frame = impl_->frame++;
+  loop.submit(view, frame);
+  loop.finish();
+  Rendering r;
+  r.stageMs = loop.frameStageMs(frame);
+  loop.forget(frame);
+  r.memoryBytes = loop.memoryBytes(impl_->options.method);
+  loop.readBack(r);
+  return r;
+}
 
 Renderer::Renderer(const DeviceOptions& options) : state_(std::make_unique<State>(options)) {}
 Renderer::~Renderer() = default;
@@ -235,10 +293,10 @@ Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, 
 
 Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
                            const FrameView& view) {
-  if (width == 0 || height == 0) throw std::invalid_argument("the image must have at least one pixel");
+  checkSize(width, height);
   if (options.measuredFrames == 0) throw std::invalid_argument("at least one measured frame is needed");
   validateLights(view.lights);
-  FrameLoop loop(state_->context, state_->resources(scene), width, height, uint32_t(view.lights.size()), options);
+  FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(view.lights.size()), options);
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) loop.submit(view, StageTimer::kWarmup);
   for (uint32_t frame = 0; frame < options.measuredFrames; ++frame) loop.submit(view, 0);
   loop.finish();
@@ -251,7 +309,7 @@ Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, 
 
 PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
                                const std::vector<FrameView>& frames, uint32_t repeat, const Progress& progress) {
-  if (width == 0 || height == 0) throw std::invalid_argument("the image must have at least one pixel");
+  checkSize(width, height);
   if (frames.empty()) throw std::invalid_argument("a camera path needs at least one frame");
   if (repeat == 0) throw std::invalid_argument("every frame must be rendered at least once");
   for (const FrameView& frame : frames) {
@@ -260,7 +318,7 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
       throw std::invalid_argument(fmt::format("frames of a path have {} and {} lights", frames.front().lights.size(),
                                               frame.lights.size()));
   }
-  FrameLoop loop(state_->context, state_->resources(scene), width, height, uint32_t(frames.front().lights.size()),
+  FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(frames.front().lights.size()),
                  options);
   const uint32_t total = options.warmupFrames + uint32_t(frames.size()) * repeat;
   uint32_t done = 0;
@@ -278,6 +336,14 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
   for (uint32_t frame = 0; frame < frames.size(); ++frame) times.frameStageMs.push_back(loop.frameStageMs(frame));
   times.memoryBytes = loop.memoryBytes(options.method);
   return times;
+}
+
+Session Renderer::open(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options) {
+  checkSize(width, height);
+  auto impl = std::unique_ptr<Session::Impl>(
+      new Session::Impl{state_->context, state_->resources(scene), options, width, height, nullptr});
+  impl->remake(1);
+  return Session(std::move(impl));
 }
 
 }  // namespace sombra::gpu

@@ -6,6 +6,7 @@
 
 #include "compute_stage.hpp"
 #include "sombra/octree/build.hpp"
+#include "sombra/shadow_volume/overlap_bound.hpp"
 #include "sombra/util/fnv_hash.hpp"
 
 namespace sombra::gpu {
@@ -70,6 +71,15 @@ const Octree& SceneResources::octree(const OctreeParameters& p) {
     o = std::make_unique<Octree>(buildOctree(adjacency(), bounds_, p, options));
   }
   return *o;
+}
+
+uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
+  constexpr size_t kKept = 8;
+  for (const auto& [kept, bound] : overlapBounds_)
+    if (kept == light) return bound;
+  if (overlapBounds_.size() == kKept) overlapBounds_.erase(overlapBounds_.begin());
+  overlapBounds_.emplace_back(light, sombra::volumeOverlapBound(scene_.positions, scene_.triangles, light));
+  return overlapBounds_.back().second;
 }
 
 }  // namespace sombra::gpu

@@ -8,6 +8,8 @@
 #include <map>
 #include <memory>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "adjacency_buffers.hpp"
 #include "context.hpp"
@@ -37,6 +39,8 @@ class SceneResources {
   const AdjacencyBuffers& adjacencyBuffers(uint32_t maxOppositeVertices = AdjacencyOptions{}.maxOppositeVertices);
   // Built without log output or progress bar.
   const Octree& octree(const OctreeParameters& parameters);
+  // volumeOverlapBound() of the scene and `light`, computed once per light (the last few kept).
+  uint32_t volumeOverlapBound(const glm::vec4& light);
 
   // vec3 per stored position; uvec3 per triangle (vertex, index and storage buffer; inputs of
   // acceleration structure builds where the device has them).
@@ -61,6 +65,7 @@ class SceneResources {
   std::map<uint32_t, std::unique_ptr<EdgeAdjacency>> adjacency_;
   std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
   std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
+  std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last
 };
 
 }  // namespace sombra::gpu

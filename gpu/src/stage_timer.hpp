@@ -35,6 +35,8 @@ class StageTimer {
   // those of one frame index (empty if it has none).
   std::map<std::string, double> meansMs() const;
   std::map<std::string, double> frameMeansMs(uint32_t frame) const;
+  // Drops the sums of one frame index (frame-by-frame sessions keep only the latest).
+  void forget(uint32_t frame) { frames_.erase(frame); }
 
  private:
   static constexpr uint32_t kMaxStages = 1023;

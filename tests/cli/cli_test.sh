@@ -140,7 +140,7 @@ expect_error "method rt-cpu does not take --kernel" render default --method rt-c
 expect_error "none of the methods rt, cssv take --algorithm" compare default --methods rt,cssv --algorithm naive --out "$tmp/unused2"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass']" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter']" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 # A PLY header cut short: sombra's reader says where; Assimp's PLY importer never returns on it,
 # and the watchdog stops it.

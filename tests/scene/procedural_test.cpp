@@ -46,7 +46,8 @@ INSTANTIATE_TEST_SUITE_P(Formulas, ProceduralCount,
                                          CountCase{"random-spheres:5", 5 * sphereTriangles(32) + 2, 6},
                                          CountCase{"random-spheres:3:segments=6", 3 * sphereTriangles(6) + 2, 4},
                                          CountCase{"hairball:10", 10 * 6 * 48 * 2 + 2, 11},
-                                         CountCase{"hairball:1", 576 + 2, 2}, CountCase{"cube-edge", 12 + 2, 2}, CountCase{"box", 12 + 2, 2},
+                                         CountCase{"hairball:1", 576 + 2, 2}, CountCase{"stack:256", 2 * 256 + 2, 257},
+                                         CountCase{"cube-edge", 12 + 2, 2}, CountCase{"box", 12 + 2, 2},
                                          CountCase{"default", 9 * 960 + 6 + 10 + 2, 12}));
 
 // Directed edge (a, b) -> how many triangles traverse it.
@@ -158,7 +159,7 @@ TEST(ProceduralDefault, HasANonManifoldFinAndAnOpenBox) {
 // object vertex (the box stands on it), and catches the shadow of every object vertex, and the
 // camera has every object vertex in front of it within its fov.
 TEST(ProceduralStaging, LightAboveGroundCatchesShadowsCameraSeesObjects) {
-  for (const char* spec : {"spheres:4x3", "random-spheres:20", "hairball:30", "cube-edge", "box", "default"}) {
+  for (const char* spec : {"spheres:4x3", "random-spheres:20", "hairball:30", "stack:8", "cube-edge", "box", "default"}) {
     SCOPED_TRACE(spec);
     const Scene scene = makeProceduralScene(spec);
     const MeshRange& ground = scene.meshes.back();
@@ -218,7 +219,7 @@ TEST(ProceduralDeterminism, RandomSpheresAreTheSameEverywhere) {
 
 TEST(ProceduralSpec, RecognisesTheNames) {
   for (const char* spec :
-       {"spheres:2x2", "spheres:", "spheres", "random-spheres:3", "hairball:", "cube-edge", "box", "default", "default:x"})
+       {"spheres:2x2", "spheres:", "spheres", "random-spheres:3", "hairball:", "stack:3", "cube-edge", "box", "default", "default:x"})
     EXPECT_TRUE(isProceduralSpec(spec)) << spec;
   for (const char* spec : {"teapot.obj", "C:/scenes/a.obj", "sphere:2x2", "", "Default", "../shared/x.ply"})
     EXPECT_FALSE(isProceduralSpec(spec)) << spec;
@@ -252,7 +253,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadSpec{"random-spheres:0", "at least 1"}, BadSpec{"random-spheres:", "expected random-spheres:N"},
                     BadSpec{"random-spheres:2:segments=3", "even"}, BadSpec{"hairball:", "expected hairball:N"},
                     BadSpec{"hairball:-1", "not a number"}, BadSpec{"hairball:1:2", "expected hairball:N"},
-                    BadSpec{"hairball:4000000", "more than"}, BadSpec{"cube-edge:1", "no parameters"},
+                    BadSpec{"hairball:4000000", "more than"}, BadSpec{"stack:0", "at least 1"},
+                    BadSpec{"stack", "expected stack:N"}, BadSpec{"cube-edge:1", "no parameters"},
                     BadSpec{"default:x", "no parameters"}, BadSpec{"box:2", "no parameters"}, BadSpec{"cubes:3", "unknown procedural scene"},
                     BadSpec{"", "unknown procedural scene"}));
 

@@ -16,7 +16,9 @@ namespace {
 constexpr std::string_view kSpheresUsage = "spheres:NxM[:segments=S] with N, M >= 1 and even S >= 4";
 constexpr std::string_view kRandomSpheresUsage = "random-spheres:N[:segments=S] with N >= 1 and even S >= 4";
 constexpr std::string_view kHairballUsage = "hairball:N with N >= 1";
-constexpr std::array<std::string_view, 6> kNames{"spheres", "random-spheres", "hairball", "cube-edge", "box", "default"};
+constexpr std::string_view kStackUsage = "stack:N with N >= 1";
+constexpr std::array<std::string_view, 7> kNames{"spheres", "random-spheres", "hairball", "stack",
+                                                 "cube-edge", "box",     "default"};
 constexpr uint32_t kDefaultSegments = 32;
 
 std::vector<std::string_view> splitFields(std::string_view spec) {
@@ -96,6 +98,14 @@ Scene makeHairballSpec(const std::string& spec, const std::vector<std::string_vi
   return makeHairball(tubes);
 }
 
+Scene makeStackSpec(const std::string& spec, const std::vector<std::string_view>& fields) {
+  const SpecParser parser(spec, kStackUsage);
+  if (fields.size() != 2) parser.fail("wrong number of fields");
+  const uint32_t plates = parser.count(fields[1], "N");
+  parser.checkTriangles(plates, 2);
+  return makeStack(plates);
+}
+
 Scene makeFixedSpec(const std::string& spec, const std::vector<std::string_view>& fields) {
   if (fields.size() != 1) throw InputError(spec, fmt::format("'{}' takes no parameters", fields[0]));
   if (fields[0] == "cube-edge") return makeCubeEdge();
@@ -120,11 +130,13 @@ Scene makeProceduralScene(const std::string& spec) {
     scene = makeRandomSpheresSpec(spec, fields);
   } else if (fields[0] == "hairball") {
     scene = makeHairballSpec(spec, fields);
+  } else if (fields[0] == "stack") {
+    scene = makeStackSpec(spec, fields);
   } else if (fields[0] == "cube-edge" || fields[0] == "box" || fields[0] == "default") {
     scene = makeFixedSpec(spec, fields);
   } else {
-    throw InputError(spec, fmt::format("unknown procedural scene; expected {}, {}, {}, cube-edge, box or default",
-                                       kSpheresUsage, kRandomSpheresUsage, kHairballUsage));
+    throw InputError(spec, fmt::format("unknown procedural scene; expected {}, {}, {}, {}, cube-edge, box or default",
+                                       kSpheresUsage, kRandomSpheresUsage, kHairballUsage, kStackUsage));
   }
   scene.name = spec;
   return scene;

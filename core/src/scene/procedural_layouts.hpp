@@ -15,6 +15,7 @@ void appendSphereGrid(SceneBuilder& builder, Scene& scene, uint32_t columns, uin
 Scene makeSphereGrid(uint32_t columns, uint32_t rows, uint32_t segments);
 Scene makeRandomSpheres(uint32_t count, uint32_t segments);
 Scene makeHairball(uint32_t tubes);
+Scene makeStack(uint32_t plates);
 Scene makeCubeEdge();
 Scene makeBoxOnGround();
 Scene makeDefaultScene();

@@ -49,7 +49,7 @@ MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<Dev
 MethodTraits stencilTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
                            std::vector<MethodOption> extraOptions = {}) {
   features.insert(features.begin(), F::DepthClamp);
-  std::vector<MethodOption> options = {O::ZPass};
+  std::vector<MethodOption> options = {O::ZPass, O::VolumeCounter};
   options.insert(options.end(), extraOptions.begin(), extraOptions.end());
   return deviceTraits(name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
 }
@@ -61,6 +61,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
     case O::Algorithm: return options.algorithm;
     case O::Kernel: return options.kernel;
+    case O::VolumeCounter: return options.volumeCounter;
   }
   throw std::logic_error("unknown method option");
 }

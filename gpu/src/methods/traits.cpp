@@ -64,6 +64,9 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
       {MethodOption::Algorithm, "--algorithm", {"naive", "robust3", "reference-edge"}, "reference-edge",
        "cpusv: CPU silhouette algorithm"},
       {MethodOption::Kernel, "--kernel", {"scalar", "simd", "threads"}, "threads", "cpusv: CPU silhouette kernel"},
+      {MethodOption::VolumeCounter, "--volume-counter", {"auto", "stencil", "float"}, "auto",
+       "Stencil methods: count volumes in the 8-bit stencil, in a float colour attachment (exact beyond 255 "
+       "overlapping volumes), or choose per light from a bound on the overlap"},
   };
   return schemas;
 }

@@ -18,7 +18,7 @@ GeometryCaps::GeometryCaps(const ShadowVolumePass& volumes, const AdjacencyPulli
 void GeometryCaps::record(const FrameInputs& frame, VolumeConstants constants, bool darkCaps) const {
   const vk::CommandBuffer cmd = frame.cmd;
   volumes_.beginVolumes(cmd, 0.0f, 0.0f);
-  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+  volumes_.bind(cmd, pipeline_);
   if (triangleCount_ > 0) {
     if (darkCaps && constants.light.w != 0.0f) {
       constants.darkCaps = 1;

@@ -24,7 +24,7 @@ class GeometryCaps {
   const ShadowVolumePass& volumes_;
   const AdjacencyPulling& pulling_;
   uint32_t triangleCount_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  VolumePipeline pipeline_;
 };
 
 }  // namespace sombra::gpu

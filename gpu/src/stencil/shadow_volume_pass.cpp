@@ -5,11 +5,13 @@
 #include <functional>
 #include <stdexcept>
 
-#include "sombra/util/check.hpp"
+#include <fmt/format.h>
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
+#include "sombra/util/check.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -31,6 +33,12 @@ struct CountParameters {
 
 // The camera count buffer: crossings, 3 unused words, then the increments' draw command.
 constexpr vk::DeviceSize kIncrementCommand = 4 * sizeof(uint32_t);
+
+constexpr vk::Format kCountFormat = vk::Format::eR32Sfloat;
+// The stencil counts modulo 256: a light whose volumes may overlap more deeply needs the float one.
+constexpr uint32_t kStencilCapacity = 255;
+// Float sums of +-1 are exact up to 2^24.
+constexpr uint32_t kFloatCapacity = 1u << 24;
 
 // Every rendering instance of the pass reads and writes the stencil (tests and operations run in
 // both fragment-test stages), and so did the one before it: the G-buffer, another instance, or the
@@ -56,10 +64,14 @@ void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
 // Stencil operations of the counting: z-fail counts the faces behind the visible surface
 // (reversed depth: depth test fails), z-pass those in front (it passes). Triangles are wound
 // outwards, so behind the sample a back face is an exit (+1) and a front face an entry (-1);
-// in front of it the other way round.
-vk::PipelineDepthStencilStateCreateInfo countingState(StencilCounting counting) {
+// in front of it the other way round. The float counter adds the same +-1 as colour, which is
+// written where the depth test passes: z-fail's test is inverted (less or equal fails greater).
+vk::PipelineDepthStencilStateCreateInfo countingState(StencilCounting counting, VolumeCounter counter) {
   using Op = vk::StencilOp;
   const bool zFail = counting == StencilCounting::ZFail;
+  if (counter == VolumeCounter::Float)
+    return vk::PipelineDepthStencilStateCreateInfo({}, true, false,
+                                                   zFail ? vk::CompareOp::eLessOrEqual : vk::CompareOp::eGreater);
   const auto ops = [&](Op op) {
     return vk::StencilOpState(Op::eKeep, zFail ? Op::eKeep : op, zFail ? op : Op::eKeep, vk::CompareOp::eAlways, 0xff,
                               0xff, 0);
@@ -69,20 +81,37 @@ vk::PipelineDepthStencilStateCreateInfo countingState(StencilCounting counting) 
   return vk::PipelineDepthStencilStateCreateInfo({}, true, false, vk::CompareOp::eGreater, false, true, front, back);
 }
 
+// The float counter's blending: every fragment's +-1 added to the count.
+const vk::PipelineColorBlendAttachmentState kAddCount(true, vk::BlendFactor::eOne, vk::BlendFactor::eOne,
+                                                      vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne,
+                                                      vk::BlendOp::eAdd, vk::ColorComponentFlagBits::eR);
+
+struct MaskParameters {
+  uint32_t maskLayer;
+};
+
 }  // namespace
 
-ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
-                                   StencilCounting counting)
-    : context_(context), gbuffer_(gbuffer), counting_(counting), mask_(context, gbuffer) {
+ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency)
+    : context_(setup.context),
+      gbuffer_(setup.gbuffer),
+      scene_(setup.scene),
+      counting_(stencilCounting(setup.options)),
+      counterChoice_(setup.options.volumeCounter),
+      method_(setup.options.method),
+      mask_(setup.context, setup.gbuffer) {
+  const Context& context = setup.context;
   SOMBRA_CHECK(context.features().depthClamp);
+  if (counterChoice_ != "auto" && counterChoice_ != "stencil" && counterChoice_ != "float")
+    throw InputError("--volume-counter", fmt::format("unknown counter '{}'; expected auto, stencil or float",
+                                                     counterChoice_));
   const auto& device = context.device();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
   VolumePipelineShaders shaders;
   shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_shadow_volume_vert()}};
-  const vk::VertexInputBindingDescription binding(0, sizeof(glm::vec4));
-  const vk::VertexInputAttributeDescription attribute(0, 0, vk::Format::eR32G32B32A32Sfloat, 0);
-  shaders.vertexInput = vk::PipelineVertexInputStateCreateInfo({}, binding, attribute);
+  shaders.bindings = {vk::VertexInputBindingDescription(0, sizeof(glm::vec4))};
+  shaders.attributes = {vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32A32Sfloat, 0)};
   pipeline_ = createPipeline(*layout_, shaders);
 
   if (counting_ != StencilCounting::ZPass) return;
@@ -101,12 +130,18 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
   countLayout_ = std::move(stage.layout);
   countPipeline_ = std::move(stage.pipeline);
 
-  // Every pixel's stencil gets 1 per instance, with no depth test.
   incrementLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo());
-  const vk::raii::ShaderModule incrementVertex = context.shaderModule(shader_stencil_increment_vert());
-  const vk::raii::ShaderModule fragment = context.shaderModule(shader_shadow_volume_frag());
-  const std::array incrementStages = {
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *incrementVertex, "main"),
+  incrementPipeline_ = createIncrementPipeline(VolumeCounter::Stencil);
+}
+
+// Every pixel's count gets 1 per instance, with no depth test.
+vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline(VolumeCounter counter) const {
+  const bool toFloat = counter == VolumeCounter::Float;
+  const vk::raii::ShaderModule vertex = context_.shaderModule(shader_stencil_increment_vert());
+  const vk::raii::ShaderModule fragment =
+      context_.shaderModule(toFloat ? shader_volume_count_increment_frag() : shader_shadow_volume_frag());
+  const std::array stages = {
+      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
   const vk::PipelineVertexInputStateCreateInfo noInput;
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
@@ -117,32 +152,65 @@ ShadowVolumePass::ShadowVolumePass(const Context& context, const GBufferPass& gb
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   const vk::StencilOpState add(vk::StencilOp::eKeep, vk::StencilOp::eIncrementAndWrap, vk::StencilOp::eKeep,
                                vk::CompareOp::eAlways, 0xff, 0xff, 0);
-  const vk::PipelineDepthStencilStateCreateInfo depth({}, false, false, vk::CompareOp::eAlways, false, true, add, add);
-  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
+  const vk::PipelineDepthStencilStateCreateInfo depth({}, false, false, vk::CompareOp::eAlways, false, !toFloat, add,
+                                                      add);
+  vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
+  if (toFloat) blend.setAttachments(kAddCount);
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
-  const vk::Format format = context.features().depthStencilFormat;
-  const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
-  vk::GraphicsPipelineCreateInfo info({}, incrementStages, &noInput, &assembly, nullptr, &viewport, &raster,
-                                      &multisample, &depth, &blend, &dynamicState, *incrementLayout_);
+  const vk::Format format = context_.features().depthStencilFormat;
+  vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
+  if (toFloat) rendering.setColorAttachmentFormats(kCountFormat);
+  vk::GraphicsPipelineCreateInfo info({}, stages, &noInput, &assembly, nullptr, &viewport, &raster, &multisample,
+                                      &depth, &blend, &dynamicState, *incrementLayout_);
   info.pNext = &rendering;
-  incrementPipeline_ = vk::raii::Pipeline(device, nullptr, info);
+  return vk::raii::Pipeline(context_.device(), nullptr, info);
 }
 
-vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
-                                                    const VolumePipelineShaders& shaders) const {
-  // Volume fragments only run the depth test and the stencil operations; unless the method writes
-  // their depth, an empty fragment stage keeps every rasterizer running them.
+VolumePipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const {
+  VolumePipeline p;
+  p.layout_ = layout;
+  p.shaders_ = shaders;
+  p.stencil_ = createCountingPipeline(layout, shaders, VolumeCounter::Stencil);
+  return p;
+}
+
+void ShadowVolumePass::bind(vk::CommandBuffer cmd, const VolumePipeline& pipeline) const {
+  if (counter_ == VolumeCounter::Stencil) {
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.stencil_);
+    return;
+  }
+  if (!*pipeline.float_) pipeline.float_ = createCountingPipeline(pipeline.layout_, pipeline.shaders_, VolumeCounter::Float);
+  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.float_);
+}
+
+vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout layout,
+                                                            const VolumePipelineShaders& shaders,
+                                                            VolumeCounter counter) const {
+  const bool toFloat = counter == VolumeCounter::Float;
+  // Stencil volume fragments only run the depth test and the stencil operations; unless the
+  // method writes their depth, an empty fragment stage keeps every rasterizer running them.
+  // The float counter's fragments write the count.
   std::vector<VolumePipelineShaders::Stage> shaderStages = shaders.stages;
-  if (std::none_of(shaderStages.begin(), shaderStages.end(),
-                   [](const auto& s) { return s.stage == vk::ShaderStageFlagBits::eFragment; }))
-    shaderStages.push_back({vk::ShaderStageFlagBits::eFragment, &shader_shadow_volume_frag()});
+  const auto fragment = std::find_if(shaderStages.begin(), shaderStages.end(),
+                                     [](const auto& s) { return s.stage == vk::ShaderStageFlagBits::eFragment; });
+  if (fragment == shaderStages.end())
+    shaderStages.push_back({vk::ShaderStageFlagBits::eFragment,
+                            toFloat ? &shader_volume_count_frag() : &shader_shadow_volume_frag()});
+  else if (toFloat)
+    fragment->spirv = shaders.countingFragment;
+  SOMBRA_CHECK(std::all_of(shaderStages.begin(), shaderStages.end(), [](const auto& s) { return s.spirv != nullptr; }));
+  const vk::Bool32 zPass = counting_ == StencilCounting::ZPass;
+  const vk::SpecializationMapEntry zPassEntry(0, 0, sizeof(vk::Bool32));
+  const vk::SpecializationInfo specialization(1, &zPassEntry, sizeof(zPass), &zPass);
   std::vector<vk::raii::ShaderModule> modules;
   std::vector<vk::PipelineShaderStageCreateInfo> stages;
   for (const VolumePipelineShaders::Stage& s : shaderStages) {
     modules.push_back(context_.shaderModule(*s.spirv));
-    stages.emplace_back(vk::PipelineShaderStageCreateFlags(), s.stage, *modules.back(), "main");
+    stages.emplace_back(vk::PipelineShaderStageCreateFlags(), s.stage, *modules.back(), "main",
+                        toFloat && s.stage == vk::ShaderStageFlagBits::eFragment ? &specialization : nullptr);
   }
+  const vk::PipelineVertexInputStateCreateInfo vertexInput({}, shaders.bindings, shaders.attributes);
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, shaders.topology);
   const vk::PipelineTessellationStateCreateInfo tessellation({}, shaders.patchControlPoints);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
@@ -152,17 +220,67 @@ vk::raii::Pipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout,
                                                         vk::CullModeFlagBits::eNone, vk::FrontFace::eCounterClockwise,
                                                         true, 0.0f, 0.0f, 0.0f, 1.0f);
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-  const vk::PipelineDepthStencilStateCreateInfo depth = countingState(counting_);
-  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
+  const vk::PipelineDepthStencilStateCreateInfo depth = countingState(counting_, counter);
+  vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
+  if (toFloat) blend.setAttachments(kAddCount);
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eDepthBias};
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   const vk::Format format = context_.features().depthStencilFormat;
-  const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
-  vk::GraphicsPipelineCreateInfo info({}, stages, &shaders.vertexInput, &assembly,
+  vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
+  if (toFloat) rendering.setColorAttachmentFormats(kCountFormat);
+  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly,
                                       shaders.patchControlPoints > 0 ? &tessellation : nullptr, &viewport, &raster,
                                       &multisample, &depth, &blend, &dynamicState, layout);
   info.pNext = &rendering;
   return vk::raii::Pipeline(context_.device(), nullptr, info);
+}
+
+VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
+  if (counterChoice_ == "stencil") return VolumeCounter::Stencil;
+  if (counterChoice_ == "float") return VolumeCounter::Float;
+  const uint32_t bound = scene_.volumeOverlapBound(light);
+  if (bound <= kStencilCapacity) return VolumeCounter::Stencil;
+  if (bound >= kFloatCapacity)
+    throw UnsupportedError(fmt::format("method {}: up to {} shadow volumes may overlap, more than the float counter "
+                                       "holds exactly ({})",
+                                       method_, bound, kFloatCapacity - 1));
+  return VolumeCounter::Float;
+}
+
+void ShadowVolumePass::createFloatCounts() const {
+  Context::require(context_.features().floatCounter, "method " + method_ + " (more than 255 overlapping volumes)",
+                   "blendable R32_SFLOAT colour attachments");
+  const GBufferTargets& t = gbuffer_.targets();
+  FloatCounts c;
+  c.image = context_.createImage(t.width, t.height, kCountFormat,
+                                 vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage,
+                                 vk::ImageAspectFlagBits::eColor);
+  const auto& device = context_.device();
+  const auto compute = vk::ShaderStageFlagBits::eCompute;
+  const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute)};
+  c.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageImage, 3);
+  c.pool = vk::raii::DescriptorPool(
+      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
+  c.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *c.setLayout)).front());
+  const std::array images = {vk::DescriptorImageInfo({}, *c.image.view, vk::ImageLayout::eGeneral),
+                             vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
+                             vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral)};
+  std::array<vk::WriteDescriptorSet, 3> writes;
+  for (uint32_t i = 0; i < 3; ++i)
+    writes[i] = vk::WriteDescriptorSet(*c.set, i, 0, vk::DescriptorType::eStorageImage, images[i]);
+  device.updateDescriptorSets(writes, {});
+  const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
+  const vk::DescriptorSetLayout setLayout = *c.setLayout;
+  c.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const vk::raii::ShaderModule shader = context_.shaderModule(shader_volume_count_mask_comp());
+  c.mask = vk::raii::Pipeline(
+      device, nullptr,
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *c.layout));
+  counts_.emplace(std::move(c));
+  if (counting_ == StencilCounting::ZPass) counts_->increment = createIncrementPipeline(VolumeCounter::Float);
 }
 
 float ShadowVolumePass::capBiasConstant() { return kCapBiasConstant; }
@@ -196,19 +314,42 @@ void ShadowVolumePass::recordCameraCount(const FrameInputs& frame) const {
   frame.mark(stage::kCameraCount);
 }
 
-void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd, bool clearStencil) const {
+void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd, bool clear) const {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
   depthStencilBarrier(cmd);
+  const bool toFloat = counter_ == VolumeCounter::Float;
+  if (toFloat && clear) {
+    // A light's first instance: the previous light's mask stage has read the counts, which are
+    // cleared anyway.
+    imageBarrier(cmd, *counts_->image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+                 vk::ImageLayout::eGeneral, Stage::eComputeShader | Stage::eColorAttachmentOutput, {},
+                 Stage::eColorAttachmentOutput, Access::eColorAttachmentRead | Access::eColorAttachmentWrite);
+  } else if (toFloat) {
+    memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eColorAttachmentOutput,
+                  Access::eColorAttachmentRead | Access::eColorAttachmentWrite);
+  }
   const auto& t = gbuffer_.targets();
   const vk::RenderingAttachmentInfo depth(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal, {}, {},
                                           {}, vk::AttachmentLoadOp::eLoad, vk::AttachmentStoreOp::eStore);
+  const bool clearStencil = clear && !toFloat;
   const vk::RenderingAttachmentInfo stencil(*t.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal, {},
                                             {}, {}, clearStencil ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad,
                                             vk::AttachmentStoreOp::eStore,
                                             vk::ClearValue(vk::ClearDepthStencilValue(0.0f, 0)));
   const vk::Rect2D area({0, 0}, {t.width, t.height});
   // Set one by one: the constructor taking an empty colour list would bind these as colours.
-  cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depth)
-                         .setPStencilAttachment(&stencil));
+  vk::RenderingInfo info = vk::RenderingInfo().setRenderArea(area).setLayerCount(1).setPDepthAttachment(&depth)
+                               .setPStencilAttachment(&stencil);
+  vk::RenderingAttachmentInfo counts;
+  if (toFloat) {
+    counts = vk::RenderingAttachmentInfo(*counts_->image.view, vk::ImageLayout::eGeneral, {}, {}, {},
+                                         clear ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad,
+                                         vk::AttachmentStoreOp::eStore,
+                                         vk::ClearValue(vk::ClearColorValue(std::array<float, 4>{0, 0, 0, 0})));
+    info.setColorAttachments(counts);
+  }
+  cmd.beginRendering(info);
   cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f));
   cmd.setScissor(0, area);
 }
@@ -221,19 +362,36 @@ void ShadowVolumePass::beginVolumes(vk::CommandBuffer cmd, float biasConstant, f
 void ShadowVolumePass::endVolumes(vk::CommandBuffer cmd) const { cmd.endRendering(); }
 
 void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
+  const vk::CommandBuffer cmd = frame.cmd;
+  const bool toFloat = counter_ == VolumeCounter::Float;
   if (counting_ == StencilCounting::ZPass) {
-    beginRendering(frame.cmd, false);
-    frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *incrementPipeline_);
-    frame.cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
-    endVolumes(frame.cmd);
+    beginRendering(cmd, false);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, toFloat ? *counts_->increment : *incrementPipeline_);
+    cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
+    endVolumes(cmd);
   }
-  depthStencilBarrier(frame.cmd);
-  mask_.record(frame.cmd, frame.lightIndex);
+  if (!toFloat) {
+    depthStencilBarrier(cmd);
+    mask_.record(cmd, frame.lightIndex);
+  } else {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eComputeShader,
+                  Access::eShaderStorageRead);
+    const GBufferTargets& t = gbuffer_.targets();
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *counts_->mask);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *counts_->layout, 0, *counts_->set, {});
+    cmd.pushConstants<MaskParameters>(*counts_->layout, vk::ShaderStageFlagBits::eCompute, 0,
+                                      MaskParameters{frame.lightIndex});
+    cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
+  }
   frame.mark(stage::kMask);
 }
 
 void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                                    const std::function<void()>& drawCaps) const {
+  counter_ = chooseCounter(frame.light);
+  if (counter_ == VolumeCounter::Float && !counts_) createFloatCounts();
   if (counting_ == StencilCounting::ZPass) recordCameraCount(frame);
   // Caps get rendering instances of their own, so that the stages can be timed apart (no
   // timestamps inside dynamic rendering on every device).
@@ -249,17 +407,17 @@ void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function
 void ShadowVolumePass::record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
                               const VolumeTriangles& lightCaps) const {
   const vk::CommandBuffer cmd = frame.cmd;
-  const auto bind = [&] {
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+  const auto bindVolumes = [&] {
+    this->bind(cmd, pipeline_);
     cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, frame.view.viewProjection);
   };
   const auto drawSides = [&] {
-    bind();
+    bindVolumes();
     draw(cmd, sides);
   };
   const auto drawCaps = [&] {
     beginVolumes(cmd, 0.0f, 0.0f);
-    bind();
+    bindVolumes();
     draw(cmd, darkCaps);
     cmd.setDepthBias(kCapBiasConstant, 0.0f, kCapBiasSlope);
     draw(cmd, lightCaps);

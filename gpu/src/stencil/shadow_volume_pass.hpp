@@ -2,14 +2,18 @@
 // The draw path every stencil shadow-volume method shares: counting of homogeneous volume faces
 // against the G-buffer depth with two-sided stencil and depth clamp, z-fail (Carmack's reverse,
 // Alg. 3: sides and both caps) or z-pass (Heidmann, Alg. 1: sides only, plus the camera's own
-// count), then the stencil-to-mask pass.
+// count), then the stencil-to-mask pass. Where more than 255 volumes may overlap, which an 8-bit
+// stencil reads as none, the same faces are counted in a float colour attachment instead.
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "adjacency_buffers.hpp"
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "shadow_method.hpp"
 #include "stencil/stencil_mask.hpp"
 
 namespace sombra::gpu {
@@ -19,6 +23,11 @@ enum class StencilCounting { ZFail, ZPass };
 inline StencilCounting stencilCounting(const MethodOptions& options) {
   return options.zPass ? StencilCounting::ZPass : StencilCounting::ZFail;
 }
+
+// Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
+// attachment with additive blending (exact up to 2^24), whose fragments run the counting's depth
+// test inverted for z-fail, since colour is written where the depth test passes.
+enum class VolumeCounter { Stencil, Float };
 
 // Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
 // `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
@@ -46,48 +55,70 @@ struct VolumeTriangles {
 };
 
 // The shader stages and input of a pipeline that draws volume faces; the rest of its state
-// (an empty fragment stage unless one is given, depth clamp, no culling, stencil operations of
-// the counting, dynamic viewport, scissor and depth bias) is the pass's.
+// (an empty fragment stage unless one is given, depth clamp, no culling, the counting's stencil
+// operations or blending, dynamic viewport, scissor and depth bias) is the pass's.
 struct VolumePipelineShaders {
   struct Stage {
     vk::ShaderStageFlagBits stage;
     const std::vector<uint32_t>* spirv;  // entry point main
   };
   std::vector<Stage> stages;  // vertex to geometry or tessellation evaluation, optionally fragment
-  vk::PipelineVertexInputStateCreateInfo vertexInput;
+  // With a fragment stage in `stages`: the float counter's, which also writes the count as
+  // glsl/volume_count.glslh does.
+  const std::vector<uint32_t>* countingFragment = nullptr;
+  std::vector<vk::VertexInputBindingDescription> bindings;
+  std::vector<vk::VertexInputAttributeDescription> attributes;
   vk::PrimitiveTopology topology = vk::PrimitiveTopology::eTriangleList;
   uint32_t patchControlPoints = 0;  // > 0 with tessellation stages
 };
 
+// A method's volume pipeline for each counter; ShadowVolumePass::bind() binds the one of the
+// light being recorded. The float counter's is made the first time a light needs it.
+class VolumePipeline {
+ public:
+  VolumePipeline() = default;
+
+ private:
+  friend class ShadowVolumePass;
+  vk::PipelineLayout layout_;
+  VolumePipelineShaders shaders_;
+  vk::raii::Pipeline stencil_{nullptr};
+  mutable vk::raii::Pipeline float_{nullptr};
+};
+
 class ShadowVolumePass {
  public:
-  // The G-buffer pass and, for z-pass, `adjacency` (whose welded triangles and planes give the
-  // camera's count; may be null under z-fail) must outlive this object. The device has depthClamp
-  // (every stencil method's traits require it).
-  ShadowVolumePass(const Context& context, const GBufferPass& gbuffer, const AdjacencyBuffers* adjacency,
-                   StencilCounting counting);
+  // Counts as setup.options say (zPass, volumeCounter). What `setup` refers to and, for z-pass,
+  // `adjacency` (whose welded triangles and planes give the camera's count; may be null under
+  // z-fail) must outlive this object. The device has depthClamp (every stencil method's traits
+  // require it).
+  ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency);
 
   StencilCounting counting() const { return counting_; }
   // Whether the method has to provide caps (z-fail) or only sides (z-pass).
   bool needsCaps() const { return counting_ == StencilCounting::ZFail; }
 
-  // A pipeline counting faces as this pass does; `layout`'s push constants are the method's.
-  vk::raii::Pipeline createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const;
+  // Pipelines counting faces as this pass does; `layout`'s push constants are the method's, and
+  // `layout` must outlive them.
+  VolumePipeline createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const;
+  // Binds the pipeline of the current light's counter (within recordFrame's callbacks).
+  void bind(vk::CommandBuffer cmd, const VolumePipeline& pipeline) const;
 
-  // Begins a rendering instance on the G-buffer's depth-stencil with the given depth bias
-  // (reversed depth: negative pushes away from the camera), after the depth-stencil writes of
-  // every earlier instance; ends with endVolumes().
+  // Begins a rendering instance on the G-buffer's depth-stencil (and the float counter's image)
+  // with the given depth bias (reversed depth: negative pushes away from the camera), after the
+  // counter writes of every earlier instance; ends with endVolumes().
   void beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const;
   void endVolumes(vk::CommandBuffer cmd) const;
   // The bias light caps are drawn with under z-fail (see shadow_volume_pass.cpp).
   static float capBiasConstant();
   static float capBiasSlope();
 
-  // A method's pass for one light: under z-pass the camera's count (stage "camera_count"); the
-  // stencil cleared and `drawSides` recorded inside a rendering instance without depth bias,
-  // followed by stage "sides"; under z-fail `drawCaps` if given, which records its own rendering
-  // instances (beginVolumes) and stages; the stencil turned into the light's mask layer
-  // (stage "mask").
+  // A method's pass for one light: the light's counter chosen (MethodOptions::volumeCounter;
+  // UnsupportedError when the float one is needed and the device lacks floatCounter); under
+  // z-pass the camera's count (stage "camera_count"); the counter cleared and `drawSides` recorded
+  // inside a rendering instance without depth bias, followed by stage "sides"; under z-fail
+  // `drawCaps` if given, which records its own rendering instances (beginVolumes) and stages; the
+  // count turned into the light's mask layer (stage "mask").
   void recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                    const std::function<void()>& drawCaps) const;
   // recordFrame for vec4 triangle lists: sides, then under z-fail the caps (stage "caps"; they are
@@ -95,20 +126,48 @@ class ShadowVolumePass {
   void record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
               const VolumeTriangles& lightCaps) const;
 
-  // Bytes of the buffers the pass owns (z-pass's count).
-  uint64_t memoryBytes() const { return count_.size; }
+  // The counter of the light recorded last.
+  VolumeCounter counter() const { return counter_; }
+
+  // Bytes of the buffers and images the pass owns (z-pass's count; the float counter's image
+  // once a light has needed it).
+  uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
 
  private:
+  // The float counter's image, its mask stage and z-pass's camera increments into it.
+  struct FloatCounts {
+    Image image;
+    vk::raii::DescriptorSetLayout setLayout{nullptr};
+    vk::raii::DescriptorPool pool{nullptr};
+    vk::raii::DescriptorSet set{nullptr};
+    vk::raii::PipelineLayout layout{nullptr};
+    vk::raii::Pipeline mask{nullptr};
+    vk::raii::Pipeline increment{nullptr};
+  };
+
+  VolumeCounter chooseCounter(const glm::vec4& light) const;
+  vk::raii::Pipeline createCountingPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders,
+                                            VolumeCounter counter) const;
+  vk::raii::Pipeline createIncrementPipeline(VolumeCounter counter) const;
+  // Makes counts_ (UnsupportedError without floatCounter).
+  void createFloatCounts() const;
   void recordCameraCount(const FrameInputs& frame) const;
-  void beginRendering(vk::CommandBuffer cmd, bool clearStencil) const;
+  void beginRendering(vk::CommandBuffer cmd, bool clear) const;
   void recordMask(const FrameInputs& frame) const;
 
   const Context& context_;
   const GBufferPass& gbuffer_;
+  SceneResources& scene_;
   StencilCounting counting_;
+  std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
+  std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
-  vk::raii::Pipeline pipeline_{nullptr};
+  VolumePipeline pipeline_;
+  // Set by recordFrame for the light it records; read by bind() and beginVolumes() within the
+  // method's callbacks.
+  mutable VolumeCounter counter_ = VolumeCounter::Stencil;
+  mutable std::optional<FloatCounts> counts_;
   // Z-pass only.
   uint32_t triangleCount_ = 0;
   Buffer count_;

@@ -79,7 +79,7 @@ void SilhouetteVolume::record(const FrameInputs& frame) const {
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect | Stage::eVertexShader,
                 Access::eIndirectCommandRead | Access::eShaderStorageRead);
   const auto bind = [&](const Pipeline& p, uint32_t mode) {
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p.pipeline);
+    volumes_.bind(cmd, p.pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *p.layout, 0, *set_, {});
     cmd.pushConstants<Parameters>(*p.layout, vk::ShaderStageFlagBits::eVertex, 0,
                                   Parameters{frame.view.viewProjection, frame.light, mode});

@@ -36,7 +36,7 @@ class SilhouetteVolume {
  private:
   struct Pipeline {
     vk::raii::PipelineLayout layout{nullptr};
-    vk::raii::Pipeline pipeline{nullptr};
+    VolumePipeline pipeline;
   };
   Pipeline pipeline(const Context& context, const std::vector<uint32_t>& vertexShader) const;
 

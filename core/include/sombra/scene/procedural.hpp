@@ -22,6 +22,9 @@
 //                                 a ball of radius 5, above the ground. T = 576 N + 2
 //                                 (hairball:5000 -> 2,880,002, the triangle count of the thesis'
 //                                 Hairball on its plane, Table 8.1); seed 5489 + N.
+//   stack:N                       N open plates [-1,1] x [-1,1] facing +y (2 triangles each) at
+//                                 heights 1 + i / N, above the ground: N shadow volumes overlap on
+//                                 the ground below them (N = 256 wraps an 8-bit stencil). T = 2 N + 2.
 //   cube-edge                     Thesis Fig. 5.2: closed cube [-1,1]^3 (12 triangles) floating 0.5
 //                                 above the ground (y = -1.5), light exactly (1, 4, 0, 1): above the
 //                                 top edge x = 1, y = 1, i.e. in the plane of the side face x = 1,

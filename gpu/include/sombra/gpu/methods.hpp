@@ -33,7 +33,7 @@ enum class MethodFamily { Reference, RayTraced, ShadowVolume };
 const char* familyName(MethodFamily family);  // "reference", "ray-traced", "shadow-volume"
 
 // Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
-enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel };
+enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel, VolumeCounter };
 
 struct OptionSchema {
   MethodOption option;

@@ -35,6 +35,10 @@ struct MethodOptions {
   std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
   std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
   bool zPass = false;                        // stencil methods (--zpass): z-pass (Alg. 1) instead of z-fail (Alg. 3)
+  // Stencil methods (--volume-counter): "stencil" counts in the 8-bit stencil, which reads 256 k
+  // overlapping volumes as none; "float" in a float colour attachment, exact up to 2^24; "auto"
+  // takes the stencil for a light unless volumeOverlapBound() says more than 255 volumes may overlap.
+  std::string volumeCounter = "auto";
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
@@ -75,6 +79,33 @@ struct PathTimes {
 // Called after each submitted frame with the frames submitted so far and the total.
 using Progress = std::function<void(uint32_t done, uint32_t total)>;
 
+// One method set up for one scene, rendering frame after frame, as a viewer or a host renderer
+// keeps it (Renderer::open): cameras and lights change per frame without any rebuild, and
+// resize() remakes only what is sized to the view (G-buffer, masks, shading and the method's
+// passes over them), keeping what depends on the scene alone (adjacency, octrees, uploaded
+// geometry). A session must not outlive its Renderer; sessions and render() calls may interleave.
+class Session {
+ public:
+  Session(Session&&) noexcept;
+  Session& operator=(Session&&) noexcept;
+  ~Session();
+
+  uint32_t width() const;
+  uint32_t height() const;
+  // Both > 0; the next frame renders at the new size.
+  void resize(uint32_t width, uint32_t height);
+  // Renders one frame of `view` and reads it back, as Renderer::render() with one measured frame
+  // and no warm-up (stageMs are this frame's). A frame with another number of lights than the
+  // last remakes what resize() remakes. Throws as Renderer::render().
+  Rendering render(const FrameView& view);
+
+ private:
+  friend class Renderer;
+  struct Impl;
+  explicit Session(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
 class Renderer {
  public:
   // Creates a headless Vulkan 1.3 instance and device. Throws InputError("--device", ...) when no
@@ -110,6 +141,10 @@ class Renderer {
   // options.measuredFrames is not used. Throws as render().
   PathTimes renderPath(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,
                        const std::vector<FrameView>& frames, uint32_t repeat, const Progress& progress = {});
+
+  // Sets up `options.method` for `scene` at width x height (both > 0) for frame-by-frame
+  // rendering; options.warmupFrames and measuredFrames are not used. Throws as render().
+  Session open(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options);
 
  private:
   struct State;

@@ -25,7 +25,7 @@ class CpusvMethod final : public ShadowMethod {
     // Only z-pass reads the adjacency on the GPU (the camera's count).
     const StencilCounting counting = stencilCounting(setup.options);
     if (counting == StencilCounting::ZPass) zPassAdjacency_ = &setup.scene.adjacencyBuffers();
-    volumes_.emplace(setup.context, setup.gbuffer, zPassAdjacency_, counting);
+    volumes_.emplace(setup, zPassAdjacency_);
   }
 
   void prepare(uint32_t slot, const std::vector<glm::vec4>& lights, std::map<std::string, double>& cpuMs) override {

@@ -18,7 +18,7 @@ class CssvMethod final : public ShadowMethod {
  public:
   explicit CssvMethod(const MethodSetup& setup)
       : adjacency_(setup.scene.adjacencyBuffers()),
-        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_) {
     const AdjacencyBuffers& a = adjacency_;
     silhouette_ = computeStage<5>(

@@ -15,7 +15,7 @@ class GssvMethod final : public ShadowMethod {
  public:
   explicit GssvMethod(const MethodSetup& setup)
       : adjacency_(setup.scene.adjacencyBuffers(kMaxOpposites)),
-        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        volumes_(setup, &adjacency_),
         pulling_(setup.context, adjacency_, adjacency_.instances, vk::ShaderStageFlagBits::eGeometry),
         caps_(volumes_, pulling_, adjacency_.triangleCount) {
     VolumePipelineShaders shaders;
@@ -28,7 +28,7 @@ class GssvMethod final : public ShadowMethod {
   void record(const FrameInputs& frame) override {
     const VolumeConstants constants{frame.view.viewProjection, frame.light, 0};
     const auto drawSides = [&] {
-      frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
+      volumes_.bind(frame.cmd, sides_);
       pulling_.bind(frame.cmd, constants);
       if (adjacency_.instanceCount > 0) frame.cmd.draw(adjacency_.instanceCount, 1, 0, 0);
     };
@@ -42,7 +42,7 @@ class GssvMethod final : public ShadowMethod {
   ShadowVolumePass volumes_;
   AdjacencyPulling pulling_;
   GeometryCaps caps_;
-  vk::raii::Pipeline sides_{nullptr};
+  VolumePipeline sides_;
 };
 
 }  // namespace

@@ -60,7 +60,7 @@ class HssvMethod final : public ShadowMethod {
       : context_(setup.context),
         scene_(setup.scene),
         adjacency_(setup.scene.adjacencyBuffers()),
-        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
     const AdjacencyBuffers& a = adjacency_;

@@ -18,7 +18,7 @@ class TssvMethod final : public ShadowMethod {
   TssvMethod(const MethodSetup& setup, const std::vector<glm::uvec4>& patches)
       : adjacency_(setup.scene.adjacencyBuffers()), patchCount_(uint32_t(patches.size())),
         patches_(uploadStorage(setup.context, patches)),
-        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        volumes_(setup, &adjacency_),
         pulling_(setup.context, adjacency_, patches_,
                  Stage::eTessellationControl | Stage::eTessellationEvaluation | Stage::eGeometry),
         caps_(volumes_, pulling_, adjacency_.triangleCount) {
@@ -34,7 +34,7 @@ class TssvMethod final : public ShadowMethod {
   void record(const FrameInputs& frame) override {
     const VolumeConstants constants{frame.view.viewProjection, frame.light, 0};
     const auto drawSides = [&] {
-      frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *sides_);
+      volumes_.bind(frame.cmd, sides_);
       pulling_.bind(frame.cmd, constants);
       if (patchCount_ > 0) frame.cmd.draw(patchCount_, 1, 0, 0);
     };
@@ -50,7 +50,7 @@ class TssvMethod final : public ShadowMethod {
   ShadowVolumePass volumes_;
   AdjacencyPulling pulling_;
   GeometryCaps caps_;
-  vk::raii::Pipeline sides_{nullptr};
+  VolumePipeline sides_;
 };
 
 }  // namespace

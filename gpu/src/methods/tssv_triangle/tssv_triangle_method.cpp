@@ -29,7 +29,7 @@ class TssvTriangleMethod final : public ShadowMethod {
   TssvTriangleMethod(const MethodSetup& setup, TrianglePasses passes)
       : passes_(passes), width_(float(setup.gbuffer.targets().width)), height_(float(setup.gbuffer.targets().height)),
         adjacency_(setup.scene.adjacencyBuffers()),
-        volumes_(setup.context, setup.gbuffer, &adjacency_, stencilCounting(setup.options)),
+        volumes_(setup, &adjacency_),
         pulling_(setup.context, adjacency_, adjacency_.instances, pullingStages(passes)) {
     VolumePipelineShaders shaders;
     if (passes == TrianglePasses::Two) {
@@ -42,6 +42,7 @@ class TssvTriangleMethod final : public ShadowMethod {
                         {Stage::eTessellationControl, &shader_tssv_triangle_single_pass_tesc()},
                         {Stage::eTessellationEvaluation, &shader_tssv_triangle_single_pass_tese()},
                         {Stage::eFragment, &shader_tssv_triangle_single_pass_frag()}};
+      shaders.countingFragment = &shader_tssv_triangle_single_pass_count_frag();
     }
     shaders.topology = vk::PrimitiveTopology::ePatchList;
     shaders.patchControlPoints = 1;
@@ -51,7 +52,7 @@ class TssvTriangleMethod final : public ShadowMethod {
   void record(const FrameInputs& frame) override {
     const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, width_, height_};
     const auto drawVolumes = [&] {
-      frame.cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
+      volumes_.bind(frame.cmd, pipeline_);
       pulling_.bind(frame.cmd, constants);
       const uint32_t batch = patchesPerDraw(passes_);
       for (uint32_t first = 0; first < adjacency_.triangleCount; first += batch)
@@ -72,7 +73,7 @@ class TssvTriangleMethod final : public ShadowMethod {
   const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   AdjacencyPulling pulling_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  VolumePipeline pipeline_;
   std::optional<GeometryCaps> caps_;
 };
 
