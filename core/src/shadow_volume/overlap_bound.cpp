@@ -5,6 +5,10 @@
 #include <cmath>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
 #include "sombra/util/check.hpp"
 
 namespace sombra {
@@ -26,6 +30,10 @@ class CellGrid {
  public:
   explicit CellGrid(uint32_t cells) : n_(cells), differences_(size_t(cells + 1) * (cells + 1), 0) {}
 
+  void addGrid(const CellGrid& other) {
+    for (size_t i = 0; i < differences_.size(); ++i) differences_[i] += other.differences_[i];
+  }
+
   uint32_t cells() const { return n_; }
 
   // Adds one to the cells [i0, i1] x [j0, j1] (inclusive, within the grid).
@@ -46,14 +54,14 @@ class CellGrid {
     return {cell(lo - kBoxWidening), cell(hi + kBoxWidening)};
   }
 
-  uint64_t fullest() const {
-    std::vector<int64_t> sums(differences_.size(), 0);
+  // The largest count of a cell; turns the differences into the counts.
+  uint64_t fullest() {
     int64_t best = 0;
     for (uint32_t j = 0; j < n_; ++j)
       for (uint32_t i = 0; i < n_; ++i) {
-        const int64_t s = differences_[at(i, j)] + (i > 0 ? sums[at(i - 1, j)] : 0) +
-                          (j > 0 ? sums[at(i, j - 1)] : 0) - (i > 0 && j > 0 ? sums[at(i - 1, j - 1)] : 0);
-        sums[at(i, j)] = s;
+        int64_t& s = differences_[at(i, j)];
+        s += (i > 0 ? differences_[at(i - 1, j)] : 0) + (j > 0 ? differences_[at(i, j - 1)] : 0) -
+             (i > 0 && j > 0 ? differences_[at(i - 1, j - 1)] : 0);
         best = std::max(best, s);
       }
     return uint64_t(best);
@@ -98,13 +106,18 @@ void markFace(CellGrid& grid, uint32_t face, const std::array<glm::dvec3, 3>& q)
   for (const glm::dvec3& p : q) polygon.push(FacePoint(p[(k + 1) % 3], p[(k + 2) % 3], sign * p[k]));
   const double a = 1.0 + kFaceWidening;
   const std::array<std::array<double, 2>, 4> planes = {{{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}};
+  bool inside = true;
   for (const auto& plane : planes) {
     const auto distance = [&](const FacePoint& p) { return a * p.z - plane[0] * p.x - plane[1] * p.y; };
     const auto& c = polygon.corners;
-    if (distance(c[0]) < 0.0 && distance(c[1]) < 0.0 && distance(c[2]) < 0.0) return;
+    const double d0 = distance(c[0]), d1 = distance(c[1]), d2 = distance(c[2]);
+    if (d0 < 0.0 && d1 < 0.0 && d2 < 0.0) return;
+    inside = inside && d0 >= 0.0 && d1 >= 0.0 && d2 >= 0.0;
   }
-  for (const auto& plane : planes) {
-    polygon = clip(polygon, [&](const FacePoint& p) { return a * p.z - plane[0] * p.x - plane[1] * p.y; });
+  // Most triangles lie within one face's pyramid and need no clipping.
+  for (size_t p = 0; p < planes.size() && !inside; ++p) {
+    const auto& plane = planes[p];
+    polygon = clip(polygon, [&](const FacePoint& q) { return a * q.z - plane[0] * q.x - plane[1] * q.y; });
     if (polygon.size == 0) return;
   }
   double zMin = polygon.corners[0].z, zMax = zMin;
@@ -131,14 +144,22 @@ void markFace(CellGrid& grid, uint32_t face, const std::array<glm::dvec3, 3>& q)
 
 uint64_t pointLightBound(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                          const glm::dvec3& light, uint32_t cells) {
+  tbb::combinable<std::vector<CellGrid>> perThread([&] { return std::vector<CellGrid>(6, CellGrid(cells)); });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
+    std::vector<CellGrid>& faces = perThread.local();
+    for (size_t i = range.begin(); i != range.end(); ++i) {
+      const glm::uvec3& t = triangles[i];
+      const std::array<glm::dvec3, 3> q = {glm::dvec3(positions[t.x]) - light, glm::dvec3(positions[t.y]) - light,
+                                           glm::dvec3(positions[t.z]) - light};
+      for (uint32_t face = 0; face < 6; ++face) markFace(faces[face], face, q);
+    }
+  });
   std::vector<CellGrid> faces(6, CellGrid(cells));
-  for (const glm::uvec3& t : triangles) {
-    const std::array<glm::dvec3, 3> q = {glm::dvec3(positions[t.x]) - light, glm::dvec3(positions[t.y]) - light,
-                                         glm::dvec3(positions[t.z]) - light};
-    for (uint32_t face = 0; face < 6; ++face) markFace(faces[face], face, q);
-  }
+  perThread.combine_each([&](const std::vector<CellGrid>& local) {
+    for (uint32_t face = 0; face < 6; ++face) faces[face].addGrid(local[face]);
+  });
   uint64_t best = 0;
-  for (const CellGrid& face : faces) best = std::max(best, face.fullest());
+  for (CellGrid& face : faces) best = std::max(best, face.fullest());
   return best;
 }
 
