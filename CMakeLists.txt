@@ -40,10 +40,22 @@ if(SOMBRA_BUILD_BENCH)
 endif()
 
 enable_testing()
+include(GNUInstallDirs)
 
 add_subdirectory(core)
 add_subdirectory(gpu)
 add_subdirectory(apps/sombra)
+install(TARGETS sombra)
+
+# The package: find_package(sombra CONFIG) gives sombra::core (no GPU) and sombra::gpu.
+include(CMakePackageConfigHelpers)
+set(SOMBRA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sombra)
+install(EXPORT sombraTargets NAMESPACE sombra:: DESTINATION ${SOMBRA_CMAKE_DIR})
+configure_package_config_file(cmake/sombraConfig.cmake.in ${CMAKE_BINARY_DIR}/sombraConfig.cmake
+                              INSTALL_DESTINATION ${SOMBRA_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/sombraConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sombraConfig.cmake ${CMAKE_BINARY_DIR}/sombraConfigVersion.cmake
+        DESTINATION ${SOMBRA_CMAKE_DIR})
 add_subdirectory(tests)
 if(SOMBRA_BUILD_BENCH)
   add_subdirectory(bench)

@@ -17,7 +17,11 @@ function(sombra_module name)
   set(include_root ${CMAKE_CURRENT_BINARY_DIR}/include/${name})
   file(MAKE_DIRECTORY ${include_root}/sombra)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/sombra/${name} ${include_root}/sombra/${name} SYMBOLIC)
-  target_include_directories(sombra_${name} ${scope} ${include_root})
+  target_include_directories(sombra_${name} ${scope} $<BUILD_INTERFACE:${include_root}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(sombra_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS sombra_${name} EXPORT sombraTargets)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/sombra/${name} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sombra)
   # Highway's per-target re-inclusion names a module's source file from src/.
   if(sources)
     target_include_directories(sombra_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -38,3 +42,5 @@ add_library(sombra_core INTERFACE)
 add_library(sombra::core ALIAS sombra_core)
 target_link_libraries(sombra_core INTERFACE sombra::util sombra::image sombra::scene sombra::topology
   sombra::silhouette sombra::shadow_volume sombra::octree sombra::reference)
+set_target_properties(sombra_core PROPERTIES EXPORT_NAME core)
+install(TARGETS sombra_core EXPORT sombraTargets)

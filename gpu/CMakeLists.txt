@@ -58,6 +58,10 @@ ${declarations}
 file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sombra_gpu STATIC ${sources} ${embedded})
 add_library(sombra::gpu ALIAS sombra_gpu)
-target_include_directories(sombra_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(sombra_gpu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SOMBRA_SHADER_DIR})
+set_target_properties(sombra_gpu PROPERTIES EXPORT_NAME gpu)
+install(TARGETS sombra_gpu EXPORT sombraTargets)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/sombra/gpu DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sombra)
 target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume sombra::octree Vulkan::Vulkan)

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix, builds examples/ against that package as a separate
+# CMake project, runs both programs and checks that their masks are the CLI's, byte for byte.
+# Usage: package_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build="$1"
+source="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+cmake --install "$build" --prefix "$tmp/prefix" > "$tmp/install.log" || fail "install: $(tail -5 "$tmp/install.log")"
+[ -f "$tmp/prefix/lib/cmake/sombra/sombraConfigVersion.cmake" ] || fail "no sombraConfigVersion.cmake installed"
+[ ! -e "$tmp/prefix/include/sombra/gpu/renderer.hpp" ] && fail "public GPU header not installed"
+# Internal headers stay out of the package.
+[ -e "$tmp/prefix/include/sombra/gpu/context.hpp" ] && fail "internal header context.hpp installed"
+
+cmake -S "$source/examples" -B "$tmp/examples" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log" 2>&1 ||
+  fail "configure against the package: $(tail -20 "$tmp/configure.log")"
+cmake --build "$tmp/examples" > "$tmp/build.log" 2>&1 || fail "build against the package: $(tail -20 "$tmp/build.log")"
+
+"$tmp/examples/cpu_shadow_mask" default "$tmp/cpu.png" 64 48 > "$tmp/cpu.txt" || fail "cpu_shadow_mask"
+grep -q "^8658 triangles, [1-9][0-9]* silhouette edges, [1-9][0-9]* shadowed pixels of 3072$" "$tmp/cpu.txt" ||
+  fail "cpu_shadow_mask said: $(cat "$tmp/cpu.txt")"
+"$tmp/prefix/bin/sombra" render default --method rt-cpu --size 64x48 --out "$tmp/rt-cpu" > /dev/null
+cmp -s "$tmp/cpu.png" "$tmp/rt-cpu/mask.png" || fail "cpu_shadow_mask's mask differs from sombra render --method rt-cpu"
+
+"$tmp/examples/gpu_shadow_mask" default cssv "$tmp/gpu.png" 64 48 > "$tmp/gpu.txt" || fail "gpu_shadow_mask"
+grep -q "^cssv on .*: .*total" "$tmp/gpu.txt" || fail "gpu_shadow_mask said: $(cat "$tmp/gpu.txt")"
+"$tmp/prefix/bin/sombra" render default --method cssv --size 64x48 --out "$tmp/cssv" > /dev/null
+cmp -s "$tmp/gpu.png" "$tmp/cssv/mask.png" || fail "gpu_shadow_mask's mask differs from sombra render --method cssv"
+echo "package: installed, examples built against it, masks equal the CLI's"
