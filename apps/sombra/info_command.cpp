@@ -5,6 +5,7 @@
 #include "sombra/scene/load.hpp"
 #include "sombra/topology/adjacency.hpp"
 #include "sombra/topology/analyze.hpp"
+#include "sombra/topology/precision.hpp"
 #include "sombra/util/timer.hpp"
 
 namespace sombra::cli {
@@ -25,6 +26,15 @@ void runInfo(const InfoOptions& o) {
   const EdgeAdjacency adjacency = buildAdjacency(scene, {o.maxOpposite});
   const double adjacencyMs = timer.milliseconds();
   const TopologyReport r = analyzeTopology(scene, adjacency);
+  const CoordinatePrecision precision = analyzePrecision(scene);
+  const std::string precisionWarning =
+      precision.losesPrecision
+          ? fmt::format("warning: {}: coordinates reach {}, where float steps by {}; the shortest edge ({}) spans only "
+                        "{:.0f} steps, so its shape and facing are rounded (move the model near the origin)",
+                        scene.name, precision.largestCoordinate, precision.spacing, precision.shortestEdge,
+                        precision.stepsAcrossShortestEdge)
+          : "";
+  if (!precisionWarning.empty()) fmt::print(stderr, "{}\n", precisionWarning);
 
   if (o.json) {
     const nlohmann::json j = {
@@ -43,6 +53,12 @@ void runInfo(const InfoOptions& o) {
         {"instance_max_opposite", o.maxOpposite},
         {"bounds", {{"min", toJson(r.bounds.min)}, {"max", toJson(r.bounds.max)}}},
         {"light", toJson(scene.light)},
+        {"precision",
+         {{"largest_coordinate", precision.largestCoordinate},
+          {"float_spacing", precision.spacing},
+          {"shortest_edge", precision.shortestEdge},
+          {"steps_across_shortest_edge", precision.stepsAcrossShortestEdge},
+          {"loses_precision", precision.losesPrecision}}},
         {"time_ms", {{"load", loadMs}, {"adjacency", adjacencyMs}}},
     };
     fmt::print("{}\n", j.dump(2));
@@ -60,6 +76,8 @@ void runInfo(const InfoOptions& o) {
   fmt::print("edge instances (<= {})  {}\n", o.maxOpposite, r.edgeInstances);
   fmt::print("bounds                 ({}, {}, {}) .. ({}, {}, {})\n", r.bounds.min.x, r.bounds.min.y, r.bounds.min.z,
              r.bounds.max.x, r.bounds.max.y, r.bounds.max.z);
+  fmt::print("float steps            {} at the largest coordinate {}; shortest edge {}\n", precision.spacing,
+             precision.largestCoordinate, precision.shortestEdge);
   fmt::print("time                   load {:.1f} ms, adjacency {:.1f} ms\n", loadMs, adjacencyMs);
 }
 

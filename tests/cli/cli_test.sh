@@ -142,6 +142,11 @@ expect_error "none of the methods rt, cssv take --algorithm" compare default --m
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter']" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
+# Coordinates far from the origin: info warns when float keeps few steps across the shortest edge.
+printf 'v 1048576 0 0\nv 1048576.25 0 0\nv 1048576 0 0.5\nf 1 2 3\n' > "$tmp/far.obj"
+if "$sombra" info "$tmp/far.obj" > /dev/null 2> "$tmp/far.err" && grep -q "shortest edge (0.25) spans only 2 steps" "$tmp/far.err" &&
+   "$sombra" info default > /dev/null 2> "$tmp/near.err" && [ ! -s "$tmp/near.err" ]; then pass
+else fail "far-from-origin warning: $(cat "$tmp/far.err" "$tmp/near.err")"; fi
 # A PLY header cut short: sombra's reader says where; Assimp's PLY importer never returns on it,
 # and the watchdog stops it.
 truncated="$(dirname "$0")/../scene/regressions/truncated-header.ply"
