@@ -70,8 +70,12 @@ class FrameLoop {
 
   // Records and submits one frame of `frame`; its times count for `index` (StageTimer::kWarmup:
   // not at all).
-  void submit(const FrameView& frame, uint32_t index) {
-    SOMBRA_CHECK_EQ(frame.lights.size(), gbuffer_.targets().lightCount);
+  void submit(const FrameView& world, uint32_t index) {
+    SOMBRA_CHECK_EQ(world.lights.size(), gbuffer_.targets().lightCount);
+    // Methods, G-buffer and shading work in the scene's local frame.
+    FrameView frame = world;
+    frame.camera.position = scene_.toLocal(world.camera.position);
+    for (glm::vec4& light : frame.lights) light = scene_.toLocal(light);
     const float diagonal = scene_.bounds().diagonal();
     const ViewConstants view =
         viewConstants(frame.camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
@@ -198,8 +202,9 @@ void FrameLoop::readBack(Rendering& r) const {
   const auto* masks = static_cast<const uint8_t*>(mask.mapped);
   const auto* colors = static_cast<const uint8_t*>(shaded.mapped);
   std::memcpy(g.triangle.data(), triangle.mapped, pixels * sizeof(uint32_t));
+  const glm::dvec3 origin = scene_.origin();
   for (size_t i = 0; i < pixels; ++i) {
-    g.position[i] = glm::vec3(positions[i]);
+    g.position[i] = g.triangle[i] == GBuffer::kNoHit ? glm::vec3(0.0f) : glm::vec3(glm::dvec3(positions[i]) + origin);
     g.normal[i] = glm::vec3(normals[i]);
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }

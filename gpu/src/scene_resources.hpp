@@ -4,6 +4,13 @@
 // positions, triangles and triangle colours. Methods ask for what they need; the first ask builds
 // it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
 // builds the adjacency once for all its methods.
+//
+// Everything here is in the scene's local frame: world coordinates minus origin(), chosen per
+// axis so that the subtraction is exact (the nearest bound of an axis whose range lies within a
+// factor 2 of it, else 0). A model far from the origin (CAD coordinates of 10^5..10^7) is then
+// rendered with the precision of one at the origin, and translating scene, camera and lights
+// together changes nothing. The renderer moves cameras and lights into this frame (toLocal) and
+// G-buffer positions out of it.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,9 +37,15 @@ class SceneResources {
   static uint64_t fingerprint(const Scene& scene);
   uint64_t fingerprint() const { return fingerprint_; }
 
+  // The scene in the local frame.
   const Scene& scene() const { return scene_; }
   const Bounds& bounds() const { return bounds_; }
-  // Largest absolute coordinate: the scale of the rounding of points on the scene.
+  // World position of the local frame's origin.
+  const glm::dvec3& origin() const { return origin_; }
+  // A world point, or a homogeneous light (w = 0 directions unchanged), in the local frame.
+  glm::vec3 toLocal(const glm::vec3& world) const;
+  glm::vec4 toLocal(const glm::vec4& light) const;
+  // Largest absolute local coordinate: the scale of the rounding of points on the scene.
   float coordinateScale() const { return coordinateScale_; }
 
   const EdgeAdjacency& adjacency(uint32_t maxOppositeVertices = AdjacencyOptions{}.maxOppositeVertices);
@@ -55,8 +68,9 @@ class SceneResources {
   using OctreeKey = std::tuple<uint32_t, float, int, uint32_t, uint32_t, float>;
 
   const Context& context_;
-  Scene scene_;
   uint64_t fingerprint_;
+  glm::dvec3 origin_{0.0};
+  Scene scene_;
   Bounds bounds_;
   float coordinateScale_ = 0.0f;
   Buffer positions_;
