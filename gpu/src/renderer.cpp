@@ -74,8 +74,8 @@ class FrameLoop {
     SOMBRA_CHECK_EQ(world.lights.size(), gbuffer_.targets().lightCount);
     // Methods, G-buffer and shading work in the scene's local frame.
     FrameView frame = world;
-    frame.camera.position = scene_.toLocal(world.camera.position);
-    for (glm::vec4& light : frame.lights) light = scene_.toLocal(light);
+    frame.camera.position = scene_.frame().toLocal(world.camera.position);
+    for (glm::vec4& light : frame.lights) light = scene_.frame().toLocal(light);
     const float diagonal = scene_.bounds().diagonal();
     const ViewConstants view =
         viewConstants(frame.camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
@@ -202,9 +202,8 @@ void FrameLoop::readBack(Rendering& r) const {
   const auto* masks = static_cast<const uint8_t*>(mask.mapped);
   const auto* colors = static_cast<const uint8_t*>(shaded.mapped);
   std::memcpy(g.triangle.data(), triangle.mapped, pixels * sizeof(uint32_t));
-  const glm::dvec3 origin = scene_.origin();
   for (size_t i = 0; i < pixels; ++i) {
-    g.position[i] = g.triangle[i] == GBuffer::kNoHit ? glm::vec3(0.0f) : glm::vec3(glm::dvec3(positions[i]) + origin);
+    g.position[i] = g.triangle[i] == GBuffer::kNoHit ? glm::vec3(0.0f) : scene_.frame().toWorld(glm::vec3(positions[i]));
     g.normal[i] = glm::vec3(normals[i]);
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }

@@ -19,26 +19,6 @@ uint32_t packLinear(const glm::vec3& color) {
   return packed;
 }
 
-// Per axis, a bound o of the scene with every coordinate p in [o, 2 o] (or [2 o, o]), so that
-// p - o is exact (Sterbenz); 0 where the range is not that close to o.
-glm::dvec3 exactOrigin(const Bounds& b) {
-  glm::dvec3 o(0.0);
-  if (b.min.x > b.max.x) return o;
-  for (int c = 0; c < 3; ++c) {
-    if (b.min[c] > 0.0f && b.max[c] <= 2.0f * b.min[c]) o[c] = b.min[c];
-    if (b.max[c] < 0.0f && b.min[c] >= 2.0f * b.max[c]) o[c] = b.max[c];
-  }
-  return o;
-}
-
-Scene localScene(const Scene& scene, const glm::dvec3& origin) {
-  Scene local = scene;
-  for (glm::vec3& p : local.positions) p = glm::vec3(glm::dvec3(p) - origin);
-  local.camera.position = glm::vec3(glm::dvec3(scene.camera.position) - origin);
-  local.light = glm::vec4(glm::dvec4(scene.light) - glm::dvec4(origin * double(scene.light.w), 0.0));
-  return local;
-}
-
 }  // namespace
 
 uint64_t SceneResources::fingerprint(const Scene& scene) {
@@ -56,27 +36,26 @@ uint64_t SceneResources::fingerprint(const Scene& scene) {
 SceneResources::SceneResources(const Context& context, const Scene& scene)
     : context_(context),
       fingerprint_(fingerprint(scene)),
-      origin_(exactOrigin(scene.bounds())),
-      scene_(localScene(scene, origin_)),
-      bounds_(scene_.bounds()) {
-  for (const glm::vec3& p : scene_.positions)
+      frame_(toLocalFrame(scene)),
+      bounds_(frame_.scene.bounds()) {
+  for (const glm::vec3& p : frame_.scene.positions)
     coordinateScale_ = std::max({coordinateScale_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   using Usage = vk::BufferUsageFlagBits;
   const auto features = context.features();
   const auto geometryUsage = features.accelerationStructure
                                  ? Usage::eShaderDeviceAddress | Usage::eAccelerationStructureBuildInputReadOnlyKHR
                                  : vk::BufferUsageFlags();
-  positions_ = uploadStorage(context, scene_.positions, Usage::eVertexBuffer | geometryUsage);
-  triangles_ = uploadStorage(context, scene_.triangles, Usage::eIndexBuffer | geometryUsage);
-  std::vector<uint32_t> colors(scene_.triangles.size(), packLinear(glm::vec3(0.8f)));
-  for (const MeshRange& mesh : scene_.meshes)
+  positions_ = uploadStorage(context, frame_.scene.positions, Usage::eVertexBuffer | geometryUsage);
+  triangles_ = uploadStorage(context, frame_.scene.triangles, Usage::eIndexBuffer | geometryUsage);
+  std::vector<uint32_t> colors(frame_.scene.triangles.size(), packLinear(glm::vec3(0.8f)));
+  for (const MeshRange& mesh : frame_.scene.meshes)
     std::fill_n(colors.begin() + mesh.firstTriangle, mesh.triangleCount, packLinear(mesh.baseColor));
   colors_ = uploadStorage(context, colors);
 }
 
 const EdgeAdjacency& SceneResources::adjacency(uint32_t maxOppositeVertices) {
   std::unique_ptr<EdgeAdjacency>& a = adjacency_[maxOppositeVertices];
-  if (!a) a = std::make_unique<EdgeAdjacency>(buildAdjacency(scene_, AdjacencyOptions{maxOppositeVertices}));
+  if (!a) a = std::make_unique<EdgeAdjacency>(buildAdjacency(frame_.scene, AdjacencyOptions{maxOppositeVertices}));
   return *a;
 }
 
@@ -97,18 +76,12 @@ const Octree& SceneResources::octree(const OctreeParameters& p) {
   return *o;
 }
 
-glm::vec3 SceneResources::toLocal(const glm::vec3& world) const { return glm::vec3(glm::dvec3(world) - origin_); }
-
-glm::vec4 SceneResources::toLocal(const glm::vec4& light) const {
-  return glm::vec4(glm::dvec4(light) - glm::dvec4(origin_ * double(light.w), 0.0));
-}
-
 uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
   constexpr size_t kKept = 8;
   for (const auto& [kept, bound] : overlapBounds_)
     if (kept == light) return bound;
   if (overlapBounds_.size() == kKept) overlapBounds_.erase(overlapBounds_.begin());
-  overlapBounds_.emplace_back(light, sombra::volumeOverlapBound(scene_.positions, scene_.triangles, light));
+  overlapBounds_.emplace_back(light, sombra::volumeOverlapBound(frame_.scene.positions, frame_.scene.triangles, light));
   return overlapBounds_.back().second;
 }
 

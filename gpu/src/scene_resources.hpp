@@ -5,12 +5,10 @@
 // it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
 // builds the adjacency once for all its methods.
 //
-// Everything here is in the scene's local frame: world coordinates minus origin(), chosen per
-// axis so that the subtraction is exact (the nearest bound of an axis whose range lies within a
-// factor 2 of it, else 0). A model far from the origin (CAD coordinates of 10^5..10^7) is then
-// rendered with the precision of one at the origin, and translating scene, camera and lights
-// together changes nothing. The renderer moves cameras and lights into this frame (toLocal) and
-// G-buffer positions out of it.
+// Everything here is in the scene's local frame (toLocalFrame(), local_frame.hpp): a model far
+// from the origin (CAD coordinates of 10^5..10^7) renders with the precision of one at the origin,
+// and translating scene, camera and lights together changes nothing. The renderer moves cameras
+// and lights into this frame (frame().toLocal) and G-buffer positions out of it.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -22,6 +20,7 @@
 #include "context.hpp"
 #include "sombra/octree/octree.hpp"
 #include "sombra/octree/parameters.hpp"
+#include "sombra/scene/local_frame.hpp"
 #include "sombra/scene/scene.hpp"
 #include "sombra/topology/adjacency.hpp"
 
@@ -37,14 +36,10 @@ class SceneResources {
   static uint64_t fingerprint(const Scene& scene);
   uint64_t fingerprint() const { return fingerprint_; }
 
-  // The scene in the local frame.
-  const Scene& scene() const { return scene_; }
+  // The scene in the local frame, and the frame.
+  const Scene& scene() const { return frame_.scene; }
+  const LocalFrame& frame() const { return frame_; }
   const Bounds& bounds() const { return bounds_; }
-  // World position of the local frame's origin.
-  const glm::dvec3& origin() const { return origin_; }
-  // A world point, or a homogeneous light (w = 0 directions unchanged), in the local frame.
-  glm::vec3 toLocal(const glm::vec3& world) const;
-  glm::vec4 toLocal(const glm::vec4& light) const;
   // Largest absolute local coordinate: the scale of the rounding of points on the scene.
   float coordinateScale() const { return coordinateScale_; }
 
@@ -59,7 +54,7 @@ class SceneResources {
   // acceleration structure builds where the device has them).
   const Buffer& positions() const { return positions_; }
   const Buffer& triangles() const { return triangles_; }
-  uint32_t triangleCount() const { return uint32_t(scene_.triangles.size()); }
+  uint32_t triangleCount() const { return uint32_t(frame_.scene.triangles.size()); }
   // Linear RGBA8 base colour per triangle (storage buffer).
   const Buffer& triangleColors() const { return colors_; }
   uint64_t geometryBytes() const { return positions_.size + triangles_.size + colors_.size; }
@@ -69,8 +64,7 @@ class SceneResources {
 
   const Context& context_;
   uint64_t fingerprint_;
-  glm::dvec3 origin_{0.0};
-  Scene scene_;
+  LocalFrame frame_;
   Bounds bounds_;
   float coordinateScale_ = 0.0f;
   Buffer positions_;
