@@ -54,16 +54,17 @@ void addMethodOptions(CLI::App& command, MethodSettings& s) {
   command.add_option("--device", s.device, "GPU methods: use the Vulkan device whose name contains this");
   for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
     CLI::Option* option = nullptr;
-    if (schema.choices.empty()) {
+    if (schema.isFlag()) {
       option = command.add_flag(schema.flag, s.zPass, schema.help);
     } else {
-      std::string* value = schema.option == gpu::MethodOption::RtRebuild ? &s.rtRebuild
-                           : schema.option == gpu::MethodOption::Algorithm ? &s.algorithm
-                                                                           : &s.kernel;
-      *value = schema.defaultValue;
-      option = command.add_option(schema.flag, *value, fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | ")))
-                   ->check(CLI::IsMember(schema.choices))
-                   ->capture_default_str();
+      std::string& value = s.values[schema.option];
+      value = schema.defaultValue;
+      const std::string help =
+          schema.choices.empty() ? schema.help : fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | "));
+      option = command.add_option(schema.flag, value, help);
+      if (!schema.choices.empty()) option->check(CLI::IsMember(schema.choices));
+      if (!schema.valueName.empty()) option->type_name(schema.valueName);
+      if (!value.empty()) option->capture_default_str();
     }
     s.flags[schema.option] = option;
   }
@@ -102,6 +103,9 @@ MethodRunner::MethodRunner(MethodSettings settings, const std::vector<std::strin
                        fmt::format("{} {} {} {}", methods.size() == 1 ? "method" : "none of the methods",
                                    fmt::join(methods, ", "), methods.size() == 1 ? "does not take" : "take", schema.flag));
   }
+  // Values that are no value of their option fail before anything is loaded or rendered.
+  for (const std::string& method : methods)
+    if (gpu::findMethod(method).onDevice) gpuOptions(method, 1);
 }
 MethodRunner::~MethodRunner() = default;
 
@@ -118,9 +122,8 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
   const gpu::MethodTraits& traits = gpu::findMethod(method);
   gpu::MethodOptions options;
   options.method = method;
-  if (traits.takes(gpu::MethodOption::RtRebuild)) options.rebuildEveryFrame = settings_.rtRebuild == "every-frame";
-  if (traits.takes(gpu::MethodOption::Algorithm)) options.algorithm = settings_.algorithm;
-  if (traits.takes(gpu::MethodOption::Kernel)) options.kernel = settings_.kernel;
+  for (const auto& [option, value] : settings_.values)
+    if (traits.takes(option)) gpu::setOptionValue(options, option, value);
   options.zPass = settings_.zPass && traits.takes(gpu::MethodOption::ZPass);
   options.warmupFrames = settings_.warmup;
   options.measuredFrames = measuredFrames;

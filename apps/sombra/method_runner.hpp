@@ -20,10 +20,9 @@ namespace sombra::cli {
 
 struct MethodSettings {
   std::string device;  // GPU methods: device name substring
-  // The method options (gpu::methodOptionSchemas()), as given or their defaults.
-  std::string rtRebuild = "once";
-  std::string algorithm = "reference-edge";
-  std::string kernel = "threads";
+  // The method options with a value (gpu::methodOptionSchemas()), as given or their defaults, and
+  // the flag --zpass.
+  std::map<gpu::MethodOption, std::string> values;
   bool zPass = false;
   std::vector<std::string> disabledFeatures;
   uint32_t warmup = 2;
@@ -68,6 +67,9 @@ class MethodRunner {
   // times (ms) and the method's memory. Progress is shown on the terminal.
   gpu::PathTimes renderPath(const std::string& method, const Scene& scene, uint32_t width, uint32_t height,
                             const std::vector<Camera>& cameras, uint32_t repeat);
+
+  // Sets an option with a value (MethodSettings::values) for the renders that follow.
+  void setValue(gpu::MethodOption option, const std::string& value) { settings_.values[option] = value; }
 
   // The Vulkan device's name, or "" before a GPU method ran.
   std::string deviceName() const;

@@ -30,11 +30,13 @@ inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = fa
   return options;
 }
 
-// Every Vulkan method, and every stencil method again with z-pass ("cssv+zpass").
+// Every precise Vulkan method, and every stencil method again with z-pass ("cssv+zpass"): the
+// methods whose masks must equal the reference. Shadow maps are scored instead
+// (gpu_shadow_map_test.cpp).
 inline std::vector<std::string> methodVariants() {
   std::vector<std::string> all;
   for (const gpu::MethodTraits& method : gpu::methodTraits()) {
-    if (!method.onDevice) continue;
+    if (!method.onDevice || !method.precise) continue;
     all.push_back(method.name);
     if (method.stencil()) all.push_back(method.name + "+zpass");
   }

@@ -6,9 +6,12 @@
 
 #include "methods/cpusv/cpusv_method.hpp"
 #include "methods/cssv/cssv_method.hpp"
+#include "methods/cube/cube_method.hpp"
+#include "methods/dpsm/dpsm_method.hpp"
 #include "methods/gssv/gssv_method.hpp"
 #include "methods/hssv/hssv_method.hpp"
 #include "methods/rt/rt_method.hpp"
+#include "methods/sm/sm_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
 #include "methods/tssv_triangle/tssv_triangle_method.hpp"
 #include "sombra/util/error.hpp"
@@ -37,6 +40,12 @@ uint64_t tssvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + 24)
 // Caps of every triangle (z-fail) in each frame in flight's upload: 2 x 48 bytes per triangle.
 uint64_t cpusvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + kFramesInFlight * 96) * s.triangles; }
 
+// One D32 layer of the default 1024 x 1024 texels per spot map, six per cube, two per paraboloid pair.
+constexpr uint64_t kDefaultLayerBytes = 4ull * 1024 * 1024;
+uint64_t smMemory(const WorkloadSize&) { return kDefaultLayerBytes; }
+uint64_t cubeMemory(const WorkloadSize&) { return 6 * kDefaultLayerBytes; }
+uint64_t dpsmMemory(const WorkloadSize&) { return 2 * kDefaultLayerBytes; }
+
 // Every Vulkan method reads the G-buffer, whose fragment stage needs gl_PrimitiveID.
 MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<DeviceFeature> features,
                           std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
@@ -46,23 +55,21 @@ MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<Dev
   return {name, family, true, true, std::move(all), std::move(options), memory};
 }
 
+// Shadow maps render layers from a geometry shader and are scored, not exact.
+MethodTraits shadowMapTraits(const char* name, std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
+  std::vector<MethodOption> all = {O::SmSize, O::SmDepthFormat, O::DepthBias, O::SlopeBias, O::NormalOffset};
+  all.insert(all.end(), options.begin(), options.end());
+  MethodTraits traits = deviceTraits(name, MethodFamily::ShadowMap, {F::GeometryShader}, std::move(all), memory);
+  traits.precise = false;
+  return traits;
+}
+
 MethodTraits stencilTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
                            std::vector<MethodOption> extraOptions = {}) {
   features.insert(features.begin(), F::DepthClamp);
   std::vector<MethodOption> options = {O::ZPass};
   options.insert(options.end(), extraOptions.begin(), extraOptions.end());
   return deviceTraits(name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
-}
-
-// The value of `option` in `options`, as its schema spells it.
-std::string optionValue(const MethodOptions& options, MethodOption option) {
-  switch (option) {
-    case O::ZPass: return options.zPass ? "on" : "";
-    case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
-    case O::Algorithm: return options.algorithm;
-    case O::Kernel: return options.kernel;
-  }
-  throw std::logic_error("unknown method option");
 }
 
 }  // namespace
@@ -82,6 +89,9 @@ const std::vector<MethodEntry>& methodRegistry() {
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Two); }},
       {stencilTraits("tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Single); }},
+      {shadowMapTraits("sm", {O::SpotDirection, O::SpotFov}, smMemory), createSmMethod},
+      {shadowMapTraits("cube", {O::CubeCulling}, cubeMemory), createCubeMethod},
+      {shadowMapTraits("dpsm", {O::ParaboloidCulling}, dpsmMemory), createDpsmMethod},
   };
   return entries;
 }

@@ -51,6 +51,7 @@ const char* familyName(MethodFamily family) {
     case MethodFamily::Reference: return "reference";
     case MethodFamily::RayTraced: return "ray-traced";
     case MethodFamily::ShadowVolume: return "shadow-volume";
+    case MethodFamily::ShadowMap: return "shadow-map";
   }
   throw std::logic_error("unknown method family");
 }
@@ -58,12 +59,34 @@ const char* familyName(MethodFamily family) {
 const std::vector<OptionSchema>& methodOptionSchemas() {
   static const std::vector<OptionSchema> schemas = {
       {MethodOption::ZPass, "--zpass", {}, "",
-       "Stencil methods: z-pass (Heidmann, with the camera's own count) instead of z-fail with caps"},
+       "Stencil methods: z-pass (Heidmann, with the camera's own count) instead of z-fail with caps", ""},
       {MethodOption::RtRebuild, "--rt-rebuild", {"once", "every-frame"}, "once",
-       "rt: build the acceleration structures once or every frame"},
+       "rt: build the acceleration structures once or every frame", ""},
       {MethodOption::Algorithm, "--algorithm", {"naive", "robust3", "reference-edge"}, "reference-edge",
-       "cpusv: CPU silhouette algorithm"},
-      {MethodOption::Kernel, "--kernel", {"scalar", "simd", "threads"}, "threads", "cpusv: CPU silhouette kernel"},
+       "cpusv: CPU silhouette algorithm", ""},
+      {MethodOption::Kernel, "--kernel", {"scalar", "simd", "threads"}, "threads", "cpusv: CPU silhouette kernel", ""},
+      {MethodOption::SmSize, "--sm-size", {}, "1024",
+       "Shadow maps: texels per side of each face or paraboloid, a power of two from 256 to 8192", "N"},
+      {MethodOption::SmDepthFormat, "--sm-depth-format", {"d32", "d16"}, "d32",
+       "Shadow maps: depth format (D32_SFLOAT or D16_UNORM)", ""},
+      {MethodOption::DepthBias, "--depth-bias", {}, "16",
+       "Shadow maps: constant depth bias, in units of the depth format's resolution", "B"},
+      {MethodOption::SlopeBias, "--slope-bias", {}, "2",
+       "Shadow maps: slope-scaled depth bias (times the depth slope per texel)", "B"},
+      {MethodOption::NormalOffset, "--normal-offset", {}, "1",
+       "Shadow maps: samples move along their normal by this many texel footprints before the lookup", "T"},
+      {MethodOption::SpotDirection, "--spot-direction", {}, "",
+       "sm: direction of the spot frustum from the light (default: towards the scene's centre)", "X,Y,Z"},
+      {MethodOption::SpotFov, "--spot-fov", {}, "90", "sm: full angle of the square spot frustum, degrees (0, 170]",
+       "DEG"},
+      {MethodOption::CubeCulling, "--cube-culling", {"none", "objects", "efc"}, "efc",
+       "cube: all six faces of every mesh (Cube6), meshes culled per face by bounding spheres (Optim), and faces "
+       "outside the view frustum culled too (Optim+EFC)",
+       ""},
+      {MethodOption::ParaboloidCulling, "--paraboloid-culling", {"none", "objects", "pc"}, "pc",
+       "dpsm: both paraboloids of every mesh, meshes culled per paraboloid by bounding spheres (Optim), and "
+       "paraboloids outside the view frustum culled too (Optim+PC)",
+       ""},
   };
   return schemas;
 }

@@ -29,11 +29,27 @@ const char* featureName(DeviceFeature feature);
 const std::vector<std::string>& deviceFeatureNames();
 std::optional<DeviceFeature> parseDeviceFeature(const std::string& name);
 
-enum class MethodFamily { Reference, RayTraced, ShadowVolume };
-const char* familyName(MethodFamily family);  // "reference", "ray-traced", "shadow-volume"
+enum class MethodFamily { Reference, RayTraced, ShadowVolume, ShadowMap };
+// "reference", "ray-traced", "shadow-volume", "shadow-map"
+const char* familyName(MethodFamily family);
 
 // Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
-enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel };
+enum class MethodOption : uint32_t {
+  ZPass,
+  RtRebuild,
+  Algorithm,
+  Kernel,
+  // Shadow maps (Ch. 4)
+  SmSize,
+  SmDepthFormat,
+  DepthBias,
+  SlopeBias,
+  NormalOffset,
+  SpotDirection,
+  SpotFov,
+  CubeCulling,
+  ParaboloidCulling,
+};
 
 struct OptionSchema {
   MethodOption option;
@@ -41,6 +57,11 @@ struct OptionSchema {
   std::vector<std::string> choices;  // empty: a flag without value
   std::string defaultValue;          // one of choices, or "" for a flag
   std::string help;
+  // Options with a free value (a number, a vector): what it is, e.g. "N" or "X,Y,Z"; "" for
+  // options with choices and for flags.
+  std::string valueName;
+
+  bool isFlag() const { return choices.empty() && valueName.empty(); }
 };
 
 // Every option, in the order of the enum.

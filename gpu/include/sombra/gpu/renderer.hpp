@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,33 @@ struct MethodOptions {
   std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
   std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
   bool zPass = false;                        // stencil methods (--zpass): z-pass (Alg. 1) instead of z-fail (Alg. 3)
+  // Shadow maps (sm, cube, dpsm); the flags and their meaning are in methodOptionSchemas().
+  uint32_t smSize = 1024;                    // --sm-size: a power of two in [256, 8192] within the device's limits
+  std::string smDepthFormat = "d32";         // --sm-depth-format: d32 | d16
+  float depthBias = 16.0f;                   // --depth-bias
+  float slopeBias = 2.0f;                    // --slope-bias
+  float normalOffset = 1.0f;                 // --normal-offset, texel footprints
+  std::optional<glm::vec3> spotDirection;    // sm (--spot-direction): non-zero; none: towards the scene's centre
+  float spotFovDegrees = 90.0f;              // sm (--spot-fov): in (0, 170]
+  std::string cubeCulling = "efc";           // cube (--cube-culling): none | objects | efc
+  std::string paraboloidCulling = "pc";      // dpsm (--paraboloid-culling): none | objects | pc
+  // The layers (bit i: cube face i, paraboloid i) a shadow map may draw into; the others stay
+  // empty (lit). Not a CLI option: tests drop a layer that culling keeps to show it was needed.
+  uint32_t shadowMapLayers = ~0u;
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
   // on the timer for its ordering.
   bool timing = true;
 };
+
+// The value of `option` in `options` as the CLI spells it ("on" or "" for a flag; "" for a spot
+// direction left to its default).
+std::string optionValue(const MethodOptions& options, MethodOption option);
+// Sets `option` from that spelling. Throws InputError(flag, ...) for a value that is not a choice of
+// the option, not a number where it takes one, or a spot direction that is not three finite
+// numbers with a non-zero length. Ranges that depend on the device are the method's to check.
+void setOptionValue(MethodOptions& options, MethodOption option, const std::string& value);
 
 // What one frame shows: the camera and the lights, each of which gets its own mask.
 struct FrameView {

@@ -17,6 +17,9 @@ inline constexpr const char* kEdgeRanges = "edge_ranges";
 inline constexpr const char* kSides = "sides";
 inline constexpr const char* kCaps = "caps";
 inline constexpr const char* kMask = "mask";
+// Shadow maps: the layered depth pass, and the lookup of the G-buffer samples that writes the mask
+inline constexpr const char* kShadowMap = "shadow_map";
+inline constexpr const char* kMapLookup = "map_lookup";
 // CPU stages of cpusv
 inline constexpr const char* kSilhouetteCpu = "silhouette_cpu";
 inline constexpr const char* kVolumeCpu = "volume_cpu";

@@ -1,0 +1,109 @@
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "sombra/gpu/renderer.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+using O = MethodOption;
+
+std::vector<float> parseNumbers(const std::string& flag, const std::string& text) {
+  std::vector<float> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    size_t used = 0;
+    float v = 0.0f;
+    try {
+      v = std::stof(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw InputError(flag, fmt::format("'{}' is not a finite number", item));
+    values.push_back(v);
+  }
+  return values;
+}
+
+float parseNumber(const std::string& flag, const std::string& text) {
+  const std::vector<float> v = parseNumbers(flag, text);
+  if (v.size() != 1) throw InputError(flag, fmt::format("expected one number, got '{}'", text));
+  return v.front();
+}
+
+std::string choice(MethodOption option, const std::string& value) {
+  const OptionSchema& schema = optionSchema(option);
+  for (const std::string& c : schema.choices)
+    if (c == value) return value;
+  throw InputError(schema.flag, fmt::format("'{}' is none of {}", value, fmt::join(schema.choices, ", ")));
+}
+
+}  // namespace
+
+std::string optionValue(const MethodOptions& options, MethodOption option) {
+  switch (option) {
+    case O::ZPass: return options.zPass ? "on" : "";
+    case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
+    case O::Algorithm: return options.algorithm;
+    case O::Kernel: return options.kernel;
+    case O::SmSize: return fmt::format("{}", options.smSize);
+    case O::SmDepthFormat: return options.smDepthFormat;
+    case O::DepthBias: return fmt::format("{}", options.depthBias);
+    case O::SlopeBias: return fmt::format("{}", options.slopeBias);
+    case O::NormalOffset: return fmt::format("{}", options.normalOffset);
+    case O::SpotDirection: {
+      if (!options.spotDirection) return "";
+      const glm::vec3& d = *options.spotDirection;
+      return fmt::format("{},{},{}", d.x, d.y, d.z);
+    }
+    case O::SpotFov: return fmt::format("{}", options.spotFovDegrees);
+    case O::CubeCulling: return options.cubeCulling;
+    case O::ParaboloidCulling: return options.paraboloidCulling;
+  }
+  throw std::logic_error("unknown method option");
+}
+
+void setOptionValue(MethodOptions& options, MethodOption option, const std::string& value) {
+  const std::string& flag = optionSchema(option).flag;
+  switch (option) {
+    case O::ZPass: options.zPass = !value.empty(); return;
+    case O::RtRebuild: options.rebuildEveryFrame = choice(option, value) == "every-frame"; return;
+    case O::Algorithm: options.algorithm = choice(option, value); return;
+    case O::Kernel: options.kernel = choice(option, value); return;
+    case O::SmSize: {
+      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
+      options.smSize = uint32_t(std::stoul(value));
+      return;
+    }
+    case O::SmDepthFormat: options.smDepthFormat = choice(option, value); return;
+    case O::DepthBias: options.depthBias = parseNumber(flag, value); return;
+    case O::SlopeBias: options.slopeBias = parseNumber(flag, value); return;
+    case O::NormalOffset: options.normalOffset = parseNumber(flag, value); return;
+    case O::SpotDirection: {
+      if (value.empty()) {
+        options.spotDirection.reset();
+        return;
+      }
+      const std::vector<float> v = parseNumbers(flag, value);
+      if (v.size() != 3) throw InputError(flag, fmt::format("expected x,y,z, got '{}'", value));
+      const glm::vec3 d(v[0], v[1], v[2]);
+      if (!(glm::length(d) > 0.0f)) throw InputError(flag, "the spot direction has zero length");
+      options.spotDirection = d;
+      return;
+    }
+    case O::SpotFov: options.spotFovDegrees = parseNumber(flag, value); return;
+    case O::CubeCulling: options.cubeCulling = choice(option, value); return;
+    case O::ParaboloidCulling: options.paraboloidCulling = choice(option, value); return;
+  }
+  throw std::logic_error("unknown method option");
+}
+
+}  // namespace sombra::gpu

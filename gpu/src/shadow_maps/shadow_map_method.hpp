@@ -1,0 +1,27 @@
+#pragma once
+// What sm, cube and dpsm share (thesis Sec. 2.4.3, Ch. 4): per light, a depth-only layered render
+// of the scene into the map's layers in one pass, then a compute pass that looks every G-buffer
+// sample up in the map and writes the mask. Not precise: the mask is scored against the exact one
+// (coverage_score.hpp), not compared pixel by pixel.
+//
+// Options (MethodOptions): smSize, a power of two in [256, 8192] that the device's image,
+// framebuffer and layer limits allow, else InputError("--sm-size"); depth format d32 or d16;
+// constant and slope-scaled depth bias (the rasterizer's, pushing the map's depths away from the
+// light); normal offset in texel footprints (the sample moves along its normal by that many
+// texels' width at its distance before the lookup). The defaults (16, 2, 1) show no acne on the
+// default scene at every size. A directional light gets one orthographic layer over the scene's
+// bounding sphere (layer 0 of the map, no culling) in every method.
+#include <memory>
+
+#include "shadow_maps/shadow_map_layers.hpp"
+#include "shadow_method.hpp"
+
+namespace sombra::gpu {
+
+std::unique_ptr<ShadowMethod> createShadowMapMethod(const MethodSetup& setup, ShadowMapKind kind,
+                                                    ShadowMapCulling culling);
+
+// Texels per side that `options` asks for, checked as above against `context`'s limits.
+uint32_t checkedShadowMapSize(const Context& context, const MethodOptions& options, ShadowMapKind kind);
+
+}  // namespace sombra::gpu
