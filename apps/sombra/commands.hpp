@@ -11,5 +11,6 @@ void addOctreeCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addMethodsCommand(CLI::App& app);
+void addQualityCommand(CLI::App& app);
 
 }  // namespace sombra::cli

@@ -1,5 +1,6 @@
 // sombra compare: several methods on one view, each mask checked pixel by pixel against the exact
-// CPU reference traced from that method's own G-buffer (thesis Fig. 4.10's difference images).
+// CPU reference traced from that method's own G-buffer (thesis Fig. 4.10's difference images) and
+// scored by lit and dark coverage (Sec. 4.6, Eq. 4.5).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -10,11 +11,12 @@
 
 #include "commands.hpp"
 #include "method_runner.hpp"
+#include "method_score.hpp"
 #include "options.hpp"
+#include "sombra/image/coverage_score.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/reference/embree_scene.hpp"
-#include "sombra/reference/light_facing.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -43,26 +45,24 @@ void runCompare(const CompareOptions& o) {
   const EmbreeScene embree(scene);
 
   nlohmann::json results = nlohmann::json::object();
-  fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "method", "surface", "compared", "differ",
-             "missing", "extra", "boundary", "elsewhere");
+  fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8}\n", "method", "surface", "compared",
+             "differ", "missing", "extra", "boundary", "elsewhere", "lit", "dark");
   bool allExact = true;
   for (const std::string& method : methods) {
     const MethodRendering r = runner.render(method, scene, width, height);
-    const ReferenceComparison c = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
+    const MethodScore score = scoreMethod(embree, scene, r, width, height);
+    const ReferenceComparison& c = score.comparison;
     const MaskComparison& m = c.mask;
-    // Samples whose visible side faces away from the light are in shadow for every method (the
-    // reference ray may still reach the light): the difference image shows them as the reference.
-    std::vector<uint8_t> compared = r.mask;
-    const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, scene.light, scene.camera.position);
-    for (size_t i = 0; i < compared.size(); ++i)
-      if (!facing[i]) compared[i] = c.reference[i];
+    const std::vector<uint8_t>& compared = score.compared;
+    const CoverageScores& scores = score.coverage;
     const std::filesystem::path methodDir = dir / method;
     createOutputDirectory(methodDir.string());
     writePng((methodDir / "mask.png").string(), maskImage(width, height, r.mask));
     writePng((methodDir / "shaded.png").string(), r.shaded);
     writePng((methodDir / "difference.png").string(), maskDifferenceImage(width, height, c.reference, compared));
     const uint64_t elsewhere = c.elsewhere.size();
-    allExact = allExact && elsewhere == 0;
+    const bool precise = gpu::findMethod(method).precise;
+    allExact = allExact && (elsewhere == 0 || !precise);
     results[method] = {{"surface_pixels", c.surfacePixels},
                        {"compared_pixels", c.comparedPixels},
                        {"differing", m.differing},
@@ -72,12 +72,15 @@ void runCompare(const CompareOptions& o) {
                        {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
                        {"differing_elsewhere", elsewhere},
                        {"differing_fraction", double(m.differing) / double(m.pixels)},
+                       {"precise", precise},
+                       {"lit_coverage", scores.lit},
+                       {"dark_coverage", scores.dark},
                        {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
                        {"time_ms", r.timeMs},
                        {"memory_bytes", r.memoryBytes}};
-    fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", method, c.surfacePixels, c.comparedPixels,
-               m.differing, m.missingShadow, m.extraShadow, m.differingNearBoundary + c.differingBoundaryInPixel,
-               elsewhere);
+    fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.4f} {:>8.4f}\n", method, c.surfacePixels,
+               c.comparedPixels, m.differing, m.missingShadow, m.extraShadow,
+               m.differingNearBoundary + c.differingBoundaryInPixel, elsewhere, scores.lit, scores.dark);
   }
   nlohmann::json report = viewJson(scene);
   report.update({{"scene", scene.name},
@@ -87,8 +90,9 @@ void runCompare(const CompareOptions& o) {
                  {"reference", "rt-cpu traced from each method's own G-buffer"},
                  {"methods", results}});
   writeText((dir / "compare.json").string(), report.dump(2) + "\n");
-  fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow)\n",
-             allExact ? "all masks exact away from shadow boundaries" : "some masks differ away from shadow boundaries",
+  fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow; lit/dark: Eq. 4.5 coverage)\n",
+             allExact ? "all precise masks exact away from shadow boundaries"
+                      : "some precise masks differ away from shadow boundaries",
              dir.string());
 }
 

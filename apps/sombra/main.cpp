@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sombra::cli::addCompareCommand(app);
   sombra::cli::addBenchCommand(app);
   sombra::cli::addMethodsCommand(app);
+  sombra::cli::addQualityCommand(app);
   sombra::cli::addOctreeCommand(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,21 @@
+#include "method_score.hpp"
+
+#include "sombra/reference/light_facing.hpp"
+
+namespace sombra::cli {
+
+MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const MethodRendering& r, uint32_t width,
+                        uint32_t height) {
+  MethodScore s;
+  s.comparison = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
+  s.compared = r.mask;
+  const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, scene.light, scene.camera.position);
+  for (size_t i = 0; i < s.compared.size(); ++i)
+    if (!facing[i]) s.compared[i] = s.comparison.reference[i];
+  std::vector<uint8_t> surface(r.gbuffer.triangle.size());
+  for (size_t i = 0; i < surface.size(); ++i) surface[i] = r.gbuffer.triangle[i] != GBuffer::kNoHit;
+  s.coverage = coverageScores(width, height, s.comparison.reference, s.compared, surface);
+  return s;
+}
+
+}  // namespace sombra::cli
