@@ -54,16 +54,24 @@ if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fa
 if "$sombra" render default --method cssv --zpass --size 96x64 --out "$tmp/gpu_zpass" > /dev/null &&
    cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zpass/mask.png"; then pass; else fail "cssv --zpass mask differs"; fi
 
-# compare: every method against the reference, exact away from shadow boundaries; also with the
-# light on an edge of the box (docs/EXACTNESS.md).
+# Shadow maps render too, from every subcommand.
+for method in sm cube dpsm; do
+  if "$sombra" render default --method "$method" --sm-size 256 --size 96x64 --out "$tmp/gpu_$method" > /dev/null &&
+     [ -s "$tmp/gpu_$method/mask.png" ]; then pass
+  else fail "render --method $method"; fi
+done
+
+# compare: every precise method against the reference, exact away from shadow boundaries and
+# scoring at least 0.999 lit and dark coverage; also with the light on an edge of the box
+# (docs/EXACTNESS.md). Shadow maps are scored, not checked.
 compare_exact() {
   local out="$1"
   shift
   if "$sombra" compare "$@" --out "$out" > /dev/null; then
     for method in $(/usr/bin/python3 -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["methods"]))' "$out/compare.json"); do
-      elsewhere=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["methods"][sys.argv[2]]["differing_elsewhere"])' "$out/compare.json" "$method")
-      if [ "$elsewhere" = 0 ] && [ -s "$out/$method/difference.png" ]; then pass
-      else fail "compare $* $method: $elsewhere pixels differ away from boundaries"; fi
+      verdict=$(/usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["methods"][sys.argv[2]]; print("ok" if not m["precise"] or (m["differing_elsewhere"] == 0 and min(m["lit_coverage"], m["dark_coverage"]) >= 0.999) else m)' "$out/compare.json" "$method")
+      if [ "$verdict" = ok ] && [ -s "$out/$method/difference.png" ]; then pass
+      else fail "compare $* $method: $verdict"; fi
     done
   else
     fail "compare $*"
@@ -71,6 +79,12 @@ compare_exact() {
 }
 compare_exact "$tmp/compare" default --size 128x72
 compare_exact "$tmp/compare_edge" box --light 0,2,1 --size 96x64
+
+# quality: a row per method and size in the CSV, a cell and an image each in the JSON.
+if "$sombra" quality default --methods cube,dpsm --sm-sizes 256,512 --size 96x64 --out "$tmp/quality" > /dev/null &&
+   [ "$(wc -l < "$tmp/quality/quality.csv")" = 5 ] && [ -s "$tmp/quality/dpsm_512.png" ] &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["cells"]))' "$tmp/quality/quality.json")" = 4 ]; then pass
+else fail "quality"; fi
 
 # bench: one CSV row per frame and method, a summary per method.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz
@@ -138,9 +152,14 @@ expect_error "--disable-feature" render default --method rt --disable-feature wa
 expect_error "--algorithm" render default --method rt-cpu --algorithm bogus --kernel nope --out "$tmp/bogus"
 expect_error "method rt-cpu does not take --kernel" render default --method rt-cpu --kernel simd --out "$tmp/unused"
 expect_error "none of the methods rt, cssv take --algorithm" compare default --methods rt,cssv --algorithm naive --out "$tmp/unused2"
+expect_error "--sm-size" render default --method cube --sm-size 300 --out "$tmp/badsize"
+expect_error "--sm-size" render default --method cube --sm-size 16384 --out "$tmp/bigsize"
+expect_error "--spot-direction" render default --method sm --spot-direction 0,0,0 --out "$tmp/baddir"
+expect_error "method cssv does not take --cube-culling" render default --method cssv --cube-culling none --out "$tmp/badcull"
+expect_error "--methods" quality default --methods cssv --out "$tmp/badquality"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass']" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass'] [True, True, False, False, False]" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 # A PLY header cut short: sombra's reader says where; Assimp's PLY importer never returns on it,
 # and the watchdog stops it.
