@@ -77,16 +77,19 @@ void runBench(const BenchOptions& o) {
     createOutputDirectory(std::filesystem::path(jsonPath).parent_path().string());
 
   std::map<std::string, gpu::PathTimes> times;
-  std::set<std::string> stages;
+  std::set<std::string> stages, counts;
   for (const std::string& method : methods) {
     times[method] = runner.renderPath(method, scene, width, height, cameras, o.repeat);
     for (const auto& frame : times[method].frameStageMs)
       for (const auto& [stage, ms] : frame) stages.insert(stage);
+    for (const auto& frame : times[method].frameCounts)
+      for (const auto& [name, count] : frame) counts.insert(name);
   }
 
   std::string csv = "frame,method";
   for (const std::string& stage : stages) csv += "," + stage + "_ms";
-  csv += "\n";
+  for (const std::string& name : counts) csv += "," + name;
+  csv += ",memory_bytes\n";
   for (uint32_t frame = 0; frame < cameras.size(); ++frame)
     for (const std::string& method : methods) {
       csv += fmt::format("{},{}", frame, method);
@@ -95,7 +98,16 @@ void runBench(const BenchOptions& o) {
         const auto found = ms.find(stage);
         csv += found == ms.end() ? "," : fmt::format(",{:.4f}", found->second);
       }
-      csv += "\n";
+      const gpu::PathTimes& t = times[method];
+      // CPU methods count nothing.
+      const std::map<std::string, double> none;
+      const std::map<std::string, double>& frameCounts = frame < t.frameCounts.size() ? t.frameCounts[frame] : none;
+      for (const std::string& name : counts) {
+        const auto found = frameCounts.find(name);
+        csv += found == frameCounts.end() ? "," : fmt::format(",{:g}", found->second);
+      }
+      const auto memory = t.memoryBytes.find(method);
+      csv += fmt::format(",{}\n", memory == t.memoryBytes.end() ? 0 : memory->second);
     }
   writeText(o.csv, csv);
 

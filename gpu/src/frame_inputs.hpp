@@ -2,6 +2,8 @@
 // What a method gets each frame: everything that may change between frames (view, lights) comes
 // here, never through the method's constructor, so a moving light or camera needs no rebuild.
 #include <cstdint>
+#include <map>
+#include <string>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.hpp>
@@ -24,6 +26,9 @@ struct FrameInputs {
   const ViewConstants& view;
   glm::vec4 light{0.0f};  // homogeneous: w > 0 point light at xyz / w, w = 0 directional towards xyz
   uint32_t lightIndex = 0;  // < GBufferTargets::lightCount
+  // What the method counts in this frame (e.g. shadow-map layers drawn), added to over the lights;
+  // PathTimes::frameCounts holds the means per frame.
+  std::map<std::string, double>& counts;
 
   void mark(const char* stage) const { timer.mark(cmd, slot, stage); }
 };

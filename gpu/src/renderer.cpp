@@ -94,8 +94,14 @@ class FrameLoop {
     timer_.begin(*cmd, slot, index);
     gbuffer_.record(*cmd, view);
     timer_.mark(*cmd, slot, stage::kGBuffer);
+    std::map<std::string, double> counts;
     for (uint32_t light = 0; light < frame.lights.size(); ++light)
-      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light});
+      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+    if (index != StageTimer::kWarmup) {
+      CpuSums& sums = countSums_[index];
+      for (const auto& [name, count] : counts) sums.ms[name] += count;
+      ++sums.submissions;
+    }
     shading_.record(*cmd, slot, frame.lights);
     timer_.mark(*cmd, slot, stage::kShading);
     cmd.end();
@@ -116,6 +122,15 @@ class FrameLoop {
       for (const auto& [stage, sum] : cpu->second.ms) ms[stage] = sum / cpu->second.submissions;
     addShadowTime(ms);
     return ms;
+  }
+
+  // The method's mean counts of one frame index, after finish().
+  std::map<std::string, double> frameCounts(uint32_t frame) const {
+    std::map<std::string, double> counts;
+    const auto found = countSums_.find(frame);
+    if (found != countSums_.end())
+      for (const auto& [name, sum] : found->second.ms) counts[name] = sum / found->second.submissions;
+    return counts;
   }
 
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
@@ -148,6 +163,7 @@ class FrameLoop {
   std::vector<vk::raii::Fence> fences_;
   StageTimer timer_;
   std::map<uint32_t, CpuSums> cpuSums_;
+  std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
   uint64_t submitted_ = 0;
 };
 
@@ -275,7 +291,10 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
     }
   loop.finish();
   PathTimes times;
-  for (uint32_t frame = 0; frame < frames.size(); ++frame) times.frameStageMs.push_back(loop.frameStageMs(frame));
+  for (uint32_t frame = 0; frame < frames.size(); ++frame) {
+    times.frameStageMs.push_back(loop.frameStageMs(frame));
+    times.frameCounts.push_back(loop.frameCounts(frame));
+  }
   times.memoryBytes = loop.memoryBytes(options.method);
   return times;
 }

@@ -146,6 +146,13 @@ TEST(GpuShadowMap, EveryFaceEfcKeepsCanBeNeededAndTheOthersNeverAre) {
   // The square's shadow is in face 3 (-y), which EFC keeps.
   EXPECT_TRUE(faces >> 3 & 1u);
   EXPECT_TRUE(neededFaceFound);
+  // The bench's per-frame count of the faces drawn (Fig. 4.7) is EFC's choice.
+  gpu::MethodOptions path = options;
+  path.warmupFrames = 0;
+  const gpu::PathTimes times =
+      test::validatedRenderer().renderPath(scene, kWidth, kHeight, path, {{scene.camera, {scene.light}}}, 1);
+  ASSERT_EQ(times.frameCounts.size(), 1u);
+  EXPECT_EQ(times.frameCounts[0].at("shadow_map_layers"), double(__builtin_popcount(faces)));
   test::expectNoValidationErrors(test::validatedRenderer());
 }
 

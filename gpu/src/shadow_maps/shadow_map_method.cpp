@@ -74,6 +74,8 @@ class ShadowMapMethod final : public ShadowMethod {
         base.mode == kOrthoMode ? LayerCulling::Frame{1u, {{0, scene_.triangleCount(), 1u}}}
                                 : culling_.cull(glm::vec3(base.light), basis, base.s.w, base.normalOffset, frame.view);
 
+    frame.counts["shadow_map_layers"] += __builtin_popcount(culled.activeLayers & options_.shadowMapLayers);
+
     // The previous light's (or frame's) lookups are done with the map before it is cleared.
     const auto depth = vk::ImageAspectFlagBits::eDepth;
     imageBarrier(cmd, *map_.image, depth, vk::ImageLayout::eUndefined, vk::ImageLayout::eDepthAttachmentOptimal,

@@ -91,6 +91,9 @@ struct Rendering {
 // Rendering::stageMs), and the memory of the method.
 struct PathTimes {
   std::vector<std::map<std::string, double>> frameStageMs;
+  // Per camera, the means of what the method counts per frame: shadow maps report
+  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7).
+  std::vector<std::map<std::string, double>> frameCounts;
   std::map<std::string, uint64_t> memoryBytes;
 };
 
