@@ -2,6 +2,7 @@
 // face that EFC keeps is needed, the cube map's error on an analytic shadow stays within its
 // texel footprint, the dual-paraboloid map's error lies at its seam, the Eq. 4.5 scores, and bad
 // options.
+#include <bit>
 #include <cmath>
 #include <random>
 #include <string>
@@ -98,7 +99,11 @@ TEST(GpuShadowMap, CullingNeverChangesTheMask) {
   const Bounds b = scene.bounds();
   std::mt19937 random(9);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  const auto inBox = [&](float grow) { return b.min - grow * b.extent() + (1.0f + 2.0f * grow) * glm::vec3(unit(random), unit(random), unit(random)) * b.extent(); };
+  // A random point of the scene's box grown by `grow` of its extent on every side.
+  const auto inBox = [&](float grow) {
+    const glm::vec3 u(unit(random), unit(random), unit(random));
+    return b.min - grow * b.extent() + (1.0f + 2.0f * grow) * u * b.extent();
+  };
   uint32_t culledFaces = 0;
   for (int view = 0; view < 6; ++view) {
     scene.camera.position = inBox(0.3f) + glm::vec3(0.0f, 0.5f * b.extent().y, 0.0f);
@@ -121,7 +126,8 @@ TEST(GpuShadowMap, CullingNeverChangesTheMask) {
       for (size_t i = 1; i < masks.size(); ++i)
         EXPECT_EQ(maskChecksum(masks[i]), maskChecksum(masks[0])) << method << " " << variants[i];
     }
-    culledFaces += 6 - __builtin_popcount(efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, shadowMap("cube", 256)));
+    culledFaces +=
+        6 - std::popcount(efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, shadowMap("cube", 256)));
   }
   EXPECT_GT(culledFaces, 0u) << "no view let EFC cull a face: the test does not exercise it";
   test::expectNoValidationErrors(test::validatedRenderer());
@@ -152,7 +158,7 @@ TEST(GpuShadowMap, EveryFaceEfcKeepsCanBeNeededAndTheOthersNeverAre) {
   const gpu::PathTimes times =
       test::validatedRenderer().renderPath(scene, kWidth, kHeight, path, {{scene.camera, {scene.light}}}, 1);
   ASSERT_EQ(times.frameCounts.size(), 1u);
-  EXPECT_EQ(times.frameCounts[0].at("shadow_map_layers"), double(__builtin_popcount(faces)));
+  EXPECT_EQ(times.frameCounts[0].at("shadow_map_layers"), double(std::popcount(faces)));
   test::expectNoValidationErrors(test::validatedRenderer());
 }
 
@@ -212,7 +218,8 @@ TEST(GpuShadowMap, DualParaboloidMapsChordLargeTrianglesAndJoinAtTheSeam) {
   uint64_t inside = 0;
   for (size_t i = 0; i < joined.compared.size(); ++i) {
     const glm::vec3 p(joined.gbuffer.position[i]);
-    if (joined.gbuffer.triangle[i] > 1 || std::abs(p.z) > 0.5f || std::abs(p.y) > 1.1f) continue;  // the wall's inner shadow
+    // Only the wall's (triangles 0, 1) inner shadow.
+    if (joined.gbuffer.triangle[i] > 1 || std::abs(p.z) > 0.5f || std::abs(p.y) > 1.1f) continue;
     ++inside;
     EXPECT_EQ(joined.compared[i], 0) << "lit at " << p.x << "," << p.y << "," << p.z;
   }
@@ -256,13 +263,17 @@ TEST(GpuShadowMap, BadOptionsAreInputErrorsNamingTheFlag) {
     }
     return "no error";
   };
-  for (const uint32_t size : {0u, 300u, 128u, 16384u}) EXPECT_NE(errorFlag(shadowMap("cube", size)).find("--sm-size"), std::string::npos) << size;
+  for (const uint32_t size : {0u, 300u, 128u, 16384u})
+    EXPECT_NE(errorFlag(shadowMap("cube", size)).find("--sm-size"), std::string::npos) << size;
   gpu::MethodOptions spot = shadowMap("sm", 256);
   spot.spotDirection = glm::vec3(0.0f);
   EXPECT_NE(errorFlag(spot).find("--spot-direction"), std::string::npos);
   spot.spotDirection.reset();
   spot.spotFovDegrees = 180.0f;
   EXPECT_NE(errorFlag(spot).find("--spot-fov"), std::string::npos);
+  gpu::MethodOptions offset = shadowMap("dpsm", 256);
+  offset.normalOffset = -1.0f;
+  EXPECT_NE(errorFlag(offset).find("--normal-offset"), std::string::npos);
   gpu::MethodOptions options;
   EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::SpotDirection, "0,0,0"), InputError);
   EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::SpotDirection, "1,2"), InputError);

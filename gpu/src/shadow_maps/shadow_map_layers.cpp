@@ -41,7 +41,9 @@ LayerBasis basisAlong(const glm::vec3& axis) {
   const glm::vec3 a = glm::normalize(axis);
   // The world axis least aligned with `a` makes a well-conditioned cross product.
   const glm::vec3 m = glm::abs(a);
-  const glm::vec3 helper = m.x <= m.y && m.x <= m.z ? glm::vec3(1, 0, 0) : m.y <= m.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 helper = m.x <= m.y && m.x <= m.z ? glm::vec3(1, 0, 0)
+                           : m.y <= m.z              ? glm::vec3(0, 1, 0)
+                                                     : glm::vec3(0, 0, 1);
   const glm::vec3 s = glm::normalize(glm::cross(helper, a));
   return {s, glm::cross(a, s), a};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -49,8 +50,10 @@ class ShadowMapMethod final : public ShadowMethod {
       throw InputError("--spot-fov", fmt::format("expected an angle in (0, 170] degrees, got {}", options_.spotFovDegrees));
     if (options_.spotDirection && !(glm::length(*options_.spotDirection) > 0.0f))
       throw InputError("--spot-direction", "the spot direction has zero length");
-    if (!(options_.normalOffset >= 0.0f) || !std::isfinite(options_.depthBias) || !std::isfinite(options_.slopeBias))
-      throw InputError("--normal-offset", "biases must be finite and the normal offset not negative");
+    if (!std::isfinite(options_.depthBias)) throw InputError("--depth-bias", "the depth bias must be finite");
+    if (!std::isfinite(options_.slopeBias)) throw InputError("--slope-bias", "the slope bias must be finite");
+    if (!(options_.normalOffset >= 0.0f) || !std::isfinite(options_.normalOffset))
+      throw InputError("--normal-offset", "the normal offset must be finite and not negative");
     format_ = options_.smDepthFormat == "d16" ? vk::Format::eD16Unorm : vk::Format::eD32Sfloat;
     using Usage = vk::ImageUsageFlagBits;
     map_ = context_.createImage(size_, size_, format_, Usage::eDepthStencilAttachment | Usage::eSampled,
@@ -74,7 +77,7 @@ class ShadowMapMethod final : public ShadowMethod {
         base.mode == kOrthoMode ? LayerCulling::Frame{1u, {{0, scene_.triangleCount(), 1u}}}
                                 : culling_.cull(glm::vec3(base.light), basis, base.s.w, base.normalOffset, frame.view);
 
-    frame.counts["shadow_map_layers"] += __builtin_popcount(culled.activeLayers & options_.shadowMapLayers);
+    frame.counts["shadow_map_layers"] += std::popcount(culled.activeLayers & options_.shadowMapLayers);
 
     // The previous light's (or frame's) lookups are done with the map before it is cleared.
     const auto depth = vk::ImageAspectFlagBits::eDepth;
@@ -85,7 +88,9 @@ class ShadowMapMethod final : public ShadowMethod {
                                                  vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
                                                  vk::ClearValue(vk::ClearDepthStencilValue(0.0f, 0)));
     const vk::Rect2D area({0, 0}, {size_, size_});
-    cmd.beginRendering(vk::RenderingInfo().setRenderArea(area).setLayerCount(layerCount(kind_)).setPDepthAttachment(&attachment));
+    // Set by name: RenderingInfo's constructor would take the attachment for a colour array.
+    cmd.beginRendering(
+        vk::RenderingInfo().setRenderArea(area).setLayerCount(layerCount(kind_)).setPDepthAttachment(&attachment));
     cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(size_), float(size_), 0.0f, 1.0f));
     cmd.setScissor(0, area);
     // Reversed depth: the bias pushes depths towards 0, away from the light.
