@@ -252,6 +252,18 @@ TEST(GpuShadowMap, PreciseMethodsScoreOneAndCubeScoresRiseWithSize) {
   test::expectNoValidationErrors(test::validatedRenderer());
 }
 
+TEST(GpuShadowMap, SixteenBitDepthScoresAsThirtyTwoBitOnTheDefaultScene) {
+  const Scene scene = loadScene("default");
+  for (const char* format : {"d32", "d16"}) {
+    gpu::MethodOptions options = shadowMap("cube", 1024);
+    options.smDepthFormat = format;
+    const Scored s = score(scene, options, 320, 180);
+    EXPECT_GE(s.scores.lit, 0.999) << format;
+    EXPECT_GE(s.scores.dark, 0.99) << format;
+  }
+  test::expectNoValidationErrors(test::validatedRenderer());
+}
+
 TEST(GpuShadowMap, BadOptionsAreInputErrorsNamingTheFlag) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("box");

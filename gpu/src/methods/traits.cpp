@@ -69,7 +69,7 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "Shadow maps: texels per side of each face or paraboloid, a power of two from 256 to 8192", "N"},
       {MethodOption::SmDepthFormat, "--sm-depth-format", {"d32", "d16"}, "d32",
        "Shadow maps: depth format (D32_SFLOAT or D16_UNORM)", ""},
-      {MethodOption::DepthBias, "--depth-bias", {}, "16",
+      {MethodOption::DepthBias, "--depth-bias", {}, "1",
        "Shadow maps: constant depth bias, in units of the depth format's resolution", "B"},
       {MethodOption::SlopeBias, "--slope-bias", {}, "2",
        "Shadow maps: slope-scaled depth bias (times the depth slope per texel)", "B"},

@@ -9,8 +9,8 @@ namespace {
 // Culling volumes are widened by this factor so that rounding never culls a layer a sample uses.
 constexpr float kSlack = 1.001f;
 
-// Whether every point of `f` may lie in the half-space of points at most `margin` behind the
-// plane through `apex` with normal `a`.
+// Whether a point of `f` lies in the half-space of points at most `margin` behind the plane
+// through `apex` with normal `a` (a corner does if any point does).
 bool reachesHalfSpace(const Frustum& f, const glm::vec3& apex, const glm::vec3& a, float margin) {
   for (const glm::vec3& c : f.corners)
     if (glm::dot(c - apex, a) >= -margin) return true;

@@ -48,7 +48,8 @@ class LayerCulling {
 
   // For a point light at `light`: the layers the view's samples (moved by at most `normalOffset`
   // world units per unit of distance from the light) can look up, and the draws, neighbouring
-  // meshes with equal layers merged. `spot`/`paraboloid` is the basis of the spot or paraboloid 0.
+  // meshes with equal layers merged. `basis` and `tanHalfSpot` are the spot's frustum, or `basis`
+  // paraboloid 0's; cube faces have fixed bases.
   struct Frame {
     uint32_t activeLayers = 0;
     std::vector<LayerDraw> draws;

@@ -8,8 +8,9 @@
 // framebuffer and layer limits allow, else InputError("--sm-size"); depth format d32 or d16;
 // constant and slope-scaled depth bias (the rasterizer's, pushing the map's depths away from the
 // light); normal offset in texel footprints (the sample moves along its normal by that many
-// texels' width at its distance before the lookup). The defaults (16, 2, 1) show no acne on the
-// default scene at every size. A directional light gets one orthographic layer over the scene's
+// texels' width at its distance before the lookup). The defaults (1, 2, 1) show no acne on the
+// default scene at every size with either format (a D16 unit is 2^-16 of the whole depth range,
+// most of which the reversed depth spends near the light: larger constant biases lose shadows). A directional light gets one orthographic layer over the scene's
 // bounding sphere (layer 0 of the map, no culling) in every method.
 #include <memory>
 

@@ -39,7 +39,7 @@ struct MethodOptions {
   // Shadow maps (sm, cube, dpsm); the flags and their meaning are in methodOptionSchemas().
   uint32_t smSize = 1024;                    // --sm-size: a power of two in [256, 8192] within the device's limits
   std::string smDepthFormat = "d32";         // --sm-depth-format: d32 | d16
-  float depthBias = 16.0f;                   // --depth-bias
+  float depthBias = 1.0f;                    // --depth-bias
   float slopeBias = 2.0f;                    // --slope-bias
   float normalOffset = 1.0f;                 // --normal-offset, texel footprints
   std::optional<glm::vec3> spotDirection;    // sm (--spot-direction): non-zero; none: towards the scene's centre
