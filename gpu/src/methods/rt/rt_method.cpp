@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <limits>
-#include <vector>
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
-#include "sombra/topology/adjacency.hpp"
+#include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -25,18 +24,6 @@ struct LightConstants {
   uint32_t maskLayer;
 };
 
-// Per triangle, the plane facing() is decided on (topology's trianglePlane()): the same as the
-// stencil methods', so the shader drops a triangle exactly where their volumes have none. It does
-// not depend on the light.
-std::vector<glm::vec4> trianglePlanes(const Scene& scene) {
-  std::vector<glm::vec4> planes(scene.triangles.size());
-  for (size_t t = 0; t < planes.size(); ++t) {
-    const glm::uvec3& i = scene.triangles[t];
-    planes[t] = trianglePlane(scene.positions[i.x], scene.positions[i.y], scene.positions[i.z]);
-  }
-  return planes;
-}
-
 struct AccelerationStructure {
   Buffer storage;
   vk::raii::AccelerationStructureKHR handle{nullptr};
@@ -50,7 +37,7 @@ class RtMethod final : public ShadowMethod {
     const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
     constants_ = {glm::vec4(0.0f), {gbuffer_.targets().width, gbuffer_.targets().height}, kRoundingUlps * ulp,
                   kCoplanarUlps * ulp, 0};
-    planes_ = uploadStorage(context_, trianglePlanes(scene_.scene()));
+    planes_ = uploadTrianglePlanes(context_, scene_.scene());
     createAccelerationStructures();
     context_.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
     createPipeline();

@@ -28,42 +28,13 @@ layout(push_constant) uniform Light {
 #include "shadow_volume_math.glslh"
 
 const uint kNoHit = 0xffffffffu;
-const float kCoplanarSine = 1e-3;
 
 vec3 corner(uint triangle, uint k) {
   uint v = indices[3 * triangle + k];
   return vec3(coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]);
 }
 
-vec3 faceNormal(uint triangle) {
-  vec3 a = corner(triangle, 0);
-  return cross(corner(triangle, 1) - a, corner(triangle, 2) - a);
-}
-
-// For a sample whose own plane holds the light: triangle `hit` has no corner strictly on one
-// side of that plane, so it meets the segment, which lies in the plane, only on its boundary.
-bool touchesPlaneOnly(uint hit, vec4 plane) {
-  int below = 0, above = 0;
-  for (uint k = 0; k < 3; ++k) {
-    int side = facing(plane, vec4(corner(hit, k), 1.0));
-    below += int(side < 0);
-    above += int(side > 0);
-  }
-  return below == 0 || above == 0;
-}
-
-// A hit at t on triangle `hit` that cannot occlude the exact sample: within the rounding band of
-// the own plane near the origin, or on a coplanar triangle whose plane passes by the origin.
-bool isContact(vec3 ownUnit, uint hit, float t, vec3 direction) {
-  if (dot(ownUnit, ownUnit) == 0.0) return false;
-  if (t * abs(dot(ownUnit, direction)) <= pc.roundingTolerance &&
-      t * length(direction) * kCoplanarSine <= pc.roundingTolerance)
-    return true;
-  vec3 n = faceNormal(hit);
-  float normalLength = length(n);
-  return t * abs(dot(n, direction)) <= pc.coplanarTolerance * normalLength &&
-         length(cross(ownUnit, n)) <= kCoplanarSine * normalLength;
-}
+#include "occluder_filter.glslh"
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -94,7 +65,8 @@ void main() {
     uint hit = uint(rayQueryGetIntersectionPrimitiveIndexEXT(query, false));
     if (hit == own || facing(planes[hit], pc.light) == 0 || (inLightPlane && touchesPlaneOnly(hit, ownPlane)))
       continue;
-    if (!isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction))
+    if (!isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction, pc.roundingTolerance,
+                   pc.coplanarTolerance))
       rayQueryConfirmIntersectionEXT(query);
   }
   bool occluded = rayQueryGetIntersectionTypeEXT(query, true) != gl_RayQueryCommittedIntersectionNoneEXT;
