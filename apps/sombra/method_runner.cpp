@@ -57,9 +57,10 @@ void addMethodOptions(CLI::App& command, MethodSettings& s) {
     if (schema.choices.empty()) {
       option = command.add_flag(schema.flag, s.zPass, schema.help);
     } else {
-      std::string* value = schema.option == gpu::MethodOption::RtRebuild ? &s.rtRebuild
-                           : schema.option == gpu::MethodOption::Algorithm ? &s.algorithm
-                                                                           : &s.kernel;
+      std::string* value = schema.option == gpu::MethodOption::RtRebuild       ? &s.rtRebuild
+                           : schema.option == gpu::MethodOption::Algorithm     ? &s.algorithm
+                           : schema.option == gpu::MethodOption::PtsvBranching ? &s.ptsvBranching
+                                                                               : &s.kernel;
       *value = schema.defaultValue;
       option = command.add_option(schema.flag, *value, fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | ")))
                    ->check(CLI::IsMember(schema.choices))
@@ -121,6 +122,7 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
   if (traits.takes(gpu::MethodOption::RtRebuild)) options.rebuildEveryFrame = settings_.rtRebuild == "every-frame";
   if (traits.takes(gpu::MethodOption::Algorithm)) options.algorithm = settings_.algorithm;
   if (traits.takes(gpu::MethodOption::Kernel)) options.kernel = settings_.kernel;
+  if (traits.takes(gpu::MethodOption::PtsvBranching)) options.ptsvBranching = uint32_t(std::stoul(settings_.ptsvBranching));
   options.zPass = settings_.zPass && traits.takes(gpu::MethodOption::ZPass);
   options.warmupFrames = settings_.warmup;
   options.measuredFrames = measuredFrames;

@@ -24,6 +24,7 @@ struct MethodSettings {
   std::string rtRebuild = "once";
   std::string algorithm = "reference-edge";
   std::string kernel = "threads";
+  std::string ptsvBranching = "32";
   bool zPass = false;
   std::vector<std::string> disabledFeatures;
   uint32_t warmup = 2;

@@ -53,6 +53,11 @@ done
 if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
 if "$sombra" render default --method cssv --zpass --size 96x64 --out "$tmp/gpu_zpass" > /dev/null &&
    cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zpass/mask.png"; then pass; else fail "cssv --zpass mask differs"; fi
+# ptsv: the same mask whatever the branching factor of its hierarchy.
+if "$sombra" render default --method ptsv --ptsv-branching 8 --size 96x64 --out "$tmp/ptsv8" > /dev/null &&
+   "$sombra" render default --method ptsv --ptsv-branching 64 --size 96x64 --out "$tmp/ptsv64" > /dev/null &&
+   cmp -s "$tmp/ptsv8/mask.png" "$tmp/ptsv64/mask.png"; then pass
+else fail "ptsv masks differ between --ptsv-branching 8 and 64"; fi
 
 # compare: every method against the reference, exact away from shadow boundaries; also with the
 # light on an edge of the box (docs/EXACTNESS.md).
@@ -138,6 +143,8 @@ expect_error "--disable-feature" render default --method rt --disable-feature wa
 expect_error "--algorithm" render default --method rt-cpu --algorithm bogus --kernel nope --out "$tmp/bogus"
 expect_error "method rt-cpu does not take --kernel" render default --method rt-cpu --kernel simd --out "$tmp/unused"
 expect_error "none of the methods rt, cssv take --algorithm" compare default --methods rt,cssv --algorithm naive --out "$tmp/unused2"
+expect_error "--ptsv-branching" render default --method ptsv --ptsv-branching 12 --out "$tmp/badbranching"
+expect_error "method cssv does not take --ptsv-branching" render default --method cssv --ptsv-branching 8 --out "$tmp/unused3"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass']" ]; then pass

@@ -8,6 +8,7 @@
 #include "methods/cssv/cssv_method.hpp"
 #include "methods/gssv/gssv_method.hpp"
 #include "methods/hssv/hssv_method.hpp"
+#include "methods/ptsv/ptsv_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
 #include "methods/tssv_triangle/tssv_triangle_method.hpp"
@@ -61,6 +62,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
     case O::Algorithm: return options.algorithm;
     case O::Kernel: return options.kernel;
+    case O::PtsvBranching: return std::to_string(options.ptsvBranching);
   }
   throw std::logic_error("unknown method option");
 }
@@ -82,6 +84,8 @@ const std::vector<MethodEntry>& methodRegistry() {
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Two); }},
       {stencilTraits("tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Single); }},
+      {deviceTraits("ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching}, ptsvMemoryEstimate),
+       createPtsvMethod},
   };
   return entries;
 }

@@ -51,6 +51,7 @@ const char* familyName(MethodFamily family) {
     case MethodFamily::Reference: return "reference";
     case MethodFamily::RayTraced: return "ray-traced";
     case MethodFamily::ShadowVolume: return "shadow-volume";
+    case MethodFamily::ViewSampleHierarchy: return "view-sample-hierarchy";
   }
   throw std::logic_error("unknown method family");
 }
@@ -64,6 +65,8 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
       {MethodOption::Algorithm, "--algorithm", {"naive", "robust3", "reference-edge"}, "reference-edge",
        "cpusv: CPU silhouette algorithm"},
       {MethodOption::Kernel, "--kernel", {"scalar", "simd", "threads"}, "threads", "cpusv: CPU silhouette kernel"},
+      {MethodOption::PtsvBranching, "--ptsv-branching", {"8", "16", "32", "64"}, "32",
+       "ptsv: children per cell of the view-sample hierarchy (the mask is the same for each)"},
   };
   return schemas;
 }

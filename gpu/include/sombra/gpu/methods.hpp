@@ -29,11 +29,12 @@ const char* featureName(DeviceFeature feature);
 const std::vector<std::string>& deviceFeatureNames();
 std::optional<DeviceFeature> parseDeviceFeature(const std::string& name);
 
-enum class MethodFamily { Reference, RayTraced, ShadowVolume };
-const char* familyName(MethodFamily family);  // "reference", "ray-traced", "shadow-volume"
+enum class MethodFamily { Reference, RayTraced, ShadowVolume, ViewSampleHierarchy };
+// "reference", "ray-traced", "shadow-volume", "view-sample-hierarchy"
+const char* familyName(MethodFamily family);
 
 // Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
-enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel };
+enum class MethodOption : uint32_t { ZPass, RtRebuild, Algorithm, Kernel, PtsvBranching };
 
 struct OptionSchema {
   MethodOption option;

@@ -35,6 +35,11 @@ struct MethodOptions {
   std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
   std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
   bool zPass = false;                        // stencil methods (--zpass): z-pass (Alg. 1) instead of z-fail (Alg. 3)
+  uint32_t ptsvBranching = 32;               // ptsv (--ptsv-branching): 8, 16, 32 or 64 children per hierarchy cell
+  // ptsv: (triangle, cell) pairs per traversal queue; 0 sizes them from the scene and view. Not a
+  // CLI option: smaller queues only move work to the depth-first path of a full queue (tests use
+  // that to check that the mask stays the same).
+  uint32_t ptsvQueuePairs = 0;
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies

@@ -10,6 +10,11 @@ inline constexpr const char* kShading = "shading";
 // rt
 inline constexpr const char* kAccelerationBuild = "as_build";
 inline constexpr const char* kShadowRays = "shadow_rays";
+// View-sample hierarchies (ptsv; Fig. 8.4's decomposition)
+inline constexpr const char* kHierarchy = "hierarchy";
+inline constexpr const char* kFrusta = "frusta";
+inline constexpr const char* kTraversal = "traversal";
+inline constexpr const char* kResolve = "resolve";
 // Stencil shadow volumes
 inline constexpr const char* kCameraCount = "camera_count";
 inline constexpr const char* kSilhouette = "silhouette";

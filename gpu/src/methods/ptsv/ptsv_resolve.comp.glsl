@@ -1,0 +1,25 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The mask from the marks: a sample is shadowed when its own bit or that of any cell above it is
+// set; the background is lit.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "ptsv_common.glslh"
+
+bool marked(uint level, uint cell) { return (marks[levels[level].markOffset + cell / 32u] & (1u << (cell % 32u))) != 0u; }
+
+void main() {
+  uvec2 pixel = gl_GlobalInvocationID.xy;
+  uvec2 size = levels[0].size;
+  if (any(greaterThanEqual(pixel, size))) return;
+  bool shadowed = false;
+  if (imageLoad(triangles, ivec2(pixel)).r != kNoHit) {
+    shadowed = marked(0u, pixel.y * size.x + pixel.x);
+    uvec2 cell = pixel;
+    for (uint level = 1u; level <= pc.topLevel && !shadowed; ++level) {
+      cell /= levels[level].tile;
+      shadowed = marked(level, cell.y * levels[level].size.x + cell.x);
+    }
+  }
+  imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(shadowed ? 0.0 : 1.0));
+}

@@ -1,0 +1,117 @@
+#include "view_samples/view_sample_hierarchy.hpp"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+
+#include "compute_stage.hpp"
+#include "shaders.hpp"
+#include "sombra/util/check.hpp"
+
+namespace sombra::gpu {
+namespace {
+
+// Children per cell for branching factor b: square where b is a square, else twice as wide as
+// high on a wide grid and the other way round on a tall one.
+glm::uvec2 tileShape(uint32_t b, bool wide) {
+  if (b == 16) return {4, 4};
+  if (b == 64) return {8, 8};
+  const glm::uvec2 shape = b == 8 ? glm::uvec2(4, 2) : glm::uvec2(8, 4);
+  return wide ? shape : glm::uvec2(shape.y, shape.x);
+}
+
+uint32_t words(glm::uvec2 size) { return (size.x * size.y + 31) / 32; }
+
+}  // namespace
+
+std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uint32_t branching) {
+  SOMBRA_CHECK(width > 0 && height > 0);
+  SOMBRA_CHECK(std::find(std::begin(kBranchingFactors), std::end(kBranchingFactors), branching) !=
+               std::end(kBranchingFactors));
+  std::vector<HierarchyLevel> levels(1);
+  levels[0].size = {width, height};
+  uint32_t boxes = 0, marks = words(levels[0].size);
+  do {
+    const HierarchyLevel& below = levels.back();
+    HierarchyLevel level;
+    level.tile = tileShape(branching, below.size.x >= below.size.y);
+    level.size = (below.size + level.tile - 1u) / level.tile;
+    level.footprint = below.footprint * level.tile;
+    level.boxOffset = boxes;
+    level.markOffset = marks;
+    boxes += level.size.x * level.size.y;
+    marks += words(level.size);
+    levels.push_back(level);
+  } while (levels.back().size != glm::uvec2(1));
+  return levels;
+}
+
+uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels) {
+  const HierarchyLevel& top = levels.back();
+  return top.boxOffset + top.size.x * top.size.y;
+}
+
+uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels) {
+  return levels.back().markOffset + words(levels.back().size);
+}
+
+ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching)
+    : context_(context),
+      levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
+  using Usage = vk::BufferUsageFlagBits;
+  levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
+  boxes_ = context_.createBuffer(vk::DeviceSize(hierarchyBoxCount(levels_)) * 2 * sizeof(glm::vec4),
+                                 Usage::eStorageBuffer, Memory::DeviceLocal, "hierarchy boxes");
+
+  const auto& device = context_.device();
+  const auto compute = vk::ShaderStageFlagBits::eCompute;
+  const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, compute),
+                               vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageBuffer, 1, compute)};
+  setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 2),
+                                vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
+  pool_ = vk::raii::DescriptorPool(
+      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
+  set_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
+  const GBufferTargets& t = gbuffer.targets();
+  const vk::DescriptorImageInfo position({}, *t.position.view, vk::ImageLayout::eGeneral);
+  const vk::DescriptorImageInfo triangle({}, *t.triangle.view, vk::ImageLayout::eGeneral);
+  const vk::DescriptorBufferInfo levels(*levelBuffer_.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorBufferInfo boxes(*boxes_.buffer, 0, VK_WHOLE_SIZE);
+  device.updateDescriptorSets({vk::WriteDescriptorSet(*set_, 0, 0, vk::DescriptorType::eStorageImage, position),
+                               vk::WriteDescriptorSet(*set_, 1, 0, vk::DescriptorType::eStorageImage, triangle),
+                               vk::WriteDescriptorSet(*set_, 2, 0, vk::DescriptorType::eStorageBuffer, {}, levels),
+                               vk::WriteDescriptorSet(*set_, 3, 0, vk::DescriptorType::eStorageBuffer, {}, boxes)},
+                              {});
+  const vk::PushConstantRange push(compute, 0, sizeof(uint32_t));
+  const vk::DescriptorSetLayout setLayout = *setLayout_;
+  layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const vk::raii::ShaderModule shader = context_.shaderModule(shader_view_sample_boxes_comp());
+  pipeline_ = vk::raii::Pipeline(
+      device, nullptr,
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
+}
+
+void ViewSampleHierarchy::record(vk::CommandBuffer cmd) const {
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  // The previous frame's traversal has read the boxes this build overwrites.
+  memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
+                Access::eShaderStorageWrite);
+  cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *set_, {});
+  for (uint32_t level = 1; level < levels_.size(); ++level) {
+    if (level > 1)
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
+                    Access::eShaderStorageRead);
+    cmd.pushConstants<uint32_t>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, level);
+    const glm::uvec2 size = levels_[level].size;
+    ComputeStage::dispatchRows(cmd, (size.x * size.y + 63) / 64);
+  }
+  memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
+                Access::eShaderStorageRead);
+}
+
+}  // namespace sombra::gpu

@@ -1,0 +1,67 @@
+#pragma once
+// The family "view-sample hierarchies" (Sintorn et al.'s PTSV, Ch. 3.2.2): a screen-space
+// hierarchy over the G-buffer's view samples, built each frame on the GPU, whose cells bound their
+// samples by a world-space box. Methods test shadow frusta against the boxes top-down.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "context.hpp"
+#include "gbuffer/gbuffer_pass.hpp"
+
+namespace sombra::gpu {
+
+// One level, as glsl/view_sample_hierarchy.glslh reads it. Level 0 is the width x height grid of
+// samples; level k >= 1 groups tile.x x tile.y cells of level k - 1 (tile.x * tile.y = B at
+// every level, the shape chosen per level to keep the grid square), up to a single cell.
+struct HierarchyLevel {
+  glm::uvec2 size{0};
+  glm::uvec2 tile{1};
+  glm::uvec2 footprint{1};  // samples per cell side
+  uint32_t boxOffset = 0;   // level >= 1: first box of the level
+  uint32_t markOffset = 0;  // first 32-bit word of the level in a bit per cell of every level
+};
+static_assert(sizeof(HierarchyLevel) == 32, "std430 layout of Level");
+
+// The branching factors a hierarchy takes.
+inline constexpr uint32_t kBranchingFactors[] = {8, 16, 32, 64};
+
+// The levels of a width x height grid under branching factor `branching` (one of
+// kBranchingFactors; width, height > 0): at least two, the last a single cell.
+std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uint32_t branching);
+
+// Boxes (two vec4 each) of every level >= 1; words of one bit per cell of every level.
+uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels);
+uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels);
+
+class ViewSampleHierarchy {
+ public:
+  // For the G-buffer of `gbuffer` (which must outlive it), branching factor `branching`.
+  ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching);
+
+  // Records the build, level by level. Orders itself after the G-buffer pass (whose colour
+  // images it reads as GBufferPass::record() leaves them) and after earlier compute reads of the
+  // boxes; on exit the boxes are visible to compute shaders.
+  void record(vk::CommandBuffer cmd) const;
+
+  const std::vector<HierarchyLevel>& levels() const { return levels_; }
+  uint32_t topLevel() const { return uint32_t(levels_.size()) - 1; }
+  uint32_t markWords() const { return hierarchyMarkWords(levels_); }
+  const Buffer& levelBuffer() const { return levelBuffer_; }
+  const Buffer& boxes() const { return boxes_; }
+  uint64_t memoryBytes() const { return levelBuffer_.size + boxes_.size; }
+
+ private:
+  const Context& context_;
+  std::vector<HierarchyLevel> levels_;
+  Buffer levelBuffer_;
+  Buffer boxes_;
+  vk::raii::DescriptorSetLayout setLayout_{nullptr};
+  vk::raii::DescriptorPool pool_{nullptr};
+  vk::raii::DescriptorSet set_{nullptr};
+  vk::raii::PipelineLayout layout_{nullptr};
+  vk::raii::Pipeline pipeline_{nullptr};
+};
+
+}  // namespace sombra::gpu
