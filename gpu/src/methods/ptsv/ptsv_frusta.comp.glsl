@@ -66,10 +66,7 @@ void main() {
     f.inner = f.outer + vec4(contact, 0.0, 0.0, 0.0);
   }
   frusta[triangle] = f;
-  Level root = levels[pc.topLevel];
-  Box box = boxes[root.boxOffset];
-  if (box.lo.x > box.hi.x) return;
-  uint k = classifyBox(f, box);
+  uint k = classifyCell(f, pc.topLevel, 0u);
   if (k == kInside) mark(pc.topLevel, 0u);
   if (k != kStraddles) return;
   uint slot = atomicAdd(queued[0], 1u);

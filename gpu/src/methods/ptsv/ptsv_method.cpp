@@ -220,12 +220,12 @@ class PtsvMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup) { return std::make_unique<PtsvMethod>(setup); }
 
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
-  // At most pixels / 7 cells above the samples (B >= 8): a 32-byte box each; a mark bit for every
-  // sample and cell.
+  // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell;
+  // 32-byte boxes, two per level-1 cell: at most pixels / 3.
   const uint64_t pixels = uint64_t(size.width) * size.height;
   const uint64_t cells = pixels / 7 + 1;
   return (kPlaneBytes + kFrustumBytes) * size.triangles + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
-         32 * cells + (pixels + cells) / 8;
+         32 * (pixels / 3 + 2) + (pixels + cells) / 8;
 }
 
 }  // namespace sombra::gpu

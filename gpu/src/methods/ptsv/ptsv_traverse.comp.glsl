@@ -35,9 +35,7 @@ void main() {
   for (uint y = first.y; y < end.y; ++y)
     for (uint x = first.x; x < end.x; ++x) {
       uint index = y * children.size.x + x;
-      Box box = boxes[children.boxOffset + index];
-      if (box.lo.x > box.hi.x) continue;
-      uint k = classifyBox(f, box);
+      uint k = classifyCell(f, pc.level - 1u, index);
       if (k == kInside) mark(pc.level - 1u, index);
       if (k != kStraddles) continue;
       uint child = (y - first.y) * cells.tile.x + (x - first.x);
