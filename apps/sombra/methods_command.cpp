@@ -43,7 +43,7 @@ void runMethods(const MethodsOptions& o) {
                       {"runs", missing.empty()},
                       {"missing_features", missing}});
     if (!o.json && !o.runnable)
-      fmt::print("{:<26} {:<14} {:<8} {}\n", method.name, gpu::familyName(method.family),
+      fmt::print("{:<26} {:<21} {:<8} {}\n", method.name, gpu::familyName(method.family),
                  method.precise ? "precise" : "approx",
                  missing.empty() ? std::string("runs") : fmt::format("cannot run: needs {}", fmt::join(missing, ", ")));
   }
