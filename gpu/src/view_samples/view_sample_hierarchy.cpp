@@ -39,7 +39,7 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
     level.footprint = below.footprint * level.tile;
     level.boxOffset = boxes;
     level.markOffset = marks;
-    boxes += boxesPerCell(uint32_t(levels.size())) * level.size.x * level.size.y;
+    boxes += kBoxesPerCell * level.size.x * level.size.y;
     marks += words(level.size);
     levels.push_back(level);
   } while (levels.back().size != glm::uvec2(1));
@@ -48,7 +48,7 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
 
 uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels) {
   const HierarchyLevel& top = levels.back();
-  return top.boxOffset + boxesPerCell(uint32_t(levels.size()) - 1) * top.size.x * top.size.y;
+  return top.boxOffset + kBoxesPerCell * top.size.x * top.size.y;
 }
 
 uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels) {

@@ -19,13 +19,13 @@ struct HierarchyLevel {
   glm::uvec2 size{0};
   glm::uvec2 tile{1};
   glm::uvec2 footprint{1};  // samples per cell side
-  uint32_t boxOffset = 0;   // level >= 1: first box of the level, boxesPerCell() per cell
+  uint32_t boxOffset = 0;   // level >= 1: first box of the level, kBoxesPerCell per cell
   uint32_t markOffset = 0;  // first 32-bit word of the level in a bit per cell of every level
 };
 static_assert(sizeof(HierarchyLevel) == 32, "std430 layout of Level");
 
-// Boxes per cell of level >= 1: level 1 splits its samples in two (glsl/view_sample_hierarchy.glslh).
-inline uint32_t boxesPerCell(uint32_t level) { return level == 1 ? 2 : 1; }
+// Boxes per cell of level >= 1: each splits its children in two (glsl/view_sample_hierarchy.glslh).
+inline constexpr uint32_t kBoxesPerCell = 2;
 
 // The branching factors a hierarchy takes.
 inline constexpr uint32_t kBranchingFactors[] = {8, 16, 32, 64};
