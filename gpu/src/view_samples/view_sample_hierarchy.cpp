@@ -36,7 +36,7 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
     HierarchyLevel level;
     level.tile = tileShape(branching, below.size.x >= below.size.y);
     level.size = (below.size + level.tile - 1u) / level.tile;
-    level.footprint = below.footprint * level.tile;
+    level.footprintShift = below.footprintShift + glm::uvec2(glm::findLSB(level.tile));
     level.boxOffset = boxes;
     level.markOffset = marks;
     boxes += kBoxesPerCell * level.size.x * level.size.y;

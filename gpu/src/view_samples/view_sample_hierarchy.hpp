@@ -18,7 +18,7 @@ namespace sombra::gpu {
 struct HierarchyLevel {
   glm::uvec2 size{0};
   glm::uvec2 tile{1};
-  glm::uvec2 footprint{1};  // samples per cell side
+  glm::uvec2 footprintShift{0};  // log2 of the samples per cell side (tile sides are powers of two)
   uint32_t boxOffset = 0;   // level >= 1: first box of the level, kBoxesPerCell per cell
   uint32_t markOffset = 0;  // first 32-bit word of the level in a bit per cell of every level
 };

@@ -15,9 +15,8 @@ void main() {
   bool shadowed = false;
   if (imageLoad(triangles, ivec2(pixel)).r != kNoHit) {
     shadowed = marked(0u, pixel.y * size.x + pixel.x);
-    uvec2 cell = pixel;
     for (uint level = 1u; level <= pc.topLevel && !shadowed; ++level) {
-      cell /= levels[level].tile;
+      uvec2 cell = pixel >> levels[level].footprintShift;
       shadowed = marked(level, cell.y * levels[level].size.x + cell.x);
     }
   }
