@@ -67,6 +67,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::SpotFov: return fmt::format("{}", options.spotFovDegrees);
     case O::CubeCulling: return options.cubeCulling;
     case O::ParaboloidCulling: return options.paraboloidCulling;
+    case O::PtsvBranching: return std::to_string(options.ptsvBranching);
   }
   throw std::logic_error("unknown method option");
 }
@@ -104,6 +105,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     case O::SpotFov: options.spotFovDegrees = parseNumber(flag, value); return;
     case O::CubeCulling: options.cubeCulling = choice(option, value); return;
     case O::ParaboloidCulling: options.paraboloidCulling = choice(option, value); return;
+    case O::PtsvBranching: options.ptsvBranching = uint32_t(std::stoul(choice(option, value))); return;
   }
   throw std::logic_error("unknown method option");
 }

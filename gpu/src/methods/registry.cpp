@@ -10,6 +10,7 @@
 #include "methods/dpsm/dpsm_method.hpp"
 #include "methods/gssv/gssv_method.hpp"
 #include "methods/hssv/hssv_method.hpp"
+#include "methods/ptsv/ptsv_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/sm/sm_method.hpp"
 #include "methods/tssv/tssv_method.hpp"
@@ -92,6 +93,8 @@ const std::vector<MethodEntry>& methodRegistry() {
       {shadowMapTraits("sm", {O::SpotDirection, O::SpotFov}, smMemory), createSmMethod},
       {shadowMapTraits("cube", {O::CubeCulling}, cubeMemory), createCubeMethod},
       {shadowMapTraits("dpsm", {O::ParaboloidCulling}, dpsmMemory), createDpsmMethod},
+      {deviceTraits("ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching}, ptsvMemoryEstimate),
+       createPtsvMethod},
   };
   return entries;
 }

@@ -52,6 +52,7 @@ const char* familyName(MethodFamily family) {
     case MethodFamily::RayTraced: return "ray-traced";
     case MethodFamily::ShadowVolume: return "shadow-volume";
     case MethodFamily::ShadowMap: return "shadow-map";
+    case MethodFamily::ViewSampleHierarchy: return "view-sample-hierarchy";
   }
   throw std::logic_error("unknown method family");
 }
@@ -91,6 +92,8 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "dpsm: both paraboloids of every mesh, meshes culled per paraboloid by bounding spheres (Optim), and "
        "paraboloids outside the view frustum culled too (Optim+PC)",
        ""},
+      {MethodOption::PtsvBranching, "--ptsv-branching", {"8", "16", "32", "64"}, "32",
+       "ptsv: children per cell of the view-sample hierarchy (the mask is the same for each)", ""},
   };
   return schemas;
 }

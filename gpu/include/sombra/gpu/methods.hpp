@@ -29,8 +29,8 @@ const char* featureName(DeviceFeature feature);
 const std::vector<std::string>& deviceFeatureNames();
 std::optional<DeviceFeature> parseDeviceFeature(const std::string& name);
 
-enum class MethodFamily { Reference, RayTraced, ShadowVolume, ShadowMap };
-// "reference", "ray-traced", "shadow-volume", "shadow-map"
+enum class MethodFamily { Reference, RayTraced, ShadowVolume, ShadowMap, ViewSampleHierarchy };
+// "reference", "ray-traced", "shadow-volume", "shadow-map", "view-sample-hierarchy"
 const char* familyName(MethodFamily family);
 
 // Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
@@ -50,6 +50,7 @@ enum class MethodOption : uint32_t {
   SpotFov,
   CubeCulling,
   ParaboloidCulling,
+  PtsvBranching,
 };
 
 struct OptionSchema {
