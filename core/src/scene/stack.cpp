@@ -18,6 +18,11 @@ Scene makeStack(uint32_t plates) {
     builder.quad(0, 1, 2, 3);
   }
   stageObjects(scene, 0.0f);
+  // From the +x, +z side and above, so that the plates and the shadow under them are in view.
+  scene.camera.position = glm::vec3(4.5f, 5.0f, 6.0f);
+  scene.camera.direction = glm::vec3(0.0f, 0.8f, 0.0f) - scene.camera.position;
+  scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  scene.camera.fovYDegrees = 50.0f;
   return scene;
 }
 
