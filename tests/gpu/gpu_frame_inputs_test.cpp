@@ -86,8 +86,14 @@ TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingItsFlag) {
   gpu::MethodOptions rebuild = test::singleFrame("cssv");
   rebuild.rebuildEveryFrame = true;
   gpu::MethodOptions cpu = test::singleFrame("rt-cpu");
+  // A value of an option the method takes is checked against the schema as on the CLI.
+  gpu::MethodOptions counter = test::singleFrame("cssv");
+  counter.volumeCounter = "bogus";
+  gpu::MethodOptions culling = test::singleFrame("cube");
+  culling.cubeCulling = "all";
   for (const auto& [options, source] : {std::pair{algorithm, "--algorithm"}, std::pair{rebuild, "--rt-rebuild"},
-                                        std::pair{cpu, "--method"}}) {
+                                        std::pair{cpu, "--method"}, std::pair{counter, "--volume-counter"},
+                                        std::pair{culling, "--cube-culling"}}) {
     try {
       renderer.render(scene, kWidth, kHeight, options);
       ADD_FAILURE() << options.method << " rendered";

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <tbb/blocked_range.h>
-#include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "sombra/util/check.hpp"
@@ -104,20 +104,21 @@ void markFace(CellGrid& grid, uint32_t face, const std::array<glm::dvec3, 3>& q)
   const double sign = face % 2 == 0 ? 1.0 : -1.0;
   Polygon polygon;
   for (const glm::dvec3& p : q) polygon.push(FacePoint(p[(k + 1) % 3], p[(k + 2) % 3], sign * p[k]));
-  const double a = 1.0 + kFaceWidening;
+  // The four sides of the widened face pyramid, each keeping the points p with distance(p) >= 0.
   const std::array<std::array<double, 2>, 4> planes = {{{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}};
+  const auto distance = [](const std::array<double, 2>& plane) {
+    return [&plane](const FacePoint& p) { return (1.0 + kFaceWidening) * p.z - plane[0] * p.x - plane[1] * p.y; };
+  };
   bool inside = true;
   for (const auto& plane : planes) {
-    const auto distance = [&](const FacePoint& p) { return a * p.z - plane[0] * p.x - plane[1] * p.y; };
     const auto& c = polygon.corners;
-    const double d0 = distance(c[0]), d1 = distance(c[1]), d2 = distance(c[2]);
+    const double d0 = distance(plane)(c[0]), d1 = distance(plane)(c[1]), d2 = distance(plane)(c[2]);
     if (d0 < 0.0 && d1 < 0.0 && d2 < 0.0) return;
     inside = inside && d0 >= 0.0 && d1 >= 0.0 && d2 >= 0.0;
   }
   // Most triangles lie within one face's pyramid and need no clipping.
   for (size_t p = 0; p < planes.size() && !inside; ++p) {
-    const auto& plane = planes[p];
-    polygon = clip(polygon, [&](const FacePoint& q) { return a * q.z - plane[0] * q.x - plane[1] * q.y; });
+    polygon = clip(polygon, distance(planes[p]));
     if (polygon.size == 0) return;
   }
   double zMin = polygon.corners[0].z, zMax = zMin;
@@ -144,8 +145,15 @@ void markFace(CellGrid& grid, uint32_t face, const std::array<glm::dvec3, 3>& q)
 
 uint64_t pointLightBound(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
                          const glm::dvec3& light, uint32_t cells) {
-  tbb::combinable<std::vector<CellGrid>> perThread([&] { return std::vector<CellGrid>(6, CellGrid(cells)); });
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
+  // Six grids per thread, made in place (a grid is half a megabyte at 256 cells); chunks large
+  // enough that a small scene uses one thread's grids only.
+  tbb::enumerable_thread_specific<std::vector<CellGrid>> perThread([&] {
+    std::vector<CellGrid> faces;
+    faces.reserve(6);
+    for (uint32_t face = 0; face < 6; ++face) faces.emplace_back(cells);
+    return faces;
+  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 1 << 16), [&](const tbb::blocked_range<size_t>& range) {
     std::vector<CellGrid>& faces = perThread.local();
     for (size_t i = range.begin(); i != range.end(); ++i) {
       const glm::uvec3& t = triangles[i];
@@ -154,10 +162,10 @@ uint64_t pointLightBound(std::span<const glm::vec3> positions, std::span<const g
       for (uint32_t face = 0; face < 6; ++face) markFace(faces[face], face, q);
     }
   });
-  std::vector<CellGrid> faces(6, CellGrid(cells));
-  perThread.combine_each([&](const std::vector<CellGrid>& local) {
-    for (uint32_t face = 0; face < 6; ++face) faces[face].addGrid(local[face]);
-  });
+  auto local = perThread.begin();
+  std::vector<CellGrid>& faces = *local;
+  for (++local; local != perThread.end(); ++local)
+    for (uint32_t face = 0; face < 6; ++face) faces[face].addGrid((*local)[face]);
   uint64_t best = 0;
   for (CellGrid& face : faces) best = std::max(best, face.fullest());
   return best;

@@ -115,9 +115,14 @@ std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResource
   if (!entry->create)
     throw InputError("--method", fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
   const MethodOptions defaults;
-  for (const OptionSchema& schema : methodOptionSchemas())
-    if (!traits.takes(schema.option) && optionValue(options, schema.option) != optionValue(defaults, schema.option))
+  for (const OptionSchema& schema : methodOptionSchemas()) {
+    const std::string value = optionValue(options, schema.option);
+    if (!traits.takes(schema.option) && value != optionValue(defaults, schema.option))
       throw InputError(schema.flag, fmt::format("method {} does not take {}", traits.name, schema.flag));
+    // A library caller's value gets the schema's check the CLI's does.
+    MethodOptions checked = options;
+    if (traits.takes(schema.option)) setOptionValue(checked, schema.option, value);
+  }
   const std::vector<DeviceFeature> missing = missingFeatures(context, traits);
   if (!missing.empty())
     throw UnsupportedError(fmt::format("method {} needs {}", traits.name, featureName(missing.front())));

@@ -102,9 +102,6 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
   SOMBRA_CHECK(context.features().depthClamp);
-  if (counterChoice_ != "auto" && counterChoice_ != "stencil" && counterChoice_ != "float")
-    throw InputError("--volume-counter", fmt::format("unknown counter '{}'; expected auto, stencil or float",
-                                                     counterChoice_));
   const auto& device = context.device();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
