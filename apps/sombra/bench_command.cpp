@@ -66,7 +66,7 @@ void runBench(const BenchOptions& o) {
   uint32_t width = 0, height = 0;
   parseSize(o.size, width, height);
   Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
+  const std::vector<glm::vec4> lights = applyView(o.view, scene);
   const std::vector<Camera> cameras = o.flythrough.empty()
                                           ? orbitPath(scene.bounds(), o.frames, scene.camera.fovYDegrees)
                                           : catmullRomPath(loadKeyframes(o.flythrough), o.frames, scene.camera.fovYDegrees);
@@ -79,7 +79,7 @@ void runBench(const BenchOptions& o) {
   std::map<std::string, gpu::PathTimes> times;
   std::set<std::string> stages, counts;
   for (const std::string& method : methods) {
-    times[method] = runner.renderPath(method, scene, width, height, cameras, o.repeat);
+    times[method] = runner.renderPath(method, scene, lights, width, height, cameras, o.repeat);
     for (const auto& frame : times[method].frameStageMs)
       for (const auto& [stage, ms] : frame) stages.insert(stage);
     for (const auto& frame : times[method].frameCounts)
@@ -132,9 +132,10 @@ void runBench(const BenchOptions& o) {
     fmt::print("{:<26} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>12.1f}\n", method, s.mean, s.median, s.p95,
                s.min, s.max, double(bytes) / 1e6);
   }
-  nlohmann::json report = {{"scene", scene.name},
+  nlohmann::json report = viewJson(scene, lights);
+  report.erase("camera");  // the path's cameras replace the scene's
+  report.update({{"scene", scene.name},
                            {"size", {width, height}},
-                           {"light", toJson(scene.light)},
                            {"path", o.flythrough.empty() ? std::string("orbit") : o.flythrough},
                            {"frames", cameras.size()},
                            {"repeat", o.repeat},
@@ -142,7 +143,7 @@ void runBench(const BenchOptions& o) {
                            {"zpass", o.settings.zPass},
                            {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
                            {"device", runner.deviceName()},
-                           {"methods", summary}};
+                           {"methods", summary}});
   writeText(jsonPath, report.dump(2) + "\n");
   fmt::print("{} frames x {} repeats -> {}, {}\n", cameras.size(), o.repeat, o.csv, jsonPath);
 }

@@ -41,7 +41,7 @@ void runCompare(const CompareOptions& o) {
   createOutputDirectory(o.out);
   const std::filesystem::path dir(o.out);
   Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
+  const std::vector<glm::vec4> lights = applyView(o.view, scene);
   const EmbreeScene embree(scene);
 
   nlohmann::json results = nlohmann::json::object();
@@ -49,40 +49,61 @@ void runCompare(const CompareOptions& o) {
              "differ", "missing", "extra", "boundary", "elsewhere", "lit", "dark");
   bool allExact = true;
   for (const std::string& method : methods) {
-    const MethodRendering r = runner.render(method, scene, width, height);
-    const MethodScore score = scoreMethod(embree, scene, r, width, height);
-    const ReferenceComparison& c = score.comparison;
-    const MaskComparison& m = c.mask;
-    const std::vector<uint8_t>& compared = score.compared;
-    const CoverageScores& scores = score.coverage;
+    const MethodRendering r = runner.render(method, scene, lights, width, height);
+    const bool precise = gpu::findMethod(method).precise;
     const std::filesystem::path methodDir = dir / method;
     createOutputDirectory(methodDir.string());
-    writePng((methodDir / "mask.png").string(), maskImage(width, height, r.mask));
     writePng((methodDir / "shaded.png").string(), r.shaded);
-    writePng((methodDir / "difference.png").string(), maskDifferenceImage(width, height, c.reference, compared));
-    const uint64_t elsewhere = c.elsewhere.size();
-    const bool precise = gpu::findMethod(method).precise;
-    allExact = allExact && (elsewhere == 0 || !precise);
-    results[method] = {{"surface_pixels", c.surfacePixels},
-                       {"compared_pixels", c.comparedPixels},
-                       {"differing", m.differing},
-                       {"missing_shadow", m.missingShadow},
-                       {"extra_shadow", m.extraShadow},
-                       {"differing_near_boundary", m.differingNearBoundary},
-                       {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
-                       {"differing_elsewhere", elsewhere},
-                       {"differing_fraction", double(m.differing) / double(m.pixels)},
-                       {"precise", precise},
-                       {"lit_coverage", scores.lit},
-                       {"dark_coverage", scores.dark},
-                       {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
-                       {"time_ms", r.timeMs},
-                       {"memory_bytes", r.memoryBytes}};
-    fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.4f} {:>8.4f}\n", method, c.surfacePixels,
-               c.comparedPixels, m.differing, m.missingShadow, m.extraShadow,
-               m.differingNearBoundary + c.differingBoundaryInPixel, elsewhere, scores.lit, scores.dark);
+    // Over the lights: counts add up, coverage scores are means.
+    nlohmann::json total = {{"surface_pixels", 0},  {"compared_pixels", 0},     {"differing", 0},
+                            {"missing_shadow", 0},  {"extra_shadow", 0},        {"differing_near_boundary", 0},
+                            {"differing_boundary_in_pixel", 0}, {"differing_elsewhere", 0},
+                            {"lit_coverage", 0.0},  {"dark_coverage", 0.0}};
+    uint64_t pixels = 0;
+    nlohmann::json perLight = nlohmann::json::array();
+    for (uint32_t light = 0; light < lights.size(); ++light) {
+      const MethodScore score = scoreMethod(embree, scene, lights, r, light, width, height);
+      const ReferenceComparison& c = score.comparison;
+      const MaskComparison& m = c.mask;
+      const CoverageScores& scores = score.coverage;
+      const std::string suffix = lights.size() == 1 ? "" : fmt::format("_{}", light);
+      writePng((methodDir / ("mask" + suffix + ".png")).string(), maskImage(width, height, r.masks[light]));
+      writePng((methodDir / ("difference" + suffix + ".png")).string(),
+               maskDifferenceImage(width, height, c.reference, score.compared));
+      const uint64_t elsewhere = c.elsewhere.size();
+      allExact = allExact && (elsewhere == 0 || !precise);
+      const nlohmann::json counts = {{"surface_pixels", c.surfacePixels},
+                                     {"compared_pixels", c.comparedPixels},
+                                     {"differing", m.differing},
+                                     {"missing_shadow", m.missingShadow},
+                                     {"extra_shadow", m.extraShadow},
+                                     {"differing_near_boundary", m.differingNearBoundary},
+                                     {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
+                                     {"differing_elsewhere", elsewhere}};
+      for (const auto& [key, value] : counts.items()) total[key] = total[key].get<uint64_t>() + value.get<uint64_t>();
+      total["lit_coverage"] = total["lit_coverage"].get<double>() + scores.lit / double(lights.size());
+      total["dark_coverage"] = total["dark_coverage"].get<double>() + scores.dark / double(lights.size());
+      pixels += m.pixels;
+      nlohmann::json entry = counts;
+      entry.update({{"light", toJson(lights[light])},
+                    {"lit_coverage", scores.lit},
+                    {"dark_coverage", scores.dark},
+                    {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.masks[light]))}});
+      perLight.push_back(entry);
+      const std::string name = lights.size() == 1 ? method : fmt::format("{} [light {}]", method, light);
+      fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.4f} {:>8.4f}\n", name, c.surfacePixels,
+                 c.comparedPixels, m.differing, m.missingShadow, m.extraShadow,
+                 m.differingNearBoundary + c.differingBoundaryInPixel, elsewhere, scores.lit, scores.dark);
+    }
+    total.update({{"differing_fraction", double(total["differing"].get<uint64_t>()) / double(pixels)},
+                  {"precise", precise},
+                  {"mask_checksum", perLight.front()["mask_checksum"]},
+                  {"time_ms", r.timeMs},
+                  {"memory_bytes", r.memoryBytes},
+                  {"per_light", perLight}});
+    results[method] = total;
   }
-  nlohmann::json report = viewJson(scene);
+  nlohmann::json report = viewJson(scene, lights);
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
                  {"zpass", o.settings.zPass},
@@ -102,8 +123,9 @@ void runCompare(const CompareOptions& o) {
 void addCompareCommand(CLI::App& app) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "compare", "Masks of several methods against the exact reference: per method mask.png, shaded.png, "
-                 "difference.png, and compare.json with the counts");
+      "compare", "Masks of several methods against the exact reference, for every light: per method mask.png, "
+                 "shaded.png, difference.png (mask_I.png, difference_I.png per light with several), and compare.json "
+                 "with the counts");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec")->required();
   addImportOptions(*cmd, options->import);
   cmd->add_option("--methods", options->methods,

@@ -27,19 +27,39 @@ constexpr bool kValidation = false;
 constexpr bool kValidation = true;
 #endif
 
-MethodRendering renderRtCpu(const Scene& scene, uint32_t width, uint32_t height) {
+// The reference's shadow rays of every light, their times summed in "shadow" and, with several
+// lights, kept per light as the GPU methods keep theirs.
+std::vector<std::vector<uint8_t>> traceLights(const EmbreeScene& embree, const GBuffer& gbuffer,
+                                              const std::vector<glm::vec4>& lights,
+                                              std::map<std::string, double>& timeMs, ShadowTraceStats& total) {
+  std::vector<std::vector<uint8_t>> masks;
+  for (uint32_t light = 0; light < lights.size(); ++light) {
+    ShadowTraceStats stats;
+    masks.push_back(traceShadowMask(embree, gbuffer, lights[light], &stats));
+    timeMs["shadow"] += stats.seconds * 1e3;
+    if (lights.size() > 1) timeMs[gpu::stage::shadowOfLight(light)] += stats.seconds * 1e3;
+    total.rays += stats.rays;
+    total.seconds += stats.seconds;
+  }
+  total.raysPerSecond = total.seconds > 0.0 ? double(total.rays) / total.seconds : 0.0;
+  return masks;
+}
+
+MethodRendering renderRtCpu(const Scene& scene, const std::vector<glm::vec4>& lights, uint32_t width,
+                            uint32_t height) {
   MethodRendering r;
   const EmbreeScene embree(scene);
-  r.timeMs["bvh_build"] = embree.buildSeconds() * 1e3;
+  std::map<std::string, double> timeMs;
+  timeMs["bvh_build"] = embree.buildSeconds() * 1e3;
   const Timer timer;
   r.gbuffer = traceGBuffer(embree, scene, scene.camera, width, height);
-  r.timeMs["gbuffer"] = timer.milliseconds();
+  timeMs["gbuffer"] = timer.milliseconds();
   ShadowTraceStats stats;
-  r.mask = traceShadowMask(embree, r.gbuffer, scene.light, &stats);
-  r.timeMs["shadow"] = stats.seconds * 1e3;
+  r.masks = traceLights(embree, r.gbuffer, lights, timeMs, stats);
+  r.timeMs = timeMs;
   r.shadowRays = stats.rays;
   r.shadowRaysPerSecond = stats.raysPerSecond;
-  r.shaded = shadeScene(scene, r.gbuffer, r.mask);
+  r.shaded = shadeScene(scene, r.gbuffer, r.masks, lights);
   return r;
 }
 
@@ -136,26 +156,28 @@ void MethodRunner::checkValidation() const {
                                          renderer_->validationMessages().front()));
 }
 
-MethodRendering MethodRunner::render(const std::string& method, const Scene& scene, uint32_t width, uint32_t height) {
-  if (!gpu::findMethod(method).onDevice) return renderRtCpu(scene, width, height);
-  gpu::Rendering g = renderer().render(scene, width, height, gpuOptions(method, 3));
+MethodRendering MethodRunner::render(const std::string& method, const Scene& scene,
+                                     const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height) {
+  if (!gpu::findMethod(method).onDevice) return renderRtCpu(scene, lights, width, height);
+  gpu::Rendering g = renderer().render(scene, width, height, gpuOptions(method, 3), gpu::FrameView{scene.camera, lights});
   checkValidation();
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
-  r.mask = std::move(g.masks.front());
+  r.masks = std::move(g.masks);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   r.device = renderer_->deviceName();
   r.memoryBytes = g.memoryBytes;
   const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
   if (rays != g.stageMs.end()) {
-    for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += t != GBuffer::kNoHit;
+    for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += (t != GBuffer::kNoHit) * lights.size();
     r.shadowRaysPerSecond = rays->second > 0.0 ? double(r.shadowRays) / (rays->second * 1e-3) : 0.0;
   }
   return r;
 }
 
-gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& scene, uint32_t width, uint32_t height,
+gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& scene,
+                                        const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height,
                                         const std::vector<Camera>& cameras, uint32_t repeat) {
   gpu::PathTimes times;
   if (!gpu::findMethod(method).onDevice) {
@@ -170,8 +192,7 @@ gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& 
         const GBuffer gbuffer = traceGBuffer(embree, scene, camera, width, height);
         sums["gbuffer"] += gbufferTimer.milliseconds();
         ShadowTraceStats stats;
-        traceShadowMask(embree, gbuffer, scene.light, &stats);
-        sums["shadow"] += stats.seconds * 1e3;
+        traceLights(embree, gbuffer, lights, sums, stats);
         progress.advance();
       }
       for (auto& [stage, ms] : sums) ms /= repeat;
@@ -184,7 +205,7 @@ gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& 
   const gpu::MethodOptions options = gpuOptions(method, 1);
   Progress progress(method, options.warmupFrames + uint64_t(cameras.size()) * repeat);
   std::vector<gpu::FrameView> frames;
-  for (const Camera& camera : cameras) frames.push_back({camera, {scene.light}});
+  for (const Camera& camera : cameras) frames.push_back({camera, lights});
   times = renderer().renderPath(scene, width, height, options, frames, repeat,
                                 [&](uint32_t, uint32_t) { progress.advance(); });
   progress.finish();

@@ -45,9 +45,10 @@ std::vector<std::string> parseMethodList(const std::string& text);
 // What a method produced for one view.
 struct MethodRendering {
   GBuffer gbuffer;
-  std::vector<uint8_t> mask;
-  Image shaded;                                      // RGB
-  nlohmann::json timeMs = nlohmann::json::object();  // per stage
+  std::vector<std::vector<uint8_t>> masks;           // one per light, in the order of the lights
+  Image shaded;                                      // RGB, every light's contribution under its mask
+  // Per stage, summed over the lights; with several lights also each light's (stage::shadowOfLight).
+  nlohmann::json timeMs = nlohmann::json::object();
   uint64_t shadowRays = 0;                           // ray-traced methods
   double shadowRaysPerSecond = 0.0;
   std::string device;                                // GPU methods only
@@ -61,12 +62,15 @@ class MethodRunner {
   MethodRunner(MethodSettings settings, const std::vector<std::string>& methods);
   ~MethodRunner();
 
-  // Throws InputError("--method", ...) for an unknown method and what the method throws.
-  MethodRendering render(const std::string& method, const Scene& scene, uint32_t width, uint32_t height);
-  // Warm-up frames from cameras.front(), then each camera `repeat` times: the per-camera stage
-  // times (ms) and the method's memory. Progress is shown on the terminal.
-  gpu::PathTimes renderPath(const std::string& method, const Scene& scene, uint32_t width, uint32_t height,
-                            const std::vector<Camera>& cameras, uint32_t repeat);
+  // scene.camera with `lights` (at least one). Throws InputError("--method", ...) for an unknown
+  // method and what the method throws.
+  MethodRendering render(const std::string& method, const Scene& scene, const std::vector<glm::vec4>& lights,
+                         uint32_t width, uint32_t height);
+  // Warm-up frames from cameras.front(), then each camera `repeat` times, every frame with all of
+  // `lights`: the per-camera stage times (ms) and the method's memory. Progress is shown on the
+  // terminal.
+  gpu::PathTimes renderPath(const std::string& method, const Scene& scene, const std::vector<glm::vec4>& lights,
+                            uint32_t width, uint32_t height, const std::vector<Camera>& cameras, uint32_t repeat);
 
   // Sets an option with a value (MethodSettings::values) for the renders that follow.
   void setValue(gpu::MethodOption option, const std::string& value) { settings_.values[option] = value; }

@@ -4,12 +4,12 @@
 
 namespace sombra::cli {
 
-MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const MethodRendering& r, uint32_t width,
-                        uint32_t height) {
+MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const std::vector<glm::vec4>& lights,
+                        const MethodRendering& r, uint32_t light, uint32_t width, uint32_t height) {
   MethodScore s;
-  s.comparison = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.mask);
-  s.compared = r.mask;
-  const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, scene.light, scene.camera.position);
+  s.comparison = compareWithReference(embree, scene, scene.camera, lights[light], r.gbuffer, r.masks[light]);
+  s.compared = r.masks[light];
+  const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, lights[light], scene.camera.position);
   for (size_t i = 0; i < s.compared.size(); ++i)
     if (!facing[i]) s.compared[i] = s.comparison.reference[i];
   std::vector<uint8_t> surface(r.gbuffer.triangle.size());

@@ -21,8 +21,9 @@ struct MethodScore {
   CoverageScores coverage;  // over the surface pixels
 };
 
-// `r` rendered `scene` (its camera and light) at width x height; `embree` is made from `scene`.
-MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const MethodRendering& r, uint32_t width,
-                        uint32_t height);
+// `r` rendered `scene` (its camera) with `lights` at width x height; the score of mask `light`.
+// `embree` is made from `scene`.
+MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const std::vector<glm::vec4>& lights,
+                        const MethodRendering& r, uint32_t light, uint32_t width, uint32_t height);
 
 }  // namespace sombra::cli

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "sombra/util/error.hpp"
 
 namespace sombra::cli {
@@ -29,15 +31,33 @@ std::vector<float> parseFloats(const std::string& option, const std::string& tex
   return values;
 }
 
+glm::vec4 parseLight(const std::string& text, const std::string& where) {
+  const auto v = parseFloats(where, text);
+  if (v.size() != 3 && v.size() != 4) throw InputError(where, "expected x,y,z[,w], got '" + text + "'");
+  const glm::vec4 light(v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f);
+  if (light.w < 0.0f) throw InputError(where, "w must be >= 0 (w < 0 names the same light as -x,-y,-z,-w)");
+  if (light.w == 0.0f && light.x == 0.0f && light.y == 0.0f && light.z == 0.0f)
+    throw InputError(where, "a directional light (w = 0) needs a non-zero direction");
+  return light;
+}
+
 }  // namespace
 
-glm::vec4 parseLight(const std::string& text) {
-  const auto v = parseFloats("--light", text);
-  if (v.size() != 3 && v.size() != 4) throw InputError("--light", "expected x,y,z[,w], got '" + text + "'");
-  const glm::vec4 light(v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f);
-  if (light.w == 0.0f && light.x == 0.0f && light.y == 0.0f && light.z == 0.0f)
-    throw InputError("--light", "a directional light (w = 0) needs a non-zero direction");
-  return light;
+glm::vec4 parseLight(const std::string& text) { return parseLight(text, "--light"); }
+
+std::vector<glm::vec4> loadLights(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "cannot read the lights file");
+  std::vector<glm::vec4> lights;
+  std::string line;
+  for (uint32_t number = 1; std::getline(file, line); ++number) {
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const size_t last = line.find_last_not_of(" \t\r");
+    lights.push_back(parseLight(line.substr(first, last - first + 1), fmt::format("{}: line {}", path, number)));
+  }
+  if (lights.empty()) throw InputError(path, "the lights file holds no light");
+  return lights;
 }
 
 Camera parseCamera(const std::string& text) {
@@ -55,7 +75,12 @@ Camera parseCamera(const std::string& text) {
 }
 
 void addLightOption(CLI::App& command, ViewOptions& view) {
-  command.add_option("--light", view.light, "Light x,y,z[,w] (w = 0: directional, towards x,y,z)");
+  command
+      .add_option("--light", view.lights,
+                  "Light x,y,z[,w] (w = 0: directional, towards x,y,z); repeat it for several lights, each with its own mask")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command.add_option("--lights", view.lightsFile, "File of lights, one x,y,z[,w] per line, after those of --light");
 }
 
 void addImportOptions(CLI::App& command, ImportOptions& import) {
@@ -75,14 +100,27 @@ void addCameraOptions(CLI::App& command, ViewOptions& view) {
   command.add_option("--fov", view.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
 }
 
-void applyView(const ViewOptions& view, Scene& scene) {
-  if (!view.light.empty()) scene.light = parseLight(view.light);
+std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene) {
+  std::vector<glm::vec4> lights;
+  for (const std::string& light : view.lights) lights.push_back(parseLight(light));
+  if (!view.lightsFile.empty())
+    for (const glm::vec4& light : loadLights(view.lightsFile)) lights.push_back(light);
+  if (lights.empty())
+    lights.push_back(scene.light);
+  else
+    scene.light = lights.front();
   if (!view.camera.empty()) {
     const float fov = scene.camera.fovYDegrees;
     scene.camera = parseCamera(view.camera);
     scene.camera.fovYDegrees = fov;
   }
   if (view.fov > 0.0f) scene.camera.fovYDegrees = view.fov;
+  return lights;
+}
+
+void applySingleLightView(const ViewOptions& view, Scene& scene, const std::string& command) {
+  const size_t lights = applyView(view, scene).size();
+  if (lights > 1) throw InputError("--light", fmt::format("{} takes one light, {} were given", command, lights));
 }
 
 void parseSize(const std::string& text, uint32_t& width, uint32_t& height) {
@@ -109,8 +147,11 @@ void writeText(const std::string& path, const std::string& text) {
   if (!file.flush()) throw InputError(path, "cannot write file");
 }
 
-nlohmann::json viewJson(const Scene& scene) {
-  return {{"light", toJson(scene.light)},
+nlohmann::json viewJson(const Scene& scene, const std::vector<glm::vec4>& lights) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const glm::vec4& light : lights) all.push_back(toJson(light));
+  return {{"light", toJson(lights.front())},
+          {"lights", all},
           {"camera",
            {{"position", toJson(scene.camera.position)},
             {"direction", toJson(scene.camera.direction)},

@@ -61,42 +61,48 @@ void runQuality(const QualityOptions& o) {
   createOutputDirectory(o.out);
   const std::filesystem::path dir(o.out);
   Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
+  const std::vector<glm::vec4> lights = applyView(o.view, scene);
   const EmbreeScene embree(scene);
 
-  std::string csv = "method,sm_size,lit_coverage,dark_coverage,missing_shadow,extra_shadow,compared_pixels,memory_bytes\n";
+  std::string csv =
+      "method,sm_size,light,lit_coverage,dark_coverage,missing_shadow,extra_shadow,compared_pixels,memory_bytes\n";
   nlohmann::json cells = nlohmann::json::array();
-  fmt::print("{:<8} {:>7} {:>8} {:>8} {:>9} {:>9} {:>11}\n", "method", "size", "lit", "dark", "missing", "extra", "memory MB");
+  fmt::print("{:<8} {:>7} {:>5} {:>8} {:>8} {:>9} {:>9} {:>11}\n", "method", "size", "light", "lit", "dark", "missing",
+             "extra", "memory MB");
   for (const std::string& method : methods) {
     for (const std::string& size : sizes) {
       runner.setValue(gpu::MethodOption::SmSize, size);
-      const MethodRendering r = runner.render(method, scene, width, height);
-      const MethodScore s = scoreMethod(embree, scene, r, width, height);
+      const MethodRendering r = runner.render(method, scene, lights, width, height);
       const uint64_t memory = r.memoryBytes.value(method, uint64_t(0));
-      const std::string image = fmt::format("{}_{}.png", method, size);
-      writePng((dir / image).string(), maskDifferenceImage(width, height, s.comparison.reference, s.compared));
-      const MaskComparison& m = s.comparison.mask;
-      fmt::print("{:<8} {:>7} {:>8.4f} {:>8.4f} {:>9} {:>9} {:>11.1f}\n", method, size, s.coverage.lit, s.coverage.dark,
-                 m.missingShadow, m.extraShadow, double(memory) / 1e6);
-      csv += fmt::format("{},{},{:.6f},{:.6f},{},{},{},{}\n", method, size, s.coverage.lit, s.coverage.dark,
-                         m.missingShadow, m.extraShadow, s.comparison.comparedPixels, memory);
-      cells.push_back({{"method", method},
-                       {"sm_size", std::stoul(size)},
-                       {"lit_coverage", s.coverage.lit},
-                       {"dark_coverage", s.coverage.dark},
-                       {"lit_pixels", s.coverage.litPixels},
-                       {"dark_pixels", s.coverage.darkPixels},
-                       {"lit_unmarked", s.coverage.litUnmarked},
-                       {"dark_unmarked", s.coverage.darkUnmarked},
-                       {"missing_shadow", m.missingShadow},
-                       {"extra_shadow", m.extraShadow},
-                       {"compared_pixels", s.comparison.comparedPixels},
-                       {"memory_bytes", memory},
-                       {"difference_image", image}});
+      for (uint32_t light = 0; light < lights.size(); ++light) {
+        const MethodScore s = scoreMethod(embree, scene, lights, r, light, width, height);
+        const std::string image =
+            lights.size() == 1 ? fmt::format("{}_{}.png", method, size) : fmt::format("{}_{}_{}.png", method, size, light);
+        writePng((dir / image).string(), maskDifferenceImage(width, height, s.comparison.reference, s.compared));
+        const MaskComparison& m = s.comparison.mask;
+        fmt::print("{:<8} {:>7} {:>5} {:>8.4f} {:>8.4f} {:>9} {:>9} {:>11.1f}\n", method, size, light, s.coverage.lit,
+                   s.coverage.dark, m.missingShadow, m.extraShadow, double(memory) / 1e6);
+        csv += fmt::format("{},{},{},{:.6f},{:.6f},{},{},{},{}\n", method, size, light, s.coverage.lit,
+                           s.coverage.dark, m.missingShadow, m.extraShadow, s.comparison.comparedPixels, memory);
+        cells.push_back({{"method", method},
+                         {"sm_size", std::stoul(size)},
+                         {"light", light},
+                         {"lit_coverage", s.coverage.lit},
+                         {"dark_coverage", s.coverage.dark},
+                         {"lit_pixels", s.coverage.litPixels},
+                         {"dark_pixels", s.coverage.darkPixels},
+                         {"lit_unmarked", s.coverage.litUnmarked},
+                         {"dark_unmarked", s.coverage.darkUnmarked},
+                         {"missing_shadow", m.missingShadow},
+                         {"extra_shadow", m.extraShadow},
+                         {"compared_pixels", s.comparison.comparedPixels},
+                         {"memory_bytes", memory},
+                         {"difference_image", image}});
+      }
     }
   }
   writeText((dir / "quality.csv").string(), csv);
-  nlohmann::json report = viewJson(scene);
+  nlohmann::json report = viewJson(scene, lights);
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
                  {"device", runner.deviceName()},
@@ -104,7 +110,7 @@ void runQuality(const QualityOptions& o) {
                  {"coverage", "Eq. 4.5, W = 15, 3x3 box blur (core/include/sombra/image/coverage_score.hpp)"},
                  {"cells", cells}});
   writeText((dir / "quality.json").string(), report.dump(2) + "\n");
-  fmt::print("-> {} (quality.csv, quality.json, METHOD_SIZE.png: red missing shadow, green extra shadow)\n",
+  fmt::print("-> {} (quality.csv, quality.json, METHOD_SIZE[_LIGHT].png: red missing shadow, green extra shadow)\n",
              dir.string());
 }
 

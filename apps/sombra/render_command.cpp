@@ -38,23 +38,31 @@ void runRender(const RenderOptions& o) {
 
   const Timer loadTimer;
   Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
+  const std::vector<glm::vec4> lights = applyView(o.view, scene);
   const double loadMs = loadTimer.milliseconds();
 
-  const MethodRendering r = runner.render(o.method, scene, width, height);
-  uint64_t surface = 0, lit = 0;
-  for (size_t i = 0; i < r.mask.size(); ++i) {
-    if (r.gbuffer.triangle[i] == GBuffer::kNoHit) continue;
-    ++surface;
-    lit += r.mask[i];
+  const MethodRendering r = runner.render(o.method, scene, lights, width, height);
+  uint64_t surface = 0;
+  for (const uint32_t t : r.gbuffer.triangle) surface += t != GBuffer::kNoHit;
+  nlohmann::json perLight = nlohmann::json::array();
+  std::vector<double> litFractions;
+  for (uint32_t light = 0; light < lights.size(); ++light) {
+    const std::vector<uint8_t>& mask = r.masks[light];
+    uint64_t lit = 0;
+    for (size_t i = 0; i < mask.size(); ++i) lit += r.gbuffer.triangle[i] != GBuffer::kNoHit && mask[i];
+    litFractions.push_back(surface > 0 ? double(lit) / double(surface) : 1.0);
+    const std::string image = lights.size() == 1 ? "mask.png" : fmt::format("mask_{}.png", light);
+    writePng((dir / image).string(), maskImage(width, height, mask));
+    perLight.push_back({{"light", toJson(lights[light])},
+                        {"mask", image},
+                        {"lit_fraction", litFractions.back()},
+                        {"mask_checksum", fmt::format("{:016x}", maskChecksum(mask))}});
   }
-  const double litFraction = surface > 0 ? double(lit) / double(surface) : 1.0;
 
   writePng((dir / "shaded.png").string(), r.shaded);
-  writePng((dir / "mask.png").string(), maskImage(width, height, r.mask));
   nlohmann::json timeMs = r.timeMs;
   timeMs["load"] = loadMs;
-  nlohmann::json report = viewJson(scene);
+  nlohmann::json report = viewJson(scene, lights);
   report.update({
       {"scene", scene.name},
       {"method", o.method},
@@ -66,8 +74,10 @@ void runRender(const RenderOptions& o) {
       {"shadow_rays", r.shadowRays},
       {"shadow_rays_per_second", r.shadowRaysPerSecond},
       {"surface_pixels", surface},
-      {"lit_fraction", litFraction},  // of the surface pixels
-      {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.mask))},
+      // Of the first light, as per_light holds them for each.
+      {"lit_fraction", litFractions.front()},  // of the surface pixels
+      {"mask_checksum", perLight.front()["mask_checksum"]},
+      {"per_light", perLight},
   });
   if (!r.device.empty()) {
     report["device"] = r.device;
@@ -79,8 +89,11 @@ void runRender(const RenderOptions& o) {
   for (const auto& [stage, ms] : r.timeMs.items()) stages += fmt::format(", {} {:.1f} ms", stage, ms.get<double>());
   // Stencil methods trace no rays: a rate of 0 would read as a measurement.
   const std::string rays = r.shadowRays > 0 ? fmt::format(", {:.1f} M shadow rays/s", r.shadowRaysPerSecond * 1e-6) : "";
-  fmt::print("{} {} {}x{}: {} triangles, {:.1f}% of {} surface pixels lit{}{} -> {}\n", o.method, scene.name, width,
-             height, scene.triangles.size(), 100.0 * litFraction, surface, rays, stages, dir.string());
+  std::string lit;
+  for (const double fraction : litFractions) lit += fmt::format("{}{:.1f}%", lit.empty() ? "" : " / ", 100.0 * fraction);
+  fmt::print("{} {} {}x{}: {} triangles, {} of {} surface pixels lit{}{}{} -> {}\n", o.method, scene.name, width,
+             height, scene.triangles.size(), lit, surface,
+             lights.size() > 1 ? fmt::format(" ({} lights)", lights.size()) : "", rays, stages, dir.string());
 }
 
 }  // namespace
@@ -88,7 +101,7 @@ void runRender(const RenderOptions& o) {
 void addRenderCommand(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd =
-      app.add_subcommand("render", "Shadow mask and shaded image of a view: shaded.png, mask.png, render.json");
+      app.add_subcommand("render", "Shadow mask and shaded image of a view: shaded.png, mask.png (mask_I.png per light with several), render.json");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
   addImportOptions(*cmd, options->import);

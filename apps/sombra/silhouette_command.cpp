@@ -43,8 +43,7 @@ void runSilhouette(const SilhouetteOptions& o) {
   if (algorithm != MultiplicityAlgorithm::ReferenceEdge && kernel != SilhouetteKernel::Scalar)
     throw InputError("--kernel", fmt::format("the {} algorithm has only the scalar kernel", o.algorithm));
   Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
-  if (scene.light.w < 0.0f) throw InputError("--light", "w must be >= 0 (w < 0 names the same light as -x,-y,-z,-w)");
+  applySingleLightView(o.view, scene, "silhouette");
 
   Timer timer;
   const EdgeAdjacency adjacency = buildAdjacency(scene, AdjacencyOptions{o.maxOpposite});

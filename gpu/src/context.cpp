@@ -26,11 +26,6 @@ int typeRank(vk::PhysicalDeviceType type) {
   }
 }
 
-bool hasExtension(const std::vector<vk::ExtensionProperties>& extensions, const char* name) {
-  return std::any_of(extensions.begin(), extensions.end(),
-                     [&](const vk::ExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
-}
-
 // The flag of `feature` in `features` (const or not).
 template <typename Features>
 auto* featureFlag(Features& features, DeviceFeature feature) {
@@ -74,6 +69,49 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::countErrors(VkDebugUtilsMessageSeverityF
   }
   return VK_FALSE;
 }
+
+namespace {
+
+// The caller's chain of enabled features, copied into a FeatureChain: structures it does not
+// hold stay all false.
+FeatureChain enabledFeatureChain(const VkPhysicalDeviceFeatures2* enabled) {
+  FeatureChain chain;
+  if (!enabled) return chain;
+  chain.get<vk::PhysicalDeviceFeatures2>().features = vk::PhysicalDeviceFeatures(enabled->features);
+  for (auto* next = static_cast<const VkBaseInStructure*>(enabled->pNext); next; next = next->pNext) {
+    switch (next->sType) {
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES:
+        chain.get<vk::PhysicalDeviceVulkan12Features>() =
+            vk::PhysicalDeviceVulkan12Features(*reinterpret_cast<const VkPhysicalDeviceVulkan12Features*>(next));
+        break;
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES:
+        chain.get<vk::PhysicalDeviceVulkan13Features>() =
+            vk::PhysicalDeviceVulkan13Features(*reinterpret_cast<const VkPhysicalDeviceVulkan13Features*>(next));
+        break;
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR:
+        chain.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>() = vk::PhysicalDeviceAccelerationStructureFeaturesKHR(
+            *reinterpret_cast<const VkPhysicalDeviceAccelerationStructureFeaturesKHR*>(next));
+        break;
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR:
+        chain.get<vk::PhysicalDeviceRayQueryFeaturesKHR>() =
+            vk::PhysicalDeviceRayQueryFeaturesKHR(*reinterpret_cast<const VkPhysicalDeviceRayQueryFeaturesKHR*>(next));
+        break;
+      default: break;
+    }
+  }
+  // Copying the structures copied their pNext pointers too: relink them as this chain's.
+  return FeatureChain(chain.get<vk::PhysicalDeviceFeatures2>().setPNext(nullptr),
+                      chain.get<vk::PhysicalDeviceVulkan12Features>().setPNext(nullptr),
+                      chain.get<vk::PhysicalDeviceVulkan13Features>().setPNext(nullptr),
+                      chain.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().setPNext(nullptr),
+                      chain.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().setPNext(nullptr));
+}
+
+bool hasName(const std::vector<std::string>& names, const char* name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
 
 Context::Context(const DeviceOptions& options) {
   const vk::ApplicationInfo app("sombra", 1, "sombra", 1, VK_API_VERSION_1_3);
@@ -123,7 +161,6 @@ Context::Context(const DeviceOptions& options) {
                                                names.empty() ? "none" : names));
     throw std::runtime_error(fmt::format("no Vulkan 1.3 device found; devices: {}", names.empty() ? "none" : names));
   }
-  timestampPeriod_ = physical_.getProperties().limits.timestampPeriod;
 
   const auto families = physical_.getQueueFamilyProperties();
   const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
@@ -134,23 +171,96 @@ Context::Context(const DeviceOptions& options) {
     throw std::runtime_error(name_ + " has no graphics and compute queue with timestamps");
   queueFamily_ = uint32_t(family - families.begin());
 
-  const auto extensions = physical_.enumerateDeviceExtensionProperties();
-  const auto supported = physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                                                vk::PhysicalDeviceVulkan13Features,
-                                                vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
-                                                vk::PhysicalDeviceRayQueryFeaturesKHR>();
-  const auto& core = supported.get<vk::PhysicalDeviceFeatures2>().features;
-  const auto& v12 = supported.get<vk::PhysicalDeviceVulkan12Features>();
+  std::vector<std::string> extensions;
+  for (const vk::ExtensionProperties& e : physical_.enumerateDeviceExtensionProperties())
+    extensions.emplace_back(e.extensionName.data());
+  const FeatureChain supported = physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
+                                                         vk::PhysicalDeviceVulkan13Features,
+                                                         vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
+                                                         vk::PhysicalDeviceRayQueryFeaturesKHR>();
   const auto& v13 = supported.get<vk::PhysicalDeviceVulkan13Features>();
   if (!v13.dynamicRendering || !v13.synchronization2)
     throw std::runtime_error(name_ + " lacks dynamicRendering or synchronization2");
+  detectFeatures(supported, extensions, options.disabledFeatures);
+
+  vk::PhysicalDeviceFeatures enabledCore;
+  enabledCore.depthClamp = features_.depthClamp;
+  enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
+  enabledCore.geometryShader = features_.geometryShader;
+  enabledCore.tessellationShader = features_.tessellationShader;
+  FeatureChain enabled;
+  enabled.get<vk::PhysicalDeviceFeatures2>().features = enabledCore;
+  enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = features_.bufferDeviceAddress;
+  // glslc's Vulkan 1.3 SPIR-V declares work-group sizes with LocalSizeId (maintenance4, required in 1.3).
+  enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(true).setSynchronization2(true).setMaintenance4(
+      v13.maintenance4);
+  std::vector<const char*> deviceExtensions;
+  if (features_.rayQuery) {
+    deviceExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
+                        VK_KHR_RAY_QUERY_EXTENSION_NAME};
+    enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = true;
+    enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = true;
+  } else {
+    enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
+    enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
+  }
+  const float priority = 1.0f;
+  const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
+  vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, deviceExtensions);
+  deviceInfo.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>();
+  device_ = vk::raii::Device(physical_, deviceInfo);
+  finishSetup(0);
+}
+
+Context::Context(const ExternalDevice& external) : external_(true) {
+  if (!external.instance || !external.physicalDevice || !external.device)
+    throw std::invalid_argument("ExternalDevice: instance, physicalDevice and device must all be given");
+  instance_ = vk::raii::Instance(context_, external.instance);
+  physical_ = vk::raii::PhysicalDevice(instance_, external.physicalDevice);
+  device_ = vk::raii::Device(physical_, external.device);
+  const auto properties = physical_.getProperties();
+  name_ = properties.deviceName.data();
+  if (properties.apiVersion < VK_API_VERSION_1_3)
+    throw UnsupportedError(fmt::format("the caller's device {} is not a Vulkan 1.3 device", name_));
+  const auto families = physical_.getQueueFamilyProperties();
+  const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
+  if (external.queueFamily >= families.size() || (families[external.queueFamily].queueFlags & wanted) != wanted ||
+      families[external.queueFamily].timestampValidBits == 0 ||
+      external.queueIndex >= families[external.queueFamily].queueCount)
+    throw UnsupportedError(fmt::format("queue {} of family {} of {} is no graphics and compute queue with timestamps",
+                                       external.queueIndex, external.queueFamily, name_));
+  queueFamily_ = external.queueFamily;
+
+  const FeatureChain enabled = enabledFeatureChain(external.enabledFeatures);
+  const auto& v13 = enabled.get<vk::PhysicalDeviceVulkan13Features>();
+  for (const auto& [on, feature] : {std::pair{bool(v13.dynamicRendering), "dynamicRendering"},
+                                    std::pair{bool(v13.synchronization2), "synchronization2"},
+                                    std::pair{bool(v13.maintenance4), "maintenance4"}})
+    if (!on) throw UnsupportedError(fmt::format("sombra needs the caller's device to enable Vulkan 1.3 {}", feature));
+  detectFeatures(enabled, external.enabledExtensions, external.disabledFeatures);
+  finishSetup(external.queueIndex);
+}
+
+Context::~Context() {
+  if (!external_) return;
+  // The caller's instance and device stay: destroy what sombra made on them, then let go.
+  pool_.clear();
+  device_.release();
+  physical_.release();
+  instance_.release();
+}
+
+void Context::detectFeatures(const FeatureChain& offered, const std::vector<std::string>& extensions,
+                             const std::vector<std::string>& disabled) {
+  const auto& core = offered.get<vk::PhysicalDeviceFeatures2>().features;
+  const auto& v12 = offered.get<vk::PhysicalDeviceVulkan12Features>();
   features_.depthClamp = core.depthClamp;
   features_.bufferDeviceAddress = v12.bufferDeviceAddress;
-  features_.accelerationStructure = hasExtension(extensions, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
-                                    hasExtension(extensions, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&
-                                    supported.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure;
-  features_.rayQuery = hasExtension(extensions, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
-                       supported.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery;
+  features_.accelerationStructure = hasName(extensions, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
+                                    hasName(extensions, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&
+                                    offered.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure;
+  features_.rayQuery = hasName(extensions, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
+                       offered.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery;
   const auto r8 = physical_.getFormatProperties(vk::Format::eR8Unorm).optimalTilingFeatures;
   // The r8 image format in shaders is an extended storage format.
   features_.r8StorageImage = bool(r8 & vk::FormatFeatureFlagBits::eStorageImage) && core.shaderStorageImageExtendedFormats;
@@ -175,39 +285,15 @@ Context::Context(const DeviceOptions& options) {
   features_.subgroupArithmetic =
       computeSubgroups && bool(subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
   features_.subgroupSize = subgroup.subgroupSize;
-  disableFeatures(features_, options.disabledFeatures);
-
-  vk::PhysicalDeviceFeatures enabledCore;
-  enabledCore.depthClamp = features_.depthClamp;
-  enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
-  enabledCore.geometryShader = features_.geometryShader;
-  enabledCore.tessellationShader = features_.tessellationShader;
-  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features,
-                     vk::PhysicalDeviceAccelerationStructureFeaturesKHR, vk::PhysicalDeviceRayQueryFeaturesKHR>
-      enabled;
-  enabled.get<vk::PhysicalDeviceFeatures2>().features = enabledCore;
-  enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = features_.bufferDeviceAddress;
-  // glslc's Vulkan 1.3 SPIR-V declares work-group sizes with LocalSizeId (maintenance4, required in 1.3).
-  enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(true).setSynchronization2(true).setMaintenance4(
-      v13.maintenance4);
-  std::vector<const char*> deviceExtensions;
-  const bool rayTracing = features_.accelerationStructure && features_.rayQuery && features_.bufferDeviceAddress;
-  if (rayTracing) {
-    deviceExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
-                        VK_KHR_RAY_QUERY_EXTENSION_NAME};
-    enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = true;
-    enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = true;
-  } else {
+  disableFeatures(features_, disabled);
+  // Ray queries are used with acceleration structures reached by device address, or not at all.
+  if (!(features_.accelerationStructure && features_.rayQuery && features_.bufferDeviceAddress))
     features_.accelerationStructure = features_.rayQuery = false;
-    enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
-    enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
-  }
-  const float priority = 1.0f;
-  const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
-  vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, deviceExtensions);
-  deviceInfo.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>();
-  device_ = vk::raii::Device(physical_, deviceInfo);
-  queue_ = *device_.getQueue(queueFamily_, 0);
+}
+
+void Context::finishSetup(uint32_t queueIndex) {
+  timestampPeriod_ = physical_.getProperties().limits.timestampPeriod;
+  queue_ = *device_.getQueue(queueFamily_, queueIndex);
   pool_ = vk::raii::CommandPool(
       device_, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queueFamily_));
 }

@@ -52,9 +52,22 @@ struct Image {
 
 enum class Memory { DeviceLocal, HostVisible };
 
+// The feature structures a device is queried for or created with.
+using FeatureChain = vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
+                                        vk::PhysicalDeviceVulkan13Features,
+                                        vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
+                                        vk::PhysicalDeviceRayQueryFeaturesKHR>;
+
 class Context {
  public:
+  // Creates its own instance and device.
   explicit Context(const DeviceOptions& options);
+  // Works on the caller's device (ExternalDevice's contract): the features are those the caller
+  // enabled, and the instance and device outlive the context, which destroys neither.
+  explicit Context(const ExternalDevice& external);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
 
   // Throws UnsupportedError("<who> needs <feature>") unless `supported`.
   static void require(bool supported, const std::string& who, const std::string& feature);
@@ -96,6 +109,11 @@ class Context {
   static VKAPI_ATTR VkBool32 VKAPI_CALL countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT type,
                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+  // features_ from what the device offers (or the caller enabled), less `disabled`.
+  void detectFeatures(const FeatureChain& offered, const std::vector<std::string>& extensions,
+                      const std::vector<std::string>& disabled);
+  // Queue, command pool and timestamp period, once device_ exists.
+  void finishSetup(uint32_t queueIndex);
   vk::raii::CommandBuffer beginOneTime() const;
   void endOneTime(vk::raii::CommandBuffer& cmd) const;
   uint32_t memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const;
@@ -107,6 +125,7 @@ class Context {
   };
   // On the heap: the messenger keeps a pointer to it.
   std::unique_ptr<ValidationLog> log_ = std::make_unique<ValidationLog>();
+  bool external_ = false;  // instance_ and device_ are the caller's
   vk::raii::Context context_;
   vk::raii::Instance instance_{nullptr};
   vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};

@@ -99,8 +99,12 @@ class FrameLoop {
     gbuffer_.record(*cmd, view);
     timer_.mark(*cmd, slot, stage::kGBuffer);
     std::map<std::string, double> counts;
-    for (uint32_t light = 0; light < frame.lights.size(); ++light)
+    const bool perLight = frame.lights.size() > 1;
+    for (uint32_t light = 0; light < frame.lights.size(); ++light) {
+      if (perLight) timer_.attribute(slot, light);
       method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+    }
+    timer_.attribute(slot, StageTimer::kNoLight);
     if (index != StageTimer::kWarmup) {
       CpuSums& sums = countSums_[index];
       for (const auto& [name, count] : counts) sums.ms[name] += count;
@@ -237,6 +241,7 @@ void checkSize(uint32_t width, uint32_t height) {
 
 struct Renderer::State {
   explicit State(const DeviceOptions& options) : context(options) {}
+  explicit State(const ExternalDevice& device) : context(device) {}
 
   // The resources of `scene`, kept while its content stays the same (and by sessions using them).
   std::shared_ptr<SceneResources> resources(const Scene& scene) {
@@ -298,6 +303,7 @@ Rendering Session::render(const FrameView& view) {
 }
 
 Renderer::Renderer(const DeviceOptions& options) : state_(std::make_unique<State>(options)) {}
+Renderer::Renderer(const ExternalDevice& device) : state_(std::make_unique<State>(device)) {}
 Renderer::~Renderer() = default;
 
 const std::string& Renderer::deviceName() const { return state_->context.name(); }

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "sombra/gpu/stages.hpp"
+
 namespace sombra::gpu {
 namespace {
 
@@ -26,6 +28,8 @@ void StageTimer::begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame) {
   if (!enabled_) return;
   Slot& s = slots_[slot];
   s.stages.clear();
+  s.stageLights.clear();
+  s.light = kNoLight;
   s.frame = frame;
   cmd.resetQueryPool(*s.pool, 0, kMaxStages + 1);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, 0);
@@ -38,6 +42,7 @@ void StageTimer::mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& s
   if (s.stages.size() == kMaxStages)
     throw std::runtime_error(fmt::format("more than {} timed stages in one frame (stage {})", kMaxStages, stage));
   s.stages.push_back(stage);
+  s.stageLights.push_back(s.light);
   cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *s.pool, uint32_t(s.stages.size()));
   orderAfterTimestamp(cmd);
 }
@@ -52,7 +57,11 @@ void StageTimer::collect(uint32_t slot) {
   if (result != vk::Result::eSuccess) throw std::runtime_error("timestamp queries not available");
   const double msPerTick = double(context_.timestampPeriodNs()) * 1e-6;
   for (Sums* sums : {&all_, &frames_[s.frame]}) {
-    for (size_t i = 0; i < s.stages.size(); ++i) sums->ms[s.stages[i]] += double(ticks[i + 1] - ticks[i]) * msPerTick;
+    for (size_t i = 0; i < s.stages.size(); ++i) {
+      const double ms = double(ticks[i + 1] - ticks[i]) * msPerTick;
+      sums->ms[s.stages[i]] += ms;
+      if (s.stageLights[i] != kNoLight) sums->ms[stage::shadowOfLight(s.stageLights[i])] += ms;
+    }
     sums->ms["total"] += double(ticks.back() - ticks.front()) * msPerTick;
     ++sums->submissions;
   }

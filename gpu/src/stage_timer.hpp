@@ -28,6 +28,10 @@ class StageTimer {
   // Writes a timestamp after all previous commands: the time since the previous mark is `stage`'s.
   // A frame holds at most kMaxStages marks (stages of every light together).
   void mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage);
+  // The marks that follow, until the next call, are also light `light`'s (stage::shadowOfLight);
+  // kNoLight: of no light.
+  static constexpr uint32_t kNoLight = UINT32_MAX;
+  void attribute(uint32_t slot, uint32_t light) { slots_[slot].light = light; }
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
 
@@ -43,6 +47,8 @@ class StageTimer {
   struct Slot {
     vk::raii::QueryPool pool{nullptr};
     std::vector<std::string> stages;
+    std::vector<uint32_t> stageLights;  // per stage, the light it is attributed to or kNoLight
+    uint32_t light = kNoLight;
     uint32_t frame = kWarmup;
   };
   struct Sums {

@@ -105,6 +105,23 @@ else fail "bench --flythrough"; fi
 if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
    [ "$(wc -l < "$tmp/orbit.csv")" = 4 ]; then pass; else fail "bench --orbit"; fi
 
+# Several lights: --light repeated and --lights FILE give a mask per light, each the mask of that
+# light alone; compare checks each against the reference; bench times each.
+printf '# x,y,z[,w]\n\n5,8,3\n 0.4,1,0.3,0 \n' > "$tmp/lights.txt"
+if "$sombra" render --light 0,10,0 default --method cssv --lights "$tmp/lights.txt" --size 96x64 --out "$tmp/ml" > /dev/null &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["lights"]), len(d["per_light"]), [round(v, 3) for v in d["lights"][2]])' "$tmp/ml/render.json")" = "3 3 [0.4, 1.0, 0.3, 0.0]" ] &&
+   "$sombra" render default --method cssv --light 5,8,3 --size 96x64 --out "$tmp/ml1" > /dev/null &&
+   cmp -s "$tmp/ml/mask_1.png" "$tmp/ml1/mask.png" && ! cmp -s "$tmp/ml/mask_0.png" "$tmp/ml/mask_1.png"; then pass
+else fail "render with three lights"; fi
+if "$sombra" compare default --methods rt-cpu,cssv,hssv --light 0,10,0 --lights "$tmp/lights.txt" --size 96x64 --out "$tmp/mlc" > /dev/null &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))["methods"]; print([(len(m["per_light"]), sum(l["differing_elsewhere"] for l in m["per_light"]), m["differing_elsewhere"]) for m in d.values()])' "$tmp/mlc/compare.json")" = "[(3, 0, 0), (3, 0, 0), (3, 0, 0)]" ] &&
+   [ -s "$tmp/mlc/hssv/difference_2.png" ]; then pass
+else fail "compare with three lights"; fi
+if "$sombra" bench default --methods rt-cpu,cssv --light 0,10,0 --light 5,8,3 --orbit --frames 2 --size 64x64 --csv "$tmp/mlb.csv" > /dev/null &&
+   head -1 "$tmp/mlb.csv" | grep -q "shadow_light0_ms,shadow_light1_ms" &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["lights"]), sorted(k for k in d["methods"]["cssv"]["stage_mean_ms"] if k.startswith("shadow_light")))' "$tmp/mlb.json")" = "2 ['shadow_light0', 'shadow_light1']" ]; then pass
+else fail "bench with two lights"; fi
+
 # octree: a build writes its cache, info reads it back with the same counts, a corrupt cache is
 # reported and rebuilt, and analyze gives the Table 7.1 columns.
 if "$sombra" octree build default --octree-depth 3 --cache "$tmp/d3.octree" --json > "$tmp/octree.json" 2> /dev/null &&
@@ -145,6 +162,11 @@ expect_error "$tmp/range.obj" silhouette "$tmp/range.obj"
 expect_error "$tmp/empty.obj" render "$tmp/empty.obj" --out "$tmp/empty"
 expect_error "spheres:0x3" info spheres:0x3
 expect_error "--light" silhouette default --light 1,2
+expect_error "silhouette takes one light, 2 were given" silhouette default --light 0,10,0 --light 1,9,0
+printf '0,10,0\n1,2\n' > "$tmp/badlights.txt"
+expect_error "badlights.txt: line 2: expected x,y,z\[,w\]" render default --lights "$tmp/badlights.txt" --out "$tmp/badlights"
+expect_error "nolights.txt: cannot read the lights file" compare default --lights "$tmp/nolights.txt" --out "$tmp/nolights"
+expect_error "w must be >= 0" render default --light 0,10,0,-1 --out "$tmp/negw"
 expect_error "--camera" render default --camera 0,0,0,0,0,0 --out "$tmp/badcam"
 expect_error "rt-cpu" render default --method nothing --out "$tmp/badmethod"
 expect_error "--zpass" render default --method rt --zpass --out "$tmp/badzpass"

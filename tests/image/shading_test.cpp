@@ -57,6 +57,23 @@ TEST(Shading, LightBehindTheSurfaceLeavesAmbient) {
   EXPECT_EQ(image.pixels[0], linearToSrgb8(kAmbient));
 }
 
+// Two lights: the direct parts add up under their own masks, the ambient term counts once.
+TEST(Shading, LightsAddUnderTheirOwnMasks) {
+  const GBuffer g = fourPixels();
+  const std::vector<glm::vec3> base = {glm::vec3(0.4f), glm::vec3(0.4f)};
+  // Overhead (cosine 1 on pixel 0, 0.5 on pixel 2) and from +x (cosine 0 on pixel 0, sqrt(0.75) on pixel 2).
+  const std::vector<glm::vec4> lights = {glm::vec4(0, 1, 0, 0), glm::vec4(1, 0, 0, 0)};
+  const Image image = shadeGBuffer(g, {{1, 1, 1, 1}, {1, 1, 0, 1}}, base, lights);
+  EXPECT_EQ(image.pixels[0], linearToSrgb8(0.4f * (kAmbient + (1.0f - kAmbient) * 1.0f)));
+  EXPECT_EQ(image.pixels[3], linearToSrgb8(0.4f * (kAmbient + (1.0f - kAmbient) * 1.0f)));
+  // Pixel 2 is lit by the first light only: the second's sqrt(0.75) is masked away.
+  EXPECT_EQ(image.pixels[6], linearToSrgb8(0.4f * (kAmbient + (1.0f - kAmbient) * 0.5f)));
+  const Image both = shadeGBuffer(g, {{1, 1, 1, 1}, {1, 1, 1, 1}}, base, lights);
+  EXPECT_EQ(both.pixels[6], linearToSrgb8(0.4f * (kAmbient + (1.0f - kAmbient) * (0.5f + std::sqrt(0.75f)))));
+  EXPECT_THROW(shadeGBuffer(g, {{1, 1, 1, 1}}, base, lights), std::invalid_argument);
+  EXPECT_THROW(shadeGBuffer(g, std::vector<std::vector<uint8_t>>{}, base, std::vector<glm::vec4>{}), std::invalid_argument);
+}
+
 TEST(Shading, RejectsMismatchedInputs) {
   const GBuffer g = fourPixels();
   EXPECT_THROW(shadeGBuffer(g, {1, 1, 1}, {glm::vec3(1.0f), glm::vec3(1.0f)}, glm::vec4(0, 1, 0, 0)),

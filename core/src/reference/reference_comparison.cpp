@@ -20,13 +20,14 @@ bool insideTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& 
 }  // namespace
 
 ReferenceComparison compareWithReference(const EmbreeScene& embree, const Scene& scene, const Camera& camera,
-                                         const GBuffer& gbuffer, const std::vector<uint8_t>& mask) {
+                                         const glm::vec4& light, const GBuffer& gbuffer,
+                                         const std::vector<uint8_t>& mask) {
   const uint32_t width = gbuffer.width;
   if (mask.size() != size_t(width) * gbuffer.height || gbuffer.triangle.size() != mask.size())
     throw std::invalid_argument("compareWithReference: the mask and the G-buffer differ in size");
   ReferenceComparison r;
-  r.reference = traceShadowMask(embree, gbuffer.position, gbuffer.triangle, scene.light, nullptr, width);
-  const std::vector<uint8_t> facing = facingLightMask(scene, gbuffer, scene.light, camera.position);
+  r.reference = traceShadowMask(embree, gbuffer.position, gbuffer.triangle, light, nullptr, width);
+  const std::vector<uint8_t> facing = facingLightMask(scene, gbuffer, light, camera.position);
   std::vector<uint8_t> compared = mask;
   for (size_t i = 0; i < compared.size(); ++i) {
     if (gbuffer.triangle[i] == GBuffer::kNoHit) continue;
@@ -67,7 +68,7 @@ ReferenceComparison compareWithReference(const EmbreeScene& embree, const Scene&
     }
     if (!inPixel && !corners.empty()) {
       const std::vector<uint8_t> at =
-          traceShadowMask(embree, corners, std::vector<uint32_t>(corners.size(), triangle), scene.light);
+          traceShadowMask(embree, corners, std::vector<uint32_t>(corners.size(), triangle), light);
       for (const uint8_t v : at) inPixel = inPixel || v != r.reference[i];
     }
     if (inPixel)

@@ -16,4 +16,9 @@ Image shadeScene(const Scene& scene, const GBuffer& gbuffer, const std::vector<u
   return shadeGBuffer(gbuffer, mask, triangleBaseColors(scene), scene.light);
 }
 
+Image shadeScene(const Scene& scene, const GBuffer& gbuffer, const std::vector<std::vector<uint8_t>>& masks,
+                 const std::vector<glm::vec4>& lights) {
+  return shadeGBuffer(gbuffer, masks, triangleBaseColors(scene), lights);
+}
+
 }  // namespace sombra

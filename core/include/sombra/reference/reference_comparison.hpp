@@ -29,9 +29,15 @@ struct ReferenceComparison {
 };
 
 // `gbuffer` must come from `scene` seen from `camera` (PinholeRays convention), `mask` from the
-// method on it (width * height values 0 or 1), `embree` from `scene`. Throws
+// method on it for `light` (width * height values 0 or 1), `embree` from `scene`. Throws
 // std::invalid_argument when sizes or triangle indices do not match.
 ReferenceComparison compareWithReference(const EmbreeScene& embree, const Scene& scene, const Camera& camera,
-                                         const GBuffer& gbuffer, const std::vector<uint8_t>& mask);
+                                         const glm::vec4& light, const GBuffer& gbuffer,
+                                         const std::vector<uint8_t>& mask);
+// The same for scene.light.
+inline ReferenceComparison compareWithReference(const EmbreeScene& embree, const Scene& scene, const Camera& camera,
+                                                const GBuffer& gbuffer, const std::vector<uint8_t>& mask) {
+  return compareWithReference(embree, scene, camera, scene.light, gbuffer, mask);
+}
 
 }  // namespace sombra

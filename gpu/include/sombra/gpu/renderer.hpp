@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <vulkan/vulkan_core.h>
+
 #include "sombra/gpu/methods.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/image/image.hpp"
@@ -26,6 +28,32 @@ struct DeviceOptions {
   // Features treated as missing even where the device has them, to try the paths of devices
   // without them: any of deviceFeatureNames(). An unknown name is an InputError("--disable-feature").
   std::vector<std::string> disabledFeatures;
+};
+
+// A Vulkan device the caller made and keeps, for sombra to work on inside the caller's renderer.
+// Contract:
+// - `instance` comes from the system Vulkan loader (libvulkan.so.1) with API version >= 1.3;
+//   `physicalDevice` is one of its devices and `device` was created on it with queue
+//   `queueIndex` of `queueFamily`, a family with graphics, compute and timestamps.
+// - `enabledFeatures` is the VkPhysicalDeviceFeatures2 chain `device` was created with (its pNext
+//   may hold VkPhysicalDeviceVulkan12Features, ...Vulkan13Features, ...AccelerationStructure-
+//   FeaturesKHR, ...RayQueryFeaturesKHR; others are ignored), read only in the Renderer's
+//   constructor. Vulkan 1.3's dynamicRendering, synchronization2 and maintenance4 must be on;
+//   sombra uses only the features it finds enabled there and in `enabledExtensions` (a method
+//   that needs one left off throws UnsupportedError naming it, as on any device lacking it).
+// - Ownership: sombra destroys neither instance nor device; they must outlive the Renderer.
+// - Threading: sombra records, submits to the queue and waits on its own fences from the thread
+//   calling Renderer/Session functions; the caller must not use that queue at the same time
+//   (vkQueueSubmit's external synchronization) and owns every other queue.
+struct ExternalDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  uint32_t queueIndex = 0;
+  const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
+  std::vector<std::string> enabledExtensions;
+  std::vector<std::string> disabledFeatures;  // as DeviceOptions::disabledFeatures
 };
 
 // A value other than the default of an option the method does not take (MethodTraits::options)
@@ -89,7 +117,8 @@ struct Rendering {
   // Mean GPU time of each stage in ms (timestamp queries; names in stages.hpp), summed over the
   // lights, plus CPU stages of the method (names ending in "_cpu"). "total" is the GPU time of the
   // whole frame, G-buffer to shading; "shadow" that of the method's stages alone
-  // (total - gbuffer - shading).
+  // (total - gbuffer - shading). With several lights, "shadow_light<i>" (stage::shadowOfLight) is
+  // the GPU time of light i's stages.
   std::map<std::string, double> stageMs;
   // Bytes of every buffer and image, by owner: "gbuffer" (G-buffer, mask, the scene's vertex and
   // index buffers) and the method's name (acceleration structures, volume geometry, uploads).
@@ -142,6 +171,11 @@ class Renderer {
   // device matches options.deviceName, std::runtime_error when Vulkan, a Vulkan 1.3 device or the
   // validation layer is missing.
   explicit Renderer(const DeviceOptions& options);
+  // Works on the caller's device (ExternalDevice's contract). Throws UnsupportedError naming what
+  // the device lacks (Vulkan 1.3, the queue's abilities, a required feature left off) and
+  // std::invalid_argument when a handle is null. validationErrors() stays 0: validation is the
+  // caller's instance's.
+  explicit Renderer(const ExternalDevice& device);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -1,12 +1,18 @@
 #pragma once
 // The names of the timed stages in Rendering::stageMs and PathTimes: one spelling for the
 // renderer, the methods and every report.
+#include <cstdint>
+#include <string>
+
 namespace sombra::gpu::stage {
 
 inline constexpr const char* kTotal = "total";    // the whole frame, G-buffer to shading
 inline constexpr const char* kShadow = "shadow";  // the method's stages: total - gbuffer - shading
 inline constexpr const char* kGBuffer = "gbuffer";
 inline constexpr const char* kShading = "shading";
+// With several lights, the GPU time of the method's stages for light i (0-based, in the order of
+// FrameView::lights): "shadow_light0", "shadow_light1", ...; their sum is about kShadow.
+inline std::string shadowOfLight(uint32_t light) { return "shadow_light" + std::to_string(light); }
 // rt
 inline constexpr const char* kAccelerationBuild = "as_build";
 inline constexpr const char* kShadowRays = "shadow_rays";
