@@ -218,31 +218,40 @@ Context::Context(const ExternalDevice& external) : external_(true) {
   instance_ = vk::raii::Instance(context_, external.instance);
   physical_ = vk::raii::PhysicalDevice(instance_, external.physicalDevice);
   device_ = vk::raii::Device(physical_, external.device);
-  const auto properties = physical_.getProperties();
-  name_ = properties.deviceName.data();
-  if (properties.apiVersion < VK_API_VERSION_1_3)
-    throw UnsupportedError(fmt::format("the caller's device {} is not a Vulkan 1.3 device", name_));
-  const auto families = physical_.getQueueFamilyProperties();
-  const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
-  if (external.queueFamily >= families.size() || (families[external.queueFamily].queueFlags & wanted) != wanted ||
-      families[external.queueFamily].timestampValidBits == 0 ||
-      external.queueIndex >= families[external.queueFamily].queueCount)
-    throw UnsupportedError(fmt::format("queue {} of family {} of {} is no graphics and compute queue with timestamps",
-                                       external.queueIndex, external.queueFamily, name_));
-  queueFamily_ = external.queueFamily;
+  // From here on the caller's handles are wrapped: a failure must let go of them, not destroy them.
+  try {
+    const auto properties = physical_.getProperties();
+    name_ = properties.deviceName.data();
+    if (properties.apiVersion < VK_API_VERSION_1_3)
+      throw UnsupportedError(fmt::format("the caller's device {} is not a Vulkan 1.3 device", name_));
+    const auto families = physical_.getQueueFamilyProperties();
+    const auto wanted = vk::QueueFlagBits::eGraphics | vk::QueueFlagBits::eCompute;
+    if (external.queueFamily >= families.size() || (families[external.queueFamily].queueFlags & wanted) != wanted ||
+        families[external.queueFamily].timestampValidBits == 0 ||
+        external.queueIndex >= families[external.queueFamily].queueCount)
+      throw UnsupportedError(fmt::format("queue {} of family {} of {} is no graphics and compute queue with timestamps",
+                                         external.queueIndex, external.queueFamily, name_));
+    queueFamily_ = external.queueFamily;
 
-  const FeatureChain enabled = enabledFeatureChain(external.enabledFeatures);
-  const auto& v13 = enabled.get<vk::PhysicalDeviceVulkan13Features>();
-  for (const auto& [on, feature] : {std::pair{bool(v13.dynamicRendering), "dynamicRendering"},
-                                    std::pair{bool(v13.synchronization2), "synchronization2"},
-                                    std::pair{bool(v13.maintenance4), "maintenance4"}})
-    if (!on) throw UnsupportedError(fmt::format("sombra needs the caller's device to enable Vulkan 1.3 {}", feature));
-  detectFeatures(enabled, external.enabledExtensions, external.disabledFeatures);
-  finishSetup(external.queueIndex);
+    const FeatureChain enabled = enabledFeatureChain(external.enabledFeatures);
+    const auto& v13 = enabled.get<vk::PhysicalDeviceVulkan13Features>();
+    for (const auto& [on, feature] : {std::pair{bool(v13.dynamicRendering), "dynamicRendering"},
+                                      std::pair{bool(v13.synchronization2), "synchronization2"},
+                                      std::pair{bool(v13.maintenance4), "maintenance4"}})
+      if (!on) throw UnsupportedError(fmt::format("sombra needs the caller's device to enable Vulkan 1.3 {}", feature));
+    detectFeatures(enabled, external.enabledExtensions, external.disabledFeatures);
+    finishSetup(external.queueIndex);
+  } catch (...) {
+    releaseExternal();
+    throw;
+  }
 }
 
 Context::~Context() {
-  if (!external_) return;
+  if (external_) releaseExternal();
+}
+
+void Context::releaseExternal() {
   // The caller's instance and device stay: destroy what sombra made on them, then let go.
   pool_.clear();
   device_.release();

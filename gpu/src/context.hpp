@@ -114,6 +114,8 @@ class Context {
                       const std::vector<std::string>& disabled);
   // Queue, command pool and timestamp period, once device_ exists.
   void finishSetup(uint32_t queueIndex);
+  // Destroys what the context made on the caller's device and lets go of its handles.
+  void releaseExternal();
   vk::raii::CommandBuffer beginOneTime() const;
   void endOneTime(vk::raii::CommandBuffer& cmd) const;
   uint32_t memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const;
