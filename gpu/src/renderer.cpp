@@ -69,8 +69,9 @@ class FrameLoop {
   FrameLoop& operator=(const FrameLoop&) = delete;
 
   // Records and submits one frame of `frame`; its times count for `index` (StageTimer::kWarmup:
-  // not at all).
-  void submit(const FrameView& world, uint32_t index) {
+  // not at all). With `given`, its samples replace the rasterized colour images of the G-buffer
+  // (checkGivenGBuffer() has accepted it); the depth stays the rasterized one.
+  void submit(const FrameView& world, uint32_t index, const GBuffer* given = nullptr) {
     SOMBRA_CHECK_EQ(world.lights.size(), gbuffer_.targets().lightCount);
     // Methods, G-buffer and shading work in the scene's local frame.
     FrameView frame = world;
@@ -97,6 +98,7 @@ class FrameLoop {
     cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
     timer_.begin(*cmd, slot, index);
     gbuffer_.record(*cmd, view);
+    if (given) recordGivenGBuffer(*cmd, slot, *given);
     timer_.mark(*cmd, slot, stage::kGBuffer);
     std::map<std::string, double> counts;
     const bool perLight = frame.lights.size() > 1;
@@ -158,7 +160,15 @@ class FrameLoop {
   // The G-buffer, masks and shaded image of the last frame, after finish().
   void readBack(Rendering& r) const;
 
+  // Throws std::invalid_argument unless `given` is a G-buffer of this loop's size whose hit
+  // samples name scene triangles and have finite positions and normals.
+  void checkGivenGBuffer(const GBuffer& given) const;
+
  private:
+  // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
+  // the G-buffer pass wrote, and makes the copies visible to every later pass.
+  void recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given);
+
   struct CpuSums {
     std::map<std::string, double> ms;
     uint32_t submissions = 0;
@@ -181,8 +191,60 @@ class FrameLoop {
   StageTimer timer_;
   std::map<uint32_t, CpuSums> cpuSums_;
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
+  std::vector<Buffer> givenUploads_;        // per slot, made with the first given G-buffer
   uint64_t submitted_ = 0;
 };
+
+void FrameLoop::checkGivenGBuffer(const GBuffer& given) const {
+  const size_t pixels = size_t(width_) * height_;
+  if (given.width != width_ || given.height != height_ || given.position.size() != pixels ||
+      given.normal.size() != pixels || given.triangle.size() != pixels)
+    throw std::invalid_argument(fmt::format("the given G-buffer is {}x{} with {}/{}/{} samples, the session {}x{}",
+                                            given.width, given.height, given.position.size(), given.normal.size(),
+                                            given.triangle.size(), width_, height_));
+  for (size_t i = 0; i < pixels; ++i) {
+    const uint32_t t = given.triangle[i];
+    if (t == GBuffer::kNoHit) continue;
+    if (t >= scene_.triangleCount())
+      throw std::invalid_argument(fmt::format("the given G-buffer's pixel ({}, {}) names triangle {} of {}",
+                                              i % width_, i / width_, t, scene_.triangleCount()));
+    const glm::vec3 &p = given.position[i], &n = given.normal[i];
+    if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(n.x + n.y + n.z))
+      throw std::invalid_argument(
+          fmt::format("the given G-buffer's pixel ({}, {}) has a position or normal that is not finite", i % width_,
+                      i / width_));
+  }
+}
+
+void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given) {
+  const GBufferTargets& t = gbuffer_.targets();
+  const size_t pixels = size_t(t.width) * t.height;
+  if (givenUploads_.empty())
+    for (uint32_t i = 0; i < kFramesInFlight; ++i)
+      givenUploads_.push_back(context_.createBuffer(pixels * (16 + 16 + 4), vk::BufferUsageFlagBits::eTransferSrc,
+                                                    Memory::HostVisible, "given G-buffer upload"));
+  const Buffer& upload = givenUploads_[slot];
+  auto* positions = static_cast<glm::vec4*>(upload.mapped);
+  auto* normals = positions + pixels;
+  auto* triangles = reinterpret_cast<uint32_t*>(normals + pixels);
+  for (size_t i = 0; i < pixels; ++i) {
+    const bool hit = given.triangle[i] != GBuffer::kNoHit;
+    positions[i] = hit ? glm::vec4(scene_.frame().toLocal(given.position[i]), 1.0f) : glm::vec4(0.0f);
+    normals[i] = hit ? glm::vec4(given.normal[i], 0.0f) : glm::vec4(0.0f);
+    triangles[i] = given.triangle[i];
+  }
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eCopy, Access::eTransferWrite);
+  const auto region = [&](vk::DeviceSize offset) {
+    return vk::BufferImageCopy(offset, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                               {0, 0, 0}, {t.width, t.height, 1});
+  };
+  cmd.copyBufferToImage(*upload.buffer, *t.position.image, vk::ImageLayout::eGeneral, region(0));
+  cmd.copyBufferToImage(*upload.buffer, *t.normal.image, vk::ImageLayout::eGeneral, region(pixels * 16));
+  cmd.copyBufferToImage(*upload.buffer, *t.triangle.image, vk::ImageLayout::eGeneral, region(pixels * 32));
+  memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eAllCommands, Access::eMemoryRead);
+}
 
 void FrameLoop::readBack(Rendering& r) const {
   const GBufferTargets& t = gbuffer_.targets();
@@ -287,12 +349,17 @@ void Session::resize(uint32_t width, uint32_t height) {
   impl_->remake(lights);
 }
 
-Rendering Session::render(const FrameView& view) {
+Rendering Session::render(const FrameView& view) { return render(view, nullptr); }
+
+Rendering Session::render(const FrameView& view, const GBuffer& gbuffer) { return render(view, &gbuffer); }
+
+Rendering Session::render(const FrameView& view, const GBuffer* given) {
   validateLights(view.lights);
+  if (given) impl_->loop->checkGivenGBuffer(*given);
   if (view.lights.size() != impl_->loop->lightCount()) impl_->remake(uint32_t(view.lights.size()));
   FrameLoop& loop = *impl_->loop;
   const uint32_t frame = impl_->frame++;
-  loop.submit(view, frame);
+  loop.submit(view, frame, given);
   loop.finish();
   Rendering r;
   r.stageMs = loop.frameStageMs(frame);

@@ -23,7 +23,8 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   Context::require(features.r8StorageImage, "the shadow mask", "R8_UNORM storage images (shaderStorageImageExtendedFormats)");
 
   using Usage = vk::ImageUsageFlagBits;
-  const auto colorUsage = Usage::eColorAttachment | Usage::eStorage | Usage::eTransferSrc;
+  // Transfer destination: a caller's own G-buffer may replace the rasterized samples.
+  const auto colorUsage = Usage::eColorAttachment | Usage::eStorage | Usage::eTransferSrc | Usage::eTransferDst;
   targets_.width = width;
   targets_.height = height;
   targets_.lightCount = lightCount;

@@ -157,9 +157,19 @@ class Session {
   // and no warm-up (stageMs are this frame's). A frame with another number of lights than the
   // last remakes what resize() remakes. Throws as Renderer::render().
   Rendering render(const FrameView& view);
+  // As render(view), with the caller's G-buffer in place of the samples sombra rasterizes:
+  // `gbuffer` is width() x height(), world positions, normals facing the camera and triangle IDs
+  // of the session's scene (kNoHit on the background), e.g. from the caller's own renderer. The
+  // methods that test samples (rt, ptsv, the shadow maps) test its positions and skip its
+  // triangles as their own; the stencil methods count volumes at the depth sombra rasterizes for
+  // view.camera, so for them it must come from that camera (its samples only shade). Rendering::
+  // gbuffer is `gbuffer` as the GPU held it. Throws std::invalid_argument for another size, a
+  // triangle ID out of range or a hit sample that is not finite.
+  Rendering render(const FrameView& view, const GBuffer& gbuffer);
 
  private:
   friend class Renderer;
+  Rendering render(const FrameView& view, const GBuffer* given);
   struct Impl;
   explicit Session(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
