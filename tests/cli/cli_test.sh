@@ -58,6 +58,11 @@ if "$sombra" render default --method ptsv --ptsv-branching 8 --size 96x64 --out 
    "$sombra" render default --method ptsv --ptsv-branching 64 --size 96x64 --out "$tmp/ptsv64" > /dev/null &&
    cmp -s "$tmp/ptsv8/mask.png" "$tmp/ptsv64/mask.png"; then pass
 else fail "ptsv masks differ between --ptsv-branching 8 and 64"; fi
+# cptsv: ptsv's mask, with or without the memory reduction.
+if "$sombra" render default --method cptsv --cptsv-memory-reduction on --size 96x64 --out "$tmp/cptsv-on" > /dev/null &&
+   "$sombra" render default --method cptsv --cptsv-memory-reduction off --ptsv-branching 8 --size 96x64 --out "$tmp/cptsv-off" > /dev/null &&
+   cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-on/mask.png" && cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-off/mask.png"; then pass
+else fail "cptsv masks differ from ptsv's"; fi
 
 # Shadow maps render too, from every subcommand.
 for method in sm cube dpsm; do
@@ -164,6 +169,9 @@ expect_error "method cssv does not take --cube-culling" render default --method 
 expect_error "--methods" quality default --methods cssv --out "$tmp/badquality"
 expect_error "--ptsv-branching" render default --method ptsv --ptsv-branching 12 --out "$tmp/badbranching"
 expect_error "method cssv does not take --ptsv-branching" render default --method cssv --ptsv-branching 8 --out "$tmp/unused3"
+expect_error "cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
+expect_error "--cptsv-memory-reduction: 'sometimes' is none of auto, on, off" render default --method cptsv --cptsv-memory-reduction sometimes --out "$tmp/badreduction"
+expect_error "method ptsv does not take --cptsv-memory-reduction" render default --method ptsv --cptsv-memory-reduction on --out "$tmp/unused4"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter'] [True, True, False, False, False]" ]; then pass

@@ -68,6 +68,8 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::CubeCulling: return options.cubeCulling;
     case O::ParaboloidCulling: return options.paraboloidCulling;
     case O::PtsvBranching: return std::to_string(options.ptsvBranching);
+    case O::CptsvMemoryReduction: return options.cptsvMemoryReduction;
+    case O::MemoryBudget: return std::to_string(options.memoryBudgetMiB);
   }
   throw std::logic_error("unknown method option");
 }
@@ -106,6 +108,13 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     case O::CubeCulling: options.cubeCulling = choice(option, value); return;
     case O::ParaboloidCulling: options.paraboloidCulling = choice(option, value); return;
     case O::PtsvBranching: options.ptsvBranching = uint32_t(std::stoul(choice(option, value))); return;
+    case O::CptsvMemoryReduction: options.cptsvMemoryReduction = choice(option, value); return;
+    case O::MemoryBudget: {
+      if (value.empty() || value.size() > 12 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of MiB, got '{}'", value));
+      options.memoryBudgetMiB = std::stoull(value);
+      return;
+    }
   }
   throw std::logic_error("unknown method option");
 }

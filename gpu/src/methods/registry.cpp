@@ -93,8 +93,12 @@ const std::vector<MethodEntry>& methodRegistry() {
       {shadowMapTraits("sm", {O::SpotDirection, O::SpotFov}, smMemory), createSmMethod},
       {shadowMapTraits("cube", {O::CubeCulling}, cubeMemory), createCubeMethod},
       {shadowMapTraits("dpsm", {O::ParaboloidCulling}, dpsmMemory), createDpsmMethod},
-      {deviceTraits("ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching}, ptsvMemoryEstimate),
+      {deviceTraits("ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching, O::MemoryBudget},
+                    ptsvMemoryEstimate),
        createPtsvMethod},
+      {deviceTraits("cptsv", MethodFamily::ViewSampleHierarchy, {},
+                    {O::PtsvBranching, O::CptsvMemoryReduction, O::MemoryBudget}, cptsvMemoryEstimate),
+       createCptsvMethod},
   };
   return entries;
 }

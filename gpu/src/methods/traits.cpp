@@ -93,7 +93,16 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "paraboloids outside the view frustum culled too (Optim+PC)",
        ""},
       {MethodOption::PtsvBranching, "--ptsv-branching", {"8", "16", "32", "64"}, "32",
-       "ptsv: children per cell of the view-sample hierarchy (the mask is the same for each)", ""},
+       "ptsv, cptsv: children per cell of the view-sample hierarchy (the mask is the same for each)", ""},
+      {MethodOption::CptsvMemoryReduction, "--cptsv-memory-reduction", {"auto", "on", "off"}, "auto",
+       "cptsv: depth clusters in one shared pool (about B / 4 times less memory; a cell whose clusters do not fit "
+       "has its samples decided one by one) instead of B slots per cell; auto: on where the slots would take more "
+       "than 256 MiB or exceed the budget or the device",
+       ""},
+      {MethodOption::MemoryBudget, "--memory-budget", {}, "0",
+       "ptsv, cptsv: the most MiB the method may allocate, checked against its memory plan before allocating "
+       "(0: only the device's limits)",
+       "MIB"},
   };
   return schemas;
 }

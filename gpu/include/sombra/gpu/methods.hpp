@@ -51,6 +51,8 @@ enum class MethodOption : uint32_t {
   CubeCulling,
   ParaboloidCulling,
   PtsvBranching,
+  CptsvMemoryReduction,
+  MemoryBudget,
 };
 
 struct OptionSchema {

@@ -58,6 +58,11 @@ struct MethodOptions {
   // CLI option: smaller queues only move work to the depth-first path of a full queue (tests use
   // that to check that the mask stays the same).
   uint32_t ptsvQueuePairs = 0;
+  std::string cptsvMemoryReduction = "auto";  // cptsv (--cptsv-memory-reduction): auto | on | off
+  // cptsv with the memory reduction: clusters the pool holds; 0 sizes it from the view. Not a CLI
+  // option: a small pool only sends cells to the sample-by-sample path (tests check the mask).
+  uint32_t cptsvPoolClusters = 0;
+  uint64_t memoryBudgetMiB = 0;               // ptsv, cptsv (--memory-budget): 0 is no budget
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,7 @@
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
 #include "triangle_planes.hpp"
+#include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
 
 namespace sombra::gpu {
@@ -34,6 +37,9 @@ constexpr uint64_t kPairBytes = 8;
 // queued[2], padding, then the indirect dispatch.
 constexpr vk::DeviceSize kControlBytes = 32;
 constexpr vk::DeviceSize kDispatchArgsOffset = 16;
+// cptsv's auto memory reduction: dense cluster slots up to this many bytes.
+constexpr uint64_t kDenseClusterLimit = uint64_t(256) << 20;
+constexpr uint64_t kMiB = uint64_t(1) << 20;
 
 struct Constants {
   glm::vec4 light;
@@ -57,22 +63,102 @@ uint32_t checkedBranching(uint32_t branching) {
   return branching;
 }
 
-class PtsvMethod final : public ShadowMethod {
+// What a method allocates, decided before anything is: the bytes of each part and the cluster
+// layout (cptsv).
+struct MemoryPlan {
+  std::string method;
+  uint64_t pairs = 0;  // per queue
+  uint64_t hierarchy = 0, frusta = 0, queues = 0, marks = 0;
+  std::optional<ClusterLayout> clusters;
+  uint64_t total() const { return hierarchy + frusta + queues + marks + (clusters ? clusters->bytes() : 0); }
+};
+
+MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLevel>& levels, uint64_t triangles,
+                      uint64_t pairs, std::optional<bool> pooled, uint64_t poolClusters) {
+  MemoryPlan plan;
+  plan.method = method;
+  plan.pairs = pairs;
+  plan.hierarchy = levels.size() * sizeof(HierarchyLevel) + uint64_t(hierarchyBoxCount(levels)) * 2 * sizeof(glm::vec4);
+  plan.frusta = (kPlaneBytes + kFrustumBytes) * std::max<uint64_t>(triangles, 1);
+  plan.queues = 2 * kPairBytes * pairs + kControlBytes;
+  plan.marks = uint64_t(hierarchyMarkWords(levels)) * sizeof(uint32_t);
+  if (pooled) plan.clusters = clusterLayout(levels, *pooled, poolClusters);
+  return plan;
+}
+
+// The first problem of `plan` on this device or under `budgetMiB` (0: none), "" if it has none.
+std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t budgetMiB) {
+  const vk::PhysicalDeviceMemoryProperties memory = context.physicalDevice().getMemoryProperties();
+  uint64_t heap = 0;
+  for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
+    if (memory.memoryHeaps[i].flags & vk::MemoryHeapFlagBits::eDeviceLocal)
+      heap = std::max<uint64_t>(heap, memory.memoryHeaps[i].size);
+  const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
+  const uint64_t clusterBytes = plan.clusters ? plan.clusters->capacity * kClusterBytes : 0;
+  const std::string parts =
+      fmt::format("{} bytes: {} for the view-sample hierarchy, {} for the frusta, {} for the queues, {} for the marks{}",
+                  plan.total(), plan.hierarchy, plan.frusta, plan.queues, plan.marks,
+                  plan.clusters ? fmt::format(", {} for the {} depth clusters", plan.clusters->bytes(),
+                                              plan.clusters->pooled ? "pooled" : "dense")
+                                : "");
+  if (budgetMiB > 0 && plan.total() > budgetMiB * kMiB)
+    return fmt::format("{} needs {}, over the budget of {} MiB", plan.method, parts, budgetMiB);
+  if (heap > 0 && plan.total() > heap)
+    return fmt::format("{} needs {}, over the device's {} bytes of device-local memory", plan.method, parts, heap);
+  if (clusterBytes > range)
+    return fmt::format("{} needs {} bytes in one buffer for its depth clusters, over the device's "
+                       "maxStorageBufferRange of {} bytes",
+                       plan.method, clusterBytes, range);
+  return "";
+}
+
+// The plan for `setup`: for cptsv (`clustered`) with the cluster layout that
+// options.cptsvMemoryReduction asks for. Throws InputError("--memory-budget", ...) naming the
+// bytes it would need when that is over the budget or the device's limits.
+MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branching) {
+  const GBufferTargets& t = setup.gbuffer.targets();
+  const std::vector<HierarchyLevel> levels = hierarchyLevels(t.width, t.height, branching);
+  const uint64_t triangles = setup.scene.triangleCount();
+  const uint64_t range = setup.context.physicalDevice().getProperties().limits.maxStorageBufferRange;
+  const uint64_t wanted = setup.options.ptsvQueuePairs > 0 ? setup.options.ptsvQueuePairs : queuePairs(triangles);
+  const uint64_t pairs = std::min<uint64_t>(wanted, range / (2 * kPairBytes));
+  const std::string& reduction = setup.options.cptsvMemoryReduction;
+  std::optional<bool> pooled;
+  if (clustered) pooled = reduction == "on";
+  const uint64_t poolClusters = setup.options.cptsvPoolClusters;
+  MemoryPlan plan = memoryPlan(clustered ? "cptsv" : "ptsv", levels, triangles, pairs, pooled, poolClusters);
+  if (clustered && reduction == "auto" &&
+      (plan.clusters->capacity * kClusterBytes > kDenseClusterLimit ||
+       !planProblem(plan, setup.context, setup.options.memoryBudgetMiB).empty()))
+    plan = memoryPlan("cptsv", levels, triangles, pairs, true, poolClusters);
+  const std::string problem = planProblem(plan, setup.context, setup.options.memoryBudgetMiB);
+  if (!problem.empty())
+    throw InputError("--memory-budget", fmt::format("{} at {}x{}{}", problem, t.width, t.height,
+                                                    clustered && !plan.clusters->pooled
+                                                        ? " (--cptsv-memory-reduction on needs less)"
+                                                        : ""));
+  return plan;
+}
+
+// ptsv, and with depth clusters under the level-1 cells cptsv: the same frusta, traversal and
+// resolve, the clusters only shortcutting the level-1 decisions.
+class FrustumTraversalMethod final : public ShadowMethod {
  public:
-  explicit PtsvMethod(const MethodSetup& setup)
+  FrustumTraversalMethod(const MethodSetup& setup, bool clustered)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        branching_(checkedBranching(setup.options.ptsvBranching)),
+        branching_(checkedBranching(setup.options.ptsvBranching)), plan_(checkedPlan(setup, clustered, branching_)),
         hierarchy_(setup.context, setup.gbuffer, branching_) {
     SOMBRA_CHECK_LT(hierarchy_.topLevel(), kMaxLevels);
     using Usage = vk::BufferUsageFlagBits;
     const uint32_t triangles = scene_.triangleCount();
+    if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters);
+    else
+      placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv no clusters");
     planes_ = uploadTrianglePlanes(context_, scene_.scene());
     frusta_ = context_.createBuffer(std::max<uint64_t>(triangles, 1) * kFrustumBytes, Usage::eStorageBuffer,
                                     Memory::DeviceLocal, "ptsv frusta");
-    // Both queues in one buffer, within maxStorageBufferRange.
-    const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
-    const uint64_t pairs = setup.options.ptsvQueuePairs > 0 ? setup.options.ptsvQueuePairs : queuePairs(triangles);
-    capacity_ = uint32_t(std::min(pairs, range / (2 * kPairBytes)));
+    // Both queues in one buffer, within maxStorageBufferRange (checkedPlan()).
+    capacity_ = uint32_t(plan_.pairs);
     queue_ = context_.createBuffer(2 * kPairBytes * capacity_, Usage::eStorageBuffer, Memory::DeviceLocal,
                                    "ptsv queues");
     control_ = context_.createBuffer(kControlBytes, Usage::eStorageBuffer | Usage::eIndirectBuffer | Usage::eTransferDst,
@@ -97,6 +183,7 @@ class PtsvMethod final : public ShadowMethod {
     // One hierarchy serves all lights of the frame.
     if (frame.lightIndex == 0) {
       hierarchy_.record(cmd);
+      if (clusters_) clusters_->record(cmd, frame.view, slicing(frame.view));
       frame.mark(stage::kHierarchy);
     }
     // The previous light's passes are done with the marks, queues and counters.
@@ -142,20 +229,31 @@ class PtsvMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return hierarchy_.memoryBytes() + planes_.size + frusta_.size + queue_.size + control_.size + marks_.size;
+    return hierarchy_.memoryBytes() + planes_.size + frusta_.size + queue_.size + control_.size + marks_.size +
+           (clusters_ ? clusters_->memoryBytes() : placeholder_.size);
   }
 
  private:
+  // Slices from the near plane to the farthest the scene's cube can be, as deep as a level-1 cell
+  // is wide (its longer side).
+  DepthSlicing slicing(const ViewConstants& view) const {
+    const float near = view.viewProjection[3][2];
+    const float far = glm::length(glm::vec3(view.origin)) + std::sqrt(3.0f) * scene_.coordinateScale();
+    const glm::uvec2 tile = hierarchy_.levels()[1].tile;
+    return depthSlicing(near, std::max(far, 2.0f * near), 2.0f * std::atan(view.right.w), gbuffer_.targets().height,
+                        std::max(tile.x, tile.y));
+  }
+
   void createPipelines() {
     const auto& device = context_.device();
     const auto compute = vk::ShaderStageFlagBits::eCompute;
-    std::array<vk::DescriptorSetLayoutBinding, 12> bindings;
+    std::array<vk::DescriptorSetLayoutBinding, 14> bindings;
     for (uint32_t i = 0; i < bindings.size(); ++i)
       bindings[i] = vk::DescriptorSetLayoutBinding(
           i, i < 3 ? vk::DescriptorType::eStorageImage : vk::DescriptorType::eStorageBuffer, 1, compute);
     setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
     const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
-                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 9)};
+                                  vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 11)};
     pool_ = vk::raii::DescriptorPool(
         device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
     set_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
@@ -164,10 +262,13 @@ class PtsvMethod final : public ShadowMethod {
     const std::array images = {vk::DescriptorImageInfo({}, *t.position.view, vk::ImageLayout::eGeneral),
                                vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
                                vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral)};
-    const std::array<const Buffer*, 9> buffers = {&scene_.positions(),     &scene_.triangles(), &planes_,
-                                                  &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_,
-                                                  &frusta_,                &queue_,             &control_};
-    std::array<vk::DescriptorBufferInfo, 9> bufferInfos;
+    // ptsv never reads the clusters (kClusteredLeaves false): a placeholder fills their bindings.
+    const Buffer& cellClusters = clusters_ ? clusters_->cellClusters() : placeholder_;
+    const Buffer& clusters = clusters_ ? clusters_->clusters() : placeholder_;
+    const std::array<const Buffer*, 11> buffers = {
+        &scene_.positions(), &scene_.triangles(), &planes_, &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_,
+        &frusta_,            &queue_,             &control_, &cellClusters,            &clusters};
+    std::array<vk::DescriptorBufferInfo, 11> bufferInfos;
     std::vector<vk::WriteDescriptorSet> writes;
     for (uint32_t i = 0; i < images.size(); ++i)
       writes.emplace_back(*set_, i, 0, vk::DescriptorType::eStorageImage, images[i]);
@@ -181,11 +282,16 @@ class PtsvMethod final : public ShadowMethod {
     const vk::PushConstantRange push(compute, 0, sizeof(Constants));
     const vk::DescriptorSetLayout setLayout = *setLayout_;
     layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+    // Specialisation constant 0: kClusteredLeaves (ptsv_common.glslh).
+    const vk::Bool32 clustered = clusters_ ? VK_TRUE : VK_FALSE;
+    const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
+    const vk::SpecializationInfo specialization(1, &entry, sizeof(clustered), &clustered);
     const auto pipeline = [&](const std::vector<uint32_t>& spirv) {
       const vk::raii::ShaderModule shader = context_.shaderModule(spirv);
       return vk::raii::Pipeline(
           device, nullptr,
-          vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
+          vk::ComputePipelineCreateInfo(
+              {}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main", &specialization), *layout_));
     };
     frustaPipeline_ = pipeline(shader_ptsv_frusta_comp());
     argsPipeline_ = pipeline(shader_ptsv_queue_args_comp());
@@ -197,7 +303,10 @@ class PtsvMethod final : public ShadowMethod {
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   uint32_t branching_;
+  MemoryPlan plan_;
   ViewSampleHierarchy hierarchy_;
+  std::optional<ViewSampleClusters> clusters_;
+  Buffer placeholder_;
   uint32_t capacity_ = 0;
   Constants constants_{};
   Buffer planes_;
@@ -217,7 +326,13 @@ class PtsvMethod final : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup) { return std::make_unique<PtsvMethod>(setup); }
+std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup) {
+  return std::make_unique<FrustumTraversalMethod>(setup, false);
+}
+
+std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup) {
+  return std::make_unique<FrustumTraversalMethod>(setup, true);
+}
 
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
   // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell;
@@ -226,6 +341,14 @@ uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
   const uint64_t cells = pixels / 7 + 1;
   return (kPlaneBytes + kFrustumBytes) * size.triangles + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
          32 * (pixels / 3 + 2) + (pixels + cells) / 8;
+}
+
+uint64_t cptsvMemoryEstimate(const WorkloadSize& size) {
+  // ptsv's, and the clusters as auto lays them out at B = 32: 8 + 32 * 48 bytes per cell of 32
+  // samples, pooled (8 + 4 * 48) above the dense limit.
+  const uint64_t pixels = uint64_t(size.width) * size.height;
+  const uint64_t dense = pixels / 32 * (8 + 32 * kClusterBytes);
+  return ptsvMemoryEstimate(size) + (dense > kDenseClusterLimit ? pixels / 32 * (8 + 4 * kClusterBytes) : dense);
 }
 
 }  // namespace sombra::gpu

@@ -1,6 +1,8 @@
 #pragma once
-// Method ptsv: per-triangle shadow volumes against a hierarchy of view samples (Sintorn, Olsson,
-// Assarsson 2011; Ch. 3.2.2 and 8.2.1), in compute shaders, exact (ptsv_common.glslh).
+// Methods ptsv and cptsv: per-triangle shadow volumes against a hierarchy of view samples
+// (Sintorn, Olsson, Assarsson 2011; Ch. 3.2.2 and 8.2.1), and its clustered form, with the samples
+// of each level-1 cell grouped into depth clusters (Sintorn, Kämpe, Olsson, Assarsson 2014), in
+// compute shaders, exact (ptsv_common.glslh).
 #include <memory>
 
 #include "shadow_method.hpp"
@@ -13,10 +15,19 @@ namespace sombra::gpu {
 // the root ("frusta"), a breadth-first traversal, one queue of (triangle, cell) pairs per level,
 // an invocation per pair, so that a large triangle's work spreads over the whole device
 // ("traversal"), and the mask from the marked cells and samples ("resolve"). Throws
-// InputError("--ptsv-branching", ...) for a branching factor other than 8, 16, 32 or 64.
+// InputError("--ptsv-branching", ...) for a branching factor other than 8, 16, 32 or 64, and
+// InputError("--memory-budget", ...), naming the bytes it would need and what for, before
+// allocating anything, where that is over options.memoryBudgetMiB or the device's limits.
 std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup);
+
+// ptsv with the depth clusters of view_samples/view_sample_clusters.hpp, built in the "hierarchy"
+// stage; options.cptsvMemoryReduction picks their layout ("auto": pooled where the dense slots
+// would take more than 256 MiB or would not fit). The same mask as ptsv, bit for bit.
+std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup);
 
 // The bytes createPtsvMethod() allocates for a scene and view of `size` (any branching factor).
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size);
+// The bytes createCptsvMethod() allocates at B = 32 with the memory reduction on auto.
+uint64_t cptsvMemoryEstimate(const WorkloadSize& size);
 
 }  // namespace sombra::gpu

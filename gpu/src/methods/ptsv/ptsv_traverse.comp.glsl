@@ -3,7 +3,7 @@
 // One level of the traversal: one invocation per queued (triangle, cell) pair, over the cell's B
 // children. A child outside the triangle's frustum is skipped, one inside it marked, the
 // straddling ones appended to the next level's queue with one atomic for all of them; at level 1
-// the children are samples, decided one by one. An invocation that finds the next queue full
+// the children are samples (decideLevel1Cell()). An invocation that finds the next queue full
 // decides the subtrees of the children that did not fit itself: slower, the same mask. No
 // invocation depends on another's, whatever the subgroup size; the queue spreads a large
 // triangle's pairs over the whole device.
@@ -24,9 +24,7 @@ void main() {
   uvec2 end = min(first + cells.tile, children.size);
   Frustum f = frusta[triangle];
   if (pc.level == 1u) {
-    for (uint y = first.y; y < end.y; ++y)
-      for (uint x = first.x; x < end.x; ++x)
-        if (sampleShadowed(triangle, f, ivec2(x, y))) mark(0u, y * children.size.x + x);
+    decideLevel1Cell(triangle, f, cell);
     return;
   }
   // Bit i of straddling[i / 32]: child i (row-major in the cell) straddles the frustum.

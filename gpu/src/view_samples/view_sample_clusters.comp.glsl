@@ -1,0 +1,84 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Per level-1 cell of the view-sample hierarchy (one invocation each), its depth clusters: its
+// samples grouped by depth slice (sombra/gpu/depth_slices.hpp), in increasing slice order, each
+// with its exact bounds and its members. Dense: a cell's clusters in its own B slots; pooled (the
+// memory reduction): packed into one pool, a cell whose clusters do not fit getting none.
+layout(local_size_x = 64) in;
+
+#include "view_sample_clusters.glslh"
+#include "view_sample_hierarchy.glslh"
+
+layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
+layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D triangles;
+layout(set = 0, binding = 2, std430) readonly buffer Levels { Level levels[]; };
+layout(set = 0, binding = 3, std430) writeonly buffer CellClusters { uvec2 cellClusters[]; };
+layout(set = 0, binding = 4, std430) writeonly buffer Clusters { Cluster clusters[]; };
+layout(set = 0, binding = 5, std430) buffer Pool { uint used; };
+
+layout(push_constant) uniform Constants {
+  vec4 origin;   // the camera; w: DepthSlicing::near
+  vec4 forward;  // unit view direction; w: DepthSlicing::inverseLogRatio
+  uint sliceCount;
+  uint capacity;      // clusters the pool holds
+  uint slotsPerCell;  // dense: clusters per cell (B); 0: pooled
+} pc;
+
+#include "linear_invocation.glslh"
+
+const uint kNone = 0xffffffffu;
+const float kMaxDepthSlices = 65536.0;  // depth_slices.hpp
+
+// depthSlice() of the sample's view depth.
+uint sliceOf(vec3 p) {
+  float slice = floor(log(dot(p - pc.origin.xyz, pc.forward.xyz) / pc.origin.w) * pc.forward.w);
+  if (!(slice > 0.0)) return 0u;
+  return min(uint(min(slice, kMaxDepthSlices)), pc.sliceCount - 1u);
+}
+
+// Per child of this invocation's cell (row-major in its tile): the slice of its sample, kNone
+// where it has none.
+uint slices[64];
+
+// The least of the n slices that is >= lower, kNone if none is.
+uint nextSlice(uint n, uint lower) {
+  uint m = kNone;
+  for (uint c = 0u; c < n; ++c)
+    if (slices[c] >= lower && slices[c] < m) m = slices[c];
+  return m;
+}
+
+void main() {
+  Level cells = levels[1];
+  Level samples = levels[0];
+  uint i = linearInvocation();
+  if (i >= cells.size.x * cells.size.y) return;
+  uvec2 first = uvec2(i % cells.size.x, i / cells.size.x) * cells.tile;
+  uint n = cells.tile.x * cells.tile.y;
+  for (uint c = 0u; c < n; ++c) {
+    ivec2 pixel = ivec2(first + uvec2(c % cells.tile.x, c / cells.tile.x));
+    bool hit = all(lessThan(uvec2(pixel), samples.size)) && imageLoad(triangles, pixel).r != kNoHit;
+    slices[c] = hit ? sliceOf(imageLoad(positions, pixel).xyz) : kNone;
+  }
+  uint count = 0u;
+  for (uint s = nextSlice(n, 0u); s != kNone; s = nextSlice(n, s + 1u)) ++count;
+  uint base = i * pc.slotsPerCell;
+  if (pc.slotsPerCell == 0u && count > 0u) {
+    base = atomicAdd(used, count);
+    if (base + count > pc.capacity) count = 0u;
+  }
+  cellClusters[i] = uvec2(base, count);
+  uint k = 0u;
+  for (uint s = nextSlice(n, 0u); k < count; s = nextSlice(n, s + 1u), ++k) {
+    vec3 lo = vec3(3.4e38), hi = vec3(-3.4e38);
+    uvec2 members = uvec2(0u);
+    for (uint c = 0u; c < n; ++c) {
+      if (slices[c] != s) continue;
+      vec3 p = imageLoad(positions, ivec2(first + uvec2(c % cells.tile.x, c / cells.tile.x))).xyz;
+      lo = min(lo, p);
+      hi = max(hi, p);
+      members[c / 32u] |= 1u << (c % 32u);
+    }
+    clusters[base + k] = Cluster(vec4(lo, 0.0), vec4(hi, 0.0), uvec4(members, 0u, 0u));
+  }
+}
