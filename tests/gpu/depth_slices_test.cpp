@@ -95,7 +95,7 @@ TEST(DepthSlices, SliceCountFollowsTheResolutionAndIsBounded) {
   EXPECT_EQ(gpu::depthSlice(k8, kNear), 0u);
   EXPECT_EQ(gpu::depthSlice(k8, 0.5f * kNear), 0u);
   EXPECT_EQ(gpu::depthSlice(k8, kFar), k8.count - 1);
-  const gpu::DepthSlicing extreme = gpu::depthSlicing(1e-6f, 1e6f, kFovY, 8192, kTile);
+  const gpu::DepthSlicing extreme = gpu::depthSlicing(1e-6f, 1e6f, kFovY, 8192, 1);
   EXPECT_EQ(extreme.count, gpu::kMaxDepthSlices);
   EXPECT_EQ(gpu::depthSlice(extreme, 1e6f), gpu::kMaxDepthSlices - 1);
   EXPECT_LT(gpu::depthSlice(extreme, 1.0f), gpu::kMaxDepthSlices - 1);
