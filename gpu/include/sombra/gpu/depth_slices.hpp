@@ -1,8 +1,8 @@
 #pragma once
 // The depth slices that cluster view samples along the view direction (cptsv, Ch. 8.2.1): a tile's
-// samples in one slice form one cluster. Slices grow exponentially with depth, each about as deep
-// as a tile is wide at its depth (Olsson et al.'s clustered shading), so clusters stay close to
-// cubes at every distance.
+// samples in one slice form one cluster. Slices grow exponentially with depth, each as deep as a
+// square of a given side in pixels is wide at its depth (Olsson et al.'s clustered shading), so
+// clusters keep their shape at every distance and every resolution.
 //
 // The thesis packs the slice into 10 bits of a 32-bit Morton key; the slices needed to reach the
 // far plane grow with the vertical resolution, and from about 4096 rows on every sample beyond the
@@ -21,8 +21,8 @@ struct DepthSlicing {
   uint32_t count = 1;            // slices; depths beyond the last belong to it
 };
 
-// Slices from view depth `near` to `far` (0 < near < far) for a view of `height` rows, vertical
-// field of view `fovYRadians`, and square tiles of `tileSide` pixels.
+// Slices from view depth `near` to `far` (0 < near < far) for a view of `height` rows and vertical
+// field of view `fovYRadians`, each as deep as `tileSide` pixels are wide at its depth.
 DepthSlicing depthSlicing(float near, float far, float fovYRadians, uint32_t height, uint32_t tileSide);
 
 // The slice of view depth `depth`: floor(ln(depth / near) * inverseLogRatio), clamped to

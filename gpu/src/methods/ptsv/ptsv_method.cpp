@@ -40,6 +40,9 @@ constexpr vk::DeviceSize kDispatchArgsOffset = 16;
 // cptsv's auto memory reduction: dense cluster slots up to this many bytes.
 constexpr uint64_t kDenseClusterLimit = uint64_t(256) << 20;
 constexpr uint64_t kMiB = uint64_t(1) << 20;
+// cptsv's depth slices, in widths of a level-1 cell: finer ones split curved and grazing surfaces
+// into clusters of a few samples, which cost more to classify than they save.
+constexpr uint32_t kSliceDepthInCells = 4;
 
 struct Constants {
   glm::vec4 light;
@@ -234,14 +237,14 @@ class FrustumTraversalMethod final : public ShadowMethod {
   }
 
  private:
-  // Slices from the near plane to the farthest the scene's cube can be, as deep as a level-1 cell
-  // is wide (its longer side).
+  // Slices from the near plane to the farthest the scene's cube can be, kSliceDepthInCells times
+  // as deep as a level-1 cell is wide (its longer side).
   DepthSlicing slicing(const ViewConstants& view) const {
     const float near = view.viewProjection[3][2];
     const float far = glm::length(glm::vec3(view.origin)) + std::sqrt(3.0f) * scene_.coordinateScale();
     const glm::uvec2 tile = hierarchy_.levels()[1].tile;
     return depthSlicing(near, std::max(far, 2.0f * near), 2.0f * std::atan(view.right.w), gbuffer_.targets().height,
-                        std::max(tile.x, tile.y));
+                        kSliceDepthInCells * std::max(tile.x, tile.y));
   }
 
   void createPipelines() {
