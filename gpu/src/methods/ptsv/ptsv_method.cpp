@@ -71,7 +71,7 @@ uint32_t checkedBranching(uint32_t branching) {
 struct MemoryPlan {
   std::string method;
   uint64_t pairs = 0;  // per queue
-  uint64_t hierarchy = 0, frusta = 0, queues = 0, marks = 0;
+  uint64_t hierarchy = 0, levels = 0, frusta = 0, queues = 0, marks = 0;  // levels: of hierarchy, the table
   std::optional<ClusterLayout> clusters;
   uint64_t total() const { return hierarchy + frusta + queues + marks + (clusters ? clusters->bytes() : 0); }
 };
@@ -81,7 +81,8 @@ MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLeve
   MemoryPlan plan;
   plan.method = method;
   plan.pairs = pairs;
-  plan.hierarchy = levels.size() * sizeof(HierarchyLevel) + uint64_t(hierarchyBoxCount(levels)) * 2 * sizeof(glm::vec4);
+  plan.levels = levels.size() * sizeof(HierarchyLevel);
+  plan.hierarchy = plan.levels + uint64_t(hierarchyBoxCount(levels)) * 2 * sizeof(glm::vec4);
   plan.frusta = (kPlaneBytes + kFrustumBytes) * std::max<uint64_t>(triangles, 1);
   plan.queues = 2 * kPairBytes * pairs + kControlBytes;
   plan.marks = uint64_t(hierarchyMarkWords(levels)) * sizeof(uint32_t);
@@ -98,6 +99,7 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
       heap = std::max<uint64_t>(heap, memory.memoryHeaps[i].size);
   const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const uint64_t clusterBytes = plan.clusters ? plan.clusters->capacity * kClusterBytes : 0;
+  const uint64_t boxBytes = plan.hierarchy - plan.levels;
   const std::string parts =
       fmt::format("{} bytes: {} for the view-sample hierarchy, {} for the frusta, {} for the queues, {} for the marks{}",
                   plan.total(), plan.hierarchy, plan.frusta, plan.queues, plan.marks,
@@ -108,6 +110,10 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
     return fmt::format("{} needs {}, over the budget of {} MiB", plan.method, parts, budgetMiB);
   if (heap > 0 && plan.total() > heap)
     return fmt::format("{} needs {}, over the device's {} bytes of device-local memory", plan.method, parts, heap);
+  if (boxBytes > range)
+    return fmt::format("{} needs {} bytes in one buffer for the boxes of its view-sample hierarchy, over the "
+                       "device's maxStorageBufferRange of {} bytes (a larger --ptsv-branching needs fewer)",
+                       plan.method, boxBytes, range);
   if (clusterBytes > range)
     return fmt::format("{} needs {} bytes in one buffer for its depth clusters, over the device's "
                        "maxStorageBufferRange of {} bytes",
@@ -128,7 +134,11 @@ MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branch
   const std::string& reduction = setup.options.cptsvMemoryReduction;
   std::optional<bool> pooled;
   if (clustered) pooled = reduction == "on";
-  const uint64_t poolClusters = setup.options.cptsvPoolClusters;
+  // The pool within one buffer's reach: past it, cells only lose their clusters.
+  const uint64_t poolClusters =
+      setup.options.cptsvPoolClusters > 0
+          ? setup.options.cptsvPoolClusters
+          : std::min<uint64_t>(clusterLayout(levels, true).capacity, range / kClusterBytes);
   MemoryPlan plan = memoryPlan(clustered ? "cptsv" : "ptsv", levels, triangles, pairs, pooled, poolClusters);
   if (clustered && reduction == "auto" &&
       (plan.clusters->capacity * kClusterBytes > kDenseClusterLimit ||
