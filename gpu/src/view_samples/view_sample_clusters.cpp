@@ -33,17 +33,17 @@ ClusterLayout clusterLayout(const std::vector<HierarchyLevel>& levels, bool pool
 
 ViewSampleClusters::ViewSampleClusters(const Context& context, const GBufferPass& gbuffer,
                                        const ViewSampleHierarchy& hierarchy, const ClusterLayout& layout)
-    : context_(context), layout_(layout), cells_(uint32_t(layout.cells)),
+    : layout_(layout), cells_(uint32_t(layout.cells)),
       slotsPerCell_(layout.pooled ? 0 : uint32_t(layout.capacity / layout.cells)) {
   using Usage = vk::BufferUsageFlagBits;
-  cellClusters_ = context_.createBuffer(layout.cells * kCellClusterBytes, Usage::eStorageBuffer, Memory::DeviceLocal,
+  cellClusters_ = context.createBuffer(layout.cells * kCellClusterBytes, Usage::eStorageBuffer, Memory::DeviceLocal,
                                         "cptsv cell clusters");
-  clusters_ = context_.createBuffer(layout.capacity * kClusterBytes, Usage::eStorageBuffer, Memory::DeviceLocal,
+  clusters_ = context.createBuffer(layout.capacity * kClusterBytes, Usage::eStorageBuffer, Memory::DeviceLocal,
                                     "cptsv clusters");
-  pool_ = context_.createBuffer(16, Usage::eStorageBuffer | Usage::eTransferDst, Memory::DeviceLocal,
+  pool_ = context.createBuffer(16, Usage::eStorageBuffer | Usage::eTransferDst, Memory::DeviceLocal,
                                 "cptsv cluster pool");
 
-  const auto& device = context_.device();
+  const auto& device = context.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;
   std::array<vk::DescriptorSetLayoutBinding, 6> bindings;
   for (uint32_t i = 0; i < bindings.size(); ++i)
@@ -72,7 +72,7 @@ ViewSampleClusters::ViewSampleClusters(const Context& context, const GBufferPass
   const vk::PushConstantRange push(compute, 0, sizeof(Constants));
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   pipelineLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
-  const vk::raii::ShaderModule shader = context_.shaderModule(shader_view_sample_clusters_comp());
+  const vk::raii::ShaderModule shader = context.shaderModule(shader_view_sample_clusters_comp());
   pipeline_ = vk::raii::Pipeline(device, nullptr,
                                  vk::ComputePipelineCreateInfo(
                                      {}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *pipelineLayout_));

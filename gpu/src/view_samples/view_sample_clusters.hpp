@@ -50,7 +50,6 @@ class ViewSampleClusters {
   uint64_t memoryBytes() const { return cellClusters_.size + clusters_.size + pool_.size; }
 
  private:
-  const Context& context_;
   ClusterLayout layout_;
   uint32_t cells_;
   uint32_t slotsPerCell_;
