@@ -170,7 +170,7 @@ expect_error "--methods" quality default --methods cssv --out "$tmp/badquality"
 expect_error "--ptsv-branching" render default --method ptsv --ptsv-branching 12 --out "$tmp/badbranching"
 expect_error "method cssv does not take --ptsv-branching" render default --method cssv --ptsv-branching 8 --out "$tmp/unused3"
 expect_error "cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
-expect_error "--cptsv-memory-reduction: 'sometimes' is none of auto, on, off" render default --method cptsv --cptsv-memory-reduction sometimes --out "$tmp/badreduction"
+expect_error "--cptsv-memory-reduction: sometimes not in {auto,on,off}" render default --method cptsv --cptsv-memory-reduction sometimes --out "$tmp/badreduction"
 expect_error "method ptsv does not take --cptsv-memory-reduction" render default --method ptsv --cptsv-memory-reduction on --out "$tmp/unused4"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
