@@ -1,43 +1,40 @@
 #!/usr/bin/env bash
-# Per-stage GPU times of every Vulkan method on the scenes of docs/PERFORMANCE.md, as a Markdown
-# table: `bench/gpu_methods.sh [SIZE] [METHODS]` (default 1280x720, every method the device runs).
-# Each cell is the mean of 3 frames after 2 warm-up frames (sombra render), in ms.
+# The one script to run when a GPU machine is lent: the thesis suite (bench/suites/thesis.json) at
+# 1920x1080 with every method the device runs, its report, and the mean shadow-mask times beside
+# the thesis' Table 8.3 (RTX 2080 Ti; bench/thesis_table_8_3.csv). About 5-10 minutes on a GPU with
+# the defaults (100 frames x 5 renders per configuration instead of the thesis' 1000 x 5: the
+# mean over the same path). Writes under $OUT (default out/gpu):
+#   thesis.csv, thesis.json     the bench results        report/      sombra report of them
+#   table_8_3_vs_thesis.md      the comparison, also printed
+# Environment: SOMBRA (the binary), SOMBRA_SCENES (the scenes, default ../shared/scenes), SIZE
+# (1920x1080), FRAMES (100), REPEAT (5), OUT. To check it without a GPU (lavapipe), run it small:
+#   SIZE=96x54 FRAMES=2 REPEAT=1 bench/gpu_methods.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
-scenes="${SOMBRA_SCENES:-$root/../shared/scenes}"
-size="${1:-1280x720}"
+export SOMBRA_SCENES="${SOMBRA_SCENES:-$root/../shared/scenes}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR"
-methods="${2:-$("$sombra" methods --runnable | tr ',' ' ' | sed 's/rt-cpu //')}"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-echo "device: $("$sombra" methods --json | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["device"])'), $size"
-echo
-echo "| scene | method | G-buffer | silhouette | sides | caps | mask / rays | shadow | memory MB |"
-echo "|---|---|---|---|---|---|---|---|---|"
-run() {
-  local name="$1" spec="$2"; shift 2
-  for method in $methods; do
-    local extra=()
-    [ "$method" = rt-rebuild ] && extra=(--rt-rebuild every-frame)
-    "$sombra" render "$spec" --method "${method%-rebuild}" "${extra[@]}" --size "$size" --out "$tmp/r" "$@" > /dev/null
-    /usr/bin/python3 - "$tmp/r/render.json" "$name" "$method" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1])); t = r["time_ms"]; name, method = sys.argv[2], sys.argv[3]
-def get(*keys):
-    v = sum(t.get(k, 0.0) for k in keys)
-    return f"{v:.1f}" if any(k in t for k in keys) else ""
-silhouette = get("silhouette", "edge_ranges", "silhouette_cpu", "volume_cpu", "upload_cpu", "as_build")
-mask = get("mask", "shadow_rays", "camera_count")
-memory = r["memory_bytes"].get(method.removesuffix("-rebuild"), 0) / 1e6
-print(f"| {name} | {method} | {get('gbuffer')} | {silhouette} | {get('sides')} | {get('caps')} | {mask} | {get('shadow')} | {memory:.1f} |")
+size="${SIZE:-1920x1080}"
+out="${OUT:-$root/out/gpu}"
+mkdir -p "$out"
+start=$(date +%s)
+"$sombra" bench --suite thesis --size "$size" --frames "${FRAMES:-100}" --repeat "${REPEAT:-5}" \
+  --methods "$("$sombra" methods --runnable)" --csv "$out/thesis.csv"
+"$sombra" report "$out/thesis.csv" --out "$out/report"
+/usr/bin/python3 - "$out/report/tables/table_8_3_shadow_ms_$size.csv" "$root/bench/thesis_table_8_3.csv" \
+  "$out/thesis.json" "$size" > "$out/table_8_3_vs_thesis.md" <<'PY'
+import csv, json, sys
+measured = {row["method"]: row for row in csv.DictReader(open(sys.argv[1]))}
+summary = json.load(open(sys.argv[3]))
+print(f"Mean shadow-mask time (ms) at {sys.argv[4]}: sombra on {summary['device']} ({summary['driver']}, "
+      f"commit {summary['commit']}) beside the thesis' Table 8.3 (RTX 2080 Ti).\n")
+print("| method | scene | sombra | thesis (method, scene) |")
+print("|---|---|---|---|")
+for t in csv.DictReader(open(sys.argv[2])):
+    ours = measured.get(t["label"], {}).get(t["scene"], "")
+    shown = f"{float(ours):.2f}" if ours else "not run"
+    print(f"| {t['label']} | {t['scene']} | {shown} | {t['ms']} ({t['thesis_method']}, {t['thesis_scene']}) |")
 PY
-  done
-}
-run default default
-[ -f "$scenes/sponza-dabrovic/sponza.obj" ] &&
-  run "Sponza, light inside" "$scenes/sponza-dabrovic/sponza.obj" --light 0,12,0 --camera -14,3,0,1,0.15,0 --fov 70
-[ -f "$scenes/sibenik/sibenik.obj" ] &&
-  run "Sibenik, light inside" "$scenes/sibenik/sibenik.obj" --light 0,-4.9,0 --camera -14.1,-7.97,0,1,0,0 --fov 70
-[ -f "$scenes/stanford-dragon/dragon_vrip.ply" ] && run "dragon" "$scenes/stanford-dragon/dragon_vrip.ply"
+cat "$out/table_8_3_vs_thesis.md"
+echo "gpu_methods: $(( $(date +%s) - start )) s; report in $out/report/index.html"

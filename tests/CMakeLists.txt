@@ -31,5 +31,8 @@ sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_vol
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
 
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
+set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300)
+
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)

@@ -1,3 +1,25 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sombra ${sources})
 target_link_libraries(sombra PRIVATE sombra::core sombra::gpu CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Suites name real scenes as ${SOMBRA_SCENES}/...; unset, that is the repository's ../shared/scenes.
+get_filename_component(SOMBRA_DEFAULT_SCENES ${CMAKE_SOURCE_DIR}/../shared/scenes ABSOLUTE)
+target_compile_definitions(sombra PRIVATE SOMBRA_DEFAULT_SCENES="${SOMBRA_DEFAULT_SCENES}")
+
+# The commit the binary was built from, for every benchmark row: refreshed at each build,
+# rewritten only when it changed.
+set(commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/sombra_commit.hpp)
+add_custom_target(sombra_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DOUTPUT=${commit_header} -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
+  BYPRODUCTS ${commit_header})
+target_include_directories(sombra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(sombra sombra_commit)
+
+# Built-in suites and the report generator in share/sombra beside bin/, as cmake --install lays
+# them out, so the executable finds them the same way in both (data_directory.hpp).
+add_custom_target(sombra_data ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/bench/suites ${CMAKE_BINARY_DIR}/share/sombra/suites
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/share/sombra/report.py)
+add_dependencies(sombra sombra_data)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/bench/suites DESTINATION share/sombra)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/report.py DESTINATION share/sombra)

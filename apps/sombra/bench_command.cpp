@@ -1,22 +1,19 @@
-// sombra bench: methods timed along a camera flythrough (keyframe file or orbit), one CSV row per
-// frame and method with every stage's time, and a JSON summary of the shadow-mask time.
+// sombra bench: a grid of scenes x image sizes x methods, each timed along its scene's camera
+// path, from a suite (bench_suite.hpp) or the equivalent flags for one scene; whole or one shard.
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <filesystem>
-#include <map>
 #include <memory>
-#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "bench_run.hpp"
+#include "bench_suite.hpp"
 #include "commands.hpp"
 #include "method_runner.hpp"
 #include "options.hpp"
-#include "sombra/scene/camera_path.hpp"
-#include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::cli {
@@ -24,127 +21,121 @@ namespace {
 
 struct BenchOptions {
   std::string scene;
-  ImportOptions import;
+  std::string suite;
+  std::vector<std::string> scenes;  // suite: the scene labels to keep
   std::string methods;
   std::string flythrough;
   bool orbit = false;
   uint32_t frames = 30;
   uint32_t repeat = 1;
-  std::string size = "1280x720";
+  std::vector<std::string> sizes{"1280x720"};
+  std::string shard = "1/1";
+  bool noExactness = false;
   std::string csv = "out/bench.csv";
   std::string json;  // default: the CSV's path with .json
   MethodSettings settings;
   ViewOptions view;
+  const CLI::Option* framesFlag = nullptr;
+  const CLI::Option* repeatFlag = nullptr;
+  const CLI::Option* sizesFlag = nullptr;
+  const CLI::Option* warmupFlag = nullptr;
 };
 
-struct Summary {
-  double mean = 0, median = 0, p95 = 0, min = 0, max = 0;
-};
+std::vector<std::pair<uint32_t, uint32_t>> parseSizes(const std::vector<std::string>& sizes) {
+  std::vector<std::pair<uint32_t, uint32_t>> parsed;
+  for (const std::string& size : sizes) {
+    uint32_t width = 0, height = 0;
+    parseSize(size, width, height);
+    parsed.emplace_back(width, height);
+  }
+  return parsed;
+}
 
-Summary summarize(std::vector<double> values) {
-  Summary s;
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  double sum = 0;
-  for (const double v : values) sum += v;
-  const size_t n = values.size();
-  s.mean = sum / double(n);
-  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  // Nearest rank.
-  s.p95 = values[size_t(std::ceil(0.95 * double(n))) - 1];
-  s.min = values.front();
-  s.max = values.back();
-  return s;
+// The flags' one-scene suite.
+Suite suiteFromFlags(const BenchOptions& o) {
+  if (o.scene.empty()) throw InputError("bench", "give a scene or --suite");
+  if (!o.scenes.empty()) throw InputError("--scenes", "selects scenes of a --suite");
+  if (!o.flythrough.empty() && o.orbit) throw InputError("--orbit", "give either --flythrough or --orbit");
+  Suite suite;
+  suite.name = "bench";
+  SuiteScene scene;
+  scene.label = scene.spec = o.scene;
+  scene.path = o.flythrough.empty() ? "orbit" : o.flythrough;
+  if (!o.view.light.empty()) scene.lights.push_back(parseLight(o.view.light));
+  scene.fov = o.view.fov;
+  scene.ground = o.view.ground;
+  suite.scenes.push_back(scene);
+  for (const std::string& name : parseMethodList(o.methods)) {
+    SuiteMethod m;
+    m.label = m.method = name;
+    const gpu::MethodTraits& traits = gpu::findMethod(name);
+    for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas())
+      if (!schema.isFlag() && traits.takes(schema.option) && o.settings.given(schema.option))
+        m.values[schema.option] = o.settings.values.at(schema.option);
+    m.zPass = o.settings.zPass && traits.takes(gpu::MethodOption::ZPass);
+    suite.methods.push_back(m);
+  }
+  suite.sizes = parseSizes(o.sizes);
+  suite.frames = o.frames;
+  suite.repeat = o.repeat;
+  suite.warmup = o.settings.warmup;
+  suite.exactness = !o.noExactness;
+  return suite;
+}
+
+// A suite file or built-in suite, narrowed and overridden by the flags given.
+Suite suiteFromFile(const BenchOptions& o) {
+  if (!o.scene.empty()) throw InputError("bench", fmt::format("give a scene or --suite, not both (got '{}')", o.scene));
+  const std::string perScene = "a suite gives each scene's path, lights and field of view in its file";
+  if (!o.flythrough.empty() || o.orbit) throw InputError(o.orbit ? "--orbit" : "--flythrough", perScene);
+  if (!o.view.light.empty()) throw InputError("--light", perScene);
+  if (o.view.fov > 0.0f) throw InputError("--fov", perScene);
+  for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas())
+    if (o.settings.given(schema.option))
+      throw InputError(schema.flag, "a suite gives the methods' options in its file (\"options\" of a method)");
+  Suite suite = loadSuite(o.suite);
+  if (!o.methods.empty()) {
+    std::vector<std::string> wanted;
+    std::stringstream list(o.methods);
+    for (std::string name; std::getline(list, name, ',');) wanted.push_back(name);
+    std::erase_if(suite.methods, [&](const SuiteMethod& m) {
+      return std::find(wanted.begin(), wanted.end(), m.label) == wanted.end() &&
+             std::find(wanted.begin(), wanted.end(), m.method) == wanted.end();
+    });
+    if (suite.methods.empty())
+      throw InputError("--methods", fmt::format("none of '{}' is a method or label of suite {}", o.methods, suite.name));
+  }
+  if (!o.scenes.empty()) {
+    std::erase_if(suite.scenes, [&](const SuiteScene& s) { return std::find(o.scenes.begin(), o.scenes.end(), s.label) == o.scenes.end(); });
+    if (suite.scenes.empty())
+      throw InputError("--scenes", fmt::format("none of {} is a scene label of suite {}", fmt::join(o.scenes, ", "), suite.name));
+  }
+  if (o.view.ground)
+    for (SuiteScene& s : suite.scenes) s.ground = true;
+  if (o.sizesFlag->count()) suite.sizes = parseSizes(o.sizes);
+  if (o.framesFlag->count()) suite.frames = o.frames;
+  if (o.repeatFlag->count()) suite.repeat = o.repeat;
+  if (o.warmupFlag->count()) suite.warmup = o.settings.warmup;
+  if (o.noExactness) suite.exactness = false;
+  return suite;
 }
 
 void runBench(const BenchOptions& o) {
-  const std::vector<std::string> methods = parseMethodList(o.methods);
-  MethodRunner runner(o.settings, methods);
-  if (!o.flythrough.empty() && o.orbit) throw InputError("--orbit", "give either --flythrough or --orbit");
   if (o.frames == 0) throw InputError("--frames", "at least one frame is needed");
   if (o.repeat == 0) throw InputError("--repeat", "every frame must be rendered at least once");
-  uint32_t width = 0, height = 0;
-  parseSize(o.size, width, height);
-  Scene scene = loadScene(o.scene, o.import);
-  applyView(o.view, scene);
-  const std::vector<Camera> cameras = o.flythrough.empty()
-                                          ? orbitPath(scene.bounds(), o.frames, scene.camera.fovYDegrees)
-                                          : catmullRomPath(loadKeyframes(o.flythrough), o.frames, scene.camera.fovYDegrees);
-  const std::filesystem::path csvPath(o.csv);
-  if (csvPath.has_parent_path()) createOutputDirectory(csvPath.parent_path().string());
-  const std::string jsonPath = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
-  if (std::filesystem::path(jsonPath).has_parent_path())
-    createOutputDirectory(std::filesystem::path(jsonPath).parent_path().string());
-
-  std::map<std::string, gpu::PathTimes> times;
-  std::set<std::string> stages, counts;
-  for (const std::string& method : methods) {
-    times[method] = runner.renderPath(method, scene, width, height, cameras, o.repeat);
-    for (const auto& frame : times[method].frameStageMs)
-      for (const auto& [stage, ms] : frame) stages.insert(stage);
-    for (const auto& frame : times[method].frameCounts)
-      for (const auto& [name, count] : frame) counts.insert(name);
-  }
-
-  std::string csv = "frame,method";
-  for (const std::string& stage : stages) csv += "," + stage + "_ms";
-  for (const std::string& name : counts) csv += "," + name;
-  csv += ",memory_bytes\n";
-  for (uint32_t frame = 0; frame < cameras.size(); ++frame)
-    for (const std::string& method : methods) {
-      csv += fmt::format("{},{}", frame, method);
-      const auto& ms = times[method].frameStageMs[frame];
-      for (const std::string& stage : stages) {
-        const auto found = ms.find(stage);
-        csv += found == ms.end() ? "," : fmt::format(",{:.4f}", found->second);
-      }
-      const gpu::PathTimes& t = times[method];
-      // CPU methods count nothing.
-      const std::map<std::string, double> none;
-      const std::map<std::string, double>& frameCounts = frame < t.frameCounts.size() ? t.frameCounts[frame] : none;
-      for (const std::string& name : counts) {
-        const auto found = frameCounts.find(name);
-        csv += found == frameCounts.end() ? "," : fmt::format(",{:g}", found->second);
-      }
-      const auto memory = t.memoryBytes.find(method);
-      csv += fmt::format(",{}\n", memory == t.memoryBytes.end() ? 0 : memory->second);
-    }
-  writeText(o.csv, csv);
-
-  nlohmann::json summary = nlohmann::json::object();
-  fmt::print("{:<26} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12}\n", "shadow mask ms", "mean", "median", "p95", "min",
-             "max", "memory MB");
-  for (const std::string& method : methods) {
-    std::vector<double> shadow;
-    std::map<std::string, double> stageSums;
-    for (const auto& frame : times[method].frameStageMs) {
-      shadow.push_back(frame.count("shadow") ? frame.at("shadow") : 0.0);
-      for (const auto& [stage, ms] : frame) stageSums[stage] += ms;
-    }
-    for (auto& [stage, sum] : stageSums) sum /= double(cameras.size());
-    const Summary s = summarize(shadow);
-    uint64_t bytes = 0;
-    for (const auto& [owner, b] : times[method].memoryBytes) bytes += owner == method ? b : 0;
-    summary[method] = {{"shadow_ms", {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"min", s.min}, {"max", s.max}}},
-                       {"stage_mean_ms", stageSums},
-                       {"memory_bytes", times[method].memoryBytes},
-                       {"device", !gpu::findMethod(method).onDevice ? std::string("CPU (Embree)") : runner.deviceName()}};
-    fmt::print("{:<26} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>10.3f} {:>12.1f}\n", method, s.mean, s.median, s.p95,
-               s.min, s.max, double(bytes) / 1e6);
-  }
-  nlohmann::json report = {{"scene", scene.name},
-                           {"size", {width, height}},
-                           {"light", toJson(scene.light)},
-                           {"path", o.flythrough.empty() ? std::string("orbit") : o.flythrough},
-                           {"frames", cameras.size()},
-                           {"repeat", o.repeat},
-                           {"warmup", o.settings.warmup},
-                           {"zpass", o.settings.zPass},
-                           {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
-                           {"device", runner.deviceName()},
-                           {"methods", summary}};
-  writeText(jsonPath, report.dump(2) + "\n");
-  fmt::print("{} frames x {} repeats -> {}, {}\n", cameras.size(), o.repeat, o.csv, jsonPath);
+  const auto [shard, shards] = parseShard(o.shard);
+  const Suite suite = o.suite.empty() ? suiteFromFlags(o) : suiteFromFile(o);
+  std::vector<std::string> methods;
+  for (const SuiteMethod& m : suite.methods)
+    if (std::find(methods.begin(), methods.end(), m.method) == methods.end()) methods.push_back(m.method);
+  MethodSettings settings = o.settings;
+  settings.warmup = suite.warmup;
+  MethodRunner runner(settings, methods);
+  BenchOutput output;
+  output.csv = o.csv;
+  output.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
+  output.shard = o.shard;
+  runSuite(suite, shardOf(suiteGrid(suite), shard, shards), runner, output);
 }
 
 }  // namespace
@@ -152,21 +143,34 @@ void runBench(const BenchOptions& o) {
 void addBenchCommand(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Time methods along a camera path: a CSV row per frame and method (every stage in ms) and a JSON summary");
-  cmd->add_option("scene", options->scene, "Scene file or procedural spec")->required();
-  addImportOptions(*cmd, options->import);
-  cmd->add_option("--methods", options->methods, fmt::format("Comma-separated methods: {}", fmt::join(allMethodNames(), ", ")))
-      ->required();
+      "bench",
+      "Time methods along camera paths over a grid of scenes x sizes x methods (a --suite, or one scene from the flags): "
+      "a tidy CSV row per configuration, frame and stage, and a JSON summary (docs/BENCHMARKS.md)");
+  cmd->add_option("scene", options->scene, "Scene file or procedural spec (without --suite)");
+  cmd->add_option("--suite", options->suite,
+                  fmt::format("Suite file (JSON) or built-in suite: {}", fmt::join(builtInSuiteNames(), ", ")));
+  cmd->add_option("--scenes", options->scenes, "With --suite: only the scenes with these labels");
+  cmd->add_option("--methods", options->methods,
+                  fmt::format("Comma-separated methods ({}); with --suite: only the suite's methods with these names or labels",
+                              fmt::join(allMethodNames(), ", ")));
   cmd->add_option("--flythrough", options->flythrough,
                   "Keyframe file: one x,y,z,vx,vy,vz,ux,uy,uz per line, Catmull-Rom between them");
   cmd->add_flag("--orbit", options->orbit, "Orbit around the scene bounds (the default without --flythrough)");
-  cmd->add_option("--frames", options->frames, "Frames along the path")->capture_default_str();
-  cmd->add_option("--repeat", options->repeat, "Renders of every frame (times are their mean)")->capture_default_str();
-  cmd->add_option("--size", options->size, "Image size WxH")->capture_default_str();
+  options->framesFlag = cmd->add_option("--frames", options->frames, "Frames along the path")->capture_default_str();
+  options->repeatFlag =
+      cmd->add_option("--repeat", options->repeat, "Renders of every frame (times are their mean)")->capture_default_str();
+  options->sizesFlag =
+      cmd->add_option("--size", options->sizes, "Image sizes WxH (several: a sweep)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--shard", options->shard, "Run shard i of N of the grid (1 <= i <= N), for merge to join")
+      ->capture_default_str();
+  cmd->add_flag("--no-exactness", options->noExactness,
+                "Skip counting the pixels that differ from the exact reference at each path's first frame");
   cmd->add_option("--csv", options->csv, "Per-frame CSV output")->capture_default_str();
   cmd->add_option("--json", options->json, "Summary JSON output (default: the CSV path with .json)");
   addMethodOptions(*cmd, options->settings);
+  options->warmupFlag = cmd->get_option("--warmup");
   addLightOption(*cmd, options->view);
+  addGroundOption(*cmd, options->view.ground);
   cmd->add_option("--fov", options->view.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
   cmd->callback([options] { runBench(*options); });
 }

@@ -12,5 +12,7 @@ void addCompareCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addMethodsCommand(CLI::App& app);
 void addQualityCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 
 }  // namespace sombra::cli

@@ -112,6 +112,7 @@ void addCompareCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output directory, created if missing")->capture_default_str();
   addMethodOptions(*cmd, options->settings);
   addLightOption(*cmd, options->view);
+  addGroundOption(*cmd, options->view.ground);
   addCameraOptions(*cmd, options->view);
   cmd->callback([options] { runCompare(*options); });
 }

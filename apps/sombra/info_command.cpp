@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "options.hpp"
+#include "sombra/scene/ground.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/topology/adjacency.hpp"
 #include "sombra/topology/analyze.hpp"
@@ -16,11 +17,13 @@ struct InfoOptions {
   ImportOptions import;
   uint32_t maxOpposite = 2;
   bool json = false;
+  bool ground = false;
 };
 
 void runInfo(const InfoOptions& o) {
   Timer timer;
-  const Scene scene = loadScene(o.scene, o.import);
+  Scene scene = loadScene(o.scene, o.import);
+  if (o.ground) addGroundUnder(scene);
   const double loadMs = timer.milliseconds();
   timer.reset();
   const EdgeAdjacency adjacency = buildAdjacency(scene, {o.maxOpposite});
@@ -89,6 +92,7 @@ void addInfoCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
   addImportOptions(*cmd, options->import);
+  addGroundOption(*cmd, options->ground);
   cmd->add_option("--max-opposite", options->maxOpposite, "Split edges into instances of at most N opposite vertices")
       ->check(CLI::Range(1u, 1024u));
   cmd->add_flag("--json", options->json, "Print JSON");

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   sombra::cli::addRenderCommand(app);
   sombra::cli::addCompareCommand(app);
   sombra::cli::addBenchCommand(app);
+  sombra::cli::addMergeCommand(app);
+  sombra::cli::addReportCommand(app);
   sombra::cli::addMethodsCommand(app);
   sombra::cli::addQualityCommand(app);
   sombra::cli::addOctreeCommand(app);

@@ -116,6 +116,7 @@ gpu::Renderer& MethodRunner::renderer() {
 }
 
 std::string MethodRunner::deviceName() const { return renderer_ ? renderer_->deviceName() : std::string(); }
+std::string MethodRunner::driverName() const { return renderer_ ? renderer_->driverName() : std::string(); }
 
 gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t measuredFrames) const {
   // In a list of methods each gets the options it takes; the others keep their defaults.

@@ -70,9 +70,15 @@ class MethodRunner {
 
   // Sets an option with a value (MethodSettings::values) for the renders that follow.
   void setValue(gpu::MethodOption option, const std::string& value) { settings_.values[option] = value; }
+  // Sets --zpass for the renders that follow.
+  void setZPass(bool zPass) { settings_.zPass = zPass; }
 
   // The Vulkan device's name, or "" before a GPU method ran.
   std::string deviceName() const;
+  // Creates the Vulkan renderer now rather than at the first GPU method; returns its device's name.
+  std::string openDevice() { return renderer().deviceName(); }
+  // The Vulkan driver (gpu::Renderer::driverName), or "" before a GPU method ran.
+  std::string driverName() const;
 
  private:
   gpu::Renderer& renderer();

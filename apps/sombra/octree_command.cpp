@@ -15,6 +15,7 @@
 #include "sombra/octree/cache.hpp"
 #include "sombra/util/cache_directory.hpp"
 #include "sombra/util/fnv_hash.hpp"
+#include "sombra/scene/ground.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/scene/procedural.hpp"
 #include "sombra/topology/adjacency.hpp"
@@ -31,6 +32,7 @@ struct OctreeOptions {
   uint32_t depth = 4;
   float scale = 1.0f;
   uint64_t budget = 0;
+  bool ground = false;
   std::string compression = "bitmask8";
   uint32_t smallGroups = 0;
   uint32_t outsideDepth = 0;
@@ -53,8 +55,8 @@ std::string defaultCachePath(const OctreeOptions& o) {
   const std::filesystem::path dir = cacheDirectory();
   createOutputDirectory(dir.string());
   const std::string name =
-      fmt::format("{}-{:08x}.d{}.s{}.{}{}{}.octree", stem, uint32_t(hash.value()), o.depth, o.scale, o.compression,
-                  o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string(),
+      fmt::format("{}{}-{:08x}.d{}.s{}.{}{}{}.octree", stem, o.ground ? "-ground" : "", uint32_t(hash.value()), o.depth,
+                  o.scale, o.compression, o.smallGroups ? fmt::format(".g{}", o.smallGroups) : std::string(),
                   o.outsideDepth ? fmt::format(".o{}f{}", o.outsideDepth, o.outsideFar) : std::string());
   return (dir / name).string();
 }
@@ -77,7 +79,8 @@ void runOctree(OctreeAction action, const OctreeOptions& o) {
   parameters.outsideFar = o.outsideFar;
   const std::string cachePath = o.cache.empty() ? defaultCachePath(o) : o.cache;
 
-  const Scene scene = loadScene(o.scene, o.import);
+  Scene scene = loadScene(o.scene, o.import);
+  if (o.ground) addGroundUnder(scene);
   const EdgeAdjacency adjacency = buildAdjacency(scene);
   OctreeBuildOptions buildOptions;
   buildOptions.budgetBytes = o.budget;
@@ -176,6 +179,7 @@ void addAction(CLI::App& octree, OctreeAction action, const char* name, const ch
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
   addImportOptions(*cmd, options->import);
+  addGroundOption(*cmd, options->ground);
   cmd->add_option("--octree-depth", options->depth, "Deepest level (root = 0)")->check(CLI::Range(3u, kMaxOctreeDepth));
   cmd->add_option("--octree-scale", options->scale, "Multiplier of the scene AABB (Sec. 7.2)")
       ->check(CLI::PositiveNumber);

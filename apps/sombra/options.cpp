@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sombra/scene/ground.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::cli {
@@ -75,6 +76,10 @@ void addCameraOptions(CLI::App& command, ViewOptions& view) {
   command.add_option("--fov", view.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
 }
 
+void addGroundOption(CLI::App& command, bool& ground) {
+  command.add_flag("--ground", ground, "Add a receiver plane under the scene's bounds, so a lone model shows its shadow");
+}
+
 void applyView(const ViewOptions& view, Scene& scene) {
   if (!view.light.empty()) scene.light = parseLight(view.light);
   if (!view.camera.empty()) {
@@ -83,6 +88,7 @@ void applyView(const ViewOptions& view, Scene& scene) {
     scene.camera.fovYDegrees = fov;
   }
   if (view.fov > 0.0f) scene.camera.fovYDegrees = view.fov;
+  if (view.ground) addGroundUnder(scene);
 }
 
 void parseSize(const std::string& text, uint32_t& width, uint32_t& height) {

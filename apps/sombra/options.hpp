@@ -16,14 +16,17 @@ struct ViewOptions {
   std::string light;   // "x,y,z[,w]"
   std::string camera;  // "x,y,z,vx,vy,vz[,ux,uy,uz]"
   float fov = 0.0f;    // degrees; 0 keeps the scene's
+  bool ground = false; // --ground: a receiver plane under the scene (addGroundUnder)
 };
 
 void addLightOption(CLI::App& command, ViewOptions& view);
 // --importer auto|assimp and --import-timeout SECONDS (0: no watchdog) for a file scene.
 void addImportOptions(CLI::App& command, ImportOptions& import);
 void addCameraOptions(CLI::App& command, ViewOptions& view);
+// --ground: a receiver plane under the scene's bounds (sombra/scene/ground.hpp).
+void addGroundOption(CLI::App& command, bool& ground);
 
-// Applies the overrides to the scene; throws sombra::InputError("--light", ...) on a bad value.
+// Applies the overrides to the scene (the ground last, under the final light); throws sombra::InputError("--light", ...) on a bad value.
 void applyView(const ViewOptions& view, Scene& scene);
 
 glm::vec4 parseLight(const std::string& text);

@@ -123,6 +123,7 @@ void addQualityCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output directory, created if missing")->capture_default_str();
   addMethodOptions(*cmd, options->settings);
   addLightOption(*cmd, options->view);
+  addGroundOption(*cmd, options->view.ground);
   addCameraOptions(*cmd, options->view);
   cmd->callback([options] { runQuality(*options); });
 }

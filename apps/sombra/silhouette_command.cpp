@@ -121,6 +121,7 @@ void addSilhouetteCommand(CLI::App& app) {
       ->required();
   addImportOptions(*cmd, options->import);
   addLightOption(*cmd, options->view);
+  addGroundOption(*cmd, options->view.ground);
   cmd->add_option("--algorithm", options->algorithm, "Multiplicity algorithm: naive, robust3 or reference-edge")
       ->capture_default_str();
   cmd->add_option("--kernel", options->kernel,

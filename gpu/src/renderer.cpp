@@ -301,6 +301,13 @@ Renderer::Renderer(const DeviceOptions& options) : state_(std::make_unique<State
 Renderer::~Renderer() = default;
 
 const std::string& Renderer::deviceName() const { return state_->context.name(); }
+
+std::string Renderer::driverName() const {
+  const auto chain = state_->context.physicalDevice()
+                         .getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+  const auto& driver = chain.get<vk::PhysicalDeviceDriverProperties>();
+  return fmt::format("{} {}", driver.driverName.data(), driver.driverInfo.data());
+}
 uint64_t Renderer::validationErrors() const { return state_->context.validationErrors(); }
 const std::vector<std::string>& Renderer::validationMessages() const { return state_->context.validationMessages(); }
 

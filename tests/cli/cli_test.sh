@@ -91,19 +91,28 @@ if "$sombra" quality default --methods cube,dpsm --sm-sizes 256,512 --size 96x64
    [ "$(/usr/bin/python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["cells"]))' "$tmp/quality/quality.json")" = 4 ]; then pass
 else fail "quality"; fi
 
-# bench: one CSV row per frame and method, a summary per method.
+# bench: a tidy CSV row per method, frame and stage, a summary per method.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz
 0,4,12,0,-0.3,-1,0,1,0
 6,4,8,-0.5,-0.3,-1,0,1,0
 8,5,0,-1,-0.4,0,0,1,0
 ' > "$tmp/path.csv"
+bench_frames() {
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import csv, json, sys
+frames = {}
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    frames.setdefault(row["method"], set()).add(int(row["frame"]))
+summary = json.load(open(sys.argv[2]))
+print(sorted((m, len(f)) for m, f in frames.items()), sorted(c["method"] for c in summary["configurations"]))
+PY
+}
 if "$sombra" bench default --methods rt-cpu,cssv --flythrough "$tmp/path.csv" --frames 5 --repeat 2 --warmup 1 \
      --size 96x64 --csv "$tmp/bench/frames.csv" > /dev/null &&
-   [ "$(wc -l < "$tmp/bench/frames.csv")" = 11 ] &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(sorted(d["methods"]), d["frames"])' "$tmp/bench/frames.json")" = "['cssv', 'rt-cpu'] 5" ]; then pass
+   [ "$(bench_frames "$tmp/bench/frames.csv" "$tmp/bench/frames.json")" = "[('cssv', 5), ('rt-cpu', 5)] ['rt-cpu', 'cssv']" ]; then pass
 else fail "bench --flythrough"; fi
 if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
-   [ "$(wc -l < "$tmp/orbit.csv")" = 4 ]; then pass; else fail "bench --orbit"; fi
+   [ "$(bench_frames "$tmp/orbit.csv" "$tmp/orbit.json")" = "[('rt', 3)] ['rt']" ]; then pass; else fail "bench --orbit"; fi
 
 # octree: a build writes its cache, info reads it back with the same counts, a corrupt cache is
 # reported and rebuilt, and analyze gives the Table 7.1 columns.

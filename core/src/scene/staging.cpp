@@ -31,6 +31,10 @@ void addGround(Scene& scene, float groundY) {
   lo -= margin;
   hi += margin;
 
+  appendGroundQuad(scene, lo, hi, groundY);
+}
+
+void appendGroundQuad(Scene& scene, const glm::dvec2& lo, const glm::dvec2& hi, float groundY) {
   SceneBuilder builder(scene);
   builder.beginMesh("ground", glm::vec3(0.8f));
   builder.vertex({lo.x, groundY, lo.y});

@@ -14,6 +14,8 @@ glm::vec4 overheadLight(const Bounds& objects);
 // below every position, covering the objects' footprint and the shadow of their bounding box cast by
 // scene.light (a point light higher than every position), plus a margin of a quarter of its size.
 void addGround(Scene& scene, float groundY);
+// Appends the mesh "ground": the quad [lo.x, hi.x] x [lo.y, hi.y] in x, z at height groundY, facing +y.
+void appendGroundQuad(Scene& scene, const glm::dvec2& lo, const glm::dvec2& hi, float groundY);
 
 // The usual finish of a procedural scene whose objects are all in place: scene.light =
 // overheadLight(objects), addGround(scene, groundY), camera = defaultCamera of the whole scene.

@@ -147,6 +147,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   const std::string& deviceName() const;
+  // The Vulkan driver's name and version string (VkPhysicalDeviceDriverProperties), e.g.
+  // "llvmpipe Mesa 25.0.4": benchmarks record it beside the device.
+  std::string driverName() const;
   // Errors that the validation layer reported so far, and the first few of their messages.
   uint64_t validationErrors() const;
   const std::vector<std::string>& validationMessages() const;

@@ -1,0 +1,226 @@
+#include "bench_run.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "csv_fields.hpp"
+#include "method_score.hpp"
+#include "options.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/scene/camera_path.hpp"
+#include "sombra/scene/ground.hpp"
+#include "sombra/scene/load.hpp"
+#include "sombra/util/error.hpp"
+#include "sombra_commit.hpp"
+
+namespace sombra::cli {
+namespace {
+
+struct Summary {
+  double mean = 0, median = 0, p95 = 0, min = 0, max = 0;
+};
+
+Summary summarize(std::vector<double> values) {
+  Summary s;
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (const double v : values) sum += v;
+  const size_t n = values.size();
+  s.mean = sum / double(n);
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  // Nearest rank.
+  s.p95 = values[size_t(std::ceil(0.95 * double(n))) - 1];
+  s.min = values.front();
+  s.max = values.back();
+  return s;
+}
+
+std::string hostName() {
+  char name[256] = {};
+  return gethostname(name, sizeof(name) - 1) == 0 ? std::string(name) : std::string("unknown");
+}
+
+std::string formatSeconds(double seconds) {
+  const auto s = uint64_t(std::max(0.0, seconds));
+  return s >= 60 ? fmt::format("{}m{:02}s", s / 60, s % 60) : fmt::format("{}s", s);
+}
+
+// One line on stderr before each configuration (kept in scheduler logs, unlike a redrawn bar):
+// a bar over the whole list and the time left, estimated from the renders done so far weighted
+// by their pixels.
+class GridProgress {
+ public:
+  GridProgress(const Suite& suite, const std::vector<Configuration>& configurations) : suite_(suite) {
+    for (const Configuration& c : configurations) total_ += work(c);
+  }
+
+  void starting(size_t done, size_t count, const Configuration& c) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fraction = total_ > 0 ? doneWork_ / total_ : 0.0;
+    const int filled = int(std::lround(fraction * 30));
+    const std::string left = doneWork_ > 0 ? formatSeconds(elapsed / doneWork_ * (total_ - doneWork_)) : std::string("?");
+    const auto [width, height] = suite_.sizes[c.size];
+    fmt::print(stderr, "bench [{}{}] {}/{} configurations, {} elapsed, about {} left: {} {} {}x{}\n",
+               std::string(filled, '#'), std::string(30 - filled, ' '), done, count, formatSeconds(elapsed), left,
+               suite_.scenes[c.scene].label, suite_.methods[c.method].label, width, height);
+    doneWork_ += work(c);
+  }
+
+ private:
+  double work(const Configuration& c) const {
+    const auto [width, height] = suite_.sizes[c.size];
+    return double(width) * height * (double(suite_.frames) * suite_.repeat + suite_.warmup);
+  }
+
+  const Suite& suite_;
+  double total_ = 0, doneWork_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// A scene of the suite as it is rendered: loaded once for all its configurations.
+struct LoadedScene {
+  Scene scene;
+  std::vector<Camera> cameras;
+  std::unique_ptr<EmbreeScene> reference;  // for the exactness count
+};
+
+LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s) {
+  LoadedScene loaded;
+  loaded.scene = loadScene(s.spec);
+  // The first light until the methods take several (MethodRunner::renderPath renders one).
+  if (!s.lights.empty()) loaded.scene.light = s.lights.front();
+  if (s.fov > 0.0f) loaded.scene.camera.fovYDegrees = s.fov;
+  if (s.ground) addGroundUnder(loaded.scene);
+  const float fov = loaded.scene.camera.fovYDegrees;
+  loaded.cameras = s.path == "orbit" ? orbitPath(loaded.scene.bounds(), suite.frames, fov)
+                                     : catmullRomPath(loadKeyframes(s.path), suite.frames, fov);
+  if (suite.exactness) loaded.reference = std::make_unique<EmbreeScene>(loaded.scene);
+  return loaded;
+}
+
+std::string lightText(const glm::vec4& light) { return fmt::format("{} {} {} {}", light.x, light.y, light.z, light.w); }
+
+}  // namespace
+
+const std::vector<std::string>& benchCsvColumns() {
+  static const std::vector<std::string> columns{
+      "configuration", "suite",  "scene",  "spec",   "triangles", "light",       "path",   "method",
+      "label",         "options", "width", "height", "frames",    "repeat",      "warmup", "frame",
+      "quantity",      "value",  "unit",   "memory_bytes", "differing_pixels", "device", "driver", "commit", "date", "host"};
+  return columns;
+}
+
+void runSuite(const Suite& suite, const std::vector<Configuration>& configurations, MethodRunner& runner,
+              const BenchOutput& output) {
+  // A bad keyframe file fails before anything is written or rendered.
+  for (const Configuration& c : configurations)
+    if (suite.scenes[c.scene].path != "orbit") loadKeyframes(suite.scenes[c.scene].path);
+  for (const std::string& path : {output.csv, output.json})
+    if (std::filesystem::path(path).has_parent_path()) createOutputDirectory(std::filesystem::path(path).parent_path().string());
+  const bool anyOnDevice = std::any_of(suite.methods.begin(), suite.methods.end(),
+                                       [](const SuiteMethod& m) { return gpu::findMethod(m.method).onDevice; });
+  const std::string device = anyOnDevice ? runner.openDevice() : std::string("CPU (Embree)");
+  const std::string driver = anyOnDevice ? runner.driverName() : std::string("Embree");
+  const std::string date = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
+  const std::string host = hostName();
+
+  std::ofstream csv(output.csv);
+  csv << fmt::format("{}\n", fmt::join(benchCsvColumns(), ","));
+  if (!csv.flush()) throw InputError(output.csv, "cannot write file");
+  nlohmann::json summaries = nlohmann::json::array();
+  nlohmann::json report = {{"suite", suite.name}, {"shard", output.shard},   {"device", device}, {"driver", driver},
+                           {"commit", kSombraCommit}, {"date", date},         {"host", host},     {"frames", suite.frames},
+                           {"repeat", suite.repeat},  {"warmup", suite.warmup}, {"csv", output.csv}};
+
+  report["configurations"] = summaries;
+  writeText(output.json, report.dump(2) + "\n");
+  GridProgress progress(suite, configurations);
+  std::unique_ptr<LoadedScene> loaded;
+  size_t loadedIndex = suite.scenes.size();
+  for (size_t i = 0; i < configurations.size(); ++i) {
+    const Configuration& c = configurations[i];
+    progress.starting(i, configurations.size(), c);
+    const SuiteScene& s = suite.scenes[c.scene];
+    if (c.scene != loadedIndex) {
+      loaded.reset();
+      loaded = std::make_unique<LoadedScene>(loadSuiteScene(suite, s));
+      loadedIndex = c.scene;
+    }
+    const SuiteMethod& m = suite.methods[c.method];
+    for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas())
+      if (!schema.isFlag()) runner.setValue(schema.option, m.values.count(schema.option) ? m.values.at(schema.option) : schema.defaultValue);
+    runner.setZPass(m.zPass);
+    const auto [width, height] = suite.sizes[c.size];
+    const gpu::PathTimes times = runner.renderPath(m.method, loaded->scene, width, height, loaded->cameras, suite.repeat);
+
+    std::string differing;
+    if (loaded->reference) {
+      Scene view = loaded->scene;
+      view.camera = loaded->cameras.front();
+      const MethodRendering r = runner.render(m.method, view, width, height);
+      differing = fmt::format("{}", scoreMethod(*loaded->reference, view, r, width, height).comparison.mask.differing);
+    }
+    const auto owned = times.memoryBytes.find(m.method);
+    const uint64_t memory = owned == times.memoryBytes.end() ? 0 : owned->second;
+
+    const std::string head = fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", c.index, csvField(suite.name), csvField(s.label), csvField(s.spec),
+        loaded->scene.triangles.size(), lightText(loaded->scene.light), csvField(s.path), m.method, csvField(m.label),
+        csvField(m.optionsText()), width, height, suite.frames, suite.repeat, suite.warmup);
+    const std::string tail = fmt::format("{},{},{},{},{},{},{}", memory, differing, csvField(device), csvField(driver),
+                                         kSombraCommit, date, csvField(host));
+    std::string rows;
+    std::vector<double> shadow;
+    std::map<std::string, double> stageMeans;
+    for (size_t frame = 0; frame < times.frameStageMs.size(); ++frame) {
+      for (const auto& [stage, ms] : times.frameStageMs[frame]) {
+        rows += fmt::format("{},{},{},{:.6f},ms,{}\n", head, frame, stage, ms, tail);
+        stageMeans[stage] += ms / double(times.frameStageMs.size());
+      }
+      if (frame < times.frameCounts.size())
+        for (const auto& [name, count] : times.frameCounts[frame])
+          rows += fmt::format("{},{},{},{:g},count,{}\n", head, frame, name, count, tail);
+      shadow.push_back(times.frameStageMs[frame].count("shadow") ? times.frameStageMs[frame].at("shadow") : 0.0);
+    }
+    csv << rows;
+    if (!csv.flush()) throw InputError(output.csv, "cannot write file");
+
+    const Summary sm = summarize(shadow);
+    summaries.push_back({{"configuration", c.index},
+                         {"scene", s.label},
+                         {"spec", s.spec},
+                         {"triangles", loaded->scene.triangles.size()},
+                         {"light", toJson(loaded->scene.light)},
+                         {"path", s.path},
+                         {"method", m.method},
+                         {"label", m.label},
+                         {"options", m.optionsText()},
+                         {"size", {width, height}},
+                         {"memory_bytes", memory},
+                         {"differing_pixels", differing.empty() ? nlohmann::json() : nlohmann::json(std::stoull(differing))},
+                         {"shadow_ms", {{"mean", sm.mean}, {"median", sm.median}, {"p95", sm.p95}, {"min", sm.min}, {"max", sm.max}}},
+                         {"stage_mean_ms", stageMeans}});
+    report["configurations"] = summaries;
+    writeText(output.json, report.dump(2) + "\n");
+    fmt::print("{:<14} {:<18} {:>9} {:>10.3f} ms shadow (mean), {:>8.1f} MB{}\n", s.label, m.label,
+               fmt::format("{}x{}", width, height), sm.mean, double(memory) / 1e6,
+               differing.empty() ? std::string() : fmt::format(", {} pixels differ", differing));
+  }
+  fmt::print("{} configurations x {} frames x {} repeats on {} -> {}, {}\n", configurations.size(), suite.frames,
+             suite.repeat, device, output.csv, output.json);
+}
+
+}  // namespace sombra::cli
