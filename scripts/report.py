@@ -69,7 +69,13 @@ def read_results(paths):
     for path in paths:
         if path.endswith(".json"):
             with open(path) as f:
-                quality.append(json.load(f))
+                try:
+                    q = json.load(f)
+                except json.JSONDecodeError as e:
+                    raise ReportError(f"{path}: not valid JSON: {e}")
+            if not isinstance(q, dict) or not all(k in q for k in ("scene", "size", "cells")):
+                raise ReportError(f"{path}: not a sombra quality JSON (no scene, size and cells)")
+            quality.append(q)
             continue
         with open(path, newline="") as f:
             reader = csv.DictReader(f)

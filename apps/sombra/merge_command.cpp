@@ -42,10 +42,16 @@ void runMerge(const MergeOptions& o) {
     std::ifstream in(input);
     if (!in) throw InputError(input, "cannot read file");
     std::string line;
-    if (!std::getline(in, line) || line != header)
+    // Lines may end in CRLF (as Python's csv module writes them).
+    const auto next = [&] {
+      if (!std::getline(in, line)) return false;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      return true;
+    };
+    if (!next() || line != header)
       throw InputError(input, "not a sombra bench CSV of this version (its first line is not the expected header)");
     std::map<uint64_t, std::vector<std::string>> mine;
-    for (uint64_t number = 2; std::getline(in, line); ++number) {
+    for (uint64_t number = 2; next(); ++number) {
       const std::string where = fmt::format("{}:{}", input, number);
       const std::vector<std::string> fields = splitCsvLine(line, where);
       if (fields.size() != benchCsvColumns().size())
