@@ -140,12 +140,13 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
   std::ofstream csv(output.csv);
   csv << fmt::format("{}\n", fmt::join(benchCsvColumns(), ","));
   if (!csv.flush()) throw InputError(output.csv, "cannot write file");
-  nlohmann::json summaries = nlohmann::json::array();
+  nlohmann::json summaries = nlohmann::json::array(), failed = nlohmann::json::array();
   nlohmann::json report = {{"suite", suite.name}, {"shard", output.shard},   {"device", device}, {"driver", driver},
                            {"commit", kSombraCommit}, {"date", date},         {"host", host},     {"frames", suite.frames},
                            {"repeat", suite.repeat},  {"warmup", suite.warmup}, {"csv", output.csv}};
 
   report["configurations"] = summaries;
+  report["failed"] = failed;
   writeText(output.json, report.dump(2) + "\n");
   GridProgress progress(suite, configurations);
   std::unique_ptr<LoadedScene> loaded;
@@ -164,14 +165,27 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
       if (!schema.isFlag()) runner.setValue(schema.option, m.values.count(schema.option) ? m.values.at(schema.option) : schema.defaultValue);
     runner.setZPass(m.zPass);
     const auto [width, height] = suite.sizes[c.size];
-    const gpu::PathTimes times = runner.renderPath(m.method, loaded->scene, width, height, loaded->cameras, suite.repeat);
-
+    gpu::PathTimes times;
     std::string differing;
-    if (loaded->reference) {
-      Scene view = loaded->scene;
-      view.camera = loaded->cameras.front();
-      const MethodRendering r = runner.render(m.method, view, width, height);
-      differing = fmt::format("{}", scoreMethod(*loaded->reference, view, r, width, height).comparison.mask.differing);
+    try {
+      times = runner.renderPath(m.method, loaded->scene, width, height, loaded->cameras, suite.repeat);
+      if (loaded->reference) {
+        Scene view = loaded->scene;
+        view.camera = loaded->cameras.front();
+        const MethodRendering r = runner.render(m.method, view, width, height);
+        differing = fmt::format("{}", scoreMethod(*loaded->reference, view, r, width, height).comparison.mask.differing);
+      }
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      // A method beyond this device's limits (a buffer larger than it allows, ...) costs its own
+      // configuration, not the rest of a long grid; the summary lists it.
+      fmt::print(stderr, "bench: {} {} {}x{} failed, skipped: {}\n", s.label, m.label, width, height, e.what());
+      failed.push_back({{"configuration", c.index}, {"scene", s.label}, {"label", m.label}, {"size", {width, height}},
+                        {"error", e.what()}});
+      report["failed"] = failed;
+      writeText(output.json, report.dump(2) + "\n");
+      continue;
     }
     const auto owned = times.memoryBytes.find(m.method);
     const uint64_t memory = owned == times.memoryBytes.end() ? 0 : owned->second;
@@ -218,9 +232,10 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     fmt::print("{:<14} {:<18} {:>9} {:>10.3f} ms shadow (mean), {:>8.1f} MB{}\n", s.label, m.label,
                fmt::format("{}x{}", width, height), sm.mean, double(memory) / 1e6,
                differing.empty() ? std::string() : fmt::format(", {} pixels differ", differing));
+    std::fflush(stdout);  // a line per configuration, also in a batch log
   }
-  fmt::print("{} configurations x {} frames x {} repeats on {} -> {}, {}\n", configurations.size(), suite.frames,
-             suite.repeat, device, output.csv, output.json);
+  fmt::print("{} configurations ({} failed) x {} frames x {} repeats on {} -> {}, {}\n", configurations.size(),
+             failed.size(), suite.frames, suite.repeat, device, output.csv, output.json);
 }
 
 }  // namespace sombra::cli
