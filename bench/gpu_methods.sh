@@ -7,8 +7,9 @@
 #   thesis.csv, thesis.json     the bench results        report/      sombra report of them
 #   table_8_3_vs_thesis.md      the comparison, also printed
 # Environment: SOMBRA (the binary), SOMBRA_SCENES (the scenes, default ../shared/scenes), SIZE
-# (1920x1080), FRAMES (100), REPEAT (5), OUT. To check it without a GPU (lavapipe), run it small:
-#   SIZE=96x54 FRAMES=2 REPEAT=1 bench/gpu_methods.sh
+# (1920x1080), FRAMES (100), REPEAT (5), METHODS (default: every method the device runs), SCENES
+# (scene labels, default all), OUT. To check it without a GPU (lavapipe), run it small:
+#   SIZE=96x54 FRAMES=2 REPEAT=1 SCENES="Sponza Sibenik" METHODS=cssv,rt,ptsv bench/gpu_methods.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
@@ -19,8 +20,10 @@ size="${SIZE:-1920x1080}"
 out="${OUT:-$root/out/gpu}"
 mkdir -p "$out"
 start=$(date +%s)
-"$sombra" bench --suite thesis --size "$size" --frames "${FRAMES:-100}" --repeat "${REPEAT:-5}" \
-  --methods "$("$sombra" methods --runnable)" --csv "$out/thesis.csv"
+scenes=()
+[ -n "${SCENES:-}" ] && read -r -a scenes <<< "--scenes $SCENES"
+"$sombra" bench --suite thesis --size "$size" --frames "${FRAMES:-100}" --repeat "${REPEAT:-5}" "${scenes[@]}" \
+  --methods "${METHODS:-$("$sombra" methods --runnable)}" --csv "$out/thesis.csv"
 "$sombra" report "$out/thesis.csv" --out "$out/report"
 /usr/bin/python3 - "$out/report/tables/table_8_3_shadow_ms_$size.csv" "$root/bench/thesis_table_8_3.csv" \
   "$out/thesis.json" "$size" > "$out/table_8_3_vs_thesis.md" <<'PY'
