@@ -21,6 +21,7 @@ namespace {
 
 struct BenchOptions {
   std::string scene;
+  ImportOptions import;
   std::string suite;
   std::vector<std::string> scenes;  // suite: the scene labels to keep
   std::string methods;
@@ -131,11 +132,12 @@ void runBench(const BenchOptions& o) {
   MethodSettings settings = o.settings;
   settings.warmup = suite.warmup;
   MethodRunner runner(settings, methods);
-  BenchOutput output;
-  output.csv = o.csv;
-  output.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
-  output.shard = o.shard;
-  runSuite(suite, shardOf(suiteGrid(suite), shard, shards), runner, output);
+  SuiteRunOptions run;
+  run.import = o.import;
+  run.csv = o.csv;
+  run.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
+  run.shard = o.shard;
+  runSuite(suite, shardOf(suiteGrid(suite), shard, shards), runner, run);
 }
 
 }  // namespace
@@ -147,6 +149,7 @@ void addBenchCommand(CLI::App& app) {
       "Time methods along camera paths over a grid of scenes x sizes x methods (a --suite, or one scene from the flags): "
       "a tidy CSV row per configuration, frame and stage, and a JSON summary (docs/BENCHMARKS.md)");
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (without --suite)");
+  addImportOptions(*cmd, options->import);
   cmd->add_option("--suite", options->suite,
                   fmt::format("Suite file (JSON) or built-in suite: {}", fmt::join(builtInSuiteNames(), ", ")));
   cmd->add_option("--scenes", options->scenes, "With --suite: only the scenes with these labels");

@@ -97,9 +97,9 @@ struct LoadedScene {
   std::unique_ptr<EmbreeScene> reference;  // for the exactness count
 };
 
-LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s) {
+LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s, const ImportOptions& import) {
   LoadedScene loaded;
-  loaded.scene = loadScene(s.spec);
+  loaded.scene = loadScene(s.spec, import);
   // The first light until the methods take several (MethodRunner::renderPath renders one).
   if (!s.lights.empty()) loaded.scene.light = s.lights.front();
   if (s.fov > 0.0f) loaded.scene.camera.fovYDegrees = s.fov;
@@ -124,11 +124,11 @@ const std::vector<std::string>& benchCsvColumns() {
 }
 
 void runSuite(const Suite& suite, const std::vector<Configuration>& configurations, MethodRunner& runner,
-              const BenchOutput& output) {
+              const SuiteRunOptions& run) {
   // A bad keyframe file fails before anything is written or rendered.
   for (const Configuration& c : configurations)
     if (suite.scenes[c.scene].path != "orbit") loadKeyframes(suite.scenes[c.scene].path);
-  for (const std::string& path : {output.csv, output.json})
+  for (const std::string& path : {run.csv, run.json})
     if (std::filesystem::path(path).has_parent_path()) createOutputDirectory(std::filesystem::path(path).parent_path().string());
   const bool anyOnDevice = std::any_of(suite.methods.begin(), suite.methods.end(),
                                        [](const SuiteMethod& m) { return gpu::findMethod(m.method).onDevice; });
@@ -137,17 +137,17 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
   const std::string date = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
   const std::string host = hostName();
 
-  std::ofstream csv(output.csv);
+  std::ofstream csv(run.csv);
   csv << fmt::format("{}\n", fmt::join(benchCsvColumns(), ","));
-  if (!csv.flush()) throw InputError(output.csv, "cannot write file");
+  if (!csv.flush()) throw InputError(run.csv, "cannot write file");
   nlohmann::json summaries = nlohmann::json::array(), failed = nlohmann::json::array();
-  nlohmann::json report = {{"suite", suite.name}, {"shard", output.shard},   {"device", device}, {"driver", driver},
+  nlohmann::json report = {{"suite", suite.name}, {"shard", run.shard},   {"device", device}, {"driver", driver},
                            {"commit", kSombraCommit}, {"date", date},         {"host", host},     {"frames", suite.frames},
-                           {"repeat", suite.repeat},  {"warmup", suite.warmup}, {"csv", output.csv}};
+                           {"repeat", suite.repeat},  {"warmup", suite.warmup}, {"csv", run.csv}};
 
   report["configurations"] = summaries;
   report["failed"] = failed;
-  writeText(output.json, report.dump(2) + "\n");
+  writeText(run.json, report.dump(2) + "\n");
   GridProgress progress(suite, configurations);
   std::unique_ptr<LoadedScene> loaded;
   size_t loadedIndex = suite.scenes.size();
@@ -157,7 +157,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     const SuiteScene& s = suite.scenes[c.scene];
     if (c.scene != loadedIndex) {
       loaded.reset();
-      loaded = std::make_unique<LoadedScene>(loadSuiteScene(suite, s));
+      loaded = std::make_unique<LoadedScene>(loadSuiteScene(suite, s, run.import));
       loadedIndex = c.scene;
     }
     const SuiteMethod& m = suite.methods[c.method];
@@ -184,7 +184,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
       failed.push_back({{"configuration", c.index}, {"scene", s.label}, {"label", m.label}, {"size", {width, height}},
                         {"error", e.what()}});
       report["failed"] = failed;
-      writeText(output.json, report.dump(2) + "\n");
+      writeText(run.json, report.dump(2) + "\n");
       continue;
     }
     const auto owned = times.memoryBytes.find(m.method);
@@ -210,7 +210,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
       shadow.push_back(times.frameStageMs[frame].count("shadow") ? times.frameStageMs[frame].at("shadow") : 0.0);
     }
     csv << rows;
-    if (!csv.flush()) throw InputError(output.csv, "cannot write file");
+    if (!csv.flush()) throw InputError(run.csv, "cannot write file");
 
     const Summary sm = summarize(shadow);
     summaries.push_back({{"configuration", c.index},
@@ -228,14 +228,14 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
                          {"shadow_ms", {{"mean", sm.mean}, {"median", sm.median}, {"p95", sm.p95}, {"min", sm.min}, {"max", sm.max}}},
                          {"stage_mean_ms", stageMeans}});
     report["configurations"] = summaries;
-    writeText(output.json, report.dump(2) + "\n");
+    writeText(run.json, report.dump(2) + "\n");
     fmt::print("{:<14} {:<18} {:>9} {:>10.3f} ms shadow (mean), {:>8.1f} MB{}\n", s.label, m.label,
                fmt::format("{}x{}", width, height), sm.mean, double(memory) / 1e6,
                differing.empty() ? std::string() : fmt::format(", {} pixels differ", differing));
     std::fflush(stdout);  // a line per configuration, also in a batch log
   }
   fmt::print("{} configurations ({} failed) x {} frames x {} repeats on {} -> {}, {}\n", configurations.size(),
-             failed.size(), suite.frames, suite.repeat, device, output.csv, output.json);
+             failed.size(), suite.frames, suite.repeat, device, run.csv, run.json);
 }
 
 }  // namespace sombra::cli

@@ -7,10 +7,12 @@
 
 #include "bench_suite.hpp"
 #include "method_runner.hpp"
+#include "sombra/scene/import.hpp"
 
 namespace sombra::cli {
 
-struct BenchOutput {
+struct SuiteRunOptions {
+  ImportOptions import;  // for every file scene
   std::string csv;
   std::string json;
   std::string shard = "1/1";  // recorded in the summary
@@ -22,6 +24,6 @@ const std::vector<std::string>& benchCsvColumns();
 // Renders every configuration of `configurations` (from suiteGrid(suite)) with `runner`,
 // showing the progress of the whole list with an estimate of the time left.
 void runSuite(const Suite& suite, const std::vector<Configuration>& configurations, MethodRunner& runner,
-              const BenchOutput& output);
+              const SuiteRunOptions& run);
 
 }  // namespace sombra::cli

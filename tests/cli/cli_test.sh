@@ -109,7 +109,7 @@ PY
 }
 if "$sombra" bench default --methods rt-cpu,cssv --flythrough "$tmp/path.csv" --frames 5 --repeat 2 --warmup 1 \
      --size 96x64 --csv "$tmp/bench/frames.csv" > /dev/null &&
-   [ "$(bench_frames "$tmp/bench/frames.csv" "$tmp/bench/frames.json")" = "[('cssv', 5), ('rt-cpu', 5)] ['rt-cpu', 'cssv']" ]; then pass
+   [ "$(bench_frames "$tmp/bench/frames.csv" "$tmp/bench/frames.json")" = "[('cssv', 5), ('rt-cpu', 5)] ['cssv', 'rt-cpu']" ]; then pass
 else fail "bench --flythrough"; fi
 if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
    [ "$(bench_frames "$tmp/orbit.csv" "$tmp/orbit.json")" = "[('rt', 3)] ['rt']" ]; then pass; else fail "bench --orbit"; fi

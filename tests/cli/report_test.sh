@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # bench suites, shards, merge and report end to end on a tiny grid (2 scenes x 2 sizes x 2 methods,
 # 3 frames): the grid run whole and as 3 merged shards holds the same configurations; every table
-# of the report holds the CSV's measured numbers; every figure is a valid PNG and SVG; the HTML
-# is well-formed; bad suites, overlapping shards and mixed devices are refused naming the files.
+# of the report (Table 4.3 from a quality JSON too) holds the measured numbers; every figure is a
+# valid PNG and SVG; the HTML is well-formed; bad suites, overlapping shards and mixed devices are
+# refused naming the files.
 # Also --ground: a receiver plane under a lone model, which then shows its shadow.
 set -euo pipefail
 sombra="$1"
@@ -73,12 +74,15 @@ sed 's/"sm-size": 512/"cube-culling": "sideways"/' "$tmp/tiny.json" > "$tmp/bad.
 if "$sombra" bench --suite "$tmp/bad.json" --csv "$tmp/bad.csv" 2> "$tmp/err" ||
    ! grep -q "bad.json.*methods\[1\].options.cube-culling" "$tmp/err"; then fail "bad suite option: $(cat "$tmp/err")"; fi
 
-"$sombra" report "$tmp/merged.csv" --out "$tmp/report" > "$tmp/report.log" 2>&1 || fail "report: $(tail -5 "$tmp/report.log")"
-$python - "$tmp/merged.csv" "$tmp/report" <<'PY' || fail "report does not hold the measured numbers"
-import csv, glob, os, sys
+"$sombra" quality default --methods cube --sm-sizes 512,1024 --size 48x32 --out "$tmp/quality" > /dev/null || fail "quality"
+"$sombra" report "$tmp/merged.csv" "$tmp/quality/quality.json" --out "$tmp/report" > "$tmp/report.log" 2>&1 ||
+  fail "report: $(tail -5 "$tmp/report.log")"
+$python - "$tmp/merged.csv" "$tmp/report" "$tmp/quality/quality.json" <<'PY' || fail "report does not hold the measured numbers"
+import csv, glob, json, os, sys
 import xml.etree.ElementTree as ET
 from collections import defaultdict
 results, out = sys.argv[1], sys.argv[2]
+quality = {(c["method"], str(c["sm_size"])): c for c in json.load(open(sys.argv[3]))["cells"]}
 shadow, memory, differing = defaultdict(list), {}, {}
 device = ""
 for r in csv.DictReader(open(results, newline="")):
@@ -118,6 +122,13 @@ bold = [t for t in page.iter("table") if t.get("id") == "table_8_3_shadow_ms_64x
 assert len(list(bold)) == 3, "one fastest value in bold per column (2 scenes and the average)"
 for name in ("table_8_6_complexity", "table_4_1_shadow_maps_spheres_64x48"):
     assert name in tables and len(tables[name]) > 1, f"{name} missing"
+scores = tables["table_4_3_quality"]
+assert len(scores) == 1 + len(quality), scores
+for row in scores[1:]:
+    cell = quality[(row[2], row[3])]
+    for column, key in ((4, "lit_coverage"), (5, "dark_coverage")):
+        assert abs(float(row[column]) - cell[key]) <= 0.000051, (row, key, cell[key])
+    assert (int(row[6]), int(row[7])) == (cell["missing_shadow"], cell["extra_shadow"]), row
 if "llvmpipe" in device:
     assert "software" in "".join(page.itertext()), "no warning that the times come from a software device"
 
