@@ -21,8 +21,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# Stages that are sums or the frame around the method, not parts of its shadow mask (stages.hpp).
+# Stages that are sums or the frame around the method, not parts of its shadow mask (stages.hpp);
+# with several lights, shadow_light<i> is one light's share of the others.
 FRAME_STAGES = ("total", "shadow", "gbuffer", "shading")
+
+
+def is_part(stage):
+    """A stage of the method's own that no other stage includes."""
+    return stage not in FRAME_STAGES and not stage.startswith("shadow_light")
 SHADOW_MAP_METHODS = ("sm", "cube", "dpsm")
 REQUIRED = ("configuration", "scene", "triangles", "method", "label", "options", "width", "height", "frame", "quantity",
             "value", "unit", "memory_bytes", "differing_pixels", "device", "driver", "commit", "date", "host")
@@ -207,12 +213,17 @@ def decomposition_figure(report, configs, size):
     at = [c for c in configs if c.size == size]
     for scene in ordered(c.scene for c in at):
         here = [c for c in at if c.scene == scene]
-        stages = ordered(["gbuffer"] + [s for c in here for s in c.stages() if s not in FRAME_STAGES] + ["shading"])
+        stages = ordered(["gbuffer"] + [s for c in here for s in c.stages() if is_part(s)] + ["shading"])
+        # A method that times its shadow mask as one stage (rt-cpu) shows it whole.
+        whole = [c for c in here if not any(is_part(s) for s in c.stages())]
+        if whole:
+            stages.insert(1, "shadow")
         fig, ax = plt.subplots(figsize=(8, 0.45 * len(here) + 1.5))
         left = np.zeros(len(here))
-        for stage in stages:
-            values = np.array([c.mean(stage) for c in here])
-            ax.barh([c.label for c in here], values, left=left, label=stage)
+        for i, stage in enumerate(stages):
+            values = np.array([c.mean(stage) if stage != "shadow" or c in whole else 0.0 for c in here])
+            # tab20: every stage its own colour (the default cycle repeats after ten).
+            ax.barh([c.label for c in here], values, left=left, label=stage, color=plt.cm.tab20(i % 20))
             left += values
         ax.set_xlabel("mean time per frame (ms)")
         ax.legend(fontsize="small", bbox_to_anchor=(1.01, 1), loc="upper left")
@@ -271,7 +282,7 @@ def exponent_rows(mine, x, name, over):
     rows = []
     if len(mine) < 2:
         return rows
-    for stage in ["shadow"] + [s for s in mine[0].stages() if s not in FRAME_STAGES]:
+    for stage in ["shadow"] + [s for s in mine[0].stages() if is_part(s)]:
         points = [(x(c), c.mean(stage)) for c in mine if c.mean(stage) > 0]
         if len(points) >= 2 and len({p[0] for p in points}) >= 2:
             b, r2 = fit(*map(np.array, zip(*points)))
