@@ -30,8 +30,9 @@ grep -q "^cssv on .*: .*total" "$tmp/gpu.txt" || fail "gpu_shadow_mask said: $(c
 "$tmp/prefix/bin/sombra" render default --method cssv --size 64x48 --out "$tmp/cssv" > /dev/null
 cmp -s "$tmp/gpu.png" "$tmp/cssv/mask.png" || fail "gpu_shadow_mask's mask differs from sombra render --method cssv"
 # The installed sombra finds its suites and report generator in share/sombra.
-"$tmp/prefix/bin/sombra" bench --suite triangles --methods none 2>&1 | grep -q "none of 'none' is a method or label of suite triangles" ||
-  fail "installed sombra does not find the built-in suites"
+"$tmp/prefix/bin/sombra" bench --suite triangles --methods none > "$tmp/suite.txt" 2>&1 && fail "bench --methods none ran"
+grep -q "none of 'none' is a method or label of suite triangles" "$tmp/suite.txt" ||
+  fail "installed sombra does not find the built-in suites: $(cat "$tmp/suite.txt")"
 "$tmp/prefix/bin/sombra" bench default --methods cssv --frames 2 --size 32x24 --csv "$tmp/bench.csv" > /dev/null || fail "installed bench"
 "$tmp/prefix/bin/sombra" report "$tmp/bench.csv" --out "$tmp/report" > /dev/null && [ -s "$tmp/report/index.html" ] ||
   fail "installed sombra report"
