@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "sombra/scene/ground.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::cli {
@@ -100,6 +101,10 @@ void addCameraOptions(CLI::App& command, ViewOptions& view) {
   command.add_option("--fov", view.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
 }
 
+void addGroundOption(CLI::App& command, bool& ground) {
+  command.add_flag("--ground", ground, "Add a receiver plane under the scene's bounds, so a lone model shows its shadow");
+}
+
 std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene) {
   std::vector<glm::vec4> lights;
   for (const std::string& light : view.lights) lights.push_back(parseLight(light));
@@ -115,6 +120,7 @@ std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene) {
     scene.camera.fovYDegrees = fov;
   }
   if (view.fov > 0.0f) scene.camera.fovYDegrees = view.fov;
+  if (view.ground) addGroundUnder(scene);
   return lights;
 }
 

@@ -18,6 +18,7 @@ struct ViewOptions {
   std::string lightsFile;           // --lights: one x,y,z[,w] per line
   std::string camera;  // "x,y,z,vx,vy,vz[,ux,uy,uz]"
   float fov = 0.0f;    // degrees; 0 keeps the scene's
+  bool ground = false; // --ground: a receiver plane under the scene (addGroundUnder)
 };
 
 // --light (repeatable) and --lights FILE; with neither the scene's own light is the only one.
@@ -25,10 +26,12 @@ void addLightOption(CLI::App& command, ViewOptions& view);
 // --importer auto|assimp and --import-timeout SECONDS (0: no watchdog) for a file scene.
 void addImportOptions(CLI::App& command, ImportOptions& import);
 void addCameraOptions(CLI::App& command, ViewOptions& view);
+// --ground: a receiver plane under the scene's bounds (sombra/scene/ground.hpp).
+void addGroundOption(CLI::App& command, bool& ground);
 
-// Applies the overrides to the scene and returns the view's lights: those of --light in their
-// order, then those of --lights, or scene.light when neither is given; scene.light becomes the
-// first. Throws sombra::InputError("--light", ...) or InputError(FILE, "line N: ...") on a bad
+// Applies the overrides to the scene (the ground last) and returns the view's lights: those of
+// --light in their order, then those of --lights, or scene.light when neither is given;
+// scene.light becomes the first. Throws sombra::InputError("--light", ...) or InputError(FILE, "line N: ...") on a bad
 // value or an unreadable file.
 std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene);
 // For commands about one light: as applyView, but more than one light is an InputError naming

@@ -96,19 +96,28 @@ if "$sombra" quality default --methods cube,dpsm --sm-sizes 256,512 --size 96x64
    [ "$(/usr/bin/python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["cells"]))' "$tmp/quality/quality.json")" = 4 ]; then pass
 else fail "quality"; fi
 
-# bench: one CSV row per frame and method, a summary per method.
+# bench: a tidy CSV row per method, frame and stage, a summary per method.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz
 0,4,12,0,-0.3,-1,0,1,0
 6,4,8,-0.5,-0.3,-1,0,1,0
 8,5,0,-1,-0.4,0,0,1,0
 ' > "$tmp/path.csv"
+bench_frames() {
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import csv, json, sys
+frames = {}
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    frames.setdefault(row["method"], set()).add(int(row["frame"]))
+summary = json.load(open(sys.argv[2]))
+print(sorted((m, len(f)) for m, f in frames.items()), sorted(c["method"] for c in summary["configurations"]))
+PY
+}
 if "$sombra" bench default --methods rt-cpu,cssv --flythrough "$tmp/path.csv" --frames 5 --repeat 2 --warmup 1 \
      --size 96x64 --csv "$tmp/bench/frames.csv" > /dev/null &&
-   [ "$(wc -l < "$tmp/bench/frames.csv")" = 11 ] &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(sorted(d["methods"]), d["frames"])' "$tmp/bench/frames.json")" = "['cssv', 'rt-cpu'] 5" ]; then pass
+   [ "$(bench_frames "$tmp/bench/frames.csv" "$tmp/bench/frames.json")" = "[('cssv', 5), ('rt-cpu', 5)] ['cssv', 'rt-cpu']" ]; then pass
 else fail "bench --flythrough"; fi
 if "$sombra" bench default --methods rt --orbit --frames 3 --size 64x64 --csv "$tmp/orbit.csv" > /dev/null &&
-   [ "$(wc -l < "$tmp/orbit.csv")" = 4 ]; then pass; else fail "bench --orbit"; fi
+   [ "$(bench_frames "$tmp/orbit.csv" "$tmp/orbit.json")" = "[('rt', 3)] ['rt']" ]; then pass; else fail "bench --orbit"; fi
 
 # Several lights: --light repeated and --lights FILE give a mask per light, each the mask of that
 # light alone; compare checks each against the reference; bench times each.
@@ -123,8 +132,13 @@ if "$sombra" compare default --methods rt-cpu,cssv,hssv --light 0,10,0 --lights 
    [ -s "$tmp/mlc/hssv/difference_2.png" ]; then pass
 else fail "compare with three lights"; fi
 if "$sombra" bench default --methods rt-cpu,cssv --light 0,10,0 --light 5,8,3 --orbit --frames 2 --size 64x64 --csv "$tmp/mlb.csv" > /dev/null &&
-   head -1 "$tmp/mlb.csv" | grep -q "shadow_light0_ms,shadow_light1_ms" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["lights"]), sorted(k for k in d["methods"]["cssv"]["stage_mean_ms"] if k.startswith("shadow_light")))' "$tmp/mlb.json")" = "2 ['shadow_light0', 'shadow_light1']" ]; then pass
+   [ "$(/usr/bin/python3 - "$tmp/mlb.csv" "$tmp/mlb.json" <<'PY'
+import csv, json, sys
+quantities = sorted({(r["method"], r["quantity"]) for r in csv.DictReader(open(sys.argv[1], newline="")) if r["quantity"].startswith("shadow_light")})
+summary = json.load(open(sys.argv[2]))["configurations"]
+print(quantities, [(c["method"], len(c["lights"]), c["differing_pixels"]) for c in summary])
+PY
+)" = "[('cssv', 'shadow_light0'), ('cssv', 'shadow_light1'), ('rt-cpu', 'shadow_light0'), ('rt-cpu', 'shadow_light1')] [('rt-cpu', 2, 0), ('cssv', 2, 0)]" ]; then pass
 else fail "bench with two lights"; fi
 
 # octree: a build writes its cache, info reads it back with the same counts, a corrupt cache is
