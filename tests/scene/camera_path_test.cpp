@@ -43,6 +43,24 @@ TEST(CameraPath, ReadsKeyframesWithCommentsAndEitherSeparator) {
   EXPECT_EQ(k[1].up, glm::vec3(0, 0, 1));
 }
 
+TEST(CameraPath, SavedKeyframesReadBackBitExact) {
+  // Values without a short decimal form: the writer must keep every bit.
+  const std::vector<Keyframe> saved = {
+      {{0.1f, -2.0f / 3.0f, 1e-7f}, {1.0f / 3.0f, 0.0f, -1.0f}, {0.0f, 1.0f, 1e-3f}},
+      {{12345.678f, 3.0e5f, -0.0f}, {-0.7071068f, 0.2f, 0.7071068f}, {0.1f, 0.9f, 0.3f}},
+  };
+  const std::string path = (std::filesystem::temp_directory_path() / "sombra_saved_path.csv").string();
+  saveKeyframes(path, saved);
+  const std::vector<Keyframe> loaded = loadKeyframes(path);
+  ASSERT_EQ(loaded.size(), saved.size());
+  for (size_t i = 0; i < saved.size(); ++i) {
+    EXPECT_EQ(loaded[i].position, saved[i].position) << i;
+    EXPECT_EQ(loaded[i].direction, saved[i].direction) << i;
+    EXPECT_EQ(loaded[i].up, saved[i].up) << i;
+  }
+  EXPECT_THROW(saveKeyframes("/nonexistent-dir/path.csv", saved), InputError);
+}
+
 TEST(CameraPath, RejectsBadFilesNamingTheLine) {
   expectInputError("0,1,2,0,0,-1,0,1\n", "line 1: expected");
   expectInputError("0,0,0,0,0,-1,0,1,0\n0,0,0,0,0,-1,0,1,zero\n", "line 2: 'zero' is not a number");

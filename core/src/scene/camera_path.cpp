@@ -70,6 +70,15 @@ std::vector<Keyframe> loadKeyframes(const std::string& path) {
   return keyframes;
 }
 
+void saveKeyframes(const std::string& path, const std::vector<Keyframe>& keyframes) {
+  std::string text = "# x,y,z,vx,vy,vz,ux,uy,uz\n";
+  for (const Keyframe& k : keyframes)
+    text += fmt::format("{},{},{},{},{},{},{},{},{}\n", k.position.x, k.position.y, k.position.z, k.direction.x,
+                        k.direction.y, k.direction.z, k.up.x, k.up.y, k.up.z);
+  std::ofstream file(path, std::ios::binary);
+  if (!file || !(file << text) || !file.flush()) throw InputError(path, "cannot write flythrough file");
+}
+
 std::vector<Camera> catmullRomPath(const std::vector<Keyframe>& keyframes, uint32_t frames, float fovYDegrees) {
   if (keyframes.empty() || frames == 0) throw std::invalid_argument("a path needs keyframes and frames");
   const size_t last = keyframes.size() - 1;

@@ -20,6 +20,11 @@ struct Keyframe {
 // zero or parallel to it, and a file without keyframes.
 std::vector<Keyframe> loadKeyframes(const std::string& path);
 
+// Writes one line per keyframe in the form loadKeyframes() reads, each float in the shortest
+// form that reads back to the same float, after a '#' comment line naming the columns. Throws
+// InputError(path, ...) when the file cannot be written.
+void saveKeyframes(const std::string& path, const std::vector<Keyframe>& keyframes);
+
 // `frames` (> 0) cameras along the uniform Catmull-Rom spline through the
 // keyframes (at least one), the first and last frames exactly at the first and last keyframes
 // and, when (frames - 1) is a multiple of (keyframes - 1), every keyframe exactly at a frame.
