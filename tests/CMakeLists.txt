@@ -30,6 +30,8 @@ sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_vol
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh $<TARGET_FILE:sombra>)
+set_tests_properties(view PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)

@@ -12,5 +12,6 @@ void addCompareCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addMethodsCommand(CLI::App& app);
 void addQualityCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace sombra::cli

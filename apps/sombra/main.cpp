@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   sombra::cli::addMethodsCommand(app);
   sombra::cli::addQualityCommand(app);
   sombra::cli::addOctreeCommand(app);
+  sombra::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,123 @@
+#include "panel.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include <fmt/format.h>
+#include <imgui.h>
+
+namespace sombra::cli::view {
+namespace {
+
+void section(const char* title) {
+  ImGui::Separator();
+  ImGui::TextUnformatted(title);
+}
+
+bool methodPicker(ViewState& state, const PanelInfo& info) {
+  bool changed = false;
+  if (!ImGui::BeginCombo("method", state.method.c_str())) return false;
+  for (const gpu::MethodTraits& traits : gpu::methodTraits()) {
+    const auto missing = info.missingFeatures.find(traits.name);
+    const bool runs = missing == info.missingFeatures.end() || missing->second.empty();
+    const std::string label =
+        runs ? traits.name : fmt::format("{} (needs {})", traits.name, fmt::join(missing->second, ", "));
+    if (ImGui::Selectable(label.c_str(), traits.name == state.method, runs ? 0 : ImGuiSelectableFlags_Disabled) &&
+        traits.name != state.method) {
+      state.method = traits.name;
+      changed = true;
+    }
+  }
+  ImGui::EndCombo();
+  return changed;
+}
+
+// One widget per option the method takes: a checkbox for a flag, a combo for choices, a text
+// field (applied on Enter) for a number or vector.
+bool methodOptions(ViewState& state) {
+  bool changed = false;
+  for (const gpu::MethodOption option : gpu::findMethod(state.method).options) {
+    const gpu::OptionSchema& schema = gpu::optionSchema(option);
+    const char* label = schema.flag.c_str() + 2;
+    if (schema.isFlag()) {
+      changed |= ImGui::Checkbox(label, &state.zPass);
+      continue;
+    }
+    std::string& value = state.values[option];
+    if (!schema.choices.empty()) {
+      if (ImGui::BeginCombo(label, value.c_str())) {
+        for (const std::string& choice : schema.choices)
+          if (ImGui::Selectable(choice.c_str(), choice == value) && choice != value) {
+            value = choice;
+            changed = true;
+          }
+        ImGui::EndCombo();
+      }
+      continue;
+    }
+    char buffer[64] = {};
+    std::strncpy(buffer, value.c_str(), sizeof(buffer) - 1);
+    if (ImGui::InputText(label, buffer, sizeof(buffer), ImGuiInputTextFlags_EnterReturnsTrue)) {
+      value = buffer;
+      changed = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s; Enter applies)", schema.help.c_str(), schema.valueName.c_str());
+  }
+  return changed;
+}
+
+void stageGraphs(const StageHistory& stages) {
+  for (const auto& [stage, values] : stages.series()) {
+    if (values.empty()) continue;
+    const float top = *std::max_element(values.begin(), values.end());
+    const std::string overlay = fmt::format("{} {:.2f} ms", stage, values.back());
+    ImGui::PlotLines(("##" + stage).c_str(), values.data(), int(values.size()), 0, overlay.c_str(), 0.0f,
+                     std::max(top, 1e-3f) * 1.1f, ImVec2(0, 36));
+  }
+}
+
+}  // namespace
+
+PanelActions drawPanel(ViewState& state, CameraControl& camera, const PanelInfo& info) {
+  PanelActions actions;
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("sombra view (F1 hides)");
+  ImGui::TextUnformatted(info.device.c_str());
+  actions.methodChanged |= methodPicker(state, info);
+  actions.methodChanged |= methodOptions(state);
+  if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", info.error.c_str());
+
+  section("light");
+  ImGui::DragFloat3("xyz", &state.light.x, 0.05f);
+  ImGui::Text("w = %g (%s; drag the handle in the view)", state.light.w, state.light.w == 0.0f ? "directional" : "point");
+
+  section(info.playing ? "camera (flythrough playing)" : "camera (C switches)");
+  int mode = int(camera.mode());
+  ImGui::RadioButton("fly: WASD, Q/E, drag", &mode, int(CameraMode::Fly));
+  ImGui::RadioButton("orbit: drag, wheel", &mode, int(CameraMode::Orbit));
+  camera.setMode(CameraMode(mode));
+  const Camera& c = camera.camera();
+  ImGui::Text("at %.3g,%.3g,%.3g looking %.3g,%.3g,%.3g", c.position.x, c.position.y, c.position.z, c.direction.x,
+              c.direction.y, c.direction.z);
+  if (!info.recordPath.empty()) {
+    actions.addKeyframe = ImGui::Button("add keyframe (K)");
+    ImGui::SameLine();
+    ImGui::Text("%zu in %s", info.recordedKeyframes, info.recordPath.c_str());
+  }
+  actions.screenshot = ImGui::Button("screenshot (F12)");
+
+  section("overlays");
+  for (size_t o = 0; o < size_t(Overlay::Count); ++o) ImGui::Checkbox(overlayName(Overlay(o)), &state.overlays[o]);
+  if (state.overlay(Overlay::Difference))
+    ImGui::Text("%llu pixels differ from the exact reference", static_cast<unsigned long long>(info.differingPixels));
+
+  section("stage times");
+  if (info.stages) stageGraphs(*info.stages);
+  section("memory");
+  for (const auto& [owner, bytes] : info.memoryBytes) ImGui::Text("%-12s %10.2f MB", owner.c_str(), double(bytes) / 1e6);
+  ImGui::End();
+  return actions;
+}
+
+}  // namespace sombra::cli::view

@@ -1,0 +1,205 @@
+#include "viewer.hpp"
+
+#include <optional>
+#include <vector>
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_vulkan.h>
+
+#include "camera_control.hpp"
+#include "difference_overlay.hpp"
+#include "frame_source.hpp"
+#include "panel.hpp"
+#include "presenter.hpp"
+#include "projection.hpp"
+#include "silhouette_overlay.hpp"
+#include "sombra/scene/camera_path.hpp"
+#include "sombra/util/error.hpp"
+#include "sombra/util/timer.hpp"
+#include "window.hpp"
+
+namespace sombra::cli::view {
+namespace {
+
+constexpr size_t kGraphFrames = 120;
+constexpr float kLightHandleRadius = 7.0f;
+
+gpu::MethodOptions methodOptions(const ViewState& state) {
+  const gpu::MethodTraits& traits = gpu::findMethod(state.method);
+  gpu::MethodOptions options;
+  options.method = state.method;
+  for (const auto& [option, value] : state.values)
+    if (traits.takes(option)) gpu::setOptionValue(options, option, value);
+  options.zPass = state.zPass && traits.takes(gpu::MethodOption::ZPass);
+  return options;
+}
+
+// The Dear ImGui context with its GLFW backend, for the presenter's Vulkan backend to draw.
+class ImGuiContext {
+ public:
+  explicit ImGuiContext(GLFWwindow* window) {
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForVulkan(window, true);
+  }
+  ~ImGuiContext() {
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+};
+
+// The light as a handle in the view: drawn where it projects, dragged in the image plane.
+class LightHandle {
+ public:
+  // Drags `light` (a point light) with the left button; returns whether it holds the mouse.
+  bool update(glm::vec4& light, const ViewProjection& projection) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (light.w <= 0.0f) return false;
+    const glm::vec3 position = glm::vec3(light) / light.w;
+    const std::optional<glm::vec2> at = projection.project(position);
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging_ = false;
+    if (at && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.WantCaptureMouse &&
+        glm::length(glm::vec2(io.MousePos.x, io.MousePos.y) - *at) <= 2.0f * kLightHandleRadius)
+      dragging_ = true;
+    if (dragging_) light = glm::vec4(projection.moveInImagePlane(position, {io.MouseDelta.x, io.MouseDelta.y}) * light.w, light.w);
+    if (at) {
+      ImDrawList* draw = ImGui::GetBackgroundDrawList();
+      draw->AddCircleFilled(ImVec2(at->x, at->y), kLightHandleRadius, IM_COL32(255, 230, 80, 255));
+      draw->AddCircle(ImVec2(at->x, at->y), kLightHandleRadius + 2.0f, IM_COL32(0, 0, 0, 255), 0, 2.0f);
+    }
+    return dragging_;
+  }
+
+ private:
+  bool dragging_ = false;
+};
+
+CameraInput cameraInput(float seconds) {
+  const ImGuiIO& io = ImGui::GetIO();
+  CameraInput input;
+  input.seconds = seconds;
+  if (!io.WantCaptureKeyboard) {
+    auto axis = [](int plus, int minus) { return float(ImGui::IsKeyDown(plus)) - float(ImGui::IsKeyDown(minus)); };
+    input.move = {axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q), axis(GLFW_KEY_W, GLFW_KEY_S)};
+  }
+  if (!io.WantCaptureMouse) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseDown(ImGuiMouseButton_Right))
+      input.drag = {io.MouseDelta.x, io.MouseDelta.y};
+    input.wheel = io.MouseWheel;
+  }
+  return input;
+}
+
+Keyframe keyframeOf(const Camera& camera) { return {camera.position, camera.direction, camera.up}; }
+
+}  // namespace
+
+void runViewer(Scene scene, const ViewerOptions& o) {
+  ViewState state = o.state;
+  methodOptions(state);  // bad option values fail before a window opens
+  std::vector<Camera> path;
+  if (!o.flythrough.empty()) path = catmullRomPath(loadKeyframes(o.flythrough), o.pathFrames, scene.camera.fovYDegrees);
+
+  Window window(o.width, o.height, fmt::format("sombra view {}", scene.name));
+  ImGuiContext imgui(window.handle());
+  Presenter presenter(window.handle());
+  FrameSource frames(scene, o.device);
+  PanelInfo info;
+  info.device = fmt::format("render: {} / present: {}", frames.deviceName(), presenter.deviceName());
+  for (const gpu::MethodTraits& traits : gpu::methodTraits())
+    for (const gpu::DeviceFeature f : frames.missingFeatures(traits))
+      info.missingFeatures[traits.name].emplace_back(gpu::featureName(f));
+  const auto missing = info.missingFeatures.find(state.method);
+  if (missing != info.missingFeatures.end())
+    throw UnsupportedError(fmt::format("method {} needs {}", state.method, fmt::join(missing->second, ", ")));
+  frames.open(methodOptions(state), presenter.width(), presenter.height());
+  std::string runningMethod = state.method;
+
+  CameraControl camera(scene.camera, scene.bounds());
+  LightHandle lightHandle;
+  StageHistory stages(kGraphFrames);
+  std::optional<SilhouetteOverlay> silhouettes;
+  std::vector<Keyframe> recorded;
+  info.stages = &stages;
+  info.recordPath = o.record;
+  info.playing = !path.empty();
+  uint32_t screenshots = 0;
+  Timer clock;
+
+  for (uint32_t frame = 0; !glfwWindowShouldClose(window.handle()); ++frame) {
+    glfwPollEvents();
+    const float seconds = float(clock.milliseconds() * 1e-3);
+    clock.reset();
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+
+    const uint32_t width = presenter.width(), height = presenter.height();
+    if (path.empty()) {
+      const ViewProjection projection(camera.camera(), std::max(width, 1u), std::max(height, 1u));
+      if (!lightHandle.update(state.light, projection)) camera.update(cameraInput(seconds));
+    } else {
+      camera.set(path[frame % path.size()]);
+    }
+    PanelActions actions;
+    if (state.showPanel) actions = drawPanel(state, camera, info);
+    if (!io.WantCaptureKeyboard) {
+      if (ImGui::IsKeyPressed(GLFW_KEY_F1)) state.showPanel = !state.showPanel;
+      if (ImGui::IsKeyPressed(GLFW_KEY_C))
+        camera.setMode(camera.mode() == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly);
+      actions.addKeyframe |= ImGui::IsKeyPressed(GLFW_KEY_K) && !o.record.empty();
+      actions.screenshot |= ImGui::IsKeyPressed(GLFW_KEY_F12);
+    }
+    if (actions.addKeyframe) {
+      recorded.push_back(keyframeOf(camera.camera()));
+      saveKeyframes(o.record, recorded);
+      info.recordedKeyframes = recorded.size();
+    }
+    if (actions.methodChanged) {
+      try {
+        frames.open(methodOptions(state), width, height);
+        runningMethod = state.method;
+        info.error.clear();
+        stages.clear();
+      } catch (const std::exception& e) {
+        info.error = e.what();
+        state.method = runningMethod;
+      }
+    }
+    ImGui::Render();
+    if (width == 0 || height == 0) {
+      presenter.present(Image(), nullptr, false);
+      continue;
+    }
+
+    frames.resize(width, height);
+    const Camera& view = camera.camera();
+    Frame f = frames.render({view, {state.light}});
+    stages.add(f.stageMs);
+    info.memoryBytes = f.memoryBytes;
+    Image image = std::move(f.shaded);
+    const ViewProjection projection(view, width, height);
+    if (state.overlay(Overlay::Difference))
+      info.differingPixels = drawReferenceDifference(image, frames.reference(), scene, view, state.light, f.gbuffer, f.mask);
+    if (state.overlay(Overlay::VolumeSides) || state.overlay(Overlay::Silhouette)) {
+      if (!silhouettes) silhouettes.emplace(scene);
+      if (state.overlay(Overlay::VolumeSides)) silhouettes->drawVolumeSides(image, projection, state.light);
+      if (state.overlay(Overlay::Silhouette)) silhouettes->drawEdges(image, projection, state.light);
+    }
+
+    const bool last = o.frames > 0 && frame + 1 >= o.frames;
+    const bool capture = actions.screenshot || (last && !o.screenshot.empty());
+    const std::optional<Image> shot = presenter.present(image, state.showPanel ? ImGui::GetDrawData() : nullptr, capture);
+    if (capture && shot) writePng(last && !o.screenshot.empty() ? o.screenshot : fmt::format("sombra-view-{}.png", screenshots++), *shot);
+    if (last && !o.screenshot.empty() && !shot)
+      throw std::runtime_error("view: the last frame was not presented (window minimized?); no screenshot written");
+    if (last) break;
+  }
+}
+
+}  // namespace sombra::cli::view

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# sombra view under Xvfb: screenshots after --frames N equal the headless render of the same view
+# for several methods (z-fail and z-pass included), each overlay changes the image where it
+# should (view_check.py), a flythrough frame is the render of its keyframe's camera, and without
+# a display the viewer fails naming the problem. Exits 77 (skipped) only when xvfb-run is missing.
+set -euo pipefail
+sombra="$1"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+check="/usr/bin/python3 $here/view_check.py"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { passes=$((passes + 1)); }
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
+mkdir -p "$XDG_RUNTIME_DIR"
+
+# No display: a clear error, a non-zero exit, before any window or device.
+if env -u DISPLAY -u WAYLAND_DISPLAY "$sombra" view default --frames 1 > /dev/null 2> "$tmp/nodisplay.err"; then
+  fail "view without a display exited 0"
+elif grep -q "no display: DISPLAY is not set" "$tmp/nodisplay.err"; then pass
+else fail "view without a display: $(cat "$tmp/nodisplay.err")"; fi
+# Bad options are errors naming the option (exit 2), also without a display.
+if env -u DISPLAY "$sombra" view default --overlay shadows --frames 1 > /dev/null 2> "$tmp/overlay.err"; then
+  fail "view --overlay shadows exited 0"
+elif [ $? = 2 ] && grep -q -- "--overlay: unknown overlay 'shadows'" "$tmp/overlay.err"; then pass
+else fail "view --overlay shadows: $(cat "$tmp/overlay.err")"; fi
+
+if ! command -v xvfb-run > /dev/null; then
+  echo "SKIP: xvfb-run is not installed (scripts/setup installs xvfb); $passes checks passed"
+  exit 77
+fi
+size=160x120
+view() { xvfb-run -a -s "-screen 0 640x480x24" "$sombra" view default --size "$size" --hide-panel --frames 3 "$@" > /dev/null; }
+
+# The viewer renders what the CLI renders: the same shaded image, hence the same shadow mask.
+for args in "rt" "cssv" "cssv --zpass" "sm --sm-size 256" "rt-cpu"; do
+  name="$(echo "$args" | tr ' ' '_')"
+  # shellcheck disable=SC2086
+  if view --method $args --screenshot "$tmp/$name.png" &&
+     "$sombra" render default --method $args --size "$size" --out "$tmp/$name" > /dev/null &&
+     $check same "$tmp/$name.png" "$tmp/$name/shaded.png" "$tmp/$name/mask.png"; then pass
+  else fail "view --method $args: screenshot is not the headless render"; fi
+done
+
+# Overlays: silhouette edges on the dump's projected edges, volume sides over them, the difference
+# as compare's difference image.
+"$sombra" silhouette default --repeat 1 --dump "$tmp/silhouette.csv" > /dev/null
+if view --method cssv --overlay silhouette --screenshot "$tmp/silhouette.png" &&
+   $check silhouette "$tmp/cssv.png" "$tmp/silhouette.png" "$tmp/silhouette.csv" "$tmp/cssv/render.json"; then pass
+else fail "silhouette overlay"; fi
+if view --method cssv --overlay volume --screenshot "$tmp/volume.png" &&
+   $check volume "$tmp/cssv.png" "$tmp/volume.png" "$tmp/silhouette.png"; then pass
+else fail "volume overlay"; fi
+if view --method sm --sm-size 256 --overlay difference --screenshot "$tmp/difference.png" &&
+   "$sombra" compare default --methods sm --sm-size 256 --size "$size" --out "$tmp/compare" > /dev/null &&
+   $check difference "$tmp/sm_--sm-size_256.png" "$tmp/difference.png" "$tmp/compare/sm/difference.png"; then pass
+else fail "difference overlay"; fi
+
+# A flythrough of one keyframe shows exactly that camera.
+printf '# x,y,z,vx,vy,vz,ux,uy,uz\n5,4,7,0,0,-1,0,1,0\n' > "$tmp/path.csv"
+if view --method cssv --flythrough "$tmp/path.csv" --path-frames 1 --screenshot "$tmp/path.png" &&
+   "$sombra" render default --method cssv --camera 5,4,7,0,0,-1,0,1,0 --size "$size" --out "$tmp/path" > /dev/null &&
+   $check same "$tmp/path.png" "$tmp/path/shaded.png" "$tmp/path/mask.png"; then pass
+else fail "view --flythrough: the frame is not the render of the keyframe's camera"; fi
+
+echo "view: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
