@@ -1,5 +1,6 @@
 // sombra view: a window on the renderer (GLFW + Dear ImGui, presenting through a swapchain), with
 // the method picker, overlays, camera and light controls, and screenshots for scripts.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,13 +38,13 @@ void runView(ViewCommandOptions& o) {
   if (o.viewer.frames == 0 && !o.viewer.screenshot.empty())
     throw InputError("--screenshot", "give --frames N: the screenshot is written after N frames");
   if (viewer.pathFrames == 0) throw InputError("--path-frames", "a flythrough needs at least one frame");
+  std::vector<std::string> overlayNames;
+  for (size_t i = 0; i < size_t(view::Overlay::Count); ++i) overlayNames.emplace_back(view::overlayName(view::Overlay(i)));
   for (const std::string& name : o.overlays) {
-    size_t found = size_t(view::Overlay::Count);
-    for (size_t i = 0; i < size_t(view::Overlay::Count); ++i)
-      if (name == view::overlayName(view::Overlay(i))) found = i;
-    if (found == size_t(view::Overlay::Count))
-      throw InputError("--overlay", fmt::format("unknown overlay '{}'; available: silhouette, volume, difference", name));
-    viewer.state.overlays[found] = true;
+    const auto found = std::find(overlayNames.begin(), overlayNames.end(), name);
+    if (found == overlayNames.end())
+      throw InputError("--overlay", fmt::format("unknown overlay '{}'; available: {}", name, fmt::join(overlayNames, ", ")));
+    viewer.state.overlays[size_t(found - overlayNames.begin())] = true;
   }
   Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
@@ -70,7 +71,10 @@ void addViewCommand(CLI::App& app) {
   addMethodOptions(*cmd, options->settings);
   addLightOption(*cmd, options->view);
   addCameraOptions(*cmd, options->view);
-  cmd->add_option("--overlay", options->overlays, "Overlay to start with, repeatable: silhouette, volume, difference");
+  cmd->add_option("--overlay", options->overlays,
+                  "Overlay to start with, repeatable: silhouette (edges by multiplicity), volume (shadow-volume sides), "
+                  "difference (against the exact reference), octree (hssv: the light's voxel and its path), faces "
+                  "(cube: the face each sample looks up)");
   cmd->add_option("--flythrough", options->viewer.flythrough,
                   "Keyframe file to play (as bench --flythrough reads), looping");
   cmd->add_option("--path-frames", options->viewer.pathFrames, "Frames along the flythrough")->capture_default_str();

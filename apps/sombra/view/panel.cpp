@@ -108,9 +108,18 @@ PanelActions drawPanel(ViewState& state, CameraControl& camera, const PanelInfo&
   actions.screenshot = ImGui::Button("screenshot (F12)");
 
   section("overlays");
-  for (size_t o = 0; o < size_t(Overlay::Count); ++o) ImGui::Checkbox(overlayName(Overlay(o)), &state.overlays[o]);
+  for (size_t o = 0; o < size_t(Overlay::Count); ++o) {
+    const char* method = overlayMethod(Overlay(o));
+    const bool applies = !*method || state.method == method;
+    const std::string label = applies ? overlayName(Overlay(o)) : fmt::format("{} ({} only)", overlayName(Overlay(o)), method);
+    ImGui::BeginDisabled(!applies);
+    ImGui::Checkbox(label.c_str(), &state.overlays[o]);
+    ImGui::EndDisabled();
+  }
   if (state.overlay(Overlay::Difference))
     ImGui::Text("%llu pixels differ from the exact reference", static_cast<unsigned long long>(info.differingPixels));
+  if (state.overlay(Overlay::Octree)) ImGui::TextUnformatted(info.octreePath.c_str());
+  if (state.overlay(Overlay::CubeFaces)) ImGui::TextUnformatted(info.cubeFaces.c_str());
 
   section("stage times");
   if (info.stages) stageGraphs(*info.stages);

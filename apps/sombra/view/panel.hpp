@@ -21,6 +21,8 @@ struct PanelInfo {
   const StageHistory* stages = nullptr;
   std::map<std::string, uint64_t> memoryBytes;
   uint64_t differingPixels = 0;  // with the difference overlay on
+  std::string octreePath;        // with the octree overlay on: the light's voxel or why there is none
+  std::string cubeFaces;         // with the faces overlay on: the faces cube draws
   std::string error;             // the last method change that failed
   std::string recordPath;        // empty: recording keyframes is off
   size_t recordedKeyframes = 0;

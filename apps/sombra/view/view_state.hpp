@@ -13,9 +13,11 @@
 
 namespace sombra::cli::view {
 
-enum class Overlay : size_t { Silhouette, VolumeSides, Difference, Count };
-// "silhouette", "volume", "difference": the names --overlay takes.
+enum class Overlay : size_t { Silhouette, VolumeSides, Difference, Octree, CubeFaces, Count };
+// "silhouette", "volume", "difference", "octree", "faces": the names --overlay takes.
 const char* overlayName(Overlay overlay);
+// The method an overlay shows the data structures of ("hssv", "cube"); "" for any method.
+const char* overlayMethod(Overlay overlay);
 
 struct ViewState {
   std::string method;
@@ -25,7 +27,10 @@ struct ViewState {
   std::array<bool, size_t(Overlay::Count)> overlays{};
   bool showPanel = true;
 
-  bool overlay(Overlay o) const { return overlays[size_t(o)]; }
+  // On, and for a method-specific overlay, that method is the one shown.
+  bool overlay(Overlay o) const {
+    return overlays[size_t(o)] && (!*overlayMethod(o) || method == overlayMethod(o));
+  }
 };
 
 }  // namespace sombra::cli::view

@@ -10,8 +10,10 @@
 #include <imgui_impl_vulkan.h>
 
 #include "camera_control.hpp"
+#include "cube_faces_overlay.hpp"
 #include "difference_overlay.hpp"
 #include "frame_source.hpp"
+#include "octree_overlay.hpp"
 #include "panel.hpp"
 #include "presenter.hpp"
 #include "projection.hpp"
@@ -94,6 +96,14 @@ CameraInput cameraInput(float seconds) {
   return input;
 }
 
+std::string cubeFacesText(const std::optional<uint32_t>& faces) {
+  if (!faces) return "faces drawn: decided per object on the GPU (--cube-culling objects)";
+  std::string names;
+  for (uint32_t face = 0; face < 6; ++face)
+    if (*faces & (1u << face)) names += fmt::format(" {}", cubeFaceName(face));
+  return fmt::format("faces drawn:{}", names.empty() ? " none" : names);
+}
+
 Keyframe keyframeOf(const Camera& camera) { return {camera.position, camera.direction, camera.up}; }
 
 }  // namespace
@@ -123,6 +133,7 @@ void runViewer(Scene scene, const ViewerOptions& o) {
   LightHandle lightHandle;
   StageHistory stages(kGraphFrames);
   std::optional<SilhouetteOverlay> silhouettes;
+  const OctreeOverlay octree(scene);
   std::vector<Keyframe> recorded;
   info.stages = &stages;
   info.recordPath = o.record;
@@ -184,8 +195,17 @@ void runViewer(Scene scene, const ViewerOptions& o) {
     info.memoryBytes = f.memoryBytes;
     Image image = std::move(f.shaded);
     const ViewProjection projection(view, width, height);
+    if (state.overlay(Overlay::CubeFaces) && state.light.w != 0.0f) {
+      drawCubeFaces(image, f.gbuffer, state.light);
+      info.cubeFaces = cubeFacesText(drawnCubeFaces(scene, view, width, height, state.light, methodOptions(state)));
+    }
     if (state.overlay(Overlay::Difference))
       info.differingPixels = drawReferenceDifference(image, frames.reference(), scene, view, state.light, f.gbuffer, f.mask);
+    if (state.overlay(Overlay::Octree)) {
+      const std::optional<uint64_t> voxel = octree.draw(image, projection, state.light);
+      info.octreePath = voxel ? fmt::format("light in voxel {} (node index)", *voxel)
+                              : "light outside the octree: hssv extracts by brute force";
+    }
     if (state.overlay(Overlay::VolumeSides) || state.overlay(Overlay::Silhouette)) {
       if (!silhouettes) silhouettes.emplace(scene);
       if (state.overlay(Overlay::VolumeSides)) silhouettes->drawVolumeSides(image, projection, state.light);
