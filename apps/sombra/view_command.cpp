@@ -13,6 +13,7 @@
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 #include "view/viewer.hpp"
+#include "view/window.hpp"
 
 namespace sombra::cli {
 namespace {
@@ -46,6 +47,7 @@ void runView(ViewCommandOptions& o) {
       throw InputError("--overlay", fmt::format("unknown overlay '{}'; available: {}", name, fmt::join(overlayNames, ", ")));
     viewer.state.overlays[size_t(found - overlayNames.begin())] = true;
   }
+  view::requireDisplay();
   Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
   viewer.state.method = o.method;

@@ -10,6 +10,11 @@
                               silhouette edges (each side quad holds its edge)
   difference BASE SHOT COMPARE_DIFFERENCE
                               red and green pixels are those of `sombra compare`'s difference.png
+  octree BASE SHOT RENDER_JSON
+                              the light's voxel (white) is drawn around the light's projection,
+                              its ancestors in greens
+  faces BASE SHOT             every changed pixel is its base blended halfway with a face colour,
+                              and several faces show
 """
 import csv
 import json
@@ -144,7 +149,47 @@ def check_difference(base_path, shot_path, difference_path):
     print(f"{int(drawn.sum())} differing pixels, as compare's difference.png")
 
 
+OCTREE_LEVEL_COLOURS = {(255, 255, 255)} | {(int(40 * t), int(90 + 140 * t), int(60 * t)) for t in (0, 0.25, 0.5, 0.75)}
+FACE_COLOURS = [(255, 60, 60), (120, 0, 0), (60, 255, 60), (0, 120, 0), (60, 60, 255), (0, 0, 120)]
+
+
+def check_octree(base_path, shot_path, render_json_path):
+    base, shot = rgb(base_path), rgb(shot_path)
+    drawn = changed(base, shot)
+    bad = colours_at(shot, drawn) - OCTREE_LEVEL_COLOURS
+    if bad:
+        sys.exit(f"octree pixels of colours no level has: {sorted(bad)[:5]}")
+    white = drawn & np.all(shot == 255, axis=2)
+    green = drawn & ~white
+    if not white.any() or not green.any():
+        sys.exit(f"{int(white.sum())} voxel pixels, {int(green.sum())} ancestor pixels: both must show")
+    report = json.load(open(render_json_path))
+    light = np.array(report["light"][:3]) / report["light"][3]
+    height, width = shot.shape[:2]
+    x, y = Projection(report["camera"], width, height).project(light)
+    ys, xs = np.nonzero(white)
+    if not (xs.min() <= x <= xs.max() + 1 and ys.min() <= y <= ys.max() + 1):
+        sys.exit(f"the light projects to ({x:.1f}, {y:.1f}), outside its voxel's pixels "
+                 f"x {xs.min()}..{xs.max()}, y {ys.min()}..{ys.max()}")
+    print(f"voxel of {int(white.sum())} pixels around the light at ({x:.1f}, {y:.1f}), {int(green.sum())} ancestor pixels")
+
+
+def check_faces(base_path, shot_path):
+    base, shot = rgb(base_path), rgb(shot_path)
+    drawn = changed(base, shot)
+    faces = set()
+    for y, x in zip(*np.nonzero(drawn)):
+        blends = [f for f, colour in enumerate(FACE_COLOURS)
+                  if all((int(base[y, x, c]) + colour[c] + 1) // 2 == shot[y, x, c] for c in range(3))]
+        if not blends:
+            sys.exit(f"pixel ({x}, {y}) {tuple(shot[y, x])} is no face colour's blend with {tuple(base[y, x])}")
+        faces.add(blends[0])
+    if drawn.mean() < 0.2 or len(faces) < 2:
+        sys.exit(f"the overlay tinted {drawn.mean():.1%} of the image with {len(faces)} faces")
+    print(f"{int(drawn.sum())} pixels tinted by {len(faces)} faces")
+
+
 if __name__ == "__main__":
     checks = {"same": check_same, "silhouette": check_silhouette, "volume": check_volume,
-              "difference": check_difference}
+              "difference": check_difference, "octree": check_octree, "faces": check_faces}
     checks[sys.argv[1]](*sys.argv[2:])

@@ -58,6 +58,14 @@ if view --method sm --sm-size 256 --overlay difference --screenshot "$tmp/differ
    $check difference "$tmp/sm_--sm-size_256.png" "$tmp/difference.png" "$tmp/compare/sm/difference.png"; then pass
 else fail "difference overlay"; fi
 
+if view --method hssv --screenshot "$tmp/hssv.png" && view --method hssv --overlay octree --screenshot "$tmp/octree.png" &&
+   $check octree "$tmp/hssv.png" "$tmp/octree.png" "$tmp/cssv/render.json"; then pass
+else fail "octree overlay"; fi
+if view --method cube --sm-size 256 --screenshot "$tmp/cube.png" &&
+   view --method cube --sm-size 256 --overlay faces --screenshot "$tmp/faces.png" &&
+   $check faces "$tmp/cube.png" "$tmp/faces.png"; then pass
+else fail "cube faces overlay"; fi
+
 # A flythrough of one keyframe shows exactly that camera.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz\n5,4,7,0,0,-1,0,1,0\n' > "$tmp/path.csv"
 if view --method cssv --flythrough "$tmp/path.csv" --path-frames 1 --screenshot "$tmp/path.png" &&

@@ -29,6 +29,7 @@ void FrameSource::open(const gpu::MethodOptions& options, uint32_t width, uint32
 }
 
 void FrameSource::resize(uint32_t width, uint32_t height) {
+  if (width == width_ && height == height_) return;
   width_ = width;
   height_ = height;
   if (session_) session_->resize(width, height);

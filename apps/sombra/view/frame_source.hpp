@@ -36,6 +36,7 @@ class FrameSource {
   // Sets up options.method at width x height. Throws as gpu::Renderer::open(); on a throw the
   // method in use before stays.
   void open(const gpu::MethodOptions& options, uint32_t width, uint32_t height);
+  // Remakes what is sized to the view when the size changed.
   void resize(uint32_t width, uint32_t height);
   const std::string& method() const { return options_.method; }
   Frame render(const gpu::FrameView& view);

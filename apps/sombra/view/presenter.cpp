@@ -310,7 +310,6 @@ void Presenter::createSwapchain() {
   const VkDeviceSize bytes = VkDeviceSize(extent_.width) * extent_.height * 4;
   upload_ = createHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   readback_ = createHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-  ImGui_ImplVulkan_SetMinImageCount(std::max(minImageCount_, 2u));
 }
 
 void Presenter::destroySwapchain() {
@@ -389,6 +388,7 @@ std::optional<Image> Presenter::present(const Image& image, ImDrawData* drawData
     vkDeviceWaitIdle(device_);
     destroySwapchain();
     createSwapchain();
+    ImGui_ImplVulkan_SetMinImageCount(std::max(minImageCount_, 2u));
   }
   if (!swapchain_) return std::nullopt;
 

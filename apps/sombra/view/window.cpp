@@ -22,9 +22,13 @@ bool unset(const char* variable) {
 
 }  // namespace
 
-Window::Window(uint32_t width, uint32_t height, const std::string& title) {
+void requireDisplay() {
   if (unset("DISPLAY") && unset("WAYLAND_DISPLAY"))
     throw std::runtime_error("view: no display: DISPLAY is not set; run under X11 or xvfb-run");
+}
+
+Window::Window(uint32_t width, uint32_t height, const std::string& title) {
+  requireDisplay();
   if (!glfwInit()) throw std::runtime_error(fmt::format("view: no display: GLFW cannot start ({})", glfwProblem()));
   if (!glfwVulkanSupported()) {
     glfwTerminate();

@@ -8,6 +8,10 @@ struct GLFWwindow;
 
 namespace sombra::cli::view {
 
+// Throws std::runtime_error when neither DISPLAY nor WAYLAND_DISPLAY is set: checked before the
+// scene loads, so that a missing display is reported at once.
+void requireDisplay();
+
 class Window {
  public:
   // Throws std::runtime_error naming the problem.
