@@ -58,8 +58,13 @@ if view --method sm --sm-size 256 --overlay difference --screenshot "$tmp/differ
    $check difference "$tmp/sm_--sm-size_256.png" "$tmp/difference.png" "$tmp/compare/sm/difference.png"; then pass
 else fail "difference overlay"; fi
 
-if view --method hssv --screenshot "$tmp/hssv.png" && view --method hssv --overlay octree --screenshot "$tmp/octree.png" &&
-   $check octree "$tmp/hssv.png" "$tmp/octree.png" "$tmp/cssv/render.json"; then pass
+# The octree's root box is the scene's bounds (its thin y axis widened to 1/8 of x): a light low
+# over the scene is inside it.
+octree_light=1,3,2
+if view --method hssv --light "$octree_light" --screenshot "$tmp/hssv.png" &&
+   view --method hssv --light "$octree_light" --overlay octree --screenshot "$tmp/octree.png" &&
+   "$sombra" render default --method hssv --light "$octree_light" --size "$size" --out "$tmp/hssv" > /dev/null &&
+   $check octree "$tmp/hssv.png" "$tmp/octree.png" "$tmp/hssv/render.json"; then pass
 else fail "octree overlay"; fi
 if view --method cube --sm-size 256 --screenshot "$tmp/cube.png" &&
    view --method cube --sm-size 256 --overlay faces --screenshot "$tmp/faces.png" &&

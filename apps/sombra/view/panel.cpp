@@ -9,9 +9,10 @@
 namespace sombra::cli::view {
 namespace {
 
-void section(const char* title) {
-  ImGui::Separator();
-  ImGui::TextUnformatted(title);
+// A collapsible section; the method and the stage times start open, the rest closed, so that
+// the panel leaves most of a small window to the view.
+bool section(const char* title, bool open = false) {
+  return ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
 }
 
 bool methodPicker(ViewState& state, const PanelInfo& info) {
@@ -72,7 +73,7 @@ void stageGraphs(const StageHistory& stages) {
     const float top = *std::max_element(values.begin(), values.end());
     const std::string overlay = fmt::format("{} {:.2f} ms", stage, values.back());
     ImGui::PlotLines(("##" + stage).c_str(), values.data(), int(values.size()), 0, overlay.c_str(), 0.0f,
-                     std::max(top, 1e-3f) * 1.1f, ImVec2(0, 36));
+                     std::max(top, 1e-3f) * 1.1f, ImVec2(220, 28));
   }
 }
 
@@ -80,51 +81,55 @@ void stageGraphs(const StageHistory& stages) {
 
 PanelActions drawPanel(ViewState& state, CameraControl& camera, const PanelInfo& info) {
   PanelActions actions;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(6, 6), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(250, std::min(ImGui::GetIO().DisplaySize.y - 12.0f, 420.0f)), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.7f);
   ImGui::Begin("sombra view (F1 hides)");
-  ImGui::TextUnformatted(info.device.c_str());
-  actions.methodChanged |= methodPicker(state, info);
-  actions.methodChanged |= methodOptions(state);
-  if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", info.error.c_str());
-
-  section("light");
-  ImGui::DragFloat3("xyz", &state.light.x, 0.05f);
-  ImGui::Text("w = %g (%s; drag the handle in the view)", state.light.w, state.light.w == 0.0f ? "directional" : "point");
-
-  section(info.playing ? "camera (flythrough playing)" : "camera (C switches)");
-  int mode = int(camera.mode());
-  ImGui::RadioButton("fly: WASD, Q/E, drag", &mode, int(CameraMode::Fly));
-  ImGui::RadioButton("orbit: drag, wheel", &mode, int(CameraMode::Orbit));
-  camera.setMode(CameraMode(mode));
-  const Camera& c = camera.camera();
-  ImGui::Text("at %.3g,%.3g,%.3g looking %.3g,%.3g,%.3g", c.position.x, c.position.y, c.position.z, c.direction.x,
-              c.direction.y, c.direction.z);
-  if (!info.recordPath.empty()) {
-    actions.addKeyframe = ImGui::Button("add keyframe (K)");
-    ImGui::SameLine();
-    ImGui::Text("%zu in %s", info.recordedKeyframes, info.recordPath.c_str());
+  ImGui::PushItemWidth(120);
+  if (section("method", true)) {
+    actions.methodChanged |= methodPicker(state, info);
+    actions.methodChanged |= methodOptions(state);
+    if (!info.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", info.error.c_str());
   }
-  actions.screenshot = ImGui::Button("screenshot (F12)");
-
-  section("overlays");
-  for (size_t o = 0; o < size_t(Overlay::Count); ++o) {
-    const char* method = overlayMethod(Overlay(o));
-    const bool applies = !*method || state.method == method;
-    const std::string label = applies ? overlayName(Overlay(o)) : fmt::format("{} ({} only)", overlayName(Overlay(o)), method);
-    ImGui::BeginDisabled(!applies);
-    ImGui::Checkbox(label.c_str(), &state.overlays[o]);
-    ImGui::EndDisabled();
+  if (section("light")) {
+    ImGui::DragFloat3("xyz", &state.light.x, 0.05f);
+    ImGui::Text("w = %g (%s)", state.light.w, state.light.w == 0.0f ? "directional" : "point; drag its handle");
   }
-  if (state.overlay(Overlay::Difference))
-    ImGui::Text("%llu pixels differ from the exact reference", static_cast<unsigned long long>(info.differingPixels));
-  if (state.overlay(Overlay::Octree)) ImGui::TextUnformatted(info.octreePath.c_str());
-  if (state.overlay(Overlay::CubeFaces)) ImGui::TextUnformatted(info.cubeFaces.c_str());
-
-  section("stage times");
-  if (info.stages) stageGraphs(*info.stages);
-  section("memory");
-  for (const auto& [owner, bytes] : info.memoryBytes) ImGui::Text("%-12s %10.2f MB", owner.c_str(), double(bytes) / 1e6);
+  if (section(info.playing ? "camera (flythrough playing)" : "camera (C switches)")) {
+    int mode = int(camera.mode());
+    ImGui::RadioButton("fly: WASD, Q/E, drag", &mode, int(CameraMode::Fly));
+    ImGui::RadioButton("orbit: drag, wheel", &mode, int(CameraMode::Orbit));
+    camera.setMode(CameraMode(mode));
+    const Camera& c = camera.camera();
+    ImGui::Text("at %.3g, %.3g, %.3g", c.position.x, c.position.y, c.position.z);
+    ImGui::Text("looking %.3g, %.3g, %.3g", c.direction.x, c.direction.y, c.direction.z);
+    if (!info.recordPath.empty()) {
+      actions.addKeyframe = ImGui::Button("add keyframe (K)");
+      ImGui::SameLine();
+      ImGui::Text("%zu in %s", info.recordedKeyframes, info.recordPath.c_str());
+    }
+    actions.screenshot = ImGui::Button("screenshot (F12)");
+  }
+  if (section("overlays", true)) {
+    for (size_t o = 0; o < size_t(Overlay::Count); ++o) {
+      const char* method = overlayMethod(Overlay(o));
+      const bool applies = !*method || state.method == method;
+      const std::string label = applies ? overlayName(Overlay(o)) : fmt::format("{} ({} only)", overlayName(Overlay(o)), method);
+      ImGui::BeginDisabled(!applies);
+      ImGui::Checkbox(label.c_str(), &state.overlays[o]);
+      ImGui::EndDisabled();
+    }
+    if (state.overlay(Overlay::Difference))
+      ImGui::Text("%llu pixels differ from the reference", static_cast<unsigned long long>(info.differingPixels));
+    if (state.overlay(Overlay::Octree)) ImGui::TextUnformatted(info.octreePath.c_str());
+    if (state.overlay(Overlay::CubeFaces)) ImGui::TextUnformatted(info.cubeFaces.c_str());
+  }
+  if (section("stage times", true) && info.stages) stageGraphs(*info.stages);
+  if (section("device and memory")) {
+    ImGui::TextWrapped("%s", info.device.c_str());
+    for (const auto& [owner, bytes] : info.memoryBytes) ImGui::Text("%-12s %10.2f MB", owner.c_str(), double(bytes) / 1e6);
+  }
+  ImGui::PopItemWidth();
   ImGui::End();
   return actions;
 }
