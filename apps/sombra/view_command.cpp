@@ -50,6 +50,8 @@ void runView(ViewCommandOptions& o) {
   view::requireDisplay();
   Scene scene = loadScene(o.scene, o.import);
   applyView(o.view, scene);
+  // The overlays extract the silhouette towards the light, which takes w >= 0 only.
+  if (scene.light.w < 0.0f) throw InputError("--light", "w must be >= 0 (w < 0 names the same light as -x,-y,-z,-w)");
   viewer.state.method = o.method;
   viewer.state.values = o.settings.values;
   viewer.state.zPass = o.settings.zPass;

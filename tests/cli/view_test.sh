@@ -71,6 +71,12 @@ if view --method cube --sm-size 256 --screenshot "$tmp/cube.png" &&
    $check faces "$tmp/cube.png" "$tmp/faces.png"; then pass
 else fail "cube faces overlay"; fi
 
+# A method the device cannot run (here: a feature disabled) is refused, naming the feature.
+if xvfb-run -a "$sombra" view default --method rt --disable-feature rayQuery --frames 1 > /dev/null 2> "$tmp/rt.err"; then
+  fail "view --method rt without rayQuery exited 0"
+elif grep -q "method rt needs rayQuery" "$tmp/rt.err"; then pass
+else fail "view --method rt without rayQuery: $(cat "$tmp/rt.err")"; fi
+
 # A flythrough of one keyframe shows exactly that camera.
 printf '# x,y,z,vx,vy,vz,ux,uy,uz\n5,4,7,0,0,-1,0,1,0\n' > "$tmp/path.csv"
 if view --method cssv --flythrough "$tmp/path.csv" --path-frames 1 --screenshot "$tmp/path.png" &&

@@ -13,6 +13,7 @@
 #include "cube_faces_overlay.hpp"
 #include "difference_overlay.hpp"
 #include "frame_source.hpp"
+#include "light_handle.hpp"
 #include "octree_overlay.hpp"
 #include "panel.hpp"
 #include "presenter.hpp"
@@ -27,7 +28,6 @@ namespace sombra::cli::view {
 namespace {
 
 constexpr size_t kGraphFrames = 120;
-constexpr float kLightHandleRadius = 7.0f;
 
 gpu::MethodOptions methodOptions(const ViewState& state) {
   const gpu::MethodTraits& traits = gpu::findMethod(state.method);
@@ -52,32 +52,6 @@ class ImGuiContext {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
-};
-
-// The light as a handle in the view: drawn where it projects, dragged in the image plane.
-class LightHandle {
- public:
-  // Drags `light` (a point light) with the left button; returns whether it holds the mouse.
-  bool update(glm::vec4& light, const ViewProjection& projection) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (light.w <= 0.0f) return false;
-    const glm::vec3 position = glm::vec3(light) / light.w;
-    const std::optional<glm::vec2> at = projection.project(position);
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging_ = false;
-    if (at && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.WantCaptureMouse &&
-        glm::length(glm::vec2(io.MousePos.x, io.MousePos.y) - *at) <= 2.0f * kLightHandleRadius)
-      dragging_ = true;
-    if (dragging_) light = glm::vec4(projection.moveInImagePlane(position, {io.MouseDelta.x, io.MouseDelta.y}) * light.w, light.w);
-    if (at) {
-      ImDrawList* draw = ImGui::GetBackgroundDrawList();
-      draw->AddCircleFilled(ImVec2(at->x, at->y), kLightHandleRadius, IM_COL32(255, 230, 80, 255));
-      draw->AddCircle(ImVec2(at->x, at->y), kLightHandleRadius + 2.0f, IM_COL32(0, 0, 0, 255), 0, 2.0f);
-    }
-    return dragging_;
-  }
-
- private:
-  bool dragging_ = false;
 };
 
 CameraInput cameraInput(float seconds) {
@@ -110,7 +84,6 @@ Keyframe keyframeOf(const Camera& camera) { return {camera.position, camera.dire
 
 void runViewer(Scene scene, const ViewerOptions& o) {
   ViewState state = o.state;
-  methodOptions(state);  // bad option values fail before a window opens
   std::vector<Camera> path;
   if (!o.flythrough.empty()) path = catmullRomPath(loadKeyframes(o.flythrough), o.pathFrames, scene.camera.fovYDegrees);
 
@@ -184,6 +157,7 @@ void runViewer(Scene scene, const ViewerOptions& o) {
     }
     ImGui::Render();
     if (width == 0 || height == 0) {
+      glfwWaitEvents();  // minimized: nothing to render until the window is back
       presenter.present(Image(), nullptr, false);
       continue;
     }
