@@ -13,7 +13,7 @@ namespace sombra::cli::view {
 namespace {
 
 void check(VkResult result, const char* what) {
-  if (result != VK_SUCCESS) throw std::runtime_error(fmt::format("sombra view: {} failed (VkResult {})", what, int(result)));
+  if (result != VK_SUCCESS) throw std::runtime_error(fmt::format("view: {} failed (VkResult {})", what, int(result)));
 }
 
 void checkImGui(VkResult result) { check(result, "Dear ImGui's Vulkan backend"); }
@@ -42,7 +42,7 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImag
 Presenter::Presenter(GLFWwindow* window) : window_(window) {
   uint32_t extensionCount = 0;
   const char** extensions = glfwGetRequiredInstanceExtensions(&extensionCount);
-  if (!extensions) throw std::runtime_error("sombra view: this display has no Vulkan surface support (GLFW found no surface extension)");
+  if (!extensions) throw std::runtime_error("view: this display has no Vulkan surface support (GLFW found no surface extension)");
   VkApplicationInfo app{};
   app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
   app.pApplicationName = "sombra view";
@@ -84,7 +84,7 @@ Presenter::Presenter(GLFWwindow* window) : window_(window) {
       break;
     }
   }
-  if (!physical_) throw std::runtime_error("sombra view: no Vulkan device can present to this window");
+  if (!physical_) throw std::runtime_error("view: no Vulkan device can present to this window");
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{};
@@ -110,7 +110,7 @@ Presenter::Presenter(GLFWwindow* window) : window_(window) {
     return (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) &&
            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
   });
-  if (unorm == formats.end()) throw std::runtime_error("sombra view: the surface offers no 8-bit UNORM RGBA or BGRA format");
+  if (unorm == formats.end()) throw std::runtime_error("view: the surface offers no 8-bit UNORM RGBA or BGRA format");
   format_ = *unorm;
 
   // ImGui draws over the copied image: the attachment is loaded, not cleared.
@@ -177,7 +177,7 @@ Presenter::Presenter(GLFWwindow* window) : window_(window) {
   init.ImageCount = std::max(uint32_t(images_.size()), init.MinImageCount);
   init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   init.CheckVkResultFn = checkImGui;
-  if (!ImGui_ImplVulkan_Init(&init, renderPass_)) throw std::runtime_error("sombra view: Dear ImGui's Vulkan backend failed");
+  if (!ImGui_ImplVulkan_Init(&init, renderPass_)) throw std::runtime_error("view: Dear ImGui's Vulkan backend failed");
 
   VkCommandBufferBeginInfo begin{};
 
@@ -225,7 +225,7 @@ Presenter::HostBuffer Presenter::createHostBuffer(VkDeviceSize bytes, VkBufferUs
   uint32_t type = memory.memoryTypeCount;
   for (uint32_t t = 0; t < memory.memoryTypeCount && type == memory.memoryTypeCount; ++t)
     if ((requirements.memoryTypeBits & (1u << t)) && (memory.memoryTypes[t].propertyFlags & wanted) == wanted) type = t;
-  if (type == memory.memoryTypeCount) throw std::runtime_error("sombra view: the presenting device has no host-coherent memory");
+  if (type == memory.memoryTypeCount) throw std::runtime_error("view: the presenting device has no host-coherent memory");
   VkMemoryAllocateInfo alloc{};
   alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
   alloc.allocationSize = requirements.size;
@@ -247,10 +247,12 @@ void Presenter::destroyHostBuffer(HostBuffer& b) {
 void Presenter::createSwapchain() {
   VkSurfaceCapabilitiesKHR caps;
   check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical_, surface_, &caps), "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
-  const VkImageUsageFlags usage =
-      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   if ((caps.supportedUsageFlags & usage) != usage)
-    throw std::runtime_error("sombra view: the surface's images cannot be copied to and from (transfer usage)");
+    throw std::runtime_error("view: the surface's images cannot be copied to (no transfer-destination usage)");
+  // Reading frames back (screenshots) needs more than presenting does: asked for where offered.
+  readable_ = caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (readable_) usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   int fbWidth = 0, fbHeight = 0;
   glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
   extent_ = caps.currentExtent.width != UINT32_MAX
@@ -382,6 +384,8 @@ void Presenter::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, const Imag
 }
 
 std::optional<Image> Presenter::present(const Image& image, ImDrawData* drawData, bool capture) {
+  if (capture && !readable_)
+    throw std::runtime_error("view: this surface's images cannot be read back, so no screenshot can be taken");
   int fbWidth = 0, fbHeight = 0;
   glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
   if (!swapchain_ || uint32_t(fbWidth) != extent_.width || uint32_t(fbHeight) != extent_.height) {

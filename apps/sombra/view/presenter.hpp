@@ -60,6 +60,7 @@ class Presenter {
 
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkExtent2D extent_{};
+  bool readable_ = false;  // the swapchain images are transfer sources: screenshots work
   uint32_t minImageCount_ = 2;
   std::vector<VkImage> images_;
   std::vector<VkImageView> views_;
