@@ -27,9 +27,12 @@ sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
+sombra_tests(view sombra_viewer)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh $<TARGET_FILE:sombra>)
+set_tests_properties(view PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300)

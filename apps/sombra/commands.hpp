@@ -14,5 +14,6 @@ void addMethodsCommand(CLI::App& app);
 void addQualityCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace sombra::cli
