@@ -27,13 +27,13 @@ for i in range(n):
     print(f"{x * math.cos(a) - z * math.sin(a):.6g},{y:.6g},{x * math.sin(a) + z * math.cos(a):.6g},1")
 PY
   "$sombra" bench "$scene" --methods "$methods" --lights "$tmp/lights$n.txt" --orbit --frames "$frames" \
-    --size "$size" --csv "$tmp/bench$n.csv" > /dev/null
+    --size "$size" --no-exactness --csv "$tmp/bench$n.csv" > /dev/null
 done
 echo "device: $(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["device"])' "$tmp/bench1.json"), $scene, $size, $frames frames"
 echo
 /usr/bin/python3 - "$tmp" <<'PY'
 import json, sys
-runs = {n: json.load(open(f"{sys.argv[1]}/bench{n}.json"))["methods"] for n in (1, 2, 4, 8)}
+runs = {n: {c["label"]: c for c in json.load(open(f"{sys.argv[1]}/bench{n}.json"))["configurations"]} for n in (1, 2, 4, 8)}
 print("| method | 1 light | 2 lights | 4 lights | 8 lights | 8 lights / 1 |")
 print("|---|---|---|---|---|---|")
 for method in runs[1]:
