@@ -11,24 +11,17 @@ constexpr float kNearDepth = 1e-3f;
 
 }  // namespace
 
-ViewProjection::ViewProjection(const Camera& camera, uint32_t width, uint32_t height)
-    : origin_(camera.position),
-      forward_(glm::normalize(camera.direction)),
-      right_(glm::normalize(glm::cross(forward_, camera.up))),
-      up_(glm::cross(right_, forward_)) {
-  halfHeight_ = std::tan(glm::radians(camera.fovYDegrees) * 0.5f);
-  halfWidth_ = halfHeight_ * float(width) / float(height);
-  pixelScale_ = 2.0f * halfHeight_ / float(height);
-}
+ViewProjection::ViewProjection(const Camera& camera, uint32_t width, uint32_t height) : rays_(camera, width, height) {}
 
 float ViewProjection::clipDistance(const glm::vec4& p) const {
-  return glm::dot(glm::vec3(p) - origin_ * p.w, forward_) - kNearDepth * p.w;
+  return glm::dot(glm::vec3(p) - rays_.origin() * p.w, rays_.forward()) - kNearDepth * p.w;
 }
 
 glm::vec2 ViewProjection::projectInFront(const glm::vec4& p) const {
-  const glm::vec3 d = glm::vec3(p) - origin_ * p.w;
-  const float z = glm::dot(d, forward_);
-  return glm::vec2((glm::dot(d, right_) / z + halfWidth_) / pixelScale_, (halfHeight_ - glm::dot(d, up_) / z) / pixelScale_);
+  const glm::vec3 d = glm::vec3(p) - rays_.origin() * p.w;
+  const float z = glm::dot(d, rays_.forward());
+  return glm::vec2((glm::dot(d, rays_.right()) / z + rays_.halfWidth()) / rays_.pixelScale(),
+                   (rays_.halfHeight() - glm::dot(d, rays_.up()) / z) / rays_.pixelScale());
 }
 
 std::optional<glm::vec2> ViewProjection::project(const glm::vec3& point) const {
@@ -55,7 +48,7 @@ std::optional<std::array<glm::vec2, 2>> ViewProjection::projectSegment(const glm
 
 glm::vec3 ViewProjection::moveInImagePlane(const glm::vec3& point, const glm::vec2& pixels) const {
   const float z = std::max(depth(point), kNearDepth);
-  return point + (pixels.x * pixelScale_ * z) * right_ - (pixels.y * pixelScale_ * z) * up_;
+  return point + (pixels.x * rays_.pixelScale() * z) * rays_.right() - (pixels.y * rays_.pixelScale() * z) * rays_.up();
 }
 
 void drawLine(Image& image, const glm::vec2& a, const glm::vec2& b, const Rgb& colour) {

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "sombra/image/image.hpp"
+#include "sombra/reference/pinhole_rays.hpp"
 #include "sombra/scene/scene.hpp"
 
 namespace sombra::cli::view {
@@ -28,13 +29,12 @@ class ViewProjection {
   glm::vec3 moveInImagePlane(const glm::vec3& point, const glm::vec2& pixels) const;
 
  private:
-  float depth(const glm::vec3& point) const { return glm::dot(point - origin_, forward_); }
+  float depth(const glm::vec3& point) const { return glm::dot(point - rays_.origin(), rays_.forward()); }
   // Depth times w, less the near plane's: > 0 in front of it.
   float clipDistance(const glm::vec4& p) const;
   glm::vec2 projectInFront(const glm::vec4& p) const;
 
-  glm::vec3 origin_, forward_, right_, up_;
-  float pixelScale_, halfWidth_, halfHeight_;
+  PinholeRays rays_;
 };
 
 // Draws the segment a-b (pixel coordinates) one pixel wide, clipped to the image (RGB).

@@ -15,6 +15,14 @@ class PinholeRays {
   PinholeRays(const Camera& camera, uint32_t width, uint32_t height);
 
   const glm::vec3& origin() const { return origin_; }
+  // The unit view basis (forward, right, up: right-handed, up towards row 0), the image-plane size
+  // of a pixel at unit distance, and the half extents of the image plane at unit distance.
+  const glm::vec3& forward() const { return forward_; }
+  const glm::vec3& right() const { return right_; }
+  const glm::vec3& up() const { return up_; }
+  float pixelScale() const { return pixelScale_; }
+  float halfWidth() const { return halfWidth_; }
+  float halfHeight() const { return halfHeight_; }
 
   // Direction through the image point (x, y), in pixels from the top-left image corner (pixel
   // (i, j) has its centre at (i + 0.5, j + 0.5)). Not normalized: its component along the unit
