@@ -18,9 +18,10 @@ namespace {
 constexpr uint32_t kWidth = 128;
 constexpr uint32_t kHeight = 96;
 
-gpu::MethodOptions dpsv(const std::string& traversal = "stack") {
+gpu::MethodOptions dpsv(const std::string& traversal = "stack", bool coherent = true) {
   gpu::MethodOptions options = test::singleFrame("dpsv");
   options.dpsvTraversal = traversal;
+  options.dpsvCoherent = coherent;
   return options;
 }
 
@@ -77,18 +78,21 @@ TEST(GpuDpsv, MaskOfASampleDoesNotDependOnTheCamera) {
   test::expectNoValidationErrors(renderer);
 }
 
-// Stack, stackless and hybrid visit the same nodes: one mask, on the tie-heavy cube-edge too.
+// Stack, stackless and hybrid visit the same nodes, each sample alone or its subgroup's samples
+// together: one mask, on the tie-heavy cube-edge too.
 TEST(GpuDpsv, TraversalsGiveTheSameMask) {
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const char* spec : {"cube-edge", "spheres:3x3:segments=16"}) {
     SCOPED_TRACE(spec);
     const Scene scene = loadScene(spec);
     const gpu::FrameView view = twoLights(scene);
-    const gpu::Rendering stack = renderer.render(scene, kWidth, kHeight, dpsv("stack"), view);
-    for (const char* traversal : {"hybrid", "stackless"}) {
-      SCOPED_TRACE(traversal);
-      expectSameMasks(stack, renderer.render(scene, kWidth, kHeight, dpsv(traversal), view));
-    }
+    const gpu::Rendering stack = renderer.render(scene, kWidth, kHeight, dpsv("stack", false), view);
+    for (const char* traversal : {"stack", "hybrid", "stackless"})
+      for (const bool coherent : {false, true}) {
+        if (traversal == std::string("stack") && !coherent) continue;
+        SCOPED_TRACE(testing::Message() << traversal << (coherent ? " coherent" : " alone"));
+        expectSameMasks(stack, renderer.render(scene, kWidth, kHeight, dpsv(traversal, coherent), view));
+      }
   }
   test::expectNoValidationErrors(renderer);
 }

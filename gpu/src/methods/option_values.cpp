@@ -71,6 +71,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::CptsvMemoryReduction: return options.cptsvMemoryReduction;
     case O::MemoryBudget: return std::to_string(options.memoryBudgetMiB);
     case O::DpsvTraversal: return options.dpsvTraversal;
+    case O::DpsvCoherent: return options.dpsvCoherent ? "on" : "off";
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
   }
@@ -119,6 +120,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
       return;
     }
     case O::DpsvTraversal: options.dpsvTraversal = choice(option, value); return;
+    case O::DpsvCoherent: options.dpsvCoherent = choice(option, value) == "on"; return;
     case O::DpmSize: {
       if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
         throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));

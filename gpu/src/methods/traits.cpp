@@ -110,6 +110,11 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "dpsv: traversal of the TOP tree per view sample: a long stack (the fastest on lavapipe), a short one that "
        "goes on stacklessly when full, or none (the mask is the same for each)",
        ""},
+      {MethodOption::DpsvCoherent, "--dpsv-coherent", {"on", "off"}, "on",
+       "dpsv: the samples of a subgroup traverse the top of the tree together, node by node, while the "
+       "traversal's stack lasts, each deciding only the nodes it visits alone (off: each sample alone); the mask "
+       "is the same for each",
+       ""},
       {MethodOption::DpmSize, "--dpm-size", {}, "512",
        "dpm: texels per side of each light-space face (six for a point light, one orthographic face for a "
        "directional light), a power of two from 16 to 4096; the mask is the same for each",

@@ -55,6 +55,7 @@ enum class MethodOption : uint32_t {
   CptsvMemoryReduction,
   MemoryBudget,
   DpsvTraversal,
+  DpsvCoherent,
   DpmSize,
   OftsSize,
 };

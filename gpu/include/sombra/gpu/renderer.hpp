@@ -92,6 +92,7 @@ struct MethodOptions {
   uint32_t cptsvPoolClusters = 0;
   uint64_t memoryBudgetMiB = 0;               // ptsv, cptsv, dpsv (--memory-budget): 0 is no budget
   std::string dpsvTraversal = "stack";        // dpsv (--dpsv-traversal): stack | hybrid | stackless
+  bool dpsvCoherent = true;                  // dpsv (--dpsv-coherent): on | off
   uint32_t dpmSize = 512;                    // dpm (--dpm-size): texels per side of each light-space face
   // dpm: (triangle, texel) pairs the light-space grid holds; 0 sizes them from the scene. Not a CLI
   // option: a texel whose list does not fit has its samples test every triangle (tests check the mask).

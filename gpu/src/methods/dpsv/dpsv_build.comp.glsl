@@ -14,48 +14,49 @@ layout(local_size_x = 128) in;
 
 shared uint asking;
 
-// Of triangle t's corners against plane k of frustum `occluder`'s triangle: kInside, kOutside
-// or kStraddles. A corner equal to one of the plane's own corners is on it exactly (the plane
-// runs through the light and them) and sides with the others.
-uint sideOfEdgePlane(uint t, uint occluder, uint k) {
-  Frustum f = frustumOf(occluder);
-  // Plane k + 1 runs through corners (a, b, c)[k] and [k + 1], b and c swapped when rewound.
-  uvec3 order = build[occluder].rewound != 0u ? uvec3(0u, 2u, 1u) : uvec3(0u, 1u, 2u);
-  vec3 e0 = corner(occluder, order[k]), e1 = corner(occluder, order[(k + 1u) % 3u]);
+// Of corners x against plane k of frustum `occluder`'s triangle, whose edge k runs from e0 to e1:
+// kInside, kOutside or kStraddles. A corner equal to one of the plane's own corners is on it
+// exactly (the plane runs through the light and them) and sides with the others.
+uint sideOfEdgePlane(vec3 x[3], uint occluder, uint k, vec3 e0, vec3 e1) {
+  vec4 plane = tree[occluder].planes[k + 1u];
+  float bound = tree[occluder].outer[k + 1u];
   bool inside = false, outside = false;
   for (uint i = 0u; i < 3u; ++i) {
-    vec3 x = corner(t, i);
-    if (x == e0 || x == e1) continue;
-    float v = planeValue(f.planes[k + 1u], x);
-    if (v > f.outer[k + 1u]) inside = true;
-    else if (v < -f.outer[k + 1u]) outside = true;
+    if (x[i] == e0 || x[i] == e1) continue;
+    float v = planeValue(plane, x[i]);
+    if (v > bound) inside = true;
+    else if (v < -bound) outside = true;
     else return kStraddles;
   }
   if (inside == outside) return kStraddles;
   return inside ? kInside : kOutside;
 }
 
-// Whether every corner of t is beyond the occluder's capping plane by more than its inner bound.
-bool behindCap(uint t, uint occluder) {
+// Whether every corner x is beyond the occluder's capping plane by more than its inner bound.
+bool behindCap(vec3 x[3], uint occluder) {
   Frustum f = frustumOf(occluder);
   for (uint i = 0u; i < 3u; ++i)
-    if (!(planeValue(f.planes[0], corner(t, i)) > f.inner[0])) return false;
+    if (!(planeValue(f.planes[0], x[i]) > f.inner[0])) return false;
   return true;
 }
 
 // The empty slot below `slot` that t reaches, or kEmpty where t is covered.
 uint walk(uint t, uint slot) {
+  vec3 x[3] = vec3[3](corner(t, 0u), corner(t, 1u), corner(t, 2u));
   while (true) {
     uint occluder = slotValue(slot);
     if (occluder == kEmpty) return slot;
+    // Plane k + 1 runs through corners (a, b, c)[k] and [k + 1], b and c swapped when rewound.
+    vec3 e[3] = vec3[3](corner(occluder, 0u), corner(occluder, 1u), corner(occluder, 2u));
+    if (build[occluder].rewound != 0u) e = vec3[3](e[0], e[2], e[1]);
     uint next = kEmpty;
     for (uint k = 0u; k < 3u && next == kEmpty; ++k) {
-      uint side = sideOfEdgePlane(t, occluder, k);
+      uint side = sideOfEdgePlane(x, occluder, k, e[k], e[(k + 1u) % 3u]);
       if (side == kStraddles) next = kSlotsPerTriangle * occluder + 2u * k;
       else if (side == kOutside) next = kSlotsPerTriangle * occluder + 2u * k + 1u;
     }
     if (next == kEmpty) {
-      if (behindCap(t, occluder)) return kEmpty;
+      if (behindCap(x, occluder)) return kEmpty;
       next = kSlotsPerTriangle * occluder + kFrontSlot;
     }
     slot = next;

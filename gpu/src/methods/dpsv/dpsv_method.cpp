@@ -90,7 +90,7 @@ class DpsvMethod final : public ShadowMethod {
  public:
   explicit DpsvMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        stackSize_(stackSize(setup.options.dpsvTraversal)) {
+        stackSize_(stackSize(setup.options.dpsvTraversal)), coherent_(setup.options.dpsvCoherent) {
     const uint64_t bytes = checkedTreeBytes(setup);
     planes_ = uploadTrianglePlanes(context_, scene_.scene());
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
@@ -159,10 +159,12 @@ class DpsvMethod final : public ShadowMethod {
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
                                  &planes_, &tree_, &build_, &crossings_},
                                 sizeof(Constants));
-    // Specialisation constant 0: the traversal's kStackSize (dpsv_traverse.comp.glsl).
-    const int32_t stack = stackSize_;
-    const vk::SpecializationMapEntry entry(0, 0, sizeof(int32_t));
-    const vk::SpecializationInfo specialization(1, &entry, sizeof(stack), &stack);
+    // Specialisation constants 0 and 1: the traversal's kStackSize and kCoherent
+    // (dpsv_traverse.comp.glsl).
+    const std::array<int32_t, 2> values = {stackSize_, int32_t(coherent_ ? VK_TRUE : VK_FALSE)};
+    const std::array<vk::SpecializationMapEntry, 2> entries = {
+        vk::SpecializationMapEntry(0, 0, sizeof(int32_t)), vk::SpecializationMapEntry(1, sizeof(int32_t), sizeof(VkBool32))};
+    const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(values), values.data());
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
     depthsPipeline_ = bindings_.pipeline(context_, shader_dpsv_depths_comp());
@@ -173,6 +175,7 @@ class DpsvMethod final : public ShadowMethod {
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   int stackSize_;
+  bool coherent_;
   Constants constants_{};
   Buffer planes_;
   Buffer tree_;

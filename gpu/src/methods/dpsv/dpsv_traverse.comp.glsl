@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // Per view sample, the TOP tree from the root: at an edge node it goes to the intersection child
 // where its ray may cross the plane within that child's crossing range, to the outside child
 // unless surely inside the plane and to the inside node unless surely outside; at a capping node
@@ -12,10 +13,14 @@
 // otherwise the traversal goes down its first child and, done with a subtree, climbs to the
 // parent by the tree's links and takes the parent's next child, deciding the parent's plane
 // again. kStackSize 0 is stackless, a small one hybrid, a large one the stack traversal (which
-// goes on stacklessly instead of overflowing).
+// goes on stacklessly instead of overflowing). With kCoherent (and a stack) the samples of a
+// subgroup share the stack (coherentShadowed): one node at a time for all, so that a SIMD device
+// (lavapipe) runs each node's code once for the samples that visit it instead of every node
+// kind's code, masked, for lanes at different nodes.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(constant_id = 0) const int kStackSize = 8;
+layout(constant_id = 1) const bool kCoherent = true;
 
 #include "dpsv_common.glslh"
 
@@ -37,30 +42,32 @@ bool crossesWithin(uint t, uint k, float v, float bound) {
            low > uintBitsToFloat(crossings[6u * t + 2u * k + 1u]));
 }
 
-// The first child of `node` of kind `from` or later that the sample visits: its node, and its
-// kind in `kind`; kEmpty if none.
-uint childFrom(uint node, uint from, out uint kind) {
+// The kinds of the children of `node` that the sample visits, bit c for kind c.
+uint visitedKinds(uint node) {
   uint t = node / 4u, k = node % 4u;
-  kind = kNoChild;
-  if (k == 3u) {
-    uint child = from == 0u ? tree[t].slots[kFrontSlot] : kEmpty;
-    if (child != kEmpty) kind = 0u;
-    return child == kEmpty ? kEmpty : 4u * child;
-  }
+  if (k == 3u) return tree[t].slots[kFrontSlot] != kEmpty ? 1u : 0u;
   // Only the node's plane and bound are read.
   float v = planeValue(tree[t].planes[k + 1u], p);
   float bound = tree[t].outer[k + 1u];
-  for (uint c = from; c < 3u; ++c) {
-    uint child = kEmpty;
-    if (c == 0u && crossesWithin(t, k, v, bound)) child = tree[t].slots[2u * k];
-    else if (c == 1u && !(v > bound)) child = tree[t].slots[2u * k + 1u];
-    else if (c == 2u && !(v < -bound)) return kind = 2u, node + 1u;
-    if (child != kEmpty) {
-      kind = c;
-      return 4u * child;
-    }
-  }
-  return kEmpty;
+  uint kinds = v < -bound ? 0u : 4u;
+  if (!(v > bound) && tree[t].slots[2u * k + 1u] != kEmpty) kinds |= 2u;
+  if (tree[t].slots[2u * k] != kEmpty && crossesWithin(t, k, v, bound)) kinds |= 1u;
+  return kinds;
+}
+
+// Child `kind` of `node`.
+uint childOf(uint node, uint kind) {
+  uint t = node / 4u, k = node % 4u;
+  if (kind == 2u) return node + 1u;
+  return 4u * tree[t].slots[k == 3u ? kFrontSlot : 2u * k + kind];
+}
+
+// The first child of `node` of kind `from` or later that the sample visits: its node, and its
+// kind in `kind`; kEmpty if none.
+uint childFrom(uint node, uint from, out uint kind) {
+  uint kinds = visitedKinds(node) >> from;
+  kind = kinds == 0u ? kNoChild : from + uint(findLSB(kinds));
+  return kinds == 0u ? kEmpty : childOf(node, kind);
 }
 
 // The node above `node` and the kind of child `node` is of it.
@@ -77,38 +84,38 @@ uint parentOf(uint node, out uint kind) {
 
 bool skipped(uint node) { return sampleDepth < uintBitsToFloat(tree[node / 4u].subtreeDepth[node % 4u]); }
 
-bool shadowed(uint own) {
-  uint root = tree[pc.triangleCount].slots[0];
-  if (root == kEmpty) return false;
+// The decision of capping node `node`'s triangle for the sample.
+bool cappingShadows(uint node, uint own) {
+  uint t = node / 4u;
+  return frustumShadows(t, frustumOf(t), own, p);
+}
+
+// Whether a triangle of the subtree of node `local`, which the sample visits, shadows it: the
+// sample alone.
+bool shadowedUnder(uint local, uint own) {
   uint stack[kStackSize > 0 ? kStackSize : 1];
   int top = 0;
-  uint local = 4u * root;  // the subtree being done
   uint node = local;
   bool entering = true;
   while (true) {
     if (entering) {
       entering = false;
       if (!skipped(node)) {
-        uint t = node / 4u;
-        if (node % 4u == 3u && frustumShadows(t, frustumOf(t), own, p)) return true;
-        uint kind;
-        uint first = childFrom(node, 0u, kind);
-        if (first != kEmpty) {
+        if (node % 4u == 3u && cappingShadows(node, own)) return true;
+        uint kinds = visitedKinds(node);
+        if (kinds != 0u) {
           // Hand the children to the stack where they all fit, else go down the first.
-          uint children[3];
-          int count = 0;
-          for (uint c = first; c != kEmpty && count <= kStackSize - top; c = childFrom(node, kind + 1u, kind))
-            children[count++] = c;
-          if (count > kStackSize - top) {
-            node = first;
+          if (bitCount(kinds) > kStackSize - top) {
+            node = childOf(node, uint(findLSB(kinds)));
             entering = true;
             continue;
           }
-          for (int i = count - 1; i >= 0; --i) stack[top++] = children[i];
+          for (uint c = 3u; c > 0u; --c)
+            if ((kinds & (1u << (c - 1u))) != 0u) stack[top++] = childOf(node, c - 1u);
         }
       }
     }
-    // Done with `node`'s subtree.
+    // Done with `node`'s subtree: the next one on the stack, or up to the parent's next child.
     if (node == local) {
       if (top == 0) return false;
       local = node = stack[--top];
@@ -126,15 +133,73 @@ bool shadowed(uint own) {
   }
 }
 
+// Whether any invocation of the subgroup here has b.
+bool anyHere(bool b) { return subgroupBallot(b) != uvec4(0u); }
+
+// shadowedUnder(the root) for every invocation of the subgroup, `has`: it has a sample. The
+// subgroup takes the nodes one at a time from one stack, each node visited by the samples that
+// visit it alone (bit i of `wants`: the sample visits stack entry i) and skipped where none does;
+// the children go on the stack where some sample visits them. Where they do not fit, each sample
+// does its part of their subtrees alone. The nodes each sample decides are those of
+// shadowedUnder, so the mask is the same.
+bool coherentShadowed(bool has, uint own) {
+  uint stack[kStackSize > 0 ? kStackSize : 1];
+  uint wants[kStackSize > 32 ? (kStackSize + 31) / 32 : 1];
+  uint root = tree[pc.triangleCount].slots[0];
+  if (root == kEmpty) return false;
+  stack[0] = 4u * root;
+  wants[0] = has ? 1u : 0u;
+  int top = 1;
+  bool dark = false;
+  while (top > 0) {
+    --top;
+    uint node = subgroupBroadcastFirst(stack[top]);
+    bool visits = !dark && (wants[top / 32] & (1u << (top % 32))) != 0u && !skipped(node);
+    if (!anyHere(visits)) continue;
+    if (node % 4u == 3u) {
+      // frustumShadows(), its segment test branched over where no sample needs it.
+      uint t = node / 4u;
+      uint side = visits ? classifyPoint(frustumOf(t), p) : kOutside;
+      bool test = side == kStraddles;
+      if (side == kInside) dark = true;
+      if (anyHere(test) && test) dark = crossesSegment(t, own, p);
+      if (!anyHere(has && !dark)) return dark;
+      visits = visits && !dark;
+    }
+    uint kinds = visits ? visitedKinds(node) : 0u;
+    uint some = 0u;  // kinds some sample visits
+    for (uint c = 0u; c < 3u; ++c)
+      if (anyHere((kinds & (1u << c)) != 0u)) some |= 1u << c;
+    if (bitCount(some) > kStackSize - top) {
+      for (uint c = 0u; c < 3u; ++c)
+        if ((kinds & (1u << c)) != 0u && !dark) dark = shadowedUnder(childOf(node, c), own);
+      continue;
+    }
+    for (uint c = 3u; c > 0u; --c) {
+      if ((some & (1u << (c - 1u))) == 0u) continue;
+      stack[top] = childOf(node, c - 1u);
+      uint bit = 1u << (top % 32);
+      wants[top / 32] = (kinds & (1u << (c - 1u))) != 0u ? wants[top / 32] | bit : wants[top / 32] & ~bit;
+      ++top;
+    }
+  }
+  return dark;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(uvec2(pixel), pc.size))) return;
-  uint own = imageLoad(triangles, pixel).r;
-  bool dark = false;
-  if (own != kNoHit) {
+  bool inside = all(lessThan(uvec2(pixel), pc.size));
+  uint own = inside ? imageLoad(triangles, pixel).r : kNoHit;
+  bool has = own != kNoHit;
+  if (has) {
     p = imageLoad(positions, pixel).xyz;
     sampleDepth = lightDepth(p);
-    dark = shadowed(own);
   }
-  imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(dark ? 0.0 : 1.0));
+  bool dark;
+  if (kCoherent && kStackSize > 0) dark = coherentShadowed(has, own);
+  else {
+    uint root = tree[pc.triangleCount].slots[0];
+    dark = has && root != kEmpty && shadowedUnder(4u * root, own);
+  }
+  if (inside) imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(dark ? 0.0 : 1.0));
 }
