@@ -110,8 +110,8 @@ bool shadowedUnder(uint local, uint own) {
             entering = true;
             continue;
           }
-          for (uint c = 3u; c > 0u; --c)
-            if ((kinds & (1u << (c - 1u))) != 0u) stack[top++] = childOf(node, c - 1u);
+          for (uint c = 0u; c < 3u; ++c)
+            if ((kinds & (1u << c)) != 0u) stack[top++] = childOf(node, c);
         }
       }
     }
@@ -175,11 +175,11 @@ bool coherentShadowed(bool has, uint own) {
         if ((kinds & (1u << c)) != 0u && !dark) dark = shadowedUnder(childOf(node, c), own);
       continue;
     }
-    for (uint c = 3u; c > 0u; --c) {
-      if ((some & (1u << (c - 1u))) == 0u) continue;
-      stack[top] = childOf(node, c - 1u);
+    for (uint c = 0u; c < 3u; ++c) {
+      if ((some & (1u << c)) == 0u) continue;
+      stack[top] = childOf(node, c);
       uint bit = 1u << (top % 32);
-      wants[top / 32] = (kinds & (1u << (c - 1u))) != 0u ? wants[top / 32] | bit : wants[top / 32] & ~bit;
+      wants[top / 32] = (kinds & (1u << c)) != 0u ? wants[top / 32] | bit : wants[top / 32] & ~bit;
       ++top;
     }
   }
