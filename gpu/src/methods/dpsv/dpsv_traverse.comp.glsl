@@ -110,6 +110,8 @@ bool shadowedUnder(uint local, uint own) {
             entering = true;
             continue;
           }
+          // The inside node last, done first: a sample inside the triangle's frustum reaches its
+          // capping decision soonest.
           for (uint c = 0u; c < 3u; ++c)
             if ((kinds & (1u << c)) != 0u) stack[top++] = childOf(node, c);
         }
@@ -175,7 +177,7 @@ bool coherentShadowed(bool has, uint own) {
         if ((kinds & (1u << c)) != 0u && !dark) dark = shadowedUnder(childOf(node, c), own);
       continue;
     }
-    for (uint c = 0u; c < 3u; ++c) {
+    for (uint c = 0u; c < 3u; ++c) {  // in shadowedUnder's order
       if ((some & (1u << c)) == 0u) continue;
       stack[top] = childOf(node, c);
       uint bit = 1u << (top % 32);
