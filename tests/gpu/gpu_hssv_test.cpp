@@ -1,6 +1,8 @@
 // Method hssv against cssv: both count the reference-edge silhouette's volumes, hssv from the
 // octree traversal of the light's path (or, for lights the octree does not cover, from cssv's
-// brute-force kernel), so their masks agree bit for bit wherever the light is.
+// brute-force kernel), so their masks agree bit for bit wherever the light is; and hssv with its
+// octree's IDs compressed (decoded in the kernel) against expanded ones.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -11,8 +13,10 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
+#include "sombra/octree/build.hpp"
 #include "sombra/octree/geometry.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/topology/adjacency.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra {
@@ -107,6 +111,55 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
       expectSameMask(renderer, scene, false);
     }
   }
+  test::expectNoValidationErrors(renderer);
+}
+
+// Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per
+// stored ID, or the varint bytes in whole uints plus a uvec2 per chunk of at most 64 IDs and one
+// more.
+uint64_t expandedIdBytes(const Octree& octree) { return 4 * octree.storedIds() + 8; }
+uint64_t compressedIdBytes(const Octree& octree) {
+  uint64_t chunks = 0;
+  for (const OctreeGroup& g : octree.groups) chunks += (g.count + 63) / 64;
+  return 4 * ((octree.idBytes.size() + 3) / 4) + 8 * (chunks + 1);
+}
+
+// What the decoding must get right: groups of several chunks and varints of three bytes or more.
+void expectLongGroupsAndVarints(const Octree& octree) {
+  uint32_t longestGroup = 0, longestVarint = 0, run = 0;
+  for (const OctreeGroup& g : octree.groups) longestGroup = std::max(longestGroup, g.count);
+  for (const uint8_t byte : octree.idBytes) {
+    run = byte & 0x80 ? run + 1 : 0;
+    longestVarint = std::max(longestVarint, run + 1);
+  }
+  EXPECT_GT(longestGroup, 2 * 64u);
+  EXPECT_GE(longestVarint, 3u);
+}
+
+TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const std::string sponza = std::string(SOMBRA_SCENES_DIR) + "/sponza-dabrovic/sponza.obj";
+  const bool haveSponza = std::filesystem::exists(sponza);
+  Scene scene = loadScene(haveSponza ? sponza : "spheres:8x8:segments=24");
+  OctreeParameters parameters;
+  parameters.depth = kHssvDepth;
+  parameters.outsideDepth = 0;
+  const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+  expectLongGroupsAndVarints(octree);
+  for (const glm::vec4& light : lightsInside(scene)) {
+    scene.light = light;
+    gpu::MethodOptions options = test::singleFrame("hssv");
+    const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
+    options.hssvIds = "expanded";
+    const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
+    EXPECT_EQ(compareMasks(kWidth, kHeight, expanded.masks.front(), compressed.masks.front()).differing, 0u);
+    EXPECT_EQ(compressed.stageMs.count("edge_ranges"), 1u);
+    EXPECT_EQ(expanded.memoryBytes.at("hssv") - compressed.memoryBytes.at("hssv"),
+              expandedIdBytes(octree) - compressedIdBytes(octree));
+  }
+  gpu::MethodOptions bad = test::singleFrame("hssv");
+  bad.hssvIds = "bits";
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), InputError);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -73,6 +73,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::DpsvTraversal: return options.dpsvTraversal;
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
+    case O::HssvIds: return options.hssvIds;
   }
   throw std::logic_error("unknown method option");
 }
@@ -131,6 +132,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
       options.oftsSize = uint32_t(std::stoul(value));
       return;
     }
+    case O::HssvIds: options.hssvIds = choice(option, value); return;
   }
   throw std::logic_error("unknown method option");
 }

@@ -90,7 +90,7 @@ const std::vector<MethodEntry>& methodRegistry() {
        createRtMethod},
       {stencilTraits("cssv", {}, cssvMemory), createCssvMethod},
       {stencilTraits("cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
-      {stencilTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory), createHssvMethod},
+      {stencilTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory, {O::HssvIds}), createHssvMethod},
       {stencilTraits("gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
       {stencilTraits("vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
       {stencilTraits("tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},

@@ -57,6 +57,7 @@ enum class MethodOption : uint32_t {
   DpsvTraversal,
   DpmSize,
   OftsSize,
+  HssvIds,
 };
 
 struct OptionSchema {

@@ -1,6 +1,8 @@
 #include "methods/hssv/hssv_method.hpp"
 
+#include <array>
 #include <optional>
+#include <vector>
 
 #include "compute_stage.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
@@ -37,18 +39,36 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
+// A compute stage over `buffers` whose specialisation constant 0 (kCompressed of both hssv
+// kernels) says whether the octree's IDs are compressed.
+template <size_t N>
+ComputeStage octreeStage(const Context& context, const std::vector<uint32_t>& spirv,
+                         const std::array<const Buffer*, N>& buffers, uint32_t pushBytes, HssvIds encoding) {
+  ComputeBindings bindings = computeBindings(context, std::vector<StorageResource>(buffers.begin(), buffers.end()), pushBytes);
+  const vk::Bool32 compressed = encoding == HssvIds::Compressed;
+  const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
+  const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
+  ComputeStage s;
+  s.pipeline = bindings.pipeline(context, spirv, &specialization);
+  s.setLayout = std::move(bindings.setLayout);
+  s.pool = std::move(bindings.pool);
+  s.set = std::move(bindings.set);
+  s.layout = std::move(bindings.layout);
+  return s;
+}
+
 // The octree's kernels and buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
-  OctreePath(const Context& context, const Octree& octree) : octree(context, octree) {
+  OctreePath(const Context& context, const Octree& octree, HssvIds encoding) : octree(context, octree, encoding) {
     using Usage = vk::BufferUsageFlagBits;
-    ranges = context.createBuffer(vk::DeviceSize(this->octree.maxRanges) * sizeof(glm::uvec2), Usage::eStorageBuffer,
+    ranges = context.createBuffer(vk::DeviceSize(this->octree.maxRanges) * sizeof(glm::uvec4), Usage::eStorageBuffer,
                                   Memory::DeviceLocal);
     header = context.createBuffer(sizeof(glm::uvec4), Usage::eStorageBuffer | Usage::eIndirectBuffer,
                                   Memory::DeviceLocal);
   }
 
   HssvOctreeBuffers octree;
-  Buffer ranges;  // uvec2 per edge range, rewritten every frame
+  Buffer ranges;  // uvec4 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
   ComputeStage rangesStage;
   ComputeStage silhouetteStage;
@@ -62,6 +82,7 @@ class HssvMethod final : public ShadowMethod {
         adjacency_(setup.scene.adjacencyBuffers()),
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
+        encoding_(parseHssvIds(setup.options.hssvIds)),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
@@ -125,17 +146,17 @@ class HssvMethod final : public ShadowMethod {
   }
 
   void createPath() {
-    path_.emplace(context_, scene_.octree(octreeParameters()));
+    path_.emplace(context_, scene_.octree(octreeParameters()), encoding_);
     OctreePath& p = *path_;
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
-    p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
-                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
-                                    sizeof(RangesParameters));
-    p.silhouetteStage = computeStage<8>(
+    p.rangesStage = octreeStage<5>(context_, shader_hssv_ranges_comp(),
+                                   {&p.octree.nodeFirstGroup, &p.octree.groups, &p.octree.chunks, &p.ranges, &p.header},
+                                   sizeof(RangesParameters), encoding_);
+    p.silhouetteStage = octreeStage<8>(
         context_, shader_hssv_silhouette_comp(),
         {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
-        sizeof(SilhouetteParameters));
+        sizeof(SilhouetteParameters), encoding_);
   }
 
   const Context& context_;
@@ -143,6 +164,7 @@ class HssvMethod final : public ShadowMethod {
   const AdjacencyBuffers& adjacency_;
   ShadowVolumePass volumes_;
   SilhouetteVolume silhouetteVolume_;
+  HssvIds encoding_;
   OctreeGeometry geometry_;
   std::optional<OctreePath> path_;  // once a light was inside the octree
   uint32_t maxWorkGroups_ = 0;
