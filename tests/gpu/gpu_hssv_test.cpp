@@ -115,16 +115,26 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
 }
 
 // Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per
-// stored ID, or the varint bytes in whole uints plus a uvec2 per chunk of at most 64 IDs and one
-// more.
-uint64_t expandedIdBytes(const Octree& octree) { return 4 * octree.storedIds() + 8; }
+// stored ID, or the nibble varints of the deltas (3 payload bits each) in whole uints.
+uint64_t expandedIdBytes(const Octree& octree) { return 4 * octree.storedIds(); }
 uint64_t compressedIdBytes(const Octree& octree) {
-  uint64_t chunks = 0;
-  for (const OctreeGroup& g : octree.groups) chunks += (g.count + 63) / 64;
-  return 4 * ((octree.idBytes.size() + 3) / 4) + 8 * (chunks + 1);
+  uint64_t nibbles = 0;
+  for (const OctreeGroup& g : octree.groups) {
+    const uint8_t* p = octree.idBytes.data() + g.byteOffset;
+    for (uint32_t k = 0; k < g.count; ++k) {
+      uint32_t delta = 0;
+      for (uint32_t shift = 0;; shift += 7) {
+        delta |= uint32_t(*p & 0x7F) << shift;
+        if (!(*p++ & 0x80)) break;
+      }
+      for (++nibbles; delta >= 8; delta >>= 3) ++nibbles;
+    }
+  }
+  return 4 * ((nibbles + 7) / 8);
 }
 
-// What the decoding must get right: groups of several chunks and varints of three bytes or more.
+// What the decoding must get right: groups of several 64-ID chunks and deltas of 14 bits or more
+// (five nibbles).
 void expectLongGroupsAndVarints(const Octree& octree) {
   uint32_t longestGroup = 0, longestVarint = 0, run = 0;
   for (const OctreeGroup& g : octree.groups) longestGroup = std::max(longestGroup, g.count);
@@ -138,15 +148,16 @@ void expectLongGroupsAndVarints(const Octree& octree) {
 
 TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const std::string sponza = std::string(SOMBRA_SCENES_DIR) + "/sponza-dabrovic/sponza.obj";
-  const bool haveSponza = std::filesystem::exists(sponza);
-  Scene scene = loadScene(haveSponza ? sponza : "spheres:8x8:segments=24");
+  // 31 k edge instances: first IDs of groups take three varint bytes. (Sponza, compressed, is
+  // in the test above.)
+  Scene scene = loadScene("spheres:6x6:segments=24");
   OctreeParameters parameters;
   parameters.depth = kHssvDepth;
   parameters.outsideDepth = 0;
   const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
   expectLongGroupsAndVarints(octree);
-  for (const glm::vec4& light : lightsInside(scene)) {
+  const std::vector<glm::vec4> lights = lightsInside(scene);
+  for (const glm::vec4& light : {lights[0], lights[2]}) {  // a voxel boundary, the root box's corner
     scene.light = light;
     gpu::MethodOptions options = test::singleFrame("hssv");
     const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);

@@ -38,8 +38,9 @@ uint64_t noMemory(const WorkloadSize&) { return 0; }
 uint64_t rtMemory(const WorkloadSize& s) { return 160 * s.triangles; }
 // Encoded copies (one uint per opposite vertex).
 uint64_t cssvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + 12) * s.triangles; }
-// Plus the decoded octree: about ten times the adjacency at depth 4 (Ch. 7, Table 7.1).
-uint64_t hssvMemory(const WorkloadSize& s) { return 10 * (kAdjacencyPerTriangle + 12) * s.triangles; }
+// Plus the depth-4 octree with its IDs as nibble varints (the default --hssv-ids compressed):
+// 3.5 times cssv's on Sponza (23.3 MB for 66 k triangles); expanded IDs take about 2.7 times that.
+uint64_t hssvMemory(const WorkloadSize& s) { return 7 * (kAdjacencyPerTriangle + 12) * s.triangles / 2; }
 uint64_t gssvMemory(const WorkloadSize& s) { return kAdjacencyPerTriangle * s.triangles; }
 // Plus one uvec4 side slot per opposite vertex (about three per triangle).
 uint64_t vssvMemory(const WorkloadSize& s) { return (kAdjacencyPerTriangle + 48) * s.triangles; }

@@ -119,8 +119,8 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same for each",
        "N"},
       {MethodOption::HssvIds, "--hssv-ids", {"compressed", "expanded"}, "compressed",
-       "hssv: the octree's edge IDs on the GPU as its delta-coded varints, decoded by the silhouette kernel, or "
-       "expanded to one uint32 each (about 2.5 times the memory; the mask is the same for each)",
+       "hssv: the octree's delta-coded edge IDs on the GPU as nibble varints, decoded by the silhouette kernel, or "
+       "expanded to one uint32 each (about 2.7 times the memory; the mask is the same for each)",
        ""},
   };
   return schemas;

@@ -39,17 +39,16 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// A compute stage over `buffers` whose specialisation constant 0 (kCompressed of both hssv
-// kernels) says whether the octree's IDs are compressed.
-template <size_t N>
-ComputeStage octreeStage(const Context& context, const std::vector<uint32_t>& spirv,
-                         const std::array<const Buffer*, N>& buffers, uint32_t pushBytes, HssvIds encoding) {
+// hssv_silhouette.comp.glsl over `buffers`, its specialisation constant 0 (kCompressed) saying
+// whether the octree's IDs are compressed.
+ComputeStage createSilhouetteStage(const Context& context, const std::array<const Buffer*, 8>& buffers,
+                                   uint32_t pushBytes, HssvIds encoding) {
   ComputeBindings bindings = computeBindings(context, std::vector<StorageResource>(buffers.begin(), buffers.end()), pushBytes);
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
   const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
   ComputeStage s;
-  s.pipeline = bindings.pipeline(context, spirv, &specialization);
+  s.pipeline = bindings.pipeline(context, shader_hssv_silhouette_comp(), &specialization);
   s.setLayout = std::move(bindings.setLayout);
   s.pool = std::move(bindings.pool);
   s.set = std::move(bindings.set);
@@ -150,11 +149,11 @@ class HssvMethod final : public ShadowMethod {
     OctreePath& p = *path_;
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
-    p.rangesStage = octreeStage<5>(context_, shader_hssv_ranges_comp(),
-                                   {&p.octree.nodeFirstGroup, &p.octree.groups, &p.octree.chunks, &p.ranges, &p.header},
-                                   sizeof(RangesParameters), encoding_);
-    p.silhouetteStage = octreeStage<8>(
-        context_, shader_hssv_silhouette_comp(),
+    p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
+                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
+                                    sizeof(RangesParameters));
+    p.silhouetteStage = createSilhouetteStage(
+        context_,
         {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
         sizeof(SilhouetteParameters), encoding_);
   }

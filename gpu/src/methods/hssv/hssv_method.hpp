@@ -1,8 +1,8 @@
 #pragma once
 // Method hssv (Ch. 7, Sec. 7.7.2): octree-accelerated silhouette extraction on the GPU. The HSSV
 // octree (depth 4, scale 1, bitmask8) is built on the CPU at creation and uploaded with its
-// delta-coded varint IDs, or with IDs expanded to uint32 (options.hssvIds, --hssv-ids; the same
-// mask: HssvOctreeBuffers). Each frame a first kernel writes the edge ranges of the groups on the
+// delta-coded IDs as nibble varints, or with IDs expanded to uint32 (options.hssvIds,
+// --hssv-ids; the same mask: HssvOctreeBuffers). Each frame a first kernel writes the edge ranges of the groups on the
 // light's path from its lowest voxel to the root, and a second one decodes their IDs, outputs the
 // SE IDs with their multiplicity and tests the PE IDs at the light, appending the encoded side
 // copies with subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
