@@ -11,7 +11,7 @@
 // atomicAdd, whatever the subgroup size.
 //
 // Compressed IDs (nibble varints of the deltas, hssv_octree_buffers.hpp) are decoded by the work
-// group in parallel, 64 at a time: it loads the nibbles that may hold them into shared memory,
+// group in parallel, up to 64 at a time: it loads the next nibbles into shared memory,
 // marks the nibbles that end a varint (high bit clear), ranks the marks so that invocation k finds
 // where varint k starts and ends and decodes its delta, and an inclusive scan of delta + 1 over the
 // invocations, added to the ID before them, gives ID k.
@@ -20,8 +20,10 @@ layout(local_size_x = 64) in;  // kHssvChunkIds
 const uint kChunkIds = 64;
 // HssvIds::Compressed: nibble varints; else one uint per ID.
 layout(constant_id = 0) const bool kCompressed = true;
-// The nibbles 64 varints may take, in uints: at most 11 per 32-bit delta, 7 before the first.
-const uint kMaxWords = (7 + 11 * kChunkIds + 7) / 8;
+// The nibbles loaded per step, in uints: 256, room for 64 varints of up to 3.9 nibbles on
+// average (Sponza's take 3.4). A step decodes the varints that end inside them, up to 64 and at
+// least 22 (a 32-bit delta takes at most 11 nibbles, 7 may come before the first).
+const uint kMaxWords = 32;
 const uint kEndMaskWords = (8 * kMaxWords + 31) / 32;
 
 // where the group's IDs begin and end (nibble or ID index), multiplicity & 0xFF (0: PE), unused
@@ -53,7 +55,7 @@ shared uint partialSums[2][kChunkIds];   // the scan's two buffers
 
 uint chunkNibble(uint p) { return (chunkWords[p >> 3] >> (4 * (p & 7))) & 0xF; }
 
-// Decodes the next up to 64 IDs of a compressed group whose nibbles end at `end`, from nibble
+// Decodes the next IDs (up to 64) of a compressed group whose nibbles end at `end`, from nibble
 // `cursor` on, the ID before them being `previous`: returns this invocation's ID (0 past the
 // group's end) and how many IDs there were, and advances cursor and previous past them. Every
 // invocation of the work group calls it with the same arguments (it has barriers).
