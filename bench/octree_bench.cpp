@@ -268,7 +268,8 @@ BENCHMARK_CAPTURE(octreeTraversal, conference_simd_windows, kConference, sombra:
 BENCHMARK_CAPTURE(octreeTraversal, conference_scalar_windows, kConference, sombra::SilhouetteKernel::Scalar, sombra::TraversalOrder::Windows)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideTraversal, conference, kConference)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
@@ -277,6 +278,8 @@ BENCHMARK_CAPTURE(outsideBruteForce, sibenik_simd, kSibenik, sombra::SilhouetteK
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd_windows, kSpheres, sombra::SilhouetteKernel::Simd, sombra::TraversalOrder::Windows)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(octreeTraversal, spheres64_threads, kSpheres, sombra::SilhouetteKernel::Threads)->DenseRange(3, 4)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bruteForce, spheres64_threads, kSpheres, sombra::SilhouetteKernel::Threads)->DenseRange(3, 4)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
 

@@ -5,7 +5,8 @@
 #   2. cssv shadow ms at 1280x720: Sponza with the light inside and the dragon (PERFORMANCE.md's views);
 #   3. G-buffer + shading ms at 512x512 on the anchor scene;
 #   4. HSSV CPU traversal against SIMD brute force (Conference depth 5, spheres:64x64 with 5.9 M
-#      edges), and the GPU hssv method's memory on Sponza.
+#      edges), single-threaded and threaded (both sides), and the GPU hssv method's memory on
+#      Sponza with its octree IDs compressed and expanded (--hssv-ids).
 # Every lever is measured on and off in the same run, alternating, ROUNDS times (the table shows the
 # mean of the rounds and the ratio off / on): z-pass against z-fail with caps (--zpass), and the
 # HSSV traversal group by group (the default) against window by window (TraversalOrder::Windows,
@@ -50,11 +51,13 @@ for round in $(seq "$rounds"); do
       > /dev/null
   done
 done
-"$sombra" render "$sponza" --method hssv --size 1280x720 --light 0,12,0 --camera -14,3,0,1,0.15,0 --fov 70 \
-  --out "$out/sponza720_hssv" > /dev/null
+for ids in compressed expanded; do
+  "$sombra" render "$sponza" --method hssv --hssv-ids "$ids" --size 1280x720 --light 0,12,0 \
+    --camera -14,3,0,1,0.15,0 --fov 70 --out "$out/sponza720_hssv_$ids" > /dev/null
+done
 "$octree_bench" --benchmark_repetitions="$rounds" \
   --benchmark_enable_random_interleaving=true \
-  --benchmark_filter='(octreeTraversal|bruteForce)/conference_simd(_windows)?/5$|(octreeTraversal|bruteForce)/spheres64_simd(_windows)?/'"$spheres_depth"'$' \
+  --benchmark_filter='(octreeTraversal|bruteForce)/conference_(simd(_windows)?|threads)/5(/real_time)?$|(octreeTraversal|bruteForce)/spheres64_(simd(_windows)?|threads)/'"$spheres_depth"'(/real_time)?$' \
   --benchmark_out="$out/octree.json" --benchmark_out_format=json > /dev/null
 
 /usr/bin/python3 - "$out" "$rounds" "$methods" "$spheres_depth" <<'PY'
@@ -97,15 +100,18 @@ for name, goal in (("sponza720", 100), ("dragon720", 250)):
     f, p = render(name, "zfail"), render(name, "zpass")
     print(f"| 2 | {name} 1280x720 | cssv shadow | {f:.1f} | {p:.1f} | {f / p:.2f} | <= {goal}: "
           f"{'met' if min(f, p) <= goal else 'not met'} |")
-hssv = json.load(open(f"{out}/sponza720_hssv/render.json"))["memory_bytes"]["hssv"] / 1e6
-print(f"| 4 | Sponza | hssv GPU memory MB | {hssv:.1f} | | | <= 25: {'met' if hssv <= 25 else 'not met'} |")
+hssv = {ids: json.load(open(f"{out}/sponza720_hssv_{ids}/render.json"))["memory_bytes"]["hssv"] / 1e6
+        for ids in ("compressed", "expanded")}
+print(f"| 4 | Sponza | hssv GPU memory MB, IDs compressed / expanded | {hssv['compressed']:.1f} / "
+      f"{hssv['expanded']:.1f} | | | <= 25: {'met' if hssv['compressed'] <= 25 else 'not met'} |")
 
 # CPU ms per light (an iteration extracts the silhouettes of 1000 lights): the median of the
 # repetitions, or the one run when there is one.
 octree = {}
 for b in json.load(open(f"{out}/octree.json"))["benchmarks"]:
     if b.get("aggregate_name") == "median" or (rounds == 1 and b.get("run_type") == "iteration"):
-        octree[b["run_name"]] = b["cpu_time"] / 1000
+        # Threaded runs are timed in real time (their work is on other threads), so all are compared in it.
+        octree[b["run_name"].removesuffix("/real_time")] = b["real_time"] / 1000
 print("\n| goal | scene | traversal (groups) ms/light | traversal (windows) ms/light | ratio windows / groups "
       "| brute force simd ms/light | brute force / traversal | goal |")
 print("|---|---|---|---|---|---|---|---|")
@@ -119,5 +125,16 @@ for scene, depth, goal in (("conference", 5, 3), ("spheres64", spheres_depth, 5)
     best = min(g, w)
     print(f"| 4 | {scene} depth {depth} | {g:.3f} | {w:.3f} | {w / g:.2f} | {b:.3f} | {b / best:.2f} | >= {goal}: "
           f"{'met' if b / best >= goal else 'not met'} |")
+print("\n| goal | scene | traversal threads ms/light | brute force threads ms/light | brute force threads / traversal "
+      "threads | brute force simd / traversal threads |")
+print("|---|---|---|---|---|---|")
+for scene, depth in (("conference", 5), ("spheres64", spheres_depth)):
+    t = octree.get(f"octreeTraversal/{scene}_threads/{depth}")
+    bt = octree.get(f"bruteForce/{scene}_threads/{depth}")
+    b = octree.get(f"bruteForce/{scene}_simd/{depth}")
+    if None in (t, bt, b):
+        print(f"| 4 | {scene} depth {depth} | missing | | | |")
+        continue
+    print(f"| 4 | {scene} depth {depth} | {t:.3f} | {bt:.3f} | {bt / t:.2f} | {b / t:.2f} |")
 PY
 echo "speed_goals: $(( $(date +%s) - start )) s; JSON in $out"

@@ -119,7 +119,8 @@ inline std::vector<glm::vec4> testLights(const Octree& octree, const EdgeAdjacen
 }
 
 // Every light of testLights() must be covered and give exactly the brute-force silhouette, with
-// the scalar and with the SIMD traversal, group by group and window by window.
+// the scalar and with the SIMD traversal, group by group and window by window, and with the
+// threaded one.
 inline void expectExact(const PreparedScene& p, const OctreeParameters& params, uint32_t randomCount,
                         uint32_t boundaryCount, uint32_t seed) {
   const Octree octree = buildOctree(p.adjacency, p.scene.bounds(), params);
@@ -127,12 +128,13 @@ inline void expectExact(const PreparedScene& p, const OctreeParameters& params, 
   const OctreeExtractor simd(octree, p.adjacency, SilhouetteKernel::Simd, TraversalOrder::Windows);
   const OctreeExtractor scalarGroups(octree, p.adjacency, SilhouetteKernel::Scalar, TraversalOrder::Groups);
   const OctreeExtractor simdGroups(octree, p.adjacency, SilhouetteKernel::Simd, TraversalOrder::Groups);
+  const OctreeExtractor threads(octree, p.adjacency, SilhouetteKernel::Threads, TraversalOrder::Groups);
   uint32_t failures = 0;
   for (const glm::vec4& light : testLights(octree, p.adjacency, randomCount, boundaryCount, seed)) {
     ASSERT_TRUE(simd.covers(light)) << describe(light);
     const Silhouette expected =
         extractSilhouette(p.adjacency, light, MultiplicityAlgorithm::ReferenceEdge, SilhouetteKernel::Scalar);
-    for (const OctreeExtractor* extractor : {&scalar, &simd, &scalarGroups, &simdGroups}) {
+    for (const OctreeExtractor* extractor : {&scalar, &simd, &scalarGroups, &simdGroups, &threads}) {
       const auto same = sameSilhouette(expected, extractor->extract(light), light);
       EXPECT_TRUE(same) << p.scene.name << " depth " << params.depth << " scale " << params.scale << " kernel "
                         << toString(extractor->kernel())

@@ -1,7 +1,11 @@
 #include "sombra/octree/traversal.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include "ascending_edges.hpp"
 #include "traversal_kernels.hpp"
@@ -19,12 +23,23 @@ struct TreeView {
   const uint8_t* idBytes;
 };
 
+// Marks the chunk of instance `id` dirty. Tasks of the threaded traversal (kShared) store to
+// distinct multiplicity bytes but may share a chunk's dirty byte: a relaxed atomic store of the same
+// value, a plain byte store on x86.
+template <bool kShared>
+inline void markDirty(uint8_t* const dirty, uint32_t id) {
+  if constexpr (kShared)
+    std::atomic_ref<uint8_t>(dirty[id / AscendingEdges::kChunk]).store(1, std::memory_order_relaxed);
+  else
+    dirty[id / AscendingEdges::kChunk] = 1;
+}
+
 // Tests the `count` PE instances whose IDs start at `bytes` and stores their multiplicities;
 // returns how many are silhouette. PE planes are scattered over the whole InstancePlanes: decode
 // a batch, prefetch its planes, then test, so that the cache misses overlap. Results are stored
 // without a branch (a zero multiplicity adds nothing), as about 40% of the PE instances are
 // silhouette.
-template <bool kSimd>
+template <bool kSimd, bool kShared = false>
 inline uint32_t testPotentialGroup(const uint8_t* bytes, uint32_t count, const InstancePlanes& planes,
                                    const glm::vec4& light, int8_t* const multiplicities, uint8_t* const dirty) {
   constexpr uint32_t kBatch = octree_kernels::kMaxPotentialBatch;
@@ -46,11 +61,27 @@ inline uint32_t testPotentialGroup(const uint8_t* bytes, uint32_t count, const I
     }
     for (uint32_t k = 0; k < n; ++k) {
       multiplicities[batch[k]] = static_cast<int8_t>(m[k]);
-      dirty[batch[k] / AscendingEdges::kChunk] = 1;
+      markDirty<kShared>(dirty, batch[k]);
       silhouette += m[k] != 0;
     }
   }
   return silhouette;
+}
+
+// One group's IDs into the set: an SE group's as they are, a PE group's tested (kSimd: a vector
+// of instances at a time); returns how many PE instances are silhouette.
+template <bool kSimd, bool kShared>
+inline uint32_t addGroup(const OctreeGroup& group, const uint8_t* bytes, const InstancePlanes& planes,
+                         const glm::vec4& light, int8_t* const multiplicities, uint8_t* const dirty) {
+  if (group.multiplicity == 0)
+    return testPotentialGroup<kSimd, kShared>(bytes, group.count, planes, light, multiplicities, dirty);
+  uint32_t id = UINT32_MAX;
+  for (uint32_t k = 0; k < group.count; ++k) {
+    id += varint::readAhead(bytes) + 1;
+    multiplicities[id] = group.multiplicity;
+    markDirty<kShared>(dirty, id);
+  }
+  return 0;
 }
 
 // From `lowest` to the root of the tree: SE groups go to the set as they are, PE groups are tested
@@ -70,24 +101,52 @@ void traverse(const TreeView& view, uint64_t lowest, const InstancePlanes& plane
     for (uint64_t g = tree.nodeFirstGroup[node]; g < lastGroup; ++g) {
       const OctreeGroup group = tree.groups[g];
       if (!(group.mask & childBit)) continue;
-      const uint8_t* bytes = tree.idBytes + group.byteOffset;
-      uint32_t id = UINT32_MAX;
-      if (group.multiplicity != 0) {
-        silhouette += group.count;
-        for (uint32_t k = 0; k < group.count; ++k) {
-          id += varint::readAhead(bytes) + 1;
-          multiplicities[id] = group.multiplicity;
-          dirty[id / AscendingEdges::kChunk] = 1;
-        }
-        continue;
-      }
-      potential += group.count;
-      potentialSilhouette += testPotentialGroup<kSimd>(bytes, group.count, planes, light, multiplicities, dirty);
+      (group.multiplicity == 0 ? potential : silhouette) += group.count;
+      potentialSilhouette +=
+          addGroup<kSimd, false>(group, tree.idBytes + group.byteOffset, planes, light, multiplicities, dirty);
     }
     if (node == 0) break;
     childBit = 1u << OctreeGeometry::childSlot(node);
     node = OctreeGeometry::parent(node);
   }
+  counts = {potential, silhouette, potentialSilhouette};
+}
+
+// Path groups per task of the threaded traversal: a Conference light's ~1010 groups (~110 IDs
+// each) make ~30 tasks, enough to balance them over the cores.
+constexpr size_t kThreadedGrain = 32;
+
+// traverse() with the path's groups split among oneTBB tasks (SilhouetteKernel::Threads, the Simd
+// PE tests). Every instance is in at most one group of the path, so the tasks' multiplicity
+// stores never meet; the drain stays on the calling thread.
+void traverseThreaded(const TreeView& view, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
+                      const AscendingEdges::Writer writer, TraversalCounts& counts) {
+  thread_local std::vector<const OctreeGroup*> path;
+  path.clear();
+  uint32_t potential = 0, silhouette = 0;
+  uint64_t node = lowest;
+  uint32_t childBit = 0xFF;
+  for (;;) {
+    for (uint64_t g = view.nodeFirstGroup[node]; g < view.nodeFirstGroup[node + 1]; ++g) {
+      const OctreeGroup& group = view.groups[g];
+      if (!(group.mask & childBit)) continue;
+      (group.multiplicity == 0 ? potential : silhouette) += group.count;
+      path.push_back(&group);
+    }
+    if (node == 0) break;
+    childBit = 1u << OctreeGeometry::childSlot(node);
+    node = OctreeGeometry::parent(node);
+  }
+  const std::vector<const OctreeGroup*>& groups = path;
+  const uint32_t potentialSilhouette = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, groups.size(), kThreadedGrain), 0u,
+      [&](const tbb::blocked_range<size_t>& r, uint32_t found) {
+        for (size_t i = r.begin(); i < r.end(); ++i)
+          found += addGroup<true, true>(*groups[i], view.idBytes + groups[i]->byteOffset, planes, light,
+                                        writer.multiplicities, writer.dirty);
+        return found;
+      },
+      [](uint32_t a, uint32_t b) { return a + b; });
   counts = {potential, silhouette, potentialSilhouette};
 }
 
@@ -201,7 +260,9 @@ void OctreeExtractor::extract(const glm::vec4& light, Silhouette& out, Traversal
   TraversalCounts local;
   const bool simd = kernel_ != SilhouetteKernel::Scalar;
   const bool windows = order_ == TraversalOrder::Windows;
-  if (simd && windows)
+  if (kernel_ == SilhouetteKernel::Threads && !windows)
+    traverseThreaded(tree, lowest, planes_, light, edges.writer(), local);
+  else if (simd && windows)
     traverseByWindow<true>(tree, lowest, planes_, light, edges.writer(), local);
   else if (simd)
     traverse<true>(tree, lowest, planes_, light, edges.writer(), local);

@@ -32,8 +32,9 @@ class OctreeExtractor {
  public:
   // `octree` must have been built from `adjacency`; both must outlive the extractor. Every kernel
   // returns the same silhouette: Scalar is plain C++; Simd tests PE instances a vector at a time
-  // (Highway, their planes gathered) and drains the result with vectors; Threads runs as Simd
-  // (there is no threaded traversal yet), and so does OpenCl. `order` changes only the speed.
+  // (Highway, their planes gathered) and drains the result with vectors; Threads is Simd with the
+  // groups on the light's path split among oneTBB tasks (in TraversalOrder::Groups; with Windows it
+  // runs as Simd), and OpenCl runs as Simd. `order` changes only the speed.
   OctreeExtractor(const Octree& octree, const EdgeAdjacency& adjacency,
                   SilhouetteKernel kernel = SilhouetteKernel::Simd, TraversalOrder order = TraversalOrder::Groups);
 
