@@ -51,24 +51,25 @@ layout(push_constant) uniform Parameters {
 shared uint chunkWords[kMaxWords];       // the nibbles from the uint holding the chunk's first one
 shared uint endMask[kEndMaskWords];      // bit p: nibble p of chunkWords ends a varint
 shared uint varintEnds[kChunkIds];       // nibble index in chunkWords of the last nibble of varint k
-shared uint partialSums[2][kChunkIds];   // the scan's two buffers
+shared uint partialSums[kChunkIds];      // the scan: inclusive sums within blocks of 8 invocations
+shared uint blockSums[kChunkIds / 8];    // the scan: the blocks' totals
 
 uint chunkNibble(uint p) { return (chunkWords[p >> 3] >> (4 * (p & 7))) & 0xF; }
 
 // Decodes the next IDs (up to 64) of a compressed group whose nibbles end at `end`, from nibble
 // `cursor` on, the ID before them being `previous`: returns this invocation's ID (0 past the
 // group's end) and how many IDs there were, and advances cursor and previous past them. Every
-// invocation of the work group calls it with the same arguments (it has barriers).
+// invocation of the work group calls it with the same arguments (it has barriers); endMask is
+// zero on entry and on return. Four barriers per call: llvmpipe runs each as a loop over the
+// work group's subgroups.
 uint decodeChunk(inout uint cursor, inout uint previous, uint end, out uint count) {
   uint t = gl_LocalInvocationID.x;
   uint firstWord = cursor >> 3, lead = cursor & 7;
   uint limit = end - 8 * firstWord;  // the group's end, in chunkWords nibbles
   uint wordCount = min(kMaxWords, (end + 7) / 8 - firstWord);
-  if (t < kEndMaskWords) endMask[t] = 0;
-  for (uint w = t; w < wordCount; w += kChunkIds) chunkWords[w] = ids[firstWord + w];
-  barrier();
   for (uint w = t; w < wordCount; w += kChunkIds) {
-    uint word = chunkWords[w], bits = 0;
+    uint word = ids[firstWord + w], bits = 0;
+    chunkWords[w] = word;
     for (uint b = 0; b < 8; ++b) {
       uint p = 8 * w + b;
       if (p >= lead && p < limit && ((word >> (4 * b + 3)) & 1) == 0) bits |= 1u << b;
@@ -89,6 +90,7 @@ uint decodeChunk(inout uint cursor, inout uint previous, uint end, out uint coun
   for (uint j = 0; j < kEndMaskWords; ++j) ends += bitCount(endMask[j]);
   count = min(ends, kChunkIds);
   barrier();
+  if (t < kEndMaskWords) endMask[t] = 0;  // read above only
   uint sum = 0;  // delta + 1 of varint t
   if (t < count) {
     uint start = t == 0 ? lead : varintEnds[t - 1] + 1;
@@ -96,24 +98,36 @@ uint decodeChunk(inout uint cursor, inout uint previous, uint end, out uint coun
     for (uint p = start; p <= varintEnds[t]; ++p) delta |= (chunkNibble(p) & 7) << (3 * (p - start));
     sum = delta + 1;
   }
-  // Inclusive scan over the invocations (Hillis and Steele), alternating between two buffers.
-  partialSums[0][t] = sum;
+  // Inclusive scan over the invocations: eight invocations each scan a block of eight, then every
+  // invocation adds the totals of the blocks before its own.
+  partialSums[t] = sum;
   barrier();
-  uint from = 0;
-  for (uint d = 1; d < kChunkIds; d <<= 1) {
-    if (t >= d) sum += partialSums[from][t - d];
-    from ^= 1;
-    partialSums[from][t] = sum;
-    barrier();
+  if (t < kChunkIds / 8) {
+    uint total = 0;
+    for (uint i = 8 * t; i < 8 * t + 8; ++i) {
+      total += partialSums[i];
+      partialSums[i] = total;
+    }
+    blockSums[t] = total;
   }
-  uint id = t < count ? previous + sum : 0;
-  previous += partialSums[from][kChunkIds - 1];
+  barrier();
+  uint before = 0, all = 0;
+  for (uint b = 0; b < kChunkIds / 8; ++b) {
+    before += b < t / 8 ? blockSums[b] : 0;
+    all += blockSums[b];
+  }
+  uint id = t < count ? previous + before + partialSums[t] : 0;
+  previous += all;
   cursor = 8 * firstWord + varintEnds[count - 1] + 1;
   return id;
 }
 
 void main() {
   uint t = gl_LocalInvocationID.x;
+  if (kCompressed) {
+    if (t < kEndMaskWords) endMask[t] = 0;
+    barrier();
+  }
   // Uniform over the work group, so every subgroup operation and barrier below sees all its invocations.
   for (uint r = gl_WorkGroupID.x; r < rangeCount; r += gl_NumWorkGroups.x) {
     uvec4 range = ranges[r];
