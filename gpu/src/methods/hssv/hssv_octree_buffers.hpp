@@ -3,9 +3,9 @@
 // in one of two encodings:
 // - Compressed: each group's delta-coded IDs (as the octree codes them: ID - previous - 1, the
 //   first from -1) as nibble varints, 3 payload bits and a continuation bit each, least
-//   significant first, eight nibbles per uint, groups back to back. A third of Sponza's deltas
+//   significant first, eight nibbles per uint, groups back to back. 29% of Sponza's deltas
 //   are 0, so this takes 1.06 bytes per ID where the octree's byte varints take 1.31.
-//   hssv_silhouette.comp.glsl decodes a group 64 IDs at a time in parallel.
+//   hssv_silhouette.comp.glsl decodes a group up to 64 IDs at a time in parallel.
 // - Expanded: one uint32 per stored ID, read directly (about 2.7 times the memory on Sponza).
 #include <cstdint>
 #include <string>
@@ -14,9 +14,6 @@
 #include "sombra/octree/octree.hpp"
 
 namespace sombra::gpu {
-
-// IDs one work group of hssv_silhouette.comp.glsl (its local_size_x) takes at a time.
-inline constexpr uint32_t kHssvChunkIds = 64;
 
 enum class HssvIds { Compressed, Expanded };
 

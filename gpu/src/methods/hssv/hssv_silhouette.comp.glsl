@@ -15,9 +15,9 @@
 // marks the nibbles that end a varint (high bit clear), ranks the marks so that invocation k finds
 // where varint k starts and ends and decodes its delta, and an inclusive scan of delta + 1 over the
 // invocations, added to the ID before them, gives ID k.
-layout(local_size_x = 64) in;  // kHssvChunkIds
+layout(local_size_x = 64) in;
 
-const uint kChunkIds = 64;
+const uint kChunkIds = 64;  // IDs per step, one per invocation
 // HssvIds::Compressed: nibble varints; else one uint per ID.
 layout(constant_id = 0) const bool kCompressed = true;
 // The nibbles loaded per step, in uints: 256, room for 64 varints of up to 3.9 nibbles on
