@@ -1,6 +1,8 @@
 // Method hssv against cssv: both count the reference-edge silhouette's volumes, hssv from the
 // octree traversal of the light's path (or, for lights the octree does not cover, from cssv's
-// brute-force kernel), so their masks agree bit for bit wherever the light is.
+// brute-force kernel), so their masks agree bit for bit wherever the light is; and hssv with its
+// octree's IDs compressed (decoded in the kernel) against expanded ones.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -11,8 +13,10 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
+#include "sombra/octree/build.hpp"
 #include "sombra/octree/geometry.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/topology/adjacency.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra {
@@ -107,6 +111,66 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
       expectSameMask(renderer, scene, false);
     }
   }
+  test::expectNoValidationErrors(renderer);
+}
+
+// Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per
+// stored ID, or the nibble varints of the deltas (3 payload bits each) in whole uints.
+uint64_t expandedIdBytes(const Octree& octree) { return 4 * octree.storedIds(); }
+uint64_t compressedIdBytes(const Octree& octree) {
+  uint64_t nibbles = 0;
+  for (const OctreeGroup& g : octree.groups) {
+    const uint8_t* p = octree.idBytes.data() + g.byteOffset;
+    for (uint32_t k = 0; k < g.count; ++k) {
+      uint32_t delta = 0;
+      for (uint32_t shift = 0;; shift += 7) {
+        delta |= uint32_t(*p & 0x7F) << shift;
+        if (!(*p++ & 0x80)) break;
+      }
+      for (++nibbles; delta >= 8; delta >>= 3) ++nibbles;
+    }
+  }
+  return 4 * ((nibbles + 7) / 8);
+}
+
+// What the decoding must get right: groups of several 64-ID chunks and deltas of 14 bits or more
+// (five nibbles).
+void expectLongGroupsAndVarints(const Octree& octree) {
+  uint32_t longestGroup = 0, longestVarint = 0, run = 0;
+  for (const OctreeGroup& g : octree.groups) longestGroup = std::max(longestGroup, g.count);
+  for (const uint8_t byte : octree.idBytes) {
+    run = byte & 0x80 ? run + 1 : 0;
+    longestVarint = std::max(longestVarint, run + 1);
+  }
+  EXPECT_GT(longestGroup, 2 * 64u);
+  EXPECT_GE(longestVarint, 3u);
+}
+
+TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  // 31 k edge instances: first IDs of groups take three varint bytes. (Sponza, compressed, is
+  // in the test above.)
+  Scene scene = loadScene("spheres:6x6:segments=24");
+  OctreeParameters parameters;
+  parameters.depth = kHssvDepth;
+  parameters.outsideDepth = 0;
+  const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+  expectLongGroupsAndVarints(octree);
+  const std::vector<glm::vec4> lights = lightsInside(scene);
+  for (const glm::vec4& light : {lights[0], lights[2]}) {  // a voxel boundary, the root box's corner
+    scene.light = light;
+    gpu::MethodOptions options = test::singleFrame("hssv");
+    const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
+    options.hssvIds = "expanded";
+    const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
+    EXPECT_EQ(compareMasks(kWidth, kHeight, expanded.masks.front(), compressed.masks.front()).differing, 0u);
+    EXPECT_EQ(compressed.stageMs.count("edge_ranges"), 1u);
+    EXPECT_EQ(expanded.memoryBytes.at("hssv") - compressed.memoryBytes.at("hssv"),
+              expandedIdBytes(octree) - compressedIdBytes(octree));
+  }
+  gpu::MethodOptions bad = test::singleFrame("hssv");
+  bad.hssvIds = "bits";
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), InputError);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -74,6 +74,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::DpsvCoherent: return options.dpsvCoherent ? "on" : "off";
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
+    case O::HssvIds: return options.hssvIds;
   }
   throw std::logic_error("unknown method option");
 }
@@ -133,6 +134,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
       options.oftsSize = uint32_t(std::stoul(value));
       return;
     }
+    case O::HssvIds: options.hssvIds = choice(option, value); return;
   }
   throw std::logic_error("unknown method option");
 }

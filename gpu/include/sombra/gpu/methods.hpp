@@ -58,6 +58,7 @@ enum class MethodOption : uint32_t {
   DpsvCoherent,
   DpmSize,
   OftsSize,
+  HssvIds,
 };
 
 struct OptionSchema {
