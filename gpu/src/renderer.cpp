@@ -48,7 +48,7 @@ class FrameLoop {
         scene_(scene),
         width_(width),
         height_(height),
-        gbuffer_(context, scene, width, height, lightCount),
+        gbuffer_(context, scene, width, height, lightCount, options.gbufferPlanes == "vertex"),
         method_(createMethod(context, scene, gbuffer_, options)),
         shading_(context, scene, gbuffer_),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),

@@ -14,8 +14,8 @@ constexpr vk::Format kMaskFormat = vk::Format::eR8Unorm;
 }  // namespace
 
 GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
-                         uint32_t lightCount)
-    : scene_(scene) {
+                         uint32_t lightCount, bool planesFromVertices)
+    : scene_(scene), planesFromVertices_(planesFromVertices) {
   const auto& features = context.features();
   Context::require(features.depthStencilFormat != vk::Format::eUndefined, "the G-buffer",
                    "a D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT depth-stencil attachment");
@@ -48,9 +48,9 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
                                                                      kMaskFormat, {},
                                                                      vk::ImageSubresourceRange(color, 0, 1, layer, 1)));
 
-  const std::array bindings = {
-      vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eFragment),
-      vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, vk::ShaderStageFlagBits::eFragment)};
+  const auto bufferStages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+  const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, bufferStages),
+                               vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, bufferStages)};
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageBuffer, 2);
   descriptorPool_ = vk::raii::DescriptorPool(
@@ -68,14 +68,19 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
 
-  const vk::raii::ShaderModule vertex = context.shaderModule(shader_gbuffer_vert());
-  const vk::raii::ShaderModule fragment = context.shaderModule(shader_gbuffer_frag());
+  const vk::raii::ShaderModule vertex =
+      context.shaderModule(planesFromVertices ? shader_gbuffer_planes_vert() : shader_gbuffer_vert());
+  const vk::raii::ShaderModule fragment =
+      context.shaderModule(planesFromVertices ? shader_gbuffer_planes_frag() : shader_gbuffer_frag());
   const std::array stages = {
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
   const vk::VertexInputBindingDescription binding(0, sizeof(glm::vec3));
   const vk::VertexInputAttributeDescription attribute(0, 0, vk::Format::eR32G32B32Sfloat, 0);
-  const vk::PipelineVertexInputStateCreateInfo vertexInput({}, binding, attribute);
+  // The per-vertex planes pull the corners from the scene buffers.
+  const vk::PipelineVertexInputStateCreateInfo vertexInput = planesFromVertices
+                                                                 ? vk::PipelineVertexInputStateCreateInfo()
+                                                                 : vk::PipelineVertexInputStateCreateInfo({}, binding, attribute);
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   // Soups have arbitrary winding: both sides are surfaces.
@@ -136,9 +141,13 @@ void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, *descriptorSet_, {});
   cmd.pushConstants<ViewConstants>(*layout_, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
                                    view);
-  cmd.bindVertexBuffers(0, *scene_.positions().buffer, vk::DeviceSize(0));
-  cmd.bindIndexBuffer(*scene_.triangles().buffer, 0, vk::IndexType::eUint32);
-  if (scene_.triangleCount() > 0) cmd.drawIndexed(3 * scene_.triangleCount(), 1, 0, 0, 0);
+  if (planesFromVertices_) {
+    if (scene_.triangleCount() > 0) cmd.draw(3 * scene_.triangleCount(), 1, 0, 0);
+  } else {
+    cmd.bindVertexBuffers(0, *scene_.positions().buffer, vk::DeviceSize(0));
+    cmd.bindIndexBuffer(*scene_.triangles().buffer, 0, vk::IndexType::eUint32);
+    if (scene_.triangleCount() > 0) cmd.drawIndexed(3 * scene_.triangleCount(), 1, 0, 0, 0);
+  }
   cmd.endRendering();
 
   for (const Image* image : {&targets_.position, &targets_.normal, &targets_.triangle})

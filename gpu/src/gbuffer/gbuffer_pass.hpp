@@ -31,9 +31,11 @@ struct GBufferTargets {
 class GBufferPass {
  public:
   // Draws the scene's uploaded geometry (`scene` must outlive this object) into targets of
-  // width x height with `lightCount` mask layers.
+  // width x height with `lightCount` mask layers. `planesFromVertices`: each triangle's plane is
+  // computed in the vertex stage of a non-indexed draw (gbuffer_planes.vert.glsl) rather than in
+  // every fragment; the targets hold the same bits either way.
   GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
-              uint32_t lightCount);
+              uint32_t lightCount, bool planesFromVertices);
 
   // Records the pass with `view`. Afterwards the colour images are in GENERAL, visible to compute
   // shaders, and depth-stencil in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, visible to later depth tests;
@@ -44,6 +46,7 @@ class GBufferPass {
 
  private:
   const SceneResources& scene_;
+  bool planesFromVertices_;
   GBufferTargets targets_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool descriptorPool_{nullptr};

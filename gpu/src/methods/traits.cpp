@@ -118,6 +118,10 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "ofts: texels per side of each face of the irregular z-buffer's heads (six for a point light, one "
        "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same for each",
        "N"},
+      {MethodOption::GBufferPlanes, "--gbuffer-planes", {"vertex", "fragment"}, "vertex",
+       "Every Vulkan method: the G-buffer pass computes each triangle's plane once per vertex of a non-indexed draw "
+       "and passes it flat, or in every fragment from the scene buffers (the G-buffer is the same bit for bit)",
+       ""},
   };
   return schemas;
 }

@@ -57,6 +57,7 @@ enum class MethodOption : uint32_t {
   DpsvTraversal,
   DpmSize,
   OftsSize,
+  GBufferPlanes,
 };
 
 struct OptionSchema {

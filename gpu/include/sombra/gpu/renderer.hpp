@@ -97,6 +97,9 @@ struct MethodOptions {
   // option: a texel whose list does not fit has its samples test every triangle (tests check the mask).
   uint64_t lightGridNodes = 0;
   uint32_t oftsSize = 512;                   // ofts (--ofts-size): texels per side of each face of the IZB heads
+  // Every Vulkan method (--gbuffer-planes): "vertex" computes each triangle's plane in the vertex
+  // stage of a non-indexed G-buffer draw, "fragment" in every fragment; the G-buffer is the same.
+  std::string gbufferPlanes = "vertex";
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies

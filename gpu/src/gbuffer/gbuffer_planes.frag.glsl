@@ -1,0 +1,8 @@
+#version 460
+// G-buffer samples with the visible triangle's plane from gbuffer_planes.vert.glsl (flat).
+#include "gbuffer_sample.glslh"
+
+layout(location = 0) flat in vec4 plane;
+layout(location = 1) flat in vec3 unitNormal;
+
+void main() { writeSample(uint(gl_PrimitiveID), plane.xyz, plane.w, unitNormal); }
