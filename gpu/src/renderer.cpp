@@ -50,7 +50,7 @@ class FrameLoop {
         height_(height),
         gbuffer_(context, scene, width, height, lightCount, options.gbufferPlanes == "vertex"),
         method_(createMethod(context, scene, gbuffer_, options)),
-        shading_(context, scene, gbuffer_),
+        shading_(context, scene, gbuffer_, options.shadingGroup == "64x1" ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
         timer_(context, kFramesInFlight, options.timing) {

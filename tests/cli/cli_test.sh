@@ -224,11 +224,11 @@ expect_error "dpsv needs .* bytes.*TOP tree.*over the budget of 1 MiB" render sp
 expect_error "method cssv does not take --dpsv-traversal" render default --method cssv --dpsv-traversal hybrid --out "$tmp/unused5"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter', '--gbuffer-planes'] [True, True, False, False, False]" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter', '--gbuffer-planes', '--shading-group'] [True, True, False, False, False]" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 # The light-space grid methods: their coverage path is reported, a grid size out of range is an input error.
 if "$sombra" methods --json > "$tmp/grid_methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(j["light_grid_coverage"], d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"])' "$tmp/grid_methods.json")" = "compute binning light-space-grid ['--ofts-size', '--gbuffer-planes'] True" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(j["light_grid_coverage"], d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"])' "$tmp/grid_methods.json")" = "compute binning light-space-grid ['--ofts-size', '--gbuffer-planes', '--shading-group'] True" ]; then pass
 else fail "methods --json (light grids): $(cat "$tmp/grid_methods.json")"; fi
 expect_error "--dpm-size: 100 texels per face is not a power of two" render default --method dpm --dpm-size 100 --out "$tmp/baddpm"
 expect_error "--ofts-size: 8192 texels per face" render default --method ofts --ofts-size 8192 --out "$tmp/badofts"

@@ -209,6 +209,25 @@ TEST(GpuRenderer, GBufferPlanesPerVertexGiveTheBitsOfPlanesPerFragment) {
   test::expectNoValidationErrors(renderer);
 }
 
+// --shading-group: rows of 64 pixels (kWidth = 96 leaves a partial group per row) or 8x8 tiles
+// shade the same image.
+TEST(GpuRenderer, ShadingGroupShapesShadeTheSameImage) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  gpu::MethodOptions tiles = test::singleFrame("cssv");
+  tiles.shadingGroup = "8x8";
+  gpu::MethodOptions rows = tiles;
+  rows.shadingGroup = "64x1";
+  const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, tiles);
+  const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, rows);
+  uint64_t lit = 0;
+  for (const uint8_t m : a.masks.front()) lit += m;
+  EXPECT_GT(lit, 0u);
+  EXPECT_LT(lit, uint64_t(kWidth) * kHeight);
+  EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+  test::expectNoValidationErrors(renderer);
+}
+
 TEST(GpuRenderer, CameraPathTimesEveryFrameAndMatchesSingleViews) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");

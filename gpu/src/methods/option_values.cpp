@@ -74,6 +74,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
     case O::GBufferPlanes: return options.gbufferPlanes;
+    case O::ShadingGroup: return options.shadingGroup;
   }
   throw std::logic_error("unknown method option");
 }
@@ -121,6 +122,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     }
     case O::DpsvTraversal: options.dpsvTraversal = choice(option, value); return;
     case O::GBufferPlanes: options.gbufferPlanes = choice(option, value); return;
+    case O::ShadingGroup: options.shadingGroup = choice(option, value); return;
     case O::DpmSize: {
       if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
         throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));

@@ -60,7 +60,7 @@ MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<Dev
   std::vector<DeviceFeature> all = {F::GeometryShader};
   for (const DeviceFeature f : features)
     if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
-  options.push_back(O::GBufferPlanes);
+  options.insert(options.end(), {O::GBufferPlanes, O::ShadingGroup});
   return {name, family, true, true, std::move(all), std::move(options), memory};
 }
 

@@ -122,6 +122,10 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "Every Vulkan method: the G-buffer pass computes each triangle's plane once per vertex of a non-indexed draw "
        "and passes it flat, or in every fragment from the scene buffers (the G-buffer is the same bit for bit)",
        ""},
+      {MethodOption::ShadingGroup, "--shading-group", {"64x1", "8x8"}, "64x1",
+       "Every Vulkan method: work-group shape of the shading pass, 64 pixels of one row or 8x8 pixels (the shaded "
+       "image is the same)",
+       ""},
   };
   return schemas;
 }

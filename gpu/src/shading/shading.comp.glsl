@@ -2,7 +2,7 @@
 // Deferred shading, as image/shading.hpp's shadeGBuffer for one light: base * (ambient +
 // (1 - ambient) * sum over lights of mask * max(0, n . towards light)), sRGB-encoded; the
 // background is dark grey.
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x_id = 0, local_size_y_id = 1) in;  // ShadingPass's group shape
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D normals;

@@ -19,8 +19,9 @@ struct Parameters {
 
 }  // namespace
 
-ShadingPass::ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer)
-    : gbuffer_(gbuffer) {
+ShadingPass::ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer,
+                         glm::uvec2 group)
+    : gbuffer_(gbuffer), group_(group) {
   const auto& t = gbuffer.targets();
   shaded_ = context.createImage(t.width, t.height, vk::Format::eR8G8B8A8Unorm,
                                 vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
@@ -56,9 +57,13 @@ ShadingPass::ShadingPass(const Context& context, const SceneResources& scene, co
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
   const vk::raii::ShaderModule shader = context.shaderModule(shader_shading_comp());
+  const std::array entries = {vk::SpecializationMapEntry(0, 0, sizeof(uint32_t)),
+                              vk::SpecializationMapEntry(1, sizeof(uint32_t), sizeof(uint32_t))};
+  const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(group_), &group_);
   pipeline_ = vk::raii::Pipeline(
       device, nullptr,
-      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main", &specialization),
+                                    *layout_));
   context.submitAndWait([&](vk::CommandBuffer cmd) {
     imageBarrier(cmd, *shaded_.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
                  vk::ImageLayout::eGeneral, vk::PipelineStageFlagBits2::eNone, {},
@@ -83,7 +88,7 @@ void ShadingPass::record(vk::CommandBuffer cmd, uint32_t slot, const std::vector
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *set_, {});
   cmd.pushConstants<Parameters>(*layout_, vk::ShaderStageFlagBits::eCompute, 0,
                                 Parameters{glm::vec4(kBackground, 1.0f), kAmbient, t.lightCount, first});
-  cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
+  cmd.dispatch((t.width + group_.x - 1) / group_.x, (t.height + group_.y - 1) / group_.y, 1);
 }
 
 }  // namespace sombra::gpu

@@ -11,8 +11,9 @@ namespace sombra::gpu {
 
 class ShadingPass {
  public:
-  // `scene` (the G-buffer pass's) and `gbuffer` must outlive this object.
-  ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer);
+  // `scene` (the G-buffer pass's) and `gbuffer` must outlive this object. `group`: pixels per work
+  // group in x and y (the image is the same for every shape).
+  ShadingPass(const Context& context, const SceneResources& scene, const GBufferPass& gbuffer, glm::uvec2 group);
 
   // Expects the G-buffer and every mask layer in GENERAL, written; leaves the shaded image in
   // GENERAL. `lights` has one light per mask layer; they are copied into the slot's part of a
@@ -24,6 +25,7 @@ class ShadingPass {
 
  private:
   const GBufferPass& gbuffer_;
+  glm::uvec2 group_;
   Image shaded_;
   Buffer lights_;  // kFramesInFlight x lightCount vec4
   vk::raii::DescriptorSetLayout setLayout_{nullptr};

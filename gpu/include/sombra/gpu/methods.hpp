@@ -58,6 +58,7 @@ enum class MethodOption : uint32_t {
   DpmSize,
   OftsSize,
   GBufferPlanes,
+  ShadingGroup,
 };
 
 struct OptionSchema {

@@ -100,6 +100,9 @@ struct MethodOptions {
   // Every Vulkan method (--gbuffer-planes): "vertex" computes each triangle's plane in the vertex
   // stage of a non-indexed G-buffer draw, "fragment" in every fragment; the G-buffer is the same.
   std::string gbufferPlanes = "vertex";
+  // Every Vulkan method (--shading-group): the work-group shape of the shading pass, "64x1" (one
+  // row segment per group) or "8x8"; the shaded image is the same.
+  std::string shadingGroup = "64x1";
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
