@@ -59,6 +59,8 @@ enum class MethodOption : uint32_t {
   DpmSize,
   OftsSize,
   HssvIds,
+  GBufferPlanes,
+  ShadingGroup,
 };
 
 struct OptionSchema {
