@@ -6,13 +6,17 @@
 #   3. G-buffer + shading ms at 512x512 on the anchor scene;
 #   4. HSSV CPU traversal against SIMD brute force (Conference depth 5, spheres:64x64 with 5.9 M
 #      edges), and the GPU hssv method's memory on Sponza.
-# Every lever is measured on and off in the same run, alternating, ROUNDS times (the table shows the
-# mean of the rounds and the ratio off / on): z-pass against z-fail with caps (--zpass), and the
-# HSSV traversal group by group (the default) against window by window (TraversalOrder::Windows,
+# Every lever is measured on and off in the same run, alternating, ROUNDS times (the tables show the
+# mean of the rounds and the ratio off / on). The stencil levers are switched on one after the
+# other: zfail (--counting zfail --scissor off: z-fail with caps, the old default), zpass (--counting
+# zpass --extrusion infinite --scissor off), finite (--counting zpass --scissor off: sides clipped to
+# the scene) and default (all on: --counting auto, --extrusion finite, --scissor box). The HSSV
+# traversal group by group (the default) runs against window by window (TraversalOrder::Windows,
 # octree_bench; medians of ROUNDS repetitions, interleaved).
 # A few minutes on an idle machine with the defaults. Environment: SOMBRA (the binary), SOMBRA_SCENES
 # (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (2), FRAMES (10),
-# SPHERES_DEPTH (octree depth for spheres:64x64, 3 or 4; default 3), OUT (out/speed_goals; every
+# SPHERES_DEPTH (octree depth for spheres:64x64, 3 or 4; default 3), OCTREE (0 skips goal 4's CPU
+# traversal), OUT (out/speed_goals; every
 # JSON of the run is kept there).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,6 +27,7 @@ anchor="${ANCHOR:-$root/../shared/anchor}"
 rounds="${ROUNDS:-2}"
 frames="${FRAMES:-10}"
 spheres_depth="${SPHERES_DEPTH:-3}"
+octree="${OCTREE:-1}"
 out="${OUT:-$root/out/speed_goals}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" "$out"
@@ -34,9 +39,11 @@ dragon="$scenes/stanford-dragon/dragon_vrip.ply"
 methods=cssv,hssv,gssv,tssv,cpusv
 
 for round in $(seq "$rounds"); do
-  for counting in zfail zpass; do
+  for counting in zfail zpass finite default; do
     flag=()
-    [ "$counting" = zpass ] && flag=(--zpass)
+    [ "$counting" = zfail ] && flag=(--counting zfail --scissor off)
+    [ "$counting" = zpass ] && flag=(--counting zpass --extrusion infinite --scissor off)
+    [ "$counting" = finite ] && flag=(--counting zpass --scissor off)
     for scene in anchor sponza; do
       file="$out/spheres.obj"
       [ "$scene" = sponza ] && file="$sponza"
@@ -52,14 +59,15 @@ for round in $(seq "$rounds"); do
 done
 "$sombra" render "$sponza" --method hssv --size 1280x720 --light 0,12,0 --camera -14,3,0,1,0.15,0 --fov 70 \
   --out "$out/sponza720_hssv" > /dev/null
-"$octree_bench" --benchmark_repetitions="$rounds" \
+[ "$octree" = 0 ] || "$octree_bench" --benchmark_repetitions="$rounds" \
   --benchmark_enable_random_interleaving=true \
   --benchmark_filter='(octreeTraversal|bruteForce)/conference_simd(_windows)?/5$|(octreeTraversal|bruteForce)/spheres64_simd(_windows)?/'"$spheres_depth"'$' \
   --benchmark_out="$out/octree.json" --benchmark_out_format=json > /dev/null
 
-/usr/bin/python3 - "$out" "$rounds" "$methods" "$spheres_depth" <<'PY'
+/usr/bin/python3 - "$out" "$rounds" "$methods" "$spheres_depth" "$octree" <<'PY'
 import json, statistics, sys
 out, rounds, methods, spheres_depth = sys.argv[1], int(sys.argv[2]), sys.argv[3].split(","), int(sys.argv[4])
+octree_run = sys.argv[5] != "0"
 # The framework's totals on the same machine kind (../shared/anchor/README.md; the mean of its rounds).
 framework = {("anchor", "cssv"): (19.3 + 21.0) / 2, ("anchor", "tssv"): (22.2 + 22.3) / 2,
              ("sponza", "cssv"): 148.2, ("sponza", "tssv"): 193.5}
@@ -75,33 +83,39 @@ def render(name, counting):
     return statistics.mean(json.load(open(f"{out}/{name}_{counting}_{r}/render.json"))["time_ms"]["shadow"]
                            for r in range(1, rounds + 1))
 
-print(f"## Issue 13 goals ({rounds} rounds, means; ratio = z-fail / z-pass)\n")
-print("| goal | scene | method | z-fail total / shadow ms | z-pass total / shadow ms | ratio (shadow) | goal |")
-print("|---|---|---|---|---|---|---|")
+configs = ("zfail", "zpass", "finite", "default")
+print(f"## Issue 13 goals ({rounds} rounds, means; zfail: --counting zfail --scissor off; zpass: --counting zpass "
+      "--extrusion infinite --scissor off; finite: --counting zpass --scissor off; default: all levers on)\n")
+print("| goal | scene | method | zfail total / shadow ms | zpass | finite | default "
+      "| shadow zfail / zpass | zpass / finite | finite / default | goal (default) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for scene in ("anchor", "sponza"):
-    zf, zp = bench(scene, "zfail"), bench(scene, "zpass")
+    runs = {c: bench(scene, c) for c in configs}
     for m in methods:
-        f, p = zf[m], zp[m]
-        best = min(f["total"], p["total"])
+        r = [runs[c][m] for c in configs]
         half = framework.get((scene, m))
         # Without a framework figure for the method (it fails there), cssv's is the reference.
         half = (half if half else framework[(scene, "cssv")]) / 2
-        verdict = f"<= {half:.1f}: {'met' if best <= half else 'not met'}"
-        print(f"| 1 | {scene} 512x512 | {m} | {f['total']:.1f} / {f['shadow']:.1f} | {p['total']:.1f} / {p['shadow']:.1f} "
-              f"| {f['shadow'] / p['shadow']:.2f} | {verdict} |")
-zf = bench("anchor", "zfail")
+        verdict = f"<= {half:.1f}: {'met' if r[3]['total'] <= half else 'not met'}"
+        cells = " | ".join(f"{x['total']:.1f} / {x['shadow']:.1f}" for x in r)
+        ratios = " | ".join(f"{a['shadow'] / b['shadow']:.2f}" for a, b in zip(r, r[1:]))
+        print(f"| 1 | {scene} 512x512 | {m} | {cells} | {ratios} | {verdict} |")
+zf = bench("anchor", "default")
 gs = [zf[m]["gbuffer"] + zf[m]["shading"] for m in methods]
-print(f"| 3 | anchor 512x512 | G-buffer + shading (mean over the runs) | {statistics.mean(gs):.1f} | | | <= 9: "
+print(f"| 3 | anchor 512x512 | G-buffer + shading (mean over the runs) | {statistics.mean(gs):.1f} | | | | | | | <= 9: "
       f"{'met' if statistics.mean(gs) <= 9 else 'not met'} |")
 for name, goal in (("sponza720", 100), ("dragon720", 250)):
-    f, p = render(name, "zfail"), render(name, "zpass")
-    print(f"| 2 | {name} 1280x720 | cssv shadow | {f:.1f} | {p:.1f} | {f / p:.2f} | <= {goal}: "
-          f"{'met' if min(f, p) <= goal else 'not met'} |")
+    r = [render(name, c) for c in configs]
+    cells = " | ".join(f"{x:.1f}" for x in r)
+    ratios = " | ".join(f"{a / b:.2f}" for a, b in zip(r, r[1:]))
+    print(f"| 2 | {name} 1280x720 | cssv shadow | {cells} | {ratios} | <= {goal}: {'met' if r[3] <= goal else 'not met'} |")
 hssv = json.load(open(f"{out}/sponza720_hssv/render.json"))["memory_bytes"]["hssv"] / 1e6
-print(f"| 4 | Sponza | hssv GPU memory MB | {hssv:.1f} | | | <= 25: {'met' if hssv <= 25 else 'not met'} |")
+print(f"| 4 | Sponza | hssv GPU memory MB | {hssv:.1f} | | | | | | | <= 25: {'met' if hssv <= 25 else 'not met'} |")
 
 # CPU ms per light (an iteration extracts the silhouettes of 1000 lights): the median of the
 # repetitions, or the one run when there is one.
+if not octree_run:
+    sys.exit(0)
 octree = {}
 for b in json.load(open(f"{out}/octree.json"))["benchmarks"]:
     if b.get("aggregate_name") == "median" or (rounds == 1 and b.get("run_type") == "iteration"):

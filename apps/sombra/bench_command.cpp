@@ -73,9 +73,8 @@ Suite suiteFromFlags(const BenchOptions& o) {
     m.label = m.method = name;
     const gpu::MethodTraits& traits = gpu::findMethod(name);
     for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas())
-      if (!schema.isFlag() && traits.takes(schema.option) && o.settings.given(schema.option))
+      if (traits.takes(schema.option) && o.settings.given(schema.option))
         m.values[schema.option] = o.settings.values.at(schema.option);
-    m.zPass = o.settings.zPass && traits.takes(gpu::MethodOption::ZPass);
     suite.methods.push_back(m);
   }
   suite.sizes = parseSizes(o.sizes);

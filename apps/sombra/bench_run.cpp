@@ -168,8 +168,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     }
     const SuiteMethod& m = suite.methods[c.method];
     for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas())
-      if (!schema.isFlag()) runner.setValue(schema.option, m.values.count(schema.option) ? m.values.at(schema.option) : schema.defaultValue);
-    runner.setZPass(m.zPass);
+      runner.setValue(schema.option, m.values.count(schema.option) ? m.values.at(schema.option) : schema.defaultValue);
     const auto [width, height] = suite.sizes[c.size];
     gpu::PathTimes times;
     std::string differing;

@@ -132,11 +132,6 @@ class SuiteReader {
                                        [&](const gpu::OptionSchema& s) { return s.flag == "--" + name; });
       if (schema == schemas.end()) fail(key, "no such method option (see sombra bench --help)");
       if (!traits.takes(schema->option)) fail(key, fmt::format("method {} does not take --{}", m.method, name));
-      if (schema->isFlag()) {
-        if (!value.is_boolean()) fail(key, "expected true or false");
-        m.zPass = value.get<bool>();
-        continue;
-      }
       const std::string text = value.is_string() ? value.get<std::string>() : value.is_number() ? value.dump() : "";
       if (text.empty()) fail(key, "expected a string or a number");
       if (!schema->choices.empty() && std::find(schema->choices.begin(), schema->choices.end(), text) == schema->choices.end())
@@ -206,7 +201,6 @@ class SuiteReader {
 std::string SuiteMethod::optionsText() const {
   std::vector<std::string> parts;
   for (const auto& [option, value] : values) parts.push_back(fmt::format("{}={}", gpu::optionSchema(option).flag.substr(2), value));
-  if (zPass) parts.push_back("zpass");
   return fmt::format("{}", fmt::join(parts, " "));
 }
 

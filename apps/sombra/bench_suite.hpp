@@ -26,7 +26,6 @@ struct SuiteMethod {
   std::string label;  // unique in the suite, e.g. "cube-none"
   std::string method;
   std::map<gpu::MethodOption, std::string> values;  // options with a value that differ from the defaults
-  bool zPass = false;
 
   // "name=value ..." of the options set, "" for none: the CSV's options column.
   std::string optionsText() const;

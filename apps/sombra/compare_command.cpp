@@ -106,7 +106,7 @@ void runCompare(const CompareOptions& o) {
   nlohmann::json report = viewJson(scene, lights);
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
-                 {"zpass", o.settings.zPass},
+                 {"counting", o.settings.values.at(gpu::MethodOption::Counting)},
                  {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
                  {"device", runner.deviceName()},
                  {"reference", "rt-cpu traced from each method's own G-buffer"},

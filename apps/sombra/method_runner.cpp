@@ -73,19 +73,14 @@ bool MethodSettings::given(gpu::MethodOption option) const {
 void addMethodOptions(CLI::App& command, MethodSettings& s) {
   command.add_option("--device", s.device, "GPU methods: use the Vulkan device whose name contains this");
   for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
-    CLI::Option* option = nullptr;
-    if (schema.isFlag()) {
-      option = command.add_flag(schema.flag, s.zPass, schema.help);
-    } else {
-      std::string& value = s.values[schema.option];
-      value = schema.defaultValue;
-      const std::string help =
-          schema.choices.empty() ? schema.help : fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | "));
-      option = command.add_option(schema.flag, value, help);
-      if (!schema.choices.empty()) option->check(CLI::IsMember(schema.choices));
-      if (!schema.valueName.empty()) option->type_name(schema.valueName);
-      if (!value.empty()) option->capture_default_str();
-    }
+    std::string& value = s.values[schema.option];
+    value = schema.defaultValue;
+    const std::string help =
+        schema.choices.empty() ? schema.help : fmt::format("{} ({})", schema.help, fmt::join(schema.choices, " | "));
+    CLI::Option* option = command.add_option(schema.flag, value, help);
+    if (!schema.choices.empty()) option->check(CLI::IsMember(schema.choices));
+    if (!schema.valueName.empty()) option->type_name(schema.valueName);
+    if (!value.empty()) option->capture_default_str();
     s.flags[schema.option] = option;
   }
   command.add_option("--disable-feature", s.disabledFeatures,
@@ -145,7 +140,6 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
   options.method = method;
   for (const auto& [option, value] : settings_.values)
     if (traits.takes(option)) gpu::setOptionValue(options, option, value);
-  options.zPass = settings_.zPass && traits.takes(gpu::MethodOption::ZPass);
   options.warmupFrames = settings_.warmup;
   options.measuredFrames = measuredFrames;
   return options;

@@ -20,10 +20,8 @@ namespace sombra::cli {
 
 struct MethodSettings {
   std::string device;  // GPU methods: device name substring
-  // The method options with a value (gpu::methodOptionSchemas()), as given or their defaults, and
-  // the flag --zpass.
+  // The method options (gpu::methodOptionSchemas()), as given or their defaults.
   std::map<gpu::MethodOption, std::string> values;
-  bool zPass = false;
   std::vector<std::string> disabledFeatures;
   uint32_t warmup = 2;
   // The method options given on the command line (filled by addMethodOptions).
@@ -74,8 +72,6 @@ class MethodRunner {
 
   // Sets an option with a value (MethodSettings::values) for the renders that follow.
   void setValue(gpu::MethodOption option, const std::string& value) { settings_.values[option] = value; }
-  // Sets --zpass for the renders that follow.
-  void setZPass(bool zPass) { settings_.zPass = zPass; }
 
   // The Vulkan device's name, or "" before a GPU method ran.
   std::string deviceName() const;

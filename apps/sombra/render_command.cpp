@@ -66,7 +66,7 @@ void runRender(const RenderOptions& o) {
   report.update({
       {"scene", scene.name},
       {"method", o.method},
-      {"zpass", o.settings.zPass},
+      {"counting", o.settings.values.at(gpu::MethodOption::Counting)},
       {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
       {"size", {width, height}},
       {"triangles", scene.triangles.size()},

@@ -52,7 +52,6 @@ void runView(ViewCommandOptions& o) {
   applySingleLightView(o.view, scene, "view");
   viewer.state.method = o.method;
   viewer.state.values = o.settings.values;
-  viewer.state.zPass = o.settings.zPass;
   viewer.state.light = scene.light;
   viewer.state.showPanel = !o.hidePanel;
   viewer.device = gpu::DeviceOptions{o.settings.device, false, o.settings.disabledFeatures};

@@ -34,6 +34,7 @@ auto* featureFlag(Features& features, DeviceFeature feature) {
     case DeviceFeature::AccelerationStructure: return &features.accelerationStructure;
     case DeviceFeature::BufferDeviceAddress: return &features.bufferDeviceAddress;
     case DeviceFeature::DepthClamp: return &features.depthClamp;
+    case DeviceFeature::ShaderClipDistance: return &features.shaderClipDistance;
     case DeviceFeature::GeometryShader: return &features.geometryShader;
     case DeviceFeature::TessellationShader: return &features.tessellationShader;
     case DeviceFeature::SubgroupBallot: return &features.subgroupBallot;
@@ -185,6 +186,7 @@ Context::Context(const DeviceOptions& options) {
 
   vk::PhysicalDeviceFeatures enabledCore;
   enabledCore.depthClamp = features_.depthClamp;
+  enabledCore.shaderClipDistance = features_.shaderClipDistance;
   enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
   enabledCore.geometryShader = features_.geometryShader;
   enabledCore.tessellationShader = features_.tessellationShader;
@@ -264,6 +266,7 @@ void Context::detectFeatures(const FeatureChain& offered, const std::vector<std:
   const auto& core = offered.get<vk::PhysicalDeviceFeatures2>().features;
   const auto& v12 = offered.get<vk::PhysicalDeviceVulkan12Features>();
   features_.depthClamp = core.depthClamp;
+  features_.shaderClipDistance = core.shaderClipDistance;
   features_.bufferDeviceAddress = v12.bufferDeviceAddress;
   features_.accelerationStructure = hasName(extensions, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
                                     hasName(extensions, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&

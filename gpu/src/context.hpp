@@ -18,6 +18,7 @@ struct DeviceFeatures {
   bool accelerationStructure = false;
   bool bufferDeviceAddress = false;
   bool depthClamp = false;
+  bool shaderClipDistance = false;  // the stencil methods' sides clipped to the scene (finite extrusion)
   bool geometryShader = false;  // also what gl_PrimitiveID in fragment shaders needs
   bool tessellationShader = false;
   // Subgroup operations in compute shaders; subgroupSize is the device's (never assume 32 or 64).

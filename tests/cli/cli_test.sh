@@ -51,8 +51,8 @@ for method in rt cssv cpusv; do
   else fail "render --method $method"; fi
 done
 if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
-if "$sombra" render default --method cssv --zpass --size 96x64 --out "$tmp/gpu_zpass" > /dev/null &&
-   cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zpass/mask.png"; then pass; else fail "cssv --zpass mask differs"; fi
+if "$sombra" render default --method cssv --counting zfail --size 96x64 --out "$tmp/gpu_zfail" > /dev/null &&
+   cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zfail/mask.png"; then pass; else fail "cssv --counting zfail mask differs"; fi
 # ptsv: the same mask whatever the branching factor of its hierarchy.
 if "$sombra" render default --method ptsv --ptsv-branching 8 --size 96x64 --out "$tmp/ptsv8" > /dev/null &&
    "$sombra" render default --method ptsv --ptsv-branching 64 --size 96x64 --out "$tmp/ptsv64" > /dev/null &&
@@ -200,7 +200,7 @@ expect_error "nolights.txt: cannot read the lights file" compare default --light
 expect_error "w must be >= 0" render default --light 0,10,0,-1 --out "$tmp/negw"
 expect_error "--camera" render default --camera 0,0,0,0,0,0 --out "$tmp/badcam"
 expect_error "rt-cpu" render default --method nothing --out "$tmp/badmethod"
-expect_error "--zpass" render default --method rt --zpass --out "$tmp/badzpass"
+expect_error "--counting" render default --method rt --counting zpass --out "$tmp/badcounting"
 expect_error "--methods" compare default --methods cssv,warp --out "$tmp/badcompare"
 printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
 expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
@@ -224,7 +224,7 @@ expect_error "dpsv needs .* bytes.*TOP tree.*over the budget of 1 MiB" render sp
 expect_error "method cssv does not take --dpsv-traversal" render default --method cssv --dpsv-traversal hybrid --out "$tmp/unused5"
 # sombra methods decides from the traits: a disabled feature is named, nothing else is tried.
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter'] [True, True, False, False, False]" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--counting', '--volume-counter', '--scissor', '--extrusion'] [True, True, False, False, False]" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 # The light-space grid methods: their coverage path is reported, a grid size out of range is an input error.
 if "$sombra" methods --json > "$tmp/grid_methods.json" &&

@@ -35,7 +35,7 @@ size=160x120
 view() { xvfb-run -a -s "-screen 0 640x480x24" "$sombra" view default --size "$size" --hide-panel --frames 3 "$@" > /dev/null; }
 
 # The viewer renders what the CLI renders: the same shaded image, hence the same shadow mask.
-for args in "rt" "cssv" "cssv --zpass" "sm --sm-size 256" "rt-cpu"; do
+for args in "rt" "cssv" "cssv --counting zfail" "sm --sm-size 256" "rt-cpu"; do
   name="$(echo "$args" | tr ' ' '_')"
   # shellcheck disable=SC2086
   if view --method $args --screenshot "$tmp/$name.png" &&

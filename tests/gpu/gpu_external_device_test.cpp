@@ -62,7 +62,8 @@ struct HostDevice {
     const auto families = physical.getQueueFamilyProperties();
     while ((families[family].queueFlags & vk::QueueFlagBits::eGraphics) == vk::QueueFlags()) ++family;
     auto& core = enabled.get<vk::PhysicalDeviceFeatures2>().features;
-    core.geometryShader = core.tessellationShader = core.depthClamp = core.shaderStorageImageExtendedFormats = true;
+    core.geometryShader = core.tessellationShader = core.depthClamp = core.shaderClipDistance =
+        core.shaderStorageImageExtendedFormats = true;
     enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = rayTracing;
     enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(vulkan13).setSynchronization2(vulkan13).setMaintenance4(vulkan13);
     enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = rayTracing;

@@ -128,13 +128,27 @@ TEST(GpuRenderer, UnknownFeatureNameIsAnInputError) {
   }
 }
 
-TEST(GpuRenderer, ZPassIsOnlyForStencilMethods) {
+TEST(GpuRenderer, CountingIsOnlyForStencilMethods) {
   gpu::Renderer& renderer = test::validatedRenderer();
   gpu::MethodOptions options = test::singleFrame("rt");
-  options.zPass = true;
+  options.counting = "zpass";
   EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), InputError);
   EXPECT_FALSE(gpu::findMethod("rt").stencil());
   EXPECT_TRUE(gpu::findMethod("cssv").stencil());
+}
+
+// --counting auto (the default) is z-pass: the camera's count and no caps.
+TEST(GpuRenderer, DefaultCountingIsZPass) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  gpu::MethodOptions options = test::singleFrame("cssv");
+  options.counting = gpu::MethodOptions().counting;
+  ASSERT_EQ(options.counting, "auto");
+  const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, options);
+  EXPECT_EQ(r.stageMs.count("camera_count"), 1u);
+  EXPECT_EQ(r.stageMs.count("caps"), 0u);
+  const gpu::Rendering zFail = renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv"));
+  EXPECT_EQ(zFail.stageMs.count("caps"), 1u);
+  EXPECT_EQ(compareMasks(kWidth, kHeight, zFail.masks.front(), r.masks.front()).differing, 0u);
 }
 
 TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
@@ -153,7 +167,7 @@ TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
     SCOPED_TRACE(method);
     gpu::MethodOptions zFail = test::singleFrame(method);
     gpu::MethodOptions zPass = zFail;
-    zPass.zPass = true;
+    zPass.counting = "zpass";
     const gpu::Rendering fail = renderer.render(scene, kWidth, kHeight, zFail);
     const gpu::Rendering pass = renderer.render(scene, kWidth, kHeight, zPass);
     uint64_t shadowed = 0;

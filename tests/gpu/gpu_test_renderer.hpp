@@ -20,11 +20,12 @@ inline gpu::Renderer& validatedRenderer() {
   return renderer;
 }
 
-// One measured frame of `method`, no warm-up: what a test compares against the reference.
+// One measured frame of `method`, no warm-up: what a test compares against the reference. Stencil
+// methods count z-fail unless `zPass` (the default "auto" would be z-pass for both).
 inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
   gpu::MethodOptions options;
   options.method = method;
-  options.zPass = zPass;
+  if (gpu::findMethod(method).stencil()) options.counting = zPass ? "zpass" : "zfail";
   options.warmupFrames = 0;
   options.measuredFrames = 1;
   return options;

@@ -33,17 +33,13 @@ bool methodPicker(ViewState& state, const PanelInfo& info) {
   return changed;
 }
 
-// One widget per option the method takes: a checkbox for a flag, a combo for choices, a text
-// field (applied on Enter) for a number or vector.
+// One widget per option the method takes: a combo for choices, a text field (applied on Enter)
+// for a number or vector.
 bool methodOptions(ViewState& state) {
   bool changed = false;
   for (const gpu::MethodOption option : gpu::findMethod(state.method).options) {
     const gpu::OptionSchema& schema = gpu::optionSchema(option);
     const char* label = schema.flag.c_str() + 2;
-    if (schema.isFlag()) {
-      changed |= ImGui::Checkbox(label, &state.zPass);
-      continue;
-    }
     std::string& value = state.values[option];
     if (!schema.choices.empty()) {
       if (ImGui::BeginCombo(label, value.c_str())) {

@@ -22,7 +22,6 @@ const char* overlayMethod(Overlay overlay);
 struct ViewState {
   std::string method;
   std::map<gpu::MethodOption, std::string> values;  // options with a value, as the CLI spells them
-  bool zPass = false;
   glm::vec4 light{0.0f};
   std::array<bool, size_t(Overlay::Count)> overlays{};
   bool showPanel = true;

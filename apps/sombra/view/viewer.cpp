@@ -35,7 +35,6 @@ gpu::MethodOptions methodOptions(const ViewState& state) {
   options.method = state.method;
   for (const auto& [option, value] : state.values)
     if (traits.takes(option)) gpu::setOptionValue(options, option, value);
-  options.zPass = state.zPass && traits.takes(gpu::MethodOption::ZPass);
   return options;
 }
 

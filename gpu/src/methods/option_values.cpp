@@ -49,7 +49,7 @@ std::string choice(MethodOption option, const std::string& value) {
 
 std::string optionValue(const MethodOptions& options, MethodOption option) {
   switch (option) {
-    case O::ZPass: return options.zPass ? "on" : "";
+    case O::Counting: return options.counting;
     case O::RtRebuild: return options.rebuildEveryFrame ? "every-frame" : "once";
     case O::Algorithm: return options.algorithm;
     case O::Kernel: return options.kernel;
@@ -73,6 +73,8 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::DpsvTraversal: return options.dpsvTraversal;
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
+    case O::Extrusion: return options.extrusion;
+    case O::Scissor: return options.scissor;
   }
   throw std::logic_error("unknown method option");
 }
@@ -80,7 +82,7 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
 void setOptionValue(MethodOptions& options, MethodOption option, const std::string& value) {
   const std::string& flag = optionSchema(option).flag;
   switch (option) {
-    case O::ZPass: options.zPass = !value.empty(); return;
+    case O::Counting: options.counting = choice(option, value); return;
     case O::RtRebuild: options.rebuildEveryFrame = choice(option, value) == "every-frame"; return;
     case O::Algorithm: options.algorithm = choice(option, value); return;
     case O::Kernel: options.kernel = choice(option, value); return;
@@ -131,6 +133,8 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
       options.oftsSize = uint32_t(std::stoul(value));
       return;
     }
+    case O::Extrusion: options.extrusion = choice(option, value); return;
+    case O::Scissor: options.scissor = choice(option, value); return;
   }
   throw std::logic_error("unknown method option");
 }

@@ -75,9 +75,18 @@ MethodTraits shadowMapTraits(const char* name, std::vector<MethodOption> options
 MethodTraits stencilTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
                            std::vector<MethodOption> extraOptions = {}) {
   features.insert(features.begin(), F::DepthClamp);
-  std::vector<MethodOption> options = {O::ZPass, O::VolumeCounter};
+  std::vector<MethodOption> options = {O::Counting, O::VolumeCounter, O::Scissor};
   options.insert(options.end(), extraOptions.begin(), extraOptions.end());
   return deviceTraits(name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
+}
+
+// Stencil methods that draw the sides apart from the caps, in shaders that clip them to the scene
+// (--extrusion finite, stencil/side_clip.glslh).
+MethodTraits sidesTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
+                         std::vector<MethodOption> extraOptions = {}) {
+  features.insert(features.begin(), F::ShaderClipDistance);
+  extraOptions.push_back(O::Extrusion);
+  return stencilTraits(name, std::move(features), memory, std::move(extraOptions));
 }
 
 }  // namespace
@@ -88,12 +97,12 @@ const std::vector<MethodEntry>& methodRegistry() {
       {deviceTraits("rt", MethodFamily::RayTraced, {F::RayQuery, F::AccelerationStructure, F::BufferDeviceAddress},
                     {O::RtRebuild}, rtMemory),
        createRtMethod},
-      {stencilTraits("cssv", {}, cssvMemory), createCssvMethod},
-      {stencilTraits("cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
-      {stencilTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory), createHssvMethod},
-      {stencilTraits("gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
-      {stencilTraits("vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
-      {stencilTraits("tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},
+      {sidesTraits("cssv", {}, cssvMemory), createCssvMethod},
+      {sidesTraits("cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
+      {sidesTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory), createHssvMethod},
+      {sidesTraits("gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
+      {sidesTraits("vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
+      {sidesTraits("tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},
       {stencilTraits("tssv-triangle-two-pass", {F::TessellationShader, F::GeometryShader}, gssvMemory),
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Two); }},
       {stencilTraits("tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),

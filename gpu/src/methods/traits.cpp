@@ -12,8 +12,8 @@ namespace sombra::gpu {
 const std::vector<DeviceFeature>& deviceFeatures() {
   static const std::vector<DeviceFeature> features = {
       DeviceFeature::RayQuery,       DeviceFeature::AccelerationStructure, DeviceFeature::BufferDeviceAddress,
-      DeviceFeature::DepthClamp,     DeviceFeature::GeometryShader,        DeviceFeature::TessellationShader,
-      DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic};
+      DeviceFeature::DepthClamp,     DeviceFeature::ShaderClipDistance,    DeviceFeature::GeometryShader,
+      DeviceFeature::TessellationShader, DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic};
   return features;
 }
 
@@ -23,6 +23,7 @@ const char* featureName(DeviceFeature feature) {
     case DeviceFeature::AccelerationStructure: return "accelerationStructure";
     case DeviceFeature::BufferDeviceAddress: return "bufferDeviceAddress";
     case DeviceFeature::DepthClamp: return "depthClamp";
+    case DeviceFeature::ShaderClipDistance: return "shaderClipDistance";
     case DeviceFeature::GeometryShader: return "geometryShader";
     case DeviceFeature::TessellationShader: return "tessellationShader";
     case DeviceFeature::SubgroupBallot: return "subgroupBallot";
@@ -61,8 +62,10 @@ const char* familyName(MethodFamily family) {
 
 const std::vector<OptionSchema>& methodOptionSchemas() {
   static const std::vector<OptionSchema> schemas = {
-      {MethodOption::ZPass, "--zpass", {}, "",
-       "Stencil methods: z-pass (Heidmann, with the camera's own count) instead of z-fail with caps", ""},
+      {MethodOption::Counting, "--counting", {"auto", "zpass", "zfail"}, "auto",
+       "Stencil methods: z-pass (Heidmann, from the camera's own count, no caps) or z-fail with caps; auto takes "
+       "z-pass, which the camera's count makes exact everywhere",
+       ""},
       {MethodOption::RtRebuild, "--rt-rebuild", {"once", "every-frame"}, "once",
        "rt: build the acceleration structures once or every frame", ""},
       {MethodOption::Algorithm, "--algorithm", {"naive", "robust3", "reference-edge"}, "reference-edge",
@@ -118,6 +121,13 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "ofts: texels per side of each face of the irregular z-buffer's heads (six for a point light, one "
        "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same for each",
        "N"},
+      {MethodOption::Extrusion, "--extrusion", {"finite", "infinite"}, "finite",
+       "Stencil methods with separate sides: under z-pass, clip the sides to the scene's box where the camera "
+       "sees it from inside (finite) or rasterize them to infinity",
+       ""},
+      {MethodOption::Scissor, "--scissor", {"box", "off"}, "box",
+       "Stencil methods: draw the volumes within the scene's box as the camera projects it, or in the whole image",
+       ""},
   };
   return schemas;
 }

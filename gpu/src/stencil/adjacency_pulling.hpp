@@ -6,6 +6,7 @@
 
 #include "adjacency_buffers.hpp"
 #include "context.hpp"
+#include "stencil/side_clip.hpp"
 
 namespace sombra::gpu {
 
@@ -15,6 +16,7 @@ struct VolumeConstants {
   uint32_t darkCaps = 0;  // geometry caps: 0 light caps, 1 dark caps
   float framebufferWidth = 0.0f;  // pixels, for shaders that compute depths from gl_FragCoord
   float framebufferHeight = 0.0f;
+  alignas(16) SideClip clip;  // the sides' (ShadowVolumePass::sideClip); the caps' shaders ignore it
 };
 
 class AdjacencyPulling {

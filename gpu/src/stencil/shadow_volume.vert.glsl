@@ -1,8 +1,18 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Shadow-volume triangles in homogeneous world coordinates: w = 1 on the surface and the light
 // caps, w = 0 for the points at infinity of the sides and dark caps.
 layout(location = 0) in vec4 position;
 
-layout(push_constant) uniform View { mat4 viewProjection; } view;
+layout(push_constant) uniform View {
+  mat4 viewProjection;
+  vec4 clipLow;  // the sides' clip box (glsl/side_clip.glslh); no face clips for the caps
+  vec4 clipHigh;
+} view;
 
-void main() { gl_Position = view.viewProjection * position; }
+#include "side_clip.glslh"
+
+void main() {
+  gl_Position = view.viewProjection * position;
+  clipToScene(position, view.clipLow, view.clipHigh);
+}

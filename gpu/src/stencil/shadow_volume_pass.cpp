@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -90,6 +93,16 @@ struct MaskParameters {
   uint32_t maskLayer;
 };
 
+// shadow_volume.vert.glsl's push constants.
+struct VolumeView {
+  glm::mat4 viewProjection;
+  SideClip clip;
+};
+
+// The clip box's margin, relative to the scene's diagonal: receivers (on the box's faces too) stay
+// this far inside it, well beyond the rounding of the clipping.
+constexpr float kSideClipMargin = 1.0f / 1024.0f;
+
 }  // namespace
 
 ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency)
@@ -97,13 +110,15 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       gbuffer_(setup.gbuffer),
       scene_(setup.scene),
       counting_(stencilCounting(setup.options)),
+      finiteSides_(counting_ == StencilCounting::ZPass && setup.options.extrusion == "finite"),
+      scissorBox_(setup.options.scissor == "box"),
       counterChoice_(setup.options.volumeCounter),
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
   SOMBRA_CHECK(context.features().depthClamp);
   const auto& device = context.device();
-  const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(glm::mat4));
+  const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(VolumeView));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
   VolumePipelineShaders shaders;
   shaders.stages = {{vk::ShaderStageFlagBits::eVertex, &shader_shadow_volume_vert()}};
@@ -280,6 +295,47 @@ void ShadowVolumePass::createFloatCounts() const {
   if (counting_ == StencilCounting::ZPass) counts_->increment = createIncrementPipeline(VolumeCounter::Float);
 }
 
+SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
+  SideClip clip;
+  const Bounds& box = scene_.bounds();
+  if (!finiteSides_ || box.empty()) return clip;
+  const glm::vec3 margin(kSideClipMargin * box.diagonal() + 1e-6f * glm::max(glm::abs(box.min), glm::abs(box.max)));
+  clip.low = glm::vec4(box.min - margin, 0.0f);
+  clip.high = glm::vec4(box.max + margin, 0.0f);
+  // A face clips only where the camera is inside the box's own face, hence a margin inside the
+  // clipping plane; elsewhere not clipping is exact too.
+  const glm::vec3 camera(frame.view.origin);
+  uint32_t faces = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (camera[i] >= box.min[i]) faces |= 1u << i;
+    if (camera[i] <= box.max[i]) faces |= 8u << i;
+  }
+  clip.low.w = std::bit_cast<float>(faces);
+  return clip;
+}
+
+vk::Rect2D ShadowVolumePass::volumeScissor(const FrameInputs& frame) const {
+  const GBufferTargets& t = gbuffer_.targets();
+  const vk::Rect2D whole({0, 0}, {t.width, t.height});
+  const Bounds& box = scene_.bounds();
+  if (!scissorBox_ || box.empty()) return whole;
+  glm::vec2 low(std::numeric_limits<float>::infinity()), high(-std::numeric_limits<float>::infinity());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                      (corner & 4) ? box.max.z : box.min.z);
+    const glm::vec4 clip = frame.view.viewProjection * glm::vec4(p, 1.0f);
+    if (!(clip.w > 0.0f)) return whole;
+    const glm::vec2 pixel = (glm::vec2(clip) / clip.w + 1.0f) * 0.5f * glm::vec2(t.width, t.height);
+    low = glm::min(low, pixel);
+    high = glm::max(high, pixel);
+  }
+  if (!std::isfinite(low.x + low.y + high.x + high.y)) return whole;
+  const auto clamped = [](float v, uint32_t size) { return int32_t(std::clamp(v, 0.0f, float(size))); };
+  const int32_t x0 = clamped(std::floor(low.x) - 1.0f, t.width), y0 = clamped(std::floor(low.y) - 1.0f, t.height);
+  const int32_t x1 = clamped(std::ceil(high.x) + 1.0f, t.width), y1 = clamped(std::ceil(high.y) + 1.0f, t.height);
+  return vk::Rect2D({x0, y0}, {uint32_t(std::max(x1 - x0, 0)), uint32_t(std::max(y1 - y0, 0))});
+}
+
 float ShadowVolumePass::capBiasConstant() { return kCapBiasConstant; }
 float ShadowVolumePass::capBiasSlope() { return kCapBiasSlope; }
 
@@ -348,7 +404,7 @@ void ShadowVolumePass::beginRendering(vk::CommandBuffer cmd, bool clear) const {
   }
   cmd.beginRendering(info);
   cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f));
-  cmd.setScissor(0, area);
+  cmd.setScissor(0, scissor_);
 }
 
 void ShadowVolumePass::beginVolumes(vk::CommandBuffer cmd, float biasConstant, float biasSlope) const {
@@ -388,6 +444,7 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
 void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                                    const std::function<void()>& drawCaps) const {
   counter_ = chooseCounter(frame.light);
+  scissor_ = volumeScissor(frame);
   if (counter_ == VolumeCounter::Float && !counts_) createFloatCounts();
   if (counting_ == StencilCounting::ZPass) recordCameraCount(frame);
   // Caps get rendering instances of their own, so that the stages can be timed apart (no
@@ -406,7 +463,9 @@ void ShadowVolumePass::record(const FrameInputs& frame, const VolumeTriangles& s
   const vk::CommandBuffer cmd = frame.cmd;
   const auto bindVolumes = [&] {
     this->bind(cmd, pipeline_);
-    cmd.pushConstants<glm::mat4>(*layout_, vk::ShaderStageFlagBits::eVertex, 0, frame.view.viewProjection);
+    // The caps (z-fail only) are never clipped.
+    cmd.pushConstants<VolumeView>(*layout_, vk::ShaderStageFlagBits::eVertex, 0,
+                                  VolumeView{frame.view.viewProjection, sideClip(frame)});
   };
   const auto drawSides = [&] {
     bindVolumes();

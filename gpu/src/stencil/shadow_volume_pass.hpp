@@ -14,14 +14,17 @@
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
 #include "shadow_method.hpp"
+#include "stencil/side_clip.hpp"
 #include "stencil/stencil_mask.hpp"
 
 namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
 
+// MethodOptions::counting: "auto" is z-pass, exact wherever the camera is (its own count starts
+// every pixel), and cheaper (no caps, fewer faces rasterized).
 inline StencilCounting stencilCounting(const MethodOptions& options) {
-  return options.zPass ? StencilCounting::ZPass : StencilCounting::ZFail;
+  return options.counting == "zfail" ? StencilCounting::ZFail : StencilCounting::ZPass;
 }
 
 // Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
@@ -88,7 +91,7 @@ class VolumePipeline {
 
 class ShadowVolumePass {
  public:
-  // Counts as setup.options say (zPass, volumeCounter). What `setup` refers to and, for z-pass,
+  // Counts as setup.options say (counting, volumeCounter). What `setup` refers to and, for z-pass,
   // `adjacency` (whose welded triangles and planes give the camera's count; may be null under
   // z-fail) must outlive this object. The device has depthClamp (every stencil method's traits
   // require it).
@@ -97,6 +100,18 @@ class ShadowVolumePass {
   StencilCounting counting() const { return counting_; }
   // Whether the method has to provide caps (z-fail) or only sides (z-pass).
   bool needsCaps() const { return counting_ == StencilCounting::ZFail; }
+
+  // What the sides of `frame` are clipped to. Under z-pass with MethodOptions::extrusion "finite",
+  // the faces of the scene's box (grown by a margin) whose inner half-space holds the camera: a
+  // sample's count is the camera's plus the side crossings on the segment from the camera to the
+  // sample, a receiver inside the box, so the segment lies in each of those half-spaces and no
+  // crossing is clipped. Otherwise none (z-fail's volumes stay closed, to infinity).
+  SideClip sideClip(const FrameInputs& frame) const;
+  // The rectangle the volumes of `frame` are drawn in: with MethodOptions::scissor "box" the
+  // pixels around the projection of the scene's box, a pixel wider on each side (every pixel
+  // whose centre sees a receiver, and so the only ones whose count is read), when all its corners
+  // lie in front of the camera; else the whole image.
+  vk::Rect2D volumeScissor(const FrameInputs& frame) const;
 
   // Pipelines counting faces as this pass does; `layout`'s push constants are the method's, and
   // `layout` must outlive them.
@@ -159,6 +174,8 @@ class ShadowVolumePass {
   const GBufferPass& gbuffer_;
   SceneResources& scene_;
   StencilCounting counting_;
+  bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
+  bool scissorBox_;   // MethodOptions::scissor is "box"
   std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
   std::string method_;         // named in errors
   StencilMaskPass mask_;
@@ -167,6 +184,7 @@ class ShadowVolumePass {
   // Set by recordFrame for the light it records; read by bind() and beginVolumes() within the
   // method's callbacks.
   mutable VolumeCounter counter_ = VolumeCounter::Stencil;
+  mutable vk::Rect2D scissor_;
   mutable std::optional<FloatCounts> counts_;
   // Z-pass only.
   uint32_t triangleCount_ = 0;

@@ -13,9 +13,12 @@ layout(push_constant) uniform Parameters {
   mat4 viewProjection;
   vec4 light;
   uint verticesPerCopy;  // 6 (point light) or 3 (directional)
+  vec4 clipLow;          // the sides' clip box (glsl/side_clip.glslh)
+  vec4 clipHigh;
 } pc;
 
 #include "shadow_volume_math.glslh"
+#include "side_clip.glslh"
 
 void main() {
   uint copy = copies[gl_VertexIndex / pc.verticesPerCopy];
@@ -26,5 +29,7 @@ void main() {
   vec4 q = vertices[positive ? instance.x : instance.y];
   // Corners p, q, q', p, q', p'.
   vec4 x = (corner == 0u || corner == 3u) ? p : (corner == 1u ? q : (corner == 5u ? p : q));
-  gl_Position = pc.viewProjection * ((corner == 2u || corner >= 4u) ? extrude(x.xyz, pc.light) : x);
+  vec4 world = (corner == 2u || corner >= 4u) ? extrude(x.xyz, pc.light) : x;
+  gl_Position = pc.viewProjection * world;
+  clipToScene(world, pc.clipLow, pc.clipHigh);
 }

@@ -13,6 +13,7 @@ struct Parameters {
   glm::mat4 viewProjection;
   glm::vec4 light;
   uint32_t mode;  // sides: vertices per copy; caps: 1 for the dark caps
+  alignas(16) SideClip clip;  // sides only
 };
 
 }  // namespace
@@ -82,7 +83,7 @@ void SilhouetteVolume::record(const FrameInputs& frame) const {
     volumes_.bind(cmd, p.pipeline);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *p.layout, 0, *set_, {});
     cmd.pushConstants<Parameters>(*p.layout, vk::ShaderStageFlagBits::eVertex, 0,
-                                  Parameters{frame.view.viewProjection, frame.light, mode});
+                                  Parameters{frame.view.viewProjection, frame.light, mode, volumes_.sideClip(frame)});
   };
   const auto drawSides = [&] {
     bind(sides_, verticesPerCopy(frame.light));

@@ -15,6 +15,7 @@ enum class DeviceFeature : uint32_t {
   AccelerationStructure,
   BufferDeviceAddress,
   DepthClamp,
+  ShaderClipDistance,
   GeometryShader,
   TessellationShader,
   SubgroupBallot,
@@ -34,9 +35,9 @@ enum class MethodFamily { Reference, RayTraced, ShadowVolume, ShadowMap, ViewSam
 // "light-space-grid"
 const char* familyName(MethodFamily family);
 
-// Options a method may take. Each has one CLI flag, a type and its allowed values (the schema).
+// Options a method may take. Each has one CLI flag taking a value, and its allowed values (the schema).
 enum class MethodOption : uint32_t {
-  ZPass,
+  Counting,
   RtRebuild,
   Algorithm,
   Kernel,
@@ -57,19 +58,19 @@ enum class MethodOption : uint32_t {
   DpsvTraversal,
   DpmSize,
   OftsSize,
+  Extrusion,
+  Scissor,
 };
 
 struct OptionSchema {
   MethodOption option;
-  std::string flag;                  // "--zpass"
-  std::vector<std::string> choices;  // empty: a flag without value
-  std::string defaultValue;          // one of choices, or "" for a flag
+  std::string flag;                  // "--counting"
+  std::vector<std::string> choices;  // empty: a free value
+  std::string defaultValue;          // one of choices, or "" for none
   std::string help;
   // Options with a free value (a number, a vector): what it is, e.g. "N" or "X,Y,Z"; "" for
-  // options with choices and for flags.
+  // options with choices.
   std::string valueName;
-
-  bool isFlag() const { return choices.empty() && valueName.empty(); }
 };
 
 // Every option, in the order of the enum.
@@ -95,8 +96,8 @@ struct MethodTraits {
   uint64_t (*memoryEstimate)(const WorkloadSize& size) = nullptr;
 
   bool takes(MethodOption option) const;
-  // Counts shadow volumes in the stencil buffer (takes MethodOption::ZPass).
-  bool stencil() const { return takes(MethodOption::ZPass); }
+  // Counts shadow volumes in the stencil buffer (takes MethodOption::Counting).
+  bool stencil() const { return takes(MethodOption::Counting); }
 };
 
 // rt-cpu, then every Vulkan method, in the order `sombra methods` lists them.

@@ -63,11 +63,23 @@ struct MethodOptions {
   bool rebuildEveryFrame = false;            // rt (--rt-rebuild): rebuild the acceleration structures every frame
   std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
   std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
-  bool zPass = false;                        // stencil methods (--zpass): z-pass (Alg. 1) instead of z-fail (Alg. 3)
+  // Stencil methods (--counting): "zpass" counts the volume faces in front of each sample (Alg. 1)
+  // from the camera's own count, "zfail" those behind it with caps (Alg. 3); "auto" takes z-pass
+  // wherever it is exact, which with the camera's count is everywhere (the camera inside volumes too).
+  std::string counting = "auto";
   // Stencil methods (--volume-counter): "stencil" counts in the 8-bit stencil, which reads 256 k
   // overlapping volumes as none; "float" in a float colour attachment, exact up to 2^24; "auto"
   // takes the stencil for a light unless volumeOverlapBound() says more than 255 volumes may overlap.
   std::string volumeCounter = "auto";
+  // cssv, cpusv, hssv, gssv, vssv, tssv (--extrusion): "finite" clips the sides under z-pass to the
+  // faces of the scene's box that have the camera on their inner side, where every segment from
+  // the camera to a receiver runs (ShadowVolumePass::sideClip); "infinite" rasterizes them to
+  // infinity. Z-fail keeps infinite, closed volumes either way.
+  std::string extrusion = "finite";
+  // Stencil methods (--scissor): "box" draws the volumes within a scissor rectangle around the
+  // scene's box as the camera projects it (thesis Sec. 3.1.6), outside which no pixel holds a
+  // receiver; "off" within the whole image.
+  std::string scissor = "box";
   // Shadow maps (sm, cube, dpsm); the flags and their meaning are in methodOptionSchemas().
   uint32_t smSize = 1024;                    // --sm-size: a power of two in [256, 8192] within the device's limits
   std::string smDepthFormat = "d32";         // --sm-depth-format: d32 | d16
@@ -104,8 +116,8 @@ struct MethodOptions {
   bool timing = true;
 };
 
-// The value of `option` in `options` as the CLI spells it ("on" or "" for a flag; "" for a spot
-// direction left to its default).
+// The value of `option` in `options` as the CLI spells it ("" for a spot direction left to its
+// default).
 std::string optionValue(const MethodOptions& options, MethodOption option);
 // Sets `option` from that spelling. Throws InputError(flag, ...) for a value that is not a choice of
 // the option, not a number where it takes one, or a spot direction that is not three finite

@@ -26,7 +26,7 @@ class GssvMethod final : public ShadowMethod {
   }
 
   void record(const FrameInputs& frame) override {
-    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0};
+    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, 0.0f, 0.0f, volumes_.sideClip(frame)};
     const auto drawSides = [&] {
       volumes_.bind(frame.cmd, sides_);
       pulling_.bind(frame.cmd, constants);

@@ -9,14 +9,18 @@ layout(points) in;
 layout(triangle_strip, max_vertices = 12) out;
 
 #include "adjacency_pulling.glslh"
+#include "side_clip.glslh"
+
+void emitVertex(vec4 x) {
+  gl_Position = toClip(x);
+  clipToScene(x, pc.clipLow, pc.clipHigh);
+  EmitVertex();
+}
 
 void emitTriangle(vec4 a, vec4 b, vec4 c) {
-  gl_Position = toClip(a);
-  EmitVertex();
-  gl_Position = toClip(b);
-  EmitVertex();
-  gl_Position = toClip(c);
-  EmitVertex();
+  emitVertex(a);
+  emitVertex(b);
+  emitVertex(c);
   EndPrimitive();
 }
 

@@ -9,6 +9,7 @@
 layout(quads, fractional_odd_spacing, cw) in;
 
 #include "adjacency_pulling.glslh"
+#include "side_clip.glslh"
 
 layout(location = 0) patch in vec4 corners[4];
 
@@ -18,5 +19,7 @@ void main() {
   uint id = 2u * a + b;
   uint t = (id % 2u) ^ ((id / 4u) % 2u);
   uint l = ((id + 2u) / 4u) % 2u;
-  gl_Position = toClip(corners[t + 2u * l]);
+  vec4 x = corners[t + 2u * l];
+  gl_Position = toClip(x);
+  clipToScene(x, pc.clipLow, pc.clipHigh);
 }

@@ -45,7 +45,7 @@ class VssvMethod final : public ShadowMethod {
   }
 
   void record(const FrameInputs& frame) override {
-    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0};
+    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, 0.0f, 0.0f, volumes_.sideClip(frame)};
     const uint32_t perSlot = frame.light.w == 0.0f ? 3 : kVerticesPerSlot;
     const auto drawSides = [&] {
       volumes_.bind(frame.cmd, sides_);

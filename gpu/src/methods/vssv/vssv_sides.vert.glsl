@@ -8,6 +8,7 @@
 // of the instance become its side wound by the sign of m (cssv's triangles, vertex for vertex),
 // while the others collapse to one point outside the view, which rasterizes nothing.
 #include "adjacency_pulling.glslh"
+#include "side_clip.glslh"
 
 void main() {
   uint perSlot = pc.light.w == 0.0 ? 3u : 6u;
@@ -24,5 +25,7 @@ void main() {
   vec4 p = vertices[m > 0 ? edge.y : edge.x];
   vec4 q = vertices[m > 0 ? edge.x : edge.y];
   vec4 x = (corner == 0u || corner == 3u || corner == 5u) ? p : q;
-  gl_Position = toClip((corner == 2u || corner >= 4u) ? extrude(x.xyz, pc.light) : x);
+  vec4 world = (corner == 2u || corner >= 4u) ? extrude(x.xyz, pc.light) : x;
+  gl_Position = toClip(world);
+  clipToScene(world, pc.clipLow, pc.clipHigh);
 }
