@@ -50,7 +50,7 @@ class TssvTriangleMethod final : public ShadowMethod {
   }
 
   void record(const FrameInputs& frame) override {
-    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, width_, height_};
+    const VolumeConstants constants{frame.view.viewProjection, frame.light, 0, width_, height_, SideClip{}};
     const auto drawVolumes = [&] {
       volumes_.bind(frame.cmd, pipeline_);
       pulling_.bind(frame.cmd, constants);
