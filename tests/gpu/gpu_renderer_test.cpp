@@ -146,9 +146,10 @@ TEST(GpuRenderer, DefaultCountingIsZPass) {
   const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, options);
   EXPECT_EQ(r.stageMs.count("camera_count"), 1u);
   EXPECT_EQ(r.stageMs.count("caps"), 0u);
+  const gpu::Rendering zPass = renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv", true));
+  EXPECT_EQ(zPass.masks, r.masks);
   const gpu::Rendering zFail = renderer.render(loadScene("cube-edge"), kWidth, kHeight, test::singleFrame("cssv"));
   EXPECT_EQ(zFail.stageMs.count("caps"), 1u);
-  EXPECT_EQ(compareMasks(kWidth, kHeight, zFail.masks.front(), r.masks.front()).differing, 0u);
 }
 
 TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
