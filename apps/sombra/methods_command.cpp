@@ -9,9 +9,19 @@
 #include "commands.hpp"
 #include "method_runner.hpp"
 #include "sombra/gpu/light_grid_coverage.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra::cli {
 namespace {
+
+// What ofts' --ofts-coverage raster runs on the device, or why it cannot.
+std::string rasterCoverage(const gpu::Renderer& renderer) {
+  try {
+    return renderer.oftsCoverage("raster");
+  } catch (const UnsupportedError& e) {
+    return std::string("cannot run: ") + e.what();
+  }
+}
 
 struct MethodsOptions {
   bool json = false;
@@ -49,14 +59,19 @@ void runMethods(const MethodsOptions& o) {
                  missing.empty() ? std::string("runs") : fmt::format("cannot run: needs {}", fmt::join(missing, ", ")));
   }
   const std::string device = renderer ? renderer->deviceName() : std::string();
+  // What ofts' --ofts-coverage auto and raster run on this device.
+  const std::string oftsCoverage =
+      renderer ? fmt::format("{}; raster: {}", renderer->oftsCoverage("auto"), rasterCoverage(*renderer)) : std::string();
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
     fmt::print("{}\n", nlohmann::json{{"device", device},
                                        {"light_grid_coverage", gpu::lightGridCoveragePath()},
+                                       {"ofts_coverage", oftsCoverage},
                                        {"methods", report}}
                            .dump(2));
   else if (!o.runnable)
-    fmt::print("device: {}\nlight-space grid coverage (dpm, ofts): {}\n", device, gpu::lightGridCoveragePath());
+    fmt::print("device: {}\nlight-space grid coverage (dpm): {}\nofts coverage (--ofts-coverage auto): {}\n", device,
+               gpu::lightGridCoveragePath(), oftsCoverage);
 }
 
 }  // namespace

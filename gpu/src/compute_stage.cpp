@@ -13,16 +13,15 @@ vk::raii::Pipeline ComputeBindings::pipeline(const Context& context, const std::
 }
 
 ComputeBindings computeBindings(const Context& context, const std::vector<StorageResource>& resources,
-                                uint32_t pushBytes) {
+                                uint32_t pushBytes, vk::ShaderStageFlags stages) {
   const auto& device = context.device();
-  const auto compute = vk::ShaderStageFlagBits::eCompute;
   const auto typeOf = [](const StorageResource& r) {
     return std::holds_alternative<vk::ImageView>(r) ? vk::DescriptorType::eStorageImage : vk::DescriptorType::eStorageBuffer;
   };
   std::vector<vk::DescriptorSetLayoutBinding> layoutBindings;
   uint32_t images = 0;
   for (const StorageResource& r : resources) {
-    layoutBindings.emplace_back(uint32_t(layoutBindings.size()), typeOf(r), 1, compute);
+    layoutBindings.emplace_back(uint32_t(layoutBindings.size()), typeOf(r), 1, stages);
     images += std::holds_alternative<vk::ImageView>(r) ? 1 : 0;
   }
   const uint32_t buffers = uint32_t(resources.size()) - images;
@@ -53,7 +52,7 @@ ComputeBindings computeBindings(const Context& context, const std::vector<Storag
   }
   device.updateDescriptorSets(writes, {});
 
-  const vk::PushConstantRange push(compute, 0, pushBytes);
+  const vk::PushConstantRange push(stages, 0, pushBytes);
   const vk::DescriptorSetLayout setLayout = *b.setLayout;
   b.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
   return b;

@@ -58,8 +58,10 @@ struct ComputeBindings {
                               const vk::SpecializationInfo* specialization = nullptr) const;
 };
 
+// `stages`: the shader stages that see the set and the push constants (ofts' rasterization path
+// shares its compute passes' set).
 ComputeBindings computeBindings(const Context& context, const std::vector<StorageResource>& resources,
-                                uint32_t pushBytes);
+                                uint32_t pushBytes, vk::ShaderStageFlags stages = vk::ShaderStageFlagBits::eCompute);
 
 // A compute pipeline whose set 0 binds `buffers` as storage buffers 0, 1, ... and whose push
 // constants are `pushBytes` long; the buffers must outlive the stage.

@@ -38,6 +38,7 @@ auto* featureFlag(Features& features, DeviceFeature feature) {
     case DeviceFeature::TessellationShader: return &features.tessellationShader;
     case DeviceFeature::SubgroupBallot: return &features.subgroupBallot;
     case DeviceFeature::SubgroupArithmetic: return &features.subgroupArithmetic;
+    case DeviceFeature::ConservativeRasterization: return &features.conservativeRasterization;
   }
   throw std::logic_error("unknown device feature");
 }
@@ -188,6 +189,7 @@ Context::Context(const DeviceOptions& options) {
   enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
   enabledCore.geometryShader = features_.geometryShader;
   enabledCore.tessellationShader = features_.tessellationShader;
+  enabledCore.fragmentStoresAndAtomics = features_.fragmentStoresAndAtomics;
   FeatureChain enabled;
   enabled.get<vk::PhysicalDeviceFeatures2>().features = enabledCore;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = features_.bufferDeviceAddress;
@@ -204,6 +206,7 @@ Context::Context(const DeviceOptions& options) {
     enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
     enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
   }
+  if (features_.conservativeRasterization) deviceExtensions.push_back(VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, deviceExtensions);
@@ -285,6 +288,15 @@ void Context::detectFeatures(const FeatureChain& offered, const std::vector<std:
   }
 
   features_.geometryShader = core.geometryShader;
+  features_.fragmentStoresAndAtomics = core.fragmentStoresAndAtomics;
+  features_.conservativeRasterization = hasName(extensions, VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
+  if (features_.conservativeRasterization) {
+    const auto properties =
+        physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceConservativeRasterizationPropertiesEXT>();
+    features_.maxExtraOverestimation =
+        properties.get<vk::PhysicalDeviceConservativeRasterizationPropertiesEXT>().maxExtraPrimitiveOverestimationSize;
+  }
+  features_.subPixelPrecisionBits = physical_.getProperties().limits.subPixelPrecisionBits;
   features_.tessellationShader = core.tessellationShader;
   const auto subgroup =
       physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>()

@@ -25,6 +25,12 @@ struct DeviceFeatures {
   bool subgroupArithmetic = false;
   uint32_t subgroupSize = 1;
   bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
+  bool fragmentStoresAndAtomics = false;
+  // VK_EXT_conservative_rasterization (enabled where present): overestimation, its largest extra
+  // size in pixels, and the rasterizer's sub-pixel precision (subPixelPrecisionBits).
+  bool conservativeRasterization = false;
+  float maxExtraOverestimation = 0.0f;
+  uint32_t subPixelPrecisionBits = 0;
   // R32_SFLOAT as blendable colour attachment and storage image: the stencil methods' counter of
   // more than 255 overlapping volumes.
   bool floatCounter = false;

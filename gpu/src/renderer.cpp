@@ -9,6 +9,7 @@
 #include "context.hpp"
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "methods/ofts/ofts_coverage.hpp"
 #include "methods/registry.hpp"
 #include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
@@ -386,6 +387,10 @@ const std::vector<std::string>& Renderer::validationMessages() const { return st
 
 std::vector<DeviceFeature> Renderer::missingFeatures(const MethodTraits& method) const {
   return gpu::missingFeatures(state_->context, method);
+}
+
+std::string Renderer::oftsCoverage(const std::string& choice) const {
+  return oftsCoverageName(gpu::oftsCoverage(state_->context, choice));
 }
 
 Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options) {

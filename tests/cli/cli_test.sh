@@ -226,12 +226,14 @@ expect_error "method cssv does not take --dpsv-traversal" render default --metho
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--zpass', '--volume-counter'] [True, True, False, False, False]" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
-# The light-space grid methods: their coverage path is reported, a grid size out of range is an input error.
+# The light-space grid methods: their coverage paths are reported (ofts' auto and raster), a grid
+# size out of range and an unknown coverage are input errors.
 if "$sombra" methods --json > "$tmp/grid_methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(j["light_grid_coverage"], d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"])' "$tmp/grid_methods.json")" = "compute binning light-space-grid ['--ofts-size'] True" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(j["light_grid_coverage"], d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"], j["ofts_coverage"].split(";")[0])' "$tmp/grid_methods.json")" = "compute binning light-space-grid ['--ofts-size', '--ofts-depth-bound', '--ofts-coverage'] True compute" ]; then pass
 else fail "methods --json (light grids): $(cat "$tmp/grid_methods.json")"; fi
 expect_error "--dpm-size: 100 texels per face is not a power of two" render default --method dpm --dpm-size 100 --out "$tmp/baddpm"
 expect_error "--ofts-size: 8192 texels per face" render default --method ofts --ofts-size 8192 --out "$tmp/badofts"
+expect_error "--ofts-coverage" render default --method ofts --ofts-coverage mesh --out "$tmp/badofts"
 # Coordinates far from the origin: info warns when float keeps few steps across the shortest edge.
 printf 'v 1048576 0 0\nv 1048576.25 0 0\nv 1048576 0 0.5\nf 1 2 3\n' > "$tmp/far.obj"
 if "$sombra" info "$tmp/far.obj" > /dev/null 2> "$tmp/far.err" && grep -q "shortest edge (0.25) spans only 2 steps" "$tmp/far.err" &&

@@ -2,7 +2,8 @@
 // the grid's coverage is conservative, so dpm's and ofts' masks are bit for bit the one of testing
 // every triangle for every sample (dpm with lists that cannot hold one node), whatever the grid's
 // size; the seams between cube faces do not leak; identical inputs give identical masks; a size
-// that is not a power of two is an input error.
+// that is not a power of two is an input error; ofts' depth bound and coverage paths do not change
+// its mask.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -176,6 +177,95 @@ TEST(GpuLightGrid, IdenticalInputsGiveIdenticalMasks) {
     EXPECT_EQ(renderer.render(scene, kSize, kSize, several).masks, first.masks);
   }
   test::expectNoValidationErrors(renderer);
+}
+
+// ofts' variants: the depth bound off and on, coverage by compute, by rasterization with
+// VK_EXT_conservative_rasterization (where the device has it) and by triangles enlarged in the
+// geometry shader (the device told to lack the extension).
+struct OftsVariant {
+  const char* name;
+  bool depthBound;
+  const char* coverage;
+  bool withoutExtension;
+};
+const OftsVariant kOftsVariants[] = {{"compute, no depth bound", false, "compute", false},
+                                     {"compute", true, "compute", false},
+                                     {"raster (enlarged)", true, "raster", true},
+                                     {"raster (enlarged), no depth bound", false, "raster", true}};
+const OftsVariant kOftsExtensionVariants[] = {{"raster (extension)", true, "raster", false},
+                                              {"raster (extension), no depth bound", false, "raster", false}};
+constexpr const char* kExtensionPath = "raster (VK_EXT_conservative_rasterization)";
+constexpr const char* kEnlargedPath = "raster (triangles enlarged in a geometry shader)";
+
+gpu::Renderer& rendererWithoutConservativeRasterization() {
+  test::validatedRenderer();  // sets up the runtime directory
+  static gpu::Renderer renderer(gpu::DeviceOptions{"", true, {"conservativeRasterization"}});
+  return renderer;
+}
+
+gpu::Renderer& rendererOf(const OftsVariant& v) {
+  return v.withoutExtension ? rendererWithoutConservativeRasterization() : test::validatedRenderer();
+}
+
+gpu::MethodOptions ofts(const OftsVariant& v, uint32_t size) {
+  gpu::MethodOptions options = grid("ofts", size);
+  options.oftsDepthBound = v.depthBound;
+  options.oftsCoverage = v.coverage;
+  return options;
+}
+
+// Each of `variants` gives the every-triangle mask bit for bit on the seams' geometry and on
+// random triangles, with point and directional lights, grids from coarser to finer than the
+// triangles.
+template <size_t N>
+void expectEveryTriangleMask(const OftsVariant (&variants)[N]) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const auto compare = [&](const Scene& scene, const gpu::FrameView& view, const std::vector<uint32_t>& sizes) {
+    const gpu::Rendering all = renderer.render(scene, kSize, kSize, everyTriangle(), view);
+    EXPECT_GT(shadowedSamples(all), 0u);
+    for (const OftsVariant& v : variants)
+      for (const uint32_t size : sizes) {
+        SCOPED_TRACE(testing::Message() << v.name << " " << size);
+        const gpu::Rendering r = rendererOf(v).render(scene, kSize, kSize, ofts(v, size), view);
+        ASSERT_EQ(r.gbuffer.triangle, all.gbuffer.triangle);
+        EXPECT_EQ(r.masks.front(), all.masks.front());
+      }
+  };
+  for (const glm::vec3& light : {glm::vec3(0.0f), glm::vec3(-0.4f, 0.4f, 0.4f)}) {
+    Scene scene = enclosure(light, 0, 0);
+    for (const Camera& camera : {cameras()[0], cameras()[3], cameras()[4]}) {
+      SCOPED_TRACE(testing::Message() << "seams, light " << light.x << "," << light.y << "," << light.z);
+      compare(scene, gpu::FrameView{camera, {scene.light}}, {64u});
+    }
+  }
+  Scene scene = enclosure(glm::vec3(0.3f, -0.2f, 0.1f), 300, 1);
+  for (const glm::vec4& light : {scene.light, glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)}) {
+    SCOPED_TRACE(testing::Message() << "random triangles, light w " << light.w);
+    compare(scene, gpu::FrameView{cameras()[0], {light}}, {16u, 256u});
+  }
+  test::expectNoValidationErrors(renderer);
+  test::expectNoValidationErrors(rendererWithoutConservativeRasterization());
+}
+
+// `sombra methods` reports what --ofts-coverage runs: auto is compute, raster the extension where
+// the device has it, else the enlarged triangles.
+TEST(GpuLightGrid, OftsCoverageIsReported) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  EXPECT_EQ(renderer.oftsCoverage("auto"), "compute");
+  EXPECT_EQ(renderer.oftsCoverage("compute"), "compute");
+  const std::string raster = renderer.oftsCoverage("raster");
+  EXPECT_TRUE(raster == kExtensionPath || raster == kEnlargedPath) << raster;
+  EXPECT_EQ(rendererWithoutConservativeRasterization().oftsCoverage("raster"), kEnlargedPath);
+  EXPECT_THROW(renderer.oftsCoverage("mesh"), InputError);
+}
+
+TEST(GpuLightGrid, OftsVariantsGiveTheSameMask) { expectEveryTriangleMask(kOftsVariants); }
+
+// The extension's path, on the devices that have it (lavapipe does not).
+TEST(GpuLightGrid, OftsConservativeRasterizationGivesTheSameMask) {
+  if (test::validatedRenderer().oftsCoverage("raster") != kExtensionPath)
+    GTEST_SKIP() << "this device lacks VK_EXT_conservative_rasterization";
+  expectEveryTriangleMask(kOftsExtensionVariants);
 }
 
 TEST(GpuLightGrid, SizeOutOfRangeIsAnInputError) {

@@ -73,6 +73,8 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::DpsvTraversal: return options.dpsvTraversal;
     case O::DpmSize: return std::to_string(options.dpmSize);
     case O::OftsSize: return std::to_string(options.oftsSize);
+    case O::OftsDepthBound: return options.oftsDepthBound ? "on" : "off";
+    case O::OftsCoverage: return options.oftsCoverage;
   }
   throw std::logic_error("unknown method option");
 }
@@ -131,6 +133,8 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
       options.oftsSize = uint32_t(std::stoul(value));
       return;
     }
+    case O::OftsDepthBound: options.oftsDepthBound = choice(option, value) == "on"; return;
+    case O::OftsCoverage: options.oftsCoverage = choice(option, value); return;
   }
   throw std::logic_error("unknown method option");
 }

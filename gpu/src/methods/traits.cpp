@@ -13,7 +13,7 @@ const std::vector<DeviceFeature>& deviceFeatures() {
   static const std::vector<DeviceFeature> features = {
       DeviceFeature::RayQuery,       DeviceFeature::AccelerationStructure, DeviceFeature::BufferDeviceAddress,
       DeviceFeature::DepthClamp,     DeviceFeature::GeometryShader,        DeviceFeature::TessellationShader,
-      DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic};
+      DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic, DeviceFeature::ConservativeRasterization};
   return features;
 }
 
@@ -27,6 +27,7 @@ const char* featureName(DeviceFeature feature) {
     case DeviceFeature::TessellationShader: return "tessellationShader";
     case DeviceFeature::SubgroupBallot: return "subgroupBallot";
     case DeviceFeature::SubgroupArithmetic: return "subgroupArithmetic";
+    case DeviceFeature::ConservativeRasterization: return "conservativeRasterization";
   }
   throw std::logic_error("unknown device feature");
 }
@@ -118,6 +119,17 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "ofts: texels per side of each face of the irregular z-buffer's heads (six for a point light, one "
        "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same for each",
        "N"},
+      {MethodOption::OftsDepthBound, "--ofts-depth-bound", {"on", "off"}, "on",
+       "ofts: the depth-buffer initialisation: per texel the farthest of its samples from the light, and the "
+       "traversal skips texels whose samples are all certainly nearer the light than the triangle (the mask is the "
+       "same)",
+       ""},
+      {MethodOption::OftsCoverage, "--ofts-coverage", {"auto", "compute", "raster"}, "auto",
+       "ofts: how each triangle finds its texels: a compute shader walks its conservative coverage, or it is "
+       "rasterized into the faces' grids (VK_EXT_conservative_rasterization where the device has it, else "
+       "rectangles of the same coverage from a geometry shader); auto: compute (the fastest here; `sombra "
+       "methods` says which runs); the mask is the same for each",
+       ""},
   };
   return schemas;
 }

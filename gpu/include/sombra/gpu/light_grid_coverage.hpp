@@ -4,9 +4,9 @@
 
 namespace sombra::gpu {
 
-// "compute binning": a compute shader bins each triangle into every texel its widened cone from
-// the light may meet (gpu/src/glsl/light_grid_coverage.glslh), on every device; the methods do
-// not use VK_EXT_conservative_rasterization.
+// dpm's: "compute binning": a compute shader bins each triangle into every texel its widened cone
+// from the light may meet (gpu/src/glsl/light_grid_coverage.glslh), on every device. ofts chooses
+// with --ofts-coverage (Renderer::oftsCoverage() says what runs).
 const char* lightGridCoveragePath();
 
 }  // namespace sombra::gpu

@@ -19,6 +19,7 @@ enum class DeviceFeature : uint32_t {
   TessellationShader,
   SubgroupBallot,
   SubgroupArithmetic,
+  ConservativeRasterization,  // VK_EXT_conservative_rasterization (ofts' rasterization path)
 };
 
 // Every feature, in the order of the enum.
@@ -57,6 +58,8 @@ enum class MethodOption : uint32_t {
   DpsvTraversal,
   DpmSize,
   OftsSize,
+  OftsDepthBound,
+  OftsCoverage,
 };
 
 struct OptionSchema {

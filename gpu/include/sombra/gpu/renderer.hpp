@@ -97,6 +97,8 @@ struct MethodOptions {
   // option: a texel whose list does not fit has its samples test every triangle (tests check the mask).
   uint64_t lightGridNodes = 0;
   uint32_t oftsSize = 512;                   // ofts (--ofts-size): texels per side of each face of the IZB heads
+  bool oftsDepthBound = true;                // ofts (--ofts-depth-bound): skip texels nearer the light than the triangle
+  std::string oftsCoverage = "auto";         // ofts (--ofts-coverage): auto | compute | raster
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
@@ -211,6 +213,12 @@ class Renderer {
 
   // The features of `method`'s traits this device lacks (or has disabled); empty: it runs here.
   std::vector<DeviceFeature> missingFeatures(const MethodTraits& method) const;
+  // What ofts' --ofts-coverage `choice` (auto, compute or raster) runs on this device, e.g.
+  // "compute", "raster (VK_EXT_conservative_rasterization)", "raster (triangles enlarged in a
+  // geometry shader)";
+  // throws InputError("--ofts-coverage", ...) for another choice and UnsupportedError where raster
+  // cannot run.
+  std::string oftsCoverage(const std::string& choice) const;
 
   // Renders `view` (or scene.camera with scene.light), width x height pixels (both > 0), with the
   // method's warm-up and measured frames. What depends only on the scene (adjacency, octree,

@@ -2,10 +2,12 @@
 
 #include <array>
 #include <bit>
+#include <optional>
 #include <vector>
 
 #include "compute_stage.hpp"
 #include "light_grids/light_grid.hpp"
+#include "methods/ofts/ofts_coverage.hpp"
 #include "shaders.hpp"
 #include "shadow_maps/shadow_map_layers.hpp"
 #include "sombra/gpu/stages.hpp"
@@ -25,6 +27,8 @@ class OftsMethod final : public ShadowMethod {
   explicit OftsMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         size_(checkedLightGridSize(setup.options.oftsSize, "--ofts-size")),
+        depthBound_(setup.options.oftsDepthBound),
+        coverage_(oftsCoverage(setup.context, setup.options.oftsCoverage)),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
@@ -34,6 +38,8 @@ class OftsMethod final : public ShadowMethod {
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
     shadowed_ = context_.createBuffer(4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
+    farthest_ = context_.createBuffer(depthBound_ ? 4 * kFaces * size_ * size_ : 4, storage, Memory::DeviceLocal,
+                                      "ofts farthest sample depths");
     createPipelines();
   }
 
@@ -51,18 +57,20 @@ class OftsMethod final : public ShadowMethod {
                             .activeLayers;
     frame.counts["ofts_active_faces"] += double(std::popcount(constants.faces));
     // The previous light's passes are done with the lists and bits.
-    memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite,
-                  Stage::eTransfer, Access::eTransferWrite);
+    const auto rasterStages = Stage::eGeometryShader | Stage::eFragmentShader;
+    memoryBarrier(cmd, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader,
+                  Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
     cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
     cmd.fillBuffer(*windows_.buffer, 0, kWindowBytes / 2, 0xffffffffu);
     cmd.fillBuffer(*windows_.buffer, kWindowBytes / 2, kWindowBytes / 2, 0);
+    if (depthBound_) cmd.fillBuffer(*farthest_.buffer, 0, VK_WHOLE_SIZE, 0);
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
-    cmd.pushConstants<LightGridFrame>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
+    cmd.pushConstants<LightGridFrame>(*bindings_.layout, kOftsStages, 0, constants);
     const auto computeToCompute = [&] {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite | Access::eShaderStorageRead,
                     Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
@@ -70,18 +78,27 @@ class OftsMethod final : public ShadowMethod {
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *samplesPipeline_);
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
     frame.mark(stage::kOftsIzb);
-    computeToCompute();
-    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *traversePipeline_);
-    ComputeStage::dispatchRows(cmd, (constants.triangleCount + 63) / 64);
-    frame.mark(stage::kOftsTraversal);
-    computeToCompute();
+    if (raster_) {
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, rasterStages,
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
+      raster_->record(cmd, bindings_, constants);
+      frame.mark(stage::kOftsTraversal);
+      memoryBarrier(cmd, Stage::eFragmentShader, Access::eShaderStorageWrite, Stage::eComputeShader,
+                    Access::eShaderStorageRead);
+    } else {
+      computeToCompute();
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *traversePipeline_);
+      ComputeStage::dispatchRows(cmd, (constants.triangleCount + 63) / 64);
+      frame.mark(stage::kOftsTraversal);
+      computeToCompute();
+    }
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *resolvePipeline_);
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
     frame.mark(stage::kOftsResolve);
   }
 
   uint64_t memoryBytes() const override {
-    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size;
+    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size + farthest_.size;
   }
 
  private:
@@ -89,27 +106,37 @@ class OftsMethod final : public ShadowMethod {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_, &windows_,
-                                 *t.position.view, *t.triangle.view, *t.mask.view},
-                                sizeof(LightGridFrame));
-    samplesPipeline_ = bindings_.pipeline(context_, shader_ofts_samples_comp());
-    traversePipeline_ = bindings_.pipeline(context_, shader_ofts_traverse_comp());
-    resolvePipeline_ = bindings_.pipeline(context_, shader_ofts_resolve_comp());
+                                 *t.position.view, *t.triangle.view, *t.mask.view, &farthest_},
+                                sizeof(LightGridFrame), kOftsStages);
+    const VkBool32 depthBound = depthBound_;
+    const vk::SpecializationMapEntry entry(0, 0, sizeof(VkBool32));
+    const vk::SpecializationInfo specialization(1, &entry, sizeof(VkBool32), &depthBound);
+    samplesPipeline_ = bindings_.pipeline(context_, shader_ofts_samples_comp(), &specialization);
+    resolvePipeline_ = bindings_.pipeline(context_, shader_ofts_resolve_comp(), &specialization);
+    if (coverage_ == OftsCoverage::Compute)
+      traversePipeline_ = bindings_.pipeline(context_, shader_ofts_traverse_comp(), &specialization);
+    else
+      raster_.emplace(context_, bindings_, size_, depthBound_, coverage_ == OftsCoverage::Conservative);
   }
 
   const Context& context_;
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   uint32_t size_;
+  bool depthBound_;
+  OftsCoverage coverage_;
   LayerCulling culling_;
   Buffer planes_;
   Buffer heads_;
   Buffer next_;
   Buffer shadowed_;
   Buffer windows_;
+  Buffer farthest_;
   ComputeBindings bindings_;
   vk::raii::Pipeline samplesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
   vk::raii::Pipeline resolvePipeline_{nullptr};
+  std::optional<OftsRaster> raster_;
 };
 
 }  // namespace
@@ -119,7 +146,8 @@ std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { retur
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = MethodOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
-  return 16 * size.triangles + 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes;
+  // Heads and farthest depths per texel, a next index and a shadow bit per sample.
+  return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes;
 }
 
 }  // namespace sombra::gpu

@@ -1,7 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // The irregular z-buffer: each G-buffer sample joins the list of its light-space texel and widens
-// its face's window of texels with samples (the tight fit the traversal is restricted to).
+// its face's window of texels with samples (the tight fit the traversal is restricted to), and
+// raises its texel's farthest depth.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "ofts_common.glslh"
@@ -20,7 +21,9 @@ void main() {
     return;
   }
   uvec2 texel = texelOf(w.xy / w.z);
-  next[s] = atomicExchange(heads[cellIndex(face, texel)], s);
+  uint cell = cellIndex(face, texel);
+  next[s] = atomicExchange(heads[cell], s);
+  if (kDepthBound) atomicMax(farthest[cell], orderedDepth(lightDepth(d, face)));
   atomicMin(windows[2u * face], texel.x);
   atomicMin(windows[2u * face + 1u], texel.y);
   atomicMax(windows[12u + 2u * face], texel.x);
