@@ -127,8 +127,8 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
       {MethodOption::OftsCoverage, "--ofts-coverage", {"auto", "compute", "raster"}, "auto",
        "ofts: how each triangle finds its texels: a compute shader walks its conservative coverage, or it is "
        "rasterized into the faces' grids (VK_EXT_conservative_rasterization where the device has it, else "
-       "rectangles of the same coverage from a geometry shader); auto: compute (the fastest here; `sombra "
-       "methods` says which runs); the mask is the same for each",
+       "triangles enlarged in a geometry shader); auto: compute (the fastest on lavapipe; `sombra methods` says "
+       "which runs); the mask is the same for each",
        ""},
   };
   return schemas;

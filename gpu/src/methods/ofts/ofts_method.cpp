@@ -34,12 +34,12 @@ class OftsMethod final : public ShadowMethod {
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
     planes_ = uploadTrianglePlanes(context_, scene_.scene());
-    heads_ = context_.createBuffer(4 * kFaces * size_ * size_, storage, Memory::DeviceLocal, "ofts heads");
+    // With the depth bound each texel's head is followed by its farthest sample's depth.
+    heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * kFaces * size_ * size_, storage, Memory::DeviceLocal,
+                                   "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
     shadowed_ = context_.createBuffer(4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
-    farthest_ = context_.createBuffer(depthBound_ ? 4 * kFaces * size_ * size_ : 4, storage, Memory::DeviceLocal,
-                                      "ofts farthest sample depths");
     createPipelines();
   }
 
@@ -64,7 +64,6 @@ class OftsMethod final : public ShadowMethod {
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
     cmd.fillBuffer(*windows_.buffer, 0, kWindowBytes / 2, 0xffffffffu);
     cmd.fillBuffer(*windows_.buffer, kWindowBytes / 2, kWindowBytes / 2, 0);
-    if (depthBound_) cmd.fillBuffer(*farthest_.buffer, 0, VK_WHOLE_SIZE, 0);
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     frame.mark(stage::kOftsClear);
@@ -98,7 +97,7 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size + farthest_.size;
+    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size;
   }
 
  private:
@@ -106,7 +105,7 @@ class OftsMethod final : public ShadowMethod {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_, &windows_,
-                                 *t.position.view, *t.triangle.view, *t.mask.view, &farthest_},
+                                 *t.position.view, *t.triangle.view, *t.mask.view},
                                 sizeof(LightGridFrame), kOftsStages);
     const VkBool32 depthBound = depthBound_;
     const vk::SpecializationMapEntry entry(0, 0, sizeof(VkBool32));
@@ -131,7 +130,6 @@ class OftsMethod final : public ShadowMethod {
   Buffer next_;
   Buffer shadowed_;
   Buffer windows_;
-  Buffer farthest_;
   ComputeBindings bindings_;
   vk::raii::Pipeline samplesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};

@@ -22,8 +22,8 @@ void main() {
   }
   uvec2 texel = texelOf(w.xy / w.z);
   uint cell = cellIndex(face, texel);
-  next[s] = atomicExchange(heads[cell], s);
-  if (kDepthBound) atomicMax(farthest[cell], orderedDepth(lightDepth(d, face)));
+  next[s] = atomicExchange(heads[headIndex(cell)], s);
+  if (kDepthBound) atomicMin(heads[farthestIndex(cell)], ~orderedDepth(lightDepth(d, face)));
   atomicMin(windows[2u * face], texel.x);
   atomicMin(windows[2u * face + 1u], texel.y);
   atomicMax(windows[12u + 2u * face], texel.x);

@@ -8,10 +8,10 @@ layout(local_size_x = 64) in;
 #include "ofts_common.glslh"
 #include "linear_invocation.glslh"
 
-// The triangle's least corner depth per face.
-float nearest[6];
+// The triangle's least corner depth on the face being covered.
+float faceNearest = 0.0;
 
-void coveredTexel(uint triangle, uint cell) { testTexelSamples(triangle, cell, nearest[cell / (pc.size * pc.size)]); }
+void coveredTexel(uint triangle, uint cell) { testTexelSamples(triangle, cell, faceNearest); }
 
 // The irregular z-buffer has no capacity to spare: every covered texel is visited.
 const uint kWholeFaceTexels = 0xffffffffu;
@@ -21,11 +21,14 @@ void coveredFace(uint triangle, uint face) {}
 
 void main() {
   uint triangle = linearInvocation();
-  if (triangle >= pc.triangleCount) return;
-  if (kDepthBound) {
-    vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
-                        lightRelative(corner(triangle, 2u)));
-    for (uint face = 0u; face < pc.faceCount; ++face) nearest[face] = nearestDepth(d, face);
+  // coverTriangle(triangle, pc.faces), with the face's nearest depth set for coveredTexel().
+  if (triangle >= pc.triangleCount || facing(planes[triangle], pc.light) == 0) return;
+  vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
+                      lightRelative(corner(triangle, 2u)));
+  for (uint face = 0u; face < pc.faceCount; ++face) {
+    if ((pc.faces & (1u << face)) == 0u) continue;
+    vec3 w[3] = vec3[3](faceCoordinates(d[0], face), faceCoordinates(d[1], face), faceCoordinates(d[2], face));
+    if (kDepthBound) faceNearest = nearestDepth(d, face);
+    coverFace(triangle, w, face);
   }
-  coverTriangle(triangle, pc.faces);
 }
