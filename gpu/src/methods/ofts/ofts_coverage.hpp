@@ -26,7 +26,7 @@ OftsCoverage oftsCoverage(const Context& context, const std::string& choice);
 // geometry shader)".
 const char* oftsCoverageName(OftsCoverage coverage);
 
-// The stages that see ofts' descriptor set and push constants.
+// The stages that see ofts' descriptor set and push constants on the rasterization path.
 inline constexpr vk::ShaderStageFlags kOftsStages =
     vk::ShaderStageFlagBits::eCompute | vk::ShaderStageFlagBits::eGeometry | vk::ShaderStageFlagBits::eFragment;
 

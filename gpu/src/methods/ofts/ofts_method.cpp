@@ -29,6 +29,9 @@ class OftsMethod final : public ShadowMethod {
         size_(checkedLightGridSize(setup.options.oftsSize, "--ofts-size")),
         depthBound_(setup.options.oftsDepthBound),
         coverage_(oftsCoverage(setup.context, setup.options.oftsCoverage)),
+        // The geometry and fragment stages only where they rasterize (a device may lack them).
+        stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
+                                                   : kOftsStages),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
@@ -69,7 +72,7 @@ class OftsMethod final : public ShadowMethod {
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
-    cmd.pushConstants<LightGridFrame>(*bindings_.layout, kOftsStages, 0, constants);
+    cmd.pushConstants<LightGridFrame>(*bindings_.layout, stages_, 0, constants);
     const auto computeToCompute = [&] {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite | Access::eShaderStorageRead,
                     Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
@@ -106,7 +109,7 @@ class OftsMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_, &windows_,
                                  *t.position.view, *t.triangle.view, *t.mask.view},
-                                sizeof(LightGridFrame), kOftsStages);
+                                sizeof(LightGridFrame), stages_);
     const VkBool32 depthBound = depthBound_;
     const vk::SpecializationMapEntry entry(0, 0, sizeof(VkBool32));
     const vk::SpecializationInfo specialization(1, &entry, sizeof(VkBool32), &depthBound);
@@ -124,6 +127,7 @@ class OftsMethod final : public ShadowMethod {
   uint32_t size_;
   bool depthBound_;
   OftsCoverage coverage_;
+  vk::ShaderStageFlags stages_;
   LayerCulling culling_;
   Buffer planes_;
   Buffer heads_;

@@ -6,9 +6,11 @@
 // of light_grids/light_grid.hpp (options.oftsSize texels per face) with a window of the texels
 // holding samples per face (the tight fit), and a traversal of every triangle over the texels
 // its conservative coverage meets within those windows, testing their samples with the
-// reference's decision (rt's), already shadowed samples skipped. The mask is the reference's
-// whatever the grid. Stages: "ofts_clear", "ofts_izb", "ofts_traversal", "ofts_resolve"; count
-// "ofts_active_faces".
+// reference's decision (rt's), already shadowed samples skipped, and with options.oftsDepthBound
+// texels whose samples are all certainly nearer the light than the triangle skipped. The
+// coverage is walked by a compute shader or rasterized (options.oftsCoverage, ofts_coverage.hpp).
+// The mask is the reference's whatever the grid and options. Stages: "ofts_clear", "ofts_izb",
+// "ofts_traversal" (the compute walk or the draw), "ofts_resolve"; count "ofts_active_faces".
 #include <memory>
 
 #include "shadow_method.hpp"
