@@ -86,8 +86,8 @@ OftsRaster::OftsRaster(const Context& context, const ComputeBindings& bindings, 
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
   const vk::PipelineRenderingCreateInfo rendering;
-  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewportState, &raster, &multisample,
-                                      nullptr, &blend, nullptr, *bindings.layout);
+  vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewportState, &raster,
+                                      &multisample, nullptr, &blend, nullptr, *bindings.layout);
   info.pNext = &rendering;
   pipeline_ = vk::raii::Pipeline(context.device(), nullptr, info);
 }

@@ -31,10 +31,12 @@ inline constexpr vk::ShaderStageFlags kOftsStages =
     vk::ShaderStageFlagBits::eCompute | vk::ShaderStageFlagBits::eGeometry | vk::ShaderStageFlagBits::eFragment;
 
 // The graphics pipeline of the rasterization path over ofts' descriptor set (`bindings`, whose
-// stages include the geometry and fragment stages).
+// stages are kOftsStages) for grids of `size` texels per face; `conservative`: rasterized with
+// VK_EXT_conservative_rasterization's overestimation (the device must have it enabled).
 class OftsRaster {
  public:
-  OftsRaster(const Context& context, const ComputeBindings& bindings, uint32_t size, bool depthBound, bool conservative);
+  OftsRaster(const Context& context, const ComputeBindings& bindings, uint32_t size, bool depthBound,
+             bool conservative);
   // Draws every triangle for `frame`; the lists must be visible to the geometry and fragment
   // stages, whose storage writes the caller orders before their readers.
   void record(vk::CommandBuffer cmd, const ComputeBindings& bindings, const LightGridFrame& frame) const;
