@@ -4,6 +4,7 @@
 // size; the seams between cube faces do not leak; identical inputs give identical masks; a size
 // that is not a power of two is an input error; ofts' depth bound and coverage paths do not change
 // its mask.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -181,17 +182,23 @@ TEST(GpuLightGrid, IdenticalInputsGiveIdenticalMasks) {
 
 // ofts' variants: the depth bound off and on, coverage by compute, by rasterization with
 // VK_EXT_conservative_rasterization (where the device has it) and by triangles enlarged in the
-// geometry shader (the device told to lack the extension).
+// geometry shader (the device told to lack the extension), reprojection (threshold > 0) on a heat
+// map of kHeatSize texels per face.
 struct OftsVariant {
   const char* name;
   bool depthBound;
   const char* coverage;
   bool withoutExtension;
+  uint32_t threshold = 0;
 };
+constexpr uint32_t kHeatSize = 16;
 const OftsVariant kOftsVariants[] = {{"compute, no depth bound", false, "compute", false},
                                      {"compute", true, "compute", false},
                                      {"raster (enlarged)", true, "raster", true},
                                      {"raster (enlarged), no depth bound", false, "raster", true}};
+// Thresholds low enough that every face with samples gets a reprojected layer.
+const OftsVariant kOftsReprojectionVariants[] = {{"reprojection 1", true, "compute", false, 1},
+                                                 {"reprojection 3, no depth bound", false, "compute", false, 3}};
 const OftsVariant kOftsExtensionVariants[] = {{"raster (extension)", true, "raster", false},
                                               {"raster (extension), no depth bound", false, "raster", false}};
 constexpr const char* kExtensionPath = "raster (VK_EXT_conservative_rasterization)";
@@ -211,6 +218,8 @@ gpu::MethodOptions ofts(const OftsVariant& v, uint32_t size) {
   gpu::MethodOptions options = grid("ofts", size);
   options.oftsDepthBound = v.depthBound;
   options.oftsCoverage = v.coverage;
+  options.oftsReprojectionThreshold = v.threshold;
+  options.oftsHeatSize = kHeatSize;
   return options;
 }
 
@@ -229,6 +238,13 @@ void expectEveryTriangleMask(const OftsVariant (&variants)[N]) {
         const gpu::Rendering r = rendererOf(v).render(scene, kSize, kSize, ofts(v, size), view);
         ASSERT_EQ(r.gbuffer.triangle, all.gbuffer.triangle);
         EXPECT_EQ(r.masks.front(), all.masks.front());
+        // The reprojection did list samples in a second layer: with more samples than the threshold
+        // times the heat texels of all six faces, some heat texel holds more than the threshold.
+        if (v.threshold > 0) {
+          const auto hits = std::count_if(r.gbuffer.triangle.begin(), r.gbuffer.triangle.end(),
+                                          [](uint32_t t) { return t != GBuffer::kNoHit; });
+          EXPECT_GT(uint64_t(hits), uint64_t(v.threshold) * 6 * kHeatSize * kHeatSize);
+        }
       }
   };
   for (const glm::vec3& light : {glm::vec3(0.0f), glm::vec3(-0.4f, 0.4f, 0.4f)}) {
@@ -260,6 +276,20 @@ TEST(GpuLightGrid, OftsCoverageIsReported) {
 }
 
 TEST(GpuLightGrid, OftsVariantsGiveTheSameMask) { expectEveryTriangleMask(kOftsVariants); }
+
+TEST(GpuLightGrid, OftsReprojectionGivesTheSameMask) { expectEveryTriangleMask(kOftsReprojectionVariants); }
+
+// The rasterization path has no reprojected layer: the combination is refused, not run without it.
+TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnInputError) {
+  const OftsVariant raster{"raster, reprojection", true, "raster", true, 1};
+  try {
+    rendererOf(raster).render(loadScene("cube-edge"), 32, 32, ofts(raster, 64));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "--ofts-reprojection-threshold");
+    EXPECT_NE(std::string(e.what()).find("--ofts-coverage raster"), std::string::npos) << e.what();
+  }
+}
 
 // The extension's path, on the devices that have it (lavapipe does not).
 TEST(GpuLightGrid, OftsConservativeRasterizationGivesTheSameMask) {

@@ -75,6 +75,8 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::OftsSize: return std::to_string(options.oftsSize);
     case O::OftsDepthBound: return options.oftsDepthBound ? "on" : "off";
     case O::OftsCoverage: return options.oftsCoverage;
+    case O::OftsHeatSize: return std::to_string(options.oftsHeatSize);
+    case O::OftsReprojectionThreshold: return std::to_string(options.oftsReprojectionThreshold);
   }
   throw std::logic_error("unknown method option");
 }
@@ -135,6 +137,18 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     }
     case O::OftsDepthBound: options.oftsDepthBound = choice(option, value) == "on"; return;
     case O::OftsCoverage: options.oftsCoverage = choice(option, value); return;
+    case O::OftsHeatSize: {
+      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
+      options.oftsHeatSize = uint32_t(std::stoul(value));
+      return;
+    }
+    case O::OftsReprojectionThreshold: {
+      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of samples, got '{}'", value));
+      options.oftsReprojectionThreshold = uint32_t(std::stoul(value));
+      return;
+    }
   }
   throw std::logic_error("unknown method option");
 }

@@ -111,7 +111,7 @@ const std::vector<MethodEntry>& methodRegistry() {
       {deviceTraits("dpsv", MethodFamily::ShadowPlaneTree, {}, {O::DpsvTraversal, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
       {deviceTraits("dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
-      {deviceTraits("ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage}, oftsMemoryEstimate), createOftsMethod},
+      {deviceTraits("ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold}, oftsMemoryEstimate), createOftsMethod},
   };
   return entries;
 }

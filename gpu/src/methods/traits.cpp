@@ -130,6 +130,15 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
        "triangles enlarged in a geometry shader); auto: compute (the fastest on lavapipe; `sombra methods` says "
        "which runs); the mask is the same for each",
        ""},
+      {MethodOption::OftsHeatSize, "--ofts-heat-size", {}, "512",
+       "ofts: texels per side of each face of the heat map (samples per texel) that the reprojection reads, a "
+       "power of two from 16 to 4096",
+       "N"},
+      {MethodOption::OftsReprojectionThreshold, "--ofts-reprojection-threshold", {}, "0",
+       "ofts: per active face, the samples in the rectangle of heat texels holding more than N samples get a "
+       "second list head layer of --ofts-size texels over that rectangle only (finer texels, shorter lists); "
+       "0: off; compute coverage only; the mask is the same for each",
+       "N"},
   };
   return schemas;
 }

@@ -60,6 +60,8 @@ enum class MethodOption : uint32_t {
   OftsSize,
   OftsDepthBound,
   OftsCoverage,
+  OftsHeatSize,
+  OftsReprojectionThreshold,
 };
 
 struct OptionSchema {

@@ -99,6 +99,8 @@ struct MethodOptions {
   uint32_t oftsSize = 512;                   // ofts (--ofts-size): texels per side of each face of the IZB heads
   bool oftsDepthBound = true;                // ofts (--ofts-depth-bound): skip texels nearer the light than the triangle
   std::string oftsCoverage = "auto";         // ofts (--ofts-coverage): auto | compute | raster
+  uint32_t oftsHeatSize = 512;               // ofts (--ofts-heat-size): texels per side of each face of the heat map
+  uint32_t oftsReprojectionThreshold = 0;    // ofts (--ofts-reprojection-threshold): samples per heat texel; 0: off
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
   // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies

@@ -26,8 +26,11 @@ inline constexpr const char* kTreeBuild = "tree_build";
 // Light-space grids. dpm: the conservative binning of the triangles, the per-sample lookup
 inline constexpr const char* kDpmBin = "dpm_bin";
 inline constexpr const char* kDpmLookup = "dpm_lookup";
-// ofts: the clears, the irregular z-buffer, the triangles' traversal, the mask
+// ofts: the clears, the heat map and the reprojected rectangles (with reprojection), the irregular
+// z-buffer, the triangles' traversal, the mask
 inline constexpr const char* kOftsClear = "ofts_clear";
+inline constexpr const char* kOftsHeat = "ofts_heat";
+inline constexpr const char* kOftsProjections = "ofts_projections";
 inline constexpr const char* kOftsIzb = "ofts_izb";
 inline constexpr const char* kOftsTraversal = "ofts_traversal";
 inline constexpr const char* kOftsResolve = "ofts_resolve";

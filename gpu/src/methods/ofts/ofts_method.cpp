@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -11,14 +12,28 @@
 #include "shaders.hpp"
 #include "shadow_maps/shadow_map_layers.hpp"
 #include "sombra/gpu/stages.hpp"
+#include "sombra/util/error.hpp"
 #include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
 
 constexpr uint64_t kFaces = 6;
-// Per face: lowest texel x, y, then highest (ofts_common.glslh: Windows).
-constexpr vk::DeviceSize kWindowBytes = 4 * 4 * kFaces;
+// Per layer (the faces' own, reprojected) and face: lowest texel x, y, then highest
+// (ofts_common.glslh: Windows).
+constexpr vk::DeviceSize kLayerWindowBytes = 4 * 4 * kFaces;
+constexpr vk::DeviceSize kWindowBytes = 2 * kLayerWindowBytes;
+// Per face the heat texels over the threshold (lowest x, y, then highest), then the faces holding
+// samples (ofts_common.glslh: Projections).
+constexpr vk::DeviceSize kRectangleBytes = 4 * 4 * kFaces;
+constexpr vk::DeviceSize kProjectionBytes = kRectangleBytes + 4;
+
+// The specialization constants of ofts_common.glslh.
+struct OftsConstants {
+  VkBool32 depthBound;
+  uint32_t heatSize;
+  uint32_t threshold;
+};
 
 uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height; }
 
@@ -28,21 +43,31 @@ class OftsMethod final : public ShadowMethod {
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         size_(checkedLightGridSize(setup.options.oftsSize, "--ofts-size")),
         depthBound_(setup.options.oftsDepthBound),
+        heatSize_(checkedLightGridSize(setup.options.oftsHeatSize, "--ofts-heat-size")),
+        threshold_(setup.options.oftsReprojectionThreshold),
         coverage_(oftsCoverage(setup.context, setup.options.oftsCoverage)),
         // The geometry and fragment stages only where they rasterize (a device may lack them).
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
                                                    : kOftsStages),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
+    if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
+      throw InputError("--ofts-reprojection-threshold",
+                       "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no reprojected layer");
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
     planes_ = uploadTrianglePlanes(context_, scene_.scene());
-    // With the depth bound each texel's head is followed by its farthest sample's depth.
-    heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * kFaces * size_ * size_, storage, Memory::DeviceLocal,
-                                   "ofts heads");
+    // With the depth bound each texel's head is followed by its farthest sample's depth; with
+    // reprojection each face has a second layer.
+    heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
+                                   Memory::DeviceLocal, "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
     shadowed_ = context_.createBuffer(4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
+    // Without reprojection the shaders never read them: one word each.
+    heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
+                                  Memory::DeviceLocal, "ofts heat map");
+    projections_ = context_.createBuffer(kProjectionBytes, storage, Memory::DeviceLocal, "ofts reprojected rectangles");
     createPipelines();
   }
 
@@ -65,8 +90,15 @@ class OftsMethod final : public ShadowMethod {
                   Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
     cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
-    cmd.fillBuffer(*windows_.buffer, 0, kWindowBytes / 2, 0xffffffffu);
-    cmd.fillBuffer(*windows_.buffer, kWindowBytes / 2, kWindowBytes / 2, 0);
+    for (vk::DeviceSize layer = 0; layer < kWindowBytes; layer += kLayerWindowBytes) {
+      cmd.fillBuffer(*windows_.buffer, layer, kLayerWindowBytes / 2, 0xffffffffu);
+      cmd.fillBuffer(*windows_.buffer, layer + kLayerWindowBytes / 2, kLayerWindowBytes / 2, 0);
+    }
+    if (threshold_ > 0) {
+      cmd.fillBuffer(*heat_.buffer, 0, VK_WHOLE_SIZE, 0);
+      cmd.fillBuffer(*projections_.buffer, 0, kRectangleBytes / 2, 0xffffffffu);
+      cmd.fillBuffer(*projections_.buffer, kRectangleBytes / 2, kProjectionBytes - kRectangleBytes / 2, 0);
+    }
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     frame.mark(stage::kOftsClear);
@@ -77,6 +109,16 @@ class OftsMethod final : public ShadowMethod {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite | Access::eShaderStorageRead,
                     Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
     };
+    if (threshold_ > 0) {
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *heatPipeline_);
+      cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
+      frame.mark(stage::kOftsHeat);
+      computeToCompute();
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *projectionsPipeline_);
+      cmd.dispatch((heatSize_ + 7) / 8, (heatSize_ + 7) / 8, constants.faceCount);
+      frame.mark(stage::kOftsProjections);
+      computeToCompute();
+    }
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *samplesPipeline_);
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
     frame.mark(stage::kOftsIzb);
@@ -100,19 +142,28 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size;
+    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size + projections_.size;
   }
 
  private:
+  uint32_t layers() const { return threshold_ > 0 ? 2 : 1; }
+
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_, &windows_,
-                                 *t.position.view, *t.triangle.view, *t.mask.view},
+                                 *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_},
                                 sizeof(LightGridFrame), stages_);
-    const VkBool32 depthBound = depthBound_;
-    const vk::SpecializationMapEntry entry(0, 0, sizeof(VkBool32));
-    const vk::SpecializationInfo specialization(1, &entry, sizeof(VkBool32), &depthBound);
+    const OftsConstants constants{depthBound_, heatSize_, threshold_};
+    const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),
+                                vk::SpecializationMapEntry(3, offsetof(OftsConstants, heatSize), sizeof(uint32_t)),
+                                vk::SpecializationMapEntry(4, offsetof(OftsConstants, threshold), sizeof(uint32_t))};
+    const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
+                                                &constants);
+    if (threshold_ > 0) {
+      heatPipeline_ = bindings_.pipeline(context_, shader_ofts_heat_comp(), &specialization);
+      projectionsPipeline_ = bindings_.pipeline(context_, shader_ofts_projections_comp(), &specialization);
+    }
     samplesPipeline_ = bindings_.pipeline(context_, shader_ofts_samples_comp(), &specialization);
     resolvePipeline_ = bindings_.pipeline(context_, shader_ofts_resolve_comp(), &specialization);
     if (coverage_ == OftsCoverage::Compute)
@@ -126,6 +177,8 @@ class OftsMethod final : public ShadowMethod {
   const GBufferPass& gbuffer_;
   uint32_t size_;
   bool depthBound_;
+  uint32_t heatSize_;
+  uint32_t threshold_;
   OftsCoverage coverage_;
   vk::ShaderStageFlags stages_;
   LayerCulling culling_;
@@ -134,7 +187,11 @@ class OftsMethod final : public ShadowMethod {
   Buffer next_;
   Buffer shadowed_;
   Buffer windows_;
+  Buffer heat_;
+  Buffer projections_;
   ComputeBindings bindings_;
+  vk::raii::Pipeline heatPipeline_{nullptr};
+  vk::raii::Pipeline projectionsPipeline_{nullptr};
   vk::raii::Pipeline samplesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
   vk::raii::Pipeline resolvePipeline_{nullptr};
@@ -149,7 +206,8 @@ uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = MethodOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
   // Heads and farthest depths per texel, a next index and a shadow bit per sample.
-  return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes;
+  return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes + 4 +
+         kProjectionBytes;
 }
 
 }  // namespace sombra::gpu

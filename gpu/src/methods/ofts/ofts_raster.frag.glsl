@@ -16,6 +16,6 @@ void main() {
   if (any(lessThan(texel, range.xy)) || any(greaterThan(texel, range.zw))) return;
   vec3 n[3] = vec3[3](edges[0].xyz, edges[1].xyz, edges[2].xyz);
   float reach[3] = float[3](edges[0].w, edges[1].w, edges[2].w);
-  if (texelSeparated(n, reach, cover.z != 0u, texel)) return;
+  if (texelSeparated(n, reach, cover.z != 0u, faceLayer(uvec4(0u)), texel)) return;
   testTexelSamples(cover.x, cellIndex(cover.y, texel), uintBitsToFloat(cover.w));
 }

@@ -72,7 +72,7 @@ void main() {
     if ((pc.faces & (1u << face)) == 0u) continue;
     vec3 w[3] = vec3[3](faceCoordinates(d[0], face), faceCoordinates(d[1], face), faceCoordinates(d[2], face));
     uvec2 first, last;
-    if (!coverageRange(w, face, first, last)) continue;
+    if (!coverageRange(w, faceLayer(texelWindow(face)), first, last)) continue;
     vec3 n[3];
     float reach[3];
     bool wedge;

@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The irregular z-buffer: each G-buffer sample joins the list of its light-space texel and widens
-// its face's window of texels with samples (the tight fit the traversal is restricted to), and
-// raises its texel's farthest depth.
+// The irregular z-buffer: each G-buffer sample joins the list of its light-space texel (in its
+// face's reprojected layer where it falls in it) and widens that layer's window of texels with
+// samples (the tight fit the traversal is restricted to), and raises its texel's farthest depth.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "ofts_common.glslh"
@@ -16,16 +16,26 @@ void main() {
   vec3 d = lightRelative(imageLoad(positions, pixel).xyz);
   uint face = faceOf(d);
   vec3 w = faceCoordinates(d, face);
-  if (projectionError(w) > 0.5 * pc.margin || (pc.faces & (1u << face)) == 0u) {
+  if (!listed(w, face)) {
     next[s] = kEverything;
     return;
   }
-  uvec2 texel = texelOf(w.xy / w.z);
-  uint cell = cellIndex(face, texel);
+  vec2 uv = w.xy / w.z;
+  uvec2 texel = texelOf(uv);
+  uint cell = cellIndex(face, texel), layer = 0u;
+  if (kThreshold > 0u) {
+    GridLayer g = reprojectedLayer(face);
+    if (inLayer(g, uv)) {
+      texel = layerTexelOf(g, uv);
+      cell = g.cells + cellIndex(face, texel);
+      layer = 1u;
+    }
+  }
   next[s] = atomicExchange(heads[headIndex(cell)], s);
   if (kDepthBound) atomicMin(heads[farthestIndex(cell)], ~orderedDepth(lightDepth(d, face)));
-  atomicMin(windows[2u * face], texel.x);
-  atomicMin(windows[2u * face + 1u], texel.y);
-  atomicMax(windows[12u + 2u * face], texel.x);
-  atomicMax(windows[12u + 2u * face + 1u], texel.y);
+  uint l = 24u * layer;
+  atomicMin(windows[l + 2u * face], texel.x);
+  atomicMin(windows[l + 2u * face + 1u], texel.y);
+  atomicMax(windows[l + 12u + 2u * face], texel.x);
+  atomicMax(windows[l + 12u + 2u * face + 1u], texel.y);
 }
