@@ -52,7 +52,8 @@ class OftsMethod final : public ShadowMethod {
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
       throw InputError("--ofts-reprojection-threshold",
-                       "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no reprojected layer");
+                       "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no "
+                       "reprojected layer");
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
@@ -151,8 +152,8 @@ class OftsMethod final : public ShadowMethod {
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
-                                {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_, &windows_,
-                                 *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_},
+                                {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_,
+                                 &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_};
     const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),

@@ -9,8 +9,13 @@
 // reference's decision (rt's), already shadowed samples skipped, and with options.oftsDepthBound
 // texels whose samples are all certainly nearer the light than the triangle skipped. The
 // coverage is walked by a compute shader or rasterized (options.oftsCoverage, ofts_coverage.hpp).
-// The mask is the reference's whatever the grid and options. Stages: "ofts_clear", "ofts_izb",
-// "ofts_traversal" (the compute walk or the draw), "ofts_resolve"; count "ofts_active_faces".
+// With options.oftsReprojectionThreshold > 0 (compute coverage only; with raster an InputError
+// naming both options) a heat map of options.oftsHeatSize texels per face counts the samples, and
+// per face the rectangle of heat texels over the threshold gets a second layer of heads over it
+// alone, which the samples in it join and the traversal covers too; faces without samples are
+// skipped. The mask is the reference's whatever the grid and options. Stages: "ofts_clear",
+// ("ofts_heat", "ofts_projections" with reprojection), "ofts_izb", "ofts_traversal" (the compute
+// walk or the draw), "ofts_resolve"; count "ofts_active_faces".
 #include <memory>
 
 #include "shadow_method.hpp"
