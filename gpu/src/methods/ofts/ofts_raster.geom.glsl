@@ -72,11 +72,12 @@ void main() {
     if ((pc.faces & (1u << face)) == 0u) continue;
     vec3 w[3] = vec3[3](faceCoordinates(d[0], face), faceCoordinates(d[1], face), faceCoordinates(d[2], face));
     uvec2 first, last;
-    if (!coverageRange(w, faceLayer(texelWindow(face)), first, last)) continue;
+    GridLayer g = faceLayer(texelWindow(face));
+    if (!coverageRange(w, g, first, last)) continue;
     vec3 n[3];
     float reach[3];
     bool wedge;
-    coverageEdges(w, n, reach, wedge);
+    coverageEdges(w, g, n, reach, wedge);
     uvec4 c = uvec4(triangle, face, wedge ? 1u : 0u, floatBitsToUint(kDepthBound ? nearestDepth(d, face) : 0.0));
     uvec4 r = uvec4(first, last);
     vec4 e[3] = vec4[3](vec4(n[0], reach[0]), vec4(n[1], reach[1]), vec4(n[2], reach[2]));

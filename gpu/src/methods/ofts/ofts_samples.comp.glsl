@@ -25,7 +25,7 @@ void main() {
   uint cell = cellIndex(face, texel), layer = 0u;
   if (kThreshold > 0u) {
     GridLayer g = reprojectedLayer(face);
-    if (inLayer(g, uv)) {
+    if (inLayer(g, uv, w)) {
       texel = layerTexelOf(g, uv);
       cell = g.cells + cellIndex(face, texel);
       layer = 1u;
