@@ -79,6 +79,10 @@ std::string optionValue(const MethodOptions& options, MethodOption option) {
     case O::ShadingGroup: return options.shadingGroup;
     case O::Extrusion: return options.extrusion;
     case O::Scissor: return options.scissor;
+    case O::OftsDepthBound: return options.oftsDepthBound ? "on" : "off";
+    case O::OftsCoverage: return options.oftsCoverage;
+    case O::OftsHeatSize: return std::to_string(options.oftsHeatSize);
+    case O::OftsReprojectionThreshold: return std::to_string(options.oftsReprojectionThreshold);
   }
   throw std::logic_error("unknown method option");
 }
@@ -143,6 +147,20 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     case O::HssvIds: options.hssvIds = choice(option, value); return;
     case O::Extrusion: options.extrusion = choice(option, value); return;
     case O::Scissor: options.scissor = choice(option, value); return;
+    case O::OftsDepthBound: options.oftsDepthBound = choice(option, value) == "on"; return;
+    case O::OftsCoverage: options.oftsCoverage = choice(option, value); return;
+    case O::OftsHeatSize: {
+      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
+      options.oftsHeatSize = uint32_t(std::stoul(value));
+      return;
+    }
+    case O::OftsReprojectionThreshold: {
+      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(flag, fmt::format("expected a whole number of samples, got '{}'", value));
+      options.oftsReprojectionThreshold = uint32_t(std::stoul(value));
+      return;
+    }
   }
   throw std::logic_error("unknown method option");
 }

@@ -123,7 +123,7 @@ const std::vector<MethodEntry>& methodRegistry() {
                     {O::DpsvTraversal, O::DpsvCoherent, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
       {deviceTraits("dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
-      {deviceTraits("ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize}, oftsMemoryEstimate), createOftsMethod},
+      {deviceTraits("ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold}, oftsMemoryEstimate), createOftsMethod},
   };
   return entries;
 }

@@ -13,7 +13,8 @@ const std::vector<DeviceFeature>& deviceFeatures() {
   static const std::vector<DeviceFeature> features = {
       DeviceFeature::RayQuery,       DeviceFeature::AccelerationStructure, DeviceFeature::BufferDeviceAddress,
       DeviceFeature::DepthClamp,     DeviceFeature::ShaderClipDistance,    DeviceFeature::GeometryShader,
-      DeviceFeature::TessellationShader, DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic};
+      DeviceFeature::TessellationShader, DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic,
+      DeviceFeature::ConservativeRasterization};
   return features;
 }
 
@@ -28,6 +29,7 @@ const char* featureName(DeviceFeature feature) {
     case DeviceFeature::TessellationShader: return "tessellationShader";
     case DeviceFeature::SubgroupBallot: return "subgroupBallot";
     case DeviceFeature::SubgroupArithmetic: return "subgroupArithmetic";
+    case DeviceFeature::ConservativeRasterization: return "conservativeRasterization";
   }
   throw std::logic_error("unknown device feature");
 }
@@ -145,6 +147,26 @@ const std::vector<OptionSchema>& methodOptionSchemas() {
       {MethodOption::Scissor, "--scissor", {"box", "off"}, "box",
        "Stencil methods: draw the volumes within the scene's box as the camera projects it, or in the whole image",
        ""},
+      {MethodOption::OftsDepthBound, "--ofts-depth-bound", {"on", "off"}, "on",
+       "ofts: the depth-buffer initialisation: per texel the farthest of its samples from the light, and the "
+       "traversal skips texels whose samples are all certainly nearer the light than the triangle (the mask is the "
+       "same)",
+       ""},
+      {MethodOption::OftsCoverage, "--ofts-coverage", {"auto", "compute", "raster"}, "auto",
+       "ofts: how each triangle finds its texels: a compute shader walks its conservative coverage, or it is "
+       "rasterized into the faces' grids (VK_EXT_conservative_rasterization where the device has it, else "
+       "triangles enlarged in a geometry shader); auto: compute (the fastest on lavapipe; `sombra methods` says "
+       "which runs); the mask is the same for each",
+       ""},
+      {MethodOption::OftsHeatSize, "--ofts-heat-size", {}, "512",
+       "ofts: texels per side of each face of the heat map (samples per texel) that the reprojection reads, a "
+       "power of two from 16 to 4096",
+       "N"},
+      {MethodOption::OftsReprojectionThreshold, "--ofts-reprojection-threshold", {}, "0",
+       "ofts: per active face, the samples in the rectangle of heat texels holding more than N samples get a "
+       "second list head layer of --ofts-size texels over that rectangle only (finer texels, shorter lists); "
+       "0: off; compute coverage only; the mask is the same for each",
+       "N"},
   };
   return schemas;
 }

@@ -20,6 +20,7 @@ enum class DeviceFeature : uint32_t {
   TessellationShader,
   SubgroupBallot,
   SubgroupArithmetic,
+  ConservativeRasterization,  // VK_EXT_conservative_rasterization (ofts' rasterization path)
 };
 
 // Every feature, in the order of the enum.
@@ -64,6 +65,10 @@ enum class MethodOption : uint32_t {
   ShadingGroup,
   Extrusion,
   Scissor,
+  OftsDepthBound,
+  OftsCoverage,
+  OftsHeatSize,
+  OftsReprojectionThreshold,
 };
 
 struct OptionSchema {
