@@ -4,13 +4,7 @@
 // gl_PrimitiveID is t), and every vertex of a triangle computes that triangle's plane, which
 // reaches gbuffer_planes.frag.glsl flat whatever the provoking vertex: the fragments spend no
 // loads on the triangle.
-layout(push_constant) uniform View {
-  mat4 viewProjection;
-  vec4 origin;
-  vec4 forward;
-  vec4 right;
-  vec4 up;
-} view;
+#include "gbuffer_view.glslh"
 
 layout(set = 0, binding = 0, std430) readonly buffer Positions { float coordinates[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Triangles { uint indices[]; };

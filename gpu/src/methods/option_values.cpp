@@ -38,6 +38,14 @@ float parseNumber(const std::string& flag, const std::string& text) {
   return v.front();
 }
 
+// `text` as a whole number of at most `digits` decimal digits (so that it fits its field), or
+// InputError(flag, ...) naming the `unit` it counts.
+uint64_t parseWholeNumber(const std::string& flag, const std::string& text, size_t digits, const char* unit) {
+  if (text.empty() || text.size() > digits || text.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(flag, fmt::format("expected a whole number of {}, got '{}'", unit, text));
+  return std::stoull(text);
+}
+
 std::string choice(MethodOption option, const std::string& value) {
   const OptionSchema& schema = optionSchema(option);
   for (const std::string& c : schema.choices)
@@ -95,12 +103,7 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     case O::Algorithm: options.algorithm = choice(option, value); return;
     case O::Kernel: options.kernel = choice(option, value); return;
     case O::VolumeCounter: options.volumeCounter = choice(option, value); return;
-    case O::SmSize: {
-      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
-      options.smSize = uint32_t(std::stoul(value));
-      return;
-    }
+    case O::SmSize: options.smSize = uint32_t(parseWholeNumber(flag, value, 9, "texels")); return;
     case O::SmDepthFormat: options.smDepthFormat = choice(option, value); return;
     case O::DepthBias: options.depthBias = parseNumber(flag, value); return;
     case O::SlopeBias: options.slopeBias = parseNumber(flag, value); return;
@@ -122,45 +125,22 @@ void setOptionValue(MethodOptions& options, MethodOption option, const std::stri
     case O::ParaboloidCulling: options.paraboloidCulling = choice(option, value); return;
     case O::PtsvBranching: options.ptsvBranching = uint32_t(std::stoul(choice(option, value))); return;
     case O::CptsvMemoryReduction: options.cptsvMemoryReduction = choice(option, value); return;
-    case O::MemoryBudget: {
-      if (value.empty() || value.size() > 12 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of MiB, got '{}'", value));
-      options.memoryBudgetMiB = std::stoull(value);
-      return;
-    }
+    case O::MemoryBudget: options.memoryBudgetMiB = parseWholeNumber(flag, value, 12, "MiB"); return;
     case O::DpsvTraversal: options.dpsvTraversal = choice(option, value); return;
     case O::DpsvCoherent: options.dpsvCoherent = choice(option, value) == "on"; return;
     case O::GBufferPlanes: options.gbufferPlanes = choice(option, value); return;
     case O::ShadingGroup: options.shadingGroup = choice(option, value); return;
-    case O::DpmSize: {
-      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
-      options.dpmSize = uint32_t(std::stoul(value));
-      return;
-    }
-    case O::OftsSize: {
-      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
-      options.oftsSize = uint32_t(std::stoul(value));
-      return;
-    }
+    case O::DpmSize: options.dpmSize = uint32_t(parseWholeNumber(flag, value, 9, "texels")); return;
+    case O::OftsSize: options.oftsSize = uint32_t(parseWholeNumber(flag, value, 9, "texels")); return;
     case O::HssvIds: options.hssvIds = choice(option, value); return;
     case O::Extrusion: options.extrusion = choice(option, value); return;
     case O::Scissor: options.scissor = choice(option, value); return;
     case O::OftsDepthBound: options.oftsDepthBound = choice(option, value) == "on"; return;
     case O::OftsCoverage: options.oftsCoverage = choice(option, value); return;
-    case O::OftsHeatSize: {
-      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of texels, got '{}'", value));
-      options.oftsHeatSize = uint32_t(std::stoul(value));
+    case O::OftsHeatSize: options.oftsHeatSize = uint32_t(parseWholeNumber(flag, value, 9, "texels")); return;
+    case O::OftsReprojectionThreshold:
+      options.oftsReprojectionThreshold = uint32_t(parseWholeNumber(flag, value, 9, "samples"));
       return;
-    }
-    case O::OftsReprojectionThreshold: {
-      if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(flag, fmt::format("expected a whole number of samples, got '{}'", value));
-      options.oftsReprojectionThreshold = uint32_t(std::stoul(value));
-      return;
-    }
   }
   throw std::logic_error("unknown method option");
 }
