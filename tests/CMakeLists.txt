@@ -28,6 +28,8 @@ sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
 sombra_tests(view sombra_viewer)
+# The option matrix compares against digests recorded beside it.
+target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
