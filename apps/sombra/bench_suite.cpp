@@ -127,15 +127,17 @@ class SuiteReader {
     const gpu::MethodTraits& traits = gpu::findMethod(m.method);
     for (const auto& [name, value] : options.items()) {
       const std::string key = where + ".options." + name;
-      const auto& schemas = gpu::methodOptionSchemas();
-      const auto schema = std::find_if(schemas.begin(), schemas.end(),
-                                       [&](const gpu::OptionSchema& s) { return s.flag == "--" + name; });
-      if (schema == schemas.end()) fail(key, "no such method option (see sombra bench --help)");
+      const gpu::OptionSchema* schema = gpu::findOptionSchema(name);
+      if (!schema) fail(key, "no such method option (see sombra bench --help)");
       if (!traits.takes(schema->option)) fail(key, fmt::format("method {} does not take --{}", m.method, name));
       const std::string text = value.is_string() ? value.get<std::string>() : value.is_number() ? value.dump() : "";
       if (text.empty()) fail(key, "expected a string or a number");
-      if (!schema->choices.empty() && std::find(schema->choices.begin(), schema->choices.end(), text) == schema->choices.end())
-        fail(key, fmt::format("'{}' is not one of {}", text, fmt::join(schema->choices, ", ")));
+      try {
+        gpu::MethodOptions checked;
+        gpu::setOptionValue(checked, schema->option, text);
+      } catch (const gpu::OptionError& e) {
+        fail(key, e.problem());
+      }
       m.values[schema->option] = text;
     }
     return m;

@@ -17,7 +17,7 @@ namespace {
 // What ofts' --ofts-coverage raster runs on the device, or why it cannot.
 std::string rasterCoverage(const gpu::Renderer& renderer) {
   try {
-    return renderer.oftsCoverage("raster");
+    return renderer.oftsCoverage(gpu::LightGridOptions::Coverage::Raster);
   } catch (const UnsupportedError& e) {
     return std::string("cannot run: ") + e.what();
   }
@@ -61,7 +61,9 @@ void runMethods(const MethodsOptions& o) {
   const std::string device = renderer ? renderer->deviceName() : std::string();
   // What ofts' --ofts-coverage auto and raster run on this device.
   const std::string oftsCoverage =
-      renderer ? fmt::format("{}; raster: {}", renderer->oftsCoverage("auto"), rasterCoverage(*renderer)) : std::string();
+      renderer ? fmt::format("{}; raster: {}", renderer->oftsCoverage(gpu::LightGridOptions::Coverage::Auto),
+                                rasterCoverage(*renderer))
+               : std::string();
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
     fmt::print("{}\n", nlohmann::json{{"device", device},

@@ -49,9 +49,9 @@ class FrameLoop {
         scene_(scene),
         width_(width),
         height_(height),
-        gbuffer_(context, scene, width, height, lightCount, options.gbufferPlanes == "vertex"),
+        gbuffer_(context, scene, width, height, lightCount, options.frame.gbufferPlanes == FrameOptions::GBufferPlanes::Vertex),
         method_(createMethod(context, scene, gbuffer_, options)),
-        shading_(context, scene, gbuffer_, options.shadingGroup == "64x1" ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
+        shading_(context, scene, gbuffer_, options.frame.shadingGroup == FrameOptions::ShadingGroup::Row64 ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
         timer_(context, kFramesInFlight, options.timing) {
@@ -389,7 +389,7 @@ std::vector<DeviceFeature> Renderer::missingFeatures(const MethodTraits& method)
   return gpu::missingFeatures(state_->context, method);
 }
 
-std::string Renderer::oftsCoverage(const std::string& choice) const {
+std::string Renderer::oftsCoverage(LightGridOptions::Coverage choice) const {
   return oftsCoverageName(gpu::oftsCoverage(state_->context, choice));
 }
 

@@ -218,7 +218,7 @@ expect_error "method cssv does not take --cube-culling" render default --method 
 expect_error "--methods" quality default --methods cssv --out "$tmp/badquality"
 expect_error "--ptsv-branching" render default --method ptsv --ptsv-branching 12 --out "$tmp/badbranching"
 expect_error "method cssv does not take --ptsv-branching" render default --method cssv --ptsv-branching 8 --out "$tmp/unused3"
-expect_error "cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
+expect_error "--memory-budget: cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
 expect_error "--cptsv-memory-reduction: sometimes not in {auto,on,off}" render default --method cptsv --cptsv-memory-reduction sometimes --out "$tmp/badreduction"
 expect_error "method ptsv does not take --cptsv-memory-reduction" render default --method ptsv --cptsv-memory-reduction on --out "$tmp/unused4"
 expect_error "dpsv needs .* bytes.*TOP tree.*over the budget of 1 MiB" render spheres:6x6 --method dpsv --memory-budget 1 --out "$tmp/dpsvbudget"

@@ -20,9 +20,9 @@ constexpr uint32_t kHeight = 96;
 gpu::MethodOptions options(const std::string& method, uint32_t branching, const std::string& reduction = "auto",
                            uint32_t queuePairs = 0) {
   gpu::MethodOptions o = test::singleFrame(method);
-  o.ptsvBranching = branching;
-  if (method == "cptsv") o.cptsvMemoryReduction = reduction;
-  o.ptsvQueuePairs = queuePairs;
+  o.viewSamples.branching = branching;
+  if (method == "cptsv") gpu::setOptionValue(o, gpu::MethodOption::CptsvMemoryReduction, reduction);
+  o.testHooks.ptsvQueuePairs = queuePairs;
   return o;
 }
 
@@ -45,7 +45,7 @@ TEST(GpuCptsv, MaskIsPtsvsWhateverTheBranchingAndClusterLayout) {
           EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
       }
     gpu::MethodOptions small = options("cptsv", 16, "on");
-    small.cptsvPoolClusters = 64;
+    small.testHooks.cptsvPoolClusters = 64;
     for (const gpu::MethodOptions& o : {small, options("cptsv", 16, "off", 1)}) {
       const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, o, view);
       for (size_t light = 0; light < view.lights.size(); ++light)
@@ -59,9 +59,9 @@ std::string budgetError(gpu::Renderer& renderer, const Scene& scene, gpu::Method
   o.memoryBudgetMiB = budgetMiB;
   try {
     renderer.render(scene, 256, 256, o);
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--memory-budget") << e.what();
-    return e.what();
+  } catch (const gpu::OptionError& e) {
+    EXPECT_EQ(e.option(), gpu::MethodOption::MemoryBudget) << e.what();
+    return e.problem();
   }
   return "";
 }
@@ -77,7 +77,7 @@ TEST(GpuCptsv, MemoryPlanIsCheckedAgainstTheBudgetBeforeAllocating) {
   EXPECT_NE(tiny.find("over the budget of 1 MiB"), std::string::npos) << tiny;
   EXPECT_NE(budgetError(renderer, scene, options("ptsv", 32), 1).find("ptsv needs"), std::string::npos);
   const std::string dense = budgetError(renderer, scene, options("cptsv", 32, "off"), 7);
-  EXPECT_NE(dense.find("--cptsv-memory-reduction on needs less"), std::string::npos) << dense;
+  EXPECT_NE(dense.find("cptsv-memory-reduction on needs less"), std::string::npos) << dense;
   // auto takes the pool where the dense slots do not fit; on fits too.
   EXPECT_EQ(budgetError(renderer, scene, options("cptsv", 32, "auto"), 7), "");
   EXPECT_EQ(budgetError(renderer, scene, options("cptsv", 32, "on"), 7), "");

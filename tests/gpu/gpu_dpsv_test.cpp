@@ -20,8 +20,8 @@ constexpr uint32_t kHeight = 96;
 
 gpu::MethodOptions dpsv(const std::string& traversal = "stack", bool coherent = true) {
   gpu::MethodOptions options = test::singleFrame("dpsv");
-  options.dpsvTraversal = traversal;
-  options.dpsvCoherent = coherent;
+  gpu::setOptionValue(options, gpu::MethodOption::DpsvTraversal, traversal);
+  options.dpsv.coherent = coherent;
   return options;
 }
 
@@ -109,12 +109,11 @@ TEST(GpuDpsv, MemoryEstimateIsWhatItAllocatesAndABudgetBelowIsRefused) {
   try {
     renderer.render(loadScene("spheres:6x6"), 32, 32, budget);
     ADD_FAILURE() << "dpsv rendered over its budget";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--memory-budget") << e.what();
-    EXPECT_NE(std::string(e.what()).find("TOP tree"), std::string::npos) << e.what();
+  } catch (const gpu::OptionError& e) {
+    EXPECT_EQ(e.option(), gpu::MethodOption::MemoryBudget) << e.what();
+    EXPECT_NE(e.problem().find("TOP tree"), std::string::npos) << e.what();
   }
-  gpu::MethodOptions unknown = dpsv("recursive");
-  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, unknown), InputError);
+  EXPECT_THROW(dpsv("recursive"), gpu::OptionError);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -80,14 +80,14 @@ TEST_P(GpuFiniteExtrusion, SameMaskAsInfiniteSidesInTheWholeImageAndExact) {
     scene.camera = c.camera;
     scene.light = c.light;
     gpu::MethodOptions infinite = test::singleFrame(GetParam(), true);
-    infinite.extrusion = "infinite";
-    infinite.scissor = "off";
+    infinite.stencil.extrusion = gpu::StencilOptions::Extrusion::Infinite;
+    infinite.stencil.scissor = gpu::StencilOptions::Scissor::Off;
     const gpu::Rendering finite = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam(), true));
     const gpu::Rendering unclipped = renderer.render(scene, kWidth, kHeight, infinite);
     // Z-fail with and without the scissor (which cuts nothing with the camera inside the box).
     if (!c.cameraInside) {
       gpu::MethodOptions whole = test::singleFrame(GetParam());
-      whole.scissor = "off";
+      whole.stencil.scissor = gpu::StencilOptions::Scissor::Off;
       const gpu::Rendering zFail = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam()));
       const gpu::Rendering zFailWhole = renderer.render(scene, kWidth, kHeight, whole);
       EXPECT_EQ(compareMasks(kWidth, kHeight, zFailWhole.masks.front(), zFail.masks.front()).differing, 0u);

@@ -78,33 +78,41 @@ TEST(GpuFrameInputs, TimersOffChangeNoMaskAndRecordNoStage) {
   test::expectNoValidationErrors(renderer);
 }
 
-TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingItsFlag) {
+TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingIt) {
+  using O = gpu::MethodOption;
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("cube-edge");
   gpu::MethodOptions algorithm = test::singleFrame("rt");
-  algorithm.algorithm = "naive";
+  algorithm.cpusv.algorithm = MultiplicityAlgorithm::Naive;
   gpu::MethodOptions rebuild = test::singleFrame("cssv");
-  rebuild.rebuildEveryFrame = true;
-  gpu::MethodOptions cpu = test::singleFrame("rt-cpu");
-  // A value of an option the method takes is checked against the schema as on the CLI.
+  rebuild.rt.rebuild = gpu::RtOptions::Rebuild::EveryFrame;
+  // A value of an option the method takes is checked against the table as the CLI's spelling is.
   gpu::MethodOptions counter = test::singleFrame("cssv");
-  counter.volumeCounter = "bogus";
+  counter.stencil.volumeCounter = gpu::StencilOptions::VolumeCounter(7);
   gpu::MethodOptions culling = test::singleFrame("cube");
-  culling.cubeCulling = "all";
-  for (const auto& [options, source] : {std::pair{algorithm, "--algorithm"}, std::pair{rebuild, "--rt-rebuild"},
-                                        std::pair{cpu, "--method"}, std::pair{counter, "--volume-counter"},
-                                        std::pair{culling, "--cube-culling"}}) {
+  culling.shadowMap.cubeCulling = gpu::ShadowMapOptions::Culling(7);
+  gpu::MethodOptions branching = test::singleFrame("ptsv");
+  branching.viewSamples.branching = 12;
+  for (const auto& [options, option] : {std::pair{algorithm, O::Algorithm}, std::pair{rebuild, O::RtRebuild},
+                                        std::pair{counter, O::VolumeCounter}, std::pair{culling, O::CubeCulling},
+                                        std::pair{branching, O::PtsvBranching}}) {
     try {
       renderer.render(scene, kWidth, kHeight, options);
       ADD_FAILURE() << options.method << " rendered";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.source(), source) << e.what();
+    } catch (const gpu::OptionError& e) {
+      EXPECT_EQ(e.option(), option) << e.what();
     }
+  }
+  try {
+    renderer.render(scene, kWidth, kHeight, test::singleFrame("rt-cpu"));
+    ADD_FAILURE() << "rt-cpu rendered on the device";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "--method") << e.what();
   }
   // The options a method takes are accepted.
   gpu::MethodOptions cpusv = test::singleFrame("cpusv");
-  cpusv.algorithm = "robust3";
-  cpusv.kernel = "scalar";
+  cpusv.cpusv.algorithm = MultiplicityAlgorithm::Robust3;
+  cpusv.cpusv.kernel = SilhouetteKernel::Scalar;
   EXPECT_EQ(renderer.render(scene, kWidth, kHeight, cpusv).masks.size(), 1u);
 }
 

@@ -161,7 +161,7 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
     scene.light = light;
     gpu::MethodOptions options = test::singleFrame("hssv");
     const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
-    options.hssvIds = "expanded";
+    options.hssv.ids = gpu::HssvOptions::Ids::Expanded;
     const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
     EXPECT_EQ(compareMasks(kWidth, kHeight, expanded.masks.front(), compressed.masks.front()).differing, 0u);
     EXPECT_EQ(compressed.stageMs.count("edge_ranges"), 1u);
@@ -169,8 +169,8 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
               expandedIdBytes(octree) - compressedIdBytes(octree));
   }
   gpu::MethodOptions bad = test::singleFrame("hssv");
-  bad.hssvIds = "bits";
-  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), InputError);
+  bad.hssv.ids = gpu::HssvOptions::Ids(7);
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), gpu::OptionError);
   test::expectNoValidationErrors(renderer);
 }
 

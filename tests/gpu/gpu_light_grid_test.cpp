@@ -28,8 +28,8 @@ const char* const kMethods[] = {"dpm", "ofts"};
 
 gpu::MethodOptions grid(const std::string& method, uint32_t size, uint64_t nodes = 0) {
   gpu::MethodOptions options = test::singleFrame(method);
-  (method == "dpm" ? options.dpmSize : options.oftsSize) = size;
-  options.lightGridNodes = nodes;
+  (method == "dpm" ? options.lightGrid.dpmSize : options.lightGrid.oftsSize) = size;
+  options.testHooks.lightGridNodes = nodes;
   return options;
 }
 gpu::MethodOptions dpm(uint32_t size, uint64_t nodes = 0) { return grid("dpm", size, nodes); }
@@ -216,10 +216,10 @@ gpu::Renderer& rendererOf(const OftsVariant& v) {
 
 gpu::MethodOptions ofts(const OftsVariant& v, uint32_t size) {
   gpu::MethodOptions options = grid("ofts", size);
-  options.oftsDepthBound = v.depthBound;
-  options.oftsCoverage = v.coverage;
-  options.oftsReprojectionThreshold = v.threshold;
-  options.oftsHeatSize = kHeatSize;
+  options.lightGrid.oftsDepthBound = v.depthBound;
+  gpu::setOptionValue(options, gpu::MethodOption::OftsCoverage, v.coverage);
+  options.lightGrid.oftsReprojectionThreshold = v.threshold;
+  options.lightGrid.oftsHeatSize = kHeatSize;
   return options;
 }
 
@@ -266,13 +266,15 @@ void expectEveryTriangleMask(const OftsVariant (&variants)[N]) {
 // `sombra methods` reports what --ofts-coverage runs: auto is compute, raster the extension where
 // the device has it, else the enlarged triangles.
 TEST(GpuLightGrid, OftsCoverageIsReported) {
+  using Coverage = gpu::LightGridOptions::Coverage;
   gpu::Renderer& renderer = test::validatedRenderer();
-  EXPECT_EQ(renderer.oftsCoverage("auto"), "compute");
-  EXPECT_EQ(renderer.oftsCoverage("compute"), "compute");
-  const std::string raster = renderer.oftsCoverage("raster");
+  EXPECT_EQ(renderer.oftsCoverage(Coverage::Auto), "compute");
+  EXPECT_EQ(renderer.oftsCoverage(Coverage::Compute), "compute");
+  const std::string raster = renderer.oftsCoverage(Coverage::Raster);
   EXPECT_TRUE(raster == kExtensionPath || raster == kEnlargedPath) << raster;
-  EXPECT_EQ(rendererWithoutConservativeRasterization().oftsCoverage("raster"), kEnlargedPath);
-  EXPECT_THROW(renderer.oftsCoverage("mesh"), InputError);
+  EXPECT_EQ(rendererWithoutConservativeRasterization().oftsCoverage(Coverage::Raster), kEnlargedPath);
+  gpu::MethodOptions options;
+  EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::OftsCoverage, "mesh"), gpu::OptionError);
 }
 
 TEST(GpuLightGrid, OftsVariantsGiveTheSameMask) { expectEveryTriangleMask(kOftsVariants); }
@@ -280,20 +282,20 @@ TEST(GpuLightGrid, OftsVariantsGiveTheSameMask) { expectEveryTriangleMask(kOftsV
 TEST(GpuLightGrid, OftsReprojectionGivesTheSameMask) { expectEveryTriangleMask(kOftsReprojectionVariants); }
 
 // The rasterization path has no reprojected layer: the combination is refused, not run without it.
-TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnInputError) {
+TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnOptionError) {
   const OftsVariant raster{"raster, reprojection", true, "raster", true, 1};
   try {
     rendererOf(raster).render(loadScene("cube-edge"), 32, 32, ofts(raster, 64));
     ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--ofts-reprojection-threshold");
-    EXPECT_NE(std::string(e.what()).find("--ofts-coverage raster"), std::string::npos) << e.what();
+  } catch (const gpu::OptionError& e) {
+    EXPECT_EQ(e.option(), gpu::MethodOption::OftsReprojectionThreshold);
+    EXPECT_NE(e.problem().find("ofts-coverage raster"), std::string::npos) << e.what();
   }
 }
 
 // The extension's path, on the devices that have it (lavapipe does not).
 TEST(GpuLightGrid, OftsConservativeRasterizationGivesTheSameMask) {
-  if (test::validatedRenderer().oftsCoverage("raster") != kExtensionPath)
+  if (test::validatedRenderer().oftsCoverage(gpu::LightGridOptions::Coverage::Raster) != kExtensionPath)
     GTEST_SKIP() << "this device lacks VK_EXT_conservative_rasterization";
   expectEveryTriangleMask(kOftsExtensionVariants);
 }

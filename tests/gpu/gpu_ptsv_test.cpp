@@ -19,8 +19,8 @@ constexpr uint32_t kHeight = 96;
 
 gpu::MethodOptions ptsv(uint32_t branching, uint32_t queuePairs = 0) {
   gpu::MethodOptions options = test::singleFrame("ptsv");
-  options.ptsvBranching = branching;
-  options.ptsvQueuePairs = queuePairs;
+  options.viewSamples.branching = branching;
+  options.testHooks.ptsvQueuePairs = queuePairs;
   return options;
 }
 
@@ -59,13 +59,13 @@ TEST(GpuPtsv, BranchingFactorIsCheckedAndTakenByPtsvOnly) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("cube-edge");
   gpu::MethodOptions cssv = test::singleFrame("cssv");
-  cssv.ptsvBranching = 8;
+  cssv.viewSamples.branching = 8;
   for (const gpu::MethodOptions& options : {ptsv(12), cssv}) {
     try {
       renderer.render(scene, kWidth, kHeight, options);
-      ADD_FAILURE() << options.method << " rendered with branching " << options.ptsvBranching;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.source(), "--ptsv-branching") << e.what();
+      ADD_FAILURE() << options.method << " rendered with branching " << options.viewSamples.branching;
+    } catch (const gpu::OptionError& e) {
+      EXPECT_EQ(e.option(), gpu::MethodOption::PtsvBranching) << e.what();
     }
   }
   test::expectNoValidationErrors(renderer);

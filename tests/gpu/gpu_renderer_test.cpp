@@ -64,7 +64,7 @@ TEST(GpuRenderer, RtRebuildEveryFrameGivesTheSameMaskAndTimesTheBuild) {
   const Scene scene = loadScene("spheres:3x3:segments=16");
   const gpu::Rendering once = renderer.render(scene, kWidth, kHeight, test::singleFrame("rt"));
   gpu::MethodOptions rebuild = test::singleFrame("rt");
-  rebuild.rebuildEveryFrame = true;
+  rebuild.rt.rebuild = gpu::RtOptions::Rebuild::EveryFrame;
   rebuild.measuredFrames = 3;
   const gpu::Rendering every = renderer.render(scene, kWidth, kHeight, rebuild);
   EXPECT_EQ(maskChecksum(once.masks.front()), maskChecksum(every.masks.front()));
@@ -86,7 +86,7 @@ TEST(GpuRenderer, CssvAndCpusvCountTheSameVolumes) {
     EXPECT_EQ(m.differing, 0u);
     // The OpenCL kernel's silhouette is the threads kernel's, so is its mask.
     gpu::MethodOptions openCl = test::singleFrame("cpusv");
-    openCl.kernel = "opencl";
+    openCl.cpusv.kernel = SilhouetteKernel::OpenCl;
     const gpu::Rendering cpusvOpenCl = renderer.render(scene, kWidth, kHeight, openCl);
     EXPECT_EQ(compareMasks(kWidth, kHeight, cpusvOpenCl.masks.front(), cssv.masks.front()).differing, 0u);
     for (const char* stage : {"silhouette", "sides", "caps", "mask"})
@@ -131,8 +131,8 @@ TEST(GpuRenderer, UnknownFeatureNameIsAnInputError) {
 TEST(GpuRenderer, CountingIsOnlyForStencilMethods) {
   gpu::Renderer& renderer = test::validatedRenderer();
   gpu::MethodOptions options = test::singleFrame("rt");
-  options.counting = "zpass";
-  EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), InputError);
+  options.stencil.counting = gpu::StencilOptions::Counting::ZPass;
+  EXPECT_THROW(renderer.render(loadScene("cube-edge"), kWidth, kHeight, options), gpu::OptionError);
   EXPECT_FALSE(gpu::findMethod("rt").stencil());
   EXPECT_TRUE(gpu::findMethod("cssv").stencil());
 }
@@ -141,8 +141,8 @@ TEST(GpuRenderer, CountingIsOnlyForStencilMethods) {
 TEST(GpuRenderer, DefaultCountingIsZPass) {
   gpu::Renderer& renderer = test::validatedRenderer();
   gpu::MethodOptions options = test::singleFrame("cssv");
-  options.counting = gpu::MethodOptions().counting;
-  ASSERT_EQ(options.counting, "auto");
+  options.stencil.counting = gpu::MethodOptions().stencil.counting;
+  ASSERT_EQ(options.stencil.counting, gpu::StencilOptions::Counting::Auto);
   const gpu::Rendering r = renderer.render(loadScene("cube-edge"), kWidth, kHeight, options);
   EXPECT_EQ(r.stageMs.count("camera_count"), 1u);
   EXPECT_EQ(r.stageMs.count("caps"), 0u);
@@ -168,7 +168,7 @@ TEST(GpuRenderer, ZPassAndZFailGiveTheSameMaskWithTheCameraInsideAVolume) {
     SCOPED_TRACE(method);
     gpu::MethodOptions zFail = test::singleFrame(method);
     gpu::MethodOptions zPass = zFail;
-    zPass.counting = "zpass";
+    zPass.stencil.counting = gpu::StencilOptions::Counting::ZPass;
     const gpu::Rendering fail = renderer.render(scene, kWidth, kHeight, zFail);
     const gpu::Rendering pass = renderer.render(scene, kWidth, kHeight, zPass);
     uint64_t shadowed = 0;
@@ -206,9 +206,9 @@ TEST(GpuRenderer, GBufferPlanesPerVertexGiveTheBitsOfPlanesPerFragment) {
     for (const float distance : {1.0f, 3.0f}) {
       scene.camera.position = scene.bounds().center() + distance * (scene.camera.position - scene.bounds().center());
       gpu::MethodOptions fragment = test::singleFrame("cssv");
-      fragment.gbufferPlanes = "fragment";
+      fragment.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Fragment;
       gpu::MethodOptions vertex = fragment;
-      vertex.gbufferPlanes = "vertex";
+      vertex.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Vertex;
       const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, fragment);
       const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, vertex);
       uint64_t hits = 0;
@@ -230,9 +230,9 @@ TEST(GpuRenderer, ShadingGroupShapesShadeTheSameImage) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
   gpu::MethodOptions tiles = test::singleFrame("cssv");
-  tiles.shadingGroup = "8x8";
+  tiles.frame.shadingGroup = gpu::FrameOptions::ShadingGroup::Tile8x8;
   gpu::MethodOptions rows = tiles;
-  rows.shadingGroup = "64x1";
+  rows.frame.shadingGroup = gpu::FrameOptions::ShadingGroup::Row64;
   const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, tiles);
   const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, rows);
   uint64_t lit = 0;

@@ -4,6 +4,7 @@
 // options.
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ constexpr uint32_t kWidth = 128, kHeight = 96;
 
 gpu::MethodOptions shadowMap(const std::string& method, uint32_t size) {
   gpu::MethodOptions options = test::singleFrame(method);
-  options.smSize = size;
+  options.shadowMap.size = size;
   return options;
 }
 
@@ -120,14 +121,15 @@ TEST(GpuShadowMap, CullingNeverChangesTheMask) {
       std::vector<std::vector<uint8_t>> masks;
       for (const std::string& culling : variants) {
         gpu::MethodOptions options = shadowMap(method, 256);
-        (method == "cube" ? options.cubeCulling : options.paraboloidCulling) = culling;
+        gpu::setOptionValue(options, method == "cube" ? gpu::MethodOption::CubeCulling : gpu::MethodOption::ParaboloidCulling,
+                            culling);
         masks.push_back(maskOf(scene, options));
       }
       for (size_t i = 1; i < masks.size(); ++i)
         EXPECT_EQ(maskChecksum(masks[i]), maskChecksum(masks[0])) << method << " " << variants[i];
     }
     culledFaces +=
-        6 - std::popcount(efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, shadowMap("cube", 256)));
+        6 - std::popcount(efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, shadowMap("cube", 256).shadowMap));
   }
   EXPECT_GT(culledFaces, 0u) << "no view let EFC cull a face: the test does not exercise it";
   test::expectNoValidationErrors(test::validatedRenderer());
@@ -136,13 +138,13 @@ TEST(GpuShadowMap, CullingNeverChangesTheMask) {
 TEST(GpuShadowMap, EveryFaceEfcKeepsCanBeNeededAndTheOthersNeverAre) {
   Scene scene = floatingSquare();
   const gpu::MethodOptions options = shadowMap("cube", 512);
-  const uint32_t faces = efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, options);
+  const uint32_t faces = efcCubeFaces(scene, scene.camera, kWidth, kHeight, scene.light, options.shadowMap);
   ASSERT_NE(faces, 0x3fu) << "the camera sees only the ground below the light";
   const std::vector<uint8_t> full = maskOf(scene, options);
   bool neededFaceFound = false;
   for (uint32_t face = 0; face < 6; ++face) {
     gpu::MethodOptions dropped = options;
-    dropped.shadowMapLayers = ~(1u << face);
+    dropped.testHooks.shadowMapLayers = ~(1u << face);
     const bool changed = compareMasks(kWidth, kHeight, full, maskOf(scene, dropped)).differing > 0;
     if (!(faces >> face & 1u)) {
       EXPECT_FALSE(changed) << "face " << face << " was culled yet needed";
@@ -256,7 +258,7 @@ TEST(GpuShadowMap, SixteenBitDepthScoresAsThirtyTwoBitOnTheDefaultScene) {
   const Scene scene = loadScene("default");
   for (const char* format : {"d32", "d16"}) {
     gpu::MethodOptions options = shadowMap("cube", 1024);
-    options.smDepthFormat = format;
+    gpu::setOptionValue(options, gpu::MethodOption::SmDepthFormat, format);
     const Scored s = score(scene, options, 320, 180);
     EXPECT_GE(s.scores.lit, 0.999) << format;
     EXPECT_GE(s.scores.dark, 0.99) << format;
@@ -264,37 +266,37 @@ TEST(GpuShadowMap, SixteenBitDepthScoresAsThirtyTwoBitOnTheDefaultScene) {
   test::expectNoValidationErrors(test::validatedRenderer());
 }
 
-TEST(GpuShadowMap, BadOptionsAreInputErrorsNamingTheFlag) {
+TEST(GpuShadowMap, BadOptionsAreOptionErrorsNamingTheOption) {
+  using O = gpu::MethodOption;
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("box");
-  const auto errorFlag = [&](const gpu::MethodOptions& options) -> std::string {
+  const auto errorOption = [&](const gpu::MethodOptions& options) -> std::optional<O> {
     try {
       renderer.render(scene, 32, 32, options);
-    } catch (const InputError& e) {
-      return e.what();
+    } catch (const gpu::OptionError& e) {
+      return e.option();
     }
-    return "no error";
+    return std::nullopt;
   };
-  for (const uint32_t size : {0u, 300u, 128u, 16384u})
-    EXPECT_NE(errorFlag(shadowMap("cube", size)).find("--sm-size"), std::string::npos) << size;
+  for (const uint32_t size : {0u, 300u, 128u, 16384u}) EXPECT_EQ(errorOption(shadowMap("cube", size)), O::SmSize) << size;
   gpu::MethodOptions spot = shadowMap("sm", 256);
-  spot.spotDirection = glm::vec3(0.0f);
-  EXPECT_NE(errorFlag(spot).find("--spot-direction"), std::string::npos);
-  spot.spotDirection.reset();
-  spot.spotFovDegrees = 180.0f;
-  EXPECT_NE(errorFlag(spot).find("--spot-fov"), std::string::npos);
+  spot.shadowMap.spotDirection = glm::vec3(0.0f);
+  EXPECT_EQ(errorOption(spot), O::SpotDirection);
+  spot.shadowMap.spotDirection.reset();
+  spot.shadowMap.spotFovDegrees = 180.0f;
+  EXPECT_EQ(errorOption(spot), O::SpotFov);
   gpu::MethodOptions offset = shadowMap("dpsm", 256);
-  offset.normalOffset = -1.0f;
-  EXPECT_NE(errorFlag(offset).find("--normal-offset"), std::string::npos);
+  offset.shadowMap.normalOffset = -1.0f;
+  EXPECT_EQ(errorOption(offset), O::NormalOffset);
   gpu::MethodOptions options;
-  EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::SpotDirection, "0,0,0"), InputError);
-  EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::SpotDirection, "1,2"), InputError);
-  EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::SmSize, "1k"), InputError);
-  EXPECT_THROW(gpu::setOptionValue(options, gpu::MethodOption::CubeCulling, "all"), InputError);
+  EXPECT_THROW(gpu::setOptionValue(options, O::SpotDirection, "0,0,0"), gpu::OptionError);
+  EXPECT_THROW(gpu::setOptionValue(options, O::SpotDirection, "1,2"), gpu::OptionError);
+  EXPECT_THROW(gpu::setOptionValue(options, O::SmSize, "1k"), gpu::OptionError);
+  EXPECT_THROW(gpu::setOptionValue(options, O::CubeCulling, "all"), gpu::OptionError);
   // Options of other methods are refused.
   gpu::MethodOptions cssv = test::singleFrame("cssv");
-  cssv.smSize = 512;
-  EXPECT_NE(errorFlag(cssv).find("--sm-size"), std::string::npos);
+  cssv.shadowMap.size = 512;
+  EXPECT_EQ(errorOption(cssv), O::SmSize);
   test::expectNoValidationErrors(renderer);
 }
 

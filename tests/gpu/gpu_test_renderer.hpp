@@ -25,7 +25,8 @@ inline gpu::Renderer& validatedRenderer() {
 inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
   gpu::MethodOptions options;
   options.method = method;
-  if (gpu::findMethod(method).stencil()) options.counting = zPass ? "zpass" : "zfail";
+  using Counting = gpu::StencilOptions::Counting;
+  if (gpu::findMethod(method).stencil()) options.stencil.counting = zPass ? Counting::ZPass : Counting::ZFail;
   options.warmupFrames = 0;
   options.measuredFrames = 1;
   return options;

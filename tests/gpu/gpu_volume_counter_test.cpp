@@ -29,7 +29,7 @@ std::vector<std::string> stencilVariants() {
 gpu::MethodOptions withCounter(const std::string& variant, const std::string& counter) {
   const std::string method = variant.substr(0, variant.find('+'));
   gpu::MethodOptions options = test::singleFrame(method, variant != method);
-  options.volumeCounter = counter;
+  gpu::setOptionValue(options, gpu::MethodOption::VolumeCounter, counter);
   return options;
 }
 

@@ -33,8 +33,10 @@ void drawCubeFaces(Image& image, const GBuffer& gbuffer, const glm::vec4& light)
 
 std::optional<uint32_t> drawnCubeFaces(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
                                        const glm::vec4& light, const gpu::MethodOptions& options) {
-  if (options.cubeCulling == "none") return 0x3Fu;
-  if (options.cubeCulling == "efc") return gpu::efcCubeFaces(scene, camera, width, height, light, options);
+  using Culling = gpu::ShadowMapOptions::Culling;
+  if (options.shadowMap.cubeCulling == Culling::None) return 0x3Fu;
+  if (options.shadowMap.cubeCulling == Culling::Frustum)
+    return gpu::efcCubeFaces(scene, camera, width, height, light, options.shadowMap);
   return std::nullopt;
 }
 

@@ -31,10 +31,10 @@ uint64_t lists(uint32_t size) { return kFaces * size * size + kFaces; }
 
 }  // namespace
 
-uint32_t checkedLightGridSize(uint32_t size, const char* flag) {
+uint32_t checkedLightGridSize(uint32_t size, MethodOption option) {
   if (size < kMinSize || size > kMaxSize || (size & (size - 1)) != 0)
-    throw InputError(flag, fmt::format("{} texels per face is not a power of two from {} to {}", size, kMinSize,
-                                       kMaxSize));
+    throw OptionError(option, fmt::format("{} texels per face is not a power of two from {} to {}", size, kMinSize,
+                                          kMaxSize));
   return size;
 }
 
@@ -49,8 +49,8 @@ uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) 
 }
 
 LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,
-                     const char* flag)
-    : context_(context), scene_(scene), size_(checkedLightGridSize(size, flag)) {
+                     MethodOption option)
+    : context_(context), scene_(scene), size_(checkedLightGridSize(size, option)) {
   const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const uint64_t wanted = nodes > 0 ? nodes : nodesFor(scene_.triangleCount(), size_);
   capacity_ = uint32_t(std::min<uint64_t>({wanted, range / kNodeBytes, std::numeric_limits<uint32_t>::max() - 1}));

@@ -17,6 +17,7 @@
 
 #include "compute_stage.hpp"
 #include "scene_resources.hpp"
+#include "sombra/gpu/method_options.hpp"
 
 namespace sombra::gpu {
 
@@ -38,8 +39,8 @@ struct LightGridFrame {
   uint32_t faces = 0x3f;  // the faces to cover (bit f: face f)
 };
 
-// Throws InputError(flag, ...) unless `size` is a power of two in [16, 4096]; returns it.
-uint32_t checkedLightGridSize(uint32_t size, const char* flag);
+// Throws OptionError(option, ...) unless `size` is a power of two in [16, 4096]; returns it.
+uint32_t checkedLightGridSize(uint32_t size, MethodOption option);
 
 // The constants of a grid of `size` texels per face for `light` (in the scene's local frame)
 // writing mask layer `maskLayer`, capacity 0. Lists hold the triangles within a quarter
@@ -51,9 +52,9 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const glm::vec4& ligh
 class LightGrid {
  public:
   // A grid of `size` x `size` texels per face (a power of two in [16, 4096]) with room for `nodes`
-  // (triangle, texel) pairs (0: nodesFor(triangles, size)); throws InputError(flag, ...) for a
+  // (triangle, texel) pairs (0: nodesFor(triangles, size)); throws OptionError(option, ...) for a
   // size out of range and the limit errors of Context::createBuffer().
-  LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes, const char* flag);
+  LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes, MethodOption option);
 
   // Pairs a grid of `size` allocates for a scene of `triangles` unless told otherwise: eight per
   // triangle, and one per texel of every face for the few large triangles near the light.

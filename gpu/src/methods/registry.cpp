@@ -143,12 +143,11 @@ std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResource
     if (e.traits.name == traits.name) entry = &e;
   if (!entry->create)
     throw InputError("--method", fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
-  const MethodOptions defaults;
   for (const OptionSchema& schema : methodOptionSchemas()) {
     const std::string value = optionValue(options, schema.option);
-    if (!traits.takes(schema.option) && value != optionValue(defaults, schema.option))
-      throw InputError(schema.flag, fmt::format("method {} does not take {}", traits.name, schema.flag));
-    // A library caller's value gets the schema's check the CLI's does.
+    if (!traits.takes(schema.option) && value != schema.defaultValue)
+      throw OptionError(schema.option, fmt::format("method {} does not take it", traits.name));
+    // A library caller's value gets the check the CLI's spelling does.
     MethodOptions checked = options;
     if (traits.takes(schema.option)) setOptionValue(checked, schema.option, value);
   }

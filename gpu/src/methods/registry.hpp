@@ -16,9 +16,9 @@ struct MethodEntry {
 // In the order methodTraits() lists them.
 const std::vector<MethodEntry>& methodRegistry();
 
-// Throws InputError("--method", ...) for an unknown or CPU method, InputError naming the option's
-// flag for a non-default value of an option the method does not take or a value of one it takes
-// that setOptionValue() refuses, and UnsupportedError
+// Throws InputError("--method", ...) for an unknown or CPU method, OptionError for a non-default
+// value of an option the method does not take or a value of one it takes that setOptionValue()
+// refuses, and UnsupportedError
 // ("method <name> needs <feature>") for a device feature it lacks.
 std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResources& scene, const GBufferPass& gbuffer,
                                            const MethodOptions& options);

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "shadow_maps/frustum.hpp"
+#include "sombra/gpu/method_options.hpp"
 #include "sombra/scene/scene.hpp"
 #include "view.hpp"
 
@@ -19,7 +20,7 @@ enum class ShadowMapKind : uint32_t { Spot = 0, Cube = 1, Paraboloid = 2 };  // 
 // None: every mesh into every layer (Cube6, DP). Objects: each mesh into the layers its bounding
 // sphere may reach (Optim). Frustum: besides, only the layers that the view's samples can look up
 // (Optim + EFC for the cube, Optim + PC for the paraboloids).
-enum class ShadowMapCulling { None, Objects, Frustum };
+using ShadowMapCulling = ShadowMapOptions::Culling;
 
 uint32_t layerCount(ShadowMapKind kind);  // 1, 6, 2
 

@@ -43,18 +43,21 @@ class ShadowMapMethod final : public ShadowMethod {
         scene_(setup.scene),
         gbuffer_(setup.gbuffer),
         kind_(kind),
-        size_(checkedShadowMapSize(setup.context, setup.options, kind)),
+        size_(checkedShadowMapSize(setup.context, setup.options.shadowMap.size, kind)),
         culling_(setup.scene.scene(), kind, culling),
-        options_(setup.options) {
+        options_(setup.options.shadowMap),
+        layers_(setup.options.testHooks.shadowMapLayers) {
+    using O = MethodOption;
     if (kind_ == ShadowMapKind::Spot && !(options_.spotFovDegrees > 0.0f && options_.spotFovDegrees <= 170.0f))
-      throw InputError("--spot-fov", fmt::format("expected an angle in (0, 170] degrees, got {}", options_.spotFovDegrees));
+      throw OptionError(O::SpotFov, fmt::format("expected an angle in (0, 170] degrees, got {}", options_.spotFovDegrees));
     if (options_.spotDirection && !(glm::length(*options_.spotDirection) > 0.0f))
-      throw InputError("--spot-direction", "the spot direction has zero length");
-    if (!std::isfinite(options_.depthBias)) throw InputError("--depth-bias", "the depth bias must be finite");
-    if (!std::isfinite(options_.slopeBias)) throw InputError("--slope-bias", "the slope bias must be finite");
+      throw OptionError(O::SpotDirection, "the spot direction has zero length");
+    if (!std::isfinite(options_.depthBias)) throw OptionError(O::DepthBias, "the depth bias must be finite");
+    if (!std::isfinite(options_.slopeBias)) throw OptionError(O::SlopeBias, "the slope bias must be finite");
     if (!(options_.normalOffset >= 0.0f) || !std::isfinite(options_.normalOffset))
-      throw InputError("--normal-offset", "the normal offset must be finite and not negative");
-    format_ = options_.smDepthFormat == "d16" ? vk::Format::eD16Unorm : vk::Format::eD32Sfloat;
+      throw OptionError(O::NormalOffset, "the normal offset must be finite and not negative");
+    format_ = options_.depthFormat == ShadowMapOptions::DepthFormat::D16 ? vk::Format::eD16Unorm
+                                                                         : vk::Format::eD32Sfloat;
     using Usage = vk::ImageUsageFlagBits;
     map_ = context_.createImage(size_, size_, format_, Usage::eDepthStencilAttachment | Usage::eSampled,
                                 vk::ImageAspectFlagBits::eDepth, layerCount(kind_), true);
@@ -77,7 +80,7 @@ class ShadowMapMethod final : public ShadowMethod {
         base.mode == kOrthoMode ? LayerCulling::Frame{1u, {{0, scene_.triangleCount(), 1u}}}
                                 : culling_.cull(glm::vec3(base.light), basis, base.s.w, base.normalOffset, frame.view);
 
-    frame.counts["shadow_map_layers"] += std::popcount(culled.activeLayers & options_.shadowMapLayers);
+    frame.counts["shadow_map_layers"] += std::popcount(culled.activeLayers & layers_);
 
     // The previous light's (or frame's) lookups are done with the map before it is cleared.
     const auto depth = vk::ImageAspectFlagBits::eDepth;
@@ -100,7 +103,7 @@ class ShadowMapMethod final : public ShadowMethod {
     cmd.bindIndexBuffer(*scene_.triangles().buffer, 0, vk::IndexType::eUint32);
     for (const LayerDraw& draw : culled.draws) {
       Constants c = base;
-      c.layerMask = draw.layers & options_.shadowMapLayers;
+      c.layerMask = draw.layers & layers_;
       if (c.layerMask == 0) continue;
       cmd.pushConstants<Constants>(*renderLayout_, vk::ShaderStageFlagBits::eGeometry, 0, c);
       cmd.drawIndexed(3 * draw.triangleCount, 1, 3 * draw.firstTriangle, 0, 0);
@@ -240,7 +243,8 @@ class ShadowMapMethod final : public ShadowMethod {
   ShadowMapKind kind_;
   uint32_t size_;
   LayerCulling culling_;
-  MethodOptions options_;
+  ShadowMapOptions options_;
+  uint32_t layers_;  // TestHooks::shadowMapLayers
   vk::Format format_ = vk::Format::eD32Sfloat;
   Image map_;
   vk::raii::Sampler sampler_{nullptr};
@@ -255,16 +259,15 @@ class ShadowMapMethod final : public ShadowMethod {
 
 }  // namespace
 
-uint32_t checkedShadowMapSize(const Context& context, const MethodOptions& options, ShadowMapKind kind) {
-  const uint32_t size = options.smSize;
+uint32_t checkedShadowMapSize(const Context& context, uint32_t size, ShadowMapKind kind) {
   if (size < 256 || size > 8192 || (size & (size - 1)) != 0)
-    throw InputError("--sm-size", fmt::format("expected a power of two from 256 to 8192, got {}", size));
+    throw OptionError(MethodOption::SmSize, fmt::format("expected a power of two from 256 to 8192, got {}", size));
   const vk::PhysicalDeviceLimits limits = context.physicalDevice().getProperties().limits;
   const uint32_t side = std::min({limits.maxImageDimension2D, limits.maxFramebufferWidth, limits.maxFramebufferHeight});
   if (size > side)
-    throw InputError("--sm-size", fmt::format("{} exceeds the {} texels per side (maxImageDimension2D, "
-                                              "maxFramebufferWidth/Height) of {}",
-                                              size, side, context.name()));
+    throw OptionError(MethodOption::SmSize, fmt::format("{} exceeds the {} texels per side (maxImageDimension2D, "
+                                                        "maxFramebufferWidth/Height) of {}",
+                                                        size, side, context.name()));
   const uint32_t layers = layerCount(kind);
   if (layers > std::min(limits.maxImageArrayLayers, limits.maxFramebufferLayers))
     throw UnsupportedError(fmt::format("{} cannot render {} layers at once (maxFramebufferLayers)", context.name(), layers));

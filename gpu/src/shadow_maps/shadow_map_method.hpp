@@ -4,8 +4,8 @@
 // sample up in the map and writes the mask. Not precise: the mask is scored against the exact one
 // (coverage_score.hpp), not compared pixel by pixel.
 //
-// Options (MethodOptions): smSize, a power of two in [256, 8192] that the device's image,
-// framebuffer and layer limits allow, else InputError("--sm-size"); depth format d32 or d16;
+// Options (MethodOptions::shadowMap): size, a power of two in [256, 8192] that the device's image,
+// framebuffer and layer limits allow, else OptionError(SmSize); depth format d32 or d16;
 // constant and slope-scaled depth bias (the rasterizer's, pushing the map's depths away from the
 // light); normal offset in texel footprints (the sample moves along its normal by that many
 // texels' width at its distance before the lookup). The defaults (1, 2, 1) show no acne on the
@@ -22,7 +22,7 @@ namespace sombra::gpu {
 std::unique_ptr<ShadowMethod> createShadowMapMethod(const MethodSetup& setup, ShadowMapKind kind,
                                                     ShadowMapCulling culling);
 
-// Texels per side that `options` asks for, checked as above against `context`'s limits.
-uint32_t checkedShadowMapSize(const Context& context, const MethodOptions& options, ShadowMapKind kind);
+// `size` texels per side, checked as above against `context`'s limits.
+uint32_t checkedShadowMapSize(const Context& context, uint32_t size, ShadowMapKind kind);
 
 }  // namespace sombra::gpu

@@ -110,9 +110,10 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       gbuffer_(setup.gbuffer),
       scene_(setup.scene),
       counting_(stencilCounting(setup.options)),
-      finiteSides_(counting_ == StencilCounting::ZPass && setup.options.extrusion == "finite"),
-      scissorBox_(setup.options.scissor == "box"),
-      counterChoice_(setup.options.volumeCounter),
+      finiteSides_(counting_ == StencilCounting::ZPass &&
+                   setup.options.stencil.extrusion == StencilOptions::Extrusion::Finite),
+      scissorBox_(setup.options.stencil.scissor == StencilOptions::Scissor::Box),
+      counterChoice_(setup.options.stencil.volumeCounter),
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
@@ -248,8 +249,8 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
 }
 
 VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
-  if (counterChoice_ == "stencil") return VolumeCounter::Stencil;
-  if (counterChoice_ == "float") return VolumeCounter::Float;
+  if (counterChoice_ == StencilOptions::VolumeCounter::Stencil) return VolumeCounter::Stencil;
+  if (counterChoice_ == StencilOptions::VolumeCounter::Float) return VolumeCounter::Float;
   const uint32_t bound = scene_.volumeOverlapBound(light);
   if (bound <= kStencilCapacity) return VolumeCounter::Stencil;
   if (bound >= kFloatCapacity)

@@ -21,10 +21,10 @@ namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
 
-// MethodOptions::counting: "auto" is z-pass, exact wherever the camera is (its own count starts
+// StencilOptions::counting: Auto is z-pass, exact wherever the camera is (its own count starts
 // every pixel), and cheaper (no caps, fewer faces rasterized).
 inline StencilCounting stencilCounting(const MethodOptions& options) {
-  return options.counting == "zfail" ? StencilCounting::ZFail : StencilCounting::ZPass;
+  return options.stencil.counting == StencilOptions::Counting::ZFail ? StencilCounting::ZFail : StencilCounting::ZPass;
 }
 
 // Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
@@ -174,9 +174,9 @@ class ShadowVolumePass {
   const GBufferPass& gbuffer_;
   SceneResources& scene_;
   StencilCounting counting_;
-  bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
-  bool scissorBox_;   // MethodOptions::scissor is "box"
-  std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
+  bool finiteSides_;  // StencilOptions::extrusion is Finite and the counting z-pass
+  bool scissorBox_;   // StencilOptions::scissor is Box
+  StencilOptions::VolumeCounter counterChoice_;
   std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};

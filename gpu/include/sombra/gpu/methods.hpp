@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sombra/gpu/method_options.hpp"
+
 namespace sombra::gpu {
 
 // The optional device capabilities methods need; anything else a method uses is core Vulkan 1.3.
@@ -35,56 +37,6 @@ enum class MethodFamily { Reference, RayTraced, ShadowVolume, ShadowMap, ViewSam
 // "reference", "ray-traced", "shadow-volume", "shadow-map", "view-sample-hierarchy", "shadow-plane-tree",
 // "light-space-grid"
 const char* familyName(MethodFamily family);
-
-// Options a method may take. Each has one CLI flag taking a value, and its allowed values (the schema).
-enum class MethodOption : uint32_t {
-  Counting,
-  RtRebuild,
-  Algorithm,
-  Kernel,
-  VolumeCounter,
-  // Shadow maps (Ch. 4)
-  SmSize,
-  SmDepthFormat,
-  DepthBias,
-  SlopeBias,
-  NormalOffset,
-  SpotDirection,
-  SpotFov,
-  CubeCulling,
-  ParaboloidCulling,
-  PtsvBranching,
-  CptsvMemoryReduction,
-  MemoryBudget,
-  DpsvTraversal,
-  DpsvCoherent,
-  DpmSize,
-  OftsSize,
-  HssvIds,
-  GBufferPlanes,
-  ShadingGroup,
-  Extrusion,
-  Scissor,
-  OftsDepthBound,
-  OftsCoverage,
-  OftsHeatSize,
-  OftsReprojectionThreshold,
-};
-
-struct OptionSchema {
-  MethodOption option;
-  std::string flag;                  // "--counting"
-  std::vector<std::string> choices;  // empty: a free value
-  std::string defaultValue;          // one of choices, or "" for none
-  std::string help;
-  // Options with a free value (a number, a vector): what it is, e.g. "N" or "X,Y,Z"; "" for
-  // options with choices.
-  std::string valueName;
-};
-
-// Every option, in the order of the enum.
-const std::vector<OptionSchema>& methodOptionSchemas();
-const OptionSchema& optionSchema(MethodOption option);
 
 // The size of a scene and view as a memory estimate needs it.
 struct WorkloadSize {

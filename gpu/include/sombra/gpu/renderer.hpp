@@ -5,7 +5,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,86 +54,6 @@ struct ExternalDevice {
   std::vector<std::string> enabledExtensions;
   std::vector<std::string> disabledFeatures;  // as DeviceOptions::disabledFeatures
 };
-
-// A value other than the default of an option the method does not take (MethodTraits::options)
-// is an InputError naming the option's flag.
-struct MethodOptions {
-  std::string method = "rt";                 // one of methodNames(), a Vulkan method
-  bool rebuildEveryFrame = false;            // rt (--rt-rebuild): rebuild the acceleration structures every frame
-  std::string algorithm = "reference-edge";  // cpusv (--algorithm): CPU silhouette algorithm (parseAlgorithm)
-  std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
-  // Stencil methods (--counting): "zpass" counts the volume faces in front of each sample (Alg. 1)
-  // from the camera's own count, "zfail" those behind it with caps (Alg. 3); "auto" takes z-pass
-  // wherever it is exact, which with the camera's count is everywhere (the camera inside volumes too).
-  std::string counting = "auto";
-  // Stencil methods (--volume-counter): "stencil" counts in the 8-bit stencil, which reads 256 k
-  // overlapping volumes as none; "float" in a float colour attachment, exact up to 2^24; "auto"
-  // takes the stencil for a light unless volumeOverlapBound() says more than 255 volumes may overlap.
-  std::string volumeCounter = "auto";
-  // cssv, cpusv, hssv, gssv, vssv, tssv (--extrusion): "finite" clips the sides under z-pass to the
-  // faces of the scene's box that have the camera on their inner side, where every segment from
-  // the camera to a receiver runs (ShadowVolumePass::sideClip); "infinite" rasterizes them to
-  // infinity. Z-fail keeps infinite, closed volumes either way.
-  std::string extrusion = "finite";
-  // Stencil methods (--scissor): "box" draws the volumes within a scissor rectangle around the
-  // scene's box as the camera projects it (thesis Sec. 3.1.6), outside which no pixel holds a
-  // receiver; "off" within the whole image.
-  std::string scissor = "box";
-  // Shadow maps (sm, cube, dpsm); the flags and their meaning are in methodOptionSchemas().
-  uint32_t smSize = 1024;                    // --sm-size: a power of two in [256, 8192] within the device's limits
-  std::string smDepthFormat = "d32";         // --sm-depth-format: d32 | d16
-  float depthBias = 1.0f;                    // --depth-bias
-  float slopeBias = 2.0f;                    // --slope-bias
-  float normalOffset = 1.0f;                 // --normal-offset, texel footprints
-  std::optional<glm::vec3> spotDirection;    // sm (--spot-direction): non-zero; none: towards the scene's centre
-  float spotFovDegrees = 90.0f;              // sm (--spot-fov): in (0, 170]
-  std::string cubeCulling = "efc";           // cube (--cube-culling): none | objects | efc
-  std::string paraboloidCulling = "pc";      // dpsm (--paraboloid-culling): none | objects | pc
-  // The layers (bit i: cube face i, paraboloid i) a shadow map may draw into; the others stay
-  // empty (lit). Not a CLI option: tests drop a layer that culling keeps to show it was needed.
-  uint32_t shadowMapLayers = ~0u;
-  uint32_t ptsvBranching = 32;               // ptsv (--ptsv-branching): 8, 16, 32 or 64 children per hierarchy cell
-  // ptsv: (triangle, cell) pairs per traversal queue; 0 sizes them from the scene and view. Not a
-  // CLI option: smaller queues only move work to the depth-first path of a full queue (tests use
-  // that to check that the mask stays the same).
-  uint32_t ptsvQueuePairs = 0;
-  std::string cptsvMemoryReduction = "auto";  // cptsv (--cptsv-memory-reduction): auto | on | off
-  // cptsv with the memory reduction: clusters the pool holds; 0 sizes it from the view. Not a CLI
-  // option: a small pool only sends cells to the sample-by-sample path (tests check the mask).
-  uint32_t cptsvPoolClusters = 0;
-  uint64_t memoryBudgetMiB = 0;               // ptsv, cptsv, dpsv (--memory-budget): 0 is no budget
-  std::string dpsvTraversal = "stack";        // dpsv (--dpsv-traversal): stack | hybrid | stackless
-  bool dpsvCoherent = true;                  // dpsv (--dpsv-coherent): on | off
-  uint32_t dpmSize = 512;                    // dpm (--dpm-size): texels per side of each light-space face
-  // dpm: (triangle, texel) pairs the light-space grid holds; 0 sizes them from the scene. Not a CLI
-  // option: a texel whose list does not fit has its samples test every triangle (tests check the mask).
-  uint64_t lightGridNodes = 0;
-  uint32_t oftsSize = 512;                   // ofts (--ofts-size): texels per side of each face of the IZB heads
-  std::string hssvIds = "compressed";        // hssv (--hssv-ids): compressed | expanded octree edge IDs on the GPU
-  // Every Vulkan method (--gbuffer-planes): "vertex" computes each triangle's plane in the vertex
-  // stage of a non-indexed G-buffer draw, "fragment" in every fragment; the G-buffer is the same.
-  std::string gbufferPlanes = "vertex";
-  // Every Vulkan method (--shading-group): the work-group shape of the shading pass, "64x1" (one
-  // row segment per group) or "8x8"; the shaded image is the same.
-  std::string shadingGroup = "64x1";
-  bool oftsDepthBound = true;                // ofts (--ofts-depth-bound): skip texels nearer the light than the triangle
-  std::string oftsCoverage = "auto";         // ofts (--ofts-coverage): auto | compute | raster
-  uint32_t oftsHeatSize = 512;               // ofts (--ofts-heat-size): texels per side of each face of the heat map
-  uint32_t oftsReprojectionThreshold = 0;    // ofts (--ofts-reprojection-threshold): samples per heat texel; 0: off
-  uint32_t warmupFrames = 2;                 // rendered first, their times discarded
-  uint32_t measuredFrames = 3;               // > 0; stage times are means over these
-  // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
-  // on the timer for its ordering.
-  bool timing = true;
-};
-
-// The value of `option` in `options` as the CLI spells it ("" for a spot direction left to its
-// default).
-std::string optionValue(const MethodOptions& options, MethodOption option);
-// Sets `option` from that spelling. Throws InputError(flag, ...) for a value that is not a choice of
-// the option, not a number where it takes one, or a spot direction that is not three finite
-// numbers with a non-zero length. Ranges that depend on the device are the method's to check.
-void setOptionValue(MethodOptions& options, MethodOption option, const std::string& value);
 
 // What one frame shows: the camera and the lights, each of which gets its own mask.
 struct FrameView {
@@ -235,18 +154,16 @@ class Renderer {
 
   // The features of `method`'s traits this device lacks (or has disabled); empty: it runs here.
   std::vector<DeviceFeature> missingFeatures(const MethodTraits& method) const;
-  // What ofts' --ofts-coverage `choice` (auto, compute or raster) runs on this device, e.g.
-  // "compute", "raster (VK_EXT_conservative_rasterization)", "raster (triangles enlarged in a
-  // geometry shader)";
-  // throws InputError("--ofts-coverage", ...) for another choice and UnsupportedError where raster
-  // cannot run.
-  std::string oftsCoverage(const std::string& choice) const;
+  // What ofts' coverage `choice` (LightGridOptions::oftsCoverage) runs on this device: "compute",
+  // "raster (VK_EXT_conservative_rasterization)" or "raster (triangles enlarged in a geometry
+  // shader)"; throws UnsupportedError where raster cannot run.
+  std::string oftsCoverage(LightGridOptions::Coverage choice) const;
 
   // Renders `view` (or scene.camera with scene.light), width x height pixels (both > 0), with the
   // method's warm-up and measured frames. What depends only on the scene (adjacency, octree,
   // uploaded buffers) is kept for the next call with the same scene content, by any method.
-  // Throws InputError("--method", ...) for an unknown method or an option it does not take, and
-  // UnsupportedError naming the missing feature (e.g. "method rt needs rayQuery") when the device
+  // Throws InputError("--method", ...) for an unknown method, OptionError for an option it does not
+  // take or a value no option has, and UnsupportedError naming the missing feature (e.g. "method rt needs rayQuery") when the device
   // cannot run it.
   Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options);
   Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options,

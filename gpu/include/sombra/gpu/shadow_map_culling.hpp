@@ -5,16 +5,16 @@
 
 #include <glm/glm.hpp>
 
-#include "sombra/gpu/renderer.hpp"
+#include "sombra/gpu/method_options.hpp"
 #include "sombra/scene/scene.hpp"
 
 namespace sombra::gpu {
 
 // The faces (bit f: face f, looking along + (even f) or - (odd f) world axis f / 2) that cube with
-// options.cubeCulling "efc" renders for point light `light` (w != 0) when `camera` sees `scene` at
-// width x height with options.smSize and options.normalOffset: those whose frustum meets the part
+// cubeCulling Frustum ("efc") renders for point light `light` (w != 0) when `camera` sees `scene` at
+// width x height with options.size and options.normalOffset: those whose frustum meets the part
 // of the view frustum where the scene's samples can be.
 uint32_t efcCubeFaces(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
-                      const glm::vec4& light, const MethodOptions& options);
+                      const glm::vec4& light, const ShadowMapOptions& options);
 
 }  // namespace sombra::gpu

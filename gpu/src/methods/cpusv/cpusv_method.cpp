@@ -18,8 +18,8 @@ class CpusvMethod final : public ShadowMethod {
  public:
   explicit CpusvMethod(const MethodSetup& setup)
       : context_(setup.context),
-        algorithm_(parseAlgorithm(setup.options.algorithm)),
-        kernel_(parseKernel(setup.options.kernel)),
+        algorithm_(setup.options.cpusv.algorithm),
+        kernel_(setup.options.cpusv.kernel),
         adjacency_(setup.scene.adjacency()),
         extractor_(adjacency_) {
     // Only z-pass reads the adjacency on the GPU (the camera's count).

@@ -9,7 +9,7 @@
 
 namespace sombra::gpu {
 
-// setup.options.algorithm and .kernel name the CPU extraction (parseAlgorithm, parseKernel); throws
+// setup.options.cpusv picks the CPU extraction's algorithm and kernel; throws
 // std::invalid_argument for an algorithm without that kernel. The adjacency is the scene's shared
 // one; the silhouette of each light is extracted in prepare().
 std::unique_ptr<ShadowMethod> createCpusvMethod(const MethodSetup& setup);

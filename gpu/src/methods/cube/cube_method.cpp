@@ -5,11 +5,7 @@
 namespace sombra::gpu {
 
 std::unique_ptr<ShadowMethod> createCubeMethod(const MethodSetup& setup) {
-  const std::string& c = setup.options.cubeCulling;
-  const ShadowMapCulling culling = c == "none"      ? ShadowMapCulling::None
-                                   : c == "objects" ? ShadowMapCulling::Objects
-                                                    : ShadowMapCulling::Frustum;
-  return createShadowMapMethod(setup, ShadowMapKind::Cube, culling);
+  return createShadowMapMethod(setup, ShadowMapKind::Cube, setup.options.shadowMap.cubeCulling);
 }
 
 }  // namespace sombra::gpu

@@ -15,7 +15,8 @@ class DpmMethod final : public ShadowMethod {
  public:
   explicit DpmMethod(const MethodSetup& setup)
       : context_(setup.context), gbuffer_(setup.gbuffer),
-        grid_(setup.context, setup.scene, setup.options.dpmSize, setup.options.lightGridNodes, "--dpm-size") {
+        grid_(setup.context, setup.scene, setup.options.lightGrid.dpmSize, setup.options.testHooks.lightGridNodes,
+              MethodOption::DpmSize) {
     createPipeline();
   }
 
@@ -56,7 +57,7 @@ class DpmMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createDpmMethod(const MethodSetup& setup) { return std::make_unique<DpmMethod>(setup); }
 
 uint64_t dpmMemoryEstimate(const WorkloadSize& size) {
-  const uint32_t texels = MethodOptions{}.dpmSize;
+  const uint32_t texels = LightGridOptions{}.dpmSize;
   return LightGrid::bytesFor(size.triangles, texels, LightGrid::nodesFor(size.triangles, texels));
 }
 

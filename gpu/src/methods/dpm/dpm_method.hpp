@@ -1,7 +1,7 @@
 #pragma once
 // Method dpm: deep primitive maps (Story 2015, thesis Sec. 3.2.2), omnidirectional. Per light, the
 // light-space grid of light_grids/light_grid.hpp (six cube faces, or one orthographic face for a
-// directional light, options.dpmSize texels per side) lists the triangles that may shadow each
+// directional light, options.lightGrid.dpmSize texels per side) lists the triangles that may shadow each
 // texel; each G-buffer sample then tests its texel's triangles with the reference's segment test
 // and filters (rt's), so the mask is the reference's whatever the grid's size. Stages: "dpm_bin",
 // "dpm_lookup".

@@ -5,11 +5,7 @@
 namespace sombra::gpu {
 
 std::unique_ptr<ShadowMethod> createDpsmMethod(const MethodSetup& setup) {
-  const std::string& c = setup.options.paraboloidCulling;
-  const ShadowMapCulling culling = c == "none"      ? ShadowMapCulling::None
-                                   : c == "objects" ? ShadowMapCulling::Objects
-                                                    : ShadowMapCulling::Frustum;
-  return createShadowMapMethod(setup, ShadowMapKind::Paraboloid, culling);
+  return createShadowMapMethod(setup, ShadowMapKind::Paraboloid, setup.options.shadowMap.paraboloidCulling);
 }
 
 }  // namespace sombra::gpu

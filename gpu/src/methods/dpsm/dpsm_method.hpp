@@ -3,8 +3,8 @@
 // in one pass, clipped against their hemispheres in the fragment stage. Paraboloid 0 looks down
 // (-y), paraboloid 1 up: the seam is the horizontal plane through the light. Triangles are
 // rasterized linearly between their projected corners, so large triangles are misplaced in the
-// map (the thesis' interpolation artifacts), most near the seam. options.paraboloidCulling picks
-// "none" (DP), "objects" (Optim) or "pc" (Optim + PC: only the paraboloids whose hemisphere the
+// map (the thesis' interpolation artifacts), most near the seam. options.shadowMap.paraboloidCulling
+// picks "none" (DP), "objects" (Optim) or "pc" (Optim + PC: only the paraboloids whose hemisphere the
 // view frustum reaches); culling never changes the mask.
 #include <memory>
 

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -52,14 +53,16 @@ uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); 
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
 uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles + 1); }
 
-int stackSize(const std::string& traversal) {
-  if (traversal == "hybrid") return kHybridStack;
-  if (traversal == "stack") return kFullStack;
-  if (traversal == "stackless") return 0;
-  throw InputError("--dpsv-traversal", fmt::format("'{}' is none of hybrid, stack, stackless", traversal));
+int stackSize(DpsvOptions::Traversal traversal) {
+  switch (traversal) {
+    case DpsvOptions::Traversal::Hybrid: return kHybridStack;
+    case DpsvOptions::Traversal::Stack: return kFullStack;
+    case DpsvOptions::Traversal::Stackless: return 0;
+  }
+  throw std::logic_error("unknown dpsv traversal");
 }
 
-// Throws InputError("--memory-budget", ...) where the tree does not fit.
+// Throws OptionError(MemoryBudget, ...) where the tree does not fit.
 uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t bytes = treeBytes(triangles);
@@ -76,13 +79,15 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
                   "ranges, {} for their planes",
                   total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), kPlaneBytes * triangles);
   if (budget > 0 && total > budget * kMiB)
-    throw InputError("--memory-budget", fmt::format("{}, over the budget of {} MiB", need, budget));
+    throw OptionError(MethodOption::MemoryBudget, fmt::format("{}, over the budget of {} MiB", need, budget));
   if (heap > 0 && total > heap)
-    throw InputError("--memory-budget", fmt::format("{}, over the device's {} bytes of device-local memory", need, heap));
+    throw OptionError(MethodOption::MemoryBudget,
+                      fmt::format("{}, over the device's {} bytes of device-local memory", need, heap));
   if (bytes > range || buildStateBytes(triangles) > range)
-    throw InputError("--memory-budget", fmt::format("{}, the tree (or its build state) in one buffer over the device's "
-                                                    "maxStorageBufferRange of {} bytes",
-                                                    need, range));
+    throw OptionError(MethodOption::MemoryBudget,
+                      fmt::format("{}, the tree (or its build state) in one buffer over the device's "
+                                  "maxStorageBufferRange of {} bytes",
+                                  need, range));
   return bytes;
 }
 
@@ -90,7 +95,7 @@ class DpsvMethod final : public ShadowMethod {
  public:
   explicit DpsvMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        stackSize_(stackSize(setup.options.dpsvTraversal)), coherent_(setup.options.dpsvCoherent) {
+        stackSize_(stackSize(setup.options.dpsv.traversal)), coherent_(setup.options.dpsv.coherent) {
     const uint64_t bytes = checkedTreeBytes(setup);
     planes_ = uploadTrianglePlanes(context_, scene_.scene());
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");

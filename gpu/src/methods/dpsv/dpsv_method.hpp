@@ -12,10 +12,9 @@ namespace sombra::gpu {
 // Per light: the triangles' shadow frusta ("frusta"), the tree, inserted nearest to the light first
 // (quantised depth, ties by triangle index) so that the same scene and light give the same tree
 // bit for bit, and every node's least depth from the light ("tree_build"), the traversal with
-// options.dpsvTraversal and options.dpsvCoherent ("traversal"). Needs subgroupBallot. Throws
-// InputError("--dpsv-traversal", ...) for a traversal other than hybrid, stack or stackless and
-// InputError("--memory-budget", ...), naming the bytes of the tree, before allocating anything,
-// where it is over options.memoryBudgetMiB or the device's limits.
+// options.dpsv ("traversal"). Needs subgroupBallot. Throws OptionError(MemoryBudget, ...), naming
+// the bytes of the tree, before allocating anything, where it is over options.memoryBudgetMiB or
+// the device's limits.
 std::unique_ptr<ShadowMethod> createDpsvMethod(const MethodSetup& setup);
 
 // The bytes createDpsvMethod() allocates for a scene of `size.triangles`.

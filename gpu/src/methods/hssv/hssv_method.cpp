@@ -81,7 +81,7 @@ class HssvMethod final : public ShadowMethod {
         adjacency_(setup.scene.adjacencyBuffers()),
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
-        encoding_(parseHssvIds(setup.options.hssvIds)),
+        encoding_(setup.options.hssv.ids),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;

@@ -5,11 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include <fmt/format.h>
 #include <glm/glm.hpp>
 
 #include "compute_stage.hpp"
-#include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -50,12 +48,6 @@ class NibbleWriter {
 };
 
 }  // namespace
-
-HssvIds parseHssvIds(const std::string& spelling) {
-  if (spelling == "compressed") return HssvIds::Compressed;
-  if (spelling == "expanded") return HssvIds::Expanded;
-  throw InputError("--hssv-ids", fmt::format("'{}' is none of compressed, expanded", spelling));
-}
 
 HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding)
     : encoding(encoding), depth(octree.geometry.depth()) {

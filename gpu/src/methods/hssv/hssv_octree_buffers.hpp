@@ -8,17 +8,14 @@
 //   hssv_silhouette.comp.glsl decodes a group up to 64 IDs at a time in parallel.
 // - Expanded: one uint32 per stored ID, read directly (about 2.7 times the memory on Sponza).
 #include <cstdint>
-#include <string>
 
 #include "context.hpp"
+#include "sombra/gpu/method_options.hpp"
 #include "sombra/octree/octree.hpp"
 
 namespace sombra::gpu {
 
-enum class HssvIds { Compressed, Expanded };
-
-// Throws InputError("--hssv-ids", ...) for a spelling other than compressed or expanded.
-HssvIds parseHssvIds(const std::string& spelling);
+using HssvIds = HssvOptions::Ids;
 
 struct HssvOctreeBuffers {
   // Encodes `octree` in `encoding` and uploads it (waits for the copies). Throws

@@ -26,12 +26,11 @@ struct RasterConstants {
 
 }  // namespace
 
-OftsCoverage oftsCoverage(const Context& context, const std::string& choice) {
+OftsCoverage oftsCoverage(const Context& context, LightGridOptions::Coverage choice) {
   const DeviceFeatures& f = context.features();
-  if (choice == "auto" || choice == "compute") return OftsCoverage::Compute;
-  if (choice != "raster") throw InputError("--ofts-coverage", "expected auto, compute or raster, got '" + choice + "'");
+  if (choice != LightGridOptions::Coverage::Raster) return OftsCoverage::Compute;
   if (!f.geometryShader || !f.fragmentStoresAndAtomics)
-    throw UnsupportedError("ofts --ofts-coverage raster needs geometryShader and fragmentStoresAndAtomics");
+    throw UnsupportedError("ofts with ofts-coverage raster needs geometryShader and fragmentStoresAndAtomics");
   return f.conservativeRasterization ? OftsCoverage::Conservative : OftsCoverage::Enlarged;
 }
 

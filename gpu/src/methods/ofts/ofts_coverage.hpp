@@ -4,10 +4,9 @@
 // grids (one viewport of the grid's size, the face a flat attribute), each fragment testing its
 // texel's samples (ofts_raster.geom.glsl, ofts_raster.frag.glsl). Both paths visit the texels of
 // light_grid_coverage_bounds.glslh, so the mask is the same.
-#include <string>
-
 #include "compute_stage.hpp"
 #include "light_grids/light_grid.hpp"
+#include "sombra/gpu/method_options.hpp"
 
 namespace sombra::gpu {
 
@@ -17,11 +16,10 @@ enum class OftsCoverage {
   Enlarged,      // rasterized as triangles enlarged in a geometry shader (rectangles where too thin)
 };
 
-// What `choice` ("auto", "compute" or "raster") runs on `context`'s device: raster is the
-// extension where the device has it, else the enlarged triangles; auto is compute (on lavapipe the fastest,
-// docs/PERFORMANCE.md). Throws InputError("--ofts-coverage", ...) for another choice and
+// What `choice` runs on `context`'s device: raster is the extension where the device has it, else
+// the enlarged triangles; auto is compute (on lavapipe the fastest, docs/PERFORMANCE.md). Throws
 // UnsupportedError where raster lacks geometryShader or fragmentStoresAndAtomics.
-OftsCoverage oftsCoverage(const Context& context, const std::string& choice);
+OftsCoverage oftsCoverage(const Context& context, LightGridOptions::Coverage choice);
 // "compute", "raster (VK_EXT_conservative_rasterization)", "raster (triangles enlarged in a
 // geometry shader)".
 const char* oftsCoverageName(OftsCoverage coverage);

@@ -41,19 +41,19 @@ class OftsMethod final : public ShadowMethod {
  public:
   explicit OftsMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        size_(checkedLightGridSize(setup.options.oftsSize, "--ofts-size")),
-        depthBound_(setup.options.oftsDepthBound),
-        heatSize_(checkedLightGridSize(setup.options.oftsHeatSize, "--ofts-heat-size")),
-        threshold_(setup.options.oftsReprojectionThreshold),
-        coverage_(oftsCoverage(setup.context, setup.options.oftsCoverage)),
+        size_(checkedLightGridSize(setup.options.lightGrid.oftsSize, MethodOption::OftsSize)),
+        depthBound_(setup.options.lightGrid.oftsDepthBound),
+        heatSize_(checkedLightGridSize(setup.options.lightGrid.oftsHeatSize, MethodOption::OftsHeatSize)),
+        threshold_(setup.options.lightGrid.oftsReprojectionThreshold),
+        coverage_(oftsCoverage(setup.context, setup.options.lightGrid.oftsCoverage)),
         // The geometry and fragment stages only where they rasterize (a device may lack them).
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
                                                    : kOftsStages),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
-      throw InputError("--ofts-reprojection-threshold",
-                       "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no "
-                       "reprojected layer");
+      throw OptionError(MethodOption::OftsReprojectionThreshold,
+                        "reprojection needs ofts-coverage compute (or auto): ofts-coverage raster has no reprojected "
+                        "layer");
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
@@ -204,7 +204,7 @@ class OftsMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { return std::make_unique<OftsMethod>(setup); }
 
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
-  const uint64_t texels = MethodOptions{}.oftsSize;
+  const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
   // Heads and farthest depths per texel, a next index and a shadow bit per sample.
   return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes + 4 +

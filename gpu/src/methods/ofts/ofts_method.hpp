@@ -3,14 +3,14 @@
 // z-buffer, 2015/2016, made omnidirectional with six light frusta as in the thesis, Sec. 8.2.3).
 // Per light: the cube faces whose frusta meet the view's part of the scene (CPU culling, the
 // bitmask of cube's efc), the irregular z-buffer of the G-buffer samples on the light-space grid
-// of light_grids/light_grid.hpp (options.oftsSize texels per face) with a window of the texels
-// holding samples per face (the tight fit), and a traversal of every triangle over the texels
-// its conservative coverage meets within those windows, testing their samples with the
-// reference's decision (rt's), already shadowed samples skipped, and with options.oftsDepthBound
-// texels whose samples are all certainly nearer the light than the triangle skipped. The
-// coverage is walked by a compute shader or rasterized (options.oftsCoverage, ofts_coverage.hpp).
-// With options.oftsReprojectionThreshold > 0 (compute coverage only; with raster an InputError
-// naming both options) a heat map of options.oftsHeatSize texels per face counts the samples, and
+// of light_grids/light_grid.hpp (options.lightGrid.oftsSize texels per face) with a window of the
+// texels holding samples per face (the tight fit), and a traversal of every triangle over the
+// texels its conservative coverage meets within those windows, testing their samples with the
+// reference's decision (rt's), already shadowed samples skipped, and with oftsDepthBound texels
+// whose samples are all certainly nearer the light than the triangle skipped. The coverage is
+// walked by a compute shader or rasterized (oftsCoverage, ofts_coverage.hpp). With
+// oftsReprojectionThreshold > 0 (compute coverage only; with raster an OptionError naming it) a
+// heat map of oftsHeatSize texels per face counts the samples, and
 // per face the rectangle of heat texels over the threshold gets a second layer of heads over it
 // alone, which the samples in it join and the traversal covers too; faces without samples are
 // skipped. The mask is the reference's whatever the grid and options. Stages: "ofts_clear",

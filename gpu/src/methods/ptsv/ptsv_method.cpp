@@ -60,12 +60,6 @@ struct Constants {
 
 uint64_t queuePairs(uint64_t triangles) { return kPairsPerTriangle * triangles + kMinPairs; }
 
-uint32_t checkedBranching(uint32_t branching) {
-  if (std::find(std::begin(kBranchingFactors), std::end(kBranchingFactors), branching) == std::end(kBranchingFactors))
-    throw InputError("--ptsv-branching", fmt::format("branching factor {} is not one of 8, 16, 32, 64", branching));
-  return branching;
-}
-
 // What a method allocates, decided before anything is: the bytes of each part and the cluster
 // layout (cptsv).
 struct MemoryPlan {
@@ -112,7 +106,7 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
     return fmt::format("{} needs {}, over the device's {} bytes of device-local memory", plan.method, parts, heap);
   if (boxBytes > range)
     return fmt::format("{} needs {} bytes in one buffer for the boxes of its view-sample hierarchy, over the "
-                       "device's maxStorageBufferRange of {} bytes (a larger --ptsv-branching needs fewer)",
+                       "device's maxStorageBufferRange of {} bytes (a larger ptsv-branching needs fewer)",
                        plan.method, boxBytes, range);
   if (clusterBytes > range)
     return fmt::format("{} needs {} bytes in one buffer for its depth clusters, over the device's "
@@ -122,34 +116,36 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
 }
 
 // The plan for `setup`: for cptsv (`clustered`) with the cluster layout that
-// options.cptsvMemoryReduction asks for. Throws InputError("--memory-budget", ...) naming the
+// options.viewSamples.memoryReduction asks for. Throws OptionError(MemoryBudget, ...) naming the
 // bytes it would need when that is over the budget or the device's limits.
 MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branching) {
   const GBufferTargets& t = setup.gbuffer.targets();
   const std::vector<HierarchyLevel> levels = hierarchyLevels(t.width, t.height, branching);
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t range = setup.context.physicalDevice().getProperties().limits.maxStorageBufferRange;
-  const uint64_t wanted = setup.options.ptsvQueuePairs > 0 ? setup.options.ptsvQueuePairs : queuePairs(triangles);
+  const TestHooks& hooks = setup.options.testHooks;
+  const uint64_t wanted = hooks.ptsvQueuePairs > 0 ? hooks.ptsvQueuePairs : queuePairs(triangles);
   const uint64_t pairs = std::min<uint64_t>(wanted, range / (2 * kPairBytes));
-  const std::string& reduction = setup.options.cptsvMemoryReduction;
+  using Reduction = ViewSampleOptions::MemoryReduction;
+  const Reduction reduction = setup.options.viewSamples.memoryReduction;
   std::optional<bool> pooled;
-  if (clustered) pooled = reduction == "on";
+  if (clustered) pooled = reduction == Reduction::On;
   // The pool within one buffer's reach: past it, cells only lose their clusters.
   const uint64_t poolClusters =
-      setup.options.cptsvPoolClusters > 0
-          ? setup.options.cptsvPoolClusters
+      hooks.cptsvPoolClusters > 0
+          ? hooks.cptsvPoolClusters
           : std::min<uint64_t>(clusterLayout(levels, true).capacity, range / kClusterBytes);
   MemoryPlan plan = memoryPlan(clustered ? "cptsv" : "ptsv", levels, triangles, pairs, pooled, poolClusters);
-  if (clustered && reduction == "auto" &&
+  if (clustered && reduction == Reduction::Auto &&
       (plan.clusters->capacity * kClusterBytes > kDenseClusterLimit ||
        !planProblem(plan, setup.context, setup.options.memoryBudgetMiB).empty()))
     plan = memoryPlan("cptsv", levels, triangles, pairs, true, poolClusters);
   const std::string problem = planProblem(plan, setup.context, setup.options.memoryBudgetMiB);
   if (!problem.empty())
-    throw InputError("--memory-budget", fmt::format("{} at {}x{}{}", problem, t.width, t.height,
-                                                    clustered && !plan.clusters->pooled
-                                                        ? " (--cptsv-memory-reduction on needs less)"
-                                                        : ""));
+    throw OptionError(MethodOption::MemoryBudget, fmt::format("{} at {}x{}{}", problem, t.width, t.height,
+                                                              clustered && !plan.clusters->pooled
+                                                                  ? " (cptsv-memory-reduction on needs less)"
+                                                                  : ""));
   return plan;
 }
 
@@ -159,7 +155,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
  public:
   FrustumTraversalMethod(const MethodSetup& setup, bool clustered)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        branching_(checkedBranching(setup.options.ptsvBranching)), plan_(checkedPlan(setup, clustered, branching_)),
+        branching_(setup.options.viewSamples.branching), plan_(checkedPlan(setup, clustered, branching_)),
         hierarchy_(setup.context, setup.gbuffer, branching_) {
     SOMBRA_CHECK_LT(hierarchy_.topLevel(), kMaxLevels);
     using Usage = vk::BufferUsageFlagBits;

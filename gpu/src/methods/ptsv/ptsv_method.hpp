@@ -10,18 +10,17 @@
 
 namespace sombra::gpu {
 
-// Per frame: the view-sample hierarchy with options.ptsvBranching children per cell (stage
+// Per frame: the view-sample hierarchy with options.viewSamples.branching children per cell (stage
 // "hierarchy", once for all lights); per light the triangles' shadow frusta, classified against
 // the root ("frusta"), a breadth-first traversal, one queue of (triangle, cell) pairs per level,
 // an invocation per pair, so that a large triangle's work spreads over the whole device
 // ("traversal"), and the mask from the marked cells and samples ("resolve"). Throws
-// InputError("--ptsv-branching", ...) for a branching factor other than 8, 16, 32 or 64, and
-// InputError("--memory-budget", ...), naming the bytes it would need and what for, before
-// allocating anything, where that is over options.memoryBudgetMiB or the device's limits.
+// OptionError(MemoryBudget, ...), naming the bytes it would need and what for, before allocating
+// anything, where that is over options.memoryBudgetMiB or the device's limits.
 std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup);
 
 // ptsv with the depth clusters of view_samples/view_sample_clusters.hpp, built in the "hierarchy"
-// stage; options.cptsvMemoryReduction picks their layout ("auto": pooled where the dense slots
+// stage; options.viewSamples.memoryReduction picks their layout (auto: pooled where the dense slots
 // would take more than 256 MiB or would not fit). The same mask as ptsv, bit for bit.
 std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup);
 

@@ -33,7 +33,7 @@ class RtMethod final : public ShadowMethod {
  public:
   explicit RtMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        rebuildEveryFrame_(setup.options.rebuildEveryFrame) {
+        rebuildEveryFrame_(setup.options.rt.rebuild == RtOptions::Rebuild::EveryFrame) {
     const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
     constants_ = {glm::vec4(0.0f), {gbuffer_.targets().width, gbuffer_.targets().height}, kRoundingUlps * ulp,
                   kCoplanarUlps * ulp, 0};

@@ -8,7 +8,7 @@ namespace sombra::gpu {
 
 // Candidate hits are filtered as the CPU reference filters them (own triangle, rounding contacts,
 // the light-plane rules of reference/shadow_tracer.hpp on a per-triangle plane buffer made once).
-// Builds the acceleration structures once (and, with options.rebuildEveryFrame, again at the start
+// Builds the acceleration structures once (and, with options.rt.rebuild EveryFrame, again at the start
 // of every frame, timed as stage "as_build"). The light comes per frame.
 std::unique_ptr<ShadowMethod> createRtMethod(const MethodSetup& setup);
 

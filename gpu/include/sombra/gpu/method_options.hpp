@@ -1,0 +1,246 @@
+#pragma once
+// What a caller chooses for a method: typed options in one struct per family, held in
+// MethodOptions, and their reflection (methodOptionSchemas(), optionValue(), setOptionValue()):
+// one table row per option gives its flag, its member, the spelling of its values, its help, and
+// takes its default from the struct's own initializer. The CLI, the viewer's panel, the bench
+// suites and the Python module set options through that table by their CLI spelling.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "sombra/silhouette/silhouette.hpp"
+#include "sombra/util/error.hpp"
+
+namespace sombra::gpu {
+
+// Options a method may take (MethodTraits::options). Each has one CLI flag taking a value.
+enum class MethodOption : uint32_t {
+  Counting,
+  RtRebuild,
+  Algorithm,
+  Kernel,
+  VolumeCounter,
+  // Shadow maps (Ch. 4)
+  SmSize,
+  SmDepthFormat,
+  DepthBias,
+  SlopeBias,
+  NormalOffset,
+  SpotDirection,
+  SpotFov,
+  CubeCulling,
+  ParaboloidCulling,
+  PtsvBranching,
+  CptsvMemoryReduction,
+  MemoryBudget,
+  DpsvTraversal,
+  DpsvCoherent,
+  DpmSize,
+  OftsSize,
+  HssvIds,
+  GBufferPlanes,
+  ShadingGroup,
+  Extrusion,
+  Scissor,
+  OftsDepthBound,
+  OftsCoverage,
+  OftsHeatSize,
+  OftsReprojectionThreshold,
+};
+
+// The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
+struct StencilOptions {
+  // --counting: ZPass counts the volume faces in front of each sample (Alg. 1) from the camera's
+  // own count, ZFail those behind it with caps (Alg. 3); Auto takes z-pass wherever it is exact,
+  // which with the camera's count is everywhere (the camera inside volumes too).
+  enum class Counting { Auto, ZPass, ZFail };
+  // --volume-counter: Stencil counts in the 8-bit stencil, which reads 256 k overlapping volumes
+  // as none; Float in a float colour attachment, exact up to 2^24; Auto takes the stencil for a
+  // light unless volumeOverlapBound() says more than 255 volumes may overlap.
+  enum class VolumeCounter { Auto, Stencil, Float };
+  // --extrusion (the methods with separate sides: cssv, cpusv, hssv, gssv, vssv, tssv): Finite
+  // clips the sides under z-pass to the faces of the scene's box that have the camera on their
+  // inner side, where every segment from the camera to a receiver runs; Infinite rasterizes them
+  // to infinity. Z-fail keeps infinite, closed volumes either way.
+  enum class Extrusion { Finite, Infinite };
+  // --scissor: Box draws the volumes within a scissor rectangle around the scene's box as the
+  // camera projects it (thesis Sec. 3.1.6), outside which no pixel holds a receiver; Off within
+  // the whole image.
+  enum class Scissor { Box, Off };
+
+  Counting counting = Counting::Auto;
+  VolumeCounter volumeCounter = VolumeCounter::Auto;
+  Extrusion extrusion = Extrusion::Finite;
+  Scissor scissor = Scissor::Box;
+};
+
+// The shadow maps (sm, cube, dpsm); what each flag means is in methodOptionSchemas().
+struct ShadowMapOptions {
+  enum class DepthFormat { D32, D16 };
+  // cube (--cube-culling none | objects | efc) and dpsm (--paraboloid-culling none | objects |
+  // pc): every layer of every mesh, meshes culled per layer by bounding spheres (Optim), and
+  // layers outside the view frustum culled too (EFC, PC).
+  enum class Culling { None, Objects, Frustum };
+
+  uint32_t size = 1024;  // --sm-size: a power of two in [256, 8192] within the device's limits
+  DepthFormat depthFormat = DepthFormat::D32;  // --sm-depth-format
+  float depthBias = 1.0f;                      // --depth-bias
+  float slopeBias = 2.0f;                      // --slope-bias
+  float normalOffset = 1.0f;                   // --normal-offset, texel footprints
+  std::optional<glm::vec3> spotDirection;      // sm (--spot-direction): non-zero; none: towards the scene's centre
+  float spotFovDegrees = 90.0f;                // sm (--spot-fov): in (0, 170]
+  Culling cubeCulling = Culling::Frustum;
+  Culling paraboloidCulling = Culling::Frustum;
+};
+
+// The view-sample hierarchies (ptsv, cptsv).
+struct ViewSampleOptions {
+  // --cptsv-memory-reduction: the depth clusters in one shared pool (On) or B slots per cell
+  // (Off); Auto: pooled where the slots would take more than 256 MiB or exceed the budget or the
+  // device.
+  enum class MemoryReduction { Auto, On, Off };
+
+  uint32_t branching = 32;  // --ptsv-branching: 8, 16, 32 or 64 children per hierarchy cell
+  MemoryReduction memoryReduction = MemoryReduction::Auto;
+};
+
+// dpsv's traversal of the TOP tree.
+struct DpsvOptions {
+  // --dpsv-traversal: a long stack, a short one that goes on stacklessly when full, or none.
+  enum class Traversal { Stack, Hybrid, Stackless };
+
+  Traversal traversal = Traversal::Stack;
+  bool coherent = true;  // --dpsv-coherent: the samples of a subgroup traverse the tree's top together
+};
+
+// The light-space grids (dpm, ofts).
+struct LightGridOptions {
+  // --ofts-coverage: how each triangle finds its texels: Compute walks its conservative coverage
+  // in a compute shader, Raster rasterizes it into the faces' grids; Auto is compute.
+  enum class Coverage { Auto, Compute, Raster };
+
+  uint32_t dpmSize = 512;    // --dpm-size: texels per side of each light-space face
+  uint32_t oftsSize = 512;   // --ofts-size: texels per side of each face of the IZB heads
+  bool oftsDepthBound = true;  // --ofts-depth-bound: skip texels nearer the light than the triangle
+  Coverage oftsCoverage = Coverage::Auto;
+  uint32_t oftsHeatSize = 512;             // --ofts-heat-size: texels per side of each face of the heat map
+  uint32_t oftsReprojectionThreshold = 0;  // --ofts-reprojection-threshold: samples per heat texel; 0: off
+};
+
+struct HssvOptions {
+  // --hssv-ids: the octree's edge IDs on the GPU as nibble varints, or expanded to 32 bits.
+  enum class Ids { Compressed, Expanded };
+
+  Ids ids = Ids::Compressed;
+};
+
+// What every Vulkan method shares: the G-buffer and shading passes, whose output is the same for
+// every choice.
+struct FrameOptions {
+  // --gbuffer-planes: each triangle's plane computed in the vertex stage of a non-indexed draw
+  // (Vertex) or in every fragment (Fragment).
+  enum class GBufferPlanes { Vertex, Fragment };
+  // --shading-group: the shading pass's work groups, one row segment of 64 pixels or 8x8 tiles.
+  enum class ShadingGroup { Row64, Tile8x8 };
+
+  GBufferPlanes gbufferPlanes = GBufferPlanes::Vertex;
+  ShadingGroup shadingGroup = ShadingGroup::Row64;
+};
+
+struct RtOptions {
+  // --rt-rebuild: the acceleration structures built once, or again at the start of every frame.
+  enum class Rebuild { Once, EveryFrame };
+
+  Rebuild rebuild = Rebuild::Once;
+};
+
+// cpusv's CPU silhouette extraction (sombra/silhouette/silhouette.hpp).
+struct CpusvOptions {
+  MultiplicityAlgorithm algorithm = MultiplicityAlgorithm::ReferenceEdge;  // --algorithm
+  SilhouetteKernel kernel = SilhouetteKernel::Threads;                     // --kernel
+};
+
+// Not options: capacities that sombra's own tests shrink to reach the fallback paths of a full
+// buffer, which must leave the mask the same. No flag, no schema; 0 (or all bits) is the
+// method's own sizing.
+struct TestHooks {
+  // The layers (bit i: cube face i, paraboloid i) a shadow map may draw into; the others stay
+  // empty (lit): tests drop a layer that culling keeps to show it was needed.
+  uint32_t shadowMapLayers = ~0u;
+  // ptsv: (triangle, cell) pairs per traversal queue; a smaller queue only moves work to the
+  // depth-first path of a full queue.
+  uint32_t ptsvQueuePairs = 0;
+  // cptsv with the memory reduction: clusters the pool holds; a small pool only sends cells to
+  // the sample-by-sample path.
+  uint32_t cptsvPoolClusters = 0;
+  // dpm: (triangle, texel) pairs the light-space grid holds; a texel whose list does not fit has
+  // its samples test every triangle.
+  uint64_t lightGridNodes = 0;
+};
+
+// A value other than the default of an option the method does not take (MethodTraits::options)
+// is an OptionError.
+struct MethodOptions {
+  std::string method = "rt";  // one of methodNames(), a Vulkan method
+  StencilOptions stencil;
+  ShadowMapOptions shadowMap;
+  ViewSampleOptions viewSamples;
+  DpsvOptions dpsv;
+  LightGridOptions lightGrid;
+  HssvOptions hssv;
+  RtOptions rt;
+  CpusvOptions cpusv;
+  FrameOptions frame;
+  uint64_t memoryBudgetMiB = 0;  // ptsv, cptsv, dpsv (--memory-budget): 0 is no budget
+  TestHooks testHooks;
+
+  uint32_t warmupFrames = 2;    // rendered first, their times discarded
+  uint32_t measuredFrames = 3;  // > 0; stage times are means over these
+  // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
+  // on the timer for its ordering.
+  bool timing = true;
+};
+
+struct OptionSchema {
+  MethodOption option;
+  std::string name;                  // "counting": the suite files' and the Python module's key
+  std::string flag;                  // "--counting": "--" + name
+  std::vector<std::string> choices;  // empty: a free value
+  std::string defaultValue;          // the value of MethodOptions{}: one of choices, or "" for none
+  std::string help;
+  // Options with a free value (a number, a vector): what it is, e.g. "N" or "X,Y,Z"; "" for
+  // options with choices.
+  std::string valueName;
+};
+
+// Every option, in the order of the enum.
+const std::vector<OptionSchema>& methodOptionSchemas();
+const OptionSchema& optionSchema(MethodOption option);
+// The schema named `name` ("counting", without the flag's dashes), or null.
+const OptionSchema* findOptionSchema(const std::string& name);
+
+// The value of `option` in `options` as the CLI spells it ("" for a spot direction left to its
+// default). Throws OptionError for an enum member that holds none of its values.
+std::string optionValue(const MethodOptions& options, MethodOption option);
+// Sets `option` from that spelling. Throws OptionError for a value that is not a choice of the
+// option, not a number where it takes one, or a spot direction that is not three finite numbers
+// with a non-zero length. Ranges that depend on the device are the method's to check.
+void setOptionValue(MethodOptions& options, MethodOption option, const std::string& value);
+
+// A method option that cannot be used as given: carries the option, so that a front end names it
+// its own way (the CLI by its flag). what() is "option <name>: <problem>", source() "option <name>".
+class OptionError : public InputError {
+ public:
+  OptionError(MethodOption option, const std::string& problem);
+  MethodOption option() const { return option_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  MethodOption option_;
+  std::string problem_;
+};
+
+}  // namespace sombra::gpu
