@@ -8,7 +8,6 @@
 
 #include "commands.hpp"
 #include "method_runner.hpp"
-#include "sombra/gpu/light_grid_coverage.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::cli {
@@ -66,14 +65,9 @@ void runMethods(const MethodsOptions& o) {
                : std::string();
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
-    fmt::print("{}\n", nlohmann::json{{"device", device},
-                                       {"light_grid_coverage", gpu::lightGridCoveragePath()},
-                                       {"ofts_coverage", oftsCoverage},
-                                       {"methods", report}}
-                           .dump(2));
+    fmt::print("{}\n", nlohmann::json{{"device", device}, {"ofts_coverage", oftsCoverage}, {"methods", report}}.dump(2));
   else if (!o.runnable)
-    fmt::print("device: {}\nlight-space grid coverage (dpm): {}\nofts coverage (--ofts-coverage auto): {}\n", device,
-               gpu::lightGridCoveragePath(), oftsCoverage);
+    fmt::print("device: {}\nofts coverage (--ofts-coverage auto): {}\n", device, oftsCoverage);
 }
 
 }  // namespace

@@ -56,15 +56,14 @@ void StageTimer::collect(uint32_t slot) {
                                                            vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
   if (result != vk::Result::eSuccess) throw std::runtime_error("timestamp queries not available");
   const double msPerTick = double(context_.timestampPeriodNs()) * 1e-6;
-  for (Sums* sums : {&all_, &frames_[s.frame]}) {
-    for (size_t i = 0; i < s.stages.size(); ++i) {
-      const double ms = double(ticks[i + 1] - ticks[i]) * msPerTick;
-      sums->ms[s.stages[i]] += ms;
-      if (s.stageLights[i] != kNoLight) sums->ms[stage::shadowOfLight(s.stageLights[i])] += ms;
-    }
-    sums->ms["total"] += double(ticks.back() - ticks.front()) * msPerTick;
-    ++sums->submissions;
+  Sums& sums = frames_[s.frame];
+  for (size_t i = 0; i < s.stages.size(); ++i) {
+    const double ms = double(ticks[i + 1] - ticks[i]) * msPerTick;
+    sums.ms[s.stages[i]] += ms;
+    if (s.stageLights[i] != kNoLight) sums.ms[stage::shadowOfLight(s.stageLights[i])] += ms;
   }
+  sums.ms[stage::kTotal] += double(ticks.back() - ticks.front()) * msPerTick;
+  ++sums.submissions;
   s.frame = kWarmup;
 }
 
@@ -73,8 +72,6 @@ std::map<std::string, double> StageTimer::means(const Sums& sums) {
   for (const auto& [stage, sum] : sums.ms) means[stage] = sum / sums.submissions;
   return means;
 }
-
-std::map<std::string, double> StageTimer::meansMs() const { return means(all_); }
 
 std::map<std::string, double> StageTimer::frameMeansMs(uint32_t frame) const {
   const auto found = frames_.find(frame);

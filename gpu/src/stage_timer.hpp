@@ -35,9 +35,8 @@ class StageTimer {
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
 
-  // Mean ms of each stage, and "total" over all stages: over every collected submission, and over
-  // those of one frame index (empty if it has none).
-  std::map<std::string, double> meansMs() const;
+  // Mean ms of each stage, and "total" over all stages, over the collected submissions of one frame
+  // index (empty if it has none).
   std::map<std::string, double> frameMeansMs(uint32_t frame) const;
   // Drops the sums of one frame index (frame-by-frame sessions keep only the latest).
   void forget(uint32_t frame) { frames_.erase(frame); }
@@ -59,7 +58,6 @@ class StageTimer {
   const Context& context_;
   bool enabled_;
   std::vector<Slot> slots_;
-  Sums all_;
   std::map<uint32_t, Sums> frames_;
 };
 

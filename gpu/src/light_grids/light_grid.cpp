@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "shaders.hpp"
-#include "sombra/gpu/light_grid_coverage.hpp"
 #include "sombra/util/error.hpp"
 #include "triangle_planes.hpp"
 
@@ -37,8 +36,6 @@ uint32_t checkedLightGridSize(uint32_t size, MethodOption option) {
                                           kMaxSize));
   return size;
 }
-
-const char* lightGridCoveragePath() { return "compute binning"; }
 
 uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
   return kNodesPerTriangle * triangles + lists(size);

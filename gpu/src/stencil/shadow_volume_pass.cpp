@@ -55,13 +55,9 @@ void depthStencilBarrier(vk::CommandBuffer cmd) {
 }
 
 void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
-  if (triangles.indirect) {
-    cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
-    cmd.drawIndirect(triangles.indirect, triangles.indirectOffset, 1, sizeof(vk::DrawIndirectCommand));
-  } else if (triangles.count > 0) {
-    cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
-    cmd.draw(3 * triangles.count, 1, 3 * triangles.firstTriangle, 0);
-  }
+  if (triangles.count == 0) return;
+  cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
+  cmd.draw(3 * triangles.count, 1, 3 * triangles.firstTriangle, 0);
 }
 
 // Stencil operations of the counting: z-fail counts the faces behind the visible surface

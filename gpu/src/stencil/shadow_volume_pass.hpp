@@ -32,27 +32,17 @@ inline StencilCounting stencilCounting(const MethodOptions& options) {
 // test inverted for z-fail, since colour is written where the depth test passes.
 enum class VolumeCounter { Stencil, Float };
 
-// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
-// `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
+// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`.
 struct VolumeTriangles {
   vk::Buffer vertices;
   uint32_t firstTriangle = 0;
   uint32_t count = 0;
-  vk::Buffer indirect;
-  vk::DeviceSize indirectOffset = 0;
 
   static VolumeTriangles direct(vk::Buffer vertices, uint32_t firstTriangle, uint32_t count) {
     VolumeTriangles t;
     t.vertices = vertices;
     t.firstTriangle = firstTriangle;
     t.count = count;
-    return t;
-  }
-  static VolumeTriangles fromIndirect(vk::Buffer vertices, vk::Buffer indirect, vk::DeviceSize offset) {
-    VolumeTriangles t;
-    t.vertices = vertices;
-    t.indirect = indirect;
-    t.indirectOffset = offset;
     return t;
   }
 };
@@ -140,9 +130,6 @@ class ShadowVolumePass {
   // ignored under z-pass).
   void record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
               const VolumeTriangles& lightCaps) const;
-
-  // The counter of the light recorded last.
-  VolumeCounter counter() const { return counter_; }
 
   // Bytes of the buffers and images the pass owns (z-pass's count; the float counter's image
   // once a light has needed it).
