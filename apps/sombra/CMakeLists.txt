@@ -5,16 +5,25 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
 
+# What the CLI and the viewer render through: one ShadowBackend per method (a Vulkan session, or
+# the Embree reference for rt-cpu).
+file(GLOB backend_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp)
+add_library(sombra_backend STATIC ${backend_sources})
+target_include_directories(sombra_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/backend)
+target_link_libraries(sombra_backend PUBLIC sombra::core sombra::gpu)
+
 # The viewer (`sombra view`) as a library of its own, so that tests/view can test its parts.
 file(GLOB view_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
 add_library(sombra_viewer STATIC ${view_sources})
 target_include_directories(sombra_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/view
                            SYSTEM PRIVATE ${IMGUI_INCLUDEDIR}/backends)
-target_link_libraries(sombra_viewer PUBLIC sombra::core sombra::gpu PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan)
+target_link_libraries(sombra_viewer PUBLIC sombra::core sombra::gpu sombra_backend
+                      PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan)
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sombra ${sources})
-target_link_libraries(sombra PRIVATE sombra_viewer sombra::core sombra::gpu CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sombra PRIVATE sombra_viewer sombra_backend sombra::core sombra::gpu CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 
 # Suites name real scenes as ${SOMBRA_SCENES}/...; unset, that is the repository's ../shared/scenes.
 get_filename_component(SOMBRA_DEFAULT_SCENES ${CMAKE_SOURCE_DIR}/../shared/scenes ABSOLUTE)

@@ -9,13 +9,8 @@
 #include <fmt/format.h>
 
 #include "sombra/gpu/stages.hpp"
-#include "sombra/reference/embree_scene.hpp"
-#include "sombra/reference/gbuffer.hpp"
-#include "sombra/reference/scene_shading.hpp"
-#include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/progress.hpp"
-#include "sombra/util/timer.hpp"
 
 namespace sombra::cli {
 namespace {
@@ -26,42 +21,6 @@ constexpr bool kValidation = false;
 #else
 constexpr bool kValidation = true;
 #endif
-
-// The reference's shadow rays of every light, their times summed in "shadow" and, with several
-// lights, kept per light as the GPU methods keep theirs.
-std::vector<std::vector<uint8_t>> traceLights(const EmbreeScene& embree, const GBuffer& gbuffer,
-                                              const std::vector<glm::vec4>& lights,
-                                              std::map<std::string, double>& timeMs, ShadowTraceStats& total) {
-  std::vector<std::vector<uint8_t>> masks;
-  for (uint32_t light = 0; light < lights.size(); ++light) {
-    ShadowTraceStats stats;
-    masks.push_back(traceShadowMask(embree, gbuffer, lights[light], &stats));
-    timeMs["shadow"] += stats.seconds * 1e3;
-    if (lights.size() > 1) timeMs[gpu::stage::shadowOfLight(light)] += stats.seconds * 1e3;
-    total.rays += stats.rays;
-    total.seconds += stats.seconds;
-  }
-  total.raysPerSecond = total.seconds > 0.0 ? double(total.rays) / total.seconds : 0.0;
-  return masks;
-}
-
-MethodRendering renderRtCpu(const Scene& scene, const std::vector<glm::vec4>& lights, uint32_t width,
-                            uint32_t height) {
-  MethodRendering r;
-  const EmbreeScene embree(scene);
-  std::map<std::string, double> timeMs;
-  timeMs["bvh_build"] = embree.buildSeconds() * 1e3;
-  const Timer timer;
-  r.gbuffer = traceGBuffer(embree, scene, scene.camera, width, height);
-  timeMs["gbuffer"] = timer.milliseconds();
-  ShadowTraceStats stats;
-  r.masks = traceLights(embree, r.gbuffer, lights, timeMs, stats);
-  r.timeMs = timeMs;
-  r.shadowRays = stats.rays;
-  r.shadowRaysPerSecond = stats.raysPerSecond;
-  r.shaded = shadeScene(scene, r.gbuffer, r.masks, lights);
-  return r;
-}
 
 }  // namespace
 
@@ -151,19 +110,26 @@ void MethodRunner::checkValidation() const {
                                          renderer_->validationMessages().front()));
 }
 
+std::unique_ptr<ShadowBackend> MethodRunner::backend(const std::string& method, const Scene& scene, uint32_t width,
+                                                     uint32_t height, uint32_t measuredFrames) {
+  const gpu::MethodOptions options = gpuOptions(method, measuredFrames);
+  return openShadowBackend(gpu::findMethod(method).onDevice ? &renderer() : nullptr, scene, width, height, options);
+}
+
 MethodRendering MethodRunner::render(const std::string& method, const Scene& scene,
                                      const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height) {
-  if (!gpu::findMethod(method).onDevice) return renderRtCpu(scene, lights, width, height);
-  gpu::Rendering g = renderer().render(scene, width, height, gpuOptions(method, 3), gpu::FrameView{scene.camera, lights});
+  const gpu::MethodTraits& traits = gpu::findMethod(method);
+  gpu::Rendering g = backend(method, scene, width, height, 3)->render(gpu::FrameView{scene.camera, lights});
   checkValidation();
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
   r.masks = std::move(g.masks);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
-  r.device = renderer_->deviceName();
+  if (traits.onDevice) r.device = renderer_->deviceName();
   r.memoryBytes = g.memoryBytes;
-  const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
+  // The ray-traced methods trace one shadow ray per surface sample and light.
+  const auto rays = g.stageMs.find(traits.onDevice ? gpu::stage::kShadowRays : gpu::stage::kShadow);
   if (rays != g.stageMs.end()) {
     for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += (t != GBuffer::kNoHit) * lights.size();
     r.shadowRaysPerSecond = rays->second > 0.0 ? double(r.shadowRays) / (rays->second * 1e-3) : 0.0;
@@ -174,35 +140,12 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
 gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& scene,
                                         const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height,
                                         const std::vector<Camera>& cameras, uint32_t repeat) {
-  gpu::PathTimes times;
-  if (!gpu::findMethod(method).onDevice) {
-    // The CPU reference has no warm-up state to discard beyond its BVH, built once.
-    Progress progress(method, uint64_t(cameras.size()) * repeat);
-    const EmbreeScene embree(scene);
-    times.memoryBytes[method] = 0;
-    for (const Camera& camera : cameras) {
-      std::map<std::string, double> sums;
-      for (uint32_t r = 0; r < repeat; ++r) {
-        const Timer gbufferTimer;
-        const GBuffer gbuffer = traceGBuffer(embree, scene, camera, width, height);
-        sums["gbuffer"] += gbufferTimer.milliseconds();
-        ShadowTraceStats stats;
-        traceLights(embree, gbuffer, lights, sums, stats);
-        progress.advance();
-      }
-      for (auto& [stage, ms] : sums) ms /= repeat;
-      sums["total"] = sums["gbuffer"] + sums["shadow"];
-      times.frameStageMs.push_back(sums);
-    }
-    progress.finish();
-    return times;
-  }
-  const gpu::MethodOptions options = gpuOptions(method, 1);
-  Progress progress(method, options.warmupFrames + uint64_t(cameras.size()) * repeat);
+  const bool onDevice = gpu::findMethod(method).onDevice;
+  const std::unique_ptr<ShadowBackend> path = backend(method, scene, width, height, 1);
+  Progress progress(method, (onDevice ? settings_.warmup : 0) + uint64_t(cameras.size()) * repeat);
   std::vector<gpu::FrameView> frames;
   for (const Camera& camera : cameras) frames.push_back({camera, lights});
-  times = renderer().renderPath(scene, width, height, options, frames, repeat,
-                                [&](uint32_t, uint32_t) { progress.advance(); });
+  const gpu::PathTimes times = path->renderPath(frames, repeat, [&](uint32_t, uint32_t) { progress.advance(); });
   progress.finish();
   checkValidation();
   return times;

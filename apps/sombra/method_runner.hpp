@@ -1,6 +1,7 @@
 #pragma once
-// What render, compare and bench share: the method options, and running any method (rt-cpu on
-// the CPU, the others on one Vulkan renderer created on first use) for one view or a camera path.
+// What render, compare and bench share: the method options, and running any method through its
+// ShadowBackend (rt-cpu on the CPU, the others on one Vulkan renderer created on first use) for
+// one view or a camera path.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "shadow_backend.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/image/image.hpp"
@@ -83,6 +85,9 @@ class MethodRunner {
  private:
   gpu::Renderer& renderer();
   gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+  // `method` set up for `scene` at width x height, with the warm-up frames and `measuredFrames`.
+  std::unique_ptr<ShadowBackend> backend(const std::string& method, const Scene& scene, uint32_t width,
+                                         uint32_t height, uint32_t measuredFrames);
   void checkValidation() const;
 
   MethodSettings settings_;

@@ -1,14 +1,14 @@
 #pragma once
-// The viewer's frames from the method picked: a gpu::Session for Vulkan methods, the Embree
-// reference for rt-cpu, both giving the same G-buffer, mask, shaded image and stage times the
-// CLI's render writes.
+// The viewer's frames from the method picked, through the ShadowBackend the CLI's render uses (a
+// gpu::Session for Vulkan methods, the Embree reference for rt-cpu): the same G-buffer, mask,
+// shaded image and stage times.
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "shadow_backend.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/scene/scene.hpp"
@@ -33,24 +33,26 @@ class FrameSource {
   std::vector<gpu::DeviceFeature> missingFeatures(const gpu::MethodTraits& method) const;
   const std::string& deviceName() const { return renderer_.deviceName(); }
 
-  // Sets up options.method at width x height. Throws as gpu::Renderer::open(); on a throw the
-  // method in use before stays.
+  // Sets up options.method at width x height, one frame per render() without warm-up. Throws as
+  // gpu::Renderer::open(); on a throw the method in use before stays.
   void open(const gpu::MethodOptions& options, uint32_t width, uint32_t height);
   // Remakes what is sized to the view when the size changed.
   void resize(uint32_t width, uint32_t height);
-  const std::string& method() const { return options_.method; }
+  const std::string& method() const { return method_; }
   Frame render(const gpu::FrameView& view);
 
-  // The exact reference's BVH, built on first use.
+  // The exact reference's BVH, built on first use (and traced by rt-cpu).
   const EmbreeScene& reference();
 
  private:
+  std::shared_ptr<const EmbreeScene> sharedReference();
+
   const Scene& scene_;
   gpu::Renderer renderer_;
-  gpu::MethodOptions options_;
+  std::string method_;
   uint32_t width_ = 0, height_ = 0;
-  std::optional<gpu::Session> session_;  // Vulkan methods
-  std::unique_ptr<EmbreeScene> embree_;
+  std::unique_ptr<ShadowBackend> backend_;
+  std::shared_ptr<const EmbreeScene> embree_;
 };
 
 }  // namespace sombra::cli::view

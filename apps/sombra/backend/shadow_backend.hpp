@@ -1,0 +1,46 @@
+#pragma once
+// One shadow method set up for one scene and image size, rendering frame after frame: a
+// gpu::Session for the Vulkan methods, the Embree reference for rt-cpu. The CLI (MethodRunner)
+// and the viewer (FrameSource) both render through it, so the same method gives both the same
+// G-buffer, masks, shaded image, stage times and memory.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sombra/gpu/renderer.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/scene/scene.hpp"
+
+namespace sombra::cli {
+
+class ShadowBackend {
+ public:
+  virtual ~ShadowBackend() = default;
+
+  // Sets the method up for frames now rather than at the first render(), so that what it cannot
+  // do is thrown here (as gpu::Renderer::open()).
+  virtual void setUp() = 0;
+  // Both > 0; the next frame renders at the new size.
+  virtual void resize(uint32_t width, uint32_t height) = 0;
+  // `view` (at least one light), read back: the options' warmupFrames frames, whose times are
+  // dropped, then measuredFrames frames whose stage times (stage names in gpu/stages.hpp) are
+  // averaged; the images are the last frame's. Stages: the method's, kGBuffer, kShading, kShadow,
+  // with several lights shadowOfLight(i), and kTotal; the reference adds kBvhBuild to the first
+  // frame it renders, and traces every frame once (it has nothing to warm up).
+  virtual gpu::Rendering render(const gpu::FrameView& view) = 0;
+  // Times along a camera path: the options' warmupFrames frames from frames.front(), then every
+  // frame `repeat` times (as gpu::Renderer::renderPath). The reference shades no path frame: its
+  // kTotal is kGBuffer + kShadow.
+  virtual gpu::PathTimes renderPath(const std::vector<gpu::FrameView>& frames, uint32_t repeat,
+                                    const gpu::Progress& progress) = 0;
+};
+
+// options.method for `scene` (which must outlive the backend) at width x height: on `renderer`
+// for a Vulkan method (it must outlive the backend), on the CPU for rt-cpu, where `renderer` may be
+// null and `reference`, when given, is the scene's BVH to trace (else one is built). Throws
+// InputError("--method", ...) for an unknown method.
+std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
+                                                 uint32_t height, const gpu::MethodOptions& options,
+                                                 std::shared_ptr<const EmbreeScene> reference = nullptr);
+
+}  // namespace sombra::cli
