@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,7 +25,7 @@ struct BenchOptions {
   ImportOptions import;
   std::string suite;
   std::vector<std::string> scenes;  // suite: the scene labels to keep
-  std::string methods;
+  std::optional<std::string> methods;  // given, even empty: that list
   std::string flythrough;
   bool orbit = false;
   uint32_t frames = 30;
@@ -68,7 +69,7 @@ Suite suiteFromFlags(const BenchOptions& o) {
   scene.fov = o.view.fov;
   scene.ground = o.view.ground;
   suite.scenes.push_back(scene);
-  for (const std::string& name : parseMethodList(o.methods)) {
+  for (const std::string& name : parseMethodList(o.methods.value_or(""))) {
     SuiteMethod m;
     m.label = m.method = name;
     const gpu::MethodTraits& traits = gpu::findMethod(name);
@@ -97,16 +98,17 @@ Suite suiteFromFile(const BenchOptions& o) {
     if (o.settings.given(schema.option))
       throw InputError(schema.flag, "a suite gives the methods' options in its file (\"options\" of a method)");
   Suite suite = loadSuite(o.suite);
-  if (!o.methods.empty()) {
+  if (o.methods) {
     std::vector<std::string> wanted;
-    std::stringstream list(o.methods);
+    std::stringstream list(*o.methods);
     for (std::string name; std::getline(list, name, ',');) wanted.push_back(name);
+    if (wanted.empty()) throw InputError("--methods", "no method given");
     std::erase_if(suite.methods, [&](const SuiteMethod& m) {
       return std::find(wanted.begin(), wanted.end(), m.label) == wanted.end() &&
              std::find(wanted.begin(), wanted.end(), m.method) == wanted.end();
     });
     if (suite.methods.empty())
-      throw InputError("--methods", fmt::format("none of '{}' is a method or label of suite {}", o.methods, suite.name));
+      throw InputError("--methods", fmt::format("none of '{}' is a method or label of suite {}", *o.methods, suite.name));
   }
   if (!o.scenes.empty()) {
     std::erase_if(suite.scenes, [&](const SuiteScene& s) { return std::find(o.scenes.begin(), o.scenes.end(), s.label) == o.scenes.end(); });

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,7 @@ namespace {
 struct CompareOptions {
   std::string scene;
   ImportOptions import;
-  std::string methods;
+  std::optional<std::string> methods;  // absent: every method; given, even empty: that list
   std::string size = "640x360";
   std::string out = "out/compare";
   MethodSettings settings;
@@ -34,7 +35,8 @@ struct CompareOptions {
 };
 
 void runCompare(const CompareOptions& o) {
-  const std::vector<std::string> methods = parseMethodList(o.methods.empty() ? fmt::format("{}", fmt::join(allMethodNames(), ",")) : o.methods);
+  const std::vector<std::string> methods =
+      o.methods ? parseMethodList(*o.methods) : allMethodNames();
   MethodRunner runner(o.settings, methods);
   uint32_t width = 0, height = 0;
   parseSize(o.size, width, height);

@@ -11,6 +11,7 @@
 
 #include "sombra/scene/ground.hpp"
 #include "sombra/util/error.hpp"
+#include "sombra/util/float_text.hpp"
 
 namespace sombra::cli {
 namespace {
@@ -20,14 +21,10 @@ std::vector<float> parseFloats(const std::string& option, const std::string& tex
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    try {
-      size_t used = 0;
-      const float v = std::stof(item, &used);
-      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
-      values.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(option, "'" + item + "' is not a finite number in '" + text + "'");
-    }
+    float v = 0.0f;
+    const std::string problem = parseFloat(item, v);
+    if (!problem.empty()) throw InputError(option, fmt::format("'{}' {} in '{}'", item, problem, text));
+    values.push_back(v);
   }
   return values;
 }

@@ -203,6 +203,16 @@ expect_error "--camera" render default --camera 0,0,0,0,0,0 --out "$tmp/badcam"
 expect_error "rt-cpu" render default --method nothing --out "$tmp/badmethod"
 expect_error "--counting" render default --method rt --counting zpass --out "$tmp/badcounting"
 expect_error "--methods" compare default --methods cssv,warp --out "$tmp/badcompare"
+expect_error "--methods: no method given" compare default --methods "" --out "$tmp/nomethods"
+expect_error "--methods: no method given" bench --suite quick --methods ""
+# A number out of float's range is refused as such, not as "not a finite number".
+expect_error "--light: '1e-45' underflows float" render default --light 0,10,1e-45 --out "$tmp/underflow"
+expect_error "--camera: '1e39' overflows float" render default --camera 0,1,1e39,0,0,-1 --out "$tmp/overflow"
+expect_error "--depth-bias: '1e-40' underflows float" render default --method cube --depth-bias 1e-40 --out "$tmp/tinybias"
+# An unknown file lists every procedural scene; the sphere segments are stated as the usage states them.
+expect_error "stack:N, cube-edge, box, default)" info "$tmp/nosuch.obj"
+expect_error "segments=3 is not an even S >= 4; expected spheres:NxM\[:segments=S\] with N, M >= 1 and even S >= 4" \
+  info spheres:2x2:segments=3
 printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
 expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
 expect_error "$tmp/nopath.csv" bench default --methods cssv --flythrough "$tmp/nopath.csv"

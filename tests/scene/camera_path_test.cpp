@@ -64,7 +64,9 @@ TEST(CameraPath, SavedKeyframesReadBackBitExact) {
 TEST(CameraPath, RejectsBadFilesNamingTheLine) {
   expectInputError("0,1,2,0,0,-1,0,1\n", "line 1: expected");
   expectInputError("0,0,0,0,0,-1,0,1,0\n0,0,0,0,0,-1,0,1,zero\n", "line 2: 'zero' is not a number");
-  expectInputError("nan,0,0,0,0,-1,0,1,0\n", "line 1: a value is not finite");
+  expectInputError("nan,0,0,0,0,-1,0,1,0\n", "line 1: 'nan' is not a finite number");
+  expectInputError("0,0,0,0,0,-1,0,1,1e39\n", "line 1: '1e39' overflows float");
+  expectInputError("0,0,1e-45,0,0,-1,0,1,0\n", "line 1: '1e-45' underflows float");
   expectInputError("0,0,0,0,0,0,0,1,0\n", "line 1: the view vector is zero");
   expectInputError("0,0,0,0,2,0,0,1,0\n", "line 1: the up vector is zero or parallel");
   expectInputError("# only a comment\n", "no keyframes");

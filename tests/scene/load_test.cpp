@@ -40,7 +40,10 @@ TEST(LoadScene, NamesMissingFilesAndTheProceduralAlternatives) {
     const std::string message = inputErrorMessage([&] { loadScene(spec); });
     expectContains(message, spec + ": ");
     expectContains(message, "no such file");
-    expectContains(message, "spheres:NxM");
+    // Every procedural scene, as procedural.hpp spells it.
+    for (const char* form : {"spheres:NxM[:segments=S]", "random-spheres:N[:segments=S]", "hairball:N", "stack:N",
+                             "cube-edge", "box", "default"})
+      expectContains(message, form);
   }
 }
 

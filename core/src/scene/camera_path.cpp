@@ -9,11 +9,10 @@
 #include <fmt/core.h>
 
 #include "sombra/util/error.hpp"
+#include "sombra/util/float_text.hpp"
 
 namespace sombra {
 namespace {
-
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 glm::vec3 catmullRom(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2, const glm::vec3& p3, float t) {
   const float t2 = t * t, t3 = t2 * t;
@@ -45,22 +44,14 @@ std::vector<Keyframe> loadKeyframes(const std::string& path) {
     std::vector<float> v;
     std::string token;
     while (in >> token) {
-      size_t used = 0;
       float value = 0.0f;
-      try {
-        value = std::stof(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size())
-        throw InputError(path, fmt::format("line {}: '{}' is not a number", number, token));
+      const std::string problem = parseFloat(token, value);
+      if (!problem.empty()) throw InputError(path, fmt::format("line {}: '{}' {}", number, token, problem));
       v.push_back(value);
     }
     if (v.size() != 9)
       throw InputError(path, fmt::format("line {}: expected x,y,z,vx,vy,vz,ux,uy,uz (9 numbers), got {}", number, v.size()));
     const Keyframe k{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}};
-    if (!finite(k.position) || !finite(k.direction) || !finite(k.up))
-      throw InputError(path, fmt::format("line {}: a value is not finite", number));
     if (glm::length(k.direction) == 0.0f) throw InputError(path, fmt::format("line {}: the view vector is zero", number));
     if (glm::length(glm::cross(k.direction, k.up)) == 0.0f)
       throw InputError(path, fmt::format("line {}: the up vector is zero or parallel to the view vector", number));

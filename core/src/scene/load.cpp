@@ -16,9 +16,7 @@ Scene loadScene(const std::string& spec, const ImportOptions& options) {
   } else {
     std::error_code error;
     if (!std::filesystem::exists(spec, error))
-      throw InputError(spec,
-                       "no such file, and not a procedural scene (spheres:NxM[:segments=S], "
-                       "random-spheres:N[:segments=S], hairball:N, cube-edge, default)");
+      throw InputError(spec, "no such file, and not a procedural scene (" + proceduralSpecForms() + ")");
     scene = importScene(spec, options);
   }
   validateScene(scene);

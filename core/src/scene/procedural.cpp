@@ -17,8 +17,18 @@ constexpr std::string_view kSpheresUsage = "spheres:NxM[:segments=S] with N, M >
 constexpr std::string_view kRandomSpheresUsage = "random-spheres:N[:segments=S] with N >= 1 and even S >= 4";
 constexpr std::string_view kHairballUsage = "hairball:N with N >= 1";
 constexpr std::string_view kStackUsage = "stack:N with N >= 1";
-constexpr std::array<std::string_view, 7> kNames{"spheres", "random-spheres", "hairball", "stack",
-                                                 "cube-edge", "box",     "default"};
+// Every procedural scene: its name and how a spec spells it.
+struct SpecForm {
+  std::string_view name;
+  std::string_view form;
+};
+constexpr std::array<SpecForm, 7> kSpecs{{{"spheres", "spheres:NxM[:segments=S]"},
+                                          {"random-spheres", "random-spheres:N[:segments=S]"},
+                                          {"hairball", "hairball:N"},
+                                          {"stack", "stack:N"},
+                                          {"cube-edge", "cube-edge"},
+                                          {"box", "box"},
+                                          {"default", "default"}}};
 constexpr uint32_t kDefaultSegments = 32;
 
 std::vector<std::string_view> splitFields(std::string_view spec) {
@@ -54,7 +64,7 @@ class SpecParser {
     constexpr std::string_view key = "segments=";
     if (!fields[2].starts_with(key)) fail(fmt::format("unknown option '{}'", fields[2]));
     const uint32_t s = count(fields[2].substr(key.size()), "segments");
-    if (s < 4 || s % 2 != 0) fail(fmt::format("segments {} is not even and >= 4", s));
+    if (s < 4 || s % 2 != 0) fail(fmt::format("segments={} is not an even S >= 4", s));
     return s;
   }
 
@@ -116,9 +126,15 @@ Scene makeFixedSpec(const std::string& spec, const std::vector<std::string_view>
 
 bool isProceduralSpec(const std::string& spec) {
   const std::string_view name = splitFields(spec).front();
-  for (const auto& known : kNames)
-    if (name == known) return true;
+  for (const SpecForm& spec : kSpecs)
+    if (name == spec.name) return true;
   return false;
+}
+
+std::string proceduralSpecForms() {
+  std::vector<std::string_view> forms;
+  for (const SpecForm& spec : kSpecs) forms.push_back(spec.form);
+  return fmt::format("{}", fmt::join(forms, ", "));
 }
 
 Scene makeProceduralScene(const std::string& spec) {
@@ -135,8 +151,7 @@ Scene makeProceduralScene(const std::string& spec) {
   } else if (fields[0] == "cube-edge" || fields[0] == "box" || fields[0] == "default") {
     scene = makeFixedSpec(spec, fields);
   } else {
-    throw InputError(spec, fmt::format("unknown procedural scene; expected {}, {}, {}, {}, cube-edge, box or default",
-                                       kSpheresUsage, kRandomSpheresUsage, kHairballUsage, kStackUsage));
+    throw InputError(spec, fmt::format("unknown procedural scene; expected one of {}", proceduralSpecForms()));
   }
   scene.name = spec;
   return scene;

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "sombra/gpu/method_options.hpp"
+#include "sombra/util/float_text.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
 
 namespace sombra::gpu {
@@ -33,15 +34,9 @@ std::vector<float> parseNumbers(MethodOption option, const std::string& text) {
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    size_t used = 0;
     float v = 0.0f;
-    try {
-      v = std::stof(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw OptionError(option, fmt::format("'{}' is not a finite number", item));
+    const std::string problem = parseFloat(item, v);
+    if (!problem.empty()) throw OptionError(option, fmt::format("'{}' {}", item, problem));
     values.push_back(v);
   }
   return values;

@@ -51,6 +51,10 @@ inline constexpr uint64_t kMaxProceduralTriangles = uint64_t{1} << 30;
 // checked here), so a file literally named "default", "box" or "cube-edge" is not loadable by that name.
 bool isProceduralSpec(const std::string& spec);
 
+// The spec of every procedural scene, as the list above spells it: "spheres:NxM[:segments=S],
+// random-spheres:N[:segments=S], hairball:N, stack:N, cube-edge, box, default".
+std::string proceduralSpecForms();
+
 // Builds the scene `spec` names (scene.name = spec). Throws InputError(spec, ...) saying what is
 // expected for an unknown name, malformed or out-of-range numbers, or too many triangles.
 Scene makeProceduralScene(const std::string& spec);
