@@ -32,12 +32,13 @@ sombra_tests(view sombra_viewer)
 target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
-set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
+# Exit 77: every check passed but a scene of ../shared/scenes was absent (listed as skipped).
+set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh $<TARGET_FILE:sombra>)
 set_tests_properties(view PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
-set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)

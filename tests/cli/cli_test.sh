@@ -9,6 +9,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 passes=0
+missing=()  # scenes of $scenes that are absent: the run ends skipped (exit 77) naming them
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { passes=$((passes + 1)); }
 
@@ -37,7 +38,7 @@ done
 for file in sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference.obj \
             stanford-dragon/dragon_vrip.ply stanford-dragon/dragon_vrip_res4.ply \
             stanford-bunny/bunny-glmark2-closed.obj utah-teapot/teapot.obj; do
-  [ -f "$scenes/$file" ] || continue
+  if [ ! -f "$scenes/$file" ]; then missing+=("$scenes/$file"); continue; fi
   check_scene "$scenes/$file" "$(basename "$file")"
 done
 
@@ -277,4 +278,5 @@ if [ "$rc" = 1 ] && grep -q "no OpenCL platform found" "$tmp/err.txt" && [ ! -e 
 else fail "cpusv --kernel opencl without an OpenCL platform gave exit $rc and: $(cat "$tmp/err.txt")"; fi
 
 echo "cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+[ "$failures" -eq 0 ] || exit 1
+if [ ${#missing[@]} -gt 0 ]; then echo "SKIPPED: absent, not checked: ${missing[*]}"; exit 77; fi

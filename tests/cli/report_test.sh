@@ -147,7 +147,9 @@ grep -q "tiny.json" "$tmp/err" || fail "report's error does not name the file: $
 
 # --ground: a lone model gets a receiver plane, and its shadow falls on it.
 teapot="$scenes/utah-teapot/teapot.obj"
-if [ -f "$teapot" ]; then
+absent=""
+[ -f "$teapot" ] || absent="$teapot"
+if [ -z "$absent" ]; then
   plain=$("$sombra" info "$teapot" --json | $python -c 'import json,sys; print(json.load(sys.stdin)["triangles"])')
   ground=$("$sombra" info "$teapot" --ground --json | $python -c 'import json,sys; print(json.load(sys.stdin)["triangles"])')
   [ "$ground" = $((plain + 2)) ] || fail "--ground: $plain triangles without, $ground with"
@@ -167,4 +169,6 @@ PY
 fi
 
 [ $failures -eq 0 ] || exit 1
+# Without the teapot --ground went unchecked: the run ends skipped (exit 77), naming it.
+if [ -n "$absent" ]; then echo "SKIPPED: absent, --ground not checked: $absent"; exit 77; fi
 echo "report: suites, shards, merge, report and --ground pass"

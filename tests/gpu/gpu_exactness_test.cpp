@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "missing_scenes.hpp"
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
@@ -113,12 +114,10 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const std::string method = GetParam().substr(0, GetParam().find('+'));
   const bool zPass = GetParam() != method;
+  test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
-    if (c.file && !std::filesystem::exists(std::string(SOMBRA_SCENES_DIR) + "/" + c.spec)) {
-      std::printf("%s: %s missing, skipped\n", c.name.c_str(), c.spec.c_str());
-      continue;
-    }
+    if (c.file && !missing.present(std::string(SOMBRA_SCENES_DIR) + "/" + c.spec)) continue;
     const Scene scene = loadCase(c);
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, test::singleFrame(method, zPass));
     const GBuffer& g = r.gbuffer;
@@ -146,6 +145,7 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
     EXPECT_LT(double(boundary), 0.0005 * double(m.mask.pixels));
   }
   test::expectNoValidationErrors(renderer);
+  missing.skipIfAny();
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, GpuExactness, ::testing::ValuesIn(test::methodVariants()),

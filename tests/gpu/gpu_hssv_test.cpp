@@ -4,7 +4,6 @@
 // octree's IDs compressed (decoded in the kernel) against expanded ones.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "missing_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/build.hpp"
 #include "sombra/octree/geometry.hpp"
@@ -92,13 +92,11 @@ void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bo
 
 TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
   gpu::Renderer& renderer = test::validatedRenderer();
+  test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
-    if (c.file && !std::filesystem::exists(path)) {
-      std::printf("%s: %s missing, skipped\n", c.name.c_str(), path.c_str());
-      continue;
-    }
+    if (c.file && !missing.present(path)) continue;
     Scene scene = loadScene(path);
     if (c.camera) scene.camera = *c.camera;
     if (c.light) scene.light = *c.light;
@@ -112,6 +110,7 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
     }
   }
   test::expectNoValidationErrors(renderer);
+  missing.skipIfAny();
 }
 
 // Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "missing_scenes.hpp"
 #include "scene/mesh_writers.hpp"
 #include "scene/scene_test_support.hpp"
 #include "sombra/scene/load.hpp"
@@ -89,7 +90,8 @@ bool readBySombra(const std::string& extension) {
   return extension == ".obj" || extension == ".ply" || extension == ".stl";
 }
 
-std::vector<Seed> seeds() {
+// The seeds; the teapot's, from ../shared/scenes, is noted in `missing` where absent.
+std::vector<Seed> seeds(test::MissingScenes& missing) {
   const test::TestMesh cube{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
                             {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4}, {2, 3, 7}, {2, 7, 6}}};
   std::vector<Seed> all{
@@ -109,7 +111,7 @@ std::vector<Seed> seeds() {
       {"quad.gltf", ".gltf", kGltf},
       {"quad.dae", ".dae", kCollada},
   };
-  if (std::filesystem::exists(std::string(SOMBRA_SCENES_DIR) + "/utah-teapot/teapot.obj"))
+  if (missing.present(std::string(SOMBRA_SCENES_DIR) + "/utah-teapot/teapot.obj"))
     all.push_back({"teapot-start.obj", ".obj", teapotStart()});
   // The corpus files that hang Assimp would make most of their mutations wait for the watchdog;
   // import_watchdog_test loads them as they are.
@@ -188,17 +190,20 @@ uint64_t casesPerSeed(bool assimp) {
 TEST(ImportFuzz, EverySeedLoads) {
   const TempDir dir;
   size_t checked = 0;
-  for (const Seed& seed : seeds()) {
+  test::MissingScenes missing;
+  for (const Seed& seed : seeds(missing)) {
     if (std::filesystem::exists(std::filesystem::path(SOMBRA_REGRESSIONS_DIR) / seed.name)) continue;
     const Scene scene = loadScene(dir.write(seed.name, seed.bytes), {Importer::Automatic, 30.0});
     EXPECT_GE(scene.triangles.size(), 2u) << seed.name;
     ++checked;
   }
   EXPECT_GE(checked, 10u);
+  missing.skipIfAny();
 }
 
 TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
-  const std::vector<Seed> all = seeds();
+  test::MissingScenes missing;
+  const std::vector<Seed> all = seeds(missing);
   const char* keep = std::getenv("SOMBRA_FUZZ_KEEP");
   const TempDir dir;
   uint64_t loaded = 0, refused = 0, stopped = 0;
@@ -237,6 +242,7 @@ TEST(ImportFuzz, EveryMutatedInputLoadsOrFailsWithAnInputError) {
   // The mutations must leave some inputs readable, or the fuzzing only tests the first check.
   EXPECT_GT(loaded, 0u);
   EXPECT_GT(refused, 0u);
+  missing.skipIfAny();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "missing_scenes.hpp"
 #include "silhouette/test_support.hpp"
 #include "sombra/silhouette/conservation.hpp"
 #include "sombra/silhouette/extractor.hpp"
@@ -87,8 +88,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Conservation,
 // light is in or next to its plane, so a vertex ends up with unbalanced silhouette edges.
 TEST(NaiveConservation, BreaksForLightsInTrianglePlanes) {
   uint64_t violations = 0, lightsTested = 0;
+  test::MissingScenes missing;
   for (const char* name : {"cube-edge", "utah-teapot/teapot.obj", "stanford-bunny/npm-bunny-converted.obj"}) {
-    if (!test::sceneAvailable(name)) continue;
+    if (!test::sceneAvailable(name)) {
+      missing.note(test::sceneSpec(name));
+      continue;
+    }
     const test::LoadedScene s = test::loadWithAdjacency(name);
     test::LightGenerator generator(s.adjacency, s.scene.bounds(), 7);
     std::vector<glm::vec4> lights;
@@ -104,8 +109,8 @@ TEST(NaiveConservation, BreaksForLightsInTrianglePlanes) {
     violations += v.lights;
     lightsTested += lights.size();
   }
-  if (lightsTested == 0) GTEST_SKIP() << "no scene available";
   EXPECT_GT(violations, 0u) << "naive conserved for all " << lightsTested << " in-plane lights";
+  missing.skipIfAny();
 }
 
 // The cube-edge scene's own light lies exactly in the plane of the face x = 1.

@@ -9,6 +9,7 @@
 #include <random>
 #include <tuple>
 
+#include "missing_scenes.hpp"
 #include "silhouette/test_support.hpp"
 #include "sombra/silhouette/analyze.hpp"
 #include "sombra/silhouette/conservation.hpp"
@@ -182,10 +183,12 @@ std::vector<int> perEdge(const EdgeAdjacency& adj, const Silhouette& s) {
 }
 
 TEST(InstanceSplitting, DoesNotChangePerEdgeMultiplicity) {
-  bool any = false;
+  test::MissingScenes missing;
   for (const char* name : {"sibenik/sibenik.obj", "stanford-dragon/dragon_vrip_res4.ply", "conference/conference.obj"}) {
-    if (!test::sceneAvailable(name)) continue;
-    any = true;
+    if (!test::sceneAvailable(name)) {
+      missing.note(test::sceneSpec(name));
+      continue;
+    }
     const Scene scene = loadScene(test::sceneSpec(name));
     std::vector<EdgeAdjacency> adjacencies;
     for (const uint32_t maxOpposite : {1u, 2u, 3u, 8u})
@@ -204,7 +207,7 @@ TEST(InstanceSplitting, DoesNotChangePerEdgeMultiplicity) {
       }
     }
   }
-  if (!any) GTEST_SKIP() << "no scene available";
+  missing.skipIfAny();
 }
 
 TEST(ConservationReport, CountsTheEndsOfAnOpenChain) {

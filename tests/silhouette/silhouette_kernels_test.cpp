@@ -12,6 +12,7 @@
 
 #include <hwy/targets.h>
 
+#include "missing_scenes.hpp"
 #include "silhouette/test_support.hpp"
 #include "sombra/silhouette/encoding.hpp"
 #include "sombra/silhouette/extractor.hpp"
@@ -110,11 +111,13 @@ double edgeOnMeasure(const EdgeAdjacency& adj, uint32_t triangle, const glm::vec
 constexpr double kEdgeOnLimit = 1e-6;
 
 TEST(ReferenceEdgeVsRobust3, DifferOnlyOnNearlyEdgeOnTriangles) {
-  bool any = false;
+  test::MissingScenes missing;
   for (const char* name : {"utah-teapot/teapot.obj", "stanford-bunny/npm-bunny-converted.obj",
                            "stanford-dragon/dragon_vrip_res4.ply", "sibenik/sibenik.obj"}) {
-    if (!test::sceneAvailable(name)) continue;
-    any = true;
+    if (!test::sceneAvailable(name)) {
+      missing.note(test::sceneSpec(name));
+      continue;
+    }
     const test::LoadedScene s = test::loadWithAdjacency(name);
     const double diagonal = s.scene.bounds().diagonal();
     test::LightGenerator generator(s.adjacency, s.scene.bounds(), 99);
@@ -150,7 +153,7 @@ TEST(ReferenceEdgeVsRobust3, DifferOnlyOnNearlyEdgeOnTriangles) {
                "most edge-on triangle of a differing instance at most {:.3g}\n",
                name, lightsDiffering, lights, instancesDiffering, worst);
   }
-  if (!any) GTEST_SKIP() << "no scene available";
+  missing.skipIfAny();
 }
 
 }  // namespace
