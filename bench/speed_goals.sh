@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Issue 13's goals side by side in one table (docs/PERFORMANCE.md records its output):
+# Issue 13's goals side by side in one table (bench/performance.sh writes it into docs/PERFORMANCE.md):
 #   1. cssv, hssv, gssv, tssv, cpusv on the anchor scene and Sponza, 512x512, the anchor's path and
 #      light (../shared/anchor/README.md), total and shadow ms, beside half the framework's totals;
-#   2. cssv shadow ms at 1280x720: Sponza with the light inside and the dragon (PERFORMANCE.md's views);
+#   2. cssv shadow ms at 1280x720: Sponza with the light inside and the dragon (the views of
+#      docs/history/PERFORMANCE-2026-12.md);
 #   3. G-buffer + shading ms at 512x512 on the anchor scene;
 #   4. HSSV CPU traversal against SIMD brute force (Conference depth 5, spheres:64x64 with 5.9 M
 #      edges), single-threaded and threaded (both sides), and the GPU hssv method's memory on

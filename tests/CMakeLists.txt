@@ -34,6 +34,9 @@ target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CM
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
 # Exit 77: every check passed but a scene of ../shared/scenes was absent (listed as skipped).
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+add_test(NAME cli_docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_test.sh $<TARGET_FILE:sombra>
+         ${CMAKE_SOURCE_DIR}/docs/CLI.md)
+set_tests_properties(cli_docs PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh $<TARGET_FILE:sombra>)
 set_tests_properties(view PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 

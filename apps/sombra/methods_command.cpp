@@ -22,14 +22,60 @@ std::string rasterCoverage(const gpu::Renderer& renderer) {
   }
 }
 
+// `a`, `b`, ... as Markdown code spans; "—" for none.
+std::string codeList(const std::vector<std::string>& items) {
+  if (items.empty()) return "—";
+  std::vector<std::string> code;
+  for (const std::string& item : items) code.push_back("`" + item + "`");
+  return fmt::format("{}", fmt::join(code, ", "));
+}
+
+// The methods that take `option`, or "every Vulkan method".
+std::string takers(gpu::MethodOption option) {
+  std::vector<std::string> names;
+  bool everyDeviceMethod = true;
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    if (method.takes(option)) names.push_back(method.name);
+    else if (method.onDevice) everyDeviceMethod = false;
+  }
+  return everyDeviceMethod ? "every Vulkan method" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+// The tables of docs/CLI.md: every method's traits and every method option's schema, from the
+// registry and the options' table alone (no device), so that the doc can be checked against them.
+void printMarkdown() {
+  fmt::print("| method | family | precise | device features | options |\n|---|---|---|---|---|\n");
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    std::vector<std::string> features, options;
+    for (const gpu::DeviceFeature f : method.features) features.emplace_back(gpu::featureName(f));
+    for (const gpu::MethodOption option : method.options) options.push_back(gpu::optionSchema(option).flag);
+    fmt::print("| `{}` | {} | {} | {} | {} |\n", method.name, gpu::familyName(method.family),
+               method.precise ? "yes" : "no (scored)", method.onDevice ? codeList(features) : "none (CPU)",
+               codeList(options));
+  }
+  fmt::print("\n| option | values | default | methods | what it does |\n|---|---|---|---|---|\n");
+  for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
+    const std::string values = schema.choices.empty() ? "`" + schema.valueName + "`" : codeList(schema.choices);
+    const std::string defaultValue = schema.defaultValue.empty() ? "—" : "`" + schema.defaultValue + "`";
+    std::string help = schema.help;
+    for (size_t bar = help.find('|'); bar != std::string::npos; bar = help.find('|', bar + 2)) help.replace(bar, 1, "\\|");
+    fmt::print("| `{}` | {} | {} | {} | {} |\n", schema.flag, values, defaultValue, takers(schema.option), help);
+  }
+}
+
 struct MethodsOptions {
   bool json = false;
+  bool markdown = false;
   bool runnable = false;
   std::string device;
   std::vector<std::string> disabledFeatures;
 };
 
 void runMethods(const MethodsOptions& o) {
+  if (o.markdown) {
+    printMarkdown();
+    return;
+  }
   std::unique_ptr<gpu::Renderer> renderer;
   nlohmann::json report = nlohmann::json::array();
   std::vector<std::string> runs;
@@ -76,6 +122,8 @@ void addMethodsCommand(CLI::App& app) {
   auto options = std::make_shared<MethodsOptions>();
   CLI::App* cmd = app.add_subcommand("methods", "Every shadow method, its traits and whether this device runs it");
   cmd->add_flag("--json", options->json, "Print JSON");
+  cmd->add_flag("--markdown", options->markdown,
+                "Print the method and option tables of docs/CLI.md (from the registry; no device)");
   cmd->add_flag("--runnable", options->runnable, "Print only the methods that run, comma-separated");
   cmd->add_option("--device", options->device, "Use the Vulkan device whose name contains this");
   cmd->add_option("--disable-feature", options->disabledFeatures,

@@ -152,7 +152,7 @@ void traverseThreaded(const TreeView& view, uint64_t lowest, const InstancePlane
 
 // Instances per window of TraversalOrder::Windows: 16 KB of the set, inside the first-level data
 // cache. (Conference, depth 5, SIMD: 4096 instances took 0.94 ms per light, 16384 0.77, 65536 0.71,
-// one window 0.68, TraversalOrder::Groups 0.58; docs/PERFORMANCE.md.)
+// one window 0.68, TraversalOrder::Groups 0.58; docs/history/PERFORMANCE-2026-12.md.)
 constexpr uint32_t kWindow = 16384;
 
 // The IDs of one group on the light's path not read yet: the next one (decoded ahead), how many

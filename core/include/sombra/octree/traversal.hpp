@@ -18,8 +18,9 @@ namespace sombra {
 // Groups: one group after another, so consecutive SE stores land all over the set of found edges
 // (0.45 MB for Conference). Windows: every SE group advanced through one window of instance IDs at
 // a time (their lists are ascending), so that the part of the set being written stays in the
-// first-level cache. Measured slower (docs/PERFORMANCE.md: switching between ~1000 cursors per
-// window costs more than the second-level cache misses it saves), so Groups is the default.
+// first-level cache. Measured slower (docs/history/PERFORMANCE-2026-12.md: switching between
+// ~1000 cursors per window costs more than the second-level cache misses it saves), so Groups is
+// the default.
 enum class TraversalOrder { Groups, Windows };
 
 struct TraversalCounts {

@@ -32,7 +32,7 @@ constexpr uint64_t kCrossingBytes = 24;
 constexpr uint64_t kMiB = uint64_t(1) << 20;
 // dpsv_traverse.comp.glsl's kStackSize per traversal: the paper's hybrid keeps a short stack; the
 // stack traversal (the default: with hybrid the fastest on lavapipe, within noise of each other,
-// docs/PERFORMANCE.md) one that the scenes measured never fill.
+// docs/history/PERFORMANCE-2026-12.md) one that the scenes measured never fill.
 constexpr int kHybridStack = 8;
 constexpr int kFullStack = 64;
 

@@ -17,8 +17,9 @@ enum class OftsCoverage {
 };
 
 // What `choice` runs on `context`'s device: raster is the extension where the device has it, else
-// the enlarged triangles; auto is compute (on lavapipe the fastest, docs/PERFORMANCE.md). Throws
-// UnsupportedError where raster lacks geometryShader or fragmentStoresAndAtomics.
+// the enlarged triangles; auto is compute (on lavapipe the fastest,
+// docs/history/PERFORMANCE-2026-12.md). Throws UnsupportedError where raster lacks geometryShader
+// or fragmentStoresAndAtomics.
 OftsCoverage oftsCoverage(const Context& context, LightGridOptions::Coverage choice);
 // "compute", "raster (VK_EXT_conservative_rasterization)", "raster (triangles enlarged in a
 // geometry shader)".

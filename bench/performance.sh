@@ -1,0 +1,172 @@
+#!/usr/bin/env bash
+# Regenerates the figures of docs/PERFORMANCE.md: runs each section's commands (the ones printed
+# above its table in the doc) and rewrites the table between the section's markers
+# "<!-- performance.sh: NAME -->" and "<!-- /performance.sh: NAME -->", with the date, commit,
+# device and the load average before and after. Run it on an idle machine; every figure is then
+# from one run of this script.
+#
+#   bench/performance.sh                      # every section
+#   SECTIONS="anchor lights" bench/performance.sh
+#
+# Sections: cpu (the Google Benchmark programs: adjacency, import, silhouette, exact CPU shadows,
+# HSSV octree), anchor (every method on the anchor scene of ../shared/anchor, ROUNDS rounds
+# alternating), sponza (every method on Sponza at 1280x720 with the light inside), lights (shadow
+# time against 1, 2, 4, 8 lights, bench/light_count.sh), quality (Table 4.3 on the default
+# scene), goals (bench/speed_goals.sh, issue 13's levers on and off).
+# Environment: SOMBRA (the binary, default build/bin/sombra; the benchmark programs beside it),
+# SOMBRA_SCENES (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (3),
+# FRAMES (10), DOC (default docs/PERFORMANCE.md), OUT (default out/performance: every raw result).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+sombra="${SOMBRA:-$root/build/bin/sombra}"
+bin="$(dirname "$sombra")"
+scenes="${SOMBRA_SCENES:-$root/../shared/scenes}"
+anchor="${ANCHOR:-$root/../shared/anchor}"
+rounds="${ROUNDS:-3}"
+frames="${FRAMES:-10}"
+doc="${DOC:-$root/docs/PERFORMANCE.md}"
+out="${OUT:-$root/out/performance}"
+sections="${SECTIONS:-cpu anchor sponza lights quality goals}"
+python=/usr/bin/python3
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
+mkdir -p "$XDG_RUNTIME_DIR" "$out"
+chmod 700 "$XDG_RUNTIME_DIR"
+commit="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+methods="$("$sombra" methods --runnable)"
+device="$("$sombra" methods --json | $python -c 'import json,sys; print(json.load(sys.stdin)["device"])')"
+load() { cut -d' ' -f1-3 /proc/loadavg; }
+
+# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts.
+write_section() {
+  local name="$1" table="$2" before="$3"
+  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$device" "$before" "$(load)" <<'PY'
+import sys
+doc_path, name, table_path, date, commit, device, before, after = sys.argv[1:]
+begin, end = f"<!-- performance.sh: {name} -->\n", f"<!-- /performance.sh: {name} -->\n"
+doc = open(doc_path).read()
+if doc.count(begin) != 1 or doc.count(end) != 1:
+    sys.exit(f"{doc_path}: no section {name} (markers {begin.strip()} ... {end.strip()})")
+head, rest = doc.split(begin)
+_, tail = rest.split(end)
+stamp = f"Measured {date}, commit {commit}, {device}, load average {before} before and {after} after.\n\n"
+open(doc_path, "w").write(head + begin + stamp + open(table_path).read().rstrip("\n") + "\n" + end + tail)
+PY
+  echo "performance: section $name written"
+}
+
+# cpu: the Google Benchmark programs, medians of 3 repetitions.
+section_cpu() {
+  local before; before="$(load)"
+  "$bin/adjacency_bench" --benchmark_min_time=1 --benchmark_format=json > "$out/adjacency.json"
+  "$bin/import_bench" --benchmark_min_time=1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_format=json > "$out/import.json"
+  "$bin/silhouette_bench" --benchmark_format=json > "$out/silhouette.json"
+  "$bin/reference_bench" --benchmark_format=json > "$out/reference.json"
+  "$bin/octree_bench" --benchmark_filter='octreeBuild/(sponza|conference)|octreeTraversal/conference|bruteForce/conference' \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json > "$out/octree.json"
+  $python - "$out" > "$out/cpu.md" <<'PY'
+import json, sys
+out = sys.argv[1]
+print("| program | benchmark | time (median of its runs) |\n|---|---|---|")
+for program in ("adjacency", "import", "silhouette", "reference", "octree"):
+    rows = {}
+    for b in json.load(open(f"{out}/{program}.json"))["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        rows[b["run_name"]] = f'{b["real_time"]:.3g} {b["time_unit"]}'
+    for name, time in rows.items():
+        print(f"| {program}_bench | `{name}` | {time} |")
+PY
+  write_section cpu "$out/cpu.md" "$before"
+}
+
+# Per method of the bench JSONs $2..: total and shadow ms per round, memory, differing pixels.
+method_table() {
+  $python - "$@" <<'PY'
+import json, sys
+rounds = [json.load(open(path))["configurations"] for path in sys.argv[1:]]
+order = [c["label"] for c in rounds[0]]
+print("| method | total ms (per round) | shadow ms (per round) | shadow min–max ms (round 1) | memory MB | pixels differing |")
+print("|---|---|---|---|---|---|")
+for label in order:
+    runs = [next((c for c in r if c["label"] == label), None) for r in rounds]
+    runs = [c for c in runs if c]
+    total = " / ".join(f'{c["stage_mean_ms"].get("total", 0):.1f}' for c in runs)
+    shadow = " / ".join(f'{c["stage_mean_ms"].get("shadow", 0):.1f}' for c in runs)
+    first = runs[0]
+    differing = first["differing_pixels"]
+    print(f'| {label} | {total} | {shadow} | {first["shadow_ms"]["min"]:.1f}–{first["shadow_ms"]["max"]:.1f} '
+          f'| {first["memory_bytes"] / 1e6:.2f} | {"—" if differing is None else differing} |')
+PY
+}
+
+# anchor: every method the device runs on the anchor scene, its path, light and size, one bench
+# per round with all methods, so that the methods alternate.
+section_anchor() {
+  local before; before="$(load)"
+  (cd "$out" && $python "$anchor/gen.py" > /dev/null)
+  local jsons=()
+  for round in $(seq "$rounds"); do
+    "$sombra" bench "$out/spheres.obj" --methods "rt-cpu,$methods" --flythrough "$anchor/fly.csv" --frames "$frames" \
+      --size 512x512 --light 3,12,2,1 --csv "$out/anchor_$round.csv" --json "$out/anchor_$round.json" > /dev/null
+    jsons+=("$out/anchor_$round.json")
+  done
+  method_table "${jsons[@]}" > "$out/anchor.md"
+  write_section anchor "$out/anchor.md" "$before"
+}
+
+# sponza: every method on Sponza at 1280x720 along the suites' Sponza path, the light inside.
+section_sponza() {
+  local before; before="$(load)"
+  local jsons=()
+  for round in $(seq "$rounds"); do
+    "$sombra" bench "$scenes/sponza-dabrovic/sponza.obj" --methods "rt-cpu,$methods" \
+      --flythrough "$root/bench/suites/paths/sponza.keys" --frames "$frames" --size 1280x720 --light 0,12,0 --fov 70 \
+      --csv "$out/sponza_$round.csv" --json "$out/sponza_$round.json" > /dev/null
+    jsons+=("$out/sponza_$round.json")
+  done
+  method_table "${jsons[@]}" > "$out/sponza.md"
+  write_section sponza "$out/sponza.md" "$before"
+}
+
+# lights: shadow ms against the number of lights on the anchor scene.
+section_lights() {
+  local before; before="$(load)"
+  (cd "$out" && $python "$anchor/gen.py" > /dev/null)
+  SOMBRA="$sombra" "$root/bench/light_count.sh" "$out/spheres.obj" 3,12,2 512x512 "rt-cpu,$methods" "$frames" \
+    > "$out/lights.md"
+  write_section lights "$out/lights.md" "$before"
+}
+
+# quality: Table 4.3 on the default scene (every shadow map at 512 to 4096 texels, 640x360).
+section_quality() {
+  local before; before="$(load)"
+  "$sombra" quality default --out "$out/quality" > /dev/null
+  $python - "$out/quality/quality.json" > "$out/quality.md" <<'PY'
+import json, sys
+cells = json.load(open(sys.argv[1]))["cells"]
+print("| method | map size | lit coverage | dark coverage | missing shadow px | extra shadow px | memory MB |")
+print("|---|---|---|---|---|---|---|")
+for c in cells:
+    print(f'| {c["method"]} | {c["sm_size"]} | {c["lit_coverage"]:.4f} | {c["dark_coverage"]:.4f} | '
+          f'{c["missing_shadow"]} | {c["extra_shadow"]} | {c["memory_bytes"] / 1e6:.1f} |')
+PY
+  write_section quality "$out/quality.md" "$before"
+}
+
+# goals: bench/speed_goals.sh's tables as it prints them.
+section_goals() {
+  local before; before="$(load)"
+  SOMBRA="$sombra" SOMBRA_SCENES="$scenes" ANCHOR="$anchor" OUT="$out/speed_goals" FRAMES="$frames" \
+    "$root/bench/speed_goals.sh" | grep -E '^\||^$' > "$out/goals.md"
+  write_section goals "$out/goals.md" "$before"
+}
+
+start=$(date +%s)
+for section in $sections; do
+  case "$section" in
+    cpu | anchor | sponza | lights | quality | goals) "section_$section" ;;
+    *) echo "performance: unknown section '$section'" >&2; exit 2 ;;
+  esac
+done
+echo "performance: $(( $(date +%s) - start )) s; raw results in $out"
