@@ -107,7 +107,7 @@ section_anchor() {
   (cd "$out" && $python "$anchor/gen.py" > /dev/null)
   local jsons=()
   for round in $(seq "$rounds"); do
-    "$sombra" bench "$out/spheres.obj" --methods "rt-cpu,$methods" --flythrough "$anchor/fly.csv" --frames "$frames" \
+    "$sombra" bench "$out/spheres.obj" --methods "$methods" --flythrough "$anchor/fly.csv" --frames "$frames" \
       --size 512x512 --light 3,12,2,1 --csv "$out/anchor_$round.csv" --json "$out/anchor_$round.json" > /dev/null
     jsons+=("$out/anchor_$round.json")
   done
@@ -120,7 +120,7 @@ section_sponza() {
   local before; before="$(load)"
   local jsons=()
   for round in $(seq "$rounds"); do
-    "$sombra" bench "$scenes/sponza-dabrovic/sponza.obj" --methods "rt-cpu,$methods" \
+    "$sombra" bench "$scenes/sponza-dabrovic/sponza.obj" --methods "$methods" \
       --flythrough "$root/bench/suites/paths/sponza.keys" --frames "$frames" --size 1280x720 --light 0,12,0 --fov 70 \
       --csv "$out/sponza_$round.csv" --json "$out/sponza_$round.json" > /dev/null
     jsons+=("$out/sponza_$round.json")
@@ -133,7 +133,7 @@ section_sponza() {
 section_lights() {
   local before; before="$(load)"
   (cd "$out" && $python "$anchor/gen.py" > /dev/null)
-  SOMBRA="$sombra" "$root/bench/light_count.sh" "$out/spheres.obj" 3,12,2 512x512 "rt-cpu,$methods" "$frames" \
+  SOMBRA="$sombra" "$root/bench/light_count.sh" "$out/spheres.obj" 3,12,2 512x512 "$methods" "$frames" \
     > "$out/lights.md"
   write_section lights "$out/lights.md" "$before"
 }
