@@ -55,13 +55,9 @@ void depthStencilBarrier(vk::CommandBuffer cmd) {
 }
 
 void draw(vk::CommandBuffer cmd, const VolumeTriangles& triangles) {
-  if (triangles.indirect) {
-    cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
-    cmd.drawIndirect(triangles.indirect, triangles.indirectOffset, 1, sizeof(vk::DrawIndirectCommand));
-  } else if (triangles.count > 0) {
-    cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
-    cmd.draw(3 * triangles.count, 1, 3 * triangles.firstTriangle, 0);
-  }
+  if (triangles.count == 0) return;
+  cmd.bindVertexBuffers(0, triangles.vertices, vk::DeviceSize(0));
+  cmd.draw(3 * triangles.count, 1, 3 * triangles.firstTriangle, 0);
 }
 
 // Stencil operations of the counting: z-fail counts the faces behind the visible surface
@@ -110,9 +106,10 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       gbuffer_(setup.gbuffer),
       scene_(setup.scene),
       counting_(stencilCounting(setup.options)),
-      finiteSides_(counting_ == StencilCounting::ZPass && setup.options.extrusion == "finite"),
-      scissorBox_(setup.options.scissor == "box"),
-      counterChoice_(setup.options.volumeCounter),
+      finiteSides_(counting_ == StencilCounting::ZPass &&
+                   setup.options.stencil.extrusion == StencilOptions::Extrusion::Finite),
+      scissorBox_(setup.options.stencil.scissor == StencilOptions::Scissor::Box),
+      counterChoice_(setup.options.stencil.volumeCounter),
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
@@ -248,8 +245,8 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
 }
 
 VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
-  if (counterChoice_ == "stencil") return VolumeCounter::Stencil;
-  if (counterChoice_ == "float") return VolumeCounter::Float;
+  if (counterChoice_ == StencilOptions::VolumeCounter::Stencil) return VolumeCounter::Stencil;
+  if (counterChoice_ == StencilOptions::VolumeCounter::Float) return VolumeCounter::Float;
   const uint32_t bound = scene_.volumeOverlapBound(light);
   if (bound <= kStencilCapacity) return VolumeCounter::Stencil;
   if (bound >= kFloatCapacity)

@@ -21,10 +21,10 @@ namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
 
-// MethodOptions::counting: "auto" is z-pass, exact wherever the camera is (its own count starts
+// StencilOptions::counting: Auto is z-pass, exact wherever the camera is (its own count starts
 // every pixel), and cheaper (no caps, fewer faces rasterized).
 inline StencilCounting stencilCounting(const MethodOptions& options) {
-  return options.counting == "zfail" ? StencilCounting::ZFail : StencilCounting::ZPass;
+  return options.stencil.counting == StencilOptions::Counting::ZFail ? StencilCounting::ZFail : StencilCounting::ZPass;
 }
 
 // Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
@@ -32,27 +32,17 @@ inline StencilCounting stencilCounting(const MethodOptions& options) {
 // test inverted for z-fail, since colour is written where the depth test passes.
 enum class VolumeCounter { Stencil, Float };
 
-// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
-// `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
+// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`.
 struct VolumeTriangles {
   vk::Buffer vertices;
   uint32_t firstTriangle = 0;
   uint32_t count = 0;
-  vk::Buffer indirect;
-  vk::DeviceSize indirectOffset = 0;
 
   static VolumeTriangles direct(vk::Buffer vertices, uint32_t firstTriangle, uint32_t count) {
     VolumeTriangles t;
     t.vertices = vertices;
     t.firstTriangle = firstTriangle;
     t.count = count;
-    return t;
-  }
-  static VolumeTriangles fromIndirect(vk::Buffer vertices, vk::Buffer indirect, vk::DeviceSize offset) {
-    VolumeTriangles t;
-    t.vertices = vertices;
-    t.indirect = indirect;
-    t.indirectOffset = offset;
     return t;
   }
 };
@@ -141,9 +131,6 @@ class ShadowVolumePass {
   void record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
               const VolumeTriangles& lightCaps) const;
 
-  // The counter of the light recorded last.
-  VolumeCounter counter() const { return counter_; }
-
   // Bytes of the buffers and images the pass owns (z-pass's count; the float counter's image
   // once a light has needed it).
   uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
@@ -174,9 +161,9 @@ class ShadowVolumePass {
   const GBufferPass& gbuffer_;
   SceneResources& scene_;
   StencilCounting counting_;
-  bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
-  bool scissorBox_;   // MethodOptions::scissor is "box"
-  std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
+  bool finiteSides_;  // StencilOptions::extrusion is Finite and the counting z-pass
+  bool scissorBox_;   // StencilOptions::scissor is Box
+  StencilOptions::VolumeCounter counterChoice_;
   std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
