@@ -64,4 +64,4 @@ target_include_directories(sombra_gpu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 set_target_properties(sombra_gpu PROPERTIES EXPORT_NAME gpu)
 install(TARGETS sombra_gpu EXPORT sombraTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/sombra/gpu DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sombra)
-target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume sombra::octree Vulkan::Vulkan)
+target_link_libraries(sombra_gpu PUBLIC sombra::scene sombra::image PRIVATE sombra::shadow_volume sombra::octree sombra::reference Vulkan::Vulkan)

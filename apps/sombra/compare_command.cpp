@@ -57,7 +57,7 @@ void runCompare(const CompareOptions& o) {
     // Over the lights: counts add up, coverage scores are means.
     nlohmann::json total = {{"surface_pixels", 0},  {"compared_pixels", 0},     {"differing", 0},
                             {"missing_shadow", 0},  {"extra_shadow", 0},        {"differing_near_boundary", 0},
-                            {"differing_boundary_in_pixel", 0}, {"differing_elsewhere", 0},
+                            {"differing_boundary_in_pixel", 0}, {"differing_elsewhere", 0}, {"redecided_pixels", 0},
                             {"lit_coverage", 0.0},  {"dark_coverage", 0.0}};
     uint64_t pixels = 0;
     nlohmann::json perLight = nlohmann::json::array();
@@ -79,7 +79,8 @@ void runCompare(const CompareOptions& o) {
                                      {"extra_shadow", m.extraShadow},
                                      {"differing_near_boundary", m.differingNearBoundary},
                                      {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
-                                     {"differing_elsewhere", elsewhere}};
+                                     {"differing_elsewhere", elsewhere},
+                                     {"redecided_pixels", r.redecidedPixels[light]}};
       for (const auto& [key, value] : counts.items()) total[key] = total[key].get<uint64_t>() + value.get<uint64_t>();
       total["lit_coverage"] = total["lit_coverage"].get<double>() + scores.lit / double(lights.size());
       total["dark_coverage"] = total["dark_coverage"].get<double>() + scores.dark / double(lights.size());

@@ -56,6 +56,7 @@ MethodRendering renderRtCpu(const Scene& scene, const std::vector<glm::vec4>& li
   timeMs["gbuffer"] = timer.milliseconds();
   ShadowTraceStats stats;
   r.masks = traceLights(embree, r.gbuffer, lights, timeMs, stats);
+  r.redecidedPixels.assign(lights.size(), 0);
   r.timeMs = timeMs;
   r.shadowRays = stats.rays;
   r.shadowRaysPerSecond = stats.raysPerSecond;
@@ -159,6 +160,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
   r.masks = std::move(g.masks);
+  r.redecidedPixels = std::move(g.redecidedPixels);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   r.device = renderer_->deviceName();

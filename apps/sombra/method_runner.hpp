@@ -44,6 +44,8 @@ std::vector<std::string> parseMethodList(const std::string& text);
 struct MethodRendering {
   GBuffer gbuffer;
   std::vector<std::vector<uint8_t>> masks;           // one per light, in the order of the lights
+  // Per light, the pixels the method left in doubt and the exact referee decided (gpu::Rendering).
+  std::vector<uint64_t> redecidedPixels;
   Image shaded;                                      // RGB, every light's contribution under its mask
   // Per stage, summed over the lights; with several lights also each light's (stage::shadowOfLight).
   nlohmann::json timeMs = nlohmann::json::object();

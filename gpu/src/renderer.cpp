@@ -1,5 +1,6 @@
 #include "sombra/gpu/renderer.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -9,8 +10,11 @@
 #include "context.hpp"
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "mask_values.hpp"
 #include "methods/ofts/ofts_coverage.hpp"
 #include "methods/registry.hpp"
+#include "redecision/doubt_counter.hpp"
+#include "renderer_hooks.hpp"
 #include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
 #include "sombra/gpu/stages.hpp"
@@ -40,11 +44,16 @@ void validateLights(const std::vector<glm::vec4>& lights) {
                                               l.x, l.y, l.z, l.w));
 }
 
+// Per light, the pixels (indices into the image) a frame's masks leave in doubt.
+using DoubtfulPixels = std::vector<std::vector<uint32_t>>;
+
 // A method set up for one scene, image size and light count, and the ring of frames it renders.
 class FrameLoop {
  public:
+  // `countDoubts`: every frame counts its doubtful pixels on the GPU (frameCounts()'s
+  // "redecided_pixels"), for frames that are not read back.
   FrameLoop(const Context& context, SceneResources& scene, uint32_t width, uint32_t height, uint32_t lightCount,
-            const MethodOptions& options)
+            const MethodOptions& options, bool countDoubts = false)
       : context_(context),
         scene_(scene),
         width_(width),
@@ -52,11 +61,13 @@ class FrameLoop {
         gbuffer_(context, scene, width, height, lightCount, options.gbufferPlanes == "vertex"),
         method_(createMethod(context, scene, gbuffer_, options)),
         shading_(context, scene, gbuffer_, options.shadingGroup == "64x1" ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
+        doubts_(countDoubts ? std::make_unique<DoubtCounter>(context, gbuffer_) : nullptr),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
         timer_(context, kFramesInFlight, options.timing) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
       fences_.emplace_back(context.device(), vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
+    slotFrame_.fill(StageTimer::kWarmup);
   }
 
   // Frames still running when an exception leaves the loop must not lose their resources.
@@ -106,6 +117,7 @@ class FrameLoop {
     for (uint32_t light = 0; light < frame.lights.size(); ++light) {
       if (perLight) timer_.attribute(slot, light);
       method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+      if (rendererHooks().forceDoubt) recordForcedDoubt(*cmd, light, rendererHooks().forceDoubt(light));
     }
     timer_.attribute(slot, StageTimer::kNoLight);
     if (index != StageTimer::kWarmup) {
@@ -115,6 +127,8 @@ class FrameLoop {
     }
     shading_.record(*cmd, slot, frame.lights);
     timer_.mark(*cmd, slot, stage::kShading);
+    if (doubts_) doubts_->record(*cmd, slot);
+    slotFrame_[slot] = index;
     cmd.end();
     const vk::CommandBuffer handle = *cmd;
     context_.queue().submit(vk::SubmitInfo({}, {}, handle), *fences_[slot]);
@@ -154,12 +168,18 @@ class FrameLoop {
   }
 
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
-    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes()},
+    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes() +
+                            (doubts_ ? doubts_->memoryBytes() : 0)},
             {method, method_->memoryBytes()}};
   }
 
-  // The G-buffer, masks and shaded image of the last frame, after finish().
-  void readBack(Rendering& r) const;
+  // The G-buffer, masks and shaded image of the last frame, after finish(), and the pixels each
+  // mask leaves in doubt (1 in r.masks until they are decided).
+  DoubtfulPixels readBack(Rendering& r) const;
+
+  // After finish(): writes `masks` (0 or 1 per pixel, one per light) over the mask layers, shades
+  // the frame of `world` again with them and reads the shaded image back into `shaded`.
+  void reshade(const FrameView& world, const std::vector<std::vector<uint8_t>>& masks, sombra::Image& shaded);
 
   // Throws std::invalid_argument unless `given` is a G-buffer of this loop's size whose hit
   // samples name scene triangles and have finite positions and normals.
@@ -169,6 +189,8 @@ class FrameLoop {
   // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
   // the G-buffer pass wrote, and makes the copies visible to every later pass.
   void recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given);
+  // RendererHooks::forceDoubt: kMaskDoubt over `pixels` of layer `light`, after the method's writes.
+  void recordForcedDoubt(vk::CommandBuffer cmd, uint32_t light, const std::vector<uint32_t>& pixels);
 
   struct CpuSums {
     std::map<std::string, double> ms;
@@ -179,6 +201,12 @@ class FrameLoop {
     if (context_.device().waitForFences(*fences_[slot], true, UINT64_MAX) != vk::Result::eSuccess)
       throw std::runtime_error("waiting for a frame failed");
     timer_.collect(slot);
+    if (doubts_ && slotFrame_[slot] != StageTimer::kWarmup) {
+      uint64_t doubtful = 0;
+      for (const uint32_t count : doubts_->counts(slot)) doubtful += count;
+      countSums_[slotFrame_[slot]].ms["redecided_pixels"] += double(doubtful);
+    }
+    slotFrame_[slot] = StageTimer::kWarmup;
   }
 
   const Context& context_;
@@ -187,12 +215,15 @@ class FrameLoop {
   GBufferPass gbuffer_;
   std::unique_ptr<ShadowMethod> method_;
   ShadingPass shading_;
+  std::unique_ptr<DoubtCounter> doubts_;  // with countDoubts
   vk::raii::CommandBuffers commands_;
   std::vector<vk::raii::Fence> fences_;
   StageTimer timer_;
   std::map<uint32_t, CpuSums> cpuSums_;
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
   std::vector<Buffer> givenUploads_;        // per slot, made with the first given G-buffer
+  Buffer doubtByte_;                        // kMaskDoubt as the mask stores it, for forced doubt
+  std::array<uint32_t, kFramesInFlight> slotFrame_{};  // the frame index each slot last held
   uint64_t submitted_ = 0;
 };
 
@@ -247,7 +278,60 @@ void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const G
   memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eAllCommands, Access::eMemoryRead);
 }
 
-void FrameLoop::readBack(Rendering& r) const {
+void FrameLoop::recordForcedDoubt(vk::CommandBuffer cmd, uint32_t light, const std::vector<uint32_t>& pixels) {
+  if (pixels.empty()) return;
+  if (!doubtByte_.mapped) {
+    doubtByte_ = context_.createBuffer(4, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible, "forced doubt");
+    std::memset(doubtByte_.mapped, maskByte(kMaskDoubt), 4);
+  }
+  std::vector<vk::BufferImageCopy> regions;
+  for (const uint32_t i : pixels)
+    regions.emplace_back(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, light, 1),
+                         vk::Offset3D(int32_t(i % width_), int32_t(i / width_), 0), vk::Extent3D(1, 1, 1));
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  memoryBarrier(cmd, Stage::eComputeShader | Stage::eColorAttachmentOutput,
+                Access::eShaderStorageWrite | Access::eColorAttachmentWrite, Stage::eCopy, Access::eTransferWrite);
+  cmd.copyBufferToImage(*doubtByte_.buffer, *gbuffer_.targets().mask.image, vk::ImageLayout::eGeneral, regions);
+  memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eAllCommands,
+                Access::eMemoryRead | Access::eMemoryWrite);
+}
+
+void FrameLoop::reshade(const FrameView& world, const std::vector<std::vector<uint8_t>>& masks, sombra::Image& shaded) {
+  const GBufferTargets& t = gbuffer_.targets();
+  const size_t pixels = size_t(t.width) * t.height;
+  SOMBRA_CHECK_EQ(masks.size(), t.lightCount);
+  const Buffer upload =
+      context_.createBuffer(pixels * t.lightCount, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible);
+  auto* bytes = static_cast<uint8_t*>(upload.mapped);
+  for (uint32_t light = 0; light < t.lightCount; ++light)
+    for (size_t i = 0; i < pixels; ++i) bytes[light * pixels + i] = maskByte(masks[light][i] ? kMaskLit : kMaskShadow);
+  const Buffer readBack = context_.createBuffer(pixels * 4, vk::BufferUsageFlagBits::eTransferDst, Memory::HostVisible);
+  std::vector<glm::vec4> lights;
+  for (const glm::vec4& light : world.lights) lights.push_back(scene_.frame().toLocal(light));
+  context_.submitAndWait([&](vk::CommandBuffer cmd) {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    memoryBarrier(cmd, Stage::eAllCommands, Access::eMemoryRead | Access::eMemoryWrite, Stage::eCopy,
+                  Access::eTransferWrite);
+    const vk::BufferImageCopy layers(
+        0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, t.lightCount), {0, 0, 0},
+        {t.width, t.height, 1});
+    cmd.copyBufferToImage(*upload.buffer, *t.mask.image, vk::ImageLayout::eGeneral, layers);
+    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eComputeShader, Access::eShaderStorageRead);
+    // Every slot's frame has completed (finish()), so slot 0's lights may be overwritten.
+    shading_.record(cmd, 0, lights);
+    memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eCopy, Access::eTransferRead);
+    const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                     {0, 0, 0}, {t.width, t.height, 1});
+    cmd.copyImageToBuffer(*shading_.shaded().image, vk::ImageLayout::eGeneral, *readBack.buffer, region);
+    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
+  });
+  const auto* colors = static_cast<const uint8_t*>(readBack.mapped);
+  for (size_t i = 0; i < pixels; ++i) std::memcpy(&shaded.pixels[3 * i], &colors[4 * i], 3);
+}
+
+DoubtfulPixels FrameLoop::readBack(Rendering& r) const {
   const GBufferTargets& t = gbuffer_.targets();
   const size_t pixels = size_t(t.width) * t.height;
   const auto usage = vk::BufferUsageFlagBits::eTransferDst;
@@ -292,8 +376,32 @@ void FrameLoop::readBack(Rendering& r) const {
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }
   r.masks.assign(t.lightCount, std::vector<uint8_t>(pixels));
+  DoubtfulPixels doubtful(t.lightCount);
   for (uint32_t light = 0; light < t.lightCount; ++light)
-    for (size_t i = 0; i < pixels; ++i) r.masks[light][i] = masks[light * pixels + i] >= 128 ? 1 : 0;
+    for (size_t i = 0; i < pixels; ++i) {
+      const MaskReading reading = readMaskByte(masks[light * pixels + i]);
+      r.masks[light][i] = reading == MaskReading::Shadow ? 0 : 1;
+      if (reading == MaskReading::Doubt) doubtful[light].push_back(uint32_t(i));
+    }
+  return doubtful;
+}
+
+// The pixels of each light that the method left in doubt, decided by the scene's exact referee:
+// their 0 or 1 goes into r.masks, r.redecidedPixels counts them, and a frame with any is shaded
+// again so that r.shaded shows the final masks.
+void redecide(FrameLoop& loop, SceneResources& scene, const FrameView& world, const DoubtfulPixels& doubtful,
+              Rendering& r) {
+  r.redecidedPixels.assign(doubtful.size(), 0);
+  bool any = false;
+  for (uint32_t light = 0; light < doubtful.size(); ++light) {
+    if (doubtful[light].empty()) continue;
+    const RefereeMasks decided = scene.referee().decidePixels(world.camera, r.gbuffer.width, r.gbuffer.height,
+                                                              world.lights[light], r.gbuffer.triangle, doubtful[light]);
+    for (size_t k = 0; k < doubtful[light].size(); ++k) r.masks[light][doubtful[light][k]] = decided.mask[k];
+    r.redecidedPixels[light] = doubtful[light].size();
+    any = true;
+  }
+  if (any) loop.reshade(world, r.masks, r.shaded);
 }
 
 void checkSize(uint32_t width, uint32_t height) {
@@ -366,7 +474,7 @@ Rendering Session::render(const FrameView& view, const GBuffer* given) {
   r.stageMs = loop.frameStageMs(frame);
   loop.forget(frame);
   r.memoryBytes = loop.memoryBytes(impl_->options.method);
-  loop.readBack(r);
+  redecide(loop, *impl_->scene, view, loop.readBack(r), r);
   return r;
 }
 
@@ -402,14 +510,15 @@ Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, 
   checkSize(width, height);
   if (options.measuredFrames == 0) throw std::invalid_argument("at least one measured frame is needed");
   validateLights(view.lights);
-  FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(view.lights.size()), options);
+  SceneResources& resources = *state_->resources(scene);
+  FrameLoop loop(state_->context, resources, width, height, uint32_t(view.lights.size()), options);
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) loop.submit(view, StageTimer::kWarmup);
   for (uint32_t frame = 0; frame < options.measuredFrames; ++frame) loop.submit(view, 0);
   loop.finish();
   Rendering r;
   r.stageMs = loop.frameStageMs(0);
   r.memoryBytes = loop.memoryBytes(options.method);
-  loop.readBack(r);
+  redecide(loop, resources, view, loop.readBack(r), r);
   return r;
 }
 
@@ -425,7 +534,7 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
                                               frame.lights.size()));
   }
   FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(frames.front().lights.size()),
-                 options);
+                 options, true);
   const uint32_t total = options.warmupFrames + uint32_t(frames.size()) * repeat;
   uint32_t done = 0;
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) {

@@ -76,6 +76,17 @@ const Octree& SceneResources::octree(const OctreeParameters& p) {
   return *o;
 }
 
+const ExactReferee& SceneResources::referee() {
+  if (!referee_) {
+    Scene world;
+    world.positions.reserve(frame_.scene.positions.size());
+    for (const glm::vec3& p : frame_.scene.positions) world.positions.push_back(frame_.toWorld(p));
+    world.triangles = frame_.scene.triangles;
+    referee_ = std::make_unique<ExactReferee>(world);
+  }
+  return *referee_;
+}
+
 uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
   constexpr size_t kKept = 8;
   for (const auto& [kept, bound] : overlapBounds_)

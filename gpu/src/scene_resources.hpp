@@ -20,6 +20,7 @@
 #include "context.hpp"
 #include "sombra/octree/octree.hpp"
 #include "sombra/octree/parameters.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/local_frame.hpp"
 #include "sombra/scene/scene.hpp"
 #include "sombra/topology/adjacency.hpp"
@@ -49,6 +50,9 @@ class SceneResources {
   const Octree& octree(const OctreeParameters& parameters);
   // volumeOverlapBound() of the scene and `light`, computed once per light (the last few kept).
   uint32_t volumeOverlapBound(const glm::vec4& light);
+  // The exact referee of the scene as given, in world coordinates (the local positions moved
+  // back, which is exact), built on first use: it re-decides the pixels a method doubts.
+  const ExactReferee& referee();
 
   // vec3 per stored position; uvec3 per triangle (vertex, index and storage buffer; inputs of
   // acceleration structure builds where the device has them).
@@ -74,6 +78,7 @@ class SceneResources {
   std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
   std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
   std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last
+  std::unique_ptr<ExactReferee> referee_;
 };
 
 }  // namespace sombra::gpu

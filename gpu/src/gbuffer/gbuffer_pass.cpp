@@ -40,9 +40,11 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
                                       {}, vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eDepth, 0, 1, 0, 1)));
   // An array view even for one light, so that every shader declares the mask as image2DArray.
   const auto color = vk::ImageAspectFlagBits::eColor;
+  // Transfer destination: the renderer writes the referee's decisions of doubted pixels back.
   targets_.mask = context.createImage(width, height, kMaskFormat,
-                                      Usage::eStorage | Usage::eColorAttachment | Usage::eTransferSrc, color, lightCount,
-                                      true);
+                                      Usage::eStorage | Usage::eColorAttachment | Usage::eTransferSrc |
+                                          Usage::eTransferDst,
+                                      color, lightCount, true);
   for (uint32_t layer = 0; layer < lightCount; ++layer)
     targets_.maskLayers.emplace_back(device, vk::ImageViewCreateInfo({}, *targets_.mask.image, vk::ImageViewType::e2D,
                                                                      kMaskFormat, {},

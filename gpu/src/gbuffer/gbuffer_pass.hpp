@@ -20,8 +20,9 @@ struct GBufferTargets {
   // The depth aspect alone, for sampling (methods that read the G-buffer depth in shaders; the
   // image must then be in DEPTH_STENCIL_READ_ONLY_OPTIMAL or GENERAL).
   vk::raii::ImageView depthView{nullptr};
-  // R8_UNORM array, one layer per light: 1 lit, 0 shadow, written by the methods (storage image
-  // through mask.view, an image2DArray; colour attachment through maskLayers[light]).
+  // R8_UNORM array, one layer per light: 1 lit, 0 shadow, or in doubt (glsl/mask_values.glslh),
+  // written by the methods (storage image through mask.view, an image2DArray; colour attachment
+  // through maskLayers[light]).
   Image mask;
   std::vector<vk::raii::ImageView> maskLayers;
 

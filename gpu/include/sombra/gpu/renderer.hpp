@@ -149,6 +149,10 @@ struct Rendering {
   GBuffer gbuffer;
   std::vector<std::vector<uint8_t>> masks;
   sombra::Image shaded;  // RGB, ambient + Lambert of every light under its mask, shaded on the GPU
+  // Per light, the pixels whose float decision the method doubted and left to the exact referee
+  // (sombra/reference/exact_referee.hpp): masks hold the referee's 0 or 1 there, and where any
+  // light has such pixels the frame was shaded again with the final masks.
+  std::vector<uint64_t> redecidedPixels;
   // Mean GPU time of each stage in ms (timestamp queries; names in stages.hpp), summed over the
   // lights, plus CPU stages of the method (names ending in "_cpu"). "total" is the GPU time of the
   // whole frame, G-buffer to shading; "shadow" that of the method's stages alone
@@ -165,7 +169,9 @@ struct Rendering {
 struct PathTimes {
   std::vector<std::map<std::string, double>> frameStageMs;
   // Per camera, the means of what the method counts per frame: shadow maps report
-  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7).
+  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7); every
+  // method "redecided_pixels", the pixels it left in doubt summed over the lights (counted on the
+  // GPU; this path does not re-decide them, render() does, and their cost is in no stage time).
   std::vector<std::map<std::string, double>> frameCounts;
   std::map<std::string, uint64_t> memoryBytes;
 };

@@ -1,0 +1,20 @@
+#pragma once
+// Hooks into the renderer for tests only: not part of the API (tests reach this header through an
+// include path of their own), and nothing in the library sets them.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace sombra::gpu {
+
+struct RendererHooks {
+  // When set: after the method has written the mask of light `light`, the renderer overwrites the
+  // pixels it returns (indices into the image) with kMaskDoubt (glsl/mask_values.glslh) in every
+  // frame, as if the method doubted its decision there.
+  std::function<std::vector<uint32_t>(uint32_t light)> forceDoubt;
+};
+
+// The process's hooks.
+RendererHooks& rendererHooks();
+
+}  // namespace sombra::gpu
