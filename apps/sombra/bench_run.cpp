@@ -18,7 +18,7 @@
 #include "csv_fields.hpp"
 #include "method_score.hpp"
 #include "options.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/camera_path.hpp"
 #include "sombra/scene/ground.hpp"
 #include "sombra/scene/load.hpp"
@@ -95,7 +95,7 @@ struct LoadedScene {
   Scene scene;
   std::vector<glm::vec4> lights;  // every frame's, each with its own mask
   std::vector<Camera> cameras;
-  std::unique_ptr<EmbreeScene> reference;  // for the exactness count
+  std::unique_ptr<ExactReferee> reference;  // for the exactness count
 };
 
 LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s, const ImportOptions& import) {
@@ -108,7 +108,7 @@ LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s, const Import
   const float fov = loaded.scene.camera.fovYDegrees;
   loaded.cameras = s.path == "orbit" ? orbitPath(loaded.scene.bounds(), suite.frames, fov)
                                      : catmullRomPath(loadKeyframes(s.path), suite.frames, fov);
-  if (suite.exactness) loaded.reference = std::make_unique<EmbreeScene>(loaded.scene);
+  if (suite.exactness) loaded.reference = std::make_unique<ExactReferee>(loaded.scene);
   return loaded;
 }
 
@@ -172,6 +172,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     const auto [width, height] = suite.sizes[c.size];
     gpu::PathTimes times;
     std::string differing;
+    uint64_t redecided = 0;  // by the exact referee in the exactness count's frame
     try {
       times = runner.renderPath(m.method, loaded->scene, loaded->lights, width, height, loaded->cameras, suite.repeat);
       if (loaded->reference) {
@@ -179,8 +180,10 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
         view.camera = loaded->cameras.front();
         const MethodRendering r = runner.render(m.method, view, loaded->lights, width, height);
         uint64_t sum = 0;
-        for (uint32_t light = 0; light < loaded->lights.size(); ++light)
+        for (uint32_t light = 0; light < loaded->lights.size(); ++light) {
           sum += scoreMethod(*loaded->reference, view, loaded->lights, r, light, width, height).comparison.mask.differing;
+          redecided += r.redecidedPixels[light];
+        }
         differing = fmt::format("{}", sum);
       }
     } catch (const InputError&) {
@@ -233,6 +236,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
                          {"size", {width, height}},
                          {"memory_bytes", memory},
                          {"differing_pixels", differing.empty() ? nlohmann::json() : nlohmann::json(std::stoull(differing))},
+                         {"redecided_pixels", differing.empty() ? nlohmann::json() : nlohmann::json(redecided)},
                          {"shadow_ms", {{"mean", sm.mean}, {"median", sm.median}, {"p95", sm.p95}, {"min", sm.min}, {"max", sm.max}}},
                          {"stage_mean_ms", stageMeans}});
     report["configurations"] = summaries;

@@ -16,7 +16,7 @@
 #include "sombra/image/coverage_score.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -42,7 +42,7 @@ void runCompare(const CompareOptions& o) {
   const std::filesystem::path dir(o.out);
   Scene scene = loadScene(o.scene, o.import);
   const std::vector<glm::vec4> lights = applyView(o.view, scene);
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
 
   nlohmann::json results = nlohmann::json::object();
   fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8}\n", "method", "surface", "compared",
@@ -57,12 +57,13 @@ void runCompare(const CompareOptions& o) {
     // Over the lights: counts add up, coverage scores are means.
     nlohmann::json total = {{"surface_pixels", 0},  {"compared_pixels", 0},     {"differing", 0},
                             {"missing_shadow", 0},  {"extra_shadow", 0},        {"differing_near_boundary", 0},
-                            {"differing_boundary_in_pixel", 0}, {"differing_elsewhere", 0}, {"redecided_pixels", 0},
+                            {"differing_boundary_in_pixel", 0}, {"differing_off_own_triangle", 0},
+                            {"differing_elsewhere", 0}, {"redecided_pixels", 0},
                             {"lit_coverage", 0.0},  {"dark_coverage", 0.0}};
     uint64_t pixels = 0;
     nlohmann::json perLight = nlohmann::json::array();
     for (uint32_t light = 0; light < lights.size(); ++light) {
-      const MethodScore score = scoreMethod(embree, scene, lights, r, light, width, height);
+      const MethodScore score = scoreMethod(referee, scene, lights, r, light, width, height);
       const ReferenceComparison& c = score.comparison;
       const MaskComparison& m = c.mask;
       const CoverageScores& scores = score.coverage;
@@ -79,6 +80,7 @@ void runCompare(const CompareOptions& o) {
                                      {"extra_shadow", m.extraShadow},
                                      {"differing_near_boundary", m.differingNearBoundary},
                                      {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
+                                     {"differing_off_own_triangle", c.differingOffOwnTriangle},
                                      {"differing_elsewhere", elsewhere},
                                      {"redecided_pixels", r.redecidedPixels[light]}};
       for (const auto& [key, value] : counts.items()) total[key] = total[key].get<uint64_t>() + value.get<uint64_t>();
@@ -110,7 +112,7 @@ void runCompare(const CompareOptions& o) {
                  {"counting", o.settings.values.at(gpu::MethodOption::Counting)},
                  {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
                  {"device", runner.deviceName()},
-                 {"reference", "rt-cpu traced from each method's own G-buffer"},
+                 {"reference", "the exact referee on each method's own G-buffer (docs/EXACTNESS.md)"},
                  {"methods", results}});
   writeText((dir / "compare.json").string(), report.dump(2) + "\n");
   fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow; lit/dark: Eq. 4.5 coverage)\n",

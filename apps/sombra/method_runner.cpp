@@ -10,6 +10,7 @@
 
 #include "sombra/gpu/stages.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_shadow_mask.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/scene_shading.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
@@ -27,19 +28,24 @@ constexpr bool kValidation = false;
 constexpr bool kValidation = true;
 #endif
 
-// The reference's shadow rays of every light, their times summed in "shadow" and, with several
-// lights, kept per light as the GPU methods keep theirs.
-std::vector<std::vector<uint8_t>> traceLights(const EmbreeScene& embree, const GBuffer& gbuffer,
+// rt-cpu's masks of every light from `camera`'s G-buffer (exactShadowMask()), their times summed
+// in "shadow" and, with several lights, kept per light as the GPU methods keep theirs; `redecided`
+// gets the pixels the referee decided, per light.
+std::vector<std::vector<uint8_t>> traceLights(const EmbreeScene& embree, const ExactReferee& referee,
+                                              const Camera& camera, const GBuffer& gbuffer,
                                               const std::vector<glm::vec4>& lights,
-                                              std::map<std::string, double>& timeMs, ShadowTraceStats& total) {
+                                              std::map<std::string, double>& timeMs, ShadowTraceStats& total,
+                                              std::vector<uint64_t>& redecided) {
   std::vector<std::vector<uint8_t>> masks;
+  redecided.assign(lights.size(), 0);
   for (uint32_t light = 0; light < lights.size(); ++light) {
-    ShadowTraceStats stats;
-    masks.push_back(traceShadowMask(embree, gbuffer, lights[light], &stats));
-    timeMs["shadow"] += stats.seconds * 1e3;
-    if (lights.size() > 1) timeMs[gpu::stage::shadowOfLight(light)] += stats.seconds * 1e3;
-    total.rays += stats.rays;
-    total.seconds += stats.seconds;
+    ExactShadowMask m = exactShadowMask(embree, referee, camera, gbuffer, lights[light]);
+    masks.push_back(std::move(m.mask));
+    redecided[light] = m.redecided;
+    timeMs["shadow"] += m.seconds * 1e3;
+    if (lights.size() > 1) timeMs[gpu::stage::shadowOfLight(light)] += m.seconds * 1e3;
+    total.rays += m.trace.rays;
+    total.seconds += m.trace.seconds;
   }
   total.raysPerSecond = total.seconds > 0.0 ? double(total.rays) / total.seconds : 0.0;
   return masks;
@@ -55,8 +61,8 @@ MethodRendering renderRtCpu(const Scene& scene, const std::vector<glm::vec4>& li
   r.gbuffer = traceGBuffer(embree, scene, scene.camera, width, height);
   timeMs["gbuffer"] = timer.milliseconds();
   ShadowTraceStats stats;
-  r.masks = traceLights(embree, r.gbuffer, lights, timeMs, stats);
-  r.redecidedPixels.assign(lights.size(), 0);
+  const ExactReferee referee(scene);
+  r.masks = traceLights(embree, referee, scene.camera, r.gbuffer, lights, timeMs, stats, r.redecidedPixels);
   r.timeMs = timeMs;
   r.shadowRays = stats.rays;
   r.shadowRaysPerSecond = stats.raysPerSecond;
@@ -181,20 +187,25 @@ gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& 
     // The CPU reference has no warm-up state to discard beyond its BVH, built once.
     Progress progress(method, uint64_t(cameras.size()) * repeat);
     const EmbreeScene embree(scene);
+    const ExactReferee referee(scene);
     times.memoryBytes[method] = 0;
     for (const Camera& camera : cameras) {
       std::map<std::string, double> sums;
+      double redecidedSum = 0.0;
       for (uint32_t r = 0; r < repeat; ++r) {
         const Timer gbufferTimer;
         const GBuffer gbuffer = traceGBuffer(embree, scene, camera, width, height);
         sums["gbuffer"] += gbufferTimer.milliseconds();
         ShadowTraceStats stats;
-        traceLights(embree, gbuffer, lights, sums, stats);
+        std::vector<uint64_t> redecided;
+        traceLights(embree, referee, camera, gbuffer, lights, sums, stats, redecided);
+        for (const uint64_t n : redecided) redecidedSum += double(n);
         progress.advance();
       }
       for (auto& [stage, ms] : sums) ms /= repeat;
       sums["total"] = sums["gbuffer"] + sums["shadow"];
       times.frameStageMs.push_back(sums);
+      times.frameCounts.push_back({{"redecided_pixels", redecidedSum / repeat}});
     }
     progress.finish();
     return times;

@@ -1,17 +1,14 @@
 #include "method_score.hpp"
 
-#include "sombra/reference/light_facing.hpp"
-
 namespace sombra::cli {
 
-MethodScore scoreMethod(const EmbreeScene& embree, const Scene& scene, const std::vector<glm::vec4>& lights,
+MethodScore scoreMethod(const ExactReferee& referee, const Scene& scene, const std::vector<glm::vec4>& lights,
                         const MethodRendering& r, uint32_t light, uint32_t width, uint32_t height) {
   MethodScore s;
-  s.comparison = compareWithReference(embree, scene, scene.camera, lights[light], r.gbuffer, r.masks[light]);
+  s.comparison = compareWithReference(referee, scene.camera, lights[light], r.gbuffer, r.masks[light]);
   s.compared = r.masks[light];
-  const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, lights[light], scene.camera.position);
   for (size_t i = 0; i < s.compared.size(); ++i)
-    if (!facing[i]) s.compared[i] = s.comparison.reference[i];
+    if (!s.comparison.compared[i]) s.compared[i] = s.comparison.reference[i];
   std::vector<uint8_t> surface(r.gbuffer.triangle.size());
   for (size_t i = 0; i < surface.size(); ++i) surface[i] = r.gbuffer.triangle[i] != GBuffer::kNoHit;
   s.coverage = coverageScores(width, height, s.comparison.reference, s.compared, surface);

@@ -16,7 +16,7 @@
 #include "options.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 
@@ -62,7 +62,7 @@ void runQuality(const QualityOptions& o) {
   const std::filesystem::path dir(o.out);
   Scene scene = loadScene(o.scene, o.import);
   const std::vector<glm::vec4> lights = applyView(o.view, scene);
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
 
   std::string csv =
       "method,sm_size,light,lit_coverage,dark_coverage,missing_shadow,extra_shadow,compared_pixels,memory_bytes\n";
@@ -75,7 +75,7 @@ void runQuality(const QualityOptions& o) {
       const MethodRendering r = runner.render(method, scene, lights, width, height);
       const uint64_t memory = r.memoryBytes.value(method, uint64_t(0));
       for (uint32_t light = 0; light < lights.size(); ++light) {
-        const MethodScore s = scoreMethod(embree, scene, lights, r, light, width, height);
+        const MethodScore s = scoreMethod(referee, scene, lights, r, light, width, height);
         const std::string image =
             lights.size() == 1 ? fmt::format("{}_{}.png", method, size) : fmt::format("{}_{}_{}.png", method, size, light);
         writePng((dir / image).string(), maskDifferenceImage(width, height, s.comparison.reference, s.compared));
@@ -106,7 +106,7 @@ void runQuality(const QualityOptions& o) {
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
                  {"device", runner.deviceName()},
-                 {"reference", "rt-cpu traced from each method's own G-buffer"},
+                 {"reference", "the exact referee on each method's own G-buffer (docs/EXACTNESS.md)"},
                  {"coverage", "Eq. 4.5, W = 15, 3x3 box blur (core/include/sombra/image/coverage_score.hpp)"},
                  {"cells", cells}});
   writeText((dir / "quality.json").string(), report.dump(2) + "\n");

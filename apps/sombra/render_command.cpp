@@ -56,6 +56,7 @@ void runRender(const RenderOptions& o) {
     perLight.push_back({{"light", toJson(lights[light])},
                         {"mask", image},
                         {"lit_fraction", litFractions.back()},
+                        {"redecided_pixels", r.redecidedPixels[light]},
                         {"mask_checksum", fmt::format("{:016x}", maskChecksum(mask))}});
   }
 

@@ -16,7 +16,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 
 namespace sombra {
@@ -71,12 +71,12 @@ Scene fanScene() {
 
 void expectExactZPass(const Scene& scene) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   for (const std::string& method : kMethods) {
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(method + (zPass ? " z-pass" : " z-fail"));
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method, zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, kWidth * kHeight / 2);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " of " << m.comparedPixels << " pixels wrong";
     }

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/scene/procedural.hpp"
@@ -29,12 +29,12 @@ TEST(GpuDeviceLimits, MillionsOfEdgesStayWithinDispatchLimits) {
   scene.camera.position = {bounds.min.x - 3.0f, 8.0f, bounds.min.z - 3.0f};
   scene.camera.direction = glm::vec3(bounds.min.x + 9.0f, 0.0f, bounds.min.z + 9.0f) - scene.camera.position;
   scene.camera.up = {0.0f, 1.0f, 0.0f};
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const bool zPass : {false, true}) {
     SCOPED_TRACE(zPass ? "z-pass" : "z-fail");
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, test::singleFrame("cssv", zPass));
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
     EXPECT_GT(m.comparedPixels, kSize * kSize / 2);
     EXPECT_GT(std::count(m.reference.begin(), m.reference.end(), 0), 10);
     EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " of " << m.comparedPixels << " pixels wrong";

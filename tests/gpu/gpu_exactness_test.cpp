@@ -1,6 +1,6 @@
-// Every precise GPU method against the CPU reference traced from the GPU G-buffer's own points:
-// among samples whose visible side faces the light, no mismatch away from a reference shadow
-// boundary and fewer than 0.05% of the image next to one.
+// Every precise GPU method against the exact referee on the GPU G-buffer's own triangles: among
+// compared samples, no mismatch away from a shadow boundary and fewer than 0.05% of the image next
+// to one (leaving out samples off their own triangle, the rasterizer's doing).
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -10,6 +10,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/scene/load.hpp"
@@ -124,21 +125,22 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
     const GBuffer& g = r.gbuffer;
     ASSERT_EQ(r.masks.front().size(), size_t(kSize) * kSize);
 
-    const EmbreeScene embree(scene);
     if (c.cameraInShadow) {
-      ASSERT_EQ(traceShadowMask(embree, {scene.camera.position}, {0u}, scene.light)[0], 0) << "camera is lit";
+      ASSERT_EQ(traceShadowMask(EmbreeScene(scene), {scene.camera.position}, {0u}, scene.light)[0], 0) << "camera is lit";
     }
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, g, r.masks.front());
+    const ExactReferee referee(scene);
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, g, r.masks.front());
     uint64_t referenceLit = 0;
     for (size_t i = 0; i < m.reference.size(); ++i) referenceLit += g.triangle[i] != GBuffer::kNoHit && m.reference[i];
-    const uint64_t boundary = m.mask.differingNearBoundary + m.differingBoundaryInPixel;
+    const uint64_t boundary = m.mask.differingNearBoundary + m.differingBoundaryInPixel - m.differingOffOwnTriangle;
     std::printf("%s %s: %llu surface, %llu facing the light, %llu lit, %llu differ: %llu missing, %llu extra shadow; "
-                "%llu next to a boundary, %llu at one inside the pixel, %llu elsewhere\n",
+                "%llu next to a boundary, %llu at one inside the pixel (%llu samples off their triangle), %llu elsewhere\n",
                 GetParam().c_str(), c.name.c_str(), (unsigned long long)m.surfacePixels,
                 (unsigned long long)m.comparedPixels, (unsigned long long)referenceLit,
                 (unsigned long long)m.mask.differing, (unsigned long long)m.mask.missingShadow,
                 (unsigned long long)m.mask.extraShadow, (unsigned long long)m.mask.differingNearBoundary,
-                (unsigned long long)m.differingBoundaryInPixel, (unsigned long long)m.elsewhere.size());
+                (unsigned long long)m.differingBoundaryInPixel, (unsigned long long)m.differingOffOwnTriangle,
+                (unsigned long long)m.elsewhere.size());
     EXPECT_GT(m.comparedPixels, 0u);
     EXPECT_GT(referenceLit, 0u);
     EXPECT_TRUE(m.elsewhere.empty()) << "first at pixel " << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kSize) << ", "

@@ -14,7 +14,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -74,7 +74,7 @@ class GpuFiniteExtrusion : public ::testing::TestWithParam<std::string> {};
 TEST_P(GpuFiniteExtrusion, SameMaskAsInfiniteSidesInTheWholeImageAndExact) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:3x3:segments=12");
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   for (const Case& c : cases(scene)) {
     SCOPED_TRACE(c.where);
     scene.camera = c.camera;
@@ -98,7 +98,7 @@ TEST_P(GpuFiniteExtrusion, SameMaskAsInfiniteSidesInTheWholeImageAndExact) {
     EXPECT_GT(shadowed, 0u);
     EXPECT_LT(shadowed + background, uint64_t(kWidth) * kHeight);  // some lit samples too
     EXPECT_EQ(compareMasks(kWidth, kHeight, finite.masks.front(), unclipped.masks.front()).differing, 0u);
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, finite.gbuffer, finite.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, finite.gbuffer, finite.masks.front());
     std::printf("%s %s: %llu shadowed, %llu compared, %llu elsewhere\n", GetParam().c_str(), c.where.c_str(),
                 (unsigned long long)shadowed, (unsigned long long)m.comparedPixels,
                 (unsigned long long)m.elsewhere.size());

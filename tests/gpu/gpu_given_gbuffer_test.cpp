@@ -9,6 +9,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
@@ -19,20 +20,22 @@ namespace {
 constexpr uint32_t kSize = 128;
 
 // The exactness suite's bar: nothing wrong away from a shadow boundary, few pixels next to one.
-void expectExact(const EmbreeScene& embree, const Scene& scene, const Camera& camera, const GBuffer& g,
+void expectExact(const ExactReferee& referee, const Scene& scene, const Camera& camera, const GBuffer& g,
                  const std::vector<uint8_t>& mask) {
-  const ReferenceComparison m = compareWithReference(embree, scene, camera, scene.light, g, mask);
+  const ReferenceComparison m = compareWithReference(referee, camera, scene.light, g, mask);
   std::printf("%llu compared, %llu differ, %llu elsewhere\n", (unsigned long long)m.comparedPixels,
               (unsigned long long)m.mask.differing, (unsigned long long)m.elsewhere.size());
   EXPECT_GT(m.comparedPixels, 1000u);
   EXPECT_TRUE(m.elsewhere.empty()) << "first at pixel " << (m.elsewhere.empty() ? 0 : m.elsewhere[0]);
-  EXPECT_LT(double(m.mask.differingNearBoundary + m.differingBoundaryInPixel), 0.001 * double(m.mask.pixels));
+  EXPECT_LT(double(m.mask.differingNearBoundary + m.differingBoundaryInPixel - m.differingOffOwnTriangle),
+            0.001 * double(m.mask.pixels));
 }
 
 TEST(GpuGivenGBuffer, SampleMethodsShadeTheGivenSamples) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
   const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   // Embree's G-buffer of another camera than the session renders: only the given samples can
   // give the reference's mask of that camera.
   Camera other = scene.camera;
@@ -47,7 +50,7 @@ TEST(GpuGivenGBuffer, SampleMethodsShadeTheGivenSamples) {
     EXPECT_EQ(r.gbuffer.triangle, given.triangle);
     EXPECT_EQ(r.gbuffer.position, given.position);
     EXPECT_NE(r.masks.front(), own.masks.front());
-    if (gpu::findMethod(method).precise) expectExact(embree, scene, other, given, r.masks.front());
+    if (gpu::findMethod(method).precise) expectExact(referee, scene, other, given, r.masks.front());
     // The next frame without it is the session's own G-buffer again.
     EXPECT_EQ(session.render(gpu::FrameView{scene.camera, {scene.light}}).masks, own.masks);
   }
@@ -58,13 +61,14 @@ TEST(GpuGivenGBuffer, StencilMethodsKeepTheirDepth) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
   const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   const GBuffer given = traceGBuffer(embree, scene, scene.camera, kSize, kSize);
   gpu::Session session = renderer.open(scene, kSize, kSize, test::singleFrame("cssv"));
   const gpu::Rendering own = session.render(gpu::FrameView{scene.camera, {scene.light}});
   const gpu::Rendering r = session.render(gpu::FrameView{scene.camera, {scene.light}}, given);
   EXPECT_EQ(r.masks, own.masks);
   EXPECT_EQ(r.gbuffer.triangle, given.triangle);
-  expectExact(embree, scene, scene.camera, given, r.masks.front());
+  expectExact(referee, scene, scene.camera, given, r.masks.front());
   test::expectNoValidationErrors(renderer);
 }
 

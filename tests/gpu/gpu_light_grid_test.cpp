@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
@@ -114,14 +114,14 @@ TEST(GpuLightGrid, CubeFaceSeamsDoNotLeak) {
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const glm::vec3& light : {glm::vec3(0.0f), glm::vec3(0.5f, 0.5f, 0.0f), glm::vec3(-0.4f, 0.4f, 0.4f)}) {
     Scene scene = enclosure(light, 0, 0);
-    const EmbreeScene embree(scene);
+    const ExactReferee referee(scene);
     for (const Camera& camera : cameras()) {
       SCOPED_TRACE(testing::Message() << "light " << light.x << "," << light.y << "," << light.z << " camera "
                                       << camera.direction.x << "," << camera.direction.y << "," << camera.direction.z);
       scene.camera = camera;
       const gpu::Rendering all = renderer.render(scene, kSize, kSize, everyTriangle());
       EXPECT_GT(shadowedSamples(all), 0u);
-      const ReferenceComparison m = compareWithReference(embree, scene, camera, all.gbuffer, all.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, camera, scene.light, all.gbuffer, all.masks.front());
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " samples differ away from a shadow boundary";
       for (const char* method : kMethods) {
         SCOPED_TRACE(method);

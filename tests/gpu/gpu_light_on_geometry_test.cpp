@@ -11,6 +11,7 @@
 #include "gpu_test_renderer.hpp"
 #include "reference/light_on_geometry.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
@@ -61,12 +62,12 @@ TEST_P(GpuLightOnGeometry, MatchesReferenceAwayFromBoundaries) {
     const SceneLights& c = sceneLights()[s];
     ASSERT_EQ(c.lights.size(), c.spec == "box" ? 6u : 3u) << c.spec;
     Scene scene = loadScene(c.spec);
-    const EmbreeScene embree(scene);
+    const ExactReferee referee(scene);
     for (const test::GeometryLight& l : c.lights) {
       SCOPED_TRACE(c.spec + ", light " + l.where);
       scene.light = l.light;
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method, zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       std::printf("%s %s, light %s: %llu compared, %llu differ, %llu next to a boundary, %llu at one inside the "
                   "pixel, %llu elsewhere\n",
                   GetParam().c_str(), c.spec.c_str(), l.where.c_str(), (unsigned long long)m.comparedPixels,

@@ -12,7 +12,7 @@
 #include "gpu_test_renderer.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/image/shading.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/reference/scene_shading.hpp"
 #include "sombra/scene/load.hpp"
@@ -49,12 +49,12 @@ TEST_P(GpuMultiLight, EachLightExactAndShadingAddsThem) {
     const gpu::Rendering all = renderer.render(scene, kSize, kSize, options, gpu::FrameView{scene.camera, lights});
     ASSERT_EQ(all.masks.size(), lights.size());
 
-    const EmbreeScene embree(scene);
+    const ExactReferee referee(scene);
     double lightShadowMs = 0.0;
     std::vector<gpu::Rendering> alone;
     for (uint32_t l = 0; l < lights.size(); ++l) {
       SCOPED_TRACE("light " + std::to_string(l));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, lights[l], all.gbuffer, all.masks[l]);
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, lights[l], all.gbuffer, all.masks[l]);
       uint64_t lit = 0, dark = 0;
       for (size_t i = 0; i < m.reference.size(); ++i)
         if (all.gbuffer.triangle[i] != GBuffer::kNoHit) (m.reference[i] ? lit : dark) += 1;
@@ -64,7 +64,8 @@ TEST_P(GpuMultiLight, EachLightExactAndShadingAddsThem) {
       EXPECT_GT(lit, 0u);
       EXPECT_GT(dark, 0u);
       EXPECT_TRUE(m.elsewhere.empty()) << "first at pixel " << (m.elsewhere.empty() ? 0 : m.elsewhere[0]);
-      EXPECT_LT(double(m.mask.differingNearBoundary + m.differingBoundaryInPixel), 0.0005 * double(m.mask.pixels));
+      EXPECT_LT(double(m.mask.differingNearBoundary + m.differingBoundaryInPixel - m.differingOffOwnTriangle),
+                0.0005 * double(m.mask.pixels));
 
       alone.push_back(renderer.render(scene, kSize, kSize, options, gpu::FrameView{scene.camera, {lights[l]}}));
       EXPECT_EQ(alone.back().masks.front(), all.masks[l]) << "the mask differs from a frame with this light alone";

@@ -14,7 +14,7 @@
 #include "sombra/gpu/shadow_map_culling.hpp"
 #include "sombra/image/coverage_score.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/light_facing.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
@@ -79,14 +79,13 @@ struct Scored {
 Scored score(const Scene& scene, const gpu::MethodOptions& options, uint32_t width = kWidth,
              uint32_t height = kHeight) {
   const gpu::Rendering r = test::validatedRenderer().render(scene, width, height, options, {scene.camera, {scene.light}});
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   Scored s;
-  s.comparison = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+  s.comparison = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
   s.compared = r.masks.front();
-  const std::vector<uint8_t> facing = facingLightMask(scene, r.gbuffer, scene.light, scene.camera.position);
   std::vector<uint8_t> surface(s.compared.size());
   for (size_t i = 0; i < s.compared.size(); ++i) {
-    if (!facing[i]) s.compared[i] = s.comparison.reference[i];
+    if (!s.comparison.compared[i]) s.compared[i] = s.comparison.reference[i];
     surface[i] = r.gbuffer.triangle[i] != GBuffer::kNoHit;
   }
   s.scores = coverageScores(width, height, s.comparison.reference, s.compared, surface);

@@ -12,7 +12,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
@@ -62,11 +62,11 @@ TEST_P(TessellationVariant, MatchesReferenceAwayFromShadowBoundaries) {
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const char* spec : kScenes) {
     const Scene scene = loadScene(spec);
-    const EmbreeScene embree(scene);
+    const ExactReferee referee(scene);
     for (const bool zPass : {false, true}) {
       SCOPED_TRACE(std::string(spec) + (zPass ? " z-pass" : " z-fail"));
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam(), zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, 0u);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " pixels, first at "
                                        << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kWidth) << ", "

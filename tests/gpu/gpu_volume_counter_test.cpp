@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/procedural.hpp"
 #include "sombra/shadow_volume/overlap_bound.hpp"
@@ -39,10 +39,10 @@ TEST_P(GpuVolumeCounter, StackedOccludersBeyondTheStencil) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = makeProceduralScene("stack:256");
   ASSERT_GT(volumeOverlapBound(scene.positions, scene.triangles, scene.light), 255u);
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   const auto compare = [&](const std::string& counter) {
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, withCounter(GetParam(), counter));
-    return compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+    return compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
   };
   const ReferenceComparison automatic = compare("auto");
   EXPECT_TRUE(automatic.elsewhere.empty()) << automatic.elsewhere.size() << " pixels wrong away from a boundary";

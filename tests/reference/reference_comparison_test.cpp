@@ -1,4 +1,4 @@
-// compareWithReference must pass the exact mask and catch every injected error, placing each in
+// compareWithReference must pass the referee's mask and catch every injected error, placing each in
 // the right class: next to an image boundary, at a boundary inside the pixel, or elsewhere.
 #include <cstdint>
 #include <vector>
@@ -6,10 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
-#include "sombra/reference/light_facing.hpp"
 #include "sombra/reference/reference_comparison.hpp"
-#include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/scene/load.hpp"
 
 namespace sombra {
@@ -20,10 +19,11 @@ constexpr uint32_t kHeight = 90;
 
 struct Fixture {
   Scene scene = loadScene("default");
-  EmbreeScene embree{scene};
-  GBuffer gbuffer = traceGBuffer(embree, scene, scene.camera, kWidth, kHeight);
-  std::vector<uint8_t> exact = traceShadowMask(embree, gbuffer, scene.light);
-  std::vector<uint8_t> facing = facingLightMask(scene, gbuffer, scene.light, scene.camera.position);
+  ExactReferee referee{scene};
+  GBuffer gbuffer = traceGBuffer(EmbreeScene(scene), scene, scene.camera, kWidth, kHeight);
+  RefereeMasks decided = referee.decideImage(scene.camera, kWidth, kHeight, scene.light, gbuffer.triangle);
+  std::vector<uint8_t> exact = decided.mask;
+  std::vector<uint8_t> facing = decided.compared;
 
   // Whether pixel i and its 8 neighbours all face the light with one reference value.
   bool interior(uint32_t i) const {
@@ -40,8 +40,9 @@ struct Fixture {
 
 TEST(ReferenceComparison, TheExactMaskHasNoDifferences) {
   const Fixture f;
-  const ReferenceComparison c = compareWithReference(f.embree, f.scene, f.scene.camera, f.gbuffer, f.exact);
+  const ReferenceComparison c = compareWithReference(f.referee, f.scene.camera, f.scene.light, f.gbuffer, f.exact);
   EXPECT_EQ(c.reference, f.exact);
+  EXPECT_EQ(c.compared, f.facing);
   EXPECT_GT(c.comparedPixels, 0u);
   EXPECT_LE(c.comparedPixels, c.surfacePixels);
   EXPECT_EQ(c.mask.differing, 0u);
@@ -59,7 +60,7 @@ TEST(ReferenceComparison, FlippedInteriorPixelsAreErrorsElsewhere) {
       flipped.push_back(i);
     }
   ASSERT_EQ(flipped.size(), 5u);
-  const ReferenceComparison c = compareWithReference(f.embree, f.scene, f.scene.camera, f.gbuffer, wrong);
+  const ReferenceComparison c = compareWithReference(f.referee, f.scene.camera, f.scene.light, f.gbuffer, wrong);
   EXPECT_EQ(c.mask.differing, 5u);
   EXPECT_EQ(c.mask.differingNearBoundary, 0u);
   EXPECT_EQ(c.elsewhere, flipped);
@@ -75,7 +76,7 @@ TEST(ReferenceComparison, PixelsFacingAwayFromTheLightAreNotCompared) {
       ++away;
     }
   ASSERT_GT(away, 0u);
-  const ReferenceComparison c = compareWithReference(f.embree, f.scene, f.scene.camera, f.gbuffer, wrong);
+  const ReferenceComparison c = compareWithReference(f.referee, f.scene.camera, f.scene.light, f.gbuffer, wrong);
   EXPECT_EQ(c.mask.differing, 0u);
   EXPECT_EQ(c.comparedPixels + away, c.surfacePixels);
 }
@@ -91,7 +92,7 @@ TEST(ReferenceComparison, ErrorsNextToAShadowBoundaryAreCountedThere) {
       i += 7;
     }
   ASSERT_EQ(flipped, 3u);
-  const ReferenceComparison c = compareWithReference(f.embree, f.scene, f.scene.camera, f.gbuffer, wrong);
+  const ReferenceComparison c = compareWithReference(f.referee, f.scene.camera, f.scene.light, f.gbuffer, wrong);
   EXPECT_EQ(c.mask.differing, 3u);
   EXPECT_EQ(c.mask.differingNearBoundary, 3u);
   EXPECT_TRUE(c.elsewhere.empty());
@@ -99,7 +100,7 @@ TEST(ReferenceComparison, ErrorsNextToAShadowBoundaryAreCountedThere) {
 
 TEST(ReferenceComparison, MismatchedSizesAreRejected) {
   const Fixture f;
-  EXPECT_THROW(compareWithReference(f.embree, f.scene, f.scene.camera, f.gbuffer, std::vector<uint8_t>(3, 1)),
+  EXPECT_THROW(compareWithReference(f.referee, f.scene.camera, f.scene.light, f.gbuffer, std::vector<uint8_t>(3, 1)),
                std::invalid_argument);
 }
 

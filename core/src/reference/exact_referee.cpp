@@ -2,16 +2,20 @@
 
 #include <atomic>
 #include <cmath>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/core.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "crossing_candidates.hpp"
 #include "filtered_sample.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
-#include "upward_rounding.hpp"
+#include "rounding_modes.hpp"
 
 namespace sombra {
 namespace {
@@ -22,14 +26,14 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 // same value by any thread that races to it).
 class LightSides {
  public:
-  LightSides(size_t triangles, const glm::vec4& light) : light_(light), sides_(new std::atomic<int8_t>[triangles]) {
+  LightSides(size_t triangles, const glm::vec4& light, bool staticFilter)
+      : light_(light), staticFilter_(staticFilter), sides_(new std::atomic<int8_t>[triangles]) {
     for (size_t t = 0; t < triangles; ++t) sides_[t].store(kUnknown, std::memory_order_relaxed);
   }
-  // Inside a ScopedUpwardRounding.
   int of(uint32_t t, const TriangleCorners& corners) const {
     int8_t side = sides_[t].load(std::memory_order_relaxed);
     if (side == kUnknown) {
-      side = int8_t(lightSideSign(corners, light_));
+      side = int8_t(lightSideSign(corners, light_, staticFilter_));
       sides_[t].store(side, std::memory_order_relaxed);
     }
     return side;
@@ -38,18 +42,37 @@ class LightSides {
  private:
   static constexpr int8_t kUnknown = 2;
   glm::vec4 light_;
+  bool staticFilter_;
   std::unique_ptr<std::atomic<int8_t>[]> sides_;
+};
+
+// Which pairs (own triangle, other triangle) are coplanar, as one thread found them: a direct-mapped
+// table, since a triangle's neighbours recur over the pixels of that triangle.
+class CoplanarPairs {
+ public:
+  CoplanarPairs() { std::fill(std::begin(keys_), std::end(keys_), kEmpty); }
+  // `decide` computes the answer when the pair is not in the table.
+  template <class Decide>
+  bool get(uint32_t own, uint32_t other, const Decide& decide) {
+    const uint64_t key = uint64_t(own) << 32 | other;
+    const size_t slot = size_t((own * 0x9E3779B1u) ^ (other * 0x85EBCA77u)) % kSlots;
+    if (keys_[slot] != key) {
+      values_[slot] = decide();
+      keys_[slot] = key;
+    }
+    return values_[slot];
+  }
+
+ private:
+  static constexpr size_t kSlots = 1024;
+  static constexpr uint64_t kEmpty = ~uint64_t(0);  // no triangle index is ~0u
+  uint64_t keys_[kSlots];
+  bool values_[kSlots] = {};
 };
 
 struct Verdict {
   uint8_t lit = 1;
   uint8_t compared = 0;
-};
-
-// A sample to decide: its ray's direction (computed in the caller's rounding) and triangle.
-struct RaySample {
-  glm::vec3 direction{0.0f};
-  uint32_t triangle = GBuffer::kNoHit;
 };
 
 // The view's rays; throws std::invalid_argument for a camera they cannot be made from.
@@ -86,6 +109,9 @@ void checkRefereeLight(const glm::vec4& light) {
 struct ExactReferee::Impl {
   std::vector<glm::vec3> positions;
   std::vector<glm::uvec3> triangles;
+  bool staticFilter = true;  // every coordinate within kStaticFilterLimit
+  std::once_flag built;
+  std::unique_ptr<CrossingCandidates> search;
 
   TriangleCorners corners(uint32_t t) const {
     const glm::uvec3& i = triangles[t];
@@ -97,32 +123,83 @@ struct ExactReferee::Impl {
       throw std::invalid_argument(fmt::format("the referee was given triangle {} of a scene with {}", t, triangles.size()));
   }
 
-  // The verdict of one sample; runs in the caller's rounding mode, switching for its predicates.
-  Verdict decide(const glm::vec3& camera, const RaySample& r, const glm::vec4& light, const LightSides& sides) const {
+  const CrossingCandidates& candidates() {
+    std::call_once(built, [&] { search = std::make_unique<CrossingCandidates>(positions, triangles); });
+    return *search;
+  }
+
+  // The exact test of a candidate against one sample.
+  class Occluders final : public CandidateTest {
+   public:
+    Occluders(const Impl& impl, const FilteredSample& sample, uint32_t own, const LightSides& sides,
+              CoplanarPairs& pairs)
+        : impl_(impl), sample_(sample), own_(own), ownCorners_(impl.corners(own)), sides_(sides), pairs_(pairs) {}
+
+    bool occludes(uint32_t t) const override {
+      if (t == own_) return false;
+      const TriangleCorners c = impl_.corners(t);
+      const int side = sides_.of(t, c);
+      if (side == 0) return false;
+      struct Pair final : CoplanarWithOwn {
+        const Occluders& o;
+        uint32_t t;
+        const TriangleCorners& c;
+        Pair(const Occluders& o, uint32_t t, const TriangleCorners& c) : o(o), t(t), c(c) {}
+        bool operator()() const override {
+          return o.pairs_.get(o.own_, t, [&] { return coplanar(o.ownCorners_, c, o.impl_.staticFilter); });
+        }
+      };
+      return sample_.occludedBy(c, side, Pair(*this, t, c));
+    }
+
+   private:
+    const Impl& impl_;
+    const FilteredSample& sample_;
+    uint32_t own_;
+    TriangleCorners ownCorners_;
+    const LightSides& sides_;
+    CoplanarPairs& pairs_;
+  };
+
+  // The verdict of the sample at `point`, in ScopedNearestRounding.
+  Verdict decide(const CrossingCandidates& search, const PinholeRays& rays, const ImagePoint& point,
+                 const glm::vec4& light, const LightSides& sides, CoplanarPairs& pairs) const {
     Verdict v;
-    if (r.triangle == GBuffer::kNoHit) return v;
-    const ScopedUpwardRounding upward;
-    const FilteredSample sample(camera, r.direction, corners(r.triangle), light);
+    if (point.triangle == GBuffer::kNoHit) return v;
+    const glm::vec3 direction = rays.direction(point.x, point.y);
+    if (!finite(direction))
+      throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", point.x, point.y));
+    const TriangleCorners own = corners(point.triangle);
+    const FilteredSample sample(rays.origin(), direction, own, light, staticFilter);
     if (!sample.defined()) return v;
-    v.compared = sample.compared();
-    for (uint32_t t = 0; t < triangles.size(); ++t) {
-      if (t == r.triangle) continue;
-      const TriangleCorners c = corners(t);
-      if (sample.occludedBy(c, sides.of(t, c))) {
+    v.compared = sample.compared(sides.of(point.triangle, own));
+    const Occluders occluders(*this, sample, point.triangle, sides, pairs);
+    switch (search.search(sample.enclosure(), light, occluders)) {
+      case CrossingCandidates::Result::Occluded:
         v.lit = 0;
         break;
-      }
+      case CrossingCandidates::Result::Clear:
+        break;
+      case CrossingCandidates::Result::Unbounded:
+        for (uint32_t t = 0; t < triangles.size() && v.lit; ++t) v.lit = !occluders.occludes(t);
+        break;
     }
     return v;
   }
 
-  // Verdicts of `samples`: what `assign(i, verdict)` receives for samples[i].
-  template <class Assign>
-  void decideAll(const glm::vec3& camera, const std::vector<RaySample>& samples, const glm::vec4& light,
-                 const Assign& assign) const {
-    const LightSides sides(triangles.size(), light);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 64), [&](const tbb::blocked_range<size_t>& range) {
-      for (size_t i = range.begin(); i != range.end(); ++i) assign(i, decide(camera, samples[i], light, sides));
+  // Verdicts of `count` samples: assign(i, verdict) receives that of the sample at pointAt(i), a
+  // point of the view of `rays` (triangles checked).
+  template <class PointAt, class Assign>
+  void decideAll(const PinholeRays& rays, size_t count, const PointAt& pointAt, const glm::vec4& light,
+                 const Assign& assign) {
+    const CrossingCandidates& search = candidates();
+    const LightSides sides(triangles.size(), light, staticFilter);
+    tbb::enumerable_thread_specific<CoplanarPairs> pairs;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64), [&](const tbb::blocked_range<size_t>& range) {
+      const ScopedNearestRounding nearest;
+      CoplanarPairs& local = pairs.local();
+      for (size_t i = range.begin(); i != range.end(); ++i)
+        assign(i, decide(search, rays, pointAt(i), light, sides, local));
     });
   }
 };
@@ -138,6 +215,9 @@ ExactReferee::ExactReferee(const Scene& scene) : impl_(std::make_unique<Impl>())
                                                 scene.triangles[t][k], scene.positions.size()));
   impl_->positions = scene.positions;
   impl_->triangles = scene.triangles;
+  for (const glm::vec3& p : scene.positions)
+    impl_->staticFilter = impl_->staticFilter && std::abs(p.x) <= kStaticFilterLimit &&
+                          std::abs(p.y) <= kStaticFilterLimit && std::abs(p.z) <= kStaticFilterLimit;
 }
 
 ExactReferee::~ExactReferee() = default;
@@ -154,25 +234,25 @@ RefereeMasks ExactReferee::decideImage(const Camera& camera, uint32_t width, uin
 RefereeMasks ExactReferee::decidePixels(const Camera& camera, uint32_t width, uint32_t height, const glm::vec4& light,
                                         const std::vector<uint32_t>& triangles,
                                         const std::vector<uint32_t>& pixels) const {
+  // The rays as IEEE's default mode computes them, whatever the caller's.
+  const ScopedNearestRounding nearest;
   checkRefereeLight(light);
   const PinholeRays rays = viewRays(camera, width, height);
   if (triangles.size() != size_t(width) * height)
     throw std::invalid_argument(fmt::format("the referee was given {} triangle IDs for a {}x{} view", triangles.size(),
                                             width, height));
-  std::vector<RaySample> samples(pixels.size());
-  for (size_t i = 0; i < pixels.size(); ++i) {
-    if (pixels[i] >= triangles.size())
-      throw std::invalid_argument(fmt::format("the referee was given pixel {} of a {}x{} view", pixels[i], width, height));
-    const uint32_t x = pixels[i] % width, y = pixels[i] / width;
-    samples[i] = {rays.direction(float(x) + 0.5f, float(y) + 0.5f), triangles[pixels[i]]};
-    impl_->checkTriangle(samples[i].triangle);
-    if (!finite(samples[i].direction))
-      throw std::invalid_argument(fmt::format("the ray of pixel ({}, {}) is not finite", x, y));
+  for (const uint32_t pixel : pixels) {
+    if (pixel >= triangles.size())
+      throw std::invalid_argument(fmt::format("the referee was given pixel {} of a {}x{} view", pixel, width, height));
+    impl_->checkTriangle(triangles[pixel]);
   }
   RefereeMasks masks;
   masks.mask.resize(pixels.size());
   masks.compared.resize(pixels.size());
-  impl_->decideAll(camera.position, samples, light, [&](size_t i, const Verdict& v) {
+  const auto pointAt = [&](size_t i) {
+    return ImagePoint{float(pixels[i] % width) + 0.5f, float(pixels[i] / width) + 0.5f, triangles[pixels[i]]};
+  };
+  impl_->decideAll(rays, pixels.size(), pointAt, light, [&](size_t i, const Verdict& v) {
     masks.mask[i] = v.lit;
     masks.compared[i] = v.compared;
   });
@@ -181,31 +261,27 @@ RefereeMasks ExactReferee::decidePixels(const Camera& camera, uint32_t width, ui
 
 std::vector<uint8_t> ExactReferee::decidePoints(const Camera& camera, uint32_t width, uint32_t height,
                                                 const glm::vec4& light, const std::vector<ImagePoint>& points) const {
+  const ScopedNearestRounding nearest;
   checkRefereeLight(light);
   const PinholeRays rays = viewRays(camera, width, height);
-  std::vector<RaySample> samples(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    samples[i] = {rays.direction(points[i].x, points[i].y), points[i].triangle};
-    impl_->checkTriangle(samples[i].triangle);
-    if (!finite(samples[i].direction))
-      throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", points[i].x,
-                                              points[i].y));
-  }
+  for (const ImagePoint& point : points) impl_->checkTriangle(point.triangle);
   std::vector<uint8_t> mask(points.size());
-  impl_->decideAll(camera.position, samples, light, [&](size_t i, const Verdict& v) { mask[i] = v.lit; });
+  impl_->decideAll(rays, points.size(), [&](size_t i) { return points[i]; }, light,
+                   [&](size_t i, const Verdict& v) { mask[i] = v.lit; });
   return mask;
 }
 
 bool ExactReferee::onOwnTriangle(const Camera& camera, uint32_t width, uint32_t height, const ImagePoint& point) const {
+  const ScopedNearestRounding nearest;
   const PinholeRays rays = viewRays(camera, width, height);
   impl_->checkTriangle(point.triangle);
   if (point.triangle == GBuffer::kNoHit) return false;
   const glm::vec3 direction = rays.direction(point.x, point.y);
   if (!finite(direction))
     throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", point.x, point.y));
-  const ScopedUpwardRounding upward;
   // The light plays no part in this test; any valid one completes the sample.
-  const FilteredSample sample(camera.position, direction, impl_->corners(point.triangle), glm::vec4(0, 0, 1, 0));
+  const FilteredSample sample(camera.position, direction, impl_->corners(point.triangle), glm::vec4(0, 0, 1, 0),
+                              impl_->staticFilter);
   return sample.defined() && sample.onOwnTriangle();
 }
 

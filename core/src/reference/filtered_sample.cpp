@@ -1,17 +1,45 @@
 #include "filtered_sample.hpp"
 
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "rounding_modes.hpp"
+
 namespace sombra {
 namespace {
 
 using CGAL::Mpzf;
 
+int signOf(const BoundedDouble& v) { return v.sign(); }
 // The certain sign of an interval, or 2 where it holds 0 and other values (or is NaN after an
 // overflow), so that only the exact value can tell.
-int intervalSign(const Interval& v) {
+int signOf(const Interval& v) {
   if (v.inf() > 0.0) return 1;
   if (v.sup() < 0.0) return -1;
   if (v.inf() == 0.0 && v.sup() == 0.0) return 0;
   return 2;
+}
+int signOf(const Mpzf& v) { return int(CGAL::sign(v)); }
+
+// The sign of f(StageInputs<NT>{origin}) from the first stage that tells it.
+template <class F>
+int filteredSign(const F& f, const glm::vec3& origin, bool staticFilter) {
+  if (staticFilter) {
+    const int s = signOf(f(StageInputs<BoundedDouble>{origin}));
+    if (s != 2) return s;
+  }
+  {
+    const ScopedUpwardRounding upward;
+    const int s = signOf(f(StageInputs<Interval>{origin}));
+    if (s != 2) return s;
+  }
+  return signOf(f(StageInputs<Mpzf>{origin}));
+}
+
+bool withinStaticLimit(const glm::vec3& v) {
+  return std::abs(v.x) <= kStaticFilterLimit && std::abs(v.y) <= kStaticFilterLimit &&
+         std::abs(v.z) <= kStaticFilterLimit;
 }
 
 // Collects signs until two are strictly opposite.
@@ -26,75 +54,144 @@ struct SignMix {
 
 }  // namespace
 
-int lightSideSign(const TriangleCorners& t, const glm::vec4& light) {
-  const int s = intervalSign(lightSide(Corners<Interval>::of(t), HomogeneousLight<Interval>::of(light)));
-  if (s != 2) return s;
-  return int(CGAL::sign(lightSide(Corners<Mpzf>::of(t), HomogeneousLight<Mpzf>::of(light))));
+int lightSideSign(const TriangleCorners& t, const glm::vec4& light, bool staticFilter) {
+  return filteredSign([&](const auto& in) { return lightSide(in.corners(t), in.light(light)); }, t[0], staticFilter);
+}
+
+bool coplanar(const TriangleCorners& plane, const TriangleCorners& t, bool staticFilter) {
+  for (const glm::vec3& u : t) {
+    const int side = filteredSign(
+        [&](const auto& in) {
+          const auto p = in.corners(plane);
+          return dot(p.normal(), in.point(u) - p.u[0]);
+        },
+        plane[0], staticFilter);
+    if (side != 0) return false;
+  }
+  return true;
+}
+
+template <class NT>
+FilteredSample::Stage<NT> FilteredSample::Stage<NT>::of(const glm::vec3& camera, const glm::vec3& direction,
+                                                         const TriangleCorners& own, const glm::vec4& light) {
+  const StageInputs<NT> in{own[0]};
+  const Corners<NT> corners = in.corners(own);
+  return {in, SampleTerms<NT>::of(in.point(camera), in.vector(direction), corners), in.light(light), corners};
 }
 
 FilteredSample::FilteredSample(const glm::vec3& camera, const glm::vec3& direction, const TriangleCorners& own,
-                               const glm::vec4& light)
+                               const glm::vec4& light, bool staticFilter)
     : camera_(camera),
       direction_(direction),
       own_(own),
       light_(light),
-      ownIntervals_(Corners<Interval>::of(own)),
-      lightIntervals_(HomogeneousLight<Interval>::of(light)),
-      terms_(SampleTerms<Interval>::of(camera, direction, ownIntervals_)) {
-  alongSign_ = sign([](const auto& s, const auto&, const auto&) { return s.D; });
-  if (alongSign_ == 0) return;
-  const Interval t = terms_.N / terms_.D;
-  point_[0] = terms_.c.x + terms_.d.x * t;
-  point_[1] = terms_.c.y + terms_.d.y * t;
-  point_[2] = terms_.c.z + terms_.d.z * t;
+      staticFilter_(staticFilter && withinStaticLimit(camera) && withinStaticLimit(direction) &&
+                    withinStaticLimit(own[0]) && withinStaticLimit(own[1]) && withinStaticLimit(own[2]) &&
+                    withinStaticLimit(glm::vec3(light)) && std::abs(light.w) <= kStaticFilterLimit) {
+  if (staticFilter_) bounded_.emplace(Stage<BoundedDouble>::of(camera, direction, own, light));
+  alongSign_ = sign([](const auto& stage) { return stage.terms.D; });
 }
 
-const FilteredSample::Exact& FilteredSample::exact() const {
-  if (!exact_) {
-    const Corners<Mpzf> own = Corners<Mpzf>::of(own_);
-    exact_.emplace(Exact{SampleTerms<Mpzf>::of(camera_, direction_, own), HomogeneousLight<Mpzf>::of(light_), own});
-  }
+const FilteredSample::Stage<Interval>& FilteredSample::intervals() const {
+  if (!intervals_) intervals_.emplace(Stage<Interval>::of(camera_, direction_, own_, light_));
+  return *intervals_;
+}
+
+const FilteredSample::Stage<Mpzf>& FilteredSample::exact() const {
+  if (!exact_) exact_.emplace(Stage<Mpzf>::of(camera_, direction_, own_, light_));
   return *exact_;
 }
 
 template <class F>
-int FilteredSample::sign(const F& f) const {
-  const int s = intervalSign(f(terms_, lightIntervals_, ownIntervals_));
-  if (s != 2) return s;
-  const Exact& e = exact();
-  return int(CGAL::sign(f(e.terms, e.light, e.own)));
+int FilteredSample::sign(const F& f, Stages stages) const {
+  if (stages != Stages::AfterStatic && bounded_) {
+    const int s = signOf(f(*bounded_));
+    if (s != 2 || stages == Stages::Static) return s;
+  }
+  {
+    const ScopedUpwardRounding upward;
+    const int s = signOf(f(intervals()));
+    if (s != 2) return s;
+  }
+  return signOf(f(this->exact()));
 }
 
-bool FilteredSample::compared() const {
-  // n . (c - a0) = -N: the camera's side; the light's by lightSide() of the own triangle.
-  const int camera = -sign([](const auto& s, const auto&, const auto&) { return s.N; });
-  const int light = sign([](const auto&, const auto& l, const auto& own) { return lightSide(own, l); });
-  return camera != 0 && camera == light;
+bool FilteredSample::compared(int ownLightSide) const {
+  // n . (c - a0) = -N: the camera's side.
+  const int camera = -sign([](const auto& stage) { return stage.terms.N; });
+  return camera != 0 && camera == ownLightSide;
 }
 
 bool FilteredSample::onOwnTriangle() const {
   // In front of the camera: t = N / D > 0.
-  if (sign([](const auto& s, const auto&, const auto&) { return s.N; }) != alongSign_) return false;
+  if (sign([](const auto& stage) { return stage.terms.N; }) != alongSign_) return false;
   SignMix mix;
   for (int i = 0; i < 3; ++i)
-    if (mix.add(sign([i](const auto& s, const auto&, const auto& own) {
-          return rayEdgeSide(s, own.u[i], own.u[(i + 1) % 3]);
-        })))
+    if (mix.add(sign([i](const auto& stage) { return rayEdgeSide(stage.terms, stage.own.u[i], stage.own.u[(i + 1) % 3]); })))
       return false;
   return true;
 }
 
-bool FilteredSample::occludedBy(const TriangleCorners& t, int lightSide) const {
+PointEnclosure FilteredSample::enclosure() const {
+  PointEnclosure e;
+  if (bounded_) {
+    // t = N / D from the bounded values: |t - N~/D~| <= (eN + |N~/D~| eD) / |D| with |D| >= |D~| / 2,
+    // then the rounding of the quotient and of origin + (c - origin) + d t.
+    const SampleTerms<BoundedDouble>& s = bounded_->terms;
+    if (std::abs(s.D.value) > 2.0 * s.D.error()) {
+      const double t = s.N.value / s.D.value;
+      const double tError = 2.0 * (s.N.error() + std::abs(t) * (1.0 + 0x1p-52) * s.D.error()) / std::abs(s.D.value) +
+                            0x1p-52 * std::abs(t);
+      for (int i = 0; i < 3; ++i) {
+        const double along = double(direction_[i]) * t;
+        e.centre[i] = double(camera_[i]) + along;
+        e.radius[i] = std::abs(double(direction_[i])) * tError * (1.0 + 0x1p-50) +
+                      0x1p-51 * (std::abs(along) + std::abs(e.centre[i]));
+      }
+      return e;
+    }
+  }
+  const ScopedUpwardRounding upward;
+  const Stage<Interval>& stage = intervals();
+  const SampleTerms<Interval>& s = stage.terms;
+  const Interval t = s.N / s.D;
+  const Interval p[3] = {s.c.x + s.d.x * t, s.c.y + s.d.y * t, s.c.z + s.d.z * t};
+  for (int i = 0; i < 3; ++i) {
+    // Back from the frame at own[0].
+    const Interval world = p[i] + Interval(double(stage.inputs.origin[i]));
+    if (!std::isfinite(world.inf()) || !std::isfinite(world.sup())) {
+      e.radius[i] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    e.centre[i] = world.inf() + 0.5 * (world.sup() - world.inf());
+    e.radius[i] = std::max(world.sup() - e.centre[i], e.centre[i] - world.inf());  // rounded up
+  }
+  return e;
+}
+
+bool FilteredSample::occludedBy(const TriangleCorners& t, int lightSide, const CoplanarWithOwn& coplanarWithOwn) const {
   if (lightSide == 0) return false;
-  const auto corners = [&t](const auto& light) { return Corners<std::decay_t<decltype(light.w)>>::of(t); };
-  const int sampleSide =
-      alongSign_ * sign([&](const auto& s, const auto& l, const auto&) { return scaledSampleSide(corners(l), s); });
-  if (sampleSide == 0 || sampleSide == lightSide) return false;
+  // T's corners in the static stage's numbers once; the later stages convert them when they run.
+  const std::optional<Corners<BoundedDouble>> bounded =
+      bounded_ ? std::optional<Corners<BoundedDouble>>(bounded_->inputs.corners(t)) : std::nullopt;
+  const auto cornersOf = [&](const auto& stage) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(stage)>, Stage<BoundedDouble>>)
+      return *bounded;
+    else
+      return stage.inputs.corners(t);
+  };
+  const auto sampleSide = [&](const auto& stage) { return scaledSampleSide(cornersOf(stage), stage.terms); };
+  // A coplanar neighbour puts the sample on its plane exactly, which only the exact stage could
+  // tell: the (cached) coplanarity comes first.
+  int side = bounded_ ? sign(sampleSide, Stages::Static) : 2;
+  if (side == 2) side = coplanarWithOwn() ? 0 : sign(sampleSide, Stages::AfterStatic);
+  side *= alongSign_;
+  if (side == 0 || side == lightSide) return false;
   SignMix mix;
   for (int i = 0; i < 3; ++i)
-    if (mix.add(sign([&](const auto& s, const auto& l, const auto&) {
-          const auto u = corners(l);
-          return edgeSide(s, l, u.u[i], u.u[(i + 1) % 3]);
+    if (mix.add(sign([&](const auto& stage) {
+          const auto u = cornersOf(stage);
+          return edgeSide(stage.terms, stage.light, u.u[i], u.u[(i + 1) % 3]);
         })))
       return false;
   return true;

@@ -1,68 +1,105 @@
 #pragma once
-// The referee's decisions for one sample, by filtered exact predicates: each sign is first taken
-// from interval arithmetic (CGAL::Interval_nt<false>: every operation rounds its bounds outwards,
-// so the interval holds the exact value of the polynomial; where it excludes 0 its sign is the
-// exact sign) and only where the interval holds 0 is the polynomial evaluated exactly
-// (CGAL::Mpzf: exact sums and products of doubles, no rounding at all). Inputs are floats, exact
-// as doubles, so no rounding enters anywhere but in the filter's intervals.
-//
-// Every member function must run inside a ScopedUpwardRounding (upward_rounding.hpp).
+// The referee's decisions for one sample, by filtered exact predicates (sample_predicates.hpp).
+// Each sign is taken from the first of three stages that can tell it:
+// 1. BoundedDouble (bounded_double.hpp): the polynomial in double with a proven error bound, used
+//    where every input is at most kStaticFilterLimit in magnitude (`staticFilter`);
+// 2. interval arithmetic, CGAL::Interval_nt<false> under ScopedUpwardRounding: every operation
+//    rounds its bounds outwards, so the interval holds the exact value, and an interval that
+//    excludes 0 (or is the point 0) gives the exact sign; an overflow gives an infinite or NaN
+//    interval, which tells nothing;
+// 3. the exact value, CGAL::Mpzf: exact sums and products of the inputs' doubles.
+// The inputs are floats, exact as doubles: no rounding enters anywhere but in the filters' bounds.
+// Callers run in ScopedNearestRounding (rounding_modes.hpp); stage 2 switches the mode itself.
+#include <cstdint>
 #include <optional>
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 #include <glm/glm.hpp>
 
+#include "bounded_double.hpp"
 #include "sample_predicates.hpp"
+#include "stage_inputs.hpp"
 
 namespace sombra {
 
 using Interval = CGAL::Interval_nt<false>;
 
+// Inputs (coordinates, light components, ray directions) at most this large in magnitude may use
+// the BoundedDouble stage.
+inline constexpr float kStaticFilterLimit = 0x1p60f;
+
+// Every coordinate of the exact point lies within `radius` of `centre`.
+struct PointEnclosure {
+  glm::dvec3 centre{0.0};
+  glm::dvec3 radius{0.0};
+};
+
 // The exact sign of lightSide(t, light).
-int lightSideSign(const TriangleCorners& t, const glm::vec4& light);
+int lightSideSign(const TriangleCorners& t, const glm::vec4& light, bool staticFilter);
+// Whether every corner of `t` lies exactly in the plane of `plane` (a degenerate `plane` holds all).
+bool coplanar(const TriangleCorners& plane, const TriangleCorners& t, bool staticFilter);
+
+// Asked by FilteredSample::occludedBy() only where the filters cannot tell the sample's side of the
+// other triangle's plane: whether that triangle lies in the sample's own plane, which puts the
+// sample on it without an exact evaluation (callers cache the answer per pair of triangles).
+class CoplanarWithOwn {
+ public:
+  virtual ~CoplanarWithOwn() = default;
+  virtual bool operator()() const = 0;
+};
 
 class FilteredSample {
  public:
   // The sample of the ray camera + s direction on the plane of `own`, lit by `light`.
+  // `staticFilter`: these inputs and the corners of every triangle asked about are at most
+  // kStaticFilterLimit in magnitude.
   FilteredSample(const glm::vec3& camera, const glm::vec3& direction, const TriangleCorners& own,
-                 const glm::vec4& light);
+                 const glm::vec4& light, bool staticFilter);
 
   // The ray meets the plane of its triangle in one point: D != 0 (a degenerate triangle has n = 0).
   bool defined() const { return alongSign_ != 0; }
-  // The camera and the light strictly on the same side of the sample's plane (defined() only).
-  bool compared() const;
+  // The camera and the light strictly on the same side of the sample's plane (defined() only);
+  // `ownLightSide` is lightSideSign(own, light).
+  bool compared(int ownLightSide) const;
   // The sample lies in its own closed triangle, in front of the camera (defined() only).
   bool onOwnTriangle() const;
+  // Where the sample is (defined() only); an infinite radius where no enclosure is known.
+  PointEnclosure enclosure() const;
   // T crosses the open segment from the sample to the light transversally: the sample and the
   // light strictly on opposite sides of T's plane, the crossing in closed T. `lightSide` is
   // lightSideSign(t, light) (0: T never occludes). defined() only.
-  bool occludedBy(const TriangleCorners& t, int lightSide) const;
-
-  // Enclosures of the sample's coordinates (defined() only; unbounded where D's interval holds 0).
-  const Interval* point() const { return point_; }
+  bool occludedBy(const TriangleCorners& t, int lightSide, const CoplanarWithOwn& coplanarWithOwn) const;
 
  private:
-  // The sign of f's polynomial: from its interval value, else from its exact value.
+  // The sign of f's polynomial from the first stage that can tell it; f(stage) is called with
+  // each stage's terms. Static: the BoundedDouble stage alone (2 where it cannot tell);
+  // AfterStatic: the stages after it.
+  enum class Stages { All, Static, AfterStatic };
   template <class F>
-  int sign(const F& f) const;
+  int sign(const F& f, Stages stages = Stages::All) const;
 
-  struct Exact {
-    SampleTerms<CGAL::Mpzf> terms;
-    HomogeneousLight<CGAL::Mpzf> light;
-    Corners<CGAL::Mpzf> own;
+  // The sample's terms in one stage's numbers, in the frame at its own triangle's first corner.
+  template <class NT>
+  struct Stage {
+    StageInputs<NT> inputs;
+    SampleTerms<NT> terms;
+    HomogeneousLight<NT> light;
+    Corners<NT> own;
+    static Stage of(const glm::vec3& camera, const glm::vec3& direction, const TriangleCorners& own,
+                    const glm::vec4& light);
   };
-  const Exact& exact() const;
+  const Stage<Interval>& intervals() const;  // inside a ScopedUpwardRounding
+  const Stage<CGAL::Mpzf>& exact() const;
 
   glm::vec3 camera_, direction_;
   TriangleCorners own_;
   glm::vec4 light_;
-  Corners<Interval> ownIntervals_;
-  HomogeneousLight<Interval> lightIntervals_;
-  SampleTerms<Interval> terms_;
-  Interval point_[3];
+  bool staticFilter_;
+  std::optional<Stage<BoundedDouble>> bounded_;  // with staticFilter
+  mutable std::optional<Stage<Interval>> intervals_;  // made when a sign first needs them
+  mutable std::optional<Stage<CGAL::Mpzf>> exact_;
   int alongSign_ = 0;  // sign(D)
-  mutable std::optional<Exact> exact_;  // made on the first sign the intervals cannot tell
 };
 
 }  // namespace sombra

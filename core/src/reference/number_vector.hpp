@@ -1,16 +1,11 @@
 #pragma once
 // Three-component vectors over any number type with +, - and * (CGAL's intervals and exact
 // numbers): the exact predicates are written once on them and evaluated in each type.
-#include <glm/glm.hpp>
-
 namespace sombra {
 
 template <class NT>
 struct NumberVector {
   NT x, y, z;
-
-  // The float vector's exact value.
-  static NumberVector of(const glm::vec3& v) { return {NT(double(v.x)), NT(double(v.y)), NT(double(v.z))}; }
 
   NumberVector operator+(const NumberVector& o) const { return {x + o.x, y + o.y, z + o.z}; }
   NumberVector operator-(const NumberVector& o) const { return {x - o.x, y - o.y, z - o.z}; }

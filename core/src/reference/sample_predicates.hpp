@@ -5,7 +5,8 @@
 // (c D + d N, D) with D = n . d and N = n . (a0 - c), so p - u = ((c - u) D + d N) / D for any
 // point u. A light (l, w) is the point l / w (w > 0) or the direction l (w = 0); l - w u is then
 // the homogeneous offset of the light from u, and every formula below holds for both kinds.
-// Degrees in the inputs: D, N 3; the sample's side of a plane 6; an edge's side 7.
+// Degrees in the inputs: D, N 3; the sample's side of a plane 6; an edge's side 7. Every formula
+// is invariant under translation: points may be given in any frame (stage_inputs.hpp).
 #include <array>
 
 #include <glm/glm.hpp>
@@ -19,9 +20,6 @@ using TriangleCorners = std::array<glm::vec3, 3>;
 template <class NT>
 struct Corners {
   NumberVector<NT> u[3];
-  static Corners of(const TriangleCorners& t) {
-    return {{NumberVector<NT>::of(t[0]), NumberVector<NT>::of(t[1]), NumberVector<NT>::of(t[2])}};
-  }
   NumberVector<NT> normal() const { return cross(u[1] - u[0], u[2] - u[0]); }
 };
 
@@ -29,9 +27,6 @@ template <class NT>
 struct HomogeneousLight {
   NumberVector<NT> l;
   NT w;
-  static HomogeneousLight of(const glm::vec4& light) {
-    return {NumberVector<NT>::of(glm::vec3(light)), NT(double(light.w))};
-  }
   // l - w u: the light's offset from u, times w (its direction for w = 0).
   NumberVector<NT> offsetFrom(const NumberVector<NT>& u) const { return l - u * w; }
 };
@@ -42,8 +37,8 @@ struct SampleTerms {
   NumberVector<NT> c, d;  // camera position, ray direction
   NT D, N;                // n . d and n . (a0 - c): t = N / D
 
-  static SampleTerms of(const glm::vec3& camera, const glm::vec3& direction, const Corners<NT>& own) {
-    SampleTerms s{NumberVector<NT>::of(camera), NumberVector<NT>::of(direction), NT(0), NT(0)};
+  static SampleTerms of(const NumberVector<NT>& camera, const NumberVector<NT>& direction, const Corners<NT>& own) {
+    SampleTerms s{camera, direction, NT(0.0), NT(0.0)};
     const NumberVector<NT> n = own.normal();
     s.D = dot(n, s.d);
     s.N = dot(n, own.u[0] - s.c);

@@ -1,5 +1,6 @@
 #include "sombra/reference/shadow_tracer.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -37,6 +38,11 @@ constexpr float kCoplanarUlps = 64.0f;
 // direction error of float normals of small triangles (~1e-5 rad for the dragon's), well below
 // the dihedral angles across which a neighbour really shadows (a terminator edge).
 constexpr float kCoplanarSine = 1e-3f;
+// A segment within this angle of its own plane (a grazing light) stays within the rounding of the
+// origin off that plane (kCoplanarUlps) over the whole scene (64 ulps over 2 sqrt(3) times the
+// coordinate scale is a sine of 2.2e-6): whether it passes over an occluder's edge or under it is
+// the rounding's to say, so such rays are in doubt.
+constexpr float kGrazingSine = 0x1p-16f;
 
 // Embree hands the filter the context it was given; the extension rides behind it.
 struct ContactFilterContext {
@@ -44,6 +50,7 @@ struct ContactFilterContext {
   const EmbreeScene* scene = nullptr;
   const uint32_t* originTriangle = nullptr;     // per packet lane
   const uint8_t* originInLightPlane = nullptr;  // per packet lane: own plane holds the light
+  uint8_t* doubt = nullptr;                     // per packet lane: set where a tolerance decided
   glm::vec4 light{0.0f};                        // as given, homogeneous, for facing()
   bool lightPlaneRule = true;                   // ShadowTraceOptions::lightPlaneRule
   float roundingTolerance = 0.0f;               // world units
@@ -73,6 +80,10 @@ bool touchesPlaneOnly(const EmbreeScene& scene, uint32_t triangle, const glm::ve
 // with the own one and its plane passes within coplanarTolerance of the origin
 // (t * |n_hit . dir| / |n_hit|). Embree may split or regroup a packet before calling the filter,
 // so the packet lane is read from the ray id rather than from the filter's lane.
+//
+// Every decision here but the own triangle's is a tolerance's or a float facing()'s, not the exact
+// referee's (docs/EXACTNESS.md): the lane is marked in doubt where one of them rejects a hit, and
+// where a hit is accepted within the rounding band's reach of the origin, for the referee to decide.
 void rejectContacts(const RTCFilterFunctionNArguments* args) {
   const auto* context = reinterpret_cast<const ContactFilterContext*>(args->context);
   const unsigned n = args->N;
@@ -90,6 +101,7 @@ void rejectContacts(const RTCFilterFunctionNArguments* args) {
          (context->originInLightPlane[lane] &&
           touchesPlaneOnly(*context->scene, hitTriangle, context->scene->plane(originTriangle))))) {
       args->valid[i] = 0;
+      context->doubt[lane] = 1;
       continue;
     }
     // Only hits on other triangles get here, at most a few per ray: the normal is made on demand.
@@ -98,16 +110,61 @@ void rejectContacts(const RTCFilterFunctionNArguments* args) {
     const glm::vec3 dir(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
     const float t = RTCRayN_tfar(args->ray, n, i);
     const float tolerance = context->roundingTolerance;
-    if (t * std::abs(glm::dot(own, dir)) <= tolerance && t * glm::length(dir) * kCoplanarSine <= tolerance &&
-        glm::dot(own, own) > 0.0f) {
+    const bool nearOrigin = t * glm::length(dir) * kCoplanarSine <= tolerance;
+    if (nearOrigin) context->doubt[lane] = 1;
+    if (t * std::abs(glm::dot(own, dir)) <= tolerance && nearOrigin && glm::dot(own, own) > 0.0f) {
       args->valid[i] = 0;
       continue;
     }
     const float hitLength = glm::length(hit);
     if (t * std::abs(glm::dot(hit, dir)) <= context->coplanarTolerance * hitLength &&
-        glm::dot(own, own) > 0.0f && glm::length(glm::cross(own, hit)) <= kCoplanarSine * hitLength)
+        glm::dot(own, own) > 0.0f && glm::length(glm::cross(own, hit)) <= kCoplanarSine * hitLength) {
       args->valid[i] = 0;
+      context->doubt[lane] = 1;
+      continue;
+    }
+    // An accepted hit within the origin's rounding of the hit triangle's boundary: the exact
+    // segment may pass that edge on the other side. Distance to the edge opposite corner k is its
+    // barycentric times twice the area over the edge's length.
+    const float u = RTCHitN_u(args->hit, n, i), v = RTCHitN_v(args->hit, n, i);
+    const float barycentric[3] = {1.0f - u - v, u, v};
+    for (uint32_t k = 0; k < 3; ++k) {
+      const float edge = glm::length(context->scene->corner(hitTriangle, (k + 2) % 3) -
+                                     context->scene->corner(hitTriangle, (k + 1) % 3));
+      if (barycentric[k] * hitLength <= context->coplanarTolerance * edge) context->doubt[lane] = 1;
+    }
   }
+}
+
+// Embree aborts on a ray whose origin or direction has a component beyond about 1.8e18. The ray
+// from p towards the light is the float offset to the light (its direction for w = 0) where that
+// stays below kLargestDirection, as it always did, with tfar 1 (inf for w = 0); otherwise the offset
+// in double scaled by a power of two to components below 1, tfar scaled to match (inf beyond
+// float's range: no geometry lies beyond a light that far).
+constexpr float kLargestDirection = 0x1p40f;
+
+struct LightRay {
+  glm::vec3 direction{0.0f};
+  float tfar = 0.0f;
+  bool valid = true;  // false where the light is the point itself
+};
+
+LightRay rayTowards(const glm::vec4& light, const glm::vec3& p) {
+  const bool pointLight = light.w != 0.0f;
+  LightRay r;
+  r.tfar = pointLight ? 1.0f : std::numeric_limits<float>::infinity();
+  r.direction = pointLight ? glm::vec3(light) / light.w - p : glm::vec3(light);
+  const float largest = std::max({std::abs(r.direction.x), std::abs(r.direction.y), std::abs(r.direction.z)});
+  if (largest <= kLargestDirection) {
+    r.valid = largest > 0.0f;
+    return r;
+  }
+  const glm::dvec3 offset =
+      pointLight ? glm::dvec3(glm::vec3(light)) / double(light.w) - glm::dvec3(p) : glm::dvec3(glm::vec3(light));
+  const int exponent = std::ilogb(std::max({std::abs(offset.x), std::abs(offset.y), std::abs(offset.z)})) + 1;
+  r.direction = glm::vec3(std::ldexp(offset.x, -exponent), std::ldexp(offset.y, -exponent), std::ldexp(offset.z, -exponent));
+  if (pointLight) r.tfar = exponent < 128 ? std::ldexp(1.0f, exponent) : std::numeric_limits<float>::infinity();
+  return r;
 }
 
 }  // namespace
@@ -129,21 +186,18 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
   const uint32_t width = imageWidth > 0 ? imageWidth : PacketTiles::kLanes;
   const auto height = uint32_t((count + width - 1) / width);
   const PacketTiles tiles{width, height, imageWidth > 0 ? 4u : PacketTiles::kLanes};
-  const bool pointLight = light.w != 0.0f;
-  const glm::vec3 lightPoint = pointLight ? glm::vec3(light) / light.w : glm::vec3(light);
-  const float tfar = pointLight ? 1.0f : std::numeric_limits<float>::infinity();
+  std::vector<uint8_t> doubt(stats ? points.size() : 0, 0);
   std::atomic<uint64_t> rays{0};
   const float ulp = std::numeric_limits<float>::epsilon() * embree.coordinateScale();
-  const auto setRay = [&](RTCRay16& packet, uint32_t lane, const glm::vec3& p) {
-    const glm::vec3 d = pointLight ? lightPoint - p : lightPoint;
+  const auto setRay = [&](RTCRay16& packet, uint32_t lane, const glm::vec3& p, const LightRay& r) {
     packet.org_x[lane] = p.x;
     packet.org_y[lane] = p.y;
     packet.org_z[lane] = p.z;
-    packet.dir_x[lane] = d.x;
-    packet.dir_y[lane] = d.y;
-    packet.dir_z[lane] = d.z;
+    packet.dir_x[lane] = r.direction.x;
+    packet.dir_y[lane] = r.direction.y;
+    packet.dir_z[lane] = r.direction.z;
     packet.tnear[lane] = 0.0f;
-    packet.tfar[lane] = tfar;
+    packet.tfar[lane] = r.tfar;
     packet.time[lane] = 0.0f;
     packet.mask[lane] = ~0u;
     packet.id[lane] = lane;
@@ -169,6 +223,8 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
     for (uint32_t tile = range.begin(); tile != range.end(); ++tile) {
       alignas(64) int valid[PacketTiles::kLanes];
       size_t index[PacketTiles::kLanes];
+      uint8_t laneDoubt[PacketTiles::kLanes] = {};
+      context.doubt = laneDoubt;
       RTCRay16 packet;
       const uint32_t x0 = tiles.x0(tile), y0 = tiles.y0(tile);
       uint32_t lanes = 0;
@@ -188,23 +244,43 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
         // no plane to hold the light.
         const glm::vec4& ownPlane = embree.plane(origin[lane]);
         originInLightPlane[lane] = ownPlane != glm::vec4(0.0f) && facing(ownPlane, light) == 0;
-        setRay(packet, lane, points[i]);
+        // The float facing() stands in for the exact side of the light, and rule 3 is not the
+        // referee's: such samples are the referee's to decide.
+        laneDoubt[lane] = originInLightPlane[lane];
+        const LightRay r = rayTowards(light, points[i]);
+        const glm::vec3 ownNormal(ownPlane);
+        if (std::abs(glm::dot(ownNormal, r.direction)) <= kGrazingSine * glm::length(ownNormal) * glm::length(r.direction))
+          laneDoubt[lane] = 1;
+        if (!r.valid) {
+          // The light at the (rounded) point itself: no segment to trace.
+          valid[lane] = 0;
+          laneDoubt[lane] = 1;
+          --lanes;
+        }
+        setRay(packet, lane, points[i], r);
       }
-      if (lanes == 0) continue;  // background only
-      // Embree reads every lane of a packet; give the idle ones defined values.
-      for (uint32_t lane = 0; lane < PacketTiles::kLanes && lanes < PacketTiles::kLanes; ++lane)
-        if (!valid[lane]) setRay(packet, lane, glm::vec3(0.0f));
-      traced += lanes;
-      rtcOccluded16(valid, embree.handle(), &context.embree, &packet);
-      // Occluded rays come back with tfar = -inf.
-      for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane)
-        if (valid[lane] && packet.tfar[lane] < 0.0f) mask[index[lane]] = 0;
+      if (lanes > 0) {
+        // Embree reads every lane of a packet; give the idle ones defined values.
+        for (uint32_t lane = 0; lane < PacketTiles::kLanes && lanes < PacketTiles::kLanes; ++lane)
+          if (!valid[lane]) setRay(packet, lane, glm::vec3(0.0f), LightRay{glm::vec3(0.0f, 0.0f, 1.0f), 0.0f, true});
+        traced += lanes;
+        rtcOccluded16(valid, embree.handle(), &context.embree, &packet);
+        // Occluded rays come back with tfar = -inf.
+        for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane)
+          if (valid[lane] && packet.tfar[lane] < 0.0f) mask[index[lane]] = 0;
+      }
+      if (!doubt.empty())
+        for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane)
+          if (laneDoubt[lane]) doubt[index[lane]] = 1;
     }
     rays += traced;
   });
   embree.throwIfError("rtcOccluded16");
 
   if (stats) {
+    stats->doubtful.clear();
+    for (size_t i = 0; i < doubt.size(); ++i)
+      if (doubt[i]) stats->doubtful.push_back(uint32_t(i));
     stats->rays = rays;
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats->raysPerSecond = stats->seconds > 0.0 ? double(stats->rays) / stats->seconds : 0.0;

@@ -20,6 +20,14 @@ struct ShadowTraceOptions {
 
 struct ShadowTraceStats {
   uint64_t rays = 0;  // rays traced (background samples trace none)
+  // The points (indices, ascending) whose bit a tolerance, a float facing() or the rounding of the
+  // point decided rather than the exact definition of docs/EXACTNESS.md: a hit rejected by rules 2
+  // to 4 or by the rounding band, a hit accepted within the band's reach of the point (4000 ulps of
+  // the scene scale) or within 64 such ulps of its triangle's boundary, a segment within 2^-16 rad
+  // of its own plane (a grazing light), a point whose own plane holds the light by facing(), or
+  // the light at the point itself. The exact referee (exact_referee.hpp) re-decides them where the
+  // mask is judged by it (rt-cpu, exact_shadow_mask.hpp).
+  std::vector<uint32_t> doubtful;
   double seconds = 0.0;
   double raysPerSecond = 0.0;
 };

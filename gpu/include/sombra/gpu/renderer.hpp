@@ -204,8 +204,10 @@ class Session {
   // methods that test samples (rt, ptsv, the shadow maps) test its positions and skip its
   // triangles as their own; the stencil methods count volumes at the depth sombra rasterizes for
   // view.camera, so for them it must come from that camera (its samples only shade). Rendering::
-  // gbuffer is `gbuffer` as the GPU held it. Throws std::invalid_argument for another size, a
-  // triangle ID out of range or a hit sample that is not finite.
+  // gbuffer is `gbuffer` as the GPU held it. Pixels the method leaves in doubt are re-decided by
+  // the referee for view.camera's pixel rays on the given triangles (its samples), so a G-buffer
+  // from another view gets those there. Throws std::invalid_argument for another size, a triangle
+  // ID out of range or a hit sample that is not finite.
   Rendering render(const FrameView& view, const GBuffer& gbuffer);
 
  private:

@@ -1,0 +1,166 @@
+#include "crossing_candidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <embree3/rtcore.h>
+#include <fmt/core.h>
+
+
+namespace sombra {
+namespace {
+
+// Embree hands the callback the context it was given; the test rides behind it.
+struct SearchContext {
+  RTCIntersectContext embree;
+  const CandidateTest* test = nullptr;
+};
+static_assert(offsetof(SearchContext, embree) == 0);
+
+void occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const SearchContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i)
+    if (args->valid[i] && context->test->occludes(args->primID))
+      RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+}
+
+void bounds(const RTCBoundsFunctionArguments* args) {
+  *args->bounds_o = static_cast<const RTCBounds*>(args->geometryUserPtr)[args->primID];
+}
+
+float down(double v) {
+  const float f = float(v);
+  return double(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float up(double v) {
+  const float f = float(v);
+  return double(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+
+}  // namespace
+
+struct CrossingCandidates::Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<RTCBounds> boxes;
+  std::mutex mutex;
+  std::string error;
+
+  static void record(void* user, RTCError, const char* text) {
+    auto* e = static_cast<Embree*>(user);
+    const std::lock_guard lock(e->mutex);
+    if (e->error.empty()) e->error = text ? text : "unknown error";
+  }
+  void throwIfError(const char* operation) {
+    const std::lock_guard lock(mutex);
+    if (!error.empty()) throw std::runtime_error(fmt::format("Embree ({} for the referee): {}", operation, error));
+  }
+  ~Embree() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+CrossingCandidates::CrossingCandidates(const std::vector<glm::vec3>& positions,
+                                       const std::vector<glm::uvec3>& triangles)
+    : embree_(std::make_unique<Embree>()) {
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const glm::uvec3& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      lo = glm::min(lo, glm::dvec3(positions[t[k]]));
+      hi = glm::max(hi, glm::dvec3(positions[t[k]]));
+    }
+  if (triangles.empty()) return;
+  origin_ = glm::dvec3(glm::vec3(0.5 * (lo + hi)));
+  const glm::dvec3 reach = glm::max(hi - origin_, origin_ - lo);
+  const double half = std::max({reach.x, reach.y, reach.z});
+  scale_ = half > 0.0 ? std::ldexp(1.0, -std::ilogb(half) - 1) : 1.0;
+  Embree& e = *embree_;
+  e.boxes.resize(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    glm::dvec3 a(std::numeric_limits<double>::infinity()), b(-std::numeric_limits<double>::infinity());
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 q = (glm::dvec3(positions[triangles[t][k]]) - origin_) * scale_;
+      a = glm::min(a, q);
+      b = glm::max(b, q);
+    }
+    const auto margin = float(kBoxMargin);
+    e.boxes[t] = {down(a.x) - margin, down(a.y) - margin, down(a.z) - margin, 0.0f,
+                  up(b.x) + margin,   up(b.y) + margin,   up(b.z) + margin,   0.0f};
+  }
+  e.device = rtcNewDevice(nullptr);
+  if (!e.device) throw std::runtime_error("Embree: cannot create a device for the referee");
+  rtcSetDeviceErrorFunction(e.device, &Embree::record, &e);
+  e.scene = rtcNewScene(e.device);
+  rtcSetSceneFlags(e.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(e.scene, RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry geometry = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geometry, unsigned(triangles.size()));
+  rtcSetGeometryUserData(geometry, e.boxes.data());
+  rtcSetGeometryBoundsFunction(geometry, &bounds, nullptr);
+  rtcSetGeometryOccludedFunction(geometry, &occluded);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(e.scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(e.scene);
+  e.throwIfError("building the candidate BVH");
+}
+
+CrossingCandidates::~CrossingCandidates() = default;
+
+CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& point, const glm::vec4& light,
+                                                      const CandidateTest& test) const {
+  if (!embree_->scene) return Result::Clear;
+  const glm::dvec3 centre = (point.centre - origin_) * scale_;
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(centre[i]) || !std::isfinite(point.radius[i])) return Result::Unbounded;
+  const glm::vec3 start(centre);
+  const glm::dvec3 q(start);
+  // The frame's coordinates are rounded by a relative 2^-52 at most.
+  const glm::dvec3 spread = glm::abs(q - centre) + point.radius * scale_ * (1.0 + 0x1p-50) +
+                            (glm::abs(centre) + glm::abs(point.centre - origin_) * scale_) * 0x1p-52;
+  if (std::max({spread.x, spread.y, spread.z}) > kSampleError || std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kReach)
+    return Result::Unbounded;
+
+  const bool pointLight = light.w != 0.0f;
+  glm::dvec3 towards = pointLight ? (glm::dvec3(glm::vec3(light)) / double(light.w) - origin_) * scale_ - q
+                                  : glm::dvec3(glm::vec3(light));
+  double length = 1.0;  // the ray parameter of the light
+  const double largest = std::max({std::abs(towards.x), std::abs(towards.y), std::abs(towards.z)});
+  if (largest == 0.0) {
+    // The light within a rounding of the sample: a short ray still meets every box holding it.
+    towards = glm::dvec3(1.0, 0.0, 0.0);
+    length = kBoxMargin;
+  } else {
+    const int exponent = std::ilogb(largest) + 1;
+    towards = glm::dvec3(std::ldexp(towards.x, -exponent), std::ldexp(towards.y, -exponent), std::ldexp(towards.z, -exponent));
+    length = std::ldexp(1.0, exponent);
+  }
+  RTCRay ray;
+  ray.org_x = start.x;
+  ray.org_y = start.y;
+  ray.org_z = start.z;
+  ray.dir_x = float(towards.x);
+  ray.dir_y = float(towards.y);
+  ray.dir_z = float(towards.z);
+  ray.tnear = 0.0f;
+  // Past the light by a margin (the float direction is off by a relative 2^-24): more candidates
+  // only cost time. Beyond float's range the ray never ends.
+  ray.tfar = pointLight ? up(length * (1.0 + 0x1p-10)) : std::numeric_limits<float>::infinity();
+  ray.time = 0.0f;
+  ray.mask = ~0u;
+  ray.id = 0;
+  ray.flags = 0;
+  SearchContext context;
+  rtcInitIntersectContext(&context.embree);
+  context.test = &test;
+  rtcOccluded1(embree_->scene, &context.embree, &ray);
+  return ray.tfar < 0.0f ? Result::Occluded : Result::Clear;
+}
+
+}  // namespace sombra
