@@ -27,6 +27,8 @@ sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
+# The renderer's test-only hooks (gpu/src/renderer_hooks.hpp), for the one test that sets them.
+target_include_directories(gpu_redecision_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)
 # The option matrix compares against digests recorded beside it.
 target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -124,6 +124,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
   r.masks = std::move(g.masks);
+  r.redecidedPixels = std::move(g.redecidedPixels);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   if (traits.onDevice) r.device = renderer_->deviceName();

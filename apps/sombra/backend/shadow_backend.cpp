@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "sombra/gpu/stages.hpp"
+#include "sombra/reference/exact_shadow_mask.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/scene_shading.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
@@ -65,12 +66,13 @@ class VulkanBackend final : public ShadowBackend {
   std::optional<gpu::Session> session_;
 };
 
-// rt-cpu: Embree's primary rays give the G-buffer, one shadow ray per sample and light the masks.
+// rt-cpu: Embree's primary rays give the G-buffer, one shadow ray per sample and light the masks,
+// the rays its tolerances leave in doubt decided by the exact referee (exactShadowMask()).
 class ReferenceBackend final : public ShadowBackend {
  public:
   ReferenceBackend(const Scene& scene, uint32_t width, uint32_t height, const std::string& method,
                    std::shared_ptr<const EmbreeScene> embree)
-      : scene_(scene), width_(width), height_(height), method_(method), embree_(std::move(embree)) {
+      : scene_(scene), width_(width), height_(height), method_(method), embree_(std::move(embree)), referee_(scene) {
     checkSize(width, height);
     if (!embree_) embree_ = std::make_shared<const EmbreeScene>(scene);
   }
@@ -87,7 +89,7 @@ class ReferenceBackend final : public ShadowBackend {
     gpu::Rendering r;
     if (!rendered_) r.stageMs[gpu::stage::kBvhBuild] = embree_->buildSeconds() * 1e3;
     rendered_ = true;
-    r.gbuffer = trace(view, r.stageMs, r.masks);
+    r.gbuffer = trace(view, r.stageMs, r.masks, r.redecidedPixels);
     const Timer timer;
     r.shaded = shadeScene(scene_, r.gbuffer, r.masks, view.lights);
     r.stageMs[gpu::stage::kShading] = timer.milliseconds();
@@ -105,32 +107,38 @@ class ReferenceBackend final : public ShadowBackend {
     uint32_t done = 0;
     for (const gpu::FrameView& frame : frames) {
       std::map<std::string, double> sums;
+      double redecidedSum = 0.0;
       for (uint32_t r = 0; r < repeat; ++r) {
         std::vector<std::vector<uint8_t>> masks;
-        trace(frame, sums, masks);
+        std::vector<uint64_t> redecided;
+        trace(frame, sums, masks, redecided);
+        for (const uint64_t n : redecided) redecidedSum += double(n);
         if (progress) progress(++done, total);
       }
       for (auto& [stage, ms] : sums) ms /= repeat;
       sums[gpu::stage::kTotal] = sums[gpu::stage::kGBuffer] + sums[gpu::stage::kShadow];
       times.frameStageMs.push_back(sums);
-      times.frameCounts.emplace_back();
+      times.frameCounts.push_back({{"redecided_pixels", redecidedSum / repeat}});
     }
     return times;
   }
 
  private:
   // The G-buffer of view.camera and a mask per light; adds the times of kGBuffer, kShadow and,
-  // with several lights, each light's to `stageMs`.
+  // with several lights, each light's to `stageMs`; `redecided` gets per light the pixels the
+  // referee decided.
   GBuffer trace(const gpu::FrameView& view, std::map<std::string, double>& stageMs,
-                std::vector<std::vector<uint8_t>>& masks) const {
+                std::vector<std::vector<uint8_t>>& masks, std::vector<uint64_t>& redecided) const {
     const Timer timer;
     GBuffer gbuffer = traceGBuffer(*embree_, scene_, view.camera, width_, height_);
     stageMs[gpu::stage::kGBuffer] += timer.milliseconds();
+    redecided.assign(view.lights.size(), 0);
     for (uint32_t light = 0; light < view.lights.size(); ++light) {
-      ShadowTraceStats stats;
-      masks.push_back(traceShadowMask(*embree_, gbuffer, view.lights[light], &stats));
-      stageMs[gpu::stage::kShadow] += stats.seconds * 1e3;
-      if (view.lights.size() > 1) stageMs[gpu::stage::shadowOfLight(light)] += stats.seconds * 1e3;
+      ExactShadowMask m = exactShadowMask(*embree_, referee_, view.camera, gbuffer, view.lights[light]);
+      masks.push_back(std::move(m.mask));
+      redecided[light] = m.redecided;
+      stageMs[gpu::stage::kShadow] += m.seconds * 1e3;
+      if (view.lights.size() > 1) stageMs[gpu::stage::shadowOfLight(light)] += m.seconds * 1e3;
     }
     return gbuffer;
   }
@@ -139,6 +147,7 @@ class ReferenceBackend final : public ShadowBackend {
   uint32_t width_, height_;
   std::string method_;
   std::shared_ptr<const EmbreeScene> embree_;
+  ExactReferee referee_;
   bool rendered_ = false;
 };
 

@@ -1,0 +1,288 @@
+#include "sombra/reference/exact_referee.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "crossing_candidates.hpp"
+#include "filtered_sample.hpp"
+#include "sombra/image/gbuffer.hpp"
+#include "sombra/reference/pinhole_rays.hpp"
+#include "rounding_modes.hpp"
+
+namespace sombra {
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The exact light side of every triangle for one light, each computed when first asked for (the
+// same value by any thread that races to it).
+class LightSides {
+ public:
+  LightSides(size_t triangles, const glm::vec4& light, bool staticFilter)
+      : light_(light), staticFilter_(staticFilter), sides_(new std::atomic<int8_t>[triangles]) {
+    for (size_t t = 0; t < triangles; ++t) sides_[t].store(kUnknown, std::memory_order_relaxed);
+  }
+  int of(uint32_t t, const TriangleCorners& corners) const {
+    int8_t side = sides_[t].load(std::memory_order_relaxed);
+    if (side == kUnknown) {
+      side = int8_t(lightSideSign(corners, light_, staticFilter_));
+      sides_[t].store(side, std::memory_order_relaxed);
+    }
+    return side;
+  }
+
+ private:
+  static constexpr int8_t kUnknown = 2;
+  glm::vec4 light_;
+  bool staticFilter_;
+  std::unique_ptr<std::atomic<int8_t>[]> sides_;
+};
+
+// Which pairs (own triangle, other triangle) are coplanar, as one thread found them: a direct-mapped
+// table, since a triangle's neighbours recur over the pixels of that triangle.
+class CoplanarPairs {
+ public:
+  CoplanarPairs() { std::fill(std::begin(keys_), std::end(keys_), kEmpty); }
+  // `decide` computes the answer when the pair is not in the table.
+  template <class Decide>
+  bool get(uint32_t own, uint32_t other, const Decide& decide) {
+    const uint64_t key = uint64_t(own) << 32 | other;
+    const size_t slot = size_t((own * 0x9E3779B1u) ^ (other * 0x85EBCA77u)) % kSlots;
+    if (keys_[slot] != key) {
+      values_[slot] = decide();
+      keys_[slot] = key;
+    }
+    return values_[slot];
+  }
+
+ private:
+  static constexpr size_t kSlots = 1024;
+  static constexpr uint64_t kEmpty = ~uint64_t(0);  // no triangle index is ~0u
+  uint64_t keys_[kSlots];
+  bool values_[kSlots] = {};
+};
+
+struct Verdict {
+  uint8_t lit = 1;
+  uint8_t compared = 0;
+};
+
+// The view's rays; throws std::invalid_argument for a camera they cannot be made from.
+PinholeRays viewRays(const Camera& camera, uint32_t width, uint32_t height) {
+  if (width == 0 || height == 0) throw std::invalid_argument("the referee's view has no pixel");
+  if (!finite(camera.position))
+    throw std::invalid_argument(fmt::format("the camera position ({}, {}, {}) is not finite", camera.position.x,
+                                            camera.position.y, camera.position.z));
+  const PinholeRays rays(camera, width, height);
+  if (!finite(rays.forward()) || !finite(rays.right()) || !finite(rays.up()) || !std::isfinite(rays.pixelScale()) ||
+      !std::isfinite(rays.halfWidth()))
+    throw std::invalid_argument("the camera's view directions are not finite (a zero direction, an up vector along "
+                                "it, or a field of view of 180 degrees or more)");
+  return rays;
+}
+
+}  // namespace
+
+void checkRefereeLight(const glm::vec4& light) {
+  const char* names[4] = {"x", "y", "z", "w"};
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(light[i]))
+      throw std::invalid_argument(fmt::format("the light's {} component ({}) is not a finite number", names[i], light[i]));
+    if (std::fpclassify(light[i]) == FP_SUBNORMAL)
+      throw std::invalid_argument(fmt::format(
+          "the light's {} component ({:g}) underflows float: it is below the smallest normal float, 1.17549435e-38",
+          names[i], light[i]));
+  }
+  if (light.w < 0.0f) throw std::invalid_argument(fmt::format("the light's w ({}) is negative", light.w));
+  if (light.w == 0.0f && light.x == 0.0f && light.y == 0.0f && light.z == 0.0f)
+    throw std::invalid_argument("the directional light (w = 0) has no direction");
+}
+
+struct ExactReferee::Impl {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  bool staticFilter = true;  // every coordinate within kStaticFilterLimit
+  std::once_flag built;
+  std::unique_ptr<CrossingCandidates> search;
+
+  TriangleCorners corners(uint32_t t) const {
+    const glm::uvec3& i = triangles[t];
+    return {positions[i.x], positions[i.y], positions[i.z]};
+  }
+
+  void checkTriangle(uint32_t t) const {
+    if (t != GBuffer::kNoHit && t >= triangles.size())
+      throw std::invalid_argument(fmt::format("the referee was given triangle {} of a scene with {}", t, triangles.size()));
+  }
+
+  const CrossingCandidates& candidates() {
+    std::call_once(built, [&] { search = std::make_unique<CrossingCandidates>(positions, triangles); });
+    return *search;
+  }
+
+  // The exact test of a candidate against one sample.
+  class Occluders final : public CandidateTest {
+   public:
+    Occluders(const Impl& impl, const FilteredSample& sample, uint32_t own, const LightSides& sides,
+              CoplanarPairs& pairs)
+        : impl_(impl), sample_(sample), own_(own), ownCorners_(impl.corners(own)), sides_(sides), pairs_(pairs) {}
+
+    bool occludes(uint32_t t) const override {
+      if (t == own_) return false;
+      const TriangleCorners c = impl_.corners(t);
+      const int side = sides_.of(t, c);
+      if (side == 0) return false;
+      struct Pair final : CoplanarWithOwn {
+        const Occluders& o;
+        uint32_t t;
+        const TriangleCorners& c;
+        Pair(const Occluders& o, uint32_t t, const TriangleCorners& c) : o(o), t(t), c(c) {}
+        bool operator()() const override {
+          return o.pairs_.get(o.own_, t, [&] { return coplanar(o.ownCorners_, c, o.impl_.staticFilter); });
+        }
+      };
+      return sample_.occludedBy(c, side, Pair(*this, t, c));
+    }
+
+   private:
+    const Impl& impl_;
+    const FilteredSample& sample_;
+    uint32_t own_;
+    TriangleCorners ownCorners_;
+    const LightSides& sides_;
+    CoplanarPairs& pairs_;
+  };
+
+  // The verdict of the sample at `point`, in ScopedNearestRounding.
+  Verdict decide(const CrossingCandidates& search, const PinholeRays& rays, const ImagePoint& point,
+                 const glm::vec4& light, const LightSides& sides, CoplanarPairs& pairs) const {
+    Verdict v;
+    if (point.triangle == GBuffer::kNoHit) return v;
+    const glm::vec3 direction = rays.direction(point.x, point.y);
+    if (!finite(direction))
+      throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", point.x, point.y));
+    const TriangleCorners own = corners(point.triangle);
+    const FilteredSample sample(rays.origin(), direction, own, light, staticFilter);
+    if (!sample.defined()) return v;
+    v.compared = sample.compared(sides.of(point.triangle, own));
+    const Occluders occluders(*this, sample, point.triangle, sides, pairs);
+    switch (search.search(sample.enclosure(), light, occluders)) {
+      case CrossingCandidates::Result::Occluded:
+        v.lit = 0;
+        break;
+      case CrossingCandidates::Result::Clear:
+        break;
+      case CrossingCandidates::Result::Unbounded:
+        for (uint32_t t = 0; t < triangles.size() && v.lit; ++t) v.lit = !occluders.occludes(t);
+        break;
+    }
+    return v;
+  }
+
+  // Verdicts of `count` samples: assign(i, verdict) receives that of the sample at pointAt(i), a
+  // point of the view of `rays` (triangles checked).
+  template <class PointAt, class Assign>
+  void decideAll(const PinholeRays& rays, size_t count, const PointAt& pointAt, const glm::vec4& light,
+                 const Assign& assign) {
+    const CrossingCandidates& search = candidates();
+    const LightSides sides(triangles.size(), light, staticFilter);
+    tbb::enumerable_thread_specific<CoplanarPairs> pairs;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64), [&](const tbb::blocked_range<size_t>& range) {
+      const ScopedNearestRounding nearest;
+      CoplanarPairs& local = pairs.local();
+      for (size_t i = range.begin(); i != range.end(); ++i)
+        assign(i, decide(search, rays, pointAt(i), light, sides, local));
+    });
+  }
+};
+
+ExactReferee::ExactReferee(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  for (size_t i = 0; i < scene.positions.size(); ++i)
+    if (!finite(scene.positions[i]))
+      throw std::invalid_argument(fmt::format("the referee's scene has a position {} that is not finite", i));
+  for (size_t t = 0; t < scene.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (scene.triangles[t][k] >= scene.positions.size())
+        throw std::invalid_argument(fmt::format("the referee's scene has triangle {} with corner index {} of {}", t,
+                                                scene.triangles[t][k], scene.positions.size()));
+  impl_->positions = scene.positions;
+  impl_->triangles = scene.triangles;
+  for (const glm::vec3& p : scene.positions)
+    impl_->staticFilter = impl_->staticFilter && std::abs(p.x) <= kStaticFilterLimit &&
+                          std::abs(p.y) <= kStaticFilterLimit && std::abs(p.z) <= kStaticFilterLimit;
+}
+
+ExactReferee::~ExactReferee() = default;
+
+uint32_t ExactReferee::triangleCount() const { return uint32_t(impl_->triangles.size()); }
+
+RefereeMasks ExactReferee::decideImage(const Camera& camera, uint32_t width, uint32_t height, const glm::vec4& light,
+                                       const std::vector<uint32_t>& triangles) const {
+  std::vector<uint32_t> all(triangles.size());
+  for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  return decidePixels(camera, width, height, light, triangles, all);
+}
+
+RefereeMasks ExactReferee::decidePixels(const Camera& camera, uint32_t width, uint32_t height, const glm::vec4& light,
+                                        const std::vector<uint32_t>& triangles,
+                                        const std::vector<uint32_t>& pixels) const {
+  // The rays as IEEE's default mode computes them, whatever the caller's.
+  const ScopedNearestRounding nearest;
+  checkRefereeLight(light);
+  const PinholeRays rays = viewRays(camera, width, height);
+  if (triangles.size() != size_t(width) * height)
+    throw std::invalid_argument(fmt::format("the referee was given {} triangle IDs for a {}x{} view", triangles.size(),
+                                            width, height));
+  for (const uint32_t pixel : pixels) {
+    if (pixel >= triangles.size())
+      throw std::invalid_argument(fmt::format("the referee was given pixel {} of a {}x{} view", pixel, width, height));
+    impl_->checkTriangle(triangles[pixel]);
+  }
+  RefereeMasks masks;
+  masks.mask.resize(pixels.size());
+  masks.compared.resize(pixels.size());
+  const auto pointAt = [&](size_t i) {
+    return ImagePoint{float(pixels[i] % width) + 0.5f, float(pixels[i] / width) + 0.5f, triangles[pixels[i]]};
+  };
+  impl_->decideAll(rays, pixels.size(), pointAt, light, [&](size_t i, const Verdict& v) {
+    masks.mask[i] = v.lit;
+    masks.compared[i] = v.compared;
+  });
+  return masks;
+}
+
+std::vector<uint8_t> ExactReferee::decidePoints(const Camera& camera, uint32_t width, uint32_t height,
+                                                const glm::vec4& light, const std::vector<ImagePoint>& points) const {
+  const ScopedNearestRounding nearest;
+  checkRefereeLight(light);
+  const PinholeRays rays = viewRays(camera, width, height);
+  for (const ImagePoint& point : points) impl_->checkTriangle(point.triangle);
+  std::vector<uint8_t> mask(points.size());
+  impl_->decideAll(rays, points.size(), [&](size_t i) { return points[i]; }, light,
+                   [&](size_t i, const Verdict& v) { mask[i] = v.lit; });
+  return mask;
+}
+
+bool ExactReferee::onOwnTriangle(const Camera& camera, uint32_t width, uint32_t height, const ImagePoint& point) const {
+  const ScopedNearestRounding nearest;
+  const PinholeRays rays = viewRays(camera, width, height);
+  impl_->checkTriangle(point.triangle);
+  if (point.triangle == GBuffer::kNoHit) return false;
+  const glm::vec3 direction = rays.direction(point.x, point.y);
+  if (!finite(direction))
+    throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", point.x, point.y));
+  // The light plays no part in this test; any valid one completes the sample.
+  const FilteredSample sample(camera.position, direction, impl_->corners(point.triangle), glm::vec4(0, 0, 1, 0),
+                              impl_->staticFilter);
+  return sample.defined() && sample.onOwnTriangle();
+}
+
+}  // namespace sombra
