@@ -25,6 +25,7 @@ struct FrameInputs {
   StageTimer& timer;
   const ViewConstants& view;
   glm::vec4 light{0.0f};  // homogeneous: w > 0 point light at xyz / w, w = 0 directional towards xyz
+  glm::vec4 worldLight{0.0f};  // the same light as given, before its move into the local frame
   uint32_t lightIndex = 0;  // < GBufferTargets::lightCount
   // What the method counts in this frame (e.g. shadow-map layers drawn), added to over the lights;
   // PathTimes::frameCounts holds the means per frame.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -105,7 +106,7 @@ class FrameLoop {
     const bool perLight = frame.lights.size() > 1;
     for (uint32_t light = 0; light < frame.lights.size(); ++light) {
       if (perLight) timer_.attribute(slot, light);
-      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], world.lights[light], light, counts});
     }
     timer_.attribute(slot, StageTimer::kNoLight);
     if (index != StageTimer::kWarmup) {
@@ -169,6 +170,10 @@ class FrameLoop {
   // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
   // the G-buffer pass wrote, and makes the copies visible to every later pass.
   void recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given);
+  // A given sample in the local frame, its w a bound on its distance from the plane of its
+  // triangle (G-buffer positions' w, gbuffer_sample.glslh): the methods decide for the points of
+  // that plane within it, as for a rasterized sample.
+  glm::vec4 givenSample(const glm::vec3& world, uint32_t triangle) const;
 
   struct CpuSums {
     std::map<std::string, double> ms;
@@ -217,6 +222,19 @@ void FrameLoop::checkGivenGBuffer(const GBuffer& given) const {
   }
 }
 
+glm::vec4 FrameLoop::givenSample(const glm::vec3& world, uint32_t triangle) const {
+  const Scene& local = scene_.frame().scene;
+  const glm::vec3 p = scene_.frame().toLocal(world);
+  const glm::uvec3 corners = local.triangles[triangle];
+  const glm::dvec3 a(local.positions[corners.x]);
+  const glm::dvec3 n =
+      glm::cross(glm::dvec3(local.positions[corners.y]) - a, glm::dvec3(local.positions[corners.z]) - a);
+  const double length = glm::length(n);
+  const double off = length > 0.0 ? std::abs(glm::dot(n, glm::dvec3(p) - a)) / length : 0.0;
+  const double bound = 1.01 * off + 4.0 * double(std::numeric_limits<float>::epsilon()) * glm::length(glm::dvec3(p));
+  return glm::vec4(p, length > 0.0 ? float(bound) : std::numeric_limits<float>::infinity());
+}
+
 void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given) {
   const GBufferTargets& t = gbuffer_.targets();
   const size_t pixels = size_t(t.width) * t.height;
@@ -230,7 +248,7 @@ void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const G
   auto* triangles = reinterpret_cast<uint32_t*>(normals + pixels);
   for (size_t i = 0; i < pixels; ++i) {
     const bool hit = given.triangle[i] != GBuffer::kNoHit;
-    positions[i] = hit ? glm::vec4(scene_.frame().toLocal(given.position[i]), 1.0f) : glm::vec4(0.0f);
+    positions[i] = hit ? givenSample(given.position[i], given.triangle[i]) : glm::vec4(0.0f);
     normals[i] = hit ? glm::vec4(given.normal[i], 0.0f) : glm::vec4(0.0f);
     triangles[i] = given.triangle[i];
   }

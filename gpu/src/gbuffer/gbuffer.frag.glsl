@@ -14,6 +14,7 @@ vec3 corner(uint triangle, uint k) {
 void main() {
   uint triangle = uint(gl_PrimitiveID);
   vec3 a = corner(triangle, 0);
-  vec3 n = cross(corner(triangle, 1) - a, corner(triangle, 2) - a);
-  writeSample(triangle, n, dot(n, a - view.origin.xyz), normalize(n));
+  vec3 u = corner(triangle, 1) - a, v = corner(triangle, 2) - a;
+  vec3 n = cross(u, v);
+  writeSample(triangle, n, dot(n, a - view.origin.xyz), normalize(n), a, length(u) * length(v) / length(n));
 }

@@ -4,5 +4,6 @@
 
 layout(location = 0) flat in vec4 plane;
 layout(location = 1) flat in vec3 unitNormal;
+layout(location = 2) flat in vec4 cornerShape;
 
-void main() { writeSample(uint(gl_PrimitiveID), plane.xyz, plane.w, unitNormal); }
+void main() { writeSample(uint(gl_PrimitiveID), plane.xyz, plane.w, unitNormal, cornerShape.xyz, cornerShape.w); }

@@ -11,6 +11,7 @@ layout(set = 0, binding = 1, std430) readonly buffer Triangles { uint indices[];
 
 layout(location = 0) flat out vec4 plane;       // xyz: the unnormalized normal n; w: n . (corner 0 - eye)
 layout(location = 1) flat out vec3 unitNormal;  // normalize(n)
+layout(location = 2) flat out vec4 cornerShape;  // xyz: corner 0; w: |corner 1 - corner 0| |corner 2 - corner 0| / |n|
 
 vec3 corner(uint triangle, uint k) {
   uint v = indices[3 * triangle + k];
@@ -20,8 +21,10 @@ vec3 corner(uint triangle, uint k) {
 void main() {
   uint triangle = uint(gl_VertexIndex) / 3;
   vec3 a = corner(triangle, 0);
-  vec3 n = cross(corner(triangle, 1) - a, corner(triangle, 2) - a);
+  vec3 u = corner(triangle, 1) - a, v = corner(triangle, 2) - a;
+  vec3 n = cross(u, v);
   plane = vec4(n, dot(n, a - view.origin.xyz));
   unitNormal = normalize(n);
+  cornerShape = vec4(a, length(u) * length(v) / length(n));
   gl_Position = view.viewProjection * vec4(corner(triangle, uint(gl_VertexIndex) % 3), 1.0);
 }

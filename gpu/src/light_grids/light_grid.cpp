@@ -9,14 +9,10 @@
 #include "shaders.hpp"
 #include "sombra/gpu/light_grid_coverage.hpp"
 #include "sombra/util/error.hpp"
-#include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// The reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale, as rt's.
-constexpr float kRoundingUlps = 4.0f;
-constexpr float kCoplanarUlps = 64.0f;
 constexpr uint32_t kMinSize = 16;
 constexpr uint32_t kMaxSize = 4096;
 constexpr uint64_t kNodesPerTriangle = 8;
@@ -45,18 +41,17 @@ uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
 }
 
 uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) {
-  return 16 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4;
+  return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4;
 }
 
 LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,
                      const char* flag)
-    : context_(context), scene_(scene), size_(checkedLightGridSize(size, flag)) {
+    : context_(context), scene_(scene), size_(checkedLightGridSize(size, flag)), sides_(context, scene) {
   const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const uint64_t wanted = nodes > 0 ? nodes : nodesFor(scene_.triangleCount(), size_);
   capacity_ = uint32_t(std::min<uint64_t>({wanted, range / kNodeBytes, std::numeric_limits<uint32_t>::max() - 1}));
   using Usage = vk::BufferUsageFlagBits;
   const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
-  planes_ = uploadTrianglePlanes(context_, scene_.scene());
   heads_ = context_.createBuffer(4 * lists(size_), storage, Memory::DeviceLocal, "light grid heads");
   nodes_ = context_.createBuffer(kNodeBytes * capacity_, storage, Memory::DeviceLocal, "light grid nodes");
   control_ = context_.createBuffer(4, storage, Memory::DeviceLocal, "light grid control");
@@ -66,41 +61,47 @@ LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32
 }
 
 std::array<const Buffer*, 7> LightGrid::buffers() const {
-  return {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &nodes_, &control_, &overflowed_};
+  return {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &nodes_, &control_, &overflowed_};
 }
 
 uint64_t LightGrid::memoryBytes() const {
-  return planes_.size + heads_.size + nodes_.size + control_.size + overflowed_.size;
+  return sides_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size;
 }
 
-LightGridFrame LightGrid::frame(const glm::vec4& light, uint32_t maskLayer) const {
+LightGridFrame LightGrid::frame(const LightConstants& light, uint32_t maskLayer) const {
   LightGridFrame f = lightGridFrame(scene_, light, size_, maskLayer);
   f.capacity = capacity_;
   return f;
 }
 
-LightGridFrame lightGridFrame(const SceneResources& scene, const glm::vec4& light, uint32_t size, uint32_t maskLayer) {
+LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants& light, uint32_t size,
+                              uint32_t maskLayer) {
   constexpr float eps = std::numeric_limits<float>::epsilon();
   const float scale = scene.coordinateScale();
+  const glm::vec4& l = light.light;
   LightGridFrame f;
   f.light = light;
+  // certainlyBeyond()'s rounding of light depths: 32 half-ulps of the scene's scale.
+  f.light.frameOrigin.w = 16.0f * eps * scale;
   f.size = size;
   f.triangleCount = scene.triangleCount();
   f.maskLayer = maskLayer;
   f.margin = kMarginInTexels * 2.0f / float(size);
-  f.roundingTolerance = kRoundingUlps * eps * scale;
-  f.coplanarTolerance = kCoplanarUlps * eps * scale;
-  if (light.w != 0.0f) {
-    const glm::vec3 position = glm::vec3(light) / light.w;
+  const glm::dvec3 point = l.w != 0.0f ? glm::dvec3(glm::vec3(l)) / double(l.w) : glm::dvec3(0.0);
+  const double distance = glm::length(point);
+  const bool far = l.w != 0.0f && !(distance <= std::ldexp(double(std::max(scale, 1e-30f)), 40));
+  if (l.w != 0.0f && !far) {
+    const glm::vec3 position = glm::vec3(l) / l.w;
     const glm::vec3 m = glm::abs(position);
     f.origin = glm::vec4(position, 1.0f);
     f.faceCount = 6;
-    // x - L per component: half an ulp of the larger operand, doubled.
-    f.errorW = eps * (scale + std::max({m.x, m.y, m.z}));
+    // The float position is within an ulp of the exact light (its move into the local frame and
+    // the division, half an ulp each), and x - L rounds by half an ulp of the larger operand.
+    f.errorW = 1.01f * eps * (scale + 2.0f * std::max({m.x, m.y, m.z}));
     return f;
   }
   // The orthographic face: S, T orthonormal to the direction, over the bounding sphere (C, h).
-  const glm::vec3 direction = glm::normalize(glm::vec3(light));
+  const glm::vec3 direction = glm::normalize(glm::vec3(l));
   const glm::vec3 helper = std::abs(direction.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
   const glm::vec3 s = glm::normalize(glm::cross(direction, helper));
   const glm::vec3 t = glm::cross(direction, s);
@@ -111,14 +112,19 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const glm::vec4& ligh
   f.axisS = glm::vec4(s, 1.0f / radius);
   f.axisT = glm::vec4(t, 0.0f);
   f.faceCount = 1;
-  // x - C, its dot products with S and T (|x - C| <= 2 scale) and the scaling, generously.
+  // x - C, its dot products with S and T (|x - C| <= 2 scale) and the scaling, generously; for a
+  // point light far away also how far its rays through the scene's cube (within sqrt(3) scale of
+  // the frame's origin, over lengths up to 2 sqrt(3) scale) stray from the direction: 6 scale^2 /
+  // (distance - 2 scale), over h.
   f.errorW = 8.0f * eps * scale / radius;
+  if (far) f.errorW += float(8.0 * double(scale) * double(scale) / ((distance - 2.0 * double(scale)) * double(radius)));
   return f;
 }
 
 void LightGrid::record(vk::CommandBuffer cmd, const LightGridFrame& frame) const {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
+  sides_.record(cmd, frame.light);
   // The previous light's (or frame's) lookups are done with the lists.
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer,
                 Access::eTransferWrite);

@@ -8,21 +8,24 @@
 // conservative: every triangle whose cone from the light comes within margin() texel coordinates
 // (texel coordinates span [-1, 1] per face) of a texel, by exact arithmetic, is in the texel's
 // list, or, where it spans many texels of the face, in the face's list (light_grid.glslh,
-// light_grid_coverage.glslh, light_grid_bin.comp.glsl). Triangles whose plane holds the light, which
-// shadow nothing by rt's rule, are in no list. A list whose nodes did not fit is marked
-// overflowed; lookups must then decide its samples without it. The grid is rebuilt per light.
+// light_grid_coverage.glslh, light_grid_bin.comp.glsl). Triangles whose plane holds the light
+// exactly (light_sides.hpp), which shadow nothing, are in no list. A list whose nodes did not fit
+// is marked overflowed; lookups must then decide its samples without it. The grid is rebuilt per
+// light.
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "compute_stage.hpp"
+#include "light_constants.hpp"
+#include "light_sides.hpp"
 #include "scene_resources.hpp"
 
 namespace sombra::gpu {
 
-// The push constants of every light-grid shader (light_grid.glslh: Frame).
+// The push constants of every light-grid shader (light_grid.glslh: Frame), 128 bytes.
 struct LightGridFrame {
-  glm::vec4 light{0.0f};
+  LightConstants light{};  // frameOrigin.w: ofts' depth rounding
   glm::vec4 origin{0.0f};
   glm::vec4 axisS{0.0f};
   glm::vec4 axisT{0.0f};
@@ -33,19 +36,21 @@ struct LightGridFrame {
   uint32_t maskLayer = 0;
   float errorW = 0.0f;
   float margin = 0.0f;
-  float roundingTolerance = 0.0f;
-  float coplanarTolerance = 0.0f;
   uint32_t faces = 0x3f;  // the faces to cover (bit f: face f)
 };
+static_assert(sizeof(LightGridFrame) == 128, "the push constants every device takes");
 
 // Throws InputError(flag, ...) unless `size` is a power of two in [16, 4096]; returns it.
 uint32_t checkedLightGridSize(uint32_t size, const char* flag);
 
-// The constants of a grid of `size` texels per face for `light` (in the scene's local frame)
-// writing mask layer `maskLayer`, capacity 0. Lists hold the triangles within a quarter
+// The constants of a grid of `size` texels per face for `light` (lightConstants() of the frame's
+// light) writing mask layer `maskLayer`, capacity 0. Lists hold the triangles within a quarter
 // texel (margin), so a sample whose texel coordinates are known to within an eighth finds every
-// triangle that can shadow it in its texel's list.
-LightGridFrame lightGridFrame(const SceneResources& scene, const glm::vec4& light, uint32_t size, uint32_t maskLayer);
+// triangle that can shadow it in its texel's list. A point light farther than 2^40 scene scales
+// from the frame's origin gets the orthographic face along its direction from the scene, its rays'
+// spread over the scene added to errorW (the cube faces' coordinates would overflow).
+LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants& light, uint32_t size,
+                              uint32_t maskLayer);
 
 // dpm's lists: per texel, the triangles that cover it (light_grid_lists.glslh).
 class LightGrid {
@@ -60,11 +65,12 @@ class LightGrid {
   static uint64_t nodesFor(uint64_t triangles, uint32_t size);
   static uint64_t bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes);
 
-  // The constants for `light` (in the scene's local frame) writing mask layer `maskLayer`.
-  LightGridFrame frame(const glm::vec4& light, uint32_t maskLayer) const;
+  // The constants for `light` (lightConstants()) writing mask layer `maskLayer`.
+  LightGridFrame frame(const LightConstants& light, uint32_t maskLayer) const;
 
-  // Clears the lists and bins every triangle for `frame`; ends with the lists visible to compute
-  // shaders. Orders itself after earlier compute reads of the grid.
+  // Computes the light's sides, clears the lists and bins every triangle for `frame`; ends with
+  // the sides and lists visible to compute shaders. Orders itself after earlier compute reads of
+  // the grid.
   void record(vk::CommandBuffer cmd, const LightGridFrame& frame) const;
 
   // Bindings 0-6 of light_grid.glslh and light_grid_lists.glslh, in order.
@@ -76,7 +82,7 @@ class LightGrid {
   const SceneResources& scene_;
   uint32_t size_;
   uint32_t capacity_;
-  Buffer planes_;
+  LightSides sides_;
   Buffer heads_;
   Buffer nodes_;
   Buffer control_;

@@ -7,7 +7,6 @@ layout(local_size_x = 64) in;
 #include "light_grid.glslh"
 #include "light_grid_lists.glslh"
 #include "linear_invocation.glslh"
-#include "shadow_volume_math.glslh"
 
 void coveredTexel(uint triangle, uint cell) {
   uint node = atomicAdd(appended, 1u);

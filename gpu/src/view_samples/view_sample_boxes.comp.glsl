@@ -3,7 +3,8 @@
 // One level of the view-sample hierarchy: per cell, its children (samples at level 1, else the
 // children's boxes) split at the middle of the longest side of their bounds into two boxes, so
 // that a cell across a depth discontinuity does not bound the empty space between its surfaces.
-// min/max are exact, so every sample lies in a box of each cell above it, bit for bit.
+// A sample counts as its box sampleBounds() (its exact position's); min/max are exact, so every
+// sample's box lies in a box of each cell above it, bit for bit.
 layout(local_size_x = 64) in;
 
 #include "view_sample_hierarchy.glslh"
@@ -15,7 +16,10 @@ layout(set = 0, binding = 3, std430) buffer Boxes { Box boxes[]; };
 
 layout(push_constant) uniform Constants {
   uint level;  // >= 1
+  float scale;  // the scene's largest absolute local coordinate
 } pc;
+
+#include "sample_bounds.glslh"
 
 #include "linear_invocation.glslh"
 
@@ -32,10 +36,12 @@ void bound(Level cells, Level children, uvec2 first, uvec2 end, bool split, int 
     for (uint x = first.x; x < end.x; ++x) {
       if (pc.level == 1) {
         if (imageLoad(triangles, ivec2(x, y)).r == kNoHit) continue;
-        vec3 p = imageLoad(positions, ivec2(x, y)).xyz;
+        vec4 p = imageLoad(positions, ivec2(x, y));
         if (split && (p[axis] < middle) != near) continue;
-        lo = min(lo, p);
-        hi = max(hi, p);
+        vec3 sampleLo, sampleHi;
+        sampleBounds(p, sampleLo, sampleHi);
+        lo = min(lo, sampleLo);
+        hi = max(hi, sampleHi);
         continue;
       }
       uint child = y * children.size.x + x;

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Per level-1 cell of the view-sample hierarchy (one invocation each), its depth clusters: its
 // samples grouped by depth slice (sombra/gpu/depth_slices.hpp), in increasing slice order, each
-// with its exact bounds and its members. Dense: a cell's clusters in its own B slots; pooled (the
+// with the union of its samples' sampleBounds() (exact min / max) and its members. Dense: a cell's clusters in its own B slots; pooled (the
 // memory reduction): packed into one pool, a cell whose clusters do not fit getting none.
 layout(local_size_x = 64) in;
 
@@ -22,7 +22,10 @@ layout(push_constant) uniform Constants {
   uint sliceCount;
   uint capacity;      // clusters the pool holds
   uint slotsPerCell;  // dense: clusters per cell (B); 0: pooled
+  float scale;        // the scene's largest absolute local coordinate
 } pc;
+
+#include "sample_bounds.glslh"
 
 #include "linear_invocation.glslh"
 
@@ -74,9 +77,11 @@ void main() {
     uvec2 members = uvec2(0u);
     for (uint c = 0u; c < n; ++c) {
       if (slices[c] != s) continue;
-      vec3 p = imageLoad(positions, ivec2(first + uvec2(c % cells.tile.x, c / cells.tile.x))).xyz;
-      lo = min(lo, p);
-      hi = max(hi, p);
+      vec3 sampleLo, sampleHi;
+      sampleBounds(imageLoad(positions, ivec2(first + uvec2(c % cells.tile.x, c / cells.tile.x))), sampleLo,
+                   sampleHi);
+      lo = min(lo, sampleLo);
+      hi = max(hi, sampleHi);
       members[c / 32u] |= 1u << (c % 32u);
     }
     clusters[base + k] = Cluster(vec4(lo, 0.0), vec4(hi, 0.0), uvec4(members, 0u, 0u));

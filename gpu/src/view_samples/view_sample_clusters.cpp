@@ -15,6 +15,7 @@ struct Constants {
   uint32_t sliceCount;
   uint32_t capacity;
   uint32_t slotsPerCell;
+  float scale;
 };
 
 }  // namespace
@@ -32,8 +33,8 @@ ClusterLayout clusterLayout(const std::vector<HierarchyLevel>& levels, bool pool
 }
 
 ViewSampleClusters::ViewSampleClusters(const Context& context, const GBufferPass& gbuffer,
-                                       const ViewSampleHierarchy& hierarchy, const ClusterLayout& layout)
-    : layout_(layout), cells_(uint32_t(layout.cells)),
+                                       const ViewSampleHierarchy& hierarchy, const ClusterLayout& layout, float scale)
+    : layout_(layout), scale_(scale), cells_(uint32_t(layout.cells)),
       slotsPerCell_(layout.pooled ? 0 : uint32_t(layout.capacity / layout.cells)) {
   using Usage = vk::BufferUsageFlagBits;
   cellClusters_ = context.createBuffer(layout.cells * kCellClusterBytes, Usage::eStorageBuffer, Memory::DeviceLocal,
@@ -62,7 +63,7 @@ void ViewSampleClusters::record(vk::CommandBuffer cmd, const ViewConstants& view
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
   const Constants constants{glm::vec4(glm::vec3(view.origin), slicing.near),
                             glm::vec4(glm::vec3(view.forward), slicing.inverseLogRatio), slicing.count,
-                            uint32_t(layout_.capacity), slotsPerCell_};
+                            uint32_t(layout_.capacity), slotsPerCell_, scale_};
   cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
   ComputeStage::dispatchRows(cmd, (cells_ + 63) / 64);
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,

@@ -37,9 +37,10 @@ ClusterLayout clusterLayout(const std::vector<HierarchyLevel>& levels, bool pool
 
 class ViewSampleClusters {
  public:
-  // For the G-buffer of `gbuffer` and the hierarchy `hierarchy` (both must outlive it).
+  // For the G-buffer of `gbuffer` and the hierarchy `hierarchy` (both must outlive it); `scale`:
+  // the scene's largest absolute local coordinate, which the samples' boxes need (sample_bounds.glslh).
   ViewSampleClusters(const Context& context, const GBufferPass& gbuffer, const ViewSampleHierarchy& hierarchy,
-                     const ClusterLayout& layout);
+                     const ClusterLayout& layout, float scale);
 
   // Records the build for `view` with depth slices `slicing`. Orders itself after the G-buffer
   // pass and after earlier compute reads of the clusters; on exit they are visible to compute
@@ -52,6 +53,7 @@ class ViewSampleClusters {
 
  private:
   ClusterLayout layout_;
+  float scale_;
   uint32_t cells_;
   uint32_t slotsPerCell_;
   Buffer cellClusters_;

@@ -11,6 +11,12 @@
 namespace sombra::gpu {
 namespace {
 
+// view_sample_boxes.comp.glsl's push constants.
+struct BoxConstants {
+  uint32_t level;
+  float scale;
+};
+
 // Children per cell for branching factor b: square where b is a square, else twice as wide as
 // high on a wide grid and the other way round on a tall one.
 glm::uvec2 tileShape(uint32_t b, bool wide) {
@@ -55,8 +61,9 @@ uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels) {
   return levels.back().markOffset + words(levels.back().size);
 }
 
-ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching)
-    : context_(context),
+ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching,
+                                         float scale)
+    : context_(context), scale_(scale),
       levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
   using Usage = vk::BufferUsageFlagBits;
   levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
@@ -85,7 +92,7 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
                                vk::WriteDescriptorSet(*set_, 2, 0, vk::DescriptorType::eStorageBuffer, {}, levels),
                                vk::WriteDescriptorSet(*set_, 3, 0, vk::DescriptorType::eStorageBuffer, {}, boxes)},
                               {});
-  const vk::PushConstantRange push(compute, 0, sizeof(uint32_t));
+  const vk::PushConstantRange push(compute, 0, sizeof(BoxConstants));
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
   const vk::raii::ShaderModule shader = context_.shaderModule(shader_view_sample_boxes_comp());
@@ -106,7 +113,7 @@ void ViewSampleHierarchy::record(vk::CommandBuffer cmd) const {
     if (level > 1)
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
                     Access::eShaderStorageRead);
-    cmd.pushConstants<uint32_t>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, level);
+    cmd.pushConstants<BoxConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, BoxConstants{level, scale_});
     const glm::uvec2 size = levels_[level].size;
     ComputeStage::dispatchRows(cmd, (size.x * size.y + 63) / 64);
   }

@@ -40,8 +40,9 @@ uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels);
 
 class ViewSampleHierarchy {
  public:
-  // For the G-buffer of `gbuffer` (which must outlive it), branching factor `branching`.
-  ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching);
+  // For the G-buffer of `gbuffer` (which must outlive it), branching factor `branching`; `scale`:
+  // the scene's largest absolute local coordinate, which the samples' boxes need (sample_bounds.glslh).
+  ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching, float scale);
 
   // Records the build, level by level. Orders itself after the G-buffer pass (whose colour
   // images it reads as GBufferPass::record() leaves them) and after earlier compute reads of the
@@ -57,6 +58,7 @@ class ViewSampleHierarchy {
 
  private:
   const Context& context_;
+  float scale_;
   std::vector<HierarchyLevel> levels_;
   Buffer levelBuffer_;
   Buffer boxes_;

@@ -14,14 +14,15 @@ namespace {
 class DpmMethod final : public ShadowMethod {
  public:
   explicit DpmMethod(const MethodSetup& setup)
-      : context_(setup.context), gbuffer_(setup.gbuffer),
+      : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         grid_(setup.context, setup.scene, setup.options.dpmSize, setup.options.lightGridNodes, "--dpm-size") {
     createPipeline();
   }
 
   void record(const FrameInputs& frame) override {
     const vk::CommandBuffer cmd = frame.cmd;
-    const LightGridFrame constants = grid_.frame(frame.light, frame.lightIndex);
+    const LightGridFrame constants =
+        grid_.frame(lightConstants(scene_, frame.light, frame.worldLight), frame.lightIndex);
     grid_.record(cmd, constants);
     frame.mark(stage::kDpmBin);
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
@@ -45,6 +46,7 @@ class DpmMethod final : public ShadowMethod {
   }
 
   const Context& context_;
+  const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   LightGrid grid_;
   ComputeBindings bindings_;

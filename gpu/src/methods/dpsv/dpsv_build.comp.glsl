@@ -32,11 +32,13 @@ uint sideOfEdgePlane(vec3 x[3], uint occluder, uint k, vec3 e0, vec3 e1) {
   return inside ? kInside : kOutside;
 }
 
-// Whether every corner x is beyond the occluder's capping plane by more than its inner bound.
+// Whether every corner x is beyond the occluder's capping plane by more than its bound: with the
+// corners inside its edge planes, the triangle lies strictly inside the occluder's frustum, and
+// every sample it shadows the occluder shadows too (the segment to the light crosses it first).
 bool behindCap(vec3 x[3], uint occluder) {
   Frustum f = frustumOf(occluder);
   for (uint i = 0u; i < 3u; ++i)
-    if (!(planeValue(f.planes[0], x[i]) > f.inner[0])) return false;
+    if (!(planeValue(f.planes[0], x[i]) > f.outer[0])) return false;
   return true;
 }
 

@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Per triangle, its shadow frustum, a lower bound of its depth from the light, its key in the
-// insertion order and an empty place in the tree; triangles whose plane holds the light (facing() on the rule-2 plane, as the
-// reference and rt) and degenerate ones are absent. One more invocation empties the root.
+// insertion order and an empty place in the tree; triangles whose plane holds the light exactly
+// (lightSide() 0) and degenerate ones are absent. One more invocation empties the root.
 layout(local_size_x = 64) in;
 
 #include "dpsv_common.glslh"
@@ -15,11 +15,14 @@ float segmentDistance(vec3 q, vec3 a, vec3 b) {
   return length(q - (a + t * ab));
 }
 
-// The distance from the light, or the depth along it, of the triangle's nearest point, less its
-// rounding.
+// lightDepth() of the triangle's nearest point, less its rounding: for a point light the distance
+// from the light's scaled xyz to the triangle scaled by its w (lightDepth()'s units).
 float triangleDepth(vec3 a, vec3 b, vec3 c) {
   if (pc.light.w == 0.0) return min(lightDepth(a), min(lightDepth(b), lightDepth(c))) - pc.depthMargin;
-  vec3 l = pc.light.xyz / pc.light.w;
+  vec3 l = pc.light.xyz;
+  a *= pc.light.w;
+  b *= pc.light.w;
+  c *= pc.light.w;
   vec3 n = cross(b - a, c - a);
   float d = min(segmentDistance(l, a, b), min(segmentDistance(l, b, c), segmentDistance(l, c, a)));
   if (dot(n, n) > 0.0) {
@@ -43,15 +46,16 @@ void main() {
   tree[t].parent = kEmpty;
   for (uint k = 0u; k < 6u; ++k) crossings[6u * t + k] = 0u;
   build[t].cursor = rootSlot();
-  if (t == pc.triangleCount || facing(planes[t], pc.light) == 0) {
+  int side = t == pc.triangleCount ? 0 : lightSide(t);
+  if (side == 0) {
     build[t].state = kAbsent;
     return;
   }
   bool rewound;
-  Frustum f = shadowFrustum(t, rewound);
+  Frustum f = shadowFrustum(t, side, rewound);
   tree[t].planes = f.planes;
   tree[t].outer = f.outer;
-  build[t].rewound = rewound ? 1u : 0u;
+  build[t].rewound = side == kOrientationUnknown ? 2u : (rewound ? 1u : 0u);
   float depth = max(triangleDepth(corner(t, 0), corner(t, 1), corner(t, 2)), 0.0);
   build[t].depth = depth;
   uint steps = (1u << (32u - pc.indexBits)) - 1u;

@@ -14,18 +14,14 @@
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/error.hpp"
-#include "triangle_planes.hpp"
+#include "light_constants.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// The reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale, as rt's.
-constexpr float kRoundingUlps = 4.0f;
-constexpr float kCoplanarUlps = 64.0f;
 // dpsv_common.glslh: TreeTriangle and BuildState, one per triangle and one for the root.
 constexpr uint64_t kRecordBytes = 128;
 constexpr uint64_t kBuildStateBytes = 48;
-constexpr uint64_t kPlaneBytes = 16;
 // dpsv_common.glslh: Crossings, per triangle.
 constexpr uint64_t kCrossingBytes = 24;
 constexpr uint64_t kMiB = uint64_t(1) << 20;
@@ -36,12 +32,10 @@ constexpr int kHybridStack = 8;
 constexpr int kFullStack = 64;
 
 struct Constants {
-  glm::vec4 light;
+  LightConstants light;
   glm::uvec2 size;
   uint32_t triangleCount;
   uint32_t maskLayer;
-  float roundingTolerance;
-  float coplanarTolerance;
   float scale;
   float depthMargin;
   float depthQuantum;
@@ -63,7 +57,7 @@ int stackSize(const std::string& traversal) {
 uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t bytes = treeBytes(triangles);
-  const uint64_t total = bytes + buildStateBytes(triangles) + crossingBytes(triangles) + kPlaneBytes * triangles;
+  const uint64_t total = bytes + buildStateBytes(triangles) + crossingBytes(triangles);
   const vk::PhysicalDeviceMemoryProperties memory = setup.context.physicalDevice().getMemoryProperties();
   uint64_t heap = 0;
   for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
@@ -73,8 +67,8 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t budget = setup.options.memoryBudgetMiB;
   const std::string need =
       fmt::format("dpsv needs {} bytes: {} for the TOP tree of {} triangles, {} for its build, {} for its crossing "
-                  "ranges, {} for their planes",
-                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), kPlaneBytes * triangles);
+                  "ranges",
+                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles));
   if (budget > 0 && total > budget * kMiB)
     throw InputError("--memory-budget", fmt::format("{}, over the budget of {} MiB", need, budget));
   if (heap > 0 && total > heap)
@@ -92,18 +86,14 @@ class DpsvMethod final : public ShadowMethod {
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         stackSize_(stackSize(setup.options.dpsvTraversal)), coherent_(setup.options.dpsvCoherent) {
     const uint64_t bytes = checkedTreeBytes(setup);
-    planes_ = uploadTrianglePlanes(context_, scene_.scene());
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
     build_ = context_.createBuffer(buildStateBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                    Memory::DeviceLocal, "dpsv build state");
     crossings_ = context_.createBuffer(crossingBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                        Memory::DeviceLocal, "dpsv crossing ranges");
-    const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
     const GBufferTargets& t = gbuffer_.targets();
     constants_.size = glm::uvec2(t.width, t.height);
     constants_.triangleCount = scene_.triangleCount();
-    constants_.roundingTolerance = kRoundingUlps * ulp;
-    constants_.coplanarTolerance = kCoplanarUlps * ulp;
     constants_.scale = scene_.coordinateScale();
     constants_.indexBits = std::max(1, int(std::bit_width(constants_.triangleCount)));
     createPipelines();
@@ -118,14 +108,17 @@ class DpsvMethod final : public ShadowMethod {
                     Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite);
     };
     Constants constants = constants_;
-    constants.light = frame.light;
+    constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
-    // lightDepth()'s rounding: a few ulps of the largest depth, for bounds and samples alike.
-    const float reach = frame.light.w != 0.0f ? glm::length(glm::vec3(frame.light) / frame.light.w) : 0.0f;
-    constants.depthMargin = 64.0f * std::numeric_limits<float>::epsilon() * (8.0f * constants.scale + reach);
-    // Every lightDepth() of the scene's cube is below reach + 6 scale.
+    // lightDepth() is |w x - xyz| of the scaled light for a point light: below |xyz| + w sqrt(3)
+    // scale over the scene's cube; its rounding a few ulps of the largest depth, for bounds and
+    // samples alike.
+    const glm::vec4& l = constants.light.light;
+    const double reach = glm::length(glm::dvec3(glm::vec3(l)));
+    const double unit = l.w != 0.0f ? double(l.w) : 1.0;
+    constants.depthMargin = float(64.0 * std::numeric_limits<float>::epsilon() * (8.0 * unit * constants.scale + reach));
     const double steps = std::ldexp(1.0, 32 - int(constants.indexBits)) - 1.0;
-    constants.depthQuantum = float(steps / (double(reach) + 6.0 * constants.scale));
+    constants.depthQuantum = float(steps / (reach + 6.0 * unit * constants.scale));
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
     const auto run = [&](const vk::raii::Pipeline& pipeline) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
@@ -150,14 +143,14 @@ class DpsvMethod final : public ShadowMethod {
     frame.mark(stage::kTraversal);
   }
 
-  uint64_t memoryBytes() const override { return planes_.size + tree_.size + build_.size + crossings_.size; }
+  uint64_t memoryBytes() const override { return tree_.size + build_.size + crossings_.size; }
 
  private:
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &planes_, &tree_, &build_, &crossings_},
+                                 &tree_, &build_, &crossings_},
                                 sizeof(Constants));
     // Specialisation constants 0 and 1: the traversal's kStackSize and kCoherent
     // (dpsv_traverse.comp.glsl).
@@ -177,7 +170,6 @@ class DpsvMethod final : public ShadowMethod {
   int stackSize_;
   bool coherent_;
   Constants constants_{};
-  Buffer planes_;
   Buffer tree_;
   Buffer build_;
   Buffer crossings_;
@@ -193,8 +185,7 @@ class DpsvMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createDpsvMethod(const MethodSetup& setup) { return std::make_unique<DpsvMethod>(setup); }
 
 uint64_t dpsvMemoryEstimate(const WorkloadSize& size) {
-  return treeBytes(size.triangles) + buildStateBytes(size.triangles) + crossingBytes(size.triangles) +
-         kPlaneBytes * size.triangles;
+  return treeBytes(size.triangles) + buildStateBytes(size.triangles) + crossingBytes(size.triangles);
 }
 
 }  // namespace sombra::gpu

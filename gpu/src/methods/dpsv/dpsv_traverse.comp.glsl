@@ -6,7 +6,8 @@
 // unless surely inside the plane and to the inside node unless surely outside; at a capping node
 // it takes the triangle's decision and, lit by it, goes on to the front child; a node whose
 // subtree is all farther from the light than the sample is skipped. It stops at the first
-// triangle that shadows the sample.
+// triangle that shadows the sample; a sample that no triangle shadows for sure but one may is in
+// doubt. The sample is its exact position's box (sampleBounds()) and depth bound throughout.
 //
 // Stack, stackless and hybrid traversals (Mora et al. 2016) visit the same nodes in other orders:
 // a node whose children all fit on the stack hands them over to it (each a subtree done alone);
@@ -23,19 +24,27 @@ layout(constant_id = 0) const int kStackSize = 8;
 layout(constant_id = 1) const bool kCoherent = true;
 
 #include "dpsv_common.glslh"
+#include "mask_values.glslh"
 
 // Children of a node, in their order: an edge node's intersection child (0), outside child (1)
 // and inside node (2); a capping node's front child (0).
 const uint kNoChild = 3u;
 
-vec3 p;
-float sampleDepth;
+vec4 position;        // the G-buffer's: the float point and its error
+SampleView view;      // of the decisions (segment_decision.glslh)
+vec3 boxLo, boxHi;    // sampleBounds()
+float sampleDepth;    // sampleLightDepth(): at least the exact sample's lightDepth()
+float nearestDepth;   // at most the exact sample's lightDepth(), 0 where not known
 
-// Whether the sample's ray, at plane value v within `bound`, may cross edge node k of t within
-// the crossing range of its intersection child (1e-4: the rounding of the quotients).
-bool crossesWithin(uint t, uint k, float v, float bound) {
-  float distance = pc.light.w != 0.0 ? sampleDepth : 1.0;
-  float low = (v - bound) / distance, high = (v + bound) / distance;
+// Whether the sample's ray, at plane values within [low, high], may cross edge node k of t within
+// the crossing range of its intersection child: the quotients by the sample's depth, whose exact
+// value lies in [nearestDepth, sampleDepth] (1e-4: the rounding of the quotients).
+bool crossesWithin(uint t, uint k, float low, float high) {
+  bool point = pc.light.w != 0.0;
+  if (point && !(nearestDepth > 0.0)) return true;
+  float near = point ? nearestDepth : 1.0, far = point ? sampleDepth : 1.0;
+  low = low < 0.0 ? low / near : low / far;
+  high = high > 0.0 ? high / near : high / far;
   low -= 1e-4 * abs(low);
   high += 1e-4 * abs(high);
   return !(high < -uintBitsToFloat(crossings[6u * t + 2u * k]) ||
@@ -47,11 +56,13 @@ uint visitedKinds(uint node) {
   uint t = node / 4u, k = node % 4u;
   if (k == 3u) return tree[t].slots[kFrontSlot] != kEmpty ? 1u : 0u;
   // Only the node's plane and bound are read.
-  float v = planeValue(tree[t].planes[k + 1u], p);
+  vec4 plane = tree[t].planes[k + 1u];
+  float low = planeValue(plane, lowCorner(plane, boxLo, boxHi));
+  float high = planeValue(plane, highCorner(plane, boxLo, boxHi));
   float bound = tree[t].outer[k + 1u];
-  uint kinds = v < -bound ? 0u : 4u;
-  if (!(v > bound) && tree[t].slots[2u * k + 1u] != kEmpty) kinds |= 2u;
-  if (tree[t].slots[2u * k] != kEmpty && crossesWithin(t, k, v, bound)) kinds |= 1u;
+  uint kinds = high < -bound ? 0u : 4u;
+  if (!(low > bound) && tree[t].slots[2u * k + 1u] != kEmpty) kinds |= 2u;
+  if (tree[t].slots[2u * k] != kEmpty && crossesWithin(t, k, low - bound, high + bound)) kinds |= 1u;
   return kinds;
 }
 
@@ -85,14 +96,15 @@ uint parentOf(uint node, out uint kind) {
 bool skipped(uint node) { return sampleDepth < uintBitsToFloat(tree[node / 4u].subtreeDepth[node % 4u]); }
 
 // The decision of capping node `node`'s triangle for the sample.
-bool cappingShadows(uint node, uint own) {
+uint cappingDecision(uint node) {
   uint t = node / 4u;
-  return frustumShadows(t, frustumOf(t), own, p);
+  return frustumDecision(t, frustumOf(t), view, position);
 }
 
-// Whether a triangle of the subtree of node `local`, which the sample visits, shadows it: the
-// sample alone.
-bool shadowedUnder(uint local, uint own) {
+// Whether a triangle of the subtree of node `local`, which the sample visits, shadows it (kShadow),
+// else may (kDoubt): the sample alone.
+uint verdictUnder(uint local) {
+  uint verdict = kLit;
   uint stack[kStackSize > 0 ? kStackSize : 1];
   int top = 0;
   uint node = local;
@@ -101,7 +113,10 @@ bool shadowedUnder(uint local, uint own) {
     if (entering) {
       entering = false;
       if (!skipped(node)) {
-        if (node % 4u == 3u && cappingShadows(node, own)) return true;
+        if (node % 4u == 3u) {
+          verdict = combined(verdict, cappingDecision(node));
+          if (verdict == kShadow) return kShadow;
+        }
         uint kinds = visitedKinds(node);
         if (kinds != 0u) {
           // Hand the children to the stack where they all fit, else go down the first.
@@ -119,7 +134,7 @@ bool shadowedUnder(uint local, uint own) {
     }
     // Done with `node`'s subtree: the next one on the stack, or up to the parent's next child.
     if (node == local) {
-      if (top == 0) return false;
+      if (top == 0) return verdict;
       local = node = stack[--top];
       entering = true;
       continue;
@@ -138,34 +153,37 @@ bool shadowedUnder(uint local, uint own) {
 // Whether any invocation of the subgroup here has b.
 bool anyHere(bool b) { return subgroupBallot(b) != uvec4(0u); }
 
-// shadowedUnder(the root) for every invocation of the subgroup, `has`: it has a sample. The
+// verdictUnder(the root) for every invocation of the subgroup, `has`: it has a sample. The
 // subgroup takes the nodes one at a time from one stack, each node visited by the samples that
 // visit it alone (bit i of `wants`: the sample visits stack entry i) and skipped where none does;
 // the children go on the stack where some sample visits them. Where they do not fit, each sample
 // does its part of their subtrees alone. The nodes each sample decides are those of
-// shadowedUnder, so the mask is the same.
-bool coherentShadowed(bool has, uint own) {
+// verdictUnder, so the verdict is the same.
+uint coherentVerdict(bool has) {
   uint stack[kStackSize > 0 ? kStackSize : 1];
   uint wants[kStackSize > 32 ? (kStackSize + 31) / 32 : 1];
   uint root = tree[pc.triangleCount].slots[0];
-  if (root == kEmpty) return false;
+  if (root == kEmpty) return kLit;
   stack[0] = 4u * root;
   wants[0] = has ? 1u : 0u;
   int top = 1;
-  bool dark = false;
+  uint verdict = kLit;
   while (top > 0) {
     --top;
     uint node = subgroupBroadcastFirst(stack[top]);
+    bool dark = verdict == kShadow;
     bool visits = !dark && (wants[top / 32] & (1u << (top % 32))) != 0u && !skipped(node);
     if (!anyHere(visits)) continue;
     if (node % 4u == 3u) {
-      // frustumShadows(), its segment test branched over where no sample needs it.
+      // frustumDecision(), its per-sample decision branched over where no sample needs it.
       uint t = node / 4u;
-      uint side = visits ? classifyPoint(frustumOf(t), p) : kOutside;
+      Frustum f = frustumOf(t);
+      uint side = visits ? classifyBounds(f, boxLo, boxHi) : kOutside;
       bool test = side == kStraddles;
-      if (side == kInside) dark = true;
-      if (anyHere(test) && test) dark = crossesSegment(t, own, p);
-      if (!anyHere(has && !dark)) return dark;
+      if (side == kInside) verdict = kShadow;
+      if (anyHere(test) && test) verdict = combined(verdict, sampleDecision(view, t, f.side));
+      dark = verdict == kShadow;
+      if (!anyHere(has && !dark)) return verdict;
       visits = visits && !dark;
     }
     uint kinds = visits ? visitedKinds(node) : 0u;
@@ -174,10 +192,10 @@ bool coherentShadowed(bool has, uint own) {
       if (anyHere((kinds & (1u << c)) != 0u)) some |= 1u << c;
     if (bitCount(some) > kStackSize - top) {
       for (uint c = 0u; c < 3u; ++c)
-        if ((kinds & (1u << c)) != 0u && !dark) dark = shadowedUnder(childOf(node, c), own);
+        if ((kinds & (1u << c)) != 0u && verdict != kShadow) verdict = combined(verdict, verdictUnder(childOf(node, c)));
       continue;
     }
-    for (uint c = 0u; c < 3u; ++c) {  // in shadowedUnder's order
+    for (uint c = 0u; c < 3u; ++c) {  // in verdictUnder's order
       if ((some & (1u << c)) == 0u) continue;
       stack[top] = childOf(node, c);
       uint bit = 1u << (top % 32);
@@ -185,7 +203,7 @@ bool coherentShadowed(bool has, uint own) {
       ++top;
     }
   }
-  return dark;
+  return verdict;
 }
 
 void main() {
@@ -194,14 +212,20 @@ void main() {
   uint own = inside ? imageLoad(triangles, pixel).r : kNoHit;
   bool has = own != kNoHit;
   if (has) {
-    p = imageLoad(positions, pixel).xyz;
-    sampleDepth = lightDepth(p);
+    position = imageLoad(positions, pixel);
+    view = sampleView(position, own);
+    sampleBounds(position, boxLo, boxHi);
+    sampleDepth = sampleLightDepth(position);
+    float move = 1.74 * position.w * (pc.light.w != 0.0 ? pc.light.w : 1.0);
+    nearestDepth = position.w <= 3.4e38 ? lightDepth(position.xyz) - move - pc.depthMargin : 0.0;
   }
-  bool dark;
-  if (kCoherent && kStackSize > 0) dark = coherentShadowed(has, own);
+  uint verdict = kLit;
+  if (kCoherent && kStackSize > 0) verdict = coherentVerdict(has);
   else {
     uint root = tree[pc.triangleCount].slots[0];
-    dark = has && root != kEmpty && shadowedUnder(4u * root, own);
+    if (has && root != kEmpty) verdict = verdictUnder(4u * root);
   }
-  if (inside) imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(dark ? 0.0 : 1.0));
+  if (inside)
+    imageStore(mask, ivec3(pixel, pc.maskLayer),
+               vec4(verdict == kShadow ? kMaskShadow : (verdict == kDoubt ? kMaskDoubt : kMaskLit)));
 }

@@ -10,30 +10,26 @@
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
-#include "triangle_planes.hpp"
+#include "light_constants.hpp"
+#include "light_sides.hpp"
 
 namespace sombra::gpu {
 namespace {
 
 constexpr uint32_t kLeafSize = 8;  // triangle slots per leaf
-// The reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale, as rt's.
-constexpr float kRoundingUlps = 4.0f;
-constexpr float kCoplanarUlps = 64.0f;
 // The rounding of the shader's segment-to-centre distance, in ulps of the largest coordinate
 // involved (scene and light): a few operations of error each, with a wide safety factor.
 constexpr float kMarginUlps = 256.0f;
-constexpr uint64_t kPlaneBytes = 16;
+constexpr uint64_t kSideBytes = 4;
 constexpr uint64_t kBallBytes = 16;
 constexpr uint64_t kSlotBytes = 48;
 constexpr double kLargeFraction = 0.25;
 
 struct Constants {
-  glm::vec4 light;
+  LightConstants light;
   uint32_t leafBase;
   uint32_t leafSize;
   uint32_t maskLayer;
-  float roundingTolerance;
-  float coplanarTolerance;
   float margin;
 };
 
@@ -160,18 +156,15 @@ std::vector<glm::vec4> leafCorners(const Scene& scene, const std::vector<uint32_
 
 class MetricTreeMethod final : public ShadowMethod {
  public:
-  explicit MetricTreeMethod(const MethodSetup& setup) : scene_(setup.scene), gbuffer_(setup.gbuffer) {
+  explicit MetricTreeMethod(const MethodSetup& setup)
+      : scene_(setup.scene), gbuffer_(setup.gbuffer), sides_(setup.context, setup.scene) {
     const BallTree tree = buildBallTree(scene_.scene(), kLeafSize);
     constants_.leafSize = kLeafSize;
-    planes_ = uploadTrianglePlanes(setup.context, scene_.scene());
     balls_ = uploadStorage(setup.context, tree.balls, {}, "mtsv balls");
     leafCorners_ = uploadStorage(setup.context, leafCorners(scene_.scene(), tree.leafTriangles), {}, "mtsv leaf corners");
-    const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
     constants_.leafBase = tree.leafBase;
-    constants_.roundingTolerance = kRoundingUlps * ulp;
-    constants_.coplanarTolerance = kCoplanarUlps * ulp;
     const GBufferTargets& t = gbuffer_.targets();
-    const std::array<const Buffer*, 5> buffers = {&scene_.positions(), &scene_.triangles(), &planes_, &balls_,
+    const std::array<const Buffer*, 5> buffers = {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &balls_,
                                                   &leafCorners_};
     createPipeline(setup.context, t, buffers);
   }
@@ -179,13 +172,15 @@ class MetricTreeMethod final : public ShadowMethod {
   void record(const FrameInputs& frame) override {
     const vk::CommandBuffer cmd = frame.cmd;
     Constants constants = constants_;
-    constants.light = frame.light;
+    constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
-    // The rounding grows with the largest coordinate of the sample, the centres and the light.
-    const float lightScale = frame.light.w != 0.0f ? glm::length(glm::vec3(frame.light) / frame.light.w)
-                                                   : glm::length(glm::vec3(frame.light));
-    constants.margin =
-        kMarginUlps * std::numeric_limits<float>::epsilon() * (scene_.coordinateScale() + lightScale);
+    // The rounding grows with the largest coordinate of the sample, the centres and the light (in
+    // double: a light far away makes it infinite, and nothing is skipped, rather than overflow).
+    const glm::dvec3 l(frame.light);
+    const double lightScale = frame.light.w != 0.0f ? glm::length(l / double(frame.light.w)) : glm::length(l);
+    constants.margin = float(double(kMarginUlps) * std::numeric_limits<float>::epsilon() *
+                             (double(scene_.coordinateScale()) + lightScale));
+    sides_.record(cmd, constants.light);
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
     cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
@@ -194,7 +189,7 @@ class MetricTreeMethod final : public ShadowMethod {
     frame.mark(stage::kTraversal);
   }
 
-  uint64_t memoryBytes() const override { return planes_.size + balls_.size + leafCorners_.size; }
+  uint64_t memoryBytes() const override { return sides_.memoryBytes() + balls_.size + leafCorners_.size; }
 
  private:
   void createPipeline(const Context& context, const GBufferTargets& t, const std::array<const Buffer*, 5>& buffers) {
@@ -208,7 +203,7 @@ class MetricTreeMethod final : public ShadowMethod {
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   Constants constants_{};
-  Buffer planes_;
+  LightSides sides_;
   Buffer balls_;
   Buffer leafCorners_;
   ComputeBindings bindings_;
@@ -222,9 +217,9 @@ std::unique_ptr<ShadowMethod> createMtsvMethod(const MethodSetup& setup) {
 }
 
 uint64_t mtsvMemoryEstimate(const WorkloadSize& size) {
-  // A plane per triangle; the leaves padded to a power of two: at most two slots of three corners
-  // per triangle and 4 * T / kLeafSize balls.
-  return (kPlaneBytes + 2 * kSlotBytes) * size.triangles + kBallBytes * (4 * size.triangles / kLeafSize + 1);
+  // A light side per triangle; the leaves padded to a power of two: at most two slots of three
+  // corners per triangle and 4 * T / kLeafSize balls.
+  return (kSideBytes + 2 * kSlotBytes) * size.triangles + kBallBytes * (4 * size.triangles / kLeafSize + 1);
 }
 
 }  // namespace sombra::gpu

@@ -9,10 +9,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(pixel, imageSize(positions))) || imageLoad(triangles, pixel).r == kNoHit) return;
-  vec3 d = lightRelative(imageLoad(positions, pixel).xyz);
+  vec4 position = imageLoad(positions, pixel);
+  vec3 d = lightRelative(position.xyz);
   uint face = faceOf(d);
   vec3 w = faceCoordinates(d, face);
-  if (!listed(w, face)) return;
+  if (!listed(w, face, position.w)) return;
   uvec2 texel = heatTexelOf(w.xy / w.z);
   atomicAdd(heat[(face * kHeatSize + texel.y) * kHeatSize + texel.x], 1u);
 }

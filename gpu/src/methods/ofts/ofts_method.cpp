@@ -12,8 +12,8 @@
 #include "shaders.hpp"
 #include "shadow_maps/shadow_map_layers.hpp"
 #include "sombra/gpu/stages.hpp"
+#include "light_sides.hpp"
 #include "sombra/util/error.hpp"
-#include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -49,7 +49,7 @@ class OftsMethod final : public ShadowMethod {
         // The geometry and fragment stages only where they rasterize (a device may lack them).
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
                                                    : kOftsStages),
-        culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
+        culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum), sides_(setup.context, setup.scene) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
       throw InputError("--ofts-reprojection-threshold",
                        "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no "
@@ -57,13 +57,13 @@ class OftsMethod final : public ShadowMethod {
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
-    planes_ = uploadTrianglePlanes(context_, scene_.scene());
     // With the depth bound each texel's head is followed by its farthest sample's depth; with
     // reprojection each face has a second layer.
     heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
                                    Memory::DeviceLocal, "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
-    shadowed_ = context_.createBuffer(4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
+    // A shadow bit per sample, then a doubt bit per sample (ofts_common.glslh: doubtBase()).
+    shadowed_ = context_.createBuffer(2 * 4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
     // Without reprojection the shaders never read them: one word each.
     heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
@@ -76,13 +76,14 @@ class OftsMethod final : public ShadowMethod {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
     const vk::CommandBuffer cmd = frame.cmd;
-    LightGridFrame constants = lightGridFrame(scene_, frame.light, size_, frame.lightIndex);
-    // The faces whose (widened) frusta meet the view's part of the scene; a directional light's
-    // one face always.
-    if (frame.light.w != 0.0f)
+    LightGridFrame constants =
+        lightGridFrame(scene_, lightConstants(scene_, frame.light, frame.worldLight), size_, frame.lightIndex);
+    // The faces whose (widened) frusta meet the view's part of the scene; the orthographic face
+    // always.
+    if (constants.faceCount == 6)
       constants.faces = culling_
-                            .cull(glm::vec3(frame.light) / frame.light.w, basisAlong(glm::vec3(0.0f, -1.0f, 0.0f)),
-                                  1.0f, 2.0f * constants.margin, frame.view)
+                            .cull(glm::vec3(constants.origin), basisAlong(glm::vec3(0.0f, -1.0f, 0.0f)), 1.0f,
+                                  2.0f * constants.margin, frame.view)
                             .activeLayers;
     frame.counts["ofts_active_faces"] += double(std::popcount(constants.faces));
     // The previous light's passes are done with the lists and bits.
@@ -102,6 +103,7 @@ class OftsMethod final : public ShadowMethod {
     }
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    sides_.record(cmd, constants.light, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader);
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
@@ -143,7 +145,8 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size + projections_.size;
+    return sides_.memoryBytes() + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size +
+           projections_.size;
   }
 
  private:
@@ -152,7 +155,7 @@ class OftsMethod final : public ShadowMethod {
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
-                                {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_,
+                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &next_, &shadowed_,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_};
@@ -183,7 +186,7 @@ class OftsMethod final : public ShadowMethod {
   OftsCoverage coverage_;
   vk::ShaderStageFlags stages_;
   LayerCulling culling_;
-  Buffer planes_;
+  LightSides sides_;
   Buffer heads_;
   Buffer next_;
   Buffer shadowed_;
@@ -206,8 +209,9 @@ std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { retur
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = MethodOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
-  // Heads and farthest depths per texel, a next index and a shadow bit per sample.
-  return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes + 4 +
+  // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
+  // doubt bit per sample.
+  return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + kWindowBytes + 4 +
          kProjectionBytes;
 }
 

@@ -22,7 +22,6 @@ layout(set = 0, binding = 6, std430) readonly buffer Windows { uint windows[]; }
 uvec4 texelWindow(uint face) {
   return uvec4(windows[2u * face], windows[2u * face + 1u], windows[12u + 2u * face], windows[12u + 2u * face + 1u]);
 }
-#include "shadow_volume_math.glslh"
 #include "light_grid_coverage_bounds.glslh"
 #include "ofts_depth.glslh"
 
@@ -65,7 +64,7 @@ bool grownTriangle(vec3 w[3], out vec2 q[3]) {
 
 void main() {
   uint triangle = uint(gl_PrimitiveIDIn);
-  if (triangle >= pc.triangleCount || facing(planes[triangle], pc.light) == 0) return;
+  if (triangle >= pc.triangleCount || sides[triangle] == 0) return;
   vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
                       lightRelative(corner(triangle, 2u)));
   for (uint face = 0u; face < pc.faceCount; ++face) {

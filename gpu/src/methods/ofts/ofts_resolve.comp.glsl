@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The mask from the shadow bits; a sample outside the irregular z-buffer tests every triangle.
+// The mask from the shadow and doubt bits; a sample outside the irregular z-buffer tests every
+// triangle.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "ofts_common.glslh"
@@ -11,12 +12,15 @@ void main() {
   if (any(greaterThanEqual(pixel, size))) return;
   uint s = uint(pixel.y * size.x + pixel.x);
   uint own = imageLoad(triangles, pixel).r;
-  bool dark = false;
+  uint verdict = kLit;
   if (own != kNoHit && next[s] == kEverything) {
-    vec3 p = imageLoad(positions, pixel).xyz;
-    for (uint t = 0u; t < pc.triangleCount && !dark; ++t) dark = occludesSample(t, own, p);
+    SampleView view = sampleView(imageLoad(positions, pixel), own);
+    for (uint t = 0u; t < pc.triangleCount && verdict != kShadow; ++t)
+      verdict = combined(verdict, sampleDecision(view, t, sides[t]));
   } else if (own != kNoHit) {
-    dark = (shadowed[s >> 5u] & (1u << (s & 31u))) != 0u;
+    uint bit = 1u << (s & 31u);
+    verdict = (shadowed[s >> 5u] & bit) != 0u ? kShadow : ((shadowed[doubtBase() + (s >> 5u)] & bit) != 0u ? kDoubt : kLit);
   }
-  imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(dark ? 0.0 : 1.0));
+  imageStore(mask, ivec3(pixel, pc.maskLayer),
+             vec4(verdict == kShadow ? kMaskShadow : (verdict == kDoubt ? kMaskDoubt : kMaskLit)));
 }

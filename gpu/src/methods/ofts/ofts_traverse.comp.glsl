@@ -25,7 +25,7 @@ uvec4 texelWindow(uint face) { return texelWindow(face, 0u); }
 void main() {
   uint triangle = linearInvocation();
   // coverTriangle(triangle, pc.faces), with the face's nearest depth set for coveredTexel().
-  if (triangle >= pc.triangleCount || facing(planes[triangle], pc.light) == 0) return;
+  if (triangle >= pc.triangleCount || sides[triangle] == 0) return;
   vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
                       lightRelative(corner(triangle, 2u)));
   for (uint face = 0u; face < pc.faceCount; ++face) {

@@ -2,8 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Per triangle, its shadow frustum towards the light, classified against the root of the
 // hierarchy: culled, marked, or queued for the traversal. Triangles whose plane holds the light
-// (facing() on the rule-2 plane, as the reference and rt) and degenerate ones never occlude and
-// get no frustum.
+// exactly (lightSide() 0) and degenerate ones never occlude and get no frustum.
 layout(local_size_x = 64) in;
 
 #include "ptsv_common.glslh"
@@ -11,9 +10,11 @@ layout(local_size_x = 64) in;
 
 void main() {
   uint triangle = linearInvocation();
-  if (triangle >= pc.triangleCount || facing(planes[triangle], pc.light) == 0) return;
+  if (triangle >= pc.triangleCount) return;
+  int side = lightSide(triangle);
+  if (side == 0) return;
   bool rewound;
-  Frustum f = shadowFrustum(triangle, rewound);
+  Frustum f = shadowFrustum(triangle, side, rewound);
   frusta[triangle] = f;
   uint k = classifyCell(f, pc.topLevel, 0u);
   if (k == kInside) mark(pc.topLevel, 0u);

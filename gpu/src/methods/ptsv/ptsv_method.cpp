@@ -4,7 +4,6 @@
 #include <array>
 #include <iterator>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -14,18 +13,14 @@
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
-#include "triangle_planes.hpp"
+#include "light_constants.hpp"
 #include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// The reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale, as rt's.
-constexpr float kRoundingUlps = 4.0f;
-constexpr float kCoplanarUlps = 64.0f;
-// Per triangle: its plane, its frustum (ptsv_common.glslh: six vec4).
-constexpr uint64_t kPlaneBytes = 16;
+// Per triangle: its frustum (shadow_frustum.glslh: five vec4 and the light's side, padded).
 constexpr uint64_t kFrustumBytes = 96;
 // Pairs per queue (MethodOptions::ptsvQueuePairs = 0): on the scenes measured, enough for every
 // level; an invocation that finds its queue full traverses the subtree alone, depth first, with a
@@ -45,7 +40,7 @@ constexpr uint64_t kMiB = uint64_t(1) << 20;
 constexpr uint32_t kSliceDepthInCells = 4;
 
 struct Constants {
-  glm::vec4 light;
+  LightConstants light;
   uint32_t level;
   uint32_t topLevel;
   uint32_t triangleCount;
@@ -53,10 +48,12 @@ struct Constants {
   uint32_t inQueue;
   uint32_t branching;
   uint32_t maskLayer;
-  float roundingTolerance;
-  float coplanarTolerance;
+  uint32_t doubtOffset;
   float scale;
 };
+
+// Words of the doubt bits, one per sample, after the marks.
+uint32_t doubtWords(const std::vector<HierarchyLevel>& levels) { return (levels[0].size.x * levels[0].size.y + 31) / 32; }
 
 uint64_t queuePairs(uint64_t triangles) { return kPairsPerTriangle * triangles + kMinPairs; }
 
@@ -83,9 +80,9 @@ MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLeve
   plan.pairs = pairs;
   plan.levels = levels.size() * sizeof(HierarchyLevel);
   plan.hierarchy = plan.levels + uint64_t(hierarchyBoxCount(levels)) * 2 * sizeof(glm::vec4);
-  plan.frusta = (kPlaneBytes + kFrustumBytes) * std::max<uint64_t>(triangles, 1);
+  plan.frusta = kFrustumBytes * std::max<uint64_t>(triangles, 1);
   plan.queues = 2 * kPairBytes * pairs + kControlBytes;
-  plan.marks = uint64_t(hierarchyMarkWords(levels)) * sizeof(uint32_t);
+  plan.marks = (uint64_t(hierarchyMarkWords(levels)) + doubtWords(levels)) * sizeof(uint32_t);
   if (pooled) plan.clusters = clusterLayout(levels, *pooled, poolClusters);
   return plan;
 }
@@ -160,14 +157,13 @@ class FrustumTraversalMethod final : public ShadowMethod {
   FrustumTraversalMethod(const MethodSetup& setup, bool clustered)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         branching_(checkedBranching(setup.options.ptsvBranching)), plan_(checkedPlan(setup, clustered, branching_)),
-        hierarchy_(setup.context, setup.gbuffer, branching_) {
+        hierarchy_(setup.context, setup.gbuffer, branching_, setup.scene.coordinateScale()) {
     SOMBRA_CHECK_LT(hierarchy_.topLevel(), kMaxLevels);
     using Usage = vk::BufferUsageFlagBits;
     const uint32_t triangles = scene_.triangleCount();
-    if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters);
+    if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters, scene_.coordinateScale());
     else
       placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv no clusters");
-    planes_ = uploadTrianglePlanes(context_, scene_.scene());
     frusta_ = context_.createBuffer(std::max<uint64_t>(triangles, 1) * kFrustumBytes, Usage::eStorageBuffer,
                                     Memory::DeviceLocal, "ptsv frusta");
     // Both queues in one buffer, within maxStorageBufferRange (checkedPlan()).
@@ -176,15 +172,13 @@ class FrustumTraversalMethod final : public ShadowMethod {
                                    "ptsv queues");
     control_ = context_.createBuffer(kControlBytes, Usage::eStorageBuffer | Usage::eIndirectBuffer | Usage::eTransferDst,
                                      Memory::DeviceLocal, "ptsv control");
-    marks_ = context_.createBuffer(vk::DeviceSize(hierarchy_.markWords()) * sizeof(uint32_t),
+    marks_ = context_.createBuffer(vk::DeviceSize(hierarchy_.markWords() + doubtWords(hierarchy_.levels())) * sizeof(uint32_t),
                                    Usage::eStorageBuffer | Usage::eTransferDst, Memory::DeviceLocal, "ptsv marks");
-    const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
     constants_.topLevel = hierarchy_.topLevel();
     constants_.triangleCount = triangles;
     constants_.capacity = capacity_;
     constants_.branching = branching_;
-    constants_.roundingTolerance = kRoundingUlps * ulp;
-    constants_.coplanarTolerance = kCoplanarUlps * ulp;
+    constants_.doubtOffset = hierarchy_.markWords();
     constants_.scale = scene_.coordinateScale();
     createPipelines();
   }
@@ -208,7 +202,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     Constants constants = constants_;
-    constants.light = frame.light;
+    constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
     const auto run = [&](const vk::raii::Pipeline& pipeline) {
@@ -242,7 +236,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return hierarchy_.memoryBytes() + planes_.size + frusta_.size + queue_.size + control_.size + marks_.size +
+    return hierarchy_.memoryBytes() + frusta_.size + queue_.size + control_.size + marks_.size +
            (clusters_ ? clusters_->memoryBytes() : placeholder_.size);
   }
 
@@ -264,7 +258,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
     const Buffer& clusters = clusters_ ? clusters_->clusters() : placeholder_;
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &planes_, &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_, &frusta_, &queue_,
+                                 &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_, &frusta_, &queue_,
                                  &control_, &cellClusters, &clusters},
                                 sizeof(Constants));
     // Specialisation constant 0: kClusteredLeaves (ptsv_common.glslh).
@@ -287,7 +281,6 @@ class FrustumTraversalMethod final : public ShadowMethod {
   Buffer placeholder_;
   uint32_t capacity_ = 0;
   Constants constants_{};
-  Buffer planes_;
   Buffer frusta_;
   Buffer queue_;
   Buffer control_;
@@ -310,12 +303,13 @@ std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup) {
 }
 
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
-  // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell;
+  // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell and
+  // a doubt bit for every sample;
   // 32-byte boxes, two per level-1 cell: at most pixels / 3.
   const uint64_t pixels = uint64_t(size.width) * size.height;
   const uint64_t cells = pixels / 7 + 1;
-  return (kPlaneBytes + kFrustumBytes) * size.triangles + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
-         32 * (pixels / 3 + 2) + (pixels + cells) / 8;
+  return kFrustumBytes * size.triangles + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
+         32 * (pixels / 3 + 2) + (2 * pixels + cells) / 8 + 4;
 }
 
 uint64_t cptsvMemoryEstimate(const WorkloadSize& size) {

@@ -2,25 +2,19 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
+#include "light_sides.hpp"
 #include "sombra/gpu/stages.hpp"
-#include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// The CPU reference's contact tolerances (shadow_tracer.cpp), in ulps of the scene scale.
-constexpr float kRoundingUlps = 4.0f;
-constexpr float kCoplanarUlps = 64.0f;
-
-struct LightConstants {
-  glm::vec4 light;
+// rt_shadow.comp.glsl's push constants.
+struct RayConstants {
+  LightConstants light;
   glm::uvec2 size;
-  float roundingTolerance;
-  float coplanarTolerance;
   uint32_t maskLayer;
 };
 
@@ -33,11 +27,8 @@ class RtMethod final : public ShadowMethod {
  public:
   explicit RtMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        rebuildEveryFrame_(setup.options.rebuildEveryFrame) {
-    const float ulp = std::numeric_limits<float>::epsilon() * scene_.coordinateScale();
-    constants_ = {glm::vec4(0.0f), {gbuffer_.targets().width, gbuffer_.targets().height}, kRoundingUlps * ulp,
-                  kCoplanarUlps * ulp, 0};
-    planes_ = uploadTrianglePlanes(context_, scene_.scene());
+        rebuildEveryFrame_(setup.options.rebuildEveryFrame), sides_(setup.context, setup.scene) {
+    constants_.size = {gbuffer_.targets().width, gbuffer_.targets().height};
     createAccelerationStructures();
     context_.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
     createPipeline();
@@ -54,18 +45,19 @@ class RtMethod final : public ShadowMethod {
                     Stage::eComputeShader, Access::eAccelerationStructureReadKHR);
       frame.mark(stage::kAccelerationBuild);
     }
-    LightConstants constants = constants_;
-    constants.light = frame.light;
+    RayConstants constants = constants_;
+    constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
+    sides_.record(cmd, constants.light);
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *descriptorSet_, {});
-    cmd.pushConstants<LightConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, constants);
+    cmd.pushConstants<RayConstants>(*layout_, vk::ShaderStageFlagBits::eCompute, 0, constants);
     cmd.dispatch((constants.size.x + 7) / 8, (constants.size.y + 7) / 8, 1);
     frame.mark(stage::kShadowRays);
   }
 
   uint64_t memoryBytes() const override {
-    return blas_.storage.size + tlas_.storage.size + instances_.size + scratch_.size + planes_.size;
+    return blas_.storage.size + tlas_.storage.size + instances_.size + scratch_.size + sides_.memoryBytes();
   }
 
  private:
@@ -179,7 +171,7 @@ class RtMethod final : public ShadowMethod {
     const vk::DescriptorImageInfo mask({}, *t.mask.view, vk::ImageLayout::eGeneral);
     const vk::DescriptorBufferInfo positions(*scene_.positions().buffer, 0, VK_WHOLE_SIZE);
     const vk::DescriptorBufferInfo triangles(*scene_.triangles().buffer, 0, VK_WHOLE_SIZE);
-    const vk::DescriptorBufferInfo planes(*planes_.buffer, 0, VK_WHOLE_SIZE);
+    const vk::DescriptorBufferInfo sides(*sides_.sides().buffer, 0, VK_WHOLE_SIZE);
     vk::WriteDescriptorSet tlasWrite(*descriptorSet_, 0, 0, 1, vk::DescriptorType::eAccelerationStructureKHR);
     tlasWrite.pNext = &tlasInfo;
     device.updateDescriptorSets(
@@ -188,10 +180,10 @@ class RtMethod final : public ShadowMethod {
          vk::WriteDescriptorSet(*descriptorSet_, 3, 0, vk::DescriptorType::eStorageImage, mask),
          vk::WriteDescriptorSet(*descriptorSet_, 4, 0, vk::DescriptorType::eStorageBuffer, {}, positions),
          vk::WriteDescriptorSet(*descriptorSet_, 5, 0, vk::DescriptorType::eStorageBuffer, {}, triangles),
-         vk::WriteDescriptorSet(*descriptorSet_, 6, 0, vk::DescriptorType::eStorageBuffer, {}, planes)},
+         vk::WriteDescriptorSet(*descriptorSet_, 6, 0, vk::DescriptorType::eStorageBuffer, {}, sides)},
         {});
 
-    const vk::PushConstantRange push(compute, 0, sizeof(LightConstants));
+    const vk::PushConstantRange push(compute, 0, sizeof(RayConstants));
     const vk::DescriptorSetLayout setLayout = *setLayout_;
     layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
     const vk::raii::ShaderModule shader = context_.shaderModule(shader_rt_shadow_comp());
@@ -204,7 +196,8 @@ class RtMethod final : public ShadowMethod {
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   bool rebuildEveryFrame_;
-  LightConstants constants_{};
+  LightSides sides_;
+  RayConstants constants_{};
   uint32_t triangleCount_ = 0;
   vk::AccelerationStructureGeometryKHR blasGeometry_;
   vk::AccelerationStructureGeometryKHR tlasGeometry_;
@@ -212,7 +205,6 @@ class RtMethod final : public ShadowMethod {
   AccelerationStructure tlas_;
   Buffer instances_;
   Buffer scratch_;
-  Buffer planes_;
   vk::DeviceSize scratchAlignment_ = 1;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool pool_{nullptr};

@@ -1,11 +1,14 @@
 #version 460
 #extension GL_EXT_ray_query : require
 #extension GL_GOOGLE_include_directive : require
-// One shadow ray per G-buffer sample towards the light, tMin 0 and no offset: candidate hits on
-// the sample's own triangle are skipped, and so are the contact hits that only the rounding of the
-// sample point produces, with the rule and tolerances of the CPU reference (shadow_tracer.cpp),
-// and the hits that the light-plane rules of shadow_tracer.hpp exclude, decided by facing() on
-// the same planes as the CPU; any other hit ends the query.
+// One shadow ray per G-buffer sample towards the light, tMin 0 and no offset, from the float
+// point along the scaled light's direction to the light: every candidate hit other than the
+// sample's own triangle gets the exact per-(sample, triangle) decision (segment_decision.glslh).
+// A candidate that shadows the exact sample ends the query; one that may leaves the sample in
+// doubt unless another shadows it; where a candidate is lit only because the exact segment misses
+// it across an edge by less than the fast float test's bound (where the device's ray may have met
+// it instead of a neighbour across that edge that the exact segment crosses), the sample is in
+// doubt too unless shadowed.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0) uniform accelerationStructureEXT scene;
@@ -14,18 +17,16 @@ layout(set = 0, binding = 2, r32ui) uniform readonly uimage2D triangles;
 layout(set = 0, binding = 3, r8) uniform writeonly image2DArray mask;
 layout(set = 0, binding = 4, std430) readonly buffer Positions { float coordinates[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Triangles { uint indices[]; };
-// Per triangle, topology's trianglePlane(): the planes the stencil methods decide facing on.
-layout(set = 0, binding = 6, std430) readonly buffer Planes { vec4 planes[]; };
+// Per triangle, lightSide() for this light (light_sides.hpp).
+layout(set = 0, binding = 6, std430) readonly buffer Sides { int sides[]; };
 
 layout(push_constant) uniform Light {
-  vec4 light;  // homogeneous: w != 0 point light at xyz / w, w = 0 direction towards it
+  vec4 light;  // light_constants.hpp: the local light, scaled; the world light; the frame's origin
+  vec4 lightWorld;
+  vec4 frameOrigin;
   uvec2 size;
-  float roundingTolerance;  // 4 ulps of the scene's largest coordinate, world units
-  float coplanarTolerance;  // 64 such ulps
-  uint maskLayer;           // the light's
+  uint maskLayer;  // the light's
 } pc;
-
-#include "shadow_volume_math.glslh"
 
 const uint kNoHit = 0xffffffffu;
 
@@ -34,41 +35,41 @@ vec3 corner(uint triangle, uint k) {
   return vec3(coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]);
 }
 
-#include "occluder_filter.glslh"
+#include "exact_orientation.glslh"
+#include "segment_decision.glslh"
+#include "mask_values.glslh"
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(uvec2(pixel), pc.size))) return;
   uint own = imageLoad(triangles, pixel).r;
   if (own == kNoHit) {
-    imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(1.0));
+    imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(kMaskLit));
     return;
   }
-  vec3 origin = imageLoad(positions, pixel).xyz;
-  vec3 direction;
-  float tMax;
-  if (pc.light.w != 0.0) {
-    direction = pc.light.xyz / pc.light.w - origin;
-    tMax = 1.0;
-  } else {
-    direction = pc.light.xyz;
-    tMax = 1e30;
-  }
-  vec4 ownPlane = planes[own];
-  bool inLightPlane = ownPlane != vec4(0.0) && facing(ownPlane, pc.light) == 0;
-  vec3 own3 = faceNormal(own);
-  vec3 ownUnit = dot(own3, own3) > 0.0 ? normalize(own3) : vec3(0.0);
+  SampleView s = sampleView(imageLoad(positions, pixel), own);
+  // To the light at parameter 1 / w of the scaled light's direction; a directional light's ray
+  // ends far beyond the scene.
+  float tMax = pc.light.w != 0.0 ? min(1.0 / pc.light.w, 3.0e38) : 1e30;
+  uint verdict = kLit;
   rayQueryEXT query;
-  rayQueryInitializeEXT(query, scene, gl_RayFlagsTerminateOnFirstHitEXT, 0xff, origin, 0.0, direction, tMax);
+  rayQueryInitializeEXT(query, scene, gl_RayFlagsTerminateOnFirstHitEXT, 0xff, s.p, 0.0, s.toLight, tMax);
   while (rayQueryProceedEXT(query)) {
     if (rayQueryGetIntersectionTypeEXT(query, false) != gl_RayQueryCandidateIntersectionTriangleEXT) continue;
     uint hit = uint(rayQueryGetIntersectionPrimitiveIndexEXT(query, false));
-    if (hit == own || facing(planes[hit], pc.light) == 0 || (inLightPlane && touchesPlaneOnly(hit, ownPlane)))
-      continue;
-    if (!isContact(ownUnit, hit, rayQueryGetIntersectionTEXT(query, false), direction, pc.roundingTolerance,
-                   pc.coplanarTolerance))
-      rayQueryConfirmIntersectionEXT(query);
+    int side = sides[hit];
+    if (hit == own || side == 0) continue;
+    vec3 c[3];
+    cornersOf(hit, c);
+    uint decision = side == kOrientationUnknown ? kDoubt : fastDecision(s, side, c[0], c[1], c[2]);
+    if (decision == kDoubt && side != kOrientationUnknown) {
+      uint failed;
+      decision = carefulDecision(side, c, s, failed);
+      if (decision == kLit && failed != 0u) decision = kDoubt;
+    }
+    verdict = combined(verdict, decision);
+    if (verdict == kShadow) rayQueryConfirmIntersectionEXT(query);
   }
-  bool occluded = rayQueryGetIntersectionTypeEXT(query, true) != gl_RayQueryCommittedIntersectionNoneEXT;
-  imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(occluded ? 0.0 : 1.0));
+  imageStore(mask, ivec3(pixel, pc.maskLayer),
+             vec4(verdict == kShadow ? kMaskShadow : (verdict == kDoubt ? kMaskDoubt : kMaskLit)));
 }
