@@ -29,6 +29,14 @@ sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
 # The renderer's test-only hooks (gpu/src/renderer_hooks.hpp), for the one test that sets them.
 target_include_directories(gpu_redecision_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
+# The GPU's exact determinant sign (gpu/src/glsl/exact_orientation.glslh) through a probe shader of
+# the test's own, on the library's context and compute stages.
+set(SOMBRA_SHADER_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(probe_shaders)
+sombra_embed_shader(probe_shaders ${CMAKE_CURRENT_SOURCE_DIR}/gpu/exact_orientation_probe.comp.glsl
+                    exact_orientation_probe_comp comp)
+target_sources(gpu_exact_orientation_test PRIVATE ${probe_shaders})
+target_include_directories(gpu_exact_orientation_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})

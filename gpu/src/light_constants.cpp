@@ -17,7 +17,16 @@ LightConstants lightConstants(const SceneResources& scene, const glm::vec4& loca
   c.light = glm::vec4(std::ldexp(local.x, -exponent), std::ldexp(local.y, -exponent), std::ldexp(local.z, -exponent),
                       std::ldexp(local.w, -exponent));
   c.lightWorld = world;
-  c.frameOrigin = glm::vec4(glm::vec3(scene.frame().origin), 0.0f);
+  // The move is exact where world - w origin is the local float: the product of two floats is exact
+  // in long double, and TwoSum gives the difference with its rounding error.
+  const glm::dvec3 origin = scene.frame().origin;
+  bool exact = true;
+  for (int k = 0; k < 3; ++k) {
+    const long double a = world[k], b = -((long double)origin[k] * (long double)world.w);
+    const long double sum = a + b, bv = sum - a, error = (a - (sum - bv)) + (b - bv);
+    exact = exact && error == 0.0L && sum == (long double)local[k];
+  }
+  c.frameOrigin = glm::vec4(glm::vec3(origin), exact ? 0.0f : 1.01f * std::ldexp(1.0f, -24));
   return c;
 }
 

@@ -12,7 +12,9 @@ namespace sombra::gpu {
 struct LightConstants {
   glm::vec4 light;        // local, times 2^k: max(|xyz|, w * coordinateScale) in [1/2, 1)
   glm::vec4 lightWorld;   // as given
-  glm::vec4 frameOrigin;  // xyz: LocalFrame::origin (a float per axis), w 0
+  // xyz: LocalFrame::origin (a float per axis); w: a bound on light's relative rounding per
+  // coordinate, 0 where every coordinate moved into the frame exactly, else 1.01 ulp.
+  glm::vec4 frameOrigin;
 };
 
 // `local` is `world` in the scene's frame (LocalFrame::toLocal), world the frame's light.

@@ -81,12 +81,12 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
   const glm::vec4& l = light.light;
   LightGridFrame f;
   f.light = light;
-  // certainlyBeyond()'s rounding of light depths: 32 half-ulps of the scene's scale.
-  f.light.frameOrigin.w = 16.0f * eps * scale;
   f.size = size;
   f.triangleCount = scene.triangleCount();
   f.maskLayer = maskLayer;
   f.margin = kMarginInTexels * 2.0f / float(size);
+  // certainlyBeyond()'s rounding of light depths: 32 half-ulps of the scene's scale.
+  const float depthRounding = 16.0f * eps * scale;
   const glm::dvec3 point = l.w != 0.0f ? glm::dvec3(glm::vec3(l)) / double(l.w) : glm::dvec3(0.0);
   const double distance = glm::length(point);
   const bool far = l.w != 0.0f && !(distance <= std::ldexp(double(std::max(scale, 1e-30f)), 40));
@@ -98,6 +98,7 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
     // The float position is within an ulp of the exact light (its move into the local frame and
     // the division, half an ulp each), and x - L rounds by half an ulp of the larger operand.
     f.errorW = 1.01f * eps * (scale + 2.0f * std::max({m.x, m.y, m.z}));
+    f.axisT.w = depthRounding;
     return f;
   }
   // The orthographic face: S, T orthonormal to the direction, over the bounding sphere (C, h).
@@ -110,7 +111,7 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
   const float radius = b.empty() ? 1.0f : std::max(0.5f * glm::length(b.max - b.min), scale * 1e-6f) * 1.0001f;
   f.origin = glm::vec4(centre, 1.0f);
   f.axisS = glm::vec4(s, 1.0f / radius);
-  f.axisT = glm::vec4(t, 0.0f);
+  f.axisT = glm::vec4(t, depthRounding);
   f.faceCount = 1;
   // x - C, its dot products with S and T (|x - C| <= 2 scale) and the scaling, generously; for a
   // point light far away also how far its rays through the scene's cube (within sqrt(3) scale of

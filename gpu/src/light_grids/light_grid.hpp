@@ -25,10 +25,10 @@ namespace sombra::gpu {
 
 // The push constants of every light-grid shader (light_grid.glslh: Frame), 128 bytes.
 struct LightGridFrame {
-  LightConstants light{};  // frameOrigin.w: ofts' depth rounding
+  LightConstants light{};
   glm::vec4 origin{0.0f};
   glm::vec4 axisS{0.0f};
-  glm::vec4 axisT{0.0f};
+  glm::vec4 axisT{0.0f};  // w: ofts' depth rounding
   uint32_t size = 0;
   uint32_t faceCount = 0;
   uint32_t capacity = 0;

@@ -98,7 +98,11 @@ bool skipped(uint node) { return sampleDepth < uintBitsToFloat(tree[node / 4u].s
 // The decision of capping node `node`'s triangle for the sample.
 uint cappingDecision(uint node) {
   uint t = node / 4u;
-  return frustumDecision(t, frustumOf(t), view, position);
+  Frustum f = frustumOf(t);
+  uint k = classifyBounds(f, boxLo, boxHi);
+  if (k == kOutside) return kLit;
+  if (k == kInside) return kShadow;
+  return sampleDecision(view, t, f.side);
 }
 
 // Whether a triangle of the subtree of node `local`, which the sample visits, shadows it (kShadow),

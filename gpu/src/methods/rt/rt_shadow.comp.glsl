@@ -1,9 +1,10 @@
 #version 460
 #extension GL_EXT_ray_query : require
 #extension GL_GOOGLE_include_directive : require
-// One shadow ray per G-buffer sample towards the light, tMin 0 and no offset, from the float
-// point along the scaled light's direction to the light: every candidate hit other than the
-// sample's own triangle gets the exact per-(sample, triangle) decision (segment_decision.glslh).
+// One shadow ray per G-buffer sample towards the light, tMin 0, along the scaled light's direction
+// to the light, from the float point moved onto its triangle's plane and a rounding's width to the
+// light's side of it (rayOrigin()): every candidate hit other than the sample's own triangle gets
+// the exact per-(sample, triangle) decision (segment_decision.glslh) about the exact sample.
 // A candidate that shadows the exact sample ends the query; one that may leaves the sample in
 // doubt unless another shadows it; where a candidate is lit only because the exact segment misses
 // it across an edge by less than the fast float test's bound (where the device's ray may have met
@@ -39,6 +40,22 @@ vec3 corner(uint triangle, uint k) {
 #include "segment_decision.glslh"
 #include "mask_values.glslh"
 
+// The ray's origin: p_f projected onto the plane of its triangle (corners c), where the exact
+// sample lies within sqrt(3) delta, and moved off it towards the light by more than the
+// projection's rounding. The exact segment starts on the plane; a ray from p_f could start behind
+// it (p_f rounds to either side) and, for a light grazing the plane, run under what stands on it
+// all the way, where the exact segment meets its sides; from this origin it runs on the light's
+// side, as the exact segment does, within the same distance of it.
+vec3 rayOrigin(SampleView s, vec3 c[3]) {
+  vec3 n = cross(c[1] - c[0], c[2] - c[0]);
+  float nn = dot(n, n);
+  float towards = dot(n, s.toLight);
+  if (!(nn > 0.0) || towards == 0.0) return s.p;
+  vec3 q = s.p - (dot(n, s.p - c[0]) / nn) * n;
+  float push = 16.0 * kUnit * (norm1(s.p) + norm1(s.p - c[0]));
+  return q + (sign(towards) * push / sqrt(nn)) * n;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(uvec2(pixel), pc.size))) return;
@@ -48,12 +65,16 @@ void main() {
     return;
   }
   SampleView s = sampleView(imageLoad(positions, pixel), own);
+  vec3 ownCorners[3];
+  cornersOf(own, ownCorners);
+  vec3 origin = rayOrigin(s, ownCorners);
   // To the light at parameter 1 / w of the scaled light's direction; a directional light's ray
   // ends far beyond the scene.
   float tMax = pc.light.w != 0.0 ? min(1.0 / pc.light.w, 3.0e38) : 1e30;
   uint verdict = kLit;
   rayQueryEXT query;
-  rayQueryInitializeEXT(query, scene, gl_RayFlagsTerminateOnFirstHitEXT, 0xff, s.p, 0.0, s.toLight, tMax);
+  vec3 direction = pc.light.xyz - pc.light.w * origin;
+  rayQueryInitializeEXT(query, scene, gl_RayFlagsTerminateOnFirstHitEXT, 0xff, origin, 0.0, direction, tMax);
   while (rayQueryProceedEXT(query)) {
     if (rayQueryGetIntersectionTypeEXT(query, false) != gl_RayQueryCandidateIntersectionTriangleEXT) continue;
     uint hit = uint(rayQueryGetIntersectionPrimitiveIndexEXT(query, false));
