@@ -11,6 +11,7 @@
 #include "gbuffer/gbuffer_pass.hpp"
 #include "methods/ofts/ofts_coverage.hpp"
 #include "methods/registry.hpp"
+#include "near_plane.hpp"
 #include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
 #include "sombra/gpu/stages.hpp"
@@ -21,9 +22,6 @@
 
 namespace sombra::gpu {
 namespace {
-
-// Near plane relative to the scene size; the reversed float depth keeps precision far away.
-constexpr float kRelativeNear = 1e-4f;
 
 // The method's own time: everything but the G-buffer and the shading.
 void addShadowTime(std::map<std::string, double>& stageMs) {
@@ -78,44 +76,49 @@ class FrameLoop {
     FrameView frame = world;
     frame.camera.position = scene_.frame().toLocal(world.camera.position);
     for (glm::vec4& light : frame.lights) light = scene_.frame().toLocal(light);
-    const float diagonal = scene_.bounds().diagonal();
     const ViewConstants view =
-        viewConstants(frame.camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
+        viewConstants(frame.camera, width_, height_, nearPlane(scene_, frame.camera, width_, height_));
     const uint32_t slot = submitted_ % kFramesInFlight;
-    ++submitted_;
     wait(slot);
-    context_.device().resetFences(*fences_[slot]);
-
-    std::map<std::string, double> cpuMs;
-    method_->prepare(slot, frame.lights, cpuMs);
-    if (index != StageTimer::kWarmup) {
-      CpuSums& sums = cpuSums_[index];
-      for (const auto& [stage, ms] : cpuMs) sums.ms[stage] += ms;
-      ++sums.submissions;
-    }
-
+    // Until the submission the slot's fence stays signalled: a frame that throws while it is set up
+    // (an InputError of the view, e.g. forced z-pass where it cannot count) leaves the loop usable.
     vk::raii::CommandBuffer& cmd = commands_[slot];
-    cmd.reset();
-    cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-    timer_.begin(*cmd, slot, index);
-    gbuffer_.record(*cmd, view);
-    if (given) recordGivenGBuffer(*cmd, slot, *given);
-    timer_.mark(*cmd, slot, stage::kGBuffer);
-    std::map<std::string, double> counts;
-    const bool perLight = frame.lights.size() > 1;
-    for (uint32_t light = 0; light < frame.lights.size(); ++light) {
-      if (perLight) timer_.attribute(slot, light);
-      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+    try {
+      std::map<std::string, double> cpuMs;
+      method_->prepare(slot, view, frame.lights, cpuMs);
+      if (index != StageTimer::kWarmup) {
+        CpuSums& sums = cpuSums_[index];
+        for (const auto& [stage, ms] : cpuMs) sums.ms[stage] += ms;
+        ++sums.submissions;
+      }
+
+      cmd.reset();
+      cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+      timer_.begin(*cmd, slot, index);
+      gbuffer_.record(*cmd, view);
+      if (given) recordGivenGBuffer(*cmd, slot, *given);
+      timer_.mark(*cmd, slot, stage::kGBuffer);
+      std::map<std::string, double> counts;
+      const bool perLight = frame.lights.size() > 1;
+      for (uint32_t light = 0; light < frame.lights.size(); ++light) {
+        if (perLight) timer_.attribute(slot, light);
+        method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+      }
+      timer_.attribute(slot, StageTimer::kNoLight);
+      if (index != StageTimer::kWarmup) {
+        CpuSums& sums = countSums_[index];
+        for (const auto& [name, count] : counts) sums.ms[name] += count;
+        ++sums.submissions;
+      }
+      shading_.record(*cmd, slot, frame.lights);
+      timer_.mark(*cmd, slot, stage::kShading);
+      cmd.end();
+    } catch (...) {
+      timer_.abandon(slot);
+      throw;
     }
-    timer_.attribute(slot, StageTimer::kNoLight);
-    if (index != StageTimer::kWarmup) {
-      CpuSums& sums = countSums_[index];
-      for (const auto& [name, count] : counts) sums.ms[name] += count;
-      ++sums.submissions;
-    }
-    shading_.record(*cmd, slot, frame.lights);
-    timer_.mark(*cmd, slot, stage::kShading);
-    cmd.end();
+    ++submitted_;
+    context_.device().resetFences(*fences_[slot]);
     const vk::CommandBuffer handle = *cmd;
     context_.queue().submit(vk::SubmitInfo({}, {}, handle), *fences_[slot]);
   }
@@ -182,7 +185,7 @@ class FrameLoop {
   }
 
   const Context& context_;
-  const SceneResources& scene_;
+  SceneResources& scene_;
   uint32_t width_, height_;
   GBufferPass gbuffer_;
   std::unique_ptr<ShadowMethod> method_;

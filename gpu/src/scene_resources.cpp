@@ -85,4 +85,9 @@ uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
   return overlapBounds_.back().second;
 }
 
+const TriangleTree& SceneResources::triangleTree() {
+  if (!triangleTree_) triangleTree_ = std::make_unique<TriangleTree>(frame_.scene);
+  return *triangleTree_;
+}
+
 }  // namespace sombra::gpu

@@ -22,6 +22,7 @@
 #include "sombra/octree/parameters.hpp"
 #include "sombra/scene/local_frame.hpp"
 #include "sombra/scene/scene.hpp"
+#include "sombra/scene/triangle_tree.hpp"
 #include "sombra/topology/adjacency.hpp"
 
 namespace sombra::gpu {
@@ -49,6 +50,8 @@ class SceneResources {
   const Octree& octree(const OctreeParameters& parameters);
   // volumeOverlapBound() of the scene and `light`, computed once per light (the last few kept).
   uint32_t volumeOverlapBound(const glm::vec4& light);
+  // The triangles' bounding-box tree (the near plane, z-pass's check of the camera).
+  const TriangleTree& triangleTree();
 
   // vec3 per stored position; uvec3 per triangle (vertex, index and storage buffer; inputs of
   // acceleration structure builds where the device has them).
@@ -73,6 +76,7 @@ class SceneResources {
   std::map<uint32_t, std::unique_ptr<EdgeAdjacency>> adjacency_;
   std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
   std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
+  std::unique_ptr<TriangleTree> triangleTree_;
   std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last
 };
 

@@ -28,10 +28,12 @@ class ShadowMethod {
   virtual ~ShadowMethod() = default;
 
   // Host work for the frame about to be recorded in `slot` (< kFramesInFlight), whose previous
-  // frame has completed (cpusv: silhouette extraction and upload for each of `lights`). Adds its
-  // CPU times in ms to `cpuMs`.
-  virtual void prepare(uint32_t slot, const std::vector<glm::vec4>& lights, std::map<std::string, double>& cpuMs) {
+  // frame has completed, seen through `view` (cpusv: silhouette extraction and upload for each of
+  // `lights`). Adds its CPU times in ms to `cpuMs`.
+  virtual void prepare(uint32_t slot, const ViewConstants& view, const std::vector<glm::vec4>& lights,
+                       std::map<std::string, double>& cpuMs) {
     (void)slot;
+    (void)view;
     (void)lights;
     (void)cpuMs;
   }

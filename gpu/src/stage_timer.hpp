@@ -34,6 +34,8 @@ class StageTimer {
   void attribute(uint32_t slot, uint32_t light) { slots_[slot].light = light; }
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
+  // Forgets what begin() and mark() recorded for the slot, whose commands will not be submitted.
+  void abandon(uint32_t slot) { slots_[slot].frame = kWarmup; }
 
   // Mean ms of each stage, and "total" over all stages: over every collected submission, and over
   // those of one frame index (empty if it has none).

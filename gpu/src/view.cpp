@@ -24,7 +24,7 @@ ViewConstants viewConstants(const Camera& camera, uint32_t width, uint32_t heigh
   v.origin = glm::vec4(o, pixelScale);
   v.forward = glm::vec4(forward, halfWidth);
   v.right = glm::vec4(right, halfHeight);
-  v.up = glm::vec4(up, 0.0f);
+  v.up = glm::vec4(up, near);
   return v;
 }
 

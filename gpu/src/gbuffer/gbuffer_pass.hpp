@@ -16,7 +16,9 @@ struct GBufferTargets {
   Image position;      // RGBA32F world position (w = 1; 0 on the background)
   Image normal;        // RGBA32F unit normal facing the camera
   Image triangle;      // R32_UINT scene triangle index, ~0u on the background
-  Image depthStencil;  // reversed depth (cleared to 0) and stencil (cleared to 0); view: both aspects
+  // Reversed depth (cleared to 0), each sample's pushed a few depth units towards the camera (see
+  // gbuffer_pass.cpp), and stencil (cleared to 0); view: both aspects.
+  Image depthStencil;
   // The depth aspect alone, for sampling (methods that read the G-buffer depth in shaders; the
   // image must then be in DEPTH_STENCIL_READ_ONLY_OPTIMAL or GENERAL).
   vk::raii::ImageView depthView{nullptr};

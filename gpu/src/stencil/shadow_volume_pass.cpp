@@ -12,6 +12,7 @@
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
+#include "stencil/near_pyramid.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
@@ -91,6 +92,7 @@ const vk::PipelineColorBlendAttachmentState kAddCount(true, vk::BlendFactor::eOn
 
 struct MaskParameters {
   uint32_t maskLayer;
+  uint32_t addCameraCount;  // the float mask stage under z-pass
 };
 
 // shadow_volume.vert.glsl's push constants.
@@ -109,8 +111,8 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
     : context_(setup.context),
       gbuffer_(setup.gbuffer),
       scene_(setup.scene),
-      counting_(stencilCounting(setup.options)),
-      finiteSides_(counting_ == StencilCounting::ZPass && setup.options.extrusion == "finite"),
+      choice_(countingChoice(setup.options)),
+      finiteSides_(setup.options.extrusion == "finite"),
       scissorBox_(setup.options.scissor == "box"),
       counterChoice_(setup.options.volumeCounter),
       method_(setup.options.method),
@@ -126,13 +128,13 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
   shaders.attributes = {vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32A32Sfloat, 0)};
   pipeline_ = createPipeline(*layout_, shaders);
 
-  if (counting_ != StencilCounting::ZPass) return;
-  SOMBRA_CHECK(adjacency != nullptr);
-  triangleCount_ = adjacency->triangleCount;
   count_ = context.createBuffer(8 * sizeof(uint32_t),
                                 vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
                                     vk::BufferUsageFlagBits::eTransferDst,
                                 Memory::DeviceLocal);
+  if (!mayCountZPass(setup.options)) return;
+  SOMBRA_CHECK(adjacency != nullptr);
+  triangleCount_ = adjacency->triangleCount;
   ComputeStage stage = computeStage<4>(context, shader_camera_count_comp(),
                                        {&adjacency->sorted, &adjacency->planes, &adjacency->vertices, &count_},
                                        sizeof(CountParameters));
@@ -143,15 +145,13 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
   countPipeline_ = std::move(stage.pipeline);
 
   incrementLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo());
-  incrementPipeline_ = createIncrementPipeline(VolumeCounter::Stencil);
+  incrementPipeline_ = createIncrementPipeline();
 }
 
-// Every pixel's count gets 1 per instance, with no depth test.
-vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline(VolumeCounter counter) const {
-  const bool toFloat = counter == VolumeCounter::Float;
+// Every pixel's stencil gets 1 per instance, with no depth test.
+vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline() const {
   const vk::raii::ShaderModule vertex = context_.shaderModule(shader_stencil_increment_vert());
-  const vk::raii::ShaderModule fragment =
-      context_.shaderModule(toFloat ? shader_volume_count_increment_frag() : shader_shadow_volume_frag());
+  const vk::raii::ShaderModule fragment = context_.shaderModule(shader_shadow_volume_frag());
   const std::array stages = {
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
@@ -164,15 +164,12 @@ vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline(VolumeCounter count
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
   const vk::StencilOpState add(vk::StencilOp::eKeep, vk::StencilOp::eIncrementAndWrap, vk::StencilOp::eKeep,
                                vk::CompareOp::eAlways, 0xff, 0xff, 0);
-  const vk::PipelineDepthStencilStateCreateInfo depth({}, false, false, vk::CompareOp::eAlways, false, !toFloat, add,
-                                                      add);
-  vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
-  if (toFloat) blend.setAttachments(kAddCount);
+  const vk::PipelineDepthStencilStateCreateInfo depth({}, false, false, vk::CompareOp::eAlways, false, true, add, add);
+  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   const vk::Format format = context_.features().depthStencilFormat;
-  vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
-  if (toFloat) rendering.setColorAttachmentFormats(kCountFormat);
+  const vk::PipelineRenderingCreateInfo rendering(0, {}, format, format);
   vk::GraphicsPipelineCreateInfo info({}, stages, &noInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *incrementLayout_);
   info.pNext = &rendering;
@@ -183,22 +180,21 @@ VolumePipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout, const
   VolumePipeline p;
   p.layout_ = layout;
   p.shaders_ = shaders;
-  p.stencil_ = createCountingPipeline(layout, shaders, VolumeCounter::Stencil);
+  const StencilCounting first = choice_ == CountingChoice::ZFail ? StencilCounting::ZFail : StencilCounting::ZPass;
+  p.pipelines_[size_t(VolumeCounter::Stencil)][size_t(first)] =
+      createCountingPipeline(layout, shaders, VolumeCounter::Stencil, first);
   return p;
 }
 
 void ShadowVolumePass::bind(vk::CommandBuffer cmd, const VolumePipeline& pipeline) const {
-  if (counter_ == VolumeCounter::Stencil) {
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.stencil_);
-    return;
-  }
-  if (!*pipeline.float_) pipeline.float_ = createCountingPipeline(pipeline.layout_, pipeline.shaders_, VolumeCounter::Float);
-  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.float_);
+  vk::raii::Pipeline& p = pipeline.pipelines_[size_t(counter_)][size_t(counting_)];
+  if (!*p) p = createCountingPipeline(pipeline.layout_, pipeline.shaders_, counter_, counting_);
+  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p);
 }
 
 vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout layout,
                                                             const VolumePipelineShaders& shaders,
-                                                            VolumeCounter counter) const {
+                                                            VolumeCounter counter, StencilCounting counting) const {
   const bool toFloat = counter == VolumeCounter::Float;
   // Stencil volume fragments only run the depth test and the stencil operations; unless the
   // method writes their depth, an empty fragment stage keeps every rasterizer running them.
@@ -212,7 +208,7 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
   else if (toFloat)
     fragment->spirv = shaders.countingFragment;
   SOMBRA_CHECK(std::all_of(shaderStages.begin(), shaderStages.end(), [](const auto& s) { return s.spirv != nullptr; }));
-  const vk::Bool32 zPass = counting_ == StencilCounting::ZPass;
+  const vk::Bool32 zPass = counting == StencilCounting::ZPass;
   const vk::SpecializationMapEntry zPassEntry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &zPassEntry, sizeof(zPass), &zPass);
   std::vector<vk::raii::ShaderModule> modules;
@@ -232,7 +228,7 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
                                                         vk::CullModeFlagBits::eNone, vk::FrontFace::eCounterClockwise,
                                                         true, 0.0f, 0.0f, 0.0f, 1.0f);
   const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-  const vk::PipelineDepthStencilStateCreateInfo depth = countingState(counting_, counter);
+  const vk::PipelineDepthStencilStateCreateInfo depth = countingState(counting, counter);
   vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, {});
   if (toFloat) blend.setAttachments(kAddCount);
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eDepthBias};
@@ -271,18 +267,22 @@ void ShadowVolumePass::createFloatCounts() const {
   const auto compute = vk::ShaderStageFlagBits::eCompute;
   const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
-                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute)};
+                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageBuffer, 1, compute)};
   c.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
-  const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageImage, 3);
+  const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
+                                vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 1)};
   c.pool = vk::raii::DescriptorPool(
-      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
+      device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
   c.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *c.setLayout)).front());
   const std::array images = {vk::DescriptorImageInfo({}, *c.image.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral)};
-  std::array<vk::WriteDescriptorSet, 3> writes;
+  const vk::DescriptorBufferInfo count(*count_.buffer, 0, VK_WHOLE_SIZE);
+  std::array<vk::WriteDescriptorSet, 4> writes;
   for (uint32_t i = 0; i < 3; ++i)
     writes[i] = vk::WriteDescriptorSet(*c.set, i, 0, vk::DescriptorType::eStorageImage, images[i]);
+  writes[3] = vk::WriteDescriptorSet(*c.set, 3, 0, vk::DescriptorType::eStorageBuffer, {}, count);
   device.updateDescriptorSets(writes, {});
   const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
   const vk::DescriptorSetLayout setLayout = *c.setLayout;
@@ -292,13 +292,12 @@ void ShadowVolumePass::createFloatCounts() const {
       device, nullptr,
       vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *c.layout));
   counts_.emplace(std::move(c));
-  if (counting_ == StencilCounting::ZPass) counts_->increment = createIncrementPipeline(VolumeCounter::Float);
 }
 
 SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
   SideClip clip;
   const Bounds& box = scene_.bounds();
-  if (!finiteSides_ || box.empty()) return clip;
+  if (!finiteSides_ || box.empty() || counting(frame) != StencilCounting::ZPass) return clip;
   const glm::vec3 margin(kSideClipMargin * box.diagonal() + 1e-6f * glm::max(glm::abs(box.min), glm::abs(box.max)));
   clip.low = glm::vec4(box.min - margin, 0.0f);
   clip.high = glm::vec4(box.max + margin, 0.0f);
@@ -336,6 +335,27 @@ vk::Rect2D ShadowVolumePass::volumeScissor(const FrameInputs& frame) const {
   return vk::Rect2D({x0, y0}, {uint32_t(std::max(x1 - x0, 0)), uint32_t(std::max(y1 - y0, 0))});
 }
 
+StencilCounting ShadowVolumePass::counting(const ViewConstants& view, const glm::vec4& light) const {
+  if (choice_ == CountingChoice::ZFail) return StencilCounting::ZFail;
+  const glm::vec4 eye(glm::vec3(view.origin), view.up.w);
+  if (lastQuery_ && lastQuery_->eye == eye && lastQuery_->light == light) return lastQuery_->counting;
+  const float reach = view.up.w * nearCornerScale(view);
+  const bool sideNear = volumeSidesMayReachCamera(scene_.scene(), scene_.triangleTree(), scene_.adjacency(),
+                                                  glm::vec3(eye), reach, light);
+  if (sideNear && choice_ == CountingChoice::ZPass) {
+    const LocalFrame& f = scene_.frame();
+    const glm::vec3 camera = f.toWorld(glm::vec3(eye));
+    const glm::vec4 l = light.w != 0.0f ? glm::vec4(f.toWorld(glm::vec3(light) / light.w), 1.0f) : light;
+    throw InputError("--counting zpass",
+                     fmt::format("method {}: a shadow-volume side of the light ({}, {}, {}, {}) may pass within {} of "
+                                 "the camera at ({}, {}, {}), where z-pass cannot count it; --counting auto or zfail "
+                                 "counts this view",
+                                 method_, l.x, l.y, l.z, l.w, reach, camera.x, camera.y, camera.z));
+  }
+  lastQuery_ = CountingQuery{eye, light, sideNear ? StencilCounting::ZFail : StencilCounting::ZPass};
+  return lastQuery_->counting;
+}
+
 float ShadowVolumePass::capBiasConstant() { return kCapBiasConstant; }
 float ShadowVolumePass::capBiasSlope() { return kCapBiasSlope; }
 
@@ -343,8 +363,9 @@ void ShadowVolumePass::recordCameraCount(const FrameInputs& frame) const {
   const vk::CommandBuffer cmd = frame.cmd;
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
-  // The previous frame's increments have read the command before it is reset.
-  memoryBarrier(cmd, Stage::eDrawIndirect, Access::eIndirectCommandRead, Stage::eTransfer, Access::eTransferWrite);
+  // The previous light's increments (or float mask stage) have read the count before it is reset.
+  memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader,
+                Access::eIndirectCommandRead | Access::eShaderStorageRead, Stage::eTransfer, Access::eTransferWrite);
   const std::array<uint32_t, 8> reset = {0, 0, 0, 0, 3, 0, 0, 0};
   cmd.updateBuffer<uint32_t>(*count_.buffer, 0, reset);
   memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
@@ -417,9 +438,10 @@ void ShadowVolumePass::endVolumes(vk::CommandBuffer cmd) const { cmd.endRenderin
 void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
   const vk::CommandBuffer cmd = frame.cmd;
   const bool toFloat = counter_ == VolumeCounter::Float;
-  if (counting_ == StencilCounting::ZPass) {
+  const bool zPass = counting_ == StencilCounting::ZPass;
+  if (zPass && !toFloat) {
     beginRendering(cmd, false);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, toFloat ? *counts_->increment : *incrementPipeline_);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *incrementPipeline_);
     cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
     endVolumes(cmd);
   }
@@ -429,13 +451,15 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
   } else {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
-    memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eComputeShader,
+    // The camera count's writes were made visible to the increments' indirect read only.
+    memoryBarrier(cmd, Stage::eColorAttachmentOutput | Stage::eComputeShader,
+                  Access::eColorAttachmentWrite | Access::eShaderStorageWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead);
     const GBufferTargets& t = gbuffer_.targets();
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *counts_->mask);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *counts_->layout, 0, *counts_->set, {});
     cmd.pushConstants<MaskParameters>(*counts_->layout, vk::ShaderStageFlagBits::eCompute, 0,
-                                      MaskParameters{frame.lightIndex});
+                                      MaskParameters{frame.lightIndex, zPass ? 1u : 0u});
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
   }
   frame.mark(stage::kMask);
@@ -443,6 +467,8 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
 
 void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                                    const std::function<void()>& drawCaps) const {
+  counting_ = counting(frame);
+  frame.counts["z_fail_lights"] += counting_ == StencilCounting::ZFail ? 1.0 : 0.0;
   counter_ = chooseCounter(frame.light);
   scissor_ = volumeScissor(frame);
   if (counter_ == VolumeCounter::Float && !counts_) createFloatCounts();
@@ -454,7 +480,7 @@ void ShadowVolumePass::recordFrame(const FrameInputs& frame, const std::function
   drawSides();
   endVolumes(frame.cmd);
   frame.mark(stage::kSides);
-  if (needsCaps() && drawCaps) drawCaps();
+  if (counting_ == StencilCounting::ZFail && drawCaps) drawCaps();
   recordMask(frame);
 }
 

@@ -4,6 +4,7 @@
 // Alg. 3: sides and both caps) or z-pass (Heidmann, Alg. 1: sides only, plus the camera's own
 // count), then the stencil-to-mask pass. Where more than 255 volumes may overlap, which an 8-bit
 // stencil reads as none, the same faces are counted in a float colour attachment instead.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -21,11 +22,20 @@ namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
 
-// MethodOptions::counting: "auto" is z-pass, exact wherever the camera is (its own count starts
-// every pixel), and cheaper (no caps, fewer faces rasterized).
-inline StencilCounting stencilCounting(const MethodOptions& options) {
-  return options.counting == "zfail" ? StencilCounting::ZFail : StencilCounting::ZPass;
+// MethodOptions::counting: "zfail" or "zpass" for every frame; "auto" (Auto) counts each light of
+// each frame with z-pass, exact wherever the camera is (its own count starts every pixel) and
+// cheaper (no caps), unless a side of that light's volume may come within the near plane's reach
+// of the camera (stencil/near_pyramid.hpp), where z-pass's count loses or misplaces the side's
+// crossings, and z-fail, which counts behind the samples only, is taken instead.
+enum class CountingChoice { Auto, ZPass, ZFail };
+
+inline CountingChoice countingChoice(const MethodOptions& options) {
+  if (options.counting == "zfail") return CountingChoice::ZFail;
+  return options.counting == "zpass" ? CountingChoice::ZPass : CountingChoice::Auto;
 }
+
+// Whether some frame may count with z-pass, which needs the camera's count (the adjacency).
+inline bool mayCountZPass(const MethodOptions& options) { return countingChoice(options) != CountingChoice::ZFail; }
 
 // Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
 // attachment with additive blending (exact up to 2^24), whose fragments run the counting's depth
@@ -75,8 +85,9 @@ struct VolumePipelineShaders {
   uint32_t patchControlPoints = 0;  // > 0 with tessellation stages
 };
 
-// A method's volume pipeline for each counter; ShadowVolumePass::bind() binds the one of the
-// light being recorded. The float counter's is made the first time a light needs it.
+// A method's volume pipeline for each counter and counting; ShadowVolumePass::bind() binds the one
+// of the light being recorded. The stencil one of the first counting the pass may take is made
+// with it, every other the first time a light needs it.
 class VolumePipeline {
  public:
   VolumePipeline() = default;
@@ -85,27 +96,33 @@ class VolumePipeline {
   friend class ShadowVolumePass;
   vk::PipelineLayout layout_;
   VolumePipelineShaders shaders_;
-  vk::raii::Pipeline stencil_{nullptr};
-  mutable vk::raii::Pipeline float_{nullptr};
+  // [counter][counting], VolumeCounter and StencilCounting as indices.
+  mutable std::array<std::array<vk::raii::Pipeline, 2>, 2> pipelines_{{{nullptr, nullptr}, {nullptr, nullptr}}};
 };
 
 class ShadowVolumePass {
  public:
-  // Counts as setup.options say (counting, volumeCounter). What `setup` refers to and, for z-pass,
-  // `adjacency` (whose welded triangles and planes give the camera's count; may be null under
-  // z-fail) must outlive this object. The device has depthClamp (every stencil method's traits
-  // require it).
+  // Counts as setup.options say (counting, volumeCounter). What `setup` refers to and, where
+  // mayCountZPass(), `adjacency` (whose welded triangles and planes give the camera's count; may
+  // be null otherwise) must outlive this object. The device has depthClamp (every stencil method's
+  // traits require it).
   ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency);
 
-  StencilCounting counting() const { return counting_; }
-  // Whether the method has to provide caps (z-fail) or only sides (z-pass).
-  bool needsCaps() const { return counting_ == StencilCounting::ZFail; }
+  // The counting of `light` in the frame of `view` (ViewConstants::up.w its near plane): see
+  // CountingChoice. Under a forced "zpass" where z-pass cannot count the view, throws InputError.
+  StencilCounting counting(const ViewConstants& view, const glm::vec4& light) const;
+  StencilCounting counting(const FrameInputs& frame) const { return counting(frame.view, frame.light); }
+  // Whether some frame may count with z-fail, for which the method has to provide caps.
+  bool mayNeedCaps() const { return choice_ != CountingChoice::ZPass; }
+  // Whether `frame` counts with z-fail: caps, or only sides (z-pass).
+  bool needsCaps(const FrameInputs& frame) const { return counting(frame) == StencilCounting::ZFail; }
 
-  // What the sides of `frame` are clipped to. Under z-pass with MethodOptions::extrusion "finite",
-  // the faces of the scene's box (grown by a margin) whose inner half-space holds the camera: a
-  // sample's count is the camera's plus the side crossings on the segment from the camera to the
-  // sample, a receiver inside the box, so the segment lies in each of those half-spaces and no
-  // crossing is clipped. Otherwise none (z-fail's volumes stay closed, to infinity).
+  // What the sides of `frame` are clipped to. Where the frame counts with z-pass and
+  // MethodOptions::extrusion is "finite", the faces of the scene's box (grown by a margin) whose
+  // inner half-space holds the camera: a sample's count is the camera's plus the side crossings on
+  // the segment from the camera to the sample, a receiver inside the box, so the segment lies in
+  // each of those half-spaces and no crossing is clipped. Otherwise none (z-fail's volumes stay
+  // closed, to infinity).
   SideClip sideClip(const FrameInputs& frame) const;
   // The rectangle the volumes of `frame` are drawn in: with MethodOptions::scissor "box" the
   // pixels around the projection of the scene's box, a pixel wider on each side (every pixel
@@ -128,12 +145,12 @@ class ShadowVolumePass {
   static float capBiasConstant();
   static float capBiasSlope();
 
-  // A method's pass for one light: the light's counter chosen (MethodOptions::volumeCounter;
-  // UnsupportedError when the float one is needed and the device lacks floatCounter); under
-  // z-pass the camera's count (stage "camera_count"); the counter cleared and `drawSides` recorded
-  // inside a rendering instance without depth bias, followed by stage "sides"; under z-fail
-  // `drawCaps` if given, which records its own rendering instances (beginVolumes) and stages; the
-  // count turned into the light's mask layer (stage "mask").
+  // A method's pass for one light: the light's counting and counter chosen (counting();
+  // MethodOptions::volumeCounter; UnsupportedError when the float one is needed and the device
+  // lacks floatCounter); under z-pass the camera's count (stage "camera_count"); the counter
+  // cleared and `drawSides` recorded inside a rendering instance without depth bias, followed by
+  // stage "sides"; under z-fail `drawCaps` if given, which records its own rendering instances
+  // (beginVolumes) and stages; the count turned into the light's mask layer (stage "mask").
   void recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                    const std::function<void()>& drawCaps) const;
   // recordFrame for vec4 triangle lists: sides, then under z-fail the caps (stage "caps"; they are
@@ -149,7 +166,8 @@ class ShadowVolumePass {
   uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
 
  private:
-  // The float counter's image, its mask stage and z-pass's camera increments into it.
+  // The float counter's image and its mask stage, which adds z-pass's camera count (whole, where
+  // the stencil's increments add it modulo 256).
   struct FloatCounts {
     Image image;
     vk::raii::DescriptorSetLayout setLayout{nullptr};
@@ -157,13 +175,18 @@ class ShadowVolumePass {
     vk::raii::DescriptorSet set{nullptr};
     vk::raii::PipelineLayout layout{nullptr};
     vk::raii::Pipeline mask{nullptr};
-    vk::raii::Pipeline increment{nullptr};
+  };
+  // The last answer of counting(): the question is asked several times per light.
+  struct CountingQuery {
+    glm::vec4 eye{0.0f};  // xyz: the camera, w: the near plane
+    glm::vec4 light{0.0f};
+    StencilCounting counting = StencilCounting::ZPass;
   };
 
   VolumeCounter chooseCounter(const glm::vec4& light) const;
   vk::raii::Pipeline createCountingPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders,
-                                            VolumeCounter counter) const;
-  vk::raii::Pipeline createIncrementPipeline(VolumeCounter counter) const;
+                                            VolumeCounter counter, StencilCounting counting) const;
+  vk::raii::Pipeline createIncrementPipeline() const;
   // Makes counts_ (UnsupportedError without floatCounter).
   void createFloatCounts() const;
   void recordCameraCount(const FrameInputs& frame) const;
@@ -173,8 +196,8 @@ class ShadowVolumePass {
   const Context& context_;
   const GBufferPass& gbuffer_;
   SceneResources& scene_;
-  StencilCounting counting_;
-  bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
+  CountingChoice choice_;
+  bool finiteSides_;  // MethodOptions::extrusion is "finite" (applies to z-pass frames)
   bool scissorBox_;   // MethodOptions::scissor is "box"
   std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
   std::string method_;         // named in errors
@@ -184,11 +207,14 @@ class ShadowVolumePass {
   // Set by recordFrame for the light it records; read by bind() and beginVolumes() within the
   // method's callbacks.
   mutable VolumeCounter counter_ = VolumeCounter::Stencil;
+  mutable StencilCounting counting_ = StencilCounting::ZPass;
+  mutable std::optional<CountingQuery> lastQuery_;
   mutable vk::Rect2D scissor_;
   mutable std::optional<FloatCounts> counts_;
-  // Z-pass only.
-  uint32_t triangleCount_ = 0;
+  // The camera's count: crossings, then the stencil increments' draw command (made always, the
+  // float mask stage binds it; filled where some frame may count with z-pass).
   Buffer count_;
+  uint32_t triangleCount_ = 0;
   vk::raii::DescriptorSetLayout countSetLayout_{nullptr};
   vk::raii::DescriptorPool countPool_{nullptr};
   vk::raii::DescriptorSet countSet_{nullptr};

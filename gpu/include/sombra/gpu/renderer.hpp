@@ -65,7 +65,9 @@ struct MethodOptions {
   std::string kernel = "threads";            // cpusv (--kernel): CPU kernel (parseKernel)
   // Stencil methods (--counting): "zpass" counts the volume faces in front of each sample (Alg. 1)
   // from the camera's own count, "zfail" those behind it with caps (Alg. 3); "auto" takes z-pass
-  // wherever it is exact, which with the camera's count is everywhere (the camera inside volumes too).
+  // for a light of a frame wherever it is exact (the camera inside volumes too, with its count),
+  // i.e. unless a side of that light's volume may come nearer the camera than the near plane's
+  // corners, and z-fail there. Forced "zpass" in such a frame is an InputError("--counting zpass").
   std::string counting = "auto";
   // Stencil methods (--volume-counter): "stencil" counts in the 8-bit stencil, which reads 256 k
   // overlapping volumes as none; "float" in a float colour attachment, exact up to 2^24; "auto"
@@ -165,7 +167,9 @@ struct Rendering {
 struct PathTimes {
   std::vector<std::map<std::string, double>> frameStageMs;
   // Per camera, the means of what the method counts per frame: shadow maps report
-  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7).
+  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7), stencil
+  // methods "z_fail_lights" (lights counted with z-fail, which --counting auto takes where a
+  // volume side comes near the camera).
   std::vector<std::map<std::string, double>> frameCounts;
   std::map<std::string, uint64_t> memoryBytes;
 };

@@ -23,12 +23,12 @@ class CpusvMethod final : public ShadowMethod {
         adjacency_(setup.scene.adjacency()),
         extractor_(adjacency_) {
     // Only z-pass reads the adjacency on the GPU (the camera's count).
-    const StencilCounting counting = stencilCounting(setup.options);
-    if (counting == StencilCounting::ZPass) zPassAdjacency_ = &setup.scene.adjacencyBuffers();
+    if (mayCountZPass(setup.options)) zPassAdjacency_ = &setup.scene.adjacencyBuffers();
     volumes_.emplace(setup, zPassAdjacency_);
   }
 
-  void prepare(uint32_t slot, const std::vector<glm::vec4>& lights, std::map<std::string, double>& cpuMs) override {
+  void prepare(uint32_t slot, const ViewConstants& view, const std::vector<glm::vec4>& lights,
+               std::map<std::string, double>& cpuMs) override {
     SOMBRA_CHECK_LT(slot, kFramesInFlight);
     if (uploads_.size() != kFramesInFlight * lights.size()) uploads_.resize(kFramesInFlight * lights.size());
     for (size_t light = 0; light < lights.size(); ++light) {
@@ -36,7 +36,8 @@ class CpusvMethod final : public ShadowMethod {
       const Silhouette& silhouette = extractor_.extract(lights[light], algorithm_, kernel_);
       cpuMs[stage::kSilhouetteCpu] += silhouetteTimer.milliseconds();
       const Timer volumeTimer;
-      const ShadowVolumeGeometry volume = buildShadowVolume(adjacency_, silhouette, lights[light], volumes_->needsCaps());
+      const bool caps = volumes_->counting(view, lights[light]) == StencilCounting::ZFail;
+      const ShadowVolumeGeometry volume = buildShadowVolume(adjacency_, silhouette, lights[light], caps);
       cpuMs[stage::kVolumeCpu] += volumeTimer.milliseconds();
 
       const Timer uploadTimer;

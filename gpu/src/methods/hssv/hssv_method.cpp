@@ -93,7 +93,8 @@ class HssvMethod final : public ShadowMethod {
 
   // The octree is built and uploaded the first time a light is inside its box, so that a scene
   // only ever lit from outside never pays for it.
-  void prepare(uint32_t, const std::vector<glm::vec4>& lights, std::map<std::string, double>&) override {
+  void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
+               std::map<std::string, double>&) override {
     if (path_) return;
     for (const glm::vec4& light : lights)
       if (lowestVoxel(light)) {

@@ -36,7 +36,7 @@ class TssvTriangleMethod final : public ShadowMethod {
       shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
                         {Stage::eTessellationControl, &shader_tssv_triangle_two_pass_tesc()},
                         {Stage::eTessellationEvaluation, &shader_tssv_triangle_two_pass_tese()}};
-      if (volumes_.needsCaps()) caps_.emplace(volumes_, pulling_, adjacency_.triangleCount);
+      if (volumes_.mayNeedCaps()) caps_.emplace(volumes_, pulling_, adjacency_.triangleCount);
     } else {
       shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
                         {Stage::eTessellationControl, &shader_tssv_triangle_single_pass_tesc()},
