@@ -12,7 +12,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/procedural.hpp"
 #include "sombra/silhouette/encoding.hpp"
@@ -105,13 +105,13 @@ SideCameras silhouettePlanes() {
 
 // Masks of every camera for one method and configuration, compared with the reference; returns
 // the pixels wrong away from boundaries, summed.
-uint64_t wrongPixels(gpu::Renderer& renderer, const EmbreeScene& embree, const Scene& scene,
+uint64_t wrongPixels(gpu::Renderer& renderer, const ExactReferee& referee, const Scene& scene,
                      const std::vector<Camera>& cameras, const gpu::MethodOptions& o, const std::string& trace) {
   gpu::Session session = renderer.open(scene, kWidth, kHeight, o);
   uint64_t wrong = 0;
   for (size_t i = 0; i < cameras.size(); ++i) {
     const gpu::Rendering r = session.render(gpu::FrameView{cameras[i], {scene.light}});
-    const ReferenceComparison m = compareWithReference(embree, scene, cameras[i], r.gbuffer, r.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, cameras[i], scene.light, r.gbuffer, r.masks.front());
     EXPECT_GT(m.comparedPixels, kWidth * kHeight / 8) << trace << " camera " << i;
     EXPECT_TRUE(m.elsewhere.empty()) << trace << " camera " << i << ": " << m.elsewhere.size() << " of "
                                      << m.comparedPixels << " pixels wrong";
@@ -122,13 +122,13 @@ uint64_t wrongPixels(gpu::Renderer& renderer, const EmbreeScene& embree, const S
 
 void expectExactOnSides(const SideCameras& s) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const EmbreeScene embree(s.scene);
+  const ExactReferee referee(s.scene);
   std::vector<std::pair<const char*, const char*>> configurations = {{"auto", "stencil"}, {"zfail", "auto"}};
   if (s.floatCounter) configurations.emplace_back("auto", "float");
   for (const std::string& method : stencilMethods(s.large)) {
     for (const auto& [counting, counter] : configurations) {
       const std::string trace = s.name + " " + method + " " + counting + " " + counter;
-      wrongPixels(renderer, embree, s.scene, s.cameras, options(method, counting, counter), trace);
+      wrongPixels(renderer, referee, s.scene, s.cameras, options(method, counting, counter), trace);
     }
     // Forced z-pass refuses a camera on or beside a side, and then, in the same session, counts
     // those well clear of it.
@@ -137,7 +137,7 @@ void expectExactOnSides(const SideCameras& s) {
       EXPECT_THROW(session.render(gpu::FrameView{c, {s.scene.light}}), InputError) << s.name << " " << method;
     for (const Camera& c : s.clear) {
       const gpu::Rendering r = session.render(gpu::FrameView{c, {s.scene.light}});
-      const ReferenceComparison m = compareWithReference(embree, s.scene, c, r.gbuffer, r.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, c, s.scene.light, r.gbuffer, r.masks.front());
       EXPECT_TRUE(m.elsewhere.empty()) << s.name << " " << method << " zpass: " << m.elsewhere.size() << " wrong";
     }
   }
@@ -153,12 +153,12 @@ TEST(GpuCameraOnSide, CameraInSilhouettePlanesOfTheDefaultScene) { expectExactOn
 TEST(GpuCameraOnSide, PathThroughAShadowBoundary) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = test::groundAndOccluder({1.0f, 10.0f, 0.0f, 1.0f});
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   std::vector<Camera> path;
   for (const double x : {0.9, 0.999, 1.0 - 1e-5, 1.0 - 1e-6, 1.0, 1.0 + 1e-6, 1.0 + 1e-5, 1.001, 1.1})
     path.push_back(lookingAt({float(x), 0.5f, 0.2f}, {float(x) + 0.3f, 0.0f, -1.0f}));
   for (const std::string& method : stencilMethods())
-    EXPECT_EQ(wrongPixels(renderer, embree, scene, path, options(method, "auto", "auto"), method), 0u) << method;
+    EXPECT_EQ(wrongPixels(renderer, referee, scene, path, options(method, "auto", "auto"), method), 0u) << method;
   test::expectNoValidationErrors(renderer);
 }
 
@@ -168,12 +168,12 @@ TEST(GpuCameraOnSide, PathThroughAShadowBoundary) {
 TEST(GpuCameraOnSide, CameraInsideMoreThan255Volumes) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = makeProceduralScene("stack:256");
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   const std::vector<Camera> cameras = {lookingAt({0.0f, 0.5f, 0.0f}, {3.0f, 0.0f, 1.0f}),
                                        lookingAt({0.3f, 0.9f, -0.2f}, {-2.0f, 0.0f, -3.0f})};
   for (const std::string& method : stencilMethods())
     for (const char* counting : {"auto", "zpass"})
-      wrongPixels(renderer, embree, scene, cameras, options(method, counting, "auto"), method + " " + counting);
+      wrongPixels(renderer, referee, scene, cameras, options(method, counting, "auto"), method + " " + counting);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -13,7 +13,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/procedural.hpp"
 
@@ -79,7 +79,7 @@ std::vector<glm::vec4> grazingLights(const GrazedFace& f) {
 // lavapipe) is left out.
 void expectExact(const GrazedFace& f, bool large = false) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const EmbreeScene embree(f.scene);
+  const ExactReferee referee(f.scene);
   const std::vector<glm::vec4> lights = grazingLights(f);
   for (const gpu::MethodTraits& method : gpu::methodTraits()) {
     if (!method.onDevice || !method.stencil() || (large && method.name == "tssv-triangle-single-pass")) continue;
@@ -89,7 +89,7 @@ void expectExact(const GrazedFace& f, bool large = false) {
       const gpu::Rendering r = renderer.render(f.scene, kWidth, kHeight, o, gpu::FrameView{f.camera, lights});
       uint64_t compared = 0;
       for (size_t i = 0; i < lights.size(); ++i) {
-        const ReferenceComparison m = compareWithReference(embree, f.scene, f.camera, lights[i], r.gbuffer, r.masks[i]);
+        const ReferenceComparison m = compareWithReference(referee, f.camera, lights[i], r.gbuffer, r.masks[i]);
         compared += m.comparedPixels;
         EXPECT_TRUE(m.elsewhere.empty()) << f.name << ", " << method.name << (zPass ? " auto" : " zfail") << ", light "
                                          << i << ": " << m.elsewhere.size() << " of " << m.comparedPixels
@@ -113,13 +113,13 @@ TEST(GpuGrazingLight, DefaultScenesGround) { expectExact(defaultGround(), true);
 TEST(GpuGrazingLight, TwoPassAtNarrowFieldsOfView) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = makeProceduralScene("default");
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   for (const float fov : {1.0f, 1.5f, 2.5f, 3.0f}) {
     scene.camera.fovYDegrees = fov;
     for (const bool zPass : {true, false}) {
       const gpu::Rendering r =
           renderer.render(scene, 256, 144, test::singleFrame("tssv-triangle-two-pass", zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_TRUE(m.elsewhere.empty()) << "fov " << fov << (zPass ? " z-pass" : " z-fail") << ": "
                                        << m.elsewhere.size() << " pixels wrong";
     }

@@ -9,6 +9,7 @@
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/util/error.hpp"
@@ -45,6 +46,7 @@ TEST(GpuNearPlane, NearGeometryIsNotClipped) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = hugeGroundAndNearPlate();
   const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   const GBuffer exact = traceGBuffer(embree, scene, scene.camera, kWidth, kHeight);
   ASSERT_GT(platePixels(exact), 200u);
   for (const char* method : {"cssv", "tssv-triangle-two-pass", "rt"}) {
@@ -55,7 +57,7 @@ TEST(GpuNearPlane, NearGeometryIsNotClipped) {
     uint64_t sameTriangle = 0;
     for (size_t i = 0; i < exact.triangle.size(); ++i) sameTriangle += exact.triangle[i] == r.gbuffer.triangle[i];
     EXPECT_GT(sameTriangle, exact.triangle.size() - 60) << method;
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
     EXPECT_TRUE(m.elsewhere.empty()) << method << ": " << m.elsewhere.size() << " pixels wrong";
   }
   test::expectNoValidationErrors(renderer);

@@ -151,6 +151,10 @@ struct Rendering {
   GBuffer gbuffer;
   std::vector<std::vector<uint8_t>> masks;
   sombra::Image shaded;  // RGB, ambient + Lambert of every light under its mask, shaded on the GPU
+  // Per light, the pixels whose float decision the method doubted and left to the exact referee
+  // (sombra/reference/exact_referee.hpp): masks hold the referee's 0 or 1 there, and where any
+  // light has such pixels the frame was shaded again with the final masks.
+  std::vector<uint64_t> redecidedPixels;
   // Mean GPU time of each stage in ms (timestamp queries; names in stages.hpp), summed over the
   // lights, plus CPU stages of the method (names ending in "_cpu"). "total" is the GPU time of the
   // whole frame, G-buffer to shading; "shadow" that of the method's stages alone
@@ -167,9 +171,11 @@ struct Rendering {
 struct PathTimes {
   std::vector<std::map<std::string, double>> frameStageMs;
   // Per camera, the means of what the method counts per frame: shadow maps report
-  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7), stencil
+  // "shadow_map_layers" (faces or paraboloids drawn, summed over the lights, Fig. 4.7); stencil
   // methods "z_fail_lights" (lights counted with z-fail, which --counting auto takes where a
-  // volume side comes near the camera).
+  // volume side comes near the camera); every method "redecided_pixels", the pixels it left in
+  // doubt summed over the lights (counted on the GPU; this path does not re-decide them, render()
+  // does, and their cost is in no stage time).
   std::vector<std::map<std::string, double>> frameCounts;
   std::map<std::string, uint64_t> memoryBytes;
 };
@@ -202,8 +208,10 @@ class Session {
   // methods that test samples (rt, ptsv, the shadow maps) test its positions and skip its
   // triangles as their own; the stencil methods count volumes at the depth sombra rasterizes for
   // view.camera, so for them it must come from that camera (its samples only shade). Rendering::
-  // gbuffer is `gbuffer` as the GPU held it. Throws std::invalid_argument for another size, a
-  // triangle ID out of range or a hit sample that is not finite.
+  // gbuffer is `gbuffer` as the GPU held it. Pixels the method leaves in doubt are re-decided by
+  // the referee for view.camera's pixel rays on the given triangles (its samples), so a G-buffer
+  // from another view gets those there. Throws std::invalid_argument for another size, a triangle
+  // ID out of range or a hit sample that is not finite.
   Rendering render(const FrameView& view, const GBuffer& gbuffer);
 
  private:
