@@ -8,6 +8,10 @@
 // The cube-edge case (light straight above an edge) is left out: a camera on the line from the
 // light through the edge lies in the plane of a side quad, which it sees edge-on, so half of its
 // view is on the wrong side of that volume whatever its count.
+//
+// The fan's triangle wound the other way gives its two edges at the centre multiplicity 2, so
+// sides of theirs pass through the centre, and their planes through the camera: forced z-pass
+// refuses that view (stencil/near_pyramid.hpp) and --counting auto counts it with z-fail.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -18,6 +22,7 @@
 #include "reference/hand_scenes.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra {
 namespace {
@@ -69,13 +74,16 @@ Scene fanScene() {
   return scene;
 }
 
-void expectExactZPass(const Scene& scene) {
+// Every method's mask under each of `countings` matches the referee away from boundaries.
+void expectExact(const Scene& scene, const std::vector<std::string>& countings) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const ExactReferee referee(scene);
   for (const std::string& method : kMethods) {
-    for (const bool zPass : {false, true}) {
-      SCOPED_TRACE(method + (zPass ? " z-pass" : " z-fail"));
-      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method, zPass));
+    for (const std::string& counting : countings) {
+      SCOPED_TRACE(method + " " + counting);
+      gpu::MethodOptions options = test::singleFrame(method);
+      options.counting = counting;
+      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, options);
       const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, kWidth * kHeight / 2);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " of " << m.comparedPixels << " pixels wrong";
@@ -84,9 +92,19 @@ void expectExactZPass(const Scene& scene) {
   test::expectNoValidationErrors(renderer);
 }
 
-TEST(GpuCameraCount, SegmentThroughASharedDiagonalCountsOnce) { expectExactZPass(diagonalScene()); }
+TEST(GpuCameraCount, SegmentThroughASharedDiagonalCountsOnce) {
+  expectExact(diagonalScene(), {"zfail", "zpass", "auto"});
+}
 
-TEST(GpuCameraCount, SegmentThroughAVertexSharedByAFanCountsOnce) { expectExactZPass(fanScene()); }
+TEST(GpuCameraCount, SegmentThroughAVertexSharedByAFanCountsOnce) {
+  const Scene scene = fanScene();
+  expectExact(scene, {"zfail", "auto"});
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const std::string& method : kMethods) {
+    gpu::MethodOptions options = test::singleFrame(method, true);
+    EXPECT_THROW(renderer.render(scene, kWidth, kHeight, options), InputError) << method;
+  }
+}
 
 }  // namespace
 }  // namespace sombra
