@@ -23,6 +23,7 @@
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/local_frame.hpp"
 #include "sombra/scene/scene.hpp"
+#include "sombra/scene/triangle_tree.hpp"
 #include "sombra/topology/adjacency.hpp"
 
 namespace sombra::gpu {
@@ -50,6 +51,8 @@ class SceneResources {
   const Octree& octree(const OctreeParameters& parameters);
   // volumeOverlapBound() of the scene and `light`, computed once per light (the last few kept).
   uint32_t volumeOverlapBound(const glm::vec4& light);
+  // The triangles' bounding-box tree (the near plane, z-pass's check of the camera).
+  const TriangleTree& triangleTree();
   // The exact referee of the scene as given, in world coordinates (the local positions moved
   // back, which is exact), built on first use: it re-decides the pixels a method doubts.
   const ExactReferee& referee();
@@ -77,6 +80,7 @@ class SceneResources {
   std::map<uint32_t, std::unique_ptr<EdgeAdjacency>> adjacency_;
   std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
   std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
+  std::unique_ptr<TriangleTree> triangleTree_;
   std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last
   std::unique_ptr<ExactReferee> referee_;
 };

@@ -54,8 +54,10 @@ enum class MethodOption : uint32_t {
 // The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
 struct StencilOptions {
   // --counting: ZPass counts the volume faces in front of each sample (Alg. 1) from the camera's
-  // own count, ZFail those behind it with caps (Alg. 3); Auto takes z-pass wherever it is exact,
-  // which with the camera's count is everywhere (the camera inside volumes too).
+  // own count, ZFail those behind it with caps (Alg. 3); Auto takes z-pass for a light of a frame
+  // wherever it is exact (the camera inside volumes too, with its count), i.e. unless a side of
+  // that light's volume may come nearer the camera than the near plane's corners, and z-fail
+  // there. Forced ZPass in such a frame is an InputError("--counting zpass").
   enum class Counting { Auto, ZPass, ZFail };
   // --volume-counter: Stencil counts in the 8-bit stencil, which reads 256 k overlapping volumes
   // as none; Float in a float colour attachment, exact up to 2^24; Auto takes the stencil for a
