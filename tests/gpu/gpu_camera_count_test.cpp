@@ -82,7 +82,7 @@ void expectExact(const Scene& scene, const std::vector<std::string>& countings) 
     for (const std::string& counting : countings) {
       SCOPED_TRACE(method + " " + counting);
       gpu::MethodOptions options = test::singleFrame(method);
-      options.counting = counting;
+      gpu::setOptionValue(options, gpu::MethodOption::Counting, counting);
       const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, options);
       const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, kWidth * kHeight / 2);

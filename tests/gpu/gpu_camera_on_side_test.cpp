@@ -37,8 +37,8 @@ std::vector<std::string> stencilMethods(bool large = false) {
 
 gpu::MethodOptions options(const std::string& method, const std::string& counting, const std::string& counter) {
   gpu::MethodOptions o = test::singleFrame(method);
-  o.counting = counting;
-  o.volumeCounter = counter;
+  gpu::setOptionValue(o, gpu::MethodOption::Counting, counting);
+  gpu::setOptionValue(o, gpu::MethodOption::VolumeCounter, counter);
   return o;
 }
 

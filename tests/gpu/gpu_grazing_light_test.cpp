@@ -85,7 +85,7 @@ void expectExact(const GrazedFace& f, bool large = false) {
     if (!method.onDevice || !method.stencil() || (large && method.name == "tssv-triangle-single-pass")) continue;
     for (const bool zPass : {true, false}) {
       gpu::MethodOptions o = test::singleFrame(method.name, zPass);
-      o.counting = zPass ? "auto" : "zfail";
+      o.stencil.counting = zPass ? gpu::StencilOptions::Counting::Auto : gpu::StencilOptions::Counting::ZFail;
       const gpu::Rendering r = renderer.render(f.scene, kWidth, kHeight, o, gpu::FrameView{f.camera, lights});
       uint64_t compared = 0;
       for (size_t i = 0; i < lights.size(); ++i) {
