@@ -15,6 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(SOMBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SOMBRA_BUILD_BENCH "Build Google Benchmark programs" ON)
+option(SOMBRA_PYTHON "Build the Python module (python/) where Python 3 with its headers, NumPy and pybind11 are found" ON)
 
 # Silhouette kernels must produce bit-identical plane tests on every code path (scalar, SIMD,
 # threads); contraction into FMA would make the scalar and vector paths round differently.
@@ -39,6 +40,25 @@ find_package(GTest REQUIRED)
 if(SOMBRA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+set(SOMBRA_BUILD_PYTHON OFF)
+if(SOMBRA_PYTHON)
+  # Debian's interpreter, for which scripts/setup installs python3-dev, python3-numpy and
+  # pybind11-dev (another python3 may come first on PATH); -DPython3_EXECUTABLE=... names another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(SOMBRA_BUILD_PYTHON ON)
+    # The module is a shared object holding the static libraries: they are position independent.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "sombra: no Python module (needs Python 3 with headers, NumPy and pybind11; scripts/setup installs them)")
+  endif()
+endif()
 
 enable_testing()
 include(GNUInstallDirs)
@@ -57,6 +77,9 @@ configure_package_config_file(cmake/sombraConfig.cmake.in ${CMAKE_BINARY_DIR}/so
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sombraConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/sombraConfig.cmake ${CMAKE_BINARY_DIR}/sombraConfigVersion.cmake
         DESTINATION ${SOMBRA_CMAKE_DIR})
+if(SOMBRA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 if(SOMBRA_BUILD_BENCH)
   add_subdirectory(bench)

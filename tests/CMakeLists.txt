@@ -39,3 +39,16 @@ set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300)
 
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)
+
+# The Python module's tests (pytest), one ctest test per file of tests/python/, run by the
+# interpreter the module is built for with PYTHONPATH at build/python.
+if(SOMBRA_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(name ${file} NAME_WE)
+    string(REGEX REPLACE "^test_" "python_" name ${name})
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SOMBRA_CLI=$<TARGET_FILE:sombra>;SOMBRA_SCENES_DIR=${SOMBRA_SCENES_DIR};SOMBRA_BUILD_DIR=${CMAKE_BINARY_DIR};SOMBRA_SOURCE_DIR=${CMAKE_SOURCE_DIR};SOMBRA_PYTHON_INSTALL_DIR=${SOMBRA_PYTHON_INSTALL_DIR}")
+  endforeach()
+endif()

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_command.hpp"
 #include "bench_run.hpp"
 #include "bench_suite.hpp"
 #include "commands.hpp"
@@ -18,29 +19,6 @@
 
 namespace sombra::cli {
 namespace {
-
-struct BenchOptions {
-  std::string scene;
-  ImportOptions import;
-  std::string suite;
-  std::vector<std::string> scenes;  // suite: the scene labels to keep
-  std::string methods;
-  std::string flythrough;
-  bool orbit = false;
-  uint32_t frames = 30;
-  uint32_t repeat = 1;
-  std::vector<std::string> sizes{"1280x720"};
-  std::string shard = "1/1";
-  bool noExactness = false;
-  std::string csv = "out/bench.csv";
-  std::string json;  // default: the CSV's path with .json
-  MethodSettings settings;
-  ViewOptions view;
-  const CLI::Option* framesFlag = nullptr;
-  const CLI::Option* repeatFlag = nullptr;
-  const CLI::Option* sizesFlag = nullptr;
-  const CLI::Option* warmupFlag = nullptr;
-};
 
 std::vector<std::pair<uint32_t, uint32_t>> parseSizes(const std::vector<std::string>& sizes) {
   std::vector<std::pair<uint32_t, uint32_t>> parsed;
@@ -124,32 +102,34 @@ Suite suiteFromFile(const BenchOptions& o) {
 }
 
 void runBench(const BenchOptions& o) {
-  if (o.frames == 0) throw InputError("--frames", "at least one frame is needed");
-  if (o.repeat == 0) throw InputError("--repeat", "every frame must be rendered at least once");
-  const auto [shard, shards] = parseShard(o.shard);
-  const Suite suite = o.suite.empty() ? suiteFromFlags(o) : suiteFromFile(o);
-  std::vector<std::string> methods;
-  for (const SuiteMethod& m : suite.methods)
-    if (std::find(methods.begin(), methods.end(), m.method) == methods.end()) methods.push_back(m.method);
-  MethodSettings settings = o.settings;
-  settings.warmup = suite.warmup;
-  MethodRunner runner(settings, methods);
-  SuiteRunOptions run;
-  run.import = o.import;
-  run.csv = o.csv;
-  run.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
-  run.shard = o.shard;
-  runSuite(suite, shardOf(suiteGrid(suite), shard, shards), runner, run);
+  const BenchPlan plan = planBench(o);
+  MethodRunner runner(plan.settings, plan.methods);
+  SuiteFiles files(plan.run);
+  runSuite(plan.suite, plan.configurations, runner, plan.run, files);
 }
 
 }  // namespace
 
-void addBenchCommand(CLI::App& app) {
-  auto options = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench",
-      "Time methods along camera paths over a grid of scenes x sizes x methods (a --suite, or one scene from the flags): "
-      "a tidy CSV row per configuration, frame and stage, and a JSON summary (docs/BENCHMARKS.md)");
+BenchPlan planBench(const BenchOptions& o) {
+  if (o.frames == 0) throw InputError("--frames", "at least one frame is needed");
+  if (o.repeat == 0) throw InputError("--repeat", "every frame must be rendered at least once");
+  const auto [shard, shards] = parseShard(o.shard);
+  BenchPlan plan;
+  plan.suite = o.suite.empty() ? suiteFromFlags(o) : suiteFromFile(o);
+  for (const SuiteMethod& m : plan.suite.methods)
+    if (std::find(plan.methods.begin(), plan.methods.end(), m.method) == plan.methods.end())
+      plan.methods.push_back(m.method);
+  plan.settings = o.settings;
+  plan.settings.warmup = plan.suite.warmup;
+  plan.run.import = o.import;
+  plan.run.csv = o.csv;
+  plan.run.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
+  plan.run.shard = o.shard;
+  plan.configurations = shardOf(suiteGrid(plan.suite), shard, shards);
+  return plan;
+}
+
+void addBenchOptions(CLI::App* cmd, BenchOptions* options) {
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (without --suite)");
   addImportOptions(*cmd, options->import);
   cmd->add_option("--suite", options->suite,
@@ -177,6 +157,15 @@ void addBenchCommand(CLI::App& app) {
   addLightOption(*cmd, options->view);
   addGroundOption(*cmd, options->view.ground);
   cmd->add_option("--fov", options->view.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
+}
+
+void addBenchCommand(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Time methods along camera paths over a grid of scenes x sizes x methods (a --suite, or one scene from the flags): "
+      "a tidy CSV row per configuration, frame and stage, and a JSON summary (docs/BENCHMARKS.md)");
+  addBenchOptions(cmd, options.get());
   cmd->callback([options] { runBench(*options); });
 }
 

@@ -121,6 +121,19 @@ std::string lightsText(const std::vector<glm::vec4>& lights) {
 
 }  // namespace
 
+void SuiteFiles::appendCsv(const std::string& lines) {
+  if (!csv_.is_open()) {
+    for (const std::string& path : {csvPath_, jsonPath_})
+      if (std::filesystem::path(path).has_parent_path())
+        createOutputDirectory(std::filesystem::path(path).parent_path().string());
+    csv_.open(csvPath_);
+  }
+  csv_ << lines;
+  if (!csv_.flush()) throw InputError(csvPath_, "cannot write file");
+}
+
+void SuiteFiles::writeSummary(const nlohmann::json& summary) { writeText(jsonPath_, summary.dump(2) + "\n"); }
+
 const std::vector<std::string>& benchCsvColumns() {
   static const std::vector<std::string> columns{
       "configuration", "suite",  "scene",  "spec",   "triangles", "light",       "path",   "method",
@@ -130,12 +143,10 @@ const std::vector<std::string>& benchCsvColumns() {
 }
 
 void runSuite(const Suite& suite, const std::vector<Configuration>& configurations, MethodRunner& runner,
-              const SuiteRunOptions& run) {
+              const SuiteRunOptions& run, SuiteOutput& output) {
   // A bad keyframe file fails before anything is written or rendered.
   for (const Configuration& c : configurations)
     if (suite.scenes[c.scene].path != "orbit") loadKeyframes(suite.scenes[c.scene].path);
-  for (const std::string& path : {run.csv, run.json})
-    if (std::filesystem::path(path).has_parent_path()) createOutputDirectory(std::filesystem::path(path).parent_path().string());
   const bool anyOnDevice = std::any_of(suite.methods.begin(), suite.methods.end(),
                                        [](const SuiteMethod& m) { return gpu::findMethod(m.method).onDevice; });
   const std::string device = anyOnDevice ? runner.openDevice() : std::string("CPU (Embree)");
@@ -143,9 +154,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
   const std::string date = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
   const std::string host = hostName();
 
-  std::ofstream csv(run.csv);
-  csv << fmt::format("{}\n", fmt::join(benchCsvColumns(), ","));
-  if (!csv.flush()) throw InputError(run.csv, "cannot write file");
+  output.appendCsv(fmt::format("{}\n", fmt::join(benchCsvColumns(), ",")));
   nlohmann::json summaries = nlohmann::json::array(), failed = nlohmann::json::array();
   nlohmann::json report = {{"suite", suite.name}, {"shard", run.shard},   {"device", device}, {"driver", driver},
                            {"commit", kSombraCommit}, {"date", date},         {"host", host},     {"frames", suite.frames},
@@ -153,7 +162,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
 
   report["configurations"] = summaries;
   report["failed"] = failed;
-  writeText(run.json, report.dump(2) + "\n");
+  output.writeSummary(report);
   GridProgress progress(suite, configurations);
   std::unique_ptr<LoadedScene> loaded;
   size_t loadedIndex = suite.scenes.size();
@@ -192,7 +201,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
       failed.push_back({{"configuration", c.index}, {"scene", s.label}, {"label", m.label}, {"size", {width, height}},
                         {"error", e.what()}});
       report["failed"] = failed;
-      writeText(run.json, report.dump(2) + "\n");
+      output.writeSummary(report);
       continue;
     }
     const auto owned = times.memoryBytes.find(m.method);
@@ -217,8 +226,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
           rows += fmt::format("{},{},{},{:g},count,{}\n", head, frame, name, count, tail);
       shadow.push_back(times.frameStageMs[frame].count("shadow") ? times.frameStageMs[frame].at("shadow") : 0.0);
     }
-    csv << rows;
-    if (!csv.flush()) throw InputError(run.csv, "cannot write file");
+    output.appendCsv(rows);
 
     const Summary sm = summarize(shadow);
     summaries.push_back({{"configuration", c.index},
@@ -236,7 +244,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
                          {"shadow_ms", {{"mean", sm.mean}, {"median", sm.median}, {"p95", sm.p95}, {"min", sm.min}, {"max", sm.max}}},
                          {"stage_mean_ms", stageMeans}});
     report["configurations"] = summaries;
-    writeText(run.json, report.dump(2) + "\n");
+    output.writeSummary(report);
     fmt::print("{:<14} {:<18} {:>9} {:>10.3f} ms shadow (mean), {:>8.1f} MB{}\n", s.label, m.label,
                fmt::format("{}x{}", width, height), sm.mean, double(memory) / 1e6,
                differing.empty() ? std::string() : fmt::format(", {} pixels differ", differing));

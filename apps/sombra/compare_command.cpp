@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "compare_command.hpp"
 #include "method_runner.hpp"
 #include "method_score.hpp"
 #include "options.hpp"
@@ -42,18 +43,49 @@ void runCompare(const CompareOptions& o) {
   const std::filesystem::path dir(o.out);
   Scene scene = loadScene(o.scene, o.import);
   const std::vector<glm::vec4> lights = applyView(o.view, scene);
-  const EmbreeScene embree(scene);
 
-  nlohmann::json results = nlohmann::json::object();
   fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8}\n", "method", "surface", "compared",
              "differ", "missing", "extra", "boundary", "elsewhere", "lit", "dark");
   bool allExact = true;
+  const auto written = [&](const std::string& method, const nlohmann::json& entry, const MethodImages& images) {
+    const std::filesystem::path methodDir = dir / method;
+    createOutputDirectory(methodDir.string());
+    writePng((methodDir / "shaded.png").string(), images.shaded);
+    for (uint32_t light = 0; light < lights.size(); ++light) {
+      const std::string suffix = lights.size() == 1 ? "" : fmt::format("_{}", light);
+      writePng((methodDir / ("mask" + suffix + ".png")).string(), images.masks[light]);
+      writePng((methodDir / ("difference" + suffix + ".png")).string(), images.differences[light]);
+      const nlohmann::json& c = entry["per_light"][light];
+      const uint64_t elsewhere = c["differing_elsewhere"].get<uint64_t>();
+      allExact = allExact && (elsewhere == 0 || !entry["precise"].get<bool>());
+      const std::string name = lights.size() == 1 ? method : fmt::format("{} [light {}]", method, light);
+      fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.4f} {:>8.4f}\n", name,
+                 c["surface_pixels"].get<uint64_t>(), c["compared_pixels"].get<uint64_t>(), c["differing"].get<uint64_t>(),
+                 c["missing_shadow"].get<uint64_t>(), c["extra_shadow"].get<uint64_t>(),
+                 c["differing_near_boundary"].get<uint64_t>() + c["differing_boundary_in_pixel"].get<uint64_t>(),
+                 elsewhere, c["lit_coverage"].get<double>(), c["dark_coverage"].get<double>());
+    }
+  };
+  const nlohmann::json report = compareMethods(scene, lights, methods, o.settings, runner, width, height, written);
+  writeText((dir / "compare.json").string(), report.dump(2) + "\n");
+  fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow; lit/dark: Eq. 4.5 coverage)\n",
+             allExact ? "all precise masks exact away from shadow boundaries"
+                      : "some precise masks differ away from shadow boundaries",
+             dir.string());
+}
+
+}  // namespace
+
+nlohmann::json compareMethods(const Scene& scene, const std::vector<glm::vec4>& lights,
+                              const std::vector<std::string>& methods, const MethodSettings& settings,
+                              MethodRunner& runner, uint32_t width, uint32_t height, const MethodCompared& compared) {
+  const EmbreeScene embree(scene);
+  nlohmann::json results = nlohmann::json::object();
   for (const std::string& method : methods) {
     const MethodRendering r = runner.render(method, scene, lights, width, height);
     const bool precise = gpu::findMethod(method).precise;
-    const std::filesystem::path methodDir = dir / method;
-    createOutputDirectory(methodDir.string());
-    writePng((methodDir / "shaded.png").string(), r.shaded);
+    MethodImages images;
+    images.shaded = r.shaded;
     // Over the lights: counts add up, coverage scores are means.
     nlohmann::json total = {{"surface_pixels", 0},  {"compared_pixels", 0},     {"differing", 0},
                             {"missing_shadow", 0},  {"extra_shadow", 0},        {"differing_near_boundary", 0},
@@ -66,12 +98,9 @@ void runCompare(const CompareOptions& o) {
       const ReferenceComparison& c = score.comparison;
       const MaskComparison& m = c.mask;
       const CoverageScores& scores = score.coverage;
-      const std::string suffix = lights.size() == 1 ? "" : fmt::format("_{}", light);
-      writePng((methodDir / ("mask" + suffix + ".png")).string(), maskImage(width, height, r.masks[light]));
-      writePng((methodDir / ("difference" + suffix + ".png")).string(),
-               maskDifferenceImage(width, height, c.reference, score.compared));
+      images.masks.push_back(maskImage(width, height, r.masks[light]));
+      images.differences.push_back(maskDifferenceImage(width, height, c.reference, score.compared));
       const uint64_t elsewhere = c.elsewhere.size();
-      allExact = allExact && (elsewhere == 0 || !precise);
       const nlohmann::json counts = {{"surface_pixels", c.surfacePixels},
                                      {"compared_pixels", c.comparedPixels},
                                      {"differing", m.differing},
@@ -90,10 +119,6 @@ void runCompare(const CompareOptions& o) {
                     {"dark_coverage", scores.dark},
                     {"mask_checksum", fmt::format("{:016x}", maskChecksum(r.masks[light]))}});
       perLight.push_back(entry);
-      const std::string name = lights.size() == 1 ? method : fmt::format("{} [light {}]", method, light);
-      fmt::print("{:<26} {:>9} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9} {:>8.4f} {:>8.4f}\n", name, c.surfacePixels,
-                 c.comparedPixels, m.differing, m.missingShadow, m.extraShadow,
-                 m.differingNearBoundary + c.differingBoundaryInPixel, elsewhere, scores.lit, scores.dark);
     }
     total.update({{"differing_fraction", double(total["differing"].get<uint64_t>()) / double(pixels)},
                   {"precise", precise},
@@ -102,23 +127,18 @@ void runCompare(const CompareOptions& o) {
                   {"memory_bytes", r.memoryBytes},
                   {"per_light", perLight}});
     results[method] = total;
+    if (compared) compared(method, total, images);
   }
   nlohmann::json report = viewJson(scene, lights);
   report.update({{"scene", scene.name},
                  {"size", {width, height}},
-                 {"counting", o.settings.values.at(gpu::MethodOption::Counting)},
-                 {"volume_counter", o.settings.values.at(gpu::MethodOption::VolumeCounter)},
+                 {"counting", settings.values.at(gpu::MethodOption::Counting)},
+                 {"volume_counter", settings.values.at(gpu::MethodOption::VolumeCounter)},
                  {"device", runner.deviceName()},
                  {"reference", "rt-cpu traced from each method's own G-buffer"},
                  {"methods", results}});
-  writeText((dir / "compare.json").string(), report.dump(2) + "\n");
-  fmt::print("{} -> {} (difference.png: red missing shadow, green extra shadow; lit/dark: Eq. 4.5 coverage)\n",
-             allExact ? "all precise masks exact away from shadow boundaries"
-                      : "some precise masks differ away from shadow boundaries",
-             dir.string());
+  return report;
 }
-
-}  // namespace
 
 void addCompareCommand(CLI::App& app) {
   auto options = std::make_shared<CompareOptions>();

@@ -106,8 +106,8 @@ std::vector<std::string> parseMethodList(const std::string& text) {
   return names;
 }
 
-MethodRunner::MethodRunner(MethodSettings settings, const std::vector<std::string>& methods)
-    : settings_(std::move(settings)) {
+MethodRunner::MethodRunner(MethodSettings settings, const std::vector<std::string>& methods, gpu::Renderer* renderer)
+    : settings_(std::move(settings)), shared_(renderer) {
   for (const gpu::OptionSchema& schema : gpu::methodOptionSchemas()) {
     if (!settings_.given(schema.option)) continue;
     const bool taken = std::any_of(methods.begin(), methods.end(), [&](const std::string& m) {
@@ -125,13 +125,18 @@ MethodRunner::MethodRunner(MethodSettings settings, const std::vector<std::strin
 MethodRunner::~MethodRunner() = default;
 
 gpu::Renderer& MethodRunner::renderer() {
+  if (shared_) return *shared_;
   if (!renderer_)
     renderer_ = std::make_unique<gpu::Renderer>(gpu::DeviceOptions{settings_.device, kValidation, settings_.disabledFeatures});
   return *renderer_;
 }
 
-std::string MethodRunner::deviceName() const { return renderer_ ? renderer_->deviceName() : std::string(); }
-std::string MethodRunner::driverName() const { return renderer_ ? renderer_->driverName() : std::string(); }
+std::string MethodRunner::deviceName() const {
+  return activeRenderer() ? activeRenderer()->deviceName() : std::string();
+}
+std::string MethodRunner::driverName() const {
+  return activeRenderer() ? activeRenderer()->driverName() : std::string();
+}
 
 gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t measuredFrames) const {
   // In a list of methods each gets the options it takes; the others keep their defaults.
@@ -146,9 +151,10 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
 }
 
 void MethodRunner::checkValidation() const {
-  if (renderer_ && renderer_->validationErrors() > 0)
-    throw std::runtime_error(fmt::format("{} Vulkan validation errors, the first: {}", renderer_->validationErrors(),
-                                         renderer_->validationMessages().front()));
+  const gpu::Renderer* active = activeRenderer();
+  if (active && active->validationErrors() > 0)
+    throw std::runtime_error(fmt::format("{} Vulkan validation errors, the first: {}", active->validationErrors(),
+                                         active->validationMessages().front()));
 }
 
 MethodRendering MethodRunner::render(const std::string& method, const Scene& scene,
@@ -161,7 +167,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   r.masks = std::move(g.masks);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
-  r.device = renderer_->deviceName();
+  r.device = renderer().deviceName();
   r.memoryBytes = g.memoryBytes;
   const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
   if (rays != g.stageMs.end()) {

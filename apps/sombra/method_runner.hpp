@@ -56,8 +56,10 @@ struct MethodRendering {
 class MethodRunner {
  public:
   // The methods it will run: an option given on the command line that none of them takes is an
-  // InputError naming its flag (each method gets only the options it takes).
-  MethodRunner(MethodSettings settings, const std::vector<std::string>& methods);
+  // InputError naming its flag (each method gets only the options it takes). With `renderer`
+  // (which must outlive the runner) the GPU methods run on it, and settings.device and
+  // disabledFeatures are not used; without, the runner creates its own at the first GPU method.
+  MethodRunner(MethodSettings settings, const std::vector<std::string>& methods, gpu::Renderer* renderer = nullptr);
   ~MethodRunner();
 
   // scene.camera with `lights` (at least one). Throws InputError("--method", ...) for an unknown
@@ -80,12 +82,17 @@ class MethodRunner {
   // The Vulkan driver (gpu::Renderer::driverName), or "" before a GPU method ran.
   std::string driverName() const;
 
+  // The renderer's options for the GPU method `method`: the settings' values of the options it
+  // takes, the defaults of the others.
+  gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+
  private:
   gpu::Renderer& renderer();
-  gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+  const gpu::Renderer* activeRenderer() const { return shared_ ? shared_ : renderer_.get(); }
   void checkValidation() const;
 
   MethodSettings settings_;
+  gpu::Renderer* shared_ = nullptr;
   std::unique_ptr<gpu::Renderer> renderer_;
 };
 

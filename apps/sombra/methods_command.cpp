@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "method_runner.hpp"
+#include "methods_command.hpp"
 #include "sombra/gpu/light_grid_coverage.hpp"
 #include "sombra/util/error.hpp"
 
@@ -31,50 +32,55 @@ struct MethodsOptions {
 };
 
 void runMethods(const MethodsOptions& o) {
-  std::unique_ptr<gpu::Renderer> renderer;
-  nlohmann::json report = nlohmann::json::array();
+  const gpu::Renderer renderer(gpu::DeviceOptions{o.device, false, o.disabledFeatures});
+  const nlohmann::json report = methodsReport(renderer);
   std::vector<std::string> runs;
-  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
-    std::vector<std::string> missing;
-    if (method.onDevice) {
-      if (!renderer) renderer = std::make_unique<gpu::Renderer>(gpu::DeviceOptions{o.device, false, o.disabledFeatures});
-      for (const gpu::DeviceFeature f : renderer->missingFeatures(method)) missing.emplace_back(gpu::featureName(f));
-    }
-    if (missing.empty()) runs.push_back(method.name);
-    std::vector<std::string> options, features;
-    for (const gpu::MethodOption option : method.options) options.push_back(gpu::optionSchema(option).flag);
-    for (const gpu::DeviceFeature f : method.features) features.emplace_back(gpu::featureName(f));
-    report.push_back({{"method", method.name},
-                      {"family", gpu::familyName(method.family)},
-                      {"precise", method.precise},
-                      {"on_device", method.onDevice},
-                      {"stencil", method.stencil()},
-                      {"features", features},
-                      {"options", options},
-                      {"runs", missing.empty()},
-                      {"missing_features", missing}});
+  for (const nlohmann::json& method : report["methods"]) {
+    if (method["runs"].get<bool>()) runs.push_back(method["method"].get<std::string>());
     if (!o.json && !o.runnable)
-      fmt::print("{:<26} {:<21} {:<8} {}\n", method.name, gpu::familyName(method.family),
-                 method.precise ? "precise" : "approx",
-                 missing.empty() ? std::string("runs") : fmt::format("cannot run: needs {}", fmt::join(missing, ", ")));
+      fmt::print("{:<26} {:<21} {:<8} {}\n", method["method"].get<std::string>(), method["family"].get<std::string>(),
+                 method["precise"].get<bool>() ? "precise" : "approx",
+                 method["runs"].get<bool>()
+                     ? std::string("runs")
+                     : fmt::format("cannot run: needs {}",
+                                   fmt::join(method["missing_features"].get<std::vector<std::string>>(), ", ")));
   }
-  const std::string device = renderer ? renderer->deviceName() : std::string();
-  // What ofts' --ofts-coverage auto and raster run on this device.
-  const std::string oftsCoverage =
-      renderer ? fmt::format("{}; raster: {}", renderer->oftsCoverage("auto"), rasterCoverage(*renderer)) : std::string();
   if (o.runnable) fmt::print("{}\n", fmt::join(runs, ","));
   if (o.json)
-    fmt::print("{}\n", nlohmann::json{{"device", device},
-                                       {"light_grid_coverage", gpu::lightGridCoveragePath()},
-                                       {"ofts_coverage", oftsCoverage},
-                                       {"methods", report}}
-                           .dump(2));
+    fmt::print("{}\n", report.dump(2));
   else if (!o.runnable)
-    fmt::print("device: {}\nlight-space grid coverage (dpm): {}\nofts coverage (--ofts-coverage auto): {}\n", device,
-               gpu::lightGridCoveragePath(), oftsCoverage);
+    fmt::print("device: {}\nlight-space grid coverage (dpm): {}\nofts coverage (--ofts-coverage auto): {}\n",
+               report["device"].get<std::string>(), report["light_grid_coverage"].get<std::string>(),
+               report["ofts_coverage"].get<std::string>());
 }
 
 }  // namespace
+
+nlohmann::json methodsReport(const gpu::Renderer& renderer) {
+  nlohmann::json methods = nlohmann::json::array();
+  for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+    std::vector<std::string> missing;
+    if (method.onDevice)
+      for (const gpu::DeviceFeature f : renderer.missingFeatures(method)) missing.emplace_back(gpu::featureName(f));
+    std::vector<std::string> options, features;
+    for (const gpu::MethodOption option : method.options) options.push_back(gpu::optionSchema(option).flag);
+    for (const gpu::DeviceFeature f : method.features) features.emplace_back(gpu::featureName(f));
+    methods.push_back({{"method", method.name},
+                       {"family", gpu::familyName(method.family)},
+                       {"precise", method.precise},
+                       {"on_device", method.onDevice},
+                       {"stencil", method.stencil()},
+                       {"features", features},
+                       {"options", options},
+                       {"runs", missing.empty()},
+                       {"missing_features", missing}});
+  }
+  // What ofts' --ofts-coverage auto and raster run on this device.
+  return {{"device", renderer.deviceName()},
+          {"light_grid_coverage", gpu::lightGridCoveragePath()},
+          {"ofts_coverage", fmt::format("{}; raster: {}", renderer.oftsCoverage("auto"), rasterCoverage(renderer))},
+          {"methods", methods}};
+}
 
 void addMethodsCommand(CLI::App& app) {
   auto options = std::make_shared<MethodsOptions>();

@@ -1,0 +1,58 @@
+#pragma once
+// sombra bench's command line as data: its flags, and the suite, shard and runner settings they
+// name, so that the Python module runs the same benchmark as the command.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_run.hpp"
+#include "bench_suite.hpp"
+#include "method_runner.hpp"
+#include "options.hpp"
+#include "sombra/scene/import.hpp"
+
+namespace sombra::cli {
+
+struct BenchOptions {
+  std::string scene;
+  ImportOptions import;
+  std::string suite;
+  std::vector<std::string> scenes;  // suite: the scene labels to keep
+  std::string methods;
+  std::string flythrough;
+  bool orbit = false;
+  uint32_t frames = 30;
+  uint32_t repeat = 1;
+  std::vector<std::string> sizes{"1280x720"};
+  std::string shard = "1/1";
+  bool noExactness = false;
+  std::string csv = "out/bench.csv";
+  std::string json;  // default: the CSV's path with .json
+  MethodSettings settings;
+  ViewOptions view;
+  const CLI::Option* framesFlag = nullptr;
+  const CLI::Option* repeatFlag = nullptr;
+  const CLI::Option* sizesFlag = nullptr;
+  const CLI::Option* warmupFlag = nullptr;
+};
+
+// Every flag of `sombra bench` on `command`, into `options` (which must outlive `command`).
+void addBenchOptions(CLI::App* command, BenchOptions* options);
+
+// What a bench command line runs: the suite, its shard's configurations, the methods to run and
+// the runner's settings (with the suite's warm-up), and where the results go.
+struct BenchPlan {
+  Suite suite;
+  std::vector<Configuration> configurations;
+  std::vector<std::string> methods;
+  MethodSettings settings;
+  SuiteRunOptions run;
+};
+
+// Throws InputError naming the flag for flags that contradict each other or the suite, and what
+// loadSuite() throws.
+BenchPlan planBench(const BenchOptions& options);
+
+}  // namespace sombra::cli
