@@ -3,10 +3,11 @@
 on that method's own samples (red: missing shadow, green: extra shadow), with compare's counts.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/compare_methods.py [SCENE]
-        [--methods cssv,ptsv,cube] [--size 320x240] [--out methods.png]
+        [--methods cssv,ptsv,cube] [--size 320x240] [--sm-size 512] [--out methods.png]
 
-SCENE is a mesh file or a procedural spec (default: "default"). It draws with matplotlib's Agg
-backend into the PNG file, so it runs without a display.
+SCENE is a mesh file or a procedural spec (default: "default"); --sm-size goes to the shadow-map
+methods among them. It draws with matplotlib's Agg backend into the PNG file, so it runs without
+a display.
 """
 
 import argparse
@@ -20,22 +21,33 @@ import numpy  # noqa: E402
 import sombra  # noqa: E402
 
 
+BACKGROUND = (205, 222, 245)
+
+
 def facing_light(gbuffer, light):
     """The samples whose visible side faces the light: only those can be lit, by any method."""
     x, y, z, w = light
     towards = numpy.array([x, y, z], numpy.float32) - w * gbuffer.positions
-    facing = numpy.einsum("hwc,hwc->hw", gbuffer.normals, towards) > 0
-    return facing & (gbuffer.triangles != sombra.GBuffer.NO_HIT)
+    return numpy.einsum("hwc,hwc->hw", gbuffer.normals, towards) > 0
 
 
-def difference_image(mask, reference, compared):
-    """Grey where the mask agrees with the reference (light: lit, dark: shadow), red where the
-    method misses the shadow, green where it adds shadow; white off the compared samples."""
-    image = numpy.full(mask.shape + (3,), 255, numpy.uint8)
-    agree = compared & (mask == reference)
-    image[agree] = numpy.where(reference[agree, None] == 1, 192, 64)
+def mask_image(mask, surface):
+    """White lit, black shadow on the surface; the background in blue."""
+    image = numpy.empty(mask.shape + (3,), numpy.uint8)
+    image[...] = BACKGROUND
+    image[surface] = (255 * mask[surface, None]).astype(numpy.uint8)
+    return image
+
+
+def difference_image(mask, reference, surface, compared):
+    """Grey where the mask agrees with the referee (light: lit, dark: shadow), red where the
+    method misses a shadow, green where it adds one. Samples facing away from the light are dark:
+    in shadow for every method, they are not compared."""
+    image = numpy.empty(mask.shape + (3,), numpy.uint8)
+    image[...] = BACKGROUND
+    image[surface] = numpy.where(mask[surface, None] == 1, 192, 64)
     image[compared & (mask == 1) & (reference == 0)] = (230, 30, 30)
-    image[compared & (mask == 0) & (reference == 1)] = (30, 180, 30)
+    image[compared & (mask == 0) & (reference == 1)] = (20, 190, 20)
     return image
 
 
@@ -44,23 +56,28 @@ def main():
     parser.add_argument("scene", nargs="?", default="default")
     parser.add_argument("--methods", default="cssv,ptsv,cube")
     parser.add_argument("--size", default="320x240")
+    parser.add_argument("--sm-size", type=int, default=512)
     parser.add_argument("--out", default="methods.png")
     args = parser.parse_args()
     methods = args.methods.split(",")
     width, height = (int(v) for v in args.size.split("x"))
+    takes_sm_size = {m["method"] for m in sombra.methods() if "--sm-size" in m["options"]}
 
     scene = sombra.load_scene(args.scene)
-    counts = sombra.compare(scene, methods, size=(width, height))["methods"]
+    counts = sombra.compare(scene, methods, size=(width, height), sm_size=args.sm_size)["methods"]
     figure, axes = plt.subplots(2, len(methods), figsize=(4 * len(methods), 6.4), squeeze=False)
     for column, method in enumerate(methods):
-        result = sombra.render(scene, method, size=(width, height))
+        options = {"sm_size": args.sm_size} if method in takes_sm_size else {}
+        result = sombra.render(scene, method, size=(width, height), **options)
         reference = sombra.reference(scene, gbuffer=result)[0]
-        compared = facing_light(result.gbuffer, scene.light)
+        surface = result.gbuffer.triangles != sombra.GBuffer.NO_HIT
+        compared = surface & facing_light(result.gbuffer, scene.light)
         mask = result.masks[0]
         c = counts[method]
-        axes[0, column].imshow(mask, cmap="gray", vmin=0, vmax=1, interpolation="nearest")
-        axes[0, column].set_title(f"{method} ({'precise' if c['precise'] else 'approximate'})")
-        axes[1, column].imshow(difference_image(mask, reference, compared), interpolation="nearest")
+        axes[0, column].imshow(mask_image(mask, surface), interpolation="nearest")
+        axes[0, column].set_title(f"{method} ({'precise' if c['precise'] else 'approximate'})" +
+                                  (f", {args.sm_size}²" if options else ""))
+        axes[1, column].imshow(difference_image(mask, reference, surface, compared), interpolation="nearest")
         axes[1, column].set_title(f"{c['differing']} differ, {c['differing_elsewhere']} off boundaries")
         for axis in axes[:, column]:
             axis.set_axis_off()
