@@ -2,7 +2,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -64,9 +63,8 @@ std::vector<glm::uvec3> readIndices(const py::array& triangles, size_t vertexCou
   for (py::ssize_t i = 0; i < t.shape(0); ++i)
     for (py::ssize_t c = 0; c < 3; ++c) {
       const Index index = t(i, c);
-      bool negative = false;
-      if constexpr (std::is_signed_v<Index>) negative = index < 0;
-      if (negative || uint64_t(index) >= vertexCount)
+      // A negative index converts to one beyond any vertex count.
+      if (uint64_t(index) >= vertexCount)
         throw InputError("triangles", fmt::format("triangle {} has index {} out of range with {} vertices", i,
                                                   index, vertexCount));
       result[size_t(i)][c] = uint32_t(index);

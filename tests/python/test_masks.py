@@ -84,3 +84,17 @@ def test_a_camera_object_carries_its_field_of_view(scenes, renderer):
     assert numpy.array_equal(by_object.masks[0], by_tuple.masks[0])
     assert not numpy.array_equal(by_object.image, wider.image)
     assert scene.camera == sombra.load_scene("default").camera
+
+
+@pytest.mark.parametrize("method, options, flags", [
+    ("sm", {"spot_direction": (0.2, -1, 0.1), "spot_fov": 100.5}, ["--spot-direction", "0.2,-1,0.1", "--spot-fov", "100.5"]),
+    ("dpsv", {"dpsv_coherent": False, "warmup": 0}, ["--dpsv-coherent", "off", "--warmup", "0"]),
+    ("cube", {"depth_bias": 2.5, "cube_culling": "none", "sm_depth_format": "d16"},
+     ["--depth-bias", "2.5", "--cube-culling", "none", "--sm-depth-format", "d16"]),
+])
+def test_option_values_of_every_kind(method, options, flags, scenes, renderer, cli, tmp_path):
+    """Booleans are on/off, sequences X,Y,Z, numbers as they read: the CLI's mask for its flags."""
+    scene, _ = scenes["default"]
+    mask = sombra.render(scene, method, size=(WIDTH, HEIGHT), renderer=renderer, **options).masks[0]
+    cli("render", "default", "--method", method, "--size", f"{WIDTH}x{HEIGHT}", "--out", tmp_path, *flags)
+    assert numpy.array_equal(mask * 255, read_png(tmp_path / "mask.png"))

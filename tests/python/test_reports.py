@@ -77,8 +77,9 @@ def read_csv(path):
         return list(csv.DictReader(file))
 
 
-# What differs between two runs of the same benchmark: the times, and when it ran.
-MEASURED = {"value", "date"}
+# What differs between two runs of the same benchmark: the times, when it ran, and the commit
+# where the module and the CLI were linked at different ones (a build of one target alone).
+MEASURED = {"value", "date", "commit"}
 
 
 def test_bench_rows_are_the_csvs(renderer, cli, tmp_path):
