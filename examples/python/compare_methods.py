@@ -24,13 +24,6 @@ import sombra  # noqa: E402
 BACKGROUND = (205, 222, 245)
 
 
-def facing_light(gbuffer, light):
-    """The samples whose visible side faces the light: only those can be lit, by any method."""
-    x, y, z, w = light
-    towards = numpy.array([x, y, z], numpy.float32) - w * gbuffer.positions
-    return numpy.einsum("hwc,hwc->hw", gbuffer.normals, towards) > 0
-
-
 def mask_image(mask, surface):
     """White lit, black shadow on the surface; the background in blue."""
     image = numpy.empty(mask.shape + (3,), numpy.uint8)
@@ -41,8 +34,8 @@ def mask_image(mask, surface):
 
 def difference_image(mask, reference, surface, compared):
     """Grey where the mask agrees with the referee (light: lit, dark: shadow), red where the
-    method misses a shadow, green where it adds one. Samples facing away from the light are dark:
-    in shadow for every method, they are not compared."""
+    method misses a shadow, green where it adds one, on the pixels the referee compares. The
+    others face away from the light: in shadow for every method, they show the method's dark."""
     image = numpy.empty(mask.shape + (3,), numpy.uint8)
     image[...] = BACKGROUND
     image[surface] = numpy.where(mask[surface, None] == 1, 192, 64)
@@ -69,9 +62,9 @@ def main():
     for column, method in enumerate(methods):
         options = {"sm_size": args.sm_size} if method in takes_sm_size else {}
         result = sombra.render(scene, method, size=(width, height), **options)
-        reference = sombra.reference(scene, gbuffer=result)[0]
+        references, compared = sombra.reference(scene, gbuffer=result, return_compared=True)
+        reference, compared = references[0], compared[0] == 1
         surface = result.gbuffer.triangles != sombra.GBuffer.NO_HIT
-        compared = surface & facing_light(result.gbuffer, scene.light)
         mask = result.masks[0]
         c = counts[method]
         axes[0, column].imshow(mask_image(mask, surface), interpolation="nearest")

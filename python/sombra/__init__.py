@@ -238,7 +238,8 @@ def render(scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov
            renderer=None, **options):
     """One view of `scene` by `method` (any of methods(), rt-cpu included): a Result with
     .masks (per light, uint8 (H, W), 1 lit and 0 shadow, row 0 at the top: the CLI's mask.png),
-    .image (the shaded uint8 (H, W, 3)), .stage_ms, .memory_bytes, .gbuffer and .device.
+    .image (the shaded uint8 (H, W, 3)), .stage_ms, .memory_bytes, .gbuffer, .device, the view's
+    .camera and .lights, and .redecided_pixels (per light, those the referee decided).
 
     size: (width, height). lights: [(x, y, z, w), ...] (w = 0: directional, towards x, y, z), or
     one light; default the scene's. camera: a Camera, or (x, y, z, vx, vy, vz[, ux, uy, uz]);
@@ -250,15 +251,26 @@ def render(scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov
     return renderer.render(scene, method, size, lights, camera, fov, ground, **options)
 
 
-def reference(scene, size=None, lights=None, camera=None, fov=None, ground=False, gbuffer=None):
-    """The exact masks (per light, uint8 (H, W)) of the referee, on the CPU: of the samples of
-    `gbuffer` (a GBuffer or a Result, of this scene with the same ground) when given, else of the
-    exact G-buffer traced from the camera at `size` (default 1280 x 720)."""
+def reference(scene, size=None, lights=None, camera=None, fov=None, ground=False, gbuffer=None,
+              return_compared=False):
+    """The exact referee's masks (per light, uint8 (H, W), 1 lit and 0 shadow; docs/EXACTNESS.md),
+    on the CPU: of the samples of `gbuffer` when given, else of the exact G-buffer traced from the
+    camera at `size` (default 1280 x 720). A pixel's sample is where the camera's ray through it
+    meets the plane of the G-buffer's triangle there, so `gbuffer` (a Result, or a GBuffer) must be
+    of this scene with the same ground, seen by the same camera: a Result's own camera and lights
+    are the defaults. With return_compared=True, also the pixels comparisons count (1 where the
+    camera and the light are strictly on the same side of the sample's plane): (masks, compared).
+    """
     if isinstance(gbuffer, Result):
+        if camera is None and fov is None:
+            camera = gbuffer.camera
+        if lights is None:
+            lights = gbuffer.lights
         gbuffer = gbuffer.gbuffer
     if size is None:
         size = (1280, 720) if gbuffer is None else (gbuffer.width, gbuffer.height)
-    return _sombra.reference(scene, _view_args(size, lights, camera, fov, ground), gbuffer)
+    masks, compared = _sombra.reference(scene, _view_args(size, lights, camera, fov, ground), gbuffer)
+    return (masks, compared) if return_compared else masks
 
 
 def compare(scene, methods=None, size=(640, 360), lights=None, camera=None, fov=None, ground=False,

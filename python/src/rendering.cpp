@@ -27,8 +27,8 @@
 #include "results.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
-#include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::python {
@@ -105,8 +105,9 @@ Result render(Device& device, const Scene& scene, const std::string& method, con
     cli::MethodRunner runner(a.settings, {method}, device.rendererFor({method}));
     return runner.render(method, v.scene, v.lights, v.width, v.height);
   });
-  return makeResult(method, std::move(r.gbuffer), std::move(r.masks), std::move(r.shaded), toPython(r.timeMs),
-                    toPython(r.memoryBytes), r.device);
+  return makeResult(method, v.scene.camera, v.lights,
+                    {std::move(r.gbuffer), std::move(r.masks), std::move(r.redecidedPixels), std::move(r.shaded)},
+                    toPython(r.timeMs), toPython(r.memoryBytes), r.device);
 }
 
 // One GPU method set up for one scene and size (gpu::Session), rendering frame after frame.
@@ -154,8 +155,9 @@ class Session {
       device_->checkValidation();
       return std::make_pair(std::move(rendering), device_->renderer().deviceName());
     });
-    return makeResult(method_, std::move(g.gbuffer), std::move(g.masks), std::move(g.shaded), py::cast(g.stageMs),
-                      py::cast(g.memoryBytes), deviceName);
+    return makeResult(method_, frame.camera, lights,
+                      {std::move(g.gbuffer), std::move(g.masks), std::move(g.redecidedPixels), std::move(g.shaded)},
+                      py::cast(g.stageMs), py::cast(g.memoryBytes), deviceName);
   }
 
  private:
@@ -166,28 +168,35 @@ class Session {
   std::optional<gpu::Session> session_;
 };
 
-py::list reference(const Scene& scene, const std::vector<std::string>& args, const std::shared_ptr<GBuffer>& given) {
+// The exact referee's masks and compared pixels of each light, for the triangles of `given`'s
+// pixels or of the exact G-buffer traced from the view's camera.
+py::tuple reference(const Scene& scene, const std::vector<std::string>& args, const std::shared_ptr<GBuffer>& given) {
   CLI::App app;
   RenderArguments a;
   app.add_option("--size", a.size);
   addFrameArguments(app, a.view);
   cli::addGroundOption(app, a.view.ground);
   parseArguments(app, args);
-  View v = applyArguments(scene, a);
+  const View v = applyArguments(scene, a);
   if (given && (given->width != v.width || given->height != v.height))
     throw InputError("--size", fmt::format("{}x{} is not the G-buffer's {}x{}", v.width, v.height, given->width,
                                            given->height));
-  std::vector<std::vector<uint8_t>> masks;
+  std::vector<RefereeMasks> decided;
   {
     const py::gil_scoped_release release;
-    const EmbreeScene embree(v.scene);
-    const GBuffer traced = given ? GBuffer{} : traceGBuffer(embree, v.scene, v.scene.camera, v.width, v.height);
-    for (const glm::vec4& light : v.lights) masks.push_back(traceShadowMask(embree, given ? *given : traced, light));
+    const std::vector<uint32_t> triangles =
+        given ? given->triangle
+              : traceGBuffer(EmbreeScene(v.scene), v.scene, v.scene.camera, v.width, v.height).triangle;
+    const ExactReferee referee(v.scene);
+    for (const glm::vec4& light : v.lights)
+      decided.push_back(referee.decideImage(v.scene.camera, v.width, v.height, light, triangles));
   }
-  py::list result;
-  for (std::vector<uint8_t>& mask : masks)
-    result.append(owningArray(std::move(mask), {py::ssize_t(v.height), py::ssize_t(v.width)}));
-  return result;
+  py::list masks, compared;
+  for (RefereeMasks& d : decided) {
+    masks.append(owningArray(std::move(d.mask), {py::ssize_t(v.height), py::ssize_t(v.width)}));
+    compared.append(owningArray(std::move(d.compared), {py::ssize_t(v.height), py::ssize_t(v.width)}));
+  }
+  return py::make_tuple(masks, compared);
 }
 
 py::object compare(Device& device, const Scene& scene, const std::optional<std::vector<std::string>>& names,

@@ -10,17 +10,21 @@ namespace sombra::python {
 
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "G-buffer vectors are read as (H, W, 3) floats");
 
-Result makeResult(const std::string& method, GBuffer&& gbuffer, std::vector<std::vector<uint8_t>>&& masks,
-                  Image&& shaded, py::dict stageMs, py::dict memoryBytes, const std::string& device) {
+Result makeResult(const std::string& method, const Camera& camera, const std::vector<glm::vec4>& lights,
+                  Rendered&& rendered, py::dict stageMs, py::dict memoryBytes, const std::string& device) {
   Result r;
   r.method = method;
-  const py::ssize_t height = gbuffer.height, width = gbuffer.width;
-  for (std::vector<uint8_t>& mask : masks) r.masks.append(owningArray(std::move(mask), {height, width}));
+  r.camera = camera;
+  for (const glm::vec4& l : lights) r.lights.append(py::make_tuple(l.x, l.y, l.z, l.w));
+  const py::ssize_t height = rendered.gbuffer.height, width = rendered.gbuffer.width;
+  for (std::vector<uint8_t>& mask : rendered.masks) r.masks.append(owningArray(std::move(mask), {height, width}));
+  for (const uint64_t count : rendered.redecidedPixels) r.redecidedPixels.append(count);
+  Image& shaded = rendered.shaded;
   r.image = owningArray(std::move(shaded.pixels), {py::ssize_t(shaded.height), py::ssize_t(shaded.width), 3});
   r.stageMs = std::move(stageMs);
   r.memoryBytes = std::move(memoryBytes);
   r.device = device;
-  r.gbuffer = std::make_shared<GBuffer>(std::move(gbuffer));
+  r.gbuffer = std::make_shared<GBuffer>(std::move(rendered.gbuffer));
   return r;
 }
 
@@ -56,7 +60,11 @@ void bindResults(py::module_& m) {
 
   py::class_<Result>(m, "Result", "What a method produced for one view.")
       .def_readonly("method", &Result::method)
+      .def_property_readonly("camera", [](const Result& r) { return r.camera; }, "the view's camera")
+      .def_readonly("lights", &Result::lights, "the view's lights, (x, y, z, w) each")
       .def_readonly("masks", &Result::masks, "per light, uint8 (H, W): 1 lit, 0 shadow, row 0 at the top")
+      .def_readonly("redecided_pixels", &Result::redecidedPixels,
+                    "per light, the pixels the method left in doubt and the exact referee decided")
       .def_readonly("image", &Result::image, "uint8 (H, W, 3): the shaded image")
       .def_readonly("stage_ms", &Result::stageMs, "the stages' times in milliseconds")
       .def_readonly("memory_bytes", &Result::memoryBytes, "bytes of the buffers and images, by owner")

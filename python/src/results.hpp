@@ -11,6 +11,7 @@
 
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/image/image.hpp"
+#include "sombra/scene/scene.hpp"
 
 namespace sombra::python {
 
@@ -18,7 +19,10 @@ namespace py = pybind11;
 
 struct Result {
   std::string method;
+  Camera camera;    // the view's
+  py::list lights;  // (x, y, z, w) each
   py::list masks;   // per light: uint8 (H, W), 1 lit, 0 shadow, row 0 at the top
+  py::list redecidedPixels;  // per light: the pixels the method doubted and the referee decided
   py::array image;  // uint8 (H, W, 3): the shaded image
   py::dict stageMs;
   py::dict memoryBytes;
@@ -26,8 +30,15 @@ struct Result {
   std::shared_ptr<GBuffer> gbuffer;
 };
 
-// Needs the GIL. `stageMs` maps stage names to milliseconds, `memoryBytes` owners to bytes.
-Result makeResult(const std::string& method, GBuffer&& gbuffer, std::vector<std::vector<uint8_t>>&& masks,
-                  Image&& shaded, py::dict stageMs, py::dict memoryBytes, const std::string& device);
+// What `method` rendered of `camera` and `lights`. Needs the GIL. `stageMs` maps stage names to
+// milliseconds, `memoryBytes` owners to bytes.
+struct Rendered {
+  GBuffer gbuffer;
+  std::vector<std::vector<uint8_t>> masks;
+  std::vector<uint64_t> redecidedPixels;
+  Image shaded;
+};
+Result makeResult(const std::string& method, const Camera& camera, const std::vector<glm::vec4>& lights,
+                  Rendered&& rendered, py::dict stageMs, py::dict memoryBytes, const std::string& device);
 
 }  // namespace sombra::python

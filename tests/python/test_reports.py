@@ -49,16 +49,26 @@ def test_compare_is_compare_json(scene, renderer, compared):
 
 
 @pytest.mark.parametrize("method", ["cssv", "cube"])
-def test_the_reference_of_a_methods_gbuffer_is_compares(method, scene, renderer, compared):
+def test_the_referee_judges_as_compare(method, scene, renderer, compared):
+    """The referee's masks of a method's own samples are the reference of compare's difference
+    image, its compared pixels and differing counts compare.json's. (compare judges by Embree's
+    rays until it takes the referee, issue 26; on this view the two give every pixel one bit.)"""
     result = sombra.render(scene, method, size=(WIDTH, HEIGHT), lights=LIGHTS, renderer=renderer)
-    masks = sombra.reference(scene, lights=LIGHTS, gbuffer=result)
-    assert len(masks) == 2
-    for light, mask in enumerate(masks):
+    masks, counted = sombra.reference(scene, gbuffer=result, return_compared=True)
+    assert len(masks) == len(counted) == 2
+    same_view = sombra.reference(scene, lights=LIGHTS, camera=result.camera, gbuffer=result.gbuffer)
+    report = read_json(compared / "compare.json")["methods"][method]["per_light"]
+    for light, (mask, count) in enumerate(zip(masks, counted)):
         assert mask.dtype == numpy.uint8 and mask.shape == (HEIGHT, WIDTH)
+        assert numpy.array_equal(mask, same_view[light])
         assert numpy.array_equal(mask, reference_of_difference(compared / method / f"difference_{light}.png"))
+        assert numpy.count_nonzero(count) == report[light]["compared_pixels"]
+        differing = numpy.count_nonzero((result.masks[light] != mask) & (count == 1))
+        assert differing == report[light]["differing"]
+    assert report[0]["differing"] > 0 if method == "cube" else report[0]["differing"] == 0
 
 
-def test_the_reference_of_its_own_gbuffer(scene, compared):
+def test_the_referee_of_the_exact_gbuffer(scene, compared):
     masks = sombra.reference(scene, size=(WIDTH, HEIGHT), lights=LIGHTS)
     for light, mask in enumerate(masks):
         assert numpy.array_equal(mask, reference_of_difference(compared / "rt-cpu" / f"difference_{light}.png"))
