@@ -65,6 +65,7 @@ def test_the_referee_judges_as_compare(method, scene, renderer, compared):
         assert numpy.count_nonzero(count) == report[light]["compared_pixels"]
         differing = numpy.count_nonzero((result.masks[light] != mask) & (count == 1))
         assert differing == report[light]["differing"]
+        assert result.redecided_pixels[light] == report[light]["redecided_pixels"]
     assert report[0]["differing"] > 0 if method == "cube" else report[0]["differing"] == 0
 
 
