@@ -3,12 +3,58 @@
 
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "sombra/util/error.hpp"
 
 namespace sombra::python {
 
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "G-buffer vectors are read as (H, W, 3) floats");
+
+namespace {
+
+// A G-buffer of the caller's: triangle IDs (H, W), and optionally positions and normals (H, W, 3).
+std::shared_ptr<GBuffer> gbufferFromArrays(const py::object& triangles, const py::object& positions,
+                                           const py::object& normals) {
+  const py::array ids = py::array::ensure(triangles);
+  if (!ids || (ids.dtype().kind() != 'i' && ids.dtype().kind() != 'u') || ids.ndim() != 2)
+    throw InputError("triangles", "expected integers of shape (H, W)");
+  auto g = std::make_shared<GBuffer>();
+  g->height = uint32_t(ids.shape(0));
+  g->width = uint32_t(ids.shape(1));
+  const size_t pixels = size_t(g->width) * g->height;
+  const auto converted = py::array_t<int64_t, py::array::forcecast>::ensure(ids);
+  const auto t = converted.unchecked<2>();
+  g->triangle.resize(pixels);
+  for (py::ssize_t y = 0; y < t.shape(0); ++y)
+    for (py::ssize_t x = 0; x < t.shape(1); ++x) {
+      const int64_t id = t(y, x);
+      if (id < 0 || id > int64_t(GBuffer::kNoHit))
+        throw InputError("triangles", fmt::format("pixel ({}, {}) has triangle {}", x, y, id));
+      g->triangle[size_t(y) * g->width + size_t(x)] = uint32_t(id);
+    }
+  const auto vectors = [&](const py::object& object, const char* name) {
+    std::vector<glm::vec3> result(pixels, glm::vec3(0.0f));
+    if (object.is_none()) return result;
+    const py::array a = py::array::ensure(object);
+    if (!a || !py::isinstance<py::array_t<float>>(a) || a.ndim() != 3 || a.shape(0) != t.shape(0) ||
+        a.shape(1) != t.shape(1) || a.shape(2) != 3)
+      throw InputError(name, fmt::format("expected float32 of shape ({}, {}, 3)", g->height, g->width));
+    const auto floats = a.cast<py::array_t<float>>();
+    const auto v = floats.unchecked<3>();
+    for (py::ssize_t y = 0; y < v.shape(0); ++y)
+      for (py::ssize_t x = 0; x < v.shape(1); ++x)
+        result[size_t(y) * g->width + size_t(x)] = {v(y, x, 0), v(y, x, 1), v(y, x, 2)};
+    return result;
+  };
+  g->position = vectors(positions, "positions");
+  g->normal = vectors(normals, "normals");
+  return g;
+}
+
+}  // namespace
 
 Result makeResult(const std::string& method, const Camera& camera, const std::vector<glm::vec4>& lights,
                   Rendered&& rendered, py::dict stageMs, py::dict memoryBytes, const std::string& device) {
@@ -31,6 +77,10 @@ Result makeResult(const std::string& method, const Camera& camera, const std::ve
 void bindResults(py::module_& m) {
   py::class_<GBuffer, std::shared_ptr<GBuffer>>(m, "GBuffer",
                                                 "The surface sample of every pixel: what its primary ray hit; read only.")
+      .def(py::init(&gbufferFromArrays), py::arg("triangles"), py::arg("positions") = py::none(),
+           py::arg("normals") = py::none(),
+           "A G-buffer of your own: triangle IDs (H, W) (NO_HIT on the background), positions and "
+           "normals float32 (H, W, 3) (zero where left out)")
       .def_readonly_static("NO_HIT", &GBuffer::kNoHit)
       .def_property_readonly("width", [](const GBuffer& g) { return g.width; })
       .def_property_readonly("height", [](const GBuffer& g) { return g.height; })

@@ -50,7 +50,8 @@ std::vector<glm::vec3> readVertices(const py::object& object) {
                                              "convert with .astype(numpy.float32))",
                                              dtypeText(vertices)));
   checkRows(vertices, "vertices", "(N, 3)");
-  const auto v = vertices.cast<py::array_t<float>>().unchecked<2>();
+  const auto floats = vertices.cast<py::array_t<float>>();
+  const auto v = floats.unchecked<2>();
   std::vector<glm::vec3> positions(size_t(v.shape(0)));
   for (py::ssize_t i = 0; i < v.shape(0); ++i) positions[size_t(i)] = {v(i, 0), v(i, 1), v(i, 2)};
   return positions;
@@ -58,7 +59,8 @@ std::vector<glm::vec3> readVertices(const py::object& object) {
 
 template <class Index>
 std::vector<glm::uvec3> readIndices(const py::array& triangles, size_t vertexCount) {
-  const auto t = py::array_t<Index, py::array::forcecast>::ensure(triangles).template unchecked<2>();
+  const auto converted = py::array_t<Index, py::array::forcecast>::ensure(triangles);
+  const auto t = converted.template unchecked<2>();
   std::vector<glm::uvec3> result(size_t(t.shape(0)));
   for (py::ssize_t i = 0; i < t.shape(0); ++i)
     for (py::ssize_t c = 0; c < 3; ++c) {

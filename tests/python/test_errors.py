@@ -131,6 +131,18 @@ def test_bad_arrays(vertices, triangles, says):
     assert str(raised.value).startswith(says), str(raised.value)
 
 
+def test_a_bad_gbuffer(scene):
+    with pytest.raises(ValueError, match=r"triangles: expected integers of shape \(H, W\)"):
+        sombra.GBuffer(numpy.zeros((4, 4, 3), numpy.uint32))
+    with pytest.raises(ValueError, match=r"triangles: pixel \(1, 0\) has triangle -2"):
+        sombra.GBuffer(numpy.array([[0, -2]]))
+    with pytest.raises(ValueError, match=r"positions: expected float32 of shape \(1, 2, 3\)"):
+        sombra.GBuffer(numpy.zeros((1, 2), numpy.uint32), positions=numpy.zeros((1, 2, 3)))
+    beyond = sombra.GBuffer(numpy.full((24, 32), len(scene), numpy.uint32))
+    with pytest.raises(ValueError, match="triangle"):
+        sombra.reference(scene, gbuffer=beyond)
+
+
 def test_no_session_of_a_cpu_method(scene, renderer):
     with pytest.raises(ValueError, match="--method: rt-cpu runs on the CPU, without a session"):
         renderer.open(scene, "rt-cpu", size=SIZE)

@@ -69,6 +69,23 @@ def test_the_referee_judges_as_compare(method, scene, renderer, compared):
     assert report[0]["differing"] > 0 if method == "cube" else report[0]["differing"] == 0
 
 
+def test_the_referee_decides_the_gbuffers_triangles(scene, renderer):
+    """Of a G-buffer of one's own: its background pixels are lit and not compared, the others
+    keep the bits of the same triangles."""
+    result = sombra.render(scene, "cssv", size=(WIDTH, HEIGHT), renderer=renderer)
+    masks, counted = sombra.reference(scene, gbuffer=result, return_compared=True)
+    triangles = result.gbuffer.triangles.copy()
+    triangles[:, : WIDTH // 2] = sombra.GBuffer.NO_HIT
+    mine = sombra.GBuffer(triangles)
+    assert numpy.array_equal(mine.triangles, triangles) and not mine.positions.any()
+    cut, cut_counted = sombra.reference(scene, camera=result.camera, gbuffer=mine, return_compared=True)
+    left = numpy.s_[:, : WIDTH // 2]
+    assert numpy.count_nonzero(masks[0][left] == 0) > 0, "the cut removes shadow"
+    assert numpy.all(cut[0][left] == 1) and numpy.all(cut_counted[0][left] == 0)
+    assert numpy.array_equal(cut[0][:, WIDTH // 2:], masks[0][:, WIDTH // 2:])
+    assert numpy.array_equal(cut_counted[0][:, WIDTH // 2:], counted[0][:, WIDTH // 2:])
+
+
 def test_the_referee_of_the_exact_gbuffer(scene, compared):
     masks = sombra.reference(scene, size=(WIDTH, HEIGHT), lights=LIGHTS)
     for light, mask in enumerate(masks):
