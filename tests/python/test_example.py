@@ -11,7 +11,7 @@ def test_the_example_writes_its_figure(tmp_path):
     script = os.path.join(environment("SOMBRA_SOURCE_DIR"), "examples", "python", "compare_methods.py")
     figure = tmp_path / "methods.png"
     env = dict(os.environ, MPLBACKEND="Agg")
-    process = subprocess.run([sys.executable, script, "default", "--size", "96x72", "--out", figure], env=env,
+    process = subprocess.run([sys.executable, script, "default", "--size", "48x36", "--out", figure], env=env,
                              capture_output=True, text=True)
     assert process.returncode == 0, process.stderr
     pixels = read_png(figure)
