@@ -17,7 +17,7 @@
 #include "sombra/image/coverage_score.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -79,7 +79,7 @@ void runCompare(const CompareOptions& o) {
 nlohmann::json compareMethods(const Scene& scene, const std::vector<glm::vec4>& lights,
                               const std::vector<std::string>& methods, const MethodSettings& settings,
                               MethodRunner& runner, uint32_t width, uint32_t height, const MethodCompared& compared) {
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   nlohmann::json results = nlohmann::json::object();
   for (const std::string& method : methods) {
     const MethodRendering r = runner.render(method, scene, lights, width, height);
@@ -89,12 +89,13 @@ nlohmann::json compareMethods(const Scene& scene, const std::vector<glm::vec4>& 
     // Over the lights: counts add up, coverage scores are means.
     nlohmann::json total = {{"surface_pixels", 0},  {"compared_pixels", 0},     {"differing", 0},
                             {"missing_shadow", 0},  {"extra_shadow", 0},        {"differing_near_boundary", 0},
-                            {"differing_boundary_in_pixel", 0}, {"differing_elsewhere", 0}, {"redecided_pixels", 0},
+                            {"differing_boundary_in_pixel", 0}, {"differing_off_own_triangle", 0},
+                            {"differing_elsewhere", 0}, {"redecided_pixels", 0},
                             {"lit_coverage", 0.0},  {"dark_coverage", 0.0}};
     uint64_t pixels = 0;
     nlohmann::json perLight = nlohmann::json::array();
     for (uint32_t light = 0; light < lights.size(); ++light) {
-      const MethodScore score = scoreMethod(embree, scene, lights, r, light, width, height);
+      const MethodScore score = scoreMethod(referee, scene, lights, r, light, width, height);
       const ReferenceComparison& c = score.comparison;
       const MaskComparison& m = c.mask;
       const CoverageScores& scores = score.coverage;
@@ -108,6 +109,7 @@ nlohmann::json compareMethods(const Scene& scene, const std::vector<glm::vec4>& 
                                      {"extra_shadow", m.extraShadow},
                                      {"differing_near_boundary", m.differingNearBoundary},
                                      {"differing_boundary_in_pixel", c.differingBoundaryInPixel},
+                                     {"differing_off_own_triangle", c.differingOffOwnTriangle},
                                      {"differing_elsewhere", elsewhere},
                                      {"redecided_pixels", r.redecidedPixels[light]}};
       for (const auto& [key, value] : counts.items()) total[key] = total[key].get<uint64_t>() + value.get<uint64_t>();
@@ -136,7 +138,7 @@ nlohmann::json compareMethods(const Scene& scene, const std::vector<glm::vec4>& 
                  {"counting", settings.values.at(gpu::MethodOption::Counting)},
                  {"volume_counter", settings.values.at(gpu::MethodOption::VolumeCounter)},
                  {"device", runner.deviceName()},
-                 {"reference", "rt-cpu traced from each method's own G-buffer"},
+                 {"reference", "the exact referee on each method's own G-buffer (docs/EXACTNESS.md)"},
                  {"methods", results}});
   return report;
 }
