@@ -51,8 +51,7 @@ def test_compare_is_compare_json(scene, renderer, compared):
 @pytest.mark.parametrize("method", ["cssv", "cube"])
 def test_the_referee_judges_as_compare(method, scene, renderer, compared):
     """The referee's masks of a method's own samples are the reference of compare's difference
-    image, its compared pixels and differing counts compare.json's. (compare judges by Embree's
-    rays until it takes the referee, issue 26; on this view the two give every pixel one bit.)"""
+    image, its compared pixels and differing counts compare.json's."""
     result = sombra.render(scene, method, size=(WIDTH, HEIGHT), lights=LIGHTS, renderer=renderer)
     masks, counted = sombra.reference(scene, gbuffer=result, return_compared=True)
     assert len(masks) == len(counted) == 2
