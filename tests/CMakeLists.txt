@@ -27,6 +27,8 @@ sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
+# White-box: the context's memory pool itself (gpu/src).
+target_include_directories(gpu_memory_pool_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})

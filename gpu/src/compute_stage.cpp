@@ -5,35 +5,48 @@ namespace sombra::gpu {
 vk::raii::Pipeline ComputeBindings::pipeline(const Context& context, const std::vector<uint32_t>& spirv,
                                              const vk::SpecializationInfo* specialization) const {
   const vk::raii::ShaderModule shader = context.shaderModule(spirv);
-  return vk::raii::Pipeline(
-      context.device(), nullptr,
-      vk::ComputePipelineCreateInfo(
-          {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader, "main", specialization),
-          *layout));
+  return context.createPipeline(vk::ComputePipelineCreateInfo(
+      {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader, "main", specialization),
+      *layout));
 }
 
-ComputeBindings computeBindings(const Context& context, const std::vector<StorageResource>& resources,
-                                uint32_t pushBytes, vk::ShaderStageFlags stages) {
+namespace {
+
+vk::DescriptorType descriptorType(const StorageResource& r) {
+  return std::holds_alternative<vk::ImageView>(r) ? vk::DescriptorType::eStorageImage
+                                                  : vk::DescriptorType::eStorageBuffer;
+}
+
+}  // namespace
+
+ComputeBindings computeLayout(const Context& context, const std::vector<vk::DescriptorType>& types,
+                              uint32_t pushBytes, vk::ShaderStageFlags stages) {
   const auto& device = context.device();
-  const auto typeOf = [](const StorageResource& r) {
-    return std::holds_alternative<vk::ImageView>(r) ? vk::DescriptorType::eStorageImage : vk::DescriptorType::eStorageBuffer;
-  };
   std::vector<vk::DescriptorSetLayoutBinding> layoutBindings;
+  for (const vk::DescriptorType type : types)
+    layoutBindings.emplace_back(uint32_t(layoutBindings.size()), type, 1, stages);
+  ComputeBindings b;
+  b.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, layoutBindings));
+  const vk::PushConstantRange push(stages, 0, pushBytes);
+  const vk::DescriptorSetLayout setLayout = *b.setLayout;
+  b.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  return b;
+}
+
+StorageSet storageSet(const Context& context, vk::DescriptorSetLayout setLayout,
+                      const std::vector<StorageResource>& resources) {
+  const auto& device = context.device();
   uint32_t images = 0;
-  for (const StorageResource& r : resources) {
-    layoutBindings.emplace_back(uint32_t(layoutBindings.size()), typeOf(r), 1, stages);
-    images += std::holds_alternative<vk::ImageView>(r) ? 1 : 0;
-  }
+  for (const StorageResource& r : resources) images += std::holds_alternative<vk::ImageView>(r) ? 1 : 0;
   const uint32_t buffers = uint32_t(resources.size()) - images;
   std::vector<vk::DescriptorPoolSize> poolSizes;
   if (images > 0) poolSizes.emplace_back(vk::DescriptorType::eStorageImage, images);
   if (buffers > 0) poolSizes.emplace_back(vk::DescriptorType::eStorageBuffer, buffers);
 
-  ComputeBindings b;
-  b.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, layoutBindings));
-  b.pool = vk::raii::DescriptorPool(
+  StorageSet s;
+  s.pool = vk::raii::DescriptorPool(
       device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
-  b.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*b.pool, *b.setLayout)).front());
+  s.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*s.pool, setLayout)).front());
 
   // Reserved up front: the writes point into these.
   std::vector<vk::DescriptorImageInfo> imageInfos;
@@ -44,17 +57,24 @@ ComputeBindings computeBindings(const Context& context, const std::vector<Storag
   for (uint32_t i = 0; i < resources.size(); ++i) {
     if (const auto* view = std::get_if<vk::ImageView>(&resources[i])) {
       imageInfos.emplace_back(vk::Sampler{}, *view, vk::ImageLayout::eGeneral);
-      writes.emplace_back(*b.set, i, 0, 1, vk::DescriptorType::eStorageImage, &imageInfos.back());
+      writes.emplace_back(*s.set, i, 0, 1, vk::DescriptorType::eStorageImage, &imageInfos.back());
     } else {
       bufferInfos.emplace_back(*std::get<const Buffer*>(resources[i])->buffer, 0, VK_WHOLE_SIZE);
-      writes.emplace_back(*b.set, i, 0, 1, vk::DescriptorType::eStorageBuffer, nullptr, &bufferInfos.back());
+      writes.emplace_back(*s.set, i, 0, 1, vk::DescriptorType::eStorageBuffer, nullptr, &bufferInfos.back());
     }
   }
   device.updateDescriptorSets(writes, {});
+  return s;
+}
 
-  const vk::PushConstantRange push(stages, 0, pushBytes);
-  const vk::DescriptorSetLayout setLayout = *b.setLayout;
-  b.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+ComputeBindings computeBindings(const Context& context, const std::vector<StorageResource>& resources,
+                                uint32_t pushBytes, vk::ShaderStageFlags stages) {
+  std::vector<vk::DescriptorType> types;
+  for (const StorageResource& r : resources) types.push_back(descriptorType(r));
+  ComputeBindings b = computeLayout(context, types, pushBytes, stages);
+  StorageSet s = storageSet(context, *b.setLayout, resources);
+  b.pool = std::move(s.pool);
+  b.set = std::move(s.set);
   return b;
 }
 

@@ -62,6 +62,19 @@ struct ComputeBindings {
 // shares its compute passes' set).
 ComputeBindings computeBindings(const Context& context, const std::vector<StorageResource>& resources,
                                 uint32_t pushBytes, vk::ShaderStageFlags stages = vk::ShaderStageFlagBits::eCompute);
+// computeBindings() without the set (pool and set stay null): the layouts of a set binding
+// resources of `types` at 0, 1, ..., for pipelines made before their resources exist.
+ComputeBindings computeLayout(const Context& context, const std::vector<vk::DescriptorType>& types,
+                              uint32_t pushBytes, vk::ShaderStageFlags stages = vk::ShaderStageFlagBits::eCompute);
+
+// A descriptor pool and its one set of `setLayout` (computeLayout's), binding `resources` at 0,
+// 1, ...; the resources must outlive it.
+struct StorageSet {
+  vk::raii::DescriptorPool pool{nullptr};
+  vk::raii::DescriptorSet set{nullptr};
+};
+StorageSet storageSet(const Context& context, vk::DescriptorSetLayout setLayout,
+                      const std::vector<StorageResource>& resources);
 
 // A compute pipeline whose set 0 binds `buffers` as storage buffers 0, 1, ... and whose push
 // constants are `pushBytes` long; the buffers must outlive the stage.
@@ -76,6 +89,28 @@ ComputeStage computeStage(const Context& context, const std::vector<uint32_t>& s
   s.set = std::move(bindings.set);
   s.layout = std::move(bindings.layout);
   return s;
+}
+
+// computeStage() for buffers made later (before the first frame that dispatches it): the layouts
+// and the pipeline of N storage buffers now, the set once bindBuffers() names them.
+template <size_t N>
+ComputeStage computeStageLayout(const Context& context, const std::vector<uint32_t>& spirv, uint32_t pushBytes,
+                                const vk::SpecializationInfo* specialization = nullptr) {
+  ComputeBindings bindings =
+      computeLayout(context, std::vector<vk::DescriptorType>(N, vk::DescriptorType::eStorageBuffer), pushBytes);
+  ComputeStage s;
+  s.pipeline = bindings.pipeline(context, spirv, specialization);
+  s.setLayout = std::move(bindings.setLayout);
+  s.layout = std::move(bindings.layout);
+  return s;
+}
+
+// Gives `stage` (computeStageLayout<N>'s) its set over `buffers`, which must outlive it.
+template <size_t N>
+void bindBuffers(const Context& context, ComputeStage& stage, const std::array<const Buffer*, N>& buffers) {
+  StorageSet s = storageSet(context, *stage.setLayout, std::vector<StorageResource>(buffers.begin(), buffers.end()));
+  stage.pool = std::move(s.pool);
+  stage.set = std::move(s.set);
 }
 
 // A device-local storage buffer (plus `extraUsage`) holding `values`; an empty table gets one

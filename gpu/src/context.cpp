@@ -253,11 +253,14 @@ Context::Context(const ExternalDevice& external) : external_(true) {
 }
 
 Context::~Context() {
+  if (pipelineCache_) pipelineCache_->save();
   if (external_) releaseExternal();
 }
 
 void Context::releaseExternal() {
   // The caller's instance and device stay: destroy what sombra made on them, then let go.
+  pipelineCache_.reset();
+  memory_.reset();
   pool_.clear();
   device_.release();
   physical_.release();
@@ -320,29 +323,22 @@ void Context::finishSetup(uint32_t queueIndex) {
   queue_ = *device_.getQueue(queueFamily_, queueIndex);
   pool_ = vk::raii::CommandPool(
       device_, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queueFamily_));
+  memory_ = std::make_unique<MemoryPool>(device_, physical_, features_.bufferDeviceAddress, name_);
+  pipelineCache_ = std::make_unique<PipelineCache>(device_, physical_.getProperties());
 }
 
 void Context::require(bool supported, const std::string& who, const std::string& feature) {
   if (!supported) throw UnsupportedError(fmt::format("{} needs {}", who, feature));
 }
 
-uint32_t Context::memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const {
-  const auto properties = physical_.getMemoryProperties();
-  for (uint32_t i = 0; i < properties.memoryTypeCount; ++i)
-    if ((typeBits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & required) == required) return i;
-  throw std::runtime_error(fmt::format("{} has no memory type with {}", name_, vk::to_string(required)));
+namespace {
+
+vk::MemoryPropertyFlags memoryProperties(Memory memory) {
+  using Flag = vk::MemoryPropertyFlagBits;
+  return memory == Memory::HostVisible ? Flag::eHostVisible | Flag::eHostCoherent : vk::MemoryPropertyFlags(Flag::eDeviceLocal);
 }
 
-vk::raii::DeviceMemory Context::allocate(const vk::MemoryRequirements& requirements, Memory memory,
-                                         bool deviceAddress) const {
-  const auto flags = memory == Memory::HostVisible
-                         ? vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent
-                         : vk::MemoryPropertyFlags(vk::MemoryPropertyFlagBits::eDeviceLocal);
-  vk::MemoryAllocateInfo info(requirements.size, memoryType(requirements.memoryTypeBits, flags));
-  const vk::MemoryAllocateFlagsInfo addressInfo(vk::MemoryAllocateFlagBits::eDeviceAddress);
-  if (deviceAddress) info.pNext = &addressInfo;
-  return vk::raii::DeviceMemory(device_, info);
-}
+}  // namespace
 
 Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Memory memory, const char* what) const {
   const vk::DeviceSize range = physical_.getProperties().limits.maxStorageBufferRange;
@@ -354,11 +350,10 @@ Buffer Context::createBuffer(vk::DeviceSize size, vk::BufferUsageFlags usage, Me
   Buffer b;
   b.size = size;
   b.buffer = vk::raii::Buffer(device_, vk::BufferCreateInfo({}, size, usage));
-  const bool deviceAddress = bool(usage & vk::BufferUsageFlagBits::eShaderDeviceAddress);
-  b.memory = allocate(b.buffer.getMemoryRequirements(), memory, deviceAddress);
-  b.buffer.bindMemory(*b.memory, 0);
-  if (memory == Memory::HostVisible) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
-  if (deviceAddress) b.address = device_.getBufferAddress(vk::BufferDeviceAddressInfo(*b.buffer));
+  b.memory = memory_->bind(b.buffer, memoryProperties(memory));
+  if (memory == Memory::HostVisible) b.mapped = b.memory.mapped();
+  if (usage & vk::BufferUsageFlagBits::eShaderDeviceAddress)
+    b.address = device_.getBufferAddress(vk::BufferDeviceAddressInfo(*b.buffer));
   return b;
 }
 
@@ -383,10 +378,8 @@ Image Context::createImage(uint32_t width, uint32_t height, vk::Format format, v
   image.image = vk::raii::Image(device_, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(width, height, 1),
                                                              1, layers, vk::SampleCountFlagBits::e1,
                                                              vk::ImageTiling::eOptimal, usage));
-  const auto requirements = image.image.getMemoryRequirements();
-  image.bytes = requirements.size;
-  image.memory = allocate(requirements, Memory::DeviceLocal, false);
-  image.image.bindMemory(*image.memory, 0);
+  image.memory = memory_->bind(image.image, memoryProperties(Memory::DeviceLocal));
+  image.bytes = image.memory.size();
   image.view = vk::raii::ImageView(
       device_, vk::ImageViewCreateInfo({}, *image.image, layers > 1 || arrayView ? vk::ImageViewType::e2DArray : vk::ImageViewType::e2D,
                                        format, {}, vk::ImageSubresourceRange(viewAspect, 0, 1, 0, layers)));
@@ -395,6 +388,26 @@ Image Context::createImage(uint32_t width, uint32_t height, vk::Format format, v
 
 vk::raii::ShaderModule Context::shaderModule(const std::vector<uint32_t>& spirv) const {
   return vk::raii::ShaderModule(device_, vk::ShaderModuleCreateInfo({}, spirv));
+}
+
+template <typename Info>
+vk::raii::Pipeline Context::createPipelineWithFeedback(Info info) const {
+  vk::PipelineCreationFeedback feedback;
+  vk::PipelineCreationFeedbackCreateInfo feedbackInfo(&feedback, 0, nullptr, info.pNext);
+  info.pNext = &feedbackInfo;
+  vk::raii::Pipeline pipeline(device_, pipelineCache_->cache(), info);
+  ++pipelinesCreated_;
+  using Flag = vk::PipelineCreationFeedbackFlagBits;
+  if ((feedback.flags & Flag::eValid) && (feedback.flags & Flag::eApplicationPipelineCacheHit)) ++pipelineCacheHits_;
+  return pipeline;
+}
+
+vk::raii::Pipeline Context::createPipeline(const vk::ComputePipelineCreateInfo& info) const {
+  return createPipelineWithFeedback(info);
+}
+
+vk::raii::Pipeline Context::createPipeline(const vk::GraphicsPipelineCreateInfo& info) const {
+  return createPipelineWithFeedback(info);
 }
 
 vk::raii::CommandBuffer Context::beginOneTime() const {

@@ -8,6 +8,8 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "memory_pool.hpp"
+#include "pipeline_cache.hpp"
 #include "sombra/gpu/renderer.hpp"
 
 namespace sombra::gpu {
@@ -40,17 +42,19 @@ struct DeviceFeatures {
   bool has(DeviceFeature feature) const;
 };
 
+// Buffers and images hold their memory as a range of the context's pool (declared first, so it
+// returns after the resource is gone) and must not outlive the context.
 struct Buffer {
+  MemoryAllocation memory;
   vk::raii::Buffer buffer{nullptr};
-  vk::raii::DeviceMemory memory{nullptr};
   vk::DeviceSize size = 0;
-  void* mapped = nullptr;         // host-visible buffers stay mapped
+  void* mapped = nullptr;         // host-visible buffers stay mapped (into their pool block)
   vk::DeviceAddress address = 0;  // with eShaderDeviceAddress usage
 };
 
 struct Image {
+  MemoryAllocation memory;
   vk::raii::Image image{nullptr};
-  vk::raii::DeviceMemory memory{nullptr};
   vk::raii::ImageView view{nullptr};
   vk::Format format = vk::Format::eUndefined;
   vk::DeviceSize bytes = 0;
@@ -94,6 +98,16 @@ class Context {
   Image createImage(uint32_t width, uint32_t height, vk::Format format, vk::ImageUsageFlags usage,
                     vk::ImageAspectFlags viewAspect, uint32_t layers = 1, bool arrayView = false) const;
   vk::raii::ShaderModule shaderModule(const std::vector<uint32_t>& spirv) const;
+  // Every pipeline is made here, through the pipeline cache, and counted: frames record with
+  // pipelines made while their method was set up, never with one made while recording.
+  vk::raii::Pipeline createPipeline(const vk::ComputePipelineCreateInfo& info) const;
+  vk::raii::Pipeline createPipeline(const vk::GraphicsPipelineCreateInfo& info) const;
+  // Pipelines made so far, and how many of them the driver found in the pipeline cache
+  // (VkPipelineCreationFeedback; 0 where the driver does not say).
+  uint64_t pipelinesCreated() const { return pipelinesCreated_; }
+  uint64_t pipelineCacheHits() const { return pipelineCacheHits_; }
+  const PipelineCache& pipelineCache() const { return *pipelineCache_; }
+  const MemoryPool& memoryPool() const { return *memory_; }
   // Records with `record` into a fresh command buffer, submits it and waits for it.
   template <typename Record>
   void submitAndWait(Record&& record) const {
@@ -125,8 +139,8 @@ class Context {
   void releaseExternal();
   vk::raii::CommandBuffer beginOneTime() const;
   void endOneTime(vk::raii::CommandBuffer& cmd) const;
-  uint32_t memoryType(uint32_t typeBits, vk::MemoryPropertyFlags required) const;
-  vk::raii::DeviceMemory allocate(const vk::MemoryRequirements& requirements, Memory memory, bool deviceAddress) const;
+  template <typename Info>
+  vk::raii::Pipeline createPipelineWithFeedback(Info info) const;
 
   struct ValidationLog {
     uint64_t errors = 0;
@@ -143,6 +157,11 @@ class Context {
   vk::Queue queue_;
   uint32_t queueFamily_ = 0;
   vk::raii::CommandPool pool_{nullptr};
+  // Made once the device is (finishSetup), gone before it; pointers, as const functions allocate.
+  std::unique_ptr<MemoryPool> memory_;
+  std::unique_ptr<PipelineCache> pipelineCache_;
+  mutable uint64_t pipelinesCreated_ = 0;
+  mutable uint64_t pipelineCacheHits_ = 0;
   DeviceFeatures features_;
   std::string name_;
   float timestampPeriod_ = 1.0f;

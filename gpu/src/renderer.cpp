@@ -385,6 +385,18 @@ std::string Renderer::driverName() const {
 uint64_t Renderer::validationErrors() const { return state_->context.validationErrors(); }
 const std::vector<std::string>& Renderer::validationMessages() const { return state_->context.validationMessages(); }
 
+DeviceStatistics Renderer::deviceStatistics() const {
+  const Context& context = state_->context;
+  DeviceStatistics s;
+  s.memoryBlocks = context.memoryPool().blockCount();
+  s.memoryBlockBytes = context.memoryPool().blockBytes();
+  s.pipelinesCreated = context.pipelinesCreated();
+  s.pipelineCacheHits = context.pipelineCacheHits();
+  s.pipelineCacheFile = context.pipelineCache().file().string();
+  s.pipelineCacheLoaded = context.pipelineCache().loaded();
+  return s;
+}
+
 std::vector<DeviceFeature> Renderer::missingFeatures(const MethodTraits& method) const {
   return gpu::missingFeatures(state_->context, method);
 }

@@ -101,7 +101,7 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *layout_);
   info.pNext = &rendering;
-  pipeline_ = vk::raii::Pipeline(device, nullptr, info);
+  pipeline_ = context.createPipeline(info);
 }
 
 void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const {

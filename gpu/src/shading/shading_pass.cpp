@@ -60,8 +60,7 @@ ShadingPass::ShadingPass(const Context& context, const SceneResources& scene, co
   const std::array entries = {vk::SpecializationMapEntry(0, 0, sizeof(uint32_t)),
                               vk::SpecializationMapEntry(1, sizeof(uint32_t), sizeof(uint32_t))};
   const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(group_), &group_);
-  pipeline_ = vk::raii::Pipeline(
-      device, nullptr,
+  pipeline_ = context.createPipeline(
       vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main", &specialization),
                                     *layout_));
   context.submitAndWait([&](vk::CommandBuffer cmd) {

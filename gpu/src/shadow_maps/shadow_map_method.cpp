@@ -192,7 +192,7 @@ class ShadowMapMethod final : public ShadowMethod {
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                         &depth, &blend, &dynamicState, *renderLayout_);
     info.pNext = &rendering;
-    renderPipeline_ = vk::raii::Pipeline(device, nullptr, info);
+    renderPipeline_ = context_.createPipeline(info);
   }
 
   void createLookupPipeline() {
@@ -229,8 +229,7 @@ class ShadowMapMethod final : public ShadowMethod {
     const vk::DescriptorSetLayout setLayout = *lookupSetLayout_;
     lookupLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
     const vk::raii::ShaderModule shader = context_.shaderModule(shader_shadow_map_lookup_comp());
-    lookupPipeline_ = vk::raii::Pipeline(
-        device, nullptr,
+    lookupPipeline_ = context_.createPipeline(
         vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *lookupLayout_));
   }
 

@@ -113,11 +113,15 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       finiteSides_(counting_ == StencilCounting::ZPass && setup.options.extrusion == "finite"),
       scissorBox_(setup.options.scissor == "box"),
       counterChoice_(setup.options.volumeCounter),
+      floatCounterPossible_(counterChoice_ == "float" ||
+                            (counterChoice_ == "auto" && setup.context.features().floatCounter &&
+                             setup.scene.triangleCount() > kStencilCapacity)),
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
   SOMBRA_CHECK(context.features().depthClamp);
   const auto& device = context.device();
+  if (floatCounterPossible_) createFloatPipelines();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(VolumeView));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
   VolumePipelineShaders shaders;
@@ -144,6 +148,7 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
 
   incrementLayout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo());
   incrementPipeline_ = createIncrementPipeline(VolumeCounter::Stencil);
+  if (floatPipelines_) floatPipelines_->increment = createIncrementPipeline(VolumeCounter::Float);
 }
 
 // Every pixel's count gets 1 per instance, with no depth test.
@@ -176,14 +181,13 @@ vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline(VolumeCounter count
   vk::GraphicsPipelineCreateInfo info({}, stages, &noInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *incrementLayout_);
   info.pNext = &rendering;
-  return vk::raii::Pipeline(context_.device(), nullptr, info);
+  return context_.createPipeline(info);
 }
 
 VolumePipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const {
   VolumePipeline p;
-  p.layout_ = layout;
-  p.shaders_ = shaders;
   p.stencil_ = createCountingPipeline(layout, shaders, VolumeCounter::Stencil);
+  if (floatCounterPossible_) p.float_ = createCountingPipeline(layout, shaders, VolumeCounter::Float);
   return p;
 }
 
@@ -192,7 +196,7 @@ void ShadowVolumePass::bind(vk::CommandBuffer cmd, const VolumePipeline& pipelin
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.stencil_);
     return;
   }
-  if (!*pipeline.float_) pipeline.float_ = createCountingPipeline(pipeline.layout_, pipeline.shaders_, VolumeCounter::Float);
+  SOMBRA_CHECK(*pipeline.float_);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline.float_);
 }
 
@@ -244,7 +248,7 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
                                       shaders.patchControlPoints > 0 ? &tessellation : nullptr, &viewport, &raster,
                                       &multisample, &depth, &blend, &dynamicState, layout);
   info.pNext = &rendering;
-  return vk::raii::Pipeline(context_.device(), nullptr, info);
+  return context_.createPipeline(info);
 }
 
 VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
@@ -259,24 +263,41 @@ VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
   return VolumeCounter::Float;
 }
 
+void ShadowVolumePass::createFloatPipelines() {
+  Context::require(context_.features().floatCounter, "method " + method_ + " (more than 255 overlapping volumes)",
+                   "blendable R32_SFLOAT colour attachments");
+  const auto& device = context_.device();
+  const auto compute = vk::ShaderStageFlagBits::eCompute;
+  const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
+                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute)};
+  FloatPipelines p;
+  p.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
+  const vk::DescriptorSetLayout setLayout = *p.setLayout;
+  p.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const vk::raii::ShaderModule shader = context_.shaderModule(shader_volume_count_mask_comp());
+  p.mask = context_.createPipeline(
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *p.layout));
+  floatPipelines_.emplace(std::move(p));
+}
+
 void ShadowVolumePass::createFloatCounts() const {
   Context::require(context_.features().floatCounter, "method " + method_ + " (more than 255 overlapping volumes)",
                    "blendable R32_SFLOAT colour attachments");
+  // floatCounterPossible() holds for every light chooseCounter() gives the float counter.
+  SOMBRA_CHECK(floatPipelines_.has_value());
   const GBufferTargets& t = gbuffer_.targets();
   FloatCounts c;
   c.image = context_.createImage(t.width, t.height, kCountFormat,
                                  vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage,
                                  vk::ImageAspectFlagBits::eColor);
   const auto& device = context_.device();
-  const auto compute = vk::ShaderStageFlagBits::eCompute;
-  const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
-                               vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
-                               vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute)};
-  c.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
   const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageImage, 3);
   c.pool = vk::raii::DescriptorPool(
       device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
-  c.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *c.setLayout)).front());
+  c.set = std::move(
+      vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *floatPipelines_->setLayout)).front());
   const std::array images = {vk::DescriptorImageInfo({}, *c.image.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral)};
@@ -284,15 +305,7 @@ void ShadowVolumePass::createFloatCounts() const {
   for (uint32_t i = 0; i < 3; ++i)
     writes[i] = vk::WriteDescriptorSet(*c.set, i, 0, vk::DescriptorType::eStorageImage, images[i]);
   device.updateDescriptorSets(writes, {});
-  const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
-  const vk::DescriptorSetLayout setLayout = *c.setLayout;
-  c.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
-  const vk::raii::ShaderModule shader = context_.shaderModule(shader_volume_count_mask_comp());
-  c.mask = vk::raii::Pipeline(
-      device, nullptr,
-      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *c.layout));
   counts_.emplace(std::move(c));
-  if (counting_ == StencilCounting::ZPass) counts_->increment = createIncrementPipeline(VolumeCounter::Float);
 }
 
 SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
@@ -419,7 +432,7 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
   const bool toFloat = counter_ == VolumeCounter::Float;
   if (counting_ == StencilCounting::ZPass) {
     beginRendering(cmd, false);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, toFloat ? *counts_->increment : *incrementPipeline_);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, toFloat ? *floatPipelines_->increment : *incrementPipeline_);
     cmd.drawIndirect(*count_.buffer, kIncrementCommand, 1, sizeof(vk::DrawIndirectCommand));
     endVolumes(cmd);
   }
@@ -432,9 +445,9 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
     memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead);
     const GBufferTargets& t = gbuffer_.targets();
-    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *counts_->mask);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *counts_->layout, 0, *counts_->set, {});
-    cmd.pushConstants<MaskParameters>(*counts_->layout, vk::ShaderStageFlagBits::eCompute, 0,
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *floatPipelines_->mask);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *floatPipelines_->layout, 0, *counts_->set, {});
+    cmd.pushConstants<MaskParameters>(*floatPipelines_->layout, vk::ShaderStageFlagBits::eCompute, 0,
                                       MaskParameters{frame.lightIndex});
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
   }

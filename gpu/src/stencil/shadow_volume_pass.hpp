@@ -76,17 +76,16 @@ struct VolumePipelineShaders {
 };
 
 // A method's volume pipeline for each counter; ShadowVolumePass::bind() binds the one of the
-// light being recorded. The float counter's is made the first time a light needs it.
+// light being recorded. The float counter's is made with the stencil's wherever a light may need
+// it (ShadowVolumePass::floatCounterPossible()), so recording never makes a pipeline.
 class VolumePipeline {
  public:
   VolumePipeline() = default;
 
  private:
   friend class ShadowVolumePass;
-  vk::PipelineLayout layout_;
-  VolumePipelineShaders shaders_;
   vk::raii::Pipeline stencil_{nullptr};
-  mutable vk::raii::Pipeline float_{nullptr};
+  vk::raii::Pipeline float_{nullptr};
 };
 
 class ShadowVolumePass {
@@ -114,8 +113,13 @@ class ShadowVolumePass {
   vk::Rect2D volumeScissor(const FrameInputs& frame) const;
 
   // Pipelines counting faces as this pass does; `layout`'s push constants are the method's, and
-  // `layout` must outlive them.
+  // `layout` must outlive them. Made while the method is set up, the float counter's included
+  // where a light may need it.
   VolumePipeline createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const;
+  // Whether a light may need the float counter, so that its pipelines are made at set-up:
+  // MethodOptions::volumeCounter "float", or "auto" on a device with floatCounter and a scene of
+  // more triangles than the stencil counts (volumeOverlapBound() never exceeds the triangle count).
+  bool floatCounterPossible() const { return floatCounterPossible_; }
   // Binds the pipeline of the current light's counter (within recordFrame's callbacks).
   void bind(vk::CommandBuffer cmd, const VolumePipeline& pipeline) const;
 
@@ -149,21 +153,26 @@ class ShadowVolumePass {
   uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
 
  private:
-  // The float counter's image, its mask stage and z-pass's camera increments into it.
-  struct FloatCounts {
-    Image image;
+  // The float counter's mask stage and z-pass's camera increments into it, made at set-up where
+  // floatCounterPossible().
+  struct FloatPipelines {
     vk::raii::DescriptorSetLayout setLayout{nullptr};
-    vk::raii::DescriptorPool pool{nullptr};
-    vk::raii::DescriptorSet set{nullptr};
     vk::raii::PipelineLayout layout{nullptr};
     vk::raii::Pipeline mask{nullptr};
-    vk::raii::Pipeline increment{nullptr};
+    vk::raii::Pipeline increment{nullptr};  // z-pass only
+  };
+  // The float counter's image and the mask stage's set over it, made when a light first needs them.
+  struct FloatCounts {
+    Image image;
+    vk::raii::DescriptorPool pool{nullptr};
+    vk::raii::DescriptorSet set{nullptr};
   };
 
   VolumeCounter chooseCounter(const glm::vec4& light) const;
   vk::raii::Pipeline createCountingPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders,
                                             VolumeCounter counter) const;
   vk::raii::Pipeline createIncrementPipeline(VolumeCounter counter) const;
+  void createFloatPipelines();
   // Makes counts_ (UnsupportedError without floatCounter).
   void createFloatCounts() const;
   void recordCameraCount(const FrameInputs& frame) const;
@@ -177,6 +186,7 @@ class ShadowVolumePass {
   bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
   bool scissorBox_;   // MethodOptions::scissor is "box"
   std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
+  bool floatCounterPossible_;
   std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
@@ -185,6 +195,7 @@ class ShadowVolumePass {
   // method's callbacks.
   mutable VolumeCounter counter_ = VolumeCounter::Stencil;
   mutable vk::Rect2D scissor_;
+  std::optional<FloatPipelines> floatPipelines_;
   mutable std::optional<FloatCounts> counts_;
   // Z-pass only.
   uint32_t triangleCount_ = 0;

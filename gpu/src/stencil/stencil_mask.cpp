@@ -48,7 +48,7 @@ StencilMaskPass::StencilMaskPass(const Context& context, const GBufferPass& gbuf
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *layout_);
   info.pNext = &rendering;
-  pipeline_ = vk::raii::Pipeline(device, nullptr, info);
+  pipeline_ = context.createPipeline(info);
 }
 
 void StencilMaskPass::record(vk::CommandBuffer cmd, uint32_t layer) const {

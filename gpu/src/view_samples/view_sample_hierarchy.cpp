@@ -89,8 +89,7 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
   const vk::raii::ShaderModule shader = context_.shaderModule(shader_view_sample_boxes_comp());
-  pipeline_ = vk::raii::Pipeline(
-      device, nullptr,
+  pipeline_ = context_.createPipeline(
       vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
 }
 

@@ -210,6 +210,25 @@ class Session {
   std::unique_ptr<Impl> impl_;
 };
 
+// What the renderer holds on its device: its memory pool's blocks and its pipelines.
+struct DeviceStatistics {
+  // Device-memory objects (vkAllocateMemory) of the pool and their bytes: buffers and images are
+  // sub-allocated from a few large blocks per memory type, so this is at least what
+  // Rendering::memoryBytes counts of the live resources, and usually more.
+  uint64_t memoryBlocks = 0;
+  uint64_t memoryBlockBytes = 0;
+  // Pipelines made so far (every one while a method is set up, never while a frame records), and
+  // how many of them the driver found in the pipeline cache (0 where it does not report it).
+  uint64_t pipelinesCreated = 0;
+  uint64_t pipelineCacheHits = 0;
+  // The pipeline cache's file (in $XDG_CACHE_HOME/sombra, else ~/.cache/sombra; one per device),
+  // read when the renderer is made and written back when it is destroyed; empty with the
+  // environment variable SOMBRA_PIPELINE_CACHE=off. A corrupt file or one of another device or
+  // driver is ignored with a warning (spdlog) naming it.
+  std::string pipelineCacheFile;
+  bool pipelineCacheLoaded = false;  // the file was valid and handed to the driver
+};
+
 class Renderer {
  public:
   // Creates a headless Vulkan 1.3 instance and device. Throws InputError("--device", ...) when no
@@ -232,6 +251,7 @@ class Renderer {
   // Errors that the validation layer reported so far, and the first few of their messages.
   uint64_t validationErrors() const;
   const std::vector<std::string>& validationMessages() const;
+  DeviceStatistics deviceStatistics() const;
 
   // The features of `method`'s traits this device lacks (or has disabled); empty: it runs here.
   std::vector<DeviceFeature> missingFeatures(const MethodTraits& method) const;

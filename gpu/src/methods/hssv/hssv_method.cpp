@@ -39,24 +39,16 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// hssv_silhouette.comp.glsl over `buffers`, its specialisation constant 0 (kCompressed) saying
-// whether the octree's IDs are compressed.
-ComputeStage createSilhouetteStage(const Context& context, const std::array<const Buffer*, 8>& buffers,
-                                   uint32_t pushBytes, HssvIds encoding) {
-  ComputeBindings bindings = computeBindings(context, std::vector<StorageResource>(buffers.begin(), buffers.end()), pushBytes);
+// hssv_silhouette.comp.glsl over 8 buffers (bound with the octree), its specialisation constant 0
+// (kCompressed) saying whether the octree's IDs are compressed.
+ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding) {
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
   const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
-  ComputeStage s;
-  s.pipeline = bindings.pipeline(context, shader_hssv_silhouette_comp(), &specialization);
-  s.setLayout = std::move(bindings.setLayout);
-  s.pool = std::move(bindings.pool);
-  s.set = std::move(bindings.set);
-  s.layout = std::move(bindings.layout);
-  return s;
+  return computeStageLayout<8>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
 }
 
-// The octree's kernels and buffers; which of its voxels the light is in is decided per frame.
+// The octree's buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
   OctreePath(const Context& context, const Octree& octree, HssvIds encoding) : octree(context, octree, encoding) {
     using Usage = vk::BufferUsageFlagBits;
@@ -69,8 +61,6 @@ struct OctreePath {
   HssvOctreeBuffers octree;
   Buffer ranges;  // uvec4 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
-  ComputeStage rangesStage;
-  ComputeStage silhouetteStage;
 };
 
 class HssvMethod final : public ShadowMethod {
@@ -89,6 +79,9 @@ class HssvMethod final : public ShadowMethod {
                                   {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
                                   sizeof(BruteForceParameters));
     maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
+    // The octree path's kernels are made here, before any frame; their sets wait for its buffers.
+    rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
+    silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
   // The octree is built and uploaded the first time a light is inside its box, so that a scene
@@ -115,12 +108,12 @@ class HssvMethod final : public ShadowMethod {
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                     Access::eShaderStorageWrite);
-      path_->rangesStage.dispatch(cmd, RangesParameters{uint32_t(*lowest), maxWorkGroups_}, 1);
+      rangesStage_.dispatch(cmd, RangesParameters{uint32_t(*lowest), maxWorkGroups_}, 1);
       frame.mark(stage::kEdgeRanges);
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
                     Access::eShaderStorageRead | Access::eIndirectCommandRead);
-      const ComputeStage& s = path_->silhouetteStage;
+      const ComputeStage& s = silhouetteStage_;
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
@@ -149,13 +142,10 @@ class HssvMethod final : public ShadowMethod {
     OctreePath& p = *path_;
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
-    p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
-                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
-                                    sizeof(RangesParameters));
-    p.silhouetteStage = createSilhouetteStage(
-        context_,
-        {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
-        sizeof(SilhouetteParameters), encoding_);
+    bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
+    bindBuffers<8>(context_, silhouetteStage_,
+                   {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(),
+                    &v.copies()});
   }
 
   const Context& context_;
@@ -166,6 +156,8 @@ class HssvMethod final : public ShadowMethod {
   HssvIds encoding_;
   OctreeGeometry geometry_;
   std::optional<OctreePath> path_;  // once a light was inside the octree
+  ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
+  ComputeStage silhouetteStage_;
   uint32_t maxWorkGroups_ = 0;
   ComputeStage bruteForce_;  // lights outside the octree
 };

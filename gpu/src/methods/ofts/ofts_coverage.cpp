@@ -89,7 +89,7 @@ OftsRaster::OftsRaster(const Context& context, const ComputeBindings& bindings, 
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewportState, &raster,
                                       &multisample, nullptr, &blend, nullptr, *bindings.layout);
   info.pNext = &rendering;
-  pipeline_ = vk::raii::Pipeline(context.device(), nullptr, info);
+  pipeline_ = context.createPipeline(info);
 }
 
 void OftsRaster::record(vk::CommandBuffer cmd, const ComputeBindings& bindings, const LightGridFrame& frame) const {

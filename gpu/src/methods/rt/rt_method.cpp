@@ -195,8 +195,7 @@ class RtMethod final : public ShadowMethod {
     const vk::DescriptorSetLayout setLayout = *setLayout_;
     layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
     const vk::raii::ShaderModule shader = context_.shaderModule(shader_rt_shadow_comp());
-    pipeline_ = vk::raii::Pipeline(
-        device, nullptr,
+    pipeline_ = context_.createPipeline(
         vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *layout_));
   }
 
