@@ -163,6 +163,13 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   r.device = renderer_->deviceName();
   r.memoryBytes = g.memoryBytes;
+  const gpu::DeviceStatistics statistics = renderer_->deviceStatistics();
+  r.deviceStatistics = {{"memory_blocks", statistics.memoryBlocks},
+                        {"memory_block_bytes", statistics.memoryBlockBytes},
+                        {"pipelines_created", statistics.pipelinesCreated},
+                        {"pipeline_cache_hits", statistics.pipelineCacheHits},
+                        {"pipeline_cache_file", statistics.pipelineCacheFile},
+                        {"pipeline_cache_loaded", statistics.pipelineCacheLoaded}};
   const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
   if (rays != g.stageMs.end()) {
     for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += (t != GBuffer::kNoHit) * lights.size();

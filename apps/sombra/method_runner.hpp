@@ -51,6 +51,8 @@ struct MethodRendering {
   double shadowRaysPerSecond = 0.0;
   std::string device;                                // GPU methods only
   nlohmann::json memoryBytes = nlohmann::json::object();
+  // GPU methods: the renderer's gpu::DeviceStatistics after the rendering.
+  nlohmann::json deviceStatistics = nlohmann::json::object();
 };
 
 class MethodRunner {

@@ -82,6 +82,7 @@ void runRender(const RenderOptions& o) {
   if (!r.device.empty()) {
     report["device"] = r.device;
     report["memory_bytes"] = r.memoryBytes;
+    report["device_statistics"] = r.deviceStatistics;
   }
   writeText((dir / "render.json").string(), report.dump(2) + "\n");
 

@@ -1,6 +1,7 @@
 #pragma once
-// Instance, device, queue and the helpers every pass shares: memory, buffers, images, one-time
-// command submission and the features the device offers.
+// Instance, device, queue and the helpers every pass shares: memory (a pool of blocks), buffers,
+// images, pipelines (through the pipeline cache), one-time command submission and the features the
+// device offers.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -69,6 +70,8 @@ using FeatureChain = vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::Physica
                                         vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
                                         vk::PhysicalDeviceRayQueryFeaturesKHR>;
 
+// Threading: one thread at a time (ExternalDevice's contract); the memory pool, the pipeline cache
+// and the counters are not synchronized.
 class Context {
  public:
   // Creates its own instance and device.
@@ -76,6 +79,7 @@ class Context {
   // Works on the caller's device (ExternalDevice's contract): the features are those the caller
   // enabled, and the instance and device outlive the context, which destroys neither.
   explicit Context(const ExternalDevice& external);
+  // Writes the pipeline cache back (PipelineCache::save) before the device goes.
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;

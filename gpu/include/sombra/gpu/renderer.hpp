@@ -41,7 +41,9 @@ struct DeviceOptions {
 //   constructor. Vulkan 1.3's dynamicRendering, synchronization2 and maintenance4 must be on;
 //   sombra uses only the features it finds enabled there and in `enabledExtensions` (a method
 //   that needs one left off throws UnsupportedError naming it, as on any device lacking it).
-// - Ownership: sombra destroys neither instance nor device; they must outlive the Renderer.
+// - Ownership: sombra destroys neither instance nor device; they must outlive the Renderer. Its
+//   device memory (a few blocks per memory type, DeviceStatistics) and pipelines are freed when
+//   the Renderer goes; its pipeline cache is its own file, as on its own device.
 // - Threading: sombra records, submits to the queue and waits on its own fences from the thread
 //   calling Renderer/Session functions; the caller must not use that queue at the same time
 //   (vkQueueSubmit's external synchronization) and owns every other queue.
