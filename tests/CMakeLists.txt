@@ -37,6 +37,8 @@ sombra_embed_shader(probe_shaders ${CMAKE_CURRENT_SOURCE_DIR}/gpu/exact_orientat
                     exact_orientation_probe_comp comp)
 target_sources(gpu_exact_orientation_test PRIVATE ${probe_shaders})
 target_include_directories(gpu_exact_orientation_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
+# White-box: the context's memory pool itself (gpu/src).
+target_include_directories(gpu_memory_pool_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)
 # The option matrix compares against digests recorded beside it.
 target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -135,6 +135,15 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
   if (traits.onDevice) r.device = renderer().deviceName();
   r.memoryBytes = g.memoryBytes;
+  if (traits.onDevice) {
+    const gpu::DeviceStatistics statistics = renderer().deviceStatistics();
+    r.deviceStatistics = {{"memory_blocks", statistics.memoryBlocks},
+                          {"memory_block_bytes", statistics.memoryBlockBytes},
+                          {"pipelines_created", statistics.pipelinesCreated},
+                          {"pipeline_cache_hits", statistics.pipelineCacheHits},
+                          {"pipeline_cache_file", statistics.pipelineCacheFile},
+                          {"pipeline_cache_loaded", statistics.pipelineCacheLoaded}};
+  }
   // The ray-traced methods trace one shadow ray per surface sample and light.
   const auto rays = g.stageMs.find(traits.onDevice ? gpu::stage::kShadowRays : gpu::stage::kShadow);
   if (rays != g.stageMs.end()) {

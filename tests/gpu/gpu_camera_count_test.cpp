@@ -8,10 +8,6 @@
 // The cube-edge case (light straight above an edge) is left out: a camera on the line from the
 // light through the edge lies in the plane of a side quad, which it sees edge-on, so half of its
 // view is on the wrong side of that volume whatever its count.
-//
-// The fan's triangle wound the other way gives its two edges at the centre multiplicity 2, so
-// sides of theirs pass through the centre, and their planes through the camera: forced z-pass
-// refuses that view (stencil/near_pyramid.hpp) and --counting auto counts it with z-fail.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -22,7 +18,6 @@
 #include "reference/hand_scenes.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
-#include "sombra/util/error.hpp"
 
 namespace sombra {
 namespace {
@@ -97,13 +92,7 @@ TEST(GpuCameraCount, SegmentThroughASharedDiagonalCountsOnce) {
 }
 
 TEST(GpuCameraCount, SegmentThroughAVertexSharedByAFanCountsOnce) {
-  const Scene scene = fanScene();
-  expectExact(scene, {"zfail", "auto"});
-  gpu::Renderer& renderer = test::validatedRenderer();
-  for (const std::string& method : kMethods) {
-    gpu::MethodOptions options = test::singleFrame(method, true);
-    EXPECT_THROW(renderer.render(scene, kWidth, kHeight, options), InputError) << method;
-  }
+  expectExact(fanScene(), {"zfail", "zpass", "auto"});
 }
 
 }  // namespace

@@ -111,11 +111,15 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       finiteSides_(setup.options.stencil.extrusion == StencilOptions::Extrusion::Finite),
       scissorBox_(setup.options.stencil.scissor == StencilOptions::Scissor::Box),
       counterChoice_(setup.options.stencil.volumeCounter),
+      floatCounterPossible_(counterChoice_ == StencilOptions::VolumeCounter::Float ||
+                            (counterChoice_ == StencilOptions::VolumeCounter::Auto && setup.context.features().floatCounter &&
+                             setup.scene.triangleCount() > kStencilCapacity)),
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
   SOMBRA_CHECK(context.features().depthClamp);
   const auto& device = context.device();
+  if (floatCounterPossible_) createFloatPipelines();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(VolumeView));
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, {}, push));
   VolumePipelineShaders shaders;
@@ -169,22 +173,25 @@ vk::raii::Pipeline ShadowVolumePass::createIncrementPipeline() const {
   vk::GraphicsPipelineCreateInfo info({}, stages, &noInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *incrementLayout_);
   info.pNext = &rendering;
-  return vk::raii::Pipeline(context_.device(), nullptr, info);
+  return context_.createPipeline(info);
 }
 
 VolumePipeline ShadowVolumePass::createPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders) const {
   VolumePipeline p;
-  p.layout_ = layout;
-  p.shaders_ = shaders;
-  const StencilCounting first = choice_ == StencilOptions::Counting::ZFail ? StencilCounting::ZFail : StencilCounting::ZPass;
-  p.pipelines_[size_t(VolumeCounter::Stencil)][size_t(first)] =
-      createCountingPipeline(layout, shaders, VolumeCounter::Stencil, first);
+  for (const VolumeCounter counter : {VolumeCounter::Stencil, VolumeCounter::Float}) {
+    if (counter == VolumeCounter::Float && !floatCounterPossible_) continue;
+    for (const StencilCounting counting : {StencilCounting::ZFail, StencilCounting::ZPass}) {
+      const bool possible = counting == StencilCounting::ZPass ? choice_ != StencilOptions::Counting::ZFail
+                                                               : choice_ != StencilOptions::Counting::ZPass;
+      if (possible) p.pipelines_[size_t(counter)][size_t(counting)] = createCountingPipeline(layout, shaders, counter, counting);
+    }
+  }
   return p;
 }
 
 void ShadowVolumePass::bind(vk::CommandBuffer cmd, const VolumePipeline& pipeline) const {
-  vk::raii::Pipeline& p = pipeline.pipelines_[size_t(counter_)][size_t(counting_)];
-  if (!*p) p = createCountingPipeline(pipeline.layout_, pipeline.shaders_, counter_, counting_);
+  const vk::raii::Pipeline& p = pipeline.pipelines_[size_t(counter_)][size_t(counting_)];
+  SOMBRA_CHECK(*p);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *p);
 }
 
@@ -236,7 +243,7 @@ vk::raii::Pipeline ShadowVolumePass::createCountingPipeline(vk::PipelineLayout l
                                       shaders.patchControlPoints > 0 ? &tessellation : nullptr, &viewport, &raster,
                                       &multisample, &depth, &blend, &dynamicState, layout);
   info.pNext = &rendering;
-  return vk::raii::Pipeline(context_.device(), nullptr, info);
+  return context_.createPipeline(info);
 }
 
 VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
@@ -251,26 +258,41 @@ VolumeCounter ShadowVolumePass::chooseCounter(const glm::vec4& light) const {
   return VolumeCounter::Float;
 }
 
-void ShadowVolumePass::createFloatCounts() const {
+void ShadowVolumePass::createFloatPipelines() {
   Context::require(context_.features().floatCounter, "method " + method_ + " (more than 255 overlapping volumes)",
                    "blendable R32_SFLOAT colour attachments");
-  const GBufferTargets& t = gbuffer_.targets();
-  FloatCounts c;
-  c.image = context_.createImage(t.width, t.height, kCountFormat,
-                                 vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage,
-                                 vk::ImageAspectFlagBits::eColor);
   const auto& device = context_.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;
   const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageBuffer, 1, compute)};
-  c.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  FloatPipelines p;
+  p.setLayout = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+  const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
+  const vk::DescriptorSetLayout setLayout = *p.setLayout;
+  p.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const vk::raii::ShaderModule shader = context_.shaderModule(shader_volume_count_mask_comp());
+  p.mask = context_.createPipeline(
+      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *p.layout));
+  floatPipelines_.emplace(std::move(p));
+}
+
+void ShadowVolumePass::createFloatCounts() const {
+  // floatCounterPossible_ holds for every light chooseCounter() gives the float counter.
+  SOMBRA_CHECK(floatPipelines_.has_value());
+  const GBufferTargets& t = gbuffer_.targets();
+  FloatCounts c;
+  c.image = context_.createImage(t.width, t.height, kCountFormat,
+                                 vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eStorage,
+                                 vk::ImageAspectFlagBits::eColor);
+  const auto& device = context_.device();
   const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
                                 vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 1)};
   c.pool = vk::raii::DescriptorPool(
       device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
-  c.set = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *c.setLayout)).front());
+  c.set = std::move(
+      vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*c.pool, *floatPipelines_->setLayout)).front());
   const std::array images = {vk::DescriptorImageInfo({}, *c.image.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.triangle.view, vk::ImageLayout::eGeneral),
                              vk::DescriptorImageInfo({}, *t.mask.view, vk::ImageLayout::eGeneral)};
@@ -280,13 +302,6 @@ void ShadowVolumePass::createFloatCounts() const {
     writes[i] = vk::WriteDescriptorSet(*c.set, i, 0, vk::DescriptorType::eStorageImage, images[i]);
   writes[3] = vk::WriteDescriptorSet(*c.set, 3, 0, vk::DescriptorType::eStorageBuffer, {}, count);
   device.updateDescriptorSets(writes, {});
-  const vk::PushConstantRange push(compute, 0, sizeof(MaskParameters));
-  const vk::DescriptorSetLayout setLayout = *c.setLayout;
-  c.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
-  const vk::raii::ShaderModule shader = context_.shaderModule(shader_volume_count_mask_comp());
-  c.mask = vk::raii::Pipeline(
-      device, nullptr,
-      vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, compute, *shader, "main"), *c.layout));
   counts_.emplace(std::move(c));
 }
 
@@ -452,9 +467,9 @@ void ShadowVolumePass::recordMask(const FrameInputs& frame) const {
                   Access::eColorAttachmentWrite | Access::eShaderStorageWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead);
     const GBufferTargets& t = gbuffer_.targets();
-    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *counts_->mask);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *counts_->layout, 0, *counts_->set, {});
-    cmd.pushConstants<MaskParameters>(*counts_->layout, vk::ShaderStageFlagBits::eCompute, 0,
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *floatPipelines_->mask);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *floatPipelines_->layout, 0, *counts_->set, {});
+    cmd.pushConstants<MaskParameters>(*floatPipelines_->layout, vk::ShaderStageFlagBits::eCompute, 0,
                                       MaskParameters{frame.lightIndex, zPass ? 1u : 0u});
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
   }

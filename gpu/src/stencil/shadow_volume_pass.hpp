@@ -66,18 +66,17 @@ struct VolumePipelineShaders {
 };
 
 // A method's volume pipeline for each counter and counting; ShadowVolumePass::bind() binds the one
-// of the light being recorded. The stencil one of the first counting the pass may take is made
-// with it, every other the first time a light needs it.
+// of the light being recorded. Every one a light may need (the float counter's where
+// floatCounterPossible_, each counting the option allows) is made with it, so recording never
+// makes a pipeline.
 class VolumePipeline {
  public:
   VolumePipeline() = default;
 
  private:
   friend class ShadowVolumePass;
-  vk::PipelineLayout layout_;
-  VolumePipelineShaders shaders_;
   // [counter][counting], VolumeCounter and StencilCounting as indices.
-  mutable std::array<std::array<vk::raii::Pipeline, 2>, 2> pipelines_{{{nullptr, nullptr}, {nullptr, nullptr}}};
+  std::array<std::array<vk::raii::Pipeline, 2>, 2> pipelines_{{{nullptr, nullptr}, {nullptr, nullptr}}};
 };
 
 class ShadowVolumePass {
@@ -143,15 +142,18 @@ class ShadowVolumePass {
   uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
 
  private:
-  // The float counter's image and its mask stage, which adds z-pass's camera count (whole, where
-  // the stencil's increments add it modulo 256).
-  struct FloatCounts {
-    Image image;
+  // The float counter's mask stage, which adds z-pass's camera count (whole, where the stencil's
+  // increments add it modulo 256), made at set-up where floatCounterPossible_.
+  struct FloatPipelines {
     vk::raii::DescriptorSetLayout setLayout{nullptr};
-    vk::raii::DescriptorPool pool{nullptr};
-    vk::raii::DescriptorSet set{nullptr};
     vk::raii::PipelineLayout layout{nullptr};
     vk::raii::Pipeline mask{nullptr};
+  };
+  // The float counter's image and the mask stage's set over it, made when a light first needs them.
+  struct FloatCounts {
+    Image image;
+    vk::raii::DescriptorPool pool{nullptr};
+    vk::raii::DescriptorSet set{nullptr};
   };
   // The last answer of counting(): the question is asked several times per light.
   struct CountingQuery {
@@ -164,7 +166,8 @@ class ShadowVolumePass {
   vk::raii::Pipeline createCountingPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders,
                                             VolumeCounter counter, StencilCounting counting) const;
   vk::raii::Pipeline createIncrementPipeline() const;
-  // Makes counts_ (UnsupportedError without floatCounter).
+  // Makes floatPipelines_ (UnsupportedError without floatCounter).
+  void createFloatPipelines();
   void createFloatCounts() const;
   void recordCameraCount(const FrameInputs& frame) const;
   void beginRendering(vk::CommandBuffer cmd, bool clear) const;
@@ -177,6 +180,9 @@ class ShadowVolumePass {
   bool finiteSides_;  // StencilOptions::extrusion is Finite (applies to z-pass frames)
   bool scissorBox_;   // StencilOptions::scissor is Box
   StencilOptions::VolumeCounter counterChoice_;
+  // Some light may take the float counter: its pipelines are made at set-up, so that recording
+  // never makes one.
+  bool floatCounterPossible_;
   std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
@@ -187,6 +193,7 @@ class ShadowVolumePass {
   mutable StencilCounting counting_ = StencilCounting::ZPass;
   mutable std::optional<CountingQuery> lastQuery_;
   mutable vk::Rect2D scissor_;
+  std::optional<FloatPipelines> floatPipelines_;
   mutable std::optional<FloatCounts> counts_;
   // The camera's count: crossings, then the stencil increments' draw command (made always, the
   // float mask stage binds it; filled where some frame may count with z-pass).
