@@ -29,6 +29,8 @@ find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(hwy REQUIRED)
 find_package(embree 3 REQUIRED)
+# Header-only (5.5), with GMP and MPFR: the exact referee's filtered predicates.
+find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)

@@ -47,7 +47,7 @@ target_sources(sombra_silhouette PRIVATE ${opencl_embedded})
 target_compile_definitions(sombra_silhouette PRIVATE CL_TARGET_OPENCL_VERSION=120)
 sombra_module(shadow_volume DEPS sombra::silhouette)
 sombra_module(octree DEPS sombra::silhouette TBB::tbb)
-sombra_module(reference DEPS sombra::scene sombra::topology sombra::image embree TBB::tbb)
+sombra_module(reference DEPS sombra::scene sombra::topology sombra::image embree TBB::tbb CGAL::CGAL hwy::hwy)
 
 add_library(sombra_core INTERFACE)
 add_library(sombra::core ALIAS sombra_core)

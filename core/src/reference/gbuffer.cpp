@@ -7,22 +7,10 @@
 
 #include "flush_denormals.hpp"
 #include "packet_tiles.hpp"
+#include "sample_position.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
 
 namespace sombra {
-namespace {
-
-glm::vec3 normalTowards(const Scene& scene, uint32_t triangle, const glm::vec3& rayDirection) {
-  const glm::uvec3 t = scene.triangles[triangle];
-  const glm::vec3 p0 = scene.positions[t.x];
-  const glm::vec3 n = glm::cross(scene.positions[t.y] - p0, scene.positions[t.z] - p0);
-  const float length = glm::length(n);
-  // Embree only reports hits on triangles of non-zero area, but their cross product may underflow.
-  if (!(length > 0.0f)) return -glm::normalize(rayDirection);
-  return glm::dot(n, rayDirection) > 0.0f ? -n / length : n / length;
-}
-
-}  // namespace
 
 GBuffer traceGBuffer(const EmbreeScene& embree, const Scene& scene, const Camera& camera, uint32_t width,
                      uint32_t height) {
@@ -71,8 +59,9 @@ GBuffer traceGBuffer(const EmbreeScene& embree, const Scene& scene, const Camera
         const size_t i = size_t(y0 + tiles.laneY[lane]) * width + x0 + tiles.laneX[lane];
         const glm::vec3 d(packet.ray.dir_x[lane], packet.ray.dir_y[lane], packet.ray.dir_z[lane]);
         const uint32_t triangle = packet.hit.primID[lane];
-        g.position[i] = rays.origin() + packet.ray.tfar[lane] * d;
-        g.normal[i] = normalTowards(scene, triangle, d);
+        const glm::uvec3 t = scene.triangles[triangle];
+        g.position[i] = samplePosition(rays.origin(), d, scene.positions[t.x], scene.positions[t.y], scene.positions[t.z]);
+        g.normal[i] = facingNormal(scene.positions[t.x], scene.positions[t.y], scene.positions[t.z], d);
         g.triangle[i] = triangle;
       }
     }

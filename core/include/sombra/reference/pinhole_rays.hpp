@@ -36,4 +36,16 @@ class PinholeRays {
   float pixelScale_, halfWidth_, halfHeight_;
 };
 
+// Where the ray origin + s direction (s > 0 not required) meets the plane of the triangle a b c,
+// rounded to float: within sampleError() of the exact point on every axis. Computed in double
+// where a bound on that computation's error shows it suffices, else with exact rationals. The
+// ray must meet the plane in one point (direction not parallel to it, a b c not collinear);
+// otherwise the result is not finite.
+glm::vec3 samplePosition(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& a, const glm::vec3& b,
+                         const glm::vec3& c);
+
+// The bound samplePosition() keeps to: one ulp of the position's largest coordinate magnitude
+// (at least the smallest normal float).
+float sampleError(const glm::vec3& position);
+
 }  // namespace sombra

@@ -1,0 +1,412 @@
+// The G-buffer of a tile of 8x8 pixels: its primary rays from the camera C traced through a
+// TriangleBvh by the tile's frustum, nearest first, and the hit samples written (Google Highway,
+// dynamic dispatch).
+//
+// Frustum: the rays C + t d, t in [0, tMax], d in the box of the tile's directions; a node's box
+// is tested as in tile_shadow_kernel.cpp, tMax the largest hit parameter found so far (each
+// ray's hit can only come closer).
+//
+// Leaf test for triangle T (corners v_j, stored normal n): with V = n . (v0 - C) and s = sign(V),
+// the ray d meets the closed triangle iff s e_j >= 0 for the three edge functions e_j = m_j . d,
+// m_j = (a - C) x (b - a) for the edge's corners a, b taken in a fixed order (the smaller point
+// first, lexicographically) and negated when T runs the edge the other way: a triangle sharing
+// the edge computes the same m_j bit for bit, so no ray slips between the two. It meets T's plane
+// at t = |V| / (s n . d).
+//
+// The samples: PinholeRays::direction() and samplePosition()'s double path (sample_position.hpp)
+// computed lane by lane with the same operations in the same order, so every value is the one
+// the scalar code gives; facingNormal() from each triangle's float normal and its unit normal.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "reference/tile_primary_kernel.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "sample_position.hpp"
+#include "tile_kernels.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace sombra::tile_kernels::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+constexpr float kCullSlack = 0x1p-20f;
+constexpr float kTiny = 1e-30f;
+constexpr uint32_t kSide = 8;  // tile side in pixels
+constexpr uint32_t kRays = kSide * kSide;
+
+struct PrimaryFrustum {
+  float origin[3];
+  float invLow[3], invHigh[3];
+  bool lowPositive[3], highPositive[3];
+};
+
+HWY_INLINE uint32_t PrimaryChildren(const TriangleBvh::Node& node, const PrimaryFrustum& f, float tMax,
+                                    float* entry) {
+  const hn::CappedTag<float, TriangleBvh::kWidth> dc;
+  const size_t n = hn::Lanes(dc);
+  uint32_t bits = 0;
+  for (size_t c = 0; c < TriangleBvh::kWidth; c += n) {
+    auto lower = hn::Zero(dc);
+    auto upper = hn::Set(dc, tMax);
+    for (int k = 0; k < 3; ++k) {
+      const auto origin = hn::Set(dc, f.origin[k]);
+      const auto toUpper = hn::Mul(hn::Sub(hn::Load(dc, node.upper[k] + c), origin), hn::Set(dc, f.invLow[k]));
+      const auto toLower = hn::Mul(hn::Sub(hn::Load(dc, node.lower[k] + c), origin), hn::Set(dc, f.invHigh[k]));
+      if (f.lowPositive[k])
+        upper = hn::Min(upper, toUpper);
+      else
+        lower = hn::Max(lower, toUpper);
+      if (f.highPositive[k])
+        lower = hn::Max(lower, toLower);
+      else
+        upper = hn::Min(upper, toLower);
+    }
+    const auto meets =
+        hn::Le(hn::Mul(lower, hn::Set(dc, 1.0f - kCullSlack)), hn::Mul(upper, hn::Set(dc, 1.0f + kCullSlack)));
+    hn::Store(lower, dc, entry + c);
+    uint8_t maskBits[8] = {};
+    hn::StoreMaskBits(dc, meets, maskBits);
+    bits |= (uint32_t(maskBits[0]) & ((1u << n) - 1u)) << c;
+  }
+  return bits;
+}
+
+HWY_INLINE bool PointLess(const float* a, const float* b) {
+  if (a[0] != b[0]) return a[0] < b[0];
+  if (a[1] != b[1]) return a[1] < b[1];
+  return a[2] < b[2];
+}
+
+// The nearest hit of each of the 64 rays: t (+inf: none) and the index of the triangle hit in
+// TriangleBvh::triangles() (kNoTriangle: none).
+void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, const float* dy, const float* dz,
+               float* tHit, uint32_t* slot, TileCounters& counters) {
+  const hn::CappedTag<float, 16> df;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const size_t n = hn::Lanes(df);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (uint32_t v = 0; v < kRays; v += uint32_t(n)) {
+    hn::Store(hn::Set(df, inf), df, tHit + v);
+    hn::Store(hn::Set(du, TriangleBvh::kNoTriangle), du, slot + v);
+  }
+  if (bvh.empty()) return;
+
+  PrimaryFrustum f;
+  const float* axes[3] = {dx, dy, dz};
+  for (int k = 0; k < 3; ++k) {
+    f.origin[k] = origin[k];
+    float lo = axes[k][0], hi = axes[k][0];
+    for (uint32_t i = 1; i < kRays; ++i) lo = std::min(lo, axes[k][i]), hi = std::max(hi, axes[k][i]);
+    if (lo == 0.0f) lo = -kTiny;
+    if (hi == 0.0f) hi = kTiny;
+    f.invLow[k] = 1.0f / lo;
+    f.invHigh[k] = 1.0f / hi;
+    f.lowPositive[k] = lo > 0.0f;
+    f.highPositive[k] = hi > 0.0f;
+  }
+  float tMax = inf;
+
+  const TriangleBvh::Node* nodes = bvh.nodes();
+  const TriangleBvh::Triangle* triangles = bvh.triangles();
+  struct Entry {
+    uint32_t ref;
+    float t;
+  };
+  Entry stack[TriangleBvh::kWidth * TriangleBvh::kMaxDepth];
+  uint32_t top = 0;
+  stack[top++] = {0, 0.0f};
+  while (top > 0) {
+    const Entry item = stack[--top];
+    if (item.t * (1.0f - kCullSlack) > tMax * (1.0f + kCullSlack)) continue;
+    const uint32_t ref = item.ref;
+    if (!TriangleBvh::isLeaf(ref)) {
+      ++counters.nodes;
+      const TriangleBvh::Node& node = nodes[ref];
+      alignas(64) float entry[TriangleBvh::kWidth];
+      uint32_t bits = PrimaryChildren(node, f, tMax, entry);
+      // Nearest child on top of the stack.
+      uint32_t order[TriangleBvh::kWidth];
+      uint32_t hits = 0;
+      while (bits) {
+        const uint32_t c = uint32_t(__builtin_ctz(bits));
+        bits &= bits - 1;
+        uint32_t k = hits++;
+        while (k > 0 && entry[order[k - 1]] < entry[c]) order[k] = order[k - 1], --k;
+        order[k] = c;
+      }
+      for (uint32_t k = 0; k < hits; ++k) {
+        const uint32_t child = node.child[order[k]];
+        stack[top++] = {child, entry[order[k]]};
+        if (TriangleBvh::isLeaf(child)) {
+          const char* address = reinterpret_cast<const char*>(triangles + TriangleBvh::leafFirst(child));
+          for (uint32_t line = 0; line < TriangleBvh::leafSize(child); ++line) __builtin_prefetch(address + 64 * line);
+        } else {
+          const char* address = reinterpret_cast<const char*>(nodes + child);
+          for (uint32_t line = 0; line < sizeof(TriangleBvh::Node); line += 64) __builtin_prefetch(address + line);
+        }
+      }
+      continue;
+    }
+    ++counters.leaves;
+    const uint32_t first = TriangleBvh::leafFirst(ref);
+    const uint32_t size = TriangleBvh::leafSize(ref);
+    bool updated = false;
+    for (uint32_t index = first; index < first + size; ++index) {
+      const TriangleBvh::Triangle& tri = triangles[index];
+      const auto& v = tri.corner;
+      const float volume = tri.normal[0] * (v[0][0] - origin[0]) + tri.normal[1] * (v[0][1] - origin[1]) +
+                           tri.normal[2] * (v[0][2] - origin[2]);
+      if (volume == 0.0f) continue;
+      const float sign = volume > 0.0f ? 1.0f : -1.0f;
+      float m[3][3];
+      for (int j = 0; j < 3; ++j) {
+        const float* a = v[j];
+        const float* b = v[(j + 1) % 3];
+        const bool forward = PointLess(a, b);
+        const float* base = forward ? a : b;
+        const float* other = forward ? b : a;
+        const float r[3] = {base[0] - origin[0], base[1] - origin[1], base[2] - origin[2]};
+        const float e[3] = {other[0] - base[0], other[1] - base[1], other[2] - base[2]};
+        const float c[3] = {r[1] * e[2] - r[2] * e[1], r[2] * e[0] - r[0] * e[2], r[0] * e[1] - r[1] * e[0]};
+        const float s = forward ? sign : -sign;
+        for (int k = 0; k < 3; ++k) m[j][k] = s * c[k];
+      }
+      const auto m00 = hn::Set(df, m[0][0]), m01 = hn::Set(df, m[0][1]), m02 = hn::Set(df, m[0][2]);
+      const auto m10 = hn::Set(df, m[1][0]), m11 = hn::Set(df, m[1][1]), m12 = hn::Set(df, m[1][2]);
+      const auto m20 = hn::Set(df, m[2][0]), m21 = hn::Set(df, m[2][1]), m22 = hn::Set(df, m[2][2]);
+      const auto n0 = hn::Set(df, sign * tri.normal[0]), n1 = hn::Set(df, sign * tri.normal[1]);
+      const auto n2 = hn::Set(df, sign * tri.normal[2]);
+      const auto distance = hn::Set(df, std::abs(volume));
+      const auto hitSlot = hn::Set(du, index);
+      const auto zero = hn::Zero(df);
+      for (uint32_t w = 0; w < kRays; w += uint32_t(n)) {
+        const auto x = hn::Load(df, dx + w), y = hn::Load(df, dy + w), z = hn::Load(df, dz + w);
+        // Each e_j in the same order of operations in every triangle, so that shared edges agree.
+        const auto e0 = hn::Add(hn::Add(hn::Mul(m00, x), hn::Mul(m01, y)), hn::Mul(m02, z));
+        const auto e1 = hn::Add(hn::Add(hn::Mul(m10, x), hn::Mul(m11, y)), hn::Mul(m12, z));
+        const auto e2 = hn::Add(hn::Add(hn::Mul(m20, x), hn::Mul(m21, y)), hn::Mul(m22, z));
+        const auto inside = hn::And(hn::And(hn::Ge(e0, zero), hn::Ge(e1, zero)), hn::Ge(e2, zero));
+        if (hn::AllFalse(df, inside)) continue;
+        const auto along = hn::MulAdd(n0, x, hn::MulAdd(n1, y, hn::Mul(n2, z)));
+        const auto current = hn::Load(df, tHit + w);
+        const auto hit = hn::And(inside, hn::And(hn::Gt(along, zero), hn::Lt(distance, hn::Mul(current, along))));
+        if (hn::AllFalse(df, hit)) continue;
+        const auto tNew = hn::Div(distance, along);
+        const auto closer = hn::And(hit, hn::Lt(tNew, current));
+        hn::Store(hn::IfThenElse(closer, tNew, current), df, tHit + w);
+        const auto slots = hn::Load(du, slot + w);
+        hn::Store(hn::IfThenElse(hn::RebindMask(du, closer), hitSlot, slots), du, slot + w);
+        updated = true;
+      }
+    }
+    if (updated) {
+      auto most = hn::Zero(df);
+      for (uint32_t w = 0; w < kRays; w += uint32_t(n)) most = hn::Max(most, hn::Load(df, tHit + w));
+      tMax = hn::GetLane(hn::MaxOfLanes(df, most));
+    }
+  }
+}
+
+// sampleOnPlane() and sampleInDouble()'s test for the lanes i.. of one vector of rays that all
+// meet the same plane: lanes in `take` get their positions and whether each is precise.
+template <class DD>
+HWY_INLINE void SampleLanes(DD dd, const SamplePlane& plane, const double* origin, const float* const dir[3], size_t i,
+                            uint32_t take, float* px, float* py, float* pz, uint8_t* precise) {
+  const hn::Rebind<float, DD> dh;
+  const auto dx = hn::PromoteTo(dd, hn::LoadU(dh, dir[0] + i)), dy = hn::PromoteTo(dd, hn::LoadU(dh, dir[1] + i));
+  const auto dz = hn::PromoteTo(dd, hn::LoadU(dh, dir[2] + i));
+  const auto nx = hn::Set(dd, plane.n[0]), ny = hn::Set(dd, plane.n[1]), nz = hn::Set(dd, plane.n[2]);
+  const auto mx = hn::Set(dd, plane.m[0]), my = hn::Set(dd, plane.m[1]), mz = hn::Set(dd, plane.m[2]);
+  const auto ox = hn::Set(dd, origin[0]), oy = hn::Set(dd, origin[1]), oz = hn::Set(dd, origin[2]);
+  const auto along = hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz));
+  const auto alongMagnitude =
+      hn::Add(hn::Add(hn::Mul(mx, hn::Abs(dx)), hn::Mul(my, hn::Abs(dy))), hn::Mul(mz, hn::Abs(dz)));
+  const auto s = hn::Div(hn::Set(dd, plane.offset), along);
+  const auto qx = hn::Add(ox, hn::Mul(s, dx)), qy = hn::Add(oy, hn::Mul(s, dy)), qz = hn::Add(oz, hn::Mul(s, dz));
+  const auto u = hn::Set(dd, kRoundoff);
+  const auto relative =
+      hn::Mul(u, hn::Add(hn::Add(hn::Set(dd, kOffsetUnits * plane.offsetMagnitude / std::abs(plane.offset)),
+                                 hn::Div(hn::Mul(hn::Set(dd, kAlongUnits), alongMagnitude), hn::Abs(along))),
+                         hn::Set(dd, 3.0)));
+  const auto reach = hn::Max(hn::Abs(hn::Mul(s, dx)), hn::Max(hn::Abs(hn::Mul(s, dy)), hn::Abs(hn::Mul(s, dz))));
+  const auto size = hn::Max(hn::Abs(qx), hn::Max(hn::Abs(qy), hn::Abs(qz)));
+  const auto error = hn::Add(hn::Mul(reach, relative), hn::Mul(hn::Mul(hn::Set(dd, 2.0), u), size));
+  const auto fx = hn::DemoteTo(dh, qx), fy = hn::DemoteTo(dh, qy), fz = hn::DemoteTo(dh, qz);
+  // sampleUlp of the float position.
+  const hn::RebindToUnsigned<decltype(dh)> duh;
+  const auto biggest = hn::Max(hn::Abs(fx), hn::Max(hn::Abs(fy), hn::Abs(fz)));
+  const auto exponent = hn::ShiftRight<23>(hn::BitCast(duh, biggest));
+  const auto ulp = hn::IfThenElse(hn::RebindMask(dh, hn::Gt(exponent, hn::Set(duh, 24u))),
+                                  hn::BitCast(dh, hn::ShiftLeft<23>(hn::Sub(exponent, hn::Set(duh, 23u)))),
+                                  hn::Set(dh, 0x1p-126f));
+  const auto ok = hn::Le(error, hn::Mul(hn::Set(dd, 0.5), hn::PromoteTo(dd, ulp)));
+  const size_t lanes = hn::Lanes(dd);
+  alignas(64) float bx[16], by[16], bz[16];
+  alignas(64) double okBits[16];
+  hn::Store(fx, dh, bx), hn::Store(fy, dh, by), hn::Store(fz, dh, bz);
+  hn::Store(hn::IfThenElseZero(ok, hn::Set(dd, 1.0)), dd, okBits);
+  for (size_t k = 0; k < lanes; ++k) {
+    if (!((take >> k) & 1u)) continue;
+    px[i + k] = bx[k], py[i + k] = by[k], pz[i + k] = bz[k];
+    precise[i + k] = okBits[k] != 0.0;
+  }
+}
+
+void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, uint32_t x0, uint32_t y0,
+                          const GBufferTarget& target, GBufferTileLeftovers& leftovers, TileCounters& counters) {
+  const hn::CappedTag<float, 16> df;
+  const size_t n = hn::Lanes(df);
+  // Directions of PinholeRays::direction(x + 0.5, y + 0.5); lanes outside the image repeat the
+  // tile's first pixel, which is inside.
+  alignas(64) float dx[kRays], dy[kRays], dz[kRays];
+  {
+    const hn::RebindToSigned<decltype(df)> di;
+    const auto lane = hn::Iota(di, 0);
+    const auto scale = hn::Set(df, view.pixelScale), halfWidth = hn::Set(df, view.halfWidth);
+    const auto halfHeight = hn::Set(df, view.halfHeight), half = hn::Set(df, 0.5f);
+    const auto first = hn::Set(df, float(x0)), firstRow = hn::Set(df, float(y0));
+    const auto width = hn::Set(df, float(view.width)), height = hn::Set(df, float(view.height));
+    for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+      const auto index = hn::Add(lane, hn::Set(di, int32_t(i)));
+      auto x = hn::Add(first, hn::ConvertTo(df, hn::And(index, hn::Set(di, int32_t(kSide - 1)))));
+      auto y = hn::Add(firstRow, hn::ConvertTo(df, hn::ShiftRight<3>(index)));
+      static_assert(kSide == 8);
+      const auto outside = hn::Or(hn::Ge(x, width), hn::Ge(y, height));
+      x = hn::IfThenElse(outside, first, x);
+      y = hn::IfThenElse(outside, firstRow, y);
+      const auto a = hn::Sub(hn::Mul(hn::Add(x, half), scale), halfWidth);
+      const auto b = hn::Sub(halfHeight, hn::Mul(hn::Add(y, half), scale));
+      float* const out[3] = {dx, dy, dz};
+      for (int k = 0; k < 3; ++k) {
+        const auto d = hn::Add(hn::Add(hn::Set(df, view.forward[k]), hn::Mul(a, hn::Set(df, view.right[k]))),
+                               hn::Mul(b, hn::Set(df, view.up[k])));
+        hn::Store(d, df, out[k] + i);
+      }
+    }
+  }
+  alignas(64) float tHit[kRays];
+  alignas(64) uint32_t slot[kRays];
+  TraceRays(bvh, view.origin, dx, dy, dz, tHit, slot, counters);
+
+  // The distinct triangles hit, and each ray's.
+  const TriangleBvh::Triangle* triangles = bvh.triangles();
+  uint32_t unique[kRays];
+  uint64_t lanesOf[kRays];
+  uint32_t uniqueCount = 0;
+  alignas(64) uint32_t triangle[kRays];
+  for (uint32_t i = 0; i < kRays; ++i) {
+    triangle[i] = TriangleBvh::kNoTriangle;
+    if (slot[i] == TriangleBvh::kNoTriangle) continue;
+    uint32_t u = uniqueCount;
+    if (u > 0 && unique[u - 1] == slot[i]) u = u - 1;
+    for (uint32_t k = 0; k < uniqueCount && u == uniqueCount; ++k)
+      if (unique[k] == slot[i]) u = k;
+    if (u == uniqueCount) {
+      unique[uniqueCount] = slot[i];
+      lanesOf[uniqueCount++] = 0;
+    }
+    lanesOf[u] |= 1ull << i;
+    triangle[i] = triangles[slot[i]].id;
+  }
+  // Per distinct triangle: the samples of its rays (samplePosition()'s double path) and their
+  // normals (facingNormal()).
+  alignas(64) float px[kRays] = {}, py[kRays] = {}, pz[kRays] = {}, nx[kRays] = {}, ny[kRays] = {}, nz[kRays] = {};
+  alignas(64) uint8_t precise[kRays] = {};
+  {
+    const hn::CappedTag<double, 8> dd;
+    const size_t lanes = hn::Lanes(dd);
+    const double origin[3] = {view.origin[0], view.origin[1], view.origin[2]};
+    const glm::vec3 o(view.origin[0], view.origin[1], view.origin[2]);
+    const float* const dirs[3] = {dx, dy, dz};
+    for (uint32_t u = 0; u < uniqueCount; ++u) {
+      const TriangleBvh::Triangle& tri = triangles[unique[u]];
+      const auto corner = [&](int c) { return glm::vec3(tri.corner[c][0], tri.corner[c][1], tri.corner[c][2]); };
+      const SamplePlane plane = samplePlane(o, corner(0), corner(1), corner(2));
+      const uint64_t mask = lanesOf[u];
+      for (size_t i = 0; i < kRays; i += lanes) {
+        const uint32_t take = uint32_t((mask >> i) & ((1ull << lanes) - 1ull));
+        if (take) SampleLanes(dd, plane, origin, dirs, i, take, px, py, pz, precise);
+      }
+      const float* face = target.faceNormal + 3 * size_t(tri.id);
+      const float* unit = target.unitNormal + 3 * size_t(tri.id);
+      const auto fx = hn::Set(df, face[0]), fy = hn::Set(df, face[1]), fz = hn::Set(df, face[2]);
+      const auto ux = hn::Set(df, unit[0]), uy = hn::Set(df, unit[1]), uz = hn::Set(df, unit[2]);
+      for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+        if (((mask >> i) & ((n >= 64 ? 0ull : 1ull << n) - 1ull)) == 0) continue;
+        const auto x = hn::Load(df, dx + i), y = hn::Load(df, dy + i), z = hn::Load(df, dz + i);
+        const auto dot = hn::Add(hn::Add(hn::Mul(fx, x), hn::Mul(fy, y)), hn::Mul(fz, z));
+        const auto flip = hn::Gt(dot, hn::Zero(df));
+        const auto mine = hn::RebindMask(df, hn::Eq(hn::Load(hn::RebindToUnsigned<decltype(df)>(), slot + i),
+                                                   hn::Set(hn::RebindToUnsigned<decltype(df)>(), unique[u])));
+        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(ux), ux), hn::Load(df, nx + i)), df, nx + i);
+        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uy), uy), hn::Load(df, ny + i)), df, ny + i);
+        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uz), uz), hn::Load(df, nz + i)), df, nz + i);
+      }
+    }
+  }
+  // Write the tile's pixels row by row; note the ones the vectors cannot finish.
+  const hn::CappedTag<float, kSide> dr;
+  const hn::RebindToUnsigned<decltype(dr)> dru;
+  const size_t rowLanes = hn::Lanes(dr);
+  const auto none = hn::Set(dru, TriangleBvh::kNoTriangle);
+  const uint32_t columns = std::min(kSide, view.width - x0), rows = std::min(kSide, view.height - y0);
+  for (uint32_t row = 0; row < rows; ++row) {
+    const size_t first = size_t(y0 + row) * view.width + x0;
+    for (uint32_t c = 0; c < kSide; c += uint32_t(rowLanes)) {
+      const uint32_t i = row * kSide + c;
+      const auto ids = hn::Load(dru, triangle + i);
+      const auto hit = hn::Ne(ids, none);
+      const auto hitF = hn::RebindMask(dr, hit);
+      const auto x = hn::IfThenElseZero(hitF, hn::Load(dr, px + i)), y = hn::IfThenElseZero(hitF, hn::Load(dr, py + i));
+      const auto z = hn::IfThenElseZero(hitF, hn::Load(dr, pz + i));
+      const auto u = hn::IfThenElseZero(hitF, hn::Load(dr, nx + i)), v = hn::IfThenElseZero(hitF, hn::Load(dr, ny + i));
+      const auto w = hn::IfThenElseZero(hitF, hn::Load(dr, nz + i));
+      const auto out = hn::IfThenElse(hit, ids, hn::Set(dru, GBuffer::kNoHit));
+      if (c + rowLanes <= columns) {
+        hn::StoreInterleaved3(x, y, z, dr, &target.position[first + c].x);
+        hn::StoreInterleaved3(u, v, w, dr, &target.normal[first + c].x);
+        hn::StoreU(out, dru, target.triangle + first + c);
+      } else {
+        alignas(64) float bx[kSide], by[kSide], bz[kSide], bu[kSide], bv[kSide], bw[kSide];
+        alignas(64) uint32_t bo[kSide];
+        hn::Store(x, dr, bx), hn::Store(y, dr, by), hn::Store(z, dr, bz);
+        hn::Store(u, dr, bu), hn::Store(v, dr, bv), hn::Store(w, dr, bw), hn::Store(out, dru, bo);
+        for (uint32_t k = 0; c + k < columns && k < rowLanes; ++k) {
+          target.position[first + c + k] = glm::vec3(bx[k], by[k], bz[k]);
+          target.normal[first + c + k] = glm::vec3(bu[k], bv[k], bw[k]);
+          target.triangle[first + c + k] = bo[k];
+        }
+      }
+    }
+    for (uint32_t c = 0; c < columns; ++c) {
+      const uint32_t i = row * kSide + c;
+      const uint32_t t = triangle[i];
+      if (t == TriangleBvh::kNoTriangle || (precise[i] && !target.zeroLength[t])) continue;
+      leftovers.pixel[leftovers.count] = uint32_t(first + c);
+      leftovers.direction[leftovers.count][0] = dx[i];
+      leftovers.direction[leftovers.count][1] = dy[i];
+      leftovers.direction[leftovers.count][2] = dz[i];
+      ++leftovers.count;
+    }
+  }
+}
+
+}  // namespace sombra::tile_kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace sombra::tile_kernels {
+
+HWY_EXPORT(TraceGBufferTileImpl);
+
+void traceGBufferTile(const TriangleBvh& bvh, const GBufferTileView& view, uint32_t x0, uint32_t y0,
+                      const GBufferTarget& target, GBufferTileLeftovers& leftovers, TileCounters& counters) {
+  HWY_DYNAMIC_DISPATCH(TraceGBufferTileImpl)(bvh, view, x0, y0, target, leftovers, counters);
+}
+
+}  // namespace sombra::tile_kernels
+#endif

@@ -1,0 +1,296 @@
+#include "sombra/reference/tile_tracer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "flush_denormals.hpp"
+#include "pair_decision.hpp"
+#include "sample_position.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/pinhole_rays.hpp"
+#include "sombra/reference/shadow_tracer.hpp"
+#include "tile_kernels.hpp"
+#include "triangle_bvh.hpp"
+
+namespace sombra {
+namespace {
+
+constexpr uint32_t kTileSide = 8;
+// Tiles per task: consecutive tiles of a row, so that the occluder cache carries over.
+constexpr uint32_t kTilesPerTask = 8;
+
+// A ray the tile kernel left undecided: its pixel and the triangles it could not decide, or none
+// (overflow: too many to keep) when it must be traced again alone.
+struct UndecidedRay {
+  uint32_t pixel = 0;
+  bool overflow = false;
+  std::vector<uint32_t> triangles;
+};
+
+}  // namespace
+
+struct TileTracer::Impl {
+  Scene scene;  // positions and triangles only
+  TriangleBvh bvh;
+  std::vector<float> faceNormal, unitNormal;  // 3 per triangle
+  std::vector<uint8_t> zeroLength;
+  // traceShadowMask() for the lights the tiles do not take, made on first use.
+  mutable std::once_flag embreeOnce;
+  mutable std::unique_ptr<EmbreeScene> embree;
+
+  explicit Impl(const Scene& s) : scene(withoutMaterials(s)), bvh(scene) {
+    const size_t count = scene.triangles.size();
+    faceNormal.resize(3 * count);
+    unitNormal.resize(3 * count);
+    zeroLength.resize(count);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 1 << 14), [&](const auto& r) {
+      for (size_t t = r.begin(); t != r.end(); ++t) {
+        const glm::uvec3 v = scene.triangles[t];
+        const glm::vec3 a = scene.positions[v.x], b = scene.positions[v.y], c = scene.positions[v.z];
+        // As facingNormal() makes them.
+        const glm::vec3 n = glm::cross(b - a, c - a);
+        const float length = glm::length(n);
+        zeroLength[t] = !(length > 0.0f);
+        const glm::vec3 u = zeroLength[t] ? glm::vec3(0.0f) : n / length;
+        for (int k = 0; k < 3; ++k) faceNormal[3 * t + k] = n[k], unitNormal[3 * t + k] = u[k];
+      }
+    });
+  }
+
+  static Scene withoutMaterials(const Scene& s) {
+    Scene copy;
+    copy.positions = s.positions;
+    copy.triangles = s.triangles;
+    return copy;
+  }
+
+  const EmbreeScene& reference() const {
+    std::call_once(embreeOnce, [&] { embree = std::make_unique<EmbreeScene>(scene); });
+    return *embree;
+  }
+
+  PairInput pair(const glm::vec3& origin, const glm::vec3& direction, uint32_t own, uint32_t occluder,
+                 const glm::vec3& light) const {
+    PairInput p;
+    p.origin = origin;
+    p.direction = direction;
+    for (int k = 0; k < 3; ++k) {
+      p.own[k] = scene.positions[scene.triangles[own][k]];
+      p.occluder[k] = scene.positions[scene.triangles[occluder][k]];
+    }
+    p.light = light;
+    return p;
+  }
+
+  // Whether any of `triangles` occludes the sample; `exact` set where double precision could not
+  // decide a pair.
+  bool occludedByAny(const PairInput& base, const std::vector<uint32_t>& triangles, uint32_t own,
+                     const glm::vec3& light, bool& exact) const {
+    for (const uint32_t t : triangles) {
+      PairInput p = pair(base.origin, base.direction, own, t, light);
+      const PairDecision d = decidePairInDouble(p);
+      if (d == PairDecision::Occluding) return true;
+      if (d == PairDecision::Undecided) {
+        exact = true;
+        if (decidePairExactly(p)) return true;
+      }
+    }
+    return false;
+  }
+};
+
+TileTracer::TileTracer(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+TileTracer::~TileTracer() = default;
+
+double TileTracer::buildSeconds() const { return impl_->bvh.buildSeconds(); }
+
+void TileTracer::traceGBuffer(const Camera& camera, uint32_t width, uint32_t height, GBuffer& out) const {
+  const size_t pixels = size_t(width) * height;
+  out.width = width;
+  out.height = height;
+  if (out.position.size() != pixels) out.position.assign(pixels, glm::vec3(0.0f));
+  if (out.normal.size() != pixels) out.normal.assign(pixels, glm::vec3(0.0f));
+  if (out.triangle.size() != pixels) out.triangle.assign(pixels, GBuffer::kNoHit);
+  if (pixels == 0) return;
+
+  const PinholeRays rays(camera, width, height);
+  tile_kernels::GBufferTileView view;
+  for (int k = 0; k < 3; ++k) {
+    view.origin[k] = rays.origin()[k];
+    view.forward[k] = rays.forward()[k];
+    view.right[k] = rays.right()[k];
+    view.up[k] = rays.up()[k];
+  }
+  view.pixelScale = rays.pixelScale();
+  view.halfWidth = rays.halfWidth();
+  view.halfHeight = rays.halfHeight();
+  view.width = width;
+  view.height = height;
+  tile_kernels::GBufferTarget target;
+  target.position = out.position.data();
+  target.normal = out.normal.data();
+  target.triangle = out.triangle.data();
+  target.faceNormal = impl_->faceNormal.data();
+  target.unitNormal = impl_->unitNormal.data();
+  target.zeroLength = impl_->zeroLength.data();
+
+  const uint32_t tilesX = (width + kTileSide - 1) / kTileSide, tilesY = (height + kTileSide - 1) / kTileSide;
+  const Scene& scene = impl_->scene;
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, tilesX * tilesY, kTilesPerTask), [&](const auto& range) {
+    const ScopedFlushDenormals flushDenormals;
+    tile_kernels::TileCounters counters;
+    for (uint32_t tile = range.begin(); tile != range.end(); ++tile) {
+      tile_kernels::GBufferTileLeftovers leftovers;
+      tile_kernels::traceGBufferTile(impl_->bvh, view, tile % tilesX * kTileSide, tile / tilesX * kTileSide, target,
+                                     leftovers, counters);
+      for (uint32_t i = 0; i < leftovers.count; ++i) {
+        const uint32_t pixel = leftovers.pixel[i];
+        const glm::uvec3 v = scene.triangles[out.triangle[pixel]];
+        const glm::vec3 a = scene.positions[v.x], b = scene.positions[v.y], c = scene.positions[v.z];
+        const glm::vec3 d(leftovers.direction[i][0], leftovers.direction[i][1], leftovers.direction[i][2]);
+        out.position[pixel] = samplePosition(rays.origin(), d, a, b, c);
+        out.normal[pixel] = facingNormal(a, b, c, d);
+      }
+    }
+  });
+}
+
+void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, const glm::vec4& light,
+                                 std::vector<uint8_t>& mask, TileShadowStats* stats) const {
+  const auto start = std::chrono::steady_clock::now();
+  const size_t pixels = size_t(gbuffer.width) * gbuffer.height;
+  if (gbuffer.position.size() != pixels || gbuffer.triangle.size() != pixels)
+    throw std::invalid_argument(fmt::format("TileTracer::traceShadowMask: {}x{} G-buffer holds {} positions, {} "
+                                            "triangles",
+                                            gbuffer.width, gbuffer.height, gbuffer.position.size(),
+                                            gbuffer.triangle.size()));
+  const uint32_t triangleCount = uint32_t(impl_->scene.triangles.size());
+  for (size_t i = 0; i < pixels; ++i)
+    if (gbuffer.triangle[i] != GBuffer::kNoHit && gbuffer.triangle[i] >= triangleCount)
+      throw std::invalid_argument(fmt::format("TileTracer::traceShadowMask: pixel {} lies on triangle {}, scene has {}",
+                                              i, gbuffer.triangle[i], triangleCount));
+  if (mask.size() != pixels) mask.resize(pixels);
+  TileShadowStats local;
+
+  // The tiles take point lights at a float position: w divides x, y and z exactly.
+  const glm::vec3 point = light.w != 0.0f ? glm::vec3(light) / light.w : glm::vec3(0.0f);
+  bool tiled = light.w != 0.0f && std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z);
+  for (int k = 0; k < 3 && tiled; ++k) tiled = double(point[k]) * double(light.w) == double(light[k]);
+  if (!tiled) {
+    ShadowTraceStats s;
+    mask = sombra::traceShadowMask(impl_->reference(), gbuffer, light, &s);
+    local.rays = s.rays;
+  } else {
+    std::fill(mask.begin(), mask.end(), uint8_t(1));
+    const PinholeRays rays(camera, gbuffer.width, gbuffer.height);
+    const uint32_t width = gbuffer.width, height = gbuffer.height;
+    const uint32_t tilesX = (width + kTileSide - 1) / kTileSide, tilesY = (height + kTileSide - 1) / kTileSide;
+    tbb::enumerable_thread_specific<std::vector<UndecidedRay>> undecidedByThread;
+    struct Work {
+      uint64_t rays = 0, tiles = 0, nodes = 0, leaves = 0;
+    };
+    tbb::enumerable_thread_specific<Work> workByThread;
+    const TriangleBvh& bvh = impl_->bvh;
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, tilesX * tilesY, kTilesPerTask), [&](const auto& range) {
+      const ScopedFlushDenormals flushDenormals;
+      tile_kernels::OccluderCache cache;
+      std::vector<UndecidedRay>& undecided = undecidedByThread.local();
+      Work& work = workByThread.local();
+      tile_kernels::ShadowTile tile;
+      uint32_t pixel[tile_kernels::kTileRays];
+      for (uint32_t t = range.begin(); t != range.end(); ++t) {
+        tile_kernels::gatherShadowTile(gbuffer.position.data(), gbuffer.triangle.data(), width, height,
+                                       t % tilesX * kTileSide, t / tilesX * kTileSide, point,
+                                       bvh.duplicateClass(), tile, pixel);
+        if (tile.count == 0) continue;
+        tile_kernels::ShadowTileResult result;
+        tile_kernels::traceShadowTile(bvh, point, tile, cache, result);
+        work.rays += tile.count;
+        work.tiles += 1;
+        work.nodes += result.nodesVisited;
+        work.leaves += result.leavesVisited;
+        for (uint32_t i = 0; i < tile.count; ++i)
+          if (result.occluded.test(i)) mask[pixel[i]] = 0;
+        if (!result.undecided.any()) continue;
+        for (uint32_t i = 0; i < tile.count; ++i) {
+          if (!result.undecided.test(i)) continue;
+          UndecidedRay ray;
+          ray.pixel = pixel[i];
+          ray.overflow = result.overflow.test(i);
+          for (uint32_t p = 0; p < result.pairCount; ++p)
+            if (result.pairRay[p] == i) ray.triangles.push_back(result.pairTriangle[p]);
+          std::sort(ray.triangles.begin(), ray.triangles.end());
+          ray.triangles.erase(std::unique(ray.triangles.begin(), ray.triangles.end()), ray.triangles.end());
+          undecided.push_back(std::move(ray));
+        }
+      }
+    });
+    for (const Work& w : workByThread) {
+      local.rays += w.rays;
+      local.tiles += w.tiles;
+      local.nodes += w.nodes;
+      local.leaves += w.leaves;
+    }
+
+    // The undecided rays: their undecided triangles, in double and then exactly.
+    std::vector<UndecidedRay> all;
+    for (auto& list : undecidedByThread) all.insert(all.end(), std::make_move_iterator(list.begin()),
+                                                      std::make_move_iterator(list.end()));
+    local.undecided = all.size();
+    std::atomic<uint64_t> exact{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, all.size(), 16), [&](const auto& range) {
+      const ScopedFlushDenormals flushDenormals;
+      for (size_t r = range.begin(); r != range.end(); ++r) {
+        UndecidedRay& ray = all[r];
+        const uint32_t x = ray.pixel % width, y = ray.pixel / width;
+        const uint32_t own = gbuffer.triangle[ray.pixel];
+        if (ray.overflow) {
+          // Alone, the ray keeps every undecided pair the kernel finds.
+          tile_kernels::ShadowTile single;
+          const glm::vec3 p = gbuffer.position[ray.pixel];
+          single.count = 1;
+          single.qx[0] = p.x - point.x, single.qy[0] = p.y - point.y, single.qz[0] = p.z - point.z;
+          single.own[0] = bvh.duplicateClass()[own];
+          for (uint32_t i = 1; i < 16; ++i) single.qx[i] = single.qy[i] = single.qz[i] = 0.0f, single.own[i] = 0;
+          single.sampleError = sampleUlp(p);
+          tile_kernels::OccluderCache none;
+          tile_kernels::ShadowTileResult result;
+          tile_kernels::traceShadowTile(bvh, point, single, none, result);
+          if (result.occluded.test(0)) {
+            mask[ray.pixel] = 0;
+            continue;
+          }
+          ray.triangles.assign(result.pairTriangle, result.pairTriangle + result.pairCount);
+          if (result.overflow.test(0)) {
+            // More undecided triangles than a tile keeps: every triangle of the scene.
+            ray.triangles.clear();
+            for (uint32_t t = 0; t < triangleCount; ++t)
+              if (bvh.duplicateClass()[t] == t && t != bvh.duplicateClass()[own]) ray.triangles.push_back(t);
+          }
+        }
+        const PairInput base = impl_->pair(rays.origin(), rays.direction(float(x) + 0.5f, float(y) + 0.5f), own, own, point);
+        std::vector<uint32_t> others;
+        for (const uint32_t t : ray.triangles)
+          if (bvh.duplicateClass()[t] != bvh.duplicateClass()[own]) others.push_back(t);
+        bool needed = false;
+        if (impl_->occludedByAny(base, others, own, point, needed)) mask[ray.pixel] = 0;
+        exact += needed;
+      }
+    });
+    local.redecided = exact;
+
+  }
+  local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  local.raysPerSecond = local.seconds > 0.0 ? double(local.rays) / local.seconds : 0.0;
+  if (stats) *stats = local;
+}
+
+}  // namespace sombra
