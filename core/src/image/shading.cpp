@@ -1,41 +1,114 @@
 #include "sombra/image/shading.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace sombra {
+namespace {
 
-uint8_t linearToSrgb8(float linear) {
+uint32_t bitsOf(float v) {
+  uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+float floatOf(uint32_t b) {
+  float v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+// The sRGB encoding steps up at 255 floats in (0, 1]: step[k] is the least float whose value is
+// at least k (non-negative floats are ordered like their bit patterns, and the formula never
+// decreases). For the lookup, start[b] is the value at the start of bucket b, the floats in
+// [0, 1] sharing their top bits (bits >> kShift), from which a lookup steps up; with 8 mantissa
+// bits per bucket it rarely has to.
+constexpr int kShift = 15;
+
+struct SrgbTable {
+  std::array<float, 257> step;
+  std::vector<uint8_t> start;
+
+  SrgbTable() {
+    step[0] = 0.0f;
+    for (int k = 1; k <= 255; ++k) {
+      uint32_t low = bitsOf(0.0f), high = bitsOf(1.0f);  // formula(high) = 255 >= k
+      while (low < high) {
+        const uint32_t middle = low + (high - low) / 2;
+        if (linearToSrgb8Formula(floatOf(middle)) >= k)
+          high = middle;
+        else
+          low = middle + 1;
+      }
+      step[k] = floatOf(low);
+    }
+    step[256] = std::numeric_limits<float>::infinity();
+    start.resize((bitsOf(1.0f) >> kShift) + 1);
+    for (uint32_t b = 0; b < start.size(); ++b) start[b] = linearToSrgb8Formula(floatOf(b << kShift));
+  }
+};
+
+const SrgbTable& srgbTable() {
+  static const SrgbTable table;
+  return table;
+}
+
+}  // namespace
+
+uint8_t linearToSrgb8Formula(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
   const float srgb = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
   return uint8_t(std::lround(srgb * 255.0f));
 }
 
-Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<std::vector<uint8_t>>& masks,
-                   const std::vector<glm::vec3>& triangleBaseColor, const std::vector<glm::vec4>& lights) {
+uint8_t linearToSrgb8(float linear) {
+  if (!(linear > 0.0f)) return linearToSrgb8Formula(linear);  // zero, negative, NaN
+  if (linear >= 1.0f) return 255;
+  const SrgbTable& table = srgbTable();
+  uint32_t k = table.start[bitsOf(linear) >> kShift];
+  while (linear >= table.step[k + 1]) ++k;
+  return uint8_t(k);
+}
+
+void shadeGBuffer(const GBuffer& gbuffer, const std::vector<const std::vector<uint8_t>*>& masks,
+                  const std::vector<glm::vec3>& triangleBaseColor, const std::vector<glm::vec4>& lights, Image& out) {
   const size_t n = size_t(gbuffer.width) * gbuffer.height;
   if (lights.empty() || masks.size() != lights.size())
     throw std::invalid_argument(fmt::format("shadeGBuffer: {} masks for {} lights", masks.size(), lights.size()));
-  for (const std::vector<uint8_t>& mask : masks)
-    if (mask.size() != n || gbuffer.triangle.size() != n || gbuffer.position.size() != n ||
+  for (const std::vector<uint8_t>* mask : masks)
+    if (mask->size() != n || gbuffer.triangle.size() != n || gbuffer.position.size() != n ||
         gbuffer.normal.size() != n)
       throw std::invalid_argument(fmt::format("shadeGBuffer: {}x{} G-buffer with {} triangles, {} mask values",
                                               gbuffer.width, gbuffer.height, gbuffer.triangle.size(),
-                                              mask.size()));
-  Image image(gbuffer.width, gbuffer.height, 3);
-  for (size_t i = 0; i < n; ++i) {
-    glm::vec3 color = kBackground;
-    const uint32_t triangle = gbuffer.triangle[i];
-    if (triangle != GBuffer::kNoHit) {
-      if (triangle >= triangleBaseColor.size())
-        throw std::invalid_argument(fmt::format("shadeGBuffer: triangle {} has no base colour ({} given)",
-                                                triangle, triangleBaseColor.size()));
+                                              mask->size()));
+  for (size_t i = 0; i < n; ++i)
+    if (gbuffer.triangle[i] != GBuffer::kNoHit && gbuffer.triangle[i] >= triangleBaseColor.size())
+      throw std::invalid_argument(fmt::format("shadeGBuffer: triangle {} has no base colour ({} given)",
+                                              gbuffer.triangle[i], triangleBaseColor.size()));
+  if (out.width != gbuffer.width || out.height != gbuffer.height || out.channels != 3 || out.pixels.size() != 3 * n)
+    out = Image(gbuffer.width, gbuffer.height, 3);
+  srgbTable();
+  const uint8_t background[3] = {linearToSrgb8(kBackground[0]), linearToSrgb8(kBackground[1]),
+                                 linearToSrgb8(kBackground[2])};
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, gbuffer.height, 8), [&](const auto& rows) {
+    for (size_t i = size_t(rows.begin()) * gbuffer.width; i < size_t(rows.end()) * gbuffer.width; ++i) {
+      uint8_t* pixel = &out.pixels[3 * i];
+      const uint32_t triangle = gbuffer.triangle[i];
+      if (triangle == GBuffer::kNoHit) {
+        pixel[0] = background[0], pixel[1] = background[1], pixel[2] = background[2];
+        continue;
+      }
       float direct = 0.0f;
       for (size_t l = 0; l < lights.size(); ++l) {
-        if (!masks[l][i]) continue;
+        if (!(*masks[l])[i]) continue;
         const glm::vec4& light = lights[l];
         const glm::vec3 towardsLight =
             light.w != 0.0f ? glm::vec3(light) / light.w - gbuffer.position[i] : glm::vec3(light);
@@ -43,10 +116,18 @@ Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<std::vector<uint8_t
         const float cosine = length > 0.0f ? glm::dot(gbuffer.normal[i], towardsLight) / length : 0.0f;
         direct += std::max(0.0f, cosine);
       }
-      color = triangleBaseColor[triangle] * (kAmbient + (1.0f - kAmbient) * direct);
+      const glm::vec3 color = triangleBaseColor[triangle] * (kAmbient + (1.0f - kAmbient) * direct);
+      for (int c = 0; c < 3; ++c) pixel[c] = linearToSrgb8(color[c]);
     }
-    for (int c = 0; c < 3; ++c) image.pixels[3 * i + c] = linearToSrgb8(color[c]);
-  }
+  });
+}
+
+Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<std::vector<uint8_t>>& masks,
+                   const std::vector<glm::vec3>& triangleBaseColor, const std::vector<glm::vec4>& lights) {
+  std::vector<const std::vector<uint8_t>*> views;
+  for (const std::vector<uint8_t>& mask : masks) views.push_back(&mask);
+  Image image;
+  shadeGBuffer(gbuffer, views, triangleBaseColor, lights, image);
   return image;
 }
 

@@ -21,6 +21,9 @@ inline constexpr glm::vec3 kBackground{0.02f};  // linear dark grey
 // triangleBaseColor. Throws std::invalid_argument otherwise.
 Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<std::vector<uint8_t>>& masks,
                    const std::vector<glm::vec3>& triangleBaseColor, const std::vector<glm::vec4>& lights);
+// The same image into `out`, whose storage is reused when its size matches (rows in parallel).
+void shadeGBuffer(const GBuffer& gbuffer, const std::vector<const std::vector<uint8_t>*>& masks,
+                  const std::vector<glm::vec3>& triangleBaseColor, const std::vector<glm::vec4>& lights, Image& out);
 // One light.
 inline Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<uint8_t>& mask,
                           const std::vector<glm::vec3>& triangleBaseColor, const glm::vec4& light) {
@@ -28,7 +31,10 @@ inline Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<uint8_t>& ma
                       std::vector<glm::vec4>{light});
 }
 
-// Linear [0, 1] (clamped) to an 8-bit sRGB value.
+// Linear [0, 1] (clamped) to an 8-bit sRGB value: linearToSrgb8Formula's value for every float,
+// from a table of the floats where it steps up.
 uint8_t linearToSrgb8(float linear);
+// The defining formula: the sRGB curve of the clamped value, times 255, rounded to nearest.
+uint8_t linearToSrgb8Formula(float linear);
 
 }  // namespace sombra
