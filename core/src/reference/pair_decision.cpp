@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Gmpq.h>
 
+#include "filtered_sample.hpp"
 #include "sample_position.hpp"
+#include "upward_rounding.hpp"
 
 namespace sombra {
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 struct Bounded {
   double value;
@@ -70,43 +68,70 @@ int sign(double v) { return (v > 0.0) - (v < 0.0); }
 PairDecision decidePairInDouble(const PairInput& pair) {
   const DoubleSample sample = sampleDouble(pair.origin, pair.direction, pair.own[0], pair.own[1], pair.own[2]);
   if (!(sample.error < 1e300)) return PairDecision::Undecided;
+  const bool directional = pair.light.w == 0.0f;
   const double light[3] = {pair.light.x, pair.light.y, pair.light.z};
 
-  // The light's side of T's plane: det(v0 - L, v1 - L, v2 - L), exact where the bound cannot tell.
+  // The light's side of T's plane, by the sign convention of the edge determinants below:
+  // det(v0 - L, v1 - L, v2 - L) for a point light, n . D = det(v1 - v0, v2 - v0, D) for a
+  // directional one; exact where the bound cannot tell.
   double rows[3][3], error[3];
-  differences(pair.occluder, 3, light, 0.0, rows, error);
-  const Bounded v = determinant(rows, error);
-  int lightSide = std::abs(v.value) > v.bound ? sign(v.value) : 0;
+  Bounded side;
+  if (directional) {
+    double r[3][3], e[3];
+    const double corner0[3] = {pair.occluder[0].x, pair.occluder[0].y, pair.occluder[0].z};
+    differences(pair.occluder + 1, 2, corner0, 0.0, r, e);
+    for (int k = 0; k < 3; ++k) r[2][k] = light[k];
+    e[2] = 0.0;
+    side = determinant(r, e);
+  } else {
+    differences(pair.occluder, 3, light, 0.0, rows, error);
+    side = determinant(rows, error);
+  }
+  int lightSide = std::abs(side.value) > side.bound ? sign(side.value) : 0;
   if (lightSide == 0) {
-    const auto point = [](const glm::vec3& p) { return Kernel::Point_3(p.x, p.y, p.z); };
-    lightSide = int(CGAL::orientation(point(pair.light), point(pair.occluder[0]), point(pair.occluder[1]),
-                                      point(pair.occluder[2])));
+    const ScopedUpwardRounding upward;
+    const TriangleCorners occluder{pair.occluder[0], pair.occluder[1], pair.occluder[2]};
+    const int s = lightSideSign(occluder, pair.light);  // n . (l - w v0)
+    lightSide = directional ? s : -s;
     if (lightSide == 0) return PairDecision::NotOccluding;
   }
 
-  // The sample's side: det(v0 - p, v1 - p, v2 - p) must have the other sign.
+  // The sample's side must be the other one: det(v0 - p, v1 - p, v2 - p) for a point light (the
+  // same orientation as the light's), n . (p - v0) for a directional one (against n . D).
   double planeRows[3][3], planeError[3];
   differences(pair.occluder, 3, sample.position, sample.error, planeRows, planeError);
   const Bounded plane = determinant(planeRows, planeError);
+  // det(v0 - p, v1 - p, v2 - p) = -n . (p - v0): the directional case wants its sign to be
+  // lightSide's, the point case wants it opposite.
+  const int wanted = directional ? lightSide : -lightSide;
   bool undecided = false;
-  if (sign(plane.value) * lightSide >= 0 && std::abs(plane.value) > plane.bound) return PairDecision::NotOccluding;
+  if (std::abs(plane.value) > plane.bound && sign(plane.value) != wanted) return PairDecision::NotOccluding;
   if (std::abs(plane.value) <= plane.bound) undecided = true;
 
-  // The crossing inside the closed triangle: lightSide det(v_j - L, v_(j+1) - L, p - L) >= 0.
-  double toSample[3][3], toSampleError[3];
-  for (int k = 0; k < 3; ++k) toSample[0][k] = sample.position[k] - light[k];
-  {
-    double big = 0.0;
-    for (int k = 0; k < 3; ++k) big = std::max(big, std::abs(toSample[0][k]));
-    toSampleError[0] = kRoundoff * big + sample.error;
-  }
+  // The crossing inside the closed triangle: lightSide times each edge determinant >= 0, with
+  // det(v_j - L, v_(j+1) - L, p - L) for a point light, det(v_j - p, v_(j+1) - p, D) for a
+  // directional one.
   for (int j = 0; j < 3; ++j) {
     const int next = (j + 1) % 3;
-    const double edge[3][3] = {{rows[j][0], rows[j][1], rows[j][2]},
-                               {rows[next][0], rows[next][1], rows[next][2]},
-                               {toSample[0][0], toSample[0][1], toSample[0][2]}};
-    const double edgeError[3] = {error[j], error[next], toSampleError[0]};
-    const Bounded e = determinant(edge, edgeError);
+    Bounded e;
+    if (directional) {
+      const double edge[3][3] = {{planeRows[j][0], planeRows[j][1], planeRows[j][2]},
+                                 {planeRows[next][0], planeRows[next][1], planeRows[next][2]},
+                                 {light[0], light[1], light[2]}};
+      const double edgeError[3] = {planeError[j], planeError[next], 0.0};
+      e = determinant(edge, edgeError);
+    } else {
+      double toSample[1][3], toSampleError[1];
+      for (int k = 0; k < 3; ++k) toSample[0][k] = sample.position[k] - light[k];
+      double big = 0.0;
+      for (int k = 0; k < 3; ++k) big = std::max(big, std::abs(toSample[0][k]));
+      toSampleError[0] = kRoundoff * big + sample.error;
+      const double edge[3][3] = {{rows[j][0], rows[j][1], rows[j][2]},
+                                 {rows[next][0], rows[next][1], rows[next][2]},
+                                 {toSample[0][0], toSample[0][1], toSample[0][2]}};
+      const double edgeError[3] = {error[j], error[next], toSampleError[0]};
+      e = determinant(edge, edgeError);
+    }
     const double signed_ = e.value * lightSide;
     if (signed_ < -e.bound) return PairDecision::NotOccluding;
     if (signed_ <= e.bound) undecided = true;
@@ -115,47 +140,11 @@ PairDecision decidePairInDouble(const PairInput& pair) {
 }
 
 bool decidePairExactly(const PairInput& pair) {
-  using Q = CGAL::Gmpq;
-  const auto q3 = [](const glm::vec3& p, Q* out) {
-    for (int k = 0; k < 3; ++k) out[k] = Q(p[k]);
-  };
-  Q a[3], b[3], c[3], o[3], d[3], l[3];
-  q3(pair.own[0], a), q3(pair.own[1], b), q3(pair.own[2], c), q3(pair.origin, o), q3(pair.direction, d);
-  q3(pair.light, l);
-  const auto cross = [](const Q* x, const Q* y, Q* out) {
-    out[0] = x[1] * y[2] - x[2] * y[1];
-    out[1] = x[2] * y[0] - x[0] * y[2];
-    out[2] = x[0] * y[1] - x[1] * y[0];
-  };
-  const auto dot = [](const Q* x, const Q* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  const auto minus = [](const Q* x, const Q* y, Q* out) {
-    for (int k = 0; k < 3; ++k) out[k] = x[k] - y[k];
-  };
-  // The exact sample.
-  Q e1[3], e2[3], n[3], ao[3];
-  minus(b, a, e1), minus(c, a, e2), cross(e1, e2, n), minus(a, o, ao);
-  const Q along = dot(n, d);
-  if (CGAL::sign(along) == CGAL::ZERO) return false;
-  const Q s = dot(n, ao) / along;
-  Q p[3];
-  for (int k = 0; k < 3; ++k) p[k] = o[k] + s * d[k];
-  const auto det = [&](const Q* x, const Q* y, const Q* z) {
-    Q yz[3];
-    cross(y, z, yz);
-    return CGAL::sign(dot(x, yz));
-  };
-  Q v[3][3];
-  for (int j = 0; j < 3; ++j) q3(pair.occluder[j], v[j]);
-  Q vl[3][3], vp[3][3], pl[3];
-  for (int j = 0; j < 3; ++j) minus(v[j], l, vl[j]), minus(v[j], p, vp[j]);
-  minus(p, l, pl);
-  const int lightSide = int(det(vl[0], vl[1], vl[2]));
-  if (lightSide == 0) return false;
-  const int sampleSide = int(det(vp[0], vp[1], vp[2]));
-  if (sampleSide != -lightSide) return false;
-  for (int j = 0; j < 3; ++j)
-    if (int(det(vl[j], vl[(j + 1) % 3], pl)) * lightSide < 0) return false;
-  return true;
+  const ScopedUpwardRounding upward;
+  const TriangleCorners own{pair.own[0], pair.own[1], pair.own[2]};
+  const TriangleCorners occluder{pair.occluder[0], pair.occluder[1], pair.occluder[2]};
+  const FilteredSample sample(pair.origin, pair.direction, own, pair.light);
+  return sample.defined() && sample.occludedBy(occluder, lightSideSign(occluder, pair.light));
 }
 
 }  // namespace sombra

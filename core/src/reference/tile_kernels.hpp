@@ -29,10 +29,20 @@ struct RayBits {
   }
 };
 
-// Shadow rays of one tile towards a point light L, as segments from the samples.
+// The light of a tile's shadow rays: a point light at `point`, or a directional one towards
+// `direction` (every ray the open ray from its sample along it).
+struct ShadowLight {
+  bool directional = false;
+  float point[3] = {0.0f, 0.0f, 0.0f};
+  float direction[3] = {0.0f, 0.0f, 0.0f};
+};
+
+// Shadow rays of one tile, as their samples relative to an anchor: the point light, or for a
+// directional light the tile's first sample.
 struct ShadowTile {
   uint32_t count = 0;                  // rays, at most kTileRays; lanes from count on are padding
-  alignas(64) float qx[kTileRays];     // float(sample - L)
+  float anchor[3] = {0.0f, 0.0f, 0.0f};
+  alignas(64) float qx[kTileRays];     // float(sample - anchor)
   alignas(64) float qy[kTileRays];
   alignas(64) float qz[kTileRays];
   alignas(64) uint32_t own[kTileRays];  // duplicate class of the sample's triangle
@@ -68,11 +78,11 @@ struct OccluderCache {
 };
 
 // Ray i is occluded iff some triangle T of the tree, other than the class tile.own[i], has the
-// sample and L strictly on opposite sides of its plane and meets the segment in its closed
-// interior. Every sign is taken from float arithmetic with a bound on its rounding and on
-// tile.sampleError; a sign the bound cannot tell leaves the pair undecided. Padding lanes must
-// hold finite values. `result` must be default-initialized.
-void traceShadowTile(const TriangleBvh& bvh, const glm::vec3& light, const ShadowTile& tile,
+// sample and the light strictly on opposite sides of its plane and meets the segment (the ray,
+// for a directional light) in its closed interior. Every sign is taken from float arithmetic with
+// a bound on its rounding and on tile.sampleError; a sign the bound cannot tell leaves the pair
+// undecided. Padding lanes must hold finite values. `result` must be default-initialized.
+void traceShadowTile(const TriangleBvh& bvh, const ShadowLight& light, const ShadowTile& tile,
                      OccluderCache& cache, ShadowTileResult& result);
 
 // Work done, for the benchmarks.
@@ -119,14 +129,14 @@ void traceGBufferTile(const TriangleBvh& bvh, const GBufferTileView& view, uint3
                       const GBufferTarget& target, GBufferTileLeftovers& leftovers, TileCounters& counters);
 
 // The shadow tile of the 8x8 pixels from (x0, y0) of a G-buffer: its surface samples (background
-// skipped) in row order, q = float(sample - light), own = duplicateClass[triangle], the samples'
-// error the largest sampleUlp(); pixel[i] is ray i's pixel index.
+// skipped) in row order relative to the light's anchor, own = duplicateClass[triangle], the
+// samples' error the largest sampleUlp(); pixel[i] is ray i's pixel index.
 void gatherShadowTile(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
-                      uint32_t x0, uint32_t y0, const glm::vec3& light, const uint32_t* duplicateClass,
+                      uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                       ShadowTile& tile, uint32_t* pixel);
 
-// The exact sign of det(v0 - light, v1 - light, v2 - light) for the corners v0, v1, v2 of a
-// triangle (CGAL's filtered predicate).
-int exactLightSide(const TriangleBvh::Triangle& t, const glm::vec3& light);
+// The exact sign of the light's side of a triangle's plane: det(v0 - L, v1 - L, v2 - L) for a
+// point light L, n . D for a directional one towards D (n = (v1 - v0) x (v2 - v0)).
+int exactLightSide(const TriangleBvh::Triangle& t, const ShadowLight& light);
 
 }  // namespace sombra::tile_kernels

@@ -1,31 +1,42 @@
-// Shadow rays of a tile towards a point light, traced through a TriangleBvh by the tile's frustum
-// (Google Highway, dynamic dispatch).
+// Shadow rays of a tile, traced through a TriangleBvh by the tile's frustum (Google Highway,
+// dynamic dispatch). Every ray is a segment from an exact sample p to a point light L, or the
+// open ray from p along the direction D of a directional light.
 //
-// Frustum: every segment from an exact sample to the light L lies in
-//   F = { L + t d : t in [0, 1], d in the box [dLow, dHigh] },
-// the box of the active rays' float directions q = float(sample - L), widened by their rounding
-// and by the samples' error. For a fixed t the points of F form the box L + t [dLow, dHigh], so a
-// node's box B meets F iff some t in [0, 1] has, on every axis k,
-//   L_k + t dLow_k <= B.upper_k  and  L_k + t dHigh_k >= B.lower_k,
-// two half-lines in t per axis (dLow_k, dHigh_k are never 0). The computed bounds of t carry a
-// relative error below 3.1 float epsilons (one subtraction, one reciprocal, one product); a box
-// is culled only when its interval is empty by more than kCullSlack relative, so no box meeting F
-// is culled. The box is refitted to the rays still active after every leaf that occluded some.
+// Frustum: every such segment lies in
+//   F = { o + t d : o in [oLow, oHigh], d in [dLow, dHigh], t in [0, tMax] }:
+// a point light has o = L, the box of the active rays' float directions q = float(p - L) widened
+// by their rounding and by the samples' error, and tMax = 1; a directional light the box of the
+// samples widened the same way, d = D and tMax = +inf. For a fixed t the points of F form the box
+// [oLow + t dLow, oHigh + t dHigh], so a node's box B meets F iff some t in [0, tMax] has, on
+// every axis k,
+//   oLow_k + t dLow_k <= B.upper_k  and  oHigh_k + t dHigh_k >= B.lower_k,
+// two half-lines in t per axis (dLow_k, dHigh_k are never 0: a 0 is widened to +-1e-30). The
+// computed bounds of t carry a relative error below 3.1 float epsilons (one subtraction, one
+// reciprocal, one product); a box is culled only when its interval is empty by more than
+// kCullSlack relative, so no box meeting F is culled. The box is refitted to the rays still
+// active after every batch of triangles that occluded some.
 //
-// Leaf test, for triangle T with corners v0 v1 v2, A_j = v_j - L, edges E_j = v_(j+1) - v_j and
-// normal n = E_0 x (v2 - v0):
-//   V = n . A_0 = det(A_0, A_1, A_2),  e_j = (A_j x E_j) . (p - L) = det(A_j, A_(j+1), p - L),
-//   det(v0 - p, v1 - p, v2 - p) = V - n . (p - L),  n . (p - L) = e_0 + e_1 + e_2.
-// With s = sign(V) (exact, CGAL where V is within its bound of 0; s = 0: L lies in T's plane and
-// T never occludes):
-//   the sample and L are strictly on opposite sides of T's plane  iff  s n . (p - L) > |V|,
-//   the segment meets T's plane inside the closed triangle        iff  s e_j >= 0 for every j.
-// Bounds, with Q the tile's largest |q| per axis and delta the samples' error per coordinate:
-//   V:        |n_err| |A_0|_1 + 5 eps |n| . |A_0|              (stored normal error, A_0 and dot)
-//   n . q:    |n_err| |Q|_1 + 5 eps |n| . Q + 1.01 delta |n|_1
-//   e_j:      12 eps M_j . Q + 1.01 delta |M_j|_1, M_j = |A_j| x |E_j| with the two products of
-//             each component added: 4.1 eps M_j for the rounded cross product of the rounded A_j
-//             and E_j, eps |m_j| Q for the rounded q, 3 eps M_j . Q for the dot product.
+// Triangle test. A ray's q is float(p - anchor) (the anchor: L, or the tile's first sample). For
+// triangle T with corners v_j, edges E_j = v_(j+1) - v_j and stored normal n, and s the exact
+// sign of the light's side of T's plane (exactLightSide(); s = 0: the light lies in the plane and
+// T never occludes), T occludes the ray iff
+//   the sample is strictly beyond T's plane from the light:  P . q > c,
+//   the crossing lies in the closed triangle:                 m_j . q - o_j >= 0 for every j,
+// with, for a point light (V = n . (v0 - L) = det(v0 - L, v1 - L, v2 - L), A_j = v_j - L):
+//   P = s n, c = |V|, m_j = s A_j x E_j, o_j = 0
+//   (det(v0 - p, v1 - p, v2 - p) = V - n . (p - L), and m_j . (p - L) = s det(A_j, A_(j+1), p - L));
+// for a directional light (w_j = det(v_j - p, v_(j+1) - p, D) = (D x E_j) . (p - v_j), V' = v0 - anchor):
+//   P = -s n, c = -s n . V', m_j = s D x E_j, o_j = s (D x E_j) . (v_j - anchor).
+// Each side is computed in float with a bound on its error, Q being the tile's largest |q| per
+// axis, delta the samples' error per coordinate, n_err the stored normal's bound:
+//   point V:      n_err |A_0|_1 + 5 eps |n| . |A_0|
+//   point P . q:  n_err |Q|_1 + 5 eps |n| . Q + 1.01 delta |n|_1
+//   point e_j:    12 eps M_j . Q + 1.01 delta |M_j|_1, M_j = |A_j| x |E_j| (the two products of
+//                 each component added): 4.1 eps M_j for the cross product of the rounded A_j and
+//                 E_j, eps |m_j| Q for the rounded q, 3 eps M_j . Q for the dot product
+//   directional n . D:        n_err |D|_1 + 3 eps |n| . |D|
+//   directional P . q - c:    n_err |Q + |V'||_1 + 8 eps |n| . (Q + |V'|) + 1.01 delta |n|_1
+//   directional e_j:          12 eps K_j . (Q + |v_j - anchor|) + 1.01 delta |K_j|_1, K_j = |D| x |E_j|
 // Every bound is padded by 2^-20 relative (the bounds' own rounding). A ray is occluded by T when
 // every sign holds by more than its bound, not occluded when one fails by more than it, and the
 // pair is undecided otherwise.
@@ -53,10 +64,11 @@ constexpr float kTiny = 1e-30f;  // above the flush-to-zero range, below any len
 
 
 struct ShadowFrustum {
-  float light[3];
-  float qLow[3], qHigh[3];  // the box of the active rays' q, not widened
+  float originLow[3], originHigh[3];
+  float qLow[3], qHigh[3];      // the box of the active rays' q, not widened
   float invLow[3], invHigh[3];  // 1 / dLow_k, 1 / dHigh_k
   bool lowPositive[3], highPositive[3];
+  float tMax;
 };
 
 // The lanes of vector v (n lanes each, n divides 64) in a RayBits.
@@ -81,11 +93,12 @@ HWY_INLINE uint32_t FrustumChildren(const TriangleBvh::Node& node, const ShadowF
   uint32_t bits = 0;
   for (size_t c = 0; c < TriangleBvh::kWidth; c += n) {
     auto lower = hn::Zero(dc);
-    auto upper = hn::Set(dc, 1.0f);
+    auto upper = hn::Set(dc, f.tMax);
     for (int k = 0; k < 3; ++k) {
-      const auto origin = hn::Set(dc, f.light[k]);
-      const auto toUpper = hn::Mul(hn::Sub(hn::Load(dc, node.upper[k] + c), origin), hn::Set(dc, f.invLow[k]));
-      const auto toLower = hn::Mul(hn::Sub(hn::Load(dc, node.lower[k] + c), origin), hn::Set(dc, f.invHigh[k]));
+      const auto toUpper = hn::Mul(hn::Sub(hn::Load(dc, node.upper[k] + c), hn::Set(dc, f.originLow[k])),
+                                   hn::Set(dc, f.invLow[k]));
+      const auto toLower = hn::Mul(hn::Sub(hn::Load(dc, node.lower[k] + c), hn::Set(dc, f.originHigh[k])),
+                                   hn::Set(dc, f.invHigh[k]));
       if (f.lowPositive[k])
         upper = hn::Min(upper, toUpper);
       else
@@ -118,7 +131,7 @@ HWY_INLINE void MagnitudeCross(const float a[3], const float b[3], float out[3])
 }
 
 // The frustum of the rays in `active`.
-HWY_INLINE void FitFrustum(const ShadowTile& tile, const RayBits& active, const float* light, const float* q,
+HWY_INLINE void FitFrustum(const ShadowTile& tile, const RayBits& active, const ShadowLight& light, const float* q,
                            ShadowFrustum& f) {
   const hn::CappedTag<float, 16> df;
   const size_t n = hn::Lanes(df);
@@ -143,26 +156,38 @@ HWY_INLINE void FitFrustum(const ShadowTile& tile, const RayBits& active, const 
   const float highs[3] = {hn::GetLane(hn::MaxOfLanes(df, hi0)), hn::GetLane(hn::MaxOfLanes(df, hi1)),
                           hn::GetLane(hn::MaxOfLanes(df, hi2))};
   for (int k = 0; k < 3; ++k) {
-    f.light[k] = light[k];
     f.qLow[k] = lows[k];
     f.qHigh[k] = highs[k];
+    // The exact sample p differs from anchor + q by q's rounding and the samples' error.
     const float widen = 2.0f * kEps * q[k] + tile.sampleError + kTiny;
-    float lo = lows[k] - widen, hi = highs[k] + widen;
-    if (lo == 0.0f) lo = -kTiny;
-    if (hi == 0.0f) hi = kTiny;
-    f.invLow[k] = 1.0f / lo;
-    f.invHigh[k] = 1.0f / hi;
-    f.lowPositive[k] = lo > 0.0f;
-    f.highPositive[k] = hi > 0.0f;
+    float dLow, dHigh;
+    if (light.directional) {
+      // anchor + q computed in float, rounded outwards by a relative 2 eps.
+      const float a = tile.anchor[k];
+      f.originLow[k] = (a + (lows[k] - widen)) - 2.0f * kEps * (std::abs(a) + std::abs(lows[k]) + widen) - kTiny;
+      f.originHigh[k] = (a + (highs[k] + widen)) + 2.0f * kEps * (std::abs(a) + std::abs(highs[k]) + widen) + kTiny;
+      dLow = dHigh = light.direction[k];
+    } else {
+      f.originLow[k] = f.originHigh[k] = light.point[k];
+      dLow = lows[k] - widen;
+      dHigh = highs[k] + widen;
+    }
+    if (dLow == 0.0f) dLow = -kTiny;
+    if (dHigh == 0.0f) dHigh = kTiny;
+    f.invLow[k] = 1.0f / dLow;
+    f.invHigh[k] = 1.0f / dHigh;
+    f.lowPositive[k] = dLow > 0.0f;
+    f.highPositive[k] = dHigh > 0.0f;
   }
+  f.tMax = light.directional ? std::numeric_limits<float>::infinity() : 1.0f;
 }
 
-// Candidate triangles, set up a vector of them at a time: per triangle the light's side of its
-// plane s (0: the bound cannot tell; exactLightSide() then decides), the thresholds that s n . q
-// must exceed for the sample to be surely and possibly beyond the plane, s n, the edge functions'
-// s m_j and their bounds; `live` 0 where no active ray's computed s n . q can exceed the second
-// threshold (over the box of their q, plus twice the dot product's rounding) or L lies in the
-// plane.
+// Candidate triangles, set up a vector of them at a time: per triangle the light's side s of its
+// plane (0: the bound cannot tell; exactLightSide() then decides), P, the thresholds that P . q
+// must exceed for the sample to be surely and possibly beyond the plane, the edge functions' m_j,
+// o_j and their bounds; `live` 0 where no active ray's computed P . q can exceed the second
+// threshold (over the box of their q, plus twice the dot product's rounding) or the light lies in
+// the plane.
 constexpr uint32_t kBatch = 32;  // a multiple of every vector's lane count
 constexpr uint32_t kFlushAt = 16;
 
@@ -172,65 +197,104 @@ struct Batch {
   alignas(64) float side[kBatch];
   alignas(64) float sure[kBatch];
   alignas(64) float maybe[kBatch];
-  alignas(64) float normal[3][kBatch];
+  alignas(64) float plane[3][kBatch];
   alignas(64) float edge[3][3][kBatch];
+  alignas(64) float offset[3][kBatch];
   alignas(64) float bound[3][kBatch];
   alignas(64) uint32_t id[kBatch];
   alignas(64) uint8_t live[kBatch];
 };
 
-void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowFrustum& f, const float* q,
-                float sampleError) {
+template <class D, class V>
+HWY_INLINE V Dot3(D, V ax, V ay, V az, V bx, V by, V bz) {
+  return hn::MulAdd(ax, bx, hn::MulAdd(ay, by, hn::Mul(az, bz)));
+}
+
+void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowLight& light, const ShadowTile& tile,
+                const ShadowFrustum& f, const float* q) {
   const hn::CappedTag<float, 16> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const hn::RebindToSigned<decltype(df)> di;
+  using V = hn::Vec<decltype(df)>;
   const size_t n = hn::Lanes(df);
   const float* base = reinterpret_cast<const float*>(triangles);
   const uint32_t* baseBits = reinterpret_cast<const uint32_t*>(triangles);
   static_assert(sizeof(TriangleBvh::Triangle) == 16 * sizeof(float));
   for (uint32_t i = b.count; i < ((b.count + uint32_t(n) - 1) / uint32_t(n)) * uint32_t(n); ++i) b.index[i] = 0;
-  const auto pad = hn::Set(df, kPad), tiny = hn::Set(df, kTiny), eps5 = hn::Set(df, 5.0f * kEps);
-  const auto q0 = hn::Set(df, q[0]), q1 = hn::Set(df, q[1]), q2 = hn::Set(df, q[2]);
-  const auto qSum = hn::Set(df, q[0] + q[1] + q[2]);
-  const auto delta = hn::Set(df, 1.01f * sampleError);
-  const auto light = [&](int k) { return hn::Set(df, f.light[k]); };
+  const auto pad = hn::Set(df, kPad), tiny = hn::Set(df, kTiny), zero = hn::Zero(df);
+  const V qv[3] = {hn::Set(df, q[0]), hn::Set(df, q[1]), hn::Set(df, q[2])};
+  const auto delta = hn::Set(df, 1.01f * tile.sampleError);
+  const auto eps = [&](float units) { return hn::Set(df, units * kEps); };
+  const auto anchor = [&](int k) { return hn::Set(df, tile.anchor[k]); };
   for (uint32_t i = 0; i < b.count; i += uint32_t(n)) {
     const auto offset = hn::BitCast(di, hn::ShiftLeft<4>(hn::Load(du, b.index + i)));
-    hn::Vec<decltype(df)> c[3][3];
+    V c[3][3];
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) c[j][k] = hn::GatherIndex(df, base + 3 * j + k, offset);
     const auto id = hn::GatherIndex(du, baseBits + 9, offset);
-    const auto nx = hn::GatherIndex(df, base + 10, offset), ny = hn::GatherIndex(df, base + 11, offset);
-    const auto nz = hn::GatherIndex(df, base + 12, offset), ne = hn::GatherIndex(df, base + 13, offset);
-    // The plane.
-    const auto ax = hn::Sub(c[0][0], light(0)), ay = hn::Sub(c[0][1], light(1)), az = hn::Sub(c[0][2], light(2));
-    const auto anx = hn::Abs(nx), any = hn::Abs(ny), anz = hn::Abs(nz);
-    const auto aax = hn::Abs(ax), aay = hn::Abs(ay), aaz = hn::Abs(az);
-    const auto volume = hn::MulAdd(nx, ax, hn::MulAdd(ny, ay, hn::Mul(nz, az)));
-    const auto volumeBound = hn::MulAdd(
-        hn::MulAdd(ne, hn::Add(hn::Add(aax, aay), aaz), hn::Mul(eps5, hn::MulAdd(anx, aax, hn::MulAdd(any, aay, hn::Mul(anz, aaz))))),
-        pad, tiny);
-    const auto nq = hn::MulAdd(anx, q0, hn::MulAdd(any, q1, hn::Mul(anz, q2)));
-    const auto planeBound =
-        hn::MulAdd(hn::MulAdd(ne, qSum, hn::MulAdd(eps5, nq, hn::Mul(delta, hn::Add(hn::Add(anx, any), anz)))), pad, tiny);
-    const auto absVolume = hn::Abs(volume);
-    const auto reach = hn::Add(hn::Add(absVolume, volumeBound), planeBound);
-    const auto side = hn::IfThenElse(hn::Gt(volume, volumeBound), hn::Set(df, 1.0f),
-                                     hn::IfThenElseZero(hn::Lt(volume, hn::Neg(volumeBound)), hn::Set(df, -1.0f)));
-    const auto maybe = hn::NegMulAdd(reach, hn::Set(df, 0x1p-20f), hn::Sub(hn::Sub(absVolume, volumeBound), planeBound));
-    const auto sx = hn::Mul(side, nx), sy = hn::Mul(side, ny), sz = hn::Mul(side, nz);
-    const auto most = hn::Add(
-        hn::Add(hn::Max(hn::Mul(sx, hn::Set(df, f.qLow[0])), hn::Mul(sx, hn::Set(df, f.qHigh[0]))),
-                hn::Max(hn::Mul(sy, hn::Set(df, f.qLow[1])), hn::Mul(sy, hn::Set(df, f.qHigh[1])))),
-        hn::MulAdd(hn::Set(df, 8.0f * kEps), nq,
-                   hn::Max(hn::Mul(sz, hn::Set(df, f.qLow[2])), hn::Mul(sz, hn::Set(df, f.qHigh[2])))));
-    const auto skip = hn::And(hn::Ne(side, hn::Zero(df)), hn::Le(most, maybe));
+    const V nv[3] = {hn::GatherIndex(df, base + 10, offset), hn::GatherIndex(df, base + 11, offset),
+                     hn::GatherIndex(df, base + 12, offset)};
+    const auto ne = hn::GatherIndex(df, base + 13, offset);
+    const V an[3] = {hn::Abs(nv[0]), hn::Abs(nv[1]), hn::Abs(nv[2])};
+    const auto anSum = hn::Add(hn::Add(an[0], an[1]), an[2]);
+    V side, planeVector[3], center, planeBound;
+    if (light.directional) {
+      // The light's side: n . D.
+      const V dir[3] = {hn::Set(df, light.direction[0]), hn::Set(df, light.direction[1]), hn::Set(df, light.direction[2])};
+      const auto facing = Dot3(df, nv[0], nv[1], nv[2], dir[0], dir[1], dir[2]);
+      const auto ad = hn::Set(df, std::abs(light.direction[0]) + std::abs(light.direction[1]) + std::abs(light.direction[2]));
+      const auto facingBound =
+          hn::MulAdd(hn::MulAdd(ne, ad, hn::Mul(eps(3.0f), Dot3(df, an[0], an[1], an[2], hn::Abs(dir[0]), hn::Abs(dir[1]), hn::Abs(dir[2])))),
+                     pad, tiny);
+      side = hn::IfThenElse(hn::Gt(facing, facingBound), hn::Set(df, 1.0f),
+                            hn::IfThenElseZero(hn::Lt(facing, hn::Neg(facingBound)), hn::Set(df, -1.0f)));
+      // Beyond the plane: -s n . q > -s n . (v0 - anchor).
+      V corner[3], reach[3];
+      for (int k = 0; k < 3; ++k) {
+        corner[k] = hn::Sub(c[0][k], anchor(k));
+        reach[k] = hn::Add(qv[k], hn::Abs(corner[k]));
+        planeVector[k] = hn::Neg(hn::Mul(side, nv[k]));
+      }
+      center = Dot3(df, planeVector[0], planeVector[1], planeVector[2], corner[0], corner[1], corner[2]);
+      planeBound = hn::MulAdd(
+          hn::MulAdd(ne, hn::Add(hn::Add(reach[0], reach[1]), reach[2]),
+                     hn::MulAdd(eps(8.0f), Dot3(df, an[0], an[1], an[2], reach[0], reach[1], reach[2]),
+                                hn::Mul(delta, anSum))),
+          pad, tiny);
+    } else {
+      // The light's side: V = n . (v0 - L).
+      V a[3], aa[3];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = hn::Sub(c[0][k], hn::Set(df, light.point[k]));
+        aa[k] = hn::Abs(a[k]);
+      }
+      const auto volume = Dot3(df, nv[0], nv[1], nv[2], a[0], a[1], a[2]);
+      const auto volumeBound =
+          hn::MulAdd(hn::MulAdd(ne, hn::Add(hn::Add(aa[0], aa[1]), aa[2]), hn::Mul(eps(5.0f), Dot3(df, an[0], an[1], an[2], aa[0], aa[1], aa[2]))),
+                     pad, tiny);
+      side = hn::IfThenElse(hn::Gt(volume, volumeBound), hn::Set(df, 1.0f),
+                            hn::IfThenElseZero(hn::Lt(volume, hn::Neg(volumeBound)), hn::Set(df, -1.0f)));
+      for (int k = 0; k < 3; ++k) planeVector[k] = hn::Mul(side, nv[k]);
+      center = hn::Abs(volume);
+      const auto nq = Dot3(df, an[0], an[1], an[2], qv[0], qv[1], qv[2]);
+      planeBound = hn::Add(
+          hn::MulAdd(hn::MulAdd(ne, hn::Add(hn::Add(qv[0], qv[1]), qv[2]), hn::MulAdd(eps(5.0f), nq, hn::Mul(delta, anSum))),
+                     pad, tiny),
+          volumeBound);
+    }
+    const auto reachOfCenter = hn::Add(hn::Abs(center), planeBound);
+    const auto sure = hn::Mul(hn::Add(center, planeBound), pad);
+    const auto maybe = hn::NegMulAdd(reachOfCenter, hn::Set(df, 0x1p-20f), hn::Sub(center, planeBound));
+    // The most an active ray's computed P . q can be: over the box of q, plus twice the rounding.
+    const auto nq = Dot3(df, an[0], an[1], an[2], qv[0], qv[1], qv[2]);
+    auto most = hn::Mul(eps(8.0f), nq);
+    for (int k = 0; k < 3; ++k)
+      most = hn::Add(most, hn::Max(hn::Mul(planeVector[k], hn::Set(df, f.qLow[k])), hn::Mul(planeVector[k], hn::Set(df, f.qHigh[k]))));
+    const auto skip = hn::And(hn::Ne(side, zero), hn::Le(most, maybe));
     hn::Store(side, df, b.side + i);
-    hn::Store(hn::Mul(reach, pad), df, b.sure + i);
+    hn::Store(sure, df, b.sure + i);
     hn::Store(maybe, df, b.maybe + i);
-    hn::Store(sx, df, b.normal[0] + i);
-    hn::Store(sy, df, b.normal[1] + i);
-    hn::Store(sz, df, b.normal[2] + i);
+    for (int k = 0; k < 3; ++k) hn::Store(planeVector[k], df, b.plane[k] + i);
     hn::Store(id, du, b.id + i);
     alignas(64) float skipped[16];
     hn::Store(hn::IfThenElseZero(skip, hn::Set(df, 1.0f)), df, skipped);
@@ -238,43 +302,81 @@ void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowFr
     // The edges.
     for (int j = 0; j < 3; ++j) {
       const int next = (j + 1) % 3;
-      hn::Vec<decltype(df)> a[3], e[3];
-      for (int k = 0; k < 3; ++k) a[k] = hn::Sub(c[j][k], light(k)), e[k] = hn::Sub(c[next][k], c[j][k]);
-      const auto m0 = hn::Sub(hn::Mul(a[1], e[2]), hn::Mul(a[2], e[1]));
-      const auto m1 = hn::Sub(hn::Mul(a[2], e[0]), hn::Mul(a[0], e[2]));
-      const auto m2 = hn::Sub(hn::Mul(a[0], e[1]), hn::Mul(a[1], e[0]));
-      const auto g0 = hn::Add(hn::Abs(hn::Mul(a[1], e[2])), hn::Abs(hn::Mul(a[2], e[1])));
-      const auto g1 = hn::Add(hn::Abs(hn::Mul(a[2], e[0])), hn::Abs(hn::Mul(a[0], e[2])));
-      const auto g2 = hn::Add(hn::Abs(hn::Mul(a[0], e[1])), hn::Abs(hn::Mul(a[1], e[0])));
-      const auto mq = hn::MulAdd(g0, q0, hn::MulAdd(g1, q1, hn::Mul(g2, q2)));
-      const auto bound = hn::MulAdd(
-          hn::MulAdd(hn::Set(df, 12.0f * kEps), mq, hn::Mul(delta, hn::Add(hn::Add(g0, g1), g2))), pad, tiny);
-      hn::Store(hn::Mul(side, m0), df, b.edge[j][0] + i);
-      hn::Store(hn::Mul(side, m1), df, b.edge[j][1] + i);
-      hn::Store(hn::Mul(side, m2), df, b.edge[j][2] + i);
+      V e[3], m[3], g[3], o = zero, boundBase;
+      for (int k = 0; k < 3; ++k) e[k] = hn::Sub(c[next][k], c[j][k]);
+      if (light.directional) {
+        const V d[3] = {hn::Set(df, light.direction[0]), hn::Set(df, light.direction[1]), hn::Set(df, light.direction[2])};
+        const V ad[3] = {hn::Abs(d[0]), hn::Abs(d[1]), hn::Abs(d[2])};
+        m[0] = hn::Sub(hn::Mul(d[1], e[2]), hn::Mul(d[2], e[1]));
+        m[1] = hn::Sub(hn::Mul(d[2], e[0]), hn::Mul(d[0], e[2]));
+        m[2] = hn::Sub(hn::Mul(d[0], e[1]), hn::Mul(d[1], e[0]));
+        g[0] = hn::Add(hn::Mul(ad[1], hn::Abs(e[2])), hn::Mul(ad[2], hn::Abs(e[1])));
+        g[1] = hn::Add(hn::Mul(ad[2], hn::Abs(e[0])), hn::Mul(ad[0], hn::Abs(e[2])));
+        g[2] = hn::Add(hn::Mul(ad[0], hn::Abs(e[1])), hn::Mul(ad[1], hn::Abs(e[0])));
+        V corner[3], reach[3];
+        for (int k = 0; k < 3; ++k) {
+          corner[k] = hn::Sub(c[j][k], anchor(k));
+          reach[k] = hn::Add(qv[k], hn::Abs(corner[k]));
+        }
+        o = Dot3(df, m[0], m[1], m[2], corner[0], corner[1], corner[2]);
+        boundBase = Dot3(df, g[0], g[1], g[2], reach[0], reach[1], reach[2]);
+      } else {
+        V a[3];
+        for (int k = 0; k < 3; ++k) a[k] = hn::Sub(c[j][k], hn::Set(df, light.point[k]));
+        m[0] = hn::Sub(hn::Mul(a[1], e[2]), hn::Mul(a[2], e[1]));
+        m[1] = hn::Sub(hn::Mul(a[2], e[0]), hn::Mul(a[0], e[2]));
+        m[2] = hn::Sub(hn::Mul(a[0], e[1]), hn::Mul(a[1], e[0]));
+        g[0] = hn::Add(hn::Abs(hn::Mul(a[1], e[2])), hn::Abs(hn::Mul(a[2], e[1])));
+        g[1] = hn::Add(hn::Abs(hn::Mul(a[2], e[0])), hn::Abs(hn::Mul(a[0], e[2])));
+        g[2] = hn::Add(hn::Abs(hn::Mul(a[0], e[1])), hn::Abs(hn::Mul(a[1], e[0])));
+        boundBase = Dot3(df, g[0], g[1], g[2], qv[0], qv[1], qv[2]);
+      }
+      const auto bound =
+          hn::MulAdd(hn::MulAdd(eps(12.0f), boundBase, hn::Mul(delta, hn::Add(hn::Add(g[0], g[1]), g[2]))), pad, tiny);
+      for (int k = 0; k < 3; ++k) hn::Store(hn::Mul(side, m[k]), df, b.edge[j][k] + i);
+      hn::Store(hn::Mul(side, o), df, b.offset[j] + i);
       hn::Store(bound, df, b.bound[j] + i);
     }
   }
-  // Sides the bound cannot tell: exactly.
+  // Sides the bound cannot tell: exactly, and the triangle's values for that side.
   for (uint32_t i = 0; i < b.count; ++i) {
     if (b.side[i] != 0.0f) continue;
-    const float s = float(exactLightSide(triangles[b.index[i]], glm::vec3(f.light[0], f.light[1], f.light[2])));
+    const TriangleBvh::Triangle& t = triangles[b.index[i]];
+    const float s = float(exactLightSide(t, light));
     b.side[i] = s;
     b.live[i] = s != 0.0f;
     if (s == 0.0f) continue;
-    const TriangleBvh::Triangle& t = triangles[b.index[i]];
-    for (int k = 0; k < 3; ++k) b.normal[k][i] = s * t.normal[k];
+    float center = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+      b.plane[k][i] = (light.directional ? -s : s) * t.normal[k];
+      if (light.directional) center += b.plane[k][i] * (t.corner[0][k] - tile.anchor[k]);
+    }
+    if (light.directional) {
+      // The plane's threshold was computed for side 0; recompute it around the right center
+      // with the bound unchanged (the bound does not depend on the side).
+      const float bound = (b.sure[i] - b.maybe[i]) * 0.5f;
+      b.sure[i] = (center + bound) * kPad + bound * 0x1p-20f;
+      b.maybe[i] = (center - bound) - (std::abs(center) + bound) * 0x1p-20f;
+    }
     for (int j = 0; j < 3; ++j) {
       const int next = (j + 1) % 3;
       float a[3], e[3], m[3];
-      for (int k = 0; k < 3; ++k) a[k] = t.corner[j][k] - f.light[k], e[k] = t.corner[next][k] - t.corner[j][k];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = light.directional ? light.direction[k] : t.corner[j][k] - light.point[k];
+        e[k] = t.corner[next][k] - t.corner[j][k];
+      }
       Cross(a, e, m);
-      for (int k = 0; k < 3; ++k) b.edge[j][k][i] = s * m[k];
+      float o = 0.0f;
+      for (int k = 0; k < 3; ++k) {
+        b.edge[j][k][i] = s * m[k];
+        if (light.directional) o += m[k] * (t.corner[j][k] - tile.anchor[k]);
+      }
+      b.offset[j][i] = s * o;
     }
   }
 }
 
-void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const ShadowTile& tile,
+void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const ShadowTile& tile,
                          OccluderCache& cache, ShadowTileResult& result) {
   const hn::CappedTag<float, 16> df;
   const hn::RebindToUnsigned<decltype(df)> du;
@@ -293,7 +395,7 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
     q[k] = big;
   }
   ShadowFrustum f;
-  FitFrustum(tile, active, lightIn, q, f);
+  FitFrustum(tile, active, light, q, f);
   const TriangleBvh::Node* nodes = bvh.nodes();
   const TriangleBvh::Triangle* triangles = bvh.triangles();
   Batch batch;
@@ -301,7 +403,7 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
   // they occluded some.
   const auto flush = [&] {
     if (batch.count == 0) return;
-    SetUpBatch(batch, triangles, f, q, tile.sampleError);
+    SetUpBatch(batch, triangles, light, tile, f, q);
     bool occludedHere = false;
     // The vectors with active rays, and their lanes.
     uint32_t live[kTileRays / 4];
@@ -319,8 +421,8 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
     listLive();
     for (uint32_t c = 0; c < batch.count && liveCount > 0; ++c) {
       if (!batch.live[c]) continue;
-      const auto n0 = hn::Set(df, batch.normal[0][c]), n1 = hn::Set(df, batch.normal[1][c]);
-      const auto n2 = hn::Set(df, batch.normal[2][c]);
+      const auto n0 = hn::Set(df, batch.plane[0][c]), n1 = hn::Set(df, batch.plane[1][c]);
+      const auto n2 = hn::Set(df, batch.plane[2][c]);
       const auto sure = hn::Set(df, batch.sure[c]), possible = hn::Set(df, batch.maybe[c]);
       const auto id = hn::Set(du, batch.id[c]);
       const auto m00 = hn::Set(df, batch.edge[0][0][c]), m01 = hn::Set(df, batch.edge[0][1][c]);
@@ -330,15 +432,17 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
       const auto m22 = hn::Set(df, batch.edge[2][2][c]);
       const auto b0 = hn::Set(df, batch.bound[0][c]), b1 = hn::Set(df, batch.bound[1][c]);
       const auto b2 = hn::Set(df, batch.bound[2][c]);
+      const auto o0 = hn::Neg(hn::Set(df, batch.offset[0][c])), o1 = hn::Neg(hn::Set(df, batch.offset[1][c]));
+      const auto o2 = hn::Neg(hn::Set(df, batch.offset[2][c]));
       bool changed = false;
       for (uint32_t l = 0; l < liveCount; ++l) {
         const uint32_t v = live[l];
         const auto qx = hn::Load(df, tile.qx + v * n), qy = hn::Load(df, tile.qy + v * n);
         const auto qz = hn::Load(df, tile.qz + v * n);
         const auto along = hn::MulAdd(n0, qx, hn::MulAdd(n1, qy, hn::Mul(n2, qz)));
-        const auto e0 = hn::MulAdd(m00, qx, hn::MulAdd(m01, qy, hn::Mul(m02, qz)));
-        const auto e1 = hn::MulAdd(m10, qx, hn::MulAdd(m11, qy, hn::Mul(m12, qz)));
-        const auto e2 = hn::MulAdd(m20, qx, hn::MulAdd(m21, qy, hn::Mul(m22, qz)));
+        const auto e0 = hn::MulAdd(m00, qx, hn::MulAdd(m01, qy, hn::MulAdd(m02, qz, o0)));
+        const auto e1 = hn::MulAdd(m10, qx, hn::MulAdd(m11, qy, hn::MulAdd(m12, qz, o1)));
+        const auto e2 = hn::MulAdd(m20, qx, hn::MulAdd(m21, qy, hn::MulAdd(m22, qz, o2)));
         const auto other = hn::RebindMask(df, hn::Ne(hn::Load(du, tile.own + v * n), id));
         const auto beyond = hn::And(hn::And(hn::LoadMaskBits(df, liveBits[l]), other), hn::Gt(along, possible));
         const auto maybeInside =
@@ -377,7 +481,7 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
       if (changed) listLive();
     }
     batch.count = 0;
-    if (occludedHere && active.any()) FitFrustum(tile, active, lightIn, q, f);
+    if (occludedHere && active.any()) FitFrustum(tile, active, light, q, f);
   };
 
   // The occluders of the tiles before first: most tiles are shadowed by them too.
@@ -431,13 +535,26 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const float* lightIn, const Sha
 }
 
 void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
-                          uint32_t x0, uint32_t y0, const float* light, const uint32_t* duplicateClass,
+                          uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                           ShadowTile& tile, uint32_t* pixel) {
   constexpr uint32_t kSide = 8;
   const hn::CappedTag<float, kSide> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const size_t n = hn::Lanes(df);
-  const auto lx = hn::Set(df, light[0]), ly = hn::Set(df, light[1]), lz = hn::Set(df, light[2]);
+  // A directional light's anchor is the first sample: found first.
+  float anchor[3] = {light.point[0], light.point[1], light.point[2]};
+  if (light.directional) {
+    bool found = false;
+    for (uint32_t row = y0; row < std::min(y0 + kSide, height) && !found; ++row)
+      for (uint32_t x = x0; x < std::min(x0 + kSide, width) && !found; ++x) {
+        const size_t i = size_t(row) * width + x;
+        if (triangle[i] == GBuffer::kNoHit) continue;
+        anchor[0] = position[i].x, anchor[1] = position[i].y, anchor[2] = position[i].z;
+        found = true;
+      }
+  }
+  for (int k = 0; k < 3; ++k) tile.anchor[k] = anchor[k];
+  const auto lx = hn::Set(df, anchor[0]), ly = hn::Set(df, anchor[1]), lz = hn::Set(df, anchor[2]);
   const auto noHit = hn::Set(du, GBuffer::kNoHit);
   auto biggest = hn::Zero(df);
   uint32_t count = 0;
@@ -493,16 +610,15 @@ HWY_EXPORT(TraceShadowTileImpl);
 HWY_EXPORT(GatherShadowTileImpl);
 
 void gatherShadowTile(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
-                      uint32_t x0, uint32_t y0, const glm::vec3& light, const uint32_t* duplicateClass,
+                      uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                       ShadowTile& tile, uint32_t* pixel) {
-  const float l[3] = {light.x, light.y, light.z};
-  HWY_DYNAMIC_DISPATCH(GatherShadowTileImpl)(position, triangle, width, height, x0, y0, l, duplicateClass, tile, pixel);
+  HWY_DYNAMIC_DISPATCH(GatherShadowTileImpl)(position, triangle, width, height, x0, y0, light, duplicateClass, tile,
+                                             pixel);
 }
 
-void traceShadowTile(const TriangleBvh& bvh, const glm::vec3& light, const ShadowTile& tile,
+void traceShadowTile(const TriangleBvh& bvh, const ShadowLight& light, const ShadowTile& tile,
                      OccluderCache& cache, ShadowTileResult& result) {
-  const float l[3] = {light.x, light.y, light.z};
-  HWY_DYNAMIC_DISPATCH(TraceShadowTileImpl)(bvh, l, tile, cache, result);
+  HWY_DYNAMIC_DISPATCH(TraceShadowTileImpl)(bvh, light, tile, cache, result);
 }
 
 }  // namespace sombra::tile_kernels

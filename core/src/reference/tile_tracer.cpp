@@ -78,7 +78,7 @@ struct TileTracer::Impl {
   }
 
   PairInput pair(const glm::vec3& origin, const glm::vec3& direction, uint32_t own, uint32_t occluder,
-                 const glm::vec3& light) const {
+                 const glm::vec4& light) const {
     PairInput p;
     p.origin = origin;
     p.direction = direction;
@@ -93,7 +93,7 @@ struct TileTracer::Impl {
   // Whether any of `triangles` occludes the sample; `exact` set where double precision could not
   // decide a pair.
   bool occludedByAny(const PairInput& base, const std::vector<uint32_t>& triangles, uint32_t own,
-                     const glm::vec3& light, bool& exact) const {
+                     const glm::vec4& light, bool& exact) const {
     for (const uint32_t t : triangles) {
       PairInput p = pair(base.origin, base.direction, own, t, light);
       const PairDecision d = decidePairInDouble(p);
@@ -180,11 +180,26 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
   if (mask.size() != pixels) mask.resize(pixels);
   TileShadowStats local;
 
-  // The tiles take point lights at a float position: w divides x, y and z exactly.
-  const glm::vec3 point = light.w != 0.0f ? glm::vec3(light) / light.w : glm::vec3(0.0f);
-  bool tiled = light.w != 0.0f && std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z);
-  for (int k = 0; k < 3 && tiled; ++k) tiled = double(point[k]) * double(light.w) == double(light[k]);
-  if (!tiled) {
+  // The tiles take directional lights and point lights at a float position (w divides x, y and z
+  // exactly); `pairLight` is the light as the pair decisions take it, w 1 or 0.
+  tile_kernels::ShadowLight tileLight;
+  tileLight.directional = light.w == 0.0f;
+  const glm::vec3 point = tileLight.directional ? glm::vec3(0.0f) : glm::vec3(light) / light.w;
+  bool tiled = std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z) &&
+               std::isfinite(light.x) && std::isfinite(light.y) && std::isfinite(light.z);
+  for (int k = 0; k < 3 && tiled && !tileLight.directional; ++k)
+    tiled = double(point[k]) * double(light.w) == double(light[k]);
+  if (tileLight.directional) tiled = tiled && glm::vec3(light) != glm::vec3(0.0f);
+  for (int k = 0; k < 3; ++k) {
+    tileLight.point[k] = point[k];
+    tileLight.direction[k] = light[k];
+  }
+  const glm::vec4 pairLight = tileLight.directional ? glm::vec4(glm::vec3(light), 0.0f) : glm::vec4(point, 1.0f);
+  if (impl_->bvh.empty()) {
+    // No triangle can occlude: every sample is lit.
+    std::fill(mask.begin(), mask.end(), uint8_t(1));
+    for (size_t i = 0; i < pixels; ++i) local.rays += gbuffer.triangle[i] != GBuffer::kNoHit;
+  } else if (!tiled) {
     ShadowTraceStats s;
     mask = sombra::traceShadowMask(impl_->reference(), gbuffer, light, &s);
     local.rays = s.rays;
@@ -208,11 +223,11 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
       uint32_t pixel[tile_kernels::kTileRays];
       for (uint32_t t = range.begin(); t != range.end(); ++t) {
         tile_kernels::gatherShadowTile(gbuffer.position.data(), gbuffer.triangle.data(), width, height,
-                                       t % tilesX * kTileSide, t / tilesX * kTileSide, point,
+                                       t % tilesX * kTileSide, t / tilesX * kTileSide, tileLight,
                                        bvh.duplicateClass(), tile, pixel);
         if (tile.count == 0) continue;
         tile_kernels::ShadowTileResult result;
-        tile_kernels::traceShadowTile(bvh, point, tile, cache, result);
+        tile_kernels::traceShadowTile(bvh, tileLight, tile, cache, result);
         work.rays += tile.count;
         work.tiles += 1;
         work.nodes += result.nodesVisited;
@@ -257,13 +272,15 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
           tile_kernels::ShadowTile single;
           const glm::vec3 p = gbuffer.position[ray.pixel];
           single.count = 1;
-          single.qx[0] = p.x - point.x, single.qy[0] = p.y - point.y, single.qz[0] = p.z - point.z;
+          const glm::vec3 anchor = tileLight.directional ? p : point;
+          for (int k = 0; k < 3; ++k) single.anchor[k] = anchor[k];
+          single.qx[0] = p.x - anchor.x, single.qy[0] = p.y - anchor.y, single.qz[0] = p.z - anchor.z;
           single.own[0] = bvh.duplicateClass()[own];
           for (uint32_t i = 1; i < 16; ++i) single.qx[i] = single.qy[i] = single.qz[i] = 0.0f, single.own[i] = 0;
           single.sampleError = sampleUlp(p);
           tile_kernels::OccluderCache none;
           tile_kernels::ShadowTileResult result;
-          tile_kernels::traceShadowTile(bvh, point, single, none, result);
+          tile_kernels::traceShadowTile(bvh, tileLight, single, none, result);
           if (result.occluded.test(0)) {
             mask[ray.pixel] = 0;
             continue;
@@ -276,12 +293,13 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
               if (bvh.duplicateClass()[t] == t && t != bvh.duplicateClass()[own]) ray.triangles.push_back(t);
           }
         }
-        const PairInput base = impl_->pair(rays.origin(), rays.direction(float(x) + 0.5f, float(y) + 0.5f), own, own, point);
+        const PairInput base =
+            impl_->pair(rays.origin(), rays.direction(float(x) + 0.5f, float(y) + 0.5f), own, own, pairLight);
         std::vector<uint32_t> others;
         for (const uint32_t t : ray.triangles)
           if (bvh.duplicateClass()[t] != bvh.duplicateClass()[own]) others.push_back(t);
         bool needed = false;
-        if (impl_->occludedByAny(base, others, own, point, needed)) mask[ray.pixel] = 0;
+        if (impl_->occludedByAny(base, others, own, pairLight, needed)) mask[ray.pixel] = 0;
         exact += needed;
       }
     });

@@ -1,6 +1,8 @@
 #include "triangle_bvh.hpp"
 
+#include "filtered_sample.hpp"
 #include "tile_kernels.hpp"
+#include "upward_rounding.hpp"
 
 #include <algorithm>
 #include <array>
@@ -290,9 +292,17 @@ TriangleBvh::TriangleBvh(const Scene& scene) {
 
 namespace tile_kernels {
 
-int exactLightSide(const TriangleBvh::Triangle& t, const glm::vec3& light) {
-  const auto corner = [&](int c) { return Kernel::Point_3(t.corner[c][0], t.corner[c][1], t.corner[c][2]); };
-  return int(CGAL::orientation(Kernel::Point_3(light.x, light.y, light.z), corner(0), corner(1), corner(2)));
+int exactLightSide(const TriangleBvh::Triangle& t, const ShadowLight& light) {
+  const ScopedUpwardRounding upward;
+  const TriangleCorners corners{glm::vec3(t.corner[0][0], t.corner[0][1], t.corner[0][2]),
+                                glm::vec3(t.corner[1][0], t.corner[1][1], t.corner[1][2]),
+                                glm::vec3(t.corner[2][0], t.corner[2][1], t.corner[2][2])};
+  const glm::vec4 homogeneous = light.directional
+                                    ? glm::vec4(light.direction[0], light.direction[1], light.direction[2], 0.0f)
+                                    : glm::vec4(light.point[0], light.point[1], light.point[2], 1.0f);
+  // lightSideSign is the sign of n . (l - w v0), the opposite of det(v0 - L, v1 - L, v2 - L).
+  const int side = lightSideSign(corners, homogeneous);
+  return light.directional ? side : -side;
 }
 
 }  // namespace tile_kernels
