@@ -30,7 +30,7 @@ function(sombra_module name)
 endfunction()
 
 sombra_module(util DEPS glm::glm fmt::fmt spdlog::spdlog Threads::Threads)
-sombra_module(image DEPS sombra::util TBB::tbb)
+sombra_module(image DEPS sombra::util TBB::tbb hwy::hwy)
 sombra_module(scene DEPS sombra::util assimp::assimp)
 sombra_module(topology DEPS sombra::scene TBB::tbb)
 sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb OpenCL::OpenCL)

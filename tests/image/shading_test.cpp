@@ -1,7 +1,11 @@
 // Lambert + ambient shading: exact sRGB values of hand-made G-buffer pixels.
 #include "sombra/image/shading.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +19,87 @@ TEST(Shading, SrgbEncodingEndpointsAndMidGrey) {
   EXPECT_EQ(linearToSrgb8(2.0f), 255);
   EXPECT_EQ(linearToSrgb8(0.2158605f), 128);  // sRGB 128 / 255
   EXPECT_EQ(linearToSrgb8(0.001f), 3);        // linear segment: 12.92 * 0.001 * 255 = 3.29
+}
+
+TEST(Shading, SrgbTableIsTheFormulaEverywhere) {
+  // Around every float where the encoding steps up (found by bisection on the formula), and on
+  // a million floats spread over [0, 1] and beyond.
+  uint64_t checked = 0;
+  for (int k = 1; k <= 255; ++k) {
+    uint32_t low = 0, high = 0x3f800000u;  // bits of 0 and 1
+    while (low < high) {
+      const uint32_t middle = low + (high - low) / 2;
+      float v;
+      std::memcpy(&v, &middle, sizeof v);
+      if (linearToSrgb8Formula(v) >= k) high = middle;
+      else low = middle + 1;
+    }
+    for (uint32_t b = low - std::min(low, 2000u); b <= low + 2000u; ++b, ++checked) {
+      float v;
+      std::memcpy(&v, &b, sizeof v);
+      ASSERT_EQ(linearToSrgb8(v), linearToSrgb8Formula(v)) << "at " << v;
+    }
+  }
+  std::mt19937 random(32u);
+  std::uniform_real_distribution<float> spread(-0.1f, 1.1f);
+  for (int i = 0; i < 1000000; ++i, ++checked) {
+    const float v = spread(random);
+    ASSERT_EQ(linearToSrgb8(v), linearToSrgb8Formula(v)) << "at " << v;
+  }
+  EXPECT_GT(checked, 2000000u);
+}
+
+// The formula of shading.hpp pixel by pixel, as a scalar loop.
+std::vector<uint8_t> shadedByFormula(const GBuffer& g, const std::vector<std::vector<uint8_t>>& masks,
+                                     const std::vector<glm::vec3>& base, const std::vector<glm::vec4>& lights) {
+  std::vector<uint8_t> rgb;
+  for (size_t i = 0; i < g.triangle.size(); ++i) {
+    glm::vec3 color = kBackground;
+    if (g.triangle[i] != GBuffer::kNoHit) {
+      float direct = 0.0f;
+      for (size_t l = 0; l < lights.size(); ++l) {
+        if (!masks[l][i]) continue;
+        const glm::vec3 towards =
+            lights[l].w != 0.0f ? glm::vec3(lights[l]) / lights[l].w - g.position[i] : glm::vec3(lights[l]);
+        const float length = glm::length(towards);
+        const float cosine = length > 0.0f ? glm::dot(g.normal[i], towards) / length : 0.0f;
+        direct += std::max(0.0f, cosine);
+      }
+      color = base[g.triangle[i]] * (kAmbient + (1.0f - kAmbient) * direct);
+    }
+    for (int c = 0; c < 3; ++c) rgb.push_back(linearToSrgb8Formula(color[c]));
+  }
+  return rgb;
+}
+
+TEST(Shading, VectorShadingIsTheFormulaBitForBit) {
+  // Random samples, normals, masks and colours; one to three lights of every kind; an image size
+  // that leaves partial vectors at the ends of the rows, and enough pixels that a value one
+  // rounding off would change some bytes.
+  std::mt19937 random(7u);
+  std::uniform_real_distribution<float> coordinate(-5.0f, 5.0f), unit(0.0f, 1.0f);
+  GBuffer g;
+  g.width = 1021;
+  g.height = 997;
+  const size_t n = size_t(g.width) * g.height;
+  std::vector<glm::vec3> base(50);
+  for (glm::vec3& c : base) c = {unit(random), unit(random), unit(random)};
+  for (size_t i = 0; i < n; ++i) {
+    const bool hit = unit(random) < 0.8f;
+    g.triangle.push_back(hit ? uint32_t(random() % base.size()) : GBuffer::kNoHit);
+    g.position.push_back(hit ? glm::vec3(coordinate(random), coordinate(random), coordinate(random)) : glm::vec3(0.0f));
+    g.normal.push_back(hit ? glm::normalize(glm::vec3(coordinate(random), coordinate(random), coordinate(random)))
+                           : glm::vec3(0.0f));
+  }
+  const std::vector<glm::vec4> all = {{1.0f, 8.0f, -2.0f, 1.0f}, {0.3f, 1.0f, 0.2f, 0.0f}, {6.0f, 14.0f, 2.0f, 2.0f}};
+  for (size_t count = 1; count <= all.size(); ++count) {
+    const std::vector<glm::vec4> lights(all.begin(), all.begin() + count);
+    std::vector<std::vector<uint8_t>> masks(count);
+    for (auto& m : masks)
+      for (size_t i = 0; i < n; ++i) m.push_back(unit(random) < 0.7f ? 1 : 0);
+    const Image image = shadeGBuffer(g, masks, base, lights);
+    EXPECT_EQ(image.pixels, shadedByFormula(g, masks, base, lights)) << count << " lights";
+  }
 }
 
 // Four pixels: lit facing the light, shadowed, lit at 60 degrees, background.

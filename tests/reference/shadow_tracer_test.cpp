@@ -14,6 +14,7 @@
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
+#include "sombra/scene/load.hpp"
 
 namespace sombra {
 namespace {
@@ -344,6 +345,22 @@ TEST(ShadowTracer, PointListEqualsGBufferTiles) {
     EXPECT_EQ(tileStats.rays, hits);
     EXPECT_EQ(differing, 0u);
     EXPECT_GT(shadowed, 400u);
+  }
+}
+
+TEST(ShadowTracer, OneRayAtATimeGivesThePacketMask) {
+  for (const char* spec : {"default", "spheres:3x3:segments=16"}) {
+    const Scene scene = loadScene(spec);
+    const EmbreeScene embree(scene);
+    const GBuffer gbuffer = traceGBuffer(embree, scene, scene.camera, kWidth, kHeight);
+    ShadowTraceOptions single;
+    single.oneRayAtATime = true;
+    ShadowTraceStats packetStats, singleStats;
+    const std::vector<uint8_t> packets = traceShadowMask(embree, gbuffer, scene.light, &packetStats);
+    const std::vector<uint8_t> rays = traceShadowMask(embree, gbuffer, scene.light, &singleStats, single);
+    EXPECT_EQ(rays, packets) << spec;
+    EXPECT_EQ(singleStats.rays, packetStats.rays);
+    EXPECT_GT(countShadowed(packets), 1000u) << spec;
   }
 }
 

@@ -11,6 +11,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "image/shading_rows.hpp"
+
 namespace sombra {
 namespace {
 
@@ -36,6 +38,7 @@ constexpr int kShift = 15;
 struct SrgbTable {
   std::array<float, 257> step;
   std::vector<uint8_t> start;
+  std::vector<int32_t> wideStart;  // start, for vector gathers
 
   SrgbTable() {
     step[0] = 0.0f;
@@ -53,6 +56,7 @@ struct SrgbTable {
     step[256] = std::numeric_limits<float>::infinity();
     start.resize((bitsOf(1.0f) >> kShift) + 1);
     for (uint32_t b = 0; b < start.size(); ++b) start[b] = linearToSrgb8Formula(floatOf(b << kShift));
+    wideStart.assign(start.begin(), start.end());
   }
 };
 
@@ -95,30 +99,23 @@ void shadeGBuffer(const GBuffer& gbuffer, const std::vector<const std::vector<ui
                                               gbuffer.triangle[i], triangleBaseColor.size()));
   if (out.width != gbuffer.width || out.height != gbuffer.height || out.channels != 3 || out.pixels.size() != 3 * n)
     out = Image(gbuffer.width, gbuffer.height, 3);
-  srgbTable();
+  const SrgbTable& table = srgbTable();
   const uint8_t background[3] = {linearToSrgb8(kBackground[0]), linearToSrgb8(kBackground[1]),
                                  linearToSrgb8(kBackground[2])};
+  std::vector<shading_kernels::ShadingLight> shadingLights;
+  for (size_t l = 0; l < lights.size(); ++l) {
+    const glm::vec4& light = lights[l];
+    const bool directional = light.w == 0.0f;
+    shadingLights.push_back({directional, directional ? glm::vec3(light) : glm::vec3(light) / light.w, masks[l]->data()});
+  }
+  const shading_kernels::SrgbSteps steps{table.step.data(), table.wideStart.data()};
+  // Vector lanes gather a colour even on the background: an empty list still needs one.
+  static const glm::vec3 anyColor(0.0f);
+  const float* colors = triangleBaseColor.empty() ? &anyColor.x : &triangleBaseColor.data()->x;
+  const size_t width = gbuffer.width;
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, gbuffer.height, 8), [&](const auto& rows) {
-    for (size_t i = size_t(rows.begin()) * gbuffer.width; i < size_t(rows.end()) * gbuffer.width; ++i) {
-      uint8_t* pixel = &out.pixels[3 * i];
-      const uint32_t triangle = gbuffer.triangle[i];
-      if (triangle == GBuffer::kNoHit) {
-        pixel[0] = background[0], pixel[1] = background[1], pixel[2] = background[2];
-        continue;
-      }
-      float direct = 0.0f;
-      for (size_t l = 0; l < lights.size(); ++l) {
-        if (!(*masks[l])[i]) continue;
-        const glm::vec4& light = lights[l];
-        const glm::vec3 towardsLight =
-            light.w != 0.0f ? glm::vec3(light) / light.w - gbuffer.position[i] : glm::vec3(light);
-        const float length = glm::length(towardsLight);
-        const float cosine = length > 0.0f ? glm::dot(gbuffer.normal[i], towardsLight) / length : 0.0f;
-        direct += std::max(0.0f, cosine);
-      }
-      const glm::vec3 color = triangleBaseColor[triangle] * (kAmbient + (1.0f - kAmbient) * direct);
-      for (int c = 0; c < 3; ++c) pixel[c] = linearToSrgb8(color[c]);
-    }
+    shading_kernels::shadePixels(gbuffer, shadingLights.data(), shadingLights.size(), colors, steps, background,
+                                 rows.begin() * width, rows.end() * width, out.pixels.data());
   });
 }
 

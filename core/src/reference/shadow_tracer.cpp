@@ -156,7 +156,7 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
     uint8_t originInLightPlane[PacketTiles::kLanes];
     ContactFilterContext context;
     rtcInitIntersectContext(&context.embree);
-    context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    context.embree.flags = options.oneRayAtATime ? RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT : RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     context.embree.filter = &rejectContacts;
     context.originTriangle = origin;
     context.originInLightPlane = originInLightPlane;
@@ -195,7 +195,20 @@ std::vector<uint8_t> traceShadowMask(const EmbreeScene& embree, const std::vecto
       for (uint32_t lane = 0; lane < PacketTiles::kLanes && lanes < PacketTiles::kLanes; ++lane)
         if (!valid[lane]) setRay(packet, lane, glm::vec3(0.0f));
       traced += lanes;
-      rtcOccluded16(valid, embree.handle(), &context.embree, &packet);
+      if (options.oneRayAtATime) {
+        for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane) {
+          if (!valid[lane]) continue;
+          RTCRay ray;
+          ray.org_x = packet.org_x[lane], ray.org_y = packet.org_y[lane], ray.org_z = packet.org_z[lane];
+          ray.dir_x = packet.dir_x[lane], ray.dir_y = packet.dir_y[lane], ray.dir_z = packet.dir_z[lane];
+          ray.tnear = packet.tnear[lane], ray.tfar = packet.tfar[lane], ray.time = 0.0f;
+          ray.mask = ~0u, ray.id = lane, ray.flags = 0;
+          rtcOccluded1(embree.handle(), &context.embree, &ray);
+          packet.tfar[lane] = ray.tfar;
+        }
+      } else {
+        rtcOccluded16(valid, embree.handle(), &context.embree, &packet);
+      }
       // Occluded rays come back with tfar = -inf.
       for (uint32_t lane = 0; lane < PacketTiles::kLanes; ++lane)
         if (valid[lane] && packet.tfar[lane] < 0.0f) mask[index[lane]] = 0;

@@ -16,6 +16,9 @@ namespace sombra {
 struct ShadowTraceOptions {
   // Rules 2 and 3 below. Only tests turn them off, to show the masks they change.
   bool lightPlaneRule = true;
+  // One rtcOccluded1 call per sample instead of 16-ray packets: the same mask, Embree's plain
+  // loop, the baseline the benchmarks measure the other tracers against.
+  bool oneRayAtATime = false;
 };
 
 struct ShadowTraceStats {

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# rt-cpu in real time (issue 32): runs build/bin/cpu_realtime_bench (best of 3 per figure, the
+# three scenes at 1920x1080) and prints one table per scene: milliseconds, rays per second, and
+# for the shadow masks their speed over Embree's rtcOccluded1 loop in the same run.
+#   bench/cpu_realtime.sh [BUILD_DIR] [--benchmark_filter=REGEX ...]
+set -euo pipefail
+build=${1:-build}
+[ $# -gt 0 ] && shift
+binary="$build/bin/cpu_realtime_bench"
+[ -x "$binary" ] || { echo "cpu_realtime.sh: $binary not found (ninja -C $build cpu_realtime_bench)" >&2; exit 1; }
+json=$(mktemp)
+trap 'rm -f "$json"' EXIT
+echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) threads," \
+     "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$binary" --benchmark_format=json --benchmark_out="$json" \
+  --benchmark_out_format=json "$@" > /dev/null
+echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+/usr/bin/python3 - "$json" <<'EOF'
+import json, re, sys
+rows = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") != "min":
+        continue
+    scene, figure = re.sub(r"/iterations:.*", "", b["run_name"]).split("/", 1)
+    rows.setdefault(scene, []).append((figure, b["real_time"], b["cpu_time"], b.get("rays", 0.0), b.get("undecided")))
+for scene, figures in rows.items():
+    single = next((ms for f, ms, _, _, _ in figures if f == "shadow/embree_single"), None)
+    print(f"\n{scene} (1920x1080)")
+    print(f"  {'figure':24} {'ms':>9} {'cpu ms':>9} {'M rays/s':>9} {'vs rtcOccluded1':>16}")
+    print(f"  {'':24} {'(wall)':>9} {'(2 cores)':>9}")
+    for figure, ms, cpu, rays, undecided in figures:
+        rate = f"{rays / ms / 1e3:9.1f}" if rays else " " * 9
+        ratio = f"{single / ms:15.2f}x" if figure.startswith("shadow/") and single else ""
+        note = f"  ({int(undecided)} rays undecided by float)" if undecided is not None else ""
+        print(f"  {figure:24} {ms:9.1f} {cpu:9.1f} {rate} {ratio:>16}{note}")
+EOF

@@ -1,0 +1,213 @@
+// rt-cpu in real time (issue 32): at 1920x1080, for Sponza's interior view, the dragon and the
+// Conference room, every stage of a CPU frame by each variant, best of 3 (the `min` rows):
+//   bvh_build/<embree|tiles>                the scene's acceleration structure, built once
+//   gbuffer/<embree_packets|tiles>          primary visibility (Embree's 16-ray packets; the tile
+//                                           tracer, storage reused from frame to frame)
+//   shadow/<embree_single|embree_packets|tiles>
+//                                           the exact mask: Embree's plain rtcOccluded1 loop, its
+//                                           16-ray packets, the tile tracer
+//   shading                                 shadeGBuffer into a reused image
+//   frame/<embree|tiles>                    G-buffer + shadow + shading
+// Counter `rays`: the rays one call traces (shadow rays: the surface samples; primary rays: the
+// pixels), from which bench/cpu_realtime.sh, which runs this and prints the table, derives
+// rays/s and each shadow figure's speed over the rtcOccluded1 loop's in the same run.
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "sombra/image/shading.hpp"
+#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/gbuffer.hpp"
+#include "sombra/reference/scene_shading.hpp"
+#include "sombra/reference/shadow_tracer.hpp"
+#include "sombra/reference/tile_tracer.hpp"
+#include "sombra/scene/load.hpp"
+
+namespace {
+
+constexpr uint32_t kWidth = 1920;
+constexpr uint32_t kHeight = 1080;
+
+struct View {
+  std::string file;
+  bool ownView = false;  // use the camera and light below rather than the scene's defaults
+  sombra::Camera camera;
+  glm::vec4 light{0.0f};
+};
+
+View sponza() {
+  View v{SOMBRA_SCENES_DIR "/sponza-dabrovic/sponza.obj", true, {}, {0.0f, 12.0f, 0.0f, 1.0f}};
+  v.camera.position = {-14.0f, 3.0f, 0.0f};
+  v.camera.direction = {1.0f, 0.15f, 0.0f};
+  v.camera.fovYDegrees = 70.0f;
+  return v;
+}
+
+View dragon() { return {SOMBRA_SCENES_DIR "/stanford-dragon/dragon_vrip.ply", false, {}, {}}; }
+
+View conference() {
+  // The first key of bench/suites/paths/conference.keys and the suites' light.
+  View v{SOMBRA_SCENES_DIR "/conference/conference.obj", true, {}, {330.0f, 560.0f, -190.0f, 1.0f}};
+  v.camera.position = {-800.0f, 250.0f, -200.0f};
+  v.camera.direction = {1.0f, -0.2f, 0.0f};
+  v.camera.fovYDegrees = 70.0f;
+  return v;
+}
+
+// A scene with both tracers built and one frame of each already rendered, so that the measured
+// frames reuse their storage as the viewer's do.
+struct Prepared {
+  sombra::Scene scene;
+  std::unique_ptr<sombra::EmbreeScene> embree;
+  std::unique_ptr<sombra::TileTracer> tiles;
+  std::vector<glm::vec3> colors;
+  sombra::GBuffer gbuffer;  // the tile tracer's, for the shadow and shading figures
+  std::vector<uint8_t> mask;
+  sombra::Image image;
+  uint64_t shadowRays = 0;
+};
+
+Prepared& prepare(const std::string& name) {
+  static std::map<std::string, Prepared> cache;
+  auto found = cache.find(name);
+  if (found != cache.end()) return found->second;
+  const View view = name == "sponza" ? sponza() : name == "dragon" ? dragon() : conference();
+  Prepared p;
+  p.scene = sombra::loadScene(view.file);
+  if (view.ownView) {
+    p.scene.camera = view.camera;
+    p.scene.light = view.light;
+  }
+  p.embree = std::make_unique<sombra::EmbreeScene>(p.scene);
+  p.tiles = std::make_unique<sombra::TileTracer>(p.scene);
+  p.colors = sombra::triangleBaseColors(p.scene);
+  p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, p.gbuffer);
+  sombra::TileShadowStats stats;
+  p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, p.mask, &stats);
+  p.shadowRays = stats.rays;
+  sombra::shadeGBuffer(p.gbuffer, {&p.mask}, p.colors, {p.scene.light}, p.image);
+  return cache.emplace(name, std::move(p)).first->second;
+}
+
+void setRays(benchmark::State& state, double rays) { state.counters["rays"] = rays; }
+
+void bvhEmbree(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state) benchmark::DoNotOptimize(sombra::EmbreeScene(p.scene).handle());
+}
+
+void bvhTiles(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state) benchmark::DoNotOptimize(sombra::TileTracer(p.scene).buildSeconds());
+}
+
+void gbufferEmbree(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sombra::traceGBuffer(*p.embree, p.scene, p.scene.camera, kWidth, kHeight).triangle.data());
+  setRays(state, double(kWidth) * kHeight);
+}
+
+void gbufferTiles(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  sombra::GBuffer g = p.gbuffer;
+  for (auto _ : state) {
+    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, g);
+    benchmark::DoNotOptimize(g.triangle.data());
+  }
+  setRays(state, double(kWidth) * kHeight);
+}
+
+void shadowEmbree(benchmark::State& state, const std::string& name, bool single) {
+  Prepared& p = prepare(name);
+  sombra::ShadowTraceOptions options;
+  options.oneRayAtATime = single;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sombra::traceShadowMask(*p.embree, p.gbuffer, p.scene.light, nullptr, options).data());
+  setRays(state, double(p.shadowRays));
+}
+
+void shadowTiles(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  std::vector<uint8_t> mask = p.mask;
+  uint64_t undecided = 0;
+  for (auto _ : state) {
+    sombra::TileShadowStats stats;
+    p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, mask, &stats);
+    benchmark::DoNotOptimize(mask.data());
+    undecided = stats.undecided;
+  }
+  setRays(state, double(p.shadowRays));
+  state.counters["undecided"] = double(undecided);
+}
+
+void shading(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state) {
+    sombra::shadeGBuffer(p.gbuffer, {&p.mask}, p.colors, {p.scene.light}, p.image);
+    benchmark::DoNotOptimize(p.image.pixels.data());
+  }
+}
+
+void frameEmbree(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state) {
+    const sombra::GBuffer g = sombra::traceGBuffer(*p.embree, p.scene, p.scene.camera, kWidth, kHeight);
+    const std::vector<uint8_t> mask = sombra::traceShadowMask(*p.embree, g, p.scene.light);
+    benchmark::DoNotOptimize(sombra::shadeGBuffer(g, mask, p.colors, p.scene.light).pixels.data());
+  }
+}
+
+void frameTiles(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  sombra::GBuffer g = p.gbuffer;
+  std::vector<uint8_t> mask = p.mask;
+  sombra::Image image = p.image;
+  for (auto _ : state) {
+    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, g);
+    p.tiles->traceShadowMask(g, p.scene.camera, p.scene.light, mask);
+    sombra::shadeGBuffer(g, {&mask}, p.colors, {p.scene.light}, image);
+    benchmark::DoNotOptimize(image.pixels.data());
+  }
+}
+
+double smallest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+void registerScene(const std::string& name) {
+  const auto add = [&](const std::string& figure, auto function, auto... extra) {
+    benchmark::RegisterBenchmark((name + "/" + figure).c_str(), function, name, extra...)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime()
+        ->Iterations(1)
+        ->Repetitions(3)
+        ->ComputeStatistics("min", smallest)
+        ->ReportAggregatesOnly(true);
+  };
+  add("bvh_build/embree", bvhEmbree);
+  add("bvh_build/tiles", bvhTiles);
+  add("gbuffer/embree_packets", gbufferEmbree);
+  add("gbuffer/tiles", gbufferTiles);
+  add("shadow/embree_single", shadowEmbree, true);
+  add("shadow/embree_packets", shadowEmbree, false);
+  add("shadow/tiles", shadowTiles);
+  add("shading", shading);
+  add("frame/embree", frameEmbree);
+  add("frame/tiles", frameTiles);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const char* scene : {"sponza", "dragon", "conference"}) registerScene(scene);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
