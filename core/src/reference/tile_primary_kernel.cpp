@@ -215,7 +215,7 @@ void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, con
 // meet the same plane: lanes in `take` get their positions and whether each is precise.
 template <class DD>
 HWY_INLINE void SampleLanes(DD dd, const SamplePlane& plane, const double* origin, const float* const dir[3], size_t i,
-                            uint32_t take, float* px, float* py, float* pz, uint8_t* precise) {
+                            uint32_t take, float* px, float* py, float* pz, float* precise) {
   const hn::Rebind<float, DD> dh;
   const auto dx = hn::PromoteTo(dd, hn::LoadU(dh, dir[0] + i)), dy = hn::PromoteTo(dd, hn::LoadU(dh, dir[1] + i));
   const auto dz = hn::PromoteTo(dd, hn::LoadU(dh, dir[2] + i));
@@ -244,16 +244,13 @@ HWY_INLINE void SampleLanes(DD dd, const SamplePlane& plane, const double* origi
                                   hn::BitCast(dh, hn::ShiftLeft<23>(hn::Sub(exponent, hn::Set(duh, 23u)))),
                                   hn::Set(dh, 0x1p-126f));
   const auto ok = hn::Le(error, hn::Mul(hn::Set(dd, 0.5), hn::PromoteTo(dd, ulp)));
-  const size_t lanes = hn::Lanes(dd);
-  alignas(64) float bx[16], by[16], bz[16];
-  alignas(64) double okBits[16];
-  hn::Store(fx, dh, bx), hn::Store(fy, dh, by), hn::Store(fz, dh, bz);
-  hn::Store(hn::IfThenElseZero(ok, hn::Set(dd, 1.0)), dd, okBits);
-  for (size_t k = 0; k < lanes; ++k) {
-    if (!((take >> k) & 1u)) continue;
-    px[i + k] = bx[k], py[i + k] = by[k], pz[i + k] = bz[k];
-    precise[i + k] = okBits[k] != 0.0;
-  }
+  uint8_t takeBits[8] = {};
+  std::memcpy(takeBits, &take, sizeof take);
+  const auto mine = hn::LoadMaskBits(dh, takeBits);
+  hn::BlendedStore(fx, mine, dh, px + i);
+  hn::BlendedStore(fy, mine, dh, py + i);
+  hn::BlendedStore(fz, mine, dh, pz + i);
+  hn::BlendedStore(hn::DemoteTo(dh, hn::IfThenElseZero(ok, hn::Set(dd, 1.0))), mine, dh, precise + i);
 }
 
 void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, uint32_t x0, uint32_t y0,
@@ -298,24 +295,40 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
   uint64_t lanesOf[kRays];
   uint32_t uniqueCount = 0;
   alignas(64) uint32_t triangle[kRays];
-  for (uint32_t i = 0; i < kRays; ++i) {
-    triangle[i] = TriangleBvh::kNoTriangle;
-    if (slot[i] == TriangleBvh::kNoTriangle) continue;
-    uint32_t u = uniqueCount;
-    if (u > 0 && unique[u - 1] == slot[i]) u = u - 1;
-    for (uint32_t k = 0; k < uniqueCount && u == uniqueCount; ++k)
-      if (unique[k] == slot[i]) u = k;
-    if (u == uniqueCount) {
-      unique[uniqueCount] = slot[i];
-      lanesOf[uniqueCount++] = 0;
+  {
+    const hn::RebindToUnsigned<decltype(df)> du;
+    uint64_t left = 0;  // rays with a hit not yet given to a distinct triangle
+    for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+      const auto hit = hn::Ne(hn::Load(du, slot + i), hn::Set(du, TriangleBvh::kNoTriangle));
+      uint8_t bits[8] = {};
+      hn::StoreMaskBits(du, hit, bits);
+      uint64_t lanes = 0;
+      std::memcpy(&lanes, bits, sizeof bits);
+      left |= lanes << i;
+      hn::Store(hn::Set(du, TriangleBvh::kNoTriangle), du, triangle + i);
     }
-    lanesOf[u] |= 1ull << i;
-    triangle[i] = triangles[slot[i]].id;
+    while (left) {
+      const uint32_t s = slot[__builtin_ctzll(left)];
+      const auto same = hn::Set(du, s), id = hn::Set(du, triangles[s].id);
+      uint64_t lanes = 0;
+      for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+        const auto mine = hn::Eq(hn::Load(du, slot + i), same);
+        uint8_t bits[8] = {};
+        hn::StoreMaskBits(du, mine, bits);
+        uint64_t chunk = 0;
+        std::memcpy(&chunk, bits, sizeof bits);
+        lanes |= chunk << i;
+        hn::Store(hn::IfThenElse(mine, id, hn::Load(du, triangle + i)), du, triangle + i);
+      }
+      unique[uniqueCount] = s;
+      lanesOf[uniqueCount++] = lanes;
+      left &= ~lanes;
+    }
   }
   // Per distinct triangle: the samples of its rays (samplePosition()'s double path) and their
   // normals (facingNormal()).
   alignas(64) float px[kRays] = {}, py[kRays] = {}, pz[kRays] = {}, nx[kRays] = {}, ny[kRays] = {}, nz[kRays] = {};
-  alignas(64) uint8_t precise[kRays] = {};
+  alignas(64) float precise[kRays] = {};
   {
     const hn::CappedTag<double, 8> dd;
     const size_t lanes = hn::Lanes(dd);
@@ -385,7 +398,7 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
     for (uint32_t c = 0; c < columns; ++c) {
       const uint32_t i = row * kSide + c;
       const uint32_t t = triangle[i];
-      if (t == TriangleBvh::kNoTriangle || (precise[i] && !target.zeroLength[t])) continue;
+      if (t == TriangleBvh::kNoTriangle || (precise[i] != 0.0f && !target.zeroLength[t])) continue;
       leftovers.pixel[leftovers.count] = uint32_t(first + c);
       leftovers.direction[leftovers.count][0] = dx[i];
       leftovers.direction[leftovers.count][1] = dy[i];
