@@ -6,7 +6,7 @@
 
 #include "filtered_sample.hpp"
 #include "sample_position.hpp"
-#include "upward_rounding.hpp"
+#include "rounding_modes.hpp"
 
 namespace sombra {
 namespace {
@@ -63,6 +63,15 @@ void differences(const glm::vec3* x, int count, const double* y, double yError, 
 
 int sign(double v) { return (v > 0.0) - (v < 0.0); }
 
+// Every input at most kStaticFilterLimit in magnitude: the referee's first filter applies.
+bool withinStaticFilter(const PairInput& pair) {
+  float most = std::max({std::abs(pair.light.x), std::abs(pair.light.y), std::abs(pair.light.z), std::abs(pair.light.w)});
+  for (const glm::vec3& p : {pair.origin, pair.direction, pair.own[0], pair.own[1], pair.own[2], pair.occluder[0],
+                             pair.occluder[1], pair.occluder[2]})
+    most = std::max({most, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return most <= kStaticFilterLimit;
+}
+
 }  // namespace
 
 PairDecision decidePairInDouble(const PairInput& pair) {
@@ -89,9 +98,9 @@ PairDecision decidePairInDouble(const PairInput& pair) {
   }
   int lightSide = std::abs(side.value) > side.bound ? sign(side.value) : 0;
   if (lightSide == 0) {
-    const ScopedUpwardRounding upward;
+    const ScopedNearestRounding nearest;
     const TriangleCorners occluder{pair.occluder[0], pair.occluder[1], pair.occluder[2]};
-    const int s = lightSideSign(occluder, pair.light);  // n . (l - w v0)
+    const int s = lightSideSign(occluder, pair.light, withinStaticFilter(pair));  // n . (l - w v0)
     lightSide = directional ? s : -s;
     if (lightSide == 0) return PairDecision::NotOccluding;
   }
@@ -140,11 +149,26 @@ PairDecision decidePairInDouble(const PairInput& pair) {
 }
 
 bool decidePairExactly(const PairInput& pair) {
-  const ScopedUpwardRounding upward;
+  const ScopedNearestRounding nearest;
   const TriangleCorners own{pair.own[0], pair.own[1], pair.own[2]};
   const TriangleCorners occluder{pair.occluder[0], pair.occluder[1], pair.occluder[2]};
-  const FilteredSample sample(pair.origin, pair.direction, own, pair.light);
-  return sample.defined() && sample.occludedBy(occluder, lightSideSign(occluder, pair.light));
+  const bool staticFilter = withinStaticFilter(pair);
+  const FilteredSample sample(pair.origin, pair.direction, own, pair.light, staticFilter);
+  // Whether the occluder lies in the sample's own plane, asked only where the filters cannot
+  // tell the sample's side of it.
+  class Coplanar : public CoplanarWithOwn {
+   public:
+    Coplanar(const TriangleCorners& own, const TriangleCorners& other, bool staticFilter)
+        : own_(own), other_(other), staticFilter_(staticFilter) {}
+    bool operator()() const override { return coplanar(own_, other_, staticFilter_); }
+
+   private:
+    const TriangleCorners& own_;
+    const TriangleCorners& other_;
+    bool staticFilter_;
+  } coplanarWithOwn(own, occluder, staticFilter);
+  return sample.defined() &&
+         sample.occludedBy(occluder, lightSideSign(occluder, pair.light, staticFilter), coplanarWithOwn);
 }
 
 }  // namespace sombra

@@ -13,6 +13,7 @@
 
 #include "flush_denormals.hpp"
 #include "pair_decision.hpp"
+#include "rounding_modes.hpp"
 #include "sample_position.hpp"
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
@@ -262,7 +263,8 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
     local.undecided = all.size();
     std::atomic<uint64_t> exact{0};
     tbb::parallel_for(tbb::blocked_range<size_t>(0, all.size(), 16), [&](const auto& range) {
-      const ScopedFlushDenormals flushDenormals;
+      // The double decisions' bounds assume IEEE's default mode (no flush to zero).
+      const ScopedNearestRounding nearest;
       for (size_t r = range.begin(); r != range.end(); ++r) {
         UndecidedRay& ray = all[r];
         const uint32_t x = ray.pixel % width, y = ray.pixel / width;

@@ -2,7 +2,7 @@
 
 #include "filtered_sample.hpp"
 #include "tile_kernels.hpp"
-#include "upward_rounding.hpp"
+#include "rounding_modes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -293,7 +293,7 @@ TriangleBvh::TriangleBvh(const Scene& scene) {
 namespace tile_kernels {
 
 int exactLightSide(const TriangleBvh::Triangle& t, const ShadowLight& light) {
-  const ScopedUpwardRounding upward;
+  const ScopedNearestRounding nearest;
   const TriangleCorners corners{glm::vec3(t.corner[0][0], t.corner[0][1], t.corner[0][2]),
                                 glm::vec3(t.corner[1][0], t.corner[1][1], t.corner[1][2]),
                                 glm::vec3(t.corner[2][0], t.corner[2][1], t.corner[2][2])};
@@ -301,7 +301,9 @@ int exactLightSide(const TriangleBvh::Triangle& t, const ShadowLight& light) {
                                     ? glm::vec4(light.direction[0], light.direction[1], light.direction[2], 0.0f)
                                     : glm::vec4(light.point[0], light.point[1], light.point[2], 1.0f);
   // lightSideSign is the sign of n . (l - w v0), the opposite of det(v0 - L, v1 - L, v2 - L).
-  const int side = lightSideSign(corners, homogeneous);
+  float most = std::max({std::abs(homogeneous.x), std::abs(homogeneous.y), std::abs(homogeneous.z), std::abs(homogeneous.w)});
+  for (const glm::vec3& c : corners) most = std::max({most, std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+  const int side = lightSideSign(corners, homogeneous, most <= kStaticFilterLimit);
   return light.directional ? side : -side;
 }
 
