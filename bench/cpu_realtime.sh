@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # rt-cpu in real time (issue 32): runs build/bin/cpu_realtime_bench (best of 3 per figure, the
-# three scenes at 1920x1080) and prints one table per scene: milliseconds, rays per second, and
-# for the shadow masks their speed over Embree's rtcOccluded1 loop in the same run.
+# three scenes at 1920x1080) and prints one table per scene: milliseconds of wall-clock and of
+# process CPU time (both cores together), rays per wall-clock second, and for the shadow masks
+# their speed over Embree's rtcOccluded1 loop in the same run, by CPU time (which a loaded
+# machine disturbs less than wall-clock time).
 #   bench/cpu_realtime.sh [BUILD_DIR] [--benchmark_filter=REGEX ...]
 set -euo pipefail
 build=${1:-build}
@@ -24,13 +26,13 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     scene, figure = re.sub(r"/iterations:.*", "", b["run_name"]).split("/", 1)
     rows.setdefault(scene, []).append((figure, b["real_time"], b["cpu_time"], b.get("rays", 0.0), b.get("undecided")))
 for scene, figures in rows.items():
-    single = next((ms for f, ms, _, _, _ in figures if f == "shadow/embree_single"), None)
+    single = next((cpu for f, _, cpu, _, _ in figures if f == "shadow/embree_single"), None)
     print(f"\n{scene} (1920x1080)")
     print(f"  {'figure':24} {'ms':>9} {'cpu ms':>9} {'M rays/s':>9} {'vs rtcOccluded1':>16}")
     print(f"  {'':24} {'(wall)':>9} {'(2 cores)':>9}")
     for figure, ms, cpu, rays, undecided in figures:
         rate = f"{rays / ms / 1e3:9.1f}" if rays else " " * 9
-        ratio = f"{single / ms:15.2f}x" if figure.startswith("shadow/") and single else ""
+        ratio = f"{single / cpu:15.2f}x" if figure.startswith("shadow/") and single else ""
         note = f"  ({int(undecided)} rays undecided by float)" if undecided is not None else ""
         print(f"  {figure:24} {ms:9.1f} {cpu:9.1f} {rate} {ratio:>16}{note}")
 EOF

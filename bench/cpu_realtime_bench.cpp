@@ -3,9 +3,11 @@
 //   bvh_build/<embree|tiles>                the scene's acceleration structure, built once
 //   gbuffer/<embree_packets|tiles>          primary visibility (Embree's 16-ray packets; the tile
 //                                           tracer, storage reused from frame to frame)
-//   shadow/<embree_single|embree_packets|tiles>
-//                                           the exact mask: Embree's plain rtcOccluded1 loop, its
-//                                           16-ray packets, the tile tracer
+//   shadow/<embree_single|embree_packets|embree_exact|tiles>
+//                                           the mask: Embree's plain rtcOccluded1 loop, its 16-ray
+//                                           packets (both with tolerances), the packets with the
+//                                           referee deciding what the tolerances did
+//                                           (exactShadowMask), the tile tracer (exact)
 //   shading                                 shadeGBuffer into a reused image
 //   frame/<embree|tiles>                    G-buffer + shadow + shading
 // Counter `rays`: the rays one call traces (shadow rays: the surface samples; primary rays: the
@@ -22,6 +24,8 @@
 
 #include "sombra/image/shading.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
+#include "sombra/reference/exact_shadow_mask.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/scene_shading.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
@@ -65,10 +69,15 @@ struct Prepared {
   sombra::Scene scene;
   std::unique_ptr<sombra::EmbreeScene> embree;
   std::unique_ptr<sombra::TileTracer> tiles;
+  std::unique_ptr<sombra::ExactReferee> referee;
   std::vector<glm::vec3> colors;
   sombra::GBuffer gbuffer;  // the tile tracer's, for the shadow and shading figures
   std::vector<uint8_t> mask;
   sombra::Image image;
+  // What the measured frames write into, allocated by the first one.
+  sombra::GBuffer frameGBuffer;
+  std::vector<uint8_t> frameMask;
+  sombra::Image frameImage;
   uint64_t shadowRays = 0;
 };
 
@@ -85,12 +94,16 @@ Prepared& prepare(const std::string& name) {
   }
   p.embree = std::make_unique<sombra::EmbreeScene>(p.scene);
   p.tiles = std::make_unique<sombra::TileTracer>(p.scene);
+  p.referee = std::make_unique<sombra::ExactReferee>(p.scene);
   p.colors = sombra::triangleBaseColors(p.scene);
   p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, p.gbuffer);
   sombra::TileShadowStats stats;
   p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, p.mask, &stats);
   p.shadowRays = stats.rays;
   sombra::shadeGBuffer(p.gbuffer, {&p.mask}, p.colors, {p.scene.light}, p.image);
+  p.frameGBuffer = p.gbuffer;
+  p.frameMask = p.mask;
+  p.frameImage = p.image;
   return cache.emplace(name, std::move(p)).first->second;
 }
 
@@ -115,10 +128,9 @@ void gbufferEmbree(benchmark::State& state, const std::string& name) {
 
 void gbufferTiles(benchmark::State& state, const std::string& name) {
   Prepared& p = prepare(name);
-  sombra::GBuffer g = p.gbuffer;
   for (auto _ : state) {
-    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, g);
-    benchmark::DoNotOptimize(g.triangle.data());
+    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, p.frameGBuffer);
+    benchmark::DoNotOptimize(p.frameGBuffer.triangle.data());
   }
   setRays(state, double(kWidth) * kHeight);
 }
@@ -132,14 +144,21 @@ void shadowEmbree(benchmark::State& state, const std::string& name, bool single)
   setRays(state, double(p.shadowRays));
 }
 
+void shadowEmbreeExact(benchmark::State& state, const std::string& name) {
+  Prepared& p = prepare(name);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        sombra::exactShadowMask(*p.embree, *p.referee, p.scene.camera, p.gbuffer, p.scene.light).mask.data());
+  setRays(state, double(p.shadowRays));
+}
+
 void shadowTiles(benchmark::State& state, const std::string& name) {
   Prepared& p = prepare(name);
-  std::vector<uint8_t> mask = p.mask;
   uint64_t undecided = 0;
   for (auto _ : state) {
     sombra::TileShadowStats stats;
-    p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, mask, &stats);
-    benchmark::DoNotOptimize(mask.data());
+    p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, p.frameMask, &stats);
+    benchmark::DoNotOptimize(p.frameMask.data());
     undecided = stats.undecided;
   }
   setRays(state, double(p.shadowRays));
@@ -149,8 +168,8 @@ void shadowTiles(benchmark::State& state, const std::string& name) {
 void shading(benchmark::State& state, const std::string& name) {
   Prepared& p = prepare(name);
   for (auto _ : state) {
-    sombra::shadeGBuffer(p.gbuffer, {&p.mask}, p.colors, {p.scene.light}, p.image);
-    benchmark::DoNotOptimize(p.image.pixels.data());
+    sombra::shadeGBuffer(p.gbuffer, {&p.mask}, p.colors, {p.scene.light}, p.frameImage);
+    benchmark::DoNotOptimize(p.frameImage.pixels.data());
   }
 }
 
@@ -165,14 +184,11 @@ void frameEmbree(benchmark::State& state, const std::string& name) {
 
 void frameTiles(benchmark::State& state, const std::string& name) {
   Prepared& p = prepare(name);
-  sombra::GBuffer g = p.gbuffer;
-  std::vector<uint8_t> mask = p.mask;
-  sombra::Image image = p.image;
   for (auto _ : state) {
-    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, g);
-    p.tiles->traceShadowMask(g, p.scene.camera, p.scene.light, mask);
-    sombra::shadeGBuffer(g, {&mask}, p.colors, {p.scene.light}, image);
-    benchmark::DoNotOptimize(image.pixels.data());
+    p.tiles->traceGBuffer(p.scene.camera, kWidth, kHeight, p.frameGBuffer);
+    p.tiles->traceShadowMask(p.frameGBuffer, p.scene.camera, p.scene.light, p.frameMask);
+    sombra::shadeGBuffer(p.frameGBuffer, {&p.frameMask}, p.colors, {p.scene.light}, p.frameImage);
+    benchmark::DoNotOptimize(p.frameImage.pixels.data());
   }
 }
 
@@ -195,6 +211,7 @@ void registerScene(const std::string& name) {
   add("gbuffer/tiles", gbufferTiles);
   add("shadow/embree_single", shadowEmbree, true);
   add("shadow/embree_packets", shadowEmbree, false);
+  add("shadow/embree_exact", shadowEmbreeExact);
   add("shadow/tiles", shadowTiles);
   add("shading", shading);
   add("frame/embree", frameEmbree);
