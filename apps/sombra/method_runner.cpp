@@ -9,14 +9,8 @@
 #include <fmt/format.h>
 
 #include "sombra/gpu/stages.hpp"
-#include "sombra/reference/embree_scene.hpp"
-#include "sombra/reference/exact_shadow_mask.hpp"
-#include "sombra/reference/gbuffer.hpp"
-#include "sombra/reference/scene_shading.hpp"
-#include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/progress.hpp"
-#include "sombra/util/timer.hpp"
 
 namespace sombra::cli {
 namespace {
@@ -27,48 +21,6 @@ constexpr bool kValidation = false;
 #else
 constexpr bool kValidation = true;
 #endif
-
-// rt-cpu's masks of every light from `camera`'s G-buffer (exactShadowMask()), their times summed
-// in "shadow" and, with several lights, kept per light as the GPU methods keep theirs; `redecided`
-// gets the pixels the referee decided, per light.
-std::vector<std::vector<uint8_t>> traceLights(const EmbreeScene& embree, const ExactReferee& referee,
-                                              const Camera& camera, const GBuffer& gbuffer,
-                                              const std::vector<glm::vec4>& lights,
-                                              std::map<std::string, double>& timeMs, ShadowTraceStats& total,
-                                              std::vector<uint64_t>& redecided) {
-  std::vector<std::vector<uint8_t>> masks;
-  redecided.assign(lights.size(), 0);
-  for (uint32_t light = 0; light < lights.size(); ++light) {
-    ExactShadowMask m = exactShadowMask(embree, referee, camera, gbuffer, lights[light]);
-    masks.push_back(std::move(m.mask));
-    redecided[light] = m.redecided;
-    timeMs["shadow"] += m.seconds * 1e3;
-    if (lights.size() > 1) timeMs[gpu::stage::shadowOfLight(light)] += m.seconds * 1e3;
-    total.rays += m.trace.rays;
-    total.seconds += m.trace.seconds;
-  }
-  total.raysPerSecond = total.seconds > 0.0 ? double(total.rays) / total.seconds : 0.0;
-  return masks;
-}
-
-MethodRendering renderRtCpu(const Scene& scene, const std::vector<glm::vec4>& lights, uint32_t width,
-                            uint32_t height) {
-  MethodRendering r;
-  const EmbreeScene embree(scene);
-  std::map<std::string, double> timeMs;
-  timeMs["bvh_build"] = embree.buildSeconds() * 1e3;
-  const Timer timer;
-  r.gbuffer = traceGBuffer(embree, scene, scene.camera, width, height);
-  timeMs["gbuffer"] = timer.milliseconds();
-  ShadowTraceStats stats;
-  const ExactReferee referee(scene);
-  r.masks = traceLights(embree, referee, scene.camera, r.gbuffer, lights, timeMs, stats, r.redecidedPixels);
-  r.timeMs = timeMs;
-  r.shadowRays = stats.rays;
-  r.shadowRaysPerSecond = stats.raysPerSecond;
-  r.shaded = shadeScene(scene, r.gbuffer, r.masks, lights);
-  return r;
-}
 
 }  // namespace
 
@@ -158,10 +110,16 @@ void MethodRunner::checkValidation() const {
                                          renderer_->validationMessages().front()));
 }
 
+std::unique_ptr<ShadowBackend> MethodRunner::backend(const std::string& method, const Scene& scene, uint32_t width,
+                                                     uint32_t height, uint32_t measuredFrames) {
+  const gpu::MethodOptions options = gpuOptions(method, measuredFrames);
+  return openShadowBackend(gpu::findMethod(method).onDevice ? &renderer() : nullptr, scene, width, height, options);
+}
+
 MethodRendering MethodRunner::render(const std::string& method, const Scene& scene,
                                      const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height) {
-  if (!gpu::findMethod(method).onDevice) return renderRtCpu(scene, lights, width, height);
-  gpu::Rendering g = renderer().render(scene, width, height, gpuOptions(method, 3), gpu::FrameView{scene.camera, lights});
+  const gpu::MethodTraits& traits = gpu::findMethod(method);
+  gpu::Rendering g = backend(method, scene, width, height, 3)->render(gpu::FrameView{scene.camera, lights});
   checkValidation();
   MethodRendering r;
   r.gbuffer = std::move(g.gbuffer);
@@ -169,9 +127,10 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   r.redecidedPixels = std::move(g.redecidedPixels);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
-  r.device = renderer_->deviceName();
+  if (traits.onDevice) r.device = renderer_->deviceName();
   r.memoryBytes = g.memoryBytes;
-  const auto rays = g.stageMs.find(gpu::stage::kShadowRays);
+  // The ray-traced methods trace one shadow ray per surface sample and light.
+  const auto rays = g.stageMs.find(traits.onDevice ? gpu::stage::kShadowRays : gpu::stage::kShadow);
   if (rays != g.stageMs.end()) {
     for (const uint32_t t : r.gbuffer.triangle) r.shadowRays += (t != GBuffer::kNoHit) * lights.size();
     r.shadowRaysPerSecond = rays->second > 0.0 ? double(r.shadowRays) / (rays->second * 1e-3) : 0.0;
@@ -182,40 +141,12 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
 gpu::PathTimes MethodRunner::renderPath(const std::string& method, const Scene& scene,
                                         const std::vector<glm::vec4>& lights, uint32_t width, uint32_t height,
                                         const std::vector<Camera>& cameras, uint32_t repeat) {
-  gpu::PathTimes times;
-  if (!gpu::findMethod(method).onDevice) {
-    // The CPU reference has no warm-up state to discard beyond its BVH, built once.
-    Progress progress(method, uint64_t(cameras.size()) * repeat);
-    const EmbreeScene embree(scene);
-    const ExactReferee referee(scene);
-    times.memoryBytes[method] = 0;
-    for (const Camera& camera : cameras) {
-      std::map<std::string, double> sums;
-      double redecidedSum = 0.0;
-      for (uint32_t r = 0; r < repeat; ++r) {
-        const Timer gbufferTimer;
-        const GBuffer gbuffer = traceGBuffer(embree, scene, camera, width, height);
-        sums["gbuffer"] += gbufferTimer.milliseconds();
-        ShadowTraceStats stats;
-        std::vector<uint64_t> redecided;
-        traceLights(embree, referee, camera, gbuffer, lights, sums, stats, redecided);
-        for (const uint64_t n : redecided) redecidedSum += double(n);
-        progress.advance();
-      }
-      for (auto& [stage, ms] : sums) ms /= repeat;
-      sums["total"] = sums["gbuffer"] + sums["shadow"];
-      times.frameStageMs.push_back(sums);
-      times.frameCounts.push_back({{"redecided_pixels", redecidedSum / repeat}});
-    }
-    progress.finish();
-    return times;
-  }
-  const gpu::MethodOptions options = gpuOptions(method, 1);
-  Progress progress(method, options.warmupFrames + uint64_t(cameras.size()) * repeat);
+  const bool onDevice = gpu::findMethod(method).onDevice;
+  const std::unique_ptr<ShadowBackend> path = backend(method, scene, width, height, 1);
+  Progress progress(method, (onDevice ? settings_.warmup : 0) + uint64_t(cameras.size()) * repeat);
   std::vector<gpu::FrameView> frames;
   for (const Camera& camera : cameras) frames.push_back({camera, lights});
-  times = renderer().renderPath(scene, width, height, options, frames, repeat,
-                                [&](uint32_t, uint32_t) { progress.advance(); });
+  const gpu::PathTimes times = path->renderPath(frames, repeat, [&](uint32_t, uint32_t) { progress.advance(); });
   progress.finish();
   checkValidation();
   return times;

@@ -9,6 +9,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 passes=0
+missing=()  # scenes of $scenes that are absent: the run ends skipped (exit 77) naming them
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { passes=$((passes + 1)); }
 
@@ -37,7 +38,7 @@ done
 for file in sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference.obj \
             stanford-dragon/dragon_vrip.ply stanford-dragon/dragon_vrip_res4.ply \
             stanford-bunny/bunny-glmark2-closed.obj utah-teapot/teapot.obj; do
-  [ -f "$scenes/$file" ] || continue
+  if [ ! -f "$scenes/$file" ]; then missing+=("$scenes/$file"); continue; fi
   check_scene "$scenes/$file" "$(basename "$file")"
 done
 
@@ -203,6 +204,16 @@ expect_error "--camera" render default --camera 0,0,0,0,0,0 --out "$tmp/badcam"
 expect_error "rt-cpu" render default --method nothing --out "$tmp/badmethod"
 expect_error "--counting" render default --method rt --counting zpass --out "$tmp/badcounting"
 expect_error "--methods" compare default --methods cssv,warp --out "$tmp/badcompare"
+expect_error "--methods: no method given" compare default --methods "" --out "$tmp/nomethods"
+expect_error "--methods: no method given" bench --suite quick --methods ""
+# A number out of float's range is refused as such, not as "not a finite number".
+expect_error "--light: '1e-45' underflows float" render default --light 0,10,1e-45 --out "$tmp/underflow"
+expect_error "--camera: '1e39' overflows float" render default --camera 0,1,1e39,0,0,-1 --out "$tmp/overflow"
+expect_error "--depth-bias: '1e-40' underflows float" render default --method cube --depth-bias 1e-40 --out "$tmp/tinybias"
+# An unknown file lists every procedural scene; the sphere segments are stated as the usage states them.
+expect_error "stack:N, cube-edge, box, default)" info "$tmp/nosuch.obj"
+expect_error "segments=3 is not an even S >= 4; expected spheres:NxM\[:segments=S\] with N, M >= 1 and even S >= 4" \
+  info spheres:2x2:segments=3
 printf '0,0,0,0,0,-1,0,1\n' > "$tmp/short.csv"
 expect_error "$tmp/short.csv" bench default --methods cssv --flythrough "$tmp/short.csv"
 expect_error "$tmp/nopath.csv" bench default --methods cssv --flythrough "$tmp/nopath.csv"
@@ -218,7 +229,7 @@ expect_error "method cssv does not take --cube-culling" render default --method 
 expect_error "--methods" quality default --methods cssv --out "$tmp/badquality"
 expect_error "--ptsv-branching" render default --method ptsv --ptsv-branching 12 --out "$tmp/badbranching"
 expect_error "method cssv does not take --ptsv-branching" render default --method cssv --ptsv-branching 8 --out "$tmp/unused3"
-expect_error "cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
+expect_error "--memory-budget: cptsv needs .* bytes.*over the budget of 1 MiB" render default --method cptsv --memory-budget 1 --out "$tmp/budget"
 expect_error "--cptsv-memory-reduction: sometimes not in {auto,on,off}" render default --method cptsv --cptsv-memory-reduction sometimes --out "$tmp/badreduction"
 expect_error "method ptsv does not take --cptsv-memory-reduction" render default --method ptsv --cptsv-memory-reduction on --out "$tmp/unused4"
 expect_error "dpsv needs .* bytes.*TOP tree.*over the budget of 1 MiB" render spheres:6x6 --method dpsv --memory-budget 1 --out "$tmp/dpsvbudget"
@@ -227,10 +238,10 @@ expect_error "method cssv does not take --dpsv-traversal" render default --metho
 if "$sombra" methods --json --disable-feature tessellationShader > "$tmp/methods.json" &&
    [ "$(/usr/bin/python3 -c 'import json,sys; d={m["method"]: m for m in json.load(open(sys.argv[1]))["methods"]}; print(d["tssv"]["missing_features"], d["cssv"]["runs"], d["rt-cpu"]["family"], d["cssv"]["options"], [d[m]["precise"] for m in ("rt", "cssv", "sm", "cube", "dpsm")])' "$tmp/methods.json")" = "['tessellationShader'] True reference ['--counting', '--volume-counter', '--scissor', '--extrusion', '--gbuffer-planes', '--shading-group'] [True, True, False, False, False]" ]; then pass
 else fail "methods --json: $(cat "$tmp/methods.json")"; fi
-# The light-space grid methods: their coverage paths are reported (ofts' auto and raster), a grid
+# The light-space grid methods: ofts' coverage paths are reported (auto and raster), a grid
 # size out of range and an unknown coverage are input errors.
 if "$sombra" methods --json > "$tmp/grid_methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(j["light_grid_coverage"], d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"], j["ofts_coverage"].split(";")[0])' "$tmp/grid_methods.json")" = "compute binning light-space-grid ['--ofts-size', '--ofts-depth-bound', '--ofts-coverage', '--ofts-heat-size', '--ofts-reprojection-threshold', '--gbuffer-planes', '--shading-group'] True compute" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"], j["ofts_coverage"].split(";")[0])' "$tmp/grid_methods.json")" = "light-space-grid ['--ofts-size', '--ofts-depth-bound', '--ofts-coverage', '--ofts-heat-size', '--ofts-reprojection-threshold', '--gbuffer-planes', '--shading-group'] True compute" ]; then pass
 else fail "methods --json (light grids): $(cat "$tmp/grid_methods.json")"; fi
 expect_error "--dpm-size: 100 texels per face is not a power of two" render default --method dpm --dpm-size 100 --out "$tmp/baddpm"
 expect_error "--ofts-size: 8192 texels per face" render default --method ofts --ofts-size 8192 --out "$tmp/badofts"
@@ -267,4 +278,5 @@ if [ "$rc" = 1 ] && grep -q "no OpenCL platform found" "$tmp/err.txt" && [ ! -e 
 else fail "cpusv --kernel opencl without an OpenCL platform gave exit $rc and: $(cat "$tmp/err.txt")"; fi
 
 echo "cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+[ "$failures" -eq 0 ] || exit 1
+if [ ${#missing[@]} -gt 0 ]; then echo "SKIPPED: absent, not checked: ${missing[*]}"; exit 77; fi

@@ -4,7 +4,6 @@
 // octree's IDs compressed (decoded in the kernel) against expanded ones.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "missing_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/build.hpp"
 #include "sombra/octree/geometry.hpp"
@@ -92,13 +92,11 @@ void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bo
 
 TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
   gpu::Renderer& renderer = test::validatedRenderer();
+  test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
-    if (c.file && !std::filesystem::exists(path)) {
-      std::printf("%s: %s missing, skipped\n", c.name.c_str(), path.c_str());
-      continue;
-    }
+    if (c.file && !missing.present(path)) continue;
     Scene scene = loadScene(path);
     if (c.camera) scene.camera = *c.camera;
     if (c.light) scene.light = *c.light;
@@ -112,6 +110,7 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
     }
   }
   test::expectNoValidationErrors(renderer);
+  missing.skipIfAny();
 }
 
 // Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per
@@ -161,7 +160,7 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
     scene.light = light;
     gpu::MethodOptions options = test::singleFrame("hssv");
     const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
-    options.hssvIds = "expanded";
+    options.hssv.ids = gpu::HssvOptions::Ids::Expanded;
     const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
     EXPECT_EQ(compareMasks(kWidth, kHeight, expanded.masks.front(), compressed.masks.front()).differing, 0u);
     EXPECT_EQ(compressed.stageMs.count("edge_ranges"), 1u);
@@ -169,8 +168,8 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
               expandedIdBytes(octree) - compressedIdBytes(octree));
   }
   gpu::MethodOptions bad = test::singleFrame("hssv");
-  bad.hssvIds = "bits";
-  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), InputError);
+  bad.hssv.ids = gpu::HssvOptions::Ids(7);
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), gpu::OptionError);
   test::expectNoValidationErrors(renderer);
 }
 
