@@ -12,7 +12,8 @@
 # HSSV octree), anchor (every method on the anchor scene of ../shared/anchor, ROUNDS rounds
 # alternating), sponza (every method on Sponza at 1280x720 with the light inside), lights (shadow
 # time against 1, 2, 4, 8 lights, bench/light_count.sh), quality (Table 4.3 on the default
-# scene), goals (bench/speed_goals.sh, issue 13's levers on and off).
+# scene), goals (bench/speed_goals.sh, issue 13's levers on and off), realtime (rt-cpu's CPU frame
+# at 1920x1080 on Sponza, the dragon and the Conference room, bench/cpu_realtime.sh).
 # Environment: SOMBRA (the binary, default build/bin/sombra; the benchmark programs beside it),
 # SOMBRA_SCENES (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (3),
 # FRAMES (10), DOC (default docs/PERFORMANCE.md), OUT (default out/performance: every raw result).
@@ -26,7 +27,7 @@ rounds="${ROUNDS:-3}"
 frames="${FRAMES:-10}"
 doc="${DOC:-$root/docs/PERFORMANCE.md}"
 out="${OUT:-$root/out/performance}"
-sections="${SECTIONS:-cpu anchor sponza lights quality goals}"
+sections="${SECTIONS:-cpu anchor sponza lights quality goals realtime}"
 python=/usr/bin/python3
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" "$out"
@@ -52,6 +53,13 @@ stamp = f"Measured {date}, commit {commit}, {device}, load average {before} befo
 open(doc_path, "w").write(head + begin + stamp + open(table_path).read().rstrip("\n") + "\n" + end + tail)
 PY
   echo "performance: section $name written"
+}
+
+# realtime: rt-cpu's CPU frame, best of 3 per figure (bench/cpu_realtime.sh).
+section_realtime() {
+  local before; before="$(load)"
+  FORMAT=markdown "$root/bench/cpu_realtime.sh" "$(dirname "$bin")" > "$out/realtime.md"
+  write_section realtime "$out/realtime.md" "$before"
 }
 
 # cpu: the Google Benchmark programs, medians of 3 repetitions.
@@ -165,7 +173,7 @@ section_goals() {
 start=$(date +%s)
 for section in $sections; do
   case "$section" in
-    cpu | anchor | sponza | lights | quality | goals) "section_$section" ;;
+    cpu | anchor | sponza | lights | quality | goals | realtime) "section_$section" ;;
     *) echo "performance: unknown section '$section'" >&2; exit 2 ;;
   esac
 done

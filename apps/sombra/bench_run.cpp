@@ -18,6 +18,7 @@
 #include "csv_fields.hpp"
 #include "method_score.hpp"
 #include "options.hpp"
+#include "shadow_backend.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/camera_path.hpp"
 #include "sombra/scene/ground.hpp"
@@ -138,8 +139,13 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     if (std::filesystem::path(path).has_parent_path()) createOutputDirectory(std::filesystem::path(path).parent_path().string());
   const bool anyOnDevice = std::any_of(suite.methods.begin(), suite.methods.end(),
                                        [](const SuiteMethod& m) { return gpu::findMethod(m.method).onDevice; });
-  const std::string device = anyOnDevice ? runner.openDevice() : std::string("CPU (Embree)");
-  const std::string driver = anyOnDevice ? runner.driverName() : std::string("Embree");
+  // The Vulkan device's, for the GPU methods; each row names the device its method ran on.
+  const std::string gpuDevice = anyOnDevice ? runner.openDevice() : std::string();
+  const std::string gpuDriver = anyOnDevice ? runner.driverName() : std::string();
+  const std::string cpuDevice = methodDevice(gpu::findMethod("rt-cpu"), gpuDevice);
+  const std::string cpuDriver = "Embree builder, Highway kernels";
+  const std::string device = anyOnDevice ? gpuDevice : cpuDevice;
+  const std::string driver = anyOnDevice ? gpuDriver : cpuDriver;
   const std::string date = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
   const std::string host = hostName();
 
@@ -205,7 +211,10 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
         "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", c.index, csvField(suite.name), csvField(s.label), csvField(s.spec),
         loaded->scene.triangles.size(), csvField(lightsText(loaded->lights)), csvField(s.path), m.method, csvField(m.label),
         csvField(m.optionsText()), width, height, suite.frames, suite.repeat, suite.warmup);
-    const std::string tail = fmt::format("{},{},{},{},{},{},{}", memory, differing, csvField(device), csvField(driver),
+    const bool onDevice = gpu::findMethod(m.method).onDevice;
+    const std::string tail = fmt::format("{},{},{},{},{},{},{}", memory, differing,
+                                         csvField(onDevice ? gpuDevice : cpuDevice),
+                                         csvField(onDevice ? gpuDriver : cpuDriver),
                                          kSombraCommit, date, csvField(host));
     std::string rows;
     std::vector<double> shadow;

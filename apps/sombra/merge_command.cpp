@@ -1,12 +1,14 @@
 // sombra merge: shards of one bench grid (bench --shard i/N) joined into one CSV, in the order of
-// the whole grid; a configuration measured twice, another CSV layout or (unless allowed) another
-// device is an error naming the files.
+// the whole grid; a configuration measured twice, another CSV layout or (unless allowed) a method
+// measured on another device than in an earlier row is an error naming the files. Methods may run
+// on different devices within one grid (rt-cpu's rows name the CPU, the others the GPU).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -33,11 +35,13 @@ size_t column(const std::string& name) {
 
 void runMerge(const MergeOptions& o) {
   const std::string header = fmt::format("{}", fmt::join(benchCsvColumns(), ","));
-  const size_t configurationColumn = column("configuration"), deviceColumn = column("device");
+  const size_t configurationColumn = column("configuration"), deviceColumn = column("device"),
+               methodColumn = column("method");
   // Rows by configuration (the grid's index), in their order within it.
   std::map<uint64_t, std::vector<std::string>> rows;
   std::map<uint64_t, std::string> source;
-  std::string device, deviceFile;
+  // Per method, the device of its first row and the file it came from.
+  std::map<std::string, std::pair<std::string, std::string>> deviceOf;
   for (const std::string& input : o.inputs) {
     std::ifstream in(input);
     if (!in) throw InputError(input, "cannot read file");
@@ -56,13 +60,11 @@ void runMerge(const MergeOptions& o) {
       const std::vector<std::string> fields = splitCsvLine(line, where);
       if (fields.size() != benchCsvColumns().size())
         throw InputError(where, fmt::format("{} fields, expected {}", fields.size(), benchCsvColumns().size()));
-      if (device.empty()) {
-        device = fields[deviceColumn];
-        deviceFile = input;
-      } else if (fields[deviceColumn] != device && !o.mixedDevices) {
-        throw InputError(where, fmt::format("device '{}' differs from '{}' of {} (--mixed-devices to merge anyway)",
-                                            fields[deviceColumn], device, deviceFile));
-      }
+      const auto [first, inserted] = deviceOf.try_emplace(fields[methodColumn], fields[deviceColumn], input);
+      if (!inserted && fields[deviceColumn] != first->second.first && !o.mixedDevices)
+        throw InputError(where, fmt::format("device '{}' of method {} differs from '{}' of {} (--mixed-devices to merge anyway)",
+                                            fields[deviceColumn], fields[methodColumn], first->second.first,
+                                            first->second.second));
       uint64_t configuration = 0;
       try {
         configuration = std::stoull(fields[configurationColumn]);

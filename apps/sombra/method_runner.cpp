@@ -127,7 +127,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   r.redecidedPixels = std::move(g.redecidedPixels);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
-  if (traits.onDevice) r.device = renderer_->deviceName();
+  r.device = methodDevice(traits, traits.onDevice ? renderer_->deviceName() : std::string());
   r.memoryBytes = g.memoryBytes;
   // The ray-traced methods trace one shadow ray per surface sample and light.
   const auto rays = g.stageMs.find(traits.onDevice ? gpu::stage::kShadowRays : gpu::stage::kShadow);

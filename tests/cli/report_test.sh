@@ -65,6 +65,21 @@ PY
 if "$sombra" merge "$tmp/shard1.csv" "$tmp/other.csv" --out "$tmp/bad.csv" 2> "$tmp/err" ||
    ! grep -q "Other GPU, 1 core" "$tmp/err" || ! grep -q "shard1.csv" "$tmp/err"; then fail "merge of mixed devices: $(cat "$tmp/err")"; fi
 "$sombra" merge "$tmp/shard1.csv" "$tmp/other.csv" --mixed-devices --out "$tmp/mixed.csv" > /dev/null || fail "merge --mixed-devices"
+# Methods on different devices within one grid (rt-cpu on the CPU) merge; one method on two does not.
+$python - "$tmp" <<'PY'
+import csv, sys
+for shard, cpu in (("shard1", "CPU: 2 threads"), ("shard2", "CPU: 2 threads"), ("shard3", "CPU: 4 threads")):
+    rows = list(csv.reader(open(f"{sys.argv[1]}/{shard}.csv", newline="")))
+    device, method = rows[0].index("device"), rows[0].index("method")
+    for row in rows[1:]:
+        if row[method] == "cube":
+            row[device] = cpu
+    csv.writer(open(f"{sys.argv[1]}/{shard}-cpu.csv", "w", newline="")).writerows(rows)
+PY
+"$sombra" merge "$tmp/shard1-cpu.csv" "$tmp/shard2-cpu.csv" --out "$tmp/per-method.csv" > /dev/null 2> "$tmp/err" ||
+  fail "merge of methods on different devices: $(cat "$tmp/err")"
+if "$sombra" merge "$tmp/shard1-cpu.csv" "$tmp/shard3-cpu.csv" --out "$tmp/bad.csv" 2> "$tmp/err" ||
+   ! grep -q "CPU: 4 threads' of method cube" "$tmp/err"; then fail "merge of one method on two devices: $(cat "$tmp/err")"; fi
 
 # A bad suite names the file and the key.
 sed 's/"frames": 3/"frames": "three"/' "$tmp/tiny.json" > "$tmp/bad.json"

@@ -1,13 +1,17 @@
 #include "shadow_backend.hpp"
 
+#include <fstream>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/core.h>
+#include <tbb/info.h>
+
 #include "sombra/gpu/stages.hpp"
-#include "sombra/reference/gbuffer.hpp"
+#include "sombra/image/shading.hpp"
 #include "sombra/reference/scene_shading.hpp"
-#include "sombra/reference/shadow_tracer.hpp"
 #include "sombra/util/timer.hpp"
 
 namespace sombra::cli {
@@ -65,14 +69,15 @@ class VulkanBackend final : public ShadowBackend {
   std::optional<gpu::Session> session_;
 };
 
-// rt-cpu: Embree's primary rays give the G-buffer, one shadow ray per sample and light the masks.
-class ReferenceBackend final : public ShadowBackend {
+// rt-cpu: the tile tracer's G-buffer and exact masks, shaded on the CPU, every stage on the
+// CPU's threads; a frame writes into the storage of the last one recycled.
+class CpuBackend final : public ShadowBackend {
  public:
-  ReferenceBackend(const Scene& scene, uint32_t width, uint32_t height, const std::string& method,
-                   std::shared_ptr<const EmbreeScene> embree)
-      : scene_(scene), width_(width), height_(height), method_(method), embree_(std::move(embree)) {
+  CpuBackend(const Scene& scene, uint32_t width, uint32_t height, const std::string& method,
+             std::shared_ptr<const TileTracer> tiles)
+      : width_(width), height_(height), method_(method), tiles_(std::move(tiles)), colors_(triangleBaseColors(scene)) {
     checkSize(width, height);
-    if (!embree_) embree_ = std::make_shared<const EmbreeScene>(scene);
+    if (!tiles_) tiles_ = std::make_shared<const TileTracer>(scene);
   }
 
   void setUp() override {}
@@ -84,12 +89,17 @@ class ReferenceBackend final : public ShadowBackend {
   }
 
   gpu::Rendering render(const gpu::FrameView& view) override {
-    gpu::Rendering r;
-    if (!rendered_) r.stageMs[gpu::stage::kBvhBuild] = embree_->buildSeconds() * 1e3;
+    gpu::Rendering r = std::move(spare_);
+    spare_ = gpu::Rendering();
+    r.stageMs.clear();
+    r.memoryBytes.clear();
+    if (!rendered_) r.stageMs[gpu::stage::kBvhBuild] = tiles_->buildSeconds() * 1e3;
     rendered_ = true;
-    r.gbuffer = trace(view, r.stageMs, r.masks);
+    trace(view, r.gbuffer, r.masks, r.stageMs, r.redecidedPixels);
     const Timer timer;
-    r.shaded = shadeScene(scene_, r.gbuffer, r.masks, view.lights);
+    std::vector<const std::vector<uint8_t>*> masks;
+    for (const std::vector<uint8_t>& mask : r.masks) masks.push_back(&mask);
+    shadeGBuffer(r.gbuffer, masks, colors_, view.lights, r.shaded);
     r.stageMs[gpu::stage::kShading] = timer.milliseconds();
     r.stageMs[gpu::stage::kTotal] =
         r.stageMs[gpu::stage::kGBuffer] + r.stageMs[gpu::stage::kShadow] + r.stageMs[gpu::stage::kShading];
@@ -103,52 +113,70 @@ class ReferenceBackend final : public ShadowBackend {
     times.memoryBytes[method_] = 0;
     const uint32_t total = uint32_t(frames.size()) * repeat;
     uint32_t done = 0;
+    gpu::Rendering r;
     for (const gpu::FrameView& frame : frames) {
       std::map<std::string, double> sums;
-      for (uint32_t r = 0; r < repeat; ++r) {
-        std::vector<std::vector<uint8_t>> masks;
-        trace(frame, sums, masks);
+      double redecided = 0.0;
+      for (uint32_t k = 0; k < repeat; ++k) {
+        trace(frame, r.gbuffer, r.masks, sums, r.redecidedPixels);
+        for (const uint64_t n : r.redecidedPixels) redecided += double(n);
         if (progress) progress(++done, total);
       }
       for (auto& [stage, ms] : sums) ms /= repeat;
       sums[gpu::stage::kTotal] = sums[gpu::stage::kGBuffer] + sums[gpu::stage::kShadow];
       times.frameStageMs.push_back(sums);
-      times.frameCounts.emplace_back();
+      times.frameCounts.push_back({{"redecided_pixels", redecided / repeat}});
     }
     return times;
   }
 
+  void recycle(gpu::Rendering spent) override { spare_ = std::move(spent); }
+
  private:
-  // The G-buffer of view.camera and a mask per light; adds the times of kGBuffer, kShadow and,
-  // with several lights, each light's to `stageMs`.
-  GBuffer trace(const gpu::FrameView& view, std::map<std::string, double>& stageMs,
-                std::vector<std::vector<uint8_t>>& masks) const {
+  // The G-buffer of view.camera and a mask per light, into the storage given; adds the times of
+  // kGBuffer, kShadow and, with several lights, each light's to `stageMs`; `redecided` gets per
+  // light the rays the float bounds left to the double and exact decisions.
+  void trace(const gpu::FrameView& view, GBuffer& gbuffer, std::vector<std::vector<uint8_t>>& masks,
+             std::map<std::string, double>& stageMs, std::vector<uint64_t>& redecided) const {
     const Timer timer;
-    GBuffer gbuffer = traceGBuffer(*embree_, scene_, view.camera, width_, height_);
+    tiles_->traceGBuffer(view.camera, width_, height_, gbuffer);
     stageMs[gpu::stage::kGBuffer] += timer.milliseconds();
+    masks.resize(view.lights.size());
+    redecided.assign(view.lights.size(), 0);
     for (uint32_t light = 0; light < view.lights.size(); ++light) {
-      ShadowTraceStats stats;
-      masks.push_back(traceShadowMask(*embree_, gbuffer, view.lights[light], &stats));
+      TileShadowStats stats;
+      tiles_->traceShadowMask(gbuffer, view.camera, view.lights[light], masks[light], &stats);
+      redecided[light] = stats.undecided;
       stageMs[gpu::stage::kShadow] += stats.seconds * 1e3;
       if (view.lights.size() > 1) stageMs[gpu::stage::shadowOfLight(light)] += stats.seconds * 1e3;
     }
-    return gbuffer;
   }
 
-  const Scene& scene_;
   uint32_t width_, height_;
   std::string method_;
-  std::shared_ptr<const EmbreeScene> embree_;
+  std::shared_ptr<const TileTracer> tiles_;
+  std::vector<glm::vec3> colors_;
+  gpu::Rendering spare_;
   bool rendered_ = false;
 };
 
 }  // namespace
 
+std::string methodDevice(const gpu::MethodTraits& method, const std::string& gpuDevice) {
+  if (method.onDevice) return gpuDevice;
+  std::string model;
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; model.empty() && std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) model = line.substr(line.find(':') + 2);
+  const int threads = tbb::info::default_concurrency();
+  return model.empty() ? fmt::format("CPU: {} threads", threads) : fmt::format("CPU: {} threads, {}", threads, model);
+}
+
 std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
                                                  uint32_t height, const gpu::MethodOptions& options,
-                                                 std::shared_ptr<const EmbreeScene> reference) {
+                                                 std::shared_ptr<const TileTracer> tiles) {
   const gpu::MethodTraits& traits = gpu::findMethod(options.method);
-  if (!traits.onDevice) return std::make_unique<ReferenceBackend>(scene, width, height, traits.name, std::move(reference));
+  if (!traits.onDevice) return std::make_unique<CpuBackend>(scene, width, height, traits.name, std::move(tiles));
   if (!renderer) throw std::invalid_argument("method " + traits.name + " needs a Vulkan renderer");
   return std::make_unique<VulkanBackend>(*renderer, scene, width, height, options);
 }

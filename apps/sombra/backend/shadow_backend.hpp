@@ -1,14 +1,16 @@
 #pragma once
 // One shadow method set up for one scene and image size, rendering frame after frame: a
-// gpu::Session for the Vulkan methods, the Embree reference for rt-cpu. The CLI (MethodRunner)
-// and the viewer (FrameSource) both render through it, so the same method gives both the same
-// G-buffer, masks, shaded image, stage times and memory.
+// gpu::Session for the Vulkan methods, the tile tracer (sombra/reference/tile_tracer.hpp) on the
+// CPU's threads for rt-cpu. The CLI (MethodRunner) and the viewer (FrameSource) both render
+// through it, so the same method gives both the same G-buffer, masks, shaded image, stage times
+// and memory.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sombra/gpu/renderer.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/tile_tracer.hpp"
 #include "sombra/scene/scene.hpp"
 
 namespace sombra::cli {
@@ -33,14 +35,21 @@ class ShadowBackend {
   // kTotal is kGBuffer + kShadow.
   virtual gpu::PathTimes renderPath(const std::vector<gpu::FrameView>& frames, uint32_t repeat,
                                     const gpu::Progress& progress) = 0;
+  // Hands back a rendering this backend gave, whose storage the next render() may reuse (the CPU
+  // backend writes its next frame into it: no allocation, no first touch of fresh pages).
+  virtual void recycle(gpu::Rendering spent) { (void)spent; }
 };
+
+// The device a method runs on, as benchmark rows and reports name it: for rt-cpu the CPU with the
+// threads it uses ("CPU: 2 threads, <model>"), else `gpuDevice`, the Vulkan device's name.
+std::string methodDevice(const gpu::MethodTraits& method, const std::string& gpuDevice);
 
 // options.method for `scene` (which must outlive the backend) at width x height: on `renderer`
 // for a Vulkan method (it must outlive the backend), on the CPU for rt-cpu, where `renderer` may be
-// null and `reference`, when given, is the scene's BVH to trace (else one is built). Throws
+// null and `tiles`, when given, is the scene's tile tracer (else one is built). Throws
 // InputError("--method", ...) for an unknown method.
 std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
                                                  uint32_t height, const gpu::MethodOptions& options,
-                                                 std::shared_ptr<const EmbreeScene> reference = nullptr);
+                                                 std::shared_ptr<const TileTracer> tiles = nullptr);
 
 }  // namespace sombra::cli

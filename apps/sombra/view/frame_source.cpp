@@ -15,7 +15,7 @@ void FrameSource::open(const gpu::MethodOptions& options, uint32_t width, uint32
   frameByFrame.measuredFrames = 1;
   const bool onDevice = gpu::findMethod(options.method).onDevice;
   std::unique_ptr<ShadowBackend> backend = openShadowBackend(&renderer_, scene_, width, height, frameByFrame,
-                                                             onDevice ? nullptr : sharedReference());
+                                                             onDevice ? nullptr : sharedTiles());
   backend->setUp();
   backend_ = std::move(backend);
   method_ = options.method;
@@ -30,12 +30,15 @@ void FrameSource::resize(uint32_t width, uint32_t height) {
   backend_->resize(width, height);
 }
 
-std::shared_ptr<const EmbreeScene> FrameSource::sharedReference() {
-  if (!embree_) embree_ = std::make_shared<const EmbreeScene>(scene_);
-  return embree_;
+std::shared_ptr<const TileTracer> FrameSource::sharedTiles() {
+  if (!tiles_) tiles_ = std::make_shared<const TileTracer>(scene_);
+  return tiles_;
 }
 
-const EmbreeScene& FrameSource::reference() { return *sharedReference(); }
+const EmbreeScene& FrameSource::reference() {
+  if (!embree_) embree_ = std::make_shared<const EmbreeScene>(scene_);
+  return *embree_;
+}
 
 Frame FrameSource::render(const gpu::FrameView& view) {
   gpu::Rendering r = backend_->render(view);
@@ -46,6 +49,14 @@ Frame FrameSource::render(const gpu::FrameView& view) {
   frame.stageMs = std::move(r.stageMs);
   frame.memoryBytes = std::move(r.memoryBytes);
   return frame;
+}
+
+void FrameSource::recycle(Frame frame, Image shaded) {
+  gpu::Rendering spent;
+  spent.gbuffer = std::move(frame.gbuffer);
+  spent.masks.push_back(std::move(frame.mask));
+  spent.shaded = std::move(shaded);
+  backend_->recycle(std::move(spent));
 }
 
 }  // namespace sombra::cli::view

@@ -1,7 +1,7 @@
 #pragma once
 // The viewer's frames from the method picked, through the ShadowBackend the CLI's render uses (a
-// gpu::Session for Vulkan methods, the Embree reference for rt-cpu): the same G-buffer, mask,
-// shaded image and stage times.
+// gpu::Session for Vulkan methods, the tile tracer for rt-cpu): the same G-buffer, mask, shaded
+// image and stage times.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "shadow_backend.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/tile_tracer.hpp"
 #include "sombra/scene/scene.hpp"
 
 namespace sombra::cli::view {
@@ -40,12 +41,15 @@ class FrameSource {
   void resize(uint32_t width, uint32_t height);
   const std::string& method() const { return method_; }
   Frame render(const gpu::FrameView& view);
+  // Gives a frame's storage (its image `shaded` apart) back to the method for the next render().
+  void recycle(Frame frame, Image shaded);
 
-  // The exact reference's BVH, built on first use (and traced by rt-cpu).
+  // The exact reference's BVH, built on first use (for the difference overlay).
   const EmbreeScene& reference();
 
  private:
-  std::shared_ptr<const EmbreeScene> sharedReference();
+  // rt-cpu's tile tracer, built on first use and kept across methods.
+  std::shared_ptr<const TileTracer> sharedTiles();
 
   const Scene& scene_;
   gpu::Renderer renderer_;
@@ -53,6 +57,7 @@ class FrameSource {
   uint32_t width_ = 0, height_ = 0;
   std::unique_ptr<ShadowBackend> backend_;
   std::shared_ptr<const EmbreeScene> embree_;
+  std::shared_ptr<const TileTracer> tiles_;
 };
 
 }  // namespace sombra::cli::view

@@ -192,6 +192,7 @@ void runViewer(Scene scene, const ViewerOptions& o) {
     if (last && !o.screenshot.empty() && !shot)
       throw std::runtime_error("view: the last frame was not presented (window minimized?); no screenshot written");
     if (last) break;
+    frames.recycle(std::move(f), std::move(image));
   }
 }
 

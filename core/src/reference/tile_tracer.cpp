@@ -16,6 +16,8 @@
 #include "rounding_modes.hpp"
 #include "sample_position.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
+#include "sombra/reference/exact_shadow_mask.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
 #include "sombra/reference/shadow_tracer.hpp"
 #include "tile_kernels.hpp"
@@ -43,9 +45,10 @@ struct TileTracer::Impl {
   TriangleBvh bvh;
   std::vector<float> faceNormal, unitNormal;  // 3 per triangle
   std::vector<uint8_t> zeroLength;
-  // traceShadowMask() for the lights the tiles do not take, made on first use.
-  mutable std::once_flag embreeOnce;
+  // exactShadowMask() for the lights the tiles do not take, made on first use.
+  mutable std::once_flag embreeOnce, refereeOnce;
   mutable std::unique_ptr<EmbreeScene> embree;
+  mutable std::unique_ptr<ExactReferee> exactReferee;
 
   explicit Impl(const Scene& s) : scene(withoutMaterials(s)), bvh(scene) {
     const size_t count = scene.triangles.size();
@@ -76,6 +79,10 @@ struct TileTracer::Impl {
   const EmbreeScene& reference() const {
     std::call_once(embreeOnce, [&] { embree = std::make_unique<EmbreeScene>(scene); });
     return *embree;
+  }
+  const ExactReferee& referee() const {
+    std::call_once(refereeOnce, [&] { exactReferee = std::make_unique<ExactReferee>(scene); });
+    return *exactReferee;
   }
 
   PairInput pair(const glm::vec3& origin, const glm::vec3& direction, uint32_t own, uint32_t occluder,
@@ -201,9 +208,10 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
     std::fill(mask.begin(), mask.end(), uint8_t(1));
     for (size_t i = 0; i < pixels; ++i) local.rays += gbuffer.triangle[i] != GBuffer::kNoHit;
   } else if (!tiled) {
-    ShadowTraceStats s;
-    mask = sombra::traceShadowMask(impl_->reference(), gbuffer, light, &s);
-    local.rays = s.rays;
+    ExactShadowMask exact = exactShadowMask(impl_->reference(), impl_->referee(), camera, gbuffer, light);
+    mask = std::move(exact.mask);
+    local.rays = exact.trace.rays;
+    local.undecided = exact.redecided;
   } else {
     std::fill(mask.begin(), mask.end(), uint8_t(1));
     const PinholeRays rays(camera, gbuffer.width, gbuffer.height);
