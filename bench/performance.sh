@@ -37,10 +37,11 @@ methods="$("$sombra" methods --runnable)"
 device="$("$sombra" methods --json | $python -c 'import json,sys; print(json.load(sys.stdin)["device"])')"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 
-# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts.
+# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts: the
+# load average $3 before it, the device $4 it ran on (default the Vulkan device).
 write_section() {
-  local name="$1" table="$2" before="$3"
-  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$device" "$before" "$(load)" <<'PY'
+  local name="$1" table="$2" before="$3" on="${4:-$device}"
+  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$on" "$before" "$(load)" <<'PY'
 import sys
 doc_path, name, table_path, date, commit, device, before, after = sys.argv[1:]
 begin, end = f"<!-- performance.sh: {name} -->\n", f"<!-- /performance.sh: {name} -->\n"
@@ -59,7 +60,8 @@ PY
 section_realtime() {
   local before; before="$(load)"
   FORMAT=markdown "$root/bench/cpu_realtime.sh" "$(dirname "$bin")" > "$out/realtime.md"
-  write_section realtime "$out/realtime.md" "$before"
+  write_section realtime "$out/realtime.md" "$before" \
+    "CPU: $(nproc) threads, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
 }
 
 # cpu: the Google Benchmark programs, medians of 3 repetitions.
