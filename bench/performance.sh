@@ -51,7 +51,7 @@ if doc.count(begin) != 1 or doc.count(end) != 1:
 head, rest = doc.split(begin)
 _, tail = rest.split(end)
 stamp = f"Measured {date}, commit {commit}, {device}, load average {before} before and {after} after.\n\n"
-open(doc_path, "w").write(head + begin + stamp + open(table_path).read().rstrip("\n") + "\n" + end + tail)
+open(doc_path, "w").write(head + begin + stamp + open(table_path).read().strip("\n") + "\n" + end + tail)
 PY
   echo "performance: section $name written"
 }
