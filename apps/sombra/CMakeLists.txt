@@ -6,7 +6,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
 
 # What the CLI and the viewer render through: one ShadowBackend per method (a Vulkan session, or
-# the Embree reference for rt-cpu).
+# the tile tracer for rt-cpu).
 file(GLOB backend_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp)
 add_library(sombra_backend STATIC ${backend_sources})
 target_include_directories(sombra_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/backend)
