@@ -12,7 +12,8 @@
 # HSSV octree), anchor (every method on the anchor scene of ../shared/anchor, ROUNDS rounds
 # alternating), sponza (every method on Sponza at 1280x720 with the light inside), lights (shadow
 # time against 1, 2, 4, 8 lights, bench/light_count.sh), quality (Table 4.3 on the default
-# scene), goals (bench/speed_goals.sh, issue 13's levers on and off).
+# scene), goals (bench/speed_goals.sh, issue 13's levers on and off), realtime (rt-cpu's CPU frame
+# at 1920x1080 on Sponza, the dragon and the Conference room, bench/cpu_realtime.sh).
 # Environment: SOMBRA (the binary, default build/bin/sombra; the benchmark programs beside it),
 # SOMBRA_SCENES (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (3),
 # FRAMES (10), DOC (default docs/PERFORMANCE.md), OUT (default out/performance: every raw result).
@@ -26,7 +27,7 @@ rounds="${ROUNDS:-3}"
 frames="${FRAMES:-10}"
 doc="${DOC:-$root/docs/PERFORMANCE.md}"
 out="${OUT:-$root/out/performance}"
-sections="${SECTIONS:-cpu anchor sponza lights quality goals}"
+sections="${SECTIONS:-cpu anchor sponza lights quality goals realtime}"
 python=/usr/bin/python3
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" "$out"
@@ -36,10 +37,11 @@ methods="$("$sombra" methods --runnable)"
 device="$("$sombra" methods --json | $python -c 'import json,sys; print(json.load(sys.stdin)["device"])')"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 
-# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts.
+# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts: the
+# load average $3 before it, the device $4 it ran on (default the Vulkan device).
 write_section() {
-  local name="$1" table="$2" before="$3"
-  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$device" "$before" "$(load)" <<'PY'
+  local name="$1" table="$2" before="$3" on="${4:-$device}"
+  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$on" "$before" "$(load)" <<'PY'
 import sys
 doc_path, name, table_path, date, commit, device, before, after = sys.argv[1:]
 begin, end = f"<!-- performance.sh: {name} -->\n", f"<!-- /performance.sh: {name} -->\n"
@@ -49,9 +51,17 @@ if doc.count(begin) != 1 or doc.count(end) != 1:
 head, rest = doc.split(begin)
 _, tail = rest.split(end)
 stamp = f"Measured {date}, commit {commit}, {device}, load average {before} before and {after} after.\n\n"
-open(doc_path, "w").write(head + begin + stamp + open(table_path).read().rstrip("\n") + "\n" + end + tail)
+open(doc_path, "w").write(head + begin + stamp + open(table_path).read().strip("\n") + "\n" + end + tail)
 PY
   echo "performance: section $name written"
+}
+
+# realtime: rt-cpu's CPU frame, best of 3 per figure (bench/cpu_realtime.sh).
+section_realtime() {
+  local before; before="$(load)"
+  FORMAT=markdown "$root/bench/cpu_realtime.sh" "$(dirname "$bin")" > "$out/realtime.md"
+  write_section realtime "$out/realtime.md" "$before" \
+    "CPU: $(nproc) threads, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
 }
 
 # cpu: the Google Benchmark programs, medians of 3 repetitions.
@@ -165,7 +175,7 @@ section_goals() {
 start=$(date +%s)
 for section in $sections; do
   case "$section" in
-    cpu | anchor | sponza | lights | quality | goals) "section_$section" ;;
+    cpu | anchor | sponza | lights | quality | goals | realtime) "section_$section" ;;
     *) echo "performance: unknown section '$section'" >&2; exit 2 ;;
   esac
 done

@@ -133,7 +133,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
   r.redecidedPixels = std::move(g.redecidedPixels);
   r.shaded = std::move(g.shaded);
   for (const auto& [stage, ms] : g.stageMs) r.timeMs[stage] = ms;
-  if (traits.onDevice) r.device = renderer().deviceName();
+  r.device = methodDevice(traits, traits.onDevice ? renderer().deviceName() : std::string());
   r.memoryBytes = g.memoryBytes;
   if (traits.onDevice) {
     const gpu::DeviceStatistics statistics = renderer().deviceStatistics();
