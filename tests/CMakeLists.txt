@@ -27,6 +27,8 @@ sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
+# The referee's filters (core/src/reference), tested directly.
+target_include_directories(filtered_predicates_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src/reference)
 # The renderer's test-only hooks (gpu/src/renderer_hooks.hpp), for the one test that sets them.
 target_include_directories(gpu_redecision_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)

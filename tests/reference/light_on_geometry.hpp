@@ -23,6 +23,7 @@ namespace sombra::test {
 struct GeometryLight {
   std::string where;  // "in a face", "on an edge" or "on a vertex"
   glm::vec4 light;
+  uint32_t triangle = 0;  // the visible triangle it lies on
 };
 
 // Corner bounds of every triangle: the cheap test before an exact one.
@@ -135,7 +136,7 @@ inline std::vector<GeometryLight> lightsOnGeometry(const Scene& scene, const GBu
         // Triangle t holds x: it must have facing 0 there before the scan over all of them.
         if (candidate(t, c, k, x) && facingOf(scene, t, glm::vec4(x, 1.0f)) == 0 && seen(x) &&
             isClean(scene, boxes, x)) {
-          lights.push_back({where, glm::vec4(x, 1.0f)});
+          lights.push_back({where, glm::vec4(x, 1.0f), t});
           return;
         }
       }
