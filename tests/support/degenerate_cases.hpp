@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdint>
 #include <map>
@@ -22,6 +23,7 @@
 
 #include "reference/light_on_geometry.hpp"
 #include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/scene/procedural.hpp"
@@ -169,51 +171,62 @@ inline std::vector<std::pair<glm::vec3, glm::vec3>> silhouetteEdges(const Scene&
 }
 
 // Cameras on a shadow-volume side of scene.light (a point light) and 1e-6 diagonals to either side
-// of its plane, each looking at the scene's centre. The point on the side (the quad a silhouette
-// edge extrudes away from the light), rounded to float, is the one of a few per silhouette edge
-// (along the edge, and 2% to 20% of the scene's diagonal beyond it) from which the most samples of
-// a 64x48 view face the light (facingLightMask()), so that the view's masks are judged. Throws
-// std::runtime_error when no such point sees kMinFacingSamples of them.
+// of its plane. The point on the side (the quad a silhouette edge extrudes away from the light),
+// rounded to float, and the view direction (along the side, away from the light, or towards the
+// scene's centre) are the ones of a few per silhouette edge (points along the edge, 5% to 40% of
+// the scene's diagonal beyond it) whose 64x48 view has the most of its fewer compared pixels, lit
+// or shadowed by the referee: the view shows the shadow's boundary, so that a method that inverts
+// the mask or misses a column of it fails. Throws
+// std::runtime_error when no such view has kMinFacingSamples of each.
 inline std::vector<DegenerateView> camerasOnVolumeSides(const Scene& scene) {
   if (scene.light.w == 0.0f) throw std::runtime_error(scene.name + ": camerasOnVolumeSides() needs a point light");
   const std::vector<std::pair<glm::vec3, glm::vec3>> silhouette = silhouetteEdges(scene, scene.light);
   const glm::dvec3 l = glm::dvec3(glm::vec3(scene.light)) / double(scene.light.w);
   const double diagonal = scene.bounds().diagonal();
   const EmbreeScene embree(scene);
-  const auto looking = [&](const glm::dvec3& position) {
+  const ExactReferee referee(scene);
+  const auto looking = [&](const glm::dvec3& position, const glm::dvec3& direction) {
     Camera camera = scene.camera;
     camera.position = glm::vec3(position);
-    camera.direction = scene.bounds().center() - camera.position;
+    camera.direction = glm::vec3(direction);
     return camera;
   };
-  std::ptrdiff_t bestFacing = 0;
-  glm::dvec3 on(0.0), normal(0.0);
-  // At most 32 edges (the default scene has hundreds), spread over the list.
-  const size_t stride = std::max<size_t>(1, silhouette.size() / 32);
+  std::ptrdiff_t best = 0;
+  glm::dvec3 on(0.0), normal(0.0), direction(0.0);
+  // At most 8 edges (the default scene has hundreds), spread over the list.
+  const size_t stride = std::max<size_t>(1, silhouette.size() / 8);
   for (size_t e = 0; e < silhouette.size(); e += stride) {
     const glm::dvec3 a(silhouette[e].first), b(silhouette[e].second);
     const glm::dvec3 n = glm::normalize(glm::cross(a - l, b - l));
     for (const double along : {0.25, 0.5, 0.75})
-      for (const double beyond : {0.02, 0.05, 0.1, 0.2}) {
+      for (const double beyond : {0.05, 0.15, 0.4}) {
         const glm::dvec3 x = a + along * (b - a);
         const glm::dvec3 p = x + beyond * diagonal * glm::normalize(x - l);
-        const Camera camera = looking(p);
-        const GBuffer g = traceGBuffer(embree, scene, camera, 64, 48);
-        const std::vector<uint8_t> facing = facingLightMask(scene, g, scene.light, camera.position);
-        const std::ptrdiff_t count = std::count(facing.begin(), facing.end(), uint8_t{1});
-        if (count > bestFacing) {
-          bestFacing = count;
-          on = p;
-          normal = n;
+        for (const glm::dvec3& d : {p - l, glm::dvec3(scene.bounds().center()) - p}) {
+          if (std::abs(glm::normalize(d).y) > 0.99) continue;  // the camera's up is +y
+          const Camera camera = looking(p, d);
+          const GBuffer g = traceGBuffer(embree, scene, camera, 64, 48);
+          const RefereeMasks m = referee.decideImage(camera, 64, 48, scene.light, g.triangle);
+          std::ptrdiff_t lit = 0, shadowed = 0;
+          for (size_t i = 0; i < m.mask.size(); ++i) {
+            lit += m.compared[i] && m.mask[i];
+            shadowed += m.compared[i] && !m.mask[i];
+          }
+          if (std::min(lit, shadowed) > best) {
+            best = std::min(lit, shadowed);
+            on = p;
+            normal = n;
+            direction = d;
+          }
         }
       }
   }
-  if (bestFacing < kMinFacingSamples)
-    throw std::runtime_error(scene.name + ": no camera on a shadow-volume side sees lit samples");
+  if (best < kMinFacingSamples)
+    throw std::runtime_error(scene.name + ": no camera on a shadow-volume side sees lit and shadowed samples");
   std::vector<DegenerateView> views;
   for (const double offset : {0.0, 1e-6, -1e-6}) {
     Scene moved = scene;
-    moved.camera = looking(on + offset * diagonal * normal);
+    moved.camera = looking(on + offset * diagonal * normal, direction);
     const std::string where = offset == 0.0 ? "on" : offset > 0.0 ? "1e-6 beside (+)" : "1e-6 beside (-)";
     views.push_back({scene.name + ": camera " + where + " a shadow-volume side", moved, {scene.light}, {"the scene's light"}});
   }
