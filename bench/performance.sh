@@ -13,7 +13,8 @@
 # alternating), sponza (every method on Sponza at 1280x720 with the light inside), lights (shadow
 # time against 1, 2, 4, 8 lights, bench/light_count.sh), quality (Table 4.3 on the default
 # scene), goals (bench/speed_goals.sh, issue 13's levers on and off), realtime (rt-cpu's CPU frame
-# at 1920x1080 on Sponza, the dragon and the Conference room, bench/cpu_realtime.sh).
+# at 1920x1080 on Sponza, the dragon and the Conference room, bench/cpu_realtime.sh), referee
+# (the exact referee's mask against Embree's shadow rays on the same G-buffers, reference_bench).
 # Environment: SOMBRA (the binary, default build/bin/sombra; the benchmark programs beside it),
 # SOMBRA_SCENES (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (3),
 # FRAMES (10), DOC (default docs/PERFORMANCE.md), OUT (default out/performance: every raw result).
@@ -27,7 +28,7 @@ rounds="${ROUNDS:-3}"
 frames="${FRAMES:-10}"
 doc="${DOC:-$root/docs/PERFORMANCE.md}"
 out="${OUT:-$root/out/performance}"
-sections="${SECTIONS:-cpu anchor sponza lights quality goals realtime}"
+sections="${SECTIONS:-cpu anchor sponza lights quality goals realtime referee}"
 python=/usr/bin/python3
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/sombra-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" "$out"
@@ -88,6 +89,30 @@ for program in ("adjacency", "import", "silhouette", "reference", "octree"):
         print(f"| {program}_bench | `{name}` | {time} |")
 PY
   write_section cpu "$out/cpu.md" "$before"
+}
+
+# referee: ExactReferee::decideImage against traceShadowMask (Embree's shadow rays) on the same
+# 1920x1080 G-buffers, CPU time of the process (both threads), medians of ROUNDS repetitions.
+section_referee() {
+  local before; before="$(load)"
+  "$bin/reference_bench" --benchmark_filter='shadowRays|refereeMask' --benchmark_repetitions="$rounds" \
+    --benchmark_report_aggregates_only=true --benchmark_format=json > "$out/referee.json"
+  $python - "$out/referee.json" > "$out/referee.md" <<'PY'
+import json, sys
+rows = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") != "median":
+        continue
+    kind, scene = b["run_name"].split("/")[:2]
+    rows.setdefault(scene, {})[kind] = b["cpu_time"]
+print("| scene | Embree shadow rays (CPU ms) | referee (CPU ms) | referee / Embree | goal < 3 |")
+print("|---|---|---|---|---|")
+for scene, r in rows.items():
+    e, x = r.get("shadowRays"), r.get("refereeMask")
+    if e and x:
+        print(f"| `{scene}` | {e:.1f} | {x:.1f} | {x / e:.2f} | {'met' if x < 3 * e else 'not met'} |")
+PY
+  write_section referee "$out/referee.md" "$before" "CPU"
 }
 
 # Per method of the bench JSONs $2..: total and shadow ms per round, memory, differing pixels.
@@ -175,7 +200,7 @@ section_goals() {
 start=$(date +%s)
 for section in $sections; do
   case "$section" in
-    cpu | anchor | sponza | lights | quality | goals | realtime) "section_$section" ;;
+    cpu | anchor | sponza | lights | quality | goals | realtime | referee) "section_$section" ;;
     *) echo "performance: unknown section '$section'" >&2; exit 2 ;;
   esac
 done
