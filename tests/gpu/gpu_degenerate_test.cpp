@@ -23,6 +23,7 @@
 #include "sombra/reference/gbuffer.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/util/error.hpp"
 #include "support/degenerate_cases.hpp"
 
 namespace sombra {
@@ -42,61 +43,27 @@ struct KnownFailure {
 };
 
 // The starts of the case names of one group of cases of `scene`.
-std::string directional(const std::string& scene) {
-  return scene + ": lights grazing face planes, " + scene + ": directional lights";
-}
-std::string steepEdges(const std::string& scene) {
-  return scene + ": lights grazing face planes, " + scene + ": lights beyond a steep edge";
-}
 std::string pointLights(const std::string& scene) { return scene + ": lights grazing face planes, point light"; }
 std::string translations(const std::string& scene) { return scene + ": quantized and moved exactly"; }
-const char* const kInside256 = "stack:256: camera inside 256 volumes";
 
-// What still fails, and why: the stencil and segment-test fixes of issue 26 are on other branches.
-// Each entry must still fail in at least one of its cases, or the test fails until it is removed.
+// What still fails, and why. Each entry must still fail in at least one of its cases, or the test
+// fails until it is removed.
 const std::vector<KnownFailure>& knownFailures() {
   const std::vector<std::string> zFail = {"cssv", "cpusv", "hssv", "gssv", "vssv", "tssv"};
   const std::vector<std::string> zPass = {"cssv+zpass", "cpusv+zpass", "hssv+zpass",
                                           "gssv+zpass", "vssv+zpass",  "tssv+zpass"};
-  const std::vector<std::string> twoPass = {"tssv-triangle-two-pass", "tssv-triangle-two-pass+zpass"};
-  const std::vector<std::string> singlePass = {"tssv-triangle-single-pass", "tssv-triangle-single-pass+zpass"};
-  const std::vector<std::string> segments = {"ptsv", "cptsv", "mtsv", "dpsv", "dpm", "ofts"};
-  const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-  };
-  const char* const grazingSides =
-      "stencil: a side or cap whose plane nearly holds the light is counted against samples of the faces "
-      "beside it (stencil branch)";
-  const char* const grazingSegments =
-      "segment tests: the float filters, not the referee's exact rule, decide segments that graze a face's "
-      "plane (segment branch)";
-  const char* const lightOnEdge =
-      "not diagnosed yet: a light exactly on an edge or vertex of the quantized default scene (the same "
-      "pixels at both offsets)";
   static const std::vector<KnownFailure> known = {
-      {{"rt"}, directional("box"), "rt: its contact tolerances (occluder_filter.glslh) decide grazing segments, undoubted"},
-      {{"rt"}, steepEdges("box"), "rt: its contact tolerances decide segments grazing the box's top, undoubted"},
-      {{"rt"}, steepEdges("cube-edge"), "rt: its contact tolerances decide segments grazing a cube face, undoubted"},
-      {with(with(zFail, twoPass), {"tssv+zpass"}), directional("box"), grazingSides},
-      {zFail, translations("default"), lightOnEdge},
-      {with(zFail, zPass), directional("default"), grazingSides},
-      {with(zFail, zPass), steepEdges("default"), grazingSides},
-      {zFail, pointLights("default"), grazingSides},
-      {zPass, kInside256,
-       "z-pass: the camera's count inside more than 255 volumes (stencil branch)"},
-      {twoPass, steepEdges("box"), "triangle volumes: grazing sides at the box's top (stencil branch)"},
-      {with(twoPass, singlePass), pointLights("box"), "triangle volumes: a light 1e-7 off a face (stencil branch)"},
-      {with(twoPass, singlePass), directional("cube-edge"), grazingSides},
-      {twoPass, steepEdges("cube-edge"), grazingSides},
-      {twoPass, pointLights("cube-edge"), "triangle volumes: a light 1e-7 off a face (stencil branch)"},
-      {singlePass, directional("box"), grazingSides},
-      {segments, directional("box"), grazingSegments},
-      {segments, steepEdges("box"), grazingSegments},
-      {segments, pointLights("box"), grazingSegments},
-      {segments, directional("cube-edge"), grazingSegments},
-      {segments, steepEdges("cube-edge"), grazingSegments},
-      {segments, translations("default"), lightOnEdge},
+      {zFail, pointLights("default"),
+       "z-fail: a light 1e-7 above a face of the default scene, 86 pixels; a side or cap whose plane nearly "
+       "holds the light is counted against samples beside it (z-pass is exact there)"},
+      {{"tssv-triangle-single-pass", "tssv-triangle-single-pass+zpass"}, pointLights("box"),
+       "triangle volumes: a light 1e-6 off a vertex of the box, 2 pixels (not diagnosed yet)"},
+      {zFail, translations("default"),
+       "lights exactly on an edge or vertex of the quantized default scene, 3 and 15 pixels at both "
+       "offsets (not diagnosed yet)"},
+      {zPass, translations("default"),
+       "lights exactly on an edge or vertex of the quantized default scene, 3 and 15 pixels at both "
+       "offsets (not diagnosed yet)"},
   };
   return known;
 }
@@ -153,10 +120,22 @@ TEST_P(GpuDegenerate, MatchesTheRefereeAwayFromBoundaries) {
   const bool smallOnly = method.rfind("tssv-triangle-", 0) == 0;
   std::map<std::string, std::string> failed;  // case -> what failed
   uint64_t compared = 0;
+  uint32_t refused = 0;  // views forced z-pass refused
   for (const View& v : allViews()) {
     if (smallOnly && !v.small) continue;
     const test::DegenerateView& view = v.view;
-    const gpu::Rendering r = renderer.render(view.scene, kWidth, kHeight, options, {view.scene.camera, view.lights});
+    gpu::Rendering r;
+    try {
+      r = renderer.render(view.scene, kWidth, kHeight, options, {view.scene.camera, view.lights});
+    } catch (const InputError&) {
+      // Forced z-pass refuses a view where a volume side may pass nearer the camera than the near
+      // plane (docs/EXACTNESS.md); --counting auto counts that view with z-fail, checked instead.
+      if (options.stencil.counting != gpu::StencilOptions::Counting::ZPass) throw;
+      gpu::MethodOptions automatic = options;
+      automatic.stencil.counting = gpu::StencilOptions::Counting::Auto;
+      r = renderer.render(view.scene, kWidth, kHeight, automatic, {view.scene.camera, view.lights});
+      ++refused;
+    }
     const ExactReferee referee(view.scene);
     for (size_t l = 0; l < view.lights.size(); ++l) {
       const ReferenceComparison c = compareWithReference(referee, view.scene.camera, view.lights[l], r.gbuffer, r.masks[l]);
@@ -169,6 +148,7 @@ TEST_P(GpuDegenerate, MatchesTheRefereeAwayFromBoundaries) {
     }
   }
   EXPECT_GT(compared, smallOnly ? 20000u : 50000u);
+  if (refused > 0) std::printf("%s: %u views refused by forced z-pass, checked under auto\n", GetParam().c_str(), refused);
   test::expectNoValidationErrors(renderer);
   std::string skipped;
   for (const KnownFailure& k : knownFailures()) {
