@@ -3,6 +3,7 @@
 // brute-force kernel), so their masks agree bit for bit wherever the light is; and hssv with its
 // octree's IDs compressed (decoded in the kernel) against expanded ones.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/build.hpp"
+#include "sombra/octree/id_blocks.hpp"
 #include "sombra/octree/geometry.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/topology/adjacency.hpp"
@@ -24,7 +26,8 @@ namespace {
 
 constexpr uint32_t kWidth = 160;
 constexpr uint32_t kHeight = 120;
-constexpr uint32_t kHssvDepth = 4;  // hssv_method.hpp
+constexpr uint32_t kHssvDepth = 4;         // hssv_method.cpp
+constexpr uint32_t kHssvOutsideDepth = 2;  // hssv_method.cpp
 
 struct Case {
   std::string name;
@@ -61,13 +64,40 @@ std::vector<glm::vec4> lightsInside(const Scene& scene) {
   return lights;
 }
 
-// A point light above the root box and a directional light: both take hssv's fallback.
+// Lights hssv's outside hierarchy holds: point lights above the root box, just outside its max
+// corner and far away, and directional lights of several magnitudes.
 std::vector<glm::vec4> lightsOutside(const Scene& scene) {
   const OctreeGeometry geometry(scene.bounds(), kHssvDepth, 1.0f);
   const glm::dvec3 centre = 0.5 * (geometry.rootMin() + geometry.rootMax());
   const glm::dvec3 size = geometry.rootMax() - geometry.rootMin();
+  glm::vec3 corner(geometry.rootMax());
+  for (int a = 0; a < 3; ++a) corner[a] = std::nextafter(corner[a], INFINITY);
   return {glm::vec4(glm::vec3(centre + glm::dvec3(0.1, 2.0, 0.2) * size), 1.0f),
-          glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)};
+          glm::vec4(corner, 1.0f),
+          glm::vec4(glm::vec3(centre + glm::dvec3(-300.0, 500.0, 120.0) * size), 1.0f),
+          glm::vec4(0.3f, 1.0f, 0.2f, 0.0f),
+          glm::vec4(-3e-5f, -1e-5f, 2e-5f, 0.0f),
+          glm::vec4(4e5f, 9e5f, -1e5f, 0.0f)};
+}
+
+// Lights a hair off triangle planes (1e-7 .. 1e-5 of the box, either side, over a centroid), on an
+// edge and on a vertex of the scene: in the octree or, above the box, in its outside hierarchy.
+std::vector<glm::vec4> lightsNearGeometry(const Scene& scene) {
+  const OctreeGeometry geometry(scene.bounds(), kHssvDepth, 1.0f);
+  const glm::dvec3 size = geometry.rootMax() - geometry.rootMin();
+  const double extent = std::max({size.x, size.y, size.z});
+  std::vector<glm::vec4> lights;
+  for (size_t k = 0; k < 3; ++k) {
+    const glm::uvec3 t = scene.triangles[(k * 7919) % scene.triangles.size()];
+    const glm::dvec3 a(scene.positions[t.x]), b(scene.positions[t.y]), c(scene.positions[t.z]);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) == 0.0) continue;
+    const double offset = (k % 2 ? -1.0 : 1.0) * extent * std::pow(10.0, -7.0 + double(k));
+    lights.emplace_back(glm::vec3((a + b + c) / 3.0 + glm::normalize(n) * offset), 1.0f);
+    lights.emplace_back(glm::vec3(glm::mix(a, b, 0.37)), 1.0f);
+    lights.emplace_back(scene.positions[t.z], 1.0f);
+  }
+  return lights;
 }
 
 uint64_t shadowed(const std::vector<uint8_t>& mask) {
@@ -108,54 +138,97 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
     }
     for (const glm::vec4& light : lightsOutside(scene)) {
       scene.light = light;
-      expectSameMask(renderer, scene, false);
+      expectSameMask(renderer, scene, true);
     }
   }
   test::expectNoValidationErrors(renderer);
 }
 
-// Bytes of the octree's IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per
-// stored ID, or the nibble varints of the deltas (3 payload bits each) in whole uints.
-uint64_t expandedIdBytes(const Octree& octree) { return 4 * octree.storedIds(); }
-uint64_t compressedIdBytes(const Octree& octree) {
-  uint64_t nibbles = 0;
-  for (const OctreeGroup& g : octree.groups) {
-    const uint8_t* p = octree.idBytes.data() + g.byteOffset;
-    for (uint32_t k = 0; k < g.count; ++k) {
-      uint32_t delta = 0;
-      for (uint32_t shift = 0;; shift += 7) {
-        delta |= uint32_t(*p & 0x7F) << shift;
-        if (!(*p++ & 0x80)) break;
-      }
-      for (++nibbles; delta >= 8; delta >>= 3) ++nibbles;
+TEST(GpuHssv, SameMaskAsCssvForLightsAtTheGeometryAndFarFromTheOrigin) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const float shift : {0.0f, 65536.0f}) {
+    Scene scene = loadScene("spheres:3x3:segments=16");
+    for (glm::vec3& p : scene.positions) p += glm::vec3(shift);
+    scene.camera.position += glm::vec3(shift);
+    for (const glm::vec4& light : lightsNearGeometry(scene)) {
+      scene.light = light;
+      expectSameMask(renderer, scene, true);
     }
   }
-  return 4 * ((nibbles + 7) / 8);
+  test::expectNoValidationErrors(renderer);
 }
 
-// What the decoding must get right: groups of several 64-ID chunks and deltas of 14 bits or more
-// (five nibbles).
-void expectLongGroupsAndVarints(const Octree& octree) {
-  uint32_t longestGroup = 0, longestVarint = 0, run = 0;
-  for (const OctreeGroup& g : octree.groups) longestGroup = std::max(longestGroup, g.count);
-  for (const uint8_t byte : octree.idBytes) {
-    run = byte & 0x80 ? run + 1 : 0;
-    longestVarint = std::max(longestVarint, run + 1);
+TEST(GpuHssv, LightsBeyondTheHierarchiesTakeBruteForce) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = loadScene("spheres:3x3:segments=16");
+  // A direction too short for the outside cells' bound (kOutsideMinDirection), a point too far.
+  for (const glm::vec4& light : {glm::vec4(1e-20f, 3e-20f, 0.0f, 0.0f), glm::vec4(3e19f, 5e19f, 0.0f, 1.0f)}) {
+    scene.light = light;
+    expectSameMask(renderer, scene, false);
   }
+  test::expectNoValidationErrors(renderer);
+}
+
+// Every group's IDs of the octree and its outside hierarchy, in turn.
+template <class Visit>
+void forEachGroup(const Octree& octree, Visit&& visit) {
+  std::vector<uint32_t> ids;
+  const auto tree = [&](const std::vector<OctreeGroup>& groups, const std::vector<uint8_t>& bytes) {
+    for (const OctreeGroup& g : groups) {
+      ids.clear();
+      forEachGroupId(bytes.data() + g.byteOffset, g.count, [&](uint32_t id) { ids.push_back(id); });
+      visit(ids);
+    }
+  };
+  tree(octree.groups, octree.idBytes);
+  for (const OutsideFaceTree& face : octree.outside.faces) tree(face.groups, face.idBytes);
+}
+
+uint32_t widthOf(uint32_t span) {
+  uint32_t w = 0;
+  while (w < 32 && (span >> w) != 0) ++w;
+  return w;
+}
+
+// Bytes of the IDs on the GPU in each encoding (hssv_octree_buffers.hpp): one uint per stored ID,
+// or blocks of 64: two header words and the offsets from the block's first ID in whole words.
+uint64_t expandedIdBytes(const Octree& octree) { return 4 * (octree.storedIds() + octree.outside.storedIds()); }
+uint64_t compressedIdBytes(const Octree& octree) {
+  uint64_t words = 0;
+  forEachGroup(octree, [&](const std::vector<uint32_t>& ids) {
+    for (size_t first = 0; first < ids.size(); first += 64) {
+      const size_t n = std::min<size_t>(64, ids.size() - first);
+      words += 2 + (n * widthOf(ids[first + n - 1] - ids[first]) + 31) / 32;
+    }
+  });
+  return 4 * words;
+}
+
+// What the decoding must get right: groups of several blocks, and offsets of 9 bits or more
+// (a width that does not divide 32 puts offsets across words).
+void expectLongGroupsAndWideBlocks(const Octree& octree) {
+  size_t longestGroup = 0;
+  uint32_t widestBlock = 0;
+  forEachGroup(octree, [&](const std::vector<uint32_t>& ids) {
+    longestGroup = std::max(longestGroup, ids.size());
+    for (size_t first = 0; first < ids.size(); first += 64) {
+      const size_t n = std::min<size_t>(64, ids.size() - first);
+      widestBlock = std::max(widestBlock, widthOf(ids[first + n - 1] - ids[first]));
+    }
+  });
   EXPECT_GT(longestGroup, 2 * 64u);
-  EXPECT_GE(longestVarint, 3u);
+  EXPECT_GE(widestBlock, 9u);
 }
 
 TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  // 31 k edge instances: first IDs of groups take three varint bytes. (Sponza, compressed, is
-  // in the test above.)
+  // 31 k edge instances: blocks of several thousand. (Sponza, compressed, is in the test above.)
   Scene scene = loadScene("spheres:6x6:segments=24");
   OctreeParameters parameters;
   parameters.depth = kHssvDepth;
-  parameters.outsideDepth = 0;
+  parameters.outsideDepth = kHssvOutsideDepth;
   const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
-  expectLongGroupsAndVarints(octree);
+  expectLongGroupsAndWideBlocks(octree);
   const std::vector<glm::vec4> lights = lightsInside(scene);
   for (const glm::vec4& light : {lights[0], lights[2]}) {  // a voxel boundary, the root box's corner
     scene.light = light;

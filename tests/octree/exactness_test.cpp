@@ -1,5 +1,6 @@
 // The octree silhouette equals brute-force ReferenceEdge extraction exactly (same instances and
-// multiplicities) for random lights in the octree volume and lights on voxel boundaries.
+// multiplicities) for random lights in the octree volume, lights on voxel boundaries, a hair off
+// triangle planes and on edges, also far from the origin.
 #include <filesystem>
 
 #include "octree/octree_test_support.hpp"
@@ -37,6 +38,15 @@ TEST(OctreeExactness, AllSiblingsCompression) {
 
 TEST(OctreeExactness, SmallGroupsMovedDown) {
   expectExact(prepare("default"), parameters(3, 1.0f, OctreeCompression::Bitmask8, 16), 500, 500, 6);
+}
+
+// CAD coordinates: the default scene moved by 2^17 on every axis, where a float's step is 1/64 and
+// triangle planes are large numbers of which the light's offsets take the last bits.
+TEST(OctreeExactness, FarFromTheOrigin) {
+  test::PreparedScene p{loadScene("default"), {}};
+  for (glm::vec3& v : p.scene.positions) v += glm::vec3(131072.0f);
+  p.adjacency = buildAdjacency(p.scene);
+  expectExact(p, parameters(3, 1.0f), 500, 500, 8);
 }
 
 class RealScene : public ::testing::TestWithParam<std::tuple<const char*, uint32_t, float, uint32_t>> {};

@@ -82,7 +82,8 @@ inline ::testing::AssertionResult sameSilhouette(const Silhouette& expected, con
 
 // Uniform random lights in the root box, lights exactly on voxel faces, edges and corners of the
 // lowest level (as float, so on or within rounding of the boundary), the root's own corners and
-// faces, and scene vertices inside the box (lights in triangle planes).
+// faces, scene vertices inside the box (lights in triangle planes), lights a hair (1e-7 .. 1e-5 of
+// the box) off triangle planes and lights on edges.
 inline std::vector<glm::vec4> testLights(const Octree& octree, const EdgeAdjacency& adj, uint32_t randomCount,
                                          uint32_t boundaryCount, uint32_t seed) {
   std::mt19937 rng(seed);
@@ -114,6 +115,25 @@ inline std::vector<glm::vec4> testLights(const Octree& octree, const EdgeAdjacen
   for (uint32_t i = 0; i < boundaryCount / 4 + 1; ++i) {
     const glm::vec4 v(adj.vertices[vertex(rng)], 1.0f);
     if (octree.geometry.lowestVoxel(glm::vec3(v))) lights.push_back(v);
+  }
+  // A hair off triangle planes (1e-7 .. 1e-5 of the root's size, either side, over the triangle's
+  // centroid) and on edges (a point of the segment, as float within rounding of the line).
+  const double size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  std::uniform_int_distribution<uint32_t> triangle(0, static_cast<uint32_t>(adj.sortedTriangles.size() - 1));
+  std::uniform_int_distribution<uint32_t> edge(0, adj.edgeCount() - 1);
+  for (uint32_t i = 0; i < boundaryCount / 4 + 1; ++i) {
+    const glm::uvec3 t = adj.sortedTriangles[triangle(rng)];
+    const glm::dvec3 a(adj.vertices[t.x]), b(adj.vertices[t.y]), c(adj.vertices[t.z]);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) == 0.0) continue;
+    const double offset = (i % 2 ? -1.0 : 1.0) * size * std::pow(10.0, -7.0 + 2.0 * unit(rng));
+    const glm::vec4 hair = glm::vec4(glm::vec3((a + b + c) / 3.0 + glm::normalize(n) * offset), 1.0f);
+    if (octree.geometry.lowestVoxel(glm::vec3(hair))) lights.push_back(hair);
+    const uint32_t e = edge(rng);
+    const glm::vec4 on(glm::vec3(glm::mix(glm::dvec3(adj.vertices[adj.edgeA[e]]), glm::dvec3(adj.vertices[adj.edgeB[e]]),
+                                          unit(rng))),
+                       1.0f);
+    if (octree.geometry.lowestVoxel(glm::vec3(on))) lights.push_back(on);
   }
   return lights;
 }

@@ -11,15 +11,17 @@
 #include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
+#include "sombra/octree/id_blocks.hpp"
 #include "sombra/octree/instance_planes.hpp"
 #include "sombra/octree/outside_cell_test.hpp"
 #include "sombra/octree/voxel_test.hpp"
 #include "sombra/silhouette/encoding.hpp"
 #include "sombra/util/progress.hpp"
-#include "varint.hpp"
 
 namespace sombra {
 namespace {
+
+static_assert(kIdBytesPadding > kIdReadAhead, "a tree's IDs decode within its bytes");
 
 // A set of a node under construction: child mask and multiplicity (0: PE), ordered for a
 // deterministic file.
@@ -257,11 +259,7 @@ class Builder {
       if (ids.empty()) continue;
       std::sort(ids.begin(), ids.end());
       out.groups.push_back({keyMask(key), keyMultiplicity(key), 0, static_cast<uint32_t>(ids.size()), out.bytes.size()});
-      uint32_t previous = UINT32_MAX;
-      for (const uint32_t id : ids) {
-        varint::append(out.bytes, id - previous - 1);
-        previous = id;
-      }
+      appendIdBlocks(ids, out.bytes);
     }
     NodeSets().swap(sets_[node]);
   }

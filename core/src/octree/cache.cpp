@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
+#include "sombra/octree/id_blocks.hpp"
 #include "sombra/util/fnv_hash.hpp"
 #include "sombra/octree/instance_planes.hpp"
 #include "sombra/util/error.hpp"
@@ -113,7 +114,7 @@ void readTree(const std::string& path, PayloadReader& reader, size_t payloadByte
 }
 
 // Everything traversal relies on: node ranges, masks, multiplicities, and that every group's
-// varints decode to ascending IDs below instanceCount and end where the next group starts.
+// ID blocks decode to ascending IDs below instanceCount and end where the next group starts.
 void checkConsistency(const std::string& path, const Octree& octree, const TreeRef& tree) {
   const auto bad = [&](const std::string& problem) {
     throw InputError(path, fmt::format("inconsistent {}: {}", tree.name, problem));
@@ -142,20 +143,28 @@ void checkConsistency(const std::string& path, const Octree& octree, const TreeR
         ok = false;
         break;
       }
+      // Block by block (id_blocks.hpp), each within the group's bytes.
       const uint8_t* p = tree.idBytes.data() + group.byteOffset;
-      const uint8_t* stop = tree.idBytes.data() + end;
+      const uint8_t* const stop = tree.idBytes.data() + end;
       int64_t previous = -1;
-      for (uint32_t k = 0; k < group.count && ok; ++k) {
-        uint64_t delta = 0;
-        for (uint32_t shift = 0;; shift += 7) {
-          if (p == stop || shift > 28) {
-            ok = false;
-            break;
-          }
-          delta |= uint64_t{*p & 0x7Fu} << shift;
-          if (!(*p++ & 0x80)) break;
+      for (uint32_t first = 0; first < group.count && ok; first += kIdBlock) {
+        const uint32_t n = std::min(kIdBlock, group.count - first);
+        if (p == stop || *p > 32) {
+          ok = false;
+          break;
         }
-        previous += static_cast<int64_t>(delta) + 1;
+        const uint32_t width = *p++;
+        if (uint64_t(stop - p) < (n * width + 7) / 8) {
+          ok = false;
+          break;
+        }
+        // Words may reach into the padding: the check above kept every block before idEnd.
+        for (uint32_t k = 0, bit = 0; k < n; ++k, bit += width) {
+          uint64_t word;
+          std::memcpy(&word, p + bit / 8, 8);
+          previous += static_cast<int64_t>((word >> (bit % 8)) & ((uint64_t{1} << width) - 1)) + 1;
+        }
+        p += (n * width + 7) / 8;
         if (previous >= static_cast<int64_t>(octree.instanceCount)) ok = false;
       }
       if (p != stop) ok = false;

@@ -1,15 +1,14 @@
 #include "sombra/octree/traversal.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include "ascending_edges.hpp"
+#include "sombra/octree/id_blocks.hpp"
 #include "traversal_kernels.hpp"
-#include "varint.hpp"
 
 namespace sombra {
 namespace {
@@ -23,76 +22,78 @@ struct TreeView {
   const uint8_t* idBytes;
 };
 
-// Marks the chunk of instance `id` dirty. Tasks of the threaded traversal (kShared) store to
-// distinct multiplicity bytes but may share a chunk's dirty byte: a relaxed atomic store of the same
-// value, a plain byte store on x86.
-template <bool kShared>
-inline void markDirty(uint8_t* const dirty, uint32_t id) {
-  if constexpr (kShared)
-    std::atomic_ref<uint8_t>(dirty[id / AscendingEdges::kChunk]).store(1, std::memory_order_relaxed);
-  else
-    dirty[id / AscendingEdges::kChunk] = 1;
-}
-
-// Tests the `count` PE instances whose IDs start at `bytes` and stores their multiplicities;
-// returns how many are silhouette. PE planes are scattered over the whole InstancePlanes: decode
-// a batch, prefetch its planes, then test, so that the cache misses overlap. Results are stored
-// without a branch (a zero multiplicity adds nothing), as about 40% of the PE instances are
-// silhouette.
-template <bool kSimd, bool kShared = false>
+// Tests the `count` PE instances whose IDs start at `bytes` (the scalar kernel) and stores their
+// multiplicities; returns how many are silhouette. PE planes are scattered over the whole
+// InstancePlanes: decode a batch, prefetch its planes, then test, so that the cache misses overlap.
+// Results are stored without a branch (a zero multiplicity adds nothing), as about 40% of the PE
+// instances are silhouette.
 inline uint32_t testPotentialGroup(const uint8_t* bytes, uint32_t count, const InstancePlanes& planes,
-                                   const glm::vec4& light, int8_t* const multiplicities, uint8_t* const dirty) {
-  constexpr uint32_t kBatch = octree_kernels::kMaxPotentialBatch;
+                                   const glm::vec4& light, int8_t* const multiplicities) {
+  constexpr uint32_t kBatch = 2 * kIdBlock;
   uint32_t batch[kBatch];
-  int32_t m[kBatch];
   uint32_t id = UINT32_MAX, silhouette = 0;
   for (uint32_t first = 0; first < count; first += kBatch) {
     const uint32_t n = std::min(kBatch, count - first);
-    for (uint32_t k = 0; k < n; ++k) {
-      id += varint::readAhead(bytes) + 1;
-      batch[k] = id;
-      __builtin_prefetch(planes.slots(id));
-    }
-    if constexpr (kSimd) {
-      for (uint32_t k = n; k < kBatch; ++k) batch[k] = id;  // valid instances for the vector tail
-      octree_kernels::potentialMultiplicities(planes, batch, n, light, m);
-    } else {
-      for (uint32_t k = 0; k < n; ++k) m[k] = planes.multiplicity(batch[k], light);
-    }
-    for (uint32_t k = 0; k < n; ++k) {
-      multiplicities[batch[k]] = static_cast<int8_t>(m[k]);
-      markDirty<kShared>(dirty, batch[k]);
-      silhouette += m[k] != 0;
+    uint32_t k = 0;
+    for (uint32_t b = 0; b < n; b += kIdBlock)
+      bytes = decodeIdBlock(bytes, std::min(kIdBlock, n - b), id, [&](uint32_t i) { batch[k++] = i; });
+    for (k = 0; k < n; ++k) __builtin_prefetch(planes.slots(batch[k]));
+    for (k = 0; k < n; ++k) {
+      const int m = planes.multiplicity(batch[k], light);
+      multiplicities[batch[k]] = static_cast<int8_t>(m);
+      silhouette += m != 0;
     }
   }
   return silhouette;
 }
 
-// One group's IDs into the set: an SE group's as they are, a PE group's tested (kSimd: a vector
-// of instances at a time); returns how many PE instances are silhouette.
-template <bool kSimd, bool kShared>
-inline uint32_t addGroup(const OctreeGroup& group, const uint8_t* bytes, const InstancePlanes& planes,
-                         const glm::vec4& light, int8_t* const multiplicities, uint8_t* const dirty) {
-  if (group.multiplicity == 0)
-    return testPotentialGroup<kSimd, kShared>(bytes, group.count, planes, light, multiplicities, dirty);
-  uint32_t id = UINT32_MAX;
-  for (uint32_t k = 0; k < group.count; ++k) {
-    id += varint::readAhead(bytes) + 1;
-    multiplicities[id] = group.multiplicity;
-    markDirty<kShared>(dirty, id);
-  }
+// The scalar kernel's one group: an SE group's IDs into the set as they are, a PE group's tested;
+// returns how many PE instances are silhouette.
+inline uint32_t addGroupScalar(const OctreeGroup& group, const uint8_t* bytes, const InstancePlanes& planes,
+                               const glm::vec4& light, int8_t* const multiplicities) {
+  if (group.multiplicity == 0) return testPotentialGroup(bytes, group.count, planes, light, multiplicities);
+  const int8_t multiplicity = group.multiplicity;
+  forEachGroupId(bytes, group.count, [=](uint32_t id) { multiplicities[id] = multiplicity; });
   return 0;
 }
 
-// From `lowest` to the root of the tree: SE groups go to the set as they are, PE groups are tested
-// (kSimd: a vector of instances at a time). Everything the loops read lives in locals: the set's
-// byte stores may alias any memory, so the compiler would otherwise reload it after each store.
+// The groups on the path from `lowest` to the root of the tree that apply to the light (the lowest
+// node's all do), and their PE and SE ID counts.
+void collectPath(const TreeView& tree, uint64_t lowest, std::vector<octree_kernels::PathGroup>& path,
+                 TraversalCounts& counts) {
+  path.clear();
+  counts = {};
+  uint64_t node = lowest;
+  uint32_t childBit = 0xFF;
+  for (;;) {
+    const uint64_t lastGroup = tree.nodeFirstGroup[node + 1];
+    for (uint64_t g = tree.nodeFirstGroup[node]; g < lastGroup; ++g) {
+      const OctreeGroup& group = tree.groups[g];
+      if (!(group.mask & childBit)) continue;
+      (group.multiplicity == 0 ? counts.potential : counts.silhouette) += group.count;
+      path.push_back({tree.idBytes + group.byteOffset, group.count, group.multiplicity});
+    }
+    if (node == 0) break;
+    childBit = 1u << OctreeGeometry::childSlot(node);
+    node = OctreeGeometry::parent(node);
+  }
+}
+
+// From `lowest` to the root of the tree: SE groups go to the set as they are, PE groups are tested.
+// Scalar: one group after another as the path is walked. Simd: the path's groups collected first,
+// then handed to the vector kernels in one call.
 template <bool kSimd>
 void traverse(const TreeView& view, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
-              const AscendingEdges::Writer writer, TraversalCounts& counts) {
+              int8_t* const multiplicities, TraversalCounts& counts) {
+  if constexpr (kSimd) {
+    thread_local std::vector<octree_kernels::PathGroup> path;
+    collectPath(view, lowest, path, counts);
+    counts.potentialSilhouette = octree_kernels::addPathGroups(path.data(), path.size(), planes, light, multiplicities);
+    return;
+  }
+  // Everything the loop reads lives in locals: the set's byte stores may alias any memory, so the
+  // compiler would otherwise reload it after each store.
   const TreeView tree = view;
-  int8_t* const multiplicities = writer.multiplicities;
-  uint8_t* const dirty = writer.dirty;
   uint32_t potential = 0, silhouette = 0, potentialSilhouette = 0;
   uint64_t node = lowest;
   uint32_t childBit = 0xFF;  // lowest-level groups all cover the whole cell
@@ -102,8 +103,7 @@ void traverse(const TreeView& view, uint64_t lowest, const InstancePlanes& plane
       const OctreeGroup group = tree.groups[g];
       if (!(group.mask & childBit)) continue;
       (group.multiplicity == 0 ? potential : silhouette) += group.count;
-      potentialSilhouette +=
-          addGroup<kSimd, false>(group, tree.idBytes + group.byteOffset, planes, light, multiplicities, dirty);
+      potentialSilhouette += addGroupScalar(group, tree.idBytes + group.byteOffset, planes, light, multiplicities);
     }
     if (node == 0) break;
     childBit = 1u << OctreeGeometry::childSlot(node);
@@ -117,37 +117,19 @@ void traverse(const TreeView& view, uint64_t lowest, const InstancePlanes& plane
 constexpr size_t kThreadedGrain = 32;
 
 // traverse() with the path's groups split among oneTBB tasks (SilhouetteKernel::Threads, the Simd
-// PE tests). Every instance is in at most one group of the path, so the tasks' multiplicity
-// stores never meet; the drain stays on the calling thread.
+// kernels). Every instance is in at most one group of the path, so the tasks' multiplicity stores
+// never meet; the drain stays on the calling thread.
 void traverseThreaded(const TreeView& view, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
-                      const AscendingEdges::Writer writer, TraversalCounts& counts) {
-  thread_local std::vector<const OctreeGroup*> path;
-  path.clear();
-  uint32_t potential = 0, silhouette = 0;
-  uint64_t node = lowest;
-  uint32_t childBit = 0xFF;
-  for (;;) {
-    for (uint64_t g = view.nodeFirstGroup[node]; g < view.nodeFirstGroup[node + 1]; ++g) {
-      const OctreeGroup& group = view.groups[g];
-      if (!(group.mask & childBit)) continue;
-      (group.multiplicity == 0 ? potential : silhouette) += group.count;
-      path.push_back(&group);
-    }
-    if (node == 0) break;
-    childBit = 1u << OctreeGeometry::childSlot(node);
-    node = OctreeGeometry::parent(node);
-  }
-  const std::vector<const OctreeGroup*>& groups = path;
-  const uint32_t potentialSilhouette = tbb::parallel_reduce(
+                      int8_t* const multiplicities, TraversalCounts& counts) {
+  thread_local std::vector<octree_kernels::PathGroup> path;
+  collectPath(view, lowest, path, counts);
+  const std::vector<octree_kernels::PathGroup>& groups = path;
+  counts.potentialSilhouette = tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, groups.size(), kThreadedGrain), 0u,
       [&](const tbb::blocked_range<size_t>& r, uint32_t found) {
-        for (size_t i = r.begin(); i < r.end(); ++i)
-          found += addGroup<true, true>(*groups[i], view.idBytes + groups[i]->byteOffset, planes, light,
-                                        writer.multiplicities, writer.dirty);
-        return found;
+        return found + octree_kernels::addPathGroups(groups.data() + r.begin(), r.size(), planes, light, multiplicities);
       },
       [](uint32_t a, uint32_t b) { return a + b; });
-  counts = {potential, silhouette, potentialSilhouette};
 }
 
 // Instances per window of TraversalOrder::Windows: 16 KB of the set, inside the first-level data
@@ -155,13 +137,11 @@ void traverseThreaded(const TreeView& view, uint64_t lowest, const InstancePlane
 // one window 0.68, TraversalOrder::Groups 0.58; docs/PERFORMANCE.md.)
 constexpr uint32_t kWindow = 16384;
 
-// The IDs of one group on the light's path not read yet: the next one (decoded ahead), how many
-// remain counting it, and where the rest are.
+// The IDs of one group on the light's path not read yet: the next one (read ahead) and the rest.
 struct GroupCursor {
-  const uint8_t* bytes;
+  GroupIdReader rest;
   uint32_t next;
-  uint32_t remaining;
-  int8_t multiplicity;  // 0: potential
+  int8_t multiplicity;
 };
 
 // traverse() in TraversalOrder::Windows: PE groups are tested as traverse() does (their plane
@@ -169,11 +149,9 @@ struct GroupCursor {
 // and every window of instance IDs takes from each cursor the IDs below its end.
 template <bool kSimd>
 void traverseByWindow(const TreeView& view, uint64_t lowest, const InstancePlanes& planes, const glm::vec4& light,
-                      const AscendingEdges::Writer writer, TraversalCounts& counts) {
+                      int8_t* const multiplicities, TraversalCounts& counts) {
   thread_local std::vector<GroupCursor> cursors;
   const TreeView tree = view;
-  int8_t* const multiplicities = writer.multiplicities;
-  uint8_t* const dirty = writer.dirty;
   uint32_t potential = 0, silhouette = 0, potentialSilhouette = 0;
   cursors.clear();
   uint64_t node = lowest;
@@ -186,12 +164,18 @@ void traverseByWindow(const TreeView& view, uint64_t lowest, const InstancePlane
       const uint8_t* bytes = tree.idBytes + group.byteOffset;
       if (group.multiplicity == 0) {
         potential += group.count;
-        potentialSilhouette += testPotentialGroup<kSimd>(bytes, group.count, planes, light, multiplicities, dirty);
+        if constexpr (kSimd) {
+          const octree_kernels::PathGroup pe{bytes, group.count, 0};
+          potentialSilhouette += octree_kernels::addPathGroups(&pe, 1, planes, light, multiplicities);
+        } else {
+          potentialSilhouette += testPotentialGroup(bytes, group.count, planes, light, multiplicities);
+        }
         continue;
       }
       silhouette += group.count;
-      const uint32_t first = varint::readAhead(bytes);
-      cursors.push_back({bytes, first, group.count, group.multiplicity});
+      GroupIdReader reader(bytes, group.count);
+      const uint32_t first = reader.next();
+      cursors.push_back({reader, first, group.multiplicity});
     }
     if (node == 0) break;
     childBit = 1u << OctreeGeometry::childSlot(node);
@@ -202,13 +186,16 @@ void traverseByWindow(const TreeView& view, uint64_t lowest, const InstancePlane
   for (uint64_t end = kWindow; live > 0; end += kWindow) {
     for (size_t c = 0; c < live;) {
       GroupCursor cursor = begin[c];
+      bool finished = false;
       while (cursor.next < end) {
         multiplicities[cursor.next] = cursor.multiplicity;
-        dirty[cursor.next / AscendingEdges::kChunk] = 1;
-        if (--cursor.remaining == 0) break;
-        cursor.next += varint::readAhead(cursor.bytes) + 1;
+        if (cursor.rest.remaining() == 0) {
+          finished = true;
+          break;
+        }
+        cursor.next = cursor.rest.next();
       }
-      if (cursor.remaining == 0) {
+      if (finished) {
         begin[c] = begin[--live];
       } else {
         begin[c] = cursor;
@@ -260,16 +247,17 @@ void OctreeExtractor::extract(const glm::vec4& light, Silhouette& out, Traversal
   TraversalCounts local;
   const bool simd = kernel_ != SilhouetteKernel::Scalar;
   const bool windows = order_ == TraversalOrder::Windows;
+  int8_t* const multiplicities = edges.multiplicities();
   if (kernel_ == SilhouetteKernel::Threads && !windows)
-    traverseThreaded(tree, lowest, planes_, light, edges.writer(), local);
+    traverseThreaded(tree, lowest, planes_, light, multiplicities, local);
   else if (simd && windows)
-    traverseByWindow<true>(tree, lowest, planes_, light, edges.writer(), local);
+    traverseByWindow<true>(tree, lowest, planes_, light, multiplicities, local);
   else if (simd)
-    traverse<true>(tree, lowest, planes_, light, edges.writer(), local);
+    traverse<true>(tree, lowest, planes_, light, multiplicities, local);
   else if (windows)
-    traverseByWindow<false>(tree, lowest, planes_, light, edges.writer(), local);
+    traverseByWindow<false>(tree, lowest, planes_, light, multiplicities, local);
   else
-    traverse<false>(tree, lowest, planes_, light, edges.writer(), local);
+    traverse<false>(tree, lowest, planes_, light, multiplicities, local);
   out.bitsPerMultiplicity = octree_.bitsPerMultiplicity;
   out.encoded.resize(size_t{local.silhouette} + local.potentialSilhouette + kDrainSlack);
   const size_t count = simd ? octree_kernels::drainAscending(edges, out.encoded.data(), out.bitsPerMultiplicity)

@@ -10,14 +10,19 @@
 
 namespace sombra::octree_kernels {
 
-// The most instances potentialMultiplicities() takes at once.
-inline constexpr uint32_t kMaxPotentialBatch = 32;
+// A group on the light's path: its ID blocks (id_blocks.hpp), how many IDs, and its multiplicity
+// (0: PE).
+struct PathGroup {
+  const uint8_t* bytes;
+  uint32_t count;
+  int8_t multiplicity;
+};
 
-// multiplicities[k] = planes.multiplicity(ids[k], light) for k < count (<= kMaxPotentialBatch),
-// rounding exactly like it: planes gathered per lane, Mul and Add in facing()'s order. ids must
-// hold a multiple of 16 entries covering count, every one a valid instance.
-void potentialMultiplicities(const InstancePlanes& planes, const uint32_t* ids, uint32_t count,
-                             const glm::vec4& light, int32_t* multiplicities);
+// Adds the groups' instances to the set: an SE group's with its multiplicity, a PE group's with
+// planes.multiplicity(id, light), rounded exactly like it (planes gathered per lane, Mul and Add
+// in facing()'s order). Returns how many PE instances are silhouette.
+uint32_t addPathGroups(const PathGroup* groups, size_t count, const InstancePlanes& planes, const glm::vec4& light,
+                       int8_t* multiplicities);
 
 // AscendingEdges::drain() with vectors: the same values, written to out, which must have room for
 // every added edge plus 16 (the tail of the last vector store may land there).

@@ -1,7 +1,8 @@
-// The octree traversal's SIMD parts (Google Highway, dynamic dispatch): PE instances tested a
-// vector of lanes at a time with their planes gathered, and the ascending drain of AscendingEdges.
-// Mul and Add in facing()'s order and never MulAdd, so that every lane rounds exactly like the
-// scalar InstancePlanes::multiplicity() and brute force.
+// The octree traversal's SIMD parts (Google Highway, dynamic dispatch): the path groups' IDs
+// decoded a block at a time, PE instances tested a vector of lanes at a time with their planes
+// gathered, and the ascending drain of AscendingEdges. Mul and Add in facing()'s order and never
+// MulAdd, so that every lane rounds exactly like the scalar InstancePlanes::multiplicity() and
+// brute force.
 #undef HWY_TARGET_INCLUDE
 // Found through the module's private include directory (core/src); foreach_target.h re-includes
 // this file once per target.
@@ -9,16 +10,20 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cstring>
 
+#include "sombra/octree/id_blocks.hpp"
 #include "traversal_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace sombra::octree_kernels::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void PotentialMultiplicities(const float* planes, uint32_t slotCount, const uint32_t* ids, uint32_t count,
-                             const float* light, int32_t* multiplicities) {
+// The multiplicities of the instances ids[0 .. count) (count a multiple of the lane count), their
+// slot planes gathered from `planes` (slotCount vec4 per instance).
+HWY_INLINE void PotentialMultiplicities(const float* planes, uint32_t slotCount, const uint32_t* ids, uint32_t count,
+                                        const float* light, int32_t* multiplicities) {
   const hn::CappedTag<float, 16> df;
   const hn::RebindToSigned<decltype(df)> di;
   const auto lx = hn::Set(df, light[0]), ly = hn::Set(df, light[1]);
@@ -44,28 +49,75 @@ void PotentialMultiplicities(const float* planes, uint32_t slotCount, const uint
   }
 }
 
-size_t DrainAscending(int8_t* multiplicities, uint8_t* dirty, size_t chunkCount, uint32_t bpm, uint32_t* out) {
-  constexpr uint32_t kChunk = AscendingEdges::kChunk;
+uint32_t AddPathGroups(const PathGroup* groups, size_t groupCount, const float* planes, uint32_t slotCount,
+                       const float* light, int8_t* multiplicities) {
+  // A PE batch: whole blocks, rounded up to whole vectors (the tail lanes repeat the last ID).
+  constexpr uint32_t kBatch = 4 * kIdBlock, kMaxLanes = 16;
+  const size_t lanes = hn::Lanes(hn::CappedTag<float, kMaxLanes>());
+  const size_t floatsPerInstance = size_t{slotCount} * 4;
+  uint32_t ids[kBatch + kMaxLanes];
+  int32_t m[kBatch + kMaxLanes];
+  uint32_t found = 0;
+  for (size_t g = 0; g < groupCount; ++g) {
+    const PathGroup group = groups[g];
+    if (group.multiplicity != 0) {
+      const int8_t multiplicity = group.multiplicity;
+      forEachGroupId(group.bytes, group.count, [=](uint32_t id) { multiplicities[id] = multiplicity; });
+      continue;
+    }
+    // PE: a batch's planes (scattered over all of InstancePlanes) are prefetched before any of
+    // them is tested, so that their cache misses overlap; results are stored without a branch.
+    const uint8_t* bytes = group.bytes;
+    uint32_t id = UINT32_MAX;
+    for (uint32_t first = 0; first < group.count; first += kBatch) {
+      const uint32_t n = std::min(kBatch, group.count - first);
+      uint32_t k = 0;
+      for (uint32_t b = 0; b < n; b += kIdBlock)
+        bytes = decodeIdBlock(bytes, std::min(kIdBlock, n - b), id, [&](uint32_t i) { ids[k++] = i; });
+      for (k = 0; k < n; ++k) __builtin_prefetch(planes + ids[k] * floatsPerInstance);
+      const uint32_t padded = static_cast<uint32_t>((n + lanes - 1) / lanes * lanes);
+      for (k = n; k < padded; ++k) ids[k] = ids[n - 1];
+      PotentialMultiplicities(planes, slotCount, ids, padded, light, m);
+      for (k = 0; k < n; ++k) {
+        multiplicities[ids[k]] = static_cast<int8_t>(m[k]);
+        found += m[k] != 0;
+      }
+    }
+  }
+  return found;
+}
+
+size_t DrainAscending(int8_t* multiplicities, size_t blockCount, uint32_t bpm, uint32_t* out) {
+  constexpr uint32_t kBlock = AscendingEdges::kBlock;
   const hn::CappedTag<int32_t, 16> di;
   const hn::RebindToUnsigned<decltype(di)> du;
   const hn::Rebind<int8_t, decltype(di)> d8;
   const size_t n = hn::Lanes(di);
   const auto multiplicityBits = hn::Set(du, (1u << bpm) - 1u);
+  // Iota is built through memory on some targets: once, outside the loop.
+  const auto lanes = hn::ShiftLeftSame(hn::Iota(du, 0), static_cast<int>(bpm));
   uint32_t* const begin = out;
-  for (size_t c = 0; c < chunkCount; ++c) {
-    if (!dirty[c]) continue;
-    dirty[c] = 0;
-    int8_t* chunk = multiplicities + c * kChunk;
-    for (size_t w = 0; w < kChunk; w += n) {
-      const auto m = hn::PromoteTo(di, hn::LoadU(d8, chunk + w));
+  for (size_t b = 0; b < blockCount; ++b) {
+    int8_t* block = multiplicities + b * kBlock;
+    uint64_t any = 0;
+    for (uint32_t w = 0; w < kBlock; w += 8) {
+      uint64_t bytes;
+      std::memcpy(&bytes, block + w, 8);
+      any |= bytes;
+    }
+    if (any == 0) continue;
+    for (size_t w = 0; w < kBlock; w += n) {
+      const auto m = hn::PromoteTo(di, hn::LoadU(d8, block + w));
       const auto edges = hn::RebindMask(du, hn::Ne(m, hn::Zero(di)));
       if (hn::AllFalse(du, edges)) continue;
-      const auto ids = hn::Iota(du, static_cast<uint32_t>(c * kChunk + w));
-      const auto encoded =
-          hn::Or(hn::ShiftLeftSame(ids, static_cast<int>(bpm)), hn::And(hn::BitCast(du, m), multiplicityBits));
-      out += hn::CompressStore(encoded, edges, du, out);
+      const auto encoded = hn::Or(hn::Add(lanes, hn::Set(du, static_cast<uint32_t>(b * kBlock + w) << bpm)),
+                                  hn::And(hn::BitCast(du, m), multiplicityBits));
+      // Compress in a register and store the whole vector (the slack past the edges takes its
+      // tail): CompressStore's masked store is microcoded on some CPUs.
+      hn::StoreU(hn::Compress(encoded, edges), du, out);
+      out += hn::CountTrue(du, edges);
     }
-    std::memset(chunk, 0, kChunk);
+    std::memset(block, 0, kBlock);
   }
   return static_cast<size_t>(out - begin);
 }
@@ -76,18 +128,18 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace sombra::octree_kernels {
 
-HWY_EXPORT(PotentialMultiplicities);
+HWY_EXPORT(AddPathGroups);
 HWY_EXPORT(DrainAscending);
 
-void potentialMultiplicities(const InstancePlanes& planes, const uint32_t* ids, uint32_t count,
-                             const glm::vec4& light, int32_t* multiplicities) {
+uint32_t addPathGroups(const PathGroup* groups, size_t count, const InstancePlanes& planes, const glm::vec4& light,
+                       int8_t* multiplicities) {
   const float l[4] = {light.x, light.y, light.z, light.w};
-  HWY_DYNAMIC_DISPATCH(PotentialMultiplicities)(&planes.slots(0)->x, planes.slotCount(), ids, count, l,
-                                                multiplicities);
+  return HWY_DYNAMIC_DISPATCH(AddPathGroups)(groups, count, &planes.slots(0)->x, planes.slotCount(), l,
+                                             multiplicities);
 }
 
 size_t drainAscending(AscendingEdges& edges, uint32_t* out, uint32_t bpm) {
-  return HWY_DYNAMIC_DISPATCH(DrainAscending)(edges.multiplicities(), edges.dirty(), edges.chunkCount(), bpm, out);
+  return HWY_DYNAMIC_DISPATCH(DrainAscending)(edges.multiplicities(), edges.blockCount(), bpm, out);
 }
 
 }  // namespace sombra::octree_kernels

@@ -13,7 +13,9 @@
 namespace sombra {
 
 // 2: the outside hierarchy's six face trees follow the octree's arrays when outsideDepth > 0.
-inline constexpr uint32_t kOctreeFileVersion = 2;
+// 3: IDs in blocks of one bit width (id_blocks.hpp) where 2 had LEB128 varints; 8 bytes of
+// padding after each tree's IDs (kIdBytesPadding) where 2 had 4.
+inline constexpr uint32_t kOctreeFileVersion = 3;
 
 uint64_t octreeKey(const EdgeAdjacency& adjacency, const Bounds& sceneBounds, const OctreeParameters& parameters);
 

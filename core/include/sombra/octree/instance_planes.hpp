@@ -3,11 +3,12 @@
 // access by instance ID (the octree reads scattered instances; brute force streams EdgePlanes).
 // Slot s of instance i is oppositeOrder * trianglePlanes[oppositeTriangle] of its s-th opposite
 // vertex, so facing(slot plane, light) is that triangle's contribution to the multiplicity of
-// A->B bit for bit (negation is exact); unused slots are zero planes and contribute 0.
+// A->B bit for bit (negation is exact); unused slots are zero planes and contribute 0. The planes
+// start on a cache line, so that an instance of two slots (32 bytes) lies in one line: one miss.
 #include <cstdint>
-#include <vector>
 
 #include <glm/glm.hpp>
+#include <hwy/aligned_allocator.h>
 
 #include "sombra/topology/adjacency.hpp"
 
@@ -20,7 +21,9 @@ class InstancePlanes {
 
   uint32_t instanceCount() const { return instanceCount_; }
   uint32_t slotCount() const { return slotCount_; }  // largest opposite count of any instance
-  const glm::vec4* slots(uint32_t instance) const { return planes_.data() + size_t{instance} * slotCount_; }
+  const glm::vec4* slots(uint32_t instance) const {
+    return reinterpret_cast<const glm::vec4*>(planes_.get()) + size_t{instance} * slotCount_;
+  }
 
   // The ReferenceEdge multiplicity of the instance towards the homogeneous light: the sum of
   // facing() over its slots, exactly what brute-force extraction computes.
@@ -34,7 +37,7 @@ class InstancePlanes {
  private:
   uint32_t instanceCount_ = 0;
   uint32_t slotCount_ = 0;
-  std::vector<glm::vec4> planes_;
+  hwy::AlignedFreeUniquePtr<float[]> planes_;  // 4 floats per slot
 };
 
 }  // namespace sombra

@@ -5,9 +5,9 @@
 // its mask; lowest-level nodes only hold mask 0xFF (the whole voxel). For any light in the root box,
 // every edge instance is in at most one group on the path from its lowest voxel to the root.
 //
-// Storage: the IDs of a group ascend and are delta coded (ID - previous ID - 1, the first from
-// -1) as LEB128 varints, so a typical ID takes 1-2 bytes instead of the thesis' 4. idBytes ends
-// with kIdBytesPadding bytes after the last group, so that decoding may read one byte ahead.
+// Storage: the IDs of a group ascend and are delta coded in blocks of 16 of one bit width each
+// (id_blocks.hpp), so a typical ID takes 1-2 bytes instead of the thesis' 4. idBytes ends with
+// kIdBytesPadding bytes after the last group, so that decoding may read a word past it.
 #include <cstdint>
 #include <vector>
 
@@ -19,14 +19,14 @@
 
 namespace sombra {
 
-inline constexpr uint64_t kIdBytesPadding = 4;
+inline constexpr uint64_t kIdBytesPadding = 8;
 
 struct OctreeGroup {
   uint8_t mask = 0;          // child slots it applies to; 0xFF: the whole node
   int8_t multiplicity = 0;   // 0: PE, tested at the light; else SE with this multiplicity
   uint16_t reserved = 0;
   uint32_t count = 0;        // IDs in the group, >= 1
-  uint64_t byteOffset = 0;   // first byte of its varints in Octree::idBytes
+  uint64_t byteOffset = 0;   // first byte of its ID blocks in Octree::idBytes
 };
 
 // One face tree of the outside hierarchy, stored like the octree's nodes (same group semantics:

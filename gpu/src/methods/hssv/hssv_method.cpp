@@ -9,6 +9,8 @@
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/octree/geometry.hpp"
+#include "sombra/octree/instance_planes.hpp"
+#include "sombra/octree/outside_geometry.hpp"
 #include "sombra/util/check.hpp"
 #include "stencil/silhouette_volume.hpp"
 
@@ -25,23 +27,28 @@ struct BruteForceParameters {
 struct RangesParameters {
   uint32_t lowestVoxel;
   uint32_t maxWorkGroups;
+  uint32_t nodeBase;
 };
 
 struct SilhouetteParameters {
   glm::vec4 light;
   uint32_t verticesPerCopy;
+  uint32_t slotCount;
 };
 
+// Depth 4 inside the box; lights outside it and directional lights traverse the outside
+// hierarchy's face trees of depth 2 (docs/PERFORMANCE.md: depth 2 tests about a third of the
+// instances there, depth 3 a fifth for 4 to 5 times the memory and build time).
 OctreeParameters octreeParameters() {
   OctreeParameters p;
   p.depth = 4;
-  p.outsideDepth = 0;  // lights outside the box take the fallback
+  p.outsideDepth = 2;
   return p;
 }
 
 // hssv_silhouette.comp.glsl over `buffers`, its specialisation constant 0 (kCompressed) saying
 // whether the octree's IDs are compressed.
-ComputeStage createSilhouetteStage(const Context& context, const std::array<const Buffer*, 8>& buffers,
+ComputeStage createSilhouetteStage(const Context& context, const std::array<const Buffer*, 6>& buffers,
                                    uint32_t pushBytes, HssvIds encoding) {
   ComputeBindings bindings = computeBindings(context, std::vector<StorageResource>(buffers.begin(), buffers.end()), pushBytes);
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
@@ -58,7 +65,14 @@ ComputeStage createSilhouetteStage(const Context& context, const std::array<cons
 
 // The octree's kernels and buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
-  OctreePath(const Context& context, const Octree& octree, HssvIds encoding) : octree(context, octree, encoding) {
+  OctreePath(const Context& context, const Octree& octree, const EdgeAdjacency& adjacency, HssvIds encoding)
+      : octree(context, octree, encoding) {
+    const InstancePlanes instancePlanes(adjacency);
+    slotCount = instancePlanes.slotCount();
+    const glm::vec4* first = instancePlanes.slots(0);
+    slotPlanes = uploadStorage(
+        context, std::vector<glm::vec4>(first, first + size_t{instancePlanes.instanceCount()} * slotCount), {},
+        "hssv slot planes");
     using Usage = vk::BufferUsageFlagBits;
     ranges = context.createBuffer(vk::DeviceSize(this->octree.maxRanges) * sizeof(glm::uvec4), Usage::eStorageBuffer,
                                   Memory::DeviceLocal);
@@ -67,6 +81,9 @@ struct OctreePath {
   }
 
   HssvOctreeBuffers octree;
+  // The slot planes of every instance (InstancePlanes), what a PE test reads.
+  Buffer slotPlanes;
+  uint32_t slotCount = 0;
   Buffer ranges;  // uvec4 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
   ComputeStage rangesStage;
@@ -82,7 +99,9 @@ class HssvMethod final : public ShadowMethod {
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
         encoding_(parseHssvIds(setup.options.hssvIds)),
-        geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
+        geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale),
+        outside_(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
+                 octreeParameters().outsideFar) {
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
     bruteForce_ = computeStage<5>(context_, shader_cssv_silhouette_comp(),
@@ -91,12 +110,12 @@ class HssvMethod final : public ShadowMethod {
     maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
   }
 
-  // The octree is built and uploaded the first time a light is inside its box, so that a scene
-  // only ever lit from outside never pays for it.
+  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
+  // so that a scene only ever lit beyond them never pays for it.
   void prepare(uint32_t, const std::vector<glm::vec4>& lights, std::map<std::string, double>&) override {
     if (path_) return;
     for (const glm::vec4& light : lights)
-      if (lowestVoxel(light)) {
+      if (lowestNode(light)) {
         createPath();
         return;
       }
@@ -108,14 +127,15 @@ class HssvMethod final : public ShadowMethod {
     const vk::CommandBuffer cmd = frame.cmd;
     silhouetteVolume_.recordReset(cmd);
     const uint32_t perCopy = SilhouetteVolume::verticesPerCopy(frame.light);
-    const std::optional<uint64_t> lowest = lowestVoxel(frame.light);
+    const std::optional<TreeNode> lowest = lowestNode(frame.light);
     if (lowest) {
       SOMBRA_CHECK(path_.has_value());
       // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                     Access::eShaderStorageWrite);
-      path_->rangesStage.dispatch(cmd, RangesParameters{uint32_t(*lowest), maxWorkGroups_}, 1);
+      path_->rangesStage.dispatch(
+          cmd, RangesParameters{uint32_t(lowest->node), maxWorkGroups_, path_->octree.nodeBase[lowest->tree]}, 1);
       frame.mark(stage::kEdgeRanges);
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
@@ -124,7 +144,7 @@ class HssvMethod final : public ShadowMethod {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
-                                              SilhouetteParameters{frame.light, perCopy});
+                                              SilhouetteParameters{frame.light, perCopy, path_->slotCount});
       cmd.dispatchIndirect(*path_->header.buffer, 0);
     } else if (const uint32_t count = adjacency_.instanceCount; count > 0) {
       bruteForce_.dispatch(cmd, BruteForceParameters{frame.light, count, perCopy}, (count + 63) / 64);
@@ -135,26 +155,35 @@ class HssvMethod final : public ShadowMethod {
 
   uint64_t memoryBytes() const override {
     uint64_t bytes = adjacency_.bytes() + volumes_.memoryBytes() + silhouetteVolume_.memoryBytes();
-    if (path_) bytes += path_->octree.bytes() + path_->ranges.size + path_->header.size;
+    if (path_) bytes += path_->octree.bytes() + path_->slotPlanes.size + path_->ranges.size + path_->header.size;
     return bytes;
   }
 
  private:
-  std::optional<uint64_t> lowestVoxel(const glm::vec4& light) const {
-    return light.w != 0.0f ? geometry_.lowestVoxel(glm::vec3(light) / light.w) : std::nullopt;
+  // Tree 0 is the octree, 1 + f the outside hierarchy's face f (HssvOctreeBuffers).
+  struct TreeNode {
+    uint32_t tree;
+    uint64_t node;
+  };
+  std::optional<TreeNode> lowestNode(const glm::vec4& light) const {
+    if (light.w != 0.0f)
+      if (const std::optional<uint64_t> voxel = geometry_.lowestVoxel(glm::vec3(light) / light.w))
+        return TreeNode{0, *voxel};
+    const glm::vec4 point = light.w != 0.0f ? glm::vec4(glm::vec3(light) / light.w, 1.0f) : light;
+    if (const std::optional<OutsideCell> cell = outside_.cell(point)) return TreeNode{1 + cell->face, cell->node};
+    return std::nullopt;
   }
 
   void createPath() {
-    path_.emplace(context_, scene_.octree(octreeParameters()), encoding_);
+    path_.emplace(context_, scene_.octree(octreeParameters()), scene_.adjacency(), encoding_);
     OctreePath& p = *path_;
-    const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
     p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
                                     {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
                                     sizeof(RangesParameters));
     p.silhouetteStage = createSilhouetteStage(
         context_,
-        {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
+        {&p.ranges, &p.header, &p.octree.ids, &p.slotPlanes, &v.command(), &v.copies()},
         sizeof(SilhouetteParameters), encoding_);
   }
 
@@ -165,9 +194,10 @@ class HssvMethod final : public ShadowMethod {
   SilhouetteVolume silhouetteVolume_;
   HssvIds encoding_;
   OctreeGeometry geometry_;
-  std::optional<OctreePath> path_;  // once a light was inside the octree
+  OutsideGeometry outside_;          // as the octree's outside hierarchy has it
+  std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
   uint32_t maxWorkGroups_ = 0;
-  ComputeStage bruteForce_;  // lights outside the octree
+  ComputeStage bruteForce_;  // lights beyond the octree and its outside hierarchy
 };
 
 }  // namespace

@@ -1,17 +1,19 @@
 #pragma once
 // Method hssv (Ch. 7, Sec. 7.7.2): octree-accelerated silhouette extraction on the GPU. The HSSV
-// octree (depth 4, scale 1, bitmask8) is built on the CPU at creation and uploaded with its
-// delta-coded IDs as nibble varints, or with IDs expanded to uint32 (options.hssvIds,
-// --hssv-ids; the same mask: HssvOctreeBuffers). Each frame a first kernel writes the edge ranges of the groups on the
-// light's path from its lowest voxel to the root, and a second one decodes their IDs, outputs the
-// SE IDs with their multiplicity and tests the PE IDs at the light, appending the encoded side
-// copies with subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
+// octree (depth 4, scale 1, bitmask8) and its outside hierarchy (depth 2, outside_geometry.hpp) are
+// built on the CPU the first time a light is in one of them, and uploaded with their IDs in
+// blocks of offsets, or expanded to uint32 (options.hssvIds, --hssv-ids; the same mask:
+// HssvOctreeBuffers), beside the slot planes of every edge instance. Each frame a first kernel
+// writes the edge ranges of the groups on the light's path from its lowest voxel (or cell of the
+// outside hierarchy) to the root, and a second one decodes their IDs, outputs the SE IDs with their
+// multiplicity and tests the PE IDs at the light, appending the encoded side copies with
+// subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
 // the volumes hold the same triangles as cssv's (in another order) and the masks are equal.
 //
-// Fallback: for a light the octree does not cover (a point light outside the root box, a
-// directional light) the silhouette is cssv's brute-force kernel over all edge instances. The
-// light comes per frame and so does the choice; the octree (the scene's shared one) is built at
-// creation. Throws InputError("--hssv-ids", ...) for an encoding other than compressed or expanded.
+// Fallback: for a light neither covers (beyond the outside hierarchy's magnitudes,
+// outside_geometry.hpp) the silhouette is cssv's brute-force kernel over all edge instances. The
+// light comes per frame and so does the choice. Throws InputError("--hssv-ids", ...) for an
+// encoding other than compressed or expanded.
 #include <memory>
 
 #include "shadow_method.hpp"

@@ -9,45 +9,31 @@
 #include <glm/glm.hpp>
 
 #include "compute_stage.hpp"
+#include "sombra/octree/id_blocks.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-// One LEB128 varint of Octree::idBytes at p; advances p.
-uint32_t readVarint(const uint8_t*& p) {
-  uint32_t value = 0;
-  for (uint32_t shift = 0;; shift += 7) {
-    const uint8_t byte = *p++;
-    value |= uint32_t(byte & 0x7F) << shift;
-    if (!(byte & 0x80)) return value;
-  }
-}
-
-// Appends nibble varints to uints, eight nibbles each, the first in the low bits.
-class NibbleWriter {
- public:
-  void append(uint32_t delta) {
-    for (;;) {
-      const uint32_t more = delta >= 8 ? 8u : 0u;
-      put((delta & 7) | more);
-      delta >>= 3;
-      if (!more) return;
+// Appends a group's IDs as blocks of up to kBlockIds (hssv_octree_buffers.hpp).
+void appendBlocks(const std::vector<uint32_t>& ids, std::vector<uint32_t>& words) {
+  constexpr size_t kBlockIds = 64;
+  for (size_t first = 0; first < ids.size(); first += kBlockIds) {
+    const size_t n = std::min(kBlockIds, ids.size() - first);
+    const uint32_t base = ids[first], span = ids[first + n - 1] - base;
+    uint32_t width = 0;
+    while (width < 32 && (span >> width) != 0) ++width;
+    words.push_back(base);
+    words.push_back(width | uint32_t(n) << 8);
+    const size_t data = words.size();
+    words.resize(data + (n * width + 31) / 32, 0);
+    for (size_t k = 0; k < n; ++k) {
+      const uint64_t offset = ids[first + k] - base, bit = k * width;
+      words[data + bit / 32] |= uint32_t(offset << (bit % 32));
+      if (bit % 32 + width > 32) words[data + bit / 32 + 1] |= uint32_t(offset >> (32 - bit % 32));
     }
   }
-  uint64_t nibbles() const { return nibbles_; }
-  const std::vector<uint32_t>& words() const { return words_; }
-
- private:
-  void put(uint32_t nibble) {
-    if (nibbles_ % 8 == 0) words_.push_back(0);
-    words_.back() |= nibble << (4 * (nibbles_ % 8));
-    ++nibbles_;
-  }
-
-  std::vector<uint32_t> words_;
-  uint64_t nibbles_ = 0;
-};
+}
 
 }  // namespace
 
@@ -58,51 +44,64 @@ HssvIds parseHssvIds(const std::string& spelling) {
 }
 
 HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding)
-    : encoding(encoding), depth(octree.geometry.depth()) {
+    : encoding(encoding) {
+  struct TreeRef {
+    const std::vector<uint64_t>& nodeFirstGroup;
+    const std::vector<OctreeGroup>& groups;
+    const std::vector<uint8_t>& idBytes;
+    uint32_t depth;
+  };
+  std::vector<TreeRef> trees{{octree.nodeFirstGroup, octree.groups, octree.idBytes, octree.geometry.depth()}};
+  if (octree.outside.geometry.depth() > 0)
+    for (const OutsideFaceTree& face : octree.outside.faces)
+      trees.push_back({face.nodeFirstGroup, face.groups, face.idBytes, octree.outside.geometry.depth()});
+
   constexpr uint64_t kMax = std::numeric_limits<uint32_t>::max();
-  const uint64_t nodeCount = octree.geometry.nodeCount();
-  if (octree.storedIds() > kMax || octree.groups.size() >= kMax)
-    throw std::runtime_error("method hssv: the octree holds more than 2^32 IDs or groups");
-  storedIds = uint32_t(octree.storedIds());
-
-  std::vector<uint32_t> firstGroup(octree.nodeFirstGroup.begin(), octree.nodeFirstGroup.end());
-  std::vector<glm::uvec2> groupData(octree.groups.size() + 1);
-  NibbleWriter nibbles;
-  std::vector<uint32_t> idData;
-  if (encoding == HssvIds::Expanded) idData.reserve(storedIds);
-  for (size_t g = 0; g < octree.groups.size(); ++g) {
-    const OctreeGroup& group = octree.groups[g];
-    const uint64_t begin = encoding == HssvIds::Compressed ? nibbles.nibbles() : idData.size();
-    if (begin > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 nibbles");
-    groupData[g] = {uint32_t(group.mask) | uint32_t(uint8_t(group.multiplicity)) << 8, uint32_t(begin)};
-    const uint8_t* bytes = octree.idBytes.data() + group.byteOffset;
-    uint32_t id = std::numeric_limits<uint32_t>::max();  // the first delta counts from -1
-    for (uint32_t k = 0; k < group.count; ++k) {
-      const uint32_t delta = readVarint(bytes);
-      if (encoding == HssvIds::Compressed) {
-        nibbles.append(delta);
-      } else {
-        id += delta + 1;
-        idData.push_back(id);
-      }
-    }
+  uint64_t allIds = 0, allGroups = 0;
+  for (const TreeRef& tree : trees) {
+    for (const OctreeGroup& group : tree.groups) allIds += group.count;
+    allGroups += tree.groups.size();
   }
-  const uint64_t end = encoding == HssvIds::Compressed ? nibbles.nibbles() : idData.size();
-  if (end > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 nibbles");
-  groupData.back() = {0u, uint32_t(end)};
+  if (allIds > kMax || allGroups >= kMax)
+    throw std::runtime_error("method hssv: the octree holds more than 2^32 IDs or groups");
+  storedIds = uint32_t(allIds);
 
-  // Groups on the path from each node to the root, ignoring masks (an upper bound for any light).
-  std::vector<uint32_t> pathGroups(nodeCount, 0);
-  for (uint64_t n = 0; n < nodeCount; ++n)
-    pathGroups[n] = uint32_t(octree.nodeFirstGroup[n + 1] - octree.nodeFirstGroup[n]) +
-                    (n == 0 ? 0 : pathGroups[OctreeGeometry::parent(n)]);
-  const auto lowest = pathGroups.begin() + std::ptrdiff_t(OctreeGeometry::levelOffset(depth));
-  maxRanges = std::max(1u, *std::max_element(lowest, pathGroups.end()));
+  std::vector<uint32_t> firstGroup;
+  std::vector<glm::uvec2> groupData;
+  groupData.reserve(allGroups + 1);
+  std::vector<uint32_t> idData, groupIds;
+  if (encoding == HssvIds::Expanded) idData.reserve(storedIds);
+  for (const TreeRef& tree : trees) {
+    nodeBase.push_back(uint32_t(firstGroup.size()));
+    const uint32_t groupBase = uint32_t(groupData.size());
+    const uint64_t nodeCount = tree.nodeFirstGroup.size() - 1;
+    for (uint64_t n = 0; n < nodeCount; ++n) firstGroup.push_back(groupBase + uint32_t(tree.nodeFirstGroup[n]));
+    for (const OctreeGroup& group : tree.groups) {
+      if (idData.size() > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 words");
+      groupData.push_back({uint32_t(group.mask) | uint32_t(uint8_t(group.multiplicity)) << 8, uint32_t(idData.size())});
+      groupIds.clear();
+      forEachGroupId(tree.idBytes.data() + group.byteOffset, group.count, [&](uint32_t id) { groupIds.push_back(id); });
+      if (encoding == HssvIds::Compressed)
+        appendBlocks(groupIds, idData);
+      else
+        idData.insert(idData.end(), groupIds.begin(), groupIds.end());
+    }
+    // Groups on the path from each node to the root, ignoring masks (an upper bound for any light).
+    std::vector<uint32_t> pathGroups(nodeCount, 0);
+    for (uint64_t n = 0; n < nodeCount; ++n)
+      pathGroups[n] = uint32_t(tree.nodeFirstGroup[n + 1] - tree.nodeFirstGroup[n]) +
+                      (n == 0 ? 0 : pathGroups[OctreeGeometry::parent(n)]);
+    const auto lowest = pathGroups.begin() + std::ptrdiff_t(OctreeGeometry::levelOffset(tree.depth));
+    maxRanges = std::max({maxRanges, 1u, *std::max_element(lowest, pathGroups.end())});
+  }
+  firstGroup.push_back(uint32_t(groupData.size()));  // the last tree's last node ends here
+  if (idData.size() > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 words");
+  groupData.push_back({0u, uint32_t(idData.size())});
 
   nodeFirstGroup = uploadStorage(context, firstGroup);
   groups = uploadStorage(context, groupData);
-  ids = encoding == HssvIds::Compressed ? uploadStorage(context, nibbles.words(), {}, "hssv octree ID nibbles")
-                                        : uploadStorage(context, idData, {}, "hssv octree IDs");
+  ids = uploadStorage(context, idData, {},
+                      encoding == HssvIds::Compressed ? "hssv octree ID blocks" : "hssv octree IDs");
 }
 
 }  // namespace sombra::gpu

@@ -1,14 +1,17 @@
 #pragma once
 // The HSSV octree (core octree.hpp) on the GPU: its nodes, a uvec2 per group and its edge IDs
 // in one of two encodings:
-// - Compressed: each group's delta-coded IDs (as the octree codes them: ID - previous - 1, the
-//   first from -1) as nibble varints, 3 payload bits and a continuation bit each, least
-//   significant first, eight nibbles per uint, groups back to back. 29% of Sponza's deltas
-//   are 0, so this takes 1.06 bytes per ID where the octree's byte varints take 1.31.
-//   hssv_silhouette.comp.glsl decodes a group up to 64 IDs at a time in parallel.
-// - Expanded: one uint32 per stored ID, read directly (about 2.7 times the memory on Sponza).
+// - Compressed: each group's ascending IDs in blocks of up to 64, a block being its first ID, a
+//   word holding the bit width w of its span (last - first) and its ID count n (w | n << 8), then
+//   every ID's offset from the first in w bits, least significant first, in ceil(n w / 32) words.
+//   hssv_silhouette.comp.glsl decodes a block with one invocation per ID and no barrier: 1.95
+//   bytes per ID on Sponza (LEB128 deltas take 1.3, nibble varints 1.06, but decoding those takes
+//   a scan across the work group, four barriers per 64 IDs, which made lavapipe's silhouette
+//   stage 3 times slower than brute force; docs/PERFORMANCE.md).
+// - Expanded: one uint32 per stored ID, read directly (about twice the memory of Compressed).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "context.hpp"
 #include "sombra/octree/octree.hpp"
@@ -20,22 +23,25 @@ enum class HssvIds { Compressed, Expanded };
 // Throws InputError("--hssv-ids", ...) for a spelling other than compressed or expanded.
 HssvIds parseHssvIds(const std::string& spelling);
 
+// The trees of an Octree in one set of buffers: tree 0 is the octree proper, trees 1..6 the faces
+// of its outside hierarchy (when it has one), their nodes one after the other.
 struct HssvOctreeBuffers {
   // Encodes `octree` in `encoding` and uploads it (waits for the copies). Throws
   // std::runtime_error when the IDs or groups exceed what 32-bit indices address.
   HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding);
 
   HssvIds encoding = HssvIds::Compressed;
-  uint32_t depth = 0;
   uint32_t storedIds = 0;
-  // The most groups any light in the root box can need (one edge range each): the maximum over
-  // the lowest voxels of the groups on the path to the root, whatever their masks.
+  std::vector<uint32_t> nodeBase;  // per tree, where its nodes start in nodeFirstGroup
+  // The most groups any light can need (one edge range each): the maximum over the lowest nodes of
+  // every tree of the groups on the path to its root, whatever their masks.
   uint32_t maxRanges = 0;
-  Buffer nodeFirstGroup;  // uint per node + 1: groups of node n are [first[n], first[n + 1])
+  Buffer nodeFirstGroup;  // uint per node of every tree + 1: groups of node n are [first[n], first[n + 1])
   // uvec2 per group and one more: mask | (multiplicity & 0xFF) << 8, where its IDs begin (the
-  // nibble index, compressed, or the ID index, expanded); a group's IDs end where the next one's begin.
+  // word of its first block, compressed, or the ID index, expanded); a group's IDs end where the
+  // next one's begin.
   Buffer groups;
-  Buffer ids;  // compressed: the nibble varints, eight per uint; expanded: uint per stored ID
+  Buffer ids;  // compressed: the blocks; expanded: uint per stored ID
 
   uint64_t bytes() const { return nodeFirstGroup.size + groups.size + ids.size; }
 };

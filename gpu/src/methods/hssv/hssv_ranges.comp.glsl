@@ -1,8 +1,10 @@
 #version 460
 // Sec. 7.7.2, first kernel: one work group walks the light's path from its lowest voxel to the
 // root and writes an edge range for every group of a path node whose mask holds the path's child
-// slot (the lowest voxel's groups all have mask 0xFF). It also writes the indirect dispatch of the
-// second kernel: one work group per range, at most maxWorkGroups (that kernel strides over the rest).
+// slot (the lowest voxel's groups all have mask 0xFF). The tree is the octree or a face tree of
+// its outside hierarchy, numbered alike, its nodes from nodeBase on. It also writes the indirect
+// dispatch of the second kernel: one work group per range, at most maxWorkGroups (that kernel
+// strides over the rest).
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, std430) readonly buffer NodeFirstGroup { uint nodeFirstGroup[]; };
@@ -17,8 +19,9 @@ layout(set = 0, binding = 3, std430) writeonly buffer Header {
 };
 
 layout(push_constant) uniform Parameters {
-  uint lowestVoxel;  // node index (geometry.hpp numbering), chosen on the CPU by lowestVoxel()
+  uint lowestVoxel;  // node index within its tree (geometry.hpp numbering), chosen on the CPU
   uint maxWorkGroups;
+  uint nodeBase;     // where the tree's nodes start in nodeFirstGroup
 } pc;
 
 shared uint sharedRangeCount;
@@ -30,7 +33,8 @@ void main() {
   uint node = pc.lowestVoxel;
   uint childBit = 0xFF;
   for (;;) {
-    for (uint g = nodeFirstGroup[node] + t; g < nodeFirstGroup[node + 1]; g += gl_WorkGroupSize.x) {
+    for (uint g = nodeFirstGroup[pc.nodeBase + node] + t; g < nodeFirstGroup[pc.nodeBase + node + 1];
+         g += gl_WorkGroupSize.x) {
       uvec2 group = groups[g];
       if ((group.x & childBit) == 0) continue;
       ranges[atomicAdd(sharedRangeCount, 1)] = uvec4(group.y, groups[g + 1].y, (group.x >> 8) & 0xFF, 0);
