@@ -34,6 +34,7 @@ struct BenchOptions {
   bool noExactness = false;
   std::string csv = "out/bench.csv";
   std::string json;  // default: the CSV's path with .json
+  std::string timing = "both";
   MethodSettings settings;
   ViewOptions view;
   const CLI::Option* framesFlag = nullptr;
@@ -133,6 +134,7 @@ void runBench(const BenchOptions& o) {
     if (std::find(methods.begin(), methods.end(), m.method) == methods.end()) methods.push_back(m.method);
   MethodSettings settings = o.settings;
   settings.warmup = suite.warmup;
+  settings.timing = gpu::parseTiming(o.timing);
   MethodRunner runner(settings, methods);
   SuiteRunOptions run;
   run.import = o.import;
@@ -170,6 +172,11 @@ void addBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-exactness", options->noExactness,
                 "Skip counting the pixels that differ from the exact reference at each path's first frame");
+  cmd->add_option("--timing", options->timing,
+                  "GPU methods: stages (a timestamp and barrier after every stage), frame (two timestamps, "
+                  "total_frame) or both (every frame rendered both ways)")
+      ->check(CLI::IsMember({"stages", "frame", "both"}))
+      ->capture_default_str();
   cmd->add_option("--csv", options->csv, "Per-frame CSV output")->capture_default_str();
   cmd->add_option("--json", options->json, "Summary JSON output (default: the CSV path with .json)");
   addMethodOptions(*cmd, options->settings);

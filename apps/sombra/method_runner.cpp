@@ -142,6 +142,7 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
     if (traits.takes(option)) gpu::setOptionValue(options, option, value);
   options.warmupFrames = settings_.warmup;
   options.measuredFrames = measuredFrames;
+  options.timing = settings_.timing;
   return options;
 }
 

@@ -24,6 +24,7 @@ struct MethodSettings {
   std::map<gpu::MethodOption, std::string> values;
   std::vector<std::string> disabledFeatures;
   uint32_t warmup = 2;
+  gpu::Timing timing = gpu::Timing::Stages;  // bench: --timing
   // The method options given on the command line (filled by addMethodOptions).
   std::map<gpu::MethodOption, const CLI::Option*> flags;
 

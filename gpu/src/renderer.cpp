@@ -54,7 +54,8 @@ class FrameLoop {
         shading_(context, scene, gbuffer_, options.shadingGroup == "64x1" ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
-        timer_(context, kFramesInFlight, options.timing) {
+        timing_(options.timing),
+        timer_(context, kFramesInFlight, options.timing != Timing::Off) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
       fences_.emplace_back(context.device(), vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
   }
@@ -69,10 +70,17 @@ class FrameLoop {
   FrameLoop(const FrameLoop&) = delete;
   FrameLoop& operator=(const FrameLoop&) = delete;
 
-  // Records and submits one frame of `frame`; its times count for `index` (StageTimer::kWarmup:
-  // not at all). With `given`, its samples replace the rasterized colour images of the G-buffer
-  // (checkGivenGBuffer() has accepted it); the depth stays the rasterized one.
+  // Records and submits one frame of `frame`, twice with Timing::Both (timed stage by stage, then
+  // as a whole); its times count for `index` (StageTimer::kWarmup: not at all). With `given`, its
+  // samples replace the rasterized colour images of the G-buffer (checkGivenGBuffer() has accepted
+  // it); the depth stays the rasterized one.
   void submit(const FrameView& world, uint32_t index, const GBuffer* given = nullptr) {
+    if (timing_ == Timing::Both || timing_ == Timing::Stages || timing_ == Timing::Off)
+      submit(world, index, given, FrameTiming::PerStage);
+    if (timing_ == Timing::Both || timing_ == Timing::Frame) submit(world, index, given, FrameTiming::WholeFrame);
+  }
+
+  void submit(const FrameView& world, uint32_t index, const GBuffer* given, FrameTiming timing) {
     SOMBRA_CHECK_EQ(world.lights.size(), gbuffer_.targets().lightCount);
     // Methods, G-buffer and shading work in the scene's local frame.
     FrameView frame = world;
@@ -97,7 +105,7 @@ class FrameLoop {
     vk::raii::CommandBuffer& cmd = commands_[slot];
     cmd.reset();
     cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-    timer_.begin(*cmd, slot, index);
+    timer_.begin(*cmd, slot, index, timing);
     gbuffer_.record(*cmd, view);
     if (given) recordGivenGBuffer(*cmd, slot, *given);
     timer_.mark(*cmd, slot, stage::kGBuffer);
@@ -115,6 +123,7 @@ class FrameLoop {
     }
     shading_.record(*cmd, slot, frame.lights);
     timer_.mark(*cmd, slot, stage::kShading);
+    timer_.end(*cmd, slot);
     cmd.end();
     const vk::CommandBuffer handle = *cmd;
     context_.queue().submit(vk::SubmitInfo({}, {}, handle), *fences_[slot]);
@@ -189,6 +198,7 @@ class FrameLoop {
   ShadingPass shading_;
   vk::raii::CommandBuffers commands_;
   std::vector<vk::raii::Fence> fences_;
+  Timing timing_;
   StageTimer timer_;
   std::map<uint32_t, CpuSums> cpuSums_;
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times

@@ -2,10 +2,15 @@
 // GPU stage times from timestamp queries, one query pool per frame slot of the ring, so that a
 // frame's results are read only once its slot comes round again (its fence has signalled) and
 // reading never stalls the GPU. Each pass orders itself after what it reads with its own
-// barriers; the timer adds only an execution barrier after each timestamp, without which
-// lavapipe charges a stage's work to the stage before (rt's rays to the G-buffer). A disabled
-// timer records neither, and the results are the same (the validated tests run both ways, so no
-// pass relies on the timer's barrier).
+// barriers. A frame is timed in one of two ways (FrameTiming):
+// - PerStage: a timestamp after every stage, each followed by an execution barrier, without
+//   which lavapipe charges a stage's work to the stage before (rt's rays to the G-buffer). The
+//   barriers serialize the stages, so their sum ("total") can exceed the frame's own time.
+// - WholeFrame: one timestamp at the frame's start and one at its end ("total_frame"), nothing
+//   between the stages, so the frame runs as it would untimed.
+// A disabled timer records nothing, and the results are the same (the validated tests run every
+// way, so no pass relies on the timer's barriers).
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -14,6 +19,8 @@
 #include "context.hpp"
 
 namespace sombra::gpu {
+
+enum class FrameTiming { PerStage, WholeFrame };
 
 class StageTimer {
  public:
@@ -24,10 +31,14 @@ class StageTimer {
 
   // Resets the slot's pool and writes the start timestamp; the slot's times will be added to
   // those of measured frame `frame` (several submissions may share one frame index: repeats).
-  void begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame);
-  // Writes a timestamp after all previous commands: the time since the previous mark is `stage`'s.
-  // A frame holds at most kMaxStages marks (stages of every light together).
+  void begin(vk::CommandBuffer cmd, uint32_t slot, uint32_t frame, FrameTiming timing = FrameTiming::PerStage);
+  // PerStage: writes a timestamp after all previous commands, the time since the previous mark
+  // being `stage`'s. A frame holds at most kMaxStages marks (stages of every light together).
+  // WholeFrame: nothing.
   void mark(vk::CommandBuffer cmd, uint32_t slot, const std::string& stage);
+  // After the frame's last stage. WholeFrame: writes the end timestamp after all previous
+  // commands, the time since begin() being stage::kTotalFrame's. PerStage: nothing.
+  void end(vk::CommandBuffer cmd, uint32_t slot);
   // The marks that follow, until the next call, are also light `light`'s (stage::shadowOfLight);
   // kNoLight: of no light.
   static constexpr uint32_t kNoLight = UINT32_MAX;
@@ -35,8 +46,9 @@ class StageTimer {
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
 
-  // Mean ms of each stage, and "total" over all stages: over every collected submission, and over
-  // those of one frame index (empty if it has none).
+  // Mean ms of each stage, "total" over all stages (PerStage) and "total_frame" (WholeFrame):
+  // each over the collected submissions timed that way, of every frame index and of one (empty if
+  // it has none).
   std::map<std::string, double> meansMs() const;
   std::map<std::string, double> frameMeansMs(uint32_t frame) const;
   // Drops the sums of one frame index (frame-by-frame sessions keep only the latest).
@@ -50,17 +62,20 @@ class StageTimer {
     std::vector<uint32_t> stageLights;  // per stage, the light it is attributed to or kNoLight
     uint32_t light = kNoLight;
     uint32_t frame = kWarmup;
+    FrameTiming timing = FrameTiming::PerStage;
   };
   struct Sums {
     std::map<std::string, double> ms;
     uint32_t submissions = 0;
   };
-  static std::map<std::string, double> means(const Sums& sums);
+  // Apart by FrameTiming: each quantity is a mean over the submissions timed the one way.
+  using TimingSums = std::array<Sums, 2>;
+  static std::map<std::string, double> means(const TimingSums& sums);
   const Context& context_;
   bool enabled_;
   std::vector<Slot> slots_;
-  Sums all_;
-  std::map<uint32_t, Sums> frames_;
+  TimingSums all_;
+  std::map<uint32_t, TimingSums> frames_;
 };
 
 }  // namespace sombra::gpu

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "sombra/gpu/stages.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
@@ -59,21 +60,32 @@ TEST(GpuFrameInputs, EveryLightOfAFrameGetsTheMaskOfThatLightAlone) {
   test::expectNoValidationErrors(renderer);
 }
 
-TEST(GpuFrameInputs, TimersOffChangeNoMaskAndRecordNoStage) {
+TEST(GpuFrameInputs, TimingChangesNoMaskAndRecordsItsOwnQuantities) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("default");
   for (const std::string& method : deviceMethods()) {
     SCOPED_TRACE(method);
-    gpu::MethodOptions timed = test::singleFrame(method);
-    timed.measuredFrames = 2;
-    gpu::MethodOptions untimed = timed;
-    untimed.timing = false;
-    const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, timed);
-    const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, untimed);
-    EXPECT_EQ(compareMasks(kWidth, kHeight, a.masks.front(), b.masks.front()).differing, 0u);
-    EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
-    EXPECT_GT(a.stageMs.count("total"), 0u);
-    for (const auto& [stage, ms] : b.stageMs) EXPECT_NE(stage.find("_cpu"), std::string::npos) << stage;
+    gpu::MethodOptions stages = test::singleFrame(method);
+    stages.measuredFrames = 2;
+    const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, stages);
+    EXPECT_GT(a.stageMs.count(gpu::stage::kTotal), 0u);
+    EXPECT_GT(a.stageMs.count(gpu::stage::kShadow), 0u);
+    EXPECT_EQ(a.stageMs.count(gpu::stage::kTotalFrame), 0u);
+    for (const gpu::Timing timing : {gpu::Timing::Off, gpu::Timing::Frame, gpu::Timing::Both}) {
+      SCOPED_TRACE(gpu::toString(timing));
+      gpu::MethodOptions options = stages;
+      options.timing = timing;
+      const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, options);
+      EXPECT_EQ(compareMasks(kWidth, kHeight, a.masks.front(), b.masks.front()).differing, 0u);
+      EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+      const bool perStage = timing == gpu::Timing::Both, wholeFrame = timing != gpu::Timing::Off;
+      EXPECT_EQ(b.stageMs.count(gpu::stage::kTotal), perStage ? 1u : 0u);
+      EXPECT_EQ(b.stageMs.count(gpu::stage::kGBuffer), perStage ? 1u : 0u);
+      EXPECT_EQ(b.stageMs.count(gpu::stage::kTotalFrame), wholeFrame ? 1u : 0u);
+      if (wholeFrame) EXPECT_GT(b.stageMs.at(gpu::stage::kTotalFrame), 0.0);
+      for (const auto& [stage, ms] : b.stageMs)
+        if (!perStage && stage != gpu::stage::kTotalFrame) EXPECT_NE(stage.find("_cpu"), std::string::npos) << stage;
+    }
   }
   test::expectNoValidationErrors(renderer);
 }

@@ -56,6 +56,19 @@ struct ExternalDevice {
   std::vector<std::string> disabledFeatures;  // as DeviceOptions::disabledFeatures
 };
 
+// How the GPU times a frame (MethodOptions::timing). Timing never changes the masks or the image:
+// no pass relies on the timer for its ordering.
+enum class Timing {
+  Off,     // no timestamps: stageMs holds the CPU stages alone
+  Stages,  // a timestamp and an execution barrier after every stage: each stage, "total" and "shadow"
+  Frame,   // two timestamps, at the frame's start and end, nothing between the stages: "total_frame"
+  Both,    // every frame rendered twice, timed Stages and then Frame: all of the above
+};
+
+// "off" | "stages" | "frame" | "both"; throws InputError("--timing", ...) for another spelling.
+Timing parseTiming(const std::string& spelling);
+const char* toString(Timing timing);
+
 // A value other than the default of an option the method does not take (MethodTraits::options)
 // is an InputError naming the option's flag.
 struct MethodOptions {
@@ -123,9 +136,7 @@ struct MethodOptions {
   uint32_t oftsReprojectionThreshold = 0;    // ofts (--ofts-reprojection-threshold): samples per heat texel; 0: off
   uint32_t warmupFrames = 2;                 // rendered first, their times discarded
   uint32_t measuredFrames = 3;               // > 0; stage times are means over these
-  // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
-  // on the timer for its ordering.
-  bool timing = true;
+  Timing timing = Timing::Stages;
 };
 
 // The value of `option` in `options` as the CLI spells it ("" for a spot direction left to its

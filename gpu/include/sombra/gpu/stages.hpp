@@ -6,7 +6,9 @@
 
 namespace sombra::gpu::stage {
 
-inline constexpr const char* kTotal = "total";    // the whole frame, G-buffer to shading
+inline constexpr const char* kTotal = "total";    // the whole frame, G-buffer to shading, timed stage by stage
+// The whole frame timed by two timestamps alone, with no barrier between the stages (Timing::Frame)
+inline constexpr const char* kTotalFrame = "total_frame";
 inline constexpr const char* kShadow = "shadow";  // the method's stages: total - gbuffer - shading
 inline constexpr const char* kGBuffer = "gbuffer";
 inline constexpr const char* kShading = "shading";
