@@ -70,14 +70,19 @@ class FrameLoop {
   FrameLoop(const FrameLoop&) = delete;
   FrameLoop& operator=(const FrameLoop&) = delete;
 
-  // Records and submits one frame of `frame`, twice with Timing::Both (timed stage by stage, then
-  // as a whole); its times count for `index` (StageTimer::kWarmup: not at all). With `given`, its
-  // samples replace the rasterized colour images of the G-buffer (checkGivenGBuffer() has accepted
-  // it); the depth stays the rasterized one.
+  // Records and submits one frame of `frame`, twice with Timing::Both (timed stage by stage and as
+  // a whole, which first alternating from call to call, so that neither always finds the caches
+  // the other left); its times count for `index` (StageTimer::kWarmup: not at all). With `given`,
+  // its samples replace the rasterized colour images of the G-buffer (checkGivenGBuffer() has
+  // accepted it); the depth stays the rasterized one.
   void submit(const FrameView& world, uint32_t index, const GBuffer* given = nullptr) {
-    if (timing_ == Timing::Both || timing_ == Timing::Stages || timing_ == Timing::Off)
-      submit(world, index, given, FrameTiming::PerStage);
-    if (timing_ == Timing::Both || timing_ == Timing::Frame) submit(world, index, given, FrameTiming::WholeFrame);
+    if (timing_ != Timing::Both) {
+      submit(world, index, given, timing_ == Timing::Frame ? FrameTiming::WholeFrame : FrameTiming::PerStage);
+      return;
+    }
+    const bool stagesFirst = (bothCalls_++ % 2) == 0;
+    submit(world, index, given, stagesFirst ? FrameTiming::PerStage : FrameTiming::WholeFrame);
+    submit(world, index, given, stagesFirst ? FrameTiming::WholeFrame : FrameTiming::PerStage);
   }
 
   void submit(const FrameView& world, uint32_t index, const GBuffer* given, FrameTiming timing) {
@@ -204,6 +209,7 @@ class FrameLoop {
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
   std::vector<Buffer> givenUploads_;        // per slot, made with the first given G-buffer
   uint64_t submitted_ = 0;
+  uint64_t bothCalls_ = 0;  // Timing::Both: which timing goes first
 };
 
 void FrameLoop::checkGivenGBuffer(const GBuffer& given) const {

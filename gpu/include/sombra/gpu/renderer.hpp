@@ -62,7 +62,7 @@ enum class Timing {
   Off,     // no timestamps: stageMs holds the CPU stages alone
   Stages,  // a timestamp and an execution barrier after every stage: each stage, "total" and "shadow"
   Frame,   // two timestamps, at the frame's start and end, nothing between the stages: "total_frame"
-  Both,    // every frame rendered twice, timed Stages and then Frame: all of the above
+  Both,    // every frame rendered twice, timed Stages and Frame (which first alternates): all of the above
 };
 
 // "off" | "stages" | "frame" | "both"; throws InputError("--timing", ...) for another spelling.
