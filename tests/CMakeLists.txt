@@ -27,15 +27,46 @@ sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
+# The renderer's test-only hooks (gpu/src/renderer_hooks.hpp), for the one test that sets them.
+target_include_directories(gpu_redecision_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
+# The GPU's exact determinant sign (gpu/src/glsl/exact_orientation.glslh) through a probe shader of
+# the test's own, on the library's context and compute stages.
+set(SOMBRA_SHADER_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+set(probe_shaders)
+sombra_embed_shader(probe_shaders ${CMAKE_CURRENT_SOURCE_DIR}/gpu/exact_orientation_probe.comp.glsl
+                    exact_orientation_probe_comp comp)
+target_sources(gpu_exact_orientation_test PRIVATE ${probe_shaders})
+target_include_directories(gpu_exact_orientation_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
+# White-box: the context's memory pool itself (gpu/src).
+target_include_directories(gpu_memory_pool_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)
+# The option matrix compares against digests recorded beside it.
+target_compile_definitions(gpu_option_matrix_test PRIVATE SOMBRA_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
-set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600)
+# Exit 77: every check passed but a scene of ../shared/scenes was absent (listed as skipped).
+set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+add_test(NAME cli_docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_test.sh $<TARGET_FILE:sombra>
+         ${CMAKE_SOURCE_DIR}/docs/CLI.md)
+set_tests_properties(cli_docs PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME view COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_test.sh $<TARGET_FILE:sombra>)
 set_tests_properties(view PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:sombra> ${SOMBRA_SCENES_DIR})
-set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(report PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 600)
+
+# The Python module's tests (pytest), one ctest test per file of tests/python/, run by the
+# interpreter the module is built for with PYTHONPATH at build/python.
+if(SOMBRA_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(name ${file} NAME_WE)
+    string(REGEX REPLACE "^test_" "python_" name ${name})
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SOMBRA_CLI=$<TARGET_FILE:sombra>;SOMBRA_SCENES_DIR=${SOMBRA_SCENES_DIR};SOMBRA_BUILD_DIR=${CMAKE_BINARY_DIR};SOMBRA_SOURCE_DIR=${CMAKE_SOURCE_DIR};SOMBRA_PYTHON_INSTALL_DIR=${SOMBRA_PYTHON_INSTALL_DIR}")
+  endforeach()
+endif()

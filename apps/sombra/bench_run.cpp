@@ -18,7 +18,7 @@
 #include "csv_fields.hpp"
 #include "method_score.hpp"
 #include "options.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/scene/camera_path.hpp"
 #include "sombra/scene/ground.hpp"
 #include "sombra/scene/load.hpp"
@@ -95,7 +95,7 @@ struct LoadedScene {
   Scene scene;
   std::vector<glm::vec4> lights;  // every frame's, each with its own mask
   std::vector<Camera> cameras;
-  std::unique_ptr<EmbreeScene> reference;  // for the exactness count
+  std::unique_ptr<ExactReferee> reference;  // for the exactness count
 };
 
 LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s, const ImportOptions& import) {
@@ -108,7 +108,7 @@ LoadedScene loadSuiteScene(const Suite& suite, const SuiteScene& s, const Import
   const float fov = loaded.scene.camera.fovYDegrees;
   loaded.cameras = s.path == "orbit" ? orbitPath(loaded.scene.bounds(), suite.frames, fov)
                                      : catmullRomPath(loadKeyframes(s.path), suite.frames, fov);
-  if (suite.exactness) loaded.reference = std::make_unique<EmbreeScene>(loaded.scene);
+  if (suite.exactness) loaded.reference = std::make_unique<ExactReferee>(loaded.scene);
   return loaded;
 }
 
@@ -121,6 +121,19 @@ std::string lightsText(const std::vector<glm::vec4>& lights) {
 
 }  // namespace
 
+void SuiteFiles::appendCsv(const std::string& lines) {
+  if (!csv_.is_open()) {
+    for (const std::string& path : {csvPath_, jsonPath_})
+      if (std::filesystem::path(path).has_parent_path())
+        createOutputDirectory(std::filesystem::path(path).parent_path().string());
+    csv_.open(csvPath_);
+  }
+  csv_ << lines;
+  if (!csv_.flush()) throw InputError(csvPath_, "cannot write file");
+}
+
+void SuiteFiles::writeSummary(const nlohmann::json& summary) { writeText(jsonPath_, summary.dump(2) + "\n"); }
+
 const std::vector<std::string>& benchCsvColumns() {
   static const std::vector<std::string> columns{
       "configuration", "suite",  "scene",  "spec",   "triangles", "light",       "path",   "method",
@@ -130,12 +143,10 @@ const std::vector<std::string>& benchCsvColumns() {
 }
 
 void runSuite(const Suite& suite, const std::vector<Configuration>& configurations, MethodRunner& runner,
-              const SuiteRunOptions& run) {
+              const SuiteRunOptions& run, SuiteOutput& output) {
   // A bad keyframe file fails before anything is written or rendered.
   for (const Configuration& c : configurations)
     if (suite.scenes[c.scene].path != "orbit") loadKeyframes(suite.scenes[c.scene].path);
-  for (const std::string& path : {run.csv, run.json})
-    if (std::filesystem::path(path).has_parent_path()) createOutputDirectory(std::filesystem::path(path).parent_path().string());
   const bool anyOnDevice = std::any_of(suite.methods.begin(), suite.methods.end(),
                                        [](const SuiteMethod& m) { return gpu::findMethod(m.method).onDevice; });
   const std::string device = anyOnDevice ? runner.openDevice() : std::string("CPU (Embree)");
@@ -143,9 +154,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
   const std::string date = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
   const std::string host = hostName();
 
-  std::ofstream csv(run.csv);
-  csv << fmt::format("{}\n", fmt::join(benchCsvColumns(), ","));
-  if (!csv.flush()) throw InputError(run.csv, "cannot write file");
+  output.appendCsv(fmt::format("{}\n", fmt::join(benchCsvColumns(), ",")));
   nlohmann::json summaries = nlohmann::json::array(), failed = nlohmann::json::array();
   nlohmann::json report = {{"suite", suite.name}, {"shard", run.shard},   {"device", device}, {"driver", driver},
                            {"commit", kSombraCommit}, {"date", date},         {"host", host},     {"frames", suite.frames},
@@ -153,7 +162,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
 
   report["configurations"] = summaries;
   report["failed"] = failed;
-  writeText(run.json, report.dump(2) + "\n");
+  output.writeSummary(report);
   GridProgress progress(suite, configurations);
   std::unique_ptr<LoadedScene> loaded;
   size_t loadedIndex = suite.scenes.size();
@@ -172,6 +181,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
     const auto [width, height] = suite.sizes[c.size];
     gpu::PathTimes times;
     std::string differing;
+    uint64_t redecided = 0;  // by the exact referee in the exactness count's frame
     try {
       times = runner.renderPath(m.method, loaded->scene, loaded->lights, width, height, loaded->cameras, suite.repeat);
       if (loaded->reference) {
@@ -179,8 +189,10 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
         view.camera = loaded->cameras.front();
         const MethodRendering r = runner.render(m.method, view, loaded->lights, width, height);
         uint64_t sum = 0;
-        for (uint32_t light = 0; light < loaded->lights.size(); ++light)
+        for (uint32_t light = 0; light < loaded->lights.size(); ++light) {
           sum += scoreMethod(*loaded->reference, view, loaded->lights, r, light, width, height).comparison.mask.differing;
+          redecided += r.redecidedPixels[light];
+        }
         differing = fmt::format("{}", sum);
       }
     } catch (const InputError&) {
@@ -192,7 +204,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
       failed.push_back({{"configuration", c.index}, {"scene", s.label}, {"label", m.label}, {"size", {width, height}},
                         {"error", e.what()}});
       report["failed"] = failed;
-      writeText(run.json, report.dump(2) + "\n");
+      output.writeSummary(report);
       continue;
     }
     const auto owned = times.memoryBytes.find(m.method);
@@ -217,8 +229,7 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
           rows += fmt::format("{},{},{},{:g},count,{}\n", head, frame, name, count, tail);
       shadow.push_back(times.frameStageMs[frame].count("shadow") ? times.frameStageMs[frame].at("shadow") : 0.0);
     }
-    csv << rows;
-    if (!csv.flush()) throw InputError(run.csv, "cannot write file");
+    output.appendCsv(rows);
 
     const Summary sm = summarize(shadow);
     summaries.push_back({{"configuration", c.index},
@@ -233,10 +244,11 @@ void runSuite(const Suite& suite, const std::vector<Configuration>& configuratio
                          {"size", {width, height}},
                          {"memory_bytes", memory},
                          {"differing_pixels", differing.empty() ? nlohmann::json() : nlohmann::json(std::stoull(differing))},
+                         {"redecided_pixels", differing.empty() ? nlohmann::json() : nlohmann::json(redecided)},
                          {"shadow_ms", {{"mean", sm.mean}, {"median", sm.median}, {"p95", sm.p95}, {"min", sm.min}, {"max", sm.max}}},
                          {"stage_mean_ms", stageMeans}});
     report["configurations"] = summaries;
-    writeText(run.json, report.dump(2) + "\n");
+    output.writeSummary(report);
     fmt::print("{:<14} {:<18} {:>9} {:>10.3f} ms shadow (mean), {:>8.1f} MB{}\n", s.label, m.label,
                fmt::format("{}x{}", width, height), sm.mean, double(memory) / 1e6,
                differing.empty() ? std::string() : fmt::format(", {} pixels differ", differing));

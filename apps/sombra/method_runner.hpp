@@ -1,6 +1,7 @@
 #pragma once
-// What render, compare and bench share: the method options, and running any method (rt-cpu on
-// the CPU, the others on one Vulkan renderer created on first use) for one view or a camera path.
+// What render, compare and bench share: the method options, and running any method through its
+// ShadowBackend (rt-cpu on the CPU, the others on one Vulkan renderer created on first use) for
+// one view or a camera path.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "shadow_backend.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/image/image.hpp"
@@ -45,6 +47,8 @@ std::vector<std::string> parseMethodList(const std::string& text);
 struct MethodRendering {
   GBuffer gbuffer;
   std::vector<std::vector<uint8_t>> masks;           // one per light, in the order of the lights
+  // Per light, the pixels the method left in doubt and the exact referee decided (gpu::Rendering).
+  std::vector<uint64_t> redecidedPixels;
   Image shaded;                                      // RGB, every light's contribution under its mask
   // Per stage, summed over the lights; with several lights also each light's (stage::shadowOfLight).
   nlohmann::json timeMs = nlohmann::json::object();
@@ -52,13 +56,17 @@ struct MethodRendering {
   double shadowRaysPerSecond = 0.0;
   std::string device;                                // GPU methods only
   nlohmann::json memoryBytes = nlohmann::json::object();
+  // GPU methods: the renderer's gpu::DeviceStatistics after the rendering.
+  nlohmann::json deviceStatistics = nlohmann::json::object();
 };
 
 class MethodRunner {
  public:
   // The methods it will run: an option given on the command line that none of them takes is an
-  // InputError naming its flag (each method gets only the options it takes).
-  MethodRunner(MethodSettings settings, const std::vector<std::string>& methods);
+  // InputError naming its flag (each method gets only the options it takes). With `renderer`
+  // (which must outlive the runner) the GPU methods run on it, and settings.device and
+  // disabledFeatures are not used; without, the runner creates its own at the first GPU method.
+  MethodRunner(MethodSettings settings, const std::vector<std::string>& methods, gpu::Renderer* renderer = nullptr);
   ~MethodRunner();
 
   // scene.camera with `lights` (at least one). Throws InputError("--method", ...) for an unknown
@@ -81,12 +89,20 @@ class MethodRunner {
   // The Vulkan driver (gpu::Renderer::driverName), or "" before a GPU method ran.
   std::string driverName() const;
 
+  // The renderer's options for the GPU method `method`: the settings' values of the options it
+  // takes, the defaults of the others.
+  gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+
  private:
   gpu::Renderer& renderer();
-  gpu::MethodOptions gpuOptions(const std::string& method, uint32_t measuredFrames) const;
+  // `method` set up for `scene` at width x height, with the warm-up frames and `measuredFrames`.
+  std::unique_ptr<ShadowBackend> backend(const std::string& method, const Scene& scene, uint32_t width,
+                                         uint32_t height, uint32_t measuredFrames);
+  const gpu::Renderer* activeRenderer() const { return shared_ ? shared_ : renderer_.get(); }
   void checkValidation() const;
 
   MethodSettings settings_;
+  gpu::Renderer* shared_ = nullptr;
   std::unique_ptr<gpu::Renderer> renderer_;
 };
 

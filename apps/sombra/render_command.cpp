@@ -56,6 +56,7 @@ void runRender(const RenderOptions& o) {
     perLight.push_back({{"light", toJson(lights[light])},
                         {"mask", image},
                         {"lit_fraction", litFractions.back()},
+                        {"redecided_pixels", r.redecidedPixels[light]},
                         {"mask_checksum", fmt::format("{:016x}", maskChecksum(mask))}});
   }
 
@@ -82,6 +83,7 @@ void runRender(const RenderOptions& o) {
   if (!r.device.empty()) {
     report["device"] = r.device;
     report["memory_bytes"] = r.memoryBytes;
+    report["device_statistics"] = r.deviceStatistics;
   }
   writeText((dir / "render.json").string(), report.dump(2) + "\n");
 

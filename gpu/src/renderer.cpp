@@ -1,7 +1,9 @@
 #include "sombra/gpu/renderer.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -9,8 +11,12 @@
 #include "context.hpp"
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "mask_values.hpp"
 #include "methods/ofts/ofts_coverage.hpp"
 #include "methods/registry.hpp"
+#include "near_plane.hpp"
+#include "redecision/doubt_counter.hpp"
+#include "renderer_hooks.hpp"
 #include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
 #include "sombra/gpu/stages.hpp"
@@ -21,9 +27,6 @@
 
 namespace sombra::gpu {
 namespace {
-
-// Near plane relative to the scene size; the reversed float depth keeps precision far away.
-constexpr float kRelativeNear = 1e-4f;
 
 // The method's own time: everything but the G-buffer and the shading.
 void addShadowTime(std::map<std::string, double>& stageMs) {
@@ -40,24 +43,31 @@ void validateLights(const std::vector<glm::vec4>& lights) {
                                               l.x, l.y, l.z, l.w));
 }
 
+// Per light, the pixels (indices into the image) a frame's masks leave in doubt.
+using DoubtfulPixels = std::vector<std::vector<uint32_t>>;
+
 // A method set up for one scene, image size and light count, and the ring of frames it renders.
 class FrameLoop {
  public:
+  // `countDoubts`: every frame counts its doubtful pixels on the GPU (frameCounts()'s
+  // "redecided_pixels"), for frames that are not read back.
   FrameLoop(const Context& context, SceneResources& scene, uint32_t width, uint32_t height, uint32_t lightCount,
-            const MethodOptions& options)
+            const MethodOptions& options, bool countDoubts = false)
       : context_(context),
         scene_(scene),
         width_(width),
         height_(height),
-        gbuffer_(context, scene, width, height, lightCount, options.gbufferPlanes == "vertex"),
+        gbuffer_(context, scene, width, height, lightCount, options.frame.gbufferPlanes == FrameOptions::GBufferPlanes::Vertex),
         method_(createMethod(context, scene, gbuffer_, options)),
-        shading_(context, scene, gbuffer_, options.shadingGroup == "64x1" ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
+        shading_(context, scene, gbuffer_, options.frame.shadingGroup == FrameOptions::ShadingGroup::Row64 ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
+        doubts_(countDoubts ? std::make_unique<DoubtCounter>(context, gbuffer_) : nullptr),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
         timing_(options.timing),
         timer_(context, kFramesInFlight, options.timing != Timing::Off) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
       fences_.emplace_back(context.device(), vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
+    slotFrame_.fill(StageTimer::kWarmup);
   }
 
   // Frames still running when an exception leaves the loop must not lose their resources.
@@ -91,45 +101,53 @@ class FrameLoop {
     FrameView frame = world;
     frame.camera.position = scene_.frame().toLocal(world.camera.position);
     for (glm::vec4& light : frame.lights) light = scene_.frame().toLocal(light);
-    const float diagonal = scene_.bounds().diagonal();
     const ViewConstants view =
-        viewConstants(frame.camera, width_, height_, kRelativeNear * (diagonal > 0 ? diagonal : 1.0f));
+        viewConstants(frame.camera, width_, height_, nearPlane(scene_, frame.camera, width_, height_));
     const uint32_t slot = submitted_ % kFramesInFlight;
-    ++submitted_;
     wait(slot);
-    context_.device().resetFences(*fences_[slot]);
-
-    std::map<std::string, double> cpuMs;
-    method_->prepare(slot, frame.lights, cpuMs);
-    if (index != StageTimer::kWarmup) {
-      CpuSums& sums = cpuSums_[index];
-      for (const auto& [stage, ms] : cpuMs) sums.ms[stage] += ms;
-      ++sums.submissions;
-    }
-
+    // Until the submission the slot's fence stays signalled: a frame that throws while it is set up
+    // (an InputError of the view, e.g. forced z-pass where it cannot count) leaves the loop usable.
     vk::raii::CommandBuffer& cmd = commands_[slot];
-    cmd.reset();
-    cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-    timer_.begin(*cmd, slot, index, timing);
-    gbuffer_.record(*cmd, view);
-    if (given) recordGivenGBuffer(*cmd, slot, *given);
-    timer_.mark(*cmd, slot, stage::kGBuffer);
-    std::map<std::string, double> counts;
-    const bool perLight = frame.lights.size() > 1;
-    for (uint32_t light = 0; light < frame.lights.size(); ++light) {
-      if (perLight) timer_.attribute(slot, light);
-      method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], light, counts});
+    try {
+      std::map<std::string, double> cpuMs;
+      method_->prepare(slot, view, frame.lights, cpuMs);
+      if (index != StageTimer::kWarmup) {
+        CpuSums& sums = cpuSums_[index];
+        for (const auto& [stage, ms] : cpuMs) sums.ms[stage] += ms;
+        ++sums.submissions;
+      }
+
+      cmd.reset();
+      cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+      timer_.begin(*cmd, slot, index, timing);
+      gbuffer_.record(*cmd, view);
+      if (given) recordGivenGBuffer(*cmd, slot, *given);
+      timer_.mark(*cmd, slot, stage::kGBuffer);
+      std::map<std::string, double> counts;
+      const bool perLight = frame.lights.size() > 1;
+      for (uint32_t light = 0; light < frame.lights.size(); ++light) {
+        if (perLight) timer_.attribute(slot, light);
+        method_->record(FrameInputs{*cmd, slot, timer_, view, frame.lights[light], world.lights[light], light, counts});
+        if (rendererHooks().forceDoubt) recordForcedDoubt(*cmd, light, rendererHooks().forceDoubt(light));
+      }
+      timer_.attribute(slot, StageTimer::kNoLight);
+      if (index != StageTimer::kWarmup) {
+        CpuSums& sums = countSums_[index];
+        for (const auto& [name, count] : counts) sums.ms[name] += count;
+        ++sums.submissions;
+      }
+      shading_.record(*cmd, slot, frame.lights);
+      timer_.mark(*cmd, slot, stage::kShading);
+      timer_.end(*cmd, slot);
+      if (doubts_) doubts_->record(*cmd, slot);
+      cmd.end();
+    } catch (...) {
+      timer_.abandon(slot);
+      throw;
     }
-    timer_.attribute(slot, StageTimer::kNoLight);
-    if (index != StageTimer::kWarmup) {
-      CpuSums& sums = countSums_[index];
-      for (const auto& [name, count] : counts) sums.ms[name] += count;
-      ++sums.submissions;
-    }
-    shading_.record(*cmd, slot, frame.lights);
-    timer_.mark(*cmd, slot, stage::kShading);
-    timer_.end(*cmd, slot);
-    cmd.end();
+    ++submitted_;
+    slotFrame_[slot] = index;
+    context_.device().resetFences(*fences_[slot]);
     const vk::CommandBuffer handle = *cmd;
     context_.queue().submit(vk::SubmitInfo({}, {}, handle), *fences_[slot]);
   }
@@ -168,12 +186,18 @@ class FrameLoop {
   }
 
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
-    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes()},
+    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes() +
+                            (doubts_ ? doubts_->memoryBytes() : 0)},
             {method, method_->memoryBytes()}};
   }
 
-  // The G-buffer, masks and shaded image of the last frame, after finish().
-  void readBack(Rendering& r) const;
+  // The G-buffer, masks and shaded image of the last frame, after finish(), and the pixels each
+  // mask leaves in doubt (1 in r.masks until they are decided).
+  DoubtfulPixels readBack(Rendering& r) const;
+
+  // After finish(): writes `masks` (0 or 1 per pixel, one per light) over the mask layers, shades
+  // the frame of `world` again with them and reads the shaded image back into `shaded`.
+  void reshade(const FrameView& world, const std::vector<std::vector<uint8_t>>& masks, sombra::Image& shaded);
 
   // Throws std::invalid_argument unless `given` is a G-buffer of this loop's size whose hit
   // samples name scene triangles and have finite positions and normals.
@@ -183,6 +207,12 @@ class FrameLoop {
   // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
   // the G-buffer pass wrote, and makes the copies visible to every later pass.
   void recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given);
+  // A given sample in the local frame, its w a bound on its distance from the plane of its
+  // triangle (G-buffer positions' w, gbuffer_sample.glslh): the methods decide for the points of
+  // that plane within it, as for a rasterized sample.
+  glm::vec4 givenSample(const glm::vec3& world, uint32_t triangle) const;
+  // RendererHooks::forceDoubt: kMaskDoubt over `pixels` of layer `light`, after the method's writes.
+  void recordForcedDoubt(vk::CommandBuffer cmd, uint32_t light, const std::vector<uint32_t>& pixels);
 
   struct CpuSums {
     std::map<std::string, double> ms;
@@ -193,14 +223,21 @@ class FrameLoop {
     if (context_.device().waitForFences(*fences_[slot], true, UINT64_MAX) != vk::Result::eSuccess)
       throw std::runtime_error("waiting for a frame failed");
     timer_.collect(slot);
+    if (doubts_ && slotFrame_[slot] != StageTimer::kWarmup) {
+      uint64_t doubtful = 0;
+      for (const uint32_t count : doubts_->counts(slot)) doubtful += count;
+      countSums_[slotFrame_[slot]].ms["redecided_pixels"] += double(doubtful);
+    }
+    slotFrame_[slot] = StageTimer::kWarmup;
   }
 
   const Context& context_;
-  const SceneResources& scene_;
+  SceneResources& scene_;
   uint32_t width_, height_;
   GBufferPass gbuffer_;
   std::unique_ptr<ShadowMethod> method_;
   ShadingPass shading_;
+  std::unique_ptr<DoubtCounter> doubts_;  // with countDoubts
   vk::raii::CommandBuffers commands_;
   std::vector<vk::raii::Fence> fences_;
   Timing timing_;
@@ -208,6 +245,8 @@ class FrameLoop {
   std::map<uint32_t, CpuSums> cpuSums_;
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
   std::vector<Buffer> givenUploads_;        // per slot, made with the first given G-buffer
+  Buffer doubtByte_;                        // kMaskDoubt as the mask stores it, for forced doubt
+  std::array<uint32_t, kFramesInFlight> slotFrame_{};  // the frame index each slot last held
   uint64_t submitted_ = 0;
   uint64_t bothCalls_ = 0;  // Timing::Both: which timing goes first
 };
@@ -233,6 +272,19 @@ void FrameLoop::checkGivenGBuffer(const GBuffer& given) const {
   }
 }
 
+glm::vec4 FrameLoop::givenSample(const glm::vec3& world, uint32_t triangle) const {
+  const Scene& local = scene_.frame().scene;
+  const glm::vec3 p = scene_.frame().toLocal(world);
+  const glm::uvec3 corners = local.triangles[triangle];
+  const glm::dvec3 a(local.positions[corners.x]);
+  const glm::dvec3 n =
+      glm::cross(glm::dvec3(local.positions[corners.y]) - a, glm::dvec3(local.positions[corners.z]) - a);
+  const double length = glm::length(n);
+  const double off = length > 0.0 ? std::abs(glm::dot(n, glm::dvec3(p) - a)) / length : 0.0;
+  const double bound = 1.01 * off + 4.0 * double(std::numeric_limits<float>::epsilon()) * glm::length(glm::dvec3(p));
+  return glm::vec4(p, length > 0.0 ? float(bound) : std::numeric_limits<float>::infinity());
+}
+
 void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const GBuffer& given) {
   const GBufferTargets& t = gbuffer_.targets();
   const size_t pixels = size_t(t.width) * t.height;
@@ -246,7 +298,7 @@ void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const G
   auto* triangles = reinterpret_cast<uint32_t*>(normals + pixels);
   for (size_t i = 0; i < pixels; ++i) {
     const bool hit = given.triangle[i] != GBuffer::kNoHit;
-    positions[i] = hit ? glm::vec4(scene_.frame().toLocal(given.position[i]), 1.0f) : glm::vec4(0.0f);
+    positions[i] = hit ? givenSample(given.position[i], given.triangle[i]) : glm::vec4(0.0f);
     normals[i] = hit ? glm::vec4(given.normal[i], 0.0f) : glm::vec4(0.0f);
     triangles[i] = given.triangle[i];
   }
@@ -263,7 +315,60 @@ void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const G
   memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eAllCommands, Access::eMemoryRead);
 }
 
-void FrameLoop::readBack(Rendering& r) const {
+void FrameLoop::recordForcedDoubt(vk::CommandBuffer cmd, uint32_t light, const std::vector<uint32_t>& pixels) {
+  if (pixels.empty()) return;
+  if (!doubtByte_.mapped) {
+    doubtByte_ = context_.createBuffer(4, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible, "forced doubt");
+    std::memset(doubtByte_.mapped, maskByte(kMaskDoubt), 4);
+  }
+  std::vector<vk::BufferImageCopy> regions;
+  for (const uint32_t i : pixels)
+    regions.emplace_back(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, light, 1),
+                         vk::Offset3D(int32_t(i % width_), int32_t(i / width_), 0), vk::Extent3D(1, 1, 1));
+  using Stage = vk::PipelineStageFlagBits2;
+  using Access = vk::AccessFlagBits2;
+  memoryBarrier(cmd, Stage::eComputeShader | Stage::eColorAttachmentOutput,
+                Access::eShaderStorageWrite | Access::eColorAttachmentWrite, Stage::eCopy, Access::eTransferWrite);
+  cmd.copyBufferToImage(*doubtByte_.buffer, *gbuffer_.targets().mask.image, vk::ImageLayout::eGeneral, regions);
+  memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eAllCommands,
+                Access::eMemoryRead | Access::eMemoryWrite);
+}
+
+void FrameLoop::reshade(const FrameView& world, const std::vector<std::vector<uint8_t>>& masks, sombra::Image& shaded) {
+  const GBufferTargets& t = gbuffer_.targets();
+  const size_t pixels = size_t(t.width) * t.height;
+  SOMBRA_CHECK_EQ(masks.size(), t.lightCount);
+  const Buffer upload =
+      context_.createBuffer(pixels * t.lightCount, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible);
+  auto* bytes = static_cast<uint8_t*>(upload.mapped);
+  for (uint32_t light = 0; light < t.lightCount; ++light)
+    for (size_t i = 0; i < pixels; ++i) bytes[light * pixels + i] = maskByte(masks[light][i] ? kMaskLit : kMaskShadow);
+  const Buffer readBack = context_.createBuffer(pixels * 4, vk::BufferUsageFlagBits::eTransferDst, Memory::HostVisible);
+  std::vector<glm::vec4> lights;
+  for (const glm::vec4& light : world.lights) lights.push_back(scene_.frame().toLocal(light));
+  context_.submitAndWait([&](vk::CommandBuffer cmd) {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    memoryBarrier(cmd, Stage::eAllCommands, Access::eMemoryRead | Access::eMemoryWrite, Stage::eCopy,
+                  Access::eTransferWrite);
+    const vk::BufferImageCopy layers(
+        0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, t.lightCount), {0, 0, 0},
+        {t.width, t.height, 1});
+    cmd.copyBufferToImage(*upload.buffer, *t.mask.image, vk::ImageLayout::eGeneral, layers);
+    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eComputeShader, Access::eShaderStorageRead);
+    // Every slot's frame has completed (finish()), so slot 0's lights may be overwritten.
+    shading_.record(cmd, 0, lights);
+    memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eCopy, Access::eTransferRead);
+    const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                     {0, 0, 0}, {t.width, t.height, 1});
+    cmd.copyImageToBuffer(*shading_.shaded().image, vk::ImageLayout::eGeneral, *readBack.buffer, region);
+    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eHost, Access::eHostRead);
+  });
+  const auto* colors = static_cast<const uint8_t*>(readBack.mapped);
+  for (size_t i = 0; i < pixels; ++i) std::memcpy(&shaded.pixels[3 * i], &colors[4 * i], 3);
+}
+
+DoubtfulPixels FrameLoop::readBack(Rendering& r) const {
   const GBufferTargets& t = gbuffer_.targets();
   const size_t pixels = size_t(t.width) * t.height;
   const auto usage = vk::BufferUsageFlagBits::eTransferDst;
@@ -308,8 +413,32 @@ void FrameLoop::readBack(Rendering& r) const {
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }
   r.masks.assign(t.lightCount, std::vector<uint8_t>(pixels));
+  DoubtfulPixels doubtful(t.lightCount);
   for (uint32_t light = 0; light < t.lightCount; ++light)
-    for (size_t i = 0; i < pixels; ++i) r.masks[light][i] = masks[light * pixels + i] >= 128 ? 1 : 0;
+    for (size_t i = 0; i < pixels; ++i) {
+      const MaskReading reading = readMaskByte(masks[light * pixels + i]);
+      r.masks[light][i] = reading == MaskReading::Shadow ? 0 : 1;
+      if (reading == MaskReading::Doubt) doubtful[light].push_back(uint32_t(i));
+    }
+  return doubtful;
+}
+
+// The pixels of each light that the method left in doubt, decided by the scene's exact referee:
+// their 0 or 1 goes into r.masks, r.redecidedPixels counts them, and a frame with any is shaded
+// again so that r.shaded shows the final masks.
+void redecide(FrameLoop& loop, SceneResources& scene, const FrameView& world, const DoubtfulPixels& doubtful,
+              Rendering& r) {
+  r.redecidedPixels.assign(doubtful.size(), 0);
+  bool any = false;
+  for (uint32_t light = 0; light < doubtful.size(); ++light) {
+    if (doubtful[light].empty()) continue;
+    const RefereeMasks decided = scene.referee().decidePixels(world.camera, r.gbuffer.width, r.gbuffer.height,
+                                                              world.lights[light], r.gbuffer.triangle, doubtful[light]);
+    for (size_t k = 0; k < doubtful[light].size(); ++k) r.masks[light][doubtful[light][k]] = decided.mask[k];
+    r.redecidedPixels[light] = doubtful[light].size();
+    any = true;
+  }
+  if (any) loop.reshade(world, r.masks, r.shaded);
 }
 
 void checkSize(uint32_t width, uint32_t height) {
@@ -382,7 +511,7 @@ Rendering Session::render(const FrameView& view, const GBuffer* given) {
   r.stageMs = loop.frameStageMs(frame);
   loop.forget(frame);
   r.memoryBytes = loop.memoryBytes(impl_->options.method);
-  loop.readBack(r);
+  redecide(loop, *impl_->scene, view, loop.readBack(r), r);
   return r;
 }
 
@@ -401,11 +530,23 @@ std::string Renderer::driverName() const {
 uint64_t Renderer::validationErrors() const { return state_->context.validationErrors(); }
 const std::vector<std::string>& Renderer::validationMessages() const { return state_->context.validationMessages(); }
 
+DeviceStatistics Renderer::deviceStatistics() const {
+  const Context& context = state_->context;
+  DeviceStatistics s;
+  s.memoryBlocks = context.memoryPool().blockCount();
+  s.memoryBlockBytes = context.memoryPool().blockBytes();
+  s.pipelinesCreated = context.pipelinesCreated();
+  s.pipelineCacheHits = context.pipelineCacheHits();
+  s.pipelineCacheFile = context.pipelineCache().file().string();
+  s.pipelineCacheLoaded = context.pipelineCache().loaded();
+  return s;
+}
+
 std::vector<DeviceFeature> Renderer::missingFeatures(const MethodTraits& method) const {
   return gpu::missingFeatures(state_->context, method);
 }
 
-std::string Renderer::oftsCoverage(const std::string& choice) const {
+std::string Renderer::oftsCoverage(LightGridOptions::Coverage choice) const {
   return oftsCoverageName(gpu::oftsCoverage(state_->context, choice));
 }
 
@@ -418,14 +559,15 @@ Rendering Renderer::render(const Scene& scene, uint32_t width, uint32_t height, 
   checkSize(width, height);
   if (options.measuredFrames == 0) throw std::invalid_argument("at least one measured frame is needed");
   validateLights(view.lights);
-  FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(view.lights.size()), options);
+  SceneResources& resources = *state_->resources(scene);
+  FrameLoop loop(state_->context, resources, width, height, uint32_t(view.lights.size()), options);
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) loop.submit(view, StageTimer::kWarmup);
   for (uint32_t frame = 0; frame < options.measuredFrames; ++frame) loop.submit(view, 0);
   loop.finish();
   Rendering r;
   r.stageMs = loop.frameStageMs(0);
   r.memoryBytes = loop.memoryBytes(options.method);
-  loop.readBack(r);
+  redecide(loop, resources, view, loop.readBack(r), r);
   return r;
 }
 
@@ -441,7 +583,7 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
                                               frame.lights.size()));
   }
   FrameLoop loop(state_->context, *state_->resources(scene), width, height, uint32_t(frames.front().lights.size()),
-                 options);
+                 options, true);
   const uint32_t total = options.warmupFrames + uint32_t(frames.size()) * repeat;
   uint32_t done = 0;
   for (uint32_t frame = 0; frame < options.warmupFrames; ++frame) {

@@ -76,6 +76,17 @@ const Octree& SceneResources::octree(const OctreeParameters& p) {
   return *o;
 }
 
+const ExactReferee& SceneResources::referee() {
+  if (!referee_) {
+    Scene world;
+    world.positions.reserve(frame_.scene.positions.size());
+    for (const glm::vec3& p : frame_.scene.positions) world.positions.push_back(frame_.toWorld(p));
+    world.triangles = frame_.scene.triangles;
+    referee_ = std::make_unique<ExactReferee>(world);
+  }
+  return *referee_;
+}
+
 uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
   constexpr size_t kKept = 8;
   for (const auto& [kept, bound] : overlapBounds_)
@@ -83,6 +94,11 @@ uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {
   if (overlapBounds_.size() == kKept) overlapBounds_.erase(overlapBounds_.begin());
   overlapBounds_.emplace_back(light, sombra::volumeOverlapBound(frame_.scene.positions, frame_.scene.triangles, light));
   return overlapBounds_.back().second;
+}
+
+const TriangleTree& SceneResources::triangleTree() {
+  if (!triangleTree_) triangleTree_ = std::make_unique<TriangleTree>(frame_.scene);
+  return *triangleTree_;
 }
 
 }  // namespace sombra::gpu

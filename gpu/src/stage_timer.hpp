@@ -45,11 +45,11 @@ class StageTimer {
   void attribute(uint32_t slot, uint32_t light) { slots_[slot].light = light; }
   // Adds the slot's results to the sums; its last frame must have completed.
   void collect(uint32_t slot);
+  // Forgets what begin() and mark() recorded for the slot, whose commands will not be submitted.
+  void abandon(uint32_t slot) { slots_[slot].frame = kWarmup; }
 
-  // Mean ms of each stage, "total" over all stages (PerStage) and "total_frame" (WholeFrame):
-  // each over the collected submissions timed that way, of every frame index and of one (empty if
-  // it has none).
-  std::map<std::string, double> meansMs() const;
+  // Mean ms of each stage, "total" over all stages (PerStage) and "total_frame" (WholeFrame),
+  // each over the collected submissions of one frame index timed that way (empty if it has none).
   std::map<std::string, double> frameMeansMs(uint32_t frame) const;
   // Drops the sums of one frame index (frame-by-frame sessions keep only the latest).
   void forget(uint32_t frame) { frames_.erase(frame); }
@@ -74,7 +74,6 @@ class StageTimer {
   const Context& context_;
   bool enabled_;
   std::vector<Slot> slots_;
-  TimingSums all_;
   std::map<uint32_t, TimingSums> frames_;
 };
 

@@ -16,7 +16,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 
 namespace sombra {
@@ -69,14 +69,17 @@ Scene fanScene() {
   return scene;
 }
 
-void expectExactZPass(const Scene& scene) {
+// Every method's mask under each of `countings` matches the referee away from boundaries.
+void expectExact(const Scene& scene, const std::vector<std::string>& countings) {
   gpu::Renderer& renderer = test::validatedRenderer();
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   for (const std::string& method : kMethods) {
-    for (const bool zPass : {false, true}) {
-      SCOPED_TRACE(method + (zPass ? " z-pass" : " z-fail"));
-      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, test::singleFrame(method, zPass));
-      const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, r.gbuffer, r.masks.front());
+    for (const std::string& counting : countings) {
+      SCOPED_TRACE(method + " " + counting);
+      gpu::MethodOptions options = test::singleFrame(method);
+      gpu::setOptionValue(options, gpu::MethodOption::Counting, counting);
+      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, options);
+      const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       EXPECT_GT(m.comparedPixels, kWidth * kHeight / 2);
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " of " << m.comparedPixels << " pixels wrong";
     }
@@ -84,9 +87,13 @@ void expectExactZPass(const Scene& scene) {
   test::expectNoValidationErrors(renderer);
 }
 
-TEST(GpuCameraCount, SegmentThroughASharedDiagonalCountsOnce) { expectExactZPass(diagonalScene()); }
+TEST(GpuCameraCount, SegmentThroughASharedDiagonalCountsOnce) {
+  expectExact(diagonalScene(), {"zfail", "zpass", "auto"});
+}
 
-TEST(GpuCameraCount, SegmentThroughAVertexSharedByAFanCountsOnce) { expectExactZPass(fanScene()); }
+TEST(GpuCameraCount, SegmentThroughAVertexSharedByAFanCountsOnce) {
+  expectExact(fanScene(), {"zfail", "zpass", "auto"});
+}
 
 }  // namespace
 }  // namespace sombra

@@ -14,7 +14,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
-#include "sombra/reference/embree_scene.hpp"
+#include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 
@@ -74,20 +74,20 @@ class GpuFiniteExtrusion : public ::testing::TestWithParam<std::string> {};
 TEST_P(GpuFiniteExtrusion, SameMaskAsInfiniteSidesInTheWholeImageAndExact) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:3x3:segments=12");
-  const EmbreeScene embree(scene);
+  const ExactReferee referee(scene);
   for (const Case& c : cases(scene)) {
     SCOPED_TRACE(c.where);
     scene.camera = c.camera;
     scene.light = c.light;
     gpu::MethodOptions infinite = test::singleFrame(GetParam(), true);
-    infinite.extrusion = "infinite";
-    infinite.scissor = "off";
+    infinite.stencil.extrusion = gpu::StencilOptions::Extrusion::Infinite;
+    infinite.stencil.scissor = gpu::StencilOptions::Scissor::Off;
     const gpu::Rendering finite = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam(), true));
     const gpu::Rendering unclipped = renderer.render(scene, kWidth, kHeight, infinite);
     // Z-fail with and without the scissor (which cuts nothing with the camera inside the box).
     if (!c.cameraInside) {
       gpu::MethodOptions whole = test::singleFrame(GetParam());
-      whole.scissor = "off";
+      whole.stencil.scissor = gpu::StencilOptions::Scissor::Off;
       const gpu::Rendering zFail = renderer.render(scene, kWidth, kHeight, test::singleFrame(GetParam()));
       const gpu::Rendering zFailWhole = renderer.render(scene, kWidth, kHeight, whole);
       EXPECT_EQ(compareMasks(kWidth, kHeight, zFailWhole.masks.front(), zFail.masks.front()).differing, 0u);
@@ -98,7 +98,7 @@ TEST_P(GpuFiniteExtrusion, SameMaskAsInfiniteSidesInTheWholeImageAndExact) {
     EXPECT_GT(shadowed, 0u);
     EXPECT_LT(shadowed + background, uint64_t(kWidth) * kHeight);  // some lit samples too
     EXPECT_EQ(compareMasks(kWidth, kHeight, finite.masks.front(), unclipped.masks.front()).differing, 0u);
-    const ReferenceComparison m = compareWithReference(embree, scene, scene.camera, finite.gbuffer, finite.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, finite.gbuffer, finite.masks.front());
     std::printf("%s %s: %llu shadowed, %llu compared, %llu elsewhere\n", GetParam().c_str(), c.where.c_str(),
                 (unsigned long long)shadowed, (unsigned long long)m.comparedPixels,
                 (unsigned long long)m.elsewhere.size());

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "missing_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/build.hpp"
 #include "sombra/octree/id_blocks.hpp"
@@ -122,13 +122,11 @@ void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bo
 
 TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
   gpu::Renderer& renderer = test::validatedRenderer();
+  test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
-    if (c.file && !std::filesystem::exists(path)) {
-      std::printf("%s: %s missing, skipped\n", c.name.c_str(), path.c_str());
-      continue;
-    }
+    if (c.file && !missing.present(path)) continue;
     Scene scene = loadScene(path);
     if (c.camera) scene.camera = *c.camera;
     if (c.light) scene.light = *c.light;
@@ -142,6 +140,7 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
     }
   }
   test::expectNoValidationErrors(renderer);
+  missing.skipIfAny();
 }
 
 TEST(GpuHssv, SameMaskAsCssvForLightsAtTheGeometryAndFarFromTheOrigin) {
@@ -234,7 +233,7 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
     scene.light = light;
     gpu::MethodOptions options = test::singleFrame("hssv");
     const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
-    options.hssvIds = "expanded";
+    options.hssv.ids = gpu::HssvOptions::Ids::Expanded;
     const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
     EXPECT_EQ(compareMasks(kWidth, kHeight, expanded.masks.front(), compressed.masks.front()).differing, 0u);
     EXPECT_EQ(compressed.stageMs.count("edge_ranges"), 1u);
@@ -242,8 +241,8 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
               expandedIdBytes(octree) - compressedIdBytes(octree));
   }
   gpu::MethodOptions bad = test::singleFrame("hssv");
-  bad.hssvIds = "bits";
-  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), InputError);
+  bad.hssv.ids = gpu::HssvOptions::Ids(7);
+  EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), gpu::OptionError);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -16,12 +16,15 @@ struct GBufferTargets {
   Image position;      // RGBA32F world position (w = 1; 0 on the background)
   Image normal;        // RGBA32F unit normal facing the camera
   Image triangle;      // R32_UINT scene triangle index, ~0u on the background
-  Image depthStencil;  // reversed depth (cleared to 0) and stencil (cleared to 0); view: both aspects
+  // Reversed depth (cleared to 0), each sample's pushed a few depth units towards the camera (see
+  // gbuffer_pass.cpp), and stencil (cleared to 0); view: both aspects.
+  Image depthStencil;
   // The depth aspect alone, for sampling (methods that read the G-buffer depth in shaders; the
   // image must then be in DEPTH_STENCIL_READ_ONLY_OPTIMAL or GENERAL).
   vk::raii::ImageView depthView{nullptr};
-  // R8_UNORM array, one layer per light: 1 lit, 0 shadow, written by the methods (storage image
-  // through mask.view, an image2DArray; colour attachment through maskLayers[light]).
+  // R8_UNORM array, one layer per light: 1 lit, 0 shadow, or in doubt (glsl/mask_values.glslh),
+  // written by the methods (storage image through mask.view, an image2DArray; colour attachment
+  // through maskLayers[light]).
   Image mask;
   std::vector<vk::raii::ImageView> maskLayers;
 

@@ -4,6 +4,7 @@
 // Alg. 3: sides and both caps) or z-pass (Heidmann, Alg. 1: sides only, plus the camera's own
 // count), then the stencil-to-mask pass. Where more than 255 volumes may overlap, which an 8-bit
 // stencil reads as none, the same faces are counted in a float colour attachment instead.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -21,10 +22,9 @@ namespace sombra::gpu {
 
 enum class StencilCounting { ZFail, ZPass };
 
-// MethodOptions::counting: "auto" is z-pass, exact wherever the camera is (its own count starts
-// every pixel), and cheaper (no caps, fewer faces rasterized).
-inline StencilCounting stencilCounting(const MethodOptions& options) {
-  return options.counting == "zfail" ? StencilCounting::ZFail : StencilCounting::ZPass;
+// Whether some frame may count with z-pass, which needs the camera's count (the adjacency).
+inline bool mayCountZPass(const MethodOptions& options) {
+  return options.stencil.counting != StencilOptions::Counting::ZFail;
 }
 
 // Where a light's volume faces are counted: the 8-bit stencil (wraps at 256), or a float colour
@@ -32,27 +32,17 @@ inline StencilCounting stencilCounting(const MethodOptions& options) {
 // test inverted for z-fail, since colour is written where the depth test passes.
 enum class VolumeCounter { Stencil, Float };
 
-// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`, or, when
-// `indirect` is set, as many as the VkDrawIndirectCommand at `indirectOffset` of it says.
+// Triangles of one kind in a vec4 vertex buffer: `count` of them from `firstTriangle`.
 struct VolumeTriangles {
   vk::Buffer vertices;
   uint32_t firstTriangle = 0;
   uint32_t count = 0;
-  vk::Buffer indirect;
-  vk::DeviceSize indirectOffset = 0;
 
   static VolumeTriangles direct(vk::Buffer vertices, uint32_t firstTriangle, uint32_t count) {
     VolumeTriangles t;
     t.vertices = vertices;
     t.firstTriangle = firstTriangle;
     t.count = count;
-    return t;
-  }
-  static VolumeTriangles fromIndirect(vk::Buffer vertices, vk::Buffer indirect, vk::DeviceSize offset) {
-    VolumeTriangles t;
-    t.vertices = vertices;
-    t.indirect = indirect;
-    t.indirectOffset = offset;
     return t;
   }
 };
@@ -75,37 +65,43 @@ struct VolumePipelineShaders {
   uint32_t patchControlPoints = 0;  // > 0 with tessellation stages
 };
 
-// A method's volume pipeline for each counter; ShadowVolumePass::bind() binds the one of the
-// light being recorded. The float counter's is made the first time a light needs it.
+// A method's volume pipeline for each counter and counting; ShadowVolumePass::bind() binds the one
+// of the light being recorded. Every one a light may need (the float counter's where
+// floatCounterPossible_, each counting the option allows) is made with it, so recording never
+// makes a pipeline.
 class VolumePipeline {
  public:
   VolumePipeline() = default;
 
  private:
   friend class ShadowVolumePass;
-  vk::PipelineLayout layout_;
-  VolumePipelineShaders shaders_;
-  vk::raii::Pipeline stencil_{nullptr};
-  mutable vk::raii::Pipeline float_{nullptr};
+  // [counter][counting], VolumeCounter and StencilCounting as indices.
+  std::array<std::array<vk::raii::Pipeline, 2>, 2> pipelines_{{{nullptr, nullptr}, {nullptr, nullptr}}};
 };
 
 class ShadowVolumePass {
  public:
-  // Counts as setup.options say (counting, volumeCounter). What `setup` refers to and, for z-pass,
-  // `adjacency` (whose welded triangles and planes give the camera's count; may be null under
-  // z-fail) must outlive this object. The device has depthClamp (every stencil method's traits
-  // require it).
+  // Counts as setup.options say (counting, volumeCounter). What `setup` refers to and, where
+  // mayCountZPass(), `adjacency` (whose welded triangles and planes give the camera's count; may
+  // be null otherwise) must outlive this object. The device has depthClamp (every stencil method's
+  // traits require it).
   ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency);
 
-  StencilCounting counting() const { return counting_; }
-  // Whether the method has to provide caps (z-fail) or only sides (z-pass).
-  bool needsCaps() const { return counting_ == StencilCounting::ZFail; }
+  // The counting of `light` in the frame of `view` (ViewConstants::up.w its near plane): see
+  // CountingChoice. Under a forced "zpass" where z-pass cannot count the view, throws InputError.
+  StencilCounting counting(const ViewConstants& view, const glm::vec4& light) const;
+  StencilCounting counting(const FrameInputs& frame) const { return counting(frame.view, frame.light); }
+  // Whether some frame may count with z-fail, for which the method has to provide caps.
+  bool mayNeedCaps() const { return choice_ != StencilOptions::Counting::ZPass; }
+  // Whether `frame` counts with z-fail: caps, or only sides (z-pass).
+  bool needsCaps(const FrameInputs& frame) const { return counting(frame) == StencilCounting::ZFail; }
 
-  // What the sides of `frame` are clipped to. Under z-pass with MethodOptions::extrusion "finite",
-  // the faces of the scene's box (grown by a margin) whose inner half-space holds the camera: a
-  // sample's count is the camera's plus the side crossings on the segment from the camera to the
-  // sample, a receiver inside the box, so the segment lies in each of those half-spaces and no
-  // crossing is clipped. Otherwise none (z-fail's volumes stay closed, to infinity).
+  // What the sides of `frame` are clipped to. Where the frame counts with z-pass and
+  // MethodOptions::extrusion is "finite", the faces of the scene's box (grown by a margin) whose
+  // inner half-space holds the camera: a sample's count is the camera's plus the side crossings on
+  // the segment from the camera to the sample, a receiver inside the box, so the segment lies in
+  // each of those half-spaces and no crossing is clipped. Otherwise none (z-fail's volumes stay
+  // closed, to infinity).
   SideClip sideClip(const FrameInputs& frame) const;
   // The rectangle the volumes of `frame` are drawn in: with MethodOptions::scissor "box" the
   // pixels around the projection of the scene's box, a pixel wider on each side (every pixel
@@ -128,12 +124,12 @@ class ShadowVolumePass {
   static float capBiasConstant();
   static float capBiasSlope();
 
-  // A method's pass for one light: the light's counter chosen (MethodOptions::volumeCounter;
-  // UnsupportedError when the float one is needed and the device lacks floatCounter); under
-  // z-pass the camera's count (stage "camera_count"); the counter cleared and `drawSides` recorded
-  // inside a rendering instance without depth bias, followed by stage "sides"; under z-fail
-  // `drawCaps` if given, which records its own rendering instances (beginVolumes) and stages; the
-  // count turned into the light's mask layer (stage "mask").
+  // A method's pass for one light: the light's counting and counter chosen (counting();
+  // MethodOptions::volumeCounter; UnsupportedError when the float one is needed and the device
+  // lacks floatCounter); under z-pass the camera's count (stage "camera_count"); the counter
+  // cleared and `drawSides` recorded inside a rendering instance without depth bias, followed by
+  // stage "sides"; under z-fail `drawCaps` if given, which records its own rendering instances
+  // (beginVolumes) and stages; the count turned into the light's mask layer (stage "mask").
   void recordFrame(const FrameInputs& frame, const std::function<void()>& drawSides,
                    const std::function<void()>& drawCaps) const;
   // recordFrame for vec4 triangle lists: sides, then under z-fail the caps (stage "caps"; they are
@@ -141,30 +137,37 @@ class ShadowVolumePass {
   void record(const FrameInputs& frame, const VolumeTriangles& sides, const VolumeTriangles& darkCaps,
               const VolumeTriangles& lightCaps) const;
 
-  // The counter of the light recorded last.
-  VolumeCounter counter() const { return counter_; }
-
   // Bytes of the buffers and images the pass owns (z-pass's count; the float counter's image
   // once a light has needed it).
   uint64_t memoryBytes() const { return count_.size + (counts_ ? counts_->image.bytes : 0); }
 
  private:
-  // The float counter's image, its mask stage and z-pass's camera increments into it.
-  struct FloatCounts {
-    Image image;
+  // The float counter's mask stage, which adds z-pass's camera count (whole, where the stencil's
+  // increments add it modulo 256), made at set-up where floatCounterPossible_.
+  struct FloatPipelines {
     vk::raii::DescriptorSetLayout setLayout{nullptr};
-    vk::raii::DescriptorPool pool{nullptr};
-    vk::raii::DescriptorSet set{nullptr};
     vk::raii::PipelineLayout layout{nullptr};
     vk::raii::Pipeline mask{nullptr};
-    vk::raii::Pipeline increment{nullptr};
+  };
+  // The float counter's image and the mask stage's set over it, made when a light first needs them.
+  struct FloatCounts {
+    Image image;
+    vk::raii::DescriptorPool pool{nullptr};
+    vk::raii::DescriptorSet set{nullptr};
+  };
+  // The last answer of counting(): the question is asked several times per light.
+  struct CountingQuery {
+    glm::vec4 eye{0.0f};  // xyz: the camera, w: the near plane
+    glm::vec4 light{0.0f};
+    StencilCounting counting = StencilCounting::ZPass;
   };
 
   VolumeCounter chooseCounter(const glm::vec4& light) const;
   vk::raii::Pipeline createCountingPipeline(vk::PipelineLayout layout, const VolumePipelineShaders& shaders,
-                                            VolumeCounter counter) const;
-  vk::raii::Pipeline createIncrementPipeline(VolumeCounter counter) const;
-  // Makes counts_ (UnsupportedError without floatCounter).
+                                            VolumeCounter counter, StencilCounting counting) const;
+  vk::raii::Pipeline createIncrementPipeline() const;
+  // Makes floatPipelines_ (UnsupportedError without floatCounter).
+  void createFloatPipelines();
   void createFloatCounts() const;
   void recordCameraCount(const FrameInputs& frame) const;
   void beginRendering(vk::CommandBuffer cmd, bool clear) const;
@@ -173,10 +176,13 @@ class ShadowVolumePass {
   const Context& context_;
   const GBufferPass& gbuffer_;
   SceneResources& scene_;
-  StencilCounting counting_;
-  bool finiteSides_;  // MethodOptions::extrusion is "finite" and the counting z-pass
-  bool scissorBox_;   // MethodOptions::scissor is "box"
-  std::string counterChoice_;  // MethodOptions::volumeCounter: auto, stencil or float
+  StencilOptions::Counting choice_;
+  bool finiteSides_;  // StencilOptions::extrusion is Finite (applies to z-pass frames)
+  bool scissorBox_;   // StencilOptions::scissor is Box
+  StencilOptions::VolumeCounter counterChoice_;
+  // Some light may take the float counter: its pipelines are made at set-up, so that recording
+  // never makes one.
+  bool floatCounterPossible_;
   std::string method_;         // named in errors
   StencilMaskPass mask_;
   vk::raii::PipelineLayout layout_{nullptr};
@@ -184,11 +190,15 @@ class ShadowVolumePass {
   // Set by recordFrame for the light it records; read by bind() and beginVolumes() within the
   // method's callbacks.
   mutable VolumeCounter counter_ = VolumeCounter::Stencil;
+  mutable StencilCounting counting_ = StencilCounting::ZPass;
+  mutable std::optional<CountingQuery> lastQuery_;
   mutable vk::Rect2D scissor_;
+  std::optional<FloatPipelines> floatPipelines_;
   mutable std::optional<FloatCounts> counts_;
-  // Z-pass only.
-  uint32_t triangleCount_ = 0;
+  // The camera's count: crossings, then the stencil increments' draw command (made always, the
+  // float mask stage binds it; filled where some frame may count with z-pass).
   Buffer count_;
+  uint32_t triangleCount_ = 0;
   vk::raii::DescriptorSetLayout countSetLayout_{nullptr};
   vk::raii::DescriptorPool countPool_{nullptr};
   vk::raii::DescriptorSet countSet_{nullptr};

@@ -14,14 +14,16 @@ namespace {
 class DpmMethod final : public ShadowMethod {
  public:
   explicit DpmMethod(const MethodSetup& setup)
-      : context_(setup.context), gbuffer_(setup.gbuffer),
-        grid_(setup.context, setup.scene, setup.options.dpmSize, setup.options.lightGridNodes, "--dpm-size") {
+      : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
+        grid_(setup.context, setup.scene, setup.options.lightGrid.dpmSize, setup.options.testHooks.lightGridNodes,
+              MethodOption::DpmSize) {
     createPipeline();
   }
 
   void record(const FrameInputs& frame) override {
     const vk::CommandBuffer cmd = frame.cmd;
-    const LightGridFrame constants = grid_.frame(frame.light, frame.lightIndex);
+    const LightGridFrame constants =
+        grid_.frame(lightConstants(scene_, frame.light, frame.worldLight), frame.lightIndex);
     grid_.record(cmd, constants);
     frame.mark(stage::kDpmBin);
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
@@ -45,6 +47,7 @@ class DpmMethod final : public ShadowMethod {
   }
 
   const Context& context_;
+  const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   LightGrid grid_;
   ComputeBindings bindings_;
@@ -56,7 +59,7 @@ class DpmMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createDpmMethod(const MethodSetup& setup) { return std::make_unique<DpmMethod>(setup); }
 
 uint64_t dpmMemoryEstimate(const WorkloadSize& size) {
-  const uint32_t texels = MethodOptions{}.dpmSize;
+  const uint32_t texels = LightGridOptions{}.dpmSize;
   return LightGrid::bytesFor(size.triangles, texels, LightGrid::nodesFor(size.triangles, texels));
 }
 

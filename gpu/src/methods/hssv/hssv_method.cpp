@@ -4,6 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "compute_stage.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "shaders.hpp"
@@ -11,7 +13,6 @@
 #include "sombra/octree/geometry.hpp"
 #include "sombra/octree/instance_planes.hpp"
 #include "sombra/octree/outside_geometry.hpp"
-#include "sombra/util/check.hpp"
 #include "stencil/silhouette_volume.hpp"
 
 namespace sombra::gpu {
@@ -46,28 +47,20 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// hssv_silhouette.comp.glsl over `buffers`, its specialisation constant 0 (kCompressed) saying
-// whether the octree's IDs are compressed.
-ComputeStage createSilhouetteStage(const Context& context, const std::array<const Buffer*, 6>& buffers,
-                                   uint32_t pushBytes, HssvIds encoding) {
-  ComputeBindings bindings = computeBindings(context, std::vector<StorageResource>(buffers.begin(), buffers.end()), pushBytes);
+// hssv_silhouette.comp.glsl over 6 buffers (bound with the octree), its specialisation constant 0
+// (kCompressed) saying whether the octree's IDs are compressed.
+ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding) {
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
   const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
-  ComputeStage s;
-  s.pipeline = bindings.pipeline(context, shader_hssv_silhouette_comp(), &specialization);
-  s.setLayout = std::move(bindings.setLayout);
-  s.pool = std::move(bindings.pool);
-  s.set = std::move(bindings.set);
-  s.layout = std::move(bindings.layout);
-  return s;
+  return computeStageLayout<6>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
 }
 
-// The octree's kernels and buffers; which of its voxels the light is in is decided per frame.
+// The octree's buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
-  OctreePath(const Context& context, const Octree& octree, const EdgeAdjacency& adjacency, HssvIds encoding)
-      : octree(context, octree, encoding) {
-    const InstancePlanes instancePlanes(adjacency);
+  OctreePath(const Context& context, const Octree& octree, const InstancePlanes& instancePlanes, HssvIds encoding,
+             bool withOutside)
+      : octree(context, octree, encoding, withOutside) {
     slotCount = instancePlanes.slotCount();
     const glm::vec4* first = instancePlanes.slots(0);
     slotPlanes = uploadStorage(
@@ -86,8 +79,6 @@ struct OctreePath {
   uint32_t slotCount = 0;
   Buffer ranges;  // uvec4 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
-  ComputeStage rangesStage;
-  ComputeStage silhouetteStage;
 };
 
 class HssvMethod final : public ShadowMethod {
@@ -98,7 +89,7 @@ class HssvMethod final : public ShadowMethod {
         adjacency_(setup.scene.adjacencyBuffers()),
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
-        encoding_(parseHssvIds(setup.options.hssvIds)),
+        encoding_(setup.options.hssv.ids),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale),
         outside_(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
                  octreeParameters().outsideFar) {
@@ -108,14 +99,18 @@ class HssvMethod final : public ShadowMethod {
                                   {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
                                   sizeof(BruteForceParameters));
     maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
+    // The octree path's kernels are made here, before any frame; their sets wait for its buffers.
+    rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
+    silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
   // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
   // so that a scene only ever lit beyond them never pays for it.
-  void prepare(uint32_t, const std::vector<glm::vec4>& lights, std::map<std::string, double>&) override {
-    if (path_) return;
+  void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
+               std::map<std::string, double>&) override {
+    if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
-      if (lowestNode(light)) {
+      if (lowestNode(light, true)) {
         createPath();
         return;
       }
@@ -127,20 +122,20 @@ class HssvMethod final : public ShadowMethod {
     const vk::CommandBuffer cmd = frame.cmd;
     silhouetteVolume_.recordReset(cmd);
     const uint32_t perCopy = SilhouetteVolume::verticesPerCopy(frame.light);
-    const std::optional<TreeNode> lowest = lowestNode(frame.light);
+    const std::optional<TreeNode> lowest =
+        path_ ? lowestNode(frame.light, path_->octree.treeCount() > 1) : std::nullopt;
     if (lowest) {
-      SOMBRA_CHECK(path_.has_value());
       // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                     Access::eShaderStorageWrite);
-      path_->rangesStage.dispatch(
+      rangesStage_.dispatch(
           cmd, RangesParameters{uint32_t(lowest->node), maxWorkGroups_, path_->octree.nodeBase[lowest->tree]}, 1);
       frame.mark(stage::kEdgeRanges);
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
                     Access::eShaderStorageRead | Access::eIndirectCommandRead);
-      const ComputeStage& s = path_->silhouetteStage;
+      const ComputeStage& s = silhouetteStage_;
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
@@ -165,26 +160,42 @@ class HssvMethod final : public ShadowMethod {
     uint32_t tree;
     uint64_t node;
   };
-  std::optional<TreeNode> lowestNode(const glm::vec4& light) const {
+  // withOutside: the outside hierarchy's cells too.
+  std::optional<TreeNode> lowestNode(const glm::vec4& light, bool withOutside) const {
     if (light.w != 0.0f)
       if (const std::optional<uint64_t> voxel = geometry_.lowestVoxel(glm::vec3(light) / light.w))
         return TreeNode{0, *voxel};
+    if (!withOutside) return std::nullopt;
     const glm::vec4 point = light.w != 0.0f ? glm::vec4(glm::vec3(light) / light.w, 1.0f) : light;
     if (const std::optional<OutsideCell> cell = outside_.cell(point)) return TreeNode{1 + cell->face, cell->node};
     return std::nullopt;
   }
 
+  // The outside hierarchy is left out where the IDs with it would exceed maxStorageBufferRange (its
+  // lights take brute force), and the whole path where the octree's alone would or its slot planes
+  // would (every light takes brute force); either is a warning.
   void createPath() {
-    path_.emplace(context_, scene_.octree(octreeParameters()), scene_.adjacency(), encoding_);
+    pathTried_ = true;
+    const Octree& octree = scene_.octree(octreeParameters());
+    const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
+    const InstancePlanes planes(scene_.adjacency());
+    if (uint64_t{planes.instanceCount()} * planes.slotCount() * sizeof(glm::vec4) > range ||
+        HssvOctreeBuffers::idBytes(octree, encoding_, false) > range) {
+      spdlog::warn("hssv: the octree's buffers exceed maxStorageBufferRange ({} MB); every light takes brute force",
+                   range >> 20);
+      return;
+    }
+    const bool withOutside = HssvOctreeBuffers::idBytes(octree, encoding_, true) <= range;
+    if (!withOutside)
+      spdlog::warn("hssv: the outside hierarchy's IDs exceed maxStorageBufferRange ({} MB); lights outside the "
+                   "octree take brute force",
+                   range >> 20);
+    path_.emplace(context_, octree, planes, encoding_, withOutside);
     OctreePath& p = *path_;
     const SilhouetteVolume& v = silhouetteVolume_;
-    p.rangesStage = computeStage<4>(context_, shader_hssv_ranges_comp(),
-                                    {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header},
-                                    sizeof(RangesParameters));
-    p.silhouetteStage = createSilhouetteStage(
-        context_,
-        {&p.ranges, &p.header, &p.octree.ids, &p.slotPlanes, &v.command(), &v.copies()},
-        sizeof(SilhouetteParameters), encoding_);
+    bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
+    bindBuffers<6>(context_, silhouetteStage_,
+                   {&p.ranges, &p.header, &p.octree.ids, &p.slotPlanes, &v.command(), &v.copies()});
   }
 
   const Context& context_;
@@ -196,6 +207,9 @@ class HssvMethod final : public ShadowMethod {
   OctreeGeometry geometry_;
   OutsideGeometry outside_;          // as the octree's outside hierarchy has it
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
+  bool pathTried_ = false;          // createPath() ran, path_ or not
+  ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
+  ComputeStage silhouetteStage_;
   uint32_t maxWorkGroups_ = 0;
   ComputeStage bruteForce_;  // lights beyond the octree and its outside hierarchy
 };

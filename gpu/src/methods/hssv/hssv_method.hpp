@@ -2,7 +2,7 @@
 // Method hssv (Ch. 7, Sec. 7.7.2): octree-accelerated silhouette extraction on the GPU. The HSSV
 // octree (depth 4, scale 1, bitmask8) and its outside hierarchy (depth 2, outside_geometry.hpp) are
 // built on the CPU the first time a light is in one of them, and uploaded with their IDs in
-// blocks of offsets, or expanded to uint32 (options.hssvIds, --hssv-ids; the same mask:
+// blocks of offsets, or expanded to uint32 (options.hssv.ids, --hssv-ids; the same mask:
 // HssvOctreeBuffers), beside the slot planes of every edge instance. Each frame a first kernel
 // writes the edge ranges of the groups on the light's path from its lowest voxel (or cell of the
 // outside hierarchy) to the root, and a second one decodes their IDs, outputs the SE IDs with their
@@ -12,8 +12,7 @@
 //
 // Fallback: for a light neither covers (beyond the outside hierarchy's magnitudes,
 // outside_geometry.hpp) the silhouette is cssv's brute-force kernel over all edge instances. The
-// light comes per frame and so does the choice. Throws InputError("--hssv-ids", ...) for an
-// encoding other than compressed or expanded.
+// light comes per frame and so does the choice.
 #include <memory>
 
 #include "shadow_method.hpp"

@@ -5,12 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include <fmt/format.h>
 #include <glm/glm.hpp>
 
 #include "compute_stage.hpp"
 #include "sombra/octree/id_blocks.hpp"
-#include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -35,27 +33,26 @@ void appendBlocks(const std::vector<uint32_t>& ids, std::vector<uint32_t>& words
   }
 }
 
-}  // namespace
+struct TreeRef {
+  const std::vector<uint64_t>& nodeFirstGroup;
+  const std::vector<OctreeGroup>& groups;
+  const std::vector<uint8_t>& idBytes;
+  uint32_t depth;
+};
 
-HssvIds parseHssvIds(const std::string& spelling) {
-  if (spelling == "compressed") return HssvIds::Compressed;
-  if (spelling == "expanded") return HssvIds::Expanded;
-  throw InputError("--hssv-ids", fmt::format("'{}' is none of compressed, expanded", spelling));
-}
-
-HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding)
-    : encoding(encoding) {
-  struct TreeRef {
-    const std::vector<uint64_t>& nodeFirstGroup;
-    const std::vector<OctreeGroup>& groups;
-    const std::vector<uint8_t>& idBytes;
-    uint32_t depth;
-  };
+std::vector<TreeRef> treesOf(const Octree& octree, bool withOutside) {
   std::vector<TreeRef> trees{{octree.nodeFirstGroup, octree.groups, octree.idBytes, octree.geometry.depth()}};
-  if (octree.outside.geometry.depth() > 0)
+  if (withOutside && octree.outside.geometry.depth() > 0)
     for (const OutsideFaceTree& face : octree.outside.faces)
       trees.push_back({face.nodeFirstGroup, face.groups, face.idBytes, octree.outside.geometry.depth()});
+  return trees;
+}
 
+}  // namespace
+
+HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside)
+    : encoding(encoding) {
+  const std::vector<TreeRef> trees = treesOf(octree, withOutside);
   constexpr uint64_t kMax = std::numeric_limits<uint32_t>::max();
   uint64_t allIds = 0, allGroups = 0;
   for (const TreeRef& tree : trees) {
@@ -102,6 +99,24 @@ HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octre
   groups = uploadStorage(context, groupData);
   ids = uploadStorage(context, idData, {},
                       encoding == HssvIds::Compressed ? "hssv octree ID blocks" : "hssv octree IDs");
+}
+
+uint64_t HssvOctreeBuffers::idBytes(const Octree& octree, HssvIds encoding, bool withOutside) {
+  uint64_t words = 0;
+  std::vector<uint32_t> groupIds, blocks;
+  for (const TreeRef& tree : treesOf(octree, withOutside))
+    for (const OctreeGroup& group : tree.groups) {
+      if (encoding == HssvIds::Expanded) {
+        words += group.count;
+        continue;
+      }
+      groupIds.clear();
+      blocks.clear();
+      forEachGroupId(tree.idBytes.data() + group.byteOffset, group.count, [&](uint32_t id) { groupIds.push_back(id); });
+      appendBlocks(groupIds, blocks);
+      words += blocks.size();
+    }
+  return words * sizeof(uint32_t);
 }
 
 }  // namespace sombra::gpu

@@ -10,25 +10,25 @@
 //   stage 3 times slower than brute force; docs/PERFORMANCE.md).
 // - Expanded: one uint32 per stored ID, read directly (about twice the memory of Compressed).
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "context.hpp"
+#include "sombra/gpu/method_options.hpp"
 #include "sombra/octree/octree.hpp"
 
 namespace sombra::gpu {
 
-enum class HssvIds { Compressed, Expanded };
-
-// Throws InputError("--hssv-ids", ...) for a spelling other than compressed or expanded.
-HssvIds parseHssvIds(const std::string& spelling);
+using HssvIds = HssvOptions::Ids;
 
 // The trees of an Octree in one set of buffers: tree 0 is the octree proper, trees 1..6 the faces
 // of its outside hierarchy (when it has one), their nodes one after the other.
 struct HssvOctreeBuffers {
-  // Encodes `octree` in `encoding` and uploads it (waits for the copies). Throws
-  // std::runtime_error when the IDs or groups exceed what 32-bit indices address.
-  HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding);
+  // Encodes `octree`, with its outside hierarchy where `withOutside` and it has one, in `encoding`
+  // and uploads it (waits for the copies). Throws std::runtime_error when the IDs or groups exceed
+  // what 32-bit indices address or the ID buffer exceeds maxStorageBufferRange (idBytes()).
+  HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside);
+  // The bytes of the ID buffer those arguments upload.
+  static uint64_t idBytes(const Octree& octree, HssvIds encoding, bool withOutside);
 
   HssvIds encoding = HssvIds::Compressed;
   uint32_t storedIds = 0;
@@ -43,6 +43,7 @@ struct HssvOctreeBuffers {
   Buffer groups;
   Buffer ids;  // compressed: the blocks; expanded: uint per stored ID
 
+  uint32_t treeCount() const { return uint32_t(nodeBase.size()); }
   uint64_t bytes() const { return nodeFirstGroup.size + groups.size + ids.size; }
 };
 

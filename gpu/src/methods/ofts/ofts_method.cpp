@@ -12,8 +12,8 @@
 #include "shaders.hpp"
 #include "shadow_maps/shadow_map_layers.hpp"
 #include "sombra/gpu/stages.hpp"
+#include "light_sides.hpp"
 #include "sombra/util/error.hpp"
-#include "triangle_planes.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -41,29 +41,29 @@ class OftsMethod final : public ShadowMethod {
  public:
   explicit OftsMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        size_(checkedLightGridSize(setup.options.oftsSize, "--ofts-size")),
-        depthBound_(setup.options.oftsDepthBound),
-        heatSize_(checkedLightGridSize(setup.options.oftsHeatSize, "--ofts-heat-size")),
-        threshold_(setup.options.oftsReprojectionThreshold),
-        coverage_(oftsCoverage(setup.context, setup.options.oftsCoverage)),
+        size_(checkedLightGridSize(setup.options.lightGrid.oftsSize, MethodOption::OftsSize)),
+        depthBound_(setup.options.lightGrid.oftsDepthBound),
+        heatSize_(checkedLightGridSize(setup.options.lightGrid.oftsHeatSize, MethodOption::OftsHeatSize)),
+        threshold_(setup.options.lightGrid.oftsReprojectionThreshold),
+        coverage_(oftsCoverage(setup.context, setup.options.lightGrid.oftsCoverage)),
         // The geometry and fragment stages only where they rasterize (a device may lack them).
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
                                                    : kOftsStages),
-        culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum) {
+        culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum), sides_(setup.context, setup.scene) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
-      throw InputError("--ofts-reprojection-threshold",
-                       "reprojection needs --ofts-coverage compute (or auto): --ofts-coverage raster has no "
-                       "reprojected layer");
+      throw OptionError(MethodOption::OftsReprojectionThreshold,
+                        "reprojection needs ofts-coverage compute (or auto): ofts-coverage raster has no reprojected "
+                        "layer");
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
-    planes_ = uploadTrianglePlanes(context_, scene_.scene());
     // With the depth bound each texel's head is followed by its farthest sample's depth; with
     // reprojection each face has a second layer.
     heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
                                    Memory::DeviceLocal, "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
-    shadowed_ = context_.createBuffer(4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
+    // A shadow bit per sample, then a doubt bit per sample (ofts_common.glslh: doubtBase()).
+    shadowed_ = context_.createBuffer(2 * 4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
     // Without reprojection the shaders never read them: one word each.
     heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
@@ -76,13 +76,14 @@ class OftsMethod final : public ShadowMethod {
     using Stage = vk::PipelineStageFlagBits2;
     using Access = vk::AccessFlagBits2;
     const vk::CommandBuffer cmd = frame.cmd;
-    LightGridFrame constants = lightGridFrame(scene_, frame.light, size_, frame.lightIndex);
-    // The faces whose (widened) frusta meet the view's part of the scene; a directional light's
-    // one face always.
-    if (frame.light.w != 0.0f)
+    LightGridFrame constants =
+        lightGridFrame(scene_, lightConstants(scene_, frame.light, frame.worldLight), size_, frame.lightIndex);
+    // The faces whose (widened) frusta meet the view's part of the scene; the orthographic face
+    // always.
+    if (constants.faceCount == 6)
       constants.faces = culling_
-                            .cull(glm::vec3(frame.light) / frame.light.w, basisAlong(glm::vec3(0.0f, -1.0f, 0.0f)),
-                                  1.0f, 2.0f * constants.margin, frame.view)
+                            .cull(glm::vec3(constants.origin), basisAlong(glm::vec3(0.0f, -1.0f, 0.0f)), 1.0f,
+                                  2.0f * constants.margin, frame.view)
                             .activeLayers;
     frame.counts["ofts_active_faces"] += double(std::popcount(constants.faces));
     // The previous light's passes are done with the lists and bits.
@@ -102,6 +103,7 @@ class OftsMethod final : public ShadowMethod {
     }
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    sides_.record(cmd, constants.light, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader);
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
@@ -143,7 +145,8 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return planes_.size + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size + projections_.size;
+    return sides_.memoryBytes() + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size +
+           projections_.size;
   }
 
  private:
@@ -152,7 +155,7 @@ class OftsMethod final : public ShadowMethod {
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
-                                {&scene_.positions(), &scene_.triangles(), &planes_, &heads_, &next_, &shadowed_,
+                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &next_, &shadowed_,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_};
@@ -183,7 +186,7 @@ class OftsMethod final : public ShadowMethod {
   OftsCoverage coverage_;
   vk::ShaderStageFlags stages_;
   LayerCulling culling_;
-  Buffer planes_;
+  LightSides sides_;
   Buffer heads_;
   Buffer next_;
   Buffer shadowed_;
@@ -204,10 +207,11 @@ class OftsMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { return std::make_unique<OftsMethod>(setup); }
 
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
-  const uint64_t texels = MethodOptions{}.oftsSize;
+  const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
-  // Heads and farthest depths per texel, a next index and a shadow bit per sample.
-  return 16 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + pixels / 8 + 4 + kWindowBytes + 4 +
+  // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
+  // doubt bit per sample.
+  return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + kWindowBytes + 4 +
          kProjectionBytes;
 }
 
