@@ -123,6 +123,7 @@ BenchPlan planBench(const BenchOptions& o) {
       plan.methods.push_back(m.method);
   plan.settings = o.settings;
   plan.settings.warmup = plan.suite.warmup;
+  plan.settings.timing = gpu::parseTiming(o.timing);
   plan.run.import = o.import;
   plan.run.csv = o.csv;
   plan.run.json = o.json.empty() ? std::filesystem::path(o.csv).replace_extension(".json").string() : o.json;
@@ -152,6 +153,11 @@ void addBenchOptions(CLI::App* cmd, BenchOptions* options) {
       ->capture_default_str();
   cmd->add_flag("--no-exactness", options->noExactness,
                 "Skip counting the pixels that differ from the exact reference at each path's first frame");
+  cmd->add_option("--timing", options->timing,
+                  "GPU methods: stages (a timestamp and barrier after every stage), frame (two timestamps, "
+                  "total_frame) or both (every frame rendered both ways)")
+      ->check(CLI::IsMember({"stages", "frame", "both"}))
+      ->capture_default_str();
   cmd->add_option("--csv", options->csv, "Per-frame CSV output")->capture_default_str();
   cmd->add_option("--json", options->json, "Summary JSON output (default: the CSV path with .json)");
   addMethodOptions(*cmd, options->settings);

@@ -31,6 +31,7 @@ struct BenchOptions {
   bool noExactness = false;
   std::string csv = "out/bench.csv";
   std::string json;  // default: the CSV's path with .json
+  std::string timing = "both";  // GPU methods: stages | frame | both (parseTiming)
   MethodSettings settings;
   ViewOptions view;
   const CLI::Option* framesFlag = nullptr;

@@ -63,7 +63,8 @@ class FrameLoop {
         doubts_(countDoubts ? std::make_unique<DoubtCounter>(context, gbuffer_) : nullptr),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
-        timer_(context, kFramesInFlight, options.timing) {
+        timing_(options.timing),
+        timer_(context, kFramesInFlight, options.timing != Timing::Off) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
       fences_.emplace_back(context.device(), vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
     slotFrame_.fill(StageTimer::kWarmup);
@@ -79,10 +80,22 @@ class FrameLoop {
   FrameLoop(const FrameLoop&) = delete;
   FrameLoop& operator=(const FrameLoop&) = delete;
 
-  // Records and submits one frame of `frame`; its times count for `index` (StageTimer::kWarmup:
-  // not at all). With `given`, its samples replace the rasterized colour images of the G-buffer
-  // (checkGivenGBuffer() has accepted it); the depth stays the rasterized one.
+  // Records and submits one frame of `frame`, twice with Timing::Both (timed stage by stage and as
+  // a whole, which first alternating from call to call, so that neither always finds the caches
+  // the other left); its times count for `index` (StageTimer::kWarmup: not at all). With `given`,
+  // its samples replace the rasterized colour images of the G-buffer (checkGivenGBuffer() has
+  // accepted it); the depth stays the rasterized one.
   void submit(const FrameView& world, uint32_t index, const GBuffer* given = nullptr) {
+    if (timing_ != Timing::Both) {
+      submit(world, index, given, timing_ == Timing::Frame ? FrameTiming::WholeFrame : FrameTiming::PerStage);
+      return;
+    }
+    const bool stagesFirst = (bothCalls_++ % 2) == 0;
+    submit(world, index, given, stagesFirst ? FrameTiming::PerStage : FrameTiming::WholeFrame);
+    submit(world, index, given, stagesFirst ? FrameTiming::WholeFrame : FrameTiming::PerStage);
+  }
+
+  void submit(const FrameView& world, uint32_t index, const GBuffer* given, FrameTiming timing) {
     SOMBRA_CHECK_EQ(world.lights.size(), gbuffer_.targets().lightCount);
     // Methods, G-buffer and shading work in the scene's local frame.
     FrameView frame = world;
@@ -106,7 +119,7 @@ class FrameLoop {
 
       cmd.reset();
       cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-      timer_.begin(*cmd, slot, index);
+      timer_.begin(*cmd, slot, index, timing);
       gbuffer_.record(*cmd, view);
       if (given) recordGivenGBuffer(*cmd, slot, *given);
       timer_.mark(*cmd, slot, stage::kGBuffer);
@@ -125,6 +138,7 @@ class FrameLoop {
       }
       shading_.record(*cmd, slot, frame.lights);
       timer_.mark(*cmd, slot, stage::kShading);
+      timer_.end(*cmd, slot);
       if (doubts_) doubts_->record(*cmd, slot);
       cmd.end();
     } catch (...) {
@@ -226,6 +240,7 @@ class FrameLoop {
   std::unique_ptr<DoubtCounter> doubts_;  // with countDoubts
   vk::raii::CommandBuffers commands_;
   std::vector<vk::raii::Fence> fences_;
+  Timing timing_;
   StageTimer timer_;
   std::map<uint32_t, CpuSums> cpuSums_;
   std::map<uint32_t, CpuSums> countSums_;  // the methods' counts, as the CPU times
@@ -233,6 +248,7 @@ class FrameLoop {
   Buffer doubtByte_;                        // kMaskDoubt as the mask stores it, for forced doubt
   std::array<uint32_t, kFramesInFlight> slotFrame_{};  // the frame index each slot last held
   uint64_t submitted_ = 0;
+  uint64_t bothCalls_ = 0;  // Timing::Both: which timing goes first
 };
 
 void FrameLoop::checkGivenGBuffer(const GBuffer& given) const {

@@ -247,9 +247,9 @@ std::vector<OptionRow> hssvTable() {
   return {
       choice<S::Ids>(O::HssvIds, "hssv-ids", SOMBRA_MEMBER(hssv.ids),
                      {{S::Ids::Compressed, "compressed"}, {S::Ids::Expanded, "expanded"}},
-                     "hssv: the octree's delta-coded edge IDs on the GPU as nibble varints, decoded by the silhouette "
-                     "kernel, or expanded to one uint32 each (about 2.7 times the memory; the mask is the same for "
-                     "each)"),
+                     "hssv: the octree's edge IDs on the GPU in blocks of up to 64 bit-packed offsets from each "
+                     "block's first, decoded by the silhouette kernel one per invocation, or expanded to one uint32 "
+                     "each (about twice the memory; the mask is the same for each)"),
   };
 }
 

@@ -133,7 +133,8 @@ struct LightGridOptions {
 };
 
 struct HssvOptions {
-  // --hssv-ids: the octree's edge IDs on the GPU as nibble varints, or expanded to 32 bits.
+  // --hssv-ids: the octree's edge IDs on the GPU in blocks of bit-packed offsets, or expanded
+  // to 32 bits (hssv_octree_buffers.hpp).
   enum class Ids { Compressed, Expanded };
 
   Ids ids = Ids::Compressed;
@@ -183,6 +184,19 @@ struct TestHooks {
   uint64_t lightGridNodes = 0;
 };
 
+// How the GPU times a frame (MethodOptions::timing). Timing never changes the masks or the image:
+// no pass relies on the timer for its ordering.
+enum class Timing {
+  Off,     // no timestamps: stageMs holds the CPU stages alone
+  Stages,  // a timestamp and an execution barrier after every stage: each stage, "total" and "shadow"
+  Frame,   // two timestamps, at the frame's start and end, nothing between the stages: "total_frame"
+  Both,    // every frame rendered twice, timed Stages and Frame (which first alternates): all of the above
+};
+
+// "off" | "stages" | "frame" | "both"; throws InputError("--timing", ...) for another spelling.
+Timing parseTiming(const std::string& spelling);
+const char* toString(Timing timing);
+
 // A value other than the default of an option the method does not take (MethodTraits::options)
 // is an OptionError.
 struct MethodOptions {
@@ -201,9 +215,7 @@ struct MethodOptions {
 
   uint32_t warmupFrames = 2;    // rendered first, their times discarded
   uint32_t measuredFrames = 3;  // > 0; stage times are means over these
-  // Timestamps per stage. Off, stageMs holds nothing and the masks are the same: no pass relies
-  // on the timer for its ordering.
-  bool timing = true;
+  Timing timing = Timing::Stages;
 };
 
 struct OptionSchema {

@@ -4,12 +4,15 @@
 #include <optional>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "compute_stage.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/octree/geometry.hpp"
-#include "sombra/util/check.hpp"
+#include "sombra/octree/instance_planes.hpp"
+#include "sombra/octree/outside_geometry.hpp"
 #include "stencil/silhouette_volume.hpp"
 
 namespace sombra::gpu {
@@ -25,32 +28,44 @@ struct BruteForceParameters {
 struct RangesParameters {
   uint32_t lowestVoxel;
   uint32_t maxWorkGroups;
+  uint32_t nodeBase;
 };
 
 struct SilhouetteParameters {
   glm::vec4 light;
   uint32_t verticesPerCopy;
+  uint32_t slotCount;
 };
 
+// Depth 4 inside the box; lights outside it and directional lights traverse the outside
+// hierarchy's face trees of depth 2 (docs/PERFORMANCE.md: depth 2 tests about a third of the
+// instances there, depth 3 a fifth for 4 to 5 times the memory and build time).
 OctreeParameters octreeParameters() {
   OctreeParameters p;
   p.depth = 4;
-  p.outsideDepth = 0;  // lights outside the box take the fallback
+  p.outsideDepth = 2;
   return p;
 }
 
-// hssv_silhouette.comp.glsl over 8 buffers (bound with the octree), its specialisation constant 0
+// hssv_silhouette.comp.glsl over 6 buffers (bound with the octree), its specialisation constant 0
 // (kCompressed) saying whether the octree's IDs are compressed.
 ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding) {
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
   const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
-  return computeStageLayout<8>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
+  return computeStageLayout<6>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
 }
 
 // The octree's buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
-  OctreePath(const Context& context, const Octree& octree, HssvIds encoding) : octree(context, octree, encoding) {
+  OctreePath(const Context& context, const Octree& octree, const InstancePlanes& instancePlanes, HssvIds encoding,
+             bool withOutside)
+      : octree(context, octree, encoding, withOutside) {
+    slotCount = instancePlanes.slotCount();
+    const glm::vec4* first = instancePlanes.slots(0);
+    slotPlanes = uploadStorage(
+        context, std::vector<glm::vec4>(first, first + size_t{instancePlanes.instanceCount()} * slotCount), {},
+        "hssv slot planes");
     using Usage = vk::BufferUsageFlagBits;
     ranges = context.createBuffer(vk::DeviceSize(this->octree.maxRanges) * sizeof(glm::uvec4), Usage::eStorageBuffer,
                                   Memory::DeviceLocal);
@@ -59,6 +74,9 @@ struct OctreePath {
   }
 
   HssvOctreeBuffers octree;
+  // The slot planes of every instance (InstancePlanes), what a PE test reads.
+  Buffer slotPlanes;
+  uint32_t slotCount = 0;
   Buffer ranges;  // uvec4 per edge range, rewritten every frame
   Buffer header;  // the second kernel's VkDispatchIndirectCommand and the range count
 };
@@ -72,7 +90,9 @@ class HssvMethod final : public ShadowMethod {
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
         encoding_(setup.options.hssv.ids),
-        geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale) {
+        geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale),
+        outside_(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
+                 octreeParameters().outsideFar) {
     const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
     bruteForce_ = computeStage<5>(context_, shader_cssv_silhouette_comp(),
@@ -84,13 +104,13 @@ class HssvMethod final : public ShadowMethod {
     silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
-  // The octree is built and uploaded the first time a light is inside its box, so that a scene
-  // only ever lit from outside never pays for it.
+  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
+  // so that a scene only ever lit beyond them never pays for it.
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
                std::map<std::string, double>&) override {
-    if (path_) return;
+    if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
-      if (lowestVoxel(light)) {
+      if (lowestNode(light, true)) {
         createPath();
         return;
       }
@@ -102,14 +122,15 @@ class HssvMethod final : public ShadowMethod {
     const vk::CommandBuffer cmd = frame.cmd;
     silhouetteVolume_.recordReset(cmd);
     const uint32_t perCopy = SilhouetteVolume::verticesPerCopy(frame.light);
-    const std::optional<uint64_t> lowest = lowestVoxel(frame.light);
+    const std::optional<TreeNode> lowest =
+        path_ ? lowestNode(frame.light, path_->octree.treeCount() > 1) : std::nullopt;
     if (lowest) {
-      SOMBRA_CHECK(path_.has_value());
       // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                     Access::eShaderStorageWrite);
-      rangesStage_.dispatch(cmd, RangesParameters{uint32_t(*lowest), maxWorkGroups_}, 1);
+      rangesStage_.dispatch(
+          cmd, RangesParameters{uint32_t(lowest->node), maxWorkGroups_, path_->octree.nodeBase[lowest->tree]}, 1);
       frame.mark(stage::kEdgeRanges);
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
@@ -118,7 +139,7 @@ class HssvMethod final : public ShadowMethod {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
-                                              SilhouetteParameters{frame.light, perCopy});
+                                              SilhouetteParameters{frame.light, perCopy, path_->slotCount});
       cmd.dispatchIndirect(*path_->header.buffer, 0);
     } else if (const uint32_t count = adjacency_.instanceCount; count > 0) {
       bruteForce_.dispatch(cmd, BruteForceParameters{frame.light, count, perCopy}, (count + 63) / 64);
@@ -129,24 +150,52 @@ class HssvMethod final : public ShadowMethod {
 
   uint64_t memoryBytes() const override {
     uint64_t bytes = adjacency_.bytes() + volumes_.memoryBytes() + silhouetteVolume_.memoryBytes();
-    if (path_) bytes += path_->octree.bytes() + path_->ranges.size + path_->header.size;
+    if (path_) bytes += path_->octree.bytes() + path_->slotPlanes.size + path_->ranges.size + path_->header.size;
     return bytes;
   }
 
  private:
-  std::optional<uint64_t> lowestVoxel(const glm::vec4& light) const {
-    return light.w != 0.0f ? geometry_.lowestVoxel(glm::vec3(light) / light.w) : std::nullopt;
+  // Tree 0 is the octree, 1 + f the outside hierarchy's face f (HssvOctreeBuffers).
+  struct TreeNode {
+    uint32_t tree;
+    uint64_t node;
+  };
+  // withOutside: the outside hierarchy's cells too.
+  std::optional<TreeNode> lowestNode(const glm::vec4& light, bool withOutside) const {
+    if (light.w != 0.0f)
+      if (const std::optional<uint64_t> voxel = geometry_.lowestVoxel(glm::vec3(light) / light.w))
+        return TreeNode{0, *voxel};
+    if (!withOutside) return std::nullopt;
+    const glm::vec4 point = light.w != 0.0f ? glm::vec4(glm::vec3(light) / light.w, 1.0f) : light;
+    if (const std::optional<OutsideCell> cell = outside_.cell(point)) return TreeNode{1 + cell->face, cell->node};
+    return std::nullopt;
   }
 
+  // The outside hierarchy is left out where the IDs with it would exceed maxStorageBufferRange (its
+  // lights take brute force), and the whole path where the octree's alone would or its slot planes
+  // would (every light takes brute force); either is a warning.
   void createPath() {
-    path_.emplace(context_, scene_.octree(octreeParameters()), encoding_);
+    pathTried_ = true;
+    const Octree& octree = scene_.octree(octreeParameters());
+    const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
+    const InstancePlanes planes(scene_.adjacency());
+    if (uint64_t{planes.instanceCount()} * planes.slotCount() * sizeof(glm::vec4) > range ||
+        HssvOctreeBuffers::idBytes(octree, encoding_, false) > range) {
+      spdlog::warn("hssv: the octree's buffers exceed maxStorageBufferRange ({} MB); every light takes brute force",
+                   range >> 20);
+      return;
+    }
+    const bool withOutside = HssvOctreeBuffers::idBytes(octree, encoding_, true) <= range;
+    if (!withOutside)
+      spdlog::warn("hssv: the outside hierarchy's IDs exceed maxStorageBufferRange ({} MB); lights outside the "
+                   "octree take brute force",
+                   range >> 20);
+    path_.emplace(context_, octree, planes, encoding_, withOutside);
     OctreePath& p = *path_;
-    const AdjacencyBuffers& a = adjacency_;
     const SilhouetteVolume& v = silhouetteVolume_;
     bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
-    bindBuffers<8>(context_, silhouetteStage_,
-                   {&p.ranges, &p.header, &p.octree.ids, &a.instances, &a.opposites, &a.planes, &v.command(),
-                    &v.copies()});
+    bindBuffers<6>(context_, silhouetteStage_,
+                   {&p.ranges, &p.header, &p.octree.ids, &p.slotPlanes, &v.command(), &v.copies()});
   }
 
   const Context& context_;
@@ -156,11 +205,13 @@ class HssvMethod final : public ShadowMethod {
   SilhouetteVolume silhouetteVolume_;
   HssvIds encoding_;
   OctreeGeometry geometry_;
-  std::optional<OctreePath> path_;  // once a light was inside the octree
+  OutsideGeometry outside_;          // as the octree's outside hierarchy has it
+  std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
+  bool pathTried_ = false;          // createPath() ran, path_ or not
   ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
   ComputeStage silhouetteStage_;
   uint32_t maxWorkGroups_ = 0;
-  ComputeStage bruteForce_;  // lights outside the octree
+  ComputeStage bruteForce_;  // lights beyond the octree and its outside hierarchy
 };
 
 }  // namespace
