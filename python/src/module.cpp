@@ -27,6 +27,10 @@ PYBIND11_MODULE(_sombra, m) {
       if (error) std::rethrow_exception(error);
     } catch (const CLI::ParseError& e) {
       PyErr_SetString(inputError.ptr(), e.what());
+    } catch (const sombra::gpu::OptionError& e) {
+      // The library names a method option by its schema; as on the CLI, the message names its flag.
+      const std::string message = sombra::gpu::optionSchema(e.option()).flag + ": " + e.problem();
+      PyErr_SetString(inputError.ptr(), message.c_str());
     }
   });
 

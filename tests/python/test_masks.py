@@ -45,7 +45,7 @@ def test_masks_and_image_are_the_clis(scene_index, method, options, flags, scene
     assert result.method == method
     assert result.stage_ms["shadow"] > 0.0
     if method == "rt-cpu":
-        assert result.device == "" and result.memory_bytes == {}
+        assert result.device.startswith("CPU: ") and result.memory_bytes == {"rt-cpu": 0}
     else:
         assert result.device == renderer.device_name and result.memory_bytes[method] > 0
 
