@@ -15,6 +15,7 @@ function(sombra_tests module)
     target_compile_definitions(${name} PRIVATE SOMBRA_SCENES_DIR="${SOMBRA_SCENES_DIR}"
       SOMBRA_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scene/regressions")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+    set_property(GLOBAL APPEND PROPERTY sombra_tests_of_${module} ${name})
   endforeach()
 endfunction()
 
@@ -26,6 +27,14 @@ sombra_tests(silhouette sombra::silhouette)
 sombra_tests(shadow_volume sombra::shadow_volume sombra::reference)
 sombra_tests(reference sombra::reference sombra::topology)
 sombra_tests(octree sombra::octree)
+# The core modules' test programs alone, which scripts/test builds and runs again under the
+# sanitizers (without the GPU tests, the CLI and the benchmarks).
+set(core_test_programs)
+foreach(module util image scene topology silhouette shadow_volume octree reference)
+  get_property(programs GLOBAL PROPERTY sombra_tests_of_${module})
+  list(APPEND core_test_programs ${programs})
+endforeach()
+add_custom_target(sombra_core_tests DEPENDS ${core_test_programs})
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
 # The referee's filters (core/src/reference), tested directly.
 target_include_directories(filtered_predicates_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src/reference)

@@ -21,7 +21,7 @@
 namespace sombra {
 namespace {
 
-static_assert(kIdBytesPadding > kIdReadAhead, "a tree's IDs decode within its bytes");
+static_assert(kIdBytesPadding >= kIdReadAhead, "a tree's IDs decode within its bytes");
 
 // A set of a node under construction: child mask and multiplicity (0: PE), ordered for a
 // deterministic file.

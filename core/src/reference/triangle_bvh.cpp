@@ -61,7 +61,8 @@ void setNodeBounds(void* node, const RTCBounds** bounds, unsigned int childCount
 }
 
 void* createLeaf(RTCThreadLocalAllocator allocator, const RTCBuildPrimitive* primitives, size_t count, void*) {
-  void* memory = rtcThreadLocalAlloc(allocator, sizeof(BuildLeaf), alignof(BuildLeaf));
+  // Aligned as an inner node: the build reads every child's `leaf` through a BuildNode pointer.
+  void* memory = rtcThreadLocalAlloc(allocator, sizeof(BuildLeaf), alignof(BuildNode));
   auto* leaf = new (memory) BuildLeaf;
   leaf->count = uint32_t(count);
   for (size_t i = 0; i < count; ++i) leaf->ids[i] = primitives[i].primID;

@@ -16,7 +16,7 @@ namespace sombra {
 inline constexpr uint32_t kIdBlock = 16;
 
 // Bytes a decoder may read past the last block of a tree's IDs (the trees' padding, octree.hpp).
-inline constexpr uint32_t kIdReadAhead = 7;
+inline constexpr uint32_t kIdReadAhead = 8;  // a word read at the last delta, which may take no bits
 
 // Appends the blocks of the ascending `ids` (at least one) to out.
 inline void appendIdBlocks(const std::vector<uint32_t>& ids, std::vector<uint8_t>& out) {
