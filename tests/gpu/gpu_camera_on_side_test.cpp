@@ -42,15 +42,6 @@ gpu::MethodOptions options(const std::string& method, const std::string& countin
   return o;
 }
 
-Camera lookingAt(const glm::vec3& position, const glm::vec3& target) {
-  Camera c;
-  c.position = position;
-  c.direction = target - position;
-  c.up = glm::vec3(0.0f, 1.0f, 0.0f);
-  c.fovYDegrees = 50.0f;
-  return c;
-}
-
 // The camera moved by `offset` times the scene's diagonal along the unit normal `n`.
 Camera beside(Camera c, const Scene& scene, const glm::vec3& n, double offset) {
   c.position = glm::vec3(glm::dvec3(c.position) + offset * double(scene.bounds().diagonal()) * glm::dvec3(n));
@@ -70,7 +61,7 @@ struct SideCameras {
 // x = 1: that edge's side lies in the plane x = 1, which holds the camera exactly.
 SideCameras occluderEdgePlane() {
   SideCameras s{"occluder-edge-plane", test::groundAndOccluder({1.0f, 10.0f, 0.0f, 1.0f}), {}, {}, false, true};
-  const Camera on = lookingAt({1.0f, 0.5f, 0.0f}, {1.0f, 0.0f, -1.0f});
+  const Camera on = test::lookingAt({1.0f, 0.5f, 0.0f}, {1.0f, 0.0f, -1.0f});
   const glm::vec3 n(1.0f, 0.0f, 0.0f);
   s.cameras = {on, beside(on, s.scene, n, 1e-6), beside(on, s.scene, n, -1e-6)};
   s.clear = {beside(on, s.scene, n, 1e-2), beside(on, s.scene, n, -1e-2)};
@@ -94,7 +85,7 @@ SideCameras silhouettePlanes() {
     const glm::vec3 on = m + 0.15f * (m - light);
     if (on.y < 0.05f) continue;
     const glm::vec3 n = glm::normalize(glm::cross(b - a, light - a));
-    const Camera c = lookingAt(on, centre);
+    const Camera c = test::lookingAt(on, centre);
     for (const double offset : {0.0, 1e-6, -1e-6}) s.cameras.push_back(beside(c, s.scene, n, offset));
     s.clear.push_back(beside(c, s.scene, n, 1e-2));
     ++picked;
@@ -156,7 +147,7 @@ TEST(GpuCameraOnSide, PathThroughAShadowBoundary) {
   const ExactReferee referee(scene);
   std::vector<Camera> path;
   for (const double x : {0.9, 0.999, 1.0 - 1e-5, 1.0 - 1e-6, 1.0, 1.0 + 1e-6, 1.0 + 1e-5, 1.001, 1.1})
-    path.push_back(lookingAt({float(x), 0.5f, 0.2f}, {float(x) + 0.3f, 0.0f, -1.0f}));
+    path.push_back(test::lookingAt({float(x), 0.5f, 0.2f}, {float(x) + 0.3f, 0.0f, -1.0f}));
   for (const std::string& method : stencilMethods())
     EXPECT_EQ(wrongPixels(renderer, referee, scene, path, options(method, "auto", "auto"), method), 0u) << method;
   test::expectNoValidationErrors(renderer);
@@ -169,8 +160,8 @@ TEST(GpuCameraOnSide, CameraInsideMoreThan255Volumes) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = makeProceduralScene("stack:256");
   const ExactReferee referee(scene);
-  const std::vector<Camera> cameras = {lookingAt({0.0f, 0.5f, 0.0f}, {3.0f, 0.0f, 1.0f}),
-                                       lookingAt({0.3f, 0.9f, -0.2f}, {-2.0f, 0.0f, -3.0f})};
+  const std::vector<Camera> cameras = {test::lookingAt({0.0f, 0.5f, 0.0f}, {3.0f, 0.0f, 1.0f}),
+                                       test::lookingAt({0.3f, 0.9f, -0.2f}, {-2.0f, 0.0f, -3.0f})};
   for (const std::string& method : stencilMethods())
     for (const char* counting : {"auto", "zpass"})
       wrongPixels(renderer, referee, scene, cameras, options(method, counting, "auto"), method + " " + counting);

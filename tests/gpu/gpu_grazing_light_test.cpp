@@ -34,29 +34,20 @@ struct GrazedFace {
   Camera camera;       // sees the face's lit side
 };
 
-Camera looking(const glm::vec3& position, const glm::vec3& target) {
-  Camera c;
-  c.position = position;
-  c.direction = target - position;
-  c.up = glm::vec3(0.0f, 1.0f, 0.0f);
-  c.fovYDegrees = 50.0f;
-  return c;
-}
-
 GrazedFace loneQuad() {
-  GrazedFace f{"lone quad", {}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0.015f}, 20.0f, looking({0.0f, 2.0f, 3.0f}, {0, 0, 0})};
+  GrazedFace f{"lone quad", {}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0.015f}, 20.0f, test::lookingAt({0.0f, 2.0f, 3.0f}, {0, 0, 0})};
   test::addQuad(f.scene, "quad", {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1});
   return f;
 }
 
 GrazedFace groundBesideABox() {
   return {"ground beside a box", makeProceduralScene("box"), {0, 0, 0}, {0, 1, 0}, {-1, 0, 0.35f}, 30.0f,
-          looking({4.0f, 3.0f, 3.0f}, {0.5f, 0.0f, -0.5f})};
+          test::lookingAt({4.0f, 3.0f, 3.0f}, {0.5f, 0.0f, -0.5f})};
 }
 
 GrazedFace boxTop() {
   return {"box top", makeProceduralScene("box"), {0, 2, 0}, {0, 1, 0}, {-1, 0, 0.25f}, 30.0f,
-          looking({1.5f, 4.5f, 2.0f}, {0.0f, 2.0f, 0.0f})};
+          test::lookingAt({1.5f, 4.5f, 2.0f}, {0.0f, 2.0f, 0.0f})};
 }
 
 GrazedFace defaultGround() {

@@ -23,6 +23,16 @@ inline void addQuad(Scene& scene, const char* name, glm::vec3 a, glm::vec3 b, gl
   scene.meshes.push_back({name, first, 2, glm::vec3(0.8f)});
 }
 
+// A camera at `position` looking at `target`, y up, 50 degrees of vertical field of view.
+inline Camera lookingAt(const glm::vec3& position, const glm::vec3& target) {
+  Camera c;
+  c.position = position;
+  c.direction = target - position;
+  c.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  c.fovYDegrees = 50.0f;
+  return c;
+}
+
 inline constexpr float kGroundHalf = 10.0f;    // ground: y = 0, |x|, |z| <= 10
 inline constexpr float kOccluderHalf = 1.0f;   // occluder: y = kOccluderY, |x|, |z| <= 1
 inline constexpr float kOccluderY = 1.0f;

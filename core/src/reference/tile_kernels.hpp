@@ -12,6 +12,12 @@
 namespace sombra::tile_kernels {
 
 constexpr uint32_t kTileRays = 256;
+// A tile of the G-buffer: kTileSide x kTileSide pixels, each kernel's gather and its frustum.
+constexpr uint32_t kTileSide = 8;
+// Relative padding of every float bound for the bounds' own rounding.
+constexpr float kCullSlack = 0x1p-20f;
+// Above the flush-to-zero range, below any length that matters.
+constexpr float kTiny = 1e-30f;
 constexpr uint32_t kWords = kTileRays / 64;
 // Undecided (ray, triangle) pairs one tile keeps for the exact decision; beyond, the ray is
 // undecided as a whole.

@@ -33,9 +33,7 @@ HWY_BEFORE_NAMESPACE();
 namespace sombra::tile_kernels::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-constexpr float kCullSlack = 0x1p-20f;
-constexpr float kTiny = 1e-30f;
-constexpr uint32_t kSide = 8;  // tile side in pixels
+constexpr uint32_t kSide = kTileSide;
 constexpr uint32_t kRays = kSide * kSide;
 
 struct PrimaryFrustum {

@@ -58,9 +58,7 @@ namespace sombra::tile_kernels::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 constexpr float kEps = 0x1p-24f;
-constexpr float kCullSlack = 0x1p-20f;
-constexpr float kPad = 1.0f + 0x1p-20f;
-constexpr float kTiny = 1e-30f;  // above the flush-to-zero range, below any length that matters
+constexpr float kPad = 1.0f + kCullSlack;
 
 
 struct ShadowFrustum {
@@ -537,7 +535,7 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
 void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
                           uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                           ShadowTile& tile, uint32_t* pixel) {
-  constexpr uint32_t kSide = 8;
+  constexpr uint32_t kSide = kTileSide;
   const hn::CappedTag<float, kSide> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const size_t n = hn::Lanes(df);

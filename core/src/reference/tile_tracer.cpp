@@ -26,7 +26,7 @@
 namespace sombra {
 namespace {
 
-constexpr uint32_t kTileSide = 8;
+using tile_kernels::kTileSide;
 // Tiles per task: consecutive tiles of a row, so that the occluder cache carries over.
 constexpr uint32_t kTilesPerTask = 8;
 
