@@ -7,6 +7,11 @@
 
 SOMBRA_GLSL_BEGIN
 
+// The traversal's copy of the tree (dpsv_nodes.glslh): kTexelsPerNode texels of an rgba32ui
+// image kNodeImageWidth wide per node.
+SOMBRA_CONST uint kNodeImageWidth = 4096u;
+SOMBRA_CONST uint kTexelsPerNode = 3u;
+
 SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   SOMBRA_LIGHT_CONSTANTS
   uvec2 size;  // of the G-buffer

@@ -38,6 +38,20 @@ using Constants = glsl::DpsvConstants;
 uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); }
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
 uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles + 1); }
+// dpsv_nodes.glslh: the traversal's copy of the tree, kTexelsPerNode texels of 16 bytes per node,
+// in rows of kNodeImageWidth, a multiple of kRowAlignment of them: lavapipe allocates a 2D image's
+// rows so (6 rows took the memory of 8), and memoryEstimate() is then what it allocates.
+constexpr uint64_t kTexelBytes = 16;
+constexpr uint64_t kRowAlignment = 4;
+uint64_t nodeImageRows(uint64_t triangles) {
+  const uint64_t texels = std::max<uint64_t>(1, 4 * triangles * glsl::kTexelsPerNode);
+  const uint64_t rows = (texels + glsl::kNodeImageWidth - 1) / glsl::kNodeImageWidth;
+  return (rows + kRowAlignment - 1) / kRowAlignment * kRowAlignment;
+}
+uint64_t nodeImageBytes(uint64_t triangles) { return kTexelBytes * glsl::kNodeImageWidth * nodeImageRows(triangles); }
+uint64_t totalBytes(uint64_t triangles) {
+  return treeBytes(triangles) + buildStateBytes(triangles) + crossingBytes(triangles) + nodeImageBytes(triangles);
+}
 
 int stackSize(DpsvOptions::Traversal traversal) {
   switch (traversal) {
@@ -52,7 +66,7 @@ int stackSize(DpsvOptions::Traversal traversal) {
 uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t bytes = treeBytes(triangles);
-  const uint64_t total = bytes + buildStateBytes(triangles) + crossingBytes(triangles);
+  const uint64_t total = totalBytes(triangles);
   const vk::PhysicalDeviceMemoryProperties memory = setup.context.physicalDevice().getMemoryProperties();
   uint64_t heap = 0;
   for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
@@ -62,8 +76,8 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t budget = setup.options.memoryBudgetMiB;
   const std::string need =
       fmt::format("dpsv needs {} bytes: {} for the TOP tree of {} triangles, {} for its build, {} for its crossing "
-                  "ranges",
-                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles));
+                  "ranges, {} for the traversal's copy",
+                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), nodeImageBytes(triangles));
   if (budget > 0 && total > budget * kMiB)
     throw OptionError(MethodOption::MemoryBudget, fmt::format("{}, over the budget of {} MiB", need, budget));
   if (heap > 0 && total > heap)
@@ -74,6 +88,12 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
                       fmt::format("{}, the tree (or its build state) in one buffer over the device's "
                                   "maxStorageBufferRange of {} bytes",
                                   need, range));
+  const uint64_t side = setup.context.physicalDevice().getProperties().limits.maxImageDimension2D;
+  if (nodeImageRows(triangles) > side)
+    throw OptionError(MethodOption::MemoryBudget,
+                      fmt::format("{}, the traversal's copy an image of {} rows over the device's maxImageDimension2D "
+                                  "of {}",
+                                  need, nodeImageRows(triangles), side));
   return bytes;
 }
 
@@ -89,6 +109,9 @@ class DpsvMethod final : public ShadowMethod {
                                    Memory::DeviceLocal, "dpsv build state");
     crossings_ = context_.createBuffer(crossingBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                        Memory::DeviceLocal, "dpsv crossing ranges");
+    nodes_ = context_.createImage(glsl::kNodeImageWidth, uint32_t(nodeImageRows(scene_.triangleCount())),
+                                  vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
+                                  vk::ImageAspectFlagBits::eColor);
     const GBufferTargets& t = gbuffer_.targets();
     constants_.size = glm::uvec2(t.width, t.height);
     constants_.triangleCount = scene_.triangleCount();
@@ -133,6 +156,13 @@ class DpsvMethod final : public ShadowMethod {
     computeToCompute();
     run(depthsPipeline_);
     ComputeStage::dispatchRows(cmd, triangleGroups);
+    // Every texel the traversal reads is written anew (the previous light's traversal is done).
+    computeToCompute();
+    imageBarrier(cmd, *nodes_.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+                 vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
+                 Access::eShaderStorageWrite);
+    run(nodesPipeline_);
+    ComputeStage::dispatchRows(cmd, (4 * constants.triangleCount + 63) / 64);
     frame.mark(stage::kTreeBuild);
     computeToCompute();
     run(traversePipeline_);
@@ -148,7 +178,9 @@ class DpsvMethod final : public ShadowMethod {
     counts["dpsv_nodes_per_sample"] += samples > 0 ? double(counters_.sum(slot, 1)) / double(samples) : 0.0;
   }
 
-  uint64_t memoryBytes() const override { return tree_.size + build_.size + crossings_.size + counters_.memoryBytes(); }
+  uint64_t memoryBytes() const override {
+    return tree_.size + build_.size + crossings_.size + nodes_.bytes + counters_.memoryBytes();
+  }
 
   // The tree is built from the positions in every frame: only the coordinate scale moves.
   bool updatesOnMove() const override { return true; }
@@ -159,7 +191,7 @@ class DpsvMethod final : public ShadowMethod {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &tree_, &build_, &crossings_, &counters_.buffer()},
+                                 &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view},
                                 sizeof(Constants));
     // Specialisation constants 0, 1 and 2: the traversal's kStackSize, kCoherent and kCountWork
     // (dpsv_traverse.comp.glsl).
@@ -172,6 +204,7 @@ class DpsvMethod final : public ShadowMethod {
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
     depthsPipeline_ = bindings_.pipeline(context_, shader_dpsv_depths_comp());
+    nodesPipeline_ = bindings_.pipeline(context_, shader_dpsv_nodes_comp());
     traversePipeline_ = bindings_.pipeline(context_, shader_dpsv_traverse_comp(), &specialization);
   }
 
@@ -185,10 +218,12 @@ class DpsvMethod final : public ShadowMethod {
   Buffer tree_;
   Buffer build_;
   Buffer crossings_;
+  Image nodes_;
   ComputeBindings bindings_;
   vk::raii::Pipeline frustaPipeline_{nullptr};
   vk::raii::Pipeline buildPipeline_{nullptr};
   vk::raii::Pipeline depthsPipeline_{nullptr};
+  vk::raii::Pipeline nodesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
 };
 
@@ -197,7 +232,7 @@ class DpsvMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createDpsvMethod(const MethodSetup& setup) { return std::make_unique<DpsvMethod>(setup); }
 
 uint64_t dpsvMemoryEstimate(const WorkloadSize& size) {
-  return treeBytes(size.triangles) + buildStateBytes(size.triangles) + crossingBytes(size.triangles);
+  return totalBytes(size.triangles);
 }
 
 }  // namespace sombra::gpu

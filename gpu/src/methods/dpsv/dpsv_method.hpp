@@ -11,8 +11,8 @@ namespace sombra::gpu {
 
 // Per light: the triangles' shadow frusta ("frusta"), the tree, inserted in a fixed pseudo-random
 // order of the triangles (a permutation of their indices), so that the same scene and light give
-// the same tree bit for bit, and every node's least depth from the light ("tree_build"), the traversal with
-// options.dpsv ("traversal"). With options.workCounters it counts, summed over the frame's lights:
+// the same tree bit for bit, every node's least depth from the light and the traversal's copy of the
+// nodes, an image (dpsv_nodes.glslh) ("tree_build"), the traversal with options.dpsv ("traversal"). With options.workCounters it counts, summed over the frame's lights:
 // "dpsv_samples" (view samples traversed), "dpsv_nodes" (nodes their traversals enter, a node
 // skipped by its depth included), "dpsv_nodes_per_sample" (their quotient) and "dpsv_nodes_p99"
 // (the 99th percentile of one sample's nodes). Needs subgroupBallot. Throws OptionError(MemoryBudget, ...), naming

@@ -30,6 +30,7 @@ const uint kSamplesSum = 0u, kNodesSum = 1u, kWorkSums = 2u;
 
 #define kWorkCountersBinding 8
 #include "dpsv_common.glslh"
+#include "dpsv_nodes.glslh"
 #include "mask_values.glslh"
 #include "work_counters.glslh"
 
@@ -44,10 +45,44 @@ float sampleDepth;    // sampleLightDepth(): at least the exact sample's lightDe
 float nearestDepth;   // at most the exact sample's lightDepth(), 0 where not known
 uint enteredNodes = 0u;  // kCountWork
 
-// Whether the sample's ray, at plane values within [low, high], may cross edge node k of t within
-// the crossing range of its intersection child: the quotients by the sample's depth, whose exact
-// value lies in [nearestDepth, sampleDepth] (1e-4: the rounding of the quotients).
-bool crossesWithin(uint t, uint k, float low, float high) {
+// A node as the traversal reads it (dpsv_nodes.glslh).
+struct Node {
+  uint id;
+  vec4 plane;
+  float bound;
+  uvec2 range;  // an edge node's crossing range (-low, high bits); a capping node's rewound in x
+  float depth;  // the least lightDepth() under it
+  uvec2 children;
+  uint above, kind;  // the node above it and the kind of child this is of it
+};
+
+// Only the depth of `id` until loadNode(); a node's texels are read once per visit.
+Node nodeDepth(uint id) {
+  Node n;
+  n.id = id;
+  uvec4 t1 = imageLoad(nodes, nodeTexel(id, 1u));
+  n.bound = uintBitsToFloat(t1.x);
+  n.range = t1.yz;
+  n.depth = uintBitsToFloat(t1.w);
+  return n;
+}
+void loadNode(inout Node n) {
+  n.plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(n.id, 0u)));
+  uvec4 t2 = imageLoad(nodes, nodeTexel(n.id, 2u));
+  n.children = t2.xy;
+  n.above = t2.z;
+  n.kind = t2.w;
+}
+Node nodeAt(uint id) {
+  Node n = nodeDepth(id);
+  loadNode(n);
+  return n;
+}
+
+// Whether the sample's ray, at plane values within [low, high], may cross edge node n's plane
+// within the crossing range of its intersection child: the quotients by the sample's depth, whose
+// exact value lies in [nearestDepth, sampleDepth] (1e-4: the rounding of the quotients).
+bool crossesWithin(Node n, float low, float high) {
   bool point = pc.light.w != 0.0;
   if (point && !(nearestDepth > 0.0)) return true;
   float near = point ? nearestDepth : 1.0, far = point ? sampleDepth : 1.0;
@@ -55,62 +90,56 @@ bool crossesWithin(uint t, uint k, float low, float high) {
   high = high > 0.0 ? high / near : high / far;
   low -= 1e-4 * abs(low);
   high += 1e-4 * abs(high);
-  return !(high < -uintBitsToFloat(crossings[6u * t + 2u * k]) ||
-           low > uintBitsToFloat(crossings[6u * t + 2u * k + 1u]));
+  return !(high < -uintBitsToFloat(n.range.x) || low > uintBitsToFloat(n.range.y));
 }
 
-// The kinds of the children of `node` that the sample visits, bit c for kind c.
-uint visitedKinds(uint node) {
-  uint t = node / 4u, k = node % 4u;
-  if (k == 3u) return tree[t].slots[kFrontSlot] != kEmpty ? 1u : 0u;
-  // Only the node's plane and bound are read.
-  vec4 plane = tree[t].planes[k + 1u];
-  float low = planeValue(plane, lowCorner(plane, boxLo, boxHi));
-  float high = planeValue(plane, highCorner(plane, boxLo, boxHi));
-  float bound = tree[t].outer[k + 1u];
-  uint kinds = high < -bound ? 0u : 4u;
-  if (!(low > bound) && tree[t].slots[2u * k + 1u] != kEmpty) kinds |= 2u;
-  if (tree[t].slots[2u * k] != kEmpty && crossesWithin(t, k, low - bound, high + bound)) kinds |= 1u;
+// The kinds of the children of loaded node n that the sample visits, bit c for kind c.
+uint visitedKinds(Node n) {
+  if (n.id % 4u == 3u) return n.children.x != kEmpty ? 1u : 0u;
+  float low = planeValue(n.plane, lowCorner(n.plane, boxLo, boxHi));
+  float high = planeValue(n.plane, highCorner(n.plane, boxLo, boxHi));
+  uint kinds = high < -n.bound ? 0u : 4u;
+  if (!(low > n.bound) && n.children.y != kEmpty) kinds |= 2u;
+  if (n.children.x != kEmpty && crossesWithin(n, low - n.bound, high + n.bound)) kinds |= 1u;
   return kinds;
 }
 
-// Child `kind` of `node`.
-uint childOf(uint node, uint kind) {
-  uint t = node / 4u, k = node % 4u;
-  if (kind == 2u) return node + 1u;
-  return 4u * tree[t].slots[k == 3u ? kFrontSlot : 2u * k + kind];
-}
+// Child `kind` of loaded node n.
+uint childOf(Node n, uint kind) { return kind == 2u ? n.id + 1u : n.children[kind]; }
 
-// The first child of `node` of kind `from` or later that the sample visits: its node, and its
-// kind in `kind`; kEmpty if none.
-uint childFrom(uint node, uint from, out uint kind) {
-  uint kinds = visitedKinds(node) >> from;
+// The first child of loaded node n of kind `from` or later that the sample visits: its node, and
+// its kind in `kind`; kEmpty if none.
+uint childFrom(Node n, uint from, out uint kind) {
+  uint kinds = visitedKinds(n) >> from;
   kind = kinds == 0u ? kNoChild : from + uint(findLSB(kinds));
-  return kinds == 0u ? kEmpty : childOf(node, kind);
+  return kinds == 0u ? kEmpty : childOf(n, kind);
 }
 
-// The node above `node` and the kind of child `node` is of it.
-uint parentOf(uint node, out uint kind) {
-  uint t = node / 4u, k = node % 4u;
-  if (k > 0u) {
-    kind = 2u;
-    return node - 1u;
+bool skipped(Node n) { return sampleDepth < n.depth; }
+
+// shadowFrustum()'s frustum of capping node `cap`'s triangle: its plane and those of the edge
+// nodes before it.
+Frustum frustumAt(Node cap) {
+  Frustum f;
+  f.planes[0] = cap.plane;
+  f.outer[0] = cap.bound;
+  for (uint k = 0u; k < 3u; ++k) {
+    uint edge = cap.id - 3u + k;
+    f.planes[k + 1u] = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 0u)));
+    f.outer[k + 1u] = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 1u)).x);
   }
-  uint slot = tree[t].parent, above = slot / kSlotsPerTriangle, s = slot % kSlotsPerTriangle;
-  kind = s == kFrontSlot ? 0u : s % 2u;
-  return 4u * above + (s == kFrontSlot ? 3u : s / 2u);
+  uint rewound = cap.range.x;
+  f.side = rewound == 2u ? kOrientationUnknown : (rewound == 1u ? -1 : 1);
+  return f;
 }
 
-bool skipped(uint node) { return sampleDepth < uintBitsToFloat(tree[node / 4u].subtreeDepth[node % 4u]); }
-
-// The decision of capping node `node`'s triangle for the sample.
-uint cappingDecision(uint node) {
-  uint t = node / 4u;
-  Frustum f = frustumOf(t);
+// The decision of loaded capping node `cap`'s triangle for the sample.
+uint cappingDecision(Node cap) {
+  Frustum f = frustumAt(cap);
   uint k = classifyBounds(f, boxLo, boxHi);
   if (k == kOutside) return kLit;
   if (k == kInside) return kShadow;
-  return sampleDecision(view, t, f.side);
+  return sampleDecision(view, cap.id / 4u, f.side);
 }
 
 // Whether a triangle of the subtree of node `local`, which the sample visits, shadows it (kShadow),
@@ -119,14 +148,15 @@ uint verdictUnder(uint local) {
   uint verdict = kLit;
   uint stack[kStackSize > 0 ? kStackSize : 1];
   int top = 0;
-  uint node = local;
+  Node node = nodeDepth(local);
   bool entering = true;
   while (true) {
     if (entering) {
       entering = false;
       if (kCountWork) ++enteredNodes;
       if (!skipped(node)) {
-        if (node % 4u == 3u) {
+        loadNode(node);
+        if (node.id % 4u == 3u) {
           verdict = combined(verdict, cappingDecision(node));
           if (verdict == kShadow) return kShadow;
         }
@@ -134,7 +164,7 @@ uint verdictUnder(uint local) {
         if (kinds != 0u) {
           // Hand the children to the stack where they all fit, else go down the first.
           if (bitCount(kinds) > kStackSize - top) {
-            node = childOf(node, uint(findLSB(kinds)));
+            node = nodeDepth(childOf(node, uint(findLSB(kinds))));
             entering = true;
             continue;
           }
@@ -143,20 +173,22 @@ uint verdictUnder(uint local) {
           for (uint c = 0u; c < 3u; ++c)
             if ((kinds & (1u << c)) != 0u) stack[top++] = childOf(node, c);
         }
-      }
+      } else
+        loadNode(node);  // for the climb
     }
     // Done with `node`'s subtree: the next one on the stack, or up to the parent's next child.
-    if (node == local) {
+    if (node.id == local) {
       if (top == 0) return verdict;
-      local = node = stack[--top];
+      local = stack[--top];
+      node = nodeDepth(local);
       entering = true;
       continue;
     }
+    Node above = nodeAt(node.above);
     uint kind;
-    uint above = parentOf(node, kind);
-    uint next = childFrom(above, kind + 1u, kind);
+    uint next = childFrom(above, node.kind + 1u, kind);
     if (next != kEmpty) {
-      node = next;
+      node = nodeDepth(next);
       entering = true;
     } else
       node = above;
@@ -183,20 +215,20 @@ uint coherentVerdict(bool has) {
   uint verdict = kLit;
   while (top > 0) {
     --top;
-    uint node = subgroupBroadcastFirst(stack[top]);
+    Node node = nodeDepth(subgroupBroadcastFirst(stack[top]));
     bool dark = verdict == kShadow;
     bool enters = !dark && (wants[top / 32] & (1u << (top % 32))) != 0u;
     if (kCountWork && enters) ++enteredNodes;
     bool visits = enters && !skipped(node);
     if (!anyHere(visits)) continue;
-    if (node % 4u == 3u) {
+    loadNode(node);
+    if (node.id % 4u == 3u) {
       // frustumDecision(), its per-sample decision branched over where no sample needs it.
-      uint t = node / 4u;
-      Frustum f = frustumOf(t);
+      Frustum f = frustumAt(node);
       uint side = visits ? classifyBounds(f, boxLo, boxHi) : kOutside;
       bool test = side == kStraddles;
       if (side == kInside) verdict = kShadow;
-      if (anyHere(test) && test) verdict = combined(verdict, sampleDecision(view, t, f.side));
+      if (anyHere(test) && test) verdict = combined(verdict, sampleDecision(view, node.id / 4u, f.side));
       dark = verdict == kShadow;
       if (!anyHere(has && !dark)) return verdict;
       visits = visits && !dark;
@@ -206,8 +238,9 @@ uint coherentVerdict(bool has) {
     for (uint c = 0u; c < 3u; ++c)
       if (anyHere((kinds & (1u << c)) != 0u)) some |= 1u << c;
     if (bitCount(some) > kStackSize - top) {
-      for (uint c = 0u; c < 3u; ++c)
-        if ((kinds & (1u << c)) != 0u && verdict != kShadow) verdict = combined(verdict, verdictUnder(childOf(node, c)));
+      // One call in a loop of unknown count: not unrolled into three copies of verdictUnder.
+      for (uint left = kinds; left != 0u && verdict != kShadow; left &= left - 1u)
+        verdict = combined(verdict, verdictUnder(childOf(node, uint(findLSB(left)))));
       continue;
     }
     for (uint c = 0u; c < 3u; ++c) {  // in verdictUnder's order
