@@ -102,6 +102,74 @@ TEST(Shading, VectorShadingIsTheFormulaBitForBit) {
   }
 }
 
+TEST(Shading, VectorShadingOfRunsOfOneTriangleIsTheFormula) {
+  // Runs of one triangle of every length from 1 to 40 (vectors wholly on one triangle take its
+  // colour once, the others gather it), background runs among them, an unlit run, and an image
+  // width that splits vectors across rows.
+  std::mt19937 random(11u);
+  std::uniform_real_distribution<float> coordinate(-5.0f, 5.0f), unit(0.0f, 1.0f);
+  GBuffer g;
+  g.width = 333;
+  g.height = 61;
+  const size_t n = size_t(g.width) * g.height;
+  std::vector<glm::vec3> base(64);
+  for (glm::vec3& c : base) c = {unit(random), unit(random), unit(random)};
+  std::vector<uint8_t> mask;
+  for (uint32_t run = 0; g.triangle.size() < n; ++run) {
+    const uint32_t length = 1 + run % 40;
+    const bool hit = run % 7 != 3;
+    const uint32_t t = hit ? uint32_t(random() % base.size()) : GBuffer::kNoHit;
+    const uint8_t lit = run % 5 == 2 ? 0 : 1;
+    for (uint32_t k = 0; k < length && g.triangle.size() < n; ++k) {
+      g.triangle.push_back(t);
+      g.position.push_back(hit ? glm::vec3(coordinate(random), coordinate(random), coordinate(random)) : glm::vec3(0.0f));
+      g.normal.push_back(hit ? glm::normalize(glm::vec3(coordinate(random), coordinate(random), coordinate(random)))
+                             : glm::vec3(0.0f));
+      mask.push_back(lit);
+    }
+  }
+  const std::vector<glm::vec4> light = {{1.0f, 8.0f, -2.0f, 1.0f}};
+  const Image image = shadeGBuffer(g, {mask}, base, light);
+  EXPECT_EQ(image.pixels, shadedByFormula(g, {mask}, base, light));
+}
+
+TEST(Shading, VectorSrgbIsTheFormulaAroundEveryStep) {
+  // A surface facing a directional light along its normal has scale 0.15 + 0.85 * 1 = 1, so each
+  // pixel's value is its base colour: base colours a few floats around every step of the
+  // encoding, and the smallest floats, which encode as 0.
+  std::vector<float> values = {0.0f, 1e-38f, 1e-20f, 1e-5f, 1.0f};
+  for (int k = 1; k <= 255; ++k) {
+    uint32_t low = 0, high = 0x3f800000u;
+    while (low < high) {
+      const uint32_t middle = low + (high - low) / 2;
+      float v;
+      std::memcpy(&v, &middle, sizeof v);
+      if (linearToSrgb8Formula(v) >= k) high = middle;
+      else low = middle + 1;
+    }
+    for (uint32_t b = low - 3; b <= low + 3; ++b) {
+      float v;
+      std::memcpy(&v, &b, sizeof v);
+      values.push_back(v);
+    }
+  }
+  GBuffer g;
+  g.width = uint32_t(values.size());
+  g.height = 1;
+  std::vector<glm::vec3> base;
+  for (size_t i = 0; i < values.size(); ++i) {
+    base.push_back(glm::vec3(values[i], values[values.size() - 1 - i], values[(i * 7) % values.size()]));
+    g.triangle.push_back(uint32_t(i));
+    g.position.push_back(glm::vec3(0.0f));
+    g.normal.push_back(glm::vec3(0.0f, 1.0f, 0.0f));
+  }
+  const std::vector<uint8_t> mask(values.size(), 1);
+  const Image image = shadeGBuffer(g, mask, base, glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+  for (size_t i = 0; i < values.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      ASSERT_EQ(image.pixels[3 * i + c], linearToSrgb8Formula(base[i][c])) << "at " << base[i][c];
+}
+
 // Four pixels: lit facing the light, shadowed, lit at 60 degrees, background.
 GBuffer fourPixels() {
   GBuffer g;
@@ -164,6 +232,21 @@ TEST(Shading, RejectsMismatchedInputs) {
   EXPECT_THROW(shadeGBuffer(g, {1, 1, 1}, {glm::vec3(1.0f), glm::vec3(1.0f)}, glm::vec4(0, 1, 0, 0)),
                std::invalid_argument);
   EXPECT_THROW(shadeGBuffer(g, {1, 1, 1, 1}, {glm::vec3(1.0f)}, glm::vec4(0, 1, 0, 0)), std::invalid_argument);
+  // A triangle without a colour far into a large image, the message naming it.
+  GBuffer large;
+  large.width = 1000;
+  large.height = 100;
+  large.triangle.assign(100000, 0);
+  large.position.assign(100000, glm::vec3(0.0f));
+  large.normal.assign(100000, glm::vec3(0.0f, 1.0f, 0.0f));
+  large.triangle[77777] = 5;
+  large.triangle[88888] = 6;
+  try {
+    shadeGBuffer(large, std::vector<uint8_t>(100000, 1), {glm::vec3(1.0f)}, glm::vec4(0, 1, 0, 0));
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "shadeGBuffer: triangle 5 has no base colour (1 given)");
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -32,13 +33,16 @@ float floatOf(uint32_t b) {
 // at least k (non-negative floats are ordered like their bit patterns, and the formula never
 // decreases). For the lookup, start[b] is the value at the start of bucket b, the floats in
 // [0, 1] sharing their top bits (bits >> kShift), from which a lookup steps up; with 8 mantissa
-// bits per bucket it rarely has to.
+// bits per bucket it rarely has to. The vectors' table (shading_kernels::SrgbBuckets) holds per
+// bucket its start and the float where it steps up, from the bucket below step[1]'s (below which
+// every float encodes as 0), 3.3k buckets in the first-level cache: one lookup a value.
 constexpr int kShift = 15;
 
 struct SrgbTable {
   std::array<float, 257> step;
   std::vector<uint8_t> start;
-  std::vector<int32_t> wideStart;  // start, for vector gathers
+  uint32_t firstBucket = 0;  // the bucket below step[1]'s
+  std::vector<uint32_t> buckets;
 
   SrgbTable() {
     step[0] = 0.0f;
@@ -56,7 +60,17 @@ struct SrgbTable {
     step[256] = std::numeric_limits<float>::infinity();
     start.resize((bitsOf(1.0f) >> kShift) + 1);
     for (uint32_t b = 0; b < start.size(); ++b) start[b] = linearToSrgb8Formula(floatOf(b << kShift));
-    wideStart.assign(start.begin(), start.end());
+    firstBucket = (bitsOf(step[1]) >> kShift) - 1;
+    for (uint32_t b = firstBucket; b < start.size(); ++b) {
+      const uint32_t k = start[b];
+      uint32_t stepUp = 0x8000u;
+      if (k < 255 && bitsOf(step[k + 1]) >> kShift == b) {
+        stepUp = bitsOf(step[k + 1]) & ((1u << kShift) - 1u);
+        if (k + 1 < 255 && bitsOf(step[k + 2]) >> kShift == b)
+          throw std::logic_error("linearToSrgb8: two steps of the encoding in one bucket");
+      }
+      buckets.push_back(k << 16 | stepUp);
+    }
   }
 };
 
@@ -93,10 +107,6 @@ void shadeGBuffer(const GBuffer& gbuffer, const std::vector<const std::vector<ui
       throw std::invalid_argument(fmt::format("shadeGBuffer: {}x{} G-buffer with {} triangles, {} mask values",
                                               gbuffer.width, gbuffer.height, gbuffer.triangle.size(),
                                               mask->size()));
-  for (size_t i = 0; i < n; ++i)
-    if (gbuffer.triangle[i] != GBuffer::kNoHit && gbuffer.triangle[i] >= triangleBaseColor.size())
-      throw std::invalid_argument(fmt::format("shadeGBuffer: triangle {} has no base colour ({} given)",
-                                              gbuffer.triangle[i], triangleBaseColor.size()));
   if (out.width != gbuffer.width || out.height != gbuffer.height || out.channels != 3 || out.pixels.size() != 3 * n)
     out = Image(gbuffer.width, gbuffer.height, 3);
   const SrgbTable& table = srgbTable();
@@ -108,15 +118,26 @@ void shadeGBuffer(const GBuffer& gbuffer, const std::vector<const std::vector<ui
     const bool directional = light.w == 0.0f;
     shadingLights.push_back({directional, directional ? glm::vec3(light) : glm::vec3(light) / light.w, masks[l]->data()});
   }
-  const shading_kernels::SrgbSteps steps{table.step.data(), table.wideStart.data()};
+  const shading_kernels::SrgbBuckets steps{table.buckets.data(), table.firstBucket};
   // Vector lanes gather a colour even on the background: an empty list still needs one.
   static const glm::vec3 anyColor(0.0f);
   const float* colors = triangleBaseColor.empty() ? &anyColor.x : &triangleBaseColor.data()->x;
   const size_t width = gbuffer.width;
+  // The kernel checks every triangle's colour index as it goes: the first pixel without one.
+  std::atomic<size_t> invalid{n};
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, gbuffer.height, 8), [&](const auto& rows) {
-    shading_kernels::shadePixels(gbuffer, shadingLights.data(), shadingLights.size(), colors, steps, background,
-                                 rows.begin() * width, rows.end() * width, out.pixels.data());
+    const size_t last = rows.end() * width;
+    const size_t bad = shading_kernels::shadePixels(gbuffer, shadingLights.data(), shadingLights.size(), colors,
+                                                    triangleBaseColor.size(), steps, background,
+                                                    rows.begin() * width, last, out.pixels.data());
+    if (bad == last) return;
+    size_t seen = invalid.load();
+    while (bad < seen && !invalid.compare_exchange_weak(seen, bad)) {
+    }
   });
+  if (invalid.load() < n)
+    throw std::invalid_argument(fmt::format("shadeGBuffer: triangle {} has no base colour ({} given)",
+                                            gbuffer.triangle[invalid.load()], triangleBaseColor.size()));
 }
 
 Image shadeGBuffer(const GBuffer& gbuffer, const std::vector<std::vector<uint8_t>>& masks,

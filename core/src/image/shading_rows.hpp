@@ -9,11 +9,14 @@
 
 namespace sombra::shading_kernels {
 
-// linearToSrgb8's table: step[k] the least float the formula encodes as at least k (step[256] =
-// +inf), start[b] its value at the first float of bucket b (the floats in [0, 1] sharing bits >> 15).
-struct SrgbSteps {
-  const float* step;
-  const int32_t* start;
+// linearToSrgb8 by buckets of floats (the floats in [0, 1] sharing bits >> 15, bucket
+// firstBucket + b at bucket[b]): bucket[b] >> 16 is the formula's value at the bucket's first float
+// and bucket[b] & 0xffff the low 15 bits of the one float in the bucket where it steps up by one,
+// 0x8000 where it does not (it never steps twice in a bucket). Bucket firstBucket and the floats
+// below it encode as 0.
+struct SrgbBuckets {
+  const uint32_t* bucket;
+  uint32_t firstBucket;
 };
 
 // One light as the shading takes it: a point at `point` (w != 0, already divided) or a direction.
@@ -24,7 +27,11 @@ struct ShadingLight {
 };
 
 // Pixels [first, last) of the image: exactly the values of shadeGBuffer's per-pixel formula.
-void shadePixels(const GBuffer& gbuffer, const ShadingLight* lights, size_t lightCount, const float* baseColor,
-                 const SrgbSteps& srgb, const uint8_t* background, size_t first, size_t last, uint8_t* rgb);
+// baseColor holds colorCount colours (3 floats each, at least one); returns the first pixel of
+// the range whose triangle has none, `last` when every one has (such a pixel's bytes are not the
+// formula's).
+size_t shadePixels(const GBuffer& gbuffer, const ShadingLight* lights, size_t lightCount, const float* baseColor,
+                   size_t colorCount, const SrgbBuckets& srgb, const uint8_t* background, size_t first, size_t last,
+                   uint8_t* rgb);
 
 }  // namespace sombra::shading_kernels
