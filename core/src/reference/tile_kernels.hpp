@@ -87,7 +87,8 @@ struct OccluderCache {
 // sample and the light strictly on opposite sides of its plane and meets the segment (the ray,
 // for a directional light) in its closed interior. Every sign is taken from float arithmetic with
 // a bound on its rounding and on tile.sampleError; a sign the bound cannot tell leaves the pair
-// undecided. Padding lanes must hold finite values. `result` must be default-initialized.
+// undecided. Padding lanes up to the next multiple of 16 must hold 0 (q) and kNoTriangle or any
+// class (own). `result` must be default-initialized.
 void traceShadowTile(const TriangleBvh& bvh, const ShadowLight& light, const ShadowTile& tile,
                      OccluderCache& cache, ShadowTileResult& result);
 
@@ -136,7 +137,8 @@ void traceGBufferTile(const TriangleBvh& bvh, const GBufferTileView& view, uint3
 
 // The shadow tile of the 8x8 pixels from (x0, y0) of a G-buffer: its surface samples (background
 // skipped) in row order relative to the light's anchor, own = duplicateClass[triangle], the
-// samples' error the largest sampleUlp(); pixel[i] is ray i's pixel index.
+// samples' error the largest sampleUlp(); pixel[i] is ray i's pixel index (`pixel` holds
+// kTileRays entries; those past the rays may be overwritten).
 void gatherShadowTile(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
                       uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                       ShadowTile& tile, uint32_t* pixel);

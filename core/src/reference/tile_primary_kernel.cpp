@@ -97,8 +97,12 @@ void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, con
   const float* axes[3] = {dx, dy, dz};
   for (int k = 0; k < 3; ++k) {
     f.origin[k] = origin[k];
-    float lo = axes[k][0], hi = axes[k][0];
-    for (uint32_t i = 1; i < kRays; ++i) lo = std::min(lo, axes[k][i]), hi = std::max(hi, axes[k][i]);
+    auto low = hn::Load(df, axes[k]), high = low;
+    for (uint32_t i = uint32_t(n); i < kRays; i += uint32_t(n)) {
+      const auto d = hn::Load(df, axes[k] + i);
+      low = hn::Min(low, d), high = hn::Max(high, d);
+    }
+    float lo = hn::GetLane(hn::MinOfLanes(df, low)), hi = hn::GetLane(hn::MaxOfLanes(df, high));
     if (lo == 0.0f) lo = -kTiny;
     if (hi == 0.0f) hi = kTiny;
     f.invLow[k] = 1.0f / lo;

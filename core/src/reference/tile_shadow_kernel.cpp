@@ -382,15 +382,19 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
   const uint32_t vectors = uint32_t((tile.count + n - 1) / n);
   if (tile.count == 0 || bvh.empty()) return;
   RayBits active;
-  for (uint32_t i = 0; i < tile.count; ++i) active.set(i);
+  for (uint32_t w = 0; w < kWords; ++w) {
+    const uint32_t first = 64 * w;
+    active.word[w] = tile.count >= first + 64 ? ~0ull : tile.count > first ? (1ull << (tile.count - first)) - 1ull : 0ull;
+  }
 
-  // The tile's largest |q| per axis, for the bounds.
+  // The tile's largest |q| per axis, for the bounds (the padding lanes up to a multiple of 16
+  // hold 0).
   float q[3];
   for (int k = 0; k < 3; ++k) {
     const float* qk = k == 0 ? tile.qx : k == 1 ? tile.qy : tile.qz;
-    float big = 0.0f;
-    for (uint32_t i = 0; i < tile.count; ++i) big = std::max(big, std::abs(qk[i]));
-    q[k] = big;
+    auto big = hn::Zero(df);
+    for (uint32_t v = 0; v < vectors; ++v) big = hn::Max(big, hn::Abs(hn::Load(df, qk + v * n)));
+    q[k] = hn::GetLane(hn::MaxOfLanes(df, big));
   }
   ShadowFrustum f;
   FitFrustum(tile, active, light, q, f);
@@ -536,6 +540,8 @@ void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, u
                           uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                           ShadowTile& tile, uint32_t* pixel) {
   constexpr uint32_t kSide = kTileSide;
+  // Room for the whole stores past the last ray.
+  static_assert(kSide * kSide + kSide <= kTileRays);
   const hn::CappedTag<float, kSide> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const size_t n = hn::Lanes(df);
@@ -582,11 +588,14 @@ void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, u
       const auto classes = hn::GatherIndex(du, duplicateClass, hn::BitCast(hn::RebindToSigned<decltype(du)>(),
                                                                            hn::IfThenElseZero(surface, ids)));
       const auto index = hn::Iota(du, uint32_t(first + c));
-      hn::CompressStore(hn::Sub(x, lx), surfaceF, df, tile.qx + count);
-      hn::CompressStore(hn::Sub(y, ly), surfaceF, df, tile.qy + count);
-      hn::CompressStore(hn::Sub(z, lz), surfaceF, df, tile.qz + count);
-      hn::CompressStore(classes, surface, du, tile.own + count);
-      count += uint32_t(hn::CompressStore(index, surface, du, pixel + count));
+      // Compress and a whole store (the arrays have room past the tile's rays): a compressing store
+      // to memory is slow on some CPUs (AMD Zen 4).
+      hn::StoreU(hn::Compress(hn::Sub(x, lx), surfaceF), df, tile.qx + count);
+      hn::StoreU(hn::Compress(hn::Sub(y, ly), surfaceF), df, tile.qy + count);
+      hn::StoreU(hn::Compress(hn::Sub(z, lz), surfaceF), df, tile.qz + count);
+      hn::StoreU(hn::Compress(classes, surface), du, tile.own + count);
+      hn::StoreU(hn::Compress(index, surface), du, pixel + count);
+      count += uint32_t(hn::CountTrue(du, surface));
     }
   }
   tile.count = count;

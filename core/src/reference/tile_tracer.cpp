@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "flush_denormals.hpp"
 #include "pair_decision.hpp"
@@ -29,6 +30,35 @@ namespace {
 using tile_kernels::kTileSide;
 // Tiles per task: consecutive tiles of a row, so that the occluder cache carries over.
 constexpr uint32_t kTilesPerTask = 8;
+
+// The first pixel whose triangle is neither kNoHit nor below `count`; triangle.size() if none.
+size_t firstUnknownTriangle(const std::vector<uint32_t>& triangle, uint32_t count) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, triangle.size(), size_t(1) << 16), triangle.size(),
+      [&](const tbb::blocked_range<size_t>& r, size_t found) {
+        if (found < r.begin()) return found;
+        uint32_t bad = 0;  // whether the block has one, without a branch per pixel
+        for (size_t i = r.begin(); i != r.end(); ++i) bad |= uint32_t(triangle[i] != GBuffer::kNoHit && triangle[i] >= count);
+        if (!bad) return found;
+        for (size_t i = r.begin(); i != r.end(); ++i)
+          if (triangle[i] != GBuffer::kNoHit && triangle[i] >= count) return std::min(found, i);
+        return found;
+      },
+      [](size_t a, size_t b) { return std::min(a, b); });
+}
+
+// Brings the G-buffer rows of the tile at (x0, y0) towards the cache, for the next tile's gather.
+void prefetchTile(const GBuffer& gbuffer, uint32_t x0, uint32_t y0) {
+  const uint32_t rows = std::min(kTileSide, gbuffer.height - std::min(gbuffer.height, y0));
+  for (uint32_t row = 0; row < rows; ++row) {
+    const size_t first = size_t(y0 + row) * gbuffer.width + x0;
+    const char* position = reinterpret_cast<const char*>(gbuffer.position.data() + first);
+    for (uint32_t byte = 0; byte < kTileSide * sizeof(glm::vec3); byte += 64) __builtin_prefetch(position + byte);
+    __builtin_prefetch(position + kTileSide * sizeof(glm::vec3) - 1);
+    __builtin_prefetch(gbuffer.triangle.data() + first);
+    __builtin_prefetch(gbuffer.triangle.data() + first + kTileSide - 1);
+  }
+}
 
 // A ray the tile kernel left undecided: its pixel and the triangles it could not decide, or none
 // (overflow: too many to keep) when it must be traced again alone.
@@ -181,10 +211,10 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
                                             gbuffer.width, gbuffer.height, gbuffer.position.size(),
                                             gbuffer.triangle.size()));
   const uint32_t triangleCount = uint32_t(impl_->scene.triangles.size());
-  for (size_t i = 0; i < pixels; ++i)
-    if (gbuffer.triangle[i] != GBuffer::kNoHit && gbuffer.triangle[i] >= triangleCount)
-      throw std::invalid_argument(fmt::format("TileTracer::traceShadowMask: pixel {} lies on triangle {}, scene has {}",
-                                              i, gbuffer.triangle[i], triangleCount));
+  const size_t badPixel = firstUnknownTriangle(gbuffer.triangle, triangleCount);
+  if (badPixel < pixels)
+    throw std::invalid_argument(fmt::format("TileTracer::traceShadowMask: pixel {} lies on triangle {}, scene has {}",
+                                            badPixel, gbuffer.triangle[badPixel], triangleCount));
   if (mask.size() != pixels) mask.resize(pixels);
   TileShadowStats local;
 
@@ -231,6 +261,7 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
       tile_kernels::ShadowTile tile;
       uint32_t pixel[tile_kernels::kTileRays];
       for (uint32_t t = range.begin(); t != range.end(); ++t) {
+        if (t + 1 < tilesX * tilesY) prefetchTile(gbuffer, (t + 1) % tilesX * kTileSide, (t + 1) / tilesX * kTileSide);
         tile_kernels::gatherShadowTile(gbuffer.position.data(), gbuffer.triangle.data(), width, height,
                                        t % tilesX * kTileSide, t / tilesX * kTileSide, tileLight,
                                        bvh.duplicateClass(), tile, pixel);
