@@ -61,7 +61,7 @@ class FrameLoop {
         width_(width),
         height_(height),
         options_(options),
-        gbuffer_(context, scene, width, height, lightCount, options.frame.gbufferPlanes == FrameOptions::GBufferPlanes::Vertex),
+        gbuffer_(context, scene, width, height, lightCount, options.frame.gbufferPlanes),
         method_(createMethod(context, scene, gbuffer_, options)),
         shading_(context, scene, gbuffer_, options.frame.shadingGroup == FrameOptions::ShadingGroup::Row64 ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
         doubts_(countDoubts ? std::make_unique<DoubtCounter>(context, gbuffer_) : nullptr),
@@ -396,7 +396,8 @@ void FrameLoop::recordGivenGBuffer(vk::CommandBuffer cmd, uint32_t slot, const G
   }
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
-  memoryBarrier(cmd, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, Stage::eCopy, Access::eTransferWrite);
+  memoryBarrier(cmd, Stage::eColorAttachmentOutput | Stage::eComputeShader,
+                Access::eColorAttachmentWrite | Access::eShaderStorageWrite, Stage::eCopy, Access::eTransferWrite);
   const auto region = [&](vk::DeviceSize offset) {
     return vk::BufferImageCopy(offset, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
                                {0, 0, 0}, {t.width, t.height, 1});

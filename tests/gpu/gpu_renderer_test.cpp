@@ -199,10 +199,12 @@ TEST(GpuRenderer, ShadesOnTheGpuAsTheCpuShades) {
               1e-9);
 }
 
-// --gbuffer-planes: the plane of each triangle computed per vertex (non-indexed draw, flat) or per
-// fragment gives the same G-buffer bits, so the same masks and shaded image. A camera far from the
-// scene's centre and grazing views (spheres' silhouettes) exercise the rounding of the planes.
-TEST(GpuRenderer, GBufferPlanesPerVertexGiveTheBitsOfPlanesPerFragment) {
+// --gbuffer-planes: the plane of each triangle computed per vertex (non-indexed draw, flat), per
+// fragment, or per pixel after a visibility pass gives the same G-buffer bits, so the same masks
+// and shaded image. A camera far from the scene's centre and grazing views (spheres' silhouettes)
+// exercise the rounding of the planes.
+TEST(GpuRenderer, GBufferPlanesPerVertexPerFragmentAndPerPixelGiveTheSameBits) {
+  using Planes = gpu::FrameOptions::GBufferPlanes;
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const char* spec : {"default", "spheres:3x3:segments=16"}) {
     SCOPED_TRACE(spec);
@@ -210,19 +212,23 @@ TEST(GpuRenderer, GBufferPlanesPerVertexGiveTheBitsOfPlanesPerFragment) {
     for (const float distance : {1.0f, 3.0f}) {
       scene.camera.position = scene.bounds().center() + distance * (scene.camera.position - scene.bounds().center());
       gpu::MethodOptions fragment = test::singleFrame("cssv");
-      fragment.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Fragment;
-      gpu::MethodOptions vertex = fragment;
-      vertex.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Vertex;
+      fragment.frame.gbufferPlanes = Planes::Fragment;
       const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, fragment);
-      const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, vertex);
       uint64_t hits = 0;
       for (const uint32_t t : a.gbuffer.triangle) hits += t != GBuffer::kNoHit;
       EXPECT_GT(hits, uint64_t(kWidth) * kHeight / 32);
-      EXPECT_EQ(a.gbuffer.triangle, b.gbuffer.triangle);
-      EXPECT_EQ(a.gbuffer.position, b.gbuffer.position);
-      EXPECT_EQ(a.gbuffer.normal, b.gbuffer.normal);
-      EXPECT_EQ(a.masks, b.masks);
-      EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+      EXPECT_LT(hits, uint64_t(kWidth) * kHeight);
+      for (const Planes planes : {Planes::Vertex, Planes::Visibility}) {
+        SCOPED_TRACE(int(planes));
+        gpu::MethodOptions other = fragment;
+        other.frame.gbufferPlanes = planes;
+        const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, other);
+        EXPECT_EQ(a.gbuffer.triangle, b.gbuffer.triangle);
+        EXPECT_EQ(a.gbuffer.position, b.gbuffer.position);
+        EXPECT_EQ(a.gbuffer.normal, b.gbuffer.normal);
+        EXPECT_EQ(a.masks, b.masks);
+        EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+      }
     }
   }
   test::expectNoValidationErrors(renderer);

@@ -2,19 +2,15 @@
 // G-buffer samples with the visible triangle's plane computed by every fragment from the scene
 // buffers.
 #include "gbuffer_sample.glslh"
+#include "gbuffer_triangle.glslh"
 
-layout(set = 0, binding = 0, std430) readonly buffer Positions { float coordinates[]; };
-layout(set = 0, binding = 1, std430) readonly buffer Triangles { uint indices[]; };
-
-vec3 corner(uint triangle, uint k) {
-  uint v = indices[3 * triangle + k];
-  return vec3(coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]);
-}
+layout(location = 0) out vec4 outPosition;
+layout(location = 1) out vec4 outNormal;
+layout(location = 2) out uint outTriangle;
 
 void main() {
   uint triangle = uint(gl_PrimitiveID);
-  vec3 a = corner(triangle, 0);
-  vec3 u = corner(triangle, 1) - a, v = corner(triangle, 2) - a;
-  vec3 n = cross(u, v);
-  writeSample(triangle, n, dot(n, a - view.origin.xyz), normalize(n), a, length(u) * length(v) / length(n));
+  TrianglePlane t = trianglePlane(triangle, view.origin.xyz);
+  gbufferSample(gl_FragCoord.xy, t.n, t.numerator, t.unitNormal, t.a, t.shape, outPosition, outNormal);
+  outTriangle = triangle;
 }

@@ -23,11 +23,15 @@ constexpr vk::Format kMaskFormat = vk::Format::eR8Unorm;
 // pixels.
 constexpr float kVolumeDepthBias = 8.0f;
 
+// gbuffer_resolve.comp.glsl's work groups: this many pixels of one row.
+constexpr uint32_t kResolveGroup = 64;
+
 }  // namespace
 
 GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
-                         uint32_t lightCount, bool planesFromVertices)
-    : scene_(scene), planesFromVertices_(planesFromVertices) {
+                         uint32_t lightCount, FrameOptions::GBufferPlanes planes)
+    : scene_(scene), planes_(planes) {
+  using Planes = FrameOptions::GBufferPlanes;
   const auto& features = context.features();
   Context::require(features.depthStencilFormat != vk::Format::eUndefined, "the G-buffer",
                    "a D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT depth-stencil attachment");
@@ -82,10 +86,14 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   const vk::DescriptorSetLayout setLayout = *setLayout_;
   layout_ = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
 
+  const bool planesFromVertices = planes == Planes::Vertex;
+  const bool visibility = planes == Planes::Visibility;
   const vk::raii::ShaderModule vertex =
       context.shaderModule(planesFromVertices ? shader_gbuffer_planes_vert() : shader_gbuffer_vert());
   const vk::raii::ShaderModule fragment =
-      context.shaderModule(planesFromVertices ? shader_gbuffer_planes_frag() : shader_gbuffer_frag());
+      context.shaderModule(planesFromVertices ? shader_gbuffer_planes_frag()
+                           : visibility       ? shader_gbuffer_visibility_frag()
+                                              : shader_gbuffer_frag());
   const std::array stages = {
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vertex, "main"),
       vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *fragment, "main")};
@@ -107,26 +115,44 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
                                                       vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
                                                           vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA);
   const std::array blends = {noBlend, noBlend, noBlend};
-  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, blends);
+  // The visibility pass writes the triangle alone.
+  const vk::PipelineColorBlendStateCreateInfo blend({}, false, {}, visibility ? 1 : 3, blends.data());
   const std::array dynamic = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
   const vk::PipelineDynamicStateCreateInfo dynamicState({}, dynamic);
   const std::array colorFormats = {kPositionFormat, kPositionFormat, kTriangleFormat};
-  const vk::PipelineRenderingCreateInfo rendering(0, colorFormats, features.depthStencilFormat, features.depthStencilFormat);
+  const vk::PipelineRenderingCreateInfo rendering(0, visibility ? 1 : 3, visibility ? &colorFormats[2] : colorFormats.data(),
+                                                  features.depthStencilFormat, features.depthStencilFormat);
   vk::GraphicsPipelineCreateInfo info({}, stages, &vertexInput, &assembly, nullptr, &viewport, &raster, &multisample,
                                       &depth, &blend, &dynamicState, *layout_);
   info.pNext = &rendering;
   pipeline_ = context.createPipeline(info);
+  if (visibility) {
+    resolveBindings_ = computeBindings(context,
+                                       {&scene.positions(), &scene.triangles(), *targets_.triangle.view,
+                                        *targets_.position.view, *targets_.normal.view},
+                                       sizeof(ViewConstants));
+    resolve_ = resolveBindings_.pipeline(context, shader_gbuffer_resolve_comp());
+  }
 }
 
 void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
+  const bool visibility = planes_ == FrameOptions::GBufferPlanes::Visibility;
   const auto color = vk::ImageAspectFlagBits::eColor;
   const auto depthStencil = vk::ImageAspectFlagBits::eDepth | vk::ImageAspectFlagBits::eStencil;
-  // The previous frame's readers of these images are done with them (execution dependency).
-  for (const Image* image : {&targets_.position, &targets_.normal, &targets_.triangle})
+  // The previous frame's readers of these images are done with them (execution dependency). The
+  // visibility pass rasterizes the triangle alone; the resolve stores the samples.
+  const std::vector<const Image*> attachments =
+      visibility ? std::vector<const Image*>{&targets_.triangle}
+                 : std::vector<const Image*>{&targets_.position, &targets_.normal, &targets_.triangle};
+  for (const Image* image : attachments)
     imageBarrier(cmd, *image->image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal,
                  Stage::eAllCommands, {}, Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite);
+  if (visibility)
+    for (const Image* image : {&targets_.position, &targets_.normal})
+      imageBarrier(cmd, *image->image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
+                   Stage::eAllCommands, {}, Stage::eComputeShader, Access::eShaderStorageWrite);
   imageBarrier(cmd, *targets_.depthStencil.image, depthStencil, vk::ImageLayout::eUndefined,
                vk::ImageLayout::eDepthStencilAttachmentOptimal, Stage::eAllCommands, {},
                Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
@@ -148,14 +174,15 @@ void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const
                                           {}, {}, {}, vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore,
                                           vk::ClearValue(vk::ClearDepthStencilValue(0.0f, 0)));
   const vk::Rect2D area({0, 0}, {targets_.width, targets_.height});
-  cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, colors, &depth, &depth));
+  cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, visibility ? 1 : 3, visibility ? &colors[2] : colors.data(),
+                                       &depth, &depth));
   cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(targets_.width), float(targets_.height), 0.0f, 1.0f));
   cmd.setScissor(0, area);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipeline_);
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 0, *descriptorSet_, {});
   cmd.pushConstants<ViewConstants>(*layout_, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
                                    view);
-  if (planesFromVertices_) {
+  if (planes_ == FrameOptions::GBufferPlanes::Vertex) {
     if (scene_.triangleCount() > 0) cmd.draw(3 * scene_.triangleCount(), 1, 0, 0);
   } else {
     cmd.bindVertexBuffers(0, *scene_.positions().buffer, vk::DeviceSize(0));
@@ -164,11 +191,18 @@ void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const
   }
   cmd.endRendering();
 
-  for (const Image* image : {&targets_.position, &targets_.normal, &targets_.triangle})
+  const auto readers = Stage::eComputeShader | Stage::eFragmentShader | Stage::eCopy;
+  const auto reads = Access::eShaderStorageRead | Access::eTransferRead;
+  for (const Image* image : attachments)
     imageBarrier(cmd, *image->image, color, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eGeneral,
-                 Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite,
-                 Stage::eComputeShader | Stage::eFragmentShader | Stage::eCopy,
-                 Access::eShaderStorageRead | Access::eTransferRead);
+                 Stage::eColorAttachmentOutput, Access::eColorAttachmentWrite, readers, reads);
+  if (visibility) {
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *resolve_);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *resolveBindings_.layout, 0, *resolveBindings_.set, {});
+    cmd.pushConstants<ViewConstants>(*resolveBindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, view);
+    cmd.dispatch((targets_.width + kResolveGroup - 1) / kResolveGroup, targets_.height, 1);
+    memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, readers, reads);
+  }
   memoryBarrier(cmd, Stage::eLateFragmentTests, Access::eDepthStencilAttachmentWrite,
                 Stage::eEarlyFragmentTests | Stage::eLateFragmentTests,
                 Access::eDepthStencilAttachmentRead | Access::eDepthStencilAttachmentWrite);

@@ -3,8 +3,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "compute_stage.hpp"
 #include "context.hpp"
 #include "scene_resources.hpp"
+#include "sombra/gpu/method_options.hpp"
 #include "view.hpp"
 
 namespace sombra::gpu {
@@ -13,8 +15,8 @@ struct GBufferTargets {
   uint32_t width = 0;
   uint32_t height = 0;
   uint32_t lightCount = 1;
-  Image position;      // RGBA32F world position (w = 1; 0 on the background)
-  Image normal;        // RGBA32F unit normal facing the camera
+  Image position;      // RGBA32F sample position, w its error bound (gbuffer_sample.glslh); 0 on the background
+  Image normal;        // RGBA32F unit normal facing the camera (w = 0); 0 on the background
   Image triangle;      // R32_UINT scene triangle index, ~0u on the background
   // Reversed depth (cleared to 0), each sample's pushed a few depth units towards the camera (see
   // gbuffer_pass.cpp), and stencil (cleared to 0); view: both aspects.
@@ -34,14 +36,17 @@ struct GBufferTargets {
 class GBufferPass {
  public:
   // Draws the scene's uploaded geometry (`scene` must outlive this object) into targets of
-  // width x height with `lightCount` mask layers. `planesFromVertices`: each triangle's plane is
-  // computed in the vertex stage of a non-indexed draw (gbuffer_planes.vert.glsl) rather than in
-  // every fragment; the targets hold the same bits either way.
+  // width x height with `lightCount` mask layers. `planes`: where each triangle's plane and the
+  // samples are computed: in the vertex stage of a non-indexed draw (gbuffer_planes.vert.glsl), in
+  // every fragment, or once per pixel by a compute pass after a visibility pass that rasterizes
+  // the depth and the triangle index alone (gbuffer_resolve.comp.glsl); the targets hold the same
+  // bits every way.
   GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
-              uint32_t lightCount, bool planesFromVertices);
+              uint32_t lightCount, FrameOptions::GBufferPlanes planes);
 
-  // Records the pass with `view`. Afterwards the colour images are in GENERAL, visible to compute
-  // shaders, and depth-stencil in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, visible to later depth tests;
+  // Records the pass with `view` (with GBufferPlanes::Visibility, the visibility pass and the
+  // resolve). Afterwards the colour images are in GENERAL, visible to compute and fragment shaders
+  // and copies, and depth-stencil in DEPTH_STENCIL_ATTACHMENT_OPTIMAL, visible to later depth tests;
   // the mask is in GENERAL with undefined contents.
   void record(vk::CommandBuffer cmd, const ViewConstants& view) const;
 
@@ -49,13 +54,15 @@ class GBufferPass {
 
  private:
   const SceneResources& scene_;
-  bool planesFromVertices_;
+  FrameOptions::GBufferPlanes planes_;
   GBufferTargets targets_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool descriptorPool_{nullptr};
   vk::raii::DescriptorSet descriptorSet_{nullptr};
   vk::raii::PipelineLayout layout_{nullptr};
   vk::raii::Pipeline pipeline_{nullptr};
+  ComputeBindings resolveBindings_;  // GBufferPlanes::Visibility: the resolve's set and layout
+  vk::raii::Pipeline resolve_{nullptr};
 };
 
 }  // namespace sombra::gpu

@@ -281,9 +281,12 @@ std::vector<OptionRow> frameTable() {
   using S = FrameOptions;
   return {
       choice<S::GBufferPlanes>(O::GBufferPlanes, "gbuffer-planes", SOMBRA_MEMBER(frame.gbufferPlanes),
-                               {{S::GBufferPlanes::Vertex, "vertex"}, {S::GBufferPlanes::Fragment, "fragment"}},
+                               {{S::GBufferPlanes::Vertex, "vertex"},
+                                {S::GBufferPlanes::Fragment, "fragment"},
+                                {S::GBufferPlanes::Visibility, "visibility"}},
                                "Every Vulkan method: the G-buffer pass computes each triangle's plane once per vertex "
-                               "of a non-indexed draw and passes it flat, or in every fragment from the scene buffers "
+                               "of a non-indexed draw and passes it flat, in every fragment from the scene buffers, or "
+                               "once per pixel in a compute pass after a visibility pass of depth and triangle index "
                                "(the G-buffer is the same bit for bit)"),
       choice<S::ShadingGroup>(O::ShadingGroup, "shading-group", SOMBRA_MEMBER(frame.shadingGroup),
                               {{S::ShadingGroup::Row64, "64x1"}, {S::ShadingGroup::Tile8x8, "8x8"}},

@@ -144,8 +144,9 @@ struct HssvOptions {
 // every choice.
 struct FrameOptions {
   // --gbuffer-planes: each triangle's plane computed in the vertex stage of a non-indexed draw
-  // (Vertex) or in every fragment (Fragment).
-  enum class GBufferPlanes { Vertex, Fragment };
+  // (Vertex), in every fragment (Fragment), or once per pixel by a compute pass after a
+  // visibility pass that rasterizes depth and triangle index alone (Visibility).
+  enum class GBufferPlanes { Vertex, Fragment, Visibility };
   // --shading-group: the shading pass's work groups, one row segment of 64 pixels or 8x8 tiles.
   enum class ShadingGroup { Row64, Tile8x8 };
 
