@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include "sombra/octree/id_blocks.hpp"
 #include "traversal_kernels.hpp"
@@ -49,39 +50,52 @@ HWY_INLINE void PotentialMultiplicities(const float* planes, uint32_t slotCount,
   }
 }
 
+// How many PE instances ahead of the one tested their planes are prefetched: enough misses in
+// flight to cover the memory latency, while the lines prefetched stay in the first-level cache.
+constexpr uint32_t kPrefetchAhead = 96;
+
 uint32_t AddPathGroups(const PathGroup* groups, size_t groupCount, const float* planes, uint32_t slotCount,
                        const float* light, int8_t* multiplicities) {
-  // A PE batch: whole blocks, rounded up to whole vectors (the tail lanes repeat the last ID).
-  constexpr uint32_t kBatch = 4 * kIdBlock, kMaxLanes = 16;
+  constexpr uint32_t kMaxLanes = 16;
   const size_t lanes = hn::Lanes(hn::CappedTag<float, kMaxLanes>());
   const size_t floatsPerInstance = size_t{slotCount} * 4;
-  uint32_t ids[kBatch + kMaxLanes];
-  int32_t m[kBatch + kMaxLanes];
-  uint32_t found = 0;
+  // The PE IDs of all the groups in one list (a light's are ~21 k on Conference, 86 KB, in the
+  // second-level cache), so that the prefetch runs kPrefetchAhead instances ahead of the tests
+  // across the groups' boundaries, and the SE stores between decoding and testing overlap with
+  // the first misses. Rounded up to whole vectors; the tail lanes repeat the last ID.
+  thread_local std::vector<uint32_t> potential;
+  size_t potentialCount = 0;
+  for (size_t g = 0; g < groupCount; ++g)
+    if (groups[g].multiplicity == 0) potentialCount += groups[g].count;
+  if (potential.size() < potentialCount + kMaxLanes) potential.resize(potentialCount + kMaxLanes);
+  uint32_t* const ids = potential.data();
+  size_t k = 0;
+  for (size_t g = 0; g < groupCount; ++g)
+    if (groups[g].multiplicity == 0) forEachGroupId(groups[g].bytes, groups[g].count, [&](uint32_t i) { ids[k++] = i; });
+  const size_t ahead = std::min<size_t>(kPrefetchAhead, potentialCount);
+  for (k = 0; k < ahead; ++k) __builtin_prefetch(planes + ids[k] * floatsPerInstance);
+
   for (size_t g = 0; g < groupCount; ++g) {
     const PathGroup group = groups[g];
-    if (group.multiplicity != 0) {
-      const int8_t multiplicity = group.multiplicity;
-      forEachGroupId(group.bytes, group.count, [=](uint32_t id) { multiplicities[id] = multiplicity; });
-      continue;
-    }
-    // PE: a batch's planes (scattered over all of InstancePlanes) are prefetched before any of
-    // them is tested, so that their cache misses overlap; results are stored without a branch.
-    const uint8_t* bytes = group.bytes;
-    uint32_t id = UINT32_MAX;
-    for (uint32_t first = 0; first < group.count; first += kBatch) {
-      const uint32_t n = std::min(kBatch, group.count - first);
-      uint32_t k = 0;
-      for (uint32_t b = 0; b < n; b += kIdBlock)
-        bytes = decodeIdBlock(bytes, std::min(kIdBlock, n - b), id, [&](uint32_t i) { ids[k++] = i; });
-      for (k = 0; k < n; ++k) __builtin_prefetch(planes + ids[k] * floatsPerInstance);
-      const uint32_t padded = static_cast<uint32_t>((n + lanes - 1) / lanes * lanes);
-      for (k = n; k < padded; ++k) ids[k] = ids[n - 1];
-      PotentialMultiplicities(planes, slotCount, ids, padded, light, m);
-      for (k = 0; k < n; ++k) {
-        multiplicities[ids[k]] = static_cast<int8_t>(m[k]);
-        found += m[k] != 0;
-      }
+    if (group.multiplicity == 0) continue;
+    const int8_t multiplicity = group.multiplicity;
+    forEachGroupId(group.bytes, group.count, [=](uint32_t id) { multiplicities[id] = multiplicity; });
+  }
+  if (potentialCount == 0) return 0;
+
+  // A vector of PE instances at a time; results are stored without a branch.
+  const size_t padded = (potentialCount + lanes - 1) / lanes * lanes;
+  for (k = potentialCount; k < padded; ++k) ids[k] = ids[potentialCount - 1];
+  int32_t m[kMaxLanes];
+  uint32_t found = 0;
+  for (size_t first = 0; first < padded; first += lanes) {
+    const size_t prefetchEnd = std::min(first + lanes + ahead, potentialCount);
+    for (k = first + ahead; k < prefetchEnd; ++k) __builtin_prefetch(planes + ids[k] * floatsPerInstance);
+    PotentialMultiplicities(planes, slotCount, ids + first, static_cast<uint32_t>(lanes), light, m);
+    const size_t n = std::min(lanes, potentialCount - first);
+    for (k = 0; k < n; ++k) {
+      multiplicities[ids[first + k]] = static_cast<int8_t>(m[k]);
+      found += m[k] != 0;
     }
   }
   return found;
@@ -106,10 +120,11 @@ size_t DrainAscending(int8_t* multiplicities, size_t blockCount, uint32_t bpm, u
       any |= bytes;
     }
     if (any == 0) continue;
+    // No branch per vector: with ~20% of the instances silhouette, whether a vector holds an edge
+    // is what the predictor cannot guess, and an empty vector's store is overwritten by the next.
     for (size_t w = 0; w < kBlock; w += n) {
       const auto m = hn::PromoteTo(di, hn::LoadU(d8, block + w));
       const auto edges = hn::RebindMask(du, hn::Ne(m, hn::Zero(di)));
-      if (hn::AllFalse(du, edges)) continue;
       const auto encoded = hn::Or(hn::Add(lanes, hn::Set(du, static_cast<uint32_t>(b * kBlock + w) << bpm)),
                                   hn::And(hn::BitCast(du, m), multiplicityBits));
       // Compress in a register and store the whole vector (the slack past the edges takes its

@@ -44,9 +44,11 @@ inline void appendIdBlocks(const std::vector<uint32_t>& ids, std::vector<uint8_t
 
 // Decodes one block of n deltas at `bytes`: calls visit(id) for each of its IDs, in ascending
 // order, `id` holding the ID before them (UINT32_MAX before a group's first) and then the last;
-// returns the next block. Reads up to kIdReadAhead bytes past the block.
+// returns the next block. Reads up to kIdReadAhead bytes past the block. Always inlined, so that
+// `visit` inlines too where the caller is compiled for another target (Highway's): a call per ID
+// otherwise, which GCC does not inline across the target attribute.
 template <class Visit>
-inline const uint8_t* decodeIdBlock(const uint8_t* bytes, uint32_t n, uint32_t& id, Visit&& visit) {
+[[gnu::always_inline]] inline const uint8_t* decodeIdBlock(const uint8_t* bytes, uint32_t n, uint32_t& id, Visit&& visit) {
   const uint32_t width = *bytes++;
   const uint64_t mask = (uint64_t{1} << width) - 1;
   uint32_t current = id;
@@ -61,9 +63,9 @@ inline const uint8_t* decodeIdBlock(const uint8_t* bytes, uint32_t n, uint32_t& 
 }
 
 // Calls visit(id) for each of the `count` IDs of the group whose blocks start at `bytes`, in
-// ascending order, and returns the end of its blocks.
+// ascending order, and returns the end of its blocks. Always inlined, as decodeIdBlock.
 template <class Visit>
-inline const uint8_t* forEachGroupId(const uint8_t* bytes, uint32_t count, Visit&& visit) {
+[[gnu::always_inline]] inline const uint8_t* forEachGroupId(const uint8_t* bytes, uint32_t count, Visit&& visit) {
   uint32_t id = UINT32_MAX;
   for (uint32_t first = 0; first < count; first += kIdBlock) bytes = decodeIdBlock(bytes, std::min(kIdBlock, count - first), id, visit);
   return bytes;
