@@ -40,9 +40,15 @@ fi
 start=$(date +%s)
 echo "exactness_overhead: $(date -u +%FT%TZ), load average $(cut -d' ' -f1-3 /proc/loadavg)," \
      "new $(git -C "$root" rev-parse --short HEAD), old $(git -C "$root" rev-parse --short "$base_commit")"
+# The base commit predates --timing (79d585f) and always timed stage by stage, as --timing stages does.
+timing_flags() { if "$1" bench --help | grep -q -- '--timing'; then echo --timing stages; fi; }
+read -r -a new_timing <<< "$(timing_flags "$sombra")"
+read -r -a old_timing <<< "$(timing_flags "$base_sombra")"
 run() {  # which binary method round
+  local -a timing=("${old_timing[@]}")
+  [ "$1" = new ] && timing=("${new_timing[@]}")
   "$2" bench "$out/spheres.obj" --methods "$3" --flythrough "$anchor/fly.csv" --frames "$frames" --size "$size" \
-    --light 3,12,2,1 --timing stages --no-exactness --json "$out/$1_$3_$4.json" --csv "$out/$1_$3_$4.csv" > /dev/null
+    --light 3,12,2,1 "${timing[@]}" --no-exactness --json "$out/$1_$3_$4.json" --csv "$out/$1_$3_$4.csv" > /dev/null
 }
 IFS=, read -r -a list <<< "$methods"
 for round in $(seq "$rounds"); do

@@ -101,17 +101,14 @@ void expectExact(const GrazedFace& f, bool large = false, const std::set<std::st
 
 TEST(GpuGrazingLight, LoneQuad) { expectExact(loneQuad()); }
 TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
-// Still wrong: directional lights 1e-7 and 1e-5 rad above the box's top under z-pass (6 pixels
-// each, the same ones: a staircase along the top's image-space edge against the background, where
-// the G-buffer has the top; z-fail is exact, and so is every method with --stencil-extrusion
-// infinite: the finite extrusion's clipping of the sides is what puts them there; tssv is exact
-// with both), and a light 1e-6 of the diagonal above it for the two-pass triangle volumes
-// (1 pixel, not diagnosed). Issue 26.
+// The directional lights 1e-7 and 1e-5 rad above the box's top also graze the ground: with the
+// z-pass sides clipped 1/1024 of the diagonal outside the scene, the cut passed near a ground corner
+// and the clipped side of the ground's far edge became a sliver whose depth put it in front of 6
+// ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv; kSideClipMargin).
+// Still wrong: a light 1e-6 of the diagonal above the top for the two-pass triangle volumes (1
+// pixel, not diagnosed). Issue 26.
 TEST(GpuGrazingLight, BoxTop) {
-  std::set<std::string> known = {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"};
-  for (const char* method : {"cssv", "cpusv", "hssv", "gssv", "vssv"})
-    for (const char* light : {" auto 4", " auto 5"}) known.insert(method + std::string(light));
-  expectExact(boxTop(), false, known);
+  expectExact(boxTop(), false, {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"});
 }
 TEST(GpuGrazingLight, DefaultScenesGround) { expectExact(defaultGround(), true); }
 
