@@ -42,18 +42,10 @@ struct KnownFailure {
   const char* reason;
 };
 
-// The starts of the case names of one group of cases of `scene`.
-std::string pointLights(const std::string& scene) { return scene + ": lights grazing face planes, point light"; }
-
 // What still fails, and why. Each entry must still fail in at least one of its cases, or the test
 // fails until it is removed.
 const std::vector<KnownFailure>& knownFailures() {
-  static const std::vector<KnownFailure> known = {
-      {{"tssv-triangle-single-pass", "tssv-triangle-single-pass+zpass"}, pointLights("box"),
-       "triangle volumes in one pass: a light 1e-6 above the box's ground corner, 2 isolated pixels of "
-       "that ground triangle shadowed by its own volume under z-fail and z-pass alike (two-pass is exact; "
-       "not diagnosed further)"},
-  };
+  static const std::vector<KnownFailure> known = {};
   return known;
 }
 
