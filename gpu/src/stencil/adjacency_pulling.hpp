@@ -6,18 +6,11 @@
 
 #include "adjacency_buffers.hpp"
 #include "context.hpp"
-#include "stencil/side_clip.hpp"
+#include "stencil/volume_constants.h"
 
 namespace sombra::gpu {
 
-struct VolumeConstants {
-  glm::mat4 viewProjection;
-  glm::vec4 light;
-  uint32_t darkCaps = 0;  // geometry caps: 0 light caps, 1 dark caps
-  float framebufferWidth = 0.0f;  // pixels, for shaders that compute depths from gl_FragCoord
-  float framebufferHeight = 0.0f;
-  alignas(16) SideClip clip;  // the sides' (ShadowVolumePass::sideClip); the caps' shaders ignore it
-};
+using glsl::VolumeConstants;
 
 class AdjacencyPulling {
  public:

@@ -29,12 +29,7 @@ layout(set = 0, binding = 2, std430) readonly buffer Vertices { vec4 vertices[];
 // [0]: crossings, [4..7]: VkDrawIndirectCommand of the increments (vertices 3, first 0, 0).
 layout(set = 0, binding = 3, std430) buffer Count { uint count[]; };
 
-layout(push_constant) uniform Parameters {
-  vec4 light;
-  vec4 camera;  // w = 1
-  uint triangles;
-  uint finish;
-} pc;
+#include "stencil/camera_count_constants.h"
 
 #include "linear_invocation.glslh"
 #include "shadow_volume_math.glslh"

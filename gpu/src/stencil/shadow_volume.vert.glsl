@@ -4,15 +4,11 @@
 // caps, w = 0 for the points at infinity of the sides and dark caps.
 layout(location = 0) in vec4 position;
 
-layout(push_constant) uniform View {
-  mat4 viewProjection;
-  vec4 clipLow;  // the sides' clip box (glsl/side_clip.glslh); no face clips for the caps
-  vec4 clipHigh;
-} view;
+#include "stencil/volume_view.h"
 
 #include "side_clip.glslh"
 
 void main() {
   gl_Position = view.viewProjection * position;
-  clipToScene(position, view.clipLow, view.clipHigh);
+  clipToScene(position, view.clip.low, view.clip.high);
 }

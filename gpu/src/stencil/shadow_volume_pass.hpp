@@ -15,7 +15,7 @@
 #include "frame_inputs.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
 #include "shadow_method.hpp"
-#include "stencil/side_clip.hpp"
+#include "stencil/side_clip.h"
 #include "stencil/stencil_mask.hpp"
 
 namespace sombra::gpu {

@@ -4,17 +4,13 @@
 #include <array>
 
 #include "shaders.hpp"
+#include "stencil/silhouette_volume_constants.h"
 #include "sombra/gpu/stages.hpp"
 
 namespace sombra::gpu {
 namespace {
 
-struct Parameters {
-  glm::mat4 viewProjection;
-  glm::vec4 light;
-  uint32_t mode;  // sides: vertices per copy; caps: 1 for the dark caps
-  alignas(16) SideClip clip;  // sides only
-};
+using Parameters = glsl::SilhouetteVolumeConstants;
 
 }  // namespace
 

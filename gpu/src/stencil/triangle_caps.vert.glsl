@@ -11,18 +11,14 @@ layout(set = 0, binding = 2, std430) readonly buffer Vertices { vec4 vertices[];
 layout(set = 0, binding = 3, std430) readonly buffer Planes { vec4 planes[]; };
 layout(set = 0, binding = 4, std430) readonly buffer Sorted { uvec4 sorted[]; };  // P0 < P1 < P2
 
-layout(push_constant) uniform Parameters {
-  mat4 viewProjection;
-  vec4 light;
-  uint dark;
-} pc;
+#include "stencil/silhouette_volume_constants.h"
 
 #include "shadow_volume_math.glslh"
 
 const vec4 kNowhere = vec4(2.0, 2.0, 0.0, 1.0);
 
 void main() {
-  bool dark = pc.dark != 0u;
+  bool dark = pc.mode != 0u;
   uint t = uint(gl_VertexIndex) / (dark ? 9u : 3u);
   uint piece = dark ? uint(gl_VertexIndex) / 3u % 3u : 0u;
   uint corner = uint(gl_VertexIndex) % 3u;

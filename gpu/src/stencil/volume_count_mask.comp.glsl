@@ -10,10 +10,7 @@ layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D triangles;
 layout(set = 0, binding = 2, r8) uniform writeonly image2DArray mask;
 layout(set = 0, binding = 3, std430) readonly buffer CameraCount { uint cameraCount[]; };
 
-layout(push_constant) uniform Parameters {
-  uint maskLayer;
-  uint addCameraCount;
-} pc;
+#include "stencil/volume_count_mask_constants.h"
 
 #include "sombra/image/no_hit.h"
 

@@ -13,7 +13,7 @@ layout(triangle_strip, max_vertices = 12) out;
 
 void emitVertex(vec4 x) {
   gl_Position = toClip(x);
-  clipToScene(x, pc.clipLow, pc.clipHigh);
+  clipToScene(x, pc.clip.low, pc.clip.high);
   EmitVertex();
 }
 

@@ -21,5 +21,5 @@ void main() {
   uint l = ((id + 2u) / 4u) % 2u;
   vec4 x = corners[t + 2u * l];
   gl_Position = toClip(x);
-  clipToScene(x, pc.clipLow, pc.clipHigh);
+  clipToScene(x, pc.clip.low, pc.clip.high);
 }

@@ -27,5 +27,5 @@ void main() {
   vec4 x = (corner == 0u || corner == 3u || corner == 5u) ? p : q;
   vec4 world = (corner == 2u || corner >= 4u) ? extrude(x.xyz, pc.light) : x;
   gl_Position = toClip(world);
-  clipToScene(world, pc.clipLow, pc.clipHigh);
+  clipToScene(world, pc.clip.low, pc.clip.high);
 }
