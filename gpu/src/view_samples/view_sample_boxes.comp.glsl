@@ -11,8 +11,8 @@ layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D triangles;
-layout(set = 0, binding = 2, std430) readonly buffer Levels { Level levels[]; };
-layout(set = 0, binding = 3, std430) buffer Boxes { Box boxes[]; };
+layout(set = 0, binding = 2, std430) readonly buffer Levels { HierarchyLevel levels[]; };
+layout(set = 0, binding = 3, std430) buffer Boxes { HierarchyBox boxes[]; };
 
 #include "view_samples/view_sample_boxes_constants.h"
 
@@ -25,7 +25,7 @@ const vec3 kEmptyLo = vec3(3.4e38), kEmptyHi = vec3(-3.4e38);
 // The union of a cell's children: its samples at level 1 (background left out), else its
 // children's boxes. With split, only those on one side (near: < middle) of `axis`, a box by its
 // centre.
-void bound(Level cells, Level children, uvec2 first, uvec2 end, bool split, int axis, float middle, bool near,
+void bound(HierarchyLevel cells, HierarchyLevel children, uvec2 first, uvec2 end, bool split, int axis, float middle, bool near,
            out vec3 lo, out vec3 hi) {
   lo = kEmptyLo;
   hi = kEmptyHi;
@@ -43,7 +43,7 @@ void bound(Level cells, Level children, uvec2 first, uvec2 end, bool split, int 
       }
       uint child = y * children.size.x + x;
       for (uint k = 0; k < kBoxesPerCell; ++k) {
-        Box b = boxes[children.boxOffset + kBoxesPerCell * child + k];
+        HierarchyBox b = boxes[children.boxOffset + kBoxesPerCell * child + k];
         if (b.lo.x > b.hi.x || (split && (0.5 * (b.lo[axis] + b.hi[axis]) < middle) != near)) continue;
         lo = min(lo, b.lo.xyz);
         hi = max(hi, b.hi.xyz);
@@ -52,10 +52,10 @@ void bound(Level cells, Level children, uvec2 first, uvec2 end, bool split, int 
 }
 
 void main() {
-  Level cells = levels[pc.level];
+  HierarchyLevel cells = levels[pc.level];
   uint i = linearInvocation();
   if (i >= cells.size.x * cells.size.y) return;
-  Level children = levels[pc.level - 1];
+  HierarchyLevel children = levels[pc.level - 1];
   uvec2 cell = uvec2(i % cells.size.x, i / cells.size.x);
   uvec2 first = cell * cells.tile;
   uvec2 end = min(first + cells.tile, children.size);
@@ -66,6 +66,6 @@ void main() {
   float middle = 0.5 * (lo[axis] + hi[axis]);
   for (uint k = 0; k < kBoxesPerCell; ++k) {
     bound(cells, children, first, end, true, axis, middle, k == 0, lo, hi);
-    boxes[cells.boxOffset + kBoxesPerCell * i + k] = Box(vec4(lo, 0.0), vec4(hi, 0.0));
+    boxes[cells.boxOffset + kBoxesPerCell * i + k] = HierarchyBox(vec4(lo, 0.0), vec4(hi, 0.0));
   }
 }

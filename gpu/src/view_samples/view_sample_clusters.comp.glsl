@@ -6,12 +6,12 @@
 // memory reduction): packed into one pool, a cell whose clusters do not fit getting none.
 layout(local_size_x = 64) in;
 
-#include "view_sample_clusters.glslh"
+#include "view_samples/view_sample_cluster_layout.h"
 #include "view_sample_hierarchy.glslh"
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D triangles;
-layout(set = 0, binding = 2, std430) readonly buffer Levels { Level levels[]; };
+layout(set = 0, binding = 2, std430) readonly buffer Levels { HierarchyLevel levels[]; };
 layout(set = 0, binding = 3, std430) writeonly buffer CellClusters { uvec2 cellClusters[]; };
 layout(set = 0, binding = 4, std430) writeonly buffer Clusters { Cluster clusters[]; };
 layout(set = 0, binding = 5, std430) buffer Pool { uint used; };
@@ -23,13 +23,12 @@ layout(set = 0, binding = 5, std430) buffer Pool { uint used; };
 #include "linear_invocation.glslh"
 
 const uint kNone = 0xffffffffu;
-const float kMaxDepthSlices = 65536.0;  // depth_slices.hpp
 
-// depthSlice() of the sample's view depth.
+// depthSlice() of the sample's view depth (sliceCount - 1 <= kMaxDepthSlices is exact as a float).
 uint sliceOf(vec3 p) {
   float slice = floor(log(dot(p - pc.origin.xyz, pc.forward.xyz) / pc.origin.w) * pc.forward.w);
   if (!(slice > 0.0)) return 0u;
-  return min(uint(min(slice, kMaxDepthSlices)), pc.sliceCount - 1u);
+  return uint(min(slice, float(pc.sliceCount - 1u)));
 }
 
 // Per child of this invocation's cell (row-major in its tile): the slice of its sample, kNone
@@ -45,8 +44,8 @@ uint nextSlice(uint n, uint lower) {
 }
 
 void main() {
-  Level cells = levels[1];
-  Level samples = levels[0];
+  HierarchyLevel cells = levels[1];
+  HierarchyLevel samples = levels[0];
   uint i = linearInvocation();
   if (i >= cells.size.x * cells.size.y) return;
   uvec2 first = uvec2(i % cells.size.x, i / cells.size.x) * cells.tile;
@@ -77,6 +76,6 @@ void main() {
       hi = max(hi, sampleHi);
       members[c / 32u] |= 1u << (c % 32u);
     }
-    clusters[base + k] = Cluster(vec4(lo, 0.0), vec4(hi, 0.0), uvec4(members, 0u, 0u));
+    clusters[base + k] = Cluster(vec4(lo, 0.0), vec4(hi, 0.0), members);
   }
 }

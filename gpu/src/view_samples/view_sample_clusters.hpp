@@ -11,13 +11,14 @@
 #include "gbuffer/gbuffer_pass.hpp"
 #include "sombra/gpu/depth_slices.hpp"
 #include "view.hpp"
+#include "view_samples/view_sample_cluster_layout.h"
 #include "view_samples/view_sample_hierarchy.hpp"
 
 namespace sombra::gpu {
 
-// Bytes of one cluster (glsl/view_sample_clusters.glslh) and of one cell's (first, count).
-inline constexpr uint64_t kClusterBytes = 48;
-inline constexpr uint64_t kCellClusterBytes = 8;
+// Bytes of one cluster and of one cell's (first, count) (view_sample_cluster_layout.h).
+inline constexpr uint64_t kClusterBytes = sizeof(glsl::Cluster);
+inline constexpr uint64_t kCellClusterBytes = sizeof(glsl::uvec2);
 // Pooled layout: clusters per level-1 cell on average the pool holds.
 inline constexpr uint64_t kPooledClustersPerCell = 4;
 

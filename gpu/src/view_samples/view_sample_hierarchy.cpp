@@ -33,13 +33,14 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
                std::end(kBranchingFactors));
   std::vector<HierarchyLevel> levels(1);
   levels[0].size = {width, height};
+  levels[0].tile = glm::uvec2(1);
   uint32_t boxes = 0, marks = words(levels[0].size);
   do {
     const HierarchyLevel& below = levels.back();
-    HierarchyLevel level;
+    HierarchyLevel level{};
     level.tile = tileShape(branching, below.size.x >= below.size.y);
     level.size = (below.size + level.tile - 1u) / level.tile;
-    level.footprintShift = below.footprintShift + glm::uvec2(glm::findLSB(level.tile));
+    level.footprintShift = below.footprintShift + glm::uvec2(glm::findLSB(glm::uvec2(level.tile)));
     level.boxOffset = boxes;
     level.markOffset = marks;
     boxes += kBoxesPerCell * level.size.x * level.size.y;
@@ -64,7 +65,7 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
       levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
   using Usage = vk::BufferUsageFlagBits;
   levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
-  boxes_ = context_.createBuffer(vk::DeviceSize(hierarchyBoxCount(levels_)) * 2 * sizeof(glm::vec4),
+  boxes_ = context_.createBuffer(vk::DeviceSize(hierarchyBoxCount(levels_)) * sizeof(HierarchyBox),
                                  Usage::eStorageBuffer, Memory::DeviceLocal, "hierarchy boxes");
 
   const auto& device = context_.device();

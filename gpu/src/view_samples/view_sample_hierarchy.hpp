@@ -9,23 +9,16 @@
 
 #include "context.hpp"
 #include "gbuffer/gbuffer_pass.hpp"
+#include "view_samples/view_sample_hierarchy_layout.h"
 
 namespace sombra::gpu {
 
-// One level, as glsl/view_sample_hierarchy.glslh reads it. Level 0 is the width x height grid of
-// samples; level k >= 1 groups tile.x x tile.y cells of level k - 1 (tile.x * tile.y = B at
-// every level, the shape chosen per level to keep the grid square), up to a single cell.
-struct HierarchyLevel {
-  glm::uvec2 size{0};
-  glm::uvec2 tile{1};
-  glm::uvec2 footprintShift{0};  // log2 of the samples per cell side (tile sides are powers of two)
-  uint32_t boxOffset = 0;   // level >= 1: first box of the level, kBoxesPerCell per cell
-  uint32_t markOffset = 0;  // first 32-bit word of the level in a bit per cell of every level
-};
-static_assert(sizeof(HierarchyLevel) == 32, "std430 layout of Level");
-
-// Boxes per cell of level >= 1: each splits its children in two (glsl/view_sample_hierarchy.glslh).
-inline constexpr uint32_t kBoxesPerCell = 2;
+// The level table and boxes as the shaders read them (view_sample_hierarchy_layout.h). Level k >= 1
+// groups tile.x x tile.y cells of level k - 1 (tile.x * tile.y = B at every level, the shape chosen
+// per level to keep the grid square), up to a single cell.
+using glsl::HierarchyBox;
+using glsl::HierarchyLevel;
+using glsl::kBoxesPerCell;
 
 // The branching factors a hierarchy takes.
 inline constexpr uint32_t kBranchingFactors[] = {8, 16, 32, 64};
@@ -34,7 +27,7 @@ inline constexpr uint32_t kBranchingFactors[] = {8, 16, 32, 64};
 // kBranchingFactors; width, height > 0): at least two, the last a single cell.
 std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uint32_t branching);
 
-// Boxes (two vec4 each) of every level >= 1; words of one bit per cell of every level.
+// Boxes (HierarchyBox) of every level >= 1; words of one bit per cell of every level.
 uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels);
 uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels);
 

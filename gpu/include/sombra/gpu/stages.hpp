@@ -71,4 +71,39 @@ inline constexpr const char* kZFailLights = "z_fail_lights";
 // ofts: the light's faces covered, summed over the lights
 inline constexpr const char* kOftsActiveFaces = "ofts_active_faces";
 
+// Work counters (MethodOptions::workCounters): each is a sum over the frame's samples and lights;
+// the names listed as histograms also give "<name>_p99" (WorkCounters::addCounts), and the ratios
+// ending in "_per_sample" or "_mean" are derived per frame.
+// mtsv: samples decided, tree nodes and triangles tested
+inline constexpr const char* kMtsvSamples = "mtsv_samples";
+inline constexpr const char* kMtsvNodes = "mtsv_nodes";                    // also a histogram
+inline constexpr const char* kMtsvTriangleTests = "mtsv_triangle_tests";  // also a histogram
+inline constexpr const char* kMtsvNodesPerSample = "mtsv_nodes_per_sample";
+inline constexpr const char* kMtsvTriangleTestsPerSample = "mtsv_triangle_tests_per_sample";
+// dpsv: samples decided and TOP tree nodes visited
+inline constexpr const char* kDpsvSamples = "dpsv_samples";
+inline constexpr const char* kDpsvNodes = "dpsv_nodes";  // also a histogram
+inline constexpr const char* kDpsvNodesPerSample = "dpsv_nodes_per_sample";
+// dpm: samples looked up, triangles tested, list lengths, samples that tested every triangle
+inline constexpr const char* kDpmSamples = "dpm_samples";
+inline constexpr const char* kDpmTriangleTests = "dpm_triangle_tests";  // also a histogram
+inline constexpr const char* kDpmListLength = "dpm_list_length";        // also a histogram
+inline constexpr const char* kDpmEveryTriangleSamples = "dpm_every_triangle_samples";
+inline constexpr const char* kDpmTriangleTestsPerSample = "dpm_triangle_tests_per_sample";
+inline constexpr const char* kDpmListLengthPerSample = "dpm_list_length_per_sample";
+// ofts (compute coverage): samples, triangle-sample tests, texels visited, list lengths
+inline constexpr const char* kOftsSamples = "ofts_samples";
+inline constexpr const char* kOftsTriangleSampleTests = "ofts_triangle_sample_tests";
+inline constexpr const char* kOftsTexelVisits = "ofts_texel_visits";
+inline constexpr const char* kOftsListLength = "ofts_list_length";  // also a histogram
+inline constexpr const char* kOftsEveryTriangleSamples = "ofts_every_triangle_samples";
+inline constexpr const char* kOftsTriangleSampleTestsPerSample = "ofts_triangle_sample_tests_per_sample";
+inline constexpr const char* kOftsListLengthMean = "ofts_list_length_mean";
+// ptsv and cptsv: "<method>_" + each of these, the per-level ones + "_level<k>" (k >= 1)
+inline constexpr const char* kSampleTests = "sample_tests";
+inline constexpr const char* kCellTests = "cell_tests";
+inline constexpr const char* kCellsSettled = "cells_settled";
+inline constexpr const char* kClusterTests = "cluster_tests";
+inline constexpr const char* kClustersSettled = "clusters_settled";
+
 }  // namespace sombra::gpu::count

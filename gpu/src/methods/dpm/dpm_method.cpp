@@ -19,8 +19,9 @@ class DpmMethod final : public ShadowMethod {
         grid_(setup.context, setup.scene, setup.options.lightGrid.dpmSize, setup.options.testHooks.lightGridNodes,
               MethodOption::DpmSize),
         counters_(setup.context, setup.options.workCounters,
-                  {"dpm_samples", "dpm_triangle_tests", "dpm_list_length", "dpm_every_triangle_samples"},
-                  {"dpm_triangle_tests", "dpm_list_length"}) {
+                  {count::kDpmSamples, count::kDpmTriangleTests, count::kDpmListLength,
+                   count::kDpmEveryTriangleSamples},
+                  {count::kDpmTriangleTests, count::kDpmListLength}) {
     createPipeline();
   }
 
@@ -44,8 +45,8 @@ class DpmMethod final : public ShadowMethod {
     if (!counters_.counting()) return;
     counters_.addCounts(slot, counts);
     const double samples = double(counters_.sum(slot, 0));
-    counts["dpm_triangle_tests_per_sample"] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
-    counts["dpm_list_length_per_sample"] += samples > 0.0 ? double(counters_.sum(slot, 2)) / samples : 0.0;
+    counts[count::kDpmTriangleTestsPerSample] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
+    counts[count::kDpmListLengthPerSample] += samples > 0.0 ? double(counters_.sum(slot, 2)) / samples : 0.0;
   }
 
   uint64_t memoryBytes() const override { return grid_.memoryBytes() + counters_.memoryBytes(); }

@@ -82,7 +82,8 @@ class DpsvMethod final : public ShadowMethod {
   explicit DpsvMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         stackSize_(stackSize(setup.options.dpsv.traversal)), coherent_(setup.options.dpsv.coherent),
-        counters_(setup.context, setup.options.workCounters, {"dpsv_samples", "dpsv_nodes"}, {"dpsv_nodes"}) {
+        counters_(setup.context, setup.options.workCounters, {count::kDpsvSamples, count::kDpsvNodes},
+                  {count::kDpsvNodes}) {
     const uint64_t bytes = checkedTreeBytes(setup);
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
     build_ = context_.createBuffer(buildStateBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
@@ -145,7 +146,7 @@ class DpsvMethod final : public ShadowMethod {
     if (!counters_.counting()) return;
     counters_.addCounts(slot, counts);
     const uint64_t samples = counters_.sum(slot, 0);
-    counts["dpsv_nodes_per_sample"] += samples > 0 ? double(counters_.sum(slot, 1)) / double(samples) : 0.0;
+    counts[count::kDpsvNodesPerSample] += samples > 0 ? double(counters_.sum(slot, 1)) / double(samples) : 0.0;
   }
 
   uint64_t memoryBytes() const override { return tree_.size + build_.size + crossings_.size + counters_.memoryBytes(); }

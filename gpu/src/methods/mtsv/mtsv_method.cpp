@@ -154,8 +154,9 @@ class MetricTreeMethod final : public ShadowMethod {
  public:
   explicit MetricTreeMethod(const MethodSetup& setup)
       : scene_(setup.scene), gbuffer_(setup.gbuffer), sides_(setup.context, setup.scene),
-        counters_(setup.context, setup.options.workCounters, {"mtsv_samples", "mtsv_nodes", "mtsv_triangle_tests"},
-                  {"mtsv_nodes", "mtsv_triangle_tests"}) {
+        counters_(setup.context, setup.options.workCounters,
+                  {count::kMtsvSamples, count::kMtsvNodes, count::kMtsvTriangleTests},
+                  {count::kMtsvNodes, count::kMtsvTriangleTests}) {
     const BallTree tree = buildBallTree(scene_.scene(), kLeafSize);
     constants_.leafSize = kLeafSize;
     balls_ = uploadStorage(setup.context, tree.balls, {}, "mtsv balls");
@@ -193,8 +194,8 @@ class MetricTreeMethod final : public ShadowMethod {
     if (!counters_.counting()) return;
     counters_.addCounts(slot, counts);
     const double samples = double(counters_.sum(slot, 0));
-    counts["mtsv_nodes_per_sample"] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
-    counts["mtsv_triangle_tests_per_sample"] += samples > 0.0 ? double(counters_.sum(slot, 2)) / samples : 0.0;
+    counts[count::kMtsvNodesPerSample] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
+    counts[count::kMtsvTriangleTestsPerSample] += samples > 0.0 ? double(counters_.sum(slot, 2)) / samples : 0.0;
   }
 
   uint64_t memoryBytes() const override {

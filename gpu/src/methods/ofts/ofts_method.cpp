@@ -53,9 +53,9 @@ class OftsMethod final : public ShadowMethod {
                                                    : kOftsStages),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum), sides_(setup.context, setup.scene),
         counters_(setup.context, setup.options.workCounters && coverage_ == OftsCoverage::Compute,
-                  {"ofts_samples", "ofts_triangle_sample_tests", "ofts_texel_visits", "ofts_list_length",
-                   "ofts_every_triangle_samples"},
-                  {"ofts_list_length"}) {
+                  {count::kOftsSamples, count::kOftsTriangleSampleTests, count::kOftsTexelVisits,
+                   count::kOftsListLength, count::kOftsEveryTriangleSamples},
+                  {count::kOftsListLength}) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
       throw OptionError(MethodOption::OftsReprojectionThreshold,
                         "reprojection needs ofts-coverage compute (or auto): ofts-coverage raster has no reprojected "
@@ -156,8 +156,8 @@ class OftsMethod final : public ShadowMethod {
     if (!counters_.counting()) return;
     counters_.addCounts(slot, counts);
     const double samples = double(counters_.sum(slot, 0)), visits = double(counters_.sum(slot, 2));
-    counts["ofts_triangle_sample_tests_per_sample"] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
-    counts["ofts_list_length_mean"] += visits > 0.0 ? double(counters_.sum(slot, 3)) / visits : 0.0;
+    counts[count::kOftsTriangleSampleTestsPerSample] += samples > 0.0 ? double(counters_.sum(slot, 1)) / samples : 0.0;
+    counts[count::kOftsListLengthMean] += visits > 0.0 ? double(counters_.sum(slot, 3)) / visits : 0.0;
   }
 
   uint64_t memoryBytes() const override {

@@ -66,7 +66,7 @@ MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLeve
   plan.method = method;
   plan.pairs = pairs;
   plan.levels = levels.size() * sizeof(HierarchyLevel);
-  plan.hierarchy = plan.levels + uint64_t(hierarchyBoxCount(levels)) * 2 * sizeof(glm::vec4);
+  plan.hierarchy = plan.levels + uint64_t(hierarchyBoxCount(levels)) * sizeof(HierarchyBox);
   plan.frusta = kFrustumBytes * std::max<uint64_t>(triangles, 1);
   plan.queues = 2 * kPairBytes * pairs + kControlBytes;
   plan.marks = (uint64_t(hierarchyMarkWords(levels)) + doubtWords(levels)) * sizeof(uint32_t);
@@ -144,12 +144,13 @@ MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branch
 // The work counters' names in ptsv_common.glslh's order, prefixed "ptsv_" or "cptsv_".
 std::vector<std::string> counterNames(bool clustered, uint32_t topLevel) {
   const std::string method = clustered ? "cptsv_" : "ptsv_";
-  std::vector<std::string> names = {method + "sample_tests"};
-  for (uint32_t level = 1; level <= topLevel; ++level) names.push_back(fmt::format("{}cell_tests_level{}", method, level));
+  std::vector<std::string> names = {method + count::kSampleTests};
   for (uint32_t level = 1; level <= topLevel; ++level)
-    names.push_back(fmt::format("{}cells_settled_level{}", method, level));
-  names.push_back(method + "cluster_tests");
-  names.push_back(method + "clusters_settled");
+    names.push_back(fmt::format("{}{}_level{}", method, count::kCellTests, level));
+  for (uint32_t level = 1; level <= topLevel; ++level)
+    names.push_back(fmt::format("{}{}_level{}", method, count::kCellsSettled, level));
+  names.push_back(method + count::kClusterTests);
+  names.push_back(method + count::kClustersSettled);
   return names;
 }
 

@@ -17,8 +17,8 @@ void main() {
   if (pairIndex >= min(queued[pc.inQueue], pc.capacity)) return;
   uvec2 pair = pairs[pc.inQueue * pc.capacity + pairIndex];
   uint triangle = pair.x;
-  Level cells = levels[pc.level];
-  Level children = levels[pc.level - 1u];
+  HierarchyLevel cells = levels[pc.level];
+  HierarchyLevel children = levels[pc.level - 1u];
   uvec2 cell = uvec2(pair.y % cells.size.x, pair.y / cells.size.x);
   uvec2 first = cell * cells.tile;
   uvec2 end = min(first + cells.tile, children.size);
