@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <vulkan/vulkan_raii.hpp>
 
+#include "sombra/gpu/device_request.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/image/image.hpp"
 #include "sombra/scene/animation.hpp"
@@ -32,24 +34,15 @@ const uint32_t kShadeComp[] =
 #include "shade.comp.inc"
     ;
 
-bool hasExtension(const vk::raii::PhysicalDevice& physical, const char* name) {
-  for (const vk::ExtensionProperties& e : physical.enumerateDeviceExtensionProperties())
-    if (std::strcmp(e.extensionName.data(), name) == 0) return true;
-  return false;
-}
-
 // The host's device: a GPU if there is one, else the first device (as sombra picks), with the
-// features sombra's methods use where the device has them.
+// features sombra asks for (DeviceRequest).
 struct Device {
   vk::raii::Context context;
   vk::raii::Instance instance{nullptr};
   vk::raii::PhysicalDevice physical{nullptr};
   vk::raii::Device device{nullptr};
   uint32_t family = 0;
-  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features,
-                     vk::PhysicalDeviceAccelerationStructureFeaturesKHR, vk::PhysicalDeviceRayQueryFeaturesKHR>
-      enabled;
-  std::vector<std::string> extensions;
+  std::optional<sombra::gpu::DeviceRequest> request;
 
   Device() {
     const vk::ApplicationInfo app("host_frame", 1, "host_frame", 1, VK_API_VERSION_1_3);
@@ -67,39 +60,12 @@ struct Device {
       ++family;
     if (family == families.size()) throw std::runtime_error("no graphics and compute queue with timestamps");
 
-    const auto offered = physical.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                                               vk::PhysicalDeviceVulkan13Features>();
-    const auto& core = offered.get<vk::PhysicalDeviceFeatures2>().features;
-    auto& on = enabled.get<vk::PhysicalDeviceFeatures2>().features;
-    on.depthClamp = core.depthClamp;
-    on.shaderClipDistance = core.shaderClipDistance;
-    on.shaderStorageImageExtendedFormats = core.shaderStorageImageExtendedFormats;
-    on.geometryShader = core.geometryShader;
-    on.tessellationShader = core.tessellationShader;
-    on.fragmentStoresAndAtomics = core.fragmentStoresAndAtomics;
-    const bool rayQuery = hasExtension(physical, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
-                          hasExtension(physical, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
-                          hasExtension(physical, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&
-                          offered.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress;
-    enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = rayQuery;
-    enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(true).setSynchronization2(true).setMaintenance4(true);
-    if (rayQuery) {
-      extensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
-                    VK_KHR_RAY_QUERY_EXTENSION_NAME};
-      enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = true;
-      enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = true;
-    } else {
-      enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
-      enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
-    }
-    if (hasExtension(physical, VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME))
-      extensions.push_back(VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
-    std::vector<const char*> names;
-    for (const std::string& e : extensions) names.push_back(e.c_str());
+    request.emplace(*physical);
+    const std::vector<const char*> names = request->extensionNames();
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queue({}, family, 1, &priority);
     vk::DeviceCreateInfo info({}, queue, {}, names);
-    info.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>();
+    info.pNext = request->features();
     device = vk::raii::Device(physical, info);
   }
 
@@ -109,8 +75,8 @@ struct Device {
     e.physicalDevice = *physical;
     e.device = *device;
     e.queueFamily = family;
-    e.enabledFeatures = &static_cast<const VkPhysicalDeviceFeatures2&>(enabled.get<vk::PhysicalDeviceFeatures2>());
-    e.enabledExtensions = extensions;
+    e.enabledFeatures = request->features();
+    e.enabledExtensions = request->extensions();
     return e;
   }
 

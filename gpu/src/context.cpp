@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
@@ -26,40 +27,7 @@ int typeRank(vk::PhysicalDeviceType type) {
   }
 }
 
-// The flag of `feature` in `features` (const or not).
-template <typename Features>
-auto* featureFlag(Features& features, DeviceFeature feature) {
-  switch (feature) {
-    case DeviceFeature::RayQuery: return &features.rayQuery;
-    case DeviceFeature::AccelerationStructure: return &features.accelerationStructure;
-    case DeviceFeature::BufferDeviceAddress: return &features.bufferDeviceAddress;
-    case DeviceFeature::DepthClamp: return &features.depthClamp;
-    case DeviceFeature::ShaderClipDistance: return &features.shaderClipDistance;
-    case DeviceFeature::GeometryShader: return &features.geometryShader;
-    case DeviceFeature::TessellationShader: return &features.tessellationShader;
-    case DeviceFeature::SubgroupBallot: return &features.subgroupBallot;
-    case DeviceFeature::SubgroupArithmetic: return &features.subgroupArithmetic;
-    case DeviceFeature::ConservativeRasterization: return &features.conservativeRasterization;
-  }
-  throw std::logic_error("unknown device feature");
-}
-
-// Pretends the device lacks the named features (DeviceOptions::disabledFeatures).
-void disableFeatures(DeviceFeatures& features, const std::vector<std::string>& names) {
-  for (const std::string& name : names) {
-    const std::optional<DeviceFeature> feature = parseDeviceFeature(name);
-    if (!feature)
-      throw InputError("--disable-feature", fmt::format("unknown feature '{}'; known: {}", name,
-                                                        fmt::join(deviceFeatureNames(), ", ")));
-    *featureFlag(features, *feature) = false;
-  }
-}
-
 }  // namespace
-
-bool DeviceFeatures::has(DeviceFeature feature) const {
-  return *featureFlag(*this, feature);
-}
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT,
@@ -109,10 +77,6 @@ FeatureChain enabledFeatureChain(const VkPhysicalDeviceFeatures2* enabled) {
                       chain.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().setPNext(nullptr));
 }
 
-bool hasName(const std::vector<std::string>& names, const char* name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 }  // namespace
 
 Context::Context(const DeviceOptions& options) {
@@ -159,8 +123,8 @@ Context::Context(const DeviceOptions& options) {
   }
   if (bestRank < 0) {
     if (!options.deviceName.empty())
-      throw InputError("--device", fmt::format("no Vulkan 1.3 device matches '{}'; devices: {}", options.deviceName,
-                                               names.empty() ? "none" : names));
+      throw InputError(input::kDevice, fmt::format("no Vulkan 1.3 device matches '{}'; devices: {}",
+                                                   options.deviceName, names.empty() ? "none" : names));
     throw std::runtime_error(fmt::format("no Vulkan 1.3 device found; devices: {}", names.empty() ? "none" : names));
   }
 
@@ -173,42 +137,17 @@ Context::Context(const DeviceOptions& options) {
     throw std::runtime_error(name_ + " has no graphics and compute queue with timestamps");
   queueFamily_ = uint32_t(family - families.begin());
 
-  std::vector<std::string> extensions;
-  for (const vk::ExtensionProperties& e : physical_.enumerateDeviceExtensionProperties())
-    extensions.emplace_back(e.extensionName.data());
-  const FeatureChain supported = physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                                                         vk::PhysicalDeviceVulkan13Features,
-                                                         vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
-                                                         vk::PhysicalDeviceRayQueryFeaturesKHR>();
-  const auto& v13 = supported.get<vk::PhysicalDeviceVulkan13Features>();
+  const auto offered = physical_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+  const auto& v13 = offered.get<vk::PhysicalDeviceVulkan13Features>();
   if (!v13.dynamicRendering || !v13.synchronization2)
     throw std::runtime_error(name_ + " lacks dynamicRendering or synchronization2");
-  detectFeatures(supported, extensions, options.disabledFeatures);
-
-  vk::PhysicalDeviceFeatures enabledCore;
-  enabledCore.depthClamp = features_.depthClamp;
-  enabledCore.shaderClipDistance = features_.shaderClipDistance;
-  enabledCore.shaderStorageImageExtendedFormats = features_.r8StorageImage;
-  enabledCore.geometryShader = features_.geometryShader;
-  enabledCore.tessellationShader = features_.tessellationShader;
-  enabledCore.fragmentStoresAndAtomics = features_.fragmentStoresAndAtomics;
+  const std::vector<DeviceFeature> disabled = parseDisabledFeatures(options.disabledFeatures);
   FeatureChain enabled;
-  enabled.get<vk::PhysicalDeviceFeatures2>().features = enabledCore;
-  enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = features_.bufferDeviceAddress;
-  // glslc's Vulkan 1.3 SPIR-V declares work-group sizes with LocalSizeId (maintenance4, required in 1.3).
-  enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(true).setSynchronization2(true).setMaintenance4(
-      v13.maintenance4);
+  std::vector<std::string> extensions;
+  requestFeatures(*physical_, disabled, enabled, extensions);
+  detectFeatures(enabled, extensions, disabled);
   std::vector<const char*> deviceExtensions;
-  if (features_.rayQuery) {
-    deviceExtensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
-                        VK_KHR_RAY_QUERY_EXTENSION_NAME};
-    enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = true;
-    enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = true;
-  } else {
-    enabled.unlink<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>();
-    enabled.unlink<vk::PhysicalDeviceRayQueryFeaturesKHR>();
-  }
-  if (features_.conservativeRasterization) deviceExtensions.push_back(VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
+  for (const std::string& e : extensions) deviceExtensions.push_back(e.c_str());
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queueInfo({}, queueFamily_, 1, &priority);
   vk::DeviceCreateInfo deviceInfo({}, queueInfo, {}, deviceExtensions);
@@ -244,7 +183,7 @@ Context::Context(const ExternalDevice& external) : external_(true) {
                                       std::pair{bool(v13.synchronization2), "synchronization2"},
                                       std::pair{bool(v13.maintenance4), "maintenance4"}})
       if (!on) throw UnsupportedError(fmt::format("sombra needs the caller's device to enable Vulkan 1.3 {}", feature));
-    detectFeatures(enabled, external.enabledExtensions, external.disabledFeatures);
+    detectFeatures(enabled, external.enabledExtensions, parseDisabledFeatures(external.disabledFeatures));
     finishSetup(external.queueIndex);
   } catch (...) {
     releaseExternal();
@@ -267,18 +206,13 @@ void Context::releaseExternal() {
   instance_.release();
 }
 
-void Context::detectFeatures(const FeatureChain& offered, const std::vector<std::string>& extensions,
-                             const std::vector<std::string>& disabled) {
-  const auto& core = offered.get<vk::PhysicalDeviceFeatures2>().features;
-  const auto& v12 = offered.get<vk::PhysicalDeviceVulkan12Features>();
-  features_.depthClamp = core.depthClamp;
-  features_.shaderClipDistance = core.shaderClipDistance;
-  features_.bufferDeviceAddress = v12.bufferDeviceAddress;
-  features_.accelerationStructure = hasName(extensions, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
-                                    hasName(extensions, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME) &&
-                                    offered.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure;
-  features_.rayQuery = hasName(extensions, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
-                       offered.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery;
+void Context::detectFeatures(const FeatureChain& enabled, const std::vector<std::string>& extensions,
+                             const std::vector<DeviceFeature>& disabled) {
+  const auto& core = enabled.get<vk::PhysicalDeviceFeatures2>().features;
+  const auto subgroup = physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>()
+                            .get<vk::PhysicalDeviceSubgroupProperties>();
+  features_.offered = offeredFeatures(enabled, extensions, subgroup, disabled);
+  features_.subgroupSize = subgroup.subgroupSize;
   const auto r8 = physical_.getFormatProperties(vk::Format::eR8Unorm).optimalTilingFeatures;
   // The r8 image format in shaders is an extended storage format.
   features_.r8StorageImage = bool(r8 & vk::FormatFeatureFlagBits::eStorageImage) && core.shaderStorageImageExtendedFormats;
@@ -292,30 +226,14 @@ void Context::detectFeatures(const FeatureChain& offered, const std::vector<std:
       break;
     }
   }
-
-  features_.geometryShader = core.geometryShader;
   features_.fragmentStoresAndAtomics = core.fragmentStoresAndAtomics;
-  features_.conservativeRasterization = hasName(extensions, VK_EXT_CONSERVATIVE_RASTERIZATION_EXTENSION_NAME);
-  if (features_.conservativeRasterization) {
+  if (features_.has(DeviceFeature::ConservativeRasterization)) {
     const auto properties =
         physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceConservativeRasterizationPropertiesEXT>();
     features_.maxExtraOverestimation =
         properties.get<vk::PhysicalDeviceConservativeRasterizationPropertiesEXT>().maxExtraPrimitiveOverestimationSize;
   }
   features_.subPixelPrecisionBits = physical_.getProperties().limits.subPixelPrecisionBits;
-  features_.tessellationShader = core.tessellationShader;
-  const auto subgroup =
-      physical_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceSubgroupProperties>()
-          .get<vk::PhysicalDeviceSubgroupProperties>();
-  const bool computeSubgroups = bool(subgroup.supportedStages & vk::ShaderStageFlagBits::eCompute);
-  features_.subgroupBallot = computeSubgroups && bool(subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eBallot);
-  features_.subgroupArithmetic =
-      computeSubgroups && bool(subgroup.supportedOperations & vk::SubgroupFeatureFlagBits::eArithmetic);
-  features_.subgroupSize = subgroup.subgroupSize;
-  disableFeatures(features_, disabled);
-  // Ray queries are used with acceleration structures reached by device address, or not at all.
-  if (!(features_.accelerationStructure && features_.rayQuery && features_.bufferDeviceAddress))
-    features_.accelerationStructure = features_.rayQuery = false;
 }
 
 void Context::finishSetup(uint32_t queueIndex) {
@@ -323,7 +241,7 @@ void Context::finishSetup(uint32_t queueIndex) {
   queue_ = *device_.getQueue(queueFamily_, queueIndex);
   pool_ = vk::raii::CommandPool(
       device_, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queueFamily_));
-  memory_ = std::make_unique<MemoryPool>(device_, physical_, features_.bufferDeviceAddress, name_);
+  memory_ = std::make_unique<MemoryPool>(device_, physical_, features_.has(DeviceFeature::BufferDeviceAddress), name_);
   pipelineCache_ = std::make_unique<PipelineCache>(device_, physical_.getProperties());
 }
 

@@ -2,6 +2,7 @@
 // Instance, device, queue and the helpers every pass shares: memory (a pool of blocks), buffers,
 // images, pipelines (through the pipeline cache), one-time command submission and the features the
 // device offers.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "device_features.hpp"
 #include "memory_pool.hpp"
 #include "pipeline_cache.hpp"
 #include "sombra/gpu/renderer.hpp"
@@ -17,22 +19,15 @@ namespace sombra::gpu {
 
 // What the device supports among the features some method needs; all supported ones are enabled.
 struct DeviceFeatures {
-  bool rayQuery = false;
-  bool accelerationStructure = false;
-  bool bufferDeviceAddress = false;
-  bool depthClamp = false;
-  bool shaderClipDistance = false;  // the stencil methods' sides clipped to the scene (finite extrusion)
-  bool geometryShader = false;  // also what gl_PrimitiveID in fragment shaders needs
-  bool tessellationShader = false;
-  // Subgroup operations in compute shaders; subgroupSize is the device's (never assume 32 or 64).
-  bool subgroupBallot = false;
-  bool subgroupArithmetic = false;
-  uint32_t subgroupSize = 1;
+  // Each DeviceFeature the device offers (or the caller enabled), less those disabled
+  // (DeviceOptions::disabledFeatures); shaderClipDistance clips the stencil methods' sides to the
+  // scene, geometryShader is also what gl_PrimitiveID in fragment shaders needs.
+  std::array<bool, kDeviceFeatureCount> offered{};
+  uint32_t subgroupSize = 1;  // the device's (never assume 32 or 64)
   bool r8StorageImage = false;  // R8_UNORM as storage image (the mask)
   bool fragmentStoresAndAtomics = false;
-  // VK_EXT_conservative_rasterization (enabled where present): overestimation, its largest extra
-  // size in pixels, and the rasterizer's sub-pixel precision (subPixelPrecisionBits).
-  bool conservativeRasterization = false;
+  // With VK_EXT_conservative_rasterization: overestimation's largest extra size in pixels; and the
+  // rasterizer's sub-pixel precision (subPixelPrecisionBits).
   float maxExtraOverestimation = 0.0f;
   uint32_t subPixelPrecisionBits = 0;
   // R32_SFLOAT as blendable colour attachment and storage image: the stencil methods' counter of
@@ -40,7 +35,7 @@ struct DeviceFeatures {
   bool floatCounter = false;
   vk::Format depthStencilFormat = vk::Format::eUndefined;
 
-  bool has(DeviceFeature feature) const;
+  bool has(DeviceFeature feature) const { return offered[uint32_t(feature)]; }
 };
 
 // Buffers and images hold their memory as a range of the context's pool (declared first, so it
@@ -63,12 +58,6 @@ struct Image {
 };
 
 enum class Memory { DeviceLocal, HostVisible };
-
-// The feature structures a device is queried for or created with.
-using FeatureChain = vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                                        vk::PhysicalDeviceVulkan13Features,
-                                        vk::PhysicalDeviceAccelerationStructureFeaturesKHR,
-                                        vk::PhysicalDeviceRayQueryFeaturesKHR>;
 
 // Threading: one thread at a time (ExternalDevice's contract); the memory pool, the pipeline cache
 // and the counters are not synchronized.
@@ -137,9 +126,9 @@ class Context {
   static VKAPI_ATTR VkBool32 VKAPI_CALL countErrors(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                     VkDebugUtilsMessageTypeFlagsEXT type,
                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
-  // features_ from what the device offers (or the caller enabled), less `disabled`.
-  void detectFeatures(const FeatureChain& offered, const std::vector<std::string>& extensions,
-                      const std::vector<std::string>& disabled);
+  // features_ from what the device was created with, less `disabled`.
+  void detectFeatures(const FeatureChain& enabled, const std::vector<std::string>& extensions,
+                      const std::vector<DeviceFeature>& disabled);
   // Queue, command pool and timestamp period, once device_ exists.
   void finishSetup(uint32_t queueIndex);
   // Destroys what the context made on the caller's device and lets go of its handles.

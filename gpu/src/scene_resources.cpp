@@ -48,7 +48,7 @@ SceneResources::SceneResources(const Context& context, const Scene& scene)
     coordinateScale_ = std::max({coordinateScale_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   using Usage = vk::BufferUsageFlagBits;
   const auto features = context.features();
-  const auto geometryUsage = features.accelerationStructure
+  const auto geometryUsage = features.has(DeviceFeature::AccelerationStructure)
                                  ? Usage::eShaderDeviceAddress | Usage::eAccelerationStructureBuildInputReadOnlyKHR
                                  : vk::BufferUsageFlags();
   positions_ = uploadStorage(context, frame_.scene.positions, Usage::eVertexBuffer | geometryUsage);

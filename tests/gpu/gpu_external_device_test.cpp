@@ -1,6 +1,7 @@
 // The renderer on a device the caller made (a host renderer embedding sombra): the same masks as
 // on sombra's own device, only the features the caller enabled, and the caller's device left
 // alive and usable after the renderer is gone.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,28 @@ TEST(GpuExternalDevice, UsesOnlyTheFeaturesTheCallerEnabled) {
   EXPECT_TRUE(renderer.missingFeatures(gpu::findMethod("cssv")).empty());
   EXPECT_EQ(renderer.render(loadScene("default"), kSize, kSize, test::singleFrame("cssv")).masks.size(), 1u);
   EXPECT_TRUE(host.validationErrors.empty()) << host.errorText();
+}
+
+// A host that creates its device with DeviceRequest gets every method sombra's own device runs;
+// each feature it leaves off is missing for the methods that need it (but the subgroup operations,
+// which a device has or not: ExternalDevice::disabledFeatures turns those off).
+TEST(GpuExternalDevice, DeviceRequestGivesWhatSombrasOwnDeviceHas) {
+  gpu::Renderer& own = test::validatedRenderer();
+  HostDevice host(true, true);
+  gpu::Renderer renderer(host.external());
+  for (const gpu::MethodTraits& method : gpu::methodTraits())
+    EXPECT_EQ(renderer.missingFeatures(method), own.missingFeatures(method)) << method.name;
+  for (const gpu::DeviceFeature feature : gpu::deviceFeatures()) {
+    if (feature == gpu::DeviceFeature::SubgroupBallot || feature == gpu::DeviceFeature::SubgroupArithmetic) continue;
+    SCOPED_TRACE(gpu::featureName(feature));
+    HostDevice lacking(true, true, false, {feature});
+    gpu::Renderer without(lacking.external());
+    for (const gpu::MethodTraits& method : gpu::methodTraits()) {
+      const std::vector<gpu::DeviceFeature> missing = without.missingFeatures(method);
+      const bool needs = std::find(method.features.begin(), method.features.end(), feature) != method.features.end();
+      EXPECT_EQ(std::find(missing.begin(), missing.end(), feature) != missing.end(), needs) << method.name;
+    }
+  }
 }
 
 TEST(GpuExternalDevice, RejectsDeviceWithoutVulkan13Features) {

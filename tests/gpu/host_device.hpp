@@ -3,11 +3,13 @@
 // features it chose, and a messenger that keeps the validation errors it reports.
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include "sombra/gpu/device_request.hpp"
 #include "sombra/gpu/renderer.hpp"
 
 namespace sombra::test {
@@ -20,14 +22,13 @@ struct HostDevice {
   vk::raii::PhysicalDevice physical{nullptr};
   vk::raii::Device device{nullptr};
   uint32_t family = 0;
-  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features,
-                     vk::PhysicalDeviceAccelerationStructureFeaturesKHR, vk::PhysicalDeviceRayQueryFeaturesKHR>
-      enabled;
-  std::vector<std::string> extensions;
+  std::optional<gpu::DeviceRequest> request;  // what the device was created with
 
-  // rayTracing: enable acceleration structures and ray queries; vulkan13: dynamicRendering,
-  // synchronization2 and maintenance4; synchronizationValidation: every hazard is an error.
-  HostDevice(bool rayTracing, bool vulkan13, bool synchronizationValidation = false) {
+  // What sombra asks for (DeviceRequest), less: without rayTracing acceleration structures, ray
+  // queries and device addresses; without vulkan13 dynamicRendering, synchronization2 and
+  // maintenance4; and those in `leftOff`. synchronizationValidation: every hazard is an error.
+  HostDevice(bool rayTracing, bool vulkan13, bool synchronizationValidation = false,
+             std::vector<gpu::DeviceFeature> leftOff = {}) {
     setenv("XDG_RUNTIME_DIR", "/tmp/sombra-runtime", 0);
     std::filesystem::create_directories(std::getenv("XDG_RUNTIME_DIR"));
     const vk::ApplicationInfo app("host", 1, "host", 1, VK_API_VERSION_1_3);
@@ -46,22 +47,16 @@ struct HostDevice {
     physical = std::move(vk::raii::PhysicalDevices(instance).front());
     const auto families = physical.getQueueFamilyProperties();
     while ((families[family].queueFlags & vk::QueueFlagBits::eGraphics) == vk::QueueFlags()) ++family;
-    auto& core = enabled.get<vk::PhysicalDeviceFeatures2>().features;
-    core.geometryShader = core.tessellationShader = core.depthClamp = core.shaderClipDistance =
-        core.shaderStorageImageExtendedFormats = true;
-    enabled.get<vk::PhysicalDeviceVulkan12Features>().bufferDeviceAddress = rayTracing;
-    enabled.get<vk::PhysicalDeviceVulkan13Features>().setDynamicRendering(vulkan13).setSynchronization2(vulkan13).setMaintenance4(vulkan13);
-    enabled.get<vk::PhysicalDeviceAccelerationStructureFeaturesKHR>().accelerationStructure = rayTracing;
-    enabled.get<vk::PhysicalDeviceRayQueryFeaturesKHR>().rayQuery = rayTracing;
-    if (rayTracing)
-      extensions = {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
-                    VK_KHR_RAY_QUERY_EXTENSION_NAME};
-    std::vector<const char*> names;
-    for (const std::string& e : extensions) names.push_back(e.c_str());
+    using F = gpu::DeviceFeature;
+    if (!rayTracing) leftOff.insert(leftOff.end(), {F::RayQuery, F::AccelerationStructure, F::BufferDeviceAddress});
+    request.emplace(*physical, leftOff);
+    if (!vulkan13) request->vulkan13().dynamicRendering = request->vulkan13().synchronization2 =
+                       request->vulkan13().maintenance4 = VK_FALSE;
+    const std::vector<const char*> names = request->extensionNames();
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queue({}, family, 1, &priority);
     vk::DeviceCreateInfo deviceInfo({}, queue, {}, names);
-    deviceInfo.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>();
+    deviceInfo.pNext = request->features();
     device = vk::raii::Device(physical, deviceInfo);
   }
 
@@ -71,8 +66,8 @@ struct HostDevice {
     e.physicalDevice = *physical;
     e.device = *device;
     e.queueFamily = family;
-    e.enabledFeatures = &static_cast<const VkPhysicalDeviceFeatures2&>(enabled.get<vk::PhysicalDeviceFeatures2>());
-    e.enabledExtensions = extensions;
+    e.enabledFeatures = request->features();
+    e.enabledExtensions = request->extensions();
     return e;
   }
 

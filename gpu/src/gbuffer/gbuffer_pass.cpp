@@ -31,7 +31,7 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   const auto& features = context.features();
   Context::require(features.depthStencilFormat != vk::Format::eUndefined, "the G-buffer",
                    "a D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT depth-stencil attachment");
-  Context::require(features.geometryShader, "the G-buffer", "geometryShader (gl_PrimitiveID in fragment shaders)");
+  Context::require(features.has(DeviceFeature::GeometryShader), "the G-buffer", "geometryShader (gl_PrimitiveID in fragment shaders)");
   Context::require(features.r8StorageImage, "the shadow mask", "R8_UNORM storage images (shaderStorageImageExtendedFormats)");
 
   using Usage = vk::ImageUsageFlagBits;

@@ -4,50 +4,11 @@
 #include <fmt/format.h>
 
 #include "methods/registry.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/gpu/methods.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
-
-const std::vector<DeviceFeature>& deviceFeatures() {
-  static const std::vector<DeviceFeature> features = {
-      DeviceFeature::RayQuery,       DeviceFeature::AccelerationStructure, DeviceFeature::BufferDeviceAddress,
-      DeviceFeature::DepthClamp,     DeviceFeature::ShaderClipDistance,    DeviceFeature::GeometryShader,
-      DeviceFeature::TessellationShader, DeviceFeature::SubgroupBallot, DeviceFeature::SubgroupArithmetic,
-      DeviceFeature::ConservativeRasterization};
-  return features;
-}
-
-const char* featureName(DeviceFeature feature) {
-  switch (feature) {
-    case DeviceFeature::RayQuery: return "rayQuery";
-    case DeviceFeature::AccelerationStructure: return "accelerationStructure";
-    case DeviceFeature::BufferDeviceAddress: return "bufferDeviceAddress";
-    case DeviceFeature::DepthClamp: return "depthClamp";
-    case DeviceFeature::ShaderClipDistance: return "shaderClipDistance";
-    case DeviceFeature::GeometryShader: return "geometryShader";
-    case DeviceFeature::TessellationShader: return "tessellationShader";
-    case DeviceFeature::SubgroupBallot: return "subgroupBallot";
-    case DeviceFeature::SubgroupArithmetic: return "subgroupArithmetic";
-    case DeviceFeature::ConservativeRasterization: return "conservativeRasterization";
-  }
-  throw std::logic_error("unknown device feature");
-}
-
-const std::vector<std::string>& deviceFeatureNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const DeviceFeature f : deviceFeatures()) n.emplace_back(featureName(f));
-    return n;
-  }();
-  return names;
-}
-
-std::optional<DeviceFeature> parseDeviceFeature(const std::string& name) {
-  for (const DeviceFeature f : deviceFeatures())
-    if (name == featureName(f)) return f;
-  return std::nullopt;
-}
 
 const char* familyName(MethodFamily family) {
   switch (family) {
@@ -87,7 +48,8 @@ const std::vector<std::string>& methodNames() {
 const MethodTraits& findMethod(const std::string& name) {
   for (const MethodTraits& t : methodTraits())
     if (t.name == name) return t;
-  throw InputError("--method", fmt::format("unknown method '{}'; available: {}", name, fmt::join(methodNames(), ", ")));
+  throw InputError(input::kMethod,
+                   fmt::format("unknown method '{}'; available: {}", name, fmt::join(methodNames(), ", ")));
 }
 
 }  // namespace sombra::gpu

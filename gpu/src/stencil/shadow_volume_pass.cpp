@@ -12,7 +12,10 @@
 
 #include "compute_stage.hpp"
 #include "shaders.hpp"
+#include "stencil/camera_count_constants.h"
 #include "stencil/near_pyramid.hpp"
+#include "stencil/volume_count_mask_constants.h"
+#include "stencil/volume_view.h"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
@@ -27,13 +30,6 @@ namespace {
 // depth units (reversed depth: negative bias).
 constexpr float kCapBiasConstant = -8.0f;
 constexpr float kCapBiasSlope = -1.0f;
-
-struct CountParameters {
-  glm::vec4 light;
-  glm::vec4 camera;
-  uint32_t triangles;
-  uint32_t finish;
-};
 
 // The camera count buffer: crossings, 3 unused words, then the increments' draw command.
 constexpr vk::DeviceSize kIncrementCommand = 4 * sizeof(uint32_t);
@@ -86,16 +82,9 @@ const vk::PipelineColorBlendAttachmentState kAddCount(true, vk::BlendFactor::eOn
                                                       vk::BlendOp::eAdd, vk::BlendFactor::eOne, vk::BlendFactor::eOne,
                                                       vk::BlendOp::eAdd, vk::ColorComponentFlagBits::eR);
 
-struct MaskParameters {
-  uint32_t maskLayer;
-  uint32_t addCameraCount;  // the float mask stage under z-pass
-};
-
-// shadow_volume.vert.glsl's push constants.
-struct VolumeView {
-  glm::mat4 viewProjection;
-  SideClip clip;
-};
+using glsl::CountParameters;
+using glsl::MaskParameters;
+using glsl::VolumeView;
 
 // The clip box's margin, relative to the scene's diagonal: receivers (on the box's faces too) stay
 // this far inside it, well beyond the rounding of the clipping.
@@ -117,7 +106,7 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       method_(setup.options.method),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
-  SOMBRA_CHECK(context.features().depthClamp);
+  SOMBRA_CHECK(context.features().has(DeviceFeature::DepthClamp));
   const auto& device = context.device();
   if (floatCounterPossible_) createFloatPipelines();
   const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex, 0, sizeof(VolumeView));
@@ -306,7 +295,7 @@ void ShadowVolumePass::createFloatCounts() const {
 }
 
 SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
-  SideClip clip;
+  SideClip clip{};
   const Bounds& box = scene_.bounds();
   if (!finiteSides_ || box.empty() || counting(frame) != StencilCounting::ZPass) return clip;
   const glm::vec3 margin(kSideClipMargin * box.diagonal() + 1e-6f * glm::max(glm::abs(box.min), glm::abs(box.max)));
@@ -357,11 +346,11 @@ StencilCounting ShadowVolumePass::counting(const ViewConstants& view, const glm:
     const LocalFrame& f = scene_.frame();
     const glm::vec3 camera = f.toWorld(glm::vec3(eye));
     const glm::vec4 l = light.w != 0.0f ? glm::vec4(f.toWorld(glm::vec3(light) / light.w), 1.0f) : light;
-    throw InputError("--counting zpass",
-                     fmt::format("method {}: a shadow-volume side of the light ({}, {}, {}, {}) may pass within {} of "
-                                 "the camera at ({}, {}, {}), where z-pass cannot count it; --counting auto or zfail "
-                                 "counts this view",
-                                 method_, l.x, l.y, l.z, l.w, reach, camera.x, camera.y, camera.z));
+    throw OptionError(MethodOption::Counting,
+                      fmt::format("zpass: method {}: a shadow-volume side of the light ({}, {}, {}, {}) may pass within "
+                                  "{} of the camera at ({}, {}, {}), where z-pass cannot count it; auto or zfail "
+                                  "counts this view",
+                                  method_, l.x, l.y, l.z, l.w, reach, camera.x, camera.y, camera.z));
   }
   lastQuery_ = CountingQuery{eye, light, sideNear ? StencilCounting::ZFail : StencilCounting::ZPass};
   return lastQuery_->counting;

@@ -24,6 +24,9 @@ enum class DeviceFeature : uint32_t {
   SubgroupArithmetic,
   ConservativeRasterization,  // VK_EXT_conservative_rasterization (ofts' rasterization path)
 };
+// How many there are: the last enumerator + 1. Each has its row in one table (names, extensions,
+// where Vulkan says it is there; gpu/src/device_features.cpp), which a compile-time check keeps complete.
+inline constexpr uint32_t kDeviceFeatureCount = uint32_t(DeviceFeature::ConservativeRasterization) + 1;
 
 // Every feature, in the order of the enum.
 const std::vector<DeviceFeature>& deviceFeatures();
@@ -68,7 +71,7 @@ struct MethodTraits {
 const std::vector<MethodTraits>& methodTraits();
 // The names of methodTraits(), in order.
 const std::vector<std::string>& methodNames();
-// Throws InputError("--method", ...) listing the known methods when `name` is none of them.
+// Throws InputError(input::kMethod, ...) listing the known methods when `name` is none of them.
 const MethodTraits& findMethod(const std::string& name);
 
 }  // namespace sombra::gpu

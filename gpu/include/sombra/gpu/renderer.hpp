@@ -26,7 +26,7 @@ struct DeviceOptions {
   // synchronization validation included: every hazard between passes is an error.
   bool validation = false;
   // Features treated as missing even where the device has them, to try the paths of devices
-  // without them: any of deviceFeatureNames(). An unknown name is an InputError("--disable-feature").
+  // without them: any of deviceFeatureNames(). An unknown name is an InputError(input::kDisabledFeature).
   std::vector<std::string> disabledFeatures;
 };
 
@@ -38,7 +38,8 @@ struct DeviceOptions {
 // - `enabledFeatures` is the VkPhysicalDeviceFeatures2 chain `device` was created with (its pNext
 //   may hold VkPhysicalDeviceVulkan12Features, ...Vulkan13Features, ...AccelerationStructure-
 //   FeaturesKHR, ...RayQueryFeaturesKHR; others are ignored), read only in the Renderer's
-//   constructor. Vulkan 1.3's dynamicRendering, synchronization2 and maintenance4 must be on;
+//   constructor (DeviceRequest, device_request.hpp, makes the chain and extension list sombra asks
+//   for). Vulkan 1.3's dynamicRendering, synchronization2 and maintenance4 must be on;
 //   sombra uses only the features it finds enabled there and in `enabledExtensions` (a method
 //   that needs one left off throws UnsupportedError naming it, as on any device lacking it).
 // - Ownership: sombra destroys neither instance nor device; they must outlive the Renderer. Its
@@ -247,7 +248,7 @@ struct DeviceStatistics {
 
 class Renderer {
  public:
-  // Creates a headless Vulkan 1.3 instance and device. Throws InputError("--device", ...) when no
+  // Creates a headless Vulkan 1.3 instance and device. Throws InputError(input::kDevice, ...) when no
   // device matches options.deviceName, std::runtime_error when Vulkan, a Vulkan 1.3 device or the
   // validation layer is missing.
   explicit Renderer(const DeviceOptions& options);
@@ -279,7 +280,7 @@ class Renderer {
   // Renders `view` (or scene.camera with scene.light), width x height pixels (both > 0), with the
   // method's warm-up and measured frames. What depends only on the scene (adjacency, octree,
   // uploaded buffers) is kept for the next call with the same scene content, by any method.
-  // Throws InputError("--method", ...) for an unknown method, OptionError for an option it does not
+  // Throws InputError(input::kMethod, ...) for an unknown method, OptionError for an option it does not
   // take or a value no option has, and UnsupportedError naming the missing feature (e.g. "method rt needs rayQuery") when the device
   // cannot run it.
   Rendering render(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options);

@@ -29,9 +29,9 @@ struct RasterConstants {
 OftsCoverage oftsCoverage(const Context& context, LightGridOptions::Coverage choice) {
   const DeviceFeatures& f = context.features();
   if (choice != LightGridOptions::Coverage::Raster) return OftsCoverage::Compute;
-  if (!f.geometryShader || !f.fragmentStoresAndAtomics)
+  if (!f.has(DeviceFeature::GeometryShader) || !f.fragmentStoresAndAtomics)
     throw UnsupportedError("ofts with ofts-coverage raster needs geometryShader and fragmentStoresAndAtomics");
-  return f.conservativeRasterization ? OftsCoverage::Conservative : OftsCoverage::Enlarged;
+  return f.has(DeviceFeature::ConservativeRasterization) ? OftsCoverage::Conservative : OftsCoverage::Enlarged;
 }
 
 const char* oftsCoverageName(OftsCoverage coverage) {
