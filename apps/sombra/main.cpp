@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "sombra/gpu/method_options.hpp"
+#include "error_message.hpp"
 #include "sombra/util/error.hpp"
 
 int main(int argc, char** argv) {
@@ -28,12 +28,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help exits 0; a bad command line is bad input like any other (exit 2).
     return app.exit(e) == 0 ? 0 : 2;
-  } catch (const sombra::gpu::OptionError& e) {
-    // The library names a method option by its schema; the command line knows it as its flag.
-    fmt::print(stderr, "sombra: error: {}: {}\n", sombra::gpu::optionSchema(e.option()).flag, e.problem());
-    return 2;
   } catch (const sombra::InputError& e) {
-    fmt::print(stderr, "sombra: error: {}\n", e.what());
+    // The library names options and inputs its way; the command line knows them as its flags.
+    fmt::print(stderr, "sombra: error: {}\n", sombra::cli::errorMessage(e));
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "sombra: error: {}\n", e.what());

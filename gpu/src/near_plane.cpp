@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/util/error.hpp"
 #include "view.hpp"
 
@@ -33,14 +34,14 @@ float nearPlane(SceneResources& scene, const Camera& camera, uint32_t width, uin
   const double clear = nearest / double(nearCornerScale(view)) * (1.0 - kMargin);
   const glm::vec3 world = scene.frame().toWorld(camera.position);
   if (!(clear > 0.0))
-    throw InputError("--camera", fmt::format("the camera at ({}, {}, {}) touches the scene's geometry: no near plane "
-                                             "can show its view",
-                                             world.x, world.y, world.z));
+    throw InputError(input::kCamera, fmt::format("the camera at ({}, {}, {}) touches the scene's geometry: no near "
+                                                 "plane can show its view",
+                                                 world.x, world.y, world.z));
   const glm::dvec3 far = glm::max(glm::abs(glm::dvec3(box.min) - eye), glm::abs(glm::dvec3(box.max) - eye));
   if (clear < kSmallestDepth * glm::length(far))
-    throw InputError("--camera", fmt::format("the camera at ({}, {}, {}) is {} from the nearest triangle, too close "
-                                             "for the depths of the scene's farthest parts ({} away) in float",
-                                             world.x, world.y, world.z, nearest, glm::length(far)));
+    throw InputError(input::kCamera, fmt::format("the camera at ({}, {}, {}) is {} from the nearest triangle, too "
+                                                 "close for the depths of the scene's farthest parts ({} away) in float",
+                                                 world.x, world.y, world.z, nearest, glm::length(far)));
   return std::min(preferred, float(clear));
 }
 

@@ -22,6 +22,7 @@
 #include "renderer_hooks.hpp"
 #include "scene_resources.hpp"
 #include "shading/shading_pass.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
@@ -38,12 +39,12 @@ void addShadowTime(std::map<std::string, double>& stageMs) {
 }
 
 void validateLights(const std::vector<glm::vec4>& lights) {
-  if (lights.empty()) throw InputError("--light", "a frame needs at least one light");
+  if (lights.empty()) throw InputError(input::kLight, "a frame needs at least one light");
   for (const glm::vec4& l : lights)
     if (!std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z) || !(l.w >= 0.0f) || !std::isfinite(l.w) ||
         (l.w == 0.0f && l.x == 0.0f && l.y == 0.0f && l.z == 0.0f))
-      throw InputError("--light", fmt::format("light ({}, {}, {}, {}) is not a point (w > 0) or a direction (w = 0)",
-                                              l.x, l.y, l.z, l.w));
+      throw InputError(input::kLight, fmt::format("light ({}, {}, {}, {}) is not a point (w > 0) or a direction (w = 0)",
+                                                  l.x, l.y, l.z, l.w));
 }
 
 // Per light, the pixels (indices into the image) a frame's masks leave in doubt.

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/gpu/renderer.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/error.hpp"
@@ -21,7 +22,7 @@ void orderAfterTimestamp(vk::CommandBuffer cmd) {
 Timing parseTiming(const std::string& spelling) {
   for (const Timing timing : {Timing::Off, Timing::Stages, Timing::Frame, Timing::Both})
     if (spelling == toString(timing)) return timing;
-  throw InputError("--timing", fmt::format("'{}' is not off, stages, frame or both", spelling));
+  throw InputError(input::kTiming, fmt::format("'{}' is not off, stages, frame or both", spelling));
 }
 
 const char* toString(Timing timing) {

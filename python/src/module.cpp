@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "data_directory.hpp"
+#include "error_message.hpp"
 #include "sombra/gpu/methods.hpp"
 #include "sombra/util/error.hpp"
 
@@ -27,10 +28,9 @@ PYBIND11_MODULE(_sombra, m) {
       if (error) std::rethrow_exception(error);
     } catch (const CLI::ParseError& e) {
       PyErr_SetString(inputError.ptr(), e.what());
-    } catch (const sombra::gpu::OptionError& e) {
-      // The library names a method option by its schema; as on the CLI, the message names its flag.
-      const std::string message = sombra::gpu::optionSchema(e.option()).flag + ": " + e.problem();
-      PyErr_SetString(inputError.ptr(), message.c_str());
+    } catch (const sombra::InputError& e) {
+      // The library names options and inputs its way; as on the CLI, the message names the flag.
+      PyErr_SetString(inputError.ptr(), sombra::cli::errorMessage(e).c_str());
     }
   });
 

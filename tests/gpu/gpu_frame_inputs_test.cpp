@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
@@ -124,7 +125,7 @@ TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingIt) {
     renderer.render(scene, kWidth, kHeight, test::singleFrame("rt-cpu"));
     ADD_FAILURE() << "rt-cpu rendered on the device";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--method") << e.what();
+    EXPECT_EQ(e.source(), gpu::input::kMethod) << e.what();
   }
   // The options a method takes are accepted.
   gpu::MethodOptions cpusv = test::singleFrame("cpusv");
@@ -141,7 +142,7 @@ TEST(GpuFrameInputs, LightsThatAreNeitherPointsNorDirectionsAreInputErrors) {
       renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"), gpu::FrameView{scene.camera, {light}});
       ADD_FAILURE() << "rendered with light w = " << light.w;
     } catch (const InputError& e) {
-      EXPECT_EQ(e.source(), "--light");
+      EXPECT_EQ(e.source(), gpu::input::kLight);
     }
   }
   EXPECT_THROW(renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"), gpu::FrameView{scene.camera, {}}),

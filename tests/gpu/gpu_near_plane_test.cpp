@@ -8,6 +8,7 @@
 
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
@@ -72,7 +73,7 @@ TEST(GpuNearPlane, CameraTouchingTheGroundIsAnError) {
     renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
     ADD_FAILURE() << "a camera on the ground rendered";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--camera");
+    EXPECT_EQ(e.source(), gpu::input::kCamera);
     EXPECT_NE(std::string(e.what()).find("touches the scene's geometry"), std::string::npos) << e.what();
   }
   // 1e-30 above the ground is touching it: the ground's coordinates (5e4) resolve no such distance.
@@ -88,7 +89,7 @@ TEST(GpuNearPlane, CameraTouchingTheGroundIsAnError) {
     renderer.render(tiny, kWidth, kHeight, test::singleFrame("cssv"));
     ADD_FAILURE() << "a camera 3e-27 from a triangle, 5e4 from the farthest, rendered";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--camera");
+    EXPECT_EQ(e.source(), gpu::input::kCamera);
     EXPECT_NE(std::string(e.what()).find("too close"), std::string::npos) << e.what();
   }
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/image/shading.hpp"
@@ -125,7 +126,7 @@ TEST(GpuRenderer, UnknownFeatureNameIsAnInputError) {
     gpu::Renderer renderer(gpu::DeviceOptions{"", false, {"warpDrive"}});
     FAIL() << "a renderer was created";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--disable-feature");
+    EXPECT_EQ(e.source(), gpu::input::kDisabledFeature);
     EXPECT_NE(std::string(e.what()).find("warpDrive"), std::string::npos) << e.what();
   }
 }

@@ -20,6 +20,7 @@
 #include "methods/tssv/tssv_method.hpp"
 #include "methods/tssv_triangle/tssv_triangle_method.hpp"
 #include "methods/vssv/vssv_method.hpp"
+#include "sombra/gpu/input_names.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::gpu {
@@ -174,7 +175,7 @@ std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResource
   for (const MethodEntry& e : methodRegistry())
     if (e.traits.name == traits.name) entry = &e;
   if (!entry->create)
-    throw InputError("--method", fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
+    throw InputError(input::kMethod, fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
   for (const OptionSchema& schema : methodOptionSchemas()) {
     const std::string value = optionValue(options, schema.option);
     if (!traits.takes(schema.option) && value != schema.defaultValue)

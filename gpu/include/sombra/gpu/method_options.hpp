@@ -57,7 +57,7 @@ struct StencilOptions {
   // own count, ZFail those behind it with caps (Alg. 3); Auto takes z-pass for a light of a frame
   // wherever it is exact (the camera inside volumes too, with its count), i.e. unless a side of
   // that light's volume may come nearer the camera than the near plane's corners, and z-fail
-  // there. Forced ZPass in such a frame is an InputError("--counting zpass").
+  // there. Forced ZPass in such a frame is an OptionError(Counting).
   enum class Counting { Auto, ZPass, ZFail };
   // --volume-counter: Stencil counts in the 8-bit stencil, which reads 256 k overlapping volumes
   // as none; Float in a float colour attachment, exact up to 2^24; Auto takes the stencil for a
@@ -193,7 +193,7 @@ enum class Timing {
   Both,    // every frame rendered twice, timed Stages and Frame (which first alternates): all of the above
 };
 
-// "off" | "stages" | "frame" | "both"; throws InputError("--timing", ...) for another spelling.
+// "off" | "stages" | "frame" | "both"; throws InputError(input::kTiming, ...) for another spelling.
 Timing parseTiming(const std::string& spelling);
 const char* toString(Timing timing);
 
