@@ -70,6 +70,21 @@ TEST(GpuExternalDevice, DeviceRequestGivesWhatSombrasOwnDeviceHas) {
   gpu::Renderer renderer(host.external());
   for (const gpu::MethodTraits& method : gpu::methodTraits())
     EXPECT_EQ(renderer.missingFeatures(method), own.missingFeatures(method)) << method.name;
+  // The features that are bits of the device's feature structures are there exactly where the
+  // physical device offers them.
+  const auto offered = host.physical.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features>();
+  const vk::PhysicalDeviceFeatures& core = offered.get<vk::PhysicalDeviceFeatures2>().features;
+  const auto& v12 = offered.get<vk::PhysicalDeviceVulkan12Features>();
+  using F = gpu::DeviceFeature;
+  for (const auto& [feature, on] : {std::pair{F::DepthClamp, bool(core.depthClamp)},
+                                    std::pair{F::ShaderClipDistance, bool(core.shaderClipDistance)},
+                                    std::pair{F::GeometryShader, bool(core.geometryShader)},
+                                    std::pair{F::TessellationShader, bool(core.tessellationShader)},
+                                    std::pair{F::BufferDeviceAddress, bool(v12.bufferDeviceAddress)}}) {
+    gpu::MethodTraits needing;
+    needing.features = {feature};
+    EXPECT_EQ(renderer.missingFeatures(needing).empty(), on) << gpu::featureName(feature);
+  }
   for (const gpu::DeviceFeature feature : gpu::deviceFeatures()) {
     if (feature == gpu::DeviceFeature::SubgroupBallot || feature == gpu::DeviceFeature::SubgroupArithmetic) continue;
     SCOPED_TRACE(gpu::featureName(feature));
