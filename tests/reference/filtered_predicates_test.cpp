@@ -4,6 +4,8 @@
 // must be the exact one, while the same polynomial evaluated in plain double gets some wrong (so
 // the cases are hard enough to need the filter's bound). The referee's fast candidate test
 // (candidate_planes.hpp) against FilteredSample::occludedBy() on generated near-degenerate pairs.
+// The sample's own signs and enclosure, taken from plain double first, against exact rationals on
+// grazing rays and cameras within an ulp of the plane. The plane classes the referee skips.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -13,6 +15,7 @@
 
 #include "candidate_planes.hpp"
 #include "filtered_sample.hpp"
+#include "plane_classes.hpp"
 #include "rounding_modes.hpp"
 
 namespace sombra {
@@ -105,6 +108,111 @@ TEST(FilteredPredicates, CoplanarityOfTriangles) {
   const TriangleCorners off = {p.triangles[1][0], p.triangles[1][1],
                                {p.triangles[1][2].x, p.triangles[1][2].y, std::nextafter(p.triangles[1][2].z, 1e30f)}};
   EXPECT_FALSE(coplanar(a, off, true));
+}
+
+// The exact D = n . d and N = n . (a0 - c) of the ray c + t d on the plane of `own`.
+struct ExactTerms {
+  K::FT D, N;
+};
+
+ExactTerms exactTerms(const glm::vec3& c, const glm::vec3& d, const TriangleCorners& own) {
+  const K::Vector_3 n = CGAL::cross_product(point(own[1]) - point(own[0]), point(own[2]) - point(own[0]));
+  const K::Vector_3 dv(double(d.x), double(d.y), double(d.z));
+  return {n * dv, n * (point(own[0]) - point(c))};
+}
+
+// Samples whose own signs are barely decided: on triangles of the plane z = x + y (offset by
+// `origin`), rays along the plane (D exactly 0 at the origin), a float ulp off it or a tiny random
+// tilt off it (D tiny), from cameras on the plane or an ulp off it (N exactly 0 or tiny), and
+// generic ones. FilteredSample takes D's and N's signs and the enclosure from plain double where
+// the bound allows: each must be the exact one, and the enclosure must hold the exact point.
+TEST(FilteredPredicates, SampleSignsAndEnclosureAreExact) {
+  std::mt19937 random(31);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  uint64_t cases = 0, zeroD = 0, zeroN = 0, naiveWrong = 0, enclosed = 0;
+  for (const glm::vec3& origin : {glm::vec3(0.0f), glm::vec3(-2.0f, 4.0f, 8.0f), glm::vec3(1e5f, -3e5f, 2e5f)}) {
+    const NearPlane p = nearPlane(origin, 13);
+    const ScopedNearestRounding nearest;
+    for (size_t i = 0; i < 6000; ++i) {
+      const TriangleCorners& own = p.triangles[i % p.triangles.size()];
+      const glm::vec3& q1 = p.points[(3 * i) % p.points.size()];
+      const glm::vec3& q2 = p.points[(3 * i + 7 * (i / 3) + 3) % p.points.size()];
+      const int kind = int(i % 4);
+      // Kinds 0, 1: grazing rays from a camera above the plane; 2: a camera on or an ulp off the
+      // plane (N 0 or tiny); 3: both.
+      glm::vec3 c = kind == 2 || kind == 3 ? q1 : q1 + glm::vec3(0.0f, 0.0f, kind == 0 ? 1.0f : 1e-3f);
+      glm::vec3 d = q2 - p.points[(3 * i + 1) % p.points.size()];
+      if (i % 3 == 1) d.z = std::nextafter(d.z, 1e30f);
+      if (i % 3 == 2) d += glm::vec3(unit(random), unit(random), unit(random)) * 1e-6f;
+      if (kind == 2) d = glm::vec3(unit(random), unit(random), unit(random));
+      if (d == glm::vec3(0.0f)) continue;
+      const ExactTerms exact = exactTerms(c, d, own);
+      const FilteredSample sample(c, d, own, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), true);
+      ++cases;
+      const int signD = int(CGAL::sign(exact.D)), signN = int(CGAL::sign(exact.N));
+      zeroD += signD == 0;
+      zeroN += signN == 0;
+      const glm::dvec3 a(own[0]), n = glm::cross(glm::dvec3(own[1]) - a, glm::dvec3(own[2]) - a);
+      const double naiveD = glm::dot(n, glm::dvec3(d)), naiveN = glm::dot(n, a - glm::dvec3(c));
+      naiveWrong += ((naiveD > 0.0) - (naiveD < 0.0)) != signD || ((naiveN > 0.0) - (naiveN < 0.0)) != signN;
+      ASSERT_EQ(sample.defined(), signD != 0) << "case " << i;
+      if (signD == 0) continue;
+      // compared(): the camera's side, -sign(N), equals the own triangle's light side.
+      EXPECT_EQ(sample.compared(1), -signN == 1) << "case " << i;
+      EXPECT_EQ(sample.compared(-1), -signN == -1) << "case " << i;
+      const PointEnclosure e = sample.enclosure();
+      if (!std::isfinite(e.radius.x + e.radius.y + e.radius.z)) continue;
+      const K::FT t = exact.N / exact.D;
+      for (int k = 0; k < 3; ++k) {
+        const K::FT coordinate = K::FT(double(c[k])) + K::FT(double(d[k])) * t;
+        EXPECT_LE(CGAL::abs(coordinate - K::FT(e.centre[k])), K::FT(e.radius[k])) << "case " << i << ", axis " << k;
+      }
+      ++enclosed;
+    }
+  }
+  std::printf("%llu samples: D exactly 0 in %llu, N in %llu; plain double wrong on %llu; %llu enclosures checked\n",
+              (unsigned long long)cases, (unsigned long long)zeroD, (unsigned long long)zeroN,
+              (unsigned long long)naiveWrong, (unsigned long long)enclosed);
+  EXPECT_GT(zeroD, 500u);
+  EXPECT_GT(zeroN, 500u);
+  EXPECT_GT(naiveWrong, 100u);
+  EXPECT_GT(enclosed, 5000u);
+}
+
+// Triangles exactly in one tilted plane share a class; one with a corner an ulp off the plane
+// never joins it, nor does a triangle of a parallel plane an ulp away.
+TEST(FilteredPredicates, PlaneClassesHoldOnlyCoplanarTriangles) {
+  const NearPlane p = nearPlane(glm::vec3(0.0f), 17);
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+  const auto add = [&](const TriangleCorners& t) {
+    const uint32_t first = uint32_t(positions.size());
+    positions.insert(positions.end(), t.begin(), t.end());
+    triangles.push_back({first, first + 1, first + 2});
+  };
+  for (const TriangleCorners& t : p.triangles) {
+    add(t);
+    add({t[0], t[1], {t[2].x, t[2].y, std::nextafter(t[2].z, 1e30f)}});
+  }
+  // A collinear triangle in the plane, first of the list: it must not represent the plane.
+  triangles.insert(triangles.begin(), glm::uvec3(0, 0, 1));
+  const std::vector<uint32_t> classes = planeClasses(positions, triangles, true);
+  ASSERT_EQ(classes.size(), triangles.size());
+  uint64_t joined = 0;
+  for (uint32_t t = 0; t < triangles.size(); ++t) {
+    const uint32_t r = classes[t];
+    ASSERT_LT(r, triangles.size());
+    if (r == t) continue;
+    ++joined;
+    const glm::uvec3 a = triangles[r], b = triangles[t];
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(CGAL::orientation(point(positions[a.x]), point(positions[a.y]), point(positions[a.z]),
+                                  point(positions[b[k]])),
+                CGAL::COPLANAR)
+          << "triangle " << t << " in the class of " << r;
+  }
+  // The 100 triangles of the plane, less the buckets' first ones.
+  EXPECT_GT(joined, 90u);
 }
 
 // Pairs (sample, candidate T) where a sign the fast candidate test (candidate_planes.hpp) takes is

@@ -51,6 +51,18 @@ glm::dvec3 scaled(const glm::dvec3& v, int exponent) {
   return v * std::bit_cast<double>(uint64_t(1023 + exponent) << 52);
 }
 
+// 2^exponent, as std::ldexp(1.0, exponent) gives it.
+double powerOfTwo(int exponent) {
+  if (exponent < -1022 || exponent > 1023) return std::ldexp(1.0, exponent);
+  return std::bit_cast<double>(uint64_t(1023 + exponent) << 52);
+}
+
+// std::ilogb(v) of a finite nonzero v, read from the bits where v is normal.
+int exponentOf(double v) {
+  const int biased = int(std::bit_cast<uint64_t>(v) >> 52 & 0x7ff);
+  return biased != 0 ? biased - 1023 : std::ilogb(v);
+}
+
 }  // namespace
 
 struct CrossingCandidates::Embree {
@@ -146,9 +158,9 @@ CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& poin
     towards = glm::dvec3(1.0, 0.0, 0.0);
     length = kBoxMargin;
   } else {
-    const int exponent = std::ilogb(largest) + 1;
+    const int exponent = exponentOf(largest) + 1;
     towards = scaled(towards, -exponent);
-    length = std::ldexp(1.0, exponent);
+    length = powerOfTwo(exponent);
   }
   RTCRay ray;
   ray.org_x = start.x;

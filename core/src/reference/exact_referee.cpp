@@ -14,6 +14,7 @@
 #include "candidate_planes.hpp"
 #include "crossing_candidates.hpp"
 #include "filtered_sample.hpp"
+#include "plane_classes.hpp"
 #include "sombra/image/gbuffer.hpp"
 #include "sombra/reference/pinhole_rays.hpp"
 #include "rounding_modes.hpp"
@@ -98,7 +99,9 @@ struct ThreadCaches {
   explicit ThreadCaches(const glm::vec4& light) : planes(light) {}
   CoplanarPairs pairs;
   PlaneCache planes;
-  uint32_t lastOccluder = GBuffer::kNoHit;  // tested first: neighbouring samples share occluders
+  // The occluder of the previous sample, tested first (neighbouring samples share occluders);
+  // kNoHit after a lit sample, whose lit neighbours it would only slow down.
+  uint32_t lastOccluder = GBuffer::kNoHit;
 };
 
 struct Verdict {
@@ -143,6 +146,7 @@ struct ExactReferee::Impl {
   bool staticFilter = true;  // every coordinate within kStaticFilterLimit
   std::once_flag built;
   std::unique_ptr<CrossingCandidates> search;
+  std::vector<uint32_t> planeClass;  // planeClasses(), built with `search`
 
   TriangleCorners corners(uint32_t t) const {
     const glm::uvec3& i = triangles[t];
@@ -155,12 +159,15 @@ struct ExactReferee::Impl {
   }
 
   const CrossingCandidates& candidates() {
-    std::call_once(built, [&] { search = std::make_unique<CrossingCandidates>(positions, triangles); });
+    std::call_once(built, [&] {
+      search = std::make_unique<CrossingCandidates>(positions, triangles);
+      planeClass = planeClasses(positions, triangles, staticFilter);
+    });
     return *search;
   }
 
-  // The exact test of a candidate against one sample: CandidatePlanes where it is certain,
-  // FilteredSample::occludedBy() where it is not.
+  // The exact test of a candidate against one sample: none for a triangle of the own triangle's
+  // plane class, CandidatePlanes where it is certain, FilteredSample::occludedBy() where it is not.
   class Occluders final : public CandidateTest {
    public:
     Occluders(const Impl& impl, const FilteredSample& sample, const PointEnclosure& enclosure, uint32_t own,
@@ -169,12 +176,14 @@ struct ExactReferee::Impl {
           sample_(sample),
           enclosure_(enclosure),
           own_(own),
+          ownClass_(impl.planeClass[own]),
           ownCorners_(impl.corners(own)),
           sides_(sides),
           caches_(caches) {}
 
     bool occludes(uint32_t t) const override {
-      if (t == own_) return false;
+      // The own triangle and its class hold the sample in their plane: they never occlude it.
+      if (impl_.planeClass[t] == ownClass_) return false;
       const TriangleCorners c = impl_.corners(t);
       const int side = sides_.of(t, c);
       if (side == 0) return false;
@@ -213,6 +222,7 @@ struct ExactReferee::Impl {
     const FilteredSample& sample_;
     const PointEnclosure& enclosure_;
     uint32_t own_;
+    uint32_t ownClass_;
     TriangleCorners ownCorners_;
     const LightSides& sides_;
     ThreadCaches& caches_;
@@ -246,6 +256,7 @@ struct ExactReferee::Impl {
         for (uint32_t t = 0; t < triangles.size() && v.lit; ++t) v.lit = !occluders.occludes(t);
         break;
     }
+    if (v.lit) caches.lastOccluder = GBuffer::kNoHit;
     return v;
   }
 
@@ -257,7 +268,7 @@ struct ExactReferee::Impl {
     const CrossingCandidates& search = candidates();
     const LightSides sides(triangles.size(), light, staticFilter);
     tbb::enumerable_thread_specific<ThreadCaches> caches(light);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64), [&](const tbb::blocked_range<size_t>& range) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256), [&](const tbb::blocked_range<size_t>& range) {
       const ScopedNearestRounding nearest;
       ThreadCaches& local = caches.local();
       for (size_t i = range.begin(); i != range.end(); ++i)
@@ -286,23 +297,44 @@ ExactReferee::~ExactReferee() = default;
 
 uint32_t ExactReferee::triangleCount() const { return uint32_t(impl_->triangles.size()); }
 
+namespace {
+
+void checkImageSize(uint32_t width, uint32_t height, const std::vector<uint32_t>& triangles) {
+  if (triangles.size() != size_t(width) * height)
+    throw std::invalid_argument(fmt::format("the referee was given {} triangle IDs for a {}x{} view", triangles.size(),
+                                            width, height));
+}
+
+}  // namespace
+
 RefereeMasks ExactReferee::decideImage(const Camera& camera, uint32_t width, uint32_t height, const glm::vec4& light,
                                        const std::vector<uint32_t>& triangles) const {
-  std::vector<uint32_t> all(triangles.size());
-  for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  return decidePixels(camera, width, height, light, triangles, all);
+  // The rays as IEEE's default mode computes them, whatever the caller's.
+  const ScopedNearestRounding nearest;
+  checkRefereeLight(light);
+  const PinholeRays rays = viewRays(camera, width, height);
+  checkImageSize(width, height, triangles);
+  for (const uint32_t t : triangles) impl_->checkTriangle(t);
+  RefereeMasks masks;
+  masks.mask.resize(triangles.size());
+  masks.compared.resize(triangles.size());
+  const auto pointAt = [&](size_t i) {
+    return ImagePoint{float(i % width) + 0.5f, float(i / width) + 0.5f, triangles[i]};
+  };
+  impl_->decideAll(rays, triangles.size(), pointAt, light, [&](size_t i, const Verdict& v) {
+    masks.mask[i] = v.lit;
+    masks.compared[i] = v.compared;
+  });
+  return masks;
 }
 
 RefereeMasks ExactReferee::decidePixels(const Camera& camera, uint32_t width, uint32_t height, const glm::vec4& light,
                                         const std::vector<uint32_t>& triangles,
                                         const std::vector<uint32_t>& pixels) const {
-  // The rays as IEEE's default mode computes them, whatever the caller's.
   const ScopedNearestRounding nearest;
   checkRefereeLight(light);
   const PinholeRays rays = viewRays(camera, width, height);
-  if (triangles.size() != size_t(width) * height)
-    throw std::invalid_argument(fmt::format("the referee was given {} triangle IDs for a {}x{} view", triangles.size(),
-                                            width, height));
+  checkImageSize(width, height, triangles);
   for (const uint32_t pixel : pixels) {
     if (pixel >= triangles.size())
       throw std::invalid_argument(fmt::format("the referee was given pixel {} of a {}x{} view", pixel, width, height));

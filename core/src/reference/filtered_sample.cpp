@@ -88,8 +88,30 @@ FilteredSample::FilteredSample(const glm::vec3& camera, const glm::vec3& directi
       staticFilter_(staticFilter && withinStaticLimit(camera) && withinStaticLimit(direction) &&
                     withinStaticLimit(own[0]) && withinStaticLimit(own[1]) && withinStaticLimit(own[2]) &&
                     withinStaticLimit(glm::vec3(light)) && std::abs(light.w) <= kStaticFilterLimit) {
-  if (staticFilter_) bounded_.emplace(Stage<BoundedDouble>::of(camera, direction, own, light));
+  if (staticFilter_) {
+    const double e1x = double(own[1].x) - double(own[0].x), e1y = double(own[1].y) - double(own[0].y),
+                 e1z = double(own[1].z) - double(own[0].z);
+    const double e2x = double(own[2].x) - double(own[0].x), e2y = double(own[2].y) - double(own[0].y),
+                 e2z = double(own[2].z) - double(own[0].z);
+    const double ox = double(own[0].x) - double(camera.x), oy = double(own[0].y) - double(camera.y),
+                 oz = double(own[0].z) - double(camera.z);
+    const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+    const double mx = std::abs(e1y * e2z) + std::abs(e1z * e2y), my = std::abs(e1z * e2x) + std::abs(e1x * e2z),
+                 mz = std::abs(e1x * e2y) + std::abs(e1y * e2x);
+    const double dx = direction.x, dy = direction.y, dz = direction.z;
+    plain_.D = nx * dx + ny * dy + nz * dz;
+    plain_.N = nx * ox + ny * oy + nz * oz;
+    plain_.errorD = 9.0 * 0x1p-53 * (mx * std::abs(dx) + my * std::abs(dy) + mz * std::abs(dz)) * (1.0 + 0x1p-40);
+    plain_.errorN = 10.0 * 0x1p-53 * (mx * std::abs(ox) + my * std::abs(oy) + mz * std::abs(oz)) * (1.0 + 0x1p-40);
+    alongSign_ = PlainTerms::sign(plain_.D, plain_.errorD);
+    if (alongSign_ != 2) return;
+  }
   alongSign_ = sign([](const auto& stage) { return stage.terms.D; });
+}
+
+const FilteredSample::Stage<BoundedDouble>& FilteredSample::bounded() const {
+  if (!bounded_) bounded_.emplace(Stage<BoundedDouble>::of(camera_, direction_, own_, light_));
+  return *bounded_;
 }
 
 const FilteredSample::Stage<Interval>& FilteredSample::intervals() const {
@@ -104,8 +126,8 @@ const FilteredSample::Stage<Mpzf>& FilteredSample::exact() const {
 
 template <class F>
 int FilteredSample::sign(const F& f, Stages stages) const {
-  if (stages != Stages::AfterStatic && bounded_) {
-    const int s = signOf(f(*bounded_));
+  if (stages != Stages::AfterStatic && staticFilter_) {
+    const int s = signOf(f(bounded()));
     if (s != 2 || stages == Stages::Static) return s;
   }
   {
@@ -118,7 +140,8 @@ int FilteredSample::sign(const F& f, Stages stages) const {
 
 bool FilteredSample::compared(int ownLightSide) const {
   // n . (c - a0) = -N: the camera's side.
-  const int camera = -sign([](const auto& stage) { return stage.terms.N; });
+  int camera = staticFilter_ ? PlainTerms::sign(plain_.N, plain_.errorN) : 2;
+  camera = -(camera != 2 ? camera : sign([](const auto& stage) { return stage.terms.N; }));
   return camera != 0 && camera == ownLightSide;
 }
 
@@ -134,13 +157,12 @@ bool FilteredSample::onOwnTriangle() const {
 
 PointEnclosure FilteredSample::enclosure() const {
   PointEnclosure e;
-  if (bounded_) {
-    // t = N / D from the bounded values: |t - N~/D~| <= (eN + |N~/D~| eD) / |D| with |D| >= |D~| / 2,
-    // then the rounding of the quotient and of origin + (c - origin) + d t.
-    const SampleTerms<BoundedDouble>& s = bounded_->terms;
-    if (std::abs(s.D.value) > 2.0 * s.D.error()) {
-      const double t = s.N.value / s.D.value;
-      const double tError = 2.0 * (s.N.error() + std::abs(t) * (1.0 + 0x1p-52) * s.D.error()) / std::abs(s.D.value) +
+  if (staticFilter_) {
+    // t = N / D from the plain values: |t - N~/D~| <= (eN + |N~/D~| eD) / |D| with |D| >= |D~| / 2,
+    // then the rounding of the quotient and of c + d t.
+    if (std::abs(plain_.D) > 2.0 * plain_.errorD) {
+      const double t = plain_.N / plain_.D;
+      const double tError = 2.0 * (plain_.errorN + std::abs(t) * (1.0 + 0x1p-52) * plain_.errorD) / std::abs(plain_.D) +
                             0x1p-52 * std::abs(t);
       for (int i = 0; i < 3; ++i) {
         const double along = double(direction_[i]) * t;
@@ -173,7 +195,7 @@ bool FilteredSample::occludedBy(const TriangleCorners& t, int lightSide, const C
   if (lightSide == 0) return false;
   // T's corners in the static stage's numbers once; the later stages convert them when they run.
   const std::optional<Corners<BoundedDouble>> bounded =
-      bounded_ ? std::optional<Corners<BoundedDouble>>(bounded_->inputs.corners(t)) : std::nullopt;
+      staticFilter_ ? std::optional<Corners<BoundedDouble>>(this->bounded().inputs.corners(t)) : std::nullopt;
   const auto cornersOf = [&](const auto& stage) {
     if constexpr (std::is_same_v<std::decay_t<decltype(stage)>, Stage<BoundedDouble>>)
       return *bounded;
@@ -183,7 +205,7 @@ bool FilteredSample::occludedBy(const TriangleCorners& t, int lightSide, const C
   const auto sampleSide = [&](const auto& stage) { return scaledSampleSide(cornersOf(stage), stage.terms); };
   // A coplanar neighbour puts the sample on its plane exactly, which only the exact stage could
   // tell: the (cached) coplanarity comes first.
-  int side = bounded_ ? sign(sampleSide, Stages::Static) : 2;
+  int side = staticFilter_ ? sign(sampleSide, Stages::Static) : 2;
   if (side == 2) side = coplanarWithOwn() ? 0 : sign(sampleSide, Stages::AfterStatic);
   side *= alongSign_;
   if (side == 0 || side == lightSide) return false;

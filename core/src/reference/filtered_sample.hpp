@@ -79,6 +79,28 @@ class FilteredSample {
   template <class F>
   int sign(const F& f, Stages stages = Stages::All) const;
 
+  // D and N in plain double with a priori bounds on their errors (the first stage of the
+  // sample's own signs and of its enclosure, before any BoundedDouble is made). With every input
+  // a float of magnitude at most kStaticFilterLimit, computed as in sample_position.hpp
+  // (e1 = a1 - a0, e2 = a2 - a0, o = a0 - c in double, n = e1 x e2, D = n . d, N = n . o), and
+  // u = 2^-53:
+  // - each component of n is within gamma_4 (|e1y e2z| + |e1z e2y|) of the exact one (two
+  //   rounded differences, a product, a difference), which the computed magnitude m (the same
+  //   with + for -) bounds by 5u m;
+  // - |D~ - D| <= 5u sum m_i |d_i| + gamma_3 sum |n~_i d_i| < 9u alongMagnitude, where
+  //   alongMagnitude = fl(sum m_i |d_i|) (|n~_i| <= m_i, d exact);
+  // - |N~ - N| <= (5u (1 + u) + u + gamma_3) sum m_i |o~_i| < 10u offsetMagnitude (o rounded once);
+  // each padded by a relative 2^-40 for the rounding of the bound itself. No product underflows:
+  // a nonzero difference of floats is at least 2^-149, so a nonzero product of three is at least
+  // 2^-447; nor overflows: below 2^183. Where |D~| or |N~| is within its bound the sign is taken
+  // from the stages as before.
+  struct PlainTerms {
+    double D = 0.0, N = 0.0;
+    double errorD = 0.0, errorN = 0.0;
+    // The certain sign of a value within `error` of the exact one, or 2.
+    static int sign(double value, double error) { return value > error ? 1 : value < -error ? -1 : 2; }
+  };
+
   // The sample's terms in one stage's numbers, in the frame at its own triangle's first corner.
   template <class NT>
   struct Stage {
@@ -89,6 +111,7 @@ class FilteredSample {
     static Stage of(const glm::vec3& camera, const glm::vec3& direction, const TriangleCorners& own,
                     const glm::vec4& light);
   };
+  const Stage<BoundedDouble>& bounded() const;  // with staticFilter_ only
   const Stage<Interval>& intervals() const;  // inside a ScopedUpwardRounding
   const Stage<CGAL::Mpzf>& exact() const;
 
@@ -96,7 +119,8 @@ class FilteredSample {
   TriangleCorners own_;
   glm::vec4 light_;
   bool staticFilter_;
-  std::optional<Stage<BoundedDouble>> bounded_;  // with staticFilter
+  PlainTerms plain_;  // with staticFilter_
+  mutable std::optional<Stage<BoundedDouble>> bounded_;  // with staticFilter_, made when first needed
   mutable std::optional<Stage<Interval>> intervals_;  // made when a sign first needs them
   mutable std::optional<Stage<CGAL::Mpzf>> exact_;
   int alongSign_ = 0;  // sign(D)
