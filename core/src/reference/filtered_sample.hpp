@@ -1,6 +1,7 @@
 #pragma once
 // The referee's decisions for one sample, by filtered exact predicates (sample_predicates.hpp).
-// Each sign is taken from the first of three stages that can tell it:
+// Each sign is taken from the first of three stages that can tell it (the sample's own D and N
+// first from plain double, PlainTerms below):
 // 1. BoundedDouble (bounded_double.hpp): the polynomial in double with a proven error bound, used
 //    where every input is at most kStaticFilterLimit in magnitude (`staticFilter`);
 // 2. interval arithmetic, CGAL::Interval_nt<false> under ScopedUpwardRounding: every operation
