@@ -183,17 +183,20 @@ TEST(GpuLightGrid, IdenticalInputsGiveIdenticalMasks) {
 // ofts' variants: the depth bound off and on, coverage by compute, by rasterization with
 // VK_EXT_conservative_rasterization (where the device has it) and by triangles enlarged in the
 // geometry shader (the device told to lack the extension), reprojection (threshold > 0) on a heat
-// map of kHeatSize texels per face.
+// map of kHeatSize texels per face, and a pool of poolNodes nodes (0: ofts' own sizing) that the
+// samples whose error boxes span several texels overflow.
 struct OftsVariant {
   const char* name;
   bool depthBound;
   const char* coverage;
   bool withoutExtension;
   uint32_t threshold = 0;
+  uint64_t poolNodes = 0;
 };
 constexpr uint32_t kHeatSize = 16;
 const OftsVariant kOftsVariants[] = {{"compute, no depth bound", false, "compute", false},
                                      {"compute", true, "compute", false},
+                                     {"compute, a pool of one node", true, "compute", false, 0, 1},
                                      {"raster (enlarged)", true, "raster", true},
                                      {"raster (enlarged), no depth bound", false, "raster", true}};
 // Thresholds low enough that every face with samples gets a reprojected layer.
@@ -220,6 +223,7 @@ gpu::MethodOptions ofts(const OftsVariant& v, uint32_t size) {
   gpu::setOptionValue(options, gpu::MethodOption::OftsCoverage, v.coverage);
   options.lightGrid.oftsReprojectionThreshold = v.threshold;
   options.lightGrid.oftsHeatSize = kHeatSize;
+  options.testHooks.oftsPoolNodes = v.poolNodes;
   return options;
 }
 

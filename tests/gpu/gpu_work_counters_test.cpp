@@ -207,7 +207,7 @@ TEST(GpuWorkCounters, CountingLeavesTheDpsvMaskTheSame) {
 // the spheres' samples are such (grazing ones, whose G-buffer error is large), and none tests every
 // triangle, so every decision is of a listed triangle (about 5,600 of them on lavapipe, against
 // 15,881 when those 8 test all 2,018), while the mask stays the 16-texel grid's bit for bit.
-constexpr uint32_t kFineDpmSize = 256;
+constexpr uint32_t kFineGridSize = 256;
 TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
@@ -215,7 +215,7 @@ TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
   gpu::MethodOptions options = test::singleFrame("dpm");
   options.lightGrid.dpmSize = 16;
   const gpu::Rendering coarse = renderer.render(scene, kWidth, kHeight, options, view);
-  options.lightGrid.dpmSize = kFineDpmSize;
+  options.lightGrid.dpmSize = kFineGridSize;
   options.workCounters = true;
   const gpu::Rendering fine = renderer.render(scene, kWidth, kHeight, options, view);
   ASSERT_EQ(coarse.masks.size(), 1u);
@@ -226,6 +226,46 @@ TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
   EXPECT_EQ(countOf(counts, "dpm_every_triangle_samples"), 0.0);
   EXPECT_LE(countOf(counts, "dpm_triangle_tests"), countOf(counts, "dpm_list_length"))
       << "decisions beyond the lists' triangles";
+  test::expectNoValidationErrors(renderer);
+}
+
+// An ofts sample whose texel is not known to within half the grid's margin joins the lists of
+// every texel its error box meets, the nodes beyond its first from the pool (ofts_samples.comp.glsl):
+// on a 256-texel grid the spheres' grazing samples take pool nodes and none tests every triangle,
+// while the mask stays the 16-texel grid's bit for bit. With a pool of one node the samples whose
+// nodes do not fit test every triangle instead, counted, to the same mask.
+TEST(GpuWorkCounters, OftsSamplesOfSmallErrorBoxesJoinTheirTexelsLists) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  gpu::MethodOptions options = test::singleFrame("ofts");
+  options.lightGrid.oftsSize = 16;
+  const gpu::Rendering coarse = renderer.render(scene, kWidth, kHeight, options, view);
+  ASSERT_EQ(coarse.masks.size(), 1u);
+  EXPECT_NE(std::count(coarse.masks[0].begin(), coarse.masks[0].end(), 0), 0);
+  options.lightGrid.oftsSize = kFineGridSize;
+  options.workCounters = true;
+  {
+    SCOPED_TRACE("the default pool");
+    const gpu::Rendering fine = renderer.render(scene, kWidth, kHeight, options, view);
+    ASSERT_EQ(fine.masks.size(), 1u);
+    EXPECT_EQ(coarse.masks[0], fine.masks[0]);
+    const auto counts = countsOf(renderer, scene, options, view);
+    EXPECT_EQ(countOf(counts, "ofts_every_triangle_samples"), 0.0);
+    EXPECT_EQ(countOf(counts, "ofts_pool_full_samples"), 0.0);
+    EXPECT_GT(countOf(counts, "ofts_pool_nodes"), 0.0);
+  }
+  {
+    SCOPED_TRACE("a pool of one node");
+    options.testHooks.oftsPoolNodes = 1;
+    const gpu::Rendering full = renderer.render(scene, kWidth, kHeight, options, view);
+    ASSERT_EQ(full.masks.size(), 1u);
+    EXPECT_EQ(coarse.masks[0], full.masks[0]);
+    const auto counts = countsOf(renderer, scene, options, view);
+    EXPECT_GT(countOf(counts, "ofts_pool_full_samples"), 0.0);
+    EXPECT_EQ(countOf(counts, "ofts_every_triangle_samples"), countOf(counts, "ofts_pool_full_samples"));
+    EXPECT_LE(countOf(counts, "ofts_pool_nodes"), 1.0);
+  }
   test::expectNoValidationErrors(renderer);
 }
 

@@ -14,7 +14,7 @@ SOMBRA_PUSH_CONSTANTS(LightGridFrame)
   vec4 axisT;   // directional: T; w: the rounding of ofts' light depths (certainlyBeyond())
   uint size;    // texels per side of a face
   uint faceCount;
-  uint capacity;  // dpm: nodes of the lists
+  uint capacity;  // dpm: nodes of the lists; ofts: nodes of the pool
   uint triangleCount;
   uint maskLayer;
   float errorW;

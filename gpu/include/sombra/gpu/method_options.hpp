@@ -182,6 +182,9 @@ struct TestHooks {
   // dpm: (triangle, texel) pairs the light-space grid holds; a texel whose list does not fit has
   // its samples test every triangle.
   uint64_t lightGridNodes = 0;
+  // ofts: the pool's nodes, the lists' links beyond each sample's first; a sample whose nodes do
+  // not fit tests every triangle.
+  uint64_t oftsPoolNodes = 0;
 };
 
 // How the GPU times a frame (MethodOptions::timing). Timing never changes the masks or the image:

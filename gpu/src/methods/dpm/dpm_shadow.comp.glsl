@@ -5,13 +5,11 @@
 // (segment_decision.glslh): shadowed where one shadows it, else in doubt where one may.
 // The list holds every triangle whose cone from the light comes within pc.margin of the texel, so
 // it holds every triangle that can shadow a sample whose texel coordinates (its exact position's,
-// within its error) are known to within pc.margin / 2. A sample known less well, to within err,
-// tests the lists of every texel its box uv +- err meets instead: each triangle within
-// pc.margin / 2 of a point of the box is within pc.margin of that point's texel, so in its list
-// (the box widened by a few ulps for the texel index's rounding, and kept within pc.margin / 2 of
-// the face, as the single texel's is). A box over more than kSpannedTexels texels a side, past
-// the face, of unknown error, or a list that overflowed, tests every triangle instead. Either way
-// the mask is the every-triangle mask, whatever the grid.
+// within its error) are known to within pc.margin / 2. A sample known less well tests the lists
+// of every texel its error box meets instead (errorBoxTexels() of light_grid.glslh). A box over
+// more than kSpannedTexels texels a side, past the face, of unknown error, or a list that
+// overflowed, tests every triangle instead. Either way the mask is the every-triangle mask,
+// whatever the grid.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 // With MethodOptions::workCounters: per sample, the triangles it decides into sum kTestsSum and
@@ -20,11 +18,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 // kSamplesSum, and a sample that tests every triangle into kEveryTriangleSum (dpm_method.hpp's keys).
 layout(constant_id = 0) const bool kCountWork = false;
 const uint kSamplesSum = 0u, kTestsSum = 1u, kListSum = 2u, kEveryTriangleSum = 3u, kWorkSums = 4u;
-
-// The most texels a side of a sample's error box whose lists it tests instead of every triangle,
-// and the rounding of its corners' texel indices (texel coordinates within 2 of 0) it is widened by.
-const uint kSpannedTexels = 4u;
-const float kIndexRounding = 8.0 * 1.2e-7;
 
 #include "light_grid.glslh"
 #include "light_grid_lists.glslh"
@@ -54,15 +47,8 @@ void main() {
     vec3 w = faceCoordinates(d, face);
     vec2 uv = w.xy / w.z;
     float err = projectionError(w, sampleWError(s.delta));
-    uvec2 first = texelOf(uv), last = first;
-    bool known = err <= 0.5 * pc.margin;
-    if (!known) {
-      vec2 widened = vec2(err + kIndexRounding);
-      first = texelOf(uv - widened);
-      last = texelOf(uv + widened);
-      known = all(lessThanEqual(abs(uv) + err, vec2(1.0 + 0.5 * pc.margin))) &&
-              all(lessThan(last - first, uvec2(kSpannedTexels)));
-    }
+    uvec2 first, last;
+    bool known = errorBoxTexels(uv, err, first, last);
     uint faceList = faceListIndex(face);
     uint tests = 0u, listed = 0u;  // kCountWork
     bool listsHold = known && !listOverflowed(faceList);

@@ -13,7 +13,8 @@ void main() {
   vec3 d = lightRelative(position.xyz);
   uint face = faceOf(d);
   vec3 w = faceCoordinates(d, face);
-  if (!listed(w, face, position.w)) return;
+  uvec2 first, last;
+  if (!listed(w, face, position.w, first, last)) return;
   uvec2 texel = heatTexelOf(w.xy / w.z);
   atomicAdd(heat[(face * kHeatSize + texel.y) * kHeatSize + texel.x], 1u);
 }

@@ -1,5 +1,6 @@
 #include "methods/ofts/ofts_method.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstddef>
@@ -39,6 +40,14 @@ struct OftsConstants {
 
 uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height; }
 
+// The pool (ofts_common.glslh: Pool): the nodes taken, then (sample, next link) per node.
+constexpr vk::DeviceSize kPoolHeaderBytes = 8;
+constexpr vk::DeviceSize kPoolNodeBytes = 8;
+
+// The pool's nodes unless told otherwise: one per two samples, so that a frame whose samples
+// average half a texel beyond their own (a tenth of them grazing, over up to 16 texels) fits.
+uint64_t poolNodesFor(uint64_t pixels) { return pixels / 2 + 1; }
+
 class OftsMethod final : public ShadowMethod {
  public:
   explicit OftsMethod(const MethodSetup& setup)
@@ -54,7 +63,7 @@ class OftsMethod final : public ShadowMethod {
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum), sides_(setup.context, setup.scene),
         counters_(setup.context, setup.options.workCounters && coverage_ == OftsCoverage::Compute,
                   {"ofts_samples", "ofts_triangle_sample_tests", "ofts_texel_visits", "ofts_list_length",
-                   "ofts_every_triangle_samples"},
+                   "ofts_every_triangle_samples", "ofts_pool_nodes", "ofts_pool_full_samples"},
                   {"ofts_list_length"}) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
       throw OptionError(MethodOption::OftsReprojectionThreshold,
@@ -68,6 +77,14 @@ class OftsMethod final : public ShadowMethod {
     heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
                                    Memory::DeviceLocal, "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
+    // Links from sampleCount() on name pool nodes: the pool ends below kEverything.
+    const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
+    const uint64_t wanted = setup.options.testHooks.oftsPoolNodes > 0 ? setup.options.testHooks.oftsPoolNodes
+                                                                      : poolNodesFor(pixels);
+    poolNodes_ = uint32_t(std::min<uint64_t>(
+        {wanted, (range - kPoolHeaderBytes) / kPoolNodeBytes, uint64_t(0xfffffffeu) - pixels}));
+    pool_ = context_.createBuffer(kPoolHeaderBytes + kPoolNodeBytes * poolNodes_, storage, Memory::DeviceLocal,
+                                  "ofts list pool");
     // A shadow bit per sample, then a doubt bit per sample (ofts_common.glslh: doubtBase()).
     shadowed_ = context_.createBuffer(2 * 4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
@@ -92,12 +109,14 @@ class OftsMethod final : public ShadowMethod {
                                   2.0f * constants.margin, frame.view)
                             .activeLayers;
     frame.counts[count::kOftsActiveFaces] += double(std::popcount(constants.faces));
+    constants.capacity = poolNodes_;
     // The previous light's passes are done with the lists and bits.
     const auto rasterStages = Stage::eGeometryShader | Stage::eFragmentShader;
     memoryBarrier(cmd, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
     cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
+    cmd.fillBuffer(*pool_.buffer, 0, 4, 0);
     for (vk::DeviceSize layer = 0; layer < kWindowBytes; layer += kLayerWindowBytes) {
       cmd.fillBuffer(*windows_.buffer, layer, kLayerWindowBytes / 2, 0xffffffffu);
       cmd.fillBuffer(*windows_.buffer, layer + kLayerWindowBytes / 2, kLayerWindowBytes / 2, 0);
@@ -161,8 +180,8 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + heads_.size + next_.size + shadowed_.size + windows_.size + heat_.size +
-           projections_.size + counters_.memoryBytes();
+    return sides_.memoryBytes() + heads_.size + next_.size + pool_.size + shadowed_.size + windows_.size +
+           heat_.size + projections_.size + counters_.memoryBytes();
   }
 
  private:
@@ -173,7 +192,7 @@ class OftsMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &next_, &shadowed_,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_,
-                                 &counters_.buffer()},
+                                 &counters_.buffer(), &pool_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE};
     const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),
@@ -208,6 +227,8 @@ class OftsMethod final : public ShadowMethod {
   WorkCounters counters_;
   Buffer heads_;
   Buffer next_;
+  uint32_t poolNodes_;
+  Buffer pool_;
   Buffer shadowed_;
   Buffer windows_;
   Buffer heat_;
@@ -229,9 +250,9 @@ uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
   // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
-  // doubt bit per sample.
+  // doubt bit per sample, the pool.
   return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + kWindowBytes + 4 +
-         kProjectionBytes;
+         kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels);
 }
 
 }  // namespace sombra::gpu

@@ -1,9 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // The irregular z-buffer: each G-buffer sample joins the list of its light-space texel (in its
-// face's reprojected layer where it falls in it) and widens that layer's window of texels with
-// samples (the tight fit the traversal is restricted to), and raises its texel's farthest depth
-// (an upper bound of its exact position's).
+// face's reprojected layer where it falls in it), or of every texel its error box meets, the
+// nodes beyond its first from the pool (all or none: a sample they do not fit tests every
+// triangle); it widens that layer's window of texels with samples (the tight fit the traversal is
+// restricted to) and raises its texels' farthest depth (an upper bound of its exact position's).
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "ofts_common.glslh"
@@ -18,29 +19,51 @@ void main() {
   vec3 d = lightRelative(position.xyz);
   uint face = faceOf(d);
   vec3 w = faceCoordinates(d, face);
-  if (!listed(w, face, position.w)) {
+  uvec2 first, last;
+  if (!listed(w, face, position.w, first, last)) {
     next[s] = kEverything;
     return;
   }
-  vec2 uv = w.xy / w.z;
-  uvec2 texel = texelOf(uv);
-  uint cell = cellIndex(face, texel), layer = 0u;
+  uint cells = 0u, layer = 0u;
   if (kThreshold > 0u) {
     GridLayer g = reprojectedLayer(face);
+    vec2 uv = w.xy / w.z;
     if (inLayer(g, uv, w, position.w)) {
-      texel = layerTexelOf(g, uv);
-      cell = g.cells + cellIndex(face, texel);
+      first = layerTexelOf(g, uv);
+      last = first;
+      cells = g.cells;
       layer = 1u;
     }
   }
-  next[s] = atomicExchange(heads[headIndex(cell)], s);
+  uvec2 span = last - first + 1u;
+  uint extra = span.x * span.y - 1u, taken = 0u;
+  if (extra > 0u) {
+    taken = atomicAdd(poolTaken, extra);
+    if (taken + extra > pc.capacity) {
+      next[s] = kEverything;
+      countWork(kPoolFullSum, 1u);
+      return;
+    }
+    countWork(kPoolNodesSum, extra);
+  }
   // The exact sample's depth is within its error of the float point's (sqrt 3 of it along a
   // direction).
   float depthError = pc.faceCount == 1u ? 1.74 * position.w : position.w;
-  if (kDepthBound) atomicMin(heads[farthestIndex(cell)], ~orderedDepth(lightDepth(d, face) + depthError));
+  uint farthest = ~orderedDepth(lightDepth(d, face) + depthError);
+  for (uint y = first.y; y <= last.y; ++y)
+    for (uint x = first.x; x <= last.x; ++x) {
+      uint cell = cells + cellIndex(face, uvec2(x, y));
+      if (x == first.x && y == first.y) {
+        next[s] = atomicExchange(heads[headIndex(cell)], s);
+      } else {
+        pool[taken] = uvec2(s, atomicExchange(heads[headIndex(cell)], sampleCount() + taken));
+        ++taken;
+      }
+      if (kDepthBound) atomicMin(heads[farthestIndex(cell)], farthest);
+    }
   uint l = 24u * layer;
-  atomicMin(windows[l + 2u * face], texel.x);
-  atomicMin(windows[l + 2u * face + 1u], texel.y);
-  atomicMax(windows[l + 12u + 2u * face], texel.x);
-  atomicMax(windows[l + 12u + 2u * face + 1u], texel.y);
+  atomicMin(windows[l + 2u * face], first.x);
+  atomicMin(windows[l + 2u * face + 1u], first.y);
+  atomicMax(windows[l + 12u + 2u * face], last.x);
+  atomicMax(windows[l + 12u + 2u * face + 1u], last.y);
 }
