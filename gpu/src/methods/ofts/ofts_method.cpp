@@ -44,8 +44,8 @@ uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height
 constexpr vk::DeviceSize kPoolHeaderBytes = 8;
 constexpr vk::DeviceSize kPoolNodeBytes = 8;
 
-// The pool's nodes unless told otherwise: one per two samples, so that a frame whose samples
-// average half a texel beyond their own (a tenth of them grazing, over up to 16 texels) fits.
+// The pool's nodes unless told otherwise: one per two samples (the anchor's frames take 0.09 per
+// sample: a tenth of the samples grazing, over one to a few more texels each).
 uint64_t poolNodesFor(uint64_t pixels) { return pixels / 2 + 1; }
 
 class OftsMethod final : public ShadowMethod {
