@@ -27,7 +27,7 @@ TEST(GpuRenderer, UnknownDeviceNameIsAnInputErrorListingTheDevices) {
     gpu::Renderer renderer(gpu::DeviceOptions{"no-such-device-xyz", false, {}});
     FAIL() << "a renderer was created on " << renderer.deviceName();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), "--device");
+    EXPECT_EQ(e.source(), gpu::input::kDevice);
     EXPECT_NE(std::string(e.what()).find("no-such-device-xyz"), std::string::npos) << e.what();
   }
 }
