@@ -86,14 +86,12 @@ using glsl::CountParameters;
 using glsl::MaskParameters;
 using glsl::VolumeView;
 
-// The clip box's margin, relative to the scene's diagonal. Receivers (on the box's faces too) stay
-// this far inside it, far beyond the rounding of the clipping; and every vertex the clipping makes
-// is at least a diagonal from every receiver, so a clipped side's triangle along an edge of the
-// scene is at least as tall as that edge is long. With 1/1024 a cut passed 0.04 from a ground
-// corner and made a sliver along the ground's edge, 175 times longer than tall: with a light grazing
-// the ground its side runs within rounding of the ground's samples, and the sliver's interpolated
-// depth put it in front of some of them by more than the G-buffer's push (gpu_grazing_light_test).
-constexpr float kSideClipMargin = 1.0f;
+// The clip box's margin, relative to the scene's diagonal: receivers (on the box's faces too) stay
+// this far inside it, well beyond the rounding of the clipping. A margin of one diagonal also keeps
+// the clipper's new vertices a diagonal from every receiver, which removes the sliver sides of
+// GpuGrazingLight.BoxTop, but costs every z-pass method half its shadow time again (docs/EXACTNESS.md,
+// "Z-pass sides clipped to the scene").
+constexpr float kSideClipMargin = 1.0f / 1024.0f;
 
 }  // namespace
 
