@@ -11,6 +11,8 @@ SOMBRA_GLSL_BEGIN
 // image kNodeImageWidth wide per node.
 SOMBRA_CONST uint kNodeImageWidth = 4096u;
 SOMBRA_CONST uint kTexelsPerNode = 3u;
+// Nodes per record of the TOP tree: node 4 t + k is record t's edge k (k < 3) or its cap (k = 3).
+SOMBRA_CONST uint kNodesPerRecord = 4u;
 
 SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   SOMBRA_LIGHT_CONSTANTS

@@ -35,7 +35,7 @@ void main() {
   uint t = linearInvocation();
   if (t >= pc.triangleCount || build[t].state != kInserted) return;
   uint depth = floatBitsToUint(build[t].depth);
-  for (uint k = 0u; k < 4u; ++k) atomicMin(tree[t].subtreeDepth[k], depth);
+  for (uint k = 0u; k < kNodesPerRecord; ++k) atomicMin(tree[t].subtreeDepth[k], depth);
   bool lowering = true;
   uint slot = tree[t].parent;
   while (slot / kSlotsPerTriangle != pc.triangleCount) {

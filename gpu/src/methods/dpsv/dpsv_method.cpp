@@ -44,7 +44,7 @@ uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles 
 constexpr uint64_t kTexelBytes = 16;
 constexpr uint64_t kRowAlignment = 4;
 uint64_t nodeImageRows(uint64_t triangles) {
-  const uint64_t texels = std::max<uint64_t>(1, 4 * triangles * glsl::kTexelsPerNode);
+  const uint64_t texels = std::max<uint64_t>(1, glsl::kNodesPerRecord * triangles * glsl::kTexelsPerNode);
   const uint64_t rows = (texels + glsl::kNodeImageWidth - 1) / glsl::kNodeImageWidth;
   return (rows + kRowAlignment - 1) / kRowAlignment * kRowAlignment;
 }
@@ -163,7 +163,7 @@ class DpsvMethod final : public ShadowMethod {
                  vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                  Access::eShaderStorageWrite);
     run(nodesPipeline_);
-    ComputeStage::dispatchRows(cmd, (4 * constants.triangleCount + 63) / 64);
+    ComputeStage::dispatchRows(cmd, (glsl::kNodesPerRecord * constants.triangleCount + 63) / 64);
     frame.mark(stage::kTreeBuild);
     computeToCompute();
     run(traversePipeline_);

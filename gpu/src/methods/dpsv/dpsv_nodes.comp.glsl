@@ -12,12 +12,12 @@ layout(local_size_x = 64) in;
 // Slot `slot` (tree-wide) as a node: the capping node of the triangle it holds, kEmpty if none.
 uint slotNode(uint t, uint slot) {
   uint held = tree[t].slots[slot];
-  return held == kEmpty ? kEmpty : 4u * held;
+  return held == kEmpty ? kEmpty : kNodesPerRecord * held;
 }
 
 void main() {
   uint node = linearInvocation();
-  uint t = node / 4u, k = node % 4u;
+  uint t = node / kNodesPerRecord, k = node % kNodesPerRecord;
   if (t >= pc.triangleCount || build[t].state != kInserted) return;
   uint plane = k == 3u ? 0u : k + 1u;
   uvec4 range = k == 3u ? uvec4(build[t].rewound, 0u, 0u, 0u)
@@ -25,7 +25,7 @@ void main() {
   uint above = node - 1u, kind = 2u;
   if (k == 0u) {
     uint slot = tree[t].parent, record = slot / kSlotsPerTriangle, s = slot % kSlotsPerTriangle;
-    above = record == pc.triangleCount ? kEmpty : 4u * record + (s == kFrontSlot ? 3u : s / 2u);
+    above = record == pc.triangleCount ? kEmpty : kNodesPerRecord * record + (s == kFrontSlot ? 3u : s / 2u);
     kind = record == pc.triangleCount ? 0u : (s == kFrontSlot ? 0u : s % 2u);
   }
   uvec2 children = k == 3u ? uvec2(slotNode(t, kFrontSlot), kEmpty)

@@ -95,7 +95,7 @@ bool crossesWithin(Node n, float low, float high) {
 
 // The kinds of the children of loaded node n that the sample visits, bit c for kind c.
 uint visitedKinds(Node n) {
-  if (n.id % 4u == 3u) return n.children.x != kEmpty ? 1u : 0u;
+  if (n.id % kNodesPerRecord == 3u) return n.children.x != kEmpty ? 1u : 0u;
   float low = planeValue(n.plane, lowCorner(n.plane, boxLo, boxHi));
   float high = planeValue(n.plane, highCorner(n.plane, boxLo, boxHi));
   uint kinds = high < -n.bound ? 0u : 4u;
@@ -139,7 +139,7 @@ uint cappingDecision(Node cap) {
   uint k = classifyBounds(f, boxLo, boxHi);
   if (k == kOutside) return kLit;
   if (k == kInside) return kShadow;
-  return sampleDecision(view, cap.id / 4u, f.side);
+  return sampleDecision(view, cap.id / kNodesPerRecord, f.side);
 }
 
 // Whether a triangle of the subtree of node `local`, which the sample visits, shadows it (kShadow),
@@ -156,7 +156,7 @@ uint verdictUnder(uint local) {
       if (kCountWork) ++enteredNodes;
       if (!skipped(node)) {
         loadNode(node);
-        if (node.id % 4u == 3u) {
+        if (node.id % kNodesPerRecord == 3u) {
           verdict = combined(verdict, cappingDecision(node));
           if (verdict == kShadow) return kShadow;
         }
@@ -209,7 +209,7 @@ uint coherentVerdict(bool has) {
   uint wants[kStackSize > 32 ? (kStackSize + 31) / 32 : 1];
   uint root = tree[pc.triangleCount].slots[0];
   if (root == kEmpty) return kLit;
-  stack[0] = 4u * root;
+  stack[0] = kNodesPerRecord * root;
   wants[0] = has ? 1u : 0u;
   int top = 1;
   uint verdict = kLit;
@@ -222,13 +222,13 @@ uint coherentVerdict(bool has) {
     bool visits = enters && !skipped(node);
     if (!anyHere(visits)) continue;
     loadNode(node);
-    if (node.id % 4u == 3u) {
+    if (node.id % kNodesPerRecord == 3u) {
       // frustumDecision(), its per-sample decision branched over where no sample needs it.
       Frustum f = frustumAt(node);
       uint side = visits ? classifyBounds(f, boxLo, boxHi) : kOutside;
       bool test = side == kStraddles;
       if (side == kInside) verdict = kShadow;
-      if (anyHere(test) && test) verdict = combined(verdict, sampleDecision(view, node.id / 4u, f.side));
+      if (anyHere(test) && test) verdict = combined(verdict, sampleDecision(view, node.id / kNodesPerRecord, f.side));
       dark = verdict == kShadow;
       if (!anyHere(has && !dark)) return verdict;
       visits = visits && !dark;
@@ -271,7 +271,7 @@ void main() {
   if (kCoherent && kStackSize > 0) verdict = coherentVerdict(has);
   else {
     uint root = tree[pc.triangleCount].slots[0];
-    if (has && root != kEmpty) verdict = verdictUnder(4u * root);
+    if (has && root != kEmpty) verdict = verdictUnder(kNodesPerRecord * root);
   }
   if (kCountWork && has) {
     countWork(kSamplesSum, 1u);
