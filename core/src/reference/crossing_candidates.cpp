@@ -43,18 +43,18 @@ float up(double v) {
   return double(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
+// 2^exponent, as std::ldexp(1.0, exponent) gives it.
+double powerOfTwo(int exponent) {
+  if (exponent < -1022 || exponent > 1023) return std::ldexp(1.0, exponent);
+  return std::bit_cast<double>(uint64_t(1023 + exponent) << 52);
+}
+
 // v 2^exponent, as std::ldexp rounds it: a product by an exact power of two where that is normal
 // (one correctly rounded multiplication, the same value), ldexp itself elsewhere.
 glm::dvec3 scaled(const glm::dvec3& v, int exponent) {
   if (exponent < -1000 || exponent > 1000)
     return {std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent)};
-  return v * std::bit_cast<double>(uint64_t(1023 + exponent) << 52);
-}
-
-// 2^exponent, as std::ldexp(1.0, exponent) gives it.
-double powerOfTwo(int exponent) {
-  if (exponent < -1022 || exponent > 1023) return std::ldexp(1.0, exponent);
-  return std::bit_cast<double>(uint64_t(1023 + exponent) << 52);
+  return v * powerOfTwo(exponent);
 }
 
 // std::ilogb(v) of a finite nonzero v, read from the bits where v is normal.
