@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "method_runner.hpp"
 #include "options.hpp"
+#include "sombra/scene/animation.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 #include "view/viewer.hpp"
@@ -27,6 +28,8 @@ struct ViewCommandOptions {
   ViewOptions view;
   std::vector<std::string> overlays;
   bool hidePanel = false;
+  bool paused = false;
+  bool validation = false;
   view::ViewerOptions viewer;
 };
 
@@ -49,12 +52,16 @@ void runView(ViewCommandOptions& o) {
   }
   view::requireDisplay();
   Scene scene = loadScene(o.scene, o.import);
+  // Of the rest positions, before --time moves them.
+  viewer.animation = SceneAnimation::of(scene);
   applySingleLightView(o.view, scene, "view");
+  viewer.state.time = o.view.time;
+  viewer.state.playing = viewer.animation && !o.paused;
   viewer.state.method = o.method;
   viewer.state.values = o.settings.values;
   viewer.state.light = scene.light;
   viewer.state.showPanel = !o.hidePanel;
-  viewer.device = gpu::DeviceOptions{o.settings.device, false, o.settings.disabledFeatures};
+  viewer.device = view::PresenterOptions{o.settings.device, o.settings.disabledFeatures, o.validation};
   view::runViewer(std::move(scene), viewer);
 }
 
@@ -72,6 +79,14 @@ void addViewCommand(CLI::App& app) {
   addMethodOptions(*cmd, options->settings);
   addLightOption(*cmd, options->view);
   addCameraOptions(*cmd, options->view);
+  addTimeOption(*cmd, options->view);
+  cmd->add_option("--frame-time", options->viewer.frameTime,
+                  "Seconds of an animated scene's motion per frame while it plays (0: as the wall clock runs)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_flag("--paused", options->paused, "Start an animated scene paused (P or the panel plays it)");
+  cmd->add_flag("--validation", options->validation,
+                "Vulkan validation layer (synchronization included) on the one device; any error fails the command");
   cmd->add_option("--overlay", options->overlays,
                   "Overlay to start with, repeatable: silhouette (edges by multiplicity), volume (shadow-volume sides), "
                   "difference (against the exact reference), octree (hssv: the light's voxel and its path), faces "

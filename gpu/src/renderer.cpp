@@ -137,10 +137,12 @@ class FrameLoop {
     wait(slot);  // a frame render() submitted in this slot (already complete: render() finishes)
     const FrameView frame = localFrame(world);
     recordShadows(cmd, slot, world, frame, viewOf(frame), StageTimer::kWarmup, nullptr, untimed_, targets);
+    if (targets.shade) recordShading(cmd, slot, frame, targets);
     ++submitted_;
   }
 
   const Image& maskImage() const { return gbuffer_.targets().mask; }
+  const Image& shadedImage() const { return shading_.shaded(); }
 
   // The shading pass's read of the masks, as render() asks for it.
   static inline const RecordTargets kShadingReadsMask = [] {
@@ -292,6 +294,22 @@ class FrameLoop {
     if (release)
       imageBarrier(cmd, host, color, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout(targets.maskFinalLayout),
                    Stage::eCopy, Access::eTransferWrite, readStages, readAccess);
+  }
+
+  // record()'s shading (RecordTargets::shade): after the host's reads of the last frame's shaded
+  // image (a write-after-read: an execution dependency; the pass's own barrier orders its reads of
+  // the masks), then released to the host's reads of this one.
+  void recordShading(vk::CommandBuffer cmd, uint32_t slot, const FrameView& frame, const RecordTargets& targets) const {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    const vk::Image shaded = *shading_.shaded().image;
+    const auto color = vk::ImageAspectFlagBits::eColor;
+    const auto readStages = vk::PipelineStageFlags2(targets.shadedReadStages);
+    imageBarrier(cmd, shaded, color, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, readStages, {},
+                 Stage::eComputeShader, Access::eShaderStorageWrite);
+    shading_.record(cmd, slot, frame.lights);
+    imageBarrier(cmd, shaded, color, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, Stage::eComputeShader,
+                 Access::eShaderStorageWrite, readStages, vk::AccessFlags2(targets.shadedReadAccess));
   }
 
   // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
@@ -663,6 +681,17 @@ MaskImage Session::mask() const {
   m.height = impl_->height;
   m.layers = mask.layers;
   return m;
+}
+
+ShadedImage Session::shaded() const {
+  const Image& shaded = impl_->loop->shadedImage();
+  ShadedImage s;
+  s.image = *shaded.image;
+  s.view = *shaded.view;
+  s.format = VkFormat(shaded.format);
+  s.width = impl_->width;
+  s.height = impl_->height;
+  return s;
 }
 
 uint32_t Session::framesInFlight() { return kFramesInFlight; }

@@ -2,7 +2,11 @@
 # sombra view under Xvfb: screenshots after --frames N equal the headless render of the same view
 # for several methods (z-fail and z-pass included), each overlay changes the image where it
 # should (view_check.py), a flythrough frame is the render of its keyframe's camera, and without
-# a display the viewer fails naming the problem. Exits 77 (skipped) only when xvfb-run is missing.
+# a display the viewer fails naming the problem. How frames reach the window is counted: a Vulkan
+# method's frames stay on the device (none read back or uploaded), rt-cpu's are uploaded once
+# each, overlays read back and upload. An animated scene's frames move (each the render of its
+# --time), a paused one does not; some runs are under the validation layer (--validation).
+# Exits 77 (skipped) only when xvfb-run is missing.
 set -euo pipefail
 sombra="$1"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -32,22 +36,33 @@ if ! command -v xvfb-run > /dev/null; then
   exit 77
 fi
 size=160x120
-view() { xvfb-run -a -s "-screen 0 640x480x24" "$sombra" view default --size "$size" --hide-panel --frames 3 "$@" > /dev/null; }
+view_scene() { xvfb-run -a -s "-screen 0 640x480x24" "$sombra" view "$@" > "$tmp/view.out"; }
+view() { view_scene default --size "$size" --hide-panel --frames 3 "$@"; }
+# The last view's count of how its frames reached the window.
+counted() {
+  grep -qx "view: $1" "$tmp/view.out" || { echo "expected 'view: $1', got: $(cat "$tmp/view.out")"; return 1; }
+}
+on_device="3 frames: 3 recorded on the device, 0 read back to host memory, 0 uploaded from it"
 
 # The viewer renders what the CLI renders: the same shaded image, hence the same shadow mask.
-for args in "rt" "cssv" "cssv --counting zfail" "sm --sm-size 256" "rt-cpu"; do
+# A Vulkan method's frames stay on the device; rt-cpu's are made on the CPU and uploaded.
+for args in "rt --validation" "cssv" "cssv --counting zfail" "sm --sm-size 256" "rt-cpu"; do
   name="$(echo "$args" | tr ' ' '_')"
+  method_args="${args% --validation}"
+  expected="$on_device"
+  [ "$args" = rt-cpu ] && expected="3 frames: 0 recorded on the device, 0 read back to host memory, 3 uploaded from it"
   # shellcheck disable=SC2086
-  if view --method $args --screenshot "$tmp/$name.png" &&
-     "$sombra" render default --method $args --size "$size" --out "$tmp/$name" > /dev/null &&
+  if view --method $args --screenshot "$tmp/$name.png" && counted "$expected" &&
+     "$sombra" render default --method $method_args --size "$size" --out "$tmp/$name" > /dev/null &&
      $check same "$tmp/$name.png" "$tmp/$name/shaded.png" "$tmp/$name/mask.png"; then pass
-  else fail "view --method $args: screenshot is not the headless render"; fi
+  else fail "view --method $args: screenshot is not the headless render, or its frames took another path"; fi
 done
 
 # Overlays: silhouette edges on the dump's projected edges, volume sides over them, the difference
 # as compare's difference image.
 "$sombra" silhouette default --repeat 1 --dump "$tmp/silhouette.csv" > /dev/null
 if view --method cssv --overlay silhouette --screenshot "$tmp/silhouette.png" &&
+   counted "3 frames: 0 recorded on the device, 3 read back to host memory, 3 uploaded from it" &&
    $check silhouette "$tmp/cssv.png" "$tmp/silhouette.png" "$tmp/silhouette.csv" "$tmp/cssv/render.json"; then pass
 else fail "silhouette overlay"; fi
 if view --method cssv --overlay volume --screenshot "$tmp/volume.png" &&
@@ -83,6 +98,30 @@ if view --method cssv --flythrough "$tmp/path.csv" --path-frames 1 --screenshot 
    "$sombra" render default --method cssv --camera 5,4,7,0,0,-1,0,1,0 --size "$size" --out "$tmp/path" > /dev/null &&
    $check same "$tmp/path.png" "$tmp/path/shaded.png" "$tmp/path/mask.png"; then pass
 else fail "view --flythrough: the frame is not the render of the keyframe's camera"; fi
+
+# An animated scene plays: frame K shows --time + K x --frame-time, the render at that time; the
+# frames differ; paused, the last frame is the first. rt rebuilds its acceleration structures,
+# cssv is set up anew on the moved scene.
+moving=spheres:3x3:orbit
+animated() { view_scene "$moving" --size "$size" --hide-panel --time 0.5 "$@"; }
+for method in rt cssv; do
+  if animated --method "$method" --frames 1 --screenshot "$tmp/$method-0.5.png" &&
+     animated --method "$method" --frames 3 --frame-time 0.25 --validation --screenshot "$tmp/$method-1.0.png" &&
+     counted "$on_device" &&
+     animated --method "$method" --frames 3 --frame-time 0.25 --paused --screenshot "$tmp/$method-paused.png" &&
+     "$sombra" render "$moving" --method "$method" --time 0.5 --size "$size" --out "$tmp/$method-at-0.5" > /dev/null &&
+     "$sombra" render "$moving" --method "$method" --time 1.0 --size "$size" --out "$tmp/$method-at-1.0" > /dev/null &&
+     $check same "$tmp/$method-0.5.png" "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-0.5/mask.png" &&
+     $check same "$tmp/$method-1.0.png" "$tmp/$method-at-1.0/shaded.png" "$tmp/$method-at-1.0/mask.png" &&
+     $check same "$tmp/$method-paused.png" "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-0.5/mask.png" &&
+     ! cmp -s "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-1.0/shaded.png"; then pass
+  else fail "view $moving --method $method: the frames are not the renders at their times"; fi
+done
+# A still scene has no time to start at.
+if view --method rt --time 1 > /dev/null 2> "$tmp/time.err"; then
+  fail "view default --time 1 exited 0"
+elif grep -q -- "--time: scene default has no motion" "$tmp/time.err"; then pass
+else fail "view default --time 1: $(cat "$tmp/time.err")"; fi
 
 echo "view: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

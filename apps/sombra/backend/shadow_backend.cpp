@@ -61,6 +61,11 @@ class VulkanBackend final : public ShadowBackend {
     session_->updatePositions(positions);
   }
 
+  gpu::Session* session() override {
+    setUp();
+    return &*session_;
+  }
+
   gpu::PathTimes renderPath(const std::vector<gpu::FrameView>& frames, uint32_t repeat,
                             const gpu::Progress& progress) override {
     return renderer_.renderPath(scene_, width_, height_, options_, frames, repeat, progress);

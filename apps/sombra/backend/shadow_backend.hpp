@@ -43,6 +43,9 @@ class ShadowBackend {
   // Hands back a rendering this backend gave, whose storage the next render() may reuse (the CPU
   // backend writes its next frame into it: no allocation, no first touch of fresh pages).
   virtual void recycle(gpu::Rendering spent) { (void)spent; }
+  // The Vulkan methods' session, set up, for a host recording frames into its own command buffers
+  // (Session::record; the viewer); null for rt-cpu, whose frames are made on the CPU.
+  virtual gpu::Session* session() { return nullptr; }
 };
 
 // The device a method runs on, as benchmark rows and reports name it: for rt-cpu the CPU with the

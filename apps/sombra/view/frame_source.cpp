@@ -2,7 +2,7 @@
 
 namespace sombra::cli::view {
 
-FrameSource::FrameSource(const Scene& scene, const gpu::DeviceOptions& device) : scene_(scene), renderer_(device) {}
+FrameSource::FrameSource(const Scene& scene, const gpu::ExternalDevice& device) : scene_(scene), renderer_(device) {}
 FrameSource::~FrameSource() = default;
 
 std::vector<gpu::DeviceFeature> FrameSource::missingFeatures(const gpu::MethodTraits& method) const {
@@ -40,8 +40,23 @@ const EmbreeScene& FrameSource::reference() {
   return *embree_;
 }
 
+void FrameSource::updatePositions(std::span<const glm::vec3> positions) {
+  backend_->updatePositions(positions);
+  embree_.reset();
+  tiles_.reset();
+}
+
+gpu::ShadedImage FrameSource::record(VkCommandBuffer cmd, const gpu::FrameView& view) {
+  gpu::Session& session = *backend_->session();
+  gpu::RecordTargets targets;
+  targets.shade = true;
+  session.record(cmd, view, targets);
+  return session.shaded();
+}
+
 Frame FrameSource::render(const gpu::FrameView& view) {
   gpu::Rendering r = backend_->render(view);
+  if (onDevice()) ++readbacks_;
   Frame frame;
   frame.gbuffer = std::move(r.gbuffer);
   frame.mask = std::move(r.masks.front());

@@ -1,10 +1,12 @@
 #pragma once
 // The viewer's frames from the method picked, through the ShadowBackend the CLI's render uses (a
 // gpu::Session for Vulkan methods, the tile tracer for rt-cpu): the same G-buffer, mask, shaded
-// image and stage times.
+// image and stage times. The renderer works on the presenter's device (gpu::ExternalDevice), so a
+// Vulkan method's frame can stay there (record()); render() reads a frame back to host memory.
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,8 +28,8 @@ struct Frame {
 
 class FrameSource {
  public:
-  // The scene must outlive the source.
-  FrameSource(const Scene& scene, const gpu::DeviceOptions& device);
+  // The scene must outlive the source; so must `device`'s device (the presenter's).
+  FrameSource(const Scene& scene, const gpu::ExternalDevice& device);
   ~FrameSource();
 
   // The device's features `method` lacks (empty: it runs; rt-cpu always does).
@@ -40,7 +42,21 @@ class FrameSource {
   // Remakes what is sized to the view when the size changed.
   void resize(uint32_t width, uint32_t height);
   const std::string& method() const { return method_; }
+  // The frame of `view` read back to host memory (Vulkan methods) or made there (rt-cpu).
   Frame render(const gpu::FrameView& view);
+  // A Vulkan method: the method renders on the device, so record() is there.
+  bool onDevice() const { return backend_->session() != nullptr; }
+  // With onDevice(): records the frame of `view` and its shading into `cmd` (Session::record's
+  // contract: the previous recorded frame has completed before this call) and returns sombra's
+  // shaded image, written and visible to transfer reads when `cmd`'s commands have run.
+  gpu::ShadedImage record(VkCommandBuffer cmd, const gpu::FrameView& view);
+  // Frames render() read back from the device so far (rt-cpu's frames are made on the CPU).
+  uint64_t readbacks() const { return readbacks_; }
+  // Moves the scene to `positions` (the scene passed in must hold them already: a method opened
+  // later opens on it), as ShadowBackend::updatePositions, and drops the BVHs built from the old ones.
+  void updatePositions(std::span<const glm::vec3> positions);
+  // The renderer's memory-pool blocks (the panel's memory of a recorded frame).
+  gpu::DeviceStatistics deviceStatistics() const { return renderer_.deviceStatistics(); }
   // Gives a frame's storage (its image `shaded` apart) back to the method for the next render().
   void recycle(Frame frame, Image shaded);
 
@@ -58,6 +74,7 @@ class FrameSource {
   std::unique_ptr<ShadowBackend> backend_;
   std::shared_ptr<const EmbreeScene> embree_;
   std::shared_ptr<const TileTracer> tiles_;
+  uint64_t readbacks_ = 0;
 };
 
 }  // namespace sombra::cli::view

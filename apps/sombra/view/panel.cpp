@@ -91,6 +91,11 @@ PanelActions drawPanel(ViewState& state, CameraControl& camera, const PanelInfo&
     ImGui::DragFloat3("xyz", &state.light.x, 0.05f);
     ImGui::Text("w = %g (%s)", state.light.w, state.light.w == 0.0f ? "directional" : "point; drag its handle");
   }
+  if (state.animated && section("animation", true)) {
+    ImGui::Checkbox("play (P)", &state.playing);
+    double step = 0.05;
+    ImGui::InputScalar("seconds", ImGuiDataType_Double, &state.time, &step, nullptr, "%.3f");
+  }
   if (section(info.playing ? "camera (flythrough playing)" : "camera (C switches)")) {
     int mode = int(camera.mode());
     ImGui::RadioButton("fly: WASD, Q/E, drag", &mode, int(CameraMode::Fly));
@@ -119,6 +124,7 @@ PanelActions drawPanel(ViewState& state, CameraControl& camera, const PanelInfo&
       ImGui::Text("%llu pixels differ from the reference", static_cast<unsigned long long>(info.differingPixels));
     if (state.overlay(Overlay::Octree)) ImGui::TextUnformatted(info.octreePath.c_str());
     if (state.overlay(Overlay::CubeFaces)) ImGui::TextUnformatted(info.cubeFaces.c_str());
+    ImGui::TextWrapped("%s", info.framePath.c_str());
   }
   if (section("stage times", true) && info.stages) stageGraphs(*info.stages);
   if (section("device and memory")) {

@@ -27,6 +27,7 @@ struct PanelInfo {
   std::string recordPath;        // empty: recording keyframes is off
   size_t recordedKeyframes = 0;
   bool playing = false;          // a flythrough drives the camera
+  std::string framePath;         // how the frame reaches the window (on the GPU, or through host memory)
 };
 
 struct PanelActions {

@@ -9,6 +9,8 @@
 #include <imgui.h>
 #include <imgui_impl_vulkan.h>
 
+#include "sombra/util/error.hpp"
+
 namespace sombra::cli::view {
 namespace {
 
@@ -39,39 +41,93 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImag
 
 }  // namespace
 
-Presenter::Presenter(GLFWwindow* window) : window_(window) {
-  uint32_t extensionCount = 0;
-  const char** extensions = glfwGetRequiredInstanceExtensions(&extensionCount);
-  if (!extensions) throw std::runtime_error("view: this display has no Vulkan surface support (GLFW found no surface extension)");
+VkBool32 VKAPI_CALL Presenter::countValidation(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                VkDebugUtilsMessageTypeFlagsEXT, const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                void* presenter) {
+  if (!(severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) return VK_FALSE;
+  auto* self = static_cast<Presenter*>(presenter);
+  if (self->validationErrors_++ == 0) self->firstValidationMessage_ = data->pMessage ? data->pMessage : "";
+  return VK_FALSE;
+}
+
+Presenter::Presenter(GLFWwindow* window, const PresenterOptions& options)
+    : window_(window), disabledFeatures_(options.disabledFeatures) {
+  uint32_t glfwExtensionCount = 0;
+  const char** glfwExtensions = glfwGetRequiredInstanceExtensions(&glfwExtensionCount);
+  if (!glfwExtensions) throw std::runtime_error("view: this display has no Vulkan surface support (GLFW found no surface extension)");
+  std::vector<const char*> extensions(glfwExtensions, glfwExtensions + glfwExtensionCount);
+  std::vector<const char*> layers;
+  const char* validationLayer = "VK_LAYER_KHRONOS_validation";
+  if (options.validation) {
+    uint32_t layerCount = 0;
+    vkEnumerateInstanceLayerProperties(&layerCount, nullptr);
+    std::vector<VkLayerProperties> available(layerCount);
+    vkEnumerateInstanceLayerProperties(&layerCount, available.data());
+    if (std::none_of(available.begin(), available.end(),
+                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, validationLayer) == 0; }))
+      throw std::runtime_error(fmt::format("view: --validation needs {}, which is not installed", validationLayer));
+    layers.push_back(validationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
   VkApplicationInfo app{};
   app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
   app.pApplicationName = "sombra view";
   app.apiVersion = VK_API_VERSION_1_3;
+  // Hazards between sombra's passes and the presenter's blit are errors like any other.
+  const VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT validationFeatures{};
+  validationFeatures.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT;
+  validationFeatures.enabledValidationFeatureCount = 1;
+  validationFeatures.pEnabledValidationFeatures = enables;
   VkInstanceCreateInfo instanceInfo{};
   instanceInfo.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+  instanceInfo.pNext = options.validation ? &validationFeatures : nullptr;
   instanceInfo.pApplicationInfo = &app;
-  instanceInfo.enabledExtensionCount = extensionCount;
-  instanceInfo.ppEnabledExtensionNames = extensions;
+  instanceInfo.enabledLayerCount = uint32_t(layers.size());
+  instanceInfo.ppEnabledLayerNames = layers.data();
+  instanceInfo.enabledExtensionCount = uint32_t(extensions.size());
+  instanceInfo.ppEnabledExtensionNames = extensions.data();
   check(vkCreateInstance(&instanceInfo, nullptr, &instance_), "vkCreateInstance with the window's surface extensions");
+  if (options.validation) {
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{};
+    messengerInfo.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+    messengerInfo.pfnUserCallback = countValidation;
+    messengerInfo.pUserData = this;
+    const auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    check(create ? create(instance_, &messengerInfo, nullptr, &messenger_) : VK_ERROR_EXTENSION_NOT_PRESENT,
+          "vkCreateDebugUtilsMessengerEXT");
+  }
   check(glfwCreateWindowSurface(instance_, window_, nullptr, &surface_), "glfwCreateWindowSurface");
 
-  // A device that presents to the surface; discrete or integrated GPUs first, else a CPU (lavapipe).
+  // A Vulkan 1.3 device with a queue family that presents to the surface and does what sombra
+  // needs (graphics, compute, timestamps); discrete or integrated GPUs first, else a CPU
+  // (lavapipe); with options.deviceName the first whose name holds it.
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(instance_, &count, nullptr);
   std::vector<VkPhysicalDevice> physicals(count);
   vkEnumeratePhysicalDevices(instance_, &count, physicals.data());
   int bestRank = -1;
+  std::string names;
   for (VkPhysicalDevice physical : physicals) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(physical, &properties);
+    const std::string name = properties.deviceName;
+    names += (names.empty() ? "" : ", ") + name;
+    if (properties.apiVersion < VK_API_VERSION_1_3) continue;
+    if (!options.deviceName.empty() && name.find(options.deviceName) == std::string::npos) continue;
     uint32_t families = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &families, nullptr);
     std::vector<VkQueueFamilyProperties> familyProperties(families);
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &families, familyProperties.data());
+    const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
     for (uint32_t f = 0; f < families; ++f) {
       VkBool32 presents = VK_FALSE;
       vkGetPhysicalDeviceSurfaceSupportKHR(physical, f, surface_, &presents);
-      if (!presents || !(familyProperties[f].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
+      if (!presents || (familyProperties[f].queueFlags & needed) != needed || familyProperties[f].timestampValidBits == 0)
+        continue;
       const int rank = properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU     ? 2
                        : properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 1
                                                                                          : 0;
@@ -79,28 +135,46 @@ Presenter::Presenter(GLFWwindow* window) : window_(window) {
         bestRank = rank;
         physical_ = physical;
         queueFamily_ = f;
-        deviceName_ = properties.deviceName;
+        deviceName_ = name;
+        timestampPeriod_ = properties.limits.timestampPeriod;
       }
       break;
     }
   }
-  if (!physical_) throw std::runtime_error("view: no Vulkan device can present to this window");
+  if (!physical_) {
+    if (!options.deviceName.empty())
+      throw InputError("--device", fmt::format("no Vulkan 1.3 device that presents to this window matches '{}'; devices: {}",
+                                               options.deviceName, names.empty() ? "none" : names));
+    throw std::runtime_error(fmt::format(
+        "view: no Vulkan 1.3 device presents to this window from a queue with graphics, compute and timestamps; devices: {}",
+        names.empty() ? "none" : names));
+  }
 
+  // The device sombra renders on: every feature and extension it asks for, plus the swapchain.
+  request_.emplace(physical_);
+  std::vector<const char*> deviceExtensions = request_->extensionNames();
+  deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{};
   queueInfo.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
   queueInfo.queueFamilyIndex = queueFamily_;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
-  const char* swapchainExtension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
   VkDeviceCreateInfo deviceInfo{};
   deviceInfo.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+  deviceInfo.pNext = request_->features();
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
-  deviceInfo.enabledExtensionCount = 1;
-  deviceInfo.ppEnabledExtensionNames = &swapchainExtension;
-  check(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice with VK_KHR_swapchain");
+  deviceInfo.enabledExtensionCount = uint32_t(deviceExtensions.size());
+  deviceInfo.ppEnabledExtensionNames = deviceExtensions.data();
+  check(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice with sombra's features and VK_KHR_swapchain");
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+
+  VkQueryPoolCreateInfo queryInfo{};
+  queryInfo.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+  queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  queryInfo.queryCount = 2;
+  check(vkCreateQueryPool(device_, &queryInfo, nullptr, &timestamps_), "vkCreateQueryPool");
 
   uint32_t formatCount = 0;
   vkGetPhysicalDeviceSurfaceFormatsKHR(physical_, surface_, &formatCount, nullptr);
@@ -112,6 +186,10 @@ Presenter::Presenter(GLFWwindow* window) : window_(window) {
   });
   if (unorm == formats.end()) throw std::runtime_error("view: the surface offers no 8-bit UNORM RGBA or BGRA format");
   format_ = *unorm;
+  VkFormatProperties formatProperties;
+  vkGetPhysicalDeviceFormatProperties(physical_, format_.format, &formatProperties);
+  if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
+    throw std::runtime_error("view: the surface's format cannot be blitted to (no BLIT_DST feature): sombra's image cannot be shown");
 
   // ImGui draws over the copied image: the attachment is loaded, not cleared.
   VkAttachmentDescription attachment{};
@@ -205,9 +283,28 @@ Presenter::~Presenter() {
   vkDestroyCommandPool(device_, commandPool_, nullptr);
   vkDestroyDescriptorPool(device_, descriptorPool_, nullptr);
   vkDestroyRenderPass(device_, renderPass_, nullptr);
+  vkDestroyQueryPool(device_, timestamps_, nullptr);
   vkDestroyDevice(device_, nullptr);
   vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  if (messenger_) {
+    const auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance_, messenger_, nullptr);
+  }
   vkDestroyInstance(instance_, nullptr);
+}
+
+gpu::ExternalDevice Presenter::externalDevice() const {
+  gpu::ExternalDevice e;
+  e.instance = instance_;
+  e.physicalDevice = physical_;
+  e.device = device_;
+  e.queueFamily = queueFamily_;
+  e.queueIndex = 0;
+  e.enabledFeatures = request_->features();
+  e.enabledExtensions = request_->extensions();
+  e.disabledFeatures = disabledFeatures_;
+  return e;
 }
 
 Presenter::HostBuffer Presenter::createHostBuffer(VkDeviceSize bytes, VkBufferUsageFlags usage) {
@@ -329,8 +426,7 @@ void Presenter::destroySwapchain() {
   swapchain_ = VK_NULL_HANDLE;
 }
 
-void Presenter::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, const Image& image, ImDrawData* drawData,
-                            bool capture) {
+void Presenter::upload(VkCommandBuffer cmd, VkImage target, const Image& image) {
   const uint32_t w = extent_.width, h = extent_.height;
   const bool bgra = isBgra(format_.format);
   std::memset(upload_.data, 0, size_t(w) * h * 4);
@@ -344,19 +440,53 @@ void Presenter::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, const Imag
       texel[2] = bgra ? rgb[0] : rgb[2];
       texel[3] = 255;
     }
-
-  VkCommandBufferBeginInfo begin{};
-
-  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
-  const VkImage target = images_[imageIndex];
-  imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-               VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {w, h, 1};
   vkCmdCopyBufferToImage(cmd, upload_.buffer, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  ++counts_.hostUploads;
+}
+
+void Presenter::blit(VkCommandBuffer cmd, VkImage target, const gpu::ShadedImage& source) {
+  const uint32_t w = std::min(extent_.width, source.width), h = std::min(extent_.height, source.height);
+  if (w != extent_.width || h != extent_.height) {
+    // The window grew since the frame was sized: what the image does not cover is black.
+    const VkClearColorValue black{};
+    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                 VK_ACCESS_TRANSFER_WRITE_BIT);
+  }
+  // A blit, not a copy: it converts sombra's RGBA into the swapchain's byte order, texel for texel.
+  VkImageBlit region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.srcOffsets[1] = {int32_t(w), int32_t(h), 1};
+  region.dstSubresource = region.srcSubresource;
+  region.dstOffsets[1] = region.srcOffsets[1];
+  vkCmdBlitImage(cmd, source.image, source.layout, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region,
+                 VK_FILTER_NEAREST);
+  ++counts_.deviceFrames;
+}
+
+void Presenter::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, const Source& source, ImDrawData* drawData,
+                            bool capture) {
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+  vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, timestamps_, 0);
+  // sombra's commands first: they do not wait for the swapchain image, only the blit does.
+  const std::optional<gpu::ShadedImage> shaded =
+      source.frame ? std::optional<gpu::ShadedImage>((*source.frame)(cmd)) : std::nullopt;
+  const VkImage target = images_[imageIndex];
+  imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+               VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  if (shaded)
+    blit(cmd, target, *shaded);
+  else
+    upload(cmd, target, *source.image);
   imageBarrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
@@ -374,16 +504,28 @@ void Presenter::recordFrame(VkCommandBuffer cmd, uint32_t imageIndex, const Imag
   if (capture) {
     imageBarrier(cmd, target, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access, VK_PIPELINE_STAGE_TRANSFER_BIT,
                  VK_ACCESS_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyImageToBuffer(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
     layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
     access = 0;
   }
   imageBarrier(cmd, target, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0);
+  vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
   check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
 }
 
 std::optional<Image> Presenter::present(const Image& image, ImDrawData* drawData, bool capture) {
+  return present(Source{&image, nullptr}, drawData, capture);
+}
+
+std::optional<Image> Presenter::present(const DeviceFrame& frame, ImDrawData* drawData, bool capture) {
+  return present(Source{nullptr, &frame}, drawData, capture);
+}
+
+std::optional<Image> Presenter::present(const Source& source, ImDrawData* drawData, bool capture) {
   if (capture && !readable_)
     throw std::runtime_error("view: this surface's images cannot be read back, so no screenshot can be taken");
   int fbWidth = 0, fbHeight = 0;
@@ -405,7 +547,7 @@ std::optional<Image> Presenter::present(const Image& image, ImDrawData* drawData
   }
   if (acquired != VK_SUBOPTIMAL_KHR) check(acquired, "vkAcquireNextImageKHR");
 
-  recordFrame(commandBuffer_, imageIndex, image, drawData, capture);
+  recordFrame(commandBuffer_, imageIndex, source, drawData, capture);
   const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
   VkSubmitInfo submit{};
   submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
@@ -425,9 +567,15 @@ std::optional<Image> Presenter::present(const Image& image, ImDrawData* drawData
   presentInfo.pSwapchains = &swapchain_;
   presentInfo.pImageIndices = &imageIndex;
   const VkResult presented = vkQueuePresentKHR(queue_, &presentInfo);
-  // One frame in flight: the renderer reads every frame back anyway, so nothing would overlap.
+  // One frame in flight (within Session::record's contract): the CPU decides the next frame's
+  // camera and light while nothing else is left to overlap with on one queue.
   check(vkWaitForFences(device_, 1, &frameFence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   check(vkResetFences(device_, 1, &frameFence_), "vkResetFences");
+  uint64_t ticks[2] = {0, 0};
+  check(vkGetQueryPoolResults(device_, timestamps_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+        "vkGetQueryPoolResults");
+  frameGpuMs_ = double(ticks[1] - ticks[0]) * timestampPeriod_ * 1e-6;
   if (presented != VK_SUBOPTIMAL_KHR && presented != VK_ERROR_OUT_OF_DATE_KHR) check(presented, "vkQueuePresentKHR");
 
   if (!capture) return Image();

@@ -1,6 +1,6 @@
 #pragma once
 // What the viewer shows and the panel edits: the method and its options, the light, the
-// overlays, the camera mode.
+// overlays, the camera mode, an animated scene's time.
 #include <array>
 #include <cstddef>
 #include <map>
@@ -25,6 +25,16 @@ struct ViewState {
   glm::vec4 light{0.0f};
   std::array<bool, size_t(Overlay::Count)> overlays{};
   bool showPanel = true;
+  bool animated = false;  // the scene moves (sombra/scene/animation.hpp): time and playing apply
+  bool playing = false;   // the time advances frame by frame
+  double time = 0.0;      // seconds into the scene's motion
+
+  // Any overlay shown: each is drawn on the CPU over a frame read back to host memory.
+  bool anyOverlay() const {
+    for (size_t o = 0; o < size_t(Overlay::Count); ++o)
+      if (overlay(Overlay(o))) return true;
+    return false;
+  }
 
   // On, and for a method-specific overlay, that method is the one shown.
   bool overlay(Overlay o) const {

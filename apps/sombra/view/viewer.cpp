@@ -19,6 +19,7 @@
 #include "presenter.hpp"
 #include "projection.hpp"
 #include "silhouette_overlay.hpp"
+#include "sombra/gpu/stages.hpp"
 #include "sombra/scene/camera_path.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/timer.hpp"
@@ -88,10 +89,10 @@ void runViewer(Scene scene, const ViewerOptions& o) {
 
   Window window(o.width, o.height, fmt::format("sombra view {}", scene.name));
   ImGuiContext imgui(window.handle());
-  Presenter presenter(window.handle());
-  FrameSource frames(scene, o.device);
+  Presenter presenter(window.handle(), o.device);
+  FrameSource frames(scene, presenter.externalDevice());
   PanelInfo info;
-  info.device = fmt::format("render: {} / present: {}", frames.deviceName(), presenter.deviceName());
+  info.device = fmt::format("render and present: {}", presenter.deviceName());
   for (const gpu::MethodTraits& traits : gpu::methodTraits())
     for (const gpu::DeviceFeature f : frames.missingFeatures(traits))
       info.missingFeatures[traits.name].emplace_back(gpu::featureName(f));
@@ -105,7 +106,9 @@ void runViewer(Scene scene, const ViewerOptions& o) {
   LightHandle lightHandle;
   StageHistory stages(kGraphFrames);
   std::optional<SilhouetteOverlay> silhouettes;
-  const OctreeOverlay octree(scene);
+  std::optional<OctreeOverlay> octree;  // built on first use, again after the scene moved
+  state.animated = o.animation.has_value();
+  double shownTime = state.time;  // the time of the positions the scene holds
   std::vector<Keyframe> recorded;
   info.stages = &stages;
   info.recordPath = o.record;
@@ -135,6 +138,7 @@ void runViewer(Scene scene, const ViewerOptions& o) {
       if (ImGui::IsKeyPressed(GLFW_KEY_F1)) state.showPanel = !state.showPanel;
       if (ImGui::IsKeyPressed(GLFW_KEY_C))
         camera.setMode(camera.mode() == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly);
+      if (ImGui::IsKeyPressed(GLFW_KEY_P)) state.playing = !state.playing;
       actions.addKeyframe |= ImGui::IsKeyPressed(GLFW_KEY_K) && !o.record.empty();
       actions.screenshot |= ImGui::IsKeyPressed(GLFW_KEY_F12);
     }
@@ -161,39 +165,72 @@ void runViewer(Scene scene, const ViewerOptions& o) {
       continue;
     }
 
-    frames.resize(width, height);
-    const Camera& view = camera.camera();
-    Frame f = frames.render({view, {state.light}});
-    stages.add(f.stageMs);
-    info.memoryBytes = f.memoryBytes;
-    Image image = std::move(f.shaded);
-    const ViewProjection projection(view, width, height);
-    if (state.overlay(Overlay::CubeFaces) && state.light.w != 0.0f) {
-      drawCubeFaces(image, f.gbuffer, state.light);
-      info.cubeFaces = cubeFacesText(drawnCubeFaces(scene, view, width, height, state.light, methodOptions(state)));
-    }
-    if (state.overlay(Overlay::Difference))
-      info.differingPixels = drawReferenceDifference(image, frames.reference(), scene, view, state.light, f.gbuffer, f.mask);
-    if (state.overlay(Overlay::Octree)) {
-      const std::optional<uint64_t> voxel = octree.draw(image, projection, state.light);
-      info.octreePath = voxel ? fmt::format("light in voxel {} (node index)", *voxel)
-                              : "light outside the octree: hssv extracts by brute force";
-    }
-    if (state.overlay(Overlay::VolumeSides) || state.overlay(Overlay::Silhouette)) {
-      if (!silhouettes) silhouettes.emplace(scene);
-      if (state.overlay(Overlay::VolumeSides)) silhouettes->drawVolumeSides(image, projection, state.light);
-      if (state.overlay(Overlay::Silhouette)) silhouettes->drawEdges(image, projection, state.light);
+    // Frame 0 shows the starting time; each later frame advances it while playing.
+    if (state.animated && state.playing && frame > 0) state.time += o.frameTime > 0.0 ? o.frameTime : double(seconds);
+    std::optional<double> updateMs;
+    if (state.animated && state.time != shownTime) {
+      const Timer update;
+      scene.positions = o.animation->positionsAt(state.time);
+      frames.updatePositions(scene.positions);
+      silhouettes.reset();
+      octree.reset();
+      shownTime = state.time;
+      updateMs = update.milliseconds();
     }
 
+    frames.resize(width, height);
+    const Camera& view = camera.camera();
     const bool last = o.frames > 0 && frame + 1 >= o.frames;
     const bool capture = actions.screenshot || (last && !o.screenshot.empty());
-    const std::optional<Image> shot = presenter.present(image, state.showPanel ? ImGui::GetDrawData() : nullptr, capture);
+    ImDrawData* panel = state.showPanel ? ImGui::GetDrawData() : nullptr;
+    std::optional<Image> shot;
+    if (frames.onDevice() && !state.anyOverlay()) {
+      info.framePath = "frames stay on the GPU: sombra's shaded image is blitted to the window";
+      const DeviceFrame record = [&](VkCommandBuffer cmd) { return frames.record(cmd, {view, {state.light}}); };
+      shot = presenter.present(record, panel, capture);
+      std::map<std::string, double> stageMs{{gpu::stage::kTotal, presenter.frameGpuMs()}};
+      if (updateMs) stageMs[gpu::stage::kUpdate] = *updateMs;
+      stages.add(stageMs);
+      info.memoryBytes = {{"pool blocks", frames.deviceStatistics().memoryBlockBytes}};
+    } else {
+      info.framePath = frames.onDevice() ? "overlays on: frames are read back, drawn over on the CPU and uploaded"
+                                         : "rt-cpu: frames are made on the CPU and uploaded";
+      Frame f = frames.render({view, {state.light}});
+      stages.add(f.stageMs);
+      info.memoryBytes = f.memoryBytes;
+      Image image = std::move(f.shaded);
+      const ViewProjection projection(view, width, height);
+      if (state.overlay(Overlay::CubeFaces) && state.light.w != 0.0f) {
+        drawCubeFaces(image, f.gbuffer, state.light);
+        info.cubeFaces = cubeFacesText(drawnCubeFaces(scene, view, width, height, state.light, methodOptions(state)));
+      }
+      if (state.overlay(Overlay::Difference))
+        info.differingPixels = drawReferenceDifference(image, frames.reference(), scene, view, state.light, f.gbuffer, f.mask);
+      if (state.overlay(Overlay::Octree)) {
+        if (!octree) octree.emplace(scene);
+        const std::optional<uint64_t> voxel = octree->draw(image, projection, state.light);
+        info.octreePath = voxel ? fmt::format("light in voxel {} (node index)", *voxel)
+                                : "light outside the octree: hssv extracts by brute force";
+      }
+      if (state.overlay(Overlay::VolumeSides) || state.overlay(Overlay::Silhouette)) {
+        if (!silhouettes) silhouettes.emplace(scene);
+        if (state.overlay(Overlay::VolumeSides)) silhouettes->drawVolumeSides(image, projection, state.light);
+        if (state.overlay(Overlay::Silhouette)) silhouettes->drawEdges(image, projection, state.light);
+      }
+      shot = presenter.present(image, panel, capture);
+      frames.recycle(std::move(f), std::move(image));
+    }
     if (capture && shot) writePng(last && !o.screenshot.empty() ? o.screenshot : fmt::format("sombra-view-{}.png", screenshots++), *shot);
     if (last && !o.screenshot.empty() && !shot)
       throw std::runtime_error("view: the last frame was not presented (window minimized?); no screenshot written");
     if (last) break;
-    frames.recycle(std::move(f), std::move(image));
   }
+  const PresentCounts& counts = presenter.counts();
+  fmt::print("view: {} frames: {} recorded on the device, {} read back to host memory, {} uploaded from it\n",
+             counts.deviceFrames + counts.hostUploads, counts.deviceFrames, frames.readbacks(), counts.hostUploads);
+  if (presenter.validationErrors() > 0)
+    throw std::runtime_error(fmt::format("view: {} Vulkan validation errors, the first: {}", presenter.validationErrors(),
+                                         presenter.firstValidationMessage()));
 }
 
 }  // namespace sombra::cli::view

@@ -121,6 +121,14 @@ struct RecordTargets {
   // scope of the recording's last barrier, which makes the mask's writes visible to them.
   VkPipelineStageFlags2 maskReadStages = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
   VkAccessFlags2 maskReadAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+  // Also shade the frame after the masks, as render() does (ambient plus every light's Lambert term
+  // under its mask; 0.5 in doubt counts as lit), into sombra's own image (Session::shaded(), GENERAL
+  // on exit), for a host that shows sombra's image as it is (the viewer). Its writes are made
+  // visible to `shadedReadStages` with `shadedReadAccess`, the host's first reads of it; the next
+  // recorded frame's shading waits for those stages before it writes the image again.
+  bool shade = false;
+  VkPipelineStageFlags2 shadedReadStages = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+  VkAccessFlags2 shadedReadAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
 };
 
 // sombra's own mask image of a session (Session::mask()).
@@ -129,6 +137,16 @@ struct MaskImage {
   VkImageView view = VK_NULL_HANDLE;  // 2D array view of every layer
   VkFormat format = VK_FORMAT_R8_UNORM;
   uint32_t width = 0, height = 0, layers = 0;  // one layer per light of the last frame
+  VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL;  // after every recorded frame
+};
+
+// sombra's own shaded image of a session (Session::shaded()), RGBA8 with alpha 255: the shaded
+// image of Rendering::shaded.
+struct ShadedImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+  uint32_t width = 0, height = 0;
   VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL;  // after every recorded frame
 };
 
@@ -167,7 +185,7 @@ class Session {
   Rendering render(const FrameView& view, const GBuffer& gbuffer);
 
   // Records one frame of `view`'s shadow work (sombra's G-buffer of view.camera and every light's
-  // method passes; no shading, no readback) into the host's command buffer `cmd`, which is in the
+  // method passes; no readback, no shading unless targets.shade) into the host's command buffer `cmd`, which is in the
   // recording state, outside a render pass, and is submitted to a queue of the session's queue
   // family (ExternalDevice::queueFamily) on the session's device. render() records the same
   // commands into its own command buffer, then shades and reads back: record()'s mask is render()'s
@@ -202,6 +220,8 @@ class Session {
   // sombra's own mask image: the same image from frame to frame, remade (the handles change) by
   // resize() and by a frame with another number of lights than the last.
   MaskImage mask() const;
+  // sombra's own shaded image (RecordTargets::shade), remade as mask() is.
+  ShadedImage shaded() const;
   // The frames record() keeps per-frame buffers for (see its contract).
   static uint32_t framesInFlight();
 
