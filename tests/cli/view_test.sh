@@ -46,11 +46,11 @@ on_device="3 frames: 3 recorded on the device, 0 read back to host memory, 0 upl
 
 # The viewer renders what the CLI renders: the same shaded image, hence the same shadow mask.
 # A Vulkan method's frames stay on the device; rt-cpu's are made on the CPU and uploaded.
-for args in "rt --validation" "cssv" "cssv --counting zfail" "sm --sm-size 256" "rt-cpu"; do
+for args in "rt --validation" "cssv" "cssv --counting zfail" "sm --sm-size 256" "rt-cpu --validation"; do
   name="$(echo "$args" | tr ' ' '_')"
   method_args="${args% --validation}"
   expected="$on_device"
-  [ "$args" = rt-cpu ] && expected="3 frames: 0 recorded on the device, 0 read back to host memory, 3 uploaded from it"
+  [ "$method_args" = rt-cpu ] && expected="3 frames: 0 recorded on the device, 0 read back to host memory, 3 uploaded from it"
   # shellcheck disable=SC2086
   if view --method $args --screenshot "$tmp/$name.png" && counted "$expected" &&
      "$sombra" render default --method $method_args --size "$size" --out "$tmp/$name" > /dev/null &&

@@ -1,7 +1,8 @@
 // Session::record() into a command buffer the host owns, on the host's device under
 // synchronization validation: the mask the host reads back after the recorded commands is
-// render()'s, pixel for pixel, with frames in flight as the contract allows; nothing is reported;
-// and without the recording's last barrier the host's read of the mask is a hazard.
+// render()'s, pixel for pixel, with frames in flight as the contract allows, and so is the shaded
+// image with RecordTargets::shade; nothing is reported; and without the recording's last barrier
+// the host's read of the mask is a hazard.
 #include <cstring>
 #include <string>
 #include <vector>
@@ -112,7 +113,8 @@ gpu::RecordTargets copyReads() {
   return targets;
 }
 
-void copyMask(vk::CommandBuffer cmd, vk::Image image, vk::ImageLayout layout, uint32_t layers, const ReadBack& to) {
+// Copies `layers` of a colour image (a mask, or the shaded image) into `to` for the host to read.
+void copyToHost(vk::CommandBuffer cmd, vk::Image image, vk::ImageLayout layout, uint32_t layers, const ReadBack& to) {
   const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, layers),
                                    {0, 0, 0}, {kWidth, kHeight, 1});
   cmd.copyImageToBuffer(image, layout, *to.buffer, region);
@@ -167,7 +169,7 @@ TEST(GpuRecord, MaskEqualsRenderWithFramesInFlight) {
           cmd.pipelineBarrier2(vk::DependencyInfo({}, chained));
         }
         const gpu::MaskImage mask = session.mask();
-        copyMask(cmd, mask.image, vk::ImageLayout(mask.layout), 1, readBacks[frame % ring]);
+        copyToHost(cmd, mask.image, vk::ImageLayout(mask.layout), 1, readBacks[frame % ring]);
       });
     frames.finish(host);
     const gpu::Rendering rendered = session.render(view);
@@ -193,13 +195,53 @@ TEST(GpuRecord, HostMaskImageHoldsEveryLight) {
       targets.mask = *hostMask.image;
       targets.maskFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
       session.record(cmd, view, targets);
-      copyMask(cmd, *hostMask.image, vk::ImageLayout::eTransferSrcOptimal, 2, readBack);
+      copyToHost(cmd, *hostMask.image, vk::ImageLayout::eTransferSrcOptimal, 2, readBack);
     });
     frames.finish(host);
     const gpu::Rendering rendered = session.render(view);
     ASSERT_EQ(rendered.masks.size(), 2u);
     EXPECT_NE(rendered.masks[0], rendered.masks[1]);
     expectRenderMasks(rendered, static_cast<const uint8_t*>(readBack.mapped));
+    EXPECT_TRUE(host.validationErrors.empty()) << host.errorText();
+    host.validationErrors.clear();
+  }
+}
+
+// RecordTargets::shade: the shaded image the host copies out after each recorded frame is
+// render()'s, byte for byte, twice round the ring (each frame's shading after the host's copy of
+// the one before, as the viewer's blit is).
+TEST(GpuRecord, ShadedImageEqualsRenderWithFramesInFlight) {
+  test::HostDevice host(true, true, true);
+  const Scene scene = loadScene("default");
+  gpu::Renderer renderer(host.external());
+  HostFrames frames(host);
+  const uint32_t ring = gpu::Session::framesInFlight();
+  std::vector<ReadBack> readBacks;
+  for (uint32_t i = 0; i < ring; ++i) readBacks.emplace_back(host, 4 * kPixels);
+  for (const std::string method : {"cssv", "rt", "sm"}) {
+    SCOPED_TRACE(method);
+    gpu::Session session = renderer.open(scene, kWidth, kHeight, test::singleFrame(method));
+    const gpu::FrameView view = sceneView(scene);
+    for (uint32_t frame = 0; frame < 2 * ring; ++frame)
+      frames.frame(host, frame % ring, [&](vk::CommandBuffer cmd) {
+        gpu::RecordTargets targets;
+        targets.shade = true;
+        targets.shadedReadStages = VK_PIPELINE_STAGE_2_COPY_BIT;
+        session.record(cmd, view, targets);
+        const gpu::ShadedImage shaded = session.shaded();
+        ASSERT_EQ(shaded.format, VK_FORMAT_R8G8B8A8_UNORM);
+        copyToHost(cmd, shaded.image, vk::ImageLayout(shaded.layout), 1, readBacks[frame % ring]);
+      });
+    frames.finish(host);
+    const gpu::Rendering rendered = session.render(view);
+    ASSERT_EQ(rendered.redecidedPixels, std::vector<uint64_t>{0});  // else the shaded images may differ there
+    for (const ReadBack& r : readBacks) {
+      const auto* rgba = static_cast<const uint8_t*>(r.mapped);
+      uint64_t differing = 0;
+      for (size_t i = 0; i < kPixels; ++i)
+        differing += std::memcmp(&rgba[4 * i], &rendered.shaded.pixels[3 * i], 3) != 0 || rgba[4 * i + 3] != 255;
+      EXPECT_EQ(differing, 0u);
+    }
     EXPECT_TRUE(host.validationErrors.empty()) << host.errorText();
     host.validationErrors.clear();
   }
@@ -243,7 +285,7 @@ TEST(GpuRecord, WithoutTheReleaseBarrierTheHostsReadIsAHazard) {
   frames.frame(host, 0, [&](vk::CommandBuffer cmd) {
     session.record(cmd, sceneView(scene), copyReads());
     const gpu::MaskImage mask = session.mask();
-    copyMask(cmd, mask.image, vk::ImageLayout(mask.layout), 1, readBack);
+    copyToHost(cmd, mask.image, vk::ImageLayout(mask.layout), 1, readBack);
   });
   gpu::rendererHooks().skipMaskRelease = false;
   frames.finish(host);
