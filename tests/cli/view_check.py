@@ -2,6 +2,11 @@
 """Pixel checks of `sombra view` screenshots against what the headless commands write.
 
   same SHOT SHADED MASK       the screenshot is the CLI's shaded image, whose mask has shadow
+  recorded SHOT SHADED MASK RENDER_JSON
+                              a frame recorded on the device (Session::record): the CLI's shaded
+                              image but where the method doubted, which the frame shades lit
+                              and render had the exact referee decide: at most the render's
+                              redecided pixels differ, each in the render's shadow
   silhouette BASE SHOT DUMP RENDER_JSON
                               the pixels the overlay changed have multiplicity colours and lie
                               on the dump's edges projected with the camera of render.json
@@ -55,6 +60,23 @@ def check_same(shot_path, shaded_path, mask_path):
         sys.exit(f"{int(differing.sum())} pixels differ from the headless render, "
                  f"{int((differing & shadow).sum())} of its {int(shadow.sum())} shadowed pixels")
     print(f"identical to the headless render, {int(shadow.sum())} shadowed pixels")
+
+
+def check_recorded(shot_path, shaded_path, mask_path, render_json):
+    shot, shaded = rgb(shot_path), rgb(shaded_path)
+    mask = np.asarray(Image.open(mask_path).convert("L"))
+    if shot.shape != shaded.shape:
+        sys.exit(f"screenshot {shot.shape[1]}x{shot.shape[0]}, render {shaded.shape[1]}x{shaded.shape[0]}")
+    shadow = mask == 0
+    if not shadow.any() or shadow.all():
+        sys.exit("the render's mask has no shadow or nothing lit: the comparison would say nothing")
+    redecided = sum(light["redecided_pixels"] for light in json.load(open(render_json))["per_light"])
+    differing = np.any(shot != shaded, axis=2)
+    if int(differing.sum()) > redecided or (differing & ~shadow).any():
+        sys.exit(f"{int(differing.sum())} pixels differ from the headless render ({int((differing & ~shadow).sum())} "
+                 f"of them lit there), more than its {redecided} redecided pixels or not where it decided shadow")
+    print(f"the headless render but {int(differing.sum())} of its {redecided} redecided pixels, "
+          f"{int(shadow.sum())} shadowed pixels")
 
 
 class Projection:
@@ -190,6 +212,6 @@ def check_faces(base_path, shot_path):
 
 
 if __name__ == "__main__":
-    checks = {"same": check_same, "silhouette": check_silhouette, "volume": check_volume,
+    checks = {"same": check_same, "recorded": check_recorded, "silhouette": check_silhouette, "volume": check_volume,
               "difference": check_difference, "octree": check_octree, "faces": check_faces}
     checks[sys.argv[1]](*sys.argv[2:])

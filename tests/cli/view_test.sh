@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # sombra view under Xvfb: screenshots after --frames N equal the headless render of the same view
-# for several methods (z-fail and z-pass included), each overlay changes the image where it
-# should (view_check.py), a flythrough frame is the render of its keyframe's camera, and without
-# a display the viewer fails naming the problem. How frames reach the window is counted: a Vulkan
+# (a frame recorded on the device but where the method doubted: view_check.py recorded) for
+# several methods (z-fail and z-pass included), each overlay changes the image where it should, a
+# flythrough frame is the render of its keyframe's camera, and without a display the viewer fails
+# naming the problem. How frames reach the window is counted: a Vulkan
 # method's frames stay on the device (none read back or uploaded), rt-cpu's are uploaded once
 # each, overlays read back and upload. An animated scene's frames move (each the render of its
 # --time), a paused one does not; some runs are under the validation layer (--validation).
@@ -50,11 +51,15 @@ for args in "rt --validation" "cssv" "cssv --counting zfail" "sm --sm-size 256" 
   name="$(echo "$args" | tr ' ' '_')"
   method_args="${args% --validation}"
   expected="$on_device"
-  [ "$method_args" = rt-cpu ] && expected="3 frames: 0 recorded on the device, 0 read back to host memory, 3 uploaded from it"
+  compared=(recorded "$tmp/$name.png" "$tmp/$name/shaded.png" "$tmp/$name/mask.png" "$tmp/$name/render.json")
+  if [ "$method_args" = rt-cpu ]; then
+    expected="3 frames: 0 recorded on the device, 0 read back to host memory, 3 uploaded from it"
+    compared=(same "$tmp/$name.png" "$tmp/$name/shaded.png" "$tmp/$name/mask.png")
+  fi
   # shellcheck disable=SC2086
   if view --method $args --screenshot "$tmp/$name.png" && counted "$expected" &&
      "$sombra" render default --method $method_args --size "$size" --out "$tmp/$name" > /dev/null &&
-     $check same "$tmp/$name.png" "$tmp/$name/shaded.png" "$tmp/$name/mask.png"; then pass
+     $check "${compared[@]}"; then pass
   else fail "view --method $args: screenshot is not the headless render, or its frames took another path"; fi
 done
 
@@ -96,7 +101,7 @@ else fail "view --method rt without rayQuery: $(cat "$tmp/rt.err")"; fi
 printf '# x,y,z,vx,vy,vz,ux,uy,uz\n5,4,7,0,0,-1,0,1,0\n' > "$tmp/path.csv"
 if view --method cssv --flythrough "$tmp/path.csv" --path-frames 1 --screenshot "$tmp/path.png" &&
    "$sombra" render default --method cssv --camera 5,4,7,0,0,-1,0,1,0 --size "$size" --out "$tmp/path" > /dev/null &&
-   $check same "$tmp/path.png" "$tmp/path/shaded.png" "$tmp/path/mask.png"; then pass
+   $check recorded "$tmp/path.png" "$tmp/path/shaded.png" "$tmp/path/mask.png" "$tmp/path/render.json"; then pass
 else fail "view --flythrough: the frame is not the render of the keyframe's camera"; fi
 
 # An animated scene plays: frame K shows --time + K x --frame-time, the render at that time; the
@@ -111,9 +116,11 @@ for method in rt cssv; do
      animated --method "$method" --frames 3 --frame-time 0.25 --paused --screenshot "$tmp/$method-paused.png" &&
      "$sombra" render "$moving" --method "$method" --time 0.5 --size "$size" --out "$tmp/$method-at-0.5" > /dev/null &&
      "$sombra" render "$moving" --method "$method" --time 1.0 --size "$size" --out "$tmp/$method-at-1.0" > /dev/null &&
-     $check same "$tmp/$method-0.5.png" "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-0.5/mask.png" &&
-     $check same "$tmp/$method-1.0.png" "$tmp/$method-at-1.0/shaded.png" "$tmp/$method-at-1.0/mask.png" &&
-     $check same "$tmp/$method-paused.png" "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-0.5/mask.png" &&
+     $check recorded "$tmp/$method-0.5.png" "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-0.5/mask.png" \
+       "$tmp/$method-at-0.5/render.json" &&
+     $check recorded "$tmp/$method-1.0.png" "$tmp/$method-at-1.0/shaded.png" "$tmp/$method-at-1.0/mask.png" \
+       "$tmp/$method-at-1.0/render.json" &&
+     cmp -s "$tmp/$method-paused.png" "$tmp/$method-0.5.png" &&
      ! cmp -s "$tmp/$method-at-0.5/shaded.png" "$tmp/$method-at-1.0/shaded.png"; then pass
   else fail "view $moving --method $method: the frames are not the renders at their times"; fi
 done
