@@ -32,8 +32,8 @@ struct PresenterOptions {
   bool validation = false;
 };
 
-// What presentation has carried so far: frames recorded on the device and blitted, frames read
-// back to host memory by the renderer (FrameSource counts those) and frames uploaded from it.
+// The frames presented so far by each path: recorded on the device and blitted, or uploaded from
+// host memory (the frames the renderer read back there are FrameSource::readbacks()).
 struct PresentCounts {
   uint64_t deviceFrames = 0;
   uint64_t hostUploads = 0;
