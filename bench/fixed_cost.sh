@@ -5,9 +5,11 @@
 # bench path, light 0,12,0, fov 70), for each --gbuffer-planes way of producing the same G-buffer,
 # side by side in one run: every round runs each way in turn, the first way rotating from round to
 # round, so that load drifts hit all alike. With OLD (another sombra binary) its default joins
-# the rounds as "old". The framework's no-op frame to compare with is in ../shared/anchor/README.md.
+# the rounds as "old", or with OLD_PLANES (ways, as PLANES) each of those ways of it as "old-WAY".
+# The framework's no-op frame to compare with is in ../shared/anchor/README.md.
 # Environment: SOMBRA (build/bin/sombra), OLD (unset), PLANES (vertex,fragment,visibility),
-# METHODS (cssv,sm), ROUNDS (3), FRAMES (10), SIZE (512x512), OUT (out/fixed_cost: every JSON).
+# OLD_PLANES (unset), METHODS (cssv,sm), ROUNDS (3), FRAMES (10), SIZE (512x512), OUT
+# (out/fixed_cost: every JSON).
 # A small trial: ROUNDS=1 FRAMES=2 SIZE=128x128 bench/fixed_cost.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,13 +28,22 @@ chmod 700 "$XDG_RUNTIME_DIR"
 (cd "$out" && /usr/bin/python3 "$anchor/gen.py" > /dev/null)
 
 IFS=, read -r -a ways <<< "$planes"
-[ -n "${OLD:-}" ] && ways+=(old)
+if [ -n "${OLD:-}" ] && [ -n "${OLD_PLANES:-}" ]; then
+  IFS=, read -r -a old_planes <<< "$OLD_PLANES"
+  for p in "${old_planes[@]}"; do ways+=("old-$p"); done
+elif [ -n "${OLD:-}" ]; then
+  ways+=(old)
+fi
 echo "load before: $(uptime)"
 for round in $(seq 1 "$rounds"); do
   n=${#ways[@]}
   for k in $(seq 0 $((n - 1))); do
     way=${ways[$(((k + round - 1) % n))]}
-    if [ "$way" = old ]; then binary=("$OLD"); else binary=("$sombra" --gbuffer-planes "$way"); fi
+    case "$way" in
+      old) binary=("$OLD") ;;
+      old-*) binary=("$OLD" --gbuffer-planes "${way#old-}") ;;
+      *) binary=("$sombra" --gbuffer-planes "$way") ;;
+    esac
     "${binary[0]}" bench "$out/spheres.obj" --methods "$methods" "${binary[@]:1}" --flythrough "$anchor/fly.csv" \
       --frames "$frames" --size "$size" --light 3,12,2,1 --no-exactness --json "$out/anchor_${way}_$round.json" > /dev/null
     "${binary[0]}" bench "$sponza" --methods "$methods" "${binary[@]:1}" --flythrough "$root/bench/suites/paths/sponza.keys" \

@@ -151,13 +151,14 @@ class FrameLoop {
   }();
 
   // Waits for the frames in flight, moves the scene's positions (SceneResources::updatePositions)
-  // and brings the method up to date: its own positionsMoved(), else a new method on the moved
-  // scene.
+  // and brings the G-buffer pass (GBufferPass::positionsMoved) and the method up to date: its own
+  // positionsMoved(), else a new method on the moved scene.
   void updatePositions(std::span<const glm::vec3> world) {
     finish();
     const bool keeps = method_->updatesOnMove();
     if (!keeps) method_.reset();
     scene_.updatePositions(world);
+    gbuffer_.positionsMoved();
     if (keeps)
       method_->positionsMoved();
     else
@@ -198,7 +199,7 @@ class FrameLoop {
   }
 
   std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
-    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes() +
+    return {{"gbuffer", gbuffer_.targets().bytes() + gbuffer_.planeBytes() + scene_.geometryBytes() + shading_.memoryBytes() +
                             (doubts_ ? doubts_->memoryBytes() : 0)},
             {method, method_->memoryBytes()}};
   }

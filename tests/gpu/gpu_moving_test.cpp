@@ -79,6 +79,35 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
 INSTANTIATE_TEST_SUITE_P(Methods, GpuMoving, ::testing::ValuesIn(test::methodVariants()),
                          [](const auto& info) { return test::variantTestName(info.param); });
 
+// --gbuffer-planes visibility computes its triangles' planes once per scene content: after a move
+// its G-buffer has the bits of the vertex way's, which computes them every frame.
+TEST(GpuMovingSessions, VisibilityPlanesFollowTheMove) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:2x2:segments=12:orbit");
+  const auto animation = SceneAnimation::of(scene);
+  ASSERT_TRUE(animation.has_value());
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  gpu::MethodOptions options = test::singleFrame("cssv");
+  options.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Vertex;
+  gpu::Session vertex = renderer.open(scene, kWidth, kHeight, options);
+  options.frame.gbufferPlanes = gpu::FrameOptions::GBufferPlanes::Visibility;
+  gpu::Session visibility = renderer.open(scene, kWidth, kHeight, options);
+  const gpu::Rendering still = visibility.render(view);
+  for (const double t : kTimes) {
+    SCOPED_TRACE(t);
+    vertex.updatePositions(animation->positionsAt(t));
+    visibility.updatePositions(animation->positionsAt(t));
+    const gpu::Rendering a = vertex.render(view);
+    const gpu::Rendering b = visibility.render(view);
+    EXPECT_NE(a.gbuffer.position, still.gbuffer.position);
+    EXPECT_EQ(a.gbuffer.triangle, b.gbuffer.triangle);
+    EXPECT_EQ(a.gbuffer.position, b.gbuffer.position);
+    EXPECT_EQ(a.gbuffer.normal, b.gbuffer.normal);
+    EXPECT_EQ(a.masks, b.masks);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // What the session refuses, and a session sharing its scene with another is not moved under it.
 TEST(GpuMovingSessions, SharedScenesMoveApartAndBadPositionsThrow) {
   gpu::Renderer& renderer = test::validatedRenderer();

@@ -1,5 +1,6 @@
 #include "gbuffer/gbuffer_pass.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "shaders.hpp"
@@ -25,12 +26,15 @@ constexpr float kVolumeDepthBias = 8.0f;
 
 // gbuffer_resolve.comp.glsl's work groups: this many pixels of one row.
 constexpr uint32_t kResolveGroup = 64;
+// gbuffer_triangle_planes.comp.glsl's: this many triangles; its record of a triangle: 3 vec4.
+constexpr uint32_t kPlanesGroup = 64;
+constexpr uint32_t kPlaneBytes = 3 * sizeof(glm::vec4);
 
 }  // namespace
 
 GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
                          uint32_t lightCount, FrameOptions::GBufferPlanes planes)
-    : scene_(scene), planes_(planes) {
+    : scene_(scene), planes_(planes), context_(context) {
   using Planes = FrameOptions::GBufferPlanes;
   const auto& features = context.features();
   Context::require(features.depthStencilFormat != vk::Format::eUndefined, "the G-buffer",
@@ -127,12 +131,28 @@ GBufferPass::GBufferPass(const Context& context, const SceneResources& scene, ui
   info.pNext = &rendering;
   pipeline_ = context.createPipeline(info);
   if (visibility) {
-    resolveBindings_ = computeBindings(context,
-                                       {&scene.positions(), &scene.triangles(), *targets_.triangle.view,
-                                        *targets_.position.view, *targets_.normal.view},
-                                       sizeof(ViewConstants));
+    trianglePlanes_ = context.createBuffer(vk::DeviceSize(kPlaneBytes) * std::max(scene.triangleCount(), 1u),
+                                           vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal,
+                                           "the G-buffer's triangle planes");
+    planesStage_ = computeStage(context, shader_gbuffer_triangle_planes_comp(),
+                                std::array<const Buffer*, 3>{&scene.positions(), &scene.triangles(), &trianglePlanes_},
+                                sizeof(uint32_t));
+    resolveBindings_ = computeBindings(
+        context, {&trianglePlanes_, *targets_.triangle.view, *targets_.position.view, *targets_.normal.view},
+        sizeof(ViewConstants));
     resolve_ = resolveBindings_.pipeline(context, shader_gbuffer_resolve_comp());
+    positionsMoved();
   }
+}
+
+void GBufferPass::positionsMoved() {
+  if (planes_ != FrameOptions::GBufferPlanes::Visibility) return;
+  const uint32_t count = scene_.triangleCount();
+  context_.submitAndWait([&](vk::CommandBuffer cmd) {
+    planesStage_.dispatch(cmd, count, (count + kPlanesGroup - 1) / kPlanesGroup);
+    memoryBarrier(cmd, vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite,
+                  vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageRead);
+  });
 }
 
 void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const {

@@ -39,8 +39,9 @@ class GBufferPass {
   // width x height with `lightCount` mask layers. `planes`: where each triangle's plane and the
   // samples are computed: in the vertex stage of a non-indexed draw (gbuffer_planes.vert.glsl), in
   // every fragment, or once per pixel by a compute pass after a visibility pass that rasterizes
-  // the depth and the triangle index alone (gbuffer_resolve.comp.glsl); the targets hold the same
-  // bits every way.
+  // the depth and the triangle index alone (gbuffer_resolve.comp.glsl) from per-triangle planes
+  // computed here once (gbuffer_triangle_planes.comp.glsl); the targets hold the same bits every
+  // way.
   GBufferPass(const Context& context, const SceneResources& scene, uint32_t width, uint32_t height,
               uint32_t lightCount, FrameOptions::GBufferPlanes planes);
 
@@ -50,7 +51,13 @@ class GBufferPass {
   // the mask is in GENERAL with undefined contents.
   void record(vk::CommandBuffer cmd, const ViewConstants& view) const;
 
+  // After SceneResources::updatePositions(), with no frame using this pass in flight: computes
+  // again what depends on the positions (GBufferPlanes::Visibility's planes; waits for it).
+  void positionsMoved();
+
   const GBufferTargets& targets() const { return targets_; }
+  // GBufferPlanes::Visibility's per-triangle planes; empty (size 0) the other ways.
+  uint64_t planeBytes() const { return trianglePlanes_.size; }
 
  private:
   const SceneResources& scene_;
@@ -63,6 +70,11 @@ class GBufferPass {
   vk::raii::Pipeline pipeline_{nullptr};
   ComputeBindings resolveBindings_;  // GBufferPlanes::Visibility: the resolve's set and layout
   vk::raii::Pipeline resolve_{nullptr};
+  // GBufferPlanes::Visibility: 3 vec4 per triangle (gbuffer_triangle_planes.comp.glsl) and the
+  // stage that computes them with the context (positionsMoved()).
+  Buffer trianglePlanes_;
+  ComputeStage planesStage_;
+  const Context& context_;
 };
 
 }  // namespace sombra::gpu
