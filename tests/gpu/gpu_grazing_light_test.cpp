@@ -101,18 +101,15 @@ void expectExact(const GrazedFace& f, bool large = false, const std::set<std::st
 
 TEST(GpuGrazingLight, LoneQuad) { expectExact(loneQuad()); }
 TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
-// Still wrong: directional lights 1e-7 and 1e-5 rad above the box's top also graze the ground;
-// with the z-pass sides clipped 1/1024 of the diagonal outside the scene (kSideClipMargin) the cut
-// passes near a ground corner and the clipped side of the ground's far edge becomes a sliver whose
-// depth puts it in front of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under
-// z-pass; z-fail and --stencil-extrusion infinite are exact). A margin of one diagonal fixes them
-// and costs z-pass half its shadow time again; docs/EXACTNESS.md. And a light 1e-6 of the diagonal
-// above the top for the two-pass triangle volumes (1 pixel, not diagnosed). Issue 26.
+// Directional lights 1e-7 and 1e-5 rad above the box's top also graze the ground. With the z-pass
+// sides clipped 1/1024 of the diagonal outside the scene (kSideClipMargin) the cut passed near the
+// ground's corners and the clipped side of its far edge became a sliver whose depth put it in front
+// of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a point within
+// 1/64 of the diagonal of a clipping plane now has that plane moved a diagonal out
+// (glsl/side_clip.glslh, kSideClipNear). Still wrong: a light 1e-6 of the diagonal above the top
+// for the two-pass triangle volumes (1 pixel, not diagnosed). Issue 26.
 TEST(GpuGrazingLight, BoxTop) {
-  std::set<std::string> known = {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"};
-  for (const char* method : {"cssv", "cpusv", "hssv", "gssv", "vssv"})
-    for (const char* light : {" auto 4", " auto 5"}) known.insert(method + std::string(light));
-  expectExact(boxTop(), false, known);
+  expectExact(boxTop(), false, {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"});
 }
 TEST(GpuGrazingLight, DefaultScenesGround) { expectExact(defaultGround(), true); }
 

@@ -87,11 +87,14 @@ using glsl::MaskParameters;
 using glsl::VolumeView;
 
 // The clip box's margin, relative to the scene's diagonal: receivers (on the box's faces too) stay
-// this far inside it, well beyond the rounding of the clipping. A margin of one diagonal also keeps
-// the clipper's new vertices a diagonal from every receiver, which removes the sliver sides of
-// GpuGrazingLight.BoxTop, but costs every z-pass method half its shadow time again (docs/EXACTNESS.md,
-// "Z-pass sides clipped to the scene").
+// this far inside it, well beyond the rounding of the clipping.
 constexpr float kSideClipMargin = 1.0f / 1024.0f;
+// Relative to the scene's diagonal, how near a clipping plane a side's finite point must be for
+// that plane to be moved a diagonal out at the point (glsl/side_clip.glslh): a cut near an edge's
+// end left a sliver side whose depth shadowed grazed receivers (GpuGrazingLight.BoxTop), while a
+// margin of a whole diagonal for every side cost z-pass half its shadow time again
+// (docs/EXACTNESS.md, "Z-pass sides clipped to the scene").
+constexpr float kSideClipNear = 1.0f / 64.0f;
 
 }  // namespace
 
@@ -303,7 +306,7 @@ SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
   if (!finiteSides_ || box.empty() || counting(frame) != StencilCounting::ZPass) return clip;
   const glm::vec3 margin(kSideClipMargin * box.diagonal() + 1e-6f * glm::max(glm::abs(box.min), glm::abs(box.max)));
   clip.low = glm::vec4(box.min - margin, 0.0f);
-  clip.high = glm::vec4(box.max + margin, 0.0f);
+  clip.high = glm::vec4(box.max + margin, kSideClipNear * box.diagonal());
   // A face clips only where the camera is inside the box's own face, hence a margin inside the
   // clipping plane; elsewhere not clipping is exact too.
   const glm::vec3 camera(frame.view.origin);
