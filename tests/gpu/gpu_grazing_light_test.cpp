@@ -107,7 +107,8 @@ TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
 // of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a point within
 // 1/64 of the diagonal of a clipping plane now has that plane moved a diagonal out
 // (glsl/side_clip.glslh, kSideClipNear). Still wrong: a light 1e-6 of the diagonal above the top
-// for the two-pass triangle volumes (1 pixel, not diagnosed). Issue 26.
+// for the two-pass triangle volumes (1 pixel, not diagnosed; the same under z-pass and z-fail, and
+// not the clipping, since per-triangle volumes are never clipped). Issue 26.
 TEST(GpuGrazingLight, BoxTop) {
   expectExact(boxTop(), false, {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"});
 }
