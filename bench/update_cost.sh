@@ -5,9 +5,10 @@
 # Sponza-sized) and hairball:100:wave (57,602), along an orbit of FRAMES frames (default 10) at
 # SIZE (default 640x360), the scene moved before every frame (Session::updatePositions). Prints a
 # Markdown table per scene of the mean and max of the stage `update` (the wall time of the move:
-# uploads, adjacency, octree or acceleration structure, the method made again) and of `shadow` (the
-# method's GPU time per frame), in ms, and the pixels differing from the exact referee over the
-# frames checked (every 5th).
+# uploads, adjacency, acceleration structure, the method made again), the frames whose update set
+# the method up again (stage `update_setup`), hssv's mean `octree_build` (its octree built again in
+# the frame after a move), the mean `shadow` (the method's GPU time per frame), in ms, and the
+# pixels differing from the exact referee over the frames checked (every 5th).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
@@ -28,11 +29,15 @@ import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 summary = json.load(open(sys.argv[2]))
 print(f"\n{sys.argv[3]}, {sys.argv[4]}, {sys.argv[5]} frames, {summary['device']}\n")
-print("| method | update mean ms | update max ms | shadow mean ms | differing pixels |")
-print("|---|---|---|---|---|")
+print("| method | update mean ms | update max ms | set up again (frames) | octree_build mean ms | shadow mean ms | differing pixels |")
+print("|---|---|---|---|---|---|---|")
 for c in summary["configurations"]:
-    update = [float(r["value"]) for r in rows if r["label"] == c["label"] and r["quantity"] == "update"]
+    def values(quantity):
+        return [float(r["value"]) for r in rows if r["label"] == c["label"] and r["quantity"] == quantity]
+    update, setup, octree = values("update"), values("update_setup"), values("octree_build")
     shadow = c["shadow_ms"]["mean"]
-    print(f"| {c['label']} | {sum(update) / len(update):.1f} | {max(update):.1f} | {shadow:.2f} | {c['differing_pixels']} |")
+    octree_ms = f"{sum(octree) / len(octree):.1f}" if octree else "-"
+    print(f"| {c['label']} | {sum(update) / len(update):.1f} | {max(update):.1f} | {len(setup)} | {octree_ms} | "
+          f"{shadow:.2f} | {c['differing_pixels']} |")
 PY
 done

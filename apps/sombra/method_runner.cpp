@@ -198,7 +198,9 @@ gpu::PathTimes MethodRunner::renderAnimation(
     double redecided = 0.0;
     for (uint32_t k = 0; k < repeat; ++k) {
       gpu::Rendering r = path->render({cameras[frame], lights});
-      for (const auto& [stage, ms] : r.stageMs) sums[stage] += stage == gpu::stage::kUpdate ? ms * repeat : ms;
+      // The move's stages come with the first repeat only: they count once per frame.
+      for (const auto& [stage, ms] : r.stageMs)
+        sums[stage] += stage == gpu::stage::kUpdate || stage == gpu::stage::kUpdateSetUp ? ms * repeat : ms;
       for (const uint64_t n : r.redecidedPixels) redecided += double(n);
       times.memoryBytes = r.memoryBytes;
       if (k == 0 && checkEvery > 0 && frame % checkEvery == 0) {

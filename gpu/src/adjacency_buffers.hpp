@@ -11,9 +11,15 @@ struct AdjacencyBuffers {
   // Uploads `adjacency` (waits for the copies).
   AdjacencyBuffers(const Context& context, const EdgeAdjacency& adjacency);
 
+  // Where `adjacency` (of the same scene, its positions moved) has this one's counts, writes it
+  // into these buffers in place (waits) and returns true: every buffer and descriptor made over
+  // them stays valid. Else changes nothing and returns false.
+  bool rewrite(const Context& context, const EdgeAdjacency& adjacency);
+
   uint32_t instanceCount = 0;
   uint32_t triangleCount = 0;
   uint32_t oppositeCount = 0;
+  uint32_t vertexCount = 0;  // welded vertices
   Buffer instances;  // uvec4 per edge instance: A, B, first opposite, opposite count
   Buffer opposites;  // ivec2 per opposite vertex: adjacent triangle, order sign (oppositeOrder)
   Buffer planes;     // vec4 per triangle: trianglePlanes

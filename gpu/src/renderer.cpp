@@ -152,16 +152,16 @@ class FrameLoop {
 
   // Waits for the frames in flight, moves the scene's positions (SceneResources::updatePositions)
   // and brings the method up to date: its own positionsMoved(), else a new method on the moved
-  // scene.
-  void updatePositions(std::span<const glm::vec3> world) {
+  // scene, whose set-up time in ms it returns.
+  std::optional<double> updatePositions(std::span<const glm::vec3> world) {
     finish();
-    const bool keeps = method_->updatesOnMove();
-    if (!keeps) method_.reset();
+    if (!method_->updatesOnMove()) method_.reset();
     scene_.updatePositions(world);
-    if (keeps)
-      method_->positionsMoved();
-    else
-      method_ = createMethod(context_, scene_, gbuffer_, options_);
+    if (method_ && !method_->positionsMoved()) method_.reset();
+    if (method_) return std::nullopt;
+    const auto start = std::chrono::steady_clock::now();
+    method_ = createMethod(context_, scene_, gbuffer_, options_);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
 
   // Waits for every submitted frame and collects its times.
@@ -568,6 +568,7 @@ struct Session::Impl {
   std::unique_ptr<FrameLoop> loop;
   uint32_t frame = 0;
   std::optional<double> updateMs;  // the last updatePositions(), for the next frame's stage kUpdate
+  std::optional<double> setUpMs;   // its part setting the method up again, for stage kUpdateSetUp
 
   void remake(uint32_t lightCount) {
     loop.reset();
@@ -603,8 +604,9 @@ double Session::updatePositions(std::span<const glm::vec3> positions) {
   const bool shared = s.scene.use_count() > (cached ? 2 : 1);
   if (cached && !shared) s.cache.reset();
   if (!shared) {
-    s.loop->updatePositions(positions);
+    s.setUpMs = s.loop->updatePositions(positions);
   } else {
+    const auto setUpStart = std::chrono::steady_clock::now();
     Scene moved;
     moved.positions.assign(positions.begin(), positions.end());
     moved.triangles = s.scene->scene().triangles;
@@ -613,6 +615,7 @@ double Session::updatePositions(std::span<const glm::vec3> positions) {
     s.loop.reset();
     s.scene = std::move(fresh);
     s.remake(lights);
+    s.setUpMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setUpStart).count();
   }
   s.updateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return *s.updateMs;
@@ -633,7 +636,9 @@ Rendering Session::render(const FrameView& view, const GBuffer* given) {
   Rendering r;
   r.stageMs = loop.frameStageMs(frame);
   if (impl_->updateMs) r.stageMs[stage::kUpdate] = *impl_->updateMs;
+  if (impl_->setUpMs) r.stageMs[stage::kUpdateSetUp] = *impl_->setUpMs;
   impl_->updateMs.reset();
+  impl_->setUpMs.reset();
   loop.forget(frame);
   r.memoryBytes = loop.memoryBytes(impl_->options.method);
   redecide(loop, *impl_->scene, view, loop.readBack(r), r);
@@ -760,7 +765,7 @@ PathTimes Renderer::renderPath(const Scene& scene, uint32_t width, uint32_t heig
 Session Renderer::open(const Scene& scene, uint32_t width, uint32_t height, const MethodOptions& options) {
   checkSize(width, height);
   auto impl = std::unique_ptr<Session::Impl>(
-      new Session::Impl{state_->context, state_->resources(scene), state_->cached, options, width, height, nullptr, 0, {}});
+      new Session::Impl{state_->context, state_->resources(scene), state_->cached, options, width, height, nullptr, 0, {}, {}});
   impl->remake(1);
   return Session(std::move(impl));
 }

@@ -80,10 +80,17 @@ void SceneResources::updatePositions(std::span<const glm::vec3> world) {
     coordinateScale_ = std::max({coordinateScale_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   context_.writeBuffer(positions_, local.data(), local.size() * sizeof(glm::vec3));
 
-  // The welded order, hence every reference edge, follows the positions: what is built from the
-  // adjacency is built again when next asked for (by the method made again).
-  adjacency_.clear();
-  adjacencyBuffers_.clear();
+  // The welded order, hence every reference edge and plane, follows the positions: each
+  // adjacency is built again into the object its users hold, its buffers rewritten in place where
+  // the welding kept its counts (the same edges and opposite vertices).
+  adjacencyInPlace_ = true;
+  for (auto& [maxOpposites, adjacency] : adjacency_)
+    *adjacency = buildAdjacency(frame_.scene, AdjacencyOptions{maxOpposites});
+  for (auto& [maxOpposites, buffers] : adjacencyBuffers_)
+    if (!buffers->rewrite(context_, *adjacency_.at(maxOpposites))) {
+      adjacencyInPlace_ = false;
+      *buffers = AdjacencyBuffers(context_, *adjacency_.at(maxOpposites));
+    }
   octrees_.clear();
   overlapBounds_.clear();
   referee_.reset();

@@ -42,12 +42,18 @@ class SceneResources {
   // Moves the scene's positions to `world` (world coordinates, one per stored position, the same
   // triangles), kept in this object's local frame: the positions buffer keeps its handle and
   // takes the new content; bounds, coordinate scale and fingerprint are recomputed and the
-  // triangle tree rebuilt if it was built; the adjacency (whose welded order follows the
-  // positions) with its buffers, the octrees, overlap bounds and the referee are dropped, built
-  // again on their next ask, so whatever holds one of them must be gone first (a method is made
-  // again). The caller must have waited for every frame using these resources. Throws
-  // std::invalid_argument as checkPositions().
+  // triangle tree rebuilt if it was built; every adjacency built so far is built again in place
+  // (its welded order follows the positions: the references to it stay valid) and its buffers
+  // rewritten in place where the new one has their counts (AdjacencyBuffers::rewrite(), else made
+  // again into the same object, new handles: adjacencyInPlace() says which); the octrees, overlap bounds and the referee are
+  // dropped, built again on their next ask, so whatever holds an octree, or adjacency buffers
+  // when !adjacencyInPlace(), must be gone first or built again (a method is made again). The
+  // caller must have waited for every frame using these resources. Throws std::invalid_argument
+  // as checkPositions().
   void updatePositions(std::span<const glm::vec3> world);
+  // After updatePositions(): whether every adjacency's buffers kept their handles (true where
+  // none were made).
+  bool adjacencyInPlace() const { return adjacencyInPlace_; }
   // Throws std::invalid_argument unless `world` holds `count` finite positions.
   static void checkPositions(std::span<const glm::vec3> world, size_t count);
   uint64_t fingerprint() const { return fingerprint_; }
@@ -93,6 +99,7 @@ class SceneResources {
   Buffer colors_;
   std::map<uint32_t, std::unique_ptr<EdgeAdjacency>> adjacency_;
   std::map<uint32_t, std::unique_ptr<AdjacencyBuffers>> adjacencyBuffers_;
+  bool adjacencyInPlace_ = true;
   std::map<OctreeKey, std::unique_ptr<Octree>> octrees_;
   std::unique_ptr<TriangleTree> triangleTree_;
   std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last

@@ -57,8 +57,10 @@ class ShadowMethod {
   // the renderer destroys the method first and makes it again on the moved scene.
   // MethodTraits::positionUpdate says which a method does.
   virtual bool updatesOnMove() const { return false; }
-  // After the move, every frame completed, when updatesOnMove().
-  virtual void positionsMoved() {}
+  // After the move, every frame completed, when updatesOnMove(): brings the method up to date and
+  // returns true, or returns false where it cannot (the scene's adjacency buffers were made again,
+  // SceneResources::adjacencyInPlace()): the renderer then makes it again.
+  virtual bool positionsMoved() { return true; }
 
   // Bytes of every buffer and image the method uses, the shared scene resources it asks for
   // included (what it would cost alone).

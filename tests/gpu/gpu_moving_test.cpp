@@ -1,8 +1,9 @@
 // Moving geometry (Session::updatePositions): every precise method, after each update of an
 // animated scene, against the exact referee of the moved scene, as gpu_exactness_test compares
 // (no mismatch away from a shadow boundary, fewer than 0.05% of the image next to one); the masks
-// really move (each checked frame differs from time 0's); and moving back to time 0 gives a mask
-// identical to a fresh session's at time 0.
+// really move (each checked frame differs from time 0's); the methods that update in place do
+// (no stage update_setup); and moving back to time 0 gives a mask identical to a fresh session's
+// at time 0.
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -28,6 +29,14 @@ uint64_t differing(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b)
   return compareMasks(kWidth, kHeight, a, b).differing;
 }
 
+// The methods set up again on a move (stage update_setup); the others update in place
+// (MethodTraits::positionUpdate), the welding of these scenes keeping the adjacency's counts.
+bool setUpAgain(const std::string& method) {
+  for (const char* again : {"cpusv", "sm", "cube", "dpsm", "mtsv"})
+    if (method == again) return true;
+  return false;
+}
+
 class GpuMoving : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
@@ -51,6 +60,10 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
       EXPECT_GE(session.updatePositions(moved.positions), 0.0);
       const gpu::Rendering r = session.render(view);
       EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdate), 1u);
+      EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdateSetUp), setUpAgain(method) ? 1u : 0u);
+      if (method == "hssv") {  // its octree built again for the moved scene, where the light is in it
+        EXPECT_EQ(r.stageMs.count(gpu::stage::kOctreeBuild), r.stageMs.count(gpu::stage::kEdgeRanges));
+      }
       const ExactReferee referee(moved);
       const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
       const uint64_t boundary = m.mask.differingNearBoundary + m.differingBoundaryInPixel - m.differingOffOwnTriangle;

@@ -94,28 +94,42 @@ MethodTraits sidesTraits(const char* name, std::vector<DeviceFeature> features, 
 
 constexpr const char* kAdjacencyUpdate =
     "adjacency rebuilt on the CPU (its welded order and planes follow the positions) and uploaded again";
+constexpr const char* kAdjacencyInPlace =
+    "adjacency rebuilt on the CPU (its welded order and planes follow the positions) and written into its "
+    "buffers in place";
+constexpr const char* kKeeps =
+    "the method keeps its pipelines and sets (set up again only where the welding changes the edge or "
+    "opposite counts)";
 constexpr const char* kMadeAgain = "the method is set up again on the moved scene, pipelines from the cache";
 
 // MethodTraits::positionUpdate of each method.
 std::string positionUpdate(const std::string& method) {
   if (method == "rt-cpu") return "Embree's BVH built again on the CPU for the moved scene";
-  if (method == "rt") return "BLAS and TLAS rebuilt in place on the GPU from the moved positions (a rebuild, no refit)";
+  if (method == "rt")
+    return "the BLAS refitted in place on the GPU to the moved positions (mode UPDATE, built again every 8th "
+           "move), the TLAS of its one instance built again";
   if (method == "hssv")
-    return fmt::format("{}; the octree rebuilt on the CPU for the whole scene (no brute-force fallback); {}",
-                       kAdjacencyUpdate, kMadeAgain);
+    return fmt::format("{}; the octree built again on the CPU in the next frame whose light is in it (stage "
+                       "octree_build), brute force for lights beyond it; {}",
+                       kAdjacencyInPlace, kKeeps);
+  if (method == "vssv") return fmt::format("{}, and its side slots; {}", kAdjacencyInPlace, kKeeps);
+  if (method == "tssv") return fmt::format("{}, and its edge patches; {}", kAdjacencyInPlace, kKeeps);
+  for (const char* stencil : {"cssv", "gssv", "tssv-triangle-two-pass", "tssv-triangle-single-pass"})
+    if (method == stencil) return fmt::format("{}; {}", kAdjacencyInPlace, kKeeps);
   if (method == "sm" || method == "cube" || method == "dpsm")
     return fmt::format("{} (its culling and layer bounds follow the scene's); the maps re-render every frame",
                        kMadeAgain);
   if (method == "dpsv" || method == "dpm")
     return "nothing rebuilt: its per-frame structures are built from the uploaded positions in every frame "
            "(dpsv takes the moved coordinate scale)";
+  if (method == "ptsv" || method == "cptsv")
+    return "nothing rebuilt: its frusta and hierarchy are built from the uploaded positions in every frame "
+           "(it takes the moved coordinate scale)";
+  if (method == "ofts")
+    return "nothing rebuilt: its lists and grids are built from the uploaded positions in every frame (its "
+           "cube faces' culling spheres recomputed on the CPU)";
   if (method == "mtsv")
     return fmt::format("{}: its ball tree of the triangles rebuilt on the CPU", kMadeAgain);
-  for (const char* perFrame : {"ptsv", "cptsv", "ofts"})
-    if (method == perFrame)
-      return fmt::format("{} (its constants follow the scene's bounds and coordinate scale); its per-frame "
-                         "structures are built from the new positions as in every frame",
-                         kMadeAgain);
   return fmt::format("{}; {}", kAdjacencyUpdate, kMadeAgain);
 }
 

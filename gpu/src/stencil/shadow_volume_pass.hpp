@@ -87,6 +87,17 @@ class ShadowVolumePass {
   // traits require it).
   ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuffers* adjacency);
 
+  // After SceneResources::updatePositions(): forgets the counting it chose for the last camera
+  // and light (whether the volumes reach the camera follows the positions) and returns whether the
+  // scene's adjacency buffers kept their handles with the moved content
+  // (SceneResources::adjacencyInPlace()), so that the pass and a method whose other buffers follow
+  // from them keep their descriptor sets. The pass reads the scene's bounds, overlap bounds and
+  // triangle tree as they are in every frame.
+  bool positionsMoved() {
+    lastQuery_.reset();
+    return scene_.adjacencyInPlace();
+  }
+
   // The counting of `light` in the frame of `view` (ViewConstants::up.w its near plane): see
   // CountingChoice. Under a forced "zpass" where z-pass cannot count the view, throws InputError.
   StencilCounting counting(const ViewConstants& view, const glm::vec4& light) const;

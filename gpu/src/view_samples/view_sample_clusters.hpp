@@ -47,6 +47,8 @@ class ViewSampleClusters {
   // pass and after earlier compute reads of the clusters; on exit they are visible to compute
   // shaders.
   void record(vk::CommandBuffer cmd, const ViewConstants& view, const DepthSlicing& slicing) const;
+  // The scene's moved scale for the builds recorded from now on (Session::updatePositions).
+  void setScale(float scale) { scale_ = scale; }
 
   const Buffer& cellClusters() const { return cellClusters_; }
   const Buffer& clusters() const { return clusters_; }

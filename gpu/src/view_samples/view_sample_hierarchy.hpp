@@ -41,6 +41,8 @@ class ViewSampleHierarchy {
   // images it reads as GBufferPass::record() leaves them) and after earlier compute reads of the
   // boxes; on exit the boxes are visible to compute shaders.
   void record(vk::CommandBuffer cmd) const;
+  // The scene's moved scale for the builds recorded from now on (Session::updatePositions).
+  void setScale(float scale) { scale_ = scale; }
 
   const std::vector<HierarchyLevel>& levels() const { return levels_; }
   uint32_t topLevel() const { return uint32_t(levels_.size()) - 1; }

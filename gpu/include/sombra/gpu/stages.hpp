@@ -19,6 +19,10 @@ inline std::string shadowOfLight(uint32_t light) { return "shadow_light" + std::
 // Session::updatePositions(): the wall time of moving the scene before a frame (CPU and the GPU
 // work it waits for: uploads, adjacency, acceleration structures, a method made again)
 inline constexpr const char* kUpdate = "update";
+// The part of kUpdate spent setting the method up again on the moved scene: present only where it
+// was (MethodTraits::positionUpdate says where; a method that updates in place falls back to it
+// where the welding changed the adjacency's counts)
+inline constexpr const char* kUpdateSetUp = "update_setup";
 // rt-cpu: Embree's BVH of the scene, built once (in the times of the first frame it renders)
 inline constexpr const char* kBvhBuild = "bvh_build";
 // rt
@@ -46,6 +50,9 @@ inline constexpr const char* kOftsResolve = "ofts_resolve";
 inline constexpr const char* kCameraCount = "camera_count";
 inline constexpr const char* kSilhouette = "silhouette";
 inline constexpr const char* kEdgeRanges = "edge_ranges";
+// hssv: the CPU build and upload of its octree, in the first frame whose light is in it (after
+// every move again)
+inline constexpr const char* kOctreeBuild = "octree_build";
 inline constexpr const char* kSides = "sides";
 inline constexpr const char* kCaps = "caps";
 inline constexpr const char* kMask = "mask";

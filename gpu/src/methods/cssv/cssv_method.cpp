@@ -34,6 +34,11 @@ class CssvMethod final : public ShadowMethod {
     silhouetteVolume_.record(frame);
   }
 
+  // The silhouette is found from the adjacency buffers in every frame: moved in place, nothing else
+  // follows the positions.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override { return volumes_.positionsMoved(); }
+
   uint64_t memoryBytes() const override {
     return adjacency_.bytes() + volumes_.memoryBytes() + silhouetteVolume_.memoryBytes();
   }

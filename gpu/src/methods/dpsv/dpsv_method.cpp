@@ -185,7 +185,10 @@ class DpsvMethod final : public ShadowMethod {
 
   // The tree is built from the positions in every frame: only the coordinate scale moves.
   bool updatesOnMove() const override { return true; }
-  void positionsMoved() override { constants_.scale = scene_.coordinateScale(); }
+  bool positionsMoved() override {
+    constants_.scale = scene_.coordinateScale();
+    return true;
+  }
 
  private:
   void createPipelines() {

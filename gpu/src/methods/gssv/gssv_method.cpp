@@ -35,6 +35,11 @@ class GssvMethod final : public ShadowMethod {
     volumes_.recordFrame(frame, drawSides, [&] { caps_.record(frame, constants, true); });
   }
 
+  // The sides and caps are pulled from the adjacency buffers in every frame: moved in place, nothing else
+  // follows the positions.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override { return volumes_.positionsMoved(); }
+
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
 
  private:

@@ -1,6 +1,7 @@
 #include "methods/hssv/hssv_method.hpp"
 
 #include <array>
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -93,16 +94,38 @@ class HssvMethod final : public ShadowMethod {
     silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
-  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
-  // so that a scene only ever lit beyond them never pays for it.
+  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy
+  // (after a move, the first time again), so that a scene only ever lit beyond them never pays for
+  // it; that frame has the CPU stage octree_build.
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
-               std::map<std::string, double>&) override {
+               std::map<std::string, double>& cpuMs) override {
     if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
       if (lowestNode(light, true)) {
+        const auto start = std::chrono::steady_clock::now();
         createPath();
+        cpuMs[stage::kOctreeBuild] +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         return;
       }
+  }
+
+  // The adjacency buffers are moved in place; the octree, whose voxels' edge sets follow the
+  // positions, is dropped with its geometry and built again for the moved scene by the next
+  // prepare() whose light is in it (brute force for the lights beyond it, as ever).
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    if (!volumes_.positionsMoved()) return false;
+    // The sets over the old path's buffers go back to their pools before createPath()'s
+    // bindBuffers() replaces sets and pools.
+    rangesStage_.set = vk::raii::DescriptorSet(nullptr);
+    silhouetteStage_.set = vk::raii::DescriptorSet(nullptr);
+    path_.reset();
+    pathTried_ = false;
+    geometry_ = OctreeGeometry(scene_.bounds(), octreeParameters().depth, octreeParameters().scale);
+    outside_ = OutsideGeometry(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
+                               octreeParameters().outsideFar);
+    return true;
   }
 
   void record(const FrameInputs& frame) override {

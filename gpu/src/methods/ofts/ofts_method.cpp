@@ -180,6 +180,14 @@ class OftsMethod final : public ShadowMethod {
     counts[count::kOftsListLengthMean] += visits > 0.0 ? double(counters_.sum(slot, 3)) / visits : 0.0;
   }
 
+  // The lists and grids are built from the positions buffer, moved in place, in every frame, the
+  // grids' frames from the scene's bounds as they are then: only the faces' culling spheres follow.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    culling_ = LayerCulling(scene_.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum);
+    return true;
+  }
+
   uint64_t memoryBytes() const override {
     return sides_.memoryBytes() + heads_.size + next_.size + pool_.size + shadowed_.size + windows_.size +
            heat_.size + projections_.size + counters_.memoryBytes();

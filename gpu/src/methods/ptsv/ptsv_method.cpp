@@ -240,6 +240,16 @@ class FrustumTraversalMethod final : public ShadowMethod {
     counters_.recordHostRead(cmd);
   }
 
+  // Every per-frame structure is built from the positions buffer, moved in place; the scale is the
+  // only constant that follows the scene (the memory plan follows the triangle count).
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    constants_.scale = scene_.coordinateScale();
+    hierarchy_.setScale(constants_.scale);
+    if (clusters_) clusters_->setScale(constants_.scale);
+    return true;
+  }
+
   void addWorkCounts(uint32_t slot, std::map<std::string, double>& counts) const override {
     counters_.addCounts(slot, counts);
   }

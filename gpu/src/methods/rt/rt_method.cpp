@@ -50,10 +50,16 @@ class RtMethod final : public ShadowMethod {
     frame.mark(stage::kShadowRays);
   }
 
-  // The structures keep their sizes (same triangles): rebuilt in place from the moved positions.
+  // The structures keep their sizes (same triangles): the BLAS is refitted to the moved positions
+  // (its boxes still hold every triangle, so the ray query reports the same candidates), built
+  // again every kMovesPerRebuild-th move so that its boxes do not grow loose; the TLAS of its one
+  // instance is built again. With rt-rebuild every-frame the next frame builds both anyway.
   bool updatesOnMove() const override { return true; }
-  void positionsMoved() override {
-    context_.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd); });
+  bool positionsMoved() override {
+    if (rebuildEveryFrame_) return true;
+    const bool refit = ++moves_ % kMovesPerRebuild != 0;
+    context_.submitAndWait([&](vk::CommandBuffer cmd) { recordBuild(cmd, refit); });
+    return true;
   }
 
   uint64_t memoryBytes() const override {
@@ -94,7 +100,9 @@ class RtMethod final : public ShadowMethod {
                                .get<vk::PhysicalDeviceAccelerationStructurePropertiesKHR>()
                                .minAccelerationStructureScratchOffsetAlignment;
     scratchAlignment_ = std::max<vk::DeviceSize>(alignment, 1);
-    const vk::DeviceSize scratch = std::max(blasSizes.buildScratchSize, tlasSizes.buildScratchSize) + scratchAlignment_;
+    const vk::DeviceSize scratch =
+        std::max({blasSizes.buildScratchSize, blasSizes.updateScratchSize, tlasSizes.buildScratchSize}) +
+        scratchAlignment_;
     scratch_ = context_.createBuffer(scratch, Usage::eStorageBuffer | Usage::eShaderDeviceAddress, Memory::DeviceLocal);
   }
 
@@ -103,9 +111,9 @@ class RtMethod final : public ShadowMethod {
   vk::AccelerationStructureBuildSizesInfoKHR sizes(vk::AccelerationStructureTypeKHR type,
                                                    const vk::AccelerationStructureGeometryKHR& geometry,
                                                    uint32_t primitives) const {
-    const vk::AccelerationStructureBuildGeometryInfoKHR info(
-        type, vk::BuildAccelerationStructureFlagBitsKHR::ePreferFastTrace, vk::BuildAccelerationStructureModeKHR::eBuild,
-        {}, {}, geometry);
+    const vk::AccelerationStructureBuildGeometryInfoKHR info(type, buildFlags(type),
+                                                             vk::BuildAccelerationStructureModeKHR::eBuild, {}, {},
+                                                             geometry);
     return context_.device().getAccelerationStructureBuildSizesKHR(vk::AccelerationStructureBuildTypeKHR::eDevice, info,
                                                                    primitives);
   }
@@ -120,13 +128,23 @@ class RtMethod final : public ShadowMethod {
     return as;
   }
 
-  void recordBuild(vk::CommandBuffer cmd) const {
+  // The BLAS may be refitted (ALLOW_UPDATE); the TLAS of one instance is always built.
+  static vk::BuildAccelerationStructureFlagsKHR buildFlags(vk::AccelerationStructureTypeKHR type) {
+    using Flag = vk::BuildAccelerationStructureFlagBitsKHR;
+    return type == vk::AccelerationStructureTypeKHR::eBottomLevel ? Flag::ePreferFastTrace | Flag::eAllowUpdate
+                                                                  : vk::BuildAccelerationStructureFlagsKHR(Flag::ePreferFastTrace);
+  }
+
+  // Builds both structures, or with `refitBlas` updates the BLAS in place from the positions
+  // (mode UPDATE, source and destination the same) and builds the TLAS.
+  void recordBuild(vk::CommandBuffer cmd, bool refitBlas = false) const {
     const vk::DeviceAddress scratch = (scratch_.address + scratchAlignment_ - 1) / scratchAlignment_ * scratchAlignment_;
     const auto build = [&](vk::AccelerationStructureTypeKHR type, const AccelerationStructure& as,
-                           const vk::AccelerationStructureGeometryKHR& geometry, uint32_t primitives) {
-      const vk::AccelerationStructureBuildGeometryInfoKHR info(
-          type, vk::BuildAccelerationStructureFlagBitsKHR::ePreferFastTrace,
-          vk::BuildAccelerationStructureModeKHR::eBuild, {}, *as.handle, geometry, {}, scratch);
+                           const vk::AccelerationStructureGeometryKHR& geometry, uint32_t primitives, bool refit) {
+      using Mode = vk::BuildAccelerationStructureModeKHR;
+      const vk::AccelerationStructureBuildGeometryInfoKHR info(type, buildFlags(type), refit ? Mode::eUpdate : Mode::eBuild,
+                                                               refit ? *as.handle : vk::AccelerationStructureKHR(),
+                                                               *as.handle, geometry, {}, scratch);
       const vk::AccelerationStructureBuildRangeInfoKHR range(primitives, 0, 0, 0);
       cmd.buildAccelerationStructuresKHR(info, &range, *context_.device().getDispatcher());
     };
@@ -136,12 +154,12 @@ class RtMethod final : public ShadowMethod {
     memoryBarrier(cmd, Stage::eComputeShader, Access::eAccelerationStructureReadKHR,
                   Stage::eAccelerationStructureBuildKHR,
                   Access::eAccelerationStructureWriteKHR | Access::eAccelerationStructureReadKHR);
-    build(vk::AccelerationStructureTypeKHR::eBottomLevel, blas_, blasGeometry_, triangleCount_);
+    build(vk::AccelerationStructureTypeKHR::eBottomLevel, blas_, blasGeometry_, triangleCount_, refitBlas);
     // The TLAS build reads the BLAS and reuses the scratch buffer.
     memoryBarrier(cmd, Stage::eAccelerationStructureBuildKHR, Access::eAccelerationStructureWriteKHR,
                   Stage::eAccelerationStructureBuildKHR,
                   Access::eAccelerationStructureReadKHR | Access::eAccelerationStructureWriteKHR);
-    build(vk::AccelerationStructureTypeKHR::eTopLevel, tlas_, tlasGeometry_, 1);
+    build(vk::AccelerationStructureTypeKHR::eTopLevel, tlas_, tlasGeometry_, 1, false);
   }
 
   void createPipeline() {
@@ -198,6 +216,9 @@ class RtMethod final : public ShadowMethod {
   LightSides sides_;
   glsl::RtConstants constants_{};
   uint32_t triangleCount_ = 0;
+  // positionsMoved() calls so far; every kMovesPerRebuild-th builds the BLAS instead of refitting.
+  static constexpr uint32_t kMovesPerRebuild = 8;
+  uint32_t moves_ = 0;
   vk::AccelerationStructureGeometryKHR blasGeometry_;
   vk::AccelerationStructureGeometryKHR tlasGeometry_;
   AccelerationStructure blas_;

@@ -13,10 +13,15 @@ namespace {
 
 using Stage = vk::ShaderStageFlagBits;
 
+uint32_t tessellationLevel(const Context& context) {
+  return context.physicalDevice().getProperties().limits.maxTessellationGenerationLevel;
+}
+
 class TssvMethod final : public ShadowMethod {
  public:
   TssvMethod(const MethodSetup& setup, const std::vector<glm::uvec4>& patches)
-      : adjacency_(setup.scene.adjacencyBuffers()), patchCount_(uint32_t(patches.size())),
+      : context_(setup.context), scene_(setup.scene), adjacency_(setup.scene.adjacencyBuffers()),
+        patchCount_(uint32_t(patches.size())),
         patches_(uploadStorage(setup.context, patches)),
         volumes_(setup, &adjacency_),
         pulling_(setup.context, adjacency_, patches_,
@@ -41,9 +46,22 @@ class TssvMethod final : public ShadowMethod {
     volumes_.recordFrame(frame, drawSides, [&] { caps_.record(frame, constants, true); });
   }
 
+  // The patches name welded vertices, whose order follows the positions: rewritten in place with
+  // the adjacency buffers where their count is kept, the rest pulled from those in every frame.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    if (!volumes_.positionsMoved()) return false;
+    const std::vector<glm::uvec4> patches = edgePatches(scene_.adjacency(), maxPatchOpposites(tessellationLevel(context_)));
+    if (patches.size() != patchCount_) return false;
+    if (!patches.empty()) context_.writeBuffer(patches_, patches.data(), patches.size() * sizeof(glm::uvec4));
+    return true;
+  }
+
   uint64_t memoryBytes() const override { return adjacency_.bytes() + patches_.size + volumes_.memoryBytes(); }
 
  private:
+  const Context& context_;
+  SceneResources& scene_;
   const AdjacencyBuffers& adjacency_;
   uint32_t patchCount_;
   Buffer patches_;
@@ -56,8 +74,8 @@ class TssvMethod final : public ShadowMethod {
 }  // namespace
 
 std::unique_ptr<ShadowMethod> createTssvMethod(const MethodSetup& setup) {
-  const uint32_t level = setup.context.physicalDevice().getProperties().limits.maxTessellationGenerationLevel;
-  const std::vector<glm::uvec4> patches = edgePatches(setup.scene.adjacency(), maxPatchOpposites(level));
+  const std::vector<glm::uvec4> patches =
+      edgePatches(setup.scene.adjacency(), maxPatchOpposites(tessellationLevel(setup.context)));
   return std::make_unique<TssvMethod>(setup, patches);
 }
 

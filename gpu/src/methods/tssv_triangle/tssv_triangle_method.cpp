@@ -64,6 +64,11 @@ class TssvTriangleMethod final : public ShadowMethod {
     volumes_.recordFrame(frame, drawVolumes, drawLightCaps);
   }
 
+  // The sides and caps are pulled from the adjacency buffers in every frame: moved in place, nothing else
+  // follows the positions.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override { return volumes_.positionsMoved(); }
+
   uint64_t memoryBytes() const override { return adjacency_.bytes() + volumes_.memoryBytes(); }
 
  private:

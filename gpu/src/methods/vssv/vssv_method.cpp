@@ -33,7 +33,7 @@ std::vector<glm::uvec4> sideSlots(const EdgeAdjacency& adjacency) {
 class VssvMethod final : public ShadowMethod {
  public:
   explicit VssvMethod(const MethodSetup& setup)
-      : adjacency_(setup.scene.adjacencyBuffers()),
+      : context_(setup.context), scene_(setup.scene), adjacency_(setup.scene.adjacencyBuffers()),
         slots_(slotBuffer(setup)),
         volumes_(setup, &adjacency_),
         pulling_(setup.context, adjacency_, slots_,
@@ -55,6 +55,16 @@ class VssvMethod final : public ShadowMethod {
     volumes_.recordFrame(frame, drawSides, [&] { caps_.record(frame, constants, true); });
   }
 
+  // The side slots name welded vertices, whose order follows the positions: rewritten in place
+  // with the adjacency buffers (same count), the rest pulled from those in every frame.
+  bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    if (!volumes_.positionsMoved()) return false;
+    const std::vector<glm::uvec4> slots = sideSlots(scene_.adjacency());
+    if (!slots.empty()) context_.writeBuffer(slots_, slots.data(), slots.size() * sizeof(glm::uvec4));
+    return true;
+  }
+
   uint64_t memoryBytes() const override { return adjacency_.bytes() + slots_.size + volumes_.memoryBytes(); }
 
  private:
@@ -66,6 +76,8 @@ class VssvMethod final : public ShadowMethod {
     return uploadStorage(setup.context, sideSlots(adjacency), {}, "vssv side slots");
   }
 
+  const Context& context_;
+  SceneResources& scene_;
   const AdjacencyBuffers& adjacency_;
   Buffer slots_;
   ShadowVolumePass volumes_;
