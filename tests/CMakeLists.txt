@@ -38,6 +38,8 @@ add_custom_target(sombra_core_tests DEPENDS ${core_test_programs})
 sombra_tests(gpu sombra::gpu sombra::reference sombra::octree sombra::shadow_volume)
 # The referee's filters (core/src/reference), tested directly.
 target_include_directories(filtered_predicates_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src/reference)
+# The referee's candidate search, tested directly.
+target_include_directories(crossing_candidates_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src/reference)
 # The tile tracer's kernels, tested directly.
 target_include_directories(tile_kernels_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src/reference)
 # The renderer's test-only hooks (gpu/src/renderer_hooks.hpp), for the tests that set them.

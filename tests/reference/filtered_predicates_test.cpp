@@ -68,8 +68,8 @@ NearPlane nearPlane(const glm::vec3& origin, uint32_t seed) {
 }
 
 TEST(FilteredPredicates, LightSidesNextToAPlaneAreExact) {
-  uint64_t naiveWrong = 0, zero = 0, checked = 0;
-  for (const glm::vec3& origin : {glm::vec3(0.0f), glm::vec3(-2.0f, 4.0f, 8.0f)}) {
+  uint64_t naiveWrong = 0, zero = 0, checked = 0, fastDecided = 0;
+  for (const glm::vec3& origin : {glm::vec3(0.0f), glm::vec3(-2.0f, 4.0f, 8.0f), glm::vec3(3e4f, -1e5f, 0x1p20f)}) {
     const NearPlane p = nearPlane(origin, 7);
     const ScopedNearestRounding nearest;
     for (const TriangleCorners& t : p.triangles)
@@ -77,14 +77,27 @@ TEST(FilteredPredicates, LightSidesNextToAPlaneAreExact) {
         const int exact = exactLightSide(t, l);
         EXPECT_EQ(lightSideSign(t, glm::vec4(l, 1.0f), true), exact);
         EXPECT_EQ(lightSideSign(t, glm::vec4(l, 1.0f), false), exact);
+        // CandidatePlanes' bounded double sign, certain or 2, of the light as (l, 1) and (4 l, 4).
+        for (const glm::vec4& light : {glm::vec4(l, 1.0f), glm::vec4(4.0f * l, 4.0f)}) {
+          const int fast = CandidatePlanes(t, light).lightSide();
+          if (fast != 2) {
+            ++fastDecided;
+            EXPECT_EQ(fast, exact);
+          }
+        }
         naiveWrong += naiveLightSide(t, l) != exact;
         zero += exact == 0;
         ++checked;
       }
   }
-  std::printf("%llu light sides, %llu exactly 0, %llu wrong in plain double\n", (unsigned long long)checked,
-              (unsigned long long)zero, (unsigned long long)naiveWrong);
+  std::printf("%llu light sides, %llu exactly 0, %llu wrong in plain double, %llu of %llu certain by "
+              "CandidatePlanes::lightSide()\n",
+              (unsigned long long)checked, (unsigned long long)zero, (unsigned long long)naiveWrong,
+              (unsigned long long)fastDecided, (unsigned long long)(2 * checked));
   EXPECT_GT(naiveWrong, 100u);
+  // Most points are an ulp off the plane, beyond the bound; the rest it must leave to the stages.
+  EXPECT_GT(fastDecided, checked / 2);
+  EXPECT_LT(fastDecided, 2 * checked);
 }
 
 TEST(FilteredPredicates, CoplanarityOfTriangles) {

@@ -42,15 +42,36 @@ class CandidatePlanes {
   enum class Crossing { Occludes, Clear, Undecided, SideUndecided };
 
   CandidatePlanes() = default;
-  // T's planes for `light` (checkRefereeLight() accepts it). Run in ScopedNearestRounding.
-  CandidatePlanes(const TriangleCorners& t, const glm::vec4& light) {
+  // T's planes for `light` (checkRefereeLight() accepts it): T's own plane now, the edges' planes
+  // when a sample first needs them (most candidates have the sample on the light's side of T's
+  // plane, which T's plane alone tells). Run in ScopedNearestRounding.
+  CandidatePlanes(const TriangleCorners& t, const glm::vec4& light) { reset(t, light); }
+  // Makes this T's planes for `light`, as the constructor does (in place, for the callers' caches).
+  void reset(const TriangleCorners& t, const glm::vec4& light) {
+    corners_ = t;
+    light_ = light;
     plane_ = boundedCross(difference(t[1], t[0]), difference(t[2], t[0]), t[0]);
-    const glm::dvec3 l{double(light.x), double(light.y), double(light.z)};
-    const double w = double(light.w);
-    for (int j = 0; j < 3; ++j) {
-      const glm::dvec3 toLight = l - w * glm::dvec3(t[j]);  // w u_j exact, one rounding
-      edges_[j] = boundedCross(toLight, difference(t[(j + 1) % 3], t[j]), t[j]);
-    }
+    edgesMade_ = false;
+  }
+
+  // The certain sign of lightSide(T, light) = n . (l - w u0), or 2 where the bound cannot tell.
+  // d = l - w u0 rounds once per component (w u0, a product of floats, is exact in double), so d
+  // is within u / (1 - u) |d~| of it; then |fl(h~ . d~) - n . d| <= error sum |d~| (1 + 2^-50) +
+  // (gamma_3 + u / (1 - u)) sum |h~ d~|, the bound of BoundedPlane::sign() with no radius. Float
+  // inputs keep every product of nonzero terms between 2^-600 and 2^520: none underflows or
+  // overflows.
+  int lightSide() const {
+    const double w = double(light_.w);
+    const glm::dvec3 d(double(light_.x) - w * double(corners_[0].x), double(light_.y) - w * double(corners_[0].y),
+                       double(light_.z) - w * double(corners_[0].z));
+    const glm::dvec3& h = plane_.h;
+    const double value = h.x * d.x + h.y * d.y + h.z * d.z;
+    const glm::dvec3 ad = glm::abs(d), ah = glm::abs(h);
+    const double bound = (plane_.error * (ad.x + ad.y + ad.z) * (1.0 + 0x1p-50) +
+                          5.0 * kUnit * (ah.x * ad.x + ah.y * ad.y + ah.z * ad.z)) *
+                             (1.0 + 0x1p-40) +
+                         0x1p-1000;
+    return value > bound ? 1 : value < -bound ? -1 : 2;
   }
 
   // Whether T crosses the open segment from the sample to the light (FilteredSample::occludedBy()
@@ -60,6 +81,7 @@ class CandidatePlanes {
     const int side = plane_.sign(sample);
     if (side == 0) return Crossing::SideUndecided;
     if (side == lightSide) return Crossing::Clear;
+    if (!edgesMade_) makeEdges();
     bool positive = false, negative = false, undecided = false;
     for (const BoundedPlane& edge : edges_) {
       const int s = edge.sign(sample);
@@ -107,8 +129,21 @@ class CandidatePlanes {
     return p;
   }
 
+  void makeEdges() const {
+    const glm::dvec3 l{double(light_.x), double(light_.y), double(light_.z)};
+    const double w = double(light_.w);
+    for (int j = 0; j < 3; ++j) {
+      const glm::dvec3 toLight = l - w * glm::dvec3(corners_[j]);  // w u_j exact, one rounding
+      edges_[j] = boundedCross(toLight, difference(corners_[(j + 1) % 3], corners_[j]), corners_[j]);
+    }
+    edgesMade_ = true;
+  }
+
+  TriangleCorners corners_{};
+  glm::vec4 light_{0.0f};
   BoundedPlane plane_;
-  BoundedPlane edges_[3];
+  mutable bool edgesMade_ = false;
+  mutable BoundedPlane edges_[3];
 };
 
 }  // namespace sombra

@@ -134,7 +134,14 @@ CrossingCandidates::CrossingCandidates(const std::vector<glm::vec3>& positions,
 
 CrossingCandidates::~CrossingCandidates() = default;
 
-CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& point, const glm::vec4& light,
+CrossingCandidates::Target CrossingCandidates::target(const glm::vec4& light) const {
+  Target t;
+  t.pointLight = light.w != 0.0f;
+  t.light = t.pointLight ? (glm::dvec3(glm::vec3(light)) / double(light.w) - origin_) * scale_ : glm::dvec3(glm::vec3(light));
+  return t;
+}
+
+CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& point, const Target& target,
                                                       const CandidateTest& test) const {
   if (!embree_->scene) return Result::Clear;
   const glm::dvec3 centre = (point.centre - origin_) * scale_;
@@ -148,9 +155,8 @@ CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& poin
   if (std::max({spread.x, spread.y, spread.z}) > kSampleError || std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kReach)
     return Result::Unbounded;
 
-  const bool pointLight = light.w != 0.0f;
-  glm::dvec3 towards = pointLight ? (glm::dvec3(glm::vec3(light)) / double(light.w) - origin_) * scale_ - q
-                                  : glm::dvec3(glm::vec3(light));
+  const bool pointLight = target.pointLight;
+  glm::dvec3 towards = pointLight ? target.light - q : target.light;
   double length = 1.0;  // the ray parameter of the light
   const double largest = std::max({std::abs(towards.x), std::abs(towards.y), std::abs(towards.z)});
   if (largest == 0.0) {

@@ -58,11 +58,20 @@ class CrossingCandidates {
 
   enum class Result { Occluded, Clear, Unbounded };
 
-  // Traces the sample enclosed by `point` (world coordinates) towards `light` (checkRefereeLight()
-  // accepts it) and asks `test` about each candidate until one occludes: Occluded if one did,
-  // Clear if none, Unbounded (nothing asked) where the sample is not admitted. Runs in
-  // ScopedNearestRounding (rounding_modes.hpp), as Embree's traversal then does.
-  Result search(const PointEnclosure& point, const glm::vec4& light, const CandidateTest& test) const;
+  // What search() needs of one light (checkRefereeLight() accepts it), made once per light: a
+  // point light's position in the candidate frame, (l / w - o) s in double, or a directional
+  // light's (x, y, z).
+  struct Target {
+    bool pointLight = false;
+    glm::dvec3 light{0.0};
+  };
+  Target target(const glm::vec4& light) const;
+
+  // Traces the sample enclosed by `point` (world coordinates) towards the light of `target` and
+  // asks `test` about each candidate until one occludes: Occluded if one did, Clear if none,
+  // Unbounded (nothing asked) where the sample is not admitted. Runs in ScopedNearestRounding
+  // (rounding_modes.hpp), as Embree's traversal then does.
+  Result search(const PointEnclosure& point, const Target& target, const CandidateTest& test) const;
 
  private:
   struct Embree;

@@ -32,10 +32,17 @@ class LightSides {
       : light_(light), staticFilter_(staticFilter), sides_(new std::atomic<int8_t>[triangles]) {
     for (size_t t = 0; t < triangles; ++t) sides_[t].store(kUnknown, std::memory_order_relaxed);
   }
+  const glm::vec4& light() const { return light_; }
   int of(uint32_t t, const TriangleCorners& corners) const {
+    return of(t, corners, [] { return 2; });
+  }
+  // The same, asking `fast` first when the side is not known yet: a sign it is certain of, or 2.
+  template <class Fast>
+  int of(uint32_t t, const TriangleCorners& corners, const Fast& fast) const {
     int8_t side = sides_[t].load(std::memory_order_relaxed);
     if (side == kUnknown) {
-      side = int8_t(lightSideSign(corners, light_, staticFilter_));
+      const int certain = fast();
+      side = int8_t(certain != 2 ? certain : lightSideSign(corners, light_, staticFilter_));
       sides_[t].store(side, std::memory_order_relaxed);
     }
     return side;
@@ -80,7 +87,7 @@ class PlaneCache {
   const CandidatePlanes& get(uint32_t t, const TriangleCorners& corners) {
     const size_t slot = size_t(t * 0x9E3779B1u) % kSlots;
     if (keys_[slot] != t) {
-      planes_[slot] = CandidatePlanes(corners, light_);
+      planes_[slot].reset(corners, light_);
       keys_[slot] = t;
     }
     return planes_[slot];
@@ -147,6 +154,13 @@ struct ExactReferee::Impl {
   std::once_flag built;
   std::unique_ptr<CrossingCandidates> search;
   std::vector<uint32_t> planeClass;  // planeClasses(), built with `search`
+  // What a candidate's test reads of triangle t, in one record (built with `search`): a candidate
+  // is a scattered access, one cache line rather than an index and three positions.
+  struct Candidate {
+    TriangleCorners corners;
+    uint32_t planeClass;
+  };
+  std::vector<Candidate> candidateRecords;
 
   TriangleCorners corners(uint32_t t) const {
     const glm::uvec3& i = triangles[t];
@@ -162,6 +176,8 @@ struct ExactReferee::Impl {
     std::call_once(built, [&] {
       search = std::make_unique<CrossingCandidates>(positions, triangles);
       planeClass = planeClasses(positions, triangles, staticFilter);
+      candidateRecords.resize(triangles.size());
+      for (uint32_t t = 0; t < triangles.size(); ++t) candidateRecords[t] = {corners(t), planeClass[t]};
     });
     return *search;
   }
@@ -171,23 +187,25 @@ struct ExactReferee::Impl {
   class Occluders final : public CandidateTest {
    public:
     Occluders(const Impl& impl, const FilteredSample& sample, const PointEnclosure& enclosure, uint32_t own,
-              const LightSides& sides, ThreadCaches& caches)
+              const TriangleCorners& ownCorners, const LightSides& sides, ThreadCaches& caches)
         : impl_(impl),
           sample_(sample),
           enclosure_(enclosure),
           own_(own),
           ownClass_(impl.planeClass[own]),
-          ownCorners_(impl.corners(own)),
+          ownCorners_(ownCorners),
           sides_(sides),
           caches_(caches) {}
 
     bool occludes(uint32_t t) const override {
       // The own triangle and its class hold the sample in their plane: they never occlude it.
-      if (impl_.planeClass[t] == ownClass_) return false;
-      const TriangleCorners c = impl_.corners(t);
-      const int side = sides_.of(t, c);
+      const Candidate& candidate = impl_.candidateRecords[t];
+      if (candidate.planeClass == ownClass_) return false;
+      const TriangleCorners& c = candidate.corners;
+      const CandidatePlanes& planes = caches_.planes.get(t, c);
+      const int side = sides_.of(t, c, [&] { return planes.lightSide(); });
       if (side == 0) return false;
-      switch (caches_.planes.get(t, c).crossing(enclosure_, side)) {
+      switch (planes.crossing(enclosure_, side)) {
         case CandidatePlanes::Crossing::Occludes:
           return found(t);
         case CandidatePlanes::Crossing::Clear:
@@ -230,23 +248,23 @@ struct ExactReferee::Impl {
 
   // The verdict of the sample at `point`, in ScopedNearestRounding.
   Verdict decide(const CrossingCandidates& search, const PinholeRays& rays, const ImagePoint& point,
-                 const glm::vec4& light, const LightSides& sides, ThreadCaches& caches) const {
+                 const CrossingCandidates::Target& target, const LightSides& sides, ThreadCaches& caches) const {
     Verdict v;
     if (point.triangle == GBuffer::kNoHit) return v;
     const glm::vec3 direction = rays.direction(point.x, point.y);
     if (!finite(direction))
       throw std::invalid_argument(fmt::format("the ray through image point ({}, {}) is not finite", point.x, point.y));
     const TriangleCorners own = corners(point.triangle);
-    const FilteredSample sample(rays.origin(), direction, own, light, staticFilter);
+    const FilteredSample sample(rays.origin(), direction, own, sides.light(), staticFilter);
     if (!sample.defined()) return v;
     v.compared = sample.compared(sides.of(point.triangle, own));
     const PointEnclosure enclosure = sample.enclosure();
-    const Occluders occluders(*this, sample, enclosure, point.triangle, sides, caches);
+    const Occluders occluders(*this, sample, enclosure, point.triangle, own, sides, caches);
     if (caches.lastOccluder != GBuffer::kNoHit && occluders.occludes(caches.lastOccluder)) {
       v.lit = 0;
       return v;
     }
-    switch (search.search(enclosure, light, occluders)) {
+    switch (search.search(enclosure, target, occluders)) {
       case CrossingCandidates::Result::Occluded:
         v.lit = 0;
         break;
@@ -267,12 +285,13 @@ struct ExactReferee::Impl {
                  const Assign& assign) {
     const CrossingCandidates& search = candidates();
     const LightSides sides(triangles.size(), light, staticFilter);
+    const CrossingCandidates::Target target = search.target(light);
     tbb::enumerable_thread_specific<ThreadCaches> caches(light);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256), [&](const tbb::blocked_range<size_t>& range) {
       const ScopedNearestRounding nearest;
       ThreadCaches& local = caches.local();
       for (size_t i = range.begin(); i != range.end(); ++i)
-        assign(i, decide(search, rays, pointAt(i), light, sides, local));
+        assign(i, decide(search, rays, pointAt(i), target, sides, local));
     });
   }
 };
