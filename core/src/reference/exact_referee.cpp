@@ -154,13 +154,6 @@ struct ExactReferee::Impl {
   std::once_flag built;
   std::unique_ptr<CrossingCandidates> search;
   std::vector<uint32_t> planeClass;  // planeClasses(), built with `search`
-  // What a candidate's test reads of triangle t, in one record (built with `search`): a candidate
-  // is a scattered access, one cache line rather than an index and three positions.
-  struct Candidate {
-    TriangleCorners corners;
-    uint32_t planeClass;
-  };
-  std::vector<Candidate> candidateRecords;
 
   TriangleCorners corners(uint32_t t) const {
     const glm::uvec3& i = triangles[t];
@@ -176,8 +169,6 @@ struct ExactReferee::Impl {
     std::call_once(built, [&] {
       search = std::make_unique<CrossingCandidates>(positions, triangles);
       planeClass = planeClasses(positions, triangles, staticFilter);
-      candidateRecords.resize(triangles.size());
-      for (uint32_t t = 0; t < triangles.size(); ++t) candidateRecords[t] = {corners(t), planeClass[t]};
     });
     return *search;
   }
@@ -199,9 +190,8 @@ struct ExactReferee::Impl {
 
     bool occludes(uint32_t t) const override {
       // The own triangle and its class hold the sample in their plane: they never occlude it.
-      const Candidate& candidate = impl_.candidateRecords[t];
-      if (candidate.planeClass == ownClass_) return false;
-      const TriangleCorners& c = candidate.corners;
+      if (impl_.planeClass[t] == ownClass_) return false;
+      const TriangleCorners c = impl_.corners(t);
       const CandidatePlanes& planes = caches_.planes.get(t, c);
       const int side = sides_.of(t, c, [&] { return planes.lightSide(); });
       if (side == 0) return false;
