@@ -101,7 +101,7 @@ void addCameraOptions(CLI::App& command, ViewOptions& view) {
 }
 
 void addTimeOption(CLI::App& command, ViewOptions& view) {
-  command.add_option("--time", view.time, "Seconds into an animated scene's motion (spheres:NxM:orbit, hairball:N:wave)")
+  command.add_option("--time", view.time, "Seconds into an animated scene's motion (spheres:NxM:orbit, hairball:N:wave, a file's node animation)")
       ->check(CLI::Range(-1e6, 1e6))
       ->capture_default_str();
 }
@@ -115,7 +115,7 @@ std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene) {
     const std::optional<SceneAnimation> animation = SceneAnimation::of(scene);
     if (!animation)
       throw InputError("--time", fmt::format("scene {} has no motion (animated scenes: spheres:NxM:orbit, "
-                                             "hairball:N:wave)", scene.name));
+                                             "hairball:N:wave, a file with node animation)", scene.name));
     scene.positions = animation->positionsAt(view.time);
   }
   std::vector<glm::vec4> lights;

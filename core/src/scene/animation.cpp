@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sombra/util/error.hpp"
+
 namespace sombra {
 namespace {
 
@@ -24,6 +26,15 @@ std::string motionOfSpec(const std::string& spec) {
 }
 
 std::optional<SceneAnimation> SceneAnimation::of(const Scene& scene) {
+  if (scene.nodeAnimation != nullptr) {
+    if (scene.positions.size() < scene.nodeAnimation->local.size())
+      throw InputError(scene.name, "has fewer positions than its node animation poses");
+    SceneAnimation a;
+    a.motion_ = Motion::Nodes;
+    a.rest_ = scene.positions;
+    a.nodes_ = scene.nodeAnimation;
+    return a;
+  }
   const std::string motion = motionOfSpec(scene.name);
   if (motion.empty()) return std::nullopt;
   SceneAnimation a;
@@ -43,6 +54,10 @@ std::optional<SceneAnimation> SceneAnimation::of(const Scene& scene) {
 
 std::vector<glm::vec3> SceneAnimation::positionsAt(double seconds) const {
   std::vector<glm::vec3> p = rest_;
+  if (motion_ == Motion::Nodes) {
+    nodes_->pose(seconds, p);
+    return p;
+  }
   const double tau = 2.0 * std::numbers::pi;
   if (motion_ == Motion::Orbit) {
     std::vector<glm::dvec3> offsets;

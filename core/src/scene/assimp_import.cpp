@@ -1,19 +1,24 @@
 #include "assimp_import.hpp"
 
+#include <assimp/anim.h>
 #include <assimp/importerdesc.h>
 #include <assimp/material.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "polygon_triangulation.hpp"
+#include "sombra/scene/node_animation.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra {
@@ -35,10 +40,13 @@ glm::vec3 baseColor(const aiMaterial* material) {
 
 class SoupBuilder {
  public:
-  SoupBuilder(const std::string& path, const aiScene& ai, Scene& scene) : path_(path), ai_(ai), scene_(scene) {}
+  // With `animation`, every instance and its mesh-space positions are recorded in it too.
+  SoupBuilder(const std::string& path, const aiScene& ai, Scene& scene, NodeAnimation* animation)
+      : path_(path), ai_(ai), scene_(scene), animation_(animation) {}
 
-  // Appends mesh `index` as instanced by `node` with world matrix `world`.
-  void append(const aiNode& node, unsigned index, const glm::dmat4& world) {
+  // Appends mesh `index` as instanced by `node` (number `nodeIndex` in depth-first order) with
+  // world matrix `world`.
+  void append(const aiNode& node, uint32_t nodeIndex, unsigned index, const glm::dmat4& world) {
     if (index >= ai_.mNumMeshes)
       throw InputError(path_,
                        fmt::format("node '{}' refers to mesh {} of {}", node.mName.C_Str(), index, ai_.mNumMeshes));
@@ -53,6 +61,10 @@ class SoupBuilder {
         scene_.triangles.size() + triangleCount > std::numeric_limits<uint32_t>::max())
       throw InputError(path_, "more than 2^32 - 1 vertices or triangles");
 
+    // A mirroring transform turns the stored winding inside out; swapping two corners restores it.
+    const bool mirrored = glm::determinant(world) < 0.0;
+    if (animation_ != nullptr)
+      animation_->instances.push_back({nodeIndex, uint32_t(base), mesh.mNumVertices, uint32_t(mirrored)});
     appendPositions(mesh, name, world);
     MeshRange range;
     range.name = name;
@@ -62,8 +74,6 @@ class SoupBuilder {
         baseColor(mesh.mMaterialIndex < ai_.mNumMaterials ? ai_.mMaterials[mesh.mMaterialIndex] : nullptr);
     scene_.meshes.push_back(std::move(range));
 
-    // A mirroring transform turns the stored winding inside out; swapping two corners restores it.
-    const bool mirrored = glm::determinant(world) < 0.0;
     auto emit = [&](const aiFace& face, uint32_t a, uint32_t b, uint32_t c) {
       const glm::uvec3 t(base + face.mIndices[a], base + face.mIndices[b], base + face.mIndices[c]);
       scene_.triangles.push_back(mirrored ? glm::uvec3(t.x, t.z, t.y) : t);
@@ -104,27 +114,101 @@ class SoupBuilder {
   }
 
   void appendPositions(const aiMesh& mesh, const std::string& name, const glm::dmat4& world) {
-    const bool identity = world == glm::dmat4(1.0);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw InputError(path_,
                          fmt::format("vertex {} of mesh '{}' is not finite ({}, {}, {})", v, name, p.x, p.y, p.z));
-      // Untransformed positions are copied bit for bit (multiplying by 1 and adding 0 would turn -0 into +0).
-      if (identity) {
-        scene_.positions.emplace_back(p.x, p.y, p.z);
-      } else {
-        scene_.positions.emplace_back(world * glm::dvec4(p.x, p.y, p.z, 1.0));
-      }
+      const glm::vec3 local(p.x, p.y, p.z);
+      scene_.positions.push_back(transformPosition(world, local));
+      if (animation_ != nullptr) animation_->local.push_back(local);
     }
   }
 
   const std::string& path_;
   const aiScene& ai_;
   Scene& scene_;
+  NodeAnimation* animation_;
   std::vector<glm::dvec3> corners_;  // of the polygon being split, reused
   std::vector<glm::uvec3> local_;    // its triangles as corner numbers
 };
+
+// The file's node hierarchy in depth-first order, children in order (an explicit stack, so that
+// deep hierarchies cannot overflow), each with its parent and local transform.
+std::vector<const aiNode*> flattenNodes(const aiScene& ai, NodeAnimation& animation) {
+  std::vector<const aiNode*> order;
+  std::vector<std::pair<const aiNode*, uint32_t>> pending{{ai.mRootNode, NodeAnimation::kNone}};
+  while (!pending.empty()) {
+    const auto [node, parent] = pending.back();
+    pending.pop_back();
+    const uint32_t index = uint32_t(order.size());
+    order.push_back(node);
+    animation.nodes.push_back({node->mName.C_Str(), parent, NodeAnimation::kNone, toGlm(node->mTransformation)});
+    for (unsigned c = node->mNumChildren; c-- > 0;) pending.emplace_back(node->mChildren[c], index);
+  }
+  return order;
+}
+
+// One key list of a channel in seconds, checked; `fallback` when the channel has no key of it.
+template <class Key, class AiKey, class Convert>
+std::vector<Key> readKeys(const AiKey* keys, unsigned count, double ticksPerSecond, const Key& fallback,
+                          Convert convert, const std::string& path, const std::string& what) {
+  if (count == 0) return {fallback};
+  std::vector<Key> out;
+  for (unsigned k = 0; k < count; ++k) {
+    Key key;
+    key.seconds = keys[k].mTime / ticksPerSecond;
+    key.value = convert(keys[k].mValue);
+    bool finite = std::isfinite(key.seconds);
+    for (int c = 0; c < key.value.length(); ++c) finite = finite && std::isfinite(key.value[c]);
+    if (!finite) throw InputError(path, fmt::format("{} key {} is not finite", what, k));
+    if (!out.empty() && !(key.seconds > out.back().seconds))
+      throw InputError(path, fmt::format("{} key {} at {} s does not come after key {} at {} s", what, k,
+                                         key.seconds, k - 1, out.back().seconds));
+    out.push_back(key);
+  }
+  return out;
+}
+
+// The channels of every animation of the file, each on the first node (depth-first) of its name;
+// a node several animations move keeps the first's.
+void readChannels(const aiScene& ai, const std::string& path, NodeAnimation& animation) {
+  for (unsigned a = 0; a < ai.mNumAnimations; ++a) {
+    const aiAnimation& clip = *ai.mAnimations[a];
+    const double ticksPerSecond = clip.mTicksPerSecond > 0.0 ? clip.mTicksPerSecond : 25.0;
+    for (unsigned c = 0; c < clip.mNumChannels; ++c) {
+      const aiNodeAnim& channel = *clip.mChannels[c];
+      const std::string_view name = channel.mNodeName.C_Str();
+      const auto node = std::find_if(animation.nodes.begin(), animation.nodes.end(),
+                                     [&](const NodeAnimation::Node& n) { return n.name == name; });
+      const std::string what = fmt::format("animation '{}' channel {} (node '{}')", clip.mName.C_Str(), c, name);
+      if (node == animation.nodes.end()) throw InputError(path, what + " moves a node the file does not have");
+      if (node->channel != NodeAnimation::kNone) continue;
+      // The node's own transform stands in for a path the channel has no keys of.
+      aiVector3D scaling, position;
+      aiQuaternion rotation;
+      aiMatrix4x4 transform;
+      for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) transform[r][k] = ai_real(node->transform[k][r]);
+      transform.Decompose(scaling, rotation, position);
+      const auto vector = [](const aiVector3D& v) { return glm::dvec3(v.x, v.y, v.z); };
+      const auto quaternion = [](const aiQuaternion& q) { return glm::dquat(q.w, q.x, q.y, q.z); };
+      NodeAnimation::Channel keys;
+      keys.translation = readKeys(channel.mPositionKeys, channel.mNumPositionKeys, ticksPerSecond,
+                                  NodeAnimation::VectorKey{0.0, vector(position)}, vector, path, what + " translation");
+      keys.rotation = readKeys(channel.mRotationKeys, channel.mNumRotationKeys, ticksPerSecond,
+                               NodeAnimation::RotationKey{0.0, quaternion(rotation)}, quaternion, path,
+                               what + " rotation");
+      keys.scaling = readKeys(channel.mScalingKeys, channel.mNumScalingKeys, ticksPerSecond,
+                              NodeAnimation::VectorKey{0.0, vector(scaling)}, vector, path, what + " scaling");
+      for (size_t k = 0; k < keys.rotation.size(); ++k)
+        if (glm::dot(keys.rotation[k].value, keys.rotation[k].value) == 0.0)
+          throw InputError(path, fmt::format("{} rotation key {} is the zero quaternion", what, k));
+      node->channel = uint32_t(animation.channels.size());
+      animation.channels.push_back(std::move(keys));
+    }
+  }
+}
 
 }  // namespace
 
@@ -139,16 +223,17 @@ Scene importWithAssimp(const std::string& path) {
   Scene scene;
   scene.name = path;
   if (ai->mRootNode != nullptr) {
-    SoupBuilder builder(path, *ai, scene);
-    // Depth-first, children in order; an explicit stack so that deep hierarchies cannot overflow.
-    std::vector<std::pair<const aiNode*, glm::dmat4>> pending{{ai->mRootNode, glm::dmat4(1.0)}};
-    while (!pending.empty()) {
-      const auto [node, parent] = pending.back();
-      pending.pop_back();
-      const glm::dmat4 world = parent * toGlm(node->mTransformation);
-      for (unsigned i = 0; i < node->mNumMeshes; ++i) builder.append(*node, node->mMeshes[i], world);
-      for (unsigned c = node->mNumChildren; c-- > 0;) pending.emplace_back(node->mChildren[c], world);
-    }
+    // Without channels the worlds at time 0 are the file's (parent * local): the still import.
+    auto animation = std::make_shared<NodeAnimation>();
+    animation->source = path;
+    const std::vector<const aiNode*> nodes = flattenNodes(*ai, *animation);
+    readChannels(*ai, path, *animation);
+    const bool animated = !animation->channels.empty();
+    const std::vector<glm::dmat4> worlds = animation->worldsAt(0.0);
+    SoupBuilder builder(path, *ai, scene, animated ? animation.get() : nullptr);
+    for (uint32_t n = 0; n < nodes.size(); ++n)
+      for (unsigned i = 0; i < nodes[n]->mNumMeshes; ++i) builder.append(*nodes[n], n, nodes[n]->mMeshes[i], worlds[n]);
+    if (animated) scene.nodeAnimation = std::move(animation);
   }
   if (scene.triangles.empty()) throw InputError(path, "no triangles");
   return scene;

@@ -14,10 +14,12 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "sombra/scene/node_animation.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra {
@@ -49,6 +51,27 @@ std::string serialize(const Scene& scene) {
     put(out, mesh.triangleCount);
     put(out, mesh.baseColor);
   }
+  put(out, uint8_t{scene.nodeAnimation != nullptr});
+  if (scene.nodeAnimation == nullptr) return out;
+  const NodeAnimation& animation = *scene.nodeAnimation;
+  put(out, uint64_t{animation.source.size()});
+  out += animation.source;
+  put(out, uint64_t{animation.nodes.size()});
+  for (const NodeAnimation::Node& node : animation.nodes) {
+    put(out, uint64_t{node.name.size()});
+    out += node.name;
+    put(out, node.parent);
+    put(out, node.channel);
+    put(out, node.transform);
+  }
+  put(out, uint64_t{animation.channels.size()});
+  for (const NodeAnimation::Channel& channel : animation.channels) {
+    putArray(out, channel.translation);
+    putArray(out, channel.rotation);
+    putArray(out, channel.scaling);
+  }
+  putArray(out, animation.instances);
+  putArray(out, animation.local);
   return out;
 }
 
@@ -99,6 +122,29 @@ Scene deserialize(std::string_view bytes) {
     mesh.baseColor = in.get<glm::vec3>();
     scene.meshes.push_back(std::move(mesh));
   }
+  if (in.get<uint8_t>() == 0) return scene;
+  auto animation = std::make_shared<NodeAnimation>();
+  animation->source = in.getString();
+  const uint64_t nodes = in.get<uint64_t>();
+  for (uint64_t n = 0; n < nodes; ++n) {
+    NodeAnimation::Node node;
+    node.name = in.getString();
+    node.parent = in.get<uint32_t>();
+    node.channel = in.get<uint32_t>();
+    node.transform = in.get<glm::dmat4>();
+    animation->nodes.push_back(std::move(node));
+  }
+  const uint64_t channels = in.get<uint64_t>();
+  for (uint64_t c = 0; c < channels; ++c) {
+    NodeAnimation::Channel channel;
+    in.getArray(channel.translation);
+    in.getArray(channel.rotation);
+    in.getArray(channel.scaling);
+    animation->channels.push_back(std::move(channel));
+  }
+  in.getArray(animation->instances);
+  in.getArray(animation->local);
+  scene.nodeAnimation = std::move(animation);
   return scene;
 }
 

@@ -3,12 +3,15 @@
 // them, and per-mesh ranges of triangles. It also carries a default light and camera.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 namespace sombra {
+
+struct NodeAnimation;  // node_animation.hpp
 
 struct Bounds {
   glm::vec3 min{std::numeric_limits<float>::infinity()};
@@ -46,6 +49,9 @@ struct Scene {
   std::vector<MeshRange> meshes;      // cover triangles in order, without gaps
   glm::vec4 light{0.0f, 10.0f, 0.0f, 1.0f};  // homogeneous: w = 1 point light, w = 0 direction to it
   Camera camera;
+  // An imported file's node animation (node_animation.hpp), shared by copies; null for a file
+  // without one and for every other scene. `positions` are then its pose at time 0.
+  std::shared_ptr<const NodeAnimation> nodeAnimation;
 
   Bounds bounds() const {
     Bounds b;
