@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -110,14 +111,16 @@ void addGroundOption(CLI::App& command, bool& ground) {
   command.add_flag("--ground", ground, "Add a receiver plane under the scene's bounds, so a lone model shows its shadow");
 }
 
+SceneAnimation motionOf(const Scene& scene) {
+  std::optional<SceneAnimation> animation = SceneAnimation::of(scene);
+  if (!animation)
+    throw InputError("--time", fmt::format("scene {} has no motion (animated scenes: spheres:NxM:orbit, "
+                                           "hairball:N:wave, a file with node animation)", scene.name));
+  return std::move(*animation);
+}
+
 std::vector<glm::vec4> applyView(const ViewOptions& view, Scene& scene) {
-  if (view.time != 0.0) {
-    const std::optional<SceneAnimation> animation = SceneAnimation::of(scene);
-    if (!animation)
-      throw InputError("--time", fmt::format("scene {} has no motion (animated scenes: spheres:NxM:orbit, "
-                                             "hairball:N:wave, a file with node animation)", scene.name));
-    scene.positions = animation->positionsAt(view.time);
-  }
+  if (view.time != 0.0) scene.positions = motionOf(scene).positionsAt(view.time);
   std::vector<glm::vec4> lights;
   for (const std::string& light : view.lights) lights.push_back(parseLight(light));
   if (!view.lightsFile.empty())

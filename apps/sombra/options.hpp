@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "sombra/scene/animation.hpp"
 #include "sombra/scene/import.hpp"
 #include "sombra/scene/scene.hpp"
 
@@ -27,8 +28,11 @@ void addLightOption(CLI::App& command, ViewOptions& view);
 // --importer auto|assimp and --import-timeout SECONDS (0: no watchdog) for a file scene.
 void addImportOptions(CLI::App& command, ImportOptions& import);
 void addCameraOptions(CLI::App& command, ViewOptions& view);
-// --time SECONDS: an animated scene (spheres:NxM:orbit, hairball:N:wave) at that time.
+// --time SECONDS: an animated scene (spheres:NxM:orbit, hairball:N:wave, a file with node
+// animation) at that time.
 void addTimeOption(CLI::App& command, ViewOptions& view);
+// The scene's motion (SceneAnimation::of); throws InputError("--time", ...) for a scene without.
+SceneAnimation motionOf(const Scene& scene);
 // --ground: a receiver plane under the scene's bounds (sombra/scene/ground.hpp).
 void addGroundOption(CLI::App& command, bool& ground);
 

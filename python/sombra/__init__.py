@@ -76,9 +76,11 @@ def _camera_args(camera, fov):
     return args
 
 
-def _view_args(size, lights, camera, fov, ground):
+def _view_args(size, lights, camera, fov, ground, time=None):
     args = [] if size is None else ["--size", _size(size)]
     args += _light_args(lights) + _camera_args(camera, fov)
+    if time is not None:
+        args += ["--time", _number(time)]
     return args + ["--ground"] if ground else args
 
 
@@ -150,9 +152,27 @@ class Session:
         """The next frame renders at width x height; the scene's resources are kept."""
         self._session.resize(width, height)
 
-    def render(self, lights=None, camera=None, fov=None):
-        """One frame: a Result. Lights and camera left out are those the session was opened with."""
+    def render(self, lights=None, camera=None, fov=None, time=None):
+        """One frame: a Result. Lights and camera left out are those the session was opened with;
+        time: first set_time(time)."""
+        if time is not None:
+            self.set_time(time)
         return self._session.render(_light_args(lights) + _camera_args(camera, fov))
+
+    def update_positions(self, positions):
+        """Moves the session's scene for every later frame: positions is a float32 (N, 3) array,
+        one finite row per vertex of the scene the session was opened with (Scene.vertices, then
+        the ground's 4 with ground=True), over the same triangles. Returns the update's
+        milliseconds (also the next Result's stage_ms["update"]). Raises InputError naming the
+        dtype, shape, count or the first row that is not finite."""
+        return self._session.update_positions(positions)
+
+    def set_time(self, seconds):
+        """Moves an animated scene (spheres:NxM:orbit, hairball:N:wave, a file with node animation)
+        to its pose at `seconds`, as render(time=) and the CLI's --time pose it; the ground of
+        ground=True stays. Returns the update's milliseconds; InputError for a scene without
+        motion."""
+        return self._session.set_time(float(seconds))
 
 
 class Renderer:
@@ -184,25 +204,27 @@ class Renderer:
         return self._device.validation_errors
 
     def render(self, scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov=None,
-               ground=False, **options):
+               ground=False, time=None, **options):
         """See sombra.render."""
         _check_no_device_options(options)
         return self._device.render(scene, method,
-                                   _view_args(size, lights, camera, fov, ground) + _option_args(options))
+                                   _view_args(size, lights, camera, fov, ground, time) + _option_args(options))
 
     def open(self, scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov=None,
-             ground=False, **options):
-        """A Session of a GPU method on this device; lights and camera are its frames' defaults."""
+             ground=False, time=None, **options):
+        """A Session of a GPU method on this device; lights and camera are its frames' defaults;
+        time: the scene starts at that pose of its motion (Session.set_time)."""
         _check_no_device_options(options)
-        return Session(self, scene, method, _view_args(size, lights, camera, fov, ground) + _option_args(options))
+        return Session(self, scene, method,
+                       _view_args(size, lights, camera, fov, ground, time) + _option_args(options))
 
     def compare(self, scene, methods=None, size=(640, 360), lights=None, camera=None, fov=None,
-                ground=False, **options):
+                ground=False, time=None, **options):
         """See sombra.compare."""
         _check_no_device_options(options)
         names = _method_names(methods)
         return self._device.compare(scene, None if names is None else names.split(","),
-                                    _view_args(size, lights, camera, fov, ground) + _option_args(options))
+                                    _view_args(size, lights, camera, fov, ground, time) + _option_args(options))
 
     def methods(self):
         """See sombra.methods."""
@@ -235,7 +257,7 @@ def _renderer_for(renderer, options):
 
 
 def render(scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov=None, ground=False,
-           renderer=None, **options):
+           time=None, renderer=None, **options):
     """One view of `scene` by `method` (any of methods(), rt-cpu included): a Result with
     .masks (per light, uint8 (H, W), 1 lit and 0 shadow, row 0 at the top: the CLI's mask.png),
     .image (the shaded uint8 (H, W, 3)), .stage_ms, .memory_bytes, .gbuffer, .device, the view's
@@ -244,11 +266,12 @@ def render(scene, method="cssv", size=(1280, 720), lights=None, camera=None, fov
     size: (width, height). lights: [(x, y, z, w), ...] (w = 0: directional, towards x, y, z), or
     one light; default the scene's. camera: a Camera, or (x, y, z, vx, vy, vz[, ux, uy, uz]);
     default the scene's. fov: vertical, degrees. ground: a receiver plane under the scene.
+    time: seconds into an animated scene's motion (the CLI's --time; an error on a still scene).
     options: the method's options by the CLI's names; device= and disable_feature= make a
     Renderer for this call. renderer: the device to run on (default_renderer()).
     """
     renderer = _renderer_for(renderer, options)
-    return renderer.render(scene, method, size, lights, camera, fov, ground, **options)
+    return renderer.render(scene, method, size, lights, camera, fov, ground, time, **options)
 
 
 def reference(scene, size=None, lights=None, camera=None, fov=None, ground=False, gbuffer=None,
@@ -274,12 +297,12 @@ def reference(scene, size=None, lights=None, camera=None, fov=None, ground=False
 
 
 def compare(scene, methods=None, size=(640, 360), lights=None, camera=None, fov=None, ground=False,
-            renderer=None, **options):
+            time=None, renderer=None, **options):
     """Each method's masks against the exact reference of its own G-buffer: a dict with the
     structure of the CLI's compare.json (per method the differing pixels, those at a shadow
     boundary and elsewhere, the coverage scores, per light). methods: names (default: all)."""
     renderer = _renderer_for(renderer, options)
-    return renderer.compare(scene, methods, size, lights, camera, fov, ground, **options)
+    return renderer.compare(scene, methods, size, lights, camera, fov, ground, time, **options)
 
 
 def methods(renderer=None):

@@ -16,6 +16,7 @@ void addRenderArguments(CLI::App& app, RenderArguments& arguments) {
   cli::addMethodOptions(app, arguments.settings);
   addFrameArguments(app, arguments.view);
   cli::addGroundOption(app, arguments.view.ground);
+  cli::addTimeOption(app, arguments.view);
 }
 
 void addFrameArguments(CLI::App& app, cli::ViewOptions& view) {

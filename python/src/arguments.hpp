@@ -17,8 +17,8 @@ namespace sombra::python {
 // Parses `args` with the options added to `app`; throws CLI::ParseError.
 void parseArguments(CLI::App& app, std::vector<std::string> args);
 
-// What render, open, reference and compare take besides the scene: --size, the view's flags
-// (--light, --camera, --fov, --ground) and every method option. `app` must outlive the settings'
+// What render, open and compare take besides the scene: --size, the view's flags (--light,
+// --camera, --fov, --ground, --time) and every method option. `app` must outlive the settings'
 // use (MethodSettings::given reads its flags).
 struct RenderArguments {
   std::string size = "1280x720";

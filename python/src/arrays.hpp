@@ -4,6 +4,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -26,5 +28,9 @@ py::array readOnlyView(const T* data, const std::vector<py::ssize_t>& shape, con
   py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return view;
 }
+
+// The rows of a float32 (N, 3) array of any strides; throws InputError(name, ...) naming the
+// dtype or shape otherwise. Finiteness is the caller's to check.
+std::vector<glm::vec3> readVertices(const py::object& object, const char* name);
 
 }  // namespace sombra::python

@@ -2,6 +2,7 @@
 // CLI's runner, compare, methods and bench code on it. Each call parses its keyword arguments as
 // the CLI's flags (arguments.hpp), releases the GIL while it renders and holds the device's lock,
 // so that other Python threads run meanwhile but never on the same device at the same time.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -29,6 +30,7 @@
 #include "sombra/reference/embree_scene.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/gbuffer.hpp"
+#include "sombra/scene/animation.hpp"
 #include "sombra/util/error.hpp"
 
 namespace sombra::python {
@@ -124,10 +126,38 @@ class Session {
       throw InputError("--method", fmt::format("{} runs on the CPU, without a session: use sombra.render", method));
     const cli::MethodRunner runner(a.settings, {method});
     const gpu::MethodOptions options = runner.gpuOptions(method, 1);
-    const View v = applyArguments(scene, a);
+    // The motion is the still scene's with its ground (which stays), as in a moving bench.
+    const double time = a.view.time;
+    a.view.time = 0.0;
+    View v = applyArguments(scene, a);
+    vertexCount_ = v.scene.positions.size();
+    animation_ = SceneAnimation::of(v.scene);
+    if (time != 0.0) v.scene.positions = cli::motionOf(v.scene).positionsAt(time);
     camera_ = v.scene.camera;
     lights_ = v.lights;
+    name_ = v.scene.name;
     session_ = onDevice(*device_, [&] { return device_->renderer().open(v.scene, v.width, v.height, options); });
+  }
+
+  // The session's scene moves to `positions` (float32 (N, 3), N its vertex count, finite): the
+  // update's milliseconds.
+  double updatePositions(const py::object& positions) {
+    const std::vector<glm::vec3> p = readVertices(positions, "positions");
+    if (p.size() != vertexCount_)
+      throw InputError("positions", fmt::format("{} rows, expected the session's {} vertices (Scene.vertices, and "
+                                                "the ground's 4 with ground=True)", p.size(), vertexCount_));
+    for (size_t i = 0; i < p.size(); ++i)
+      if (!std::isfinite(p[i].x) || !std::isfinite(p[i].y) || !std::isfinite(p[i].z))
+        throw InputError("positions", fmt::format("row {} is not finite ({}, {}, {})", i, p[i].x, p[i].y, p[i].z));
+    return onDevice(*device_, [&] { return session_->updatePositions(p); });
+  }
+
+  // The session's scene at `seconds` of its motion (the positions of SceneAnimation::positionsAt).
+  double setTime(double seconds) {
+    if (!std::isfinite(seconds)) throw InputError("--time", fmt::format("{} is not a finite time", seconds));
+    if (!animation_) cli::motionOf(Scene{.name = name_});  // throws the CLI's --time error
+    const std::vector<glm::vec3> p = animation_->positionsAt(seconds);
+    return onDevice(*device_, [&] { return session_->updatePositions(p); });
   }
 
   uint32_t width() const { return session_->width(); }
@@ -163,6 +193,9 @@ class Session {
  private:
   std::shared_ptr<Device> device_;  // outlives session_
   std::string method_;
+  std::string name_;  // the scene's, for errors
+  size_t vertexCount_ = 0;
+  std::optional<SceneAnimation> animation_;
   Camera camera_;
   std::vector<glm::vec4> lights_;
   std::optional<gpu::Session> session_;
@@ -268,6 +301,8 @@ void bindRendering(py::module_& m) {
       .def_property_readonly("width", &Session::width)
       .def_property_readonly("height", &Session::height)
       .def("resize", &Session::resize, "width"_a, "height"_a)
+      .def("update_positions", &Session::updatePositions, "positions"_a)
+      .def("set_time", &Session::setTime, "seconds"_a)
       .def("render", &Session::render, "args"_a);
 
   m.def("reference", &reference, "scene"_a, "args"_a, "gbuffer"_a);

@@ -42,21 +42,6 @@ void checkRows(const py::array& array, const char* name, const char* expected) {
     throw InputError(name, fmt::format("shape {}, expected {}", shapeText(array), expected));
 }
 
-std::vector<glm::vec3> readVertices(const py::object& object) {
-  const py::array vertices = py::array::ensure(object);
-  if (!vertices) throw InputError("vertices", "expected a NumPy array of float32, shape (N, 3)");
-  if (!py::isinstance<py::array_t<float>>(vertices))
-    throw InputError("vertices", fmt::format("dtype {}, expected float32 (the scene's coordinates are floats: "
-                                             "convert with .astype(numpy.float32))",
-                                             dtypeText(vertices)));
-  checkRows(vertices, "vertices", "(N, 3)");
-  const auto floats = vertices.cast<py::array_t<float>>();
-  const auto v = floats.unchecked<2>();
-  std::vector<glm::vec3> positions(size_t(v.shape(0)));
-  for (py::ssize_t i = 0; i < v.shape(0); ++i) positions[size_t(i)] = {v(i, 0), v(i, 1), v(i, 2)};
-  return positions;
-}
-
 template <class Index>
 std::vector<glm::uvec3> readIndices(const py::array& triangles, size_t vertexCount) {
   const auto converted = py::array_t<Index, py::array::forcecast>::ensure(triangles);
@@ -88,7 +73,7 @@ std::shared_ptr<Scene> sceneFromArrays(const py::object& vertices, const py::obj
                                        const std::string& name) {
   auto scene = std::make_shared<Scene>();
   scene->name = name;
-  scene->positions = readVertices(vertices);
+  scene->positions = readVertices(vertices, "vertices");
   scene->triangles = readTriangles(triangles, scene->positions.size());
   scene->meshes.push_back({name, 0, uint32_t(scene->triangles.size())});
   if (!scene->positions.empty()) setDefaultView(*scene);
@@ -97,6 +82,21 @@ std::shared_ptr<Scene> sceneFromArrays(const py::object& vertices, const py::obj
 }
 
 }  // namespace
+
+std::vector<glm::vec3> readVertices(const py::object& object, const char* name) {
+  const py::array vertices = py::array::ensure(object);
+  if (!vertices) throw InputError(name, "expected a NumPy array of float32, shape (N, 3)");
+  if (!py::isinstance<py::array_t<float>>(vertices))
+    throw InputError(name, fmt::format("dtype {}, expected float32 (the scene's coordinates are floats: "
+                                             "convert with .astype(numpy.float32))",
+                                             dtypeText(vertices)));
+  checkRows(vertices, name, "(N, 3)");
+  const auto floats = vertices.cast<py::array_t<float>>();
+  const auto v = floats.unchecked<2>();
+  std::vector<glm::vec3> positions(size_t(v.shape(0)));
+  for (py::ssize_t i = 0; i < v.shape(0); ++i) positions[size_t(i)] = {v(i, 0), v(i, 1), v(i, 2)};
+  return positions;
+}
 
 void bindScenes(py::module_& m) {
   py::class_<Camera>(m, "Camera", "A pinhole camera: position, view direction, up vector, vertical field of view.")

@@ -175,6 +175,18 @@ PY
 )" = "True 9 [0, 0, 0]" ]; then pass
 else fail "bench of a moving scene"; fi
 
+# A glTF's node animation (tests/python/animated_gltf.py): --time poses it, up to 1 s exactly the
+# box's corners plus (1, 2 t, 0), so the mask is the hand-posed OBJ's; a turned pose keeps the
+# precise methods exact.
+/usr/bin/python3 "$(dirname "$0")/../python/animated_gltf.py" "$tmp/box.gltf" 0.5 "$tmp/box05.obj"
+box_view=(--light 2,8,3 --camera 0,4,12,0,-0.3,-1 --size 96x64)
+if "$sombra" render "$tmp/box.gltf" --method cssv --time 0.5 "${box_view[@]}" --out "$tmp/gltf05" > /dev/null &&
+   "$sombra" render "$tmp/box05.obj" --method cssv "${box_view[@]}" --out "$tmp/obj05" > /dev/null &&
+   "$sombra" render "$tmp/box.gltf" --method cssv "${box_view[@]}" --out "$tmp/gltf0" > /dev/null &&
+   cmp -s "$tmp/gltf05/mask.png" "$tmp/obj05/mask.png" && ! cmp -s "$tmp/gltf0/mask.png" "$tmp/gltf05/mask.png"; then pass
+else fail "render of a glTF's node animation at --time 0.5"; fi
+compare_exact "$tmp/gltf2" "$tmp/box.gltf" --time 2 --methods cssv,ptsv,rt "${box_view[@]}"
+
 # octree: a build writes its cache, info reads it back with the same counts, a corrupt cache is
 # reported and rebuilt, and analyze gives the Table 7.1 columns.
 if "$sombra" octree build default --octree-depth 3 --cache "$tmp/d3.octree" --json > "$tmp/octree.json" 2> /dev/null &&
