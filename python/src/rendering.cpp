@@ -155,7 +155,11 @@ class Session {
   // The session's scene at `seconds` of its motion (the positions of SceneAnimation::positionsAt).
   double setTime(double seconds) {
     if (!std::isfinite(seconds)) throw InputError("--time", fmt::format("{} is not a finite time", seconds));
-    if (!animation_) cli::motionOf(Scene{.name = name_});  // throws the CLI's --time error
+    if (!animation_) {
+      Scene still;
+      still.name = name_;
+      cli::motionOf(still);  // throws the CLI's --time error
+    }
     const std::vector<glm::vec3> p = animation_->positionsAt(seconds);
     return onDevice(*device_, [&] { return session_->updatePositions(p); });
   }
