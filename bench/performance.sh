@@ -15,10 +15,12 @@
 # scene), goals (bench/speed_goals.sh, issue 13's levers on and off), realtime (rt-cpu's CPU frame
 # at 1920x1080 on Sponza, the dragon and the Conference room, bench/cpu_realtime.sh), referee
 # (the exact referee's mask against Embree's shadow rays on the same G-buffers, reference_bench),
-# counters (the per-sample methods' work counters on the anchor scene, bench/work_counters.py).
+# counters (the per-sample methods' work counters on the anchor scene, bench/work_counters.py:
+# every counter into COUNTERS_DOC, the rows that state a bound into DOC).
 # Environment: SOMBRA (the binary, default build/bin/sombra; the benchmark programs beside it),
 # SOMBRA_SCENES (default ../shared/scenes), ANCHOR (default ../shared/anchor), ROUNDS (3),
-# FRAMES (10), DOC (default docs/PERFORMANCE.md), OUT (default out/performance: every raw result).
+# FRAMES (10), DOC (default docs/PERFORMANCE.md), COUNTERS_DOC (default docs/COUNTERS.md), OUT
+# (default out/performance: every raw result).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
@@ -28,6 +30,7 @@ anchor="${ANCHOR:-$root/../shared/anchor}"
 rounds="${ROUNDS:-3}"
 frames="${FRAMES:-10}"
 doc="${DOC:-$root/docs/PERFORMANCE.md}"
+counters_doc="${COUNTERS_DOC:-$root/docs/COUNTERS.md}"
 out="${OUT:-$root/out/performance}"
 sections="${SECTIONS:-cpu anchor sponza lights quality goals realtime referee counters}"
 python=/usr/bin/python3
@@ -39,11 +42,11 @@ methods="$("$sombra" methods --runnable)"
 device="$("$sombra" methods --json | $python -c 'import json,sys; print(json.load(sys.stdin)["device"])')"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 
-# Replaces section $1 of the doc with the Markdown in file $2, stamped with the run's facts: the
-# load average $3 before it, the device $4 it ran on (default the Vulkan device).
+# Replaces section $1 of the doc $5 (default DOC) with the Markdown in file $2, stamped with the
+# run's facts: the load average $3 before it, the device $4 it ran on (default the Vulkan device).
 write_section() {
-  local name="$1" table="$2" before="$3" on="${4:-$device}"
-  $python - "$doc" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$on" "$before" "$(load)" <<'PY'
+  local name="$1" table="$2" before="$3" on="${4:-$device}" target="${5:-$doc}"
+  $python - "$target" "$name" "$table" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$commit" "$on" "$before" "$(load)" <<'PY'
 import sys
 doc_path, name, table_path, date, commit, device, before, after = sys.argv[1:]
 begin, end = f"<!-- performance.sh: {name} -->\n", f"<!-- /performance.sh: {name} -->\n"
@@ -160,7 +163,10 @@ section_counters() {
     --frames "$frames" --size 512x512 --light 3,12,2,1 --work-counters --no-exactness --csv "$out/counters.csv" \
     --json "$out/counters.json" > /dev/null
   "$root/bench/work_counters.py" "$out/counters.csv" > "$out/counters.md"
-  write_section counters "$out/counters.md" "$before"
+  # The header rows and those whose bound column (the sixth) is filled.
+  awk -F'|' 'NR <= 2 || $7 ~ /[^ ]/' "$out/counters.md" > "$out/counters_bounds.md"
+  write_section counters "$out/counters.md" "$before" "$device" "$counters_doc"
+  write_section counters "$out/counters_bounds.md" "$before"
 }
 
 # sponza: every method on Sponza at 1280x720 along the suites' Sponza path, the light inside.
