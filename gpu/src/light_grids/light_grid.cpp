@@ -8,6 +8,7 @@
 
 #include "shaders.hpp"
 #include "sombra/util/error.hpp"
+#include "sombra/util/glsl_subset.h"
 
 namespace sombra::gpu {
 namespace {
@@ -15,7 +16,8 @@ namespace {
 constexpr uint32_t kMinSize = 16;
 constexpr uint32_t kMaxSize = 4096;
 constexpr uint64_t kNodesPerTriangle = 8;
-constexpr uint64_t kNodeBytes = 8;
+// glsl/light_grid_lists.glslh's nodes: a uvec2 (triangle, next) each.
+constexpr uint64_t kNodeBytes = sizeof(glsl::uvec2);
 constexpr uint64_t kFaces = 6;
 // Lists hold the triangles within a quarter texel (texel coordinates span 2 / size per texel): a
 // sample known to within an eighth of a texel finds every triangle that can shadow it in its list.

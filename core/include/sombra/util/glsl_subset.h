@@ -2,11 +2,12 @@
 // push-constant blocks under gpu/src/) is #included by shaders (GL_GOOGLE_include_directive) and
 // by C++ alike, so that a constant, a function or a push-constant block has one definition.
 //
-// In C++ the GLSL types live in sombra::glsl: uint, and vec4, uvec2 and mat4 as glm's with the
-// base alignments of std430 (16, 8, 16), so that a struct of them, floats and uints has the
-// offsets of the GLSL block with the same members (push constants are laid out by std430).
+// In C++ the GLSL types live in sombra::glsl: uint, and vec4, uvec4, uvec2 and mat4 as glm's with
+// the base alignments of std430 (16, 16, 8, 16), so that a struct of them, floats, ints and uints
+// (and arrays of these) has the offsets and size of the GLSL struct or block with the same members
+// (push constants and storage buffers are laid out by std430).
 // There is no vec3: its std430 size (12) and alignment (16) differ from any C++ type's. Each block's
-// header asserts its offsets (std430's, by hand) with offsetof.
+// or struct's header asserts its offsets and size (std430's, by hand) with offsetof and sizeof.
 //
 // SOMBRA_GLSL_BEGIN and SOMBRA_GLSL_END open and close namespace sombra::glsl in C++, where a
 // shared header's definitions live (nothing in GLSL).
@@ -33,6 +34,12 @@ struct alignas(16) vec4 : glm::vec4 {
   using glm::vec4::vec4;
   vec4() = default;
   constexpr vec4(const glm::vec4& v) : glm::vec4(v) {}
+};
+
+struct alignas(16) uvec4 : glm::uvec4 {
+  using glm::uvec4::uvec4;
+  uvec4() = default;
+  constexpr uvec4(const glm::uvec4& v) : glm::uvec4(v) {}
 };
 
 struct alignas(8) uvec2 : glm::uvec2 {

@@ -27,8 +27,8 @@ void widenCrossings(uint t, uint above, uint k) {
   float near = pc.light.w != 0.0 ? build[t].depth : 1.0;
   float infinity = 1.0 / 0.0;
   float reach = near > 0.0 ? (1.0 + 1e-4) / near : infinity;
-  atomicMax(crossings[6u * above + 2u * k], floatBitsToUint(near > 0.0 ? abs(low) * reach : infinity));
-  atomicMax(crossings[6u * above + 2u * k + 1u], floatBitsToUint(near > 0.0 ? high * reach : infinity));
+  atomicMax(crossings[kCrossingsPerTriangle * above + 2u * k], floatBitsToUint(near > 0.0 ? abs(low) * reach : infinity));
+  atomicMax(crossings[kCrossingsPerTriangle * above + 2u * k + 1u], floatBitsToUint(near > 0.0 ? high * reach : infinity));
 }
 
 void main() {

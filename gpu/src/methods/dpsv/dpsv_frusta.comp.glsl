@@ -44,7 +44,7 @@ void main() {
   }
   tree[t].subtreeDepth = uvec4(floatBitsToUint(1.0 / 0.0));
   tree[t].parent = kEmpty;
-  for (uint k = 0u; k < 6u; ++k) crossings[6u * t + k] = 0u;
+  for (uint k = 0u; k < kCrossingsPerTriangle; ++k) crossings[kCrossingsPerTriangle * t + k] = 0u;
   build[t].cursor = rootSlot();
   int side = t == pc.triangleCount ? 0 : lightSide(t);
   if (side == 0) {

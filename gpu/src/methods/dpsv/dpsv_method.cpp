@@ -17,15 +17,16 @@
 #include "light_constants.hpp"
 #include "work_counters/work_counters.hpp"
 #include "methods/dpsv/dpsv_constants.h"
+#include "methods/dpsv/dpsv_tree_layout.h"
 
 namespace sombra::gpu {
 namespace {
 
-// dpsv_common.glslh: TreeTriangle and BuildState, one per triangle and one for the root.
-constexpr uint64_t kRecordBytes = 128;
-constexpr uint64_t kBuildStateBytes = 48;
-// dpsv_common.glslh: Crossings, per triangle.
-constexpr uint64_t kCrossingBytes = 24;
+// dpsv_tree_layout.h: a TreeTriangle and a BuildState per triangle and for the root, and the
+// crossings per triangle.
+constexpr uint64_t kRecordBytes = sizeof(glsl::TreeTriangle);
+constexpr uint64_t kBuildStateBytes = sizeof(glsl::BuildState);
+constexpr uint64_t kCrossingBytes = sizeof(glsl::uint) * glsl::kCrossingsPerTriangle;
 constexpr uint64_t kMiB = uint64_t(1) << 20;
 // dpsv_traverse.comp.glsl's kStackSize per traversal: the paper's hybrid keeps a short stack; the
 // stack traversal (the default: with hybrid the fastest on lavapipe, within noise of each other,

@@ -21,7 +21,7 @@ void main() {
   if (t >= pc.triangleCount || build[t].state != kInserted) return;
   uint plane = k == 3u ? 0u : k + 1u;
   uvec4 range = k == 3u ? uvec4(build[t].rewound, 0u, 0u, 0u)
-                        : uvec4(crossings[6u * t + 2u * k], crossings[6u * t + 2u * k + 1u], 0u, 0u);
+                        : uvec4(crossings[kCrossingsPerTriangle * t + 2u * k], crossings[kCrossingsPerTriangle * t + 2u * k + 1u], 0u, 0u);
   uint above = node - 1u, kind = 2u;
   if (k == 0u) {
     uint slot = tree[t].parent, record = slot / kSlotsPerTriangle, s = slot % kSlotsPerTriangle;

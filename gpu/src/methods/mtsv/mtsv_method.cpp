@@ -22,9 +22,11 @@ constexpr uint32_t kLeafSize = 8;  // triangle slots per leaf
 // The rounding of the shader's segment-to-centre distance, in ulps of the largest coordinate
 // involved (scene and light): a few operations of error each, with a wide safety factor.
 constexpr float kMarginUlps = 256.0f;
-constexpr uint64_t kSideBytes = 4;
-constexpr uint64_t kBallBytes = 16;
-constexpr uint64_t kSlotBytes = 48;
+// mtsv_traverse.comp.glsl's buffers: an int light side per triangle, a vec4 ball per node and
+// three vec4 corners per leaf slot.
+constexpr uint64_t kSideBytes = sizeof(int32_t);
+constexpr uint64_t kBallBytes = sizeof(glsl::vec4);
+constexpr uint64_t kSlotBytes = 3 * sizeof(glsl::vec4);
 constexpr double kLargeFraction = 0.25;
 
 using Constants = glsl::MtsvConstants;

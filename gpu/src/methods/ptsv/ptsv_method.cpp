@@ -16,6 +16,7 @@
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
+#include "glsl/shadow_frustum_layout.h"
 #include "methods/ptsv/ptsv_constants.h"
 #include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
@@ -24,8 +25,8 @@
 namespace sombra::gpu {
 namespace {
 
-// Per triangle: its frustum (shadow_frustum.glslh: five vec4 and the light's side, padded).
-constexpr uint64_t kFrustumBytes = 96;
+// Per triangle: its frustum (glsl/shadow_frustum_layout.h).
+constexpr uint64_t kFrustumBytes = sizeof(glsl::Frustum);
 // Pairs per queue (MethodOptions::ptsvQueuePairs = 0): on the scenes measured, enough for every
 // level; an invocation that finds its queue full traverses the subtree alone, depth first, with a
 // stack of at most kMaxLevels cells.
