@@ -19,10 +19,10 @@ int main(int argc, char** argv) {
     const sombra::Scene scene = sombra::loadScene(argv[1]);
     sombra::gpu::Renderer renderer(sombra::gpu::DeviceOptions{});
     sombra::gpu::MethodOptions options;
-    options.method = argv[2];
+    options.method = sombra::gpu::parseMethod(argv[2]);
     const sombra::gpu::Rendering r = renderer.render(scene, width, height, options);
     sombra::writePng(argv[3], sombra::maskImage(width, height, r.masks.front()));
-    std::printf("%s on %s:", options.method.c_str(), renderer.deviceName().c_str());
+    std::printf("%s on %s:", sombra::gpu::methodName(options.method).c_str(), renderer.deviceName().c_str());
     for (const auto& [stage, ms] : r.stageMs) std::printf(" %s %.2f ms", stage.c_str(), ms);
     std::printf("\n");
     return 0;

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     Device d;
     sombra::gpu::Renderer renderer(d.external());
     sombra::gpu::MethodOptions options;
-    options.method = method;
+    options.method = sombra::gpu::parseMethod(method);
     sombra::gpu::Session session = renderer.open(scene, width, height, options);
     if (time != 0.0) {
       const std::optional<sombra::SceneAnimation> animation = sombra::SceneAnimation::of(scene);

@@ -101,7 +101,7 @@ gpu::MethodOptions MethodRunner::gpuOptions(const std::string& method, uint32_t 
   // In a list of methods each gets the options it takes; the others keep their defaults.
   const gpu::MethodTraits& traits = gpu::findMethod(method);
   gpu::MethodOptions options;
-  options.method = method;
+  options.method = traits.method;
   for (const auto& [option, value] : settings_.values)
     if (traits.takes(option)) gpu::setOptionValue(options, option, value);
   options.warmupFrames = settings_.warmup;

@@ -197,10 +197,10 @@ class FrameLoop {
     return counts;
   }
 
-  std::map<std::string, uint64_t> memoryBytes(const std::string& method) const {
-    return {{"gbuffer", gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes() +
+  std::map<std::string, uint64_t> memoryBytes(Method method) const {
+    return {{stage::kGBuffer, gbuffer_.targets().bytes() + scene_.geometryBytes() + shading_.memoryBytes() +
                             (doubts_ ? doubts_->memoryBytes() : 0)},
-            {method, method_->memoryBytes()}};
+            {methodName(method), method_->memoryBytes()}};
   }
 
   // The G-buffer, masks and shaded image of the last frame, after finish(), and the pixels each
@@ -647,7 +647,7 @@ void Session::record(VkCommandBuffer cmd, const FrameView& view, const RecordTar
         "method {} cannot decide at the host's depth image: it decides at sombra's G-buffer samples (a world "
         "position on its own triangle's plane, the triangle's ID; the stencil methods count at sombra's depth), "
         "which a depth value does not give exactly; leave RecordTargets::depth null for sombra's own G-buffer",
-        impl_->options.method));
+        methodName(impl_->options.method)));
   validateLights(view.lights);
   if (view.lights.size() != impl_->loop->lightCount()) impl_->remake(uint32_t(view.lights.size()));
   impl_->loop->record(vk::CommandBuffer(cmd), view, targets);

@@ -116,7 +116,7 @@ TEST(GpuFrameInputs, AnOptionTheMethodDoesNotTakeIsAnErrorNamingIt) {
                                         std::pair{branching, O::PtsvBranching}}) {
     try {
       renderer.render(scene, kWidth, kHeight, options);
-      ADD_FAILURE() << options.method << " rendered";
+      ADD_FAILURE() << gpu::methodName(options.method) << " rendered";
     } catch (const gpu::OptionError& e) {
       EXPECT_EQ(e.option(), option) << e.what();
     }

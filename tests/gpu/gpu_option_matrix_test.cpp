@@ -126,7 +126,7 @@ uint64_t setupDigest(const gpu::Rendering& r) {
 // the case stops with in place of the digests.
 std::string runCase(gpu::Renderer& renderer, const MatrixScene& s, const Case& c) {
   gpu::MethodOptions options;
-  options.method = c.method;
+  options.method = gpu::parseMethod(c.method);
   options.warmupFrames = 0;
   options.measuredFrames = 1;
   std::string outcome;

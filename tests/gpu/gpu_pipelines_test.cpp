@@ -41,7 +41,7 @@ glm::vec4 lightInside(const Scene& scene) {
 // Renders the first frames of `options` on `scene` and expects that they make no pipeline.
 void expectFramesMakeNoPipeline(gpu::Renderer& renderer, const Scene& scene, const gpu::MethodOptions& options,
                                 const std::vector<gpu::FrameView>& frames) {
-  SCOPED_TRACE(options.method + " " + gpu::optionValue(options, gpu::MethodOption::Counting));
+  SCOPED_TRACE(gpu::methodName(options.method) + " " + gpu::optionValue(options, gpu::MethodOption::Counting));
   gpu::Session session = renderer.open(scene, kWidth, kHeight, options);
   const uint64_t madeAtSetUp = renderer.deviceStatistics().pipelinesCreated;
   for (const gpu::FrameView& view : frames) session.render(view);
@@ -57,7 +57,7 @@ TEST(GpuPipelines, FramesMakeNoPipeline) {
     if (!method.onDevice || !renderer.missingFeatures(method).empty()) continue;
     ++methods;
     gpu::MethodOptions options;
-    options.method = method.name;
+    options.method = method.method;
     for (const char* counting : {"zfail", "zpass", "auto"}) {
       if (method.stencil()) gpu::setOptionValue(options, gpu::MethodOption::Counting, counting);
       expectFramesMakeNoPipeline(renderer, scene, options, frames);
@@ -77,7 +77,7 @@ TEST(GpuPipelines, FloatCounterFramesMakeNoPipeline) {
     if (!method.onDevice || !method.stencil() || !renderer.missingFeatures(method).empty()) continue;
     for (const char* counting : {"zfail", "zpass", "auto"}) {
       gpu::MethodOptions options;
-      options.method = method.name;
+      options.method = method.method;
       gpu::setOptionValue(options, gpu::MethodOption::Counting, counting);
       expectFramesMakeNoPipeline(renderer, scene, options, {{scene.camera, {scene.light}}});
     }

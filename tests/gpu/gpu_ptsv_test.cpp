@@ -63,7 +63,7 @@ TEST(GpuPtsv, BranchingFactorIsCheckedAndTakenByPtsvOnly) {
   for (const gpu::MethodOptions& options : {ptsv(12), cssv}) {
     try {
       renderer.render(scene, kWidth, kHeight, options);
-      ADD_FAILURE() << options.method << " rendered with branching " << options.viewSamples.branching;
+      ADD_FAILURE() << gpu::methodName(options.method) << " rendered with branching " << options.viewSamples.branching;
     } catch (const gpu::OptionError& e) {
       EXPECT_EQ(e.option(), gpu::MethodOption::PtsvBranching) << e.what();
     }

@@ -140,6 +140,28 @@ TEST(GpuRenderer, CountingIsOnlyForStencilMethods) {
   EXPECT_TRUE(gpu::findMethod("cssv").stencil());
 }
 
+// Every Method has its row in the registry, at its own index, and its name parses back to it.
+TEST(GpuRenderer, EveryMethodIdHasItsTraitsAndName) {
+  ASSERT_EQ(gpu::methodTraits().size(), gpu::kMethodCount);
+  for (uint32_t i = 0; i < gpu::kMethodCount; ++i) {
+    const gpu::Method method = gpu::Method(i);
+    const gpu::MethodTraits& traits = gpu::methodTraits()[i];
+    EXPECT_EQ(traits.method, method) << traits.name;
+    EXPECT_EQ(&gpu::findMethod(method), &traits);
+    EXPECT_EQ(gpu::methodName(method), traits.name);
+    EXPECT_EQ(gpu::parseMethod(traits.name), method);
+  }
+  EXPECT_EQ(gpu::methodName(gpu::Method::TssvTriangleTwoPass), "tssv-triangle-two-pass");
+  EXPECT_EQ(gpu::methodName(gpu::MethodOptions().method), "rt");
+  try {
+    gpu::parseMethod("warp");
+    FAIL() << "warp parsed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), gpu::input::kMethod);
+    EXPECT_NE(std::string(e.what()).find("cssv"), std::string::npos) << e.what();
+  }
+}
+
 // --counting auto (the default) is z-pass: the camera's count and no caps.
 TEST(GpuRenderer, DefaultCountingIsZPass) {
   gpu::Renderer& renderer = test::validatedRenderer();

@@ -24,7 +24,7 @@ inline gpu::Renderer& validatedRenderer() {
 // methods count z-fail unless `zPass` (the default "auto" would be z-pass for both).
 inline gpu::MethodOptions singleFrame(const std::string& method, bool zPass = false) {
   gpu::MethodOptions options;
-  options.method = method;
+  options.method = gpu::parseMethod(method);
   using Counting = gpu::StencilOptions::Counting;
   if (gpu::findMethod(method).stencil()) options.stencil.counting = zPass ? Counting::ZPass : Counting::ZFail;
   options.warmupFrames = 0;

@@ -27,7 +27,7 @@ std::set<std::string> stagesBut(const gpu::Rendering& r, const std::string& left
 TEST(CpuBackend, RecycledStorageGivesTheFreshFrame) {
   const Scene scene = makeProceduralScene("default");
   gpu::MethodOptions options;
-  options.method = "rt-cpu";
+  options.method = gpu::Method::RtCpu;
   const auto tiles = std::make_shared<const TileTracer>(scene);
 
   Camera first = scene.camera;

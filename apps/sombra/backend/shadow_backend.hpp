@@ -51,8 +51,7 @@ std::string methodDevice(const gpu::MethodTraits& method, const std::string& gpu
 
 // options.method for `scene` (which must outlive the backend) at width x height: on `renderer`
 // for a Vulkan method (it must outlive the backend), on the CPU for rt-cpu, where `renderer` may be
-// null and `tiles`, when given, is the scene's tile tracer (else one is built). Throws
-// InputError("--method", ...) for an unknown method.
+// null and `tiles`, when given, is the scene's tile tracer (else one is built).
 std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
                                                  uint32_t height, const gpu::MethodOptions& options,
                                                  std::shared_ptr<const TileTracer> tiles = nullptr);

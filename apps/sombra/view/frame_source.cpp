@@ -18,7 +18,7 @@ void FrameSource::open(const gpu::MethodOptions& options, uint32_t width, uint32
                                                              onDevice ? nullptr : sharedTiles());
   backend->setUp();
   backend_ = std::move(backend);
-  method_ = options.method;
+  method_ = gpu::methodName(options.method);
   width_ = width;
   height_ = height;
 }

@@ -32,7 +32,7 @@ constexpr size_t kGraphFrames = 120;
 gpu::MethodOptions methodOptions(const ViewState& state) {
   const gpu::MethodTraits& traits = gpu::findMethod(state.method);
   gpu::MethodOptions options;
-  options.method = state.method;
+  options.method = traits.method;
   for (const auto& [option, value] : state.values)
     if (traits.takes(option)) gpu::setOptionValue(options, option, value);
   return options;

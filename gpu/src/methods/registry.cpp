@@ -57,39 +57,39 @@ uint64_t cubeMemory(const WorkloadSize&) { return 6 * kDefaultLayerBytes; }
 uint64_t dpsmMemory(const WorkloadSize&) { return 2 * kDefaultLayerBytes; }
 
 // Every Vulkan method reads the G-buffer, whose fragment stage needs gl_PrimitiveID.
-MethodTraits deviceTraits(const char* name, MethodFamily family, std::vector<DeviceFeature> features,
+MethodTraits deviceTraits(Method method, const char* name, MethodFamily family, std::vector<DeviceFeature> features,
                           std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
   std::vector<DeviceFeature> all = {F::GeometryShader};
   for (const DeviceFeature f : features)
     if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
   options.insert(options.end(), {O::GBufferPlanes, O::ShadingGroup});
-  return {name, family, true, true, std::move(all), std::move(options), memory, {}};
+  return {method, name, family, true, true, std::move(all), std::move(options), memory, {}};
 }
 
 // Shadow maps render layers from a geometry shader and are scored, not exact.
-MethodTraits shadowMapTraits(const char* name, std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
+MethodTraits shadowMapTraits(Method method, const char* name, std::vector<MethodOption> options, uint64_t (*memory)(const WorkloadSize&)) {
   std::vector<MethodOption> all = {O::SmSize, O::SmDepthFormat, O::DepthBias, O::SlopeBias, O::NormalOffset};
   all.insert(all.end(), options.begin(), options.end());
-  MethodTraits traits = deviceTraits(name, MethodFamily::ShadowMap, {F::GeometryShader}, std::move(all), memory);
+  MethodTraits traits = deviceTraits(method, name, MethodFamily::ShadowMap, {F::GeometryShader}, std::move(all), memory);
   traits.precise = false;
   return traits;
 }
 
-MethodTraits stencilTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
+MethodTraits stencilTraits(Method method, const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
                            std::vector<MethodOption> extraOptions = {}) {
   features.insert(features.begin(), F::DepthClamp);
   std::vector<MethodOption> options = {O::Counting, O::VolumeCounter, O::Scissor};
   options.insert(options.end(), extraOptions.begin(), extraOptions.end());
-  return deviceTraits(name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
+  return deviceTraits(method, name, MethodFamily::ShadowVolume, std::move(features), std::move(options), memory);
 }
 
 // Stencil methods that draw the sides apart from the caps, in shaders that clip them to the scene
 // (--extrusion finite, stencil/side_clip.glslh).
-MethodTraits sidesTraits(const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
+MethodTraits sidesTraits(Method method, const char* name, std::vector<DeviceFeature> features, uint64_t (*memory)(const WorkloadSize&),
                          std::vector<MethodOption> extraOptions = {}) {
   features.insert(features.begin(), F::ShaderClipDistance);
   extraOptions.push_back(O::Extrusion);
-  return stencilTraits(name, std::move(features), memory, std::move(extraOptions));
+  return stencilTraits(method, name, std::move(features), memory, std::move(extraOptions));
 }
 
 constexpr const char* kAdjacencyUpdate =
@@ -128,35 +128,35 @@ std::vector<MethodEntry> withPositionUpdates(std::vector<MethodEntry> entries) {
 
 const std::vector<MethodEntry>& methodRegistry() {
   static const std::vector<MethodEntry> entries = withPositionUpdates({
-      {{"rt-cpu", MethodFamily::Reference, true, false, {}, {}, noMemory, {}}, nullptr},
-      {deviceTraits("rt", MethodFamily::RayTraced, {F::RayQuery, F::AccelerationStructure, F::BufferDeviceAddress},
+      {{Method::RtCpu, "rt-cpu", MethodFamily::Reference, true, false, {}, {}, noMemory, {}}, nullptr},
+      {deviceTraits(Method::Rt, "rt", MethodFamily::RayTraced, {F::RayQuery, F::AccelerationStructure, F::BufferDeviceAddress},
                     {O::RtRebuild}, rtMemory),
        createRtMethod},
-      {sidesTraits("cssv", {}, cssvMemory), createCssvMethod},
-      {sidesTraits("cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
-      {sidesTraits("hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory, {O::HssvIds}), createHssvMethod},
-      {sidesTraits("gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
-      {sidesTraits("vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
-      {sidesTraits("tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},
-      {stencilTraits("tssv-triangle-two-pass", {F::TessellationShader, F::GeometryShader}, gssvMemory),
+      {sidesTraits(Method::Cssv, "cssv", {}, cssvMemory), createCssvMethod},
+      {sidesTraits(Method::Cpusv, "cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
+      {sidesTraits(Method::Hssv, "hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory, {O::HssvIds}), createHssvMethod},
+      {sidesTraits(Method::Gssv, "gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
+      {sidesTraits(Method::Vssv, "vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
+      {sidesTraits(Method::Tssv, "tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},
+      {stencilTraits(Method::TssvTriangleTwoPass, "tssv-triangle-two-pass", {F::TessellationShader, F::GeometryShader}, gssvMemory),
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Two); }},
-      {stencilTraits("tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),
+      {stencilTraits(Method::TssvTriangleSinglePass, "tssv-triangle-single-pass", {F::TessellationShader}, gssvMemory),
        [](const MethodSetup& s) { return createTssvTriangleMethod(s, TrianglePasses::Single); }},
-      {shadowMapTraits("sm", {O::SpotDirection, O::SpotFov}, smMemory), createSmMethod},
-      {shadowMapTraits("cube", {O::CubeCulling}, cubeMemory), createCubeMethod},
-      {shadowMapTraits("dpsm", {O::ParaboloidCulling}, dpsmMemory), createDpsmMethod},
-      {deviceTraits("ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching, O::MemoryBudget},
+      {shadowMapTraits(Method::Sm, "sm", {O::SpotDirection, O::SpotFov}, smMemory), createSmMethod},
+      {shadowMapTraits(Method::Cube, "cube", {O::CubeCulling}, cubeMemory), createCubeMethod},
+      {shadowMapTraits(Method::Dpsm, "dpsm", {O::ParaboloidCulling}, dpsmMemory), createDpsmMethod},
+      {deviceTraits(Method::Ptsv, "ptsv", MethodFamily::ViewSampleHierarchy, {}, {O::PtsvBranching, O::MemoryBudget},
                     ptsvMemoryEstimate),
        createPtsvMethod},
-      {deviceTraits("cptsv", MethodFamily::ViewSampleHierarchy, {},
+      {deviceTraits(Method::Cptsv, "cptsv", MethodFamily::ViewSampleHierarchy, {},
                     {O::PtsvBranching, O::CptsvMemoryReduction, O::MemoryBudget}, cptsvMemoryEstimate),
        createCptsvMethod},
-      {deviceTraits("mtsv", MethodFamily::ShadowVolume, {}, {}, mtsvMemoryEstimate), createMtsvMethod},
-      {deviceTraits("dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot},
+      {deviceTraits(Method::Mtsv, "mtsv", MethodFamily::ShadowVolume, {}, {}, mtsvMemoryEstimate), createMtsvMethod},
+      {deviceTraits(Method::Dpsv, "dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot},
                     {O::DpsvTraversal, O::DpsvCoherent, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
-      {deviceTraits("dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
-      {deviceTraits("ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold}, oftsMemoryEstimate), createOftsMethod},
+      {deviceTraits(Method::Dpm, "dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
+      {deviceTraits(Method::Ofts, "ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold}, oftsMemoryEstimate), createOftsMethod},
   });
   return entries;
 }
@@ -171,9 +171,7 @@ std::vector<DeviceFeature> missingFeatures(const Context& context, const MethodT
 std::unique_ptr<ShadowMethod> createMethod(const Context& context, SceneResources& scene, const GBufferPass& gbuffer,
                                            const MethodOptions& options) {
   const MethodTraits& traits = findMethod(options.method);
-  const MethodEntry* entry = nullptr;
-  for (const MethodEntry& e : methodRegistry())
-    if (e.traits.name == traits.name) entry = &e;
+  const MethodEntry* entry = &methodRegistry().at(uint32_t(options.method));
   if (!entry->create)
     throw InputError(input::kMethod, fmt::format("method {} runs on the CPU, not on a Vulkan device", traits.name));
   for (const OptionSchema& schema : methodOptionSchemas()) {

@@ -16,7 +16,7 @@ struct MethodEntry {
 // In the order methodTraits() lists them.
 const std::vector<MethodEntry>& methodRegistry();
 
-// Throws InputError(input::kMethod, ...) for an unknown or CPU method, OptionError for a non-default
+// Throws InputError(input::kMethod, ...) for a CPU method (rt-cpu), OptionError for a non-default
 // value of an option the method does not take or a value of one it takes that setOptionValue()
 // refuses, and UnsupportedError
 // ("method <name> needs <feature>") for a device feature it lacks.

@@ -30,7 +30,12 @@ bool MethodTraits::takes(MethodOption option) const {
 const std::vector<MethodTraits>& methodTraits() {
   static const std::vector<MethodTraits> traits = [] {
     std::vector<MethodTraits> t;
-    for (const MethodEntry& entry : methodRegistry()) t.push_back(entry.traits);
+    for (const MethodEntry& entry : methodRegistry()) {
+      if (uint32_t(entry.traits.method) != t.size())
+        throw std::logic_error("method " + entry.traits.name + " is out of the order of enum Method");
+      t.push_back(entry.traits);
+    }
+    if (t.size() != kMethodCount) throw std::logic_error("a method of enum Method has no row in the registry");
     return t;
   }();
   return traits;
@@ -44,6 +49,12 @@ const std::vector<std::string>& methodNames() {
   }();
   return names;
 }
+
+const MethodTraits& findMethod(Method method) { return methodTraits().at(uint32_t(method)); }
+
+const std::string& methodName(Method method) { return findMethod(method).name; }
+
+Method parseMethod(const std::string& name) { return findMethod(name).method; }
 
 const MethodTraits& findMethod(const std::string& name) {
   for (const MethodTraits& t : methodTraits())

@@ -106,7 +106,7 @@ ShadowVolumePass::ShadowVolumePass(const MethodSetup& setup, const AdjacencyBuff
       floatCounterPossible_(counterChoice_ == StencilOptions::VolumeCounter::Float ||
                             (counterChoice_ == StencilOptions::VolumeCounter::Auto && setup.context.features().floatCounter &&
                              setup.scene.triangleCount() > kStencilCapacity)),
-      method_(setup.options.method),
+      method_(methodName(setup.options.method)),
       mask_(setup.context, setup.gbuffer) {
   const Context& context = setup.context;
   SOMBRA_CHECK(context.features().has(DeviceFeature::DepthClamp));

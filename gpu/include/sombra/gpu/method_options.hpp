@@ -16,6 +16,38 @@
 
 namespace sombra::gpu {
 
+// Every shadow method, in the order `sombra methods` lists them: rt-cpu, then the Vulkan methods.
+// Its name, traits and constructor are its row of one table, the registry behind methodTraits()
+// (methods.hpp), which holds the rows in the order of this enum.
+enum class Method : uint32_t {
+  RtCpu,
+  Rt,
+  Cssv,
+  Cpusv,
+  Hssv,
+  Gssv,
+  Vssv,
+  Tssv,
+  TssvTriangleTwoPass,
+  TssvTriangleSinglePass,
+  Sm,
+  Cube,
+  Dpsm,
+  Ptsv,
+  Cptsv,
+  Mtsv,
+  Dpsv,
+  Dpm,
+  Ofts,
+};
+// How many there are: the last enumerator + 1.
+inline constexpr uint32_t kMethodCount = uint32_t(Method::Ofts) + 1;
+
+// The method's name, MethodTraits::name: "rt-cpu", "rt", "tssv-triangle-two-pass", ...
+const std::string& methodName(Method method);
+// Throws InputError(input::kMethod, ...) listing the known methods when `name` is none of them.
+Method parseMethod(const std::string& name);
+
 // Options a method may take (MethodTraits::options). Each has one CLI flag taking a value.
 enum class MethodOption : uint32_t {
   Counting,
@@ -204,7 +236,7 @@ const char* toString(Timing timing);
 // A value other than the default of an option the method does not take (MethodTraits::options)
 // is an OptionError.
 struct MethodOptions {
-  std::string method = "rt";  // one of methodNames(), a Vulkan method
+  Method method = Method::Rt;  // the renderer runs the Vulkan methods, not rt-cpu
   StencilOptions stencil;
   ShadowMapOptions shadowMap;
   ViewSampleOptions viewSamples;

@@ -49,7 +49,8 @@ struct WorkloadSize {
 };
 
 struct MethodTraits {
-  std::string name;
+  Method method = Method::RtCpu;
+  std::string name;  // methodName(method)
   MethodFamily family = MethodFamily::ShadowVolume;
   bool precise = true;   // the mask equals the exact reference off shadow boundaries
   bool onDevice = true;  // false: runs on the CPU and needs no Vulkan device (rt-cpu)
@@ -71,6 +72,8 @@ struct MethodTraits {
 const std::vector<MethodTraits>& methodTraits();
 // The names of methodTraits(), in order.
 const std::vector<std::string>& methodNames();
+// The traits of `method`: methodTraits()[uint32_t(method)].
+const MethodTraits& findMethod(Method method);
 // Throws InputError(input::kMethod, ...) listing the known methods when `name` is none of them.
 const MethodTraits& findMethod(const std::string& name);
 
