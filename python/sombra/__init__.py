@@ -5,7 +5,7 @@ renders them into NumPy masks; ``compare``, ``methods`` and ``bench`` return wha
 commands of those names write. The guide is docs/PYTHON.md.
 
 Keyword arguments are the CLI's flags: ``counting="zfail"`` is ``--counting zfail``,
-``sm_size=2048`` is ``--sm-size 2048``, ``dpsv_coherent=False`` is ``--dpsv-coherent off``. They
+``sm_size=2048`` is ``--sm-size 2048``, ``dpsv_coherent=True`` is ``--dpsv-coherent on``. They
 are checked by the CLI's own option definitions, so a bad name or value raises ``InputError`` (a
 ``ValueError``) with the message the CLI prints; a method the device cannot run raises
 ``UnsupportedError`` (a ``RuntimeError``) naming the missing feature.

@@ -73,9 +73,9 @@ if "$sombra" render default --method dpsv --size 96x64 --out "$tmp/dpsv1" > /dev
    "$sombra" render default --method dpsv --size 96x64 --out "$tmp/dpsv2" > /dev/null &&
    "$sombra" render default --method dpsv --dpsv-traversal hybrid --size 96x64 --out "$tmp/dpsv-hybrid" > /dev/null &&
    "$sombra" render default --method dpsv --dpsv-traversal stackless --size 96x64 --out "$tmp/dpsv-stackless" > /dev/null &&
-   "$sombra" render default --method dpsv --dpsv-coherent off --size 96x64 --out "$tmp/dpsv-alone" > /dev/null &&
+   "$sombra" render default --method dpsv --dpsv-coherent on --size 96x64 --out "$tmp/dpsv-coherent" > /dev/null &&
    cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv2/mask.png" && cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-hybrid/mask.png" &&
-   cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-stackless/mask.png" && cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-alone/mask.png"; then pass
+   cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-stackless/mask.png" && cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-coherent/mask.png"; then pass
 else fail "dpsv masks differ between processes, traversals or --dpsv-coherent"; fi
 
 # Shadow maps render too, from every subcommand.

@@ -88,7 +88,7 @@ def test_a_camera_object_carries_its_field_of_view(scenes, renderer):
 
 @pytest.mark.parametrize("method, options, flags", [
     ("sm", {"spot_direction": (0.2, -1, 0.1), "spot_fov": 100.5}, ["--spot-direction", "0.2,-1,0.1", "--spot-fov", "100.5"]),
-    ("dpsv", {"dpsv_coherent": False, "warmup": 0}, ["--dpsv-coherent", "off", "--warmup", "0"]),
+    ("dpsv", {"dpsv_coherent": True, "warmup": 0}, ["--dpsv-coherent", "on", "--warmup", "0"]),
     ("cube", {"depth_bias": 2.5, "cube_culling": "none", "sm_depth_format": "d16"},
      ["--depth-bias", "2.5", "--cube-culling", "none", "--sm-depth-format", "d16"]),
 ])

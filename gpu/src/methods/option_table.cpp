@@ -206,8 +206,8 @@ std::vector<OptionRow> dpsvTable() {
                            "a short one that goes on stacklessly when full, or none (the mask is the same for each)"),
       onOff(O::DpsvCoherent, "dpsv-coherent", SOMBRA_MEMBER(dpsv.coherent),
             "dpsv: the samples of a subgroup traverse the top of the tree together, node by node, while the "
-            "traversal's stack lasts, each deciding only the nodes it visits alone (off: each sample alone); the "
-            "mask is the same for each"),
+            "traversal's stack lasts, each deciding only the nodes it visits alone (off, the default: each sample "
+            "alone, the faster on lavapipe); the mask is the same for each"),
   };
 }
 

@@ -115,7 +115,7 @@ struct DpsvOptions {
   enum class Traversal { Stack, Hybrid, Stackless };
 
   Traversal traversal = Traversal::Stack;
-  bool coherent = true;  // --dpsv-coherent: the samples of a subgroup traverse the tree's top together
+  bool coherent = false;  // --dpsv-coherent: the samples of a subgroup traverse the tree's top together
 };
 
 // The light-space grids (dpm, ofts).
