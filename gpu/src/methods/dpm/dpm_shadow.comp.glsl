@@ -8,7 +8,10 @@
 // within its error) are known to within pc.margin / 2. A sample known less well tests the lists
 // of every texel its error box meets instead (errorBoxTexels() of light_grid.glslh). A box over
 // more than kSpannedTexels texels a side, past the face, of unknown error, or a list that
-// overflowed, tests every triangle instead. Either way the mask is the every-triangle mask,
+// overflowed, tests every triangle instead. kSpannedTexels is 16 (ofts keeps 4, a pool node a
+// texel): a texel costs a list of a few triangles, every triangle thousands (on the anchor's first
+// three frames 4 left 32-54 samples a frame testing all 8,450 triangles, some 30% of the
+// decisions; 16 leaves 18-35). Either way the mask is the every-triangle mask,
 // whatever the grid.
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -34,6 +37,8 @@ layout(set = 0, binding = 9, r8) uniform writeonly image2DArray mask;
 
 #include "sombra/image/no_hit.h"
 
+const uint kSpannedTexels = 16u;
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(uvec2(pixel), uvec2(imageSize(positions))))) return;
@@ -48,7 +53,7 @@ void main() {
     vec2 uv = w.xy / w.z;
     float err = projectionError(w, sampleWError(s.delta));
     uvec2 first, last;
-    bool known = errorBoxTexels(uv, err, first, last);
+    bool known = errorBoxTexels(uv, err, kSpannedTexels, first, last);
     uint faceList = faceListIndex(face);
     uint tests = 0u, listed = 0u;  // kCountWork
     bool listsHold = known && !listOverflowed(faceList);
