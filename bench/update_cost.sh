@@ -6,8 +6,9 @@
 # SIZE (default 640x360), the scene moved before every frame (Session::updatePositions). Prints a
 # Markdown table per scene of the mean and max of the stage `update` (the wall time of the move:
 # uploads, adjacency, acceleration structure, the method made again), the frames whose update set
-# the method up again (stage `update_setup`), hssv's mean `octree_build` (its octree built again in
-# the frame after a move), the mean `shadow` (the method's GPU time per frame), in ms, and the
+# the method up again (stage `update_setup`), the frames in which hssv traversed its octree
+# (stage `edge_ranges`: none once the scene moved, brute force from then on), the mean `shadow`
+# (the method's GPU time per frame), in ms, and the
 # pixels differing from the exact referee over the frames checked (every 5th).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,15 +30,15 @@ import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 summary = json.load(open(sys.argv[2]))
 print(f"\n{sys.argv[3]}, {sys.argv[4]}, {sys.argv[5]} frames, {summary['device']}\n")
-print("| method | update mean ms | update max ms | set up again (frames) | octree_build mean ms | shadow mean ms | differing pixels |")
+print("| method | update mean ms | update max ms | set up again (frames) | hssv frames on its octree | shadow mean ms | differing pixels |")
 print("|---|---|---|---|---|---|---|")
 for c in summary["configurations"]:
     def values(quantity):
         return [float(r["value"]) for r in rows if r["label"] == c["label"] and r["quantity"] == quantity]
-    update, setup, octree = values("update"), values("update_setup"), values("octree_build")
+    update, setup, ranges = values("update"), values("update_setup"), values("edge_ranges")
     shadow = c["shadow_ms"]["mean"]
-    octree_ms = f"{sum(octree) / len(octree):.1f}" if octree else "-"
-    print(f"| {c['label']} | {sum(update) / len(update):.1f} | {max(update):.1f} | {len(setup)} | {octree_ms} | "
+    on_octree = str(len(ranges)) if c["label"].startswith("hssv") else "-"
+    print(f"| {c['label']} | {sum(update) / len(update):.1f} | {max(update):.1f} | {len(setup)} | {on_octree} | "
           f"{shadow:.2f} | {c['differing_pixels']} |")
 PY
 done

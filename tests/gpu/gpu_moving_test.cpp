@@ -52,6 +52,8 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
     gpu::Session session = renderer.open(scene, kWidth, kHeight, options);
     const gpu::Rendering still = session.render(view);
     EXPECT_EQ(still.stageMs.count(gpu::stage::kUpdate), 0u);
+    // Before any move hssv's light is in its octree's hierarchy: the path the move gives up.
+    if (method == "hssv") EXPECT_EQ(still.stageMs.count(gpu::stage::kEdgeRanges), 1u);
 
     Scene moved = scene;
     for (const double t : kTimes) {
@@ -61,8 +63,9 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
       const gpu::Rendering r = session.render(view);
       EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdate), 1u);
       EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdateSetUp), setUpAgain(method) ? 1u : 0u);
-      if (method == "hssv") {  // its octree built again for the moved scene, where the light is in it
-        EXPECT_EQ(r.stageMs.count(gpu::stage::kOctreeBuild), r.stageMs.count(gpu::stage::kEdgeRanges));
+      if (method == "hssv") {  // brute force once moved, its octree neither built again nor traversed
+        EXPECT_EQ(r.stageMs.count(gpu::stage::kOctreeBuild), 0u);
+        EXPECT_EQ(r.stageMs.count(gpu::stage::kEdgeRanges), 0u);
       }
       const ExactReferee referee(moved);
       const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());

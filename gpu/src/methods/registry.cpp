@@ -109,8 +109,8 @@ std::string positionUpdate(const std::string& method) {
     return "the BLAS refitted in place on the GPU to the moved positions (mode UPDATE, built again every 8th "
            "move), the TLAS of its one instance built again";
   if (method == "hssv")
-    return fmt::format("{}; the octree built again on the CPU in the next frame whose light is in it (stage "
-                       "octree_build), brute force for lights beyond it; {}",
+    return fmt::format("{}; the octree dropped: every light takes brute force from then on (no stage "
+                       "edge_ranges), as building it again costs more than it saves; {}",
                        kAdjacencyInPlace, kKeeps);
   if (method == "vssv") return fmt::format("{}, and its side slots; {}", kAdjacencyInPlace, kKeeps);
   if (method == "tssv") return fmt::format("{}, and its edge patches; {}", kAdjacencyInPlace, kKeeps);

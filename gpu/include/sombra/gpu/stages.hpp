@@ -77,6 +77,9 @@ inline constexpr const char* kShadowMapLayers = "shadow_map_layers";
 inline constexpr const char* kZFailLights = "z_fail_lights";
 // ofts: the light's faces covered, summed over the lights
 inline constexpr const char* kOftsActiveFaces = "ofts_active_faces";
+// hssv: the lights whose silhouette took brute force (beyond the octree and its outside hierarchy,
+// or any light once the scene has moved)
+inline constexpr const char* kHssvBruteForceLights = "hssv_brute_force_lights";
 
 // Work counters (MethodOptions::workCounters): each is a sum over the frame's samples and lights;
 // the names listed as histograms also give "<name>_p99" (WorkCounters::addCounts), and the ratios

@@ -94,9 +94,9 @@ class HssvMethod final : public ShadowMethod {
     silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
-  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy
-  // (after a move, the first time again), so that a scene only ever lit beyond them never pays for
-  // it; that frame has the CPU stage octree_build.
+  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
+  // so that a scene only ever lit beyond them never pays for it; that frame has the CPU stage
+  // octree_build.
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
                std::map<std::string, double>& cpuMs) override {
     if (path_ || pathTried_) return;
@@ -110,21 +110,18 @@ class HssvMethod final : public ShadowMethod {
       }
   }
 
-  // The adjacency buffers are moved in place; the octree, whose voxels' edge sets follow the
-  // positions, is dropped with its geometry and built again for the moved scene by the next
-  // prepare() whose light is in it (brute force for the lights beyond it, as ever).
+  // The adjacency buffers are moved in place. The octree's voxels' edge sets follow the positions,
+  // and building it again costs seconds on the CPU for a scene of 100k edges, more than brute force
+  // saves in many frames (Sec. 7.8: HSSV does not handle deformation): once the scene has moved,
+  // every light takes brute force (no stage edge_ranges; path benches count
+  // hssv_brute_force_lights) until the scene is opened again.
   bool updatesOnMove() const override { return true; }
   bool positionsMoved() override {
     if (!volumes_.positionsMoved()) return false;
-    // The sets over the old path's buffers go back to their pools before createPath()'s
-    // bindBuffers() replaces sets and pools.
     rangesStage_.set = vk::raii::DescriptorSet(nullptr);
     silhouetteStage_.set = vk::raii::DescriptorSet(nullptr);
     path_.reset();
-    pathTried_ = false;
-    geometry_ = OctreeGeometry(scene_.bounds(), octreeParameters().depth, octreeParameters().scale);
-    outside_ = OutsideGeometry(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
-                               octreeParameters().outsideFar);
+    pathTried_ = true;
     return true;
   }
 
@@ -153,8 +150,10 @@ class HssvMethod final : public ShadowMethod {
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
                                               SilhouetteParameters{frame.light, perCopy, path_->slotCount});
       cmd.dispatchIndirect(*path_->header.buffer, 0);
-    } else if (const uint32_t count = adjacency_.instanceCount; count > 0) {
-      bruteForce_.dispatch(cmd, BruteForceParameters{frame.light, count, perCopy}, (count + 63) / 64);
+    } else {
+      frame.counts[count::kHssvBruteForceLights] += 1.0;
+      if (const uint32_t count = adjacency_.instanceCount; count > 0)
+        bruteForce_.dispatch(cmd, BruteForceParameters{frame.light, count, perCopy}, (count + 63) / 64);
     }
     frame.mark(stage::kSilhouette);
     silhouetteVolume_.record(frame);
@@ -219,7 +218,7 @@ class HssvMethod final : public ShadowMethod {
   OctreeGeometry geometry_;
   OutsideGeometry outside_;          // as the octree's outside hierarchy has it
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
-  bool pathTried_ = false;          // createPath() ran, path_ or not
+  bool pathTried_ = false;          // createPath() ran, path_ or not, or the scene moved
   ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
   ComputeStage silhouetteStage_;
   uint32_t maxWorkGroups_ = 0;
