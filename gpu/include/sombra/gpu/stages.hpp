@@ -50,9 +50,9 @@ inline constexpr const char* kOftsResolve = "ofts_resolve";
 inline constexpr const char* kCameraCount = "camera_count";
 inline constexpr const char* kSilhouette = "silhouette";
 inline constexpr const char* kEdgeRanges = "edge_ranges";
-// hssv: the CPU build and upload of its octree, in the first frame whose light is in it (after
-// every move again)
-inline constexpr const char* kOctreeBuild = "octree_build";
+// hssv: the CPU build and upload of its octree, in the first frame whose light is in it (a CPU
+// stage, so its name ends in "_cpu" as Rendering::stageMs says)
+inline constexpr const char* kOctreeBuild = "octree_build_cpu";
 inline constexpr const char* kSides = "sides";
 inline constexpr const char* kCaps = "caps";
 inline constexpr const char* kMask = "mask";

@@ -96,7 +96,7 @@ class HssvMethod final : public ShadowMethod {
 
   // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
   // so that a scene only ever lit beyond them never pays for it; that frame has the CPU stage
-  // octree_build.
+  // octree_build_cpu.
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
                std::map<std::string, double>& cpuMs) override {
     if (path_ || pathTried_) return;
