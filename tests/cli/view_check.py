@@ -47,7 +47,9 @@ def colours_at(image, where):
     return {tuple(int(c) for c in image[y, x]) for y, x in zip(*np.nonzero(where))}
 
 
-def check_same(shot_path, shaded_path, mask_path):
+def shot_and_render(shot_path, shaded_path, mask_path):
+    """The screenshot, the render's shaded image and its shadow (mask 0), of one size, the mask
+    holding both shadow and light (else a comparison would say nothing)."""
     shot, shaded = rgb(shot_path), rgb(shaded_path)
     mask = np.asarray(Image.open(mask_path).convert("L"))
     if shot.shape != shaded.shape:
@@ -55,6 +57,11 @@ def check_same(shot_path, shaded_path, mask_path):
     shadow = mask == 0
     if not shadow.any() or shadow.all():
         sys.exit("the render's mask has no shadow or nothing lit: the comparison would say nothing")
+    return shot, shaded, shadow
+
+
+def check_same(shot_path, shaded_path, mask_path):
+    shot, shaded, shadow = shot_and_render(shot_path, shaded_path, mask_path)
     differing = np.any(shot != shaded, axis=2)
     if differing.any():
         sys.exit(f"{int(differing.sum())} pixels differ from the headless render, "
@@ -63,13 +70,7 @@ def check_same(shot_path, shaded_path, mask_path):
 
 
 def check_recorded(shot_path, shaded_path, mask_path, render_json):
-    shot, shaded = rgb(shot_path), rgb(shaded_path)
-    mask = np.asarray(Image.open(mask_path).convert("L"))
-    if shot.shape != shaded.shape:
-        sys.exit(f"screenshot {shot.shape[1]}x{shot.shape[0]}, render {shaded.shape[1]}x{shaded.shape[0]}")
-    shadow = mask == 0
-    if not shadow.any() or shadow.all():
-        sys.exit("the render's mask has no shadow or nothing lit: the comparison would say nothing")
+    shot, shaded, shadow = shot_and_render(shot_path, shaded_path, mask_path)
     redecided = sum(light["redecided_pixels"] for light in json.load(open(render_json))["per_light"])
     differing = np.any(shot != shaded, axis=2)
     if int(differing.sum()) > redecided or (differing & ~shadow).any():
