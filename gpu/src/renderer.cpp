@@ -1,7 +1,6 @@
 #include "sombra/gpu/renderer.hpp"
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -26,6 +25,7 @@
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
+#include "sombra/util/timer.hpp"
 #include "stage_timer.hpp"
 #include "view.hpp"
 
@@ -162,9 +162,9 @@ class FrameLoop {
     gbuffer_.positionsMoved();
     if (method_ && !method_->positionsMoved()) method_.reset();
     if (method_) return std::nullopt;
-    const auto start = std::chrono::steady_clock::now();
+    const Timer setUp;
     method_ = createMethod(context_, scene_, gbuffer_, options_);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return setUp.milliseconds();
   }
 
   // Waits for every submitted frame and collects its times.
@@ -613,7 +613,7 @@ void Session::resize(uint32_t width, uint32_t height) {
 }
 
 double Session::updatePositions(std::span<const glm::vec3> positions) {
-  const auto start = std::chrono::steady_clock::now();
+  const Timer update;
   Impl& s = *impl_;
   SceneResources::checkPositions(positions, s.scene->scene().positions.size());
   const uint32_t lights = s.loop->lightCount();
@@ -625,7 +625,7 @@ double Session::updatePositions(std::span<const glm::vec3> positions) {
   if (!shared) {
     s.setUpMs = s.loop->updatePositions(positions);
   } else {
-    const auto setUpStart = std::chrono::steady_clock::now();
+    const Timer setUp;
     Scene moved;
     moved.positions.assign(positions.begin(), positions.end());
     moved.triangles = s.scene->scene().triangles;
@@ -634,9 +634,9 @@ double Session::updatePositions(std::span<const glm::vec3> positions) {
     s.loop.reset();
     s.scene = std::move(fresh);
     s.remake(lights);
-    s.setUpMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setUpStart).count();
+    s.setUpMs = setUp.milliseconds();
   }
-  s.updateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.updateMs = update.milliseconds();
   return *s.updateMs;
 }
 

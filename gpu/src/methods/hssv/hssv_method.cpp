@@ -1,7 +1,6 @@
 #include "methods/hssv/hssv_method.hpp"
 
 #include <array>
-#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "sombra/octree/geometry.hpp"
 #include "sombra/octree/instance_planes.hpp"
 #include "sombra/octree/outside_geometry.hpp"
+#include "sombra/util/timer.hpp"
 #include "stencil/silhouette_volume.hpp"
 
 namespace sombra::gpu {
@@ -102,10 +102,9 @@ class HssvMethod final : public ShadowMethod {
     if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
       if (lowestNode(light, true)) {
-        const auto start = std::chrono::steady_clock::now();
+        const Timer build;
         createPath();
-        cpuMs[stage::kOctreeBuild] +=
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        cpuMs[stage::kOctreeBuild] += build.milliseconds();
         return;
       }
   }
