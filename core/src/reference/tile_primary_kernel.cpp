@@ -15,7 +15,9 @@
 //
 // The samples: PinholeRays::direction() and samplePosition()'s double path (sample_position.hpp)
 // computed lane by lane with the same operations in the same order, so every value is the one
-// the scalar code gives; facingNormal() from each triangle's float normal and its unit normal.
+// the scalar code gives (samplePlane() once per distinct triangle of the tile, or, where the rays
+// meet many, lane by lane from each ray's own triangle); facingNormal() from each triangle's float
+// normal and its unit normal.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "reference/tile_primary_kernel.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
@@ -213,27 +215,67 @@ void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, con
   }
 }
 
-// sampleOnPlane() and sampleInDouble()'s test for the lanes i.. of one vector of rays that all
-// meet the same plane: lanes in `take` get their positions and whether each is precise.
+// samplePlane() lane by lane: each lane the plane of its own triangle.
 template <class DD>
-HWY_INLINE void SampleLanes(DD dd, const SamplePlane& plane, const double* origin, const float* const dir[3], size_t i,
-                            uint32_t take, float* px, float* py, float* pz, float* precise) {
+struct PlaneLanes {
+  hn::Vec<DD> n[3], m[3], offset, offsetMagnitude;
+};
+
+// samplePlane() of the triangles whose corners (in double) the lanes of c hold, by its operations
+// in its order.
+template <class DD, class VD = hn::Vec<DD>>
+HWY_INLINE PlaneLanes<DD> PlaneOfCorners(DD dd, const VD (&c)[3][3], const double* origin) {
+  const auto e1x = hn::Sub(c[1][0], c[0][0]), e1y = hn::Sub(c[1][1], c[0][1]), e1z = hn::Sub(c[1][2], c[0][2]);
+  const auto e2x = hn::Sub(c[2][0], c[0][0]), e2y = hn::Sub(c[2][1], c[0][1]), e2z = hn::Sub(c[2][2], c[0][2]);
+  PlaneLanes<DD> p;
+  p.n[0] = hn::Sub(hn::Mul(e1y, e2z), hn::Mul(e1z, e2y));
+  p.n[1] = hn::Sub(hn::Mul(e1z, e2x), hn::Mul(e1x, e2z));
+  p.n[2] = hn::Sub(hn::Mul(e1x, e2y), hn::Mul(e1y, e2x));
+  p.m[0] = hn::Add(hn::Abs(hn::Mul(e1y, e2z)), hn::Abs(hn::Mul(e1z, e2y)));
+  p.m[1] = hn::Add(hn::Abs(hn::Mul(e1z, e2x)), hn::Abs(hn::Mul(e1x, e2z)));
+  p.m[2] = hn::Add(hn::Abs(hn::Mul(e1x, e2y)), hn::Abs(hn::Mul(e1y, e2x)));
+  const auto cx = hn::Sub(c[0][0], hn::Set(dd, origin[0])), cy = hn::Sub(c[0][1], hn::Set(dd, origin[1]));
+  const auto cz = hn::Sub(c[0][2], hn::Set(dd, origin[2]));
+  p.offset = hn::Add(hn::Add(hn::Mul(p.n[0], cx), hn::Mul(p.n[1], cy)), hn::Mul(p.n[2], cz));
+  p.offsetMagnitude =
+      hn::Add(hn::Add(hn::Mul(p.m[0], hn::Abs(cx)), hn::Mul(p.m[1], hn::Abs(cy))), hn::Mul(p.m[2], hn::Abs(cz)));
+  return p;
+}
+
+// One triangle's samplePlane() in every lane.
+template <class DD>
+HWY_INLINE PlaneLanes<DD> PlaneOfTriangle(DD dd, const SamplePlane& plane) {
+  PlaneLanes<DD> p;
+  for (int k = 0; k < 3; ++k) p.n[k] = hn::Set(dd, plane.n[k]), p.m[k] = hn::Set(dd, plane.m[k]);
+  p.offset = hn::Set(dd, plane.offset);
+  p.offsetMagnitude = hn::Set(dd, plane.offsetMagnitude);
+  return p;
+}
+
+// sampleOnPlane() and sampleInDouble()'s test for the rays i.. of one vector, each lane on its
+// plane: lanes in `take` get their positions and whether each is precise.
+template <class DD>
+HWY_INLINE void SampleLanes(DD dd, const PlaneLanes<DD>& plane, const double* origin, const float* const dir[3],
+                            size_t i, hn::Mask<hn::Rebind<float, DD>> take, float* px, float* py, float* pz,
+                            float* precise) {
   const hn::Rebind<float, DD> dh;
+  const auto nx = plane.n[0], ny = plane.n[1], nz = plane.n[2];
+  const auto mx = plane.m[0], my = plane.m[1], mz = plane.m[2];
+  const auto offset = plane.offset, offsetMagnitude = plane.offsetMagnitude;
+  const auto ox = hn::Set(dd, origin[0]), oy = hn::Set(dd, origin[1]), oz = hn::Set(dd, origin[2]);
+  // sampleOnPlane().
   const auto dx = hn::PromoteTo(dd, hn::LoadU(dh, dir[0] + i)), dy = hn::PromoteTo(dd, hn::LoadU(dh, dir[1] + i));
   const auto dz = hn::PromoteTo(dd, hn::LoadU(dh, dir[2] + i));
-  const auto nx = hn::Set(dd, plane.n[0]), ny = hn::Set(dd, plane.n[1]), nz = hn::Set(dd, plane.n[2]);
-  const auto mx = hn::Set(dd, plane.m[0]), my = hn::Set(dd, plane.m[1]), mz = hn::Set(dd, plane.m[2]);
-  const auto ox = hn::Set(dd, origin[0]), oy = hn::Set(dd, origin[1]), oz = hn::Set(dd, origin[2]);
   const auto along = hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz));
   const auto alongMagnitude =
       hn::Add(hn::Add(hn::Mul(mx, hn::Abs(dx)), hn::Mul(my, hn::Abs(dy))), hn::Mul(mz, hn::Abs(dz)));
-  const auto s = hn::Div(hn::Set(dd, plane.offset), along);
+  const auto s = hn::Div(offset, along);
   const auto qx = hn::Add(ox, hn::Mul(s, dx)), qy = hn::Add(oy, hn::Mul(s, dy)), qz = hn::Add(oz, hn::Mul(s, dz));
   const auto u = hn::Set(dd, kRoundoff);
-  const auto relative =
-      hn::Mul(u, hn::Add(hn::Add(hn::Set(dd, kOffsetUnits * plane.offsetMagnitude / std::abs(plane.offset)),
-                                 hn::Div(hn::Mul(hn::Set(dd, kAlongUnits), alongMagnitude), hn::Abs(along))),
-                         hn::Set(dd, 3.0)));
+  const auto relative = hn::Mul(
+      u, hn::Add(hn::Add(hn::Div(hn::Mul(hn::Set(dd, kOffsetUnits), offsetMagnitude), hn::Abs(offset)),
+                         hn::Div(hn::Mul(hn::Set(dd, kAlongUnits), alongMagnitude), hn::Abs(along))),
+                 hn::Set(dd, 3.0)));
   const auto reach = hn::Max(hn::Abs(hn::Mul(s, dx)), hn::Max(hn::Abs(hn::Mul(s, dy)), hn::Abs(hn::Mul(s, dz))));
   const auto size = hn::Max(hn::Abs(qx), hn::Max(hn::Abs(qy), hn::Abs(qz)));
   const auto error = hn::Add(hn::Mul(reach, relative), hn::Mul(hn::Mul(hn::Set(dd, 2.0), u), size));
@@ -246,13 +288,25 @@ HWY_INLINE void SampleLanes(DD dd, const SamplePlane& plane, const double* origi
                                   hn::BitCast(dh, hn::ShiftLeft<23>(hn::Sub(exponent, hn::Set(duh, 23u)))),
                                   hn::Set(dh, 0x1p-126f));
   const auto ok = hn::Le(error, hn::Mul(hn::Set(dd, 0.5), hn::PromoteTo(dd, ulp)));
-  uint8_t takeBits[8] = {};
-  std::memcpy(takeBits, &take, sizeof take);
-  const auto mine = hn::LoadMaskBits(dh, takeBits);
-  hn::BlendedStore(fx, mine, dh, px + i);
-  hn::BlendedStore(fy, mine, dh, py + i);
-  hn::BlendedStore(fz, mine, dh, pz + i);
-  hn::BlendedStore(hn::DemoteTo(dh, hn::IfThenElseZero(ok, hn::Set(dd, 1.0))), mine, dh, precise + i);
+  hn::BlendedStore(fx, take, dh, px + i);
+  hn::BlendedStore(fy, take, dh, py + i);
+  hn::BlendedStore(fz, take, dh, pz + i);
+  hn::BlendedStore(hn::DemoteTo(dh, hn::IfThenElseZero(ok, hn::Set(dd, 1.0))), take, dh, precise + i);
+}
+
+// Tiles whose rays change triangle from one ray to the next at least this often take the lane
+// by lane samples (a per-triangle pass costs about one lane-by-lane vector of rays).
+constexpr uint32_t kLaneSamplesAt = 16;
+
+// How often ray i + 1 of a tile meets another triangle (or none) than ray i.
+HWY_INLINE uint32_t SlotChanges(const uint32_t* slot) {
+  const hn::CappedTag<uint32_t, 16> du;
+  const size_t n = hn::Lanes(du);
+  uint32_t changes = 0;
+  for (uint32_t i = 0; i + n < kRays; i += uint32_t(n))
+    changes += uint32_t(hn::CountTrue(du, hn::Ne(hn::Load(du, slot + i), hn::LoadU(du, slot + i + 1))));
+  for (uint32_t i = uint32_t(kRays - n); i + 1 < kRays; ++i) changes += slot[i] != slot[i + 1];
+  return changes;
 }
 
 void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, uint32_t x0, uint32_t y0,
@@ -291,76 +345,129 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
   alignas(64) uint32_t slot[kRays];
   TraceRays(bvh, view.origin, dx, dy, dz, tHit, slot, counters);
 
-  // The distinct triangles hit, and each ray's.
+  // Per ray: the scene triangle hit, the sample on its plane (samplePosition()'s double path) and
+  // the normal (facingNormal()). A tile of few distinct triangles computes each one's plane once;
+  // one of many (each ray near its own) computes them lane by lane. Both give the same bits.
   const TriangleBvh::Triangle* triangles = bvh.triangles();
-  uint32_t unique[kRays];
-  uint64_t lanesOf[kRays];
-  uint32_t uniqueCount = 0;
   alignas(64) uint32_t triangle[kRays];
-  {
-    const hn::RebindToUnsigned<decltype(df)> du;
-    uint64_t left = 0;  // rays with a hit not yet given to a distinct triangle
-    for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
-      const auto hit = hn::Ne(hn::Load(du, slot + i), hn::Set(du, TriangleBvh::kNoTriangle));
-      uint8_t bits[8] = {};
-      hn::StoreMaskBits(du, hit, bits);
-      uint64_t lanes = 0;
-      std::memcpy(&lanes, bits, sizeof bits);
-      left |= lanes << i;
-      hn::Store(hn::Set(du, TriangleBvh::kNoTriangle), du, triangle + i);
-    }
-    while (left) {
-      const uint32_t s = slot[__builtin_ctzll(left)];
-      const auto same = hn::Set(du, s), id = hn::Set(du, triangles[s].id);
-      uint64_t lanes = 0;
-      for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
-        const auto mine = hn::Eq(hn::Load(du, slot + i), same);
-        uint8_t bits[8] = {};
-        hn::StoreMaskBits(du, mine, bits);
-        uint64_t chunk = 0;
-        std::memcpy(&chunk, bits, sizeof bits);
-        lanes |= chunk << i;
-        hn::Store(hn::IfThenElse(mine, id, hn::Load(du, triangle + i)), du, triangle + i);
-      }
-      unique[uniqueCount] = s;
-      lanesOf[uniqueCount++] = lanes;
-      left &= ~lanes;
-    }
-  }
-  // Per distinct triangle: the samples of its rays (samplePosition()'s double path) and their
-  // normals (facingNormal()).
   alignas(64) float px[kRays] = {}, py[kRays] = {}, pz[kRays] = {}, nx[kRays] = {}, ny[kRays] = {}, nz[kRays] = {};
   alignas(64) float precise[kRays] = {};
-  {
+  if (SlotChanges(slot) < kLaneSamplesAt) {
+    // The distinct triangles hit, and each ray's.
+    uint32_t unique[kRays];
+    uint64_t lanesOf[kRays];
+    uint32_t uniqueCount = 0;
+    {
+      const hn::RebindToUnsigned<decltype(df)> du;
+      uint64_t left = 0;  // rays with a hit not yet given to a distinct triangle
+      for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+        const auto hit = hn::Ne(hn::Load(du, slot + i), hn::Set(du, TriangleBvh::kNoTriangle));
+        uint8_t bits[8] = {};
+        hn::StoreMaskBits(du, hit, bits);
+        uint64_t lanes = 0;
+        std::memcpy(&lanes, bits, sizeof bits);
+        left |= lanes << i;
+        hn::Store(hn::Set(du, TriangleBvh::kNoTriangle), du, triangle + i);
+      }
+      while (left) {
+        const uint32_t s = slot[__builtin_ctzll(left)];
+        const auto same = hn::Set(du, s), id = hn::Set(du, triangles[s].id);
+        uint64_t lanes = 0;
+        for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+          const auto mine = hn::Eq(hn::Load(du, slot + i), same);
+          uint8_t bits[8] = {};
+          hn::StoreMaskBits(du, mine, bits);
+          uint64_t chunk = 0;
+          std::memcpy(&chunk, bits, sizeof bits);
+          lanes |= chunk << i;
+          hn::Store(hn::IfThenElse(mine, id, hn::Load(du, triangle + i)), du, triangle + i);
+        }
+        unique[uniqueCount] = s;
+        lanesOf[uniqueCount++] = lanes;
+        left &= ~lanes;
+      }
+    }
+    // Per distinct triangle: the samples of its rays (samplePosition()'s double path) and their
+    // normals (facingNormal()).
+    {
+      const hn::CappedTag<double, 8> dd;
+      const hn::Rebind<float, decltype(dd)> dh;
+      const size_t lanes = hn::Lanes(dd);
+      const double origin[3] = {view.origin[0], view.origin[1], view.origin[2]};
+      const glm::vec3 o(view.origin[0], view.origin[1], view.origin[2]);
+      const float* const dirs[3] = {dx, dy, dz};
+      for (uint32_t u = 0; u < uniqueCount; ++u) {
+        const TriangleBvh::Triangle& tri = triangles[unique[u]];
+        const auto corner = [&](int c) { return glm::vec3(tri.corner[c][0], tri.corner[c][1], tri.corner[c][2]); };
+        const SamplePlane plane = samplePlane(o, corner(0), corner(1), corner(2));
+        const uint64_t mask = lanesOf[u];
+        for (size_t i = 0; i < kRays; i += lanes) {
+          const uint32_t take = uint32_t((mask >> i) & ((1ull << lanes) - 1ull));
+          if (!take) continue;
+          uint8_t takeBits[8] = {};
+          std::memcpy(takeBits, &take, sizeof take);
+          SampleLanes(dd, PlaneOfTriangle(dd, plane), origin, dirs, i, hn::LoadMaskBits(dh, takeBits), px, py, pz,
+                      precise);
+        }
+        const float* face = target.faceNormal + 3 * size_t(tri.id);
+        const float* unit = target.unitNormal + 3 * size_t(tri.id);
+        const auto fx = hn::Set(df, face[0]), fy = hn::Set(df, face[1]), fz = hn::Set(df, face[2]);
+        const auto ux = hn::Set(df, unit[0]), uy = hn::Set(df, unit[1]), uz = hn::Set(df, unit[2]);
+        for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
+          if (((mask >> i) & ((n >= 64 ? 0ull : 1ull << n) - 1ull)) == 0) continue;
+          const auto x = hn::Load(df, dx + i), y = hn::Load(df, dy + i), z = hn::Load(df, dz + i);
+          const auto dot = hn::Add(hn::Add(hn::Mul(fx, x), hn::Mul(fy, y)), hn::Mul(fz, z));
+          const auto flip = hn::Gt(dot, hn::Zero(df));
+          const auto mine = hn::RebindMask(df, hn::Eq(hn::Load(hn::RebindToUnsigned<decltype(df)>(), slot + i),
+                                                     hn::Set(hn::RebindToUnsigned<decltype(df)>(), unique[u])));
+          hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(ux), ux), hn::Load(df, nx + i)), df, nx + i);
+          hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uy), uy), hn::Load(df, ny + i)), df, ny + i);
+          hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uz), uz), hn::Load(df, nz + i)), df, nz + i);
+        }
+      }
+    }
+  } else {
     const hn::CappedTag<double, 8> dd;
+    const hn::Rebind<float, decltype(dd)> dh;
+    const hn::RebindToUnsigned<decltype(dh)> duh;
+    const hn::RebindToSigned<decltype(dh)> dih;
     const size_t lanes = hn::Lanes(dd);
     const double origin[3] = {view.origin[0], view.origin[1], view.origin[2]};
-    const glm::vec3 o(view.origin[0], view.origin[1], view.origin[2]);
     const float* const dirs[3] = {dx, dy, dz};
-    for (uint32_t u = 0; u < uniqueCount; ++u) {
-      const TriangleBvh::Triangle& tri = triangles[unique[u]];
-      const auto corner = [&](int c) { return glm::vec3(tri.corner[c][0], tri.corner[c][1], tri.corner[c][2]); };
-      const SamplePlane plane = samplePlane(o, corner(0), corner(1), corner(2));
-      const uint64_t mask = lanesOf[u];
-      for (size_t i = 0; i < kRays; i += lanes) {
-        const uint32_t take = uint32_t((mask >> i) & ((1ull << lanes) - 1ull));
-        if (take) SampleLanes(dd, plane, origin, dirs, i, take, px, py, pz, precise);
+    static_assert(sizeof(TriangleBvh::Triangle) == 16 * sizeof(float));
+    const float* base = reinterpret_cast<const float*>(triangles);
+    const uint32_t* baseBits = reinterpret_cast<const uint32_t*>(triangles);
+    const auto none = hn::Set(duh, TriangleBvh::kNoTriangle);
+    for (size_t i = 0; i < kRays; i += lanes) {
+      const auto slots = hn::LoadU(duh, slot + i);
+      const auto hit = hn::Ne(slots, none);
+      const auto hitF = hn::RebindMask(dh, hit);
+      if (hn::AllFalse(duh, hit)) {
+        hn::StoreU(none, duh, triangle + i);
+        continue;
       }
-      const float* face = target.faceNormal + 3 * size_t(tri.id);
-      const float* unit = target.unitNormal + 3 * size_t(tri.id);
-      const auto fx = hn::Set(df, face[0]), fy = hn::Set(df, face[1]), fz = hn::Set(df, face[2]);
-      const auto ux = hn::Set(df, unit[0]), uy = hn::Set(df, unit[1]), uz = hn::Set(df, unit[2]);
-      for (uint32_t i = 0; i < kRays; i += uint32_t(n)) {
-        if (((mask >> i) & ((n >= 64 ? 0ull : 1ull << n) - 1ull)) == 0) continue;
-        const auto x = hn::Load(df, dx + i), y = hn::Load(df, dy + i), z = hn::Load(df, dz + i);
-        const auto dot = hn::Add(hn::Add(hn::Mul(fx, x), hn::Mul(fy, y)), hn::Mul(fz, z));
-        const auto flip = hn::Gt(dot, hn::Zero(df));
-        const auto mine = hn::RebindMask(df, hn::Eq(hn::Load(hn::RebindToUnsigned<decltype(df)>(), slot + i),
-                                                   hn::Set(hn::RebindToUnsigned<decltype(df)>(), unique[u])));
-        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(ux), ux), hn::Load(df, nx + i)), df, nx + i);
-        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uy), uy), hn::Load(df, ny + i)), df, ny + i);
-        hn::Store(hn::IfThenElse(mine, hn::IfThenElse(flip, hn::Neg(uz), uz), hn::Load(df, nz + i)), df, nz + i);
-      }
+      // Missing lanes read triangle 0.
+      const auto offset = hn::BitCast(dih, hn::ShiftLeft<4>(hn::IfThenElseZero(hit, slots)));
+      hn::Vec<decltype(dd)> c[3][3];
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) c[j][k] = hn::PromoteTo(dd, hn::GatherIndex(dh, base + 3 * j + k, offset));
+      const auto ids = hn::GatherIndex(duh, baseBits + 9, offset);
+      hn::StoreU(hn::IfThenElse(hit, ids, none), duh, triangle + i);
+      SampleLanes(dd, PlaneOfCorners(dd, c, origin), origin, dirs, i, hitF, px, py, pz, precise);
+      // facingNormal() from the triangle's float normal and unit normal.
+      const auto normalIndex = hn::BitCast(dih, hn::Mul(hn::IfThenElseZero(hit, ids), hn::Set(duh, 3u)));
+      const auto fx = hn::GatherIndex(dh, target.faceNormal, normalIndex);
+      const auto fy = hn::GatherIndex(dh, target.faceNormal + 1, normalIndex);
+      const auto fz = hn::GatherIndex(dh, target.faceNormal + 2, normalIndex);
+      const auto ux = hn::GatherIndex(dh, target.unitNormal, normalIndex);
+      const auto uy = hn::GatherIndex(dh, target.unitNormal + 1, normalIndex);
+      const auto uz = hn::GatherIndex(dh, target.unitNormal + 2, normalIndex);
+      const auto x = hn::LoadU(dh, dx + i), y = hn::LoadU(dh, dy + i), z = hn::LoadU(dh, dz + i);
+      const auto dot = hn::Add(hn::Add(hn::Mul(fx, x), hn::Mul(fy, y)), hn::Mul(fz, z));
+      const auto flip = hn::Gt(dot, hn::Zero(dh));
+      hn::BlendedStore(hn::IfThenElse(flip, hn::Neg(ux), ux), hitF, dh, nx + i);
+      hn::BlendedStore(hn::IfThenElse(flip, hn::Neg(uy), uy), hitF, dh, ny + i);
+      hn::BlendedStore(hn::IfThenElse(flip, hn::Neg(uz), uz), hitF, dh, nz + i);
     }
   }
   // Write the tile's pixels row by row; note the ones the vectors cannot finish.
