@@ -138,7 +138,8 @@ void traceGBufferTile(const TriangleBvh& bvh, const GBufferTileView& view, uint3
 // The shadow tile of the 8x8 pixels from (x0, y0) of a G-buffer: its surface samples (background
 // skipped) in row order relative to the light's anchor, own = duplicateClass[triangle], the
 // samples' error the largest sampleUlp(); pixel[i] is ray i's pixel index (`pixel` holds
-// kTileRays entries; those past the rays may be overwritten).
+// kTileRays entries; those past the rays may be overwritten). A tile of background only gets
+// count 0 and nothing else.
 void gatherShadowTile(const glm::vec3* position, const uint32_t* triangle, uint32_t width, uint32_t height,
                       uint32_t x0, uint32_t y0, const ShadowLight& light, const uint32_t* duplicateClass,
                       ShadowTile& tile, uint32_t* pixel);

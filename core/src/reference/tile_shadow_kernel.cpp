@@ -545,6 +545,22 @@ void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, u
   const hn::CappedTag<float, kSide> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const size_t n = hn::Lanes(df);
+  const uint32_t rows = std::min(kSide, height - y0), columns = std::min(kSide, width - x0);
+  // Most tiles of a small object's view see only background: those end here.
+  {
+    const auto noHit = hn::Set(du, GBuffer::kNoHit);
+    bool surface = false;
+    for (uint32_t row = 0; row < rows && !surface; ++row) {
+      const uint32_t* ids = triangle + size_t(y0 + row) * width + x0;
+      uint32_t c = 0;
+      for (; c + n <= columns; c += uint32_t(n)) surface |= !hn::AllTrue(du, hn::Eq(hn::LoadU(du, ids + c), noHit));
+      for (; c < columns; ++c) surface |= ids[c] != GBuffer::kNoHit;
+    }
+    if (!surface) {
+      tile.count = 0;
+      return;
+    }
+  }
   // A directional light's anchor is the first sample: found first.
   float anchor[3] = {light.point[0], light.point[1], light.point[2]};
   if (light.directional) {
@@ -562,7 +578,6 @@ void GatherShadowTileImpl(const glm::vec3* position, const uint32_t* triangle, u
   const auto noHit = hn::Set(du, GBuffer::kNoHit);
   auto biggest = hn::Zero(df);
   uint32_t count = 0;
-  const uint32_t rows = std::min(kSide, height - y0), columns = std::min(kSide, width - x0);
   for (uint32_t row = 0; row < rows; ++row) {
     const size_t first = size_t(y0 + row) * width + x0;
     for (uint32_t c = 0; c < columns; c += uint32_t(n)) {
