@@ -9,6 +9,18 @@
 // triangle that shadows the sample; a sample that no triangle shadows for sure but one may is in
 // doubt. The sample is its exact position's box (sampleBounds()) and depth bound throughout.
 //
+// A float pass, the exact decisions after it. At a capping node the traversal classifies the box
+// against the triangle's frustum (classifyBounds()) from the planes on its way down: the node is
+// reached only through the triangle's three edge nodes, each inside node visited unless the box is
+// surely outside the edge's plane, so the frustum's box is outside only by the capping plane and
+// inside where it is surely inside that one and, as the way down recorded, the three edge planes
+// (kEdgesInside). A triangle the box straddles waits in a short list (kPendingSize) for its exact
+// decision (sampleDecision()), taken once the traversal is done or the list full: the traversal
+// goes on past it as past a lit one and stops at a triangle whose frustum holds the box. It visits
+// the nodes of the traversal that decides each triangle on reaching it, and more only where one of
+// the waiting triangles shadows the sample: the verdict is the same. The loop keeps no state of
+// the exact decisions (SampleView), which run for the lanes of a subgroup together.
+//
 // Stack, stackless and hybrid traversals (Mora et al. 2016) visit the same nodes in other orders:
 // a node whose children all fit on the stack hands them over to it (each a subtree done alone);
 // otherwise the traversal goes down its first child and, done with a subtree, climbs to the
@@ -39,7 +51,7 @@ const uint kSamplesSum = 0u, kNodesSum = 1u, kWorkSums = 2u;
 const uint kNoChild = 3u;
 
 vec4 position;        // the G-buffer's: the float point and its error
-SampleView view;      // of the decisions (segment_decision.glslh)
+uint ownTriangle;     // the sample's
 vec3 boxLo, boxHi;    // sampleBounds()
 float sampleDepth;    // sampleLightDepth(): at least the exact sample's lightDepth()
 float nearestDepth;   // at most the exact sample's lightDepth(), 0 where not known
@@ -48,6 +60,7 @@ uint enteredNodes = 0u;  // kCountWork
 // A node as the traversal reads it (dpsv_nodes.glslh).
 struct Node {
   uint id;
+  bool edgesInside;  // the box is surely inside the planes of the edge nodes before it (kEdgesInside)
   vec4 plane;
   float bound;
   uvec2 range;  // an edge node's crossing range (-low, high bits); a capping node's rewound in x
@@ -60,6 +73,7 @@ struct Node {
 Node nodeDepth(uint id) {
   Node n;
   n.id = id;
+  n.edgesInside = false;
   uvec4 t1 = imageLoad(nodes, nodeTexel(id, 1u));
   n.bound = uintBitsToFloat(t1.x);
   n.range = t1.yz;
@@ -93,12 +107,16 @@ bool crossesWithin(Node n, float low, float high) {
   return !(high < -uintBitsToFloat(n.range.x) || low > uintBitsToFloat(n.range.y));
 }
 
-// The kinds of the children of loaded node n that the sample visits, bit c for kind c.
+// Bit kSurelyInside of visitedKinds(): the box is beyond the bound inside the edge node's plane.
+const uint kSurelyInside = 8u;
+
+// The kinds of the children of loaded node n that the sample visits, bit c for kind c, and for an
+// edge node kSurelyInside.
 uint visitedKinds(Node n) {
   if (n.id % kNodesPerRecord == 3u) return n.children.x != kEmpty ? 1u : 0u;
   float low = planeValue(n.plane, lowCorner(n.plane, boxLo, boxHi));
   float high = planeValue(n.plane, highCorner(n.plane, boxLo, boxHi));
-  uint kinds = high < -n.bound ? 0u : 4u;
+  uint kinds = (high < -n.bound ? 0u : 4u) | (low > n.bound ? kSurelyInside : 0u);
   if (!(low > n.bound) && n.children.y != kEmpty) kinds |= 2u;
   if (n.children.x != kEmpty && crossesWithin(n, low - n.bound, high + n.bound)) kinds |= 1u;
   return kinds;
@@ -107,10 +125,40 @@ uint visitedKinds(Node n) {
 // Child `kind` of loaded node n.
 uint childOf(Node n, uint kind) { return kind == 2u ? n.id + 1u : n.children[kind]; }
 
+// A stack entry: a node, and kEdgesInside where the box is surely inside the planes of the edge
+// nodes of its triangle before it (vacuous for the first). Node indices are below 2^27: the tree
+// of 128 bytes a triangle fits one storage buffer (dpsv_method.cpp).
+const uint kEdgesInside = 0x80000000u;
+
+// The entry of child `kind` of loaded node n, whose visitedKinds() are `kinds`.
+uint childEntry(Node n, uint kind, uint kinds) {
+  bool inside = kind != 2u || (n.edgesInside && (kinds & kSurelyInside) != 0u);
+  return childOf(n, kind) | (inside ? kEdgesInside : 0u);
+}
+
+// The node of stack entry `entry`, its depth loaded.
+Node entryDepth(uint entry) {
+  Node n = nodeDepth(entry & ~kEdgesInside);
+  n.edgesInside = (entry & kEdgesInside) != 0u;
+  return n;
+}
+
+// Whether the box is surely inside the planes of the edge nodes of node id's triangle before it,
+// from their texels: where the way down did not record it.
+bool edgesInsideBefore(uint id) {
+  bool inside = true;
+  for (uint edge = id - id % kNodesPerRecord; edge < id; ++edge) {
+    vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 0u)));
+    float bound = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 1u)).x);
+    inside = inside && planeValue(plane, lowCorner(plane, boxLo, boxHi)) > bound;
+  }
+  return inside;
+}
+
 // The first child of loaded node n of kind `from` or later that the sample visits: its node, and
 // its kind in `kind`; kEmpty if none.
 uint childFrom(Node n, uint from, out uint kind) {
-  uint kinds = visitedKinds(n) >> from;
+  uint kinds = (visitedKinds(n) & 7u) >> from;
   kind = kinds == 0u ? kNoChild : from + uint(findLSB(kinds));
   return kinds == 0u ? kEmpty : childOf(n, kind);
 }
@@ -133,13 +181,26 @@ Frustum frustumAt(Node cap) {
   return f;
 }
 
-// The decision of loaded capping node `cap`'s triangle for the sample.
-uint cappingDecision(Node cap) {
-  Frustum f = frustumAt(cap);
-  uint k = classifyBounds(f, boxLo, boxHi);
-  if (k == kOutside) return kLit;
-  if (k == kInside) return kShadow;
-  return sampleDecision(view, cap.id / kNodesPerRecord, f.side);
+// classifyBounds() of loaded capping node `cap`'s frustum, which the traversal reached, for the box.
+uint cappingBounds(Node cap) {
+  if (planeValue(cap.plane, highCorner(cap.plane, boxLo, boxHi)) < -cap.bound) return kOutside;
+  return cap.edgesInside && planeValue(cap.plane, lowCorner(cap.plane, boxLo, boxHi)) > cap.bound ? kInside : kStraddles;
+}
+
+// The triangles waiting for their exact decisions: per entry kPendingEntry t + BuildState.rewound.
+const int kPendingSize = 4;
+const uint kPendingEntry = 4u;
+
+// The combined sampleDecision() of the first `count` waiting triangles.
+uint pendingVerdict(uint pending[kPendingSize], int count) {
+  SampleView view = sampleView(position, ownTriangle);
+  uint verdict = kLit;
+  for (int i = 0; i < count && verdict != kShadow; ++i) {
+    uint rewound = pending[i] % kPendingEntry;
+    int side = rewound == 2u ? kOrientationUnknown : (rewound == 1u ? -1 : 1);
+    verdict = combined(verdict, sampleDecision(view, pending[i] / kPendingEntry, side));
+  }
+  return verdict;
 }
 
 // Whether a triangle of the subtree of node `local`, which the sample visits, shadows it (kShadow),
@@ -148,7 +209,10 @@ uint verdictUnder(uint local) {
   uint verdict = kLit;
   uint stack[kStackSize > 0 ? kStackSize : 1];
   int top = 0;
+  uint pending[kPendingSize];
+  int waiting = 0;
   Node node = nodeDepth(local);
+  node.edgesInside = edgesInsideBefore(local);
   bool entering = true;
   while (true) {
     if (entering) {
@@ -156,31 +220,41 @@ uint verdictUnder(uint local) {
       if (kCountWork) ++enteredNodes;
       if (!skipped(node)) {
         loadNode(node);
+        bool visits = true;
         if (node.id % kNodesPerRecord == 3u) {
-          verdict = combined(verdict, cappingDecision(node));
-          if (verdict == kShadow) return kShadow;
+          uint side = cappingBounds(node);
+          if (side == kInside) return kShadow;
+          uint t = node.id / kNodesPerRecord;
+          if (side == kStraddles && t != ownTriangle) {
+            pending[waiting++] = kPendingEntry * t + node.range.x;
+            if (waiting == kPendingSize) {
+              verdict = combined(verdict, pendingVerdict(pending, waiting));
+              if (verdict == kShadow) return kShadow;
+              waiting = 0;
+            }
+          }
         }
         uint kinds = visitedKinds(node);
-        if (kinds != 0u) {
+        if ((kinds & 7u) != 0u) {
           // Hand the children to the stack where they all fit, else go down the first.
-          if (bitCount(kinds) > kStackSize - top) {
-            node = nodeDepth(childOf(node, uint(findLSB(kinds))));
+          if (bitCount(kinds & 7u) > kStackSize - top) {
+            node = entryDepth(childEntry(node, uint(findLSB(kinds)), kinds));
             entering = true;
             continue;
           }
           // The inside node last, done first: a sample inside the triangle's frustum reaches its
           // capping decision soonest.
           for (uint c = 0u; c < 3u; ++c)
-            if ((kinds & (1u << c)) != 0u) stack[top++] = childOf(node, c);
+            if ((kinds & (1u << c)) != 0u) stack[top++] = childEntry(node, c, kinds);
         }
       } else
         loadNode(node);  // for the climb
     }
     // Done with `node`'s subtree: the next one on the stack, or up to the parent's next child.
     if (node.id == local) {
-      if (top == 0) return verdict;
-      local = stack[--top];
-      node = nodeDepth(local);
+      if (top == 0) break;
+      node = entryDepth(stack[--top]);
+      local = node.id;
       entering = true;
       continue;
     }
@@ -189,10 +263,12 @@ uint verdictUnder(uint local) {
     uint next = childFrom(above, node.kind + 1u, kind);
     if (next != kEmpty) {
       node = nodeDepth(next);
+      node.edgesInside = kind != 2u || edgesInsideBefore(next);
       entering = true;
     } else
       node = above;
   }
+  return combined(verdict, pendingVerdict(pending, waiting));
 }
 
 // Whether any invocation of the subgroup here has b.
@@ -213,6 +289,7 @@ uint coherentVerdict(bool has) {
   wants[0] = has ? 1u : 0u;
   int top = 1;
   uint verdict = kLit;
+  SampleView view = sampleView(position, ownTriangle);
   while (top > 0) {
     --top;
     Node node = nodeDepth(subgroupBroadcastFirst(stack[top]));
@@ -233,7 +310,7 @@ uint coherentVerdict(bool has) {
       if (!anyHere(has && !dark)) return verdict;
       visits = visits && !dark;
     }
-    uint kinds = visits ? visitedKinds(node) : 0u;
+    uint kinds = visits ? visitedKinds(node) & 7u : 0u;
     uint some = 0u;  // kinds some sample visits
     for (uint c = 0u; c < 3u; ++c)
       if (anyHere((kinds & (1u << c)) != 0u)) some |= 1u << c;
@@ -261,7 +338,7 @@ void main() {
   bool has = own != kNoHit;
   if (has) {
     position = imageLoad(positions, pixel);
-    view = sampleView(position, own);
+    ownTriangle = own;
     sampleBounds(position, boxLo, boxHi);
     sampleDepth = sampleLightDepth(position);
     float move = 1.74 * position.w * (pc.light.w != 0.0 ? pc.light.w : 1.0);
