@@ -30,7 +30,7 @@
 // subgroup share the stack (coherentShadowed): one node at a time for all, so that a SIMD device
 // (lavapipe) runs each node's code once for the samples that visit it instead of every node
 // kind's code, masked, for lanes at different nodes.
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 64) in;
 
 layout(constant_id = 0) const int kStackSize = 8;
 layout(constant_id = 1) const bool kCoherent = true;
@@ -331,8 +331,17 @@ uint coherentVerdict(bool has) {
   return verdict;
 }
 
+// The pixel of this invocation: a work group takes an 8x8 tile, its invocations in Morton order,
+// so that a subgroup of any power-of-two width up to 64 takes a compact block (8 lanes: 4x2),
+// whose samples visit more of the same nodes than a row's.
+ivec2 tilePixel() {
+  uint i = gl_LocalInvocationIndex;
+  uvec2 inTile = uvec2((i & 1u) | ((i >> 1u) & 2u) | ((i >> 2u) & 4u), ((i >> 1u) & 1u) | ((i >> 2u) & 2u) | ((i >> 3u) & 4u));
+  return ivec2(8u * gl_WorkGroupID.xy + inTile);
+}
+
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 pixel = tilePixel();
   bool inside = all(lessThan(uvec2(pixel), pc.size));
   uint own = inside ? imageLoad(triangles, pixel).r : kNoHit;
   bool has = own != kNoHit;
