@@ -1,11 +1,13 @@
 // The referee's candidate search (core/src/reference/crossing_candidates.hpp) on the segments its
 // box margin is for: each passes exactly through a triangle's corner that is also the corner of
 // the triangle's box, along a line that touches the box nowhere else, from samples whose
-// enclosure's centre lies off the exact sample (by a third of kSampleError below the box in every
-// axis, so that a ray from it misses the box without its margin) and whose distance from the scene goes out to the admitted reach. Every triangle
-// that the exact closed segment (or ray) meets must be asked about, since the search stands in for
-// testing every triangle. Shrinking the margin below what the header's argument needs leaves some
-// of them out.
+// enclosure's centre lies off the exact sample by as much as admission allows (0.7 kSampleError
+// below the box in every axis, so that a ray from it misses the box without its margin), towards
+// lights beyond the corner (7 times as far as the sample is from it, so that the ray's offset
+// shrinks little before the corner) or along directions, with samples out to the admitted reach.
+// Every triangle that the exact closed segment (or ray) meets must be asked about, since the
+// search stands in for testing every triangle. Shrinking the margin below what the header's
+// argument needs (by 2^-4) leaves some of them out.
 #include <cstdint>
 #include <random>
 #include <set>
@@ -54,12 +56,12 @@ TEST(CrossingCandidates, SegmentsThroughABoxCornerFindTheirTriangle) {
   const CrossingCandidates search(positions, triangles);
   // The scene's box is within [-0.875, 1] (frame scale 1, centre within 0.07 of the origin): a
   // sample at distance f from the scene is at about f in the frame.
-  const double margin = CrossingCandidates::kSampleError / 3.0;
+  const double centreOffset = 0.7 * CrossingCandidates::kSampleError;
   // The mixed sign patterns: the line through the corner along e leaves the box's octant at once.
   const glm::vec3 signs[6] = {{1, -1, 1}, {-1, 1, 1}, {1, 1, -1}, {-1, -1, 1}, {1, -1, -1}, {-1, 1, -1}};
   uint64_t cases = 0, admitted = 0, missed = 0;
   for (uint32_t t = 0; t < triangles.size(); ++t)
-    for (const float reach : {0.5f, 1.5f, float(CrossingCandidates::kReach) - 2.0f})
+    for (const float reach : {0.25f, 0.5f, float(CrossingCandidates::kReach) - 1.125f})
       for (int pattern = 0; pattern < 6; ++pattern)
         for (const bool directional : {false, true}) {
           const glm::vec3 corner = positions[triangles[t].x];
@@ -68,9 +70,9 @@ TEST(CrossingCandidates, SegmentsThroughABoxCornerFindTheirTriangle) {
           // On the grid of 2^-6 (no component 0), so that the sample and the light are exact.
           e = glm::max(glm::abs(glm::round(e * 64.0f)), glm::vec3(1.0f)) * signs[pattern] / 64.0f;
           const glm::vec3 sample = corner - e;
-          const glm::vec4 light = directional ? glm::vec4(e, 0.0f) : glm::vec4(corner + e, 1.0f);
+          const glm::vec4 light = directional ? glm::vec4(e, 0.0f) : glm::vec4(corner + 7.0f * e, 1.0f);
           ASSERT_EQ(glm::dvec3(sample), glm::dvec3(corner) - glm::dvec3(e));
-          ASSERT_EQ(glm::dvec3(glm::vec3(light)), directional ? glm::dvec3(e) : glm::dvec3(corner) + glm::dvec3(e));
+          ASSERT_EQ(glm::dvec3(glm::vec3(light)), directional ? glm::dvec3(e) : glm::dvec3(corner) + 7.0 * glm::dvec3(e));
           const K::Triangle_3 triangle(point(positions[triangles[t].x]), point(positions[triangles[t].y]),
                                        point(positions[triangles[t].z]));
           const bool meets = directional
@@ -80,8 +82,8 @@ TEST(CrossingCandidates, SegmentsThroughABoxCornerFindTheirTriangle) {
           // The enclosure's centre off the sample below the box in every axis, so that a ray from
           // it along e misses the box itself; the radius just holds the sample.
           PointEnclosure enclosure;
-          enclosure.centre = glm::dvec3(sample) - glm::dvec3(margin);
-          enclosure.radius = glm::dvec3(margin * (1.0 + 0x1p-20));
+          enclosure.centre = glm::dvec3(sample) - glm::dvec3(centreOffset);
+          enclosure.radius = glm::dvec3(centreOffset * (1.0 + 0x1p-20));
           Recorder recorder;
           ++cases;
           const CrossingCandidates::Result result = search.search(enclosure, search.target(light), recorder);

@@ -110,9 +110,8 @@ CrossingCandidates::CrossingCandidates(const std::vector<glm::vec3>& positions,
       a = glm::min(a, q);
       b = glm::max(b, q);
     }
-    const auto margin = float(kBoxMargin);
-    e.boxes[t] = {down(a.x) - margin, down(a.y) - margin, down(a.z) - margin, 0.0f,
-                  up(b.x) + margin,   up(b.y) + margin,   up(b.z) + margin,   0.0f};
+    e.boxes[t] = {down(a.x - kBoxMargin), down(a.y - kBoxMargin), down(a.z - kBoxMargin), 0.0f,
+                  up(b.x + kBoxMargin),   up(b.y + kBoxMargin),   up(b.z + kBoxMargin),   0.0f};
   }
   e.device = rtcNewDevice(nullptr);
   if (!e.device) throw std::runtime_error("Embree: cannot create a device for the referee");
@@ -137,7 +136,13 @@ CrossingCandidates::~CrossingCandidates() = default;
 CrossingCandidates::Target CrossingCandidates::target(const glm::vec4& light) const {
   Target t;
   t.pointLight = light.w != 0.0f;
-  t.light = t.pointLight ? (glm::dvec3(glm::vec3(light)) / double(light.w) - origin_) * scale_ : glm::dvec3(glm::vec3(light));
+  if (!t.pointLight) {
+    t.light = glm::dvec3(glm::vec3(light));
+    return t;
+  }
+  const glm::dvec3 position = glm::dvec3(glm::vec3(light)) / double(light.w);
+  t.light = (position - origin_) * scale_;
+  t.lightError = (glm::abs(t.light) + glm::abs(position) * scale_) * 0x1p-52;
   return t;
 }
 
@@ -152,13 +157,24 @@ CrossingCandidates::Result CrossingCandidates::search(const PointEnclosure& poin
   // The frame's coordinates are rounded by a relative 2^-52 at most.
   const glm::dvec3 spread = glm::abs(q - centre) + point.radius * scale_ * (1.0 + 0x1p-50) +
                             (glm::abs(centre) + glm::abs(point.centre - origin_) * scale_) * 0x1p-52;
-  if (std::max({spread.x, spread.y, spread.z}) > kSampleError || std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kReach)
-    return Result::Unbounded;
+  if (std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kReach) return Result::Unbounded;
 
   const bool pointLight = target.pointLight;
   glm::dvec3 towards = pointLight ? target.light - q : target.light;
   double length = 1.0;  // the ray parameter of the light
   const double largest = std::max({std::abs(towards.x), std::abs(towards.y), std::abs(towards.z)});
+  // The ideal ray's distance from the exact segment within the scene's box (the header's s Delta),
+  // each bound rounded up by its relative 2^-50.
+  double offLine = std::max({spread.x, spread.y, spread.z});
+  if (pointLight) {
+    const glm::dvec3 delta = target.lightError + glm::abs(towards) * 0x1p-53;
+    const double deltaMax = std::max({delta.x, delta.y, delta.z}) * (1.0 + 0x1p-50);
+    const double s = largest > deltaMax
+                         ? std::min(1.0, (kReach + 1.0 + kSampleError) / (largest - deltaMax) * (1.0 + 0x1p-50))
+                         : 1.0;
+    offLine = (offLine + s * deltaMax) * (1.0 + 0x1p-50);
+  }
+  if (!(offLine <= kSampleError)) return Result::Unbounded;
   if (largest == 0.0) {
     // The light within a rounding of the sample: a short ray still meets every box holding it.
     towards = glm::dvec3(1.0, 0.0, 0.0);

@@ -5,27 +5,54 @@
 // and the ray Embree traverses. Candidates get the exact test (FilteredSample::occludedBy); a
 // triangle that is not a candidate cannot cross the segment.
 //
-// The argument, in the candidate frame q = (x - o) s (o the centre of the scene's box, s a power of
-// two that puts the box inside [-1, 1]^3; a similarity, so the frame changes no incidence):
-// - A box is the triangle's corner box, computed in double and rounded outwards to float, then
-//   grown by kBoxMargin = 2^-13 (in float: by at least 0.99 kBoxMargin).
+// The argument, in the candidate frame q = (x - o) s (o the centre of the scene's box rounded to
+// float, s a power of two that puts the box inside [-1, 1]^3; a similarity, so the frame changes no
+// incidence). Distances are the largest of the three coordinates' (L-infinity); R = kReach = 2,
+// E = kSampleError = 2^-19, m = kBoxMargin = 2^-17, eta = 2^-20.
+// - Every corner, so every point of a triangle T, lies in [-1, 1]^3. T's box is its corners' box
+//   minus and plus m, in double, rounded outwards to float: it holds every point within
+//   m - 2^-51 of T (the corners' frame coordinates and the sums with m are rounded by 2^-53 of at
+//   most 1 each).
+// - The light: L = (l / w - o) s for a point light, computed in double within
+//   Target::lightError = 2^-52 (|L| + |fl(l / w)| s) per coordinate (l / w and the difference
+//   rounded once each, s exact); a directional light's (x, y, z) is exact.
 // - The ray starts at q~, the float nearest to the centre of the sample's enclosure
-//   (FilteredSample::enclosure()), admitted only when q~ is within kSampleError = 2^-18 of every
-//   point of that enclosure (so of the exact sample q) and |q~| <= kReach = 16 in every coordinate.
-// - Its direction is the double offset from q~ to the light (the light itself for w = 0) scaled by
-//   a power of two to a largest component in [0.5, 1), rounded to float: each component off by at
-//   most 2^-25, and the double offsets off by a relative 2^-52. For a point light the ray ends past
-//   the light (tfar rounded up, inf beyond float range); a directional one's never ends.
-// - A point x of the exact segment inside the scene's box is reached at a ray parameter
-//   t <= 2 |x - q~| < 64 (|dir| >= 0.5), where the ray passes within
-//   2^-18 + 64 sqrt(3) 2^-25 (+ the negligible double offsets) < 2^-17 of x.
-// - So where the segment crosses triangle T at x (x in T's corner box), the ray runs through the
-//   ball of radius 0.99 kBoxMargin around x, inside T's grown box, along a chord longer than
-//   2^-12.1: an interval of t longer than 2^-12.9. Embree's robust traversal
-//   (RTC_SCENE_FLAG_ROBUST: slab tests whose near and far t are rounded outwards, Ize 2013) errs
-//   by a few ulps of t < 64, below 2^-16, far less than that interval: it reaches T.
-// A sample that is not admitted (an enclosure too wide, a sample far outside the scene) is
-// answered Unbounded, and its caller tests every triangle.
+//   (FilteredSample::enclosure()). With q the exact sample, `towards` = L - q~ in double (within
+//   Delta = lightError + 2^-53 |towards| of the exact difference; exact for a directional light),
+//   and `largest` its largest coordinate, the ray's ideal point at parameter s in [0, 1) (any s >= 0
+//   for a directional light) is q~ + s towards, and the exact segment's is q + s (L - q): they
+//   differ by (1 - s)(q~ - q) + s Delta (q~ - q for a directional light). Where the segment's point
+//   lies in [-1, 1]^3, s (L_j - q~_j) = (x_j - q~_j) - (1 - s)(q_j - q~_j) in the coordinate j of
+//   `largest`, so s <= (R + 1 + E) / (largest - Delta). The sample is admitted only where
+//   |q~| <= R and spread + min(1, that bound on s) Delta <= E, spread being |q~ - centre| plus the
+//   enclosure's radius (with the frame's rounding): within the scene's box the ideal ray is then
+//   within E of the exact segment, parameter for parameter.
+// - The direction is `towards` scaled by 2^-e, a power of two that puts `largest` in [0.5, 1),
+//   rounded to float: each coordinate v_i is off by at most 2^-24 |v_i| (or 2^-150 below float's
+//   normal range), and the ray's parameter is t = s 2^e. At a point of the scene's box
+//   t |v_i| = s |towards_i| <= R + 1 + 2E, and t <= 2 (R + 1 + 2E) < 6, so the float ray passes
+//   within 2^-24 (R + 1 + 2E) + 2^-147 of the ideal one there. Embree moves direction coordinates
+//   below 1e-18 to 1e-18 (another 2^-55 at most). The ray ends past the light (tfar rounded up from
+//   2^e (1 + 2^-10); beyond float's range, or for a directional light, never). Where `towards` is 0
+//   (the light within a rounding of q~) the ray is a stub of length m along x from q~: every point
+//   of the segment is then within E of q~ (s < 1), so q~ itself lies deep in T's box (below).
+// - So where the segment crosses T at x, the ray has a point y = q~ + t_y dir, t_y in [0, 2^e),
+//   with |y - x| <= dev = E + 2^-24 (R + 1 + 2E) + 2^-54 < 1.1 E, and y lies in T's box at a depth
+//   delta >= m - 2^-51 - dev > 0.72 m in every coordinate.
+// - Embree's robust traversal (RTC_SCENE_FLAG_ROBUST, Embree 3: per axis (plane - org) times a
+//   reciprocal of dir pushed outwards by 3 float ulps, Ize 2013) is conservative; the argument does
+//   not rely on that and grants every slab parameter a relative error of eta (its roundings and
+//   its push are below 10 2^-24 together, with a correctly rounded or a Newton-refined reciprocal).
+//   In every axis i the exact ray is inside the box's slab for t in [t_y - delta / |dir_i|,
+//   t_y + delta / |dir_i|] (|dir_i| <= 1), so the computed entry is at most
+//   max(0, (t_y - delta / |dir_i|)(1 + eta)) and the exit at least (t_y + delta / |dir_k|)(1 - eta)
+//   (and tfar, past t_y (1 + eta)): the box is entered where eta t_y |dir|_max <= delta, and
+//   t_y |dir|_max = |y_j - q~_j| <= R + 1 + dev. Here eta (R + 1 + dev) < 0.38 m < 0.72 m: every
+//   node on the way and T's leaf are entered, and T is asked about.
+// A sample that is not admitted (an enclosure too wide, a sample farther than R from the scene's
+// centre, a light whose frame position is too uncertain) is answered Unbounded, and its caller
+// tests every triangle. crossing_candidates_test.cpp traces the worst segments that admission
+// allows; with m scaled by 2^-4 the search misses their triangles.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -46,9 +73,9 @@ class CandidateTest {
 
 class CrossingCandidates {
  public:
-  static constexpr double kBoxMargin = 0x1p-13;
-  static constexpr double kSampleError = 0x1p-18;
-  static constexpr double kReach = 16.0;
+  static constexpr double kBoxMargin = 0x1p-17;
+  static constexpr double kSampleError = 0x1p-19;
+  static constexpr double kReach = 2.0;
 
   // Builds the boxes and Embree's BVH over them. Throws std::runtime_error on an Embree error.
   CrossingCandidates(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles);
@@ -59,11 +86,12 @@ class CrossingCandidates {
   enum class Result { Occluded, Clear, Unbounded };
 
   // What search() needs of one light (checkRefereeLight() accepts it), made once per light: a
-  // point light's position in the candidate frame, (l / w - o) s in double, or a directional
-  // light's (x, y, z).
+  // point light's position in the candidate frame, (l / w - o) s in double, with a bound on each
+  // coordinate's error, or a directional light's (x, y, z), exact.
   struct Target {
     bool pointLight = false;
     glm::dvec3 light{0.0};
+    glm::dvec3 lightError{0.0};
   };
   Target target(const glm::vec4& light) const;
 
