@@ -1,5 +1,6 @@
 #include "sombra/reference/exact_referee.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -114,6 +115,12 @@ struct ThreadCaches {
 struct Verdict {
   uint8_t lit = 1;
   uint8_t compared = 0;
+};
+
+// A sample to decide and the index its verdict goes to.
+struct Slot {
+  ImagePoint point;
+  size_t slot = 0;
 };
 
 // The view's rays; throws std::invalid_argument for a camera they cannot be made from.
@@ -268,20 +275,23 @@ struct ExactReferee::Impl {
     return v;
   }
 
-  // Verdicts of `count` samples: assign(i, verdict) receives that of the sample at pointAt(i), a
-  // point of the view of `rays` (triangles checked).
-  template <class PointAt, class Assign>
-  void decideAll(const PinholeRays& rays, size_t count, const PointAt& pointAt, const glm::vec4& light,
-                 const Assign& assign) {
+  // Verdicts of the samples of `units` units: samplesOf(u, visit) calls visit(slot) for each
+  // sample of unit u, in order (a Slot: a point of the view of `rays`, triangles checked, and
+  // where its verdict goes), and assign(slot.slot, verdict) receives its verdict.
+  template <class SamplesOf, class Assign>
+  void decideAll(const PinholeRays& rays, size_t units, size_t grain, const SamplesOf& samplesOf,
+                 const glm::vec4& light, const Assign& assign) {
     const CrossingCandidates& search = candidates();
     const LightSides sides(triangles.size(), light, staticFilter);
     const CrossingCandidates::Target target = search.target(light);
     tbb::enumerable_thread_specific<ThreadCaches> caches(light);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 256), [&](const tbb::blocked_range<size_t>& range) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, units, grain), [&](const tbb::blocked_range<size_t>& range) {
       const ScopedNearestRounding nearest;
       ThreadCaches& local = caches.local();
-      for (size_t i = range.begin(); i != range.end(); ++i)
-        assign(i, decide(search, rays, pointAt(i), target, sides, local));
+      const auto visit = [&](const Slot& sample) {
+        assign(sample.slot, decide(search, rays, sample.point, target, sides, local));
+      };
+      for (size_t u = range.begin(); u != range.end(); ++u) samplesOf(u, visit);
     });
   }
 };
@@ -327,12 +337,24 @@ RefereeMasks ExactReferee::decideImage(const Camera& camera, uint32_t width, uin
   RefereeMasks masks;
   masks.mask.resize(triangles.size());
   masks.compared.resize(triangles.size());
-  const auto pointAt = [&](size_t i) {
-    return ImagePoint{float(i % width) + 0.5f, float(i / width) + 0.5f, triangles[i]};
+  // Samples in strips of kStripRows rows, a unit of work a column of a strip (down one column, up
+  // the next), so that the samples a thread decides one after another are neighbours in the image:
+  // they share candidates (the per-thread plane cache) and BVH nodes, which the image's own rows,
+  // 1920 samples long, do not.
+  constexpr uint32_t kStripRows = 8;
+  const auto columnOfStrip = [&](size_t unit, const auto& visit) {
+    const uint32_t strip = uint32_t(unit / width), x = uint32_t(unit - size_t(strip) * width);
+    const uint32_t top = strip * kStripRows, rows = std::min(kStripRows, height - top);
+    for (uint32_t k = 0; k < rows; ++k) {
+      const uint32_t y = top + (x % 2 == 0 ? k : rows - 1 - k);
+      const size_t pixel = size_t(y) * width + x;
+      visit(Slot{ImagePoint{float(x) + 0.5f, float(y) + 0.5f, triangles[pixel]}, pixel});
+    }
   };
-  impl_->decideAll(rays, triangles.size(), pointAt, light, [&](size_t i, const Verdict& v) {
-    masks.mask[i] = v.lit;
-    masks.compared[i] = v.compared;
+  const size_t strips = (size_t(height) + kStripRows - 1) / kStripRows;
+  impl_->decideAll(rays, strips * width, 256 / kStripRows, columnOfStrip, light, [&](size_t pixel, const Verdict& v) {
+    masks.mask[pixel] = v.lit;
+    masks.compared[pixel] = v.compared;
   });
   return masks;
 }
@@ -352,10 +374,10 @@ RefereeMasks ExactReferee::decidePixels(const Camera& camera, uint32_t width, ui
   RefereeMasks masks;
   masks.mask.resize(pixels.size());
   masks.compared.resize(pixels.size());
-  const auto pointAt = [&](size_t i) {
-    return ImagePoint{float(pixels[i] % width) + 0.5f, float(pixels[i] / width) + 0.5f, triangles[pixels[i]]};
+  const auto pixelAt = [&](size_t i, const auto& visit) {
+    visit(Slot{ImagePoint{float(pixels[i] % width) + 0.5f, float(pixels[i] / width) + 0.5f, triangles[pixels[i]]}, i});
   };
-  impl_->decideAll(rays, pixels.size(), pointAt, light, [&](size_t i, const Verdict& v) {
+  impl_->decideAll(rays, pixels.size(), 256, pixelAt, light, [&](size_t i, const Verdict& v) {
     masks.mask[i] = v.lit;
     masks.compared[i] = v.compared;
   });
@@ -369,8 +391,9 @@ std::vector<uint8_t> ExactReferee::decidePoints(const Camera& camera, uint32_t w
   const PinholeRays rays = viewRays(camera, width, height);
   for (const ImagePoint& point : points) impl_->checkTriangle(point.triangle);
   std::vector<uint8_t> mask(points.size());
-  impl_->decideAll(rays, points.size(), [&](size_t i) { return points[i]; }, light,
-                   [&](size_t i, const Verdict& v) { mask[i] = v.lit; });
+  impl_->decideAll(
+      rays, points.size(), 256, [&](size_t i, const auto& visit) { visit(Slot{points[i], i}); }, light,
+      [&](size_t i, const Verdict& v) { mask[i] = v.lit; });
   return mask;
 }
 
