@@ -30,7 +30,7 @@
 // - The direction is `towards` scaled by 2^-e, a power of two that puts `largest` in [0.5, 1),
 //   rounded to float: each coordinate v_i is off by at most 2^-24 |v_i| (or 2^-150 below float's
 //   normal range), and the ray's parameter is t = s 2^e. At a point of the scene's box
-//   t |v_i| = s |towards_i| <= R + 1 + 2E, and t <= 2 (R + 1 + 2E) < 6, so the float ray passes
+//   t |v_i| = s |towards_i| <= R + 1 + 2E, and t <= 2 (R + 1 + 2E) < 7, so the float ray passes
 //   within 2^-24 (R + 1 + 2E) + 2^-147 of the ideal one there. Embree moves direction coordinates
 //   below 1e-18 to 1e-18 (another 2^-55 at most). The ray ends past the light (tfar rounded up from
 //   2^e (1 + 2^-10); beyond float's range, or for a directional light, never). Where `towards` is 0
