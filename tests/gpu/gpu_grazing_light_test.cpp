@@ -6,7 +6,6 @@
 // against the exact reference on a lone quad, the ground beside a box, a box's top and the default
 // scene's ground; and tssv-triangle-two-pass on the default scene at narrow fields of view, where
 // its cancelling side pairs once differed in depth rounding.
-#include <set>
 #include <string>
 #include <vector>
 
@@ -68,9 +67,8 @@ std::vector<glm::vec4> grazingLights(const GrazedFace& f) {
 }
 
 // `large`: a scene of thousands of triangles, where tssv-triangle-single-pass (seconds a frame on
-// lavapipe) is left out. `known`: the cases ("<method> <auto|zfail> <light index>") still wrong,
-// which must stay wrong until they are fixed and taken off the list.
-void expectExact(const GrazedFace& f, bool large = false, const std::set<std::string>& known = {}) {
+// lavapipe) is left out.
+void expectExact(const GrazedFace& f, bool large = false) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const ExactReferee referee(f.scene);
   const std::vector<glm::vec4> lights = grazingLights(f);
@@ -84,11 +82,6 @@ void expectExact(const GrazedFace& f, bool large = false, const std::set<std::st
       for (size_t i = 0; i < lights.size(); ++i) {
         const ReferenceComparison m = compareWithReference(referee, f.camera, lights[i], r.gbuffer, r.masks[i]);
         compared += m.comparedPixels;
-        const std::string name = method.name + (zPass ? " auto " : " zfail ") + std::to_string(i);
-        if (known.count(name)) {
-          EXPECT_FALSE(m.elsewhere.empty()) << f.name << ", " << name << ": listed as wrong but exact (remove it)";
-          continue;
-        }
         EXPECT_TRUE(m.elsewhere.empty()) << f.name << ", " << method.name << (zPass ? " auto" : " zfail") << ", light "
                                          << i << ": " << m.elsewhere.size() << " of " << m.comparedPixels
                                          << " pixels wrong";
@@ -106,12 +99,12 @@ TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
 // ground's corners and the clipped side of its far edge became a sliver whose depth put it in front
 // of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a point within
 // 1/64 of the diagonal of a clipping plane now has that plane moved a diagonal out
-// (glsl/side_clip.glslh, kSideClipNear). Still wrong: a light 1e-6 of the diagonal above the top
-// for the two-pass triangle volumes (1 pixel, not diagnosed; the same under z-pass and z-fail, and
-// not the clipping, since per-triangle volumes are never clipped). Issue 26.
-TEST(GpuGrazingLight, BoxTop) {
-  expectExact(boxTop(), false, {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"});
-}
+// (glsl/side_clip.glslh, kSideClipNear). With a point light 1e-6 of the diagonal above the top,
+// tssv-triangle-two-pass shadowed one top pixel under z-pass and z-fail: the side of the top's
+// edge z = 1 from the top triangle, with its vertices in the tessellator's order, tested in front
+// of it while its twin from the wall z = 1 tested behind; its faces now write their depth from the
+// side's plane (tssv_triangle_two_pass.tese.glsl).
+TEST(GpuGrazingLight, BoxTop) { expectExact(boxTop()); }
 TEST(GpuGrazingLight, DefaultScenesGround) { expectExact(defaultGround(), true); }
 
 // The default scene seen through narrow fields of view: tssv-triangle-two-pass's side quads on a

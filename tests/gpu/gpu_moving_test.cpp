@@ -12,12 +12,15 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "reference/hand_scenes.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/animation.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/scene/procedural.hpp"
+#include "support/degenerate_cases.hpp"
 
 namespace sombra {
 namespace {
@@ -93,6 +96,86 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, GpuMoving, ::testing::ValuesIn(test::methodVariants()),
+                         [](const auto& info) { return test::variantTestName(info.param); });
+
+// Moves in near-degenerate configurations (issue 26), at 64x48: the box of `box` moved by an offset
+// of few bits towards the light, out of its old place, seen and lit after the move as
+// gpu_grazing_light_test's box top: a point light 1e-6 of the diagonal above the moved top, 30
+// units along it, so that the sides of the top's edges run within rounding of its samples; and the
+// same move with scene, camera and light first translated by about 10^6 along x and z (not a power
+// of two; every coordinate on float's 1/16 grid there, so that the translation and the move are
+// exact; y by 3.5 only, where 1e-6 of the diagonal is 18 ulps). Every precise method, after the
+// move, against the exact referee of the moved scene; and the move changes the mask, so that a
+// method left with the old geometry fails (the stencil methods with the adjacency not rebuilt
+// fail the referee, rt with its BLAS not refitted the change).
+struct MovedView {
+  Scene scene;                       // before the move
+  std::vector<glm::vec3> moved;      // its positions after it
+  Camera camera;                     // sees the moved top
+  glm::vec4 light;                   // grazes the moved top
+};
+
+constexpr uint32_t kDegenerateWidth = 64, kDegenerateHeight = 48;
+// The box's move: its top goes from y = 2 to 2.75.
+const glm::vec3 kBoxMove(-2.25f, 0.75f, 0.75f);
+
+// `box` with every coordinate on the 1/16 grid, translated by `offset` (exactly, or it throws).
+MovedView movedBox(const glm::vec3& offset) {
+  Scene base = makeProceduralScene("box");
+  for (glm::vec3& p : base.positions) p = glm::round(p * 16.0f) / 16.0f;
+  std::vector<glm::vec4> lights;  // the view's light is placed below
+  MovedView v{test::translated(base, offset, lights), {}, {}, {}};
+  v.moved = v.scene.positions;
+  const MeshRange& box = v.scene.meshes.at(0);
+  EXPECT_EQ(box.name, "box");
+  std::vector<bool> onBox(v.moved.size(), false);
+  for (uint32_t t = box.firstTriangle; t < box.firstTriangle + box.triangleCount; ++t)
+    for (int k = 0; k < 3; ++k) onBox[v.scene.triangles[t][k]] = true;
+  for (size_t i = 0; i < v.moved.size(); ++i)
+    if (onBox[i]) {
+      v.moved[i] += kBoxMove;
+      EXPECT_EQ(v.moved[i] - kBoxMove, v.scene.positions[i]) << "the move is not exact";
+    }
+  const glm::vec3 top = offset + glm::vec3(0.0f, 2.0f, 0.0f) + kBoxMove;
+  Scene after = v.scene;
+  after.positions = v.moved;
+  const float diagonal = after.bounds().diagonal();
+  v.light = glm::vec4(top + 30.0f * glm::normalize(glm::vec3(-1.0f, 0.0f, 0.25f)) +
+                          glm::vec3(0.0f, float(1e-6 * double(diagonal)), 0.0f),
+                      1.0f);
+  v.camera = test::lookingAt(top + glm::vec3(1.5f, 2.5f, 2.0f), top);
+  return v;
+}
+
+class GpuMovingDegenerate : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GpuMovingDegenerate, ExactAfterTheMove) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const std::string method = GetParam().substr(0, GetParam().find('+'));
+  const gpu::MethodOptions options = test::singleFrame(method, GetParam() != method);
+  for (const glm::vec3& offset : {glm::vec3(0.0f), glm::vec3(1000003.25f, 3.5f, -999980.5f)}) {
+    const MovedView v = movedBox(offset);
+    SCOPED_TRACE(offset.x == 0.0f ? "at the origin" : "about 10^6 from the origin");
+    const gpu::FrameView view{v.camera, {v.light}};
+    gpu::Session session = renderer.open(v.scene, kDegenerateWidth, kDegenerateHeight, options);
+    const gpu::Rendering before = session.render(view);
+    session.updatePositions(v.moved);
+    const gpu::Rendering r = session.render(view);
+    Scene moved = v.scene;
+    moved.positions = v.moved;
+    const ExactReferee referee(moved);
+    const ReferenceComparison m = compareWithReference(referee, v.camera, v.light, r.gbuffer, r.masks.front());
+    EXPECT_GT(m.comparedPixels, kDegenerateWidth * kDegenerateHeight / 4);
+    EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " pixels wrong, the first "
+                                     << (m.elsewhere.empty() ? 0 : m.elsewhere[0] % kDegenerateWidth) << ", "
+                                     << (m.elsewhere.empty() ? 0 : m.elsewhere[0] / kDegenerateWidth);
+    EXPECT_GT(compareMasks(kDegenerateWidth, kDegenerateHeight, r.masks.front(), before.masks.front()).differing, 20u)
+        << "the shadows did not move";
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, GpuMovingDegenerate, ::testing::ValuesIn(test::methodVariants()),
                          [](const auto& info) { return test::variantTestName(info.param); });
 
 // --gbuffer-planes visibility computes its triangles' planes once per scene content: after a move

@@ -14,7 +14,7 @@ namespace {
 using Stage = vk::ShaderStageFlagBits;
 
 // lavapipe gives wrong geometry when the vertices it tessellates for one draw pass 65536, so the
-// triangles are drawn in batches of this many patches (36 vertices each for two passes, 84 for
+// triangles are drawn in batches of this many patches (49 vertices each for two passes, 84 for
 // one).
 uint32_t patchesPerDraw(TrianglePasses passes) { return passes == TrianglePasses::Two ? 1024 : 512; }
 
@@ -35,15 +35,16 @@ class TssvTriangleMethod final : public ShadowMethod {
     if (passes == TrianglePasses::Two) {
       shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
                         {Stage::eTessellationControl, &shader_tssv_triangle_two_pass_tesc()},
-                        {Stage::eTessellationEvaluation, &shader_tssv_triangle_two_pass_tese()}};
+                        {Stage::eTessellationEvaluation, &shader_tssv_triangle_two_pass_tese()},
+                        {Stage::eFragment, &shader_tssv_triangle_face_depth_frag()}};
       if (volumes_.mayNeedCaps()) caps_.emplace(volumes_, pulling_, adjacency_.triangleCount);
     } else {
       shaders.stages = {{Stage::eVertex, &shader_tssv_triangle_pulling_vert()},
                         {Stage::eTessellationControl, &shader_tssv_triangle_single_pass_tesc()},
                         {Stage::eTessellationEvaluation, &shader_tssv_triangle_single_pass_tese()},
-                        {Stage::eFragment, &shader_tssv_triangle_single_pass_frag()}};
-      shaders.countingFragment = &shader_tssv_triangle_single_pass_count_frag();
+                        {Stage::eFragment, &shader_tssv_triangle_face_depth_frag()}};
     }
+    shaders.countingFragment = &shader_tssv_triangle_face_depth_count_frag();
     shaders.topology = vk::PrimitiveTopology::ePatchList;
     shaders.patchControlPoints = 1;
     pipeline_ = volumes_.createPipeline(pulling_.layout(), shaders);

@@ -6,7 +6,8 @@
 // oppositely.
 // - tssv-triangle-two-pass (Fig. 6.1): the patch gives the three sides and the dark cap (stage
 //   "sides"); a geometry shader draws the light caps in a second pass (stage "caps", z-fail only).
-//   Opposite side quads are the same two triangles from bit-identical points.
+//   Opposite side quads are the same two triangles from bit-identical points, and a fragment
+//   stage writes each face's depth from its plane, so that they also test alike at every pixel.
 // - tssv-triangle-single-pass (Fig. 6.2): the patch gives the whole volume (stage "sides"), and
 //   a fragment stage writes each face's depth from the face's plane, so that opposite side quads
 //   match however the tessellator orders and splits them.

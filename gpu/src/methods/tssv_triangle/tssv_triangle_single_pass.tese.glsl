@@ -18,17 +18,16 @@
 // rasterize nothing. The rows and columns that repeat one another keep the faces apart: no
 // vertex is a corner of two faces, so each carries its own face's depth as a flat output.
 //
-// That depth is why there is a fragment stage. Two triangles sharing an edge put opposite side
-// quads on it that must cancel in the stencil; the tessellator emits them with vertex orders and
-// diagonals of its own, and interpolated depth follows the vertex order, so where a side grazes
-// a surface the two could land on different sides of it. Each side's depth is instead the depth
-// of the plane through its welded edge A < B and the light, computed from the same bits for both.
+// That depth is why there is a fragment stage: each side's is the depth of the plane through its
+// welded edge and the light (tssv_triangle_side_plane.glslh), the same bits for both triangles of
+// the edge, which the tessellator emits with vertex orders and diagonals of its own.
 // The light cap lies on its own triangle, which the G-buffer holds unless something nearer hides
 // it, so it is put behind everything (as the thesis does, Sec. 6.3) except
 // where it lies in front of the near plane, which clipped it out of the G-buffer.
 layout(quads, equal_spacing, cw) in;
 
 #include "adjacency_pulling.glslh"
+#include "tssv_triangle_side_plane.glslh"
 
 layout(location = 0) patch in uvec3 corners;
 
@@ -46,34 +45,6 @@ const uint kGrid[8][10] = uint[8][10](uint[10](0, 0, 0, 0, 0, 0, 0, 0, 0, 0),
                                       uint[10](0, 3, 12, 12, 4, 4, 4, 4, 3, 0),
                                       uint[10](0, 3, 3, 3, 3, 3, 3, 3, 3, 0),
                                       uint[10](0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
-
-// The plane through the welded vertices a, b and the light. view.hpp's projection has clip
-// z = near * w, so the clip points p + s * e1 + t * e2 of the plane (e1, e2 at w = 0) are those
-// with n . (x, y, w) = n . p.xyw for n = e1.xyw x e2.xyw, and the pixel at normalized (x, y) sees
-// it at depth near / w = p.z * n . (x, y, 1) / n . p.xyw.
-// e1 is the edge, e2 the extrusion of its end x nearer the light: |e1 x e2| is |e1| times the
-// light's distance from the edge's line whichever end, and the rounding of each factor enters
-// relative to |e1| |e2|, so the nearer end's shorter e2 makes the product the better conditioned
-// (at the other end of an edge whose end the light is just above, e2 is nearly parallel to the
-// edge and n lost most of its bits: a side of a ground triangle, a light 1e-6 above its corner,
-// tilted in front of its own samples). The choice depends on the welded edge and the light only,
-// so the two triangles of an edge still compute the same plane from the same bits.
-vec4 sidePlane(uint a, uint b) {
-  vec4 x = vertices[min(a, b)];
-  vec4 y = vertices[max(a, b)];
-  vec4 ex = extrude(x.xyz, pc.light);
-  vec4 ey = extrude(y.xyz, pc.light);
-  if (dot(ey.xyz, ey.xyz) < dot(ex.xyz, ex.xyz)) {
-    vec4 t = x;
-    x = y;
-    y = t;
-    ex = ey;
-  }
-  vec4 p = toClip(x);
-  vec3 n = cross((pc.viewProjection * vec4(y.xyz - x.xyz, 0.0)).xyw, toClip(ex).xyw);
-  float k = p.z / dot(n, p.xyw);
-  return vec4(2.0 * k * n.x / pc.framebufferWidth, 2.0 * k * n.y / pc.framebufferHeight, k * (n.z - n.x - n.y), 0.0);
-}
 
 void main() {
   uint j = uint(round(gl_TessCoord.x * 11.0));
