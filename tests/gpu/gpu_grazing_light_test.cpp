@@ -104,11 +104,11 @@ TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
 // Directional lights 1e-7 and 1e-5 rad above the box's top also graze the ground. With the z-pass
 // sides clipped 1/1024 of the diagonal outside the scene (kSideClipMargin) the cut passed near the
 // ground's corners and the clipped side of its far edge became a sliver whose depth put it in front
-// of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a point within
-// 1/64 of the diagonal of a clipping plane now has that plane moved a diagonal out
-// (glsl/side_clip.glslh, kSideClipNear). Still wrong: a light 1e-6 of the diagonal above the top
-// for the two-pass triangle volumes (1 pixel, not diagnosed; the same under z-pass and z-fail, and
-// not the clipping, since per-triangle volumes are never clipped). Issue 26.
+// of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a finite point's
+// clip distance is now at least 1/8 of the diagonal (glsl/side_clip.glslh, kSideClipLeast). Still
+// wrong: a light 1e-6 of the diagonal above the top for the two-pass triangle volumes (1 pixel, not
+// diagnosed; the same under z-pass and z-fail, and not the clipping, since per-triangle volumes are
+// never clipped). Issue 26.
 TEST(GpuGrazingLight, BoxTop) {
   expectExact(boxTop(), false, {"tssv-triangle-two-pass auto 1", "tssv-triangle-two-pass zfail 1"});
 }

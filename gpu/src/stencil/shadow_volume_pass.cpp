@@ -89,12 +89,13 @@ using glsl::VolumeView;
 // The clip box's margin, relative to the scene's diagonal: receivers (on the box's faces too) stay
 // this far inside it, well beyond the rounding of the clipping.
 constexpr float kSideClipMargin = 1.0f / 1024.0f;
-// Relative to the scene's diagonal, how near a clipping plane a side's finite point must be for
-// that plane to be moved a diagonal out at the point (glsl/side_clip.glslh): a cut near an edge's
-// end left a sliver side whose depth shadowed grazed receivers (GpuGrazingLight.BoxTop), while a
-// margin of a whole diagonal for every side cost z-pass half its shadow time again
+// Relative to the scene's diagonal, the least clip distance of a side's finite point
+// (glsl/side_clip.glslh), so that no cut passes nearer an edge's end: a cut near one left a sliver
+// side whose depth shadowed grazed receivers (GpuGrazingLight.BoxTop, up to 1/1024), and tssv's
+// clipped sides on a grazed ground failed at some image sizes under 1/64 to 1/16 as well. Raising
+// the points near a plane by a whole diagonal instead cost Sponza's z-pass shadow stage 4-7%
 // (docs/EXACTNESS.md, "Z-pass sides clipped to the scene").
-constexpr float kSideClipNear = 1.0f / 64.0f;
+constexpr float kSideClipLeast = 1.0f / 8.0f;
 
 }  // namespace
 
@@ -306,7 +307,7 @@ SideClip ShadowVolumePass::sideClip(const FrameInputs& frame) const {
   if (!finiteSides_ || box.empty() || counting(frame) != StencilCounting::ZPass) return clip;
   const glm::vec3 margin(kSideClipMargin * box.diagonal() + 1e-6f * glm::max(glm::abs(box.min), glm::abs(box.max)));
   clip.low = glm::vec4(box.min - margin, 0.0f);
-  clip.high = glm::vec4(box.max + margin, kSideClipNear * box.diagonal());
+  clip.high = glm::vec4(box.max + margin, kSideClipLeast * box.diagonal());
   // A face clips only where the camera is inside the box's own face, hence a margin inside the
   // clipping plane; elsewhere not clipping is exact too.
   const glm::vec3 camera(frame.view.origin);

@@ -1,9 +1,9 @@
 // The box the shadow-volume sides are clipped to (glsl/side_clip.glslh; ShadowVolumePass::sideClip
 // says which), a member of the sides' push constants at a 16-byte offset: low.xyz and high.xyz
 // bound it, the bits of low.w (a uint) name the faces that clip, 1 << axis the lower and
-// 8 << axis the upper one; a finite point within high.w of a clipping plane is clipped against
-// that plane moved out by the box's diagonal. All zero (SideClip{}): none clips. In the common subset of C++ and
-// GLSL (sombra/util/glsl_subset.h).
+// 8 << axis the upper one; a finite point's distance to a clipping plane is raised to at least
+// high.w. All zero (SideClip{}): none clips. In the common subset of C++ and GLSL
+// (sombra/util/glsl_subset.h).
 #ifndef SOMBRA_GPU_STENCIL_SIDE_CLIP_H
 #define SOMBRA_GPU_STENCIL_SIDE_CLIP_H
 
