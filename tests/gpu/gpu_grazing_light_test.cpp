@@ -105,7 +105,7 @@ TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
 // sides clipped 1/1024 of the diagonal outside the scene (kSideClipMargin) the cut passed near the
 // ground's corners and the clipped side of its far edge became a sliver whose depth put it in front
 // of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a finite point's
-// clip distance is now at least 1/8 of the diagonal (glsl/side_clip.glslh, kSideClipLeast). Still
+// clip distance is now at least 1/32 of the diagonal (glsl/side_clip.glslh, kSideClipLeast). Still
 // wrong: a light 1e-6 of the diagonal above the top for the two-pass triangle volumes (1 pixel, not
 // diagnosed; the same under z-pass and z-fail, and not the clipping, since per-triangle volumes are
 // never clipped). Issue 26.

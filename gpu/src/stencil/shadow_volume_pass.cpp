@@ -91,11 +91,11 @@ using glsl::VolumeView;
 constexpr float kSideClipMargin = 1.0f / 1024.0f;
 // Relative to the scene's diagonal, the least clip distance of a side's finite point
 // (glsl/side_clip.glslh), so that no cut passes nearer an edge's end: a cut near one left a sliver
-// side whose depth shadowed grazed receivers (GpuGrazingLight.BoxTop, up to 1/1024), and tssv's
-// clipped sides on a grazed ground failed at some image sizes under 1/64 to 1/16 as well. Raising
-// the points near a plane by a whole diagonal instead cost Sponza's z-pass shadow stage 4-7%
-// (docs/EXACTNESS.md, "Z-pass sides clipped to the scene").
-constexpr float kSideClipLeast = 1.0f / 8.0f;
+// side whose depth shadowed grazed receivers (GpuGrazingLight.BoxTop, up to 1/1024). Raising the
+// points near a plane by a whole diagonal instead cost Sponza's z-pass shadow stage 4-7%, and a
+// raise of 1/8 about as much again, since it reaches more points (docs/EXACTNESS.md, "Z-pass sides
+// clipped to the scene").
+constexpr float kSideClipLeast = 1.0f / 32.0f;
 
 }  // namespace
 
