@@ -97,13 +97,12 @@ TEST(GpuGrazingLight, GroundBesideABox) { expectExact(groundBesideABox()); }
 // Directional lights 1e-7 and 1e-5 rad above the box's top also graze the ground. With the z-pass
 // sides clipped 1/1024 of the diagonal outside the scene (kSideClipMargin) the cut passed near the
 // ground's corners and the clipped side of its far edge became a sliver whose depth put it in front
-// of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a point within
-// 1/64 of the diagonal of a clipping plane now has that plane moved a diagonal out
-// (glsl/side_clip.glslh, kSideClipNear). With a point light 1e-6 of the diagonal above the top,
-// tssv-triangle-two-pass shadowed one top pixel under z-pass and z-fail: the side of the top's
-// edge z = 1 from the top triangle, with its vertices in the tessellator's order, tested in front
-// of it while its twin from the wall z = 1 tested behind; its faces now write their depth from the
-// side's plane (tssv_triangle_two_pass.tese.glsl).
+// of 6 ground pixels along that edge (cssv, cpusv, hssv, gssv, vssv under z-pass); a finite point's
+// clip distance is now at least 1/32 of the diagonal (glsl/side_clip.glslh, kSideClipLeast). With a
+// point light 1e-6 of the diagonal above the top, tssv-triangle-two-pass shadowed one top pixel under
+// z-pass and z-fail: the side of the top's edge z = 1 from the top triangle, with its vertices in the
+// tessellator's order, tested in front of it while its twin from the wall z = 1 tested behind; its
+// faces now write their depth from the side's plane (tssv_triangle_face_depth.frag.glsl).
 TEST(GpuGrazingLight, BoxTop) { expectExact(boxTop()); }
 TEST(GpuGrazingLight, DefaultScenesGround) { expectExact(defaultGround(), true); }
 
