@@ -6,6 +6,7 @@ layout(local_size_x = 64) in;
 
 #include "light_grid.glslh"
 #include "light_grid_lists.glslh"
+#include "light_grid_coverage_bounds.glslh"
 #include "linear_invocation.glslh"
 
 void coveredTexel(uint triangle, uint cell) {
@@ -16,7 +17,9 @@ void coveredTexel(uint triangle, uint cell) {
 
 // A triangle covering many texels of a face goes to the face's own list instead.
 const uint kWholeFaceTexels = 256u;
-void coveredFace(uint triangle, uint face) { coveredTexel(triangle, faceListIndex(face)); }
+void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last) {
+  coveredTexel(triangle, faceListIndex(face));
+}
 
 uvec4 texelWindow(uint face) { return uvec4(0u, 0u, pc.size - 1u, pc.size - 1u); }
 

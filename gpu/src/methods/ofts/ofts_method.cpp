@@ -36,6 +36,7 @@ struct OftsConstants {
   uint32_t heatSize;
   uint32_t threshold;
   VkBool32 countWork;
+  uint32_t tileCapacity;
 };
 
 uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height; }
@@ -47,6 +48,17 @@ constexpr vk::DeviceSize kPoolNodeBytes = 8;
 // The pool's nodes unless told otherwise: one per two samples (the anchor's frames take 0.09 per
 // sample: a tenth of the samples grazing, over one to a few more texels each).
 uint64_t poolNodesFor(uint64_t pixels) { return pixels / 2 + 1; }
+
+// The tile queue (ofts_common.glslh: Tiles): its indirect dispatch and count, then a uvec4 per
+// tile of kTileSide x kTileSide texels. Unless told otherwise it holds every tile of every layer
+// of every face once (a few large triangles cover most of a face).
+constexpr vk::DeviceSize kTileHeaderBytes = 16;
+constexpr vk::DeviceSize kTileBytes = 16;
+constexpr uint64_t kTileSide = 16;
+uint64_t tilesFor(uint32_t size, uint32_t layers) {
+  const uint64_t side = (size + kTileSide - 1) / kTileSide;
+  return kFaces * layers * side * side;
+}
 
 class OftsMethod final : public ShadowMethod {
  public:
@@ -78,7 +90,7 @@ class OftsMethod final : public ShadowMethod {
     heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
                                    Memory::DeviceLocal, "ofts heads");
     next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
-    // Links from sampleCount() on name pool nodes: the pool ends below kEverything.
+    // Links from sampleCount() on name pool nodes: the pool ends below kEmpty.
     const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
     const uint64_t wanted = setup.options.testHooks.oftsPoolNodes > 0 ? setup.options.testHooks.oftsPoolNodes
                                                                       : poolNodesFor(pixels);
@@ -93,6 +105,15 @@ class OftsMethod final : public ShadowMethod {
     heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
                                   Memory::DeviceLocal, "ofts heat map");
     projections_ = context_.createBuffer(kProjectionBytes, storage, Memory::DeviceLocal, "ofts reprojected rectangles");
+    // The rasterization path queues no tiles.
+    tileCapacity_ = coverage_ == OftsCoverage::Compute
+                        ? uint32_t(std::min<uint64_t>(
+                              {tilesFor(size_, layers()),
+                               context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0],
+                               (range - kTileHeaderBytes) / kTileBytes}))
+                        : 0;
+    tiles_ = context_.createBuffer(kTileHeaderBytes + kTileBytes * std::max<uint32_t>(tileCapacity_, 1),
+                                   storage | Usage::eIndirectBuffer, Memory::DeviceLocal, "ofts tile queue");
     createPipelines();
   }
 
@@ -118,6 +139,11 @@ class OftsMethod final : public ShadowMethod {
     cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
     cmd.fillBuffer(*pool_.buffer, 0, 4, 0);
+    cmd.fillBuffer(*pool_.buffer, 4, 4, 0xffffffffu);
+    // The tile pass's dispatch (0, 1, 1) and the tiles asked for (0).
+    cmd.fillBuffer(*tiles_.buffer, 0, 4, 0);
+    cmd.fillBuffer(*tiles_.buffer, 4, 8, 1);
+    cmd.fillBuffer(*tiles_.buffer, 12, 4, 0);
     for (vk::DeviceSize layer = 0; layer < kWindowBytes; layer += kLayerWindowBytes) {
       cmd.fillBuffer(*windows_.buffer, layer, kLayerWindowBytes / 2, 0xffffffffu);
       cmd.fillBuffer(*windows_.buffer, layer + kLayerWindowBytes / 2, kLayerWindowBytes / 2, 0);
@@ -156,16 +182,23 @@ class OftsMethod final : public ShadowMethod {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, rasterStages,
                     Access::eShaderStorageRead | Access::eShaderStorageWrite);
       raster_->record(cmd, bindings_, constants);
-      frame.mark(stage::kOftsTraversal);
       memoryBarrier(cmd, Stage::eFragmentShader, Access::eShaderStorageWrite, Stage::eComputeShader,
-                    Access::eShaderStorageRead);
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
     } else {
       computeToCompute();
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *traversePipeline_);
       ComputeStage::dispatchRows(cmd, (constants.triangleCount + 63) / 64);
-      frame.mark(stage::kOftsTraversal);
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite | Access::eShaderStorageRead,
+                    Stage::eComputeShader | Stage::eDrawIndirect,
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite | Access::eIndirectCommandRead);
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *tilesPipeline_);
+      cmd.dispatchIndirect(*tiles_.buffer, 0);
       computeToCompute();
     }
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *everyTrianglePipeline_);
+    ComputeStage::dispatchRows(cmd, (constants.triangleCount + 63) / 64);
+    frame.mark(stage::kOftsTraversal);
+    computeToCompute();
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *resolvePipeline_);
     cmd.dispatch((t.width + 7) / 8, (t.height + 7) / 8, 1);
     frame.mark(stage::kOftsResolve);
@@ -190,7 +223,7 @@ class OftsMethod final : public ShadowMethod {
 
   uint64_t memoryBytes() const override {
     return sides_.memoryBytes() + heads_.size + next_.size + pool_.size + shadowed_.size + windows_.size +
-           heat_.size + projections_.size + counters_.memoryBytes();
+           heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
   }
 
  private:
@@ -201,13 +234,15 @@ class OftsMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &next_, &shadowed_,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_,
-                                 &counters_.buffer(), &pool_},
+                                 &counters_.buffer(), &pool_, &tiles_},
                                 sizeof(LightGridFrame), stages_);
-    const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE};
+    const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE,
+                                  std::max<uint32_t>(tileCapacity_, 1)};
     const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),
                                 vk::SpecializationMapEntry(3, offsetof(OftsConstants, heatSize), sizeof(uint32_t)),
                                 vk::SpecializationMapEntry(4, offsetof(OftsConstants, threshold), sizeof(uint32_t)),
-                                vk::SpecializationMapEntry(5, offsetof(OftsConstants, countWork), sizeof(VkBool32))};
+                                vk::SpecializationMapEntry(5, offsetof(OftsConstants, countWork), sizeof(VkBool32)),
+                                vk::SpecializationMapEntry(6, offsetof(OftsConstants, tileCapacity), sizeof(uint32_t))};
     const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
                                                 &constants);
     if (threshold_ > 0) {
@@ -216,10 +251,13 @@ class OftsMethod final : public ShadowMethod {
     }
     samplesPipeline_ = bindings_.pipeline(context_, shader_ofts_samples_comp(), &specialization);
     resolvePipeline_ = bindings_.pipeline(context_, shader_ofts_resolve_comp(), &specialization);
-    if (coverage_ == OftsCoverage::Compute)
+    everyTrianglePipeline_ = bindings_.pipeline(context_, shader_ofts_every_triangle_comp(), &specialization);
+    if (coverage_ == OftsCoverage::Compute) {
       traversePipeline_ = bindings_.pipeline(context_, shader_ofts_traverse_comp(), &specialization);
-    else
+      tilesPipeline_ = bindings_.pipeline(context_, shader_ofts_tiles_comp(), &specialization);
+    } else {
       raster_.emplace(context_, bindings_, size_, depthBound_, coverage_ == OftsCoverage::Conservative);
+    }
   }
 
   const Context& context_;
@@ -242,11 +280,15 @@ class OftsMethod final : public ShadowMethod {
   Buffer windows_;
   Buffer heat_;
   Buffer projections_;
+  uint32_t tileCapacity_;
+  Buffer tiles_;
   ComputeBindings bindings_;
   vk::raii::Pipeline heatPipeline_{nullptr};
   vk::raii::Pipeline projectionsPipeline_{nullptr};
   vk::raii::Pipeline samplesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
+  vk::raii::Pipeline tilesPipeline_{nullptr};
+  vk::raii::Pipeline everyTrianglePipeline_{nullptr};
   vk::raii::Pipeline resolvePipeline_{nullptr};
   std::optional<OftsRaster> raster_;
 };
@@ -259,9 +301,10 @@ uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
   // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
-  // doubt bit per sample, the pool.
+  // doubt bit per sample, the pool, the tile queue.
   return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + kWindowBytes + 4 +
-         kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels);
+         kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels) + kTileHeaderBytes +
+         kTileBytes * tilesFor(uint32_t(texels), 1);
 }
 
 }  // namespace sombra::gpu

@@ -7,19 +7,23 @@
 // texels holding samples per face (the tight fit), a sample whose texel is not known to within the
 // grid's margin in the lists of every texel its error box meets (up to 4 a side; the nodes beyond
 // a sample's first from a pool of one per two samples, testHooks.oftsPoolNodes in tests; a sample
-// whose nodes do not fit, or whose box is wider, tests every triangle), and a traversal of every
-// triangle over the texels its conservative coverage meets within those windows, testing their
-// samples with the
-// reference's decision (rt's), already shadowed samples skipped, and with oftsDepthBound texels
-// whose samples are all certainly nearer the light than the triangle skipped. The coverage is
-// walked by a compute shader or rasterized (oftsCoverage, ofts_coverage.hpp). With
+// whose nodes do not fit, or whose box is wider, joins the list of samples every triangle tests,
+// one invocation per triangle), and a traversal of every triangle over the texels its
+// conservative coverage meets within those windows, testing their samples with the reference's
+// decision (rt's), already shadowed samples skipped, and with oftsDepthBound texels whose samples
+// are all certainly nearer the light than the triangle skipped. The coverage is walked by a
+// compute shader or rasterized (oftsCoverage, ofts_coverage.hpp); the compute walk queues a
+// coverage of more than 16 x 16 texels as tiles of 16 x 16, a work group each (a queue of one tile
+// per texel tile of every face and layer, testHooks.oftsTileEntries in tests; a tile that does not
+// fit its triangle's invocation walks). With
 // oftsReprojectionThreshold > 0 (compute coverage only; with raster an OptionError naming it) a
 // heat map of oftsHeatSize texels per face counts the samples, and
 // per face the rectangle of heat texels over the threshold gets a second layer of heads over it
 // alone, which the samples in it join and the traversal covers too; faces without samples are
 // skipped. The mask is the reference's whatever the grid and options. Stages: "ofts_clear",
 // ("ofts_heat", "ofts_projections" with reprojection), "ofts_izb", "ofts_traversal" (the compute
-// walk or the draw), "ofts_resolve"; count "ofts_active_faces". With options.workCounters and the
+// walk and its tiles or the draw, and the every-triangle samples' tests), "ofts_resolve"; count
+// "ofts_active_faces". With options.workCounters and the
 // compute coverage, summed over the frame's lights: "ofts_samples", "ofts_triangle_sample_tests"
 // (decisions, of the lists' samples not yet shadowed and of the samples that test every
 // triangle), "ofts_every_triangle_samples", "ofts_texel_visits" (texels whose list a triangle

@@ -2,12 +2,18 @@
 #extension GL_GOOGLE_include_directive : require
 // The irregular z-buffer: each G-buffer sample joins the list of its light-space texel (in its
 // face's reprojected layer where it falls in it), or of every texel its error box meets, the
-// nodes beyond its first from the pool (all or none: a sample they do not fit tests every
-// triangle); it widens that layer's window of texels with samples (the tight fit the traversal is
+// nodes beyond its first from the pool (all or none: a sample they do not fit joins the
+// every-triangle list, as does one outside the lists' reach); it widens that layer's window of texels with samples (the tight fit the traversal is
 // restricted to) and raises its texels' farthest depth (an upper bound of its exact position's).
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "ofts_common.glslh"
+
+// Sample s is tested by every triangle (ofts_every_triangle.comp.glsl).
+void testsEveryTriangle(uint s) {
+  next[s] = atomicExchange(everyTriangleHead, s);
+  countWork(kEveryTriangleSum, 1u);
+}
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -21,7 +27,7 @@ void main() {
   vec3 w = faceCoordinates(d, face);
   uvec2 first, last;
   if (!listed(w, face, position.w, first, last)) {
-    next[s] = kEverything;
+    testsEveryTriangle(s);
     return;
   }
   uint cells = 0u, layer = 0u;
@@ -40,7 +46,7 @@ void main() {
   if (extra > 0u) {
     taken = atomicAdd(poolTaken, extra);
     if (taken + extra > pc.capacity) {
-      next[s] = kEverything;
+      testsEveryTriangle(s);
       countWork(kPoolFullSum, 1u);
       return;
     }

@@ -2,21 +2,37 @@
 #extension GL_GOOGLE_include_directive : require
 // Frustum tracing over the irregular z-buffer: one invocation per triangle visits the texels its
 // conservative coverage meets within each active face's window (and, with reprojection, within
-// its reprojected layer's) and tests the samples of their lists (testTexelSamples()); with
-// reprojection the faces without samples are skipped.
+// its reprojected layer's) and tests the samples of their lists (testTexelSamples()); a coverage
+// of more than a tile's texels goes to the tile queue instead, tile by tile (ofts_common.glslh:
+// load balance), walked here only where the queue is full. With reprojection the faces without
+// samples are skipped.
 layout(local_size_x = 64) in;
 
 #include "ofts_common.glslh"
 #include "linear_invocation.glslh"
+#include "light_grid_coverage_bounds.glslh"
+#include "ofts_tile.glslh"
 
 // The triangle's least corner depth on the face being covered.
 float faceNearest = 0.0;
 
 void coveredTexel(uint triangle, uint cell) { testTexelSamples(triangle, cell, faceNearest); }
 
-// The irregular z-buffer has no capacity to spare: every covered texel is visited.
-const uint kWholeFaceTexels = 0xffffffffu;
-void coveredFace(uint triangle, uint face) {}
+const uint kWholeFaceTexels = kTileSide * kTileSide;
+void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last) {
+  uint layer = g.cells == 0u ? 0u : 1u;
+  for (uint y = first.y; y <= last.y; y += kTileSide)
+    for (uint x = first.x; x <= last.x; x += kTileSide) {
+      uvec2 lo = uvec2(x, y), hi = min(lo + (kTileSide - 1u), last);
+      uint entry = atomicAdd(tileDispatch.w, 1u);
+      if (entry < kTileCapacity) {
+        tiles[entry] = uvec4(triangle, face | (layer << 3u), lo.x | (lo.y << 16u), hi.x | (hi.y << 16u));
+        atomicMax(tileDispatch.x, entry + 1u);
+      } else {
+        walkTexels(triangle, face, g, lo, hi, 0u, 1u);
+      }
+    }
+}
 // coverTriangle()'s window: the face's own layer (main() covers the layers itself).
 uvec4 texelWindow(uint face) { return texelWindow(face, 0u); }
 
