@@ -2,7 +2,8 @@
 # Issue 28's goals 4 and 5 side by side, one table each (docs/PERFORMANCE.md records the output):
 #   4 GPU: hssv's silhouette stages (edge_ranges + silhouette) against cssv's brute-force silhouette
 #     stage, both at their defaults, on every shared scene with >= 100k edges, with a light inside
-#     the scene's box, one outside it and a directional one; alternating, ROUNDS rounds;
+#     the scene's box, one outside it and a directional one; alternating, ROUNDS rounds; with
+#     BASE_SOMBRA (the binary of the commit before) its hssv in each round too, after this one's;
 #   4 CPU: the SIMD HSSV traversal against the SIMD brute force on Conference (depth 5) and
 #     spheres:64x64 (depth SPHERES_DEPTH), octree_bench's medians of ROUNDS interleaved repetitions,
 #     CPU time per light; with BASE (a build directory of the commit before, e.g. one made with
@@ -12,7 +13,8 @@
 #     (total, a timestamp and an execution barrier after each stage), alternating, ROUNDS rounds.
 # Environment: SOMBRA (the binary), SOMBRA_SCENES (../shared/scenes), ANCHOR (../shared/anchor),
 # ROUNDS (2), FRAMES (GPU goal 4's frames per configuration, 4), SIZE (320x180), SPHERES_DEPTH (3),
-# CPU / GPU / TIMING (0 skips that part), BASE, OUT (out/hssv_goals; every JSON of the run is kept).
+# CPU / GPU / TIMING (0 skips that part), BASE, BASE_SOMBRA, GPU_SCENES (a space-separated subset of
+# the scenes below), OUT (out/hssv_goals; every JSON of the run is kept).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
@@ -34,6 +36,7 @@ echo "hssv_goals: $(date -u +%FT%TZ), load average $(cut -d' ' -f1-3 /proc/loada
 # one outside (two box sizes off the centre) and a directional one.
 gpu_scenes=(sponza-dabrovic/sponza.obj sibenik/sibenik.obj conference/conference.obj
             stanford-dragon/dragon_vrip.ply stanford-dragon/dragon_vrip_res2.ply stanford-bunny/bunny-glmark2-closed.obj)
+if [ -n "${GPU_SCENES:-}" ]; then read -r -a gpu_scenes <<< "$GPU_SCENES"; fi
 if [ "${GPU:-1}" != 0 ]; then
   for s in "${gpu_scenes[@]}"; do
     "$sombra" info "$scenes/$s" --json > "$out/info_$(basename "$s").json"
@@ -60,6 +63,11 @@ print(json.dumps({"name": "hssv-goal4", "frames": frames, "repeat": 1, "warmup":
 PY
   for round in $(seq "$rounds"); do
     "$sombra" bench --suite "$out/gpu_suite.json" --timing stages --csv "$out/gpu_$round.csv" > /dev/null
+    if [ -n "${BASE_SOMBRA:-}" ]; then
+      /usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); s["methods"] = ["hssv"]; print(json.dumps(s))' \
+        "$out/gpu_suite.json" > "$out/gpu_suite_base.json"
+      "$BASE_SOMBRA" bench --suite "$out/gpu_suite_base.json" --timing stages --csv "$out/gpu_base_$round.csv" > /dev/null
+    fi
   done
 fi
 
@@ -83,34 +91,46 @@ fi
 echo "hssv_goals: $(( $(date +%s) - start )) s, load average $(cut -d' ' -f1-3 /proc/loadavg); JSON in $out"
 
 /usr/bin/python3 - "$out" "$rounds" "$spheres_depth" "${GPU:-1}" "${CPU:-1}" "${TIMING:-1}" "${BASE:-}" \
-  "${gpu_scenes[@]}" <<'PY'
+  "${BASE_SOMBRA:-}" "${gpu_scenes[@]}" <<'PY'
 import json, os, statistics, sys
 out, rounds, spheres_depth = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-gpu, cpu, timing, base = sys.argv[4] != "0", sys.argv[5] != "0", sys.argv[6] != "0", sys.argv[7]
-scenes = [os.path.basename(s) for s in sys.argv[8:]]
+gpu, cpu, timing, base, base_sombra = sys.argv[4] != "0", sys.argv[5] != "0", sys.argv[6] != "0", sys.argv[7], sys.argv[8]
+scenes = [os.path.basename(s) for s in sys.argv[9:]]
 
 def means(path):
     return {c["label"]: c["stage_mean_ms"] for c in json.load(open(path))["configurations"]}
 
 if gpu:
     import csv
-    samples = {}
+    samples, brute = {}, set()
     for r in range(1, rounds + 1):
-        for row in csv.DictReader(open(f"{out}/gpu_{r}.csv")):
-            if row["unit"] == "ms" and row["quantity"] in ("silhouette", "edge_ranges"):
-                key = (row["scene"], row["method"], int(row["frame"]), r)
-                samples[key] = samples.get(key, 0.0) + float(row["value"])
+        files = [(f"{out}/gpu_{r}.csv", "")] + ([(f"{out}/gpu_base_{r}.csv", " before")] if base_sombra else [])
+        for path, suffix in files:
+            for row in csv.DictReader(open(path)):
+                if row["quantity"] == "hssv_brute_force_lights" and float(row["value"]) > 0:
+                    brute.add((row["scene"], row["method"] + suffix))
+                if row["unit"] == "ms" and row["quantity"] in ("silhouette", "edge_ranges"):
+                    key = (row["scene"], row["method"] + suffix, int(row["frame"]), r)
+                    samples[key] = samples.get(key, 0.0) + float(row["value"])
     print("\n## Goal 4, GPU: silhouette stages, ms per frame (hssv: edge_ranges + silhouette), median and min over "
           "the frames of every round\n")
-    print("| scene | light | cssv median / min | hssv median / min | hssv / cssv (median) | goal < 1 |")
-    print("|---|---|---|---|---|---|")
+    print("(brute: that hssv took cssv's brute-force kernel for the light in some frame)\n")
+    print("| scene | light | cssv median / min | hssv median / min | hssv / cssv (median) | goal < 1 |"
+          + (" hssv before median / min | before / cssv |" if base_sombra else ""))
+    print("|---|---|---|---|---|---|" + ("---|---|" if base_sombra else ""))
     for label in dict.fromkeys(k[0] for k in samples):
         c = [v for k, v in samples.items() if k[0] == label and k[1] == "cssv"]
         h = [v for k, v in samples.items() if k[0] == label and k[1] == "hssv"]
         name, kind = label.split("/")
         cm, hm = statistics.median(c), statistics.median(h)
-        print(f"| {name} | {kind} | {cm:.2f} / {min(c):.2f} | {hm:.2f} / {min(h):.2f} | {hm / cm:.2f} | "
-              f"{'met' if hm < cm else 'not met'} |")
+        note = " (brute)" if (label, "hssv") in brute else ""
+        line = (f"| {name} | {kind} | {cm:.2f} / {min(c):.2f} | {hm:.2f} / {min(h):.2f}{note} | {hm / cm:.2f} | "
+                f"{'met' if hm < cm else 'not met'} |")
+        if base_sombra:
+            b = [v for k, v in samples.items() if k[0] == label and k[1] == "hssv before"]
+            bnote = " (brute)" if (label, "hssv before") in brute else ""
+            line += f" {statistics.median(b):.2f} / {min(b):.2f}{bnote} | {statistics.median(b) / cm:.2f} |" if b else " | |"
+        print(line)
 
 if cpu:
     def octree(path):

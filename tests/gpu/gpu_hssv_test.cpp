@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -243,6 +244,76 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   gpu::MethodOptions bad = test::singleFrame("hssv");
   bad.hssv.ids = gpu::HssvOptions::Ids(7);
   EXPECT_THROW(renderer.render(scene, kWidth, kHeight, bad), gpu::OptionError);
+  test::expectNoValidationErrors(renderer);
+}
+
+// The words of each compressed group in turn (hssv_octree_buffers.hpp), octree then outside hierarchy.
+std::vector<uint64_t> compressedGroupWords(const Octree& octree) {
+  std::vector<uint64_t> groups;
+  forEachGroup(octree, [&](const std::vector<uint32_t>& ids) {
+    uint64_t words = 0;
+    for (size_t first = 0; first < ids.size(); first += 64) {
+      const size_t n = std::min<size_t>(64, ids.size() - first);
+      words += 2 + (n * widthOf(ids[first + n - 1] - ids[first]) + 31) / 32;
+    }
+    groups.push_back(words);
+  });
+  return groups;
+}
+
+// The ID buffers of at most `bufferWords` words each that the groups fill in turn, a group whole in one.
+uint32_t idBuffersFilled(const std::vector<uint64_t>& groupWords, uint64_t bufferWords) {
+  uint32_t buffers = 1;
+  uint64_t fill = 0;
+  for (const uint64_t words : groupWords) {
+    if (fill + words > bufferWords) ++buffers, fill = 0;
+    fill += words;
+  }
+  return buffers;
+}
+
+// hssv's ID buffers at most `bytes` each while it lives (SOMBRA_HSSV_ID_BUFFER_BYTES).
+struct IdBufferBytes {
+  explicit IdBufferBytes(uint64_t bytes) { setenv("SOMBRA_HSSV_ID_BUFFER_BYTES", std::to_string(bytes).c_str(), 1); }
+  ~IdBufferBytes() { unsetenv("SOMBRA_HSSV_ID_BUFFER_BYTES"); }
+  IdBufferBytes(const IdBufferBytes&) = delete;
+  IdBufferBytes& operator=(const IdBufferBytes&) = delete;
+};
+
+TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = loadScene("spheres:6x6:segments=24");
+  OctreeParameters parameters;
+  parameters.depth = kHssvDepth;
+  parameters.outsideDepth = kHssvOutsideDepth;
+  const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+  const std::vector<uint64_t> groupWords = compressedGroupWords(octree);
+  uint64_t allWords = 0, largest = 0;
+  for (const uint64_t w : groupWords) allWords += w, largest = std::max(largest, w);
+  // A third of the IDs and the largest group: the groups fill 2 to 4 buffers.
+  const uint64_t bufferWords = allWords / 3 + largest;
+  const uint32_t buffers = idBuffersFilled(groupWords, bufferWords);
+  std::printf("%llu ID words in buffers of %llu: %u buffers\n", (unsigned long long)allWords,
+              (unsigned long long)bufferWords, buffers);
+  EXPECT_GE(buffers, 2u);
+  EXPECT_LE(buffers, 4u);
+  const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
+  for (const glm::vec4& light : {inside[0], inside[2], inside[3], outside[0], outside[3]}) {
+    scene.light = light;
+    const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
+    const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+    const IdBufferBytes split(4 * bufferWords);
+    const gpu::Rendering several = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+    EXPECT_EQ(compareMasks(kWidth, kHeight, cssv.masks.front(), several.masks.front()).differing, 0u);
+    EXPECT_EQ(several.stageMs.count("edge_ranges"), 1u);  // the octree's path, not brute force
+    // The same IDs, and a uvec2 marking the end of each buffer but the last.
+    EXPECT_EQ(several.memoryBytes.at("hssv") - one.memoryBytes.at("hssv"), 8u * (buffers - 1));
+  }
+  // Buffers of one word, smaller than any group (two header words at least): every light takes
+  // brute force, with the same mask.
+  scene.light = inside[0];
+  const IdBufferBytes tiny(4);
+  expectSameMask(renderer, scene, false);
   test::expectNoValidationErrors(renderer);
 }
 

@@ -1,6 +1,8 @@
 #include "methods/hssv/hssv_method.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <optional>
 #include <vector>
 
@@ -37,20 +39,20 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// hssv_silhouette.comp.glsl over 6 buffers (bound with the octree), its specialisation constant 0
+// hssv_silhouette.comp.glsl over 9 buffers (bound with the octree), its specialisation constant 0
 // (kCompressed) saying whether the octree's IDs are compressed.
 ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding) {
   const vk::Bool32 compressed = encoding == HssvIds::Compressed;
   const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
   const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
-  return computeStageLayout<6>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
+  return computeStageLayout<9>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
 }
 
 // The octree's buffers; which of its voxels the light is in is decided per frame.
 struct OctreePath {
   OctreePath(const Context& context, const Octree& octree, const InstancePlanes& instancePlanes, HssvIds encoding,
-             bool withOutside)
-      : octree(context, octree, encoding, withOutside) {
+             bool withOutside, uint64_t idBufferBytes)
+      : octree(context, octree, encoding, withOutside, idBufferBytes) {
     slotCount = instancePlanes.slotCount();
     const glm::vec4* first = instancePlanes.slots(0);
     slotPlanes = uploadStorage(
@@ -80,6 +82,7 @@ class HssvMethod final : public ShadowMethod {
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
         encoding_(setup.options.hssv.ids),
+        idBufferBytes_(idBufferBytes(setup.context)),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale),
         outside_(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
                  octreeParameters().outsideFar) {
@@ -181,31 +184,46 @@ class HssvMethod final : public ShadowMethod {
     return std::nullopt;
   }
 
-  // The outside hierarchy is left out where the IDs with it would exceed maxStorageBufferRange (its
-  // lights take brute force), and the whole path where the octree's alone would or its slot planes
-  // would (every light takes brute force); either is a warning.
+  // The most bytes of one ID buffer: maxStorageBufferRange, or less where the environment's
+  // SOMBRA_HSSV_ID_BUFFER_BYTES says (gpu_hssv_test splits a small scene's IDs with it).
+  static uint64_t idBufferBytes(const Context& context) {
+    const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
+    const char* limit = std::getenv("SOMBRA_HSSV_ID_BUFFER_BYTES");
+    return limit ? std::min<uint64_t>(std::strtoull(limit, nullptr, 10), range) : range;
+  }
+
+  // The outside hierarchy is left out where the IDs with it would need more ID buffers than there
+  // are (its lights take brute force), and the whole path where the octree's alone would or its
+  // slot planes would exceed maxStorageBufferRange (every light takes brute force); either is a
+  // warning.
   void createPath() {
     pathTried_ = true;
     const Octree& octree = scene_.octree(octreeParameters());
     const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
     const InstancePlanes planes(scene_.adjacency());
+    const uint32_t maxBuffers = HssvOctreeBuffers::kMaxIdBuffers;
     if (uint64_t{planes.instanceCount()} * planes.slotCount() * sizeof(glm::vec4) > range ||
-        HssvOctreeBuffers::idBytes(octree, encoding_, false) > range) {
-      spdlog::warn("hssv: the octree's buffers exceed maxStorageBufferRange ({} MB); every light takes brute force",
-                   range >> 20);
+        !HssvOctreeBuffers::idBufferWords(octree, encoding_, false, idBufferBytes_)) {
+      spdlog::warn("hssv: the octree's buffers exceed maxStorageBufferRange ({} MB) or its IDs {} buffers of {} "
+                   "bytes; every light takes brute force",
+                   range >> 20, maxBuffers, idBufferBytes_);
       return;
     }
-    const bool withOutside = HssvOctreeBuffers::idBytes(octree, encoding_, true) <= range;
+    const bool withOutside = HssvOctreeBuffers::idBufferWords(octree, encoding_, true, idBufferBytes_).has_value();
     if (!withOutside)
-      spdlog::warn("hssv: the outside hierarchy's IDs exceed maxStorageBufferRange ({} MB); lights outside the "
-                   "octree take brute force",
-                   range >> 20);
-    path_.emplace(context_, octree, planes, encoding_, withOutside);
+      spdlog::warn("hssv: the outside hierarchy's IDs exceed {} buffers of {} bytes; lights outside the octree take "
+                   "brute force",
+                   maxBuffers, idBufferBytes_);
+    path_.emplace(context_, octree, planes, encoding_, withOutside, idBufferBytes_);
     OctreePath& p = *path_;
     const SilhouetteVolume& v = silhouetteVolume_;
+    const std::vector<Buffer>& ids = p.octree.ids;
+    static_assert(HssvOctreeBuffers::kMaxIdBuffers == 4, "the silhouette stage binds ids0..ids3");
+    const auto idBuffer = [&](size_t k) { return &ids[k < ids.size() ? k : 0]; };
     bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
-    bindBuffers<6>(context_, silhouetteStage_,
-                   {&p.ranges, &p.header, &p.octree.ids, &p.slotPlanes, &v.command(), &v.copies()});
+    bindBuffers<9>(context_, silhouetteStage_,
+                   {&p.ranges, &p.header, idBuffer(0), idBuffer(1), idBuffer(2), idBuffer(3), &p.slotPlanes,
+                    &v.command(), &v.copies()});
   }
 
   const Context& context_;
@@ -214,6 +232,7 @@ class HssvMethod final : public ShadowMethod {
   ShadowVolumePass volumes_;
   SilhouetteVolume silhouetteVolume_;
   HssvIds encoding_;
+  uint64_t idBufferBytes_;
   OctreeGeometry geometry_;
   OutsideGeometry outside_;          // as the octree's outside hierarchy has it
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy

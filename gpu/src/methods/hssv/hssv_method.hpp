@@ -3,7 +3,8 @@
 // octree (depth 4, scale 1, bitmask8) and its outside hierarchy (depth 2, outside_geometry.hpp) are
 // built on the CPU the first time a light is in one of them, and uploaded with their IDs in
 // blocks of offsets, or expanded to uint32 (options.hssv.ids, --hssv-ids; the same mask:
-// HssvOctreeBuffers), beside the slot planes of every edge instance. Each frame a first kernel
+// HssvOctreeBuffers), in up to 4 buffers of at most maxStorageBufferRange each, beside the slot
+// planes of every edge instance. Each frame a first kernel
 // writes the edge ranges of the groups on the light's path from its lowest voxel (or cell of the
 // outside hierarchy) to the root, and a second one decodes their IDs, outputs the SE IDs with their
 // multiplicity and tests the PE IDs at the light, appending the encoded side copies with

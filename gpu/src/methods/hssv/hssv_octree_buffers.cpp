@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
 #include <glm/glm.hpp>
 
 #include "compute_stage.hpp"
@@ -48,9 +49,46 @@ std::vector<TreeRef> treesOf(const Octree& octree, bool withOutside) {
   return trees;
 }
 
+// Calls visit(group, words) for every group of every tree in turn, its IDs in `encoding`.
+template <class Visit>
+void forEachEncodedGroup(const std::vector<TreeRef>& trees, HssvIds encoding, Visit&& visit) {
+  std::vector<uint32_t> groupIds, words;
+  for (const TreeRef& tree : trees)
+    for (const OctreeGroup& group : tree.groups) {
+      groupIds.clear();
+      forEachGroupId(tree.idBytes.data() + group.byteOffset, group.count, [&](uint32_t id) { groupIds.push_back(id); });
+      words.clear();
+      if (encoding == HssvIds::Compressed)
+        appendBlocks(groupIds, words);
+      else
+        words.insert(words.end(), groupIds.begin(), groupIds.end());
+      visit(group, words);
+    }
+}
+
+// The ID buffers as groups fill them: a group goes in the last buffer, or a new one where it does
+// not fit there; within a buffer words are addressed by uint32.
+struct BufferFill {
+  explicit BufferFill(uint64_t bufferBytes)
+      : limitWords(std::min<uint64_t>(bufferBytes / sizeof(uint32_t), std::numeric_limits<uint32_t>::max())) {}
+  // The buffer of a group of `n` words, whose first word is words.back() - n; false where a group
+  // alone exceeds a buffer.
+  bool place(uint64_t n, uint32_t& buffer) {
+    if (n > limitWords) return false;
+    if (words.back() + n > limitWords) words.push_back(0);
+    words.back() += n;
+    buffer = uint32_t(words.size() - 1);
+    return true;
+  }
+
+  uint64_t limitWords;
+  std::vector<uint64_t> words{0};  // per buffer
+};
+
 }  // namespace
 
-HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside)
+HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside,
+                                     uint64_t idBufferBytes)
     : encoding(encoding) {
   const std::vector<TreeRef> trees = treesOf(octree, withOutside);
   constexpr uint64_t kMax = std::numeric_limits<uint32_t>::max();
@@ -63,26 +101,41 @@ HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octre
     throw std::runtime_error("method hssv: the octree holds more than 2^32 IDs or groups");
   storedIds = uint32_t(allIds);
 
-  std::vector<uint32_t> firstGroup;
+  // Groups as they are placed, with an end marker before each that starts a new buffer.
+  BufferFill fill(idBufferBytes);
+  std::vector<std::vector<uint32_t>> idData(1);
   std::vector<glm::uvec2> groupData;
-  groupData.reserve(allGroups + 1);
-  std::vector<uint32_t> idData, groupIds;
-  if (encoding == HssvIds::Expanded) idData.reserve(storedIds);
+  std::vector<uint32_t> placed;  // per group of every tree, its index in groupData
+  groupData.reserve(allGroups + kMaxIdBuffers);
+  placed.reserve(allGroups);
+  forEachEncodedGroup(trees, encoding, [&](const OctreeGroup& group, const std::vector<uint32_t>& words) {
+    uint32_t buffer = 0;
+    if (!fill.place(words.size(), buffer) || buffer >= kMaxIdBuffers)
+      throw std::runtime_error(fmt::format("method hssv: the octree's IDs need more than {} buffers of {} bytes",
+                                           kMaxIdBuffers, idBufferBytes));
+    if (buffer == idData.size()) {
+      groupData.push_back({(buffer - 1) << 16, uint32_t(idData.back().size())});
+      idData.emplace_back();
+    }
+    std::vector<uint32_t>& data = idData[buffer];
+    placed.push_back(uint32_t(groupData.size()));
+    groupData.push_back({uint32_t(group.mask) | uint32_t(uint8_t(group.multiplicity)) << 8 | buffer << 16,
+                         uint32_t(data.size())});
+    data.insert(data.end(), words.begin(), words.end());
+  });
+  const uint32_t lastBuffer = uint32_t(idData.size() - 1);
+  groupData.push_back({lastBuffer << 16, uint32_t(idData.back().size())});
+
+  std::vector<uint32_t> firstGroup;
+  uint64_t treeGroupBase = 0;
   for (const TreeRef& tree : trees) {
     nodeBase.push_back(uint32_t(firstGroup.size()));
-    const uint32_t groupBase = uint32_t(groupData.size());
     const uint64_t nodeCount = tree.nodeFirstGroup.size() - 1;
-    for (uint64_t n = 0; n < nodeCount; ++n) firstGroup.push_back(groupBase + uint32_t(tree.nodeFirstGroup[n]));
-    for (const OctreeGroup& group : tree.groups) {
-      if (idData.size() > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 words");
-      groupData.push_back({uint32_t(group.mask) | uint32_t(uint8_t(group.multiplicity)) << 8, uint32_t(idData.size())});
-      groupIds.clear();
-      forEachGroupId(tree.idBytes.data() + group.byteOffset, group.count, [&](uint32_t id) { groupIds.push_back(id); });
-      if (encoding == HssvIds::Compressed)
-        appendBlocks(groupIds, idData);
-      else
-        idData.insert(idData.end(), groupIds.begin(), groupIds.end());
+    for (uint64_t n = 0; n < nodeCount; ++n) {
+      const uint64_t g = treeGroupBase + tree.nodeFirstGroup[n];
+      firstGroup.push_back(g < placed.size() ? placed[g] : uint32_t(groupData.size() - 1));
     }
+    treeGroupBase += tree.groups.size();
     // Groups on the path from each node to the root, ignoring masks (an upper bound for any light).
     std::vector<uint32_t> pathGroups(nodeCount, 0);
     for (uint64_t n = 0; n < nodeCount; ++n)
@@ -91,32 +144,26 @@ HssvOctreeBuffers::HssvOctreeBuffers(const Context& context, const Octree& octre
     const auto lowest = pathGroups.begin() + std::ptrdiff_t(OctreeGeometry::levelOffset(tree.depth));
     maxRanges = std::max({maxRanges, 1u, *std::max_element(lowest, pathGroups.end())});
   }
-  firstGroup.push_back(uint32_t(groupData.size()));  // the last tree's last node ends here
-  if (idData.size() > kMax) throw std::runtime_error("method hssv: the octree's IDs take more than 2^32 words");
-  groupData.push_back({0u, uint32_t(idData.size())});
+  firstGroup.push_back(uint32_t(groupData.size() - 1));  // the last tree's last node ends here
 
   nodeFirstGroup = uploadStorage(context, firstGroup);
   groups = uploadStorage(context, groupData);
-  ids = uploadStorage(context, idData, {},
-                      encoding == HssvIds::Compressed ? "hssv octree ID blocks" : "hssv octree IDs");
+  for (const std::vector<uint32_t>& data : idData)
+    ids.push_back(uploadStorage(context, data, {},
+                                encoding == HssvIds::Compressed ? "hssv octree ID blocks" : "hssv octree IDs"));
 }
 
-uint64_t HssvOctreeBuffers::idBytes(const Octree& octree, HssvIds encoding, bool withOutside) {
-  uint64_t words = 0;
-  std::vector<uint32_t> groupIds, blocks;
-  for (const TreeRef& tree : treesOf(octree, withOutside))
-    for (const OctreeGroup& group : tree.groups) {
-      if (encoding == HssvIds::Expanded) {
-        words += group.count;
-        continue;
-      }
-      groupIds.clear();
-      blocks.clear();
-      forEachGroupId(tree.idBytes.data() + group.byteOffset, group.count, [&](uint32_t id) { groupIds.push_back(id); });
-      appendBlocks(groupIds, blocks);
-      words += blocks.size();
-    }
-  return words * sizeof(uint32_t);
+std::optional<std::vector<uint64_t>> HssvOctreeBuffers::idBufferWords(const Octree& octree, HssvIds encoding,
+                                                                     bool withOutside, uint64_t idBufferBytes) {
+  BufferFill fill(idBufferBytes);
+  bool fits = true;
+  forEachEncodedGroup(treesOf(octree, withOutside), encoding,
+                      [&](const OctreeGroup&, const std::vector<uint32_t>& words) {
+                        uint32_t buffer = 0;
+                        fits = fits && fill.place(words.size(), buffer);
+                      });
+  if (!fits || fill.words.size() > kMaxIdBuffers) return std::nullopt;
+  return fill.words;
 }
 
 }  // namespace sombra::gpu

@@ -10,6 +10,7 @@
 //   stage 3 times slower than brute force; docs/PERFORMANCE.md).
 // - Expanded: one uint32 per stored ID, read directly (about twice the memory of Compressed).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "context.hpp"
@@ -21,14 +22,21 @@ namespace sombra::gpu {
 using HssvIds = HssvOptions::Ids;
 
 // The trees of an Octree in one set of buffers: tree 0 is the octree proper, trees 1..6 the faces
-// of its outside hierarchy (when it has one), their nodes one after the other.
+// of its outside hierarchy (when it has one), their nodes one after the other. The IDs fill up to
+// kMaxIdBuffers buffers of at most idBufferBytes each, one group after another, a group whole in
+// one of them: the dragon's depth-4 octree takes 330 MB compressed, lavapipe binds 128 MiB.
 struct HssvOctreeBuffers {
+  static constexpr uint32_t kMaxIdBuffers = 4;  // hssv_silhouette.comp.glsl's bindings ids0..ids3
+
   // Encodes `octree`, with its outside hierarchy where `withOutside` and it has one, in `encoding`
   // and uploads it (waits for the copies). Throws std::runtime_error when the IDs or groups exceed
-  // what 32-bit indices address or the ID buffer exceeds maxStorageBufferRange (idBytes()).
-  HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside);
-  // The bytes of the ID buffer those arguments upload.
-  static uint64_t idBytes(const Octree& octree, HssvIds encoding, bool withOutside);
+  // what 32-bit indices address or need more buffers than kMaxIdBuffers (check idBufferWords()).
+  HssvOctreeBuffers(const Context& context, const Octree& octree, HssvIds encoding, bool withOutside,
+                    uint64_t idBufferBytes);
+  // The words of each ID buffer those arguments upload, or none where they need more than
+  // kMaxIdBuffers buffers or a group alone exceeds idBufferBytes.
+  static std::optional<std::vector<uint64_t>> idBufferWords(const Octree& octree, HssvIds encoding, bool withOutside,
+                                                           uint64_t idBufferBytes);
 
   HssvIds encoding = HssvIds::Compressed;
   uint32_t storedIds = 0;
@@ -37,14 +45,20 @@ struct HssvOctreeBuffers {
   // every tree of the groups on the path to its root, whatever their masks.
   uint32_t maxRanges = 0;
   Buffer nodeFirstGroup;  // uint per node of every tree + 1: groups of node n are [first[n], first[n + 1])
-  // uvec2 per group and one more: mask | (multiplicity & 0xFF) << 8, where its IDs begin (the
-  // word of its first block, compressed, or the ID index, expanded); a group's IDs end where the
-  // next one's begin.
+  // uvec2 per group: mask | (multiplicity & 0xFF) << 8 | ID buffer << 16, where its IDs begin in
+  // that buffer (the word of its first block, compressed, or the ID index, expanded); a group's IDs
+  // end where the next one's begin. Where the next group starts a new buffer, a group of mask 0
+  // (which applies to no light) holds where the previous buffer's IDs end, and one more after the
+  // last group where the last buffer's end.
   Buffer groups;
-  Buffer ids;  // compressed: the blocks; expanded: uint per stored ID
+  std::vector<Buffer> ids;  // 1..kMaxIdBuffers; compressed: the blocks; expanded: uint per stored ID
 
   uint32_t treeCount() const { return uint32_t(nodeBase.size()); }
-  uint64_t bytes() const { return nodeFirstGroup.size + groups.size + ids.size; }
+  uint64_t bytes() const {
+    uint64_t b = nodeFirstGroup.size + groups.size;
+    for (const Buffer& buffer : ids) b += buffer.size;
+    return b;
+  }
 };
 
 }  // namespace sombra::gpu

@@ -9,10 +9,10 @@
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, std430) readonly buffer NodeFirstGroup { uint nodeFirstGroup[]; };
-// mask | (multiplicity & 0xFF) << 8 (0: PE), where its IDs begin (hssv_octree_buffers.hpp); one
-// more after the last group
+// mask | (multiplicity & 0xFF) << 8 (0: PE) | ID buffer << 16, where its IDs begin in that
+// buffer; they end where the next group's begin (hssv_octree_buffers.hpp)
 layout(set = 0, binding = 1, std430) readonly buffer Groups { uvec2 groups[]; };
-// where the group's IDs begin and end, multiplicity (as in groups), unused
+// where the group's IDs begin and end, multiplicity (as in groups), ID buffer
 layout(set = 0, binding = 2, std430) writeonly buffer Ranges { uvec4 ranges[]; };
 layout(set = 0, binding = 3, std430) writeonly buffer Header {
   uvec3 dispatchSize;  // VkDispatchIndirectCommand of the second kernel
@@ -34,7 +34,7 @@ void main() {
          g += gl_WorkGroupSize.x) {
       uvec2 group = groups[g];
       if ((group.x & childBit) == 0) continue;
-      ranges[atomicAdd(sharedRangeCount, 1)] = uvec4(group.y, groups[g + 1].y, (group.x >> 8) & 0xFF, 0);
+      ranges[atomicAdd(sharedRangeCount, 1)] = uvec4(group.y, groups[g + 1].y, (group.x >> 8) & 0xFF, group.x >> 16);
     }
     if (node == 0) break;
     childBit = 1u << ((node - 1) % 8);  // Eq. 7.3

@@ -22,17 +22,22 @@ const uint kChunkIds = 64;  // IDs per step, one per invocation (a compressed bl
 // HssvIds::Compressed: blocks of offsets; else one uint per ID.
 layout(constant_id = 0) const bool kCompressed = true;
 
-// where the group's IDs begin and end (word or ID index), multiplicity & 0xFF (0: PE), unused
+// where the group's IDs begin and end in its ID buffer (word or ID index), multiplicity & 0xFF
+// (0: PE), the ID buffer
 layout(set = 0, binding = 0, std430) readonly buffer Ranges { uvec4 ranges[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Header {
   uvec3 dispatchSize;
   uint rangeCount;
 };
-// Compressed: the blocks. Expanded: one ID per uint.
-layout(set = 0, binding = 2, std430) readonly buffer Ids { uint ids[]; };
-layout(set = 0, binding = 3, std430) readonly buffer SlotPlanes { vec4 slotPlanes[]; };  // slotCount per instance
-layout(set = 0, binding = 4, std430) buffer Command { uint command[]; };  // VkDrawIndirectCommand
-layout(set = 0, binding = 5, std430) writeonly buffer Copies { uint copies[]; };
+// The ID buffers (HssvOctreeBuffers::kMaxIdBuffers; the unused ones bind the first). Compressed:
+// the blocks. Expanded: one ID per uint.
+layout(set = 0, binding = 2, std430) readonly buffer Ids0 { uint ids0[]; };
+layout(set = 0, binding = 3, std430) readonly buffer Ids1 { uint ids1[]; };
+layout(set = 0, binding = 4, std430) readonly buffer Ids2 { uint ids2[]; };
+layout(set = 0, binding = 5, std430) readonly buffer Ids3 { uint ids3[]; };
+layout(set = 0, binding = 6, std430) readonly buffer SlotPlanes { vec4 slotPlanes[]; };  // slotCount per instance
+layout(set = 0, binding = 7, std430) buffer Command { uint command[]; };  // VkDrawIndirectCommand
+layout(set = 0, binding = 8, std430) writeonly buffer Copies { uint copies[]; };
 
 #include "methods/hssv/hssv_silhouette_constants.h"
 
@@ -44,15 +49,24 @@ int slotMultiplicity(uint instance) {
   return m;
 }
 
-// ID t of the compressed block at word `block` (t below its count): its first ID plus the t-th
-// offset of `width` bits, least significant first, from the words after its two header words.
-uint blockId(uint block, uint width, uint t) {
-  if (width == 0) return ids[block];
+// Word i of ID buffer b, the same for the whole work group (its range's).
+uint idWord(uint b, uint i) {
+  if (b == 0) return ids0[i];
+  if (b == 1) return ids1[i];
+  if (b == 2) return ids2[i];
+  return ids3[i];
+}
+
+// ID t of the compressed block at word `block` of ID buffer b (t below its count): its first ID
+// plus the t-th offset of `width` bits, least significant first, from the words after its two
+// header words.
+uint blockId(uint b, uint block, uint width, uint t) {
+  if (width == 0) return idWord(b, block);
   uint bit = t * width;
   uint word = block + 2 + bit / 32, shift = bit % 32;
-  uint bits = ids[word] >> shift;
-  if (shift + width > 32) bits |= ids[word + 1] << (32 - shift);
-  return ids[block] + (bits & ((1u << width) - 1u));
+  uint bits = idWord(b, word) >> shift;
+  if (shift + width > 32) bits |= idWord(b, word + 1) << (32 - shift);
+  return idWord(b, block) + (bits & ((1u << width) - 1u));
 }
 
 void main() {
@@ -64,14 +78,14 @@ void main() {
     for (uint cursor = range.x; cursor < range.y;) {
       uint id = 0, count;
       if (kCompressed) {
-        uint info = ids[cursor + 1];  // width | count << 8
+        uint info = idWord(range.w, cursor + 1);  // width | count << 8
         uint width = info & 0xFFu;
         count = info >> 8;
-        if (t < count) id = blockId(cursor, width, t);
+        if (t < count) id = blockId(range.w, cursor, width, t);
         cursor += 2 + (count * width + 31) / 32;
       } else {
         count = min(kChunkIds, range.y - cursor);
-        if (t < count) id = ids[cursor + t];
+        if (t < count) id = idWord(range.w, cursor + t);
         cursor += count;
       }
       int m = 0;
