@@ -39,12 +39,15 @@ OctreeParameters octreeParameters() {
   return p;
 }
 
-// hssv_silhouette.comp.glsl over 9 buffers (bound with the octree), its specialisation constant 0
-// (kCompressed) saying whether the octree's IDs are compressed.
-ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding) {
-  const vk::Bool32 compressed = encoding == HssvIds::Compressed;
-  const vk::SpecializationMapEntry entry(0, 0, sizeof(vk::Bool32));
-  const vk::SpecializationInfo specialization(1, &entry, sizeof(compressed), &compressed);
+// hssv_silhouette.comp.glsl over 9 buffers (bound with the octree), its specialisation constants
+// saying whether the octree's IDs are compressed (0, kCompressed) and how many buffers they fill
+// (1, kIdBuffers: with one, the kernel reads it without choosing).
+ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding, uint32_t idBuffers) {
+  const std::array<uint32_t, 2> constants = {encoding == HssvIds::Compressed ? 1u : 0u, idBuffers};
+  const std::array<vk::SpecializationMapEntry, 2> entries = {vk::SpecializationMapEntry(0, 0, sizeof(uint32_t)),
+                                                             vk::SpecializationMapEntry(1, 4, sizeof(uint32_t))};
+  const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
+                                              constants.data());
   return computeStageLayout<9>(context, shader_hssv_silhouette_comp(), pushBytes, &specialization);
 }
 
@@ -92,9 +95,9 @@ class HssvMethod final : public ShadowMethod {
                                   {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
                                   sizeof(BruteForceParameters));
     maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
-    // The octree path's kernels are made here, before any frame; their sets wait for its buffers.
+    // The octree path's first kernel is made here, before any frame, its set waiting for the path's
+    // buffers; the second with the path (its ID buffer count).
     rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
-    silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_);
   }
 
   // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
@@ -221,6 +224,7 @@ class HssvMethod final : public ShadowMethod {
     static_assert(HssvOctreeBuffers::kMaxIdBuffers == 4, "the silhouette stage binds ids0..ids3");
     const auto idBuffer = [&](size_t k) { return &ids[k < ids.size() ? k : 0]; };
     bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
+    silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_, uint32_t(ids.size()));
     bindBuffers<9>(context_, silhouetteStage_,
                    {&p.ranges, &p.header, idBuffer(0), idBuffer(1), idBuffer(2), idBuffer(3), &p.slotPlanes,
                     &v.command(), &v.copies()});
