@@ -40,10 +40,10 @@ OctreeParameters octreeParameters() {
 }
 
 // hssv_silhouette.comp.glsl over 9 buffers (bound with the octree), its specialisation constants
-// saying whether the octree's IDs are compressed (0, kCompressed) and how many buffers they fill
-// (1, kIdBuffers: with one, the kernel reads it without choosing).
-ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding, uint32_t idBuffers) {
-  const std::array<uint32_t, 2> constants = {encoding == HssvIds::Compressed ? 1u : 0u, idBuffers};
+// saying whether the octree's IDs are compressed (0, kCompressed) and whether they fill several
+// buffers (1, kSeveralIdBuffers: with one, the kernel reads it without choosing).
+ComputeStage createSilhouetteStage(const Context& context, uint32_t pushBytes, HssvIds encoding, bool severalIdBuffers) {
+  const std::array<uint32_t, 2> constants = {encoding == HssvIds::Compressed ? 1u : 0u, severalIdBuffers ? 1u : 0u};
   const std::array<vk::SpecializationMapEntry, 2> entries = {vk::SpecializationMapEntry(0, 0, sizeof(uint32_t)),
                                                              vk::SpecializationMapEntry(1, 4, sizeof(uint32_t))};
   const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
@@ -95,9 +95,11 @@ class HssvMethod final : public ShadowMethod {
                                   {&a.instances, &a.opposites, &a.planes, &v.command(), &v.copies()},
                                   sizeof(BruteForceParameters));
     maxWorkGroups_ = context_.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
-    // The octree path's first kernel is made here, before any frame, its set waiting for the path's
-    // buffers; the second with the path (its ID buffer count).
+    // The octree path's kernels are made here, before any frame; their sets wait for its buffers,
+    // which say whether the second reads one ID buffer or several.
     rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
+    for (const bool several : {false, true})
+      silhouetteStages_[several] = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_, several);
   }
 
   // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
@@ -124,7 +126,7 @@ class HssvMethod final : public ShadowMethod {
   bool positionsMoved() override {
     if (!volumes_.positionsMoved()) return false;
     rangesStage_.set = vk::raii::DescriptorSet(nullptr);
-    silhouetteStage_.set = vk::raii::DescriptorSet(nullptr);
+    for (ComputeStage& stage : silhouetteStages_) stage.set = vk::raii::DescriptorSet(nullptr);
     path_.reset();
     pathTried_ = true;
     return true;
@@ -149,7 +151,7 @@ class HssvMethod final : public ShadowMethod {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
                     Access::eShaderStorageRead | Access::eIndirectCommandRead);
-      const ComputeStage& s = silhouetteStage_;
+      const ComputeStage& s = silhouetteStages_[path_->octree.ids.size() > 1];
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
       cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
       cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
@@ -224,8 +226,7 @@ class HssvMethod final : public ShadowMethod {
     static_assert(HssvOctreeBuffers::kMaxIdBuffers == 4, "the silhouette stage binds ids0..ids3");
     const auto idBuffer = [&](size_t k) { return &ids[k < ids.size() ? k : 0]; };
     bindBuffers<4>(context_, rangesStage_, {&p.octree.nodeFirstGroup, &p.octree.groups, &p.ranges, &p.header});
-    silhouetteStage_ = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_, uint32_t(ids.size()));
-    bindBuffers<9>(context_, silhouetteStage_,
+    bindBuffers<9>(context_, silhouetteStages_[ids.size() > 1],
                    {&p.ranges, &p.header, idBuffer(0), idBuffer(1), idBuffer(2), idBuffer(3), &p.slotPlanes,
                     &v.command(), &v.copies()});
   }
@@ -242,7 +243,7 @@ class HssvMethod final : public ShadowMethod {
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
   bool pathTried_ = false;          // createPath() ran, path_ or not, or the scene moved
   ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
-  ComputeStage silhouetteStage_;
+  std::array<ComputeStage, 2> silhouetteStages_;  // the octree's IDs in one buffer, in several
   uint32_t maxWorkGroups_ = 0;
   ComputeStage bruteForce_;  // lights beyond the octree and its outside hierarchy
 };

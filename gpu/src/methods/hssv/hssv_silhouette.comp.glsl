@@ -21,8 +21,8 @@ layout(local_size_x = 64) in;
 const uint kChunkIds = 64;  // IDs per step, one per invocation (a compressed block holds as many)
 // HssvIds::Compressed: blocks of offsets; else one uint per ID.
 layout(constant_id = 0) const bool kCompressed = true;
-// How many of the ID buffers the octree fills (1..4).
-layout(constant_id = 1) const uint kIdBuffers = 1;
+// Whether the octree's IDs fill more than the first ID buffer.
+layout(constant_id = 1) const bool kSeveralIdBuffers = false;
 
 // where the group's IDs begin and end in its ID buffer (word or ID index), multiplicity & 0xFF
 // (0: PE), the ID buffer
@@ -53,7 +53,7 @@ int slotMultiplicity(uint instance) {
 
 // Word i of ID buffer b, the same for the whole work group (its range's).
 uint idWord(uint b, uint i) {
-  if (kIdBuffers == 1 || b == 0) return ids0[i];
+  if (!kSeveralIdBuffers || b == 0) return ids0[i];
   if (b == 1) return ids1[i];
   if (b == 2) return ids2[i];
   return ids3[i];
