@@ -105,12 +105,13 @@ ComputeStage computeStageLayout(const Context& context, const std::vector<uint32
   return s;
 }
 
-// Gives `stage` (computeStageLayout<N>'s) its set over `buffers`, which must outlive it.
+// Gives `stage` (computeStageLayout<N>'s) its set over `buffers`, which must outlive it. A set it
+// had before is freed first, into its own pool, before that pool is replaced.
 template <size_t N>
 void bindBuffers(const Context& context, ComputeStage& stage, const std::array<const Buffer*, N>& buffers) {
   StorageSet s = storageSet(context, *stage.setLayout, std::vector<StorageResource>(buffers.begin(), buffers.end()));
-  stage.pool = std::move(s.pool);
   stage.set = std::move(s.set);
+  stage.pool = std::move(s.pool);
 }
 
 // A device-local storage buffer (plus `extraUsage`) holding `values`; an empty table gets one
