@@ -30,6 +30,14 @@ constexpr uint32_t kHeight = 120;
 constexpr uint32_t kHssvDepth = 4;         // hssv_method.cpp
 constexpr uint32_t kHssvOutsideDepth = 2;  // hssv_method.cpp
 
+// The octree hssv builds for `scene` at its defaults, compressed.
+Octree hssvOctree(const Scene& scene) {
+  OctreeParameters parameters;
+  parameters.depth = kHssvDepth;
+  parameters.outsideDepth = kHssvOutsideDepth;
+  return buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+}
+
 struct Case {
   std::string name;
   std::string spec;  // procedural spec or file under SOMBRA_SCENES_DIR
@@ -224,10 +232,7 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   gpu::Renderer& renderer = test::validatedRenderer();
   // 31 k edge instances: blocks of several thousand. (Sponza, compressed, is in the test above.)
   Scene scene = loadScene("spheres:6x6:segments=24");
-  OctreeParameters parameters;
-  parameters.depth = kHssvDepth;
-  parameters.outsideDepth = kHssvOutsideDepth;
-  const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+  const Octree octree = hssvOctree(scene);
   expectLongGroupsAndWideBlocks(octree);
   const std::vector<glm::vec4> lights = lightsInside(scene);
   for (const glm::vec4& light : {lights[0], lights[2]}) {  // a voxel boundary, the root box's corner
@@ -283,10 +288,7 @@ struct IdBufferBytes {
 TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:6x6:segments=24");
-  OctreeParameters parameters;
-  parameters.depth = kHssvDepth;
-  parameters.outsideDepth = kHssvOutsideDepth;
-  const Octree octree = buildOctree(buildAdjacency(scene), scene.bounds(), parameters, {0, true});
+  const Octree octree = hssvOctree(scene);
   const std::vector<uint64_t> groupWords = compressedGroupWords(octree);
   uint64_t allWords = 0, largest = 0;
   for (const uint64_t w : groupWords) allWords += w, largest = std::max(largest, w);
