@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 
@@ -451,7 +452,7 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
       hn::Vec<decltype(dd)> c[3][3];
       for (int j = 0; j < 3; ++j)
         for (int k = 0; k < 3; ++k) c[j][k] = hn::PromoteTo(dd, hn::GatherIndex(dh, base + 3 * j + k, offset));
-      const auto ids = hn::GatherIndex(duh, baseBits + 9, offset);
+      const auto ids = hn::GatherIndex(duh, baseBits + offsetof(TriangleBvh::Triangle, id) / sizeof(uint32_t), offset);
       hn::StoreU(hn::IfThenElse(hit, ids, none), duh, triangle + i);
       SampleLanes(dd, PlaneOfCorners(dd, c, origin), origin, dirs, i, hitF, px, py, pz, precise);
       // facingNormal() from the triangle's float normal and unit normal.
