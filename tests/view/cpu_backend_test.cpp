@@ -1,6 +1,6 @@
 // rt-cpu's ShadowBackend (apps/sombra/backend): a frame rendered into the storage of a recycled
 // one, after a resize and with another number of lights, equals the same frame from a fresh
-// backend, and its masks are the tile tracer's.
+// backend, and its masks are the tile tracer's; the viewer's one-pass frames are the staged ones.
 #include <memory>
 #include <set>
 #include <string>
@@ -64,6 +64,34 @@ TEST(CpuBackend, RecycledStorageGivesTheFreshFrame) {
   size_t shadowed = 0;
   for (const uint8_t bit : mask) shadowed += bit == 0;
   EXPECT_GT(shadowed, 0u);  // the default scene's view holds a shadow, so the masks compare something
+}
+
+// The viewer's one-pass frames (traceFrame() for the first light) give the staged frames' bits,
+// for each of two lights, and time the frame as a whole.
+TEST(CpuBackend, OnePassFrameGivesTheStagedFrame) {
+  const Scene scene = makeProceduralScene("default");
+  gpu::MethodOptions options;
+  options.method = gpu::Method::RtCpu;
+  const auto tiles = std::make_shared<const TileTracer>(scene);
+  const gpu::FrameView view{scene.camera, {scene.light, scene.light + glm::vec4(1.0f, 0.5f, 0.0f, 0.0f)}};
+
+  const gpu::Rendering staged = openShadowBackend(nullptr, scene, 64, 48, options, tiles)->render(view);
+  std::unique_ptr<ShadowBackend> backend = openShadowBackend(nullptr, scene, 64, 48, options, tiles, CpuFrame::OnePass);
+  const gpu::Rendering first = backend->render(view);
+  backend->recycle(first);
+  const gpu::Rendering onePass = backend->render(view);
+
+  EXPECT_EQ(onePass.gbuffer.triangle, staged.gbuffer.triangle);
+  EXPECT_EQ(onePass.gbuffer.position, staged.gbuffer.position);
+  EXPECT_EQ(onePass.gbuffer.normal, staged.gbuffer.normal);
+  ASSERT_EQ(onePass.masks.size(), 2u);
+  EXPECT_EQ(onePass.masks, staged.masks);
+  EXPECT_NE(onePass.masks[0], onePass.masks[1]);  // the lights' masks differ, so their order is checked
+  EXPECT_EQ(onePass.redecidedPixels, staged.redecidedPixels);
+  EXPECT_EQ(onePass.shaded.pixels, staged.shaded.pixels);
+  EXPECT_EQ(stagesBut(first, ""), (std::set<std::string>{gpu::stage::kBvhBuild, gpu::stage::kShading, gpu::stage::kTotal}));
+  EXPECT_EQ(stagesBut(onePass, ""), (std::set<std::string>{gpu::stage::kShading, gpu::stage::kTotal}));
+  EXPECT_GE(onePass.stageMs.at(gpu::stage::kTotal), onePass.stageMs.at(gpu::stage::kShading));
 }
 
 }  // namespace

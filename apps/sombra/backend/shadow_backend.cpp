@@ -84,8 +84,8 @@ class VulkanBackend final : public ShadowBackend {
 class CpuBackend final : public ShadowBackend {
  public:
   CpuBackend(const Scene& scene, uint32_t width, uint32_t height, const std::string& method,
-             std::shared_ptr<const TileTracer> tiles)
-      : scene_(scene), width_(width), height_(height), method_(method), tiles_(std::move(tiles)),
+             std::shared_ptr<const TileTracer> tiles, CpuFrame frame)
+      : scene_(scene), width_(width), height_(height), method_(method), tiles_(std::move(tiles)), frame_(frame),
         colors_(triangleBaseColors(scene)) {
     checkSize(width, height);
     if (!tiles_) tiles_ = std::make_shared<const TileTracer>(scene);
@@ -108,14 +108,20 @@ class CpuBackend final : public ShadowBackend {
     rendered_ = true;
     if (updateMs_) r.stageMs[gpu::stage::kUpdate] = *updateMs_;
     updateMs_.reset();
-    trace(view, r.gbuffer, r.masks, r.stageMs, r.redecidedPixels);
+    const Timer frame;
+    if (frame_ == CpuFrame::OnePass)
+      traceInOnePass(view, r.gbuffer, r.masks, r.redecidedPixels);
+    else
+      trace(view, r.gbuffer, r.masks, r.stageMs, r.redecidedPixels);
     const Timer timer;
     std::vector<const std::vector<uint8_t>*> masks;
     for (const std::vector<uint8_t>& mask : r.masks) masks.push_back(&mask);
     shadeGBuffer(r.gbuffer, masks, colors_, view.lights, r.shaded);
     r.stageMs[gpu::stage::kShading] = timer.milliseconds();
     r.stageMs[gpu::stage::kTotal] =
-        r.stageMs[gpu::stage::kGBuffer] + r.stageMs[gpu::stage::kShadow] + r.stageMs[gpu::stage::kShading];
+        frame_ == CpuFrame::OnePass
+            ? frame.milliseconds()
+            : r.stageMs[gpu::stage::kGBuffer] + r.stageMs[gpu::stage::kShadow] + r.stageMs[gpu::stage::kShading];
     r.memoryBytes[method_] = 0;
     return r;
   }
@@ -177,10 +183,27 @@ class CpuBackend final : public ShadowBackend {
     }
   }
 
+  // The G-buffer of view.camera and its first light's mask by traceFrame(), the other lights' by
+  // traceShadowMask(); `redecided` as trace() gives it.
+  void traceInOnePass(const gpu::FrameView& view, GBuffer& gbuffer, std::vector<std::vector<uint8_t>>& masks,
+                      std::vector<uint64_t>& redecided) const {
+    masks.resize(view.lights.size());
+    redecided.assign(view.lights.size(), 0);
+    for (uint32_t light = 0; light < view.lights.size(); ++light) {
+      TileShadowStats stats;
+      if (light == 0)
+        tiles_->traceFrame(view.camera, width_, height_, view.lights[0], gbuffer, masks[0], &stats);
+      else
+        tiles_->traceShadowMask(gbuffer, view.camera, view.lights[light], masks[light], &stats);
+      redecided[light] = stats.undecided;
+    }
+  }
+
   const Scene& scene_;
   uint32_t width_, height_;
   std::string method_;
   std::shared_ptr<const TileTracer> tiles_;
+  CpuFrame frame_;
   std::optional<double> updateMs_;  // the last updatePositions(), for the next render()
   std::vector<glm::vec3> colors_;
   gpu::Rendering spare_;
@@ -201,9 +224,10 @@ std::string methodDevice(const gpu::MethodTraits& method, const std::string& gpu
 
 std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
                                                  uint32_t height, const gpu::MethodOptions& options,
-                                                 std::shared_ptr<const TileTracer> tiles) {
+                                                 std::shared_ptr<const TileTracer> tiles, CpuFrame frame) {
   const gpu::MethodTraits& traits = gpu::findMethod(options.method);
-  if (!traits.onDevice) return std::make_unique<CpuBackend>(scene, width, height, traits.name, std::move(tiles));
+  if (!traits.onDevice)
+    return std::make_unique<CpuBackend>(scene, width, height, traits.name, std::move(tiles), frame);
   if (!renderer) throw std::invalid_argument("method " + traits.name + " needs a Vulkan renderer");
   return std::make_unique<VulkanBackend>(*renderer, scene, width, height, options);
 }

@@ -48,15 +48,23 @@ class ShadowBackend {
   virtual gpu::Session* session() { return nullptr; }
 };
 
+// How rt-cpu's render() traces a frame: the G-buffer and then each light's mask, each stage timed
+// (Staged: the CLI's figures), or the G-buffer and the first light's mask in one pass over the
+// tiles (TileTracer::traceFrame(), the same bits; the viewer), whose stage times are kTotal and
+// kShading only, as the pass has no G-buffer time of its own.
+enum class CpuFrame { Staged, OnePass };
+
 // The device a method runs on, as benchmark rows and reports name it: for rt-cpu the CPU with the
 // threads it uses ("CPU: 2 threads, <model>"), else `gpuDevice`, the Vulkan device's name.
 std::string methodDevice(const gpu::MethodTraits& method, const std::string& gpuDevice);
 
 // options.method for `scene` (which must outlive the backend) at width x height: on `renderer`
 // for a Vulkan method (it must outlive the backend), on the CPU for rt-cpu, where `renderer` may be
-// null and `tiles`, when given, is the scene's tile tracer (else one is built).
+// null, `tiles`, when given, is the scene's tile tracer (else one is built) and `frame` says how
+// render() traces.
 std::unique_ptr<ShadowBackend> openShadowBackend(gpu::Renderer* renderer, const Scene& scene, uint32_t width,
                                                  uint32_t height, const gpu::MethodOptions& options,
-                                                 std::shared_ptr<const TileTracer> tiles = nullptr);
+                                                 std::shared_ptr<const TileTracer> tiles = nullptr,
+                                                 CpuFrame frame = CpuFrame::Staged);
 
 }  // namespace sombra::cli

@@ -15,7 +15,7 @@ void FrameSource::open(const gpu::MethodOptions& options, uint32_t width, uint32
   frameByFrame.measuredFrames = 1;
   const bool onDevice = gpu::findMethod(options.method).onDevice;
   std::unique_ptr<ShadowBackend> backend = openShadowBackend(&renderer_, scene_, width, height, frameByFrame,
-                                                             onDevice ? nullptr : sharedTiles());
+                                                             onDevice ? nullptr : sharedTiles(), CpuFrame::OnePass);
   backend->setUp();
   backend_ = std::move(backend);
   method_ = gpu::methodName(options.method);

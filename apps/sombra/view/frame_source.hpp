@@ -1,7 +1,8 @@
 #pragma once
 // The viewer's frames from the method picked, through the ShadowBackend the CLI's render uses (a
 // gpu::Session for Vulkan methods, the tile tracer for rt-cpu): the same G-buffer, mask, shaded
-// image and stage times. The renderer works on the presenter's device (gpu::ExternalDevice), so a
+// image and stage times, but for rt-cpu, which traces the G-buffer and mask in one pass
+// (CpuFrame::OnePass: kTotal and kShading). The renderer works on the presenter's device (gpu::ExternalDevice), so a
 // Vulkan method's frame can stay there (record()); render() reads a frame back to host memory.
 #include <cstdint>
 #include <map>
