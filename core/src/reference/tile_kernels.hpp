@@ -96,6 +96,7 @@ void traceShadowTile(const TriangleBvh& bvh, const ShadowLight& light, const Sha
 struct TileCounters {
   uint64_t nodes = 0;
   uint64_t leaves = 0;
+  uint32_t lastTileLeaves = 0;  // the leaves of the last tile traced
 };
 
 // A view as PinholeRays makes it.

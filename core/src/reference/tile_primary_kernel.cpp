@@ -4,7 +4,9 @@
 //
 // Frustum: the rays C + t d, t in [0, tMax], d in the box of the tile's directions; a node's box
 // is tested as in tile_shadow_kernel.cpp, tMax the largest hit parameter found so far (each
-// ray's hit can only come closer).
+// ray's hit can only come closer). Where the last tile visited many leaves (triangles smaller
+// than a tile, as the dragon's), the boxes are also tested against the four side planes of the
+// tile's pyramid, which the box of directions bounds loosely: a quarter fewer leaves there.
 //
 // Leaf test for triangle T (corners v_j, stored normal n): with V = n . (v0 - C) and s = sign(V),
 // the ray d meets the closed triangle iff s e_j >= 0 for the three edge functions e_j = m_j . d,
@@ -45,8 +47,24 @@ struct PrimaryFrustum {
   bool lowPositive[3], highPositive[3];
 };
 
-HWY_INLINE uint32_t PrimaryChildren(const TriangleBvh::Node& node, const PrimaryFrustum& f, float tMax,
-                                    float* entry) {
+// The four side planes through the camera C of the tile's pyramid, widened by kPyramidMargin of a
+// pixel: n . d > 0 exactly for every ray d of the tile (proved with a bound on the rays' rounding;
+// a plane it cannot prove is left out, count says how many are in). A point p of the scene's box
+// with float n . p below `threshold` has n . (p - C) < 0: threshold is float n . C less a bound
+// on the rounding of both dot products. A box behind a plane holds no point of any ray, and by
+// the margin (far above the edge tests' rounding) no triangle a ray's float test could meet:
+// culling it changes no hit.
+struct TilePyramid {
+  float normal[4][3];
+  float threshold[4];
+  uint32_t count = 0;
+};
+constexpr float kPyramidMargin = 1.0f / 16.0f;
+// Leaves a tile's walk visits from which the next tile of the task tests its pyramid.
+constexpr uint32_t kPyramidFromLeaves = 16;
+
+HWY_INLINE uint32_t PrimaryChildren(const TriangleBvh::Node& node, const PrimaryFrustum& f,
+                                    const TilePyramid& pyramid, float tMax, float* entry) {
   const hn::CappedTag<float, TriangleBvh::kWidth> dc;
   const size_t n = hn::Lanes(dc);
   uint32_t bits = 0;
@@ -66,8 +84,17 @@ HWY_INLINE uint32_t PrimaryChildren(const TriangleBvh::Node& node, const Primary
       else
         upper = hn::Min(upper, toLower);
     }
-    const auto meets =
+    auto meets =
         hn::Le(hn::Mul(lower, hn::Set(dc, 1.0f - kCullSlack)), hn::Mul(upper, hn::Set(dc, 1.0f + kCullSlack)));
+    // A box wholly behind a side plane of the pyramid (its corner farthest along n behind it)
+    // holds no point of any ray.
+    for (uint32_t p = 0; p < pyramid.count; ++p) {
+      const float* n = pyramid.normal[p];
+      const auto corner = [&](int k) { return hn::Load(dc, (n[k] > 0.0f ? node.upper[k] : node.lower[k]) + c); };
+      const auto reach =
+          hn::MulAdd(hn::Set(dc, n[0]), corner(0), hn::MulAdd(hn::Set(dc, n[1]), corner(1), hn::Mul(hn::Set(dc, n[2]), corner(2))));
+      meets = hn::And(meets, hn::Ge(reach, hn::Set(dc, pyramid.threshold[p])));
+    }
     hn::Store(lower, dc, entry + c);
     uint8_t maskBits[8] = {};
     hn::StoreMaskBits(dc, meets, maskBits);
@@ -84,8 +111,8 @@ HWY_INLINE bool PointLess(const float* a, const float* b) {
 
 // The nearest hit of each of the 64 rays: t (+inf: none) and the index of the triangle hit in
 // TriangleBvh::triangles() (kNoTriangle: none).
-void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, const float* dy, const float* dz,
-               float* tHit, uint32_t* slot, TileCounters& counters) {
+void TraceRays(const TriangleBvh& bvh, const float* origin, const TilePyramid& pyramid, const float* dx,
+               const float* dy, const float* dz, float* tHit, uint32_t* slot, TileCounters& counters) {
   const hn::CappedTag<float, 16> df;
   const hn::RebindToUnsigned<decltype(df)> du;
   const size_t n = hn::Lanes(df);
@@ -132,7 +159,7 @@ void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, con
       ++counters.nodes;
       const TriangleBvh::Node& node = nodes[ref];
       alignas(64) float entry[TriangleBvh::kWidth];
-      uint32_t bits = PrimaryChildren(node, f, tMax, entry);
+      uint32_t bits = PrimaryChildren(node, f, pyramid, tMax, entry);
       // Nearest child on top of the stack.
       uint32_t order[TriangleBvh::kWidth];
       uint32_t hits = 0;
@@ -214,6 +241,70 @@ void TraceRays(const TriangleBvh& bvh, const float* origin, const float* dx, con
       tMax = hn::GetLane(hn::MaxOfLanes(df, most));
     }
   }
+}
+
+// The pyramid of a tile whose rays d = forward + a right + b up (dx, dy, dz: PinholeRays'
+// float arithmetic) have a in aRange, b in bRange: each side the plane through the camera spanned
+// by up (or right) and the direction of the range's end moved out by kPyramidMargin of a pixel,
+// kept where every ray is certainly on its inner side. n . d is linear in (a, b), so its least
+// value over the rays is at least the least at the corners of the ranges (in double) less a bound
+// on d's rounding (two roundings of each term of each component).
+HWY_INLINE TilePyramid MakePyramid(const TriangleBvh& bvh, const GBufferTileView& view, const float* aRange,
+                                   const float* bRange) {
+  TilePyramid pyramid;
+  if (bvh.empty()) return pyramid;
+  // The largest |coordinate| per axis of the scene's box (the root's children; empty slots hold
+  // infinities).
+  float extent[3];
+  {
+    const hn::CappedTag<float, TriangleBvh::kWidth> dc;
+    const TriangleBvh::Node& root = bvh.nodes()[0];
+    for (int k = 0; k < 3; ++k) {
+      auto most = hn::Zero(dc);
+      for (size_t c = 0; c < TriangleBvh::kWidth; c += hn::Lanes(dc)) {
+        const auto lower = hn::Abs(hn::Load(dc, root.lower[k] + c)), upper = hn::Abs(hn::Load(dc, root.upper[k] + c));
+        most = hn::Max(most, hn::IfThenElseZero(hn::IsFinite(lower), hn::Max(lower, upper)));
+      }
+      extent[k] = hn::GetLane(hn::MaxOfLanes(dc, most));
+    }
+  }
+  const glm::vec3 forward(view.forward[0], view.forward[1], view.forward[2]);
+  const glm::vec3 right(view.right[0], view.right[1], view.right[2]), up(view.up[0], view.up[1], view.up[2]);
+  const float margin = kPyramidMargin * view.pixelScale;
+  const glm::vec3 inside = forward + 0.5f * (aRange[0] + aRange[1]) * right + 0.5f * (bRange[0] + bRange[1]) * up;
+  const glm::vec3 sides[4] = {glm::cross(forward + (aRange[0] - margin) * right, up),
+                              glm::cross(forward + (aRange[1] + margin) * right, up),
+                              glm::cross(forward + (bRange[0] - margin) * up, right),
+                              glm::cross(forward + (bRange[1] + margin) * up, right)};
+  const double largestA = std::max(std::abs(aRange[0]), std::abs(aRange[1]));
+  const double largestB = std::max(std::abs(bRange[0]), std::abs(bRange[1]));
+  for (const glm::vec3& side : sides) {
+    const glm::vec3 normal = glm::dot(side, inside) < 0.0f ? -side : side;
+    double least = std::numeric_limits<double>::infinity(), spread = 0.0;
+    for (int k = 0; k < 3; ++k)
+      spread += std::abs(double(normal[k])) *
+                (std::abs(double(forward[k])) + largestA * std::abs(double(right[k])) + largestB * std::abs(double(up[k])));
+    for (const float a : {aRange[0], aRange[1]})
+      for (const float b : {bRange[0], bRange[1]}) {
+        double dot = 0.0;
+        for (int k = 0; k < 3; ++k)
+          dot += double(normal[k]) * (double(forward[k]) + double(a) * double(right[k]) + double(b) * double(up[k]));
+        least = std::min(least, dot);
+      }
+    // 2^-20 of the spread: d's rounding (3 units of 2^-24) and the double sums' with room to spare.
+    if (!(least > double(kCullSlack) * spread)) continue;
+    // n . p and n . C in float are each within 3 units of 2^-24 of sum |n_k| |x_k|.
+    float bound = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+      pyramid.normal[pyramid.count][k] = normal[k];
+      bound += std::abs(normal[k]) * (extent[k] + std::abs(view.origin[k]));
+    }
+    const float nc = normal.x * view.origin[0] + normal.y * view.origin[1] + normal.z * view.origin[2];
+    pyramid.threshold[pyramid.count] = nc - kCullSlack * bound;
+    // Where the bound overflows, n . p may too: no plane.
+    if (std::isfinite(pyramid.threshold[pyramid.count])) ++pyramid.count;
+  }
+  return pyramid;
 }
 
 // samplePlane() lane by lane: each lane the plane of its own triangle.
@@ -317,7 +408,10 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
   // Directions of PinholeRays::direction(x + 0.5, y + 0.5); lanes outside the image repeat the
   // tile's first pixel, which is inside.
   alignas(64) float dx[kRays], dy[kRays], dz[kRays];
+  float aRange[2], bRange[2];  // the rays' smallest and largest a and b
   {
+    auto aLow = hn::Set(df, std::numeric_limits<float>::infinity()), aHigh = hn::Neg(aLow);
+    auto bLow = aLow, bHigh = aHigh;
     const hn::RebindToSigned<decltype(df)> di;
     const auto lane = hn::Iota(di, 0);
     const auto scale = hn::Set(df, view.pixelScale), halfWidth = hn::Set(df, view.halfWidth);
@@ -334,6 +428,7 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
       y = hn::IfThenElse(outside, firstRow, y);
       const auto a = hn::Sub(hn::Mul(hn::Add(x, half), scale), halfWidth);
       const auto b = hn::Sub(halfHeight, hn::Mul(hn::Add(y, half), scale));
+      aLow = hn::Min(aLow, a), aHigh = hn::Max(aHigh, a), bLow = hn::Min(bLow, b), bHigh = hn::Max(bHigh, b);
       float* const out[3] = {dx, dy, dz};
       for (int k = 0; k < 3; ++k) {
         const auto d = hn::Add(hn::Add(hn::Set(df, view.forward[k]), hn::Mul(a, hn::Set(df, view.right[k]))),
@@ -341,10 +436,18 @@ void TraceGBufferTileImpl(const TriangleBvh& bvh, const GBufferTileView& view, u
         hn::Store(d, df, out[k] + i);
       }
     }
+    aRange[0] = hn::GetLane(hn::MinOfLanes(df, aLow)), aRange[1] = hn::GetLane(hn::MaxOfLanes(df, aHigh));
+    bRange[0] = hn::GetLane(hn::MinOfLanes(df, bLow)), bRange[1] = hn::GetLane(hn::MaxOfLanes(df, bHigh));
   }
+  // The pyramid pays where tiles visit many leaves (triangles smaller than the tile): taken when
+  // the last tile of the task did.
+  const TilePyramid pyramid =
+      counters.lastTileLeaves >= kPyramidFromLeaves ? MakePyramid(bvh, view, aRange, bRange) : TilePyramid();
+  const uint64_t leavesBefore = counters.leaves;
   alignas(64) float tHit[kRays];
   alignas(64) uint32_t slot[kRays];
-  TraceRays(bvh, view.origin, dx, dy, dz, tHit, slot, counters);
+  TraceRays(bvh, view.origin, pyramid, dx, dy, dz, tHit, slot, counters);
+  counters.lastTileLeaves = uint32_t(counters.leaves - leavesBefore);
 
   // Per ray: the scene triangle hit, the sample on its plane (samplePosition()'s double path) and
   // the normal (facingNormal()). A tile of few distinct triangles computes each one's plane once;
