@@ -46,6 +46,10 @@ constexpr uint32_t kSliceDepthInCells = 4;
 
 using Constants = glsl::PtsvConstants;
 
+// cptsv's work counter of the boxes that the wedge test culled (ptsv_common.glslh's sum
+// 2 topLevel + 3), "cptsv_wedge_culls".
+constexpr const char* kWedgeCulls = "wedge_culls";
+
 // Words of the doubt bits, one per sample, after the marks.
 uint32_t doubtWords(const std::vector<HierarchyLevel>& levels) { return (levels[0].size.x * levels[0].size.y + 31) / 32; }
 
@@ -152,6 +156,7 @@ std::vector<std::string> counterNames(bool clustered, uint32_t topLevel) {
     names.push_back(fmt::format("{}{}_level{}", method, count::kCellsSettled, level));
   names.push_back(method + count::kClusterTests);
   names.push_back(method + count::kClustersSettled);
+  if (clustered) names.push_back(method + kWedgeCulls);
   return names;
 }
 
@@ -281,11 +286,14 @@ class FrustumTraversalMethod final : public ShadowMethod {
                                  &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_, &frusta_, &queue_,
                                  &control_, &cellClusters, &clusters, &counters_.buffer()},
                                 sizeof(Constants));
-    // Specialisation constants 0 and 1: kClusteredLeaves and kCountWork (ptsv_common.glslh).
-    const std::array<vk::Bool32, 2> values = {clusters_ ? VK_TRUE : VK_FALSE, counters_.counting() ? VK_TRUE : VK_FALSE};
-    const std::array<vk::SpecializationMapEntry, 2> entries = {vk::SpecializationMapEntry(0, 0, sizeof(vk::Bool32)),
-                                                               vk::SpecializationMapEntry(1, 4, sizeof(vk::Bool32))};
-    const vk::SpecializationInfo specialization(2, entries.data(), sizeof(values), values.data());
+    // Specialisation constants 0 to 2: kClusteredLeaves, kCountWork and kWedgeCulling
+    // (ptsv_common.glslh); cptsv culls with the wedges, ptsv does not.
+    const vk::Bool32 clustered = clusters_ ? VK_TRUE : VK_FALSE;
+    const std::array<vk::Bool32, 3> values = {clustered, counters_.counting() ? VK_TRUE : VK_FALSE, clustered};
+    const std::array<vk::SpecializationMapEntry, 3> entries = {vk::SpecializationMapEntry(0, 0, sizeof(vk::Bool32)),
+                                                               vk::SpecializationMapEntry(1, 4, sizeof(vk::Bool32)),
+                                                               vk::SpecializationMapEntry(2, 8, sizeof(vk::Bool32))};
+    const vk::SpecializationInfo specialization(3, entries.data(), sizeof(values), values.data());
     frustaPipeline_ = bindings_.pipeline(context_, shader_ptsv_frusta_comp(), &specialization);
     argsPipeline_ = bindings_.pipeline(context_, shader_ptsv_queue_args_comp(), &specialization);
     traversePipeline_ = bindings_.pipeline(context_, shader_ptsv_traverse_comp(), &specialization);
