@@ -1,12 +1,17 @@
 // cptsv's own contracts besides exactness (the exactness suites cover that): its depth clusters
 // only shortcut ptsv's decisions, so its mask is ptsv's bit for bit whatever the branching factor,
 // the cluster layout (dense, or pooled by the memory reduction, down to a pool that overflows) and
-// the queue size; and its memory plan is checked against --memory-budget before allocating.
+// the queue size; its wedge test culls only boxes outside the frustum; and its memory plan is
+// checked against --memory-budget before allocating.
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "reference/hand_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
@@ -52,6 +57,65 @@ TEST(GpuCptsv, MaskIsPtsvsWhateverTheBranchingAndClusterLayout) {
         EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
     }
   }
+  test::expectNoValidationErrors(renderer);
+}
+
+// Light (0, 10, 0), occluder O at y = 2 with corners a = (0, 2, -1), (1, 2, 1), (-1, 2, 1) over a
+// ground square: at y = 0 O's shadow is the triangle a' = (0, -1.25), (+-1.25, 1.25) in (x, z). A
+// wall W at z = -1.3, 0.5 high, lies beyond a's ray from the light, outside O's frustum, yet a box
+// of it that spans x = 0 has points inside each side plane through a: only the wedge along the ray
+// culls it. W shadows the ground for z in (-1.369, -1.3).
+Scene wedgeScene() {
+  Scene scene;
+  scene.name = "cptsv-wedge";
+  scene.positions = {{0.0f, 2.0f, -1.0f},  {1.0f, 2.0f, 1.0f},   {-1.0f, 2.0f, 1.0f},
+                     {-3.0f, 0.0f, -4.0f}, {3.0f, 0.0f, -4.0f},  {3.0f, 0.0f, 3.0f},  {-3.0f, 0.0f, 3.0f},
+                     {-3.0f, 0.0f, -1.3f}, {3.0f, 0.0f, -1.3f},  {3.0f, 0.5f, -1.3f}, {-3.0f, 0.5f, -1.3f}};
+  scene.triangles = {{0, 1, 2}, {3, 4, 5}, {3, 5, 6}, {7, 8, 9}, {7, 9, 10}};
+  scene.meshes.push_back({"wedge", 0, 5, glm::vec3(0.8f)});
+  scene.light = glm::vec4(0.0f, 10.0f, 0.0f, 1.0f);
+  // Off x = 0, so that the cells' boxes do not split at the ray.
+  scene.camera = test::lookingAt({0.1f, 6.0f, -8.0f}, {0.1f, 0.0f, -1.0f});
+  return scene;
+}
+
+// The mask against the shadow known by hand (ground pixels more than 0.02 from O's shadow's edges,
+// outside W's; O lit) and ptsv's bit for bit, with the wedges culling: a wedge test that culled a
+// box with a shadowed sample (taken unconditionally, or a plane other than a sum of two) loses
+// shadow.
+TEST(GpuCptsv, WedgeTestCullsOnlyBoxesOutsideTheFrustum) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = wedgeScene();
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  const gpu::Rendering ptsv = renderer.render(scene, kWidth, kHeight, options("ptsv", 32), view);
+  const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, options("cptsv", 32), view);
+  ASSERT_EQ(cptsv.masks.size(), 1u);
+  EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[0], cptsv.masks[0]).differing, 0u);
+  // Signed distances in (x, z) from the shadow's edges a'b', b'c', c'a', positive inside.
+  const auto inside = [](const glm::vec3& p) {
+    const float s = 1.0f / std::sqrt(5.0f);
+    return std::min({(p.z + 1.25f - 2.0f * p.x) * s, 1.25f - p.z, (p.z + 1.25f + 2.0f * p.x) * s});
+  };
+  uint32_t shadowed = 0, lit = 0, wall = 0;
+  for (size_t i = 0; i < cptsv.gbuffer.triangle.size(); ++i) {
+    const uint32_t t = cptsv.gbuffer.triangle[i];
+    const glm::vec3 p = cptsv.gbuffer.position[i];
+    wall += t == 3 || t == 4;
+    if (t == GBuffer::kNoHit || t >= 3 || (p.z > -1.42f && p.z < -1.25f)) continue;
+    const float d = t == 0 ? -1.0f : inside(p);
+    if (std::abs(d) < 0.02f) continue;
+    EXPECT_EQ(cptsv.masks[0][i], d > 0.0f ? 0 : 1) << "pixel " << i << " at " << p.x << ", " << p.y << ", " << p.z;
+    (d > 0.0f ? shadowed : lit) += 1;
+  }
+  EXPECT_GT(shadowed, 100u);
+  EXPECT_GT(lit, 100u);
+  EXPECT_GT(wall, 100u);
+  gpu::MethodOptions counting = options("cptsv", 32);
+  counting.workCounters = true;
+  const gpu::PathTimes times = renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1);
+  ASSERT_EQ(times.frameCounts.size(), 1u);
+  const std::map<std::string, double>& counts = times.frameCounts.front();
+  EXPECT_GT(counts.count("cptsv_wedge_culls") ? counts.at("cptsv_wedge_culls") : 0.0, 0.0);
   test::expectNoValidationErrors(renderer);
 }
 
