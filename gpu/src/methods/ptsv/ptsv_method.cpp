@@ -144,8 +144,9 @@ MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branch
   return plan;
 }
 
-// ptsv, and with depth clusters under the level-1 cells cptsv: the same frusta, traversal and
-// resolve, the clusters only shortcutting the level-1 decisions.
+// ptsv, and with depth clusters under the level-1 cells and the wedge test cptsv: the same frusta,
+// traversal and resolve, the clusters only shortcutting the level-1 decisions and the wedges
+// culling boxes that every sample of would be found outside anyway.
 // The work counters' names in ptsv_common.glslh's order, prefixed "ptsv_" or "cptsv_".
 std::vector<std::string> counterNames(bool clustered, uint32_t topLevel) {
   const std::string method = clustered ? "cptsv_" : "ptsv_";

@@ -23,12 +23,15 @@ namespace sombra::gpu {
 // inside or outside the frustum, which ends the cell's subtree for the triangle),
 // "ptsv_sample_tests" ((triangle, sample) decisions asked, a level-1 cell's pixels without a
 // sample included) and "ptsv_cluster_tests", "ptsv_clusters_settled" (cptsv's depth clusters; 0 for
-// ptsv); cptsv's keys start "cptsv_".
+// ptsv); cptsv's keys start "cptsv_", and it counts "cptsv_wedge_culls" too (boxes, of cells or
+// clusters, that straddled the frustum's planes and that its wedge test culled).
 std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup);
 
 // ptsv with the depth clusters of view_samples/view_sample_clusters.hpp, built in the "hierarchy"
-// stage; options.viewSamples.memoryReduction picks their layout (auto: pooled where the dense slots
-// would take more than 256 MiB or would not fit). The same mask as ptsv, bit for bit.
+// stage, and the wedge test (wedgeCulls(), shadow_frustum.glslh: a box beyond an edge of the
+// frustum culled by the sum of the two planes that meet there); options.viewSamples.memoryReduction
+// picks the clusters' layout (auto: pooled where the dense slots would take more than 256 MiB or
+// would not fit). The same mask as ptsv, bit for bit.
 std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup);
 
 // The bytes createPtsvMethod() allocates for a scene and view of `size` (any branching factor).
