@@ -2,14 +2,15 @@
 # Issue 28's goal 2, the fixed cost: the G-buffer and shading stages (stage_mean_ms.gbuffer and
 # .shading of bench's JSON, timed stage by stage) on the anchor flythrough (../shared/anchor:
 # spheres.obj, fly.csv, 10 frames, 512x512, light 3,12,2,1) and on Sponza (the same size, its
-# bench path, light 0,12,0, fov 70), for each --gbuffer-planes way of producing the same G-buffer,
-# side by side in one run: every round runs each way in turn, the first way rotating from round to
-# round, so that load drifts hit all alike. With OLD (another sombra binary) its default joins
-# the rounds as "old", or with OLD_PLANES (ways, as PLANES) each of those ways of it as "old-WAY".
-# The framework's no-op frame to compare with is in ../shared/anchor/README.md.
+# bench path, light 0,12,0, fov 70), for each --gbuffer-planes way of producing the same G-buffer
+# and, with SHADING_GROUPS, each --shading-group shape of the shading pass (a way is then
+# PLANE+GROUP), side by side in one run: every round runs each way in turn, the first way rotating
+# from round to round, so that load drifts hit all alike. With OLD (another sombra binary) its
+# default joins the rounds as "old", or with OLD_PLANES (ways, as PLANES) each of those ways of it
+# as "old-WAY". The framework's no-op frame to compare with is in ../shared/anchor/README.md.
 # Environment: SOMBRA (build/bin/sombra), OLD (unset), PLANES (vertex,fragment,visibility),
-# OLD_PLANES (unset), METHODS (cssv,sm), ROUNDS (3), FRAMES (10), SIZE (512x512), OUT
-# (out/fixed_cost: every JSON).
+# SHADING_GROUPS (unset: each way's default shape; e.g. 64x1,fragment), OLD_PLANES (unset),
+# METHODS (cssv,sm), ROUNDS (3), FRAMES (10), SIZE (512x512), OUT (out/fixed_cost: every JSON).
 # A small trial: ROUNDS=1 FRAMES=2 SIZE=128x128 bench/fixed_cost.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,7 +28,14 @@ mkdir -p "$XDG_RUNTIME_DIR" "$out"
 chmod 700 "$XDG_RUNTIME_DIR"
 (cd "$out" && /usr/bin/python3 "$anchor/gen.py" > /dev/null)
 
-IFS=, read -r -a ways <<< "$planes"
+IFS=, read -r -a plane_list <<< "$planes"
+ways=()
+if [ -n "${SHADING_GROUPS:-}" ]; then
+  IFS=, read -r -a group_list <<< "$SHADING_GROUPS"
+  for p in "${plane_list[@]}"; do for g in "${group_list[@]}"; do ways+=("$p+$g"); done; done
+else
+  ways=("${plane_list[@]}")
+fi
 if [ -n "${OLD:-}" ] && [ -n "${OLD_PLANES:-}" ]; then
   IFS=, read -r -a old_planes <<< "$OLD_PLANES"
   for p in "${old_planes[@]}"; do ways+=("old-$p"); done
@@ -42,6 +50,7 @@ for round in $(seq 1 "$rounds"); do
     case "$way" in
       old) binary=("$OLD") ;;
       old-*) binary=("$OLD" --gbuffer-planes "${way#old-}") ;;
+      *+*) binary=("$sombra" --gbuffer-planes "${way%+*}" --shading-group "${way#*+}") ;;
       *) binary=("$sombra" --gbuffer-planes "$way") ;;
     esac
     "${binary[0]}" bench "$out/spheres.obj" --methods "$methods" "${binary[@]:1}" --flythrough "$anchor/fly.csv" \

@@ -64,7 +64,7 @@ class FrameLoop {
         options_(options),
         gbuffer_(context, scene, width, height, lightCount, options.frame.gbufferPlanes),
         method_(createMethod(context, scene, gbuffer_, options)),
-        shading_(context, scene, gbuffer_, options.frame.shadingGroup == FrameOptions::ShadingGroup::Row64 ? glm::uvec2(64, 1) : glm::uvec2(8, 8)),
+        shading_(context, scene, gbuffer_, options.frame.shadingGroup),
         doubts_(countDoubts ? std::make_unique<DoubtCounter>(context, gbuffer_) : nullptr),
         commands_(context.device(), vk::CommandBufferAllocateInfo(*context.commandPool(),
                                                                   vk::CommandBufferLevel::ePrimary, kFramesInFlight)),
@@ -113,7 +113,7 @@ class FrameLoop {
       cmd.reset();
       cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
       timer_.begin(*cmd, slot, index, timing);
-      recordShadows(*cmd, slot, world, frame, view, index, given, timer_, kShadingReadsMask);
+      recordShadows(*cmd, slot, world, frame, view, index, given, timer_, shadingReadsMask());
       shading_.record(*cmd, slot, frame.lights);
       timer_.mark(*cmd, slot, stage::kShading);
       timer_.end(*cmd, slot);
@@ -145,12 +145,12 @@ class FrameLoop {
   const Image& shadedImage() const { return shading_.shaded(); }
 
   // The shading pass's read of the masks, as render() asks for it.
-  static inline const RecordTargets kShadingReadsMask = [] {
+  RecordTargets shadingReadsMask() const {
     RecordTargets t;
-    t.maskReadStages = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    t.maskReadStages = VkPipelineStageFlags2(shading_.readStage());
     t.maskReadAccess = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
     return t;
-  }();
+  }
 
   // Waits for the frames in flight, moves the scene's positions (SceneResources::updatePositions)
   // and brings the G-buffer pass (GBufferPass::positionsMoved) and the method up to date: its own
@@ -301,16 +301,14 @@ class FrameLoop {
   // image (a write-after-read: an execution dependency; the pass's own barrier orders its reads of
   // the masks), then released to the host's reads of this one.
   void recordShading(vk::CommandBuffer cmd, uint32_t slot, const FrameView& frame, const RecordTargets& targets) const {
-    using Stage = vk::PipelineStageFlagBits2;
-    using Access = vk::AccessFlagBits2;
     const vk::Image shaded = *shading_.shaded().image;
     const auto color = vk::ImageAspectFlagBits::eColor;
     const auto readStages = vk::PipelineStageFlags2(targets.shadedReadStages);
     imageBarrier(cmd, shaded, color, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, readStages, {},
-                 Stage::eComputeShader, Access::eShaderStorageWrite);
+                 shading_.writeStage(), shading_.writeAccess());
     shading_.record(cmd, slot, frame.lights);
-    imageBarrier(cmd, shaded, color, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, Stage::eComputeShader,
-                 Access::eShaderStorageWrite, readStages, vk::AccessFlags2(targets.shadedReadAccess));
+    imageBarrier(cmd, shaded, color, vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, shading_.writeStage(),
+                 shading_.writeAccess(), readStages, vk::AccessFlags2(targets.shadedReadAccess));
   }
 
   // Uploads `given` (in the local frame) through the slot's staging buffer over the colour images
@@ -468,10 +466,10 @@ void FrameLoop::reshade(const FrameView& world, const std::vector<std::vector<ui
         0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, t.lightCount), {0, 0, 0},
         {t.width, t.height, 1});
     cmd.copyBufferToImage(*upload.buffer, *t.mask.image, vk::ImageLayout::eGeneral, layers);
-    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, Stage::eComputeShader, Access::eShaderStorageRead);
+    memoryBarrier(cmd, Stage::eCopy, Access::eTransferWrite, shading_.readStage(), Access::eShaderStorageRead);
     // Every slot's frame has completed (finish()), so slot 0's lights may be overwritten.
     shading_.record(cmd, 0, lights);
-    memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eCopy, Access::eTransferRead);
+    memoryBarrier(cmd, shading_.writeStage(), shading_.writeAccess(), Stage::eCopy, Access::eTransferRead);
     const vk::BufferImageCopy region(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
                                      {0, 0, 0}, {t.width, t.height, 1});
     cmd.copyImageToBuffer(*shading_.shaded().image, vk::ImageLayout::eGeneral, *readBack.buffer, region);

@@ -257,22 +257,34 @@ TEST(GpuRenderer, GBufferPlanesPerVertexPerFragmentAndPerPixelGiveTheSameBits) {
   test::expectNoValidationErrors(renderer);
 }
 
-// --shading-group: rows of 64 pixels (kWidth = 96 leaves a partial group per row) or 8x8 tiles
-// shade the same image.
+// --shading-group: a compute pass in rows of 64 pixels (kWidth = 96 leaves a partial group per row)
+// or 8x8 tiles, or a fragment pass, shade the same image, with one light and with two.
 TEST(GpuRenderer, ShadingGroupShapesShadeTheSameImage) {
+  using Group = gpu::FrameOptions::ShadingGroup;
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  gpu::MethodOptions tiles = test::singleFrame("cssv");
-  tiles.frame.shadingGroup = gpu::FrameOptions::ShadingGroup::Tile8x8;
-  gpu::MethodOptions rows = tiles;
-  rows.frame.shadingGroup = gpu::FrameOptions::ShadingGroup::Row64;
-  const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, tiles);
-  const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, rows);
-  uint64_t lit = 0;
-  for (const uint8_t m : a.masks.front()) lit += m;
-  EXPECT_GT(lit, 0u);
-  EXPECT_LT(lit, uint64_t(kWidth) * kHeight);
-  EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+  // The scene's point light, then with a directional one (two mask layers).
+  for (const std::vector<glm::vec4>& lights : {std::vector{scene.light}, std::vector{scene.light, glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}}) {
+    SCOPED_TRACE(lights.size());
+    const gpu::FrameView views{scene.camera, lights};
+    gpu::MethodOptions tiles = test::singleFrame("cssv");
+    tiles.frame.shadingGroup = Group::Tile8x8;
+    const gpu::Rendering a = renderer.render(scene, kWidth, kHeight, tiles, views);
+    for (const std::vector<uint8_t>& mask : a.masks) {
+      uint64_t lit = 0;
+      for (const uint8_t m : mask) lit += m;
+      EXPECT_GT(lit, 0u);
+      EXPECT_LT(lit, uint64_t(kWidth) * kHeight);
+    }
+    for (const Group group : {Group::Row64, Group::Fragment}) {
+      SCOPED_TRACE(int(group));
+      gpu::MethodOptions other = tiles;
+      other.frame.shadingGroup = group;
+      const gpu::Rendering b = renderer.render(scene, kWidth, kHeight, other, views);
+      EXPECT_EQ(a.masks, b.masks);
+      EXPECT_EQ(a.shaded.pixels, b.shaded.pixels);
+    }
+  }
   test::expectNoValidationErrors(renderer);
 }
 

@@ -289,9 +289,11 @@ std::vector<OptionRow> frameTable() {
                                "once per pixel in a compute pass after a visibility pass of depth and triangle index "
                                "(the G-buffer is the same bit for bit)"),
       choice<S::ShadingGroup>(O::ShadingGroup, "shading-group", SOMBRA_MEMBER(frame.shadingGroup),
-                              {{S::ShadingGroup::Row64, "64x1"}, {S::ShadingGroup::Tile8x8, "8x8"}},
-                              "Every Vulkan method: work-group shape of the shading pass, 64 pixels of one row or 8x8 "
-                              "pixels (the shaded image is the same)"),
+                              {{S::ShadingGroup::Row64, "64x1"}, {S::ShadingGroup::Tile8x8, "8x8"},
+                               {S::ShadingGroup::Fragment, "fragment"}},
+                              "Every Vulkan method: the shading pass as a compute pass of work groups of 64 pixels of "
+                              "one row or of 8x8 pixels, or as a fragment pass of one triangle over the image (the "
+                              "shaded image is the same)"),
   };
 }
 

@@ -179,8 +179,10 @@ struct FrameOptions {
   // (Vertex), in every fragment (Fragment), or once per pixel by a compute pass after a
   // visibility pass that rasterizes depth and triangle index alone (Visibility).
   enum class GBufferPlanes { Vertex, Fragment, Visibility };
-  // --shading-group: the shading pass's work groups, one row segment of 64 pixels or 8x8 tiles.
-  enum class ShadingGroup { Row64, Tile8x8 };
+  // --shading-group: how the shading pass groups its pixels: a compute pass of work groups of one
+  // row segment of 64 pixels (Row64) or of 8x8 tiles, or a fragment pass, one triangle over the
+  // image with the shaded image its colour attachment (Fragment: the rasterizer's tiles).
+  enum class ShadingGroup { Row64, Tile8x8, Fragment };
 
   GBufferPlanes gbufferPlanes = GBufferPlanes::Vertex;
   ShadingGroup shadingGroup = ShadingGroup::Row64;
