@@ -5,7 +5,7 @@
 # gives the CPU ms per frame of each thread name (the queue thread: vertex shading, set-up,
 # binning, slow clears; llvmpipe-N: fragment shading; the compute threads), less a short run's
 # (set-up, shader compiles), over the frames between. Each configuration is LABEL and a command
-# (a sombra binary and its options, word-split); the configurations alternate round by round.
+# (a sombra binary and its bench options, word-split); the configurations alternate round by round.
 #   bench/fixed_cost_threads.sh old "/tmp/base-2384e1f/sombra" new "build/bin/sombra --shading-group fragment"
 # Environment: METHODS (cssv), ROUNDS (2), FRAMES (10), REPEAT (10: renders of every frame, so
 # FRAMES x REPEAT frames against FRAMES x 1), OUT (out/fixed_cost_threads).
@@ -33,7 +33,7 @@ for round in $(seq "$rounds"); do
     load="$(cut -d' ' -f1-3 /proc/loadavg)"
     for r in 1 "$repeat"; do
       perf record -q -e cpu-clock:u -F 4000 -o "$out/${label}_${round}_$r.data" -- \
-        "${command[@]}" bench "$out/spheres.obj" --methods "$methods" --flythrough "$anchor/fly.csv" \
+        "${command[0]}" bench "$out/spheres.obj" "${command[@]:1}" --methods "$methods" --flythrough "$anchor/fly.csv" \
         --frames "$frames" --repeat "$r" --warmup 0 --timing stages --size 512x512 --light 3,12,2,1 \
         --no-exactness --json "$out/${label}_${round}_$r.json" > /dev/null 2>&1
       perf report -i "$out/${label}_${round}_$r.data" --stdio --sort comm -F period,comm -t $'\t' 2> /dev/null |

@@ -5,6 +5,7 @@
 // the host's read of the mask is a hazard.
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -209,8 +210,9 @@ TEST(GpuRecord, HostMaskImageHoldsEveryLight) {
 
 // RecordTargets::shade: the shaded image the host copies out after each recorded frame is
 // render()'s, byte for byte, twice round the ring (each frame's shading after the host's copy of
-// the one before, as the viewer's blit is).
+// the one before, as the viewer's blit is), from the compute pass and from the fragment pass.
 TEST(GpuRecord, ShadedImageEqualsRenderWithFramesInFlight) {
+  using Group = gpu::FrameOptions::ShadingGroup;
   test::HostDevice host(true, true, true);
   const Scene scene = loadScene("default");
   gpu::Renderer renderer(host.external());
@@ -218,9 +220,13 @@ TEST(GpuRecord, ShadedImageEqualsRenderWithFramesInFlight) {
   const uint32_t ring = gpu::Session::framesInFlight();
   std::vector<ReadBack> readBacks;
   for (uint32_t i = 0; i < ring; ++i) readBacks.emplace_back(host, 4 * kPixels);
-  for (const std::string method : {"cssv", "rt", "sm"}) {
-    SCOPED_TRACE(method);
-    gpu::Session session = renderer.open(scene, kWidth, kHeight, test::singleFrame(method));
+  const std::vector<std::pair<std::string, Group>> cases = {
+      {"cssv", Group::Row64}, {"rt", Group::Row64}, {"sm", Group::Row64}, {"cssv", Group::Fragment}};
+  for (const auto& [method, group] : cases) {
+    SCOPED_TRACE(method + (group == Group::Fragment ? " --shading-group fragment" : ""));
+    gpu::MethodOptions options = test::singleFrame(method);
+    options.frame.shadingGroup = group;
+    gpu::Session session = renderer.open(scene, kWidth, kHeight, options);
     const gpu::FrameView view = sceneView(scene);
     for (uint32_t frame = 0; frame < 2 * ring; ++frame)
       frames.frame(host, frame % ring, [&](vk::CommandBuffer cmd) {
