@@ -155,15 +155,16 @@ void shadowEmbreeExact(benchmark::State& state, const std::string& name) {
 
 void shadowTiles(benchmark::State& state, const std::string& name) {
   Prepared& p = prepare(name);
-  uint64_t undecided = 0;
+  sombra::TileShadowStats stats;
   for (auto _ : state) {
-    sombra::TileShadowStats stats;
     p.tiles->traceShadowMask(p.gbuffer, p.scene.camera, p.scene.light, p.frameMask, &stats);
     benchmark::DoNotOptimize(p.frameMask.data());
-    undecided = stats.undecided;
   }
   setRays(state, double(p.shadowRays));
-  state.counters["undecided"] = double(undecided);
+  state.counters["undecided"] = double(stats.undecided);
+  const double tiles = double(std::max<uint64_t>(stats.tiles, 1));
+  state.counters["nodes_per_tile"] = double(stats.nodes) / tiles;
+  state.counters["leaves_per_tile"] = double(stats.leaves) / tiles;
 }
 
 void shading(benchmark::State& state, const std::string& name) {

@@ -43,10 +43,20 @@ struct ShadowLight {
   float direction[3] = {0.0f, 0.0f, 0.0f};
 };
 
+// Groups of a shadow tile's rays, each traced by its own frustum within the tile's walk.
+constexpr uint32_t kGroupAlign = 16;
+constexpr uint32_t kMaxGroups = kTileRays / kGroupAlign;
+
 // Shadow rays of one tile, as their samples relative to an anchor: the point light, or for a
 // directional light the tile's first sample.
 struct ShadowTile {
-  uint32_t count = 0;                  // rays, at most kTileRays; lanes from count on are padding
+  uint32_t count = 0;                  // lanes, at most kTileRays; lanes from count on are padding
+  // The rays in groups: group g the rays [groupFirst[g], groupFirst[g] + groupRays[g]), each
+  // groupFirst a multiple of kGroupAlign, the groups in order and apart; lanes below count in no
+  // group are padding. groups 0: one group of rays [0, count).
+  uint32_t groups = 0;
+  uint32_t groupFirst[kMaxGroups];
+  uint32_t groupRays[kMaxGroups];
   float anchor[3] = {0.0f, 0.0f, 0.0f};
   alignas(64) float qx[kTileRays];     // float(sample - anchor)
   alignas(64) float qy[kTileRays];
@@ -87,8 +97,9 @@ struct OccluderCache {
 // sample and the light strictly on opposite sides of its plane and meets the segment (the ray,
 // for a directional light) in its closed interior. Every sign is taken from float arithmetic with
 // a bound on its rounding and on tile.sampleError; a sign the bound cannot tell leaves the pair
-// undecided. Padding lanes up to the next multiple of 16 must hold 0 (q) and kNoTriangle or any
-// class (own). `result` must be default-initialized.
+// undecided. Padding lanes (up to the next multiple of 16 after count, and those between groups)
+// must hold 0 (q) and kNoTriangle or any class (own); their bits in `result` stay 0. `result`
+// must be default-initialized.
 void traceShadowTile(const TriangleBvh& bvh, const ShadowLight& light, const ShadowTile& tile,
                      OccluderCache& cache, ShadowTileResult& result);
 

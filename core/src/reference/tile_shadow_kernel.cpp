@@ -1,10 +1,10 @@
-// Shadow rays of a tile, traced through a TriangleBvh by the tile's frustum (Google Highway,
-// dynamic dispatch). Every ray is a segment from an exact sample p to a point light L, or the
+// Shadow rays of a tile, traced through a TriangleBvh by the frusta of its groups of rays (Google
+// Highway, dynamic dispatch). Every ray is a segment from an exact sample p to a point light L, or the
 // open ray from p along the direction D of a directional light.
 //
-// Frustum: every such segment lies in
+// Frustum: every such segment of a group lies in
 //   F = { o + t d : o in [oLow, oHigh], d in [dLow, dHigh], t in [0, tMax] }:
-// a point light has o = L, the box of the active rays' float directions q = float(p - L) widened
+// a point light has o = L, the box of the group's active rays' float directions q = float(p - L) widened
 // by their rounding and by the samples' error, and tMax = 1; a directional light the box of the
 // samples widened the same way, d = D and tMax = +inf. For a fixed t the points of F form the box
 // [oLow + t dLow, oHigh + t dHigh], so a node's box B meets F iff some t in [0, tMax] has, on
@@ -13,8 +13,13 @@
 // two half-lines in t per axis (dLow_k, dHigh_k are never 0: a 0 is widened to +-1e-30). The
 // computed bounds of t carry a relative error below 3.1 float epsilons (one subtraction, one
 // reciprocal, one product); a box is culled only when its interval is empty by more than
-// kCullSlack relative, so no box meeting F is culled. The box is refitted to the rays still
-// active after every batch of triangles that occluded some.
+// kCullSlack relative, so no box meeting F is culled. A group's box is refitted to its rays still
+// active after every batch of triangles that occluded some of them.
+//
+// Groups: one walk of the tree per tile; a node's child is visited for the groups whose frustum
+// meets its box, and a leaf's triangles are tested against those groups' vectors only. A tile of
+// several 8x8-pixel tiles' rays, one group each, shares the walk near the root; a group's frustum,
+// not the whole tile's, far wider than a small triangle, decides which leaves its rays meet.
 //
 // Triangle test. A ray's q is float(p - anchor) (the anchor: L, or the tile's first sample). For
 // triangle T with corners v_j, edges E_j = v_(j+1) - v_j and stored normal n, and s the exact
@@ -128,16 +133,15 @@ HWY_INLINE void MagnitudeCross(const float a[3], const float b[3], float out[3])
   out[2] = std::abs(a[0] * b[1]) + std::abs(a[1] * b[0]);
 }
 
-// The frustum of the rays in `active`.
+// The frustum of the rays in `active` among rays [first, end) (multiples of the lane count).
 HWY_INLINE void FitFrustum(const ShadowTile& tile, const RayBits& active, const ShadowLight& light, const float* q,
-                           ShadowFrustum& f) {
+                           size_t first, size_t end, ShadowFrustum& f) {
   const hn::CappedTag<float, 16> df;
   const size_t n = hn::Lanes(df);
-  const size_t vectors = (tile.count + n - 1) / n;
   const float* axes[3] = {tile.qx, tile.qy, tile.qz};
   auto lo0 = hn::Set(df, std::numeric_limits<float>::infinity()), lo1 = lo0, lo2 = lo0;
   auto hi0 = hn::Neg(lo0), hi1 = hi0, hi2 = hi0;
-  for (size_t v = 0; v < vectors; ++v) {
+  for (size_t v = first / n; v < end / n; ++v) {
     const uint64_t lanes = LaneBits(active, v, n);
     if (lanes == 0) continue;
     uint8_t bytes[8];
@@ -180,18 +184,24 @@ HWY_INLINE void FitFrustum(const ShadowTile& tile, const RayBits& active, const 
   f.tMax = light.directional ? std::numeric_limits<float>::infinity() : 1.0f;
 }
 
+// A tile's rays in groups (ShadowTile::groups), one bit each.
+using GroupBits = uint32_t;
+static_assert(kMaxGroups <= 32 && kGroupAlign % 16 == 0);
+
 // Candidate triangles, set up a vector of them at a time: per triangle the light's side s of its
 // plane (0: the bound cannot tell; exactLightSide() then decides), P, the thresholds that P . q
 // must exceed for the sample to be surely and possibly beyond the plane, the edge functions' m_j,
-// o_j and their bounds; `live` 0 where no active ray's computed P . q can exceed the second
-// threshold (over the box of their q, plus twice the dot product's rounding) or the light lies in
-// the plane.
+// o_j and their bounds; the groups whose rays the triangle is to be tested against all dropped
+// where no active ray's computed P . q can exceed the second threshold (over `box`, the box of
+// their q, plus twice the dot product's rounding) or the light lies in the plane. (The box of each
+// group's rays culls hardly more, and costs a test per group.)
 constexpr uint32_t kBatch = 32;  // a multiple of every vector's lane count
 constexpr uint32_t kFlushAt = 16;
 
 struct Batch {
   uint32_t count = 0;
   alignas(64) uint32_t index[kBatch];  // into TriangleBvh::triangles()
+  alignas(64) GroupBits groups[kBatch];
   alignas(64) float side[kBatch];
   alignas(64) float sure[kBatch];
   alignas(64) float maybe[kBatch];
@@ -200,7 +210,6 @@ struct Batch {
   alignas(64) float offset[3][kBatch];
   alignas(64) float bound[3][kBatch];
   alignas(64) uint32_t id[kBatch];
-  alignas(64) uint8_t live[kBatch];
 };
 
 template <class D, class V>
@@ -209,7 +218,7 @@ HWY_INLINE V Dot3(D, V ax, V ay, V az, V bx, V by, V bz) {
 }
 
 void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowLight& light, const ShadowTile& tile,
-                const ShadowFrustum& f, const float* q) {
+                const float (&box)[2][3], const float* q) {
   // 8 lanes: a batch is often only a few triangles (the occluder cache's, a flush's last ones), and
   // the gathers cost by the lane.
   const hn::CappedTag<float, 8> df;
@@ -220,7 +229,8 @@ void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowLi
   const float* base = reinterpret_cast<const float*>(triangles);
   const uint32_t* baseBits = reinterpret_cast<const uint32_t*>(triangles);
   static_assert(sizeof(TriangleBvh::Triangle) == 16 * sizeof(float));
-  for (uint32_t i = b.count; i < ((b.count + uint32_t(n) - 1) / uint32_t(n)) * uint32_t(n); ++i) b.index[i] = 0;
+  for (uint32_t i = b.count; i < ((b.count + uint32_t(n) - 1) / uint32_t(n)) * uint32_t(n); ++i)
+    b.index[i] = 0, b.groups[i] = 0;
   const auto pad = hn::Set(df, kPad), tiny = hn::Set(df, kTiny), zero = hn::Zero(df);
   const V qv[3] = {hn::Set(df, q[0]), hn::Set(df, q[1]), hn::Set(df, q[2])};
   const auto delta = hn::Set(df, 1.01f * tile.sampleError);
@@ -289,16 +299,17 @@ void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowLi
     const auto nq = Dot3(df, an[0], an[1], an[2], qv[0], qv[1], qv[2]);
     auto most = hn::Mul(eps(8.0f), nq);
     for (int k = 0; k < 3; ++k)
-      most = hn::Add(most, hn::Max(hn::Mul(planeVector[k], hn::Set(df, f.qLow[k])), hn::Mul(planeVector[k], hn::Set(df, f.qHigh[k]))));
-    const auto skip = hn::And(hn::Ne(side, zero), hn::Le(most, maybe));
+      most = hn::Add(most, hn::Max(hn::Mul(planeVector[k], hn::Set(df, box[0][k])),
+                                   hn::Mul(planeVector[k], hn::Set(df, box[1][k]))));
+    uint8_t kept[8] = {};
+    hn::StoreMaskBits(df, hn::Not(hn::And(hn::Ne(side, zero), hn::Le(most, maybe))), kept);
     hn::Store(side, df, b.side + i);
     hn::Store(sure, df, b.sure + i);
     hn::Store(maybe, df, b.maybe + i);
     for (int k = 0; k < 3; ++k) hn::Store(planeVector[k], df, b.plane[k] + i);
     hn::Store(id, du, b.id + i);
-    alignas(64) float skipped[16];
-    hn::Store(hn::IfThenElseZero(skip, hn::Set(df, 1.0f)), df, skipped);
-    for (size_t k = 0; k < n; ++k) b.live[i + k] = skipped[k] == 0.0f;
+    for (size_t k = 0; k < n; ++k)
+      if (!((kept[0] >> k) & 1)) b.groups[i + k] = 0;
     // The edges.
     for (int j = 0; j < 3; ++j) {
       const int next = (j + 1) % 3;
@@ -344,8 +355,10 @@ void SetUpBatch(Batch& b, const TriangleBvh::Triangle* triangles, const ShadowLi
     const TriangleBvh::Triangle& t = triangles[b.index[i]];
     const float s = float(exactLightSide(t, light));
     b.side[i] = s;
-    b.live[i] = s != 0.0f;
-    if (s == 0.0f) continue;
+    if (s == 0.0f) {
+      b.groups[i] = 0;
+      continue;
+    }
     float center = 0.0f;
     for (int k = 0; k < 3; ++k) {
       b.plane[k][i] = (light.directional ? -s : s) * t.normal[k];
@@ -383,14 +396,23 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
   const size_t n = hn::Lanes(df);
   const uint32_t vectors = uint32_t((tile.count + n - 1) / n);
   if (tile.count == 0 || bvh.empty()) return;
+  const uint32_t groups = tile.groups == 0 ? 1 : tile.groups;
+  uint32_t groupFirst[kMaxGroups], groupEnd[kMaxGroups];
   RayBits active;
-  for (uint32_t w = 0; w < kWords; ++w) {
-    const uint32_t first = 64 * w;
-    active.word[w] = tile.count >= first + 64 ? ~0ull : tile.count > first ? (1ull << (tile.count - first)) - 1ull : 0ull;
+  for (uint32_t g = 0; g < groups; ++g) {
+    groupFirst[g] = tile.groups == 0 ? 0 : tile.groupFirst[g];
+    groupEnd[g] = tile.groups == 0 ? tile.count : groupFirst[g] + tile.groupRays[g];
+    for (uint32_t w = groupFirst[g] / 64; w * 64 < groupEnd[g]; ++w) {
+      const uint32_t from = std::max(groupFirst[g], 64 * w) - 64 * w, to = std::min(groupEnd[g], 64 * w + 64) - 64 * w;
+      active.word[w] |= (to - from == 64 ? ~0ull : ((1ull << (to - from)) - 1ull)) << from;
+    }
   }
+  // Each vector's group, as a bit.
+  GroupBits vectorGroup[kTileRays / 4] = {};
+  for (uint32_t g = 0; g < groups; ++g)
+    for (uint32_t v = groupFirst[g] / uint32_t(n); v * n < groupEnd[g]; ++v) vectorGroup[v] = GroupBits(1) << g;
 
-  // The tile's largest |q| per axis, for the bounds (the padding lanes up to a multiple of 16
-  // hold 0).
+  // The tile's largest |q| per axis, for the bounds (the padding lanes hold 0).
   float q[3];
   for (int k = 0; k < 3; ++k) {
     const float* qk = k == 0 ? tile.qx : k == 1 ? tile.qy : tile.qz;
@@ -398,20 +420,48 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
     for (uint32_t v = 0; v < vectors; ++v) big = hn::Max(big, hn::Abs(hn::Load(df, qk + v * n)));
     q[k] = hn::GetLane(hn::MaxOfLanes(df, big));
   }
-  ShadowFrustum f;
-  FitFrustum(tile, active, light, q, f);
+  // Each group's frustum.
+  ShadowFrustum groupFrustum[kMaxGroups];
+  GroupBits liveGroups = 0;
+  const auto groupActive = [&](uint32_t g) {
+    for (uint32_t v = groupFirst[g] / kGroupAlign; v * kGroupAlign < groupEnd[g]; ++v)
+      if (LaneBits(active, v, kGroupAlign) != 0) return true;
+    return false;
+  };
+  const auto fitGroup = [&](uint32_t g) {
+    const size_t end = (groupEnd[g] + n - 1) / n * n;
+    FitFrustum(tile, active, light, q, groupFirst[g], end, groupFrustum[g]);
+  };
+  for (uint32_t g = 0; g < groups; ++g) {
+    fitGroup(g);
+    liveGroups |= GroupBits(1) << g;
+  }
   const TriangleBvh::Node* nodes = bvh.nodes();
   const TriangleBvh::Triangle* triangles = bvh.triangles();
   Batch batch;
-  // Tests the batch's triangles against the active rays and empties it; refits the frustum if
-  // they occluded some.
+  // Tests the batch's triangles against the active rays of their groups and empties it; refits
+  // the frusta of the groups whose rays they occluded.
   const auto flush = [&] {
     if (batch.count == 0) return;
-    SetUpBatch(batch, triangles, light, tile, f, q);
-    bool occludedHere = false;
-    // The vectors with active rays, and their lanes.
+    // The box of the active rays' q: of their groups' boxes.
+    float box[2][3];
+    for (int k = 0; k < 3; ++k) {
+      box[0][k] = std::numeric_limits<float>::infinity();
+      box[1][k] = -box[0][k];
+    }
+    for (GroupBits bits = liveGroups; bits; bits &= bits - 1) {
+      const ShadowFrustum& g = groupFrustum[__builtin_ctz(bits)];
+      for (int k = 0; k < 3; ++k) {
+        box[0][k] = std::min(box[0][k], g.qLow[k]);
+        box[1][k] = std::max(box[1][k], g.qHigh[k]);
+      }
+    }
+    SetUpBatch(batch, triangles, light, tile, box, q);
+    GroupBits occludedGroups = 0;
+    // The vectors with active rays, their lanes and their group.
     uint32_t live[kTileRays / 4];
     uint8_t liveBits[kTileRays / 4][8];
+    GroupBits liveGroup[kTileRays / 4];
     uint32_t liveCount = 0;
     const auto listLive = [&] {
       liveCount = 0;
@@ -419,12 +469,14 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
         const uint64_t lanes = LaneBits(active, v, n);
         if (lanes == 0) continue;
         std::memcpy(liveBits[liveCount], &lanes, 8);
+        liveGroup[liveCount] = vectorGroup[v];
         live[liveCount++] = v;
       }
     };
     listLive();
     for (uint32_t c = 0; c < batch.count && liveCount > 0; ++c) {
-      if (!batch.live[c]) continue;
+      const GroupBits tested = batch.groups[c];
+      if (!tested) continue;
       const auto n0 = hn::Set(df, batch.plane[0][c]), n1 = hn::Set(df, batch.plane[1][c]);
       const auto n2 = hn::Set(df, batch.plane[2][c]);
       const auto sure = hn::Set(df, batch.sure[c]), possible = hn::Set(df, batch.maybe[c]);
@@ -440,6 +492,7 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
       const auto o2 = hn::Neg(hn::Set(df, batch.offset[2][c]));
       bool changed = false;
       for (uint32_t l = 0; l < liveCount; ++l) {
+        if (!(tested & liveGroup[l])) continue;
         const uint32_t v = live[l];
         const auto qx = hn::Load(df, tile.qx + v * n), qy = hn::Load(df, tile.qy + v * n);
         const auto qz = hn::Load(df, tile.qz + v * n);
@@ -465,8 +518,8 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
         if (occludedBits) {
           OrLaneBits(result.occluded, v, n, occludedBits);
           ClearLaneBits(active, v, n, occludedBits);
-          if (!occludedHere) cache.remember(batch.index[c]);
-          occludedHere = true;
+          if (!occludedGroups) cache.remember(batch.index[c]);
+          occludedGroups |= liveGroup[l];
           changed = true;
         }
         while (undecidedBits) {
@@ -485,23 +538,51 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
       if (changed) listLive();
     }
     batch.count = 0;
-    if (occludedHere && active.any()) FitFrustum(tile, active, light, q, f);
+    if (occludedGroups && active.any()) {
+      for (GroupBits bits = occludedGroups; bits; bits &= bits - 1) {
+        const uint32_t g = uint32_t(__builtin_ctz(bits));
+        if (groupActive(g))
+          fitGroup(g);
+        else
+          liveGroups &= ~(GroupBits(1) << g);
+      }
+    }
   };
 
   // The occluders of the tiles before first: most tiles are shadowed by them too.
-  for (uint32_t c = 0; c < cache.count; ++c) batch.index[batch.count++] = cache.triangle[c];
+  for (uint32_t c = 0; c < cache.count; ++c) {
+    batch.groups[batch.count] = liveGroups;
+    batch.index[batch.count++] = cache.triangle[c];
+  }
   flush();
 
   uint32_t stack[TriangleBvh::kWidth * TriangleBvh::kMaxDepth];
+  GroupBits stackGroups[TriangleBvh::kWidth * TriangleBvh::kMaxDepth];
   uint32_t top = 0;
-  stack[top++] = 0;
+  stack[top] = 0;
+  stackGroups[top++] = liveGroups;
   while (top > 0 && active.any()) {
-    const uint32_t ref = stack[--top];
+    --top;
+    const uint32_t ref = stack[top];
+    const GroupBits visiting = stackGroups[top] & liveGroups;
+    if (!visiting) continue;
     if (!TriangleBvh::isLeaf(ref)) {
       ++result.nodesVisited;
       const TriangleBvh::Node& node = nodes[ref];
-      alignas(64) float entry[TriangleBvh::kWidth];
-      uint32_t bits = FrustumChildren(node, f, entry);
+      // Per child the groups whose frustum meets its box, and the least entry parameter of theirs.
+      GroupBits childGroups[TriangleBvh::kWidth] = {};
+      float nearest[TriangleBvh::kWidth];
+      uint32_t bits = 0;
+      for (GroupBits g = visiting; g; g &= g - 1) {
+        const uint32_t group = uint32_t(__builtin_ctz(g));
+        alignas(64) float entry[TriangleBvh::kWidth];
+        for (uint32_t hit = FrustumChildren(node, groupFrustum[group], entry); hit; hit &= hit - 1) {
+          const uint32_t c = uint32_t(__builtin_ctz(hit));
+          nearest[c] = childGroups[c] ? std::min(nearest[c], entry[c]) : entry[c];
+          childGroups[c] |= GroupBits(1) << group;
+          bits |= 1u << c;
+        }
+      }
       // The hit children go on the stack nearest to the light last, so that it is taken first.
       uint32_t order[TriangleBvh::kWidth];
       uint32_t hits = 0;
@@ -509,11 +590,12 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
         const uint32_t c = uint32_t(__builtin_ctz(bits));
         bits &= bits - 1;
         uint32_t k = hits++;
-        while (k > 0 && entry[order[k - 1]] < entry[c]) order[k] = order[k - 1], --k;
+        while (k > 0 && nearest[order[k - 1]] < nearest[c]) order[k] = order[k - 1], --k;
         order[k] = c;
       }
       for (uint32_t k = 0; k < hits; ++k) {
         const uint32_t child = node.child[order[k]];
+        stackGroups[top] = childGroups[order[k]];
         stack[top++] = child;
         if (TriangleBvh::isLeaf(child)) {
           const char* address = reinterpret_cast<const char*>(triangles + TriangleBvh::leafFirst(child));
@@ -527,7 +609,10 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
     }
     ++result.leavesVisited;
     const uint32_t first = TriangleBvh::leafFirst(ref), size = TriangleBvh::leafSize(ref);
-    for (uint32_t t = first; t < first + size; ++t) batch.index[batch.count++] = t;
+    for (uint32_t t = first; t < first + size; ++t) {
+      batch.groups[batch.count] = visiting;
+      batch.index[batch.count++] = t;
+    }
     if (batch.count >= kFlushAt) flush();
   }
   if (active.any()) flush();

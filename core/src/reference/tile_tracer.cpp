@@ -31,7 +31,8 @@ namespace sombra {
 namespace {
 
 using tile_kernels::kTileSide;
-// Tiles per task: consecutive tiles of a row, so that the occluder cache carries over.
+// Tiles per task (in blocks of them, see kBlockTiles): consecutive ones of a row, so that the
+// occluder cache carries over.
 constexpr uint32_t kTilesPerTask = 8;
 
 // The first pixel whose triangle is neither kNoHit nor below `count`; triangle.size() if none.
@@ -104,60 +105,114 @@ struct ShadowWork {
   std::vector<UndecidedRay> undecided;
 };
 
-// One task's state of the shadow tiles: the occluder cache carries over from tile to tile.
+// A point light's shadow rays are traced kBlockTiles x kBlockTiles tiles at a time: one walk of
+// the tree, each tile's rays a group with its own frustum, so that the walk near the light is
+// shared. A directional light's tiles go one at a time (each tile's anchor is its first sample).
+constexpr uint32_t kBlockTiles = 2;
+
+uint32_t blockSide(const tile_kernels::ShadowLight& light) { return light.directional ? 1 : kBlockTiles; }
+
+// One task's state of the shadow tiles: the occluder cache carries over from block to block.
 struct ShadowTileState {
   tile_kernels::OccluderCache cache;
-  tile_kernels::ShadowTile tile;
-  uint32_t pixel[tile_kernels::kTileRays];
+  tile_kernels::ShadowTile block;  // the block's rays
+  tile_kernels::ShadowTile tile;   // one tile's, as gathered
+  uint32_t blockPixel[tile_kernels::kTileRays];
+  uint32_t tilePixel[tile_kernels::kTileRays];
 };
 
-// The mask of the 8x8-pixel tile at (x0, y0) of a G-buffer whose triangles are all kNoHit or in
-// the scene: 1 on every pixel but the rays the kernel found occluded; the rays it left undecided
-// go to work.undecided.
-void traceMaskTile(const TriangleBvh& bvh, const tile_kernels::ShadowLight& light, const GBuffer& gbuffer,
-                   uint32_t x0, uint32_t y0, ShadowTileState& state, uint8_t* mask, ShadowWork& work) {
-  const uint32_t columns = std::min(kTileSide, gbuffer.width - x0), rows = std::min(kTileSide, gbuffer.height - y0);
-  tile_kernels::ShadowTile& tile = state.tile;
-  tile_kernels::gatherShadowTile(gbuffer.position.data(), gbuffer.triangle.data(), gbuffer.width, gbuffer.height, x0,
-                                 y0, light, bvh.duplicateClass(), tile, state.pixel);
-  const auto lightRows = [&] {
-    for (uint32_t row = 0; row < rows; ++row) std::memset(mask + size_t(y0 + row) * gbuffer.width + x0, 1, columns);
+// The mask of the side x side tiles from (x0, y0) of a G-buffer whose triangles are all kNoHit or
+// in the scene: 1 on every pixel but the rays the kernel found occluded; the rays it left
+// undecided go to work.undecided.
+void traceMaskBlock(const TriangleBvh& bvh, const tile_kernels::ShadowLight& light, const GBuffer& gbuffer,
+                    uint32_t x0, uint32_t y0, uint32_t side, ShadowTileState& state, uint8_t* mask, ShadowWork& work) {
+  using tile_kernels::kGroupAlign;
+  static_assert(kBlockTiles * kBlockTiles * kTileSide * kTileSide <= tile_kernels::kTileRays &&
+                kBlockTiles * kBlockTiles <= tile_kernels::kMaxGroups);
+  tile_kernels::ShadowTile& block = state.block;
+  block.count = 0;
+  block.groups = 0;
+  block.sampleError = 0.0f;
+  struct Part {
+    uint32_t x0, y0, columns, rows;
+  } parts[kBlockTiles * kBlockTiles];
+  const auto lightRows = [&](const Part& part) {
+    for (uint32_t row = 0; row < part.rows; ++row)
+      std::memset(mask + size_t(part.y0 + row) * gbuffer.width + part.x0, 1, part.columns);
   };
-  if (tile.count == 0) return lightRows();
+  for (uint32_t ty = 0; ty < side; ++ty)
+    for (uint32_t tx = 0; tx < side; ++tx) {
+      const uint32_t x = x0 + tx * kTileSide, y = y0 + ty * kTileSide;
+      if (x >= gbuffer.width || y >= gbuffer.height) continue;
+      const Part part{x, y, std::min(kTileSide, gbuffer.width - x), std::min(kTileSide, gbuffer.height - y)};
+      tile_kernels::ShadowTile& tile = state.tile;
+      tile_kernels::gatherShadowTile(gbuffer.position.data(), gbuffer.triangle.data(), gbuffer.width, gbuffer.height,
+                                     x, y, light, bvh.duplicateClass(), tile, state.tilePixel);
+      if (tile.count == 0) {
+        lightRows(part);
+        continue;
+      }
+      // The tile's rays and their padding up to kGroupAlign, from the next multiple of it (of 64
+      // for a whole tile, whose bits are then one word). Tile k starts at most at 64 k.
+      const uint32_t align = tile.count == 64 ? 64 : kGroupAlign;
+      const uint32_t first = (block.count + align - 1) / align * align;
+      const uint32_t lanes = (tile.count + kGroupAlign - 1) / kGroupAlign * kGroupAlign;
+      for (uint32_t i = block.count; i < first; ++i) {
+        block.qx[i] = block.qy[i] = block.qz[i] = 0.0f;
+        block.own[i] = TriangleBvh::kNoTriangle;
+      }
+      std::memcpy(block.qx + first, tile.qx, lanes * sizeof(float));
+      std::memcpy(block.qy + first, tile.qy, lanes * sizeof(float));
+      std::memcpy(block.qz + first, tile.qz, lanes * sizeof(float));
+      std::memcpy(block.own + first, tile.own, lanes * sizeof(uint32_t));
+      std::memcpy(state.blockPixel + first, state.tilePixel, tile.count * sizeof(uint32_t));
+      std::memcpy(block.anchor, tile.anchor, sizeof block.anchor);
+      block.sampleError = std::max(block.sampleError, tile.sampleError);
+      block.groupFirst[block.groups] = first;
+      block.groupRays[block.groups] = tile.count;
+      parts[block.groups++] = part;
+      block.count = first + tile.count;
+    }
+  if (block.groups == 0) return;
   tile_kernels::ShadowTileResult result;
-  tile_kernels::traceShadowTile(bvh, light, tile, state.cache, result);
-  work.rays += tile.count;
-  work.tiles += 1;
+  tile_kernels::traceShadowTile(bvh, light, block, state.cache, result);
+  work.tiles += block.groups;
   work.nodes += result.nodesVisited;
   work.leaves += result.leavesVisited;
-  static_assert(kTileSide == 8 && tile_kernels::kTileRays >= 64 && std::endian::native == std::endian::little);
-  if (tile.count == 64) {
-    // Every pixel a ray, in row order: row r's rays are bits 8r.. of the first word, each row's
-    // eight bytes (1: lit) made from its eight bits at once.
-    for (uint32_t row = 0; row < kTileSide; ++row) {
-      const uint64_t lit = ~(result.occluded.word[0] >> (8 * row)) & 0xffu;
-      const uint64_t bytes = ((((lit * 0x0101010101010101ull) & 0x8040201008040201ull) + 0x7f7f7f7f7f7f7f7full) >> 7) &
-                             0x0101010101010101ull;
-      std::memcpy(mask + size_t(y0 + row) * gbuffer.width + x0, &bytes, sizeof bytes);
+  static_assert(kTileSide == 8 && std::endian::native == std::endian::little);
+  for (uint32_t g = 0; g < block.groups; ++g) {
+    const Part& part = parts[g];
+    const uint32_t first = block.groupFirst[g], rays = block.groupRays[g];
+    work.rays += rays;
+    if (rays == 64) {
+      // Every pixel a ray, in row order: row r's rays are bits 8r.. of the group's word, each
+      // row's eight bytes (1: lit) made from its eight bits at once.
+      for (uint32_t row = 0; row < kTileSide; ++row) {
+        const uint64_t lit = ~(result.occluded.word[first / 64] >> (8 * row)) & 0xffu;
+        const uint64_t bytes =
+            ((((lit * 0x0101010101010101ull) & 0x8040201008040201ull) + 0x7f7f7f7f7f7f7f7full) >> 7) &
+            0x0101010101010101ull;
+        std::memcpy(mask + size_t(part.y0 + row) * gbuffer.width + part.x0, &bytes, sizeof bytes);
+      }
+    } else {
+      lightRows(part);
+      for (uint32_t i = first; i < first + rays; ++i)
+        if (result.occluded.test(i)) mask[state.blockPixel[i]] = 0;
     }
-  } else {
-    lightRows();
-    for (uint32_t w = 0; w < tile_kernels::kWords; ++w)
-      for (uint64_t bits = result.occluded.word[w]; bits; bits &= bits - 1)
-        mask[state.pixel[64 * w + uint32_t(__builtin_ctzll(bits))]] = 0;
   }
   if (!result.undecided.any()) return;
-  for (uint32_t i = 0; i < tile.count; ++i) {
-    if (!result.undecided.test(i)) continue;
-    UndecidedRay ray;
-    ray.pixel = state.pixel[i];
-    ray.overflow = result.overflow.test(i);
-    for (uint32_t p = 0; p < result.pairCount; ++p)
-      if (result.pairRay[p] == i) ray.triangles.push_back(result.pairTriangle[p]);
-    std::sort(ray.triangles.begin(), ray.triangles.end());
-    ray.triangles.erase(std::unique(ray.triangles.begin(), ray.triangles.end()), ray.triangles.end());
-    work.undecided.push_back(std::move(ray));
-  }
+  for (uint32_t g = 0; g < block.groups; ++g)
+    for (uint32_t i = block.groupFirst[g]; i < block.groupFirst[g] + block.groupRays[g]; ++i) {
+      if (!result.undecided.test(i)) continue;
+      UndecidedRay ray;
+      ray.pixel = state.blockPixel[i];
+      ray.overflow = result.overflow.test(i);
+      for (uint32_t p = 0; p < result.pairCount; ++p)
+        if (result.pairRay[p] == i) ray.triangles.push_back(result.pairTriangle[p]);
+      std::sort(ray.triangles.begin(), ray.triangles.end());
+      ray.triangles.erase(std::unique(ray.triangles.begin(), ray.triangles.end()), ray.triangles.end());
+      work.undecided.push_back(std::move(ray));
+    }
 }
 
 }  // namespace
@@ -409,16 +464,22 @@ void TileTracer::traceShadowMask(const GBuffer& gbuffer, const Camera& camera, c
     local.undecided = exact.redecided;
   } else {
     const uint32_t width = gbuffer.width, height = gbuffer.height;
-    const uint32_t tilesX = (width + kTileSide - 1) / kTileSide, tilesY = (height + kTileSide - 1) / kTileSide;
+    const uint32_t side = blockSide(tiles.shadow), blockPixels = side * kTileSide;
+    const uint32_t blocksX = (width + blockPixels - 1) / blockPixels, blocksY = (height + blockPixels - 1) / blockPixels;
     tbb::enumerable_thread_specific<ShadowWork> workByThread;
-    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, tilesX * tilesY, kTilesPerTask), [&](const auto& range) {
+    const uint32_t blocksPerTask = kTilesPerTask / (side * side);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, blocksX * blocksY, blocksPerTask), [&](const auto& range) {
       const ScopedFlushDenormals flushDenormals;
       ShadowTileState state;
       ShadowWork& work = workByThread.local();
-      for (uint32_t t = range.begin(); t != range.end(); ++t) {
-        if (t + 1 < tilesX * tilesY) prefetchTile(gbuffer, (t + 1) % tilesX * kTileSide, (t + 1) / tilesX * kTileSide);
-        traceMaskTile(impl_->bvh, tiles.shadow, gbuffer, t % tilesX * kTileSide, t / tilesX * kTileSide, state,
-                      mask.data(), work);
+      for (uint32_t b = range.begin(); b != range.end(); ++b) {
+        if (b + 1 < blocksX * blocksY)
+          for (uint32_t ty = 0; ty < side; ++ty)
+            for (uint32_t tx = 0; tx < side; ++tx)
+              prefetchTile(gbuffer, (b + 1) % blocksX * blockPixels + tx * kTileSide,
+                           (b + 1) / blocksX * blockPixels + ty * kTileSide);
+        traceMaskBlock(impl_->bvh, tiles.shadow, gbuffer, b % blocksX * blockPixels, b / blocksX * blockPixels, side,
+                       state, mask.data(), work);
       }
     });
     Impl::addWork(workByThread, local);
@@ -442,15 +503,20 @@ void TileTracer::traceFrame(const Camera& camera, uint32_t width, uint32_t heigh
   const Impl::GBufferFrame frame = impl_->gbufferFrame(camera, gbuffer);
   if (mask.size() != gbuffer.triangle.size()) mask.resize(gbuffer.triangle.size());
   tbb::enumerable_thread_specific<ShadowWork> workByThread;
-  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, frame.tilesX * frame.tilesY, kTilesPerTask), [&](const auto& range) {
+  const uint32_t side = blockSide(tiles.shadow);
+  const uint32_t blocksX = (frame.tilesX + side - 1) / side, blocksY = (frame.tilesY + side - 1) / side;
+  const uint32_t blocksPerTask = kTilesPerTask / (side * side);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, blocksX * blocksY, blocksPerTask), [&](const auto& range) {
     const ScopedFlushDenormals flushDenormals;
     tile_kernels::TileCounters counters;
     ShadowTileState state;
     ShadowWork& work = workByThread.local();
-    for (uint32_t t = range.begin(); t != range.end(); ++t) {
-      impl_->traceGBufferTile(frame, t, gbuffer, counters);
-      traceMaskTile(impl_->bvh, tiles.shadow, gbuffer, t % frame.tilesX * kTileSide, t / frame.tilesX * kTileSide,
-                    state, mask.data(), work);
+    for (uint32_t b = range.begin(); b != range.end(); ++b) {
+      const uint32_t bx = b % blocksX * side, by = b / blocksX * side;
+      for (uint32_t ty = by; ty < std::min(by + side, frame.tilesY); ++ty)
+        for (uint32_t tx = bx; tx < std::min(bx + side, frame.tilesX); ++tx)
+          impl_->traceGBufferTile(frame, ty * frame.tilesX + tx, gbuffer, counters);
+      traceMaskBlock(impl_->bvh, tiles.shadow, gbuffer, bx * kTileSide, by * kTileSide, side, state, mask.data(), work);
     }
   });
   TileShadowStats local;
