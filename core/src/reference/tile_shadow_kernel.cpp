@@ -407,10 +407,6 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
       active.word[w] |= (to - from == 64 ? ~0ull : ((1ull << (to - from)) - 1ull)) << from;
     }
   }
-  // Each vector's group, as a bit.
-  GroupBits vectorGroup[kTileRays / 4] = {};
-  for (uint32_t g = 0; g < groups; ++g)
-    for (uint32_t v = groupFirst[g] / uint32_t(n); v * n < groupEnd[g]; ++v) vectorGroup[v] = GroupBits(1) << g;
 
   // The tile's largest |q| per axis, for the bounds (the padding lanes hold 0).
   float q[3];
@@ -458,19 +454,23 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
     }
     SetUpBatch(batch, triangles, light, tile, box, q);
     GroupBits occludedGroups = 0;
-    // The vectors with active rays, their lanes and their group.
+    // The vectors with active rays and their lanes, group by group: group g's are entries
+    // [liveBegin[g], liveEnd[g]).
     uint32_t live[kTileRays / 4];
     uint8_t liveBits[kTileRays / 4][8];
-    GroupBits liveGroup[kTileRays / 4];
+    uint32_t liveBegin[kMaxGroups], liveEnd[kMaxGroups];
     uint32_t liveCount = 0;
     const auto listLive = [&] {
       liveCount = 0;
-      for (uint32_t v = 0; v < vectors; ++v) {
-        const uint64_t lanes = LaneBits(active, v, n);
-        if (lanes == 0) continue;
-        std::memcpy(liveBits[liveCount], &lanes, 8);
-        liveGroup[liveCount] = vectorGroup[v];
-        live[liveCount++] = v;
+      for (uint32_t g = 0; g < groups; ++g) {
+        liveBegin[g] = liveCount;
+        for (uint32_t v = groupFirst[g] / uint32_t(n); v * n < groupEnd[g]; ++v) {
+          const uint64_t lanes = LaneBits(active, v, n);
+          if (lanes == 0) continue;
+          std::memcpy(liveBits[liveCount], &lanes, 8);
+          live[liveCount++] = v;
+        }
+        liveEnd[g] = liveCount;
       }
     };
     listLive();
@@ -491,47 +491,49 @@ void TraceShadowTileImpl(const TriangleBvh& bvh, const ShadowLight& light, const
       const auto o0 = hn::Neg(hn::Set(df, batch.offset[0][c])), o1 = hn::Neg(hn::Set(df, batch.offset[1][c]));
       const auto o2 = hn::Neg(hn::Set(df, batch.offset[2][c]));
       bool changed = false;
-      for (uint32_t l = 0; l < liveCount; ++l) {
-        if (!(tested & liveGroup[l])) continue;
-        const uint32_t v = live[l];
-        const auto qx = hn::Load(df, tile.qx + v * n), qy = hn::Load(df, tile.qy + v * n);
-        const auto qz = hn::Load(df, tile.qz + v * n);
-        const auto along = hn::MulAdd(n0, qx, hn::MulAdd(n1, qy, hn::Mul(n2, qz)));
-        const auto e0 = hn::MulAdd(m00, qx, hn::MulAdd(m01, qy, hn::MulAdd(m02, qz, o0)));
-        const auto e1 = hn::MulAdd(m10, qx, hn::MulAdd(m11, qy, hn::MulAdd(m12, qz, o1)));
-        const auto e2 = hn::MulAdd(m20, qx, hn::MulAdd(m21, qy, hn::MulAdd(m22, qz, o2)));
-        const auto other = hn::RebindMask(df, hn::Ne(hn::Load(du, tile.own + v * n), id));
-        const auto beyond = hn::And(hn::And(hn::LoadMaskBits(df, liveBits[l]), other), hn::Gt(along, possible));
-        const auto maybeInside =
-            hn::And(hn::And(hn::Ge(e0, hn::Neg(b0)), hn::Ge(e1, hn::Neg(b1))), hn::Ge(e2, hn::Neg(b2)));
-        const auto maybe = hn::And(beyond, maybeInside);
-        if (hn::AllFalse(df, maybe)) continue;
-        const auto sureInside = hn::And(hn::And(hn::Ge(e0, b0), hn::Ge(e1, b1)), hn::Ge(e2, b2));
-        const auto occluded = hn::And(maybe, hn::And(sureInside, hn::Gt(along, sure)));
-        const auto undecided = hn::AndNot(occluded, maybe);
-        uint8_t occludedBytes[8] = {}, undecidedBytes[8] = {};
-        hn::StoreMaskBits(df, occluded, occludedBytes);
-        hn::StoreMaskBits(df, undecided, undecidedBytes);
-        uint64_t occludedBits = 0, undecidedBits = 0;
-        std::memcpy(&occludedBits, occludedBytes, 8);
-        std::memcpy(&undecidedBits, undecidedBytes, 8);
-        if (occludedBits) {
-          OrLaneBits(result.occluded, v, n, occludedBits);
-          ClearLaneBits(active, v, n, occludedBits);
-          if (!occludedGroups) cache.remember(batch.index[c]);
-          occludedGroups |= liveGroup[l];
-          changed = true;
-        }
-        while (undecidedBits) {
-          const uint32_t ray = uint32_t(v * n) + uint32_t(__builtin_ctzll(undecidedBits));
-          undecidedBits &= undecidedBits - 1;
-          result.undecided.set(ray);
-          if (result.pairCount < kMaxPairs) {
-            result.pairRay[result.pairCount] = uint8_t(ray);
-            result.pairTriangle[result.pairCount] = batch.id[c];
-            ++result.pairCount;
-          } else {
-            result.overflow.set(ray);
+      for (GroupBits bits = tested; bits; bits &= bits - 1) {
+        const uint32_t g = uint32_t(__builtin_ctz(bits));
+        for (uint32_t l = liveBegin[g]; l < liveEnd[g]; ++l) {
+          const uint32_t v = live[l];
+          const auto qx = hn::Load(df, tile.qx + v * n), qy = hn::Load(df, tile.qy + v * n);
+          const auto qz = hn::Load(df, tile.qz + v * n);
+          const auto along = hn::MulAdd(n0, qx, hn::MulAdd(n1, qy, hn::Mul(n2, qz)));
+          const auto e0 = hn::MulAdd(m00, qx, hn::MulAdd(m01, qy, hn::MulAdd(m02, qz, o0)));
+          const auto e1 = hn::MulAdd(m10, qx, hn::MulAdd(m11, qy, hn::MulAdd(m12, qz, o1)));
+          const auto e2 = hn::MulAdd(m20, qx, hn::MulAdd(m21, qy, hn::MulAdd(m22, qz, o2)));
+          const auto other = hn::RebindMask(df, hn::Ne(hn::Load(du, tile.own + v * n), id));
+          const auto beyond = hn::And(hn::And(hn::LoadMaskBits(df, liveBits[l]), other), hn::Gt(along, possible));
+          const auto maybeInside =
+              hn::And(hn::And(hn::Ge(e0, hn::Neg(b0)), hn::Ge(e1, hn::Neg(b1))), hn::Ge(e2, hn::Neg(b2)));
+          const auto maybe = hn::And(beyond, maybeInside);
+          if (hn::AllFalse(df, maybe)) continue;
+          const auto sureInside = hn::And(hn::And(hn::Ge(e0, b0), hn::Ge(e1, b1)), hn::Ge(e2, b2));
+          const auto occluded = hn::And(maybe, hn::And(sureInside, hn::Gt(along, sure)));
+          const auto undecided = hn::AndNot(occluded, maybe);
+          uint8_t occludedBytes[8] = {}, undecidedBytes[8] = {};
+          hn::StoreMaskBits(df, occluded, occludedBytes);
+          hn::StoreMaskBits(df, undecided, undecidedBytes);
+          uint64_t occludedBits = 0, undecidedBits = 0;
+          std::memcpy(&occludedBits, occludedBytes, 8);
+          std::memcpy(&undecidedBits, undecidedBytes, 8);
+          if (occludedBits) {
+            OrLaneBits(result.occluded, v, n, occludedBits);
+            ClearLaneBits(active, v, n, occludedBits);
+            if (!occludedGroups) cache.remember(batch.index[c]);
+            occludedGroups |= GroupBits(1) << g;
+            changed = true;
+          }
+          while (undecidedBits) {
+            const uint32_t ray = uint32_t(v * n) + uint32_t(__builtin_ctzll(undecidedBits));
+            undecidedBits &= undecidedBits - 1;
+            result.undecided.set(ray);
+            if (result.pairCount < kMaxPairs) {
+              result.pairRay[result.pairCount] = uint8_t(ray);
+              result.pairTriangle[result.pairCount] = batch.id[c];
+              ++result.pairCount;
+            } else {
+              result.overflow.set(ray);
+            }
           }
         }
       }
