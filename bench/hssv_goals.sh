@@ -4,6 +4,8 @@
 #     stage, both at their defaults, on every shared scene with >= 100k edges, with a light inside
 #     the scene's box, one outside it and a directional one; alternating, ROUNDS rounds; with
 #     BASE_SOMBRA (the binary of the commit before) its hssv in each round too, after this one's;
+#     beside hssv at its defaults, hssv with each --hssv-hierarchy of HIERARCHIES (labelled
+#     hssv-<hierarchy>) in the same run;
 #   4 CPU: the SIMD HSSV traversal against the SIMD brute force on Conference (depth 5) and
 #     spheres:64x64 (depth SPHERES_DEPTH), octree_bench's medians of ROUNDS interleaved repetitions,
 #     CPU time per light; with BASE (a build directory of the commit before, e.g. one made with
@@ -14,7 +16,8 @@
 # Environment: SOMBRA (the binary), SOMBRA_SCENES (../shared/scenes), ANCHOR (../shared/anchor),
 # ROUNDS (2), FRAMES (GPU goal 4's frames per configuration, 4), SIZE (320x180), SPHERES_DEPTH (3),
 # CPU / GPU / TIMING (0 skips that part), BASE, BASE_SOMBRA, GPU_SCENES (a space-separated subset of
-# the scenes below), OUT (out/hssv_goals; every JSON of the run is kept).
+# the scenes below), HIERARCHIES ("octree clusters"; "" for hssv at its defaults alone), OUT
+# (out/hssv_goals; every JSON of the run is kept).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${SOMBRA:-$root/build/bin/sombra}"
@@ -43,11 +46,14 @@ if [ "${GPU:-1}" != 0 ]; then
   done
   # One suite, so that each scene (and its octree) is loaded once per round: an entry per scene and
   # light kind, labelled scene/kind.
-  /usr/bin/python3 - "$out" "$scenes" "$frames" "$size" "${gpu_scenes[@]}" > "$out/gpu_suite.json" <<'PY'
+  /usr/bin/python3 - "$out" "$scenes" "$frames" "$size" "${HIERARCHIES-octree clusters}" "${gpu_scenes[@]}" \
+    > "$out/gpu_suite.json" <<'PY'
 import json, os, sys
 out, scenes, frames, size = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+methods = ["cssv", "hssv"] + [{"label": f"hssv-{h}", "method": "hssv", "options": {"hssv-hierarchy": h}}
+                              for h in sys.argv[5].split()]
 entries = []
-for s in sys.argv[5:]:
+for s in sys.argv[6:]:
     name = os.path.basename(s)
     b = json.load(open(f"{out}/info_{name}.json"))["bounds"]
     lo, hi = b["min"], b["max"]
@@ -59,7 +65,7 @@ for s in sys.argv[5:]:
     for kind, light in lights.items():
         entries.append({"label": f"{name}/{kind}", "scene": f"{scenes}/{s}", "path": "orbit", "lights": [light]})
 print(json.dumps({"name": "hssv-goal4", "frames": frames, "repeat": 1, "warmup": 2, "sizes": [size],
-                  "exactness": False, "methods": ["cssv", "hssv"], "scenes": entries}, indent=1))
+                  "exactness": False, "methods": methods, "scenes": entries}, indent=1))
 PY
   for round in $(seq "$rounds"); do
     "$sombra" bench --suite "$out/gpu_suite.json" --timing stages --csv "$out/gpu_$round.csv" > /dev/null
@@ -91,11 +97,12 @@ fi
 echo "hssv_goals: $(( $(date +%s) - start )) s, load average $(cut -d' ' -f1-3 /proc/loadavg); JSON in $out"
 
 /usr/bin/python3 - "$out" "$rounds" "$spheres_depth" "${GPU:-1}" "${CPU:-1}" "${TIMING:-1}" "${BASE:-}" \
-  "${BASE_SOMBRA:-}" "${gpu_scenes[@]}" <<'PY'
+  "${BASE_SOMBRA:-}" "${HIERARCHIES-octree clusters}" "${gpu_scenes[@]}" <<'PY'
 import json, os, statistics, sys
 out, rounds, spheres_depth = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 gpu, cpu, timing, base, base_sombra = sys.argv[4] != "0", sys.argv[5] != "0", sys.argv[6] != "0", sys.argv[7], sys.argv[8]
-scenes = [os.path.basename(s) for s in sys.argv[9:]]
+variants = [f"hssv-{h}" for h in sys.argv[9].split()]
+scenes = [os.path.basename(s) for s in sys.argv[10:]]
 
 def means(path):
     return {c["label"]: c["stage_mean_ms"] for c in json.load(open(path))["configurations"]}
@@ -108,16 +115,17 @@ if gpu:
         for path, suffix in files:
             for row in csv.DictReader(open(path)):
                 if row["quantity"] == "hssv_brute_force_lights" and float(row["value"]) > 0:
-                    brute.add((row["scene"], row["method"] + suffix))
+                    brute.add((row["scene"], row["label"] + suffix))
                 if row["unit"] == "ms" and row["quantity"] in ("silhouette", "edge_ranges"):
-                    key = (row["scene"], row["method"] + suffix, int(row["frame"]), r)
+                    key = (row["scene"], row["label"] + suffix, int(row["frame"]), r)
                     samples[key] = samples.get(key, 0.0) + float(row["value"])
     print("\n## Goal 4, GPU: silhouette stages, ms per frame (hssv: edge_ranges + silhouette), median and min over "
           "the frames of every round\n")
     print("(brute: that hssv took cssv's brute-force kernel for the light in some frame)\n")
     print("| scene | light | cssv median / min | hssv median / min | hssv / cssv (median) | goal < 1 |"
+          + "".join(f" {v} median / min | {v} / cssv |" for v in variants)
           + (" hssv before median / min | before / cssv |" if base_sombra else ""))
-    print("|---|---|---|---|---|---|" + ("---|---|" if base_sombra else ""))
+    print("|---|---|---|---|---|---|" + "---|---|" * len(variants) + ("---|---|" if base_sombra else ""))
     for label in dict.fromkeys(k[0] for k in samples):
         c = [v for k, v in samples.items() if k[0] == label and k[1] == "cssv"]
         h = [v for k, v in samples.items() if k[0] == label and k[1] == "hssv"]
@@ -126,6 +134,10 @@ if gpu:
         note = " (brute)" if (label, "hssv") in brute else ""
         line = (f"| {name} | {kind} | {cm:.2f} / {min(c):.2f} | {hm:.2f} / {min(h):.2f}{note} | {hm / cm:.2f} | "
                 f"{'met' if hm < cm else 'not met'} |")
+        for v in variants:
+            t = [x for k, x in samples.items() if k[0] == label and k[1] == v]
+            vnote = " (brute)" if (label, v) in brute else ""
+            line += f" {statistics.median(t):.2f} / {min(t):.2f}{vnote} | {statistics.median(t) / cm:.2f} |" if t else " | |"
         if base_sombra:
             b = [v for k, v in samples.items() if k[0] == label and k[1] == "hssv before"]
             bnote = " (brute)" if (label, "hssv before") in brute else ""

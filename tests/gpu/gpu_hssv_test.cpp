@@ -1,8 +1,10 @@
 // Method hssv against cssv: both count the reference-edge silhouette's volumes, hssv from the
 // octree traversal of the light's path (or, for lights the octree does not cover, from cssv's
-// brute-force kernel), so their masks agree bit for bit wherever the light is; and hssv with its
-// octree's IDs compressed (decoded in the kernel) against expanded ones.
+// brute-force kernel) or from its edge clusters, so their masks agree bit for bit wherever the
+// light is; and hssv with its octree's IDs compressed (decoded in the kernel) against expanded
+// ones.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "methods/hssv/hssv_edge_clusters.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "missing_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
@@ -116,10 +119,18 @@ uint64_t shadowed(const std::vector<uint8_t>& mask) {
   return n;
 }
 
-// hssv's and cssv's masks of `scene`; `octree` says whether hssv must have traversed the octree
-// (its stage "edge_ranges") or taken the fallback.
+// One frame of hssv with its octree for every light (--hssv-hierarchy octree).
+gpu::MethodOptions octreeFrame(bool zPass = false) {
+  gpu::MethodOptions options = test::singleFrame("hssv", zPass);
+  options.hssv.hierarchy = gpu::HssvOptions::Hierarchy::Octree;
+  return options;
+}
+
+// hssv's (its octree) and cssv's masks of `scene`; `octree` says whether hssv must have traversed
+// the octree (its stage "edge_ranges") or taken the fallback.
 void expectSameMask(gpu::Renderer& renderer, const Scene& scene, bool octree, bool zPass = false) {
-  const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv", zPass));
+  const gpu::MethodOptions options = octreeFrame(zPass);
+  const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, options);
   const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv", zPass));
   const MaskComparison m = compareMasks(kWidth, kHeight, cssv.masks.front(), hssv.masks.front());
   std::printf("%s light (%g, %g, %g, %g)%s: %llu of %u pixels shadowed by cssv, %llu differ\n", scene.name.c_str(),
@@ -163,6 +174,95 @@ TEST(GpuHssv, SameMaskAsCssvForLightsAtTheGeometryAndFarFromTheOrigin) {
       scene.light = light;
       expectSameMask(renderer, scene, true);
     }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// hssv's with its edge clusters (--hssv-hierarchy clusters, or auto for a directional light) and
+// cssv's masks of `scene` at 128x96; returns cssv's shadowed pixels.
+uint64_t expectSameMaskWithClusters(gpu::Renderer& renderer, const Scene& scene,
+                                    gpu::HssvOptions::Hierarchy hierarchy = gpu::HssvOptions::Hierarchy::Clusters) {
+  constexpr uint32_t kW = 128, kH = 96;
+  gpu::MethodOptions options = test::singleFrame("hssv");
+  options.hssv.hierarchy = hierarchy;
+  const gpu::Rendering hssv = renderer.render(scene, kW, kH, options);
+  const gpu::Rendering cssv = renderer.render(scene, kW, kH, test::singleFrame("cssv"));
+  const MaskComparison m = compareMasks(kW, kH, cssv.masks.front(), hssv.masks.front());
+  const uint64_t shadow = shadowed(cssv.masks.front());
+  std::printf("%s light (%g, %g, %g, %g), clusters: %llu of %u pixels shadowed by cssv, %llu differ\n",
+              scene.name.c_str(), scene.light.x, scene.light.y, scene.light.z, scene.light.w,
+              (unsigned long long)shadow, kW * kH, (unsigned long long)m.differing);
+  EXPECT_EQ(m.differing, 0u) << m.missingShadow << " missing, " << m.extraShadow << " extra shadow";
+  EXPECT_EQ(hssv.stageMs.count("edge_ranges"), 0u);
+  EXPECT_EQ(hssv.stageMs.count("edge_clusters_cpu"), 1u);  // the clusters' path, not brute force
+  return shadow;
+}
+
+TEST(GpuHssv, SameMaskAsCssvWithTheEdgeClusters) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  test::MissingScenes missing;
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name);
+    const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
+    if (c.file && !missing.present(path)) continue;
+    Scene scene = loadScene(path);
+    if (c.camera) scene.camera = *c.camera;
+    if (c.light) scene.light = *c.light;
+    const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
+    for (const glm::vec4& light : {inside[0], inside[2], outside[0], outside[2]}) {
+      scene.light = light;
+      expectSameMaskWithClusters(renderer, scene);
+    }
+    for (const glm::vec4& light : {outside[3], outside[4], outside[5]}) {  // directional: auto takes the clusters
+      scene.light = light;
+      expectSameMaskWithClusters(renderer, scene, gpu::HssvOptions::Hierarchy::Auto);
+    }
+  }
+  for (const float shift : {0.0f, 65536.0f}) {
+    Scene scene = loadScene("spheres:3x3:segments=16");
+    for (glm::vec3& p : scene.positions) p += glm::vec3(shift);
+    scene.camera.position += glm::vec3(shift);
+    for (const glm::vec4& light : lightsNearGeometry(scene)) {
+      scene.light = light;
+      expectSameMaskWithClusters(renderer, scene);
+    }
+  }
+  test::expectNoValidationErrors(renderer);
+  missing.skipIfAny();
+}
+
+// A floor (y = 0, normal +y) and a wall (x = 0, normal +x) meeting along a fold of 128 edges, and
+// a wall at x = -3 facing the light behind them, seen from above. Lights in the floor's plane see
+// it edge-on (facing 0) and the first wall from the front: each fold edge has multiplicity 1, and
+// the clusters of fold edges hold planes of facing 0 and +1, a bound whose low end is exactly 0.
+Scene foldScene() {
+  Scene scene;
+  scene.name = "fold";
+  constexpr uint32_t kSegments = 128;
+  const auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {  // a b c d counter-clockwise
+    const uint32_t first = uint32_t(scene.positions.size());
+    scene.positions.insert(scene.positions.end(), {a, b, c, d});
+    scene.triangles.emplace_back(first, first + 1, first + 2);
+    scene.triangles.emplace_back(first, first + 2, first + 3);
+  };
+  for (uint32_t k = 0; k < kSegments; ++k) {
+    const float z0 = 4.0f * float(k) / kSegments, z1 = 4.0f * float(k + 1) / kSegments;
+    quad({0, 0, z1}, {2, 0, z1}, {2, 0, z0}, {0, 0, z0});  // floor, normal +y
+    quad({0, 0, z0}, {0, 2, z0}, {0, 2, z1}, {0, 0, z1});  // wall, normal +x
+  }
+  quad({-3, -1, -2}, {-3, 4, -2}, {-3, 4, 6}, {-3, -1, 6});  // receiver, normal +x
+  scene.meshes.push_back({"fold", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
+  scene.camera.position = glm::vec3(6.0f, 6.0f, 2.0f);
+  scene.camera.direction = glm::vec3(-3.0f, 1.0f, 2.0f) - scene.camera.position;
+  return scene;
+}
+
+TEST(GpuHssv, ClustersWhosePlanesFaceTheLightOrLieAlongItAreTested) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = foldScene();
+  for (const glm::vec4& light : {glm::vec4(1.0f, 0.0f, 0.3f, 0.0f), glm::vec4(7.0f, 0.0f, 2.5f, 1.0f)}) {
+    scene.light = light;
+    EXPECT_GT(expectSameMaskWithClusters(renderer, scene), 0u);  // the wall's shadow on the receiver
   }
   test::expectNoValidationErrors(renderer);
 }
@@ -230,6 +330,55 @@ void expectLongGroupsAndWideBlocks(const Octree& octree) {
   EXPECT_GE(widestBlock, 9u);
 }
 
+// Every instance in one slot; a bounded cluster's instances have oriented planes (two opposite
+// triangles of non-zero planes), their q0 and q1 inside its two boxes, and every such instance is
+// in one.
+void expectClusterLayout(const Scene& scene) {
+  const EdgeAdjacency adjacency = buildAdjacency(scene);
+  const gpu::EdgeClusterLayout layout = gpu::buildEdgeClusters(adjacency);
+  constexpr uint32_t kSize = gpu::EdgeClusterLayout::kClusterSize;
+  ASSERT_EQ(layout.slots.size() % kSize, 0u);
+  ASSERT_EQ(layout.bounds.size(), 4 * size_t{layout.boundedClusters});
+  std::vector<uint32_t> seen(adjacency.instanceCount(), 0);
+  uint32_t boundedInstances = 0, pairs = 0;
+  for (size_t slot = 0; slot < layout.slots.size(); ++slot) {
+    const uint32_t i = layout.slots[slot];
+    if (i == gpu::EdgeClusterLayout::kNoInstance) continue;
+    ASSERT_LT(i, adjacency.instanceCount());
+    ++seen[i];
+    const uint32_t cluster = uint32_t(slot / kSize);
+    if (cluster >= layout.boundedClusters) continue;
+    ++boundedInstances;
+    const std::optional<std::array<glm::vec4, 2>> q = gpu::orientedPlanes(adjacency, i);
+    ASSERT_TRUE(q.has_value()) << "instance " << i;
+    // The multiplicity is f(q0) - f(q1) up to its sign for any light (here two of them).
+    const uint32_t first = adjacency.instanceFirstOpposite[i];
+    for (const glm::vec4& light : {glm::vec4(0.3f, 1.0f, 0.2f, 0.0f), glm::vec4(-2.0f, 3.0f, 5.0f, 1.0f)}) {
+      int m = 0;
+      for (uint32_t o = first; o < first + 2; ++o)
+        m += adjacency.oppositeOrder[o] * facing(adjacency.trianglePlanes[adjacency.oppositeTriangle[o]], light);
+      EXPECT_EQ(std::abs(m), std::abs(facing((*q)[0], light) - facing((*q)[1], light))) << "instance " << i;
+    }
+    for (uint32_t j = 0; j < 2; ++j)
+      EXPECT_TRUE(glm::all(glm::lessThanEqual(layout.bounds[4 * cluster + 2 * j], (*q)[j])) &&
+                  glm::all(glm::lessThanEqual((*q)[j], layout.bounds[4 * cluster + 2 * j + 1])))
+          << "instance " << i << " cluster " << cluster;
+  }
+  for (uint32_t i = 0; i < adjacency.instanceCount(); ++i) {
+    EXPECT_EQ(seen[i], 1u) << "instance " << i;
+    pairs += gpu::orientedPlanes(adjacency, i).has_value();
+  }
+  EXPECT_EQ(boundedInstances, pairs);
+  EXPECT_GT(pairs, adjacency.instanceCount() / 2);
+  EXPECT_GT(layout.boundedClusters, 0u);
+  EXPECT_LT(layout.boundedClusters, layout.clusterCount());  // the open edges are always tested
+}
+
+TEST(GpuHssv, EdgeClustersHoldEveryInstanceOnceAndBoundTheirPlanes) {
+  expectClusterLayout(foldScene());
+  expectClusterLayout(loadScene("default"));
+}
+
 TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   gpu::Renderer& renderer = test::validatedRenderer();
   // 31 k edge instances: blocks of several thousand. (Sponza, compressed, is in the test above.)
@@ -239,7 +388,7 @@ TEST(GpuHssv, CompressedAndExpandedIdsGiveTheSameMaskAndTheirMemory) {
   const std::vector<glm::vec4> lights = lightsInside(scene);
   for (const glm::vec4& light : {lights[0], lights[2]}) {  // a voxel boundary, the root box's corner
     scene.light = light;
-    gpu::MethodOptions options = test::singleFrame("hssv");
+    gpu::MethodOptions options = octreeFrame();
     const gpu::Rendering compressed = renderer.render(scene, kWidth, kHeight, options);
     options.hssv.ids = gpu::HssvOptions::Ids::Expanded;
     const gpu::Rendering expanded = renderer.render(scene, kWidth, kHeight, options);
@@ -309,9 +458,9 @@ TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
   for (const glm::vec4& light : {inside[0], inside[2], inside[3], outside[0], outside[3]}) {
     scene.light = light;
     const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
-    const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+    const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, octreeFrame());
     const IdBufferBytes split(4 * bufferWords);
-    const gpu::Rendering several = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+    const gpu::Rendering several = renderer.render(scene, kWidth, kHeight, octreeFrame());
     EXPECT_EQ(compareMasks(kWidth, kHeight, cssv.masks.front(), several.masks.front()).differing, 0u);
     EXPECT_EQ(several.stageMs.count("edge_ranges"), 1u);  // the octree's path, not brute force
     // The same IDs, and a uvec2 marking the end of each buffer but the last.
@@ -338,8 +487,8 @@ TEST(GpuHssv, SameMaskOverAFrameRingAsInOneFrame) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:3x3:segments=16");
   scene.light = lightsInside(scene).front();
-  const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
-  gpu::MethodOptions ring = test::singleFrame("hssv");
+  const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, octreeFrame());
+  gpu::MethodOptions ring = octreeFrame();
   ring.warmupFrames = 2;
   ring.measuredFrames = 5;
   const gpu::Rendering many = renderer.render(scene, kWidth, kHeight, ring);

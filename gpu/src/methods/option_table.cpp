@@ -250,6 +250,13 @@ std::vector<OptionRow> hssvTable() {
                      "hssv: the octree's edge IDs on the GPU in blocks of up to 64 bit-packed offsets from each "
                      "block's first, decoded by the silhouette kernel one per invocation, or expanded to one uint32 "
                      "each (about twice the memory; the mask is the same for each)"),
+      choice<S::Hierarchy>(O::HssvHierarchy, "hssv-hierarchy", SOMBRA_MEMBER(hssv.hierarchy),
+                           {{S::Hierarchy::Octree, "octree"}, {S::Hierarchy::Clusters, "clusters"},
+                            {S::Hierarchy::Auto, "auto"}},
+                           "hssv: what bounds the edges each light's silhouette tests: the thesis' octree, clusters of "
+                           "64 edges skipped where the box of their planes proves that none is a silhouette edge, or "
+                           "the faster per light kind (auto: clusters for directional lights, the octree for point "
+                           "lights); the mask is the same for each"),
   };
 }
 

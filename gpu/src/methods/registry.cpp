@@ -148,7 +148,7 @@ const std::vector<MethodEntry>& methodRegistry() {
        createRtMethod},
       {sidesTraits(Method::Cssv, "cssv", {}, cssvMemory), createCssvMethod},
       {sidesTraits(Method::Cpusv, "cpusv", {}, cpusvMemory, {O::Algorithm, O::Kernel}), createCpusvMethod},
-      {sidesTraits(Method::Hssv, "hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory, {O::HssvIds}), createHssvMethod},
+      {sidesTraits(Method::Hssv, "hssv", {F::SubgroupBallot, F::SubgroupArithmetic}, hssvMemory, {O::HssvIds, O::HssvHierarchy}), createHssvMethod},
       {sidesTraits(Method::Gssv, "gssv", {F::GeometryShader}, gssvMemory), createGssvMethod},
       {sidesTraits(Method::Vssv, "vssv", {F::GeometryShader}, vssvMemory), createVssvMethod},
       {sidesTraits(Method::Tssv, "tssv", {F::TessellationShader, F::GeometryShader}, tssvMemory), createTssvMethod},

@@ -73,6 +73,7 @@ enum class MethodOption : uint32_t {
   DpmSize,
   OftsSize,
   HssvIds,
+  HssvHierarchy,
   GBufferPlanes,
   ShadingGroup,
   Extrusion,
@@ -168,8 +169,15 @@ struct HssvOptions {
   // --hssv-ids: the octree's edge IDs on the GPU in blocks of bit-packed offsets, or expanded
   // to 32 bits (hssv_octree_buffers.hpp).
   enum class Ids { Compressed, Expanded };
+  // --hssv-hierarchy: what bounds the edges a light's silhouette tests: the thesis' octree
+  // (Ch. 7; the thesis' tables), the edge clusters bounded by the box of their planes
+  // (hssv_edge_clusters.hpp), or per light kind what measures faster (Auto: the clusters for
+  // directional lights, the octree for point lights; docs/PERFORMANCE.md). The mask is the same
+  // for each.
+  enum class Hierarchy { Octree, Clusters, Auto };
 
   Ids ids = Ids::Compressed;
+  Hierarchy hierarchy = Hierarchy::Auto;
 };
 
 // What every Vulkan method shares: the G-buffer and shading passes, whose output is the same for

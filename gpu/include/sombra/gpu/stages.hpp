@@ -53,6 +53,8 @@ inline constexpr const char* kEdgeRanges = "edge_ranges";
 // hssv: the CPU build and upload of its octree, in the first frame whose light is in it (a CPU
 // stage, so its name ends in "_cpu" as Rendering::stageMs says)
 inline constexpr const char* kOctreeBuild = "octree_build_cpu";
+// hssv: the CPU build and upload of its edge clusters, in the first frame whose light takes them
+inline constexpr const char* kEdgeClustersBuild = "edge_clusters_cpu";
 inline constexpr const char* kSides = "sides";
 inline constexpr const char* kCaps = "caps";
 inline constexpr const char* kMask = "mask";

@@ -10,6 +10,8 @@
 
 #include "compute_stage.hpp"
 #include "methods/cssv/cssv_constants.h"
+#include "methods/hssv/hssv_clusters_constants.h"
+#include "methods/hssv/hssv_edge_clusters.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "methods/hssv/hssv_ranges_constants.h"
 #include "methods/hssv/hssv_silhouette_constants.h"
@@ -26,6 +28,7 @@ namespace {
 
 // Push constants of cssv_silhouette.comp.glsl (the fallback).
 using BruteForceParameters = glsl::CssvConstants;
+using ClustersParameters = glsl::HssvClustersConstants;
 using RangesParameters = glsl::HssvRangesConstants;
 using SilhouetteParameters = glsl::HssvSilhouetteConstants;
 
@@ -85,6 +88,7 @@ class HssvMethod final : public ShadowMethod {
         volumes_(setup, &adjacency_),
         silhouetteVolume_(setup.context, volumes_, adjacency_),
         encoding_(setup.options.hssv.ids),
+        hierarchy_(setup.options.hssv.hierarchy),
         idBufferBytes_(idBufferBytes(setup.context)),
         geometry_(setup.scene.bounds(), octreeParameters().depth, octreeParameters().scale),
         outside_(geometry_.rootMin(), geometry_.rootMax(), octreeParameters().outsideDepth,
@@ -100,16 +104,29 @@ class HssvMethod final : public ShadowMethod {
     rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
     for (const bool several : {false, true})
       silhouetteStages_[several] = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_, several);
+    clustersStage_ = computeStageLayout<7>(context_, shader_hssv_clusters_comp(), sizeof(ClustersParameters));
   }
 
-  // The octree is built and uploaded the first time a light is in it or in its outside hierarchy,
-  // so that a scene only ever lit beyond them never pays for it; that frame has the CPU stage
-  // octree_build_cpu.
+  // The octree is built and uploaded the first time a light that takes it is in it or in its
+  // outside hierarchy, so that a scene only ever lit beyond them never pays for it; that frame has
+  // the CPU stage octree_build_cpu. The edge clusters likewise the first time a light takes them
+  // (edge_clusters_cpu).
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
                std::map<std::string, double>& cpuMs) override {
+    const auto takes = [&](const glm::vec4& light) { return takesClusters(light); };
+    if (!clusters_ && !moved_ && std::any_of(lights.begin(), lights.end(), takes)) {
+      const Timer build;
+      clusters_.emplace(context_, scene_.adjacency());
+      const AdjacencyBuffers& a = adjacency_;
+      const SilhouetteVolume& v = silhouetteVolume_;
+      bindBuffers<7>(context_, clustersStage_,
+                     {&a.instances, &a.opposites, &a.planes, &clusters_->slots, &clusters_->bounds, &v.command(),
+                      &v.copies()});
+      cpuMs[stage::kEdgeClustersBuild] += build.milliseconds();
+    }
     if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
-      if (lowestNode(light, true)) {
+      if (!takesClusters(light) && lowestNode(light, true)) {
         const Timer build;
         createPath();
         cpuMs[stage::kOctreeBuild] += build.milliseconds();
@@ -117,7 +134,8 @@ class HssvMethod final : public ShadowMethod {
       }
   }
 
-  // The adjacency buffers are moved in place. The octree's voxels' edge sets follow the positions,
+  // The adjacency buffers are moved in place. The octree's voxels' edge sets and the clusters'
+  // bounds follow the positions,
   // and building it again costs seconds on the CPU for a scene of 100k edges, more than brute force
   // saves in many frames (Sec. 7.8: HSSV does not handle deformation): once the scene has moved,
   // every light takes brute force (no stage edge_ranges; path benches count
@@ -127,8 +145,11 @@ class HssvMethod final : public ShadowMethod {
     if (!volumes_.positionsMoved()) return false;
     rangesStage_.set = vk::raii::DescriptorSet(nullptr);
     for (ComputeStage& stage : silhouetteStages_) stage.set = vk::raii::DescriptorSet(nullptr);
+    clustersStage_.set = vk::raii::DescriptorSet(nullptr);
     path_.reset();
+    clusters_.reset();
     pathTried_ = true;
+    moved_ = true;
     return true;
   }
 
@@ -139,8 +160,12 @@ class HssvMethod final : public ShadowMethod {
     silhouetteVolume_.recordReset(cmd);
     const uint32_t perCopy = SilhouetteVolume::verticesPerCopy(frame.light);
     const std::optional<TreeNode> lowest =
-        path_ ? lowestNode(frame.light, path_->octree.treeCount() > 1) : std::nullopt;
-    if (lowest) {
+        path_ && !takesClusters(frame.light) ? lowestNode(frame.light, path_->octree.treeCount() > 1) : std::nullopt;
+    if (clusters_ && takesClusters(frame.light)) {
+      const HssvEdgeClusters& c = *clusters_;
+      clustersStage_.dispatch(cmd, ClustersParameters{frame.light, c.clusterCount, c.boundedClusters, perCopy},
+                              c.clusterCount);
+    } else if (lowest) {
       // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
@@ -169,6 +194,7 @@ class HssvMethod final : public ShadowMethod {
   uint64_t memoryBytes() const override {
     uint64_t bytes = adjacency_.bytes() + volumes_.memoryBytes() + silhouetteVolume_.memoryBytes();
     if (path_) bytes += path_->octree.bytes() + path_->slotPlanes.size + path_->ranges.size + path_->header.size;
+    if (clusters_) bytes += clusters_->bytes();
     return bytes;
   }
 
@@ -178,6 +204,12 @@ class HssvMethod final : public ShadowMethod {
     uint32_t tree;
     uint64_t node;
   };
+  // Whether `light`'s silhouette takes the edge clusters (--hssv-hierarchy) rather than the octree.
+  bool takesClusters(const glm::vec4& light) const {
+    using H = HssvOptions::Hierarchy;
+    return hierarchy_ == H::Clusters || (hierarchy_ == H::Auto && light.w == 0.0f);
+  }
+
   // withOutside: the outside hierarchy's cells too.
   std::optional<TreeNode> lowestNode(const glm::vec4& light, bool withOutside) const {
     if (light.w != 0.0f)
@@ -237,11 +269,15 @@ class HssvMethod final : public ShadowMethod {
   ShadowVolumePass volumes_;
   SilhouetteVolume silhouetteVolume_;
   HssvIds encoding_;
+  HssvOptions::Hierarchy hierarchy_;
   uint64_t idBufferBytes_;
   OctreeGeometry geometry_;
   OutsideGeometry outside_;          // as the octree's outside hierarchy has it
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
   bool pathTried_ = false;          // createPath() ran, path_ or not, or the scene moved
+  std::optional<HssvEdgeClusters> clusters_;  // once a light took them
+  bool moved_ = false;                        // the scene moved: every light takes brute force
+  ComputeStage clustersStage_;                // its set binds the clusters' buffers
   ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
   std::array<ComputeStage, 2> silhouetteStages_;  // the octree's IDs in one buffer, in several
   uint32_t maxWorkGroups_ = 0;
