@@ -208,12 +208,16 @@ TEST(GpuHssv, SameMaskAsCssvWithTheEdgeClusters) {
     Scene scene = loadScene(path);
     if (c.camera) scene.camera = *c.camera;
     if (c.light) scene.light = *c.light;
+    // The files' scenes (Sponza: 1.6 k clusters) with a light of each kind, the small ones with all.
     const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
-    for (const glm::vec4& light : {inside[0], inside[2], outside[0], outside[2]}) {
+    using Lights = std::vector<glm::vec4>;
+    const Lights points = c.file ? Lights{inside[0], outside[0]} : Lights{inside[0], inside[2], outside[0], outside[2]};
+    for (const glm::vec4& light : points) {
       scene.light = light;
       expectSameMaskWithClusters(renderer, scene);
     }
-    for (const glm::vec4& light : {outside[3], outside[4], outside[5]}) {  // directional: auto takes the clusters
+    const Lights directions = c.file ? Lights{outside[3]} : Lights{outside[3], outside[4], outside[5]};
+    for (const glm::vec4& light : directions) {  // auto takes the clusters
       scene.light = light;
       expectSameMaskWithClusters(renderer, scene, gpu::HssvOptions::Hierarchy::Auto);
     }
