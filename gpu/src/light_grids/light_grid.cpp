@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "glsl/light_grid_triangles.h"
 #include "shaders.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/glsl_subset.h"
@@ -26,6 +27,16 @@ constexpr float kMarginInTexels = 0.25f;
 // Per face a list of its large triangles after the texels' lists.
 uint64_t lists(uint32_t size) { return kFaces * size * size + kFaces; }
 
+// light_grid_triangles.glslh: three texels of 16 bytes per triangle, rows a multiple of
+// kRowAlignment (lavapipe allocates a 2D image's rows so; dpsv's node image found it).
+constexpr uint64_t kTexelBytes = 16;
+constexpr uint64_t kTriangleImageWidth = 3 * glsl::kTrianglesPerImageRow;
+constexpr uint64_t kRowAlignment = 4;
+uint64_t triangleImageRows(uint64_t triangles) {
+  const uint64_t rows = std::max<uint64_t>(1, (triangles + glsl::kTrianglesPerImageRow - 1) / glsl::kTrianglesPerImageRow);
+  return (rows + kRowAlignment - 1) / kRowAlignment * kRowAlignment;
+}
+
 }  // namespace
 
 uint32_t checkedLightGridSize(uint32_t size, MethodOption option) {
@@ -40,7 +51,8 @@ uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
 }
 
 uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) {
-  return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4;
+  return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4 +
+         kTexelBytes * kTriangleImageWidth * triangleImageRows(triangles);
 }
 
 LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,
@@ -56,7 +68,20 @@ LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32
   control_ = context_.createBuffer(4, storage, Memory::DeviceLocal, "light grid control");
   overflowed_ = context_.createBuffer((lists(size_) + 31) / 32 * 4, storage, Memory::DeviceLocal,
                                       "light grid overflow bits");
+  const uint64_t rows = triangleImageRows(scene_.triangleCount());
+  const uint64_t side = context_.physicalDevice().getProperties().limits.maxImageDimension2D;
+  if (rows > side)
+    throw OptionError(MethodOption::MemoryBudget,
+                      fmt::format("{} triangles need a light grid triangle image of {} rows, over the device's "
+                                  "maxImageDimension2D of {}",
+                                  scene_.triangleCount(), rows, side));
+  triangles_ = context_.createImage(uint32_t(kTriangleImageWidth), uint32_t(rows), vk::Format::eR32G32B32A32Uint,
+                                    vk::ImageUsageFlagBits::eStorage, vk::ImageAspectFlagBits::eColor);
   bin_ = computeStage(context_, shader_light_grid_bin_comp(), buffers(), sizeof(LightGridFrame));
+  triangleBindings_ =
+      computeBindings(context_, {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *triangles_.view},
+                      sizeof(LightGridFrame));
+  trianglePipeline_ = triangleBindings_.pipeline(context_, shader_light_grid_triangles_comp());
 }
 
 std::array<const Buffer*, 7> LightGrid::buffers() const {
@@ -64,7 +89,7 @@ std::array<const Buffer*, 7> LightGrid::buffers() const {
 }
 
 uint64_t LightGrid::memoryBytes() const {
-  return sides_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size;
+  return sides_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size + triangles_.bytes;
 }
 
 LightGridFrame LightGrid::frame(const LightConstants& light, uint32_t maskLayer) const {
@@ -126,7 +151,15 @@ void LightGrid::record(vk::CommandBuffer cmd, const LightGridFrame& frame) const
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
   sides_.record(cmd, frame.light);
-  // The previous light's (or frame's) lookups are done with the lists.
+  // The previous light's (or frame's) lookups are done with the image and the lists; every texel
+  // the lookups read is written anew.
+  imageBarrier(cmd, *triangles_.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+               vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
+               Access::eShaderStorageWrite);
+  cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *trianglePipeline_);
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *triangleBindings_.layout, 0, *triangleBindings_.set, {});
+  cmd.pushConstants<LightGridFrame>(*triangleBindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, frame);
+  ComputeStage::dispatchRows(cmd, (frame.triangleCount + 63) / 64);
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer,
                 Access::eTransferWrite);
   cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
@@ -135,6 +168,7 @@ void LightGrid::record(vk::CommandBuffer cmd, const LightGridFrame& frame) const
   memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                 Access::eShaderStorageRead | Access::eShaderStorageWrite);
   bin_.dispatch(cmd, frame, (frame.triangleCount + 63) / 64);
+  // The image's writes and the lists' before the lookups.
   memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eComputeShader,
                 Access::eShaderStorageRead);
 }

@@ -40,12 +40,14 @@ uint32_t checkedLightGridSize(uint32_t size, MethodOption option);
 LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants& light, uint32_t size,
                               uint32_t maskLayer);
 
-// dpm's lists: per texel, the triangles that cover it (light_grid_lists.glslh).
+// dpm's lists: per texel, the triangles that cover it (light_grid_lists.glslh), and the lookups'
+// copy of the triangles' corners and sides (light_grid_triangles.glslh).
 class LightGrid {
  public:
   // A grid of `size` x `size` texels per face (a power of two in [16, 4096]) with room for `nodes`
   // (triangle, texel) pairs (0: nodesFor(triangles, size)); throws OptionError(option, ...) for a
-  // size out of range and the limit errors of Context::createBuffer().
+  // size out of range, OptionError(MemoryBudget, ...) for a triangle image over the device's
+  // maxImageDimension2D, and the limit errors of Context::createBuffer().
   LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes, MethodOption option);
 
   // Pairs a grid of `size` allocates for a scene of `triangles` unless told otherwise: eight per
@@ -56,13 +58,15 @@ class LightGrid {
   // The constants for `light` (lightConstants()) writing mask layer `maskLayer`.
   LightGridFrame frame(const LightConstants& light, uint32_t maskLayer) const;
 
-  // Computes the light's sides, clears the lists and bins every triangle for `frame`; ends with
-  // the sides and lists visible to compute shaders. Orders itself after earlier compute reads of
-  // the grid.
+  // Computes the light's sides, writes the triangle image, clears the lists and bins every
+  // triangle for `frame`; ends with the sides, the image and the lists visible to compute shaders.
+  // Orders itself after earlier compute reads of the grid.
   void record(vk::CommandBuffer cmd, const LightGridFrame& frame) const;
 
   // Bindings 0-6 of light_grid.glslh and light_grid_lists.glslh, in order.
   std::array<const Buffer*, 7> buffers() const;
+  // light_grid_triangles.glslh's image, in the general layout after record().
+  vk::ImageView triangleImage() const { return *triangles_.view; }
   uint64_t memoryBytes() const;
 
  private:
@@ -75,7 +79,10 @@ class LightGrid {
   Buffer nodes_;
   Buffer control_;
   Buffer overflowed_;
+  Image triangles_;
   ComputeStage bin_;
+  ComputeBindings triangleBindings_;
+  vk::raii::Pipeline trianglePipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu

@@ -60,7 +60,8 @@ class DpmMethod final : public ShadowMethod {
     const std::array<const Buffer*, 7> buffers = grid_.buffers();
     const GBufferTargets& t = gbuffer_.targets();
     std::vector<StorageResource> resources(buffers.begin(), buffers.end());
-    resources.insert(resources.end(), {*t.position.view, *t.triangle.view, *t.mask.view, &counters_.buffer()});
+    resources.insert(resources.end(),
+                     {*t.position.view, *t.triangle.view, *t.mask.view, &counters_.buffer(), grid_.triangleImage()});
     bindings_ = computeBindings(context_, resources, sizeof(LightGridFrame));
     // Specialisation constant 0: kCountWork (dpm_shadow.comp.glsl).
     const VkBool32 counting = counters_.counting() ? VK_TRUE : VK_FALSE;

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Deep primitive map lookup: each G-buffer sample finds its texel of the light-space grid and
 // tests the triangles of the texel's list and of its face's list with the exact decision
-// (segment_decision.glslh): shadowed where one shadows it, else in doubt where one may.
+// (segment_decision.glslh), their corners and sides read from the grid's triangle image
+// (light_grid_triangles.glslh): shadowed where one shadows it, else in doubt where one may.
 // The list holds every triangle whose cone from the light comes within pc.margin of the texel, so
 // it holds every triangle that can shadow a sample whose texel coordinates (its exact position's,
 // within its error) are known to within pc.margin / 2. A sample known less well tests the lists
@@ -30,6 +31,8 @@ layout(set = 0, binding = 8, r32ui) uniform readonly uimage2D triangles;
 layout(set = 0, binding = 9, r8) uniform writeonly image2DArray mask;
 #define kWorkCountersBinding 10
 #include "work_counters.glslh"
+#define kTriangleImageBinding 11
+#include "light_grid_triangles.glslh"
 
 #include "exact_orientation.glslh"
 #include "segment_decision.glslh"
@@ -59,17 +62,31 @@ void main() {
     bool listsHold = known && !listOverflowed(faceList);
     for (uint y = first.y; listsHold && y <= last.y; ++y)
       for (uint x = first.x; x <= last.x; ++x) listsHold = listsHold && !listOverflowed(cellIndex(face, uvec2(x, y)));
-    if (listsHold) {
-      for (uint y = first.y; y <= last.y; ++y)
-        for (uint x = first.x; x <= last.x; ++x)
-          for (uint node = heads[cellIndex(face, uvec2(x, y))]; node != kEmpty && verdict != kShadow;
-               node = nodes[node].y, ++tests)
-            verdict = combined(verdict, sampleDecision(s, nodes[node].x, sides[nodes[node].x]));
-      for (uint node = heads[faceList]; node != kEmpty && verdict != kShadow; node = nodes[node].y, ++tests)
-        verdict = combined(verdict, sampleDecision(s, nodes[node].x, sides[nodes[node].x]));
-    } else {
-      for (uint t = 0u; t < pc.triangleCount && verdict != kShadow; ++t, ++tests)
-        verdict = combined(verdict, sampleDecision(s, t, sides[t]));
+    // The triangles to decide, one call of the decision (its inlined copies were the shader's
+    // size): the lists of the box's texels row by row, then the face's list; or every triangle.
+    uvec2 texel = first;
+    uint node = listsHold ? heads[cellIndex(face, texel)] : kEmpty;
+    bool faceListTaken = false;
+    for (uint t = 0u; verdict != kShadow; ++tests) {
+      uint triangle;
+      if (listsHold) {
+        while (node == kEmpty && !faceListTaken) {
+          texel.x = texel.x < last.x ? texel.x + 1u : first.x;
+          texel.y += texel.x == first.x ? 1u : 0u;
+          faceListTaken = texel.y > last.y;
+          node = heads[faceListTaken ? faceList : cellIndex(face, texel)];
+        }
+        if (node == kEmpty) break;
+        uvec2 link = nodes[node];
+        triangle = link.x;
+        node = link.y;
+      } else {
+        if (t >= pc.triangleCount) break;
+        triangle = t++;
+      }
+      vec3 c[3];
+      int side = imageTriangle(triangle, c);
+      verdict = combined(verdict, sampleDecisionWithCorners(s, triangle, side, c));
     }
     if (kCountWork) {
       if (listsHold) {
