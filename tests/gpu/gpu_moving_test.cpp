@@ -56,7 +56,9 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
     const gpu::Rendering still = session.render(view);
     EXPECT_EQ(still.stageMs.count(gpu::stage::kUpdate), 0u);
     // Before any move hssv's light is in its octree's hierarchy: the path the move gives up.
-    if (method == "hssv") EXPECT_EQ(still.stageMs.count(gpu::stage::kEdgeRanges), 1u);
+    if (method == "hssv") {
+      EXPECT_EQ(still.stageMs.count(gpu::stage::kEdgeRanges), 1u);
+    }
 
     Scene moved = scene;
     for (const double t : kTimes) {

@@ -255,8 +255,8 @@ std::vector<OptionRow> hssvTable() {
                             {S::Hierarchy::Auto, "auto"}},
                            "hssv: what bounds the edges each light's silhouette tests: the thesis' octree, clusters of "
                            "64 edges skipped where the box of their planes proves that none is a silhouette edge, or "
-                           "the faster per light kind (auto: clusters for directional lights, the octree for point "
-                           "lights); the mask is the same for each"),
+                           "per light kind (auto: clusters for directional lights, the octree for point lights); the "
+                           "mask is the same for each"),
   };
 }
 

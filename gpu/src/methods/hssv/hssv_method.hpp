@@ -12,7 +12,7 @@
 // subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
 // the volumes hold the same triangles as cssv's (in another order) and the masks are equal.
 //
-// With --hssv-hierarchy clusters (and for directional lights with auto, the default) the
+// With --hssv-hierarchy clusters (and for directional lights with auto) the
 // silhouette comes instead from the edge clusters (hssv_edge_clusters.hpp), built on the CPU the
 // first time a light takes them: one kernel skips each cluster whose box of planes proves that it
 // holds no silhouette edge and tests every other instance as cssv does (no edge_ranges stage).
