@@ -62,6 +62,16 @@ std::vector<Case> cases() {
           {"sponza", "sponza-dabrovic/sponza.obj", true, sponzaInside, glm::vec4(0.0f, 12.0f, 0.0f, 1.0f)}};
 }
 
+// Case `c`'s scene with its camera and light; nullopt where its file is missing (`missing` says so).
+std::optional<Scene> caseScene(const Case& c, test::MissingScenes& missing) {
+  const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
+  if (c.file && !missing.present(path)) return std::nullopt;
+  Scene scene = loadScene(path);
+  if (c.camera) scene.camera = *c.camera;
+  if (c.light) scene.light = *c.light;
+  return scene;
+}
+
 // Point lights inside hssv's octree: on voxel boundaries of every level (the box centre's planes,
 // 15/16 on the lowest level, 1/4 and 1/8 of higher ones), the root box's max corner (the closed
 // box's last voxel), one off every boundary, and the scene's own light where it is inside.
@@ -146,11 +156,9 @@ TEST(GpuHssv, SameMaskAsCssvForLightsInsideAndOutsideTheOctree) {
   test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
-    const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
-    if (c.file && !missing.present(path)) continue;
-    Scene scene = loadScene(path);
-    if (c.camera) scene.camera = *c.camera;
-    if (c.light) scene.light = *c.light;
+    std::optional<Scene> loaded = caseScene(c, missing);
+    if (!loaded) continue;
+    Scene& scene = *loaded;
     for (const glm::vec4& light : lightsInside(scene)) {
       scene.light = light;
       expectSameMask(renderer, scene, true);
@@ -203,11 +211,9 @@ TEST(GpuHssv, SameMaskAsCssvWithTheEdgeClusters) {
   test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
-    const std::string path = c.file ? std::string(SOMBRA_SCENES_DIR) + "/" + c.spec : c.spec;
-    if (c.file && !missing.present(path)) continue;
-    Scene scene = loadScene(path);
-    if (c.camera) scene.camera = *c.camera;
-    if (c.light) scene.light = *c.light;
+    std::optional<Scene> loaded = caseScene(c, missing);
+    if (!loaded) continue;
+    Scene& scene = *loaded;
     // The files' scenes (Sponza: 1.6 k clusters) with a light of each kind, the small ones with all.
     const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
     using Lights = std::vector<glm::vec4>;
