@@ -62,7 +62,12 @@ EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency) {
     low = glm::min(low, glm::dvec3(v)), high = glm::max(high, glm::dvec3(v));
   const glm::dvec3 scale = double((1u << kMortonBits) - 1) / glm::max(high - low, glm::dvec3(1e-300));
 
-  std::vector<std::pair<uint64_t, uint32_t>> bounded;  // key, instance
+  struct Bounded {
+    uint64_t key;
+    uint32_t instance;
+    std::array<glm::vec4, 2> planes;
+  };
+  std::vector<Bounded> bounded;
   std::vector<uint32_t> others;
   const uint32_t instanceCount = adjacency.instanceCount();
   for (uint32_t i = 0; i < instanceCount; ++i) {
@@ -78,9 +83,11 @@ EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency) {
     const uint32_t morton = spreadBits(cellOf.x) | spreadBits(cellOf.y) << 1 | spreadBits(cellOf.z) << 2;
     const uint64_t cells =
         normalCell(glm::dvec3((*q)[0])) * kNormalCells * kNormalCells + normalCell(glm::dvec3((*q)[1]));
-    bounded.emplace_back(cells << 30 | morton, i);
+    bounded.push_back({cells << 30 | morton, i, *q});
   }
-  std::sort(bounded.begin(), bounded.end());
+  std::sort(bounded.begin(), bounded.end(), [](const Bounded& a, const Bounded& b) {
+    return a.key != b.key ? a.key < b.key : a.instance < b.instance;
+  });
 
   EdgeClusterLayout layout;
   layout.boundedClusters = uint32_t((bounded.size() + kSize - 1) / kSize);
@@ -88,10 +95,9 @@ EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency) {
   layout.slots.assign(size_t{layout.boundedClusters + otherClusters} * kSize, EdgeClusterLayout::kNoInstance);
   layout.bounds.resize(size_t{layout.boundedClusters} * 4);
   for (size_t k = 0; k < bounded.size(); ++k) {
-    const uint32_t i = bounded[k].second;
-    layout.slots[k] = i;
+    layout.slots[k] = bounded[k].instance;
     glm::vec4* box = &layout.bounds[k / kSize * 4];
-    const std::array<glm::vec4, 2> q = *orientedPlanes(adjacency, i);
+    const std::array<glm::vec4, 2>& q = bounded[k].planes;
     for (int j = 0; j < 2; ++j) {
       box[2 * j] = k % kSize == 0 ? q[j] : glm::min(box[2 * j], q[j]);
       box[2 * j + 1] = k % kSize == 0 ? q[j] : glm::max(box[2 * j + 1], q[j]);
