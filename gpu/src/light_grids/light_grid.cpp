@@ -8,6 +8,7 @@
 
 #include "glsl/light_grid_triangles.h"
 #include "shaders.hpp"
+#include "texel_image_rows.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/glsl_subset.h"
 
@@ -27,15 +28,10 @@ constexpr float kMarginInTexels = 0.25f;
 // Per face a list of its large triangles after the texels' lists.
 uint64_t lists(uint32_t size) { return kFaces * size * size + kFaces; }
 
-// light_grid_triangles.glslh: three texels of 16 bytes per triangle, rows a multiple of
-// kRowAlignment (lavapipe allocates a 2D image's rows so; dpsv's node image found it).
-constexpr uint64_t kTexelBytes = 16;
+// light_grid_triangles.glslh: three texels of 16 bytes per triangle, kTrianglesPerImageRow
+// triangles a row (texel_image_rows.hpp).
 constexpr uint64_t kTriangleImageWidth = 3 * glsl::kTrianglesPerImageRow;
-constexpr uint64_t kRowAlignment = 4;
-uint64_t triangleImageRows(uint64_t triangles) {
-  const uint64_t rows = std::max<uint64_t>(1, (triangles + glsl::kTrianglesPerImageRow - 1) / glsl::kTrianglesPerImageRow);
-  return (rows + kRowAlignment - 1) / kRowAlignment * kRowAlignment;
-}
+uint64_t triangleImageRows(uint64_t triangles) { return texelImageRows(3 * triangles, kTriangleImageWidth); }
 
 }  // namespace
 
@@ -52,7 +48,7 @@ uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
 
 uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) {
   return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4 +
-         kTexelBytes * kTriangleImageWidth * triangleImageRows(triangles);
+         texelImageBytes(3 * triangles, kTriangleImageWidth);
 }
 
 LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,

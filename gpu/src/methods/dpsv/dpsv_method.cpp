@@ -15,6 +15,7 @@
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
+#include "texel_image_rows.hpp"
 #include "work_counters/work_counters.hpp"
 #include "methods/dpsv/dpsv_constants.h"
 #include "methods/dpsv/dpsv_tree_layout.h"
@@ -40,16 +41,11 @@ uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); 
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
 uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles + 1); }
 // dpsv_nodes.glslh: the traversal's copy of the tree, kTexelsPerNode texels of 16 bytes per node,
-// in rows of kNodeImageWidth, a multiple of kRowAlignment of them: lavapipe allocates a 2D image's
-// rows so (6 rows took the memory of 8), and memoryEstimate() is then what it allocates.
-constexpr uint64_t kTexelBytes = 16;
-constexpr uint64_t kRowAlignment = 4;
-uint64_t nodeImageRows(uint64_t triangles) {
-  const uint64_t texels = std::max<uint64_t>(1, glsl::kNodesPerRecord * triangles * glsl::kTexelsPerNode);
-  const uint64_t rows = (texels + glsl::kNodeImageWidth - 1) / glsl::kNodeImageWidth;
-  return (rows + kRowAlignment - 1) / kRowAlignment * kRowAlignment;
-}
-uint64_t nodeImageBytes(uint64_t triangles) { return kTexelBytes * glsl::kNodeImageWidth * nodeImageRows(triangles); }
+// in rows of kNodeImageWidth (texel_image_rows.hpp), so that memoryEstimate() is what lavapipe
+// allocates.
+uint64_t nodeImageTexels(uint64_t triangles) { return glsl::kNodesPerRecord * triangles * glsl::kTexelsPerNode; }
+uint64_t nodeImageRows(uint64_t triangles) { return texelImageRows(nodeImageTexels(triangles), glsl::kNodeImageWidth); }
+uint64_t nodeImageBytes(uint64_t triangles) { return texelImageBytes(nodeImageTexels(triangles), glsl::kNodeImageWidth); }
 uint64_t totalBytes(uint64_t triangles) {
   return treeBytes(triangles) + buildStateBytes(triangles) + crossingBytes(triangles) + nodeImageBytes(triangles);
 }
