@@ -3,7 +3,7 @@
 // hssv's silhouette over its edge clusters (hssv_edge_clusters.hpp): a work group per cluster of
 // 64 slots. A bounded cluster whose two boxes of oriented planes prove that every one of those
 // planes faces the light alike holds no silhouette edge and is skipped whole; in every other
-// cluster each slot's edge instance is tested as cssv_silhouette.comp.glsl tests it, appending
+// cluster each slot's edge instance is tested as cssv's kernel tests it (appendSilhouetteCopies()), appending
 // |m| encoded copies (instance << 1 | m < 0) for SilhouetteVolume to draw.
 layout(local_size_x = 64) in;
 
@@ -21,6 +21,7 @@ layout(set = 0, binding = 6, std430) writeonly buffer Copies { uint copies[]; };
 #include "linear_invocation.glslh"
 #include "shadow_volume_math.glslh"
 #include "edge_multiplicity.glslh"
+#include "silhouette_copies.glslh"
 
 // The sign that facing(plane, pc.light) certainly has for every plane in [lo, hi] (+1, -1), or 0:
 // facing()'s four products and three sums, in its order and rounded alike, on the bound's corners
@@ -49,10 +50,5 @@ void main() {
   }
   uint i = slots[slot];
   if (i == 0xFFFFFFFFu) return;
-  int m = edgeMultiplicity(instances[i]);
-  if (m == 0) return;
-  uint n = uint(abs(m));
-  uint first = atomicAdd(command[0], n * pc.verticesPerCopy) / pc.verticesPerCopy;
-  uint code = (i << 1) | (m < 0 ? 1u : 0u);
-  for (uint c = 0; c < n; ++c) copies[first + c] = code;
+  appendSilhouetteCopies(i);
 }
