@@ -85,11 +85,14 @@ class OftsMethod final : public ShadowMethod {
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
-    // With the depth bound each texel's head is followed by its farthest sample's depth; with
-    // reprojection each face has a second layer.
-    heads_ = context_.createBuffer((depthBound_ ? 8 : 4) * layers() * kFaces * size_ * size_, storage,
-                                   Memory::DeviceLocal, "ofts heads");
-    next_ = context_.createBuffer(4 * pixels, storage, Memory::DeviceLocal, "ofts sample lists");
+    // A layer per face (with reprojection twice); with the depth bound each texel's head is
+    // followed by its farthest sample's depth (ofts_common.glslh: headTexel()).
+    heads_ = context_.createImage((depthBound_ ? 2 : 1) * size_, size_, vk::Format::eR32Uint,
+                                  vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                                  vk::ImageAspectFlagBits::eColor, uint32_t(layers() * kFaces), true);
+    const GBufferTargets& targets = gbuffer_.targets();
+    next_ = context_.createImage(targets.width, targets.height, vk::Format::eR32Uint, vk::ImageUsageFlagBits::eStorage,
+                                 vk::ImageAspectFlagBits::eColor);
     // Links from sampleCount() on name pool nodes: the pool ends below kEmpty.
     const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
     const uint64_t wanted = setup.options.testHooks.oftsPoolNodes > 0 ? setup.options.testHooks.oftsPoolNodes
@@ -134,9 +137,18 @@ class OftsMethod final : public ShadowMethod {
     constants.capacity = poolNodes_;
     // The previous light's passes are done with the lists and bits.
     const auto rasterStages = Stage::eGeometryShader | Stage::eFragmentShader;
-    memoryBarrier(cmd, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader,
-                  Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
-    cmd.fillBuffer(*heads_.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+    const auto listStages = raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader;
+    memoryBarrier(cmd, listStages, Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer,
+                  Access::eTransferWrite);
+    const auto color = vk::ImageAspectFlagBits::eColor;
+    imageBarrier(cmd, *heads_.image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, listStages,
+                 Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
+    cmd.clearColorImage(*heads_.image, vk::ImageLayout::eGeneral,
+                        vk::ClearColorValue(std::array<uint32_t, 4>{0xffffffffu, 0xffffffffu, 0xffffffffu, 0xffffffffu}),
+                        vk::ImageSubresourceRange(color, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS));
+    // Every link the lists hold is written before it is read.
+    imageBarrier(cmd, *next_.image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, listStages,
+                 Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eComputeShader, Access::eShaderStorageWrite);
     cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
     cmd.fillBuffer(*pool_.buffer, 0, 4, 0);
     cmd.fillBuffer(*pool_.buffer, 4, 4, 0xffffffffu);
@@ -155,7 +167,7 @@ class OftsMethod final : public ShadowMethod {
     }
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
-    sides_.record(cmd, constants.light, raster_ ? Stage::eComputeShader | rasterStages : Stage::eComputeShader);
+    sides_.record(cmd, constants.light, listStages);
     if (frame.lightIndex == 0) counters_.recordSlot(cmd, frame.slot);
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
@@ -222,7 +234,7 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + heads_.size + next_.size + pool_.size + shadowed_.size + windows_.size +
+    return sides_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.size + windows_.size +
            heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
   }
 
@@ -232,7 +244,7 @@ class OftsMethod final : public ShadowMethod {
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
-                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &heads_, &next_, &shadowed_,
+                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *heads_.view, *next_.view, &shadowed_,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_,
                                  &counters_.buffer(), &pool_, &tiles_},
                                 sizeof(LightGridFrame), stages_);
@@ -272,8 +284,8 @@ class OftsMethod final : public ShadowMethod {
   LayerCulling culling_;
   LightSides sides_;
   WorkCounters counters_;
-  Buffer heads_;
-  Buffer next_;
+  Image heads_;
+  Image next_;
   uint32_t poolNodes_;
   Buffer pool_;
   Buffer shadowed_;

@@ -10,8 +10,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "ofts_common.glslh"
 
 // Sample s is tested by every triangle (ofts_every_triangle.comp.glsl).
-void testsEveryTriangle(uint s) {
-  next[s] = atomicExchange(everyTriangleHead, s);
+void testsEveryTriangle(uint s, ivec2 pixel) {
+  imageStore(next, pixel, uvec4(atomicExchange(everyTriangleHead, s)));
   countWork(kEveryTriangleSum, 1u);
 }
 
@@ -27,7 +27,7 @@ void main() {
   vec3 w = faceCoordinates(d, face);
   uvec2 first, last;
   if (!listed(w, face, position.w, first, last)) {
-    testsEveryTriangle(s);
+    testsEveryTriangle(s, pixel);
     return;
   }
   uint cells = 0u, layer = 0u;
@@ -46,7 +46,7 @@ void main() {
   if (extra > 0u) {
     taken = atomicAdd(poolTaken, extra);
     if (taken + extra > pc.capacity) {
-      testsEveryTriangle(s);
+      testsEveryTriangle(s, pixel);
       countWork(kPoolFullSum, 1u);
       return;
     }
@@ -60,12 +60,12 @@ void main() {
     for (uint x = first.x; x <= last.x; ++x) {
       uint cell = cells + cellIndex(face, uvec2(x, y));
       if (x == first.x && y == first.y) {
-        next[s] = atomicExchange(heads[headIndex(cell)], s);
+        imageStore(next, pixel, uvec4(imageAtomicExchange(heads, headTexel(cell, 0u), s)));
       } else {
-        pool[taken] = uvec2(s, atomicExchange(heads[headIndex(cell)], sampleCount() + taken));
+        pool[taken] = uvec2(s, imageAtomicExchange(heads, headTexel(cell, 0u), sampleCount() + taken));
         ++taken;
       }
-      if (kDepthBound) atomicMin(heads[farthestIndex(cell)], farthest);
+      if (kDepthBound) imageAtomicMin(heads, headTexel(cell, 1u), farthest);
     }
   uint l = 24u * layer;
   atomicMin(windows[l + 2u * face], first.x);
