@@ -101,8 +101,11 @@ class OftsMethod final : public ShadowMethod {
         {wanted, (range - kPoolHeaderBytes) / kPoolNodeBytes, uint64_t(0xfffffffeu) - pixels}));
     pool_ = context_.createBuffer(kPoolHeaderBytes + kPoolNodeBytes * poolNodes_, storage, Memory::DeviceLocal,
                                   "ofts list pool");
-    // A shadow bit per sample, then a doubt bit per sample (ofts_common.glslh: doubtBase()).
-    shadowed_ = context_.createBuffer(2 * 4 * (pixels / 32 + 1), storage, Memory::DeviceLocal, "ofts shadow bits");
+    // A shadow bit per sample, then a doubt bit per sample, 32 of a row a texel (ofts_common.glslh:
+    // bitTexel()).
+    shadowed_ = context_.createImage((targets.width + 31) / 32, targets.height, vk::Format::eR32Uint,
+                                     vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
+                                     vk::ImageAspectFlagBits::eColor, 2);
     windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
     // Without reprojection the shaders never read them: one word each.
     heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
@@ -149,7 +152,11 @@ class OftsMethod final : public ShadowMethod {
     // Every link the lists hold is written before it is read.
     imageBarrier(cmd, *next_.image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, listStages,
                  Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eComputeShader, Access::eShaderStorageWrite);
-    cmd.fillBuffer(*shadowed_.buffer, 0, VK_WHOLE_SIZE, 0);
+    imageBarrier(cmd, *shadowed_.image, color, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, listStages,
+                 Access::eShaderStorageRead | Access::eShaderStorageWrite, Stage::eTransfer, Access::eTransferWrite);
+    cmd.clearColorImage(*shadowed_.image, vk::ImageLayout::eGeneral,
+                        vk::ClearColorValue(std::array<uint32_t, 4>{0u, 0u, 0u, 0u}),
+                        vk::ImageSubresourceRange(color, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS));
     cmd.fillBuffer(*pool_.buffer, 0, 4, 0);
     cmd.fillBuffer(*pool_.buffer, 4, 4, 0xffffffffu);
     // The tile pass's dispatch (0, 1, 1) and the tiles asked for (0).
@@ -234,7 +241,7 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.size + windows_.size +
+    return sides_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.bytes + windows_.size +
            heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
   }
 
@@ -244,7 +251,7 @@ class OftsMethod final : public ShadowMethod {
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
-                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *heads_.view, *next_.view, &shadowed_,
+                                {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *heads_.view, *next_.view, *shadowed_.view,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_,
                                  &counters_.buffer(), &pool_, &tiles_},
                                 sizeof(LightGridFrame), stages_);
@@ -288,7 +295,7 @@ class OftsMethod final : public ShadowMethod {
   Image next_;
   uint32_t poolNodes_;
   Buffer pool_;
-  Buffer shadowed_;
+  Image shadowed_;
   Buffer windows_;
   Buffer heat_;
   Buffer projections_;

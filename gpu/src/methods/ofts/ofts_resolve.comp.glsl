@@ -9,11 +9,12 @@ void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = imageSize(positions);
   if (any(greaterThanEqual(pixel, size))) return;
-  uint s = uint(pixel.y * size.x + pixel.x);
   uint verdict = kLit;
   if (imageLoad(triangles, pixel).r != kNoHit) {
-    uint bit = 1u << (s & 31u);
-    verdict = (shadowed[s >> 5u] & bit) != 0u ? kShadow : ((shadowed[doubtBase() + (s >> 5u)] & bit) != 0u ? kDoubt : kLit);
+    uint bit = 1u << (pixel.x & 31);
+    verdict = (imageLoad(shadowed, bitTexel(pixel, 0)).r & bit) != 0u
+                  ? kShadow
+                  : ((imageLoad(shadowed, bitTexel(pixel, 1)).r & bit) != 0u ? kDoubt : kLit);
     countWork(kSamplesSum, 1u);
   }
   imageStore(mask, ivec3(pixel, pc.maskLayer),
