@@ -11,6 +11,7 @@ layout(local_size_x = 64) in;
 
 void main() {
   uint triangle = linearInvocation();
-  if (triangle < pc.triangleCount && sides[triangle] != 0 && everyTriangleHead != kEmpty)
-    testListSamples(triangle, everyTriangleHead);
+  if (triangle >= pc.triangleCount || everyTriangleHead == kEmpty) return;
+  loadListTriangle(triangle);
+  if (listSide != 0) testListSamples(triangle, everyTriangleHead);
 }

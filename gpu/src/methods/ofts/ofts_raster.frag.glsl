@@ -17,5 +17,6 @@ void main() {
   vec3 n[3] = vec3[3](edges[0].xyz, edges[1].xyz, edges[2].xyz);
   float reach[3] = float[3](edges[0].w, edges[1].w, edges[2].w);
   if (texelSeparated(n, reach, cover.z != 0u, faceLayer(uvec4(0u)), texel)) return;
+  loadListTriangle(cover.x);
   testTexelSamples(cover.x, cellIndex(cover.y, texel), uintBitsToFloat(cover.w));
 }

@@ -10,6 +10,7 @@ layout(local_size_x = 64) in;
 
 void main() {
   uvec4 tile = tiles[gl_WorkGroupID.x];
+  loadListTriangle(tile.x);
   uint face = tile.y & 7u;
   GridLayer g = (tile.y >> 3u) == 0u ? faceLayer(texelWindow(face, 0u)) : reprojectedLayer(face);
   walkTexels(tile.x, face, g, uvec2(tile.z & 0xffffu, tile.z >> 16u), uvec2(tile.w & 0xffffu, tile.w >> 16u),

@@ -41,9 +41,10 @@ uvec4 texelWindow(uint face) { return texelWindow(face, 0u); }
 void main() {
   uint triangle = linearInvocation();
   // coverTriangle(triangle, pc.faces), with the face's nearest depth set for coveredTexel().
-  if (triangle >= pc.triangleCount || sides[triangle] == 0) return;
-  vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
-                      lightRelative(corner(triangle, 2u)));
+  if (triangle >= pc.triangleCount) return;
+  loadListTriangle(triangle);
+  if (listSide == 0) return;
+  vec3 d[3] = vec3[3](lightRelative(listCorners[0]), lightRelative(listCorners[1]), lightRelative(listCorners[2]));
   for (uint face = 0u; face < pc.faceCount; ++face) {
     if ((pc.faces & (1u << face)) == 0u || (kThreshold > 0u && (projections[24] & (1u << face)) == 0u)) continue;
     vec3 w[3] = vec3[3](faceCoordinates(d[0], face), faceCoordinates(d[1], face), faceCoordinates(d[2], face));
