@@ -8,6 +8,11 @@
 SOMBRA_GLSL_BEGIN
 
 SOMBRA_CONST uint kNoTriangle = 0xffffffffu;  // an unused slot of a leaf
+// The tree's images (mtsv_traverse.comp.glsl): node n's ball at x = n % kBallsPerImageRow, y = n /
+// kBallsPerImageRow; leaf slot i's corner k at x = 3 (i % kSlotsPerImageRow) + k, y = i /
+// kSlotsPerImageRow.
+SOMBRA_CONST uint kBallsPerImageRow = 1024u;
+SOMBRA_CONST uint kSlotsPerImageRow = 1024u;
 
 SOMBRA_PUSH_CONSTANTS(MtsvConstants)
   SOMBRA_LIGHT_CONSTANTS

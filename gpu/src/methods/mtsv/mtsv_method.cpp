@@ -13,6 +13,8 @@
 #include "light_constants.hpp"
 #include "methods/mtsv/mtsv_constants.h"
 #include "light_sides.hpp"
+#include "texel_image_rows.hpp"
+#include "texel_table_upload.hpp"
 #include "work_counters/work_counters.hpp"
 
 namespace sombra::gpu {
@@ -22,11 +24,11 @@ constexpr uint32_t kLeafSize = 8;  // triangle slots per leaf
 // The rounding of the shader's segment-to-centre distance, in ulps of the largest coordinate
 // involved (scene and light): a few operations of error each, with a wide safety factor.
 constexpr float kMarginUlps = 256.0f;
-// mtsv_traverse.comp.glsl's buffers: an int light side per triangle, a vec4 ball per node and
-// three vec4 corners per leaf slot.
+// mtsv_traverse.comp.glsl's resources: an int light side per triangle, a texel ball per node and
+// three texel corners per leaf slot (mtsv_constants.h: their images' widths).
 constexpr uint64_t kSideBytes = sizeof(int32_t);
-constexpr uint64_t kBallBytes = sizeof(glsl::vec4);
-constexpr uint64_t kSlotBytes = 3 * sizeof(glsl::vec4);
+constexpr uint32_t kBallImageWidth = glsl::kBallsPerImageRow;
+constexpr uint32_t kSlotImageWidth = 3 * glsl::kSlotsPerImageRow;
 constexpr double kLargeFraction = 0.25;
 
 using Constants = glsl::MtsvConstants;
@@ -139,15 +141,23 @@ BallTree buildBallTree(const Scene& scene, uint32_t leafSize) {
   return tree;
 }
 
-// Per leaf slot the corners of its triangle, the first one's w the triangle's index as float bits
+// The balls' float bits, a texel per node.
+std::vector<glm::uvec4> ballTexels(const std::vector<glm::vec4>& balls) {
+  std::vector<glm::uvec4> texels(balls.size());
+  std::transform(balls.begin(), balls.end(), texels.begin(), [](const glm::vec4& b) { return glm::floatBitsToUint(b); });
+  return texels;
+}
+
+// Per leaf slot the float bits of its triangle's corners, the first one's w the triangle's index
 // (kNoTriangle in an unused slot).
-std::vector<glm::vec4> leafCorners(const Scene& scene, const std::vector<uint32_t>& leafTriangles) {
-  std::vector<glm::vec4> corners(3 * leafTriangles.size(), glm::vec4(0.0f));
+std::vector<glm::uvec4> leafCorners(const Scene& scene, const std::vector<uint32_t>& leafTriangles) {
+  std::vector<glm::uvec4> corners(3 * leafTriangles.size(), glm::uvec4(0u));
   for (size_t i = 0; i < leafTriangles.size(); ++i) {
     const uint32_t t = leafTriangles[i];
     if (t != kNoTriangle)
-      for (int k = 0; k < 3; ++k) corners[3 * i + k] = glm::vec4(scene.positions[scene.triangles[t][k]], 0.0f);
-    corners[3 * i].w = glm::uintBitsToFloat(t);
+      for (int k = 0; k < 3; ++k)
+        corners[3 * i + k] = glm::uvec4(glm::floatBitsToUint(scene.positions[scene.triangles[t][k]]), 0u);
+    corners[3 * i].w = t;
   }
   return corners;
 }
@@ -161,13 +171,10 @@ class MetricTreeMethod final : public ShadowMethod {
                   {count::kMtsvNodes, count::kMtsvTriangleTests}) {
     const BallTree tree = buildBallTree(scene_.scene(), kLeafSize);
     constants_.leafSize = kLeafSize;
-    balls_ = uploadStorage(setup.context, tree.balls, {}, "mtsv balls");
-    leafCorners_ = uploadStorage(setup.context, leafCorners(scene_.scene(), tree.leafTriangles), {}, "mtsv leaf corners");
+    balls_ = uploadTexelTable(setup.context, ballTexels(tree.balls), kBallImageWidth);
+    leafCorners_ = uploadTexelTable(setup.context, leafCorners(scene_.scene(), tree.leafTriangles), kSlotImageWidth);
     constants_.leafBase = tree.leafBase;
-    const GBufferTargets& t = gbuffer_.targets();
-    const std::array<const Buffer*, 5> buffers = {&scene_.positions(), &scene_.triangles(), &sides_.sides(), &balls_,
-                                                  &leafCorners_};
-    createPipeline(setup.context, t, buffers);
+    createPipeline(setup.context, gbuffer_.targets());
   }
 
   void record(const FrameInputs& frame) override {
@@ -201,14 +208,15 @@ class MetricTreeMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + balls_.size + leafCorners_.size + counters_.memoryBytes();
+    return sides_.memoryBytes() + balls_.bytes + leafCorners_.bytes + counters_.memoryBytes();
   }
 
  private:
-  void createPipeline(const Context& context, const GBufferTargets& t, const std::array<const Buffer*, 5>& buffers) {
+  void createPipeline(const Context& context, const GBufferTargets& t) {
     bindings_ = computeBindings(context,
-                                {*t.position.view, *t.triangle.view, *t.mask.view, buffers[0], buffers[1], buffers[2],
-                                 buffers[3], buffers[4], &counters_.buffer()},
+                                {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(),
+                                 &scene_.triangles(), &sides_.sides(), *balls_.view, *leafCorners_.view,
+                                 &counters_.buffer()},
                                 sizeof(Constants));
     // Specialisation constant 0: kCountWork (mtsv_traverse.comp.glsl).
     const VkBool32 counting = counters_.counting() ? VK_TRUE : VK_FALSE;
@@ -222,8 +230,8 @@ class MetricTreeMethod final : public ShadowMethod {
   Constants constants_{};
   LightSides sides_;
   WorkCounters counters_;
-  Buffer balls_;
-  Buffer leafCorners_;
+  Image balls_;
+  Image leafCorners_;
   ComputeBindings bindings_;
   vk::raii::Pipeline pipeline_{nullptr};
 };
@@ -237,7 +245,8 @@ std::unique_ptr<ShadowMethod> createMtsvMethod(const MethodSetup& setup) {
 uint64_t mtsvMemoryEstimate(const WorkloadSize& size) {
   // A light side per triangle; the leaves padded to a power of two: at most two slots of three
   // corners per triangle and 4 * T / kLeafSize balls.
-  return (kSideBytes + 2 * kSlotBytes) * size.triangles + kBallBytes * (4 * size.triangles / kLeafSize + 1);
+  return kSideBytes * size.triangles + texelImageBytes(3 * 2 * size.triangles, kSlotImageWidth) +
+         texelImageBytes(4 * size.triangles / kLeafSize + 1, kBallImageWidth);
 }
 
 }  // namespace sombra::gpu

@@ -31,13 +31,22 @@ layout(set = 0, binding = 4, std430) readonly buffer Triangles { uint indices[];
 // Per triangle, lightSide() for this light (light_sides.hpp).
 layout(set = 0, binding = 5, std430) readonly buffer Sides { int sides[]; };
 // The complete binary tree, root 0, children of n at 2n + 1 and 2n + 2, leaves from leafBase:
-// per node its ball (centre, radius; radius < 0: no triangle under it).
-layout(set = 0, binding = 6, std430) readonly buffer Nodes { vec4 balls[]; };
+// per node its ball (centre, radius; radius < 0: no triangle under it) as float bits (ball()).
+// Images, not storage buffers: lavapipe loads a storage buffer's value at an offset not uniform
+// over the group lane by lane, each behind a branch, an image's texel for all lanes at once.
+layout(set = 0, binding = 6, rgba32ui) uniform readonly uimage2D balls;
 // Per leaf leafSize slots: its triangles, then kNoTriangle in those it does not fill; per slot its
-// corners as corner() reads them, the first one's w holding the triangle (floatBitsToUint).
-layout(set = 0, binding = 7, std430) readonly buffer LeafCorners { vec4 leafCorners[]; };
+// corners' float bits as corner() reads them (slotCorner()), the first one's w the triangle.
+layout(set = 0, binding = 7, rgba32ui) uniform readonly uimage2D leafCorners;
 
 #include "methods/mtsv/mtsv_constants.h"
+
+vec4 ball(uint node) {
+  return uintBitsToFloat(imageLoad(balls, ivec2(node % kBallsPerImageRow, node / kBallsPerImageRow)));
+}
+uvec4 slotCorner(uint slot, uint k) {
+  return imageLoad(leafCorners, ivec2(3u * (slot % kSlotsPerImageRow) + k, slot / kSlotsPerImageRow));
+}
 
 #include "sombra/image/no_hit.h"
 const int kMaxDepth = 32;
@@ -74,7 +83,7 @@ uint verdictOf(inout SampleView s) {
   float inverseLength2 = 1.0 / dot(direction, direction);
   float widen = pc.margin + 1.74 * s.delta;
   if (kCountWork) ++testedBalls;
-  if (clearance(balls[0], p, direction, inverseLength2, end, widen) > 0.0) return kLit;
+  if (clearance(ball(0u), p, direction, inverseLength2, end, widen) > 0.0) return kLit;
   uint verdict = kLit;
   uint stack[kMaxDepth];
   int depth = 0;
@@ -84,8 +93,8 @@ uint verdictOf(inout SampleView s) {
     if (node < pc.leafBase) {
       if (kCountWork) testedBalls += 2u;
       uint left = 2u * node + 1u, right = left + 1u;
-      float leftClearance = clearance(balls[left], p, direction, inverseLength2, end, widen);
-      float rightClearance = clearance(balls[right], p, direction, inverseLength2, end, widen);
+      float leftClearance = clearance(ball(left), p, direction, inverseLength2, end, widen);
+      float rightClearance = clearance(ball(right), p, direction, inverseLength2, end, widen);
       bool reachLeft = !(leftClearance > 0.0), reachRight = !(rightClearance > 0.0);
       bool leftFirst = !(rightClearance < leftClearance);
       if (reachLeft && reachRight) {
@@ -98,10 +107,11 @@ uint verdictOf(inout SampleView s) {
     }
     uint first = (node - pc.leafBase) * pc.leafSize;
     for (uint i = first; i < first + pc.leafSize; ++i) {
-      vec4 a = leafCorners[3u * i];
-      uint triangle = floatBitsToUint(a.w);
+      uvec4 a = slotCorner(i, 0u);
+      uint triangle = a.w;
       if (triangle == kNoTriangle) break;
-      vec3 c[3] = vec3[3](a.xyz, leafCorners[3u * i + 1u].xyz, leafCorners[3u * i + 2u].xyz);
+      vec3 c[3] = vec3[3](uintBitsToFloat(a.xyz), uintBitsToFloat(slotCorner(i, 1u).xyz),
+                          uintBitsToFloat(slotCorner(i, 2u).xyz));
       if (kCountWork) ++testedTriangles;
       verdict = combined(verdict, sampleDecisionWithCorners(s, triangle, sides[triangle], c));
       if (verdict == kShadow) return kShadow;
