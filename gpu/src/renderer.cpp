@@ -519,8 +519,10 @@ DoubtfulPixels FrameLoop::readBack(Rendering& r) const {
   const auto* colors = static_cast<const uint8_t*>(shaded.mapped);
   std::memcpy(g.triangle.data(), triangle.mapped, pixels * sizeof(uint32_t));
   for (size_t i = 0; i < pixels; ++i) {
-    g.position[i] = g.triangle[i] == GBuffer::kNoHit ? glm::vec3(0.0f) : scene_.frame().toWorld(glm::vec3(positions[i]));
-    g.normal[i] = glm::vec3(normals[i]);
+    // The images are undefined on the background (GBufferTargets); the G-buffer is 0 there.
+    const bool hit = g.triangle[i] != GBuffer::kNoHit;
+    g.position[i] = hit ? scene_.frame().toWorld(glm::vec3(positions[i])) : glm::vec3(0.0f);
+    g.normal[i] = hit ? glm::vec3(normals[i]) : glm::vec3(0.0f);
     std::memcpy(&r.shaded.pixels[3 * i], &colors[4 * i], 3);
   }
   r.masks.assign(t.lightCount, std::vector<uint8_t>(pixels));

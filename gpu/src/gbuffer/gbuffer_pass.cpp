@@ -181,13 +181,16 @@ void GBufferPass::record(vk::CommandBuffer cmd, const ViewConstants& view) const
                Stage::eAllCommands, {}, Stage::eComputeShader | Stage::eColorAttachmentOutput,
                Access::eShaderStorageWrite | Access::eColorAttachmentWrite);
 
-  const vk::ClearValue zero(vk::ClearColorValue(std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f}));
+  // Position and normal are not cleared: every reader looks at the triangle image first (the
+  // background is undefined there). Then the triangle image is the only colour attachment cleared,
+  // and lavapipe clears it and the depth-stencil per tile on the rasterizer threads; clear values
+  // that differ between colour attachments make it clear each whole image on the queue thread.
   const vk::ClearValue noHit(vk::ClearColorValue(std::array<uint32_t, 4>{~0u, 0u, 0u, 0u}));
   const std::array colors = {
       vk::RenderingAttachmentInfo(*targets_.position.view, vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
-                                  vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, zero),
+                                  vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eStore),
       vk::RenderingAttachmentInfo(*targets_.normal.view, vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
-                                  vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, zero),
+                                  vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eStore),
       vk::RenderingAttachmentInfo(*targets_.triangle.view, vk::ImageLayout::eColorAttachmentOptimal, {}, {}, {},
                                   vk::AttachmentLoadOp::eClear, vk::AttachmentStoreOp::eStore, noHit)};
   const vk::RenderingAttachmentInfo depth(*targets_.depthStencil.view, vk::ImageLayout::eDepthStencilAttachmentOptimal,

@@ -15,8 +15,10 @@ struct GBufferTargets {
   uint32_t width = 0;
   uint32_t height = 0;
   uint32_t lightCount = 1;
-  Image position;      // RGBA32F sample position, w its error bound (gbuffer_sample.glslh); 0 on the background
-  Image normal;        // RGBA32F unit normal facing the camera (w = 0); 0 on the background
+  // Position and normal are undefined on the background (pixels whose triangle is ~0u): read them
+  // only where the triangle image holds a triangle.
+  Image position;      // RGBA32F sample position, w its error bound (gbuffer_sample.glslh)
+  Image normal;        // RGBA32F unit normal facing the camera (w = 0)
   Image triangle;      // R32_UINT scene triangle index, ~0u on the background
   // Reversed depth (cleared to 0), each sample's pushed a few depth units towards the camera (see
   // gbuffer_pass.cpp), and stencil (cleared to 0); view: both aspects.
