@@ -257,6 +257,34 @@ TEST(GpuRenderer, GBufferPlanesPerVertexPerFragmentAndPerPixelGiveTheSameBits) {
   test::expectNoValidationErrors(renderer);
 }
 
+// The G-buffer images are not cleared (their background is undefined on the GPU): a frame whose
+// background holds the samples of the session's previous frame still reads back zero positions
+// and normals there, every --gbuffer-planes way.
+TEST(GpuRenderer, GBufferBackgroundReadsBackZeroAfterAFrameThatHitThere) {
+  using Planes = gpu::FrameOptions::GBufferPlanes;
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  Camera far = scene.camera;
+  far.position = scene.bounds().center() + 3.0f * (scene.camera.position - scene.bounds().center());
+  for (const Planes planes : {Planes::Vertex, Planes::Fragment, Planes::Visibility}) {
+    SCOPED_TRACE(int(planes));
+    gpu::MethodOptions options = test::singleFrame("cssv");
+    options.frame.gbufferPlanes = planes;
+    gpu::Session session = renderer.open(scene, kWidth, kHeight, options);
+    const gpu::Rendering near = session.render({scene.camera, {scene.light}});
+    const gpu::Rendering away = session.render({far, {scene.light}});
+    uint64_t uncovered = 0;
+    for (size_t i = 0; i < away.gbuffer.triangle.size(); ++i) {
+      if (away.gbuffer.triangle[i] != GBuffer::kNoHit) continue;
+      uncovered += near.gbuffer.triangle[i] != GBuffer::kNoHit;
+      EXPECT_EQ(away.gbuffer.position[i], glm::vec3(0.0f)) << "pixel " << i;
+      EXPECT_EQ(away.gbuffer.normal[i], glm::vec3(0.0f)) << "pixel " << i;
+    }
+    EXPECT_GT(uncovered, uint64_t(kWidth) * kHeight / 16);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // --shading-group: a compute pass in rows of 64 pixels (kWidth = 96 leaves a partial group per row)
 // or 8x8 tiles, or a fragment pass, shade the same image, with one light and with two.
 TEST(GpuRenderer, ShadingGroupShapesShadeTheSameImage) {
