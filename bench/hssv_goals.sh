@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 28's goals 4 and 5 side by side, one table each (docs/PERFORMANCE.md records the output):
-#   4 GPU: hssv's silhouette stages (edge_ranges + silhouette) against cssv's brute-force silhouette
+#   4 GPU: hssv's silhouette stages (edge_ranges or cluster_list, + silhouette) against cssv's brute-force silhouette
 #     stage, both at their defaults, on every shared scene with >= 100k edges, with a light inside
 #     the scene's box, one outside it and a directional one; alternating, ROUNDS rounds; with
 #     BASE_SOMBRA (the binary of the commit before) its hssv in each round too, after this one's;
@@ -116,10 +116,10 @@ if gpu:
             for row in csv.DictReader(open(path)):
                 if row["quantity"] == "hssv_brute_force_lights" and float(row["value"]) > 0:
                     brute.add((row["scene"], row["label"] + suffix))
-                if row["unit"] == "ms" and row["quantity"] in ("silhouette", "edge_ranges"):
+                if row["unit"] == "ms" and row["quantity"] in ("silhouette", "edge_ranges", "cluster_list"):
                     key = (row["scene"], row["label"] + suffix, int(row["frame"]), r)
                     samples[key] = samples.get(key, 0.0) + float(row["value"])
-    print("\n## Goal 4, GPU: silhouette stages, ms per frame (hssv: edge_ranges + silhouette), median and min over "
+    print("\n## Goal 4, GPU: silhouette stages, ms per frame (hssv: edge_ranges or cluster_list, + silhouette), median and min over "
           "the frames of every round\n")
     print("(brute: that hssv took cssv's brute-force kernel for the light in some frame)\n")
     print("| scene | light | cssv median / min | hssv median / min | hssv / cssv (median) | goal < 1 |"

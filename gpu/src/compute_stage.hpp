@@ -28,6 +28,16 @@ struct ComputeStage {
     dispatchRows(cmd, groups);
   }
 
+  // dispatch() with the work group counts read from `buffer` at `offset` (a VkDispatchIndirectCommand).
+  template <typename Constants>
+  void dispatchIndirect(vk::CommandBuffer cmd, const Constants& constants, const Buffer& buffer,
+                        vk::DeviceSize offset = 0) const {
+    cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *set, {});
+    cmd.pushConstants<Constants>(*layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
+    cmd.dispatchIndirect(*buffer.buffer, offset);
+  }
+
   // The least maxComputeWorkGroupCount every Vulkan device has, in x and y.
   static constexpr uint32_t kMaxGroupsPerRow = 65535;
 

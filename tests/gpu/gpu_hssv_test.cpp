@@ -203,6 +203,7 @@ uint64_t expectSameMaskWithClusters(gpu::Renderer& renderer, const Scene& scene,
   EXPECT_EQ(m.differing, 0u) << m.missingShadow << " missing, " << m.extraShadow << " extra shadow";
   EXPECT_EQ(hssv.stageMs.count("edge_ranges"), 0u);
   EXPECT_EQ(hssv.stageMs.count("edge_clusters_cpu"), 1u);  // the clusters' path, not brute force
+  EXPECT_EQ(hssv.stageMs.count("cluster_list"), 1u);
   return shadow;
 }
 
@@ -277,6 +278,35 @@ TEST(GpuHssv, ClustersWhosePlanesFaceTheLightOrLieAlongItAreTested) {
   test::expectNoValidationErrors(renderer);
 }
 
+// The clusters' second kernel dispatched over at most `groups` work groups while it lives
+// (SOMBRA_HSSV_CLUSTER_GROUPS).
+struct ClusterGroups {
+  explicit ClusterGroups(uint32_t groups) { setenv("SOMBRA_HSSV_CLUSTER_GROUPS", std::to_string(groups).c_str(), 1); }
+  ~ClusterGroups() { unsetenv("SOMBRA_HSSV_CLUSTER_GROUPS"); }
+  ClusterGroups(const ClusterGroups&) = delete;
+  ClusterGroups& operator=(const ClusterGroups&) = delete;
+};
+
+// A list of the clusters not skipped longer than its dispatch (3 work groups, or 1, for the
+// spheres' and the fold's several clusters): each work group strides over it, and every listed
+// cluster is tested once. A light of each kind.
+TEST(GpuHssv, ClusterListLongerThanItsDispatchGivesTheSameMask) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const uint32_t groups : {3u, 1u}) {
+    const ClusterGroups limit(groups);
+    Scene scene = loadScene("spheres:3x3:segments=16");
+    const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
+    for (const glm::vec4& light : {inside[0], outside[0], outside[3]}) {
+      scene.light = light;
+      expectSameMaskWithClusters(renderer, scene);
+    }
+    Scene fold = foldScene();
+    fold.light = glm::vec4(1.0f, 0.0f, 0.3f, 0.0f);
+    EXPECT_GT(expectSameMaskWithClusters(renderer, fold), 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 TEST(GpuHssv, LightsBeyondTheHierarchiesTakeBruteForce) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:3x3:segments=16");
@@ -341,28 +371,38 @@ void expectLongGroupsAndWideBlocks(const Octree& octree) {
 }
 
 // Every instance in one slot; a bounded cluster's instances have oriented planes (two opposite
-// triangles of non-zero planes), their q0 and q1 inside its two boxes, and every such instance is
-// in one.
+// triangles of non-zero planes), their q0 and q1 inside its two boxes, their opposites' planes and
+// order signs in the slot, and every such instance is in one.
 void expectClusterLayout(const Scene& scene) {
   const EdgeAdjacency adjacency = buildAdjacency(scene);
   const gpu::EdgeClusterLayout layout = gpu::buildEdgeClusters(adjacency);
   constexpr uint32_t kSize = gpu::EdgeClusterLayout::kClusterSize;
   ASSERT_EQ(layout.slots.size() % kSize, 0u);
   ASSERT_EQ(layout.bounds.size(), 4 * size_t{layout.boundedClusters});
+  ASSERT_EQ(layout.planes.size(), 2 * kSize * size_t{layout.boundedClusters});
   std::vector<uint32_t> seen(adjacency.instanceCount(), 0);
   uint32_t boundedInstances = 0, pairs = 0;
   for (size_t slot = 0; slot < layout.slots.size(); ++slot) {
-    const uint32_t i = layout.slots[slot];
-    if (i == gpu::EdgeClusterLayout::kNoInstance) continue;
+    const uint32_t word = layout.slots[slot];
+    if (word == gpu::EdgeClusterLayout::kNoInstance) continue;
+    const uint32_t i = gpu::EdgeClusterLayout::instanceOf(word);
     ASSERT_LT(i, adjacency.instanceCount());
     ++seen[i];
     const uint32_t cluster = uint32_t(slot / kSize);
-    if (cluster >= layout.boundedClusters) continue;
+    if (cluster >= layout.boundedClusters) {
+      EXPECT_EQ(word & 3u, 0u) << "instance " << i;
+      continue;
+    }
     ++boundedInstances;
     const std::optional<std::array<glm::vec4, 2>> q = gpu::orientedPlanes(adjacency, i);
     ASSERT_TRUE(q.has_value()) << "instance " << i;
     // The multiplicity is f(q0) - f(q1) up to its sign for any light (here two of them).
     const uint32_t first = adjacency.instanceFirstOpposite[i];
+    for (uint32_t j = 0; j < 2; ++j) {
+      EXPECT_EQ(layout.planes[2 * slot + j], adjacency.trianglePlanes[adjacency.oppositeTriangle[first + j]])
+          << "instance " << i;
+      EXPECT_EQ((word >> (1 - j)) & 1u, adjacency.oppositeOrder[first + j] < 0 ? 1u : 0u) << "instance " << i;
+    }
     for (const glm::vec4& light : {glm::vec4(0.3f, 1.0f, 0.2f, 0.0f), glm::vec4(-2.0f, 3.0f, 5.0f, 1.0f)}) {
       int m = 0;
       for (uint32_t o = first; o < first + 2; ++o)

@@ -50,6 +50,8 @@ inline constexpr const char* kOftsResolve = "ofts_resolve";
 inline constexpr const char* kCameraCount = "camera_count";
 inline constexpr const char* kSilhouette = "silhouette";
 inline constexpr const char* kEdgeRanges = "edge_ranges";
+// hssv's edge clusters: the list of the clusters their bounds do not skip for the light
+inline constexpr const char* kClusterList = "cluster_list";
 // hssv: the CPU build and upload of its octree, in the first frame whose light is in it (a CPU
 // stage, so its name ends in "_cpu" as Rendering::stageMs says)
 inline constexpr const char* kOctreeBuild = "octree_build_cpu";

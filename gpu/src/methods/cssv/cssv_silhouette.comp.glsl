@@ -17,10 +17,14 @@ layout(set = 0, binding = 4, std430) writeonly buffer Copies { uint copies[]; };
 #include "linear_invocation.glslh"
 #include "shadow_volume_math.glslh"
 #include "edge_multiplicity.glslh"
-#include "silhouette_copies.glslh"
 
 void main() {
   uint i = linearInvocation();
   if (i >= pc.count) return;
-  appendSilhouetteCopies(i);
+  int m = edgeMultiplicity(instances[i]);
+  if (m == 0) return;
+  uint n = uint(abs(m));
+  uint first = atomicAdd(command[0], n * pc.verticesPerCopy) / pc.verticesPerCopy;
+  uint code = (i << 1) | (m < 0 ? 1u : 0u);
+  for (uint c = 0; c < n; ++c) copies[first + c] = code;
 }

@@ -9,15 +9,13 @@ SOMBRA_GLSL_BEGIN
 
 SOMBRA_PUSH_CONSTANTS(HssvClustersConstants)
   vec4 light;
-  uint clusterCount;
   uint boundedClusters;  // clusters [0, boundedClusters) have a bound
   uint verticesPerCopy;
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
-static_assert(offsetof(HssvClustersConstants, clusterCount) == 16 &&
-              offsetof(HssvClustersConstants, boundedClusters) == 20 &&
-              offsetof(HssvClustersConstants, verticesPerCopy) == 24 && sizeof(HssvClustersConstants) == 32);
+static_assert(offsetof(HssvClustersConstants, boundedClusters) == 16 &&
+              offsetof(HssvClustersConstants, verticesPerCopy) == 20 && sizeof(HssvClustersConstants) == 32);
 #endif
 
 SOMBRA_GLSL_END

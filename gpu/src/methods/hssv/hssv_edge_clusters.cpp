@@ -93,9 +93,14 @@ EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency) {
   layout.boundedClusters = uint32_t((bounded.size() + kSize - 1) / kSize);
   const uint32_t otherClusters = uint32_t((others.size() + kSize - 1) / kSize);
   layout.slots.assign(size_t{layout.boundedClusters + otherClusters} * kSize, EdgeClusterLayout::kNoInstance);
+  layout.planes.assign(size_t{layout.boundedClusters} * kSize * 2, glm::vec4(0.0f));
   layout.bounds.resize(size_t{layout.boundedClusters} * 4);
   for (size_t k = 0; k < bounded.size(); ++k) {
-    layout.slots[k] = bounded[k].instance;
+    const uint32_t i = bounded[k].instance, first = adjacency.instanceFirstOpposite[i];
+    layout.slots[k] = i << 2 | uint32_t(adjacency.oppositeOrder[first] < 0) << 1 |
+                      uint32_t(adjacency.oppositeOrder[first + 1] < 0);
+    for (uint32_t j = 0; j < 2; ++j)
+      layout.planes[2 * k + j] = adjacency.trianglePlanes[adjacency.oppositeTriangle[first + j]];
     glm::vec4* box = &layout.bounds[k / kSize * 4];
     const std::array<glm::vec4, 2>& q = bounded[k].planes;
     for (int j = 0; j < 2; ++j) {
@@ -103,7 +108,7 @@ EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency) {
       box[2 * j + 1] = k % kSize == 0 ? q[j] : glm::max(box[2 * j + 1], q[j]);
     }
   }
-  std::copy(others.begin(), others.end(), layout.slots.begin() + ptrdiff_t{layout.boundedClusters} * kSize);
+  for (size_t k = 0; k < others.size(); ++k) layout.slots[size_t{layout.boundedClusters} * kSize + k] = others[k] << 2;
   return layout;
 }
 
@@ -112,7 +117,14 @@ HssvEdgeClusters::HssvEdgeClusters(const Context& context, const EdgeAdjacency& 
   clusterCount = layout.clusterCount();
   boundedClusters = layout.boundedClusters;
   slots = uploadStorage(context, layout.slots, {}, "hssv edge cluster slots");
+  planes = uploadStorage(context, layout.planes, {}, "hssv edge cluster planes");
   bounds = uploadStorage(context, layout.bounds, {}, "hssv edge cluster bounds");
+  using Usage = vk::BufferUsageFlagBits;
+  list = context.createBuffer(vk::DeviceSize(std::max(clusterCount, 1u)) * sizeof(uint32_t), Usage::eStorageBuffer,
+                              Memory::DeviceLocal);
+  header = context.createBuffer(sizeof(glm::uvec4),
+                                Usage::eStorageBuffer | Usage::eIndirectBuffer | Usage::eTransferDst,
+                                Memory::DeviceLocal);
 }
 
 }  // namespace sombra::gpu

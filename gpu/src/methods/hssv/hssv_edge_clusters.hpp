@@ -41,16 +41,23 @@ namespace sombra::gpu {
 struct EdgeClusterLayout {
   static constexpr uint32_t kClusterSize = 64;  // hssv_clusters.comp.glsl's local size
 
-  // Instance per slot, kClusterSize slots per cluster; slots past a cluster's instances hold
-  // kNoInstance. Clusters [0, boundedClusters) have a bound, the rest are always tested.
+  // Per slot, kClusterSize slots per cluster, its instance i as i << 2 | (o0 < 0) << 1 | (o1 < 0)
+  // with o0, o1 the order signs of its two opposites where the cluster is bounded (0 elsewhere);
+  // slots past a cluster's instances hold kNoInstance. Clusters [0, boundedClusters) have a
+  // bound, the rest are always tested. (The adjacency's instances, 16 bytes each within
+  // maxStorageBufferRange < 2^32, number fewer than 2^28.)
   static constexpr uint32_t kNoInstance = 0xFFFFFFFFu;
   std::vector<uint32_t> slots;
+  // Per slot s of a bounded cluster, the planes of its instance's two opposite triangles as the
+  // adjacency holds them, in its order: at 2 s and 2 s + 1 (zero in an empty slot).
+  std::vector<glm::vec4> planes;
   // Per bounded cluster c the box of its q0 planes (minimum (a, b, c, d) at 4 c, maximum at
   // 4 c + 1), then of its q1 planes (4 c + 2, 4 c + 3).
   std::vector<glm::vec4> bounds;
   uint32_t boundedClusters = 0;
 
   uint32_t clusterCount() const { return uint32_t(slots.size() / kClusterSize); }
+  static uint32_t instanceOf(uint32_t slot) { return slot >> 2; }
 };
 
 // The oriented planes q0, q1 of `instance` as the header says, or none where it is always tested.
@@ -59,16 +66,22 @@ std::optional<std::array<glm::vec4, 2>> orientedPlanes(const EdgeAdjacency& adja
 // The clusters of `adjacency`'s instances as the header says.
 EdgeClusterLayout buildEdgeClusters(const EdgeAdjacency& adjacency);
 
-// The layout on the GPU (uploaded, waits for the copies).
+// The layout on the GPU (uploaded, waits for the copies), and the list the first kernel writes
+// every frame.
 struct HssvEdgeClusters {
   HssvEdgeClusters(const Context& context, const EdgeAdjacency& adjacency);
 
   uint32_t clusterCount = 0;
   uint32_t boundedClusters = 0;
   Buffer slots;   // uint per slot (EdgeClusterLayout::slots)
+  Buffer planes;  // 2 vec4 per slot of a bounded cluster (EdgeClusterLayout::planes)
   Buffer bounds;  // 4 vec4 per bounded cluster (EdgeClusterLayout::bounds)
+  Buffer list;    // uint per cluster: the clusters not skipped for the frame's light, in any order
+  // The second kernel's VkDispatchIndirectCommand (its x the list's length, at most the limit the
+  // first kernel is given), then the list's length
+  Buffer header;
 
-  uint64_t bytes() const { return slots.size + bounds.size; }
+  uint64_t bytes() const { return slots.size + planes.size + bounds.size + list.size + header.size; }
 };
 
 }  // namespace sombra::gpu

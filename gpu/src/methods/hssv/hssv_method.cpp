@@ -10,6 +10,7 @@
 
 #include "compute_stage.hpp"
 #include "methods/cssv/cssv_constants.h"
+#include "methods/hssv/hssv_cluster_list_constants.h"
 #include "methods/hssv/hssv_clusters_constants.h"
 #include "methods/hssv/hssv_edge_clusters.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
@@ -28,6 +29,7 @@ namespace {
 
 // Push constants of cssv_silhouette.comp.glsl (the fallback).
 using BruteForceParameters = glsl::CssvConstants;
+using ClusterListParameters = glsl::HssvClusterListConstants;
 using ClustersParameters = glsl::HssvClustersConstants;
 using RangesParameters = glsl::HssvRangesConstants;
 using SilhouetteParameters = glsl::HssvSilhouetteConstants;
@@ -104,25 +106,39 @@ class HssvMethod final : public ShadowMethod {
     rangesStage_ = computeStageLayout<4>(context_, shader_hssv_ranges_comp(), sizeof(RangesParameters));
     for (const bool several : {false, true})
       silhouetteStages_[several] = createSilhouetteStage(context_, sizeof(SilhouetteParameters), encoding_, several);
-    clustersStage_ = computeStageLayout<7>(context_, shader_hssv_clusters_comp(), sizeof(ClustersParameters));
+    maxClusterGroups_ = maxClusterGroups(maxWorkGroups_);
+    clusterListStage_ = computeStageLayout<3>(context_, shader_hssv_cluster_list_comp(), sizeof(ClusterListParameters));
+    clustersStage_ = computeStageLayout<9>(context_, shader_hssv_clusters_comp(), sizeof(ClustersParameters));
   }
 
   // The octree is built and uploaded the first time a light that takes it is in it or in its
   // outside hierarchy, so that a scene only ever lit beyond them never pays for it; that frame has
   // the CPU stage octree_build_cpu. The edge clusters likewise the first time a light takes them
-  // (edge_clusters_cpu).
+  // (edge_clusters_cpu); where their slot planes would exceed maxStorageBufferRange they are never
+  // built (a warning) and those lights take brute force.
   void prepare(uint32_t, const ViewConstants&, const std::vector<glm::vec4>& lights,
                std::map<std::string, double>& cpuMs) override {
     const auto takes = [&](const glm::vec4& light) { return takesClusters(light); };
-    if (!clusters_ && !moved_ && std::any_of(lights.begin(), lights.end(), takes)) {
-      const Timer build;
-      clusters_.emplace(context_, scene_.adjacency());
-      const AdjacencyBuffers& a = adjacency_;
-      const SilhouetteVolume& v = silhouetteVolume_;
-      bindBuffers<7>(context_, clustersStage_,
-                     {&a.instances, &a.opposites, &a.planes, &clusters_->slots, &clusters_->bounds, &v.command(),
-                      &v.copies()});
-      cpuMs[stage::kEdgeClustersBuild] += build.milliseconds();
+    if (!clusters_ && !clustersTried_ && !moved_ && std::any_of(lights.begin(), lights.end(), takes)) {
+      clustersTried_ = true;
+      const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
+      const uint64_t slots = uint64_t{adjacency_.instanceCount} + EdgeClusterLayout::kClusterSize;
+      if (slots * 2 * sizeof(glm::vec4) > range) {
+        spdlog::warn("hssv: the edge clusters' planes would exceed maxStorageBufferRange ({} MB); the lights that "
+                     "take them take brute force",
+                     range >> 20);
+      } else {
+        const Timer build;
+        clusters_.emplace(context_, scene_.adjacency());
+        const HssvEdgeClusters& c = *clusters_;
+        const AdjacencyBuffers& a = adjacency_;
+        const SilhouetteVolume& v = silhouetteVolume_;
+        bindBuffers<3>(context_, clusterListStage_, {&c.bounds, &c.list, &c.header});
+        bindBuffers<9>(context_, clustersStage_,
+                       {&a.instances, &a.opposites, &a.planes, &c.slots, &c.planes, &c.list, &c.header, &v.command(),
+                        &v.copies()});
+        cpuMs[stage::kEdgeClustersBuild] += build.milliseconds();
+      }
     }
     if (path_ || pathTried_) return;
     for (const glm::vec4& light : lights)
@@ -145,6 +161,7 @@ class HssvMethod final : public ShadowMethod {
     if (!volumes_.positionsMoved()) return false;
     rangesStage_.set = vk::raii::DescriptorSet(nullptr);
     for (ComputeStage& stage : silhouetteStages_) stage.set = vk::raii::DescriptorSet(nullptr);
+    clusterListStage_.set = vk::raii::DescriptorSet(nullptr);
     clustersStage_.set = vk::raii::DescriptorSet(nullptr);
     path_.reset();
     clusters_.reset();
@@ -163,8 +180,22 @@ class HssvMethod final : public ShadowMethod {
         path_ && !takesClusters(frame.light) ? lowestNode(frame.light, path_->octree.treeCount() > 1) : std::nullopt;
     if (clusters_ && takesClusters(frame.light)) {
       const HssvEdgeClusters& c = *clusters_;
-      clustersStage_.dispatch(cmd, ClustersParameters{frame.light, c.clusterCount, c.boundedClusters, perCopy},
-                              c.clusterCount);
+      // The previous pass's second kernel has read the list and its header (the dispatch too)
+      // before they are rewritten.
+      memoryBarrier(cmd, Stage::eComputeShader | Stage::eDrawIndirect,
+                    Access::eShaderStorageRead | Access::eIndirectCommandRead, Stage::eTransfer | Stage::eComputeShader,
+                    Access::eTransferWrite | Access::eShaderStorageWrite);
+      cmd.updateBuffer<glm::uvec4>(*c.header.buffer, 0, glm::uvec4(0, 1, 1, 0));
+      memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
+      clusterListStage_.dispatch(
+          cmd, ClusterListParameters{frame.light, c.clusterCount, c.boundedClusters, maxClusterGroups_},
+          (c.clusterCount + 63) / 64);
+      frame.mark(stage::kClusterList);
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
+                    Stage::eComputeShader | Stage::eDrawIndirect,
+                    Access::eShaderStorageRead | Access::eIndirectCommandRead);
+      clustersStage_.dispatchIndirect(cmd, ClustersParameters{frame.light, c.boundedClusters, perCopy}, c.header);
     } else if (lowest) {
       // The previous pass's second kernel has read the ranges before they are rewritten (its
       // indirect read of the header is ordered by recordReset()).
@@ -176,12 +207,8 @@ class HssvMethod final : public ShadowMethod {
       memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
                     Stage::eComputeShader | Stage::eDrawIndirect,
                     Access::eShaderStorageRead | Access::eIndirectCommandRead);
-      const ComputeStage& s = silhouetteStages_[path_->octree.ids.size() > 1];
-      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *s.pipeline);
-      cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *s.layout, 0, *s.set, {});
-      cmd.pushConstants<SilhouetteParameters>(*s.layout, vk::ShaderStageFlagBits::eCompute, 0,
-                                              SilhouetteParameters{frame.light, perCopy, path_->slotCount});
-      cmd.dispatchIndirect(*path_->header.buffer, 0);
+      silhouetteStages_[path_->octree.ids.size() > 1].dispatchIndirect(
+          cmd, SilhouetteParameters{frame.light, perCopy, path_->slotCount}, path_->header);
     } else {
       frame.counts[count::kHssvBruteForceLights] += 1.0;
       if (const uint32_t count = adjacency_.instanceCount; count > 0)
@@ -227,6 +254,14 @@ class HssvMethod final : public ShadowMethod {
     const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
     const char* limit = std::getenv("SOMBRA_HSSV_ID_BUFFER_BYTES");
     return limit ? std::min<uint64_t>(std::strtoull(limit, nullptr, 10), range) : range;
+  }
+
+  // The most work groups of the clusters' second kernel: maxComputeWorkGroupCount[0], or fewer
+  // where the environment's SOMBRA_HSSV_CLUSTER_GROUPS says (gpu_hssv_test makes its work groups
+  // stride over the list with it).
+  static uint32_t maxClusterGroups(uint32_t maxWorkGroups) {
+    const char* limit = std::getenv("SOMBRA_HSSV_CLUSTER_GROUPS");
+    return limit ? uint32_t(std::clamp<uint64_t>(std::strtoull(limit, nullptr, 10), 1, maxWorkGroups)) : maxWorkGroups;
   }
 
   // The outside hierarchy is left out where the IDs with it would need more ID buffers than there
@@ -276,8 +311,12 @@ class HssvMethod final : public ShadowMethod {
   std::optional<OctreePath> path_;  // once a light was in the octree or its outside hierarchy
   bool pathTried_ = false;          // createPath() ran, path_ or not, or the scene moved
   std::optional<HssvEdgeClusters> clusters_;  // once a light took them
+  bool clustersTried_ = false;                // they were built, or found too large
   bool moved_ = false;                        // the scene moved: every light takes brute force
-  ComputeStage clustersStage_;                // its set binds the clusters' buffers
+  // The clusters' kernels (the list, the silhouette over it); their sets bind the clusters' buffers
+  ComputeStage clusterListStage_;
+  ComputeStage clustersStage_;
+  uint32_t maxClusterGroups_ = 0;
   ComputeStage rangesStage_;        // the path's kernels; their sets bind its buffers
   std::array<ComputeStage, 2> silhouetteStages_;  // the octree's IDs in one buffer, in several
   uint32_t maxWorkGroups_ = 0;

@@ -14,8 +14,9 @@
 //
 // With --hssv-hierarchy clusters (and for directional lights with auto) the
 // silhouette comes instead from the edge clusters (hssv_edge_clusters.hpp), built on the CPU the
-// first time a light takes them: one kernel skips each cluster whose box of planes proves that it
-// holds no silhouette edge and tests every other instance as cssv does (no edge_ranges stage).
+// first time a light takes them: a first kernel lists the clusters whose box of planes does not
+// prove that they hold no silhouette edge (stage cluster_list, no edge_ranges), and a second one,
+// dispatched indirectly over that list, tests their instances as cssv does.
 //
 // Fallback: for a light neither covers (beyond the outside hierarchy's magnitudes,
 // outside_geometry.hpp) the silhouette is cssv's brute-force kernel over all edge instances. The

@@ -10,9 +10,8 @@
 // InstancePlanes: its triangles' planes times their order signs, zero planes in unused slots),
 // exactly the sum cssv_silhouette.comp.glsl computes, from one read where cssv reads the instance,
 // its opposites and their planes (scattered reads are what a PE test costs). A non-zero
-// multiplicity m appends |m| encoded copies (instance << 1 | m < 0) for SilhouetteVolume to draw.
-// Each subgroup reserves the copies of all its invocations with one atomicAdd, whatever the
-// subgroup size.
+// multiplicity m appends |m| encoded copies (instance << 1 | m < 0) for SilhouetteVolume to draw,
+// each subgroup's with one atomicAdd (subgroup_copies.glslh).
 //
 // Compressed IDs come in blocks of up to 64 (hssv_octree_buffers.hpp): a block's first ID, its
 // width and count, then every ID's offset from the first in that many bits, so that each
@@ -45,6 +44,7 @@ layout(set = 0, binding = 8, std430) writeonly buffer Copies { uint copies[]; };
 #include "methods/hssv/hssv_silhouette_constants.h"
 
 #include "shadow_volume_math.glslh"
+#include "subgroup_copies.glslh"
 
 int slotMultiplicity(uint instance) {
   int m = 0;
@@ -93,14 +93,7 @@ void main() {
       }
       int m = 0;
       if (t < count) m = multiplicity != 0 ? multiplicity : slotMultiplicity(id);
-      uint n = uint(abs(m));
-      uint offset = subgroupExclusiveAdd(n);
-      uint total = subgroupAdd(n);
-      uint first = 0;
-      if (total != 0 && subgroupElect()) first = atomicAdd(command[0], total * pc.verticesPerCopy) / pc.verticesPerCopy;
-      first = subgroupBroadcastFirst(first) + offset;
-      uint code = (id << 1) | (m < 0 ? 1u : 0u);
-      for (uint c = 0; c < n; ++c) copies[first + c] = code;
+      appendCopiesBySubgroup(id, m);
     }
   }
 }
