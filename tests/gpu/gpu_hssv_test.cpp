@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -218,13 +219,13 @@ TEST(GpuHssv, SameMaskAsCssvWithTheEdgeClusters) {
     // The files' scenes (Sponza: 1.6 k clusters) with a light of each kind, the small ones with all.
     const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
     using Lights = std::vector<glm::vec4>;
-    const Lights points = c.file ? Lights{inside[0], outside[0]} : Lights{inside[0], inside[2], outside[0], outside[2]};
-    for (const glm::vec4& light : points) {
+    for (const glm::vec4& light : c.file ? Lights{inside[0]} : Lights{inside[0], inside[2]}) {
       scene.light = light;
       expectSameMaskWithClusters(renderer, scene);
     }
-    const Lights directions = c.file ? Lights{outside[3]} : Lights{outside[3], outside[4], outside[5]};
-    for (const glm::vec4& light : directions) {  // auto takes the clusters
+    const Lights beyond = c.file ? Lights{outside[0], outside[3]}
+                                 : Lights{outside[0], outside[2], outside[3], outside[4], outside[5]};
+    for (const glm::vec4& light : beyond) {  // auto takes the clusters
       scene.light = light;
       expectSameMaskWithClusters(renderer, scene, gpu::HssvOptions::Hierarchy::Auto);
     }
@@ -303,6 +304,23 @@ TEST(GpuHssv, ClusterListLongerThanItsDispatchGivesTheSameMask) {
     Scene fold = foldScene();
     fold.light = glm::vec4(1.0f, 0.0f, 0.3f, 0.0f);
     EXPECT_GT(expectSameMaskWithClusters(renderer, fold), 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// hssv's default (auto): the octree for a point light in its box, the clusters for one outside it
+// and for a directional light.
+TEST(GpuHssv, ByDefaultTheOctreeInsideItsBoxAndTheClustersBeyond) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene = loadScene("spheres:3x3:segments=16");
+  const std::vector<glm::vec4> outside = lightsOutside(scene);
+  const std::array<std::pair<glm::vec4, bool>, 3> lights = {
+      {{lightsInside(scene)[0], true}, {outside[0], false}, {outside[3], false}}};  // light, octree
+  for (const auto& [light, octree] : lights) {
+    scene.light = light;
+    const gpu::Rendering hssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("hssv"));
+    EXPECT_EQ(hssv.stageMs.count("edge_ranges"), octree ? 1u : 0u);
+    EXPECT_EQ(hssv.stageMs.count("cluster_list"), octree ? 0u : 1u);
   }
   test::expectNoValidationErrors(renderer);
 }

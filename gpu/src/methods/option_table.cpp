@@ -255,8 +255,8 @@ std::vector<OptionRow> hssvTable() {
                             {S::Hierarchy::Auto, "auto"}},
                            "hssv: what bounds the edges each light's silhouette tests: the thesis' octree, clusters of "
                            "64 edges skipped where the box of their planes proves that none is a silhouette edge, or "
-                           "per light kind (auto: clusters for directional lights, the octree for point lights); the "
-                           "mask is the same for each"),
+                           "per light (auto: clusters for directional lights and point lights outside the octree's box, "
+                           "the octree inside it); the mask is the same for each"),
   };
 }
 

@@ -171,13 +171,13 @@ struct HssvOptions {
   enum class Ids { Compressed, Expanded };
   // --hssv-hierarchy: what bounds the edges a light's silhouette tests: the thesis' octree
   // (Ch. 7; the thesis' tables), the edge clusters bounded by the box of their planes
-  // (hssv_edge_clusters.hpp), or per light kind (Auto: the clusters for directional lights, the
-  // octree for point lights). The octree is the default: the clusters did not measure faster on
-  // lavapipe (docs/PERFORMANCE.md). The mask is the same for each.
+  // (hssv_edge_clusters.hpp), or per light (Auto, the default: the clusters for directional
+  // lights and point lights outside the octree's box, the octree for point lights inside it, each
+  // where it measured faster on lavapipe, docs/PERFORMANCE.md). The mask is the same for each.
   enum class Hierarchy { Octree, Clusters, Auto };
 
   Ids ids = Ids::Compressed;
-  Hierarchy hierarchy = Hierarchy::Octree;
+  Hierarchy hierarchy = Hierarchy::Auto;
 };
 
 // What every Vulkan method shares: the G-buffer and shading passes, whose output is the same for

@@ -231,10 +231,13 @@ class HssvMethod final : public ShadowMethod {
     uint32_t tree;
     uint64_t node;
   };
-  // Whether `light`'s silhouette takes the edge clusters (--hssv-hierarchy) rather than the octree.
+  // Whether `light`'s silhouette takes the edge clusters (--hssv-hierarchy) rather than the octree:
+  // under auto every light but a point light in the octree's box, where the octree's path is
+  // shorter than the outside hierarchy's and tests fewer edges than the clusters keep.
   bool takesClusters(const glm::vec4& light) const {
     using H = HssvOptions::Hierarchy;
-    return hierarchy_ == H::Clusters || (hierarchy_ == H::Auto && light.w == 0.0f);
+    if (hierarchy_ != H::Auto) return hierarchy_ == H::Clusters;
+    return light.w == 0.0f || !geometry_.lowestVoxel(glm::vec3(light) / light.w);
   }
 
   // withOutside: the outside hierarchy's cells too.

@@ -12,7 +12,8 @@
 // subgroup-aggregated atomics. Sides, caps and the stencil path are cssv's (SilhouetteVolume), so
 // the volumes hold the same triangles as cssv's (in another order) and the masks are equal.
 //
-// With --hssv-hierarchy clusters (and for directional lights with auto) the
+// With --hssv-hierarchy clusters (and with auto, the default, for directional lights and point
+// lights outside the octree's box) the
 // silhouette comes instead from the edge clusters (hssv_edge_clusters.hpp), built on the CPU the
 // first time a light takes them: a first kernel lists the clusters whose box of planes does not
 // prove that they hold no silhouette edge (stage cluster_list, no edge_ranges), and a second one,
