@@ -55,9 +55,10 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
     gpu::Session session = renderer.open(scene, kWidth, kHeight, options);
     const gpu::Rendering still = session.render(view);
     EXPECT_EQ(still.stageMs.count(gpu::stage::kUpdate), 0u);
-    // Before any move hssv's light is in its octree's hierarchy: the path the move gives up.
+    // Before any move hssv's light takes its octree's hierarchy or its edge clusters (auto): the
+    // path the move gives up.
     if (method == "hssv") {
-      EXPECT_EQ(still.stageMs.count(gpu::stage::kEdgeRanges), 1u);
+      EXPECT_EQ(still.stageMs.count(gpu::stage::kEdgeRanges) + still.stageMs.count(gpu::stage::kClusterList), 1u);
     }
 
     Scene moved = scene;
@@ -68,9 +69,11 @@ TEST_P(GpuMoving, ExactOnEveryFrameAndBackAtZero) {
       const gpu::Rendering r = session.render(view);
       EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdate), 1u);
       EXPECT_EQ(r.stageMs.count(gpu::stage::kUpdateSetUp), setUpAgain(method) ? 1u : 0u);
-      if (method == "hssv") {  // brute force once moved, its octree neither built again nor traversed
+      if (method == "hssv") {  // brute force once moved, its hierarchies neither built again nor used
         EXPECT_EQ(r.stageMs.count(gpu::stage::kOctreeBuild), 0u);
         EXPECT_EQ(r.stageMs.count(gpu::stage::kEdgeRanges), 0u);
+        EXPECT_EQ(r.stageMs.count(gpu::stage::kEdgeClustersBuild), 0u);
+        EXPECT_EQ(r.stageMs.count(gpu::stage::kClusterList), 0u);
       }
       const ExactReferee referee(moved);
       const ReferenceComparison m = compareWithReference(referee, scene.camera, scene.light, r.gbuffer, r.masks.front());
