@@ -10,8 +10,7 @@ InstancePlanes::InstancePlanes(const EdgeAdjacency& adjacency) : instanceCount_(
   for (uint32_t i = 0; i < instanceCount_; ++i)
     slotCount_ = std::max(slotCount_, adjacency.instanceFirstOpposite[i + 1] - adjacency.instanceFirstOpposite[i]);
   const size_t floats = std::max<size_t>(size_t{instanceCount_} * slotCount_ * 4, 1);
-  planes_ = hwy::AllocateAligned<float>(floats);
-  std::fill(planes_.get(), planes_.get() + floats, 0.0f);
+  planes_ = allocateHugePagesArray<float>(floats);
   glm::vec4* const planes = reinterpret_cast<glm::vec4*>(planes_.get());
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, instanceCount_, 4096), [&](const auto& range) {
     for (uint32_t i = range.begin(); i != range.end(); ++i) {

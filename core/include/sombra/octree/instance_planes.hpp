@@ -4,13 +4,14 @@
 // Slot s of instance i is oppositeOrder * trianglePlanes[oppositeTriangle] of its s-th opposite
 // vertex, so facing(slot plane, light) is that triangle's contribution to the multiplicity of
 // A->B bit for bit (negation is exact); unused slots are zero planes and contribute 0. The planes
-// start on a cache line, so that an instance of two slots (32 bytes) lies in one line: one miss.
+// start on a cache line, so that an instance of two slots (32 bytes) lies in one line: one miss;
+// in huge pages, so that the miss is not also a TLB miss.
 #include <cstdint>
 
 #include <glm/glm.hpp>
-#include <hwy/aligned_allocator.h>
 
 #include "sombra/topology/adjacency.hpp"
+#include "sombra/util/huge_pages.hpp"
 
 namespace sombra {
 
@@ -37,7 +38,7 @@ class InstancePlanes {
  private:
   uint32_t instanceCount_ = 0;
   uint32_t slotCount_ = 0;
-  hwy::AlignedFreeUniquePtr<float[]> planes_;  // 4 floats per slot
+  HugePagesArray<float> planes_;  // 4 floats per slot
 };
 
 }  // namespace sombra
