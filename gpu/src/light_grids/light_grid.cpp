@@ -6,9 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "glsl/light_grid_triangles.h"
 #include "shaders.hpp"
-#include "texel_image_rows.hpp"
+#include "triangle_image.hpp"
 #include "sombra/util/error.hpp"
 #include "sombra/util/glsl_subset.h"
 
@@ -28,11 +27,6 @@ constexpr float kMarginInTexels = 0.25f;
 // Per face a list of its large triangles after the texels' lists.
 uint64_t lists(uint32_t size) { return kFaces * size * size + kFaces; }
 
-// light_grid_triangles.glslh: three texels of 16 bytes per triangle, kTrianglesPerImageRow
-// triangles a row (texel_image_rows.hpp).
-constexpr uint64_t kTriangleImageWidth = 3 * glsl::kTrianglesPerImageRow;
-uint64_t triangleImageRows(uint64_t triangles) { return texelImageRows(3 * triangles, kTriangleImageWidth); }
-
 }  // namespace
 
 uint32_t checkedLightGridSize(uint32_t size, MethodOption option) {
@@ -48,7 +42,7 @@ uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
 
 uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) {
   return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4 +
-         texelImageBytes(3 * triangles, kTriangleImageWidth);
+         triangleImageBytes(triangles);
 }
 
 LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,
@@ -64,15 +58,7 @@ LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32
   control_ = context_.createBuffer(4, storage, Memory::DeviceLocal, "light grid control");
   overflowed_ = context_.createBuffer((lists(size_) + 31) / 32 * 4, storage, Memory::DeviceLocal,
                                       "light grid overflow bits");
-  const uint64_t rows = triangleImageRows(scene_.triangleCount());
-  const uint64_t side = context_.physicalDevice().getProperties().limits.maxImageDimension2D;
-  if (rows > side)
-    throw OptionError(MethodOption::MemoryBudget,
-                      fmt::format("{} triangles need a light grid triangle image of {} rows, over the device's "
-                                  "maxImageDimension2D of {}",
-                                  scene_.triangleCount(), rows, side));
-  triangles_ = context_.createImage(uint32_t(kTriangleImageWidth), uint32_t(rows), vk::Format::eR32G32B32A32Uint,
-                                    vk::ImageUsageFlagBits::eStorage, vk::ImageAspectFlagBits::eColor);
+  triangles_ = createTriangleImage(context_, scene_.triangleCount());
   bin_ = computeStage(context_, shader_light_grid_bin_comp(), buffers(), sizeof(LightGridFrame));
   triangleBindings_ =
       computeBindings(context_, {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *triangles_.view},

@@ -41,7 +41,7 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
                               uint32_t maskLayer);
 
 // dpm's lists: per texel, the triangles that cover it (light_grid_lists.glslh), and the lookups'
-// copy of the triangles' corners and sides (light_grid_triangles.glslh).
+// copy of the triangles' corners and sides (triangle_image.glslh).
 class LightGrid {
  public:
   // A grid of `size` x `size` texels per face (a power of two in [16, 4096]) with room for `nodes`
@@ -65,7 +65,7 @@ class LightGrid {
 
   // Bindings 0-6 of light_grid.glslh and light_grid_lists.glslh, in order.
   std::array<const Buffer*, 7> buffers() const;
-  // light_grid_triangles.glslh's image, in the general layout after record().
+  // The triangle image (triangle_image.hpp) for this light, in the general layout after record().
   vk::ImageView triangleImage() const { return *triangles_.view; }
   uint64_t memoryBytes() const;
 

@@ -7,12 +7,13 @@
 // sample's box lies in a box of each cell above it, bit for bit.
 layout(local_size_x = 64) in;
 
+#define kBoxImageBinding 3
+#define kBoxImageWritten
 #include "view_sample_hierarchy.glslh"
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D positions;
 layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D triangles;
 layout(set = 0, binding = 2, std430) readonly buffer Levels { HierarchyLevel levels[]; };
-layout(set = 0, binding = 3, std430) buffer Boxes { HierarchyBox boxes[]; };
 
 #include "view_samples/view_sample_boxes_constants.h"
 
@@ -43,7 +44,7 @@ void bound(HierarchyLevel cells, HierarchyLevel children, uvec2 first, uvec2 end
       }
       uint child = y * children.size.x + x;
       for (uint k = 0; k < kBoxesPerCell; ++k) {
-        HierarchyBox b = boxes[children.boxOffset + kBoxesPerCell * child + k];
+        HierarchyBox b = loadBox(children.boxOffset + kBoxesPerCell * child + k);
         if (b.lo.x > b.hi.x || (split && (0.5 * (b.lo[axis] + b.hi[axis]) < middle) != near)) continue;
         lo = min(lo, b.lo.xyz);
         hi = max(hi, b.hi.xyz);
@@ -66,6 +67,6 @@ void main() {
   float middle = 0.5 * (lo[axis] + hi[axis]);
   for (uint k = 0; k < kBoxesPerCell; ++k) {
     bound(cells, children, first, end, true, axis, middle, k == 0, lo, hi);
-    boxes[cells.boxOffset + kBoxesPerCell * i + k] = HierarchyBox(vec4(lo, 0.0), vec4(hi, 0.0));
+    storeBox(cells.boxOffset + kBoxesPerCell * i + k, lo, hi);
   }
 }

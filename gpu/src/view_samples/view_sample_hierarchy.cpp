@@ -7,6 +7,7 @@
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/util/check.hpp"
+#include "texel_image_rows.hpp"
 #include "view_samples/view_sample_boxes_constants.h"
 
 namespace sombra::gpu {
@@ -59,24 +60,31 @@ uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels) {
   return levels.back().markOffset + words(levels.back().size);
 }
 
+uint64_t hierarchyBoxImageRows(uint64_t boxes) {
+  return texelImageRows(glsl::kTexelsPerBox * boxes, glsl::kBoxImageWidth);
+}
+uint64_t hierarchyBoxImageBytes(uint64_t boxes) {
+  return texelImageBytes(glsl::kTexelsPerBox * boxes, glsl::kBoxImageWidth);
+}
+
 ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching,
                                          float scale)
     : context_(context), scale_(scale),
       levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
-  using Usage = vk::BufferUsageFlagBits;
   levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
-  boxes_ = context_.createBuffer(vk::DeviceSize(hierarchyBoxCount(levels_)) * sizeof(HierarchyBox),
-                                 Usage::eStorageBuffer, Memory::DeviceLocal, "hierarchy boxes");
+  boxes_ = context_.createImage(glsl::kBoxImageWidth, uint32_t(hierarchyBoxImageRows(hierarchyBoxCount(levels_))),
+                                vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
+                                vk::ImageAspectFlagBits::eColor);
 
   const auto& device = context_.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;
   const std::array bindings = {vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageImage, 1, compute),
                                vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, compute),
-                               vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageBuffer, 1, compute)};
+                               vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eStorageImage, 1, compute)};
   setLayout_ = vk::raii::DescriptorSetLayout(device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
-  const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 2),
-                                vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
+  const std::array poolSizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageImage, 3),
+                                vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 1)};
   pool_ = vk::raii::DescriptorPool(
       device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSizes));
   set_ = std::move(vk::raii::DescriptorSets(device, vk::DescriptorSetAllocateInfo(*pool_, *setLayout_)).front());
@@ -84,11 +92,11 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
   const vk::DescriptorImageInfo position({}, *t.position.view, vk::ImageLayout::eGeneral);
   const vk::DescriptorImageInfo triangle({}, *t.triangle.view, vk::ImageLayout::eGeneral);
   const vk::DescriptorBufferInfo levels(*levelBuffer_.buffer, 0, VK_WHOLE_SIZE);
-  const vk::DescriptorBufferInfo boxes(*boxes_.buffer, 0, VK_WHOLE_SIZE);
+  const vk::DescriptorImageInfo boxes({}, *boxes_.view, vk::ImageLayout::eGeneral);
   device.updateDescriptorSets({vk::WriteDescriptorSet(*set_, 0, 0, vk::DescriptorType::eStorageImage, position),
                                vk::WriteDescriptorSet(*set_, 1, 0, vk::DescriptorType::eStorageImage, triangle),
                                vk::WriteDescriptorSet(*set_, 2, 0, vk::DescriptorType::eStorageBuffer, {}, levels),
-                               vk::WriteDescriptorSet(*set_, 3, 0, vk::DescriptorType::eStorageBuffer, {}, boxes)},
+                               vk::WriteDescriptorSet(*set_, 3, 0, vk::DescriptorType::eStorageImage, boxes)},
                               {});
   const vk::PushConstantRange push(compute, 0, sizeof(BoxConstants));
   const vk::DescriptorSetLayout setLayout = *setLayout_;
@@ -101,9 +109,10 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
 void ViewSampleHierarchy::record(vk::CommandBuffer cmd) const {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
-  // The previous frame's traversal has read the boxes this build overwrites.
-  memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
-                Access::eShaderStorageWrite);
+  // The previous frame's traversal has read the boxes this build overwrites, every one.
+  imageBarrier(cmd, *boxes_.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+               vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
+               Access::eShaderStorageWrite);
   cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout_, 0, *set_, {});
   for (uint32_t level = 1; level < levels_.size(); ++level) {

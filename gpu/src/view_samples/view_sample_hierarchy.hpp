@@ -30,16 +30,20 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
 // Boxes (HierarchyBox) of every level >= 1; words of one bit per cell of every level.
 uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels);
 uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels);
+// The rows and bytes of the box image (view_sample_hierarchy.glslh) for `boxes` boxes.
+uint64_t hierarchyBoxImageRows(uint64_t boxes);
+uint64_t hierarchyBoxImageBytes(uint64_t boxes);
 
 class ViewSampleHierarchy {
  public:
   // For the G-buffer of `gbuffer` (which must outlive it), branching factor `branching`; `scale`:
   // the scene's largest absolute local coordinate, which the samples' boxes need (sample_bounds.glslh).
+  // The box image's rows must be within maxImageDimension2D (Context::createImage() throws).
   ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching, float scale);
 
   // Records the build, level by level. Orders itself after the G-buffer pass (whose colour
   // images it reads as GBufferPass::record() leaves them) and after earlier compute reads of the
-  // boxes; on exit the boxes are visible to compute shaders.
+  // boxes; on exit the boxes are visible to compute shaders, the box image in the general layout.
   void record(vk::CommandBuffer cmd) const;
   // The scene's moved scale for the builds recorded from now on (Session::updatePositions).
   void setScale(float scale) { scale_ = scale; }
@@ -48,15 +52,15 @@ class ViewSampleHierarchy {
   uint32_t topLevel() const { return uint32_t(levels_.size()) - 1; }
   uint32_t markWords() const { return hierarchyMarkWords(levels_); }
   const Buffer& levelBuffer() const { return levelBuffer_; }
-  const Buffer& boxes() const { return boxes_; }
-  uint64_t memoryBytes() const { return levelBuffer_.size + boxes_.size; }
+  vk::ImageView boxes() const { return *boxes_.view; }
+  uint64_t memoryBytes() const { return levelBuffer_.size + boxes_.bytes; }
 
  private:
   const Context& context_;
   float scale_;
   std::vector<HierarchyLevel> levels_;
   Buffer levelBuffer_;
-  Buffer boxes_;
+  Image boxes_;
   vk::raii::DescriptorSetLayout setLayout_{nullptr};
   vk::raii::DescriptorPool pool_{nullptr};
   vk::raii::DescriptorSet set_{nullptr};

@@ -28,6 +28,12 @@ struct HierarchyBox {
 
 SOMBRA_CONST uint kBoxesPerCell = 2u;
 
+// The boxes live in an rgba32ui image kBoxImageWidth texels wide (view_sample_hierarchy.glslh):
+// box b's lo at texel j = 2 b and its hi at j + 1, (j % kBoxImageWidth, j / kBoxImageWidth), as
+// float bits.
+SOMBRA_CONST uint kBoxImageWidth = 4096u;
+SOMBRA_CONST uint kTexelsPerBox = 2u;
+
 #ifdef __cplusplus
 static_assert(offsetof(HierarchyLevel, tile) == 8 && offsetof(HierarchyLevel, footprintShift) == 16 &&
               offsetof(HierarchyLevel, boxOffset) == 24 && offsetof(HierarchyLevel, markOffset) == 28 &&

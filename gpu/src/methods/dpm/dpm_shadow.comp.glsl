@@ -3,7 +3,7 @@
 // Deep primitive map lookup: each G-buffer sample finds its texel of the light-space grid and
 // tests the triangles of the texel's list and of its face's list with the exact decision
 // (segment_decision.glslh), their corners and sides read from the grid's triangle image
-// (light_grid_triangles.glslh): shadowed where one shadows it, else in doubt where one may.
+// (triangle_image.glslh): shadowed where one shadows it, else in doubt where one may.
 // The list holds every triangle whose cone from the light comes within pc.margin of the texel, so
 // it holds every triangle that can shadow a sample whose texel coordinates (its exact position's,
 // within its error) are known to within pc.margin / 2. A sample known less well tests the lists
@@ -32,7 +32,7 @@ layout(set = 0, binding = 9, r8) uniform writeonly image2DArray mask;
 #define kWorkCountersBinding 10
 #include "work_counters.glslh"
 #define kTriangleImageBinding 11
-#include "light_grid_triangles.glslh"
+#include "triangle_image.glslh"
 
 #include "exact_orientation.glslh"
 #include "segment_decision.glslh"

@@ -9,6 +9,10 @@ SOMBRA_GLSL_BEGIN
 
 // The most levels a hierarchy may have: the depth of the traversal's stack.
 SOMBRA_CONST int kPtsvMaxLevels = 24;
+// The frustum image (ptsv_frustum_image.glslh): kTexelsPerFrustum rgba32ui texels per triangle in
+// rows of kFrustumImageWidth.
+SOMBRA_CONST uint kFrustumImageWidth = 4096u;
+SOMBRA_CONST uint kTexelsPerFrustum = 5u;
 
 SOMBRA_PUSH_CONSTANTS(PtsvConstants)
   SOMBRA_LIGHT_CONSTANTS

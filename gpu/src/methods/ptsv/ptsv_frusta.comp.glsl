@@ -1,21 +1,26 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Per triangle, its shadow frustum towards the light, classified against the root of the
-// hierarchy: culled, marked, or queued for the traversal. Triangles whose plane holds the light
-// exactly (lightSide() 0) and degenerate ones never occlude and get no frustum.
+// Per triangle, its corners and light side into the triangle image, and its shadow frustum
+// towards the light, classified against the root of the hierarchy: culled, marked, or queued for
+// the traversal. Triangles whose plane holds the light exactly (lightSide() 0) and degenerate ones
+// never occlude and get no frustum.
 layout(local_size_x = 64) in;
 
+#define kPtsvFrustaPass
 #include "ptsv_common.glslh"
 #include "linear_invocation.glslh"
 
 void main() {
   uint triangle = linearInvocation();
   if (triangle >= pc.triangleCount) return;
-  int side = lightSide(triangle);
+  vec3 c[3];
+  cornersOf(triangle, c);
+  int side = lightSideOf(c);
+  storeTriangle(triangle, c, side);
   if (side == 0) return;
   bool rewound;
   Frustum f = shadowFrustum(triangle, side, rewound);
-  frusta[triangle] = f;
+  storeFrustum(triangle, f);
   uint k = classifyCell(f, pc.topLevel, 0u);
   if (k == kInside) mark(pc.topLevel, 0u);
   if (k != kStraddles) return;

@@ -16,8 +16,9 @@
 #include "sombra/util/check.hpp"
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
-#include "glsl/shadow_frustum_layout.h"
 #include "methods/ptsv/ptsv_constants.h"
+#include "texel_image_rows.hpp"
+#include "triangle_image.hpp"
 #include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
 #include "work_counters/work_counters.hpp"
@@ -25,8 +26,15 @@
 namespace sombra::gpu {
 namespace {
 
-// Per triangle: its frustum (glsl/shadow_frustum_layout.h).
-constexpr uint64_t kFrustumBytes = sizeof(glsl::Frustum);
+// ptsv_frustum_image.glslh: kTexelsPerFrustum texels of 16 bytes per triangle in rows of
+// kFrustumImageWidth (texel_image_rows.hpp).
+uint64_t frustumTexels(uint64_t triangles) { return glsl::kTexelsPerFrustum * triangles; }
+uint64_t frustumImageRows(uint64_t triangles) {
+  return texelImageRows(frustumTexels(triangles), glsl::kFrustumImageWidth);
+}
+uint64_t frustumImageBytes(uint64_t triangles) {
+  return texelImageBytes(frustumTexels(triangles), glsl::kFrustumImageWidth);
+}
 // Pairs per queue (MethodOptions::ptsvQueuePairs = 0): on the scenes measured, enough for every
 // level; an invocation that finds its queue full traverses the subtree alone, depth first, with a
 // stack of at most kMaxLevels cells.
@@ -61,8 +69,12 @@ struct MemoryPlan {
   std::string method;
   uint64_t pairs = 0;  // per queue
   uint64_t hierarchy = 0, levels = 0, frusta = 0, queues = 0, marks = 0;  // levels: of hierarchy, the table
+  uint64_t triangleCount = 0, triangleImage = 0;  // triangleImage: bytes
+  uint64_t boxes = 0;  // of the hierarchy
   std::optional<ClusterLayout> clusters;
-  uint64_t total() const { return hierarchy + frusta + queues + marks + (clusters ? clusters->bytes() : 0); }
+  uint64_t total() const {
+    return hierarchy + frusta + queues + marks + triangleImage + (clusters ? clusters->bytes() : 0);
+  }
 };
 
 MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLevel>& levels, uint64_t triangles,
@@ -71,10 +83,13 @@ MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLeve
   plan.method = method;
   plan.pairs = pairs;
   plan.levels = levels.size() * sizeof(HierarchyLevel);
-  plan.hierarchy = plan.levels + uint64_t(hierarchyBoxCount(levels)) * sizeof(HierarchyBox);
-  plan.frusta = kFrustumBytes * std::max<uint64_t>(triangles, 1);
+  plan.boxes = hierarchyBoxCount(levels);
+  plan.hierarchy = plan.levels + hierarchyBoxImageBytes(plan.boxes);
+  plan.frusta = frustumImageBytes(triangles);
   plan.queues = 2 * kPairBytes * pairs + kControlBytes;
   plan.marks = (uint64_t(hierarchyMarkWords(levels)) + doubtWords(levels)) * sizeof(uint32_t);
+  plan.triangleCount = triangles;
+  plan.triangleImage = triangleImageBytes(triangles);
   if (pooled) plan.clusters = clusterLayout(levels, *pooled, poolClusters);
   return plan;
 }
@@ -88,10 +103,10 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
       heap = std::max<uint64_t>(heap, memory.memoryHeaps[i].size);
   const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const uint64_t clusterBytes = plan.clusters ? plan.clusters->capacity * kClusterBytes : 0;
-  const uint64_t boxBytes = plan.hierarchy - plan.levels;
   const std::string parts =
-      fmt::format("{} bytes: {} for the view-sample hierarchy, {} for the frusta, {} for the queues, {} for the marks{}",
-                  plan.total(), plan.hierarchy, plan.frusta, plan.queues, plan.marks,
+      fmt::format("{} bytes: {} for the view-sample hierarchy, {} for the frusta, {} for the queues, {} for the marks, "
+                  "{} for the triangle image{}",
+                  plan.total(), plan.hierarchy, plan.frusta, plan.queues, plan.marks, plan.triangleImage,
                   plan.clusters ? fmt::format(", {} for the {} depth clusters", plan.clusters->bytes(),
                                               plan.clusters->pooled ? "pooled" : "dense")
                                 : "");
@@ -99,10 +114,17 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
     return fmt::format("{} needs {}, over the budget of {} MiB", plan.method, parts, budgetMiB);
   if (heap > 0 && plan.total() > heap)
     return fmt::format("{} needs {}, over the device's {} bytes of device-local memory", plan.method, parts, heap);
-  if (boxBytes > range)
-    return fmt::format("{} needs {} bytes in one buffer for the boxes of its view-sample hierarchy, over the "
-                       "device's maxStorageBufferRange of {} bytes (a larger ptsv-branching needs fewer)",
-                       plan.method, boxBytes, range);
+  const uint64_t side = context.physicalDevice().getProperties().limits.maxImageDimension2D;
+  if (hierarchyBoxImageRows(plan.boxes) > side)
+    return fmt::format("{} needs an image of {} rows for the {} boxes of its view-sample hierarchy, over the "
+                       "device's maxImageDimension2D of {} (a larger ptsv-branching needs fewer)",
+                       plan.method, hierarchyBoxImageRows(plan.boxes), plan.boxes, side);
+  const std::string triangleImage = triangleImageProblem(context, plan.triangleCount);
+  if (!triangleImage.empty()) return fmt::format("{}: {}", plan.method, triangleImage);
+  if (frustumImageRows(plan.triangleCount) > side)
+    return fmt::format("{} needs a frustum image of {} rows for {} triangles, over the device's maxImageDimension2D "
+                       "of {}",
+                       plan.method, frustumImageRows(plan.triangleCount), plan.triangleCount, side);
   if (clusterBytes > range)
     return fmt::format("{} needs {} bytes in one buffer for its depth clusters, over the device's "
                        "maxStorageBufferRange of {} bytes",
@@ -174,8 +196,10 @@ class FrustumTraversalMethod final : public ShadowMethod {
     if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters, scene_.coordinateScale());
     else
       placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv no clusters");
-    frusta_ = context_.createBuffer(std::max<uint64_t>(triangles, 1) * kFrustumBytes, Usage::eStorageBuffer,
-                                    Memory::DeviceLocal, "ptsv frusta");
+    frusta_ = context_.createImage(glsl::kFrustumImageWidth, uint32_t(frustumImageRows(triangles)),
+                                   vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
+                                   vk::ImageAspectFlagBits::eColor);
+    triangleImage_ = createTriangleImage(context_, triangles);
     // Both queues in one buffer, within maxStorageBufferRange (checkedPlan()).
     capacity_ = uint32_t(plan_.pairs);
     queue_ = context_.createBuffer(2 * kPairBytes * capacity_, Usage::eStorageBuffer, Memory::DeviceLocal,
@@ -212,6 +236,12 @@ class FrustumTraversalMethod final : public ShadowMethod {
     if (frame.lightIndex == 0) counters_.recordSlot(cmd, frame.slot);
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    // The previous light's traversal is done with the triangle and frustum images; the frusta pass
+    // writes every texel it reads anew (the sides and frusta follow the light).
+    for (const Image* image : {&triangleImage_, &frusta_})
+      imageBarrier(cmd, *image->image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+                   vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
+                   Access::eShaderStorageWrite);
     Constants constants = constants_;
     constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
@@ -262,7 +292,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return hierarchy_.memoryBytes() + frusta_.size + queue_.size + control_.size + marks_.size +
+    return hierarchy_.memoryBytes() + frusta_.bytes + triangleImage_.bytes + queue_.size + control_.size + marks_.size +
            (clusters_ ? clusters_->memoryBytes() : placeholder_.size) + counters_.memoryBytes();
   }
 
@@ -284,8 +314,8 @@ class FrustumTraversalMethod final : public ShadowMethod {
     const Buffer& clusters = clusters_ ? clusters_->clusters() : placeholder_;
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &hierarchy_.levelBuffer(), &hierarchy_.boxes(), &marks_, &frusta_, &queue_,
-                                 &control_, &cellClusters, &clusters, &counters_.buffer()},
+                                 &hierarchy_.levelBuffer(), hierarchy_.boxes(), &marks_, *frusta_.view, &queue_,
+                                 &control_, &cellClusters, &clusters, &counters_.buffer(), *triangleImage_.view},
                                 sizeof(Constants));
     // Specialisation constants 0 to 2: kClusteredLeaves, kCountWork and kWedgeCulling
     // (ptsv_common.glslh); cptsv culls with the wedges, ptsv does not.
@@ -312,7 +342,8 @@ class FrustumTraversalMethod final : public ShadowMethod {
   Buffer placeholder_;
   uint32_t capacity_ = 0;
   Constants constants_{};
-  Buffer frusta_;
+  Image frusta_;
+  Image triangleImage_;
   Buffer queue_;
   Buffer control_;
   Buffer marks_;
@@ -336,11 +367,11 @@ std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup) {
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
   // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell and
   // a doubt bit for every sample;
-  // 32-byte boxes, two per level-1 cell: at most pixels / 3.
+  // boxes of two 16-byte texels, two per level-1 cell: at most pixels / 3; the triangle image.
   const uint64_t pixels = uint64_t(size.width) * size.height;
   const uint64_t cells = pixels / 7 + 1;
-  return kFrustumBytes * size.triangles + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
-         32 * (pixels / 3 + 2) + (2 * pixels + cells) / 8 + 4;
+  return frustumImageBytes(size.triangles) + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
+         hierarchyBoxImageBytes(pixels / 3 + 2) + (2 * pixels + cells) / 8 + 4 + triangleImageBytes(size.triangles);
 }
 
 uint64_t cptsvMemoryEstimate(const WorkloadSize& size) {

@@ -22,7 +22,7 @@ void main() {
   uvec2 cell = uvec2(pair.y % cells.size.x, pair.y / cells.size.x);
   uvec2 first = cell * cells.tile;
   uvec2 end = min(first + cells.tile, children.size);
-  Frustum f = frusta[triangle];
+  Frustum f = loadFrustum(triangle);
   if (pc.level == 1u) {
     decideLevel1Cell(triangle, f, cell);
     return;

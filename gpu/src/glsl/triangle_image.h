@@ -1,7 +1,7 @@
-// The layout of the light grid's triangle image (light_grid_triangles.glslh), in the common subset
+// The layout of the triangle image (triangle_image.glslh, triangle_image.hpp), in the common subset
 // of C++ and GLSL (sombra/util/glsl_subset.h).
-#ifndef SOMBRA_GPU_GLSL_LIGHT_GRID_TRIANGLES_H
-#define SOMBRA_GPU_GLSL_LIGHT_GRID_TRIANGLES_H
+#ifndef SOMBRA_GPU_GLSL_TRIANGLE_IMAGE_H
+#define SOMBRA_GPU_GLSL_TRIANGLE_IMAGE_H
 
 #include "sombra/util/glsl_subset.h"
 
@@ -12,4 +12,4 @@ SOMBRA_CONST uint kTrianglesPerImageRow = 1024u;
 
 SOMBRA_GLSL_END
 
-#endif  // SOMBRA_GPU_GLSL_LIGHT_GRID_TRIANGLES_H
+#endif  // SOMBRA_GPU_GLSL_TRIANGLE_IMAGE_H
