@@ -19,7 +19,7 @@ struct Cluster {
 
 // A level-1 cell's clusters (cellClusters[], a uvec2 per cell, row-major over the cells):
 // clusters[x .. x + y - 1]; y = 0 where it has none or they did not fit the pool (its samples are
-// then decided one by one).
+// then decided one by one, as they are where y = 1: a lone cluster's slot is left unwritten).
 
 #ifdef __cplusplus
 static_assert(offsetof(Cluster, hi) == 16 && offsetof(Cluster, members) == 32 && sizeof(Cluster) == 48);

@@ -63,6 +63,9 @@ void main() {
     if (base + count > pc.capacity) count = 0u;
   }
   cellClusters[i] = uvec2(base, count);
+  // A lone cluster is never read: cptsv decides the samples of a cell with one one by one
+  // (decideLevel1Cell(), ptsv_common.glslh).
+  if (count <= 1u) return;
   uint k = 0u;
   for (uint s = nextSlice(n, 0u); k < count; s = nextSlice(n, s + 1u), ++k) {
     vec3 lo = vec3(3.4e38), hi = vec3(-3.4e38);
