@@ -71,11 +71,13 @@ struct Case {
 };
 
 // Choices that only work together with a non-default value of another option: cpusv's naive and
-// robust3 algorithms have the scalar kernel alone.
+// robust3 algorithms have the scalar kernel alone; hssv's ID encoding is the octree's, which its
+// default hierarchy does not take for the matrix scenes' lights (outside the box, directional).
 const std::vector<Case>& combinedCases() {
   static const std::vector<Case> cases = {
       {"cpusv", {{"--algorithm", "naive"}, {"--kernel", "scalar"}}},
       {"cpusv", {{"--algorithm", "robust3"}, {"--kernel", "scalar"}}},
+      {"hssv", {{"--hssv-hierarchy", "octree"}, {"--hssv-ids", "expanded"}}},
   };
   return cases;
 }
