@@ -5,6 +5,7 @@
 #include "glsl/triangle_image.h"
 #include "sombra/gpu/method_options.hpp"
 #include "texel_image_rows.hpp"
+#include "texel_table_image.hpp"
 
 namespace sombra::gpu {
 namespace {
@@ -27,8 +28,7 @@ std::string triangleImageProblem(const Context& context, uint64_t triangles) {
 Image createTriangleImage(const Context& context, uint64_t triangles) {
   const std::string problem = triangleImageProblem(context, triangles);
   if (!problem.empty()) throw OptionError(MethodOption::MemoryBudget, problem);
-  return context.createImage(uint32_t(kWidth), uint32_t(rows(triangles)), vk::Format::eR32G32B32A32Uint,
-                             vk::ImageUsageFlagBits::eStorage, vk::ImageAspectFlagBits::eColor);
+  return createTexelTable(context, 3 * triangles, uint32_t(kWidth));
 }
 
 }  // namespace sombra::gpu

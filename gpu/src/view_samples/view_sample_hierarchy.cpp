@@ -8,6 +8,7 @@
 #include "shaders.hpp"
 #include "sombra/util/check.hpp"
 #include "texel_image_rows.hpp"
+#include "texel_table_image.hpp"
 #include "view_samples/view_sample_boxes_constants.h"
 
 namespace sombra::gpu {
@@ -72,9 +73,7 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
     : context_(context), scale_(scale),
       levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
   levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
-  boxes_ = context_.createImage(glsl::kBoxImageWidth, uint32_t(hierarchyBoxImageRows(hierarchyBoxCount(levels_))),
-                                vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
-                                vk::ImageAspectFlagBits::eColor);
+  boxes_ = createTexelTable(context_, uint64_t{glsl::kTexelsPerBox} * hierarchyBoxCount(levels_), glsl::kBoxImageWidth);
 
   const auto& device = context_.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;

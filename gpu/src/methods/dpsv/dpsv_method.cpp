@@ -16,6 +16,7 @@
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
 #include "texel_image_rows.hpp"
+#include "texel_table_image.hpp"
 #include "work_counters/work_counters.hpp"
 #include "methods/dpsv/dpsv_constants.h"
 #include "methods/dpsv/dpsv_tree_layout.h"
@@ -107,9 +108,7 @@ class DpsvMethod final : public ShadowMethod {
                                    Memory::DeviceLocal, "dpsv build state");
     crossings_ = context_.createBuffer(crossingBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                        Memory::DeviceLocal, "dpsv crossing ranges");
-    nodes_ = context_.createImage(glsl::kNodeImageWidth, uint32_t(nodeImageRows(scene_.triangleCount())),
-                                  vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
-                                  vk::ImageAspectFlagBits::eColor);
+    nodes_ = createTexelTable(context_, nodeImageTexels(scene_.triangleCount()), glsl::kNodeImageWidth);
     const GBufferTargets& t = gbuffer_.targets();
     constants_.size = glm::uvec2(t.width, t.height);
     constants_.triangleCount = scene_.triangleCount();

@@ -14,7 +14,7 @@
 #include "methods/mtsv/mtsv_constants.h"
 #include "light_sides.hpp"
 #include "texel_image_rows.hpp"
-#include "texel_table_upload.hpp"
+#include "texel_table_image.hpp"
 #include "work_counters/work_counters.hpp"
 
 namespace sombra::gpu {

@@ -18,6 +18,7 @@
 #include "light_constants.hpp"
 #include "methods/ptsv/ptsv_constants.h"
 #include "texel_image_rows.hpp"
+#include "texel_table_image.hpp"
 #include "triangle_image.hpp"
 #include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
@@ -196,9 +197,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
     if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters, scene_.coordinateScale());
     else
       placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv no clusters");
-    frusta_ = context_.createImage(glsl::kFrustumImageWidth, uint32_t(frustumImageRows(triangles)),
-                                   vk::Format::eR32G32B32A32Uint, vk::ImageUsageFlagBits::eStorage,
-                                   vk::ImageAspectFlagBits::eColor);
+    frusta_ = createTexelTable(context_, frustumTexels(triangles), glsl::kFrustumImageWidth);
     triangleImage_ = createTriangleImage(context_, triangles);
     // Both queues in one buffer, within maxStorageBufferRange (checkedPlan()).
     capacity_ = uint32_t(plan_.pairs);

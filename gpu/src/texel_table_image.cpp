@@ -1,17 +1,19 @@
-#include "texel_table_upload.hpp"
+#include "texel_table_image.hpp"
 
-#include <algorithm>
 #include <cstring>
 
 #include "texel_image_rows.hpp"
 
 namespace sombra::gpu {
 
+Image createTexelTable(const Context& context, uint64_t texels, uint32_t width, vk::ImageUsageFlags usage) {
+  return context.createImage(width, uint32_t(texelImageRows(texels, width)), vk::Format::eR32G32B32A32Uint,
+                             vk::ImageUsageFlagBits::eStorage | usage, vk::ImageAspectFlagBits::eColor);
+}
+
 Image uploadTexelTable(const Context& context, const std::vector<glm::uvec4>& texels, uint32_t width) {
   const uint64_t rows = texelImageRows(texels.size(), width);
-  Image image = context.createImage(width, uint32_t(rows), vk::Format::eR32G32B32A32Uint,
-                                    vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
-                                    vk::ImageAspectFlagBits::eColor);
+  Image image = createTexelTable(context, texels.size(), width, vk::ImageUsageFlagBits::eTransferDst);
   const vk::DeviceSize bytes = texelImageBytes(texels.size(), width);
   const Buffer staging = context.createBuffer(bytes, vk::BufferUsageFlagBits::eTransferSrc, Memory::HostVisible);
   std::memset(staging.mapped, 0, bytes);
