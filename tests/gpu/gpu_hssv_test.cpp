@@ -279,13 +279,20 @@ TEST(GpuHssv, ClustersWhosePlanesFaceTheLightOrLieAlongItAreTested) {
   test::expectNoValidationErrors(renderer);
 }
 
-// The clusters' second kernel dispatched over at most `groups` work groups while it lives
-// (SOMBRA_HSSV_CLUSTER_GROUPS).
-struct ClusterGroups {
-  explicit ClusterGroups(uint32_t groups) { setenv("SOMBRA_HSSV_CLUSTER_GROUPS", std::to_string(groups).c_str(), 1); }
-  ~ClusterGroups() { unsetenv("SOMBRA_HSSV_CLUSTER_GROUPS"); }
-  ClusterGroups(const ClusterGroups&) = delete;
-  ClusterGroups& operator=(const ClusterGroups&) = delete;
+// One of hssv's test limits (hssv_method.cpp) set to `value` while it lives:
+// SOMBRA_HSSV_CLUSTER_GROUPS, the most work groups of the clusters' second kernel;
+// SOMBRA_HSSV_ID_BUFFER_BYTES, the most bytes of each ID buffer.
+class HssvLimit {
+ public:
+  HssvLimit(const char* variable, uint64_t value) : variable_(variable) {
+    setenv(variable, std::to_string(value).c_str(), 1);
+  }
+  ~HssvLimit() { unsetenv(variable_); }
+  HssvLimit(const HssvLimit&) = delete;
+  HssvLimit& operator=(const HssvLimit&) = delete;
+
+ private:
+  const char* variable_;
 };
 
 // A list of the clusters not skipped longer than its dispatch (3 work groups, or 1, for the
@@ -294,7 +301,7 @@ struct ClusterGroups {
 TEST(GpuHssv, ClusterListLongerThanItsDispatchGivesTheSameMask) {
   gpu::Renderer& renderer = test::validatedRenderer();
   for (const uint32_t groups : {3u, 1u}) {
-    const ClusterGroups limit(groups);
+    const HssvLimit limit("SOMBRA_HSSV_CLUSTER_GROUPS", groups);
     Scene scene = loadScene("spheres:3x3:segments=16");
     const std::vector<glm::vec4> inside = lightsInside(scene), outside = lightsOutside(scene);
     for (const glm::vec4& light : {inside[0], outside[0], outside[3]}) {
@@ -500,14 +507,6 @@ uint32_t idBuffersFilled(const std::vector<uint64_t>& pieceWords, uint64_t buffe
   return buffers;
 }
 
-// hssv's ID buffers at most `bytes` each while it lives (SOMBRA_HSSV_ID_BUFFER_BYTES).
-struct IdBufferBytes {
-  explicit IdBufferBytes(uint64_t bytes) { setenv("SOMBRA_HSSV_ID_BUFFER_BYTES", std::to_string(bytes).c_str(), 1); }
-  ~IdBufferBytes() { unsetenv("SOMBRA_HSSV_ID_BUFFER_BYTES"); }
-  IdBufferBytes(const IdBufferBytes&) = delete;
-  IdBufferBytes& operator=(const IdBufferBytes&) = delete;
-};
-
 TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
   gpu::Renderer& renderer = test::validatedRenderer();
   Scene scene = loadScene("spheres:6x6:segments=24");
@@ -527,7 +526,7 @@ TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
     scene.light = light;
     const gpu::Rendering cssv = renderer.render(scene, kWidth, kHeight, test::singleFrame("cssv"));
     const gpu::Rendering one = renderer.render(scene, kWidth, kHeight, octreeFrame());
-    const IdBufferBytes split(4 * bufferWords);
+    const HssvLimit split("SOMBRA_HSSV_ID_BUFFER_BYTES", 4 * bufferWords);
     const gpu::Rendering several = renderer.render(scene, kWidth, kHeight, octreeFrame());
     EXPECT_EQ(compareMasks(kWidth, kHeight, cssv.masks.front(), several.masks.front()).differing, 0u);
     EXPECT_EQ(several.stageMs.count("edge_ranges"), 1u);  // the octree's path, not brute force
@@ -537,7 +536,7 @@ TEST(GpuHssv, IdsSplitOverSeveralBuffersGiveTheSameMask) {
   // Buffers of one word, smaller than any piece (two header words at least): every light takes
   // brute force, with the same mask.
   scene.light = inside[0];
-  const IdBufferBytes tiny(4);
+  const HssvLimit tiny("SOMBRA_HSSV_ID_BUFFER_BYTES", 4);
   expectSameMask(renderer, scene, false);
   test::expectNoValidationErrors(renderer);
 }
