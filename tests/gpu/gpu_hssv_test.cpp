@@ -16,11 +16,11 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
-#include "methods/hssv/hssv_edge_clusters.hpp"
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "missing_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/octree/build.hpp"
+#include "sombra/octree/edge_clusters.hpp"
 #include "sombra/octree/id_blocks.hpp"
 #include "sombra/octree/geometry.hpp"
 #include "sombra/scene/load.hpp"
@@ -400,8 +400,8 @@ void expectLongGroupsAndWideBlocks(const Octree& octree) {
 // order signs in the slot, and every such instance is in one.
 void expectClusterLayout(const Scene& scene) {
   const EdgeAdjacency adjacency = buildAdjacency(scene);
-  const gpu::EdgeClusterLayout layout = gpu::buildEdgeClusters(adjacency);
-  constexpr uint32_t kSize = gpu::EdgeClusterLayout::kClusterSize;
+  const EdgeClusterLayout layout = buildEdgeClusters(adjacency);
+  constexpr uint32_t kSize = EdgeClusterLayout::kClusterSize;
   ASSERT_EQ(layout.slots.size() % kSize, 0u);
   ASSERT_EQ(layout.bounds.size(), 4 * size_t{layout.boundedClusters});
   ASSERT_EQ(layout.planes.size(), 2 * kSize * size_t{layout.boundedClusters});
@@ -409,8 +409,8 @@ void expectClusterLayout(const Scene& scene) {
   uint32_t boundedInstances = 0, pairs = 0;
   for (size_t slot = 0; slot < layout.slots.size(); ++slot) {
     const uint32_t word = layout.slots[slot];
-    if (word == gpu::EdgeClusterLayout::kNoInstance) continue;
-    const uint32_t i = gpu::EdgeClusterLayout::instanceOf(word);
+    if (word == EdgeClusterLayout::kNoInstance) continue;
+    const uint32_t i = EdgeClusterLayout::instanceOf(word);
     ASSERT_LT(i, adjacency.instanceCount());
     ++seen[i];
     const uint32_t cluster = uint32_t(slot / kSize);
@@ -419,7 +419,7 @@ void expectClusterLayout(const Scene& scene) {
       continue;
     }
     ++boundedInstances;
-    const std::optional<std::array<glm::vec4, 2>> q = gpu::orientedPlanes(adjacency, i);
+    const std::optional<std::array<glm::vec4, 2>> q = orientedPlanes(adjacency, i);
     ASSERT_TRUE(q.has_value()) << "instance " << i;
     // The multiplicity is f(q0) - f(q1) up to its sign for any light (here two of them).
     const uint32_t first = adjacency.instanceFirstOpposite[i];
@@ -441,7 +441,7 @@ void expectClusterLayout(const Scene& scene) {
   }
   for (uint32_t i = 0; i < adjacency.instanceCount(); ++i) {
     EXPECT_EQ(seen[i], 1u) << "instance " << i;
-    pairs += gpu::orientedPlanes(adjacency, i).has_value();
+    pairs += orientedPlanes(adjacency, i).has_value();
   }
   EXPECT_EQ(boundedInstances, pairs);
   EXPECT_GT(pairs, adjacency.instanceCount() / 2);
