@@ -6,8 +6,9 @@
 #     BASE_SOMBRA (the binary of the commit before) its hssv in each round too, after this one's;
 #     beside hssv at its defaults, hssv with each --hssv-hierarchy of HIERARCHIES (labelled
 #     hssv-<hierarchy>) in the same run;
-#   4 CPU: the SIMD HSSV traversal against the SIMD brute force on Conference (depth 5) and
-#     spheres:64x64 (depth SPHERES_DEPTH), octree_bench's medians of ROUNDS interleaved repetitions,
+#   4 CPU: the SIMD HSSV traversal and the SIMD search of the edge clusters against the SIMD brute
+#     force on Conference (depth 5) and spheres:64x64 (depth SPHERES_DEPTH: the octree's, and the
+#     box of the 1000 lights of both), octree_bench's medians of ROUNDS interleaved repetitions,
 #     CPU time per light; with BASE (a build directory of the commit before, e.g. one made with
 #     `git worktree add /tmp/base <commit>`) its traversal in the same run;
 #   5: the anchor command (../shared/anchor/README.md) with --timing both: per method the whole
@@ -78,7 +79,7 @@ PY
 fi
 
 if [ "${CPU:-1}" != 0 ]; then
-  filter='(octreeTraversal|bruteForce)/conference_simd/5$|(octreeTraversal|bruteForce)/spheres64_simd/'"$spheres_depth"'$'
+  filter='(octreeTraversal|clusterSearch|bruteForce)/conference_simd/5$|(octreeTraversal|clusterSearch|bruteForce)/spheres64_simd/'"$spheres_depth"'$'
   "$octree_bench" --benchmark_repetitions="$rounds" --benchmark_enable_random_interleaving=true \
     --benchmark_filter="$filter" --benchmark_out="$out/octree.json" --benchmark_out_format=json > /dev/null
   if [ -n "${BASE:-}" ]; then
@@ -154,17 +155,20 @@ if cpu:
     now = octree(f"{out}/octree.json")
     before = octree(f"{out}/octree_base.json") if base else {}
     print("\n## Goal 4, CPU: ms per light (CPU time, medians of the interleaved repetitions)\n")
-    print("| scene | traversal simd | brute force simd | brute force / traversal | goal >= 1 (3) | traversal before | brute force / traversal before |")
-    print("|---|---|---|---|---|---|---|")
+    print("| scene | traversal simd | brute force simd | brute force / traversal | goal >= 1 (3) | clusters simd "
+          "| brute force / clusters | goal >= 1 (3) | traversal before | brute force / traversal before |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for scene, depth in (("conference", 5), ("spheres64", spheres_depth)):
         t, b = now.get(f"octreeTraversal/{scene}_simd/{depth}"), now.get(f"bruteForce/{scene}_simd/{depth}")
-        if None in (t, b):
-            print(f"| {scene} depth {depth} | missing | | | | | |")
+        c = now.get(f"clusterSearch/{scene}_simd/{depth}")
+        if None in (t, b, c):
+            print(f"| {scene} depth {depth} | missing | | | | | | | | |")
             continue
         tb = before.get(f"octreeTraversal/{scene}_simd/{depth}")
         bb = before.get(f"bruteForce/{scene}_simd/{depth}")
         old = f"{tb:.3f} | {bb / tb:.2f}" if tb and bb else " | "
-        print(f"| {scene} depth {depth} | {t:.3f} | {b:.3f} | {b / t:.2f} | {'met' if b >= t else 'not met'} | {old} |")
+        print(f"| {scene} depth {depth} | {t:.3f} | {b:.3f} | {b / t:.2f} | {'met' if b >= t else 'not met'} "
+              f"| {c:.3f} | {b / c:.2f} | {'met' if b >= c else 'not met'} | {old} |")
 
 if timing:
     print("\n## Goal 5: the anchor command, ms per frame (mean over the path; each round renders every frame both ways)\n")

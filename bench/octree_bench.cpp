@@ -1,6 +1,7 @@
 // HSSV octree: build time, size and Table 7.1 traversal shares (Pot %, Sil %) per scene and depth,
-// CPU traversal against brute-force ReferenceEdge extraction over the same 1000 lights, and the
-// outside hierarchy (build time, size, traversal) for 1000 lights outside the box or directional.
+// CPU traversal and the edge clusters' search against brute-force ReferenceEdge extraction over the
+// same 1000 lights, and the outside hierarchy (build time, size, traversal) for 1000 lights outside
+// the box or directional.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 #include "sombra/octree/analyze.hpp"
 #include "sombra/octree/build.hpp"
+#include "sombra/octree/cluster_search.hpp"
 #include "sombra/octree/traversal.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/silhouette/extractor.hpp"
@@ -74,10 +76,10 @@ void octreeBuild(benchmark::State& state, const std::string& path, sombra::Octre
   state.counters["sil_pct"] = a.silhouettePercent;
 }
 
-std::vector<glm::vec4> randomLights(const sombra::Octree& octree, uint32_t count) {
+std::vector<glm::vec4> randomLights(const sombra::OctreeGeometry& geometry, uint32_t count) {
   std::mt19937 rng(1000);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const glm::dvec3 lo = octree.geometry.rootMin(), hi = octree.geometry.rootMax();
+  const glm::dvec3 lo = geometry.rootMin(), hi = geometry.rootMax();
   std::vector<glm::vec4> lights;
   for (uint32_t i = 0; i < count; ++i)
     lights.emplace_back(glm::vec3(lo + glm::dvec3(unit(rng), unit(rng), unit(rng)) * (hi - lo) * 0.999), 1.0f);
@@ -107,7 +109,7 @@ TraversalFixture* traversalFixture(const std::string& path, uint32_t depth) {
     slot->octree = sombra::buildOctree(slot->scene->adjacency, slot->scene->scene.bounds(), parameters(depth));
     slot->bruteForce = std::make_unique<sombra::SilhouetteExtractor>(slot->scene->adjacency);
     slot->bruteForce->planes();
-    slot->lights = randomLights(slot->octree, 1000);
+    slot->lights = randomLights(slot->octree.geometry, 1000);
   }
   return slot.get();
 }
@@ -145,6 +147,37 @@ void octreeTraversal(benchmark::State& state, const std::string& path, sombra::S
   state.counters["groups_avg"] = static_cast<double>(groups) / f->lights.size();
   state.counters["silhouette_avg"] = static_cast<double>(edges) / f->lights.size();
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// The edge clusters' search over the traversal's 1000 lights (those of the octree of depth
+// state.range(0), whose root box they fill), without building that octree; counters: the clusters,
+// the share the bounds skip, the search's memory.
+void clusterSearch(benchmark::State& state, const std::string& path) {
+  if (!present(state, path)) return;
+  static std::map<std::string, std::unique_ptr<sombra::ClusterExtractor>> cache;
+  const Prepared* p = prepared(path);
+  auto& extractor = cache[path];
+  if (!extractor) extractor = std::make_unique<sombra::ClusterExtractor>(p->adjacency);
+  const sombra::OctreeParameters params = parameters(static_cast<uint32_t>(state.range(0)));
+  const std::vector<glm::vec4> lights =
+      randomLights(sombra::OctreeGeometry(p->scene.bounds(), params.depth, params.scale), 1000);
+  sombra::Silhouette out;
+  size_t edges = 0, skipped = 0;
+  for (auto _ : state) {
+    edges = skipped = 0;
+    for (const glm::vec4& light : lights) {
+      sombra::ClusterCounts counts;
+      extractor->extract(light, out, &counts);
+      edges += out.encoded.size();
+      skipped += counts.skipped;
+    }
+  }
+  state.counters["clusters"] = extractor->clusterCount();
+  state.counters["bounded"] = extractor->boundedClusters();
+  state.counters["skipped_pct"] = 100.0 * skipped / lights.size() / std::max(extractor->boundedClusters(), 1u);
+  state.counters["size_MB"] = extractor->bytes() / 1048576.0;
+  state.counters["silhouette_avg"] = static_cast<double>(edges) / lights.size();
+  state.counters["lights/s"] = benchmark::Counter(static_cast<double>(lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // Brute-force extraction of every light's silhouette, the baseline the octree is measured against.
@@ -268,6 +301,7 @@ BENCHMARK_CAPTURE(octreeTraversal, conference_simd_windows, kConference, sombra:
 BENCHMARK_CAPTURE(octreeTraversal, conference_scalar_windows, kConference, sombra::SilhouetteKernel::Scalar, sombra::TraversalOrder::Windows)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(clusterSearch, conference_simd, kConference)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, conference_threads, kConference, sombra::SilhouetteKernel::Threads)->Arg(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideTraversal, conference, kConference)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
@@ -278,6 +312,7 @@ BENCHMARK_CAPTURE(outsideBruteForce, sibenik_simd, kSibenik, sombra::SilhouetteK
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd_windows, kSpheres, sombra::SilhouetteKernel::Simd, sombra::TraversalOrder::Windows)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(clusterSearch, spheres64_simd, kSpheres)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_threads, kSpheres, sombra::SilhouetteKernel::Threads)->DenseRange(3, 4)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, spheres64_threads, kSpheres, sombra::SilhouetteKernel::Threads)->DenseRange(3, 4)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Arg(5)->Unit(benchmark::kMillisecond);
