@@ -149,18 +149,12 @@ void octreeTraversal(benchmark::State& state, const std::string& path, sombra::S
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(f->lights.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The edge clusters' search over the traversal's 1000 lights (those of the octree of depth
-// state.range(0), whose root box they fill), without building that octree; counters: the clusters,
-// the share the bounds skip, the search's memory.
-void clusterSearch(benchmark::State& state, const std::string& path) {
-  if (!present(state, path)) return;
+// The edge clusters' search of every light's silhouette, one iteration the lights one after
+// another; counters: the clusters, the share their boxes skip, the search's memory.
+void timeClusterSearch(benchmark::State& state, const std::string& path, const std::vector<glm::vec4>& lights) {
   static std::map<std::string, std::unique_ptr<sombra::ClusterExtractor>> cache;
-  const Prepared* p = prepared(path);
   auto& extractor = cache[path];
-  if (!extractor) extractor = std::make_unique<sombra::ClusterExtractor>(p->adjacency);
-  const sombra::OctreeParameters params = parameters(static_cast<uint32_t>(state.range(0)));
-  const std::vector<glm::vec4> lights =
-      randomLights(sombra::OctreeGeometry(p->scene.bounds(), params.depth, params.scale), 1000);
+  if (!extractor) extractor = std::make_unique<sombra::ClusterExtractor>(prepared(path)->adjacency);
   sombra::Silhouette out;
   size_t edges = 0, skipped = 0;
   for (auto _ : state) {
@@ -178,6 +172,15 @@ void clusterSearch(benchmark::State& state, const std::string& path) {
   state.counters["size_MB"] = extractor->bytes() / 1048576.0;
   state.counters["silhouette_avg"] = static_cast<double>(edges) / lights.size();
   state.counters["lights/s"] = benchmark::Counter(static_cast<double>(lights.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Over the traversal's 1000 lights (those of the octree of depth state.range(0), whose root box
+// they fill), without building that octree.
+void clusterSearch(benchmark::State& state, const std::string& path) {
+  if (!present(state, path)) return;
+  const Prepared* p = prepared(path);
+  const sombra::OctreeParameters params = parameters(static_cast<uint32_t>(state.range(0)));
+  timeClusterSearch(state, path, randomLights(sombra::OctreeGeometry(p->scene.bounds(), params.depth, params.scale), 1000));
 }
 
 // Brute-force extraction of every light's silhouette, the baseline the octree is measured against.
@@ -279,6 +282,12 @@ void outsideBruteForce(benchmark::State& state, const std::string& path, sombra:
   timeBruteForce(state, *f->bruteForce, f->lights, kernel);
 }
 
+// Over the outside hierarchy's 1000 lights (outside the box, half of them directional).
+void outsideClusterSearch(benchmark::State& state, const std::string& path) {
+  if (!present(state, path)) return;
+  timeClusterSearch(state, path, outsideFixture(path, 1)->lights);
+}
+
 // SOMBRA_SCENES_DIR in the environment overrides the compiled-in location (a copy elsewhere).
 const std::string kScenes = std::getenv("SOMBRA_SCENES_DIR") ? std::getenv("SOMBRA_SCENES_DIR") : SOMBRA_SCENES_DIR;
 const std::string kSibenik = kScenes + "/sibenik/sibenik.obj";
@@ -307,8 +316,10 @@ BENCHMARK_CAPTURE(octreeTraversal, conference_threads, kConference, sombra::Silh
 BENCHMARK_CAPTURE(outsideTraversal, conference, kConference)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, conference_scalar, kConference, sombra::SilhouetteKernel::Scalar)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, conference_simd, kConference, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideClusterSearch, conference_simd, kConference)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideTraversal, sibenik, kSibenik)->DenseRange(1, 4)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(outsideBruteForce, sibenik_simd, kSibenik, sombra::SilhouetteKernel::Simd)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(outsideClusterSearch, sibenik_simd, kSibenik)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(octreeTraversal, spheres64_simd_windows, kSpheres, sombra::SilhouetteKernel::Simd, sombra::TraversalOrder::Windows)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bruteForce, spheres64_simd, kSpheres, sombra::SilhouetteKernel::Simd)->DenseRange(3, 4)->Unit(benchmark::kMillisecond);
