@@ -20,6 +20,10 @@ namespace sombra {
 namespace {
 
 constexpr uint32_t kSize = 256;
+// The per-triangle volumes (tssv-triangle-*) draw one volume per triangle: on lavapipe the
+// dragon's 871k took 912 of the single pass' 998 s (load average 7-8). They are judged on the
+// scenes up to Sibenik's 75k triangles; every other method takes the dragon too.
+constexpr size_t kPerTriangleVolumesMaxTriangles = 100000;
 
 struct Case {
   std::string name;
@@ -115,11 +119,13 @@ TEST_P(GpuExactness, MatchesReferenceOnGpuGBuffer) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const std::string method = GetParam().substr(0, GetParam().find('+'));
   const bool zPass = GetParam() != method;
+  const bool perTriangleVolumes = method.rfind("tssv-triangle-", 0) == 0;
   test::MissingScenes missing;
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     if (c.file && !missing.present(std::string(SOMBRA_SCENES_DIR) + "/" + c.spec)) continue;
     const Scene scene = loadCase(c);
+    if (perTriangleVolumes && scene.triangles.size() > kPerTriangleVolumesMaxTriangles) continue;
     const gpu::Rendering r = renderer.render(scene, kSize, kSize, test::singleFrame(method, zPass));
     const GBuffer& g = r.gbuffer;
     ASSERT_EQ(r.masks.front().size(), size_t(kSize) * kSize);

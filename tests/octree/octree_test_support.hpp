@@ -74,9 +74,9 @@ inline ::testing::AssertionResult sameSilhouette(const Silhouette& expected, con
     return it == v.end() ? std::string("end")
                          : fmt::format("instance {} multiplicity {}", decodeInstance(*it, bpm), decodeMultiplicity(*it, bpm));
   };
-  return ::testing::AssertionFailure() << describe(light) << ": brute force has " << expected.encoded.size()
-                                       << " edges, octree " << actual.encoded.size() << "; first difference: brute force "
-                                       << text(mismatch.first, expected.encoded) << ", octree "
+  return ::testing::AssertionFailure() << describe(light) << ": expected " << expected.encoded.size()
+                                       << " edges, got " << actual.encoded.size() << "; first difference: expected "
+                                       << text(mismatch.first, expected.encoded) << ", got "
                                        << text(mismatch.second, actual.encoded);
 }
 
