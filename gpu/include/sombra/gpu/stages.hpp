@@ -35,6 +35,8 @@ inline constexpr const char* kTraversal = "traversal";
 inline constexpr const char* kResolve = "resolve";
 // dpsv: frusta, then the TOP tree's insertion and node depths
 inline constexpr const char* kTreeBuild = "tree_build";
+// dpsv's stack traversal: the careful traversal of the samples its float filter ("traversal") leaves
+inline constexpr const char* kCarefulTraversal = "careful_traversal";
 // Light-space grids. dpm: the conservative binning of the triangles, the per-sample lookup
 inline constexpr const char* kDpmBin = "dpm_bin";
 inline constexpr const char* kDpmLookup = "dpm_lookup";

@@ -47,8 +47,12 @@ uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles 
 uint64_t nodeImageTexels(uint64_t triangles) { return glsl::kNodesPerRecord * triangles * glsl::kTexelsPerNode; }
 uint64_t nodeImageRows(uint64_t triangles) { return texelImageRows(nodeImageTexels(triangles), glsl::kNodeImageWidth); }
 uint64_t nodeImageBytes(uint64_t triangles) { return texelImageBytes(nodeImageTexels(triangles), glsl::kNodeImageWidth); }
-uint64_t totalBytes(uint64_t triangles) {
-  return treeBytes(triangles) + buildStateBytes(triangles) + crossingBytes(triangles) + nodeImageBytes(triangles);
+// dpsv_traverse.comp.glsl's Careful: a count and a VkDispatchIndirectCommand, then a pixel per sample.
+constexpr uint64_t kCarefulHeaderBytes = 4 * sizeof(glsl::uint);
+uint64_t carefulBytes(uint64_t pixels) { return kCarefulHeaderBytes + sizeof(glsl::uint) * pixels; }
+uint64_t totalBytes(uint64_t triangles, uint64_t pixels) {
+  return treeBytes(triangles) + buildStateBytes(triangles) + crossingBytes(triangles) + nodeImageBytes(triangles) +
+         carefulBytes(pixels);
 }
 
 int stackSize(DpsvOptions::Traversal traversal) {
@@ -64,7 +68,9 @@ int stackSize(DpsvOptions::Traversal traversal) {
 uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t bytes = treeBytes(triangles);
-  const uint64_t total = totalBytes(triangles);
+  const GBufferTargets& targets = setup.gbuffer.targets();
+  const uint64_t pixels = uint64_t(targets.width) * targets.height;
+  const uint64_t total = totalBytes(triangles, pixels);
   const vk::PhysicalDeviceMemoryProperties memory = setup.context.physicalDevice().getMemoryProperties();
   uint64_t heap = 0;
   for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
@@ -74,8 +80,9 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const uint64_t budget = setup.options.memoryBudgetMiB;
   const std::string need =
       fmt::format("dpsv needs {} bytes: {} for the TOP tree of {} triangles, {} for its build, {} for its crossing "
-                  "ranges, {} for the traversal's copy",
-                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), nodeImageBytes(triangles));
+                  "ranges, {} for the traversal's copy, {} for the list of samples the float filter leaves",
+                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), nodeImageBytes(triangles),
+                  carefulBytes(pixels));
   if (budget > 0 && total > budget * kMiB)
     throw OptionError(MethodOption::MemoryBudget, fmt::format("{}, over the budget of {} MiB", need, budget));
   if (heap > 0 && total > heap)
@@ -110,6 +117,10 @@ class DpsvMethod final : public ShadowMethod {
                                        Memory::DeviceLocal, "dpsv crossing ranges");
     nodes_ = createTexelTable(context_, nodeImageTexels(scene_.triangleCount()), glsl::kNodeImageWidth);
     const GBufferTargets& t = gbuffer_.targets();
+    careful_ = context_.createBuffer(carefulBytes(uint64_t(t.width) * t.height),
+                                     vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
+                                         vk::BufferUsageFlagBits::eTransferDst,
+                                     Memory::DeviceLocal, "dpsv careful samples");
     constants_.size = glm::uvec2(t.width, t.height);
     constants_.triangleCount = scene_.triangleCount();
     constants_.scale = scene_.coordinateScale();
@@ -162,9 +173,27 @@ class DpsvMethod final : public ShadowMethod {
     ComputeStage::dispatchRows(cmd, (glsl::kNodesPerRecord * constants.triangleCount + 63) / 64);
     frame.mark(stage::kTreeBuild);
     computeToCompute();
-    run(traversePipeline_);
-    cmd.dispatch((constants.size.x + 7) / 8, (constants.size.y + 7) / 8, 1);
-    frame.mark(stage::kTraversal);
+    const uint32_t tilesX = (constants.size.x + 7) / 8, tilesY = (constants.size.y + 7) / 8;
+    if (filtered()) {
+      // The previous light's careful pass is done with the list.
+      memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader, Access::eIndirectCommandRead | Access::eShaderStorageRead,
+                    Stage::eTransfer, Access::eTransferWrite);
+      cmd.fillBuffer(*careful_.buffer, 0, kCarefulHeaderBytes, 0);
+      memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
+      run(filterPipeline_);
+      cmd.dispatch(tilesX, tilesY, 1);
+      frame.mark(stage::kTraversal);
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite, Stage::eDrawIndirect | Stage::eComputeShader,
+                    Access::eIndirectCommandRead | Access::eShaderStorageRead);
+      run(traversePipeline_);
+      cmd.dispatchIndirect(*careful_.buffer, sizeof(glsl::uint));
+      frame.mark(stage::kCarefulTraversal);
+    } else {
+      run(traversePipeline_);
+      cmd.dispatch(tilesX, tilesY, 1);
+      frame.mark(stage::kTraversal);
+    }
     counters_.recordHostRead(cmd);
   }
 
@@ -176,7 +205,7 @@ class DpsvMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return tree_.size + build_.size + crossings_.size + nodes_.bytes + counters_.memoryBytes();
+    return tree_.size + build_.size + crossings_.size + nodes_.bytes + careful_.size + counters_.memoryBytes();
   }
 
   // The tree is built from the positions in every frame: only the coordinate scale moves.
@@ -187,25 +216,41 @@ class DpsvMethod final : public ShadowMethod {
   }
 
  private:
+  // The stack traversal decides in two passes: the float filter over every sample, then the careful
+  // traversal over the samples it leaves (dpsv_traverse.comp.glsl's kPass).
+  bool filtered() const { return stackSize_ == kFullStack && !coherent_; }
+
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view},
+                                 &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view, &careful_},
                                 sizeof(Constants));
-    // Specialisation constants 0, 1 and 2: the traversal's kStackSize, kCoherent and kCountWork
-    // (dpsv_traverse.comp.glsl).
-    const std::array<int32_t, 3> values = {stackSize_, int32_t(coherent_ ? VK_TRUE : VK_FALSE),
-                                           int32_t(counters_.counting() ? VK_TRUE : VK_FALSE)};
-    const std::array<vk::SpecializationMapEntry, 3> entries = {
-        vk::SpecializationMapEntry(0, 0, sizeof(int32_t)), vk::SpecializationMapEntry(1, sizeof(int32_t), sizeof(VkBool32)),
-        vk::SpecializationMapEntry(2, 2 * sizeof(int32_t), sizeof(VkBool32))};
-    const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(values), values.data());
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
     depthsPipeline_ = bindings_.pipeline(context_, shader_dpsv_depths_comp());
     nodesPipeline_ = bindings_.pipeline(context_, shader_dpsv_nodes_comp());
-    traversePipeline_ = bindings_.pipeline(context_, shader_dpsv_traverse_comp(), &specialization);
+    if (filtered()) {
+      filterPipeline_ = traversePipeline(kFilterPass);
+      traversePipeline_ = traversePipeline(kCarefulPass);
+    } else
+      traversePipeline_ = traversePipeline(kEverySample);
+  }
+
+  // dpsv_traverse.comp.glsl's kPass.
+  static constexpr int32_t kEverySample = 0, kFilterPass = 1, kCarefulPass = 2;
+
+  vk::raii::Pipeline traversePipeline(int32_t pass) const {
+    // Specialisation constants 0 to 3: the traversal's kStackSize, kCoherent, kCountWork and kPass
+    // (dpsv_traverse.comp.glsl).
+    const std::array<int32_t, 4> values = {stackSize_, int32_t(coherent_ ? VK_TRUE : VK_FALSE),
+                                           int32_t(counters_.counting() ? VK_TRUE : VK_FALSE), pass};
+    const std::array<vk::SpecializationMapEntry, 4> entries = {
+        vk::SpecializationMapEntry(0, 0, sizeof(int32_t)), vk::SpecializationMapEntry(1, sizeof(int32_t), sizeof(VkBool32)),
+        vk::SpecializationMapEntry(2, 2 * sizeof(int32_t), sizeof(VkBool32)),
+        vk::SpecializationMapEntry(3, 3 * sizeof(int32_t), sizeof(int32_t))};
+    const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(values), values.data());
+    return bindings_.pipeline(context_, shader_dpsv_traverse_comp(), &specialization);
   }
 
   const Context& context_;
@@ -219,11 +264,13 @@ class DpsvMethod final : public ShadowMethod {
   Buffer build_;
   Buffer crossings_;
   Image nodes_;
+  Buffer careful_;
   ComputeBindings bindings_;
   vk::raii::Pipeline frustaPipeline_{nullptr};
   vk::raii::Pipeline buildPipeline_{nullptr};
   vk::raii::Pipeline depthsPipeline_{nullptr};
   vk::raii::Pipeline nodesPipeline_{nullptr};
+  vk::raii::Pipeline filterPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
 };
 
@@ -232,7 +279,7 @@ class DpsvMethod final : public ShadowMethod {
 std::unique_ptr<ShadowMethod> createDpsvMethod(const MethodSetup& setup) { return std::make_unique<DpsvMethod>(setup); }
 
 uint64_t dpsvMemoryEstimate(const WorkloadSize& size) {
-  return totalBytes(size.triangles);
+  return totalBytes(size.triangles, uint64_t(size.width) * size.height);
 }
 
 }  // namespace sombra::gpu

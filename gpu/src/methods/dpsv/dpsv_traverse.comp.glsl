@@ -21,6 +21,12 @@
 // the waiting triangles shadows the sample: the verdict is the same. The loop keeps no state of
 // the exact decisions (SampleView), which run for the lanes of a subgroup together.
 //
+// The stack traversal of each sample alone takes two passes (kPass): the float filter
+// (filterVerdict()), the same visits with nothing of the exact decisions, the list or the climb in
+// its loop, decides the samples that no straddled triangle leaves in doubt; the careful traversal
+// (verdictUnder()) takes the others, fewer than one in ten (docs/PERFORMANCE.md). On lavapipe the
+// careful one's state spills to the stack at every visit; the filter's fits in registers.
+//
 // Stack, stackless and hybrid traversals (Mora et al. 2016) visit the same nodes in other orders:
 // a node whose children all fit on the stack hands them over to it (each a subtree done alone);
 // otherwise the traversal goes down its first child and, done with a subtree, climbs to the
@@ -41,12 +47,26 @@ layout(constant_id = 1) const bool kCoherent = true;
 // histogram 0, and the sample into sum kSamplesSum (dpsv_method.hpp's keys).
 layout(constant_id = 2) const bool kCountWork = false;
 const uint kSamplesSum = 0u, kNodesSum = 1u, kWorkSums = 2u;
+// The samples this dispatch decides (dpsv_method.cpp): kEverySample, each by the careful
+// traversal; kFilterPass, each by the float filter alone (filterVerdict()), those it cannot decide
+// listed in Careful; kCarefulPass, the listed ones by the careful traversal. The counters count a
+// sample's nodes in the pass that decides it.
+layout(constant_id = 3) const uint kPass = 0u;
+const uint kEverySample = 0u, kFilterPass = 1u, kCarefulPass = 2u;
 
 #define kWorkCountersBinding 8
 #include "dpsv_common.glslh"
 #include "dpsv_nodes.glslh"
 #include "mask_values.glslh"
 #include "work_counters.glslh"
+
+// The samples the float filter left to the careful traversal: their pixels (x | y << 16), and the
+// work groups of 64 that take them (a VkDispatchIndirectCommand).
+layout(set = 0, binding = 10, std430) buffer Careful {
+  uint carefulCount;
+  uint carefulGroups[3];  // not a uvec3, which std430 aligns to 16 bytes
+  uint carefulPixels[];
+};
 
 // Children of a node, in their order: an edge node's intersection child (0), outside child (1)
 // and inside node (2); a capping node's front child (0).
@@ -98,7 +118,7 @@ Node nodeAt(uint id) {
 // Whether the sample's ray, at plane values within [low, high], may cross edge node n's plane
 // within the crossing range of its intersection child: the quotients by the sample's depth, whose
 // exact value lies in [nearestDepth, sampleDepth] (1e-4: the rounding of the quotients).
-bool crossesWithin(Node n, float low, float high) {
+bool crossesWithin(uvec2 range, float low, float high) {
   bool point = pc.light.w != 0.0;
   if (point && !(nearestDepth > 0.0)) return true;
   float near = point ? nearestDepth : 1.0, far = point ? sampleDepth : 1.0;
@@ -106,7 +126,7 @@ bool crossesWithin(Node n, float low, float high) {
   high = high > 0.0 ? high / near : high / far;
   low -= 1e-4 * abs(low);
   high += 1e-4 * abs(high);
-  return !(high < -uintBitsToFloat(n.range.x) || low > uintBitsToFloat(n.range.y));
+  return !(high < -uintBitsToFloat(range.x) || low > uintBitsToFloat(range.y));
 }
 
 // Bit kSurelyInside of visitedKinds(): the box is beyond the bound inside the edge node's plane.
@@ -120,7 +140,7 @@ uint visitedKinds(Node n) {
   float high = planeValue(n.plane, highCorner(n.plane, boxLo, boxHi));
   uint kinds = (high < -n.bound ? 0u : 4u) | (low > n.bound ? kSurelyInside : 0u);
   if (!(low > n.bound) && n.children.y != kEmpty) kinds |= 2u;
-  if (n.children.x != kEmpty && crossesWithin(n, low - n.bound, high + n.bound)) kinds |= 1u;
+  if (n.children.x != kEmpty && crossesWithin(n.range, low - n.bound, high + n.bound)) kinds |= 1u;
   return kinds;
 }
 
@@ -361,6 +381,57 @@ uint coherentVerdict(bool has) {
   return verdict;
 }
 
+// filterVerdict(): the sample is shadowed, lit, or left to the careful traversal.
+const uint kFilterCareful = 3u;
+
+// The careful traversal's stack traversal (verdictUnder() from the root) with its float tests
+// alone: it visits the same nodes in the same order and stops at the first triangle whose frustum
+// holds the box. A triangle the box straddles (not the sample's own) would wait for its exact
+// decision there; here it leaves the sample to the careful traversal, unless one met later holds
+// the box (shadowed either way; with kCountWork left to it too, whose count may stop sooner). So
+// does a record entered without room on the stack for its children, where the careful traversal
+// would go on stacklessly.
+uint filterVerdict() {
+  uint stack[kStackSize > 0 ? kStackSize : 1];
+  int top = 0;
+  uint root = tree[pc.triangleCount].slots[0];
+  if (root == kEmpty) return kLit;
+  uint id = kNodesPerRecord * root;
+  bool doubt = false;
+  while (true) {
+    if (top > kStackSize - kRecordChildren) return kFilterCareful;
+    bool edgesInside = true;  // vacuous at the record's first edge node
+    for (uint k = 0u; k < kNodesPerRecord; ++k, ++id) {
+      if (kCountWork) ++enteredNodes;
+      uvec4 t1 = imageLoad(nodes, nodeTexel(id, 1u));
+      if (sampleDepth < uintBitsToFloat(t1.w)) break;
+      vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(id, 0u)));
+      uvec2 children = imageLoad(nodes, nodeTexel(id, 2u)).xy;
+      float bound = uintBitsToFloat(t1.x);
+      float low = planeValue(plane, lowCorner(plane, boxLo, boxHi));
+      float high = planeValue(plane, highCorner(plane, boxLo, boxHi));
+      if (k == 3u) {
+        if (!(high < -bound)) {
+          if (edgesInside && low > bound) {
+            if (kCountWork && doubt) return kFilterCareful;
+            return kShadow;
+          }
+          if (id / kNodesPerRecord != ownTriangle) doubt = true;
+        }
+        if (children.x != kEmpty) stack[top++] = children.x;
+        break;
+      }
+      if (children.x != kEmpty && crossesWithin(uvec2(t1.yz), low - bound, high + bound)) stack[top++] = children.x;
+      if (!(low > bound) && children.y != kEmpty) stack[top++] = children.y;
+      if (high < -bound) break;
+      edgesInside = edgesInside && low > bound;
+    }
+    if (top == 0) break;
+    id = stack[--top];
+  }
+  return doubt ? kFilterCareful : kLit;
+}
+
 // The pixel of this invocation: a work group takes an 8x8 tile, its invocations in Morton order,
 // so that a subgroup of any power-of-two width up to 64 takes a compact block (8 lanes: 4x2),
 // whose samples visit more of the same nodes than a row's.
@@ -370,31 +441,63 @@ ivec2 tilePixel() {
   return ivec2(8u * gl_WorkGroupID.xy + inTile);
 }
 
+// The sample at `pixel`: its position and the bounds the traversal tests.
+void loadSample(ivec2 pixel, uint own) {
+  position = imageLoad(positions, pixel);
+  ownTriangle = own;
+  sampleBounds(position, boxLo, boxHi);
+  sampleDepth = sampleLightDepth(position);
+  float move = 1.74 * position.w * (pc.light.w != 0.0 ? pc.light.w : 1.0);
+  nearestDepth = position.w <= 3.4e38 ? lightDepth(position.xyz) - move - pc.depthMargin : 0.0;
+}
+
+// Lists the samples `careful` for the careful pass, a subgroup's at once.
+void listCareful(bool careful, ivec2 pixel) {
+  uvec4 ballot = subgroupBallot(careful);
+  uint total = subgroupBallotBitCount(ballot);
+  if (total == 0u) return;
+  uint first = 0u;
+  if (subgroupElect()) {
+    first = atomicAdd(carefulCount, total);
+    atomicMax(carefulGroups[0], (first + total + 63u) / 64u);
+    carefulGroups[1] = 1u;
+    carefulGroups[2] = 1u;
+  }
+  first = subgroupBroadcastFirst(first);
+  if (careful) carefulPixels[first + subgroupBallotExclusiveBitCount(ballot)] = uint(pixel.x) | uint(pixel.y) << 16u;
+}
+
 void main() {
-  ivec2 pixel = tilePixel();
-  bool inside = all(lessThan(uvec2(pixel), pc.size));
+  ivec2 pixel;
+  bool inside;
+  if (kPass == kCarefulPass) {
+    uint i = gl_GlobalInvocationID.x;
+    inside = i < carefulCount;
+    uint listed = inside ? carefulPixels[i] : 0u;
+    pixel = ivec2(listed & 0xffffu, listed >> 16u);
+  } else {
+    pixel = tilePixel();
+    inside = all(lessThan(uvec2(pixel), pc.size));
+  }
   uint own = inside ? imageLoad(triangles, pixel).r : kNoHit;
   bool has = own != kNoHit;
-  if (has) {
-    position = imageLoad(positions, pixel);
-    ownTriangle = own;
-    sampleBounds(position, boxLo, boxHi);
-    sampleDepth = sampleLightDepth(position);
-    float move = 1.74 * position.w * (pc.light.w != 0.0 ? pc.light.w : 1.0);
-    nearestDepth = position.w <= 3.4e38 ? lightDepth(position.xyz) - move - pc.depthMargin : 0.0;
-  }
+  if (has) loadSample(pixel, own);
   uint verdict = kLit;
-  if (kCoherent && kStackSize > 0) verdict = coherentVerdict(has);
-  else {
-    uint root = tree[pc.triangleCount].slots[0];
-    if (has && root != kEmpty) verdict = verdictUnder(kNodesPerRecord * root);
-  }
-  if (kCountWork && has) {
+  uint root = tree[pc.triangleCount].slots[0];
+  if (kPass == kFilterPass) {
+    if (has) verdict = filterVerdict();
+  } else if (kCoherent && kStackSize > 0)
+    verdict = coherentVerdict(has);
+  else if (has && root != kEmpty)
+    verdict = verdictUnder(kNodesPerRecord * root);
+  bool careful = verdict == kFilterCareful;
+  if (kPass == kFilterPass) listCareful(careful, pixel);
+  if (kCountWork && has && !careful) {
     countWork(kSamplesSum, 1u);
     countWork(kNodesSum, enteredNodes);
     countSampleWork(kWorkSums, 0u, enteredNodes);
   }
-  if (inside)
+  if (inside && !careful)
     imageStore(mask, ivec3(pixel, pc.maskLayer),
                vec4(verdict == kShadow ? kMaskShadow : (verdict == kDoubt ? kMaskDoubt : kMaskLit)));
 }
