@@ -24,8 +24,9 @@
 // The stack traversal of each sample alone takes two passes (kPass): the float filter
 // (filterVerdict()), the same visits with nothing of the exact decisions, the list or the climb in
 // its loop, decides the samples that no straddled triangle leaves in doubt; the careful traversal
-// (verdictUnder()) takes the others, fewer than one in ten (docs/PERFORMANCE.md). On lavapipe the
-// careful one's state spills to the stack at every visit; the filter's fits in registers.
+// (verdictUnder()) takes the others, about 1% on the anchor scene. lavapipe makes the careful
+// traversal 17,045 x86 instructions, 4,431 of them naming the stack, the filter 1,952 and 339
+// (docs/PERFORMANCE.md).
 //
 // Stack, stackless and hybrid traversals (Mora et al. 2016) visit the same nodes in other orders:
 // a node whose children all fit on the stack hands them over to it (each a subtree done alone);
