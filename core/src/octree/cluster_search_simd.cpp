@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "cluster_kernels.hpp"
+#include "silhouette/edge_plane_multiplicities-inl.h"
 #include "sombra/octree/edge_clusters.hpp"
 #include "sombra/silhouette/edge_planes.hpp"
 
@@ -87,7 +88,6 @@ uint32_t StreamClusters(const float* planes, const uint32_t* ids, const float* b
   const size_t n = hn::Lanes(df);
   const auto lx = hn::Set(df, light[0]), ly = hn::Set(df, light[1]);
   const auto lz = hn::Set(df, light[2]), lw = hn::Set(df, light[3]);
-  const auto zero = hn::Zero(df);
   const size_t floatsPerBlock = size_t{slotCount} * 4 * kLanes;
   const size_t floatsPerCluster = kBlocks * floatsPerBlock;
   HWY_ALIGN uint32_t foundIds[kMaxLanes];
@@ -127,17 +127,7 @@ uint32_t StreamClusters(const float* planes, const uint32_t* ids, const float* b
       if (skip >> b & 1) continue;
       const float* block = clusterPlanes + b * floatsPerBlock;
       for (size_t g = 0; g < kLanes; g += n) {
-        auto m = hn::Zero(di);
-        for (uint32_t s = 0; s < slotCount; ++s) {
-          const float* slot = block + size_t{s} * 4 * kLanes + g;
-          auto dot = hn::Mul(hn::Load(df, slot), lx);
-          dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + kLanes), ly));
-          dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + 2 * kLanes), lz));
-          dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + 3 * kLanes), lw));
-          // A true mask lane is all ones, i.e. -1.
-          m = hn::Sub(m, hn::VecFromMask(di, hn::RebindMask(di, hn::Gt(dot, zero))));
-          m = hn::Add(m, hn::VecFromMask(di, hn::RebindMask(di, hn::Lt(dot, zero))));
-        }
+        const auto m = edge_planes::HWY_NAMESPACE::BlockMultiplicities(df, di, block, g, slotCount, lx, ly, lz, lw);
         const auto silhouette = hn::Ne(m, hn::Zero(di));
         if (hn::AllFalse(di, silhouette)) continue;
         // Compressed in registers and stored whole: a compressing store is microcoded on some CPUs

@@ -9,6 +9,7 @@
 #include <hwy/highway.h>
 
 #include "kernels.hpp"
+#include "silhouette/edge_plane_multiplicities-inl.h"
 #include "sombra/silhouette/extractor.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -24,23 +25,12 @@ size_t ReferenceEdgeBlocks(const float* planes, size_t floatsPerBlock, uint32_t 
   const size_t n = hn::Lanes(df);
   const auto lx = hn::Set(df, light[0]), ly = hn::Set(df, light[1]);
   const auto lz = hn::Set(df, light[2]), lw = hn::Set(df, light[3]);
-  const auto zero = hn::Zero(df);
   const auto multiplicityBits = hn::Set(du, (1u << bpm) - 1u);
   uint32_t* const begin = out;
   for (size_t b = firstBlock; b < lastBlock; ++b) {
     const float* block = planes + b * floatsPerBlock;
     for (size_t g = 0; g < kLanes; g += n) {
-      auto m = hn::Zero(di);
-      for (uint32_t s = 0; s < slotCount; ++s) {
-        const float* slot = block + size_t{s} * 4 * kLanes + g;
-        auto dot = hn::Mul(hn::Load(df, slot), lx);
-        dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + kLanes), ly));
-        dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + 2 * kLanes), lz));
-        dot = hn::Add(dot, hn::Mul(hn::Load(df, slot + 3 * kLanes), lw));
-        // A true mask lane is all ones, i.e. -1.
-        m = hn::Sub(m, hn::VecFromMask(di, hn::RebindMask(di, hn::Gt(dot, zero))));
-        m = hn::Add(m, hn::VecFromMask(di, hn::RebindMask(di, hn::Lt(dot, zero))));
-      }
+      const auto m = edge_planes::HWY_NAMESPACE::BlockMultiplicities(df, di, block, g, slotCount, lx, ly, lz, lw);
       const auto silhouette = hn::RebindMask(du, hn::Ne(m, hn::Zero(di)));
       if (hn::AllFalse(du, silhouette)) continue;
       const auto ids = hn::Iota(du, static_cast<uint32_t>(b * kLanes + g));
