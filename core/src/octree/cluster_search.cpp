@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,9 +34,7 @@ size_t planeFloats(uint32_t bounded, uint32_t others, uint32_t otherSlots) {
 
 ClusterExtractor::ClusterExtractor(const EdgeAdjacency& adjacency)
     : adjacency_(adjacency), bitsPerMultiplicity_(sombra::bitsPerMultiplicity(adjacency.maxOppositeVertices)) {
-  if (adjacency.instanceCount() > encodableInstances(bitsPerMultiplicity_))
-    throw std::length_error(std::to_string(adjacency.instanceCount()) + " edge instances do not fit 32-bit IDs with " +
-                            std::to_string(bitsPerMultiplicity_) + " multiplicity bits");
+  checkEncodableInstances(adjacency.instanceCount(), bitsPerMultiplicity_);
   const EdgeClusterLayout layout = buildEdgeClusters(adjacency);
   clusterCount_ = layout.clusterCount();
   boundedClusters_ = layout.boundedClusters;
@@ -65,13 +62,7 @@ ClusterExtractor::ClusterExtractor(const EdgeAdjacency& adjacency)
         const uint32_t i = word == EdgeClusterLayout::kNoInstance ? 0 : EdgeClusterLayout::instanceOf(word);
         ids_[size_t{c} * kClusterSize + k] = i;
         if (word == EdgeClusterLayout::kNoInstance) continue;
-        float* block = cluster + k / kLanes * (size_t{slotCount} * 4 * kLanes) + k % kLanes;
-        const uint32_t first = adjacency.instanceFirstOpposite[i];
-        for (uint32_t o = first; o < adjacency.instanceFirstOpposite[i + 1]; ++o) {
-          const glm::vec4& p = adjacency.trianglePlanes[adjacency.oppositeTriangle[o]];
-          const glm::vec4 plane = adjacency.oppositeOrder[o] > 0 ? p : -p;
-          for (int j = 0; j < 4; ++j) block[(size_t{o - first} * 4 + j) * kLanes] = plane[j];
-        }
+        storeInstancePlanes(adjacency, i, cluster + k / kLanes * (size_t{slotCount} * 4 * kLanes), k % kLanes);
       }
     }
   });
@@ -119,9 +110,7 @@ Silhouette ClusterExtractor::extract(const glm::vec4& light, ClusterCounts* coun
 }
 
 void ClusterExtractor::extract(const glm::vec4& light, Silhouette& out, ClusterCounts* counts) const {
-  if (!std::isfinite(light.x) || !std::isfinite(light.y) || !std::isfinite(light.z) || !std::isfinite(light.w) ||
-      light.w < 0.0f)
-    throw std::invalid_argument("the light must be finite with w >= 0");
+  checkSilhouetteLight(light);
   thread_local std::vector<uint32_t> kept;
   thread_local AscendingEdges edges;
   if (kept.size() < boundedClusters_ + kVectorSlack) kept.resize(boundedClusters_ + kVectorSlack);

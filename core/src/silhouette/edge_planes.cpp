@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <string>
 
 #include <tbb/parallel_for.h>
 
 #include "sombra/silhouette/encoding.hpp"
+#include "sombra/silhouette/silhouette.hpp"
 
 namespace sombra {
 
@@ -19,14 +19,22 @@ uint32_t maxOppositesPerInstance(const EdgeAdjacency& adj) {
   return slots;
 }
 
+void storeInstancePlanes(const EdgeAdjacency& adj, uint32_t instance, float* block, uint32_t lane) {
+  const uint32_t first = adj.instanceFirstOpposite[instance];
+  for (uint32_t k = first; k < adj.instanceFirstOpposite[instance + 1]; ++k) {
+    const glm::vec4& p = adj.trianglePlanes[adj.oppositeTriangle[k]];
+    const glm::vec4 plane = adj.oppositeOrder[k] > 0 ? p : -p;
+    float* slot = block + size_t{k - first} * 4 * EdgePlanes::kLanes + lane;
+    for (int c = 0; c < 4; ++c) slot[c * EdgePlanes::kLanes] = plane[c];
+  }
+}
+
 EdgePlanes::EdgePlanes(const EdgeAdjacency& adj)
     : instanceCount_(adj.instanceCount()),
       blockCount_((size_t{adj.instanceCount()} + kLanes - 1) / kLanes),
       slotCount_(maxOppositesPerInstance(adj)),
       bitsPerMultiplicity_(sombra::bitsPerMultiplicity(adj.maxOppositeVertices)) {
-  if (instanceCount_ > encodableInstances(bitsPerMultiplicity_))
-    throw std::length_error(std::to_string(instanceCount_) + " edge instances do not fit 32-bit IDs with " +
-                            std::to_string(bitsPerMultiplicity_) + " multiplicity bits");
+  checkEncodableInstances(instanceCount_, bitsPerMultiplicity_);
   if (blockCount_ == 0) return;
   data_ = hwy::AllocateAligned<float>(blockCount_ * floatsPerBlock());
   if (!data_) throw std::bad_alloc();
@@ -38,13 +46,7 @@ EdgePlanes::EdgePlanes(const EdgeAdjacency& adj)
       for (uint32_t lane = 0; lane < kLanes; ++lane) {
         const size_t i = b * kLanes + lane;
         if (i >= instanceCount_) break;
-        const uint32_t first = adj.instanceFirstOpposite[i];
-        for (uint32_t k = first; k < adj.instanceFirstOpposite[i + 1]; ++k) {
-          const glm::vec4& p = adj.trianglePlanes[adj.oppositeTriangle[k]];
-          const glm::vec4 plane = adj.oppositeOrder[k] > 0 ? p : -p;
-          float* slot = block + size_t{k - first} * 4 * kLanes + lane;
-          for (int c = 0; c < 4; ++c) slot[c * kLanes] = plane[c];
-        }
+        storeInstancePlanes(adj, uint32_t(i), block, lane);
       }
     }
   });

@@ -1,7 +1,6 @@
 #include "sombra/silhouette/extractor.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -22,9 +21,7 @@ constexpr size_t kChunkBlocks = 1024;
 
 SilhouetteExtractor::SilhouetteExtractor(const EdgeAdjacency& adjacency) : adjacency_(adjacency) {
   result_.bitsPerMultiplicity = bitsPerMultiplicity(adjacency.maxOppositeVertices);
-  if (adjacency.instanceCount() > encodableInstances(result_.bitsPerMultiplicity))
-    throw std::length_error(std::to_string(adjacency.instanceCount()) + " edge instances do not fit 32-bit IDs with " +
-                            std::to_string(result_.bitsPerMultiplicity) + " multiplicity bits");
+  checkEncodableInstances(adjacency.instanceCount(), result_.bitsPerMultiplicity);
 }
 
 SilhouetteExtractor::~SilhouetteExtractor() = default;
@@ -36,9 +33,7 @@ const EdgePlanes& SilhouetteExtractor::planes() {
 
 const Silhouette& SilhouetteExtractor::extract(const glm::vec4& light, MultiplicityAlgorithm algorithm,
                                                SilhouetteKernel kernel) {
-  if (!std::isfinite(light.x) || !std::isfinite(light.y) || !std::isfinite(light.z) || !std::isfinite(light.w) ||
-      light.w < 0.0f)
-    throw std::invalid_argument("the light must be finite with w >= 0");
+  checkSilhouetteLight(light);
   if (algorithm != MultiplicityAlgorithm::ReferenceEdge && kernel != SilhouetteKernel::Scalar)
     throw std::invalid_argument(std::string("the ") + toString(algorithm) + " algorithm has no " +
                                 toString(kernel) + " kernel (only scalar)");

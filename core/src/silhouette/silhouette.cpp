@@ -1,5 +1,10 @@
 #include "sombra/silhouette/silhouette.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sombra/silhouette/encoding.hpp"
 #include "sombra/silhouette/extractor.hpp"
 #include "sombra/util/error.hpp"
 
@@ -9,6 +14,18 @@ Silhouette extractSilhouette(const EdgeAdjacency& adjacency, const glm::vec4& li
                              MultiplicityAlgorithm algorithm, SilhouetteKernel kernel) {
   SilhouetteExtractor extractor(adjacency);
   return extractor.extract(light, algorithm, kernel);
+}
+
+void checkSilhouetteLight(const glm::vec4& light) {
+  if (!std::isfinite(light.x) || !std::isfinite(light.y) || !std::isfinite(light.z) || !std::isfinite(light.w) ||
+      light.w < 0.0f)
+    throw std::invalid_argument("the light must be finite with w >= 0");
+}
+
+void checkEncodableInstances(uint64_t instances, uint32_t bitsPerMultiplicity) {
+  if (instances > encodableInstances(bitsPerMultiplicity))
+    throw std::length_error(std::to_string(instances) + " edge instances do not fit 32-bit IDs with " +
+                            std::to_string(bitsPerMultiplicity) + " multiplicity bits");
 }
 
 MultiplicityAlgorithm parseAlgorithm(const std::string& name) {

@@ -19,6 +19,11 @@ namespace sombra {
 // The largest opposite-vertex count of any instance: the slots a plane block needs.
 uint32_t maxOppositesPerInstance(const EdgeAdjacency& adjacency);
 
+// Writes the slot planes of `instance` into lane `lane` of the plane block at `block` (the layout
+// above; its slots must be at least the instance's opposites). Shared by EdgePlanes and the edge
+// clusters' copy of the planes (sombra/octree/cluster_search.hpp), so both hold the same bits.
+void storeInstancePlanes(const EdgeAdjacency& adjacency, uint32_t instance, float* block, uint32_t lane);
+
 class EdgePlanes {
  public:
   static constexpr uint32_t kLanes = 16;

@@ -33,6 +33,13 @@ Silhouette extractSilhouette(const EdgeAdjacency& adjacency, const glm::vec4& li
                              MultiplicityAlgorithm algorithm = MultiplicityAlgorithm::ReferenceEdge,
                              SilhouetteKernel kernel = SilhouetteKernel::Threads);
 
+// What every silhouette search checks first. Throws std::invalid_argument for a light that is not
+// finite or has w < 0.
+void checkSilhouetteLight(const glm::vec4& light);
+// Throws std::length_error where `instances` edge instance IDs do not fit the Alg. 14 encoding
+// beside `bitsPerMultiplicity` bits (encodableInstances()).
+void checkEncodableInstances(uint64_t instances, uint32_t bitsPerMultiplicity);
+
 MultiplicityAlgorithm parseAlgorithm(const std::string& name);  // naive | robust3 | reference-edge
 SilhouetteKernel parseKernel(const std::string& name);          // scalar | simd | threads | opencl
 const char* toString(MultiplicityAlgorithm algorithm);
