@@ -55,6 +55,13 @@ sombra_embed_shader(probe_shaders ${CMAKE_CURRENT_SOURCE_DIR}/gpu/exact_orientat
                     exact_orientation_probe_comp comp)
 target_sources(gpu_exact_orientation_test PRIVATE ${probe_shaders})
 target_include_directories(gpu_exact_orientation_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
+# White-box: the context's shared compute pipelines, through a probe shader of its own and the
+# exact sign's.
+set(shared_pipeline_shaders)
+sombra_embed_shader(shared_pipeline_shaders ${CMAKE_CURRENT_SOURCE_DIR}/gpu/shared_pipeline_probe.comp.glsl
+                    shared_pipeline_probe_comp comp)
+target_sources(gpu_shared_pipelines_test PRIVATE ${shared_pipeline_shaders} ${probe_shaders})
+target_include_directories(gpu_shared_pipelines_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 # White-box: the context's memory pool itself (gpu/src).
 target_include_directories(gpu_memory_pool_test PRIVATE ${CMAKE_SOURCE_DIR}/gpu/src)
 sombra_tests(view sombra_viewer)

@@ -143,6 +143,7 @@ MethodRendering MethodRunner::render(const std::string& method, const Scene& sce
                           {"memory_block_bytes", statistics.memoryBlockBytes},
                           {"pipelines_created", statistics.pipelinesCreated},
                           {"pipeline_cache_hits", statistics.pipelineCacheHits},
+                          {"pipelines_shared", statistics.pipelinesShared},
                           {"pipeline_cache_file", statistics.pipelineCacheFile},
                           {"pipeline_cache_loaded", statistics.pipelineCacheLoaded}};
   }

@@ -2,12 +2,9 @@
 
 namespace sombra::gpu {
 
-vk::raii::Pipeline ComputeBindings::pipeline(const Context& context, const std::vector<uint32_t>& spirv,
-                                             const vk::SpecializationInfo* specialization) const {
-  const vk::raii::ShaderModule shader = context.shaderModule(spirv);
-  return context.createPipeline(vk::ComputePipelineCreateInfo(
-      {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader, "main", specialization),
-      *layout));
+SharedPipeline ComputeBindings::pipeline(const Context& context, const std::vector<uint32_t>& spirv,
+                                         const vk::SpecializationInfo* specialization) const {
+  return context.sharedComputePipeline(spirv, specialization, *layout, layoutKey);
 }
 
 namespace {
@@ -30,6 +27,11 @@ ComputeBindings computeLayout(const Context& context, const std::vector<vk::Desc
   const vk::PushConstantRange push(stages, 0, pushBytes);
   const vk::DescriptorSetLayout setLayout = *b.setLayout;
   b.layout = vk::raii::PipelineLayout(device, vk::PipelineLayoutCreateInfo({}, setLayout, push));
+  const auto append = [&b](const void* bytes, size_t size) { b.layoutKey.append(static_cast<const char*>(bytes), size); };
+  const VkShaderStageFlags stageBits = VkShaderStageFlags(stages);
+  append(&pushBytes, sizeof pushBytes);
+  append(&stageBits, sizeof stageBits);
+  append(types.data(), types.size() * sizeof(vk::DescriptorType));
   return b;
 }
 

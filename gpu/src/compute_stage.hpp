@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -15,7 +16,7 @@ struct ComputeStage {
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet set{nullptr};
   vk::raii::PipelineLayout layout{nullptr};
-  vk::raii::Pipeline pipeline{nullptr};
+  SharedPipeline pipeline{nullptr};
 
   // Binds the pipeline and its set, pushes `constants` and dispatches `groups` work groups,
   // split into rows (dispatchRows()); shaders index them with linear_invocation.glslh and skip
@@ -62,10 +63,15 @@ struct ComputeBindings {
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet set{nullptr};
   vk::raii::PipelineLayout layout{nullptr};
+  // The layout's definition (descriptor types, push constant bytes, stages) as bytes: equal keys,
+  // identically defined layouts.
+  std::string layoutKey;
 
-  // A compute pipeline of `spirv` (entry point "main") over this layout; `specialization` may be null.
-  vk::raii::Pipeline pipeline(const Context& context, const std::vector<uint32_t>& spirv,
-                              const vk::SpecializationInfo* specialization = nullptr) const;
+  // The compute pipeline of `spirv` (entry point "main") over this layout; `specialization` may be
+  // null. Shared with every earlier stage of the context that made it from the same shader,
+  // constants and layout definition (Context::sharedComputePipeline()).
+  SharedPipeline pipeline(const Context& context, const std::vector<uint32_t>& spirv,
+                          const vk::SpecializationInfo* specialization = nullptr) const;
 };
 
 // `stages`: the shader stages that see the set and the push constants (ofts' rasterization path

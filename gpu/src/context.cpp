@@ -198,6 +198,7 @@ Context::~Context() {
 
 void Context::releaseExternal() {
   // The caller's instance and device stay: destroy what sombra made on them, then let go.
+  sharedPipelines_.clear();
   pipelineCache_.reset();
   memory_.reset();
   pool_.clear();
@@ -331,6 +332,32 @@ vk::raii::Pipeline Context::createPipelineWithFeedback(Info info) const {
   using Flag = vk::PipelineCreationFeedbackFlagBits;
   if ((feedback.flags & Flag::eValid) && (feedback.flags & Flag::eApplicationPipelineCacheHit)) ++pipelineCacheHits_;
   return pipeline;
+}
+
+SharedPipeline Context::sharedComputePipeline(const std::vector<uint32_t>& spirv,
+                                             const vk::SpecializationInfo* specialization, vk::PipelineLayout layout,
+                                             const std::string& layoutKey) const {
+  std::string key = layoutKey;
+  const auto append = [&key](const void* bytes, size_t size) { key.append(static_cast<const char*>(bytes), size); };
+  const uint64_t entries = specialization ? specialization->mapEntryCount : 0;
+  const uint64_t dataBytes = specialization ? specialization->dataSize : 0;
+  append(&entries, sizeof entries);
+  append(&dataBytes, sizeof dataBytes);
+  if (specialization) {
+    append(specialization->pMapEntries, entries * sizeof(VkSpecializationMapEntry));
+    append(specialization->pData, dataBytes);
+  }
+  append(spirv.data(), spirv.size() * sizeof(uint32_t));
+  if (const auto made = sharedPipelines_.find(key); made != sharedPipelines_.end()) {
+    ++pipelinesShared_;
+    return SharedPipeline(made->second);
+  }
+  const vk::raii::ShaderModule shader = shaderModule(spirv);
+  auto pipeline = std::make_shared<const vk::raii::Pipeline>(createPipeline(vk::ComputePipelineCreateInfo(
+      {}, vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader, "main", specialization),
+      layout)));
+  sharedPipelines_.emplace(std::move(key), pipeline);
+  return SharedPipeline(std::move(pipeline));
 }
 
 vk::raii::Pipeline Context::createPipeline(const vk::ComputePipelineCreateInfo& info) const {

@@ -3,9 +3,11 @@
 // images, pipelines (through the pipeline cache), one-time command submission and the features the
 // device offers.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <vulkan/vulkan_raii.hpp>
@@ -59,6 +61,18 @@ struct Image {
 
 enum class Memory { DeviceLocal, HostVisible };
 
+// A pipeline that several owners may hold (Context::sharedComputePipeline()); like the context's
+// other objects it must not outlive the context. `*p` is the handle (null when empty).
+class SharedPipeline {
+ public:
+  SharedPipeline(std::nullptr_t = nullptr) {}
+  explicit SharedPipeline(std::shared_ptr<const vk::raii::Pipeline> pipeline) : pipeline_(std::move(pipeline)) {}
+  vk::Pipeline operator*() const { return pipeline_ ? vk::Pipeline(**pipeline_) : vk::Pipeline(); }
+
+ private:
+  std::shared_ptr<const vk::raii::Pipeline> pipeline_;
+};
+
 // Threading: one thread at a time (ExternalDevice's contract); the memory pool, the pipeline cache
 // and the counters are not synchronized.
 class Context {
@@ -98,10 +112,22 @@ class Context {
   // pipelines made while their method was set up, never with one made while recording.
   vk::raii::Pipeline createPipeline(const vk::ComputePipelineCreateInfo& info) const;
   vk::raii::Pipeline createPipeline(const vk::GraphicsPipelineCreateInfo& info) const;
-  // Pipelines made so far, and how many of them the driver found in the pipeline cache
-  // (VkPipelineCreationFeedback; 0 where the driver does not say).
+  // The compute pipeline of `spirv` (entry point "main") with `specialization` (may be null) over
+  // `layout`, which `layoutKey` describes: the same key for every identically defined layout, a
+  // different one for any other. Made once per context and handed out again for the same shader,
+  // constants and key, and kept until the context goes: lavapipe spends seconds on a large shader
+  // each time it is made (its VkPipelineCache keeps nothing), and methods make the same
+  // pipelines scene after scene. Vulkan binds a pipeline with any layout identically defined to
+  // the one it was made with (compatible for every set and the push constants), and maintenance4
+  // lets that one be destroyed first.
+  SharedPipeline sharedComputePipeline(const std::vector<uint32_t>& spirv, const vk::SpecializationInfo* specialization,
+                                       vk::PipelineLayout layout, const std::string& layoutKey) const;
+  // Pipelines made so far, how many of them the driver found in the pipeline cache
+  // (VkPipelineCreationFeedback; 0 where the driver does not say), and how many times
+  // sharedComputePipeline() handed out one made before instead.
   uint64_t pipelinesCreated() const { return pipelinesCreated_; }
   uint64_t pipelineCacheHits() const { return pipelineCacheHits_; }
+  uint64_t pipelinesShared() const { return pipelinesShared_; }
   const PipelineCache& pipelineCache() const { return *pipelineCache_; }
   const MemoryPool& memoryPool() const { return *memory_; }
   // Records with `record` into a fresh command buffer, submits it and waits for it.
@@ -156,8 +182,12 @@ class Context {
   // Made once the device is (finishSetup), gone before it; pointers, as const functions allocate.
   std::unique_ptr<MemoryPool> memory_;
   std::unique_ptr<PipelineCache> pipelineCache_;
+  // sharedComputePipeline()'s, by the bytes of the layout key, the constants and the shader; gone
+  // before the device.
+  mutable std::unordered_map<std::string, std::shared_ptr<const vk::raii::Pipeline>> sharedPipelines_;
   mutable uint64_t pipelinesCreated_ = 0;
   mutable uint64_t pipelineCacheHits_ = 0;
+  mutable uint64_t pipelinesShared_ = 0;
   DeviceFeatures features_;
   std::string name_;
   float timestampPeriod_ = 1.0f;

@@ -724,6 +724,7 @@ DeviceStatistics Renderer::deviceStatistics() const {
   s.memoryBlockBytes = context.memoryPool().blockBytes();
   s.pipelinesCreated = context.pipelinesCreated();
   s.pipelineCacheHits = context.pipelineCacheHits();
+  s.pipelinesShared = context.pipelinesShared();
   s.pipelineCacheFile = context.pipelineCache().file().string();
   s.pipelineCacheLoaded = context.pipelineCache().loaded();
   return s;

@@ -71,7 +71,7 @@ class GBufferPass {
   vk::raii::PipelineLayout layout_{nullptr};
   vk::raii::Pipeline pipeline_{nullptr};
   ComputeBindings resolveBindings_;  // GBufferPlanes::Visibility: the resolve's set and layout
-  vk::raii::Pipeline resolve_{nullptr};
+  SharedPipeline resolve_{nullptr};
   // GBufferPlanes::Visibility: 3 vec4 per triangle (gbuffer_triangle_planes.comp.glsl) and the
   // stage that computes them with the context (positionsMoved()).
   Buffer trianglePlanes_;

@@ -82,7 +82,7 @@ class LightGrid {
   Image triangles_;
   ComputeStage bin_;
   ComputeBindings triangleBindings_;
-  vk::raii::Pipeline trianglePipeline_{nullptr};
+  SharedPipeline trianglePipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu

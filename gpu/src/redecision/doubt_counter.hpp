@@ -26,7 +26,7 @@ class DoubtCounter {
   const GBufferPass& gbuffer_;
   Buffer counts_;  // kFramesInFlight x lightCount, host visible
   ComputeBindings bindings_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  SharedPipeline pipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu

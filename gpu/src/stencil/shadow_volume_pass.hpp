@@ -220,7 +220,7 @@ class ShadowVolumePass {
   vk::raii::DescriptorPool countPool_{nullptr};
   vk::raii::DescriptorSet countSet_{nullptr};
   vk::raii::PipelineLayout countLayout_{nullptr};
-  vk::raii::Pipeline countPipeline_{nullptr};
+  SharedPipeline countPipeline_{nullptr};
   vk::raii::PipelineLayout incrementLayout_{nullptr};
   vk::raii::Pipeline incrementPipeline_{nullptr};
 };

@@ -63,7 +63,7 @@ class ViewSampleClusters {
   Buffer clusters_;
   Buffer pool_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  SharedPipeline pipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu

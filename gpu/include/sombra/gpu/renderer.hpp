@@ -258,6 +258,10 @@ struct DeviceStatistics {
   // how many of them the driver found in the pipeline cache (0 where it does not report it).
   uint64_t pipelinesCreated = 0;
   uint64_t pipelineCacheHits = 0;
+  // Times a method's set-up was handed a compute pipeline that an earlier one made from the same
+  // shader, constants and layout, instead of making it again: the renderer keeps each one it makes
+  // until it goes, since lavapipe takes seconds over a large shader every time.
+  uint64_t pipelinesShared = 0;
   // The pipeline cache's file (in $XDG_CACHE_HOME/sombra, else ~/.cache/sombra; one per device),
   // read when the renderer is made and written back when it is destroyed; empty with the
   // environment variable SOMBRA_PIPELINE_CACHE=off. A corrupt file or one of another device or

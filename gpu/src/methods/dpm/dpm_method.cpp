@@ -76,7 +76,7 @@ class DpmMethod final : public ShadowMethod {
   LightGrid grid_;
   WorkCounters counters_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  SharedPipeline pipeline_{nullptr};
 };
 
 }  // namespace

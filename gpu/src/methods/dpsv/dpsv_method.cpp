@@ -148,7 +148,7 @@ class DpsvMethod final : public ShadowMethod {
     const double unit = l.w != 0.0f ? double(l.w) : 1.0;
     constants.depthMargin = float(64.0 * std::numeric_limits<float>::epsilon() * (8.0 * unit * constants.scale + reach));
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
-    const auto run = [&](const vk::raii::Pipeline& pipeline) {
+    const auto run = [&](const SharedPipeline& pipeline) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
       cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
     };
@@ -240,7 +240,7 @@ class DpsvMethod final : public ShadowMethod {
   // dpsv_traverse.comp.glsl's kPass.
   static constexpr int32_t kEverySample = 0, kFilterPass = 1, kCarefulPass = 2;
 
-  vk::raii::Pipeline traversePipeline(int32_t pass) const {
+  SharedPipeline traversePipeline(int32_t pass) const {
     // Specialisation constants 0 to 3: the traversal's kStackSize, kCoherent, kCountWork and kPass
     // (dpsv_traverse.comp.glsl).
     const std::array<int32_t, 4> values = {stackSize_, int32_t(coherent_ ? VK_TRUE : VK_FALSE),
@@ -266,12 +266,12 @@ class DpsvMethod final : public ShadowMethod {
   Image nodes_;
   Buffer careful_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline frustaPipeline_{nullptr};
-  vk::raii::Pipeline buildPipeline_{nullptr};
-  vk::raii::Pipeline depthsPipeline_{nullptr};
-  vk::raii::Pipeline nodesPipeline_{nullptr};
-  vk::raii::Pipeline filterPipeline_{nullptr};
-  vk::raii::Pipeline traversePipeline_{nullptr};
+  SharedPipeline frustaPipeline_{nullptr};
+  SharedPipeline buildPipeline_{nullptr};
+  SharedPipeline depthsPipeline_{nullptr};
+  SharedPipeline nodesPipeline_{nullptr};
+  SharedPipeline filterPipeline_{nullptr};
+  SharedPipeline traversePipeline_{nullptr};
 };
 
 }  // namespace

@@ -233,7 +233,7 @@ class MetricTreeMethod final : public ShadowMethod {
   Image balls_;
   Image leafCorners_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline pipeline_{nullptr};
+  SharedPipeline pipeline_{nullptr};
 };
 
 }  // namespace

@@ -302,13 +302,13 @@ class OftsMethod final : public ShadowMethod {
   uint32_t tileCapacity_;
   Buffer tiles_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline heatPipeline_{nullptr};
-  vk::raii::Pipeline projectionsPipeline_{nullptr};
-  vk::raii::Pipeline samplesPipeline_{nullptr};
-  vk::raii::Pipeline traversePipeline_{nullptr};
-  vk::raii::Pipeline tilesPipeline_{nullptr};
-  vk::raii::Pipeline everyTrianglePipeline_{nullptr};
-  vk::raii::Pipeline resolvePipeline_{nullptr};
+  SharedPipeline heatPipeline_{nullptr};
+  SharedPipeline projectionsPipeline_{nullptr};
+  SharedPipeline samplesPipeline_{nullptr};
+  SharedPipeline traversePipeline_{nullptr};
+  SharedPipeline tilesPipeline_{nullptr};
+  SharedPipeline everyTrianglePipeline_{nullptr};
+  SharedPipeline resolvePipeline_{nullptr};
   std::optional<OftsRaster> raster_;
 };
 

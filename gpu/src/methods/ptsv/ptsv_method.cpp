@@ -245,7 +245,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
     constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *bindings_.layout, 0, *bindings_.set, {});
-    const auto run = [&](const vk::raii::Pipeline& pipeline) {
+    const auto run = [&](const SharedPipeline& pipeline) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
       cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
     };
@@ -347,10 +347,10 @@ class FrustumTraversalMethod final : public ShadowMethod {
   Buffer control_;
   Buffer marks_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline frustaPipeline_{nullptr};
-  vk::raii::Pipeline argsPipeline_{nullptr};
-  vk::raii::Pipeline traversePipeline_{nullptr};
-  vk::raii::Pipeline resolvePipeline_{nullptr};
+  SharedPipeline frustaPipeline_{nullptr};
+  SharedPipeline argsPipeline_{nullptr};
+  SharedPipeline traversePipeline_{nullptr};
+  SharedPipeline resolvePipeline_{nullptr};
 };
 
 }  // namespace
