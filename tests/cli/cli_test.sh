@@ -54,29 +54,17 @@ done
 if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
 if "$sombra" render default --method cssv --counting zfail --size 96x64 --out "$tmp/gpu_zfail" > /dev/null &&
    cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zfail/mask.png"; then pass; else fail "cssv --counting zfail mask differs"; fi
-# ptsv: the same mask whatever the branching factor of its hierarchy.
+# The per-sample methods' flags reach them from the command line: cptsv with its options is
+# ptsv's mask, and dpsv gives one mask in two processes. (That each option keeps the mask, in one
+# process, is GpuPtsv's, GpuCptsv's, GpuMtsv's and GpuDpsv's, and the option matrix's.)
 if "$sombra" render default --method ptsv --ptsv-branching 8 --size 96x64 --out "$tmp/ptsv8" > /dev/null &&
-   "$sombra" render default --method ptsv --ptsv-branching 64 --size 96x64 --out "$tmp/ptsv64" > /dev/null &&
-   cmp -s "$tmp/ptsv8/mask.png" "$tmp/ptsv64/mask.png"; then pass
-else fail "ptsv masks differ between --ptsv-branching 8 and 64"; fi
-# cptsv: ptsv's mask, with or without the memory reduction.
-if "$sombra" render default --method cptsv --cptsv-memory-reduction on --size 96x64 --out "$tmp/cptsv-on" > /dev/null &&
-   "$sombra" render default --method cptsv --cptsv-memory-reduction off --ptsv-branching 8 --size 96x64 --out "$tmp/cptsv-off" > /dev/null &&
-   cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-on/mask.png" && cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-off/mask.png"; then pass
-else fail "cptsv masks differ from ptsv's"; fi
-# mtsv: ptsv's mask too.
-if "$sombra" render default --method mtsv --size 96x64 --out "$tmp/mtsv" > /dev/null &&
-   cmp -s "$tmp/ptsv8/mask.png" "$tmp/mtsv/mask.png"; then pass
-else fail "mtsv mask differs from ptsv's"; fi
-# dpsv: one mask in two processes and with each traversal of its tree.
+   "$sombra" render default --method cptsv --cptsv-memory-reduction off --ptsv-branching 16 --size 96x64 --out "$tmp/cptsv-off" > /dev/null &&
+   cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-off/mask.png"; then pass
+else fail "cptsv's mask differs from ptsv's"; fi
 if "$sombra" render default --method dpsv --size 96x64 --out "$tmp/dpsv1" > /dev/null &&
-   "$sombra" render default --method dpsv --size 96x64 --out "$tmp/dpsv2" > /dev/null &&
-   "$sombra" render default --method dpsv --dpsv-traversal hybrid --size 96x64 --out "$tmp/dpsv-hybrid" > /dev/null &&
-   "$sombra" render default --method dpsv --dpsv-traversal stackless --size 96x64 --out "$tmp/dpsv-stackless" > /dev/null &&
-   "$sombra" render default --method dpsv --dpsv-coherent on --size 96x64 --out "$tmp/dpsv-coherent" > /dev/null &&
-   cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv2/mask.png" && cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-hybrid/mask.png" &&
-   cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-stackless/mask.png" && cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv-coherent/mask.png"; then pass
-else fail "dpsv masks differ between processes, traversals or --dpsv-coherent"; fi
+   "$sombra" render default --method dpsv --dpsv-traversal hybrid --size 96x64 --out "$tmp/dpsv2" > /dev/null &&
+   cmp -s "$tmp/dpsv1/mask.png" "$tmp/dpsv2/mask.png"; then pass
+else fail "dpsv masks differ between processes and traversals"; fi
 
 # Shadow maps render too, from every subcommand.
 for method in sm cube dpsm; do
