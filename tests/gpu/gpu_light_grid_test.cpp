@@ -183,8 +183,8 @@ TEST(GpuLightGrid, IdenticalInputsGiveIdenticalMasks) {
 // ofts' variants: the depth bound off and on, coverage by compute, by rasterization with
 // VK_EXT_conservative_rasterization (where the device has it) and by triangles enlarged in the
 // geometry shader (the device told to lack the extension), reprojection (threshold > 0) on a heat
-// map of kHeatSize texels per face, and a pool of poolNodes nodes (0: ofts' own sizing) that the
-// samples whose error boxes span several texels overflow.
+// map of kHeatSize texels per face in `rectangles` rectangles per face, and a pool of poolNodes
+// nodes (0: ofts' own sizing) that the samples whose error boxes span several texels overflow.
 struct OftsVariant {
   const char* name;
   bool depthBound;
@@ -192,6 +192,7 @@ struct OftsVariant {
   bool withoutExtension;
   uint32_t threshold = 0;
   uint64_t poolNodes = 0;
+  uint32_t rectangles = 1;
 };
 constexpr uint32_t kHeatSize = 16;
 const OftsVariant kOftsVariants[] = {{"compute, no depth bound", false, "compute", false},
@@ -222,6 +223,7 @@ gpu::MethodOptions ofts(const OftsVariant& v, uint32_t size) {
   options.lightGrid.oftsDepthBound = v.depthBound;
   gpu::setOptionValue(options, gpu::MethodOption::OftsCoverage, v.coverage);
   options.lightGrid.oftsReprojectionThreshold = v.threshold;
+  options.lightGrid.oftsReprojectionRectangles = v.rectangles;
   options.lightGrid.oftsHeatSize = kHeatSize;
   options.testHooks.oftsPoolNodes = v.poolNodes;
   return options;
@@ -284,6 +286,23 @@ TEST(GpuLightGrid, OftsCoverageIsReported) {
 TEST(GpuLightGrid, OftsVariantsGiveTheSameMask) { expectEveryTriangleMask(kOftsVariants); }
 
 TEST(GpuLightGrid, OftsReprojectionGivesTheSameMask) { expectEveryTriangleMask(kOftsReprojectionVariants); }
+
+// Several reprojected rectangles per face (threshold 1 on a 16² heat map: most of the 3 x 3 parts
+// of each face's rectangle hold texels over it), each sample in the first that holds it: the
+// every-triangle mask on random triangles, with point and directional lights.
+TEST(GpuLightGrid, OftsReprojectionRectanglesGiveTheSameMask) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const OftsVariant v{"reprojection 1, 9 rectangles", true, "compute", false, 1, 0, 9};
+  const Scene scene = enclosure(glm::vec3(0.3f, -0.2f, 0.1f), 300, 1);
+  for (const glm::vec4& light : {scene.light, glm::vec4(0.3f, 1.0f, 0.2f, 0.0f)}) {
+    SCOPED_TRACE(testing::Message() << "light w " << light.w);
+    const gpu::FrameView view{cameras()[0], {light}};
+    const gpu::Rendering all = renderer.render(scene, kSize, kSize, everyTriangle(), view);
+    EXPECT_GT(shadowedSamples(all), 0u);
+    EXPECT_EQ(renderer.render(scene, kSize, kSize, ofts(v, 64), view).masks.front(), all.masks.front());
+  }
+  test::expectNoValidationErrors(renderer);
+}
 
 // The rasterization path has no reprojected layer: the combination is refused, not run without it.
 TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnOptionError) {

@@ -72,12 +72,14 @@ struct Case {
 
 // Choices that only work together with a non-default value of another option: cpusv's naive and
 // robust3 algorithms have the scalar kernel alone; hssv's ID encoding is the octree's, which its
-// default hierarchy does not take for the matrix scenes' lights (outside the box, directional).
+// default hierarchy does not take for the matrix scenes' lights (outside the box, directional);
+// ofts' rectangles are reprojection's.
 const std::vector<Case>& combinedCases() {
   static const std::vector<Case> cases = {
       {"cpusv", {{"--algorithm", "naive"}, {"--kernel", "scalar"}}},
       {"cpusv", {{"--algorithm", "robust3"}, {"--kernel", "scalar"}}},
       {"hssv", {{"--hssv-hierarchy", "octree"}, {"--hssv-ids", "expanded"}}},
+      {"ofts", {{"--ofts-reprojection-threshold", "1"}, {"--ofts-reprojection-rectangles", "4"}}},
   };
   return cases;
 }

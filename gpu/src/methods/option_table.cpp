@@ -239,6 +239,14 @@ std::vector<OptionRow> lightGridTable() {
                   "ofts: per active face, the samples in the rectangle of heat texels holding more than N samples get "
                   "a second list head layer of --ofts-size texels over that rectangle only (finer texels, shorter "
                   "lists); 0: off; compute coverage only; the mask is the same for each"),
+      choice<uint32_t>(O::OftsReprojectionRectangles, "ofts-reprojection-rectangles",
+                       SOMBRA_MEMBER(lightGrid.oftsReprojectionRectangles),
+                       {{1u, "1"}, {4u, "4"}, {9u, "9"}, {16u, "16"}},
+                       "ofts: with --ofts-reprojection-threshold, up to K reprojected rectangles per face: the "
+                       "rectangle of heat texels over the threshold cut into sqrt(K) x sqrt(K) equal parts, each "
+                       "part's heat texels over the threshold bounded by a rectangle of its own with its own list "
+                       "head layer of --ofts-size texels (lists far apart on a face each get fine texels); a sample "
+                       "joins the first rectangle holding it; the mask is the same for each"),
   };
 }
 

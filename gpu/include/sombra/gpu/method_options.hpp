@@ -82,6 +82,7 @@ enum class MethodOption : uint32_t {
   OftsCoverage,
   OftsHeatSize,
   OftsReprojectionThreshold,
+  OftsReprojectionRectangles,
 };
 
 // The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
@@ -163,6 +164,7 @@ struct LightGridOptions {
   Coverage oftsCoverage = Coverage::Auto;
   uint32_t oftsHeatSize = 512;             // --ofts-heat-size: texels per side of each face of the heat map
   uint32_t oftsReprojectionThreshold = 0;  // --ofts-reprojection-threshold: samples per heat texel; 0: off
+  uint32_t oftsReprojectionRectangles = 1;  // --ofts-reprojection-rectangles: reprojected rectangles per face, a square
 };
 
 struct HssvOptions {

@@ -21,14 +21,24 @@ namespace sombra::gpu {
 namespace {
 
 constexpr uint64_t kFaces = 6;
-// Per layer (the faces' own, reprojected) and face: lowest texel x, y, then highest
+// Per layer (the faces' own, each reprojected rectangle's) and face: lowest texel x, y, then highest
 // (ofts_common.glslh: Windows).
 constexpr vk::DeviceSize kLayerWindowBytes = 4 * 4 * kFaces;
-constexpr vk::DeviceSize kWindowBytes = 2 * kLayerWindowBytes;
+vk::DeviceSize windowBytes(uint32_t rectangles) { return kLayerWindowBytes * (1 + rectangles); }
 // Per face the heat texels over the threshold (lowest x, y, then highest), then the faces holding
-// samples (ofts_common.glslh: Projections).
+// samples, then with several rectangles each part's rectangle (ofts_common.glslh: Projections).
 constexpr vk::DeviceSize kRectangleBytes = 4 * 4 * kFaces;
 constexpr vk::DeviceSize kProjectionBytes = kRectangleBytes + 4;
+vk::DeviceSize projectionBytes(uint32_t rectangles) {
+  return kProjectionBytes + (rectangles > 1 ? rectangles * kRectangleBytes : 0);
+}
+
+// The parts per side of --ofts-reprojection-rectangles K (a square: the option's choices).
+uint32_t splitOf(uint32_t rectangles) {
+  uint32_t split = 1;
+  while (split * split < rectangles) ++split;
+  return split;
+}
 
 // The specialization constants of ofts_common.glslh.
 struct OftsConstants {
@@ -37,6 +47,7 @@ struct OftsConstants {
   uint32_t threshold;
   VkBool32 countWork;
   uint32_t tileCapacity;
+  uint32_t split;
 };
 
 uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height; }
@@ -68,6 +79,8 @@ class OftsMethod final : public ShadowMethod {
         depthBound_(setup.options.lightGrid.oftsDepthBound),
         heatSize_(checkedLightGridSize(setup.options.lightGrid.oftsHeatSize, MethodOption::OftsHeatSize)),
         threshold_(setup.options.lightGrid.oftsReprojectionThreshold),
+        // Reprojected rectangles per face; without reprojection 1, whose buffers go unread.
+        rectangles_(threshold_ > 0 ? setup.options.lightGrid.oftsReprojectionRectangles : 1),
         coverage_(oftsCoverage(setup.context, setup.options.lightGrid.oftsCoverage)),
         // The geometry and fragment stages only where they rasterize (a device may lack them).
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
@@ -85,8 +98,8 @@ class OftsMethod final : public ShadowMethod {
     using Usage = vk::BufferUsageFlagBits;
     const auto storage = Usage::eStorageBuffer | Usage::eTransferDst;
     const uint64_t pixels = pixelsOf(gbuffer_.targets());
-    // A layer per face (with reprojection twice); with the depth bound each texel's head is
-    // followed by its farthest sample's depth (ofts_common.glslh: headTexel()).
+    // A layer per face (with reprojection one more per rectangle); with the depth bound each
+    // texel's head is followed by its farthest sample's depth (ofts_common.glslh: headTexel()).
     heads_ = context_.createImage((depthBound_ ? 2 : 1) * size_, size_, vk::Format::eR32Uint,
                                   vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                                   vk::ImageAspectFlagBits::eColor, uint32_t(layers() * kFaces), true);
@@ -106,11 +119,12 @@ class OftsMethod final : public ShadowMethod {
     shadowed_ = context_.createImage((targets.width + 31) / 32, targets.height, vk::Format::eR32Uint,
                                      vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                                      vk::ImageAspectFlagBits::eColor, 2);
-    windows_ = context_.createBuffer(kWindowBytes, storage, Memory::DeviceLocal, "ofts face windows");
+    windows_ = context_.createBuffer(windowBytes(rectangles_), storage, Memory::DeviceLocal, "ofts face windows");
     // Without reprojection the shaders never read them: one word each.
     heat_ = context_.createBuffer(threshold_ > 0 ? 4 * kFaces * heatSize_ * heatSize_ : 4, storage,
                                   Memory::DeviceLocal, "ofts heat map");
-    projections_ = context_.createBuffer(kProjectionBytes, storage, Memory::DeviceLocal, "ofts reprojected rectangles");
+    projections_ = context_.createBuffer(projectionBytes(rectangles_), storage, Memory::DeviceLocal,
+                                         "ofts reprojected rectangles");
     // The rasterization path queues no tiles.
     tileCapacity_ = coverage_ == OftsCoverage::Compute
                         ? uint32_t(std::min<uint64_t>(
@@ -163,7 +177,7 @@ class OftsMethod final : public ShadowMethod {
     cmd.fillBuffer(*tiles_.buffer, 0, 4, 0);
     cmd.fillBuffer(*tiles_.buffer, 4, 8, 1);
     cmd.fillBuffer(*tiles_.buffer, 12, 4, 0);
-    for (vk::DeviceSize layer = 0; layer < kWindowBytes; layer += kLayerWindowBytes) {
+    for (vk::DeviceSize layer = 0; layer < windows_.size; layer += kLayerWindowBytes) {
       cmd.fillBuffer(*windows_.buffer, layer, kLayerWindowBytes / 2, 0xffffffffu);
       cmd.fillBuffer(*windows_.buffer, layer + kLayerWindowBytes / 2, kLayerWindowBytes / 2, 0);
     }
@@ -171,6 +185,10 @@ class OftsMethod final : public ShadowMethod {
       cmd.fillBuffer(*heat_.buffer, 0, VK_WHOLE_SIZE, 0);
       cmd.fillBuffer(*projections_.buffer, 0, kRectangleBytes / 2, 0xffffffffu);
       cmd.fillBuffer(*projections_.buffer, kRectangleBytes / 2, kProjectionBytes - kRectangleBytes / 2, 0);
+      for (vk::DeviceSize part = kProjectionBytes; part < projections_.size; part += kRectangleBytes) {
+        cmd.fillBuffer(*projections_.buffer, part, kRectangleBytes / 2, 0xffffffffu);
+        cmd.fillBuffer(*projections_.buffer, part + kRectangleBytes / 2, kRectangleBytes / 2, 0);
+      }
     }
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
@@ -191,6 +209,11 @@ class OftsMethod final : public ShadowMethod {
       computeToCompute();
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *projectionsPipeline_);
       cmd.dispatch((heatSize_ + 7) / 8, (heatSize_ + 7) / 8, constants.faceCount);
+      if (rectangles_ > 1) {
+        computeToCompute();
+        cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *partsPipeline_);
+        cmd.dispatch((heatSize_ + 7) / 8, (heatSize_ + 7) / 8, constants.faceCount);
+      }
       frame.mark(stage::kOftsProjections);
       computeToCompute();
     }
@@ -246,7 +269,7 @@ class OftsMethod final : public ShadowMethod {
   }
 
  private:
-  uint32_t layers() const { return threshold_ > 0 ? 2 : 1; }
+  uint32_t layers() const { return threshold_ > 0 ? 1 + rectangles_ : 1; }
 
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
@@ -256,17 +279,19 @@ class OftsMethod final : public ShadowMethod {
                                  &counters_.buffer(), &pool_, &tiles_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE,
-                                  std::max<uint32_t>(tileCapacity_, 1)};
+                                  std::max<uint32_t>(tileCapacity_, 1), splitOf(rectangles_)};
     const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),
                                 vk::SpecializationMapEntry(3, offsetof(OftsConstants, heatSize), sizeof(uint32_t)),
                                 vk::SpecializationMapEntry(4, offsetof(OftsConstants, threshold), sizeof(uint32_t)),
                                 vk::SpecializationMapEntry(5, offsetof(OftsConstants, countWork), sizeof(VkBool32)),
-                                vk::SpecializationMapEntry(6, offsetof(OftsConstants, tileCapacity), sizeof(uint32_t))};
+                                vk::SpecializationMapEntry(6, offsetof(OftsConstants, tileCapacity), sizeof(uint32_t)),
+                                vk::SpecializationMapEntry(7, offsetof(OftsConstants, split), sizeof(uint32_t))};
     const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
                                                 &constants);
     if (threshold_ > 0) {
       heatPipeline_ = bindings_.pipeline(context_, shader_ofts_heat_comp(), &specialization);
       projectionsPipeline_ = bindings_.pipeline(context_, shader_ofts_projections_comp(), &specialization);
+      if (rectangles_ > 1) partsPipeline_ = bindings_.pipeline(context_, shader_ofts_parts_comp(), &specialization);
     }
     samplesPipeline_ = bindings_.pipeline(context_, shader_ofts_samples_comp(), &specialization);
     resolvePipeline_ = bindings_.pipeline(context_, shader_ofts_resolve_comp(), &specialization);
@@ -286,6 +311,7 @@ class OftsMethod final : public ShadowMethod {
   bool depthBound_;
   uint32_t heatSize_;
   uint32_t threshold_;
+  uint32_t rectangles_;
   OftsCoverage coverage_;
   vk::ShaderStageFlags stages_;
   LayerCulling culling_;
@@ -304,6 +330,7 @@ class OftsMethod final : public ShadowMethod {
   ComputeBindings bindings_;
   vk::raii::Pipeline heatPipeline_{nullptr};
   vk::raii::Pipeline projectionsPipeline_{nullptr};
+  vk::raii::Pipeline partsPipeline_{nullptr};
   vk::raii::Pipeline samplesPipeline_{nullptr};
   vk::raii::Pipeline traversePipeline_{nullptr};
   vk::raii::Pipeline tilesPipeline_{nullptr};
@@ -321,7 +348,7 @@ uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t pixels = uint64_t(size.width) * size.height;
   // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
   // doubt bit per sample, the pool, the tile queue.
-  return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + kWindowBytes + 4 +
+  return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + windowBytes(1) + 4 +
          kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels) + kTileHeaderBytes +
          kTileBytes * tilesFor(uint32_t(texels), 1);
 }

@@ -18,9 +18,11 @@
 // fit its triangle's invocation walks). With
 // oftsReprojectionThreshold > 0 (compute coverage only; with raster an OptionError naming it) a
 // heat map of oftsHeatSize texels per face counts the samples, and
-// per face the rectangle of heat texels over the threshold gets a second layer of heads over it
-// alone, which the samples in it join and the traversal covers too; faces without samples are
-// skipped. The mask is the reference's whatever the grid and options. Stages: "ofts_clear",
+// per face the rectangle of heat texels over the threshold gets a layer of heads over it alone
+// (with oftsReprojectionRectangles K > 1: that rectangle cut into sqrt(K) x sqrt(K) equal parts,
+// each part's heat texels over the threshold bounded by a rectangle with a layer of its own), which
+// the samples in it join (the first rectangle holding them) and the traversal covers too; faces
+// without samples are skipped. The mask is the reference's whatever the grid and options. Stages: "ofts_clear",
 // ("ofts_heat", "ofts_projections" with reprojection), "ofts_izb", "ofts_traversal" (the compute
 // walk and its tiles or the draw, and the every-triangle samples' tests), "ofts_resolve"; count
 // "ofts_active_faces". With options.workCounters and the

@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // The irregular z-buffer: each G-buffer sample joins the list of its light-space texel (in its
-// face's reprojected layer where it falls in it), or of every texel its error box meets, the
+// face's first reprojected layer it falls in), or of every texel its error box meets, the
 // nodes beyond its first from the pool (all or none: a sample they do not fit joins the
 // every-triangle list, as does one outside the lists' reach); it widens that layer's window of texels with samples (the tight fit the traversal is
 // restricted to) and raises its texels' farthest depth (an upper bound of its exact position's).
@@ -32,13 +32,16 @@ void main() {
   }
   uint cells = 0u, layer = 0u;
   if (kThreshold > 0u) {
-    GridLayer g = reprojectedLayer(face);
     vec2 uv = w.xy / w.z;
-    if (inLayer(g, uv, w, position.w)) {
-      first = layerTexelOf(g, uv);
-      last = first;
-      cells = g.cells;
-      layer = 1u;
+    for (uint r = 0u; r < kRectangles; ++r) {
+      GridLayer g = reprojectedLayer(face, r);
+      if (inLayer(g, uv, w, position.w)) {
+        first = layerTexelOf(g, uv);
+        last = first;
+        cells = g.cells;
+        layer = 1u + r;
+        break;
+      }
     }
   }
   uvec2 span = last - first + 1u;

@@ -12,7 +12,8 @@ void main() {
   uvec4 tile = tiles[gl_WorkGroupID.x];
   loadListTriangle(tile.x);
   uint face = tile.y & 7u;
-  GridLayer g = (tile.y >> 3u) == 0u ? faceLayer(texelWindow(face, 0u)) : reprojectedLayer(face);
+  uint layer = tile.y >> 3u;
+  GridLayer g = layer == 0u ? faceLayer(texelWindow(face, 0u)) : reprojectedLayer(face, layer - 1u);
   walkTexels(tile.x, face, g, uvec2(tile.z & 0xffffu, tile.z >> 16u), uvec2(tile.w & 0xffffu, tile.w >> 16u),
              gl_LocalInvocationID.x, gl_WorkGroupSize.x);
 }

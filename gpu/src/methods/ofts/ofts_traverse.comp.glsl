@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Frustum tracing over the irregular z-buffer: one invocation per triangle visits the texels its
 // conservative coverage meets within each active face's window (and, with reprojection, within
-// its reprojected layer's) and tests the samples of their lists (testTexelSamples()); a coverage
+// each of its reprojected layers') and tests the samples of their lists (testTexelSamples()); a coverage
 // of more than a tile's texels goes to the tile queue instead, tile by tile (ofts_common.glslh:
 // load balance), walked here only where the queue is full. With reprojection the faces without
 // samples are skipped.
@@ -20,7 +20,7 @@ void coveredTexel(uint triangle, uint cell) { testTexelSamples(triangle, cell, f
 
 const uint kWholeFaceTexels = kTileSide * kTileSide;
 void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last) {
-  uint layer = g.cells == 0u ? 0u : 1u;
+  uint layer = layerOf(g);
   for (uint y = first.y; y <= last.y; y += kTileSide)
     for (uint x = first.x; x <= last.x; x += kTileSide) {
       uvec2 lo = uvec2(x, y), hi = min(lo + (kTileSide - 1u), last);
@@ -50,6 +50,7 @@ void main() {
     vec3 w[3] = vec3[3](faceCoordinates(d[0], face), faceCoordinates(d[1], face), faceCoordinates(d[2], face));
     if (kDepthBound) faceNearest = nearestDepth(d, face);
     coverFace(triangle, w, face, faceLayer(texelWindow(face, 0u)));
-    if (kThreshold > 0u) coverFace(triangle, w, face, reprojectedLayer(face));
+    if (kThreshold > 0u)
+      for (uint r = 0u; r < kRectangles; ++r) coverFace(triangle, w, face, reprojectedLayer(face, r));
   }
 }
