@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,30 @@ TEST(GpuCptsv, MaskIsPtsvsWhateverTheBranchingAndClusterLayout) {
     gpu::MethodOptions small = options("cptsv", 16, "on");
     small.testHooks.cptsvPoolClusters = 64;
     for (const gpu::MethodOptions& o : {small, options("cptsv", 16, "off", 1)}) {
+      const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, o, view);
+      for (size_t light = 0; light < view.lights.size(); ++light)
+        EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
+    }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// The Morton-keyed hierarchy's nodes group clusters of several tiles and depths, its level sizes
+// follow the frame: the same mask as ptsv's at the default branching factor, at the smallest with
+// queues of one pair (nearly all the work depth first) and at the largest (two member words).
+TEST(GpuCptsv, MortonHierarchyMaskIsPtsvs) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  for (const char* spec : {"cube-edge", "spheres:3x3:segments=16"}) {
+    SCOPED_TRACE(spec);
+    const Scene scene = loadScene(spec);
+    const gpu::FrameView view{scene.camera, {scene.light, glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}};
+    const gpu::Rendering ptsv = renderer.render(scene, kWidth, kHeight, options("ptsv", 32), view);
+    ASSERT_EQ(ptsv.masks.size(), 2u);
+    // (branching factor, queue pairs; 0: the default)
+    for (const auto& [branching, queuePairs] : {std::pair{32u, 0u}, {8u, 1u}, {64u, 0u}}) {
+      SCOPED_TRACE(testing::Message() << "B " << branching << ", queue pairs " << queuePairs);
+      gpu::MethodOptions o = options("cptsv", branching, "auto", queuePairs);
+      gpu::setOptionValue(o, gpu::MethodOption::CptsvHierarchy, "morton");
       const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, o, view);
       for (size_t light = 0; light < view.lights.size(); ++light)
         EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;

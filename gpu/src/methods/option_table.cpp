@@ -192,6 +192,12 @@ std::vector<OptionRow> viewSampleTable() {
           "cptsv: depth clusters in one shared pool (about B / 4 times less memory; a cell whose clusters do not fit "
           "has its samples decided one by one) instead of B slots per cell; auto: on where the slots would take more "
           "than 256 MiB or exceed the budget or the device"),
+      choice<S::Hierarchy>(
+          O::CptsvHierarchy, "cptsv-hierarchy", SOMBRA_MEMBER(viewSamples.hierarchy),
+          {{S::Hierarchy::Tiles, "tiles"}, {S::Hierarchy::Morton, "morton"}},
+          "cptsv: the view-sample hierarchy: screen tiles with depth clusters under the lowest ones, or the "
+          "thesis' (Sintorn et al. 2014), the clusters sorted by the Morton key of tile and depth slice and grouped "
+          "B at a time in that order, so that every level separates depths (the mask is the same for each)"),
   };
 }
 

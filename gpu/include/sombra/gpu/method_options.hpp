@@ -67,6 +67,7 @@ enum class MethodOption : uint32_t {
   ParaboloidCulling,
   PtsvBranching,
   CptsvMemoryReduction,
+  CptsvHierarchy,
   MemoryBudget,
   DpsvTraversal,
   DpsvCoherent,
@@ -137,9 +138,13 @@ struct ViewSampleOptions {
   // (Off); Auto: pooled where the slots would take more than 256 MiB or exceed the budget or the
   // device.
   enum class MemoryReduction { Auto, On, Off };
+  // --cptsv-hierarchy: the tile hierarchy with depth clusters under its lowest cells, or the
+  // thesis' hierarchy over the clusters sorted by Morton key of tile and depth slice.
+  enum class Hierarchy { Tiles, Morton };
 
   uint32_t branching = 32;  // --ptsv-branching: 8, 16, 32 or 64 children per hierarchy cell
   MemoryReduction memoryReduction = MemoryReduction::Auto;
+  Hierarchy hierarchy = Hierarchy::Tiles;
 };
 
 // dpsv's traversal of the TOP tree.

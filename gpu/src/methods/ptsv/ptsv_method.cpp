@@ -22,6 +22,7 @@
 #include "triangle_image.hpp"
 #include "view_samples/view_sample_clusters.hpp"
 #include "view_samples/view_sample_hierarchy.hpp"
+#include "view_samples/view_sample_key_hierarchy.hpp"
 #include "work_counters/work_counters.hpp"
 
 namespace sombra::gpu {
@@ -52,6 +53,10 @@ constexpr uint64_t kMiB = uint64_t(1) << 20;
 // cptsv's depth slices, in widths of a level-1 cell: finer ones split curved and grazing surfaces
 // into clusters of a few samples, which cost more to classify than they save.
 constexpr uint32_t kSliceDepthInCells = 4;
+// The Morton-keyed hierarchy's, as deep as a tile is wide: there a cluster is a node like any other,
+// tested in bulk with the other children of its parent, and slices as deep as wide keep each level's
+// nodes compact in depth (Sponza at 1920x1080: 35 % fewer sample decisions than 4 widths deep).
+constexpr uint32_t kKeySliceDepthInCells = 1;
 
 using Constants = glsl::PtsvConstants;
 
@@ -72,20 +77,25 @@ struct MemoryPlan {
   uint64_t hierarchy = 0, levels = 0, frusta = 0, queues = 0, marks = 0;  // levels: of hierarchy, the table
   uint64_t triangleCount = 0, triangleImage = 0;  // triangleImage: bytes
   uint64_t boxes = 0;  // of the hierarchy
+  uint32_t topLevel = 0;
+  uint64_t slotImageRows = 0;  // of the Morton-keyed hierarchy's build
   std::optional<ClusterLayout> clusters;
   uint64_t total() const {
     return hierarchy + frusta + queues + marks + triangleImage + (clusters ? clusters->bytes() : 0);
   }
 };
 
-MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLevel>& levels, uint64_t triangles,
-                      uint64_t pairs, std::optional<bool> pooled, uint64_t poolClusters) {
+// `keyed`: of the Morton-keyed hierarchy, whose build's buffers count as the hierarchy's.
+MemoryPlan memoryPlan(const std::string& method, const std::vector<HierarchyLevel>& levels, bool keyed,
+                      uint64_t triangles, uint64_t pairs, std::optional<bool> pooled, uint64_t poolClusters) {
   MemoryPlan plan;
   plan.method = method;
   plan.pairs = pairs;
+  plan.topLevel = uint32_t(levels.size()) - 1;
   plan.levels = levels.size() * sizeof(HierarchyLevel);
   plan.boxes = hierarchyBoxCount(levels);
-  plan.hierarchy = plan.levels + hierarchyBoxImageBytes(plan.boxes);
+  plan.hierarchy = plan.levels + hierarchyBoxImageBytes(plan.boxes) + (keyed ? keyHierarchyBuildBytes(levels) : 0);
+  if (keyed) plan.slotImageRows = keySlotImageRows(levels);
   plan.frusta = frustumImageBytes(triangles);
   plan.queues = 2 * kPairBytes * pairs + kControlBytes;
   plan.marks = (uint64_t(hierarchyMarkWords(levels)) + doubtWords(levels)) * sizeof(uint32_t);
@@ -120,6 +130,10 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
     return fmt::format("{} needs an image of {} rows for the {} boxes of its view-sample hierarchy, over the "
                        "device's maxImageDimension2D of {} (a larger ptsv-branching needs fewer)",
                        plan.method, hierarchyBoxImageRows(plan.boxes), plan.boxes, side);
+  if (plan.slotImageRows > side)
+    return fmt::format("{} needs an image of {} rows for the cluster slots of its Morton-keyed hierarchy, over the "
+                       "device's maxImageDimension2D of {}",
+                       plan.method, plan.slotImageRows, side);
   const std::string triangleImage = triangleImageProblem(context, plan.triangleCount);
   if (!triangleImage.empty()) return fmt::format("{}: {}", plan.method, triangleImage);
   if (frustumImageRows(plan.triangleCount) > side)
@@ -133,12 +147,14 @@ std::string planProblem(const MemoryPlan& plan, const Context& context, uint64_t
   return "";
 }
 
-// The plan for `setup`: for cptsv (`clustered`) with the cluster layout that
-// options.viewSamples.memoryReduction asks for. Throws OptionError(MemoryBudget, ...) naming the
-// bytes it would need when that is over the budget or the device's limits.
-MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branching) {
+// The plan for `setup`: for cptsv (`clustered`) on the tile hierarchy with the cluster layout that
+// options.viewSamples.memoryReduction asks for, on the Morton-keyed one (`keyed`) without those
+// clusters. Throws OptionError(MemoryBudget, ...) naming the bytes it would need when that is
+// over the budget or the device's limits.
+MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, bool keyed, uint32_t branching) {
   const GBufferTargets& t = setup.gbuffer.targets();
-  const std::vector<HierarchyLevel> levels = hierarchyLevels(t.width, t.height, branching);
+  const std::vector<HierarchyLevel> levels =
+      keyed ? keyHierarchyLevels(t.width, t.height, branching) : hierarchyLevels(t.width, t.height, branching);
   const uint64_t triangles = setup.scene.triangleCount();
   const uint64_t range = setup.context.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const TestHooks& hooks = setup.options.testHooks;
@@ -147,21 +163,21 @@ MemoryPlan checkedPlan(const MethodSetup& setup, bool clustered, uint32_t branch
   using Reduction = ViewSampleOptions::MemoryReduction;
   const Reduction reduction = setup.options.viewSamples.memoryReduction;
   std::optional<bool> pooled;
-  if (clustered) pooled = reduction == Reduction::On;
+  if (clustered && !keyed) pooled = reduction == Reduction::On;
   // The pool within one buffer's reach: past it, cells only lose their clusters.
   const uint64_t poolClusters =
       hooks.cptsvPoolClusters > 0
           ? hooks.cptsvPoolClusters
           : std::min<uint64_t>(clusterLayout(levels, true).capacity, range / kClusterBytes);
-  MemoryPlan plan = memoryPlan(clustered ? "cptsv" : "ptsv", levels, triangles, pairs, pooled, poolClusters);
-  if (clustered && reduction == Reduction::Auto &&
+  MemoryPlan plan = memoryPlan(clustered ? "cptsv" : "ptsv", levels, keyed, triangles, pairs, pooled, poolClusters);
+  if (pooled && reduction == Reduction::Auto &&
       (plan.clusters->capacity * kClusterBytes > kDenseClusterLimit ||
        !planProblem(plan, setup.context, setup.options.memoryBudgetMiB).empty()))
-    plan = memoryPlan("cptsv", levels, triangles, pairs, true, poolClusters);
+    plan = memoryPlan("cptsv", levels, false, triangles, pairs, true, poolClusters);
   const std::string problem = planProblem(plan, setup.context, setup.options.memoryBudgetMiB);
   if (!problem.empty())
     throw OptionError(MethodOption::MemoryBudget, fmt::format("{} at {}x{}{}", problem, t.width, t.height,
-                                                              clustered && !plan.clusters->pooled
+                                                              plan.clusters && !plan.clusters->pooled
                                                                   ? " (cptsv-memory-reduction on needs less)"
                                                                   : ""));
   return plan;
@@ -188,15 +204,18 @@ class FrustumTraversalMethod final : public ShadowMethod {
  public:
   FrustumTraversalMethod(const MethodSetup& setup, bool clustered)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
-        branching_(setup.options.viewSamples.branching), plan_(checkedPlan(setup, clustered, branching_)),
-        hierarchy_(setup.context, setup.gbuffer, branching_, setup.scene.coordinateScale()),
-        counters_(setup.context, setup.options.workCounters, counterNames(clustered, hierarchy_.topLevel()), {}) {
-    SOMBRA_CHECK_LT(hierarchy_.topLevel(), kMaxLevels);
+        branching_(setup.options.viewSamples.branching), clustered_(clustered),
+        keyed_(clustered && setup.options.viewSamples.hierarchy == ViewSampleOptions::Hierarchy::Morton),
+        plan_(checkedPlan(setup, clustered, keyed_, branching_)),
+        counters_(setup.context, setup.options.workCounters, counterNames(clustered, plan_.topLevel), {}) {
+    SOMBRA_CHECK_LT(plan_.topLevel, kMaxLevels);
     using Usage = vk::BufferUsageFlagBits;
     const uint32_t triangles = scene_.triangleCount();
-    if (plan_.clusters) clusters_.emplace(context_, gbuffer_, hierarchy_, *plan_.clusters, scene_.coordinateScale());
+    if (keyed_) keyHierarchy_.emplace(context_, gbuffer_, branching_, scene_.coordinateScale());
     else
-      placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv no clusters");
+      tileHierarchy_.emplace(context_, gbuffer_, branching_, scene_.coordinateScale());
+    if (plan_.clusters) clusters_.emplace(context_, gbuffer_, *tileHierarchy_, *plan_.clusters, scene_.coordinateScale());
+    placeholder_ = context_.createBuffer(16, Usage::eStorageBuffer, Memory::DeviceLocal, "ptsv placeholder");
     frusta_ = createTexelTable(context_, frustumTexels(triangles), glsl::kFrustumImageWidth);
     triangleImage_ = createTriangleImage(context_, triangles);
     // Both queues in one buffer, within maxStorageBufferRange (checkedPlan()).
@@ -205,13 +224,13 @@ class FrustumTraversalMethod final : public ShadowMethod {
                                    "ptsv queues");
     control_ = context_.createBuffer(kControlBytes, Usage::eStorageBuffer | Usage::eIndirectBuffer | Usage::eTransferDst,
                                      Memory::DeviceLocal, "ptsv control");
-    marks_ = context_.createBuffer(vk::DeviceSize(hierarchy_.markWords() + doubtWords(hierarchy_.levels())) * sizeof(uint32_t),
+    marks_ = context_.createBuffer(vk::DeviceSize(hierarchyMarkWords(levels()) + doubtWords(levels())) * sizeof(uint32_t),
                                    Usage::eStorageBuffer | Usage::eTransferDst, Memory::DeviceLocal, "ptsv marks");
-    constants_.topLevel = hierarchy_.topLevel();
+    constants_.topLevel = plan_.topLevel;
     constants_.triangleCount = triangles;
     constants_.capacity = capacity_;
     constants_.branching = branching_;
-    constants_.doubtOffset = hierarchy_.markWords();
+    constants_.doubtOffset = hierarchyMarkWords(levels());
     constants_.scale = scene_.coordinateScale();
     createPipelines();
   }
@@ -222,7 +241,9 @@ class FrustumTraversalMethod final : public ShadowMethod {
     const vk::CommandBuffer cmd = frame.cmd;
     // One hierarchy serves all lights of the frame.
     if (frame.lightIndex == 0) {
-      hierarchy_.record(cmd);
+      if (keyHierarchy_) keyHierarchy_->record(cmd, frame.view, slicing(frame.view));
+      else
+        tileHierarchy_->record(cmd);
       if (clusters_) clusters_->record(cmd, frame.view, slicing(frame.view));
       frame.mark(stage::kHierarchy);
     }
@@ -281,7 +302,9 @@ class FrustumTraversalMethod final : public ShadowMethod {
   bool updatesOnMove() const override { return true; }
   bool positionsMoved() override {
     constants_.scale = scene_.coordinateScale();
-    hierarchy_.setScale(constants_.scale);
+    if (keyHierarchy_) keyHierarchy_->setScale(constants_.scale);
+    else
+      tileHierarchy_->setScale(constants_.scale);
     if (clusters_) clusters_->setScale(constants_.scale);
     return true;
   }
@@ -291,39 +314,52 @@ class FrustumTraversalMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return hierarchy_.memoryBytes() + frusta_.bytes + triangleImage_.bytes + queue_.size + control_.size + marks_.size +
-           (clusters_ ? clusters_->memoryBytes() : placeholder_.size) + counters_.memoryBytes();
+    return (keyHierarchy_ ? keyHierarchy_->memoryBytes() : tileHierarchy_->memoryBytes()) + frusta_.bytes +
+           triangleImage_.bytes + queue_.size + control_.size + marks_.size +
+           (clusters_ ? clusters_->memoryBytes() : 0) + placeholder_.size + counters_.memoryBytes();
   }
 
  private:
+  const std::vector<HierarchyLevel>& levels() const {
+    return keyHierarchy_ ? keyHierarchy_->levels() : tileHierarchy_->levels();
+  }
+
   // Slices from the near plane to the farthest the scene's cube can be, kSliceDepthInCells times
-  // as deep as a level-1 cell is wide (its longer side).
+  // as deep as a level-1 cell is wide (its longer side), kKeySliceDepthInCells for the keyed hierarchy.
   DepthSlicing slicing(const ViewConstants& view) const {
     const float near = view.viewProjection[3][2];
     const float far = glm::length(glm::vec3(view.origin)) + std::sqrt(3.0f) * scene_.coordinateScale();
-    const glm::uvec2 tile = hierarchy_.levels()[1].tile;
+    const glm::uvec2 tile = levels()[1].tile;
     return depthSlicing(near, std::max(far, 2.0f * near), 2.0f * std::atan(view.right.w), gbuffer_.targets().height,
-                        kSliceDepthInCells * std::max(tile.x, tile.y));
+                        (keyed_ ? kKeySliceDepthInCells : kSliceDepthInCells) * std::max(tile.x, tile.y));
   }
 
   void createPipelines() {
     const GBufferTargets& t = gbuffer_.targets();
-    // ptsv never reads the clusters (kClusteredLeaves false): a placeholder fills their bindings.
+    // The shaders never read the clusters of the hierarchy they do not walk (kClusteredLeaves,
+    // kKeyedHierarchy false): a placeholder fills their bindings.
     const Buffer& cellClusters = clusters_ ? clusters_->cellClusters() : placeholder_;
     const Buffer& clusters = clusters_ ? clusters_->clusters() : placeholder_;
+    const Buffer& keyClusters = keyHierarchy_ ? keyHierarchy_->sortedClusters() : placeholder_;
+    const Buffer& places = keyHierarchy_ ? keyHierarchy_->places() : placeholder_;
+    // ptsv and cptsv on tiles bind the G-buffer's triangle image there (r32ui too), never read.
+    const vk::ImageView pixelSlots = keyHierarchy_ ? keyHierarchy_->pixelSlots() : *t.triangle.view;
+    const Buffer& levelBuffer = keyHierarchy_ ? keyHierarchy_->levelBuffer() : tileHierarchy_->levelBuffer();
+    const vk::ImageView boxes = keyHierarchy_ ? keyHierarchy_->boxes() : tileHierarchy_->boxes();
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &hierarchy_.levelBuffer(), hierarchy_.boxes(), &marks_, *frusta_.view, &queue_,
-                                 &control_, &cellClusters, &clusters, &counters_.buffer(), *triangleImage_.view},
+                                 &levelBuffer, boxes, &marks_, *frusta_.view, &queue_, &control_, &cellClusters,
+                                 &clusters, &counters_.buffer(), *triangleImage_.view, &keyClusters, pixelSlots, &places},
                                 sizeof(Constants));
-    // Specialisation constants 0 to 2: kClusteredLeaves, kCountWork and kWedgeCulling
-    // (ptsv_common.glslh); cptsv culls with the wedges, ptsv does not.
-    const vk::Bool32 clustered = clusters_ ? VK_TRUE : VK_FALSE;
-    const std::array<vk::Bool32, 3> values = {clustered, counters_.counting() ? VK_TRUE : VK_FALSE, clustered};
-    const std::array<vk::SpecializationMapEntry, 3> entries = {vk::SpecializationMapEntry(0, 0, sizeof(vk::Bool32)),
-                                                               vk::SpecializationMapEntry(1, 4, sizeof(vk::Bool32)),
-                                                               vk::SpecializationMapEntry(2, 8, sizeof(vk::Bool32))};
-    const vk::SpecializationInfo specialization(3, entries.data(), sizeof(values), values.data());
+    // Specialisation constants 0 to 3: kClusteredLeaves, kCountWork, kWedgeCulling and
+    // kKeyedHierarchy (ptsv_common.glslh); cptsv culls with the wedges, ptsv does not.
+    const auto flag = [](bool b) { return b ? VK_TRUE : VK_FALSE; };
+    const std::array<vk::Bool32, 4> values = {flag(clusters_.has_value()), flag(counters_.counting()),
+                                              flag(clustered_), flag(keyed_)};
+    const std::array<vk::SpecializationMapEntry, 4> entries = {
+        vk::SpecializationMapEntry(0, 0, sizeof(vk::Bool32)), vk::SpecializationMapEntry(1, 4, sizeof(vk::Bool32)),
+        vk::SpecializationMapEntry(2, 8, sizeof(vk::Bool32)), vk::SpecializationMapEntry(3, 12, sizeof(vk::Bool32))};
+    const vk::SpecializationInfo specialization(4, entries.data(), sizeof(values), values.data());
     frustaPipeline_ = bindings_.pipeline(context_, shader_ptsv_frusta_comp(), &specialization);
     argsPipeline_ = bindings_.pipeline(context_, shader_ptsv_queue_args_comp(), &specialization);
     traversePipeline_ = bindings_.pipeline(context_, shader_ptsv_traverse_comp(), &specialization);
@@ -334,9 +370,12 @@ class FrustumTraversalMethod final : public ShadowMethod {
   const SceneResources& scene_;
   const GBufferPass& gbuffer_;
   uint32_t branching_;
+  bool clustered_;
+  bool keyed_;
   MemoryPlan plan_;
-  ViewSampleHierarchy hierarchy_;
   WorkCounters counters_;
+  std::optional<ViewSampleHierarchy> tileHierarchy_;
+  std::optional<ViewSampleKeyHierarchy> keyHierarchy_;
   std::optional<ViewSampleClusters> clusters_;
   Buffer placeholder_;
   uint32_t capacity_ = 0;

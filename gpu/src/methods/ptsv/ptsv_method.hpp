@@ -31,7 +31,10 @@ std::unique_ptr<ShadowMethod> createPtsvMethod(const MethodSetup& setup);
 // stage, and the wedge test (wedgeCulls(), shadow_frustum.glslh: a box beyond an edge of the
 // frustum culled by the sum of the two planes that meet there); options.viewSamples.memoryReduction
 // picks the clusters' layout (auto: pooled where the dense slots would take more than 256 MiB or
-// would not fit). The same mask as ptsv, bit for bit.
+// would not fit). options.viewSamples.hierarchy Morton builds the thesis' hierarchy instead
+// (view_samples/view_sample_key_hierarchy.hpp: the clusters sorted by Morton key, B consecutive a
+// node), the traversal the same but at level 1, where a straddling cluster's samples are decided.
+// The same mask as ptsv, bit for bit.
 std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup);
 
 // The bytes createPtsvMethod() allocates for a scene and view of `size` (any branching factor).

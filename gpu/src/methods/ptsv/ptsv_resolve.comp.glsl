@@ -15,12 +15,15 @@ void main() {
   if (any(greaterThanEqual(pixel, size))) return;
   bool shadowed = false, doubted = false;
   if (imageLoad(triangles, ivec2(pixel)).r != kNoHit) {
-    shadowed = marked(0u, pixel.y * size.x + pixel.x);
+    uint index = pixel.y * size.x + pixel.x;
+    shadowed = marked(0u, index);
+    // The keyed hierarchy's node above a cluster is its place divided by the branching factor.
+    uint node = kKeyedHierarchy ? places[imageLoad(pixelSlots, ivec2(pixel)).r] : 0u;
     for (uint level = 1u; level <= pc.topLevel && !shadowed; ++level) {
       uvec2 cell = pixel >> levels[level].footprintShift;
-      shadowed = marked(level, cell.y * levels[level].size.x + cell.x);
+      shadowed = marked(level, kKeyedHierarchy ? node : cell.y * levels[level].size.x + cell.x);
+      node /= pc.branching;
     }
-    uint index = pixel.y * size.x + pixel.x;
     doubted = (marks[pc.doubtOffset + index / 32u] & (1u << (index % 32u))) != 0u;
   }
   imageStore(mask, ivec3(pixel, pc.maskLayer), vec4(shadowed ? kMaskShadow : (doubted ? kMaskDoubt : kMaskLit)));
