@@ -118,7 +118,7 @@ void ViewSampleKeyHierarchy::record(vk::CommandBuffer cmd, const ViewConstants& 
   constants.topLevel = topLevel();
   constants.branching = branching_;
   constants.scale = scale_;
-  const auto run = [&](const vk::raii::Pipeline& pipeline) {
+  const auto run = [&](const SharedPipeline& pipeline) {
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
     cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
   };

@@ -72,13 +72,13 @@ class ViewSampleKeyHierarchy {
   Image sort_;
   Buffer counts_;
   ComputeBindings bindings_;
-  vk::raii::Pipeline clustersPipeline_{nullptr};
-  vk::raii::Pipeline countPipeline_{nullptr};
-  vk::raii::Pipeline scanPipeline_{nullptr};
-  vk::raii::Pipeline scatterPipeline_{nullptr};
-  vk::raii::Pipeline levelsPipeline_{nullptr};
-  vk::raii::Pipeline placePipeline_{nullptr};
-  vk::raii::Pipeline boxesPipeline_{nullptr};
+  SharedPipeline clustersPipeline_{nullptr};
+  SharedPipeline countPipeline_{nullptr};
+  SharedPipeline scanPipeline_{nullptr};
+  SharedPipeline scatterPipeline_{nullptr};
+  SharedPipeline levelsPipeline_{nullptr};
+  SharedPipeline placePipeline_{nullptr};
+  SharedPipeline boxesPipeline_{nullptr};
 };
 
 }  // namespace sombra::gpu
