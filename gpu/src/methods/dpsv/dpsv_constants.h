@@ -24,13 +24,16 @@ SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   // The insertion order: a fixed pseudo-random permutation of the triangle indices, which are
   // below 2^indexBits (dpsv_frusta.comp.glsl).
   uint indexBits;
+  uint round;      // the listed round a dispatch of dpsv_build.comp.glsl takes
+  uint maxGroups;  // the most work groups of an indirect dispatch: maxComputeWorkGroupCount[0] or fewer
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
 static_assert(offsetof(DpsvConstants, size) == 48 && offsetof(DpsvConstants, triangleCount) == 56 &&
               offsetof(DpsvConstants, maskLayer) == 60 && offsetof(DpsvConstants, scale) == 64 &&
               offsetof(DpsvConstants, depthMargin) == 68 && offsetof(DpsvConstants, indexBits) == 72 &&
-              sizeof(DpsvConstants) == 80);
+              offsetof(DpsvConstants, round) == 76 && offsetof(DpsvConstants, maxGroups) == 80 &&
+              sizeof(DpsvConstants) == 96);
 #endif
 
 SOMBRA_GLSL_END

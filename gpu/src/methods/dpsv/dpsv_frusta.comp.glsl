@@ -2,11 +2,13 @@
 #extension GL_GOOGLE_include_directive : require
 // Per triangle, its shadow frustum, a lower bound of its depth from the light, its key in the
 // insertion order and an empty place in the tree; triangles whose plane holds the light exactly
-// (lightSide() 0) and degenerate ones are absent. One more invocation empties the root.
+// (lightSide() 0) and degenerate ones are absent; the others are listed for the build's round 0.
+// One more invocation empties the root.
 layout(local_size_x = 64) in;
 
 #include "dpsv_common.glslh"
 #include "linear_invocation.glslh"
+#include "dpsv_rounds.glslh"
 
 // The distance from q to segment [a, b].
 float segmentDistance(vec3 q, vec3 a, vec3 b) {
@@ -58,7 +60,7 @@ void main() {
   build[t].rewound = side == kOrientationUnknown ? 2u : (rewound ? 1u : 0u);
   float depth = max(triangleDepth(corner(t, 0), corner(t, 1), corner(t, 2)), 0.0);
   build[t].depth = depth;
-  // An odd multiplier modulo 2^indexBits permutes the indices (t < 2^indexBits): unique keys.
-  build[t].order = (t * 2654435761u) & ((1u << pc.indexBits) - 1u);
+  build[t].order = orderKey(t);
   build[t].state = kPending;
+  listPending(t, 0u);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,10 @@ using Constants = glsl::DpsvConstants;
 uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); }
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
 uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles + 1); }
+// dpsv_rounds.glslh: a RoundList per listed round, then two lists of triangle indices.
+uint64_t roundsBytes(uint64_t triangles) {
+  return sizeof(glsl::RoundList) * glsl::kListedRounds + 2 * sizeof(glsl::uint) * triangles;
+}
 // dpsv_nodes.glslh: the traversal's copy of the tree, kTexelsPerNode texels of 16 bytes per node,
 // in rows of kNodeImageWidth (texel_image_rows.hpp), so that memoryEstimate() is what lavapipe
 // allocates.
@@ -51,8 +56,8 @@ uint64_t nodeImageBytes(uint64_t triangles) { return texelImageBytes(nodeImageTe
 constexpr uint64_t kCarefulHeaderBytes = 4 * sizeof(glsl::uint);
 uint64_t carefulBytes(uint64_t pixels) { return kCarefulHeaderBytes + sizeof(glsl::uint) * pixels; }
 uint64_t totalBytes(uint64_t triangles, uint64_t pixels) {
-  return treeBytes(triangles) + buildStateBytes(triangles) + crossingBytes(triangles) + nodeImageBytes(triangles) +
-         carefulBytes(pixels);
+  return treeBytes(triangles) + buildStateBytes(triangles) + roundsBytes(triangles) + crossingBytes(triangles) +
+         nodeImageBytes(triangles) + carefulBytes(pixels);
 }
 
 int stackSize(DpsvOptions::Traversal traversal) {
@@ -81,14 +86,14 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
   const std::string need =
       fmt::format("dpsv needs {} bytes: {} for the TOP tree of {} triangles, {} for its build, {} for its crossing "
                   "ranges, {} for the traversal's copy, {} for the list of samples the float filter leaves",
-                  total, bytes, triangles, buildStateBytes(triangles), crossingBytes(triangles), nodeImageBytes(triangles),
-                  carefulBytes(pixels));
+                  total, bytes, triangles, buildStateBytes(triangles) + roundsBytes(triangles), crossingBytes(triangles),
+                  nodeImageBytes(triangles), carefulBytes(pixels));
   if (budget > 0 && total > budget * kMiB)
     throw OptionError(MethodOption::MemoryBudget, fmt::format("{}, over the budget of {} MiB", need, budget));
   if (heap > 0 && total > heap)
     throw OptionError(MethodOption::MemoryBudget,
                       fmt::format("{}, over the device's {} bytes of device-local memory", need, heap));
-  if (bytes > range || buildStateBytes(triangles) > range)
+  if (bytes > range || buildStateBytes(triangles) > range || roundsBytes(triangles) > range)
     throw OptionError(MethodOption::MemoryBudget,
                       fmt::format("{}, the tree (or its build state) in one buffer over the device's "
                                   "maxStorageBufferRange of {} bytes",
@@ -102,6 +107,15 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
   return bytes;
 }
 
+// The most work groups of an indirect dispatch (the build's rounds, the careful pass), whose
+// invocations then stride over their list: maxComputeWorkGroupCount[0], or fewer where the
+// environment's SOMBRA_DPSV_MAX_GROUPS says (gpu_dpsv_test makes them stride with it).
+uint32_t maxGroups(const Context& context) {
+  const uint32_t device = context.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
+  const char* limit = std::getenv("SOMBRA_DPSV_MAX_GROUPS");
+  return limit ? uint32_t(std::clamp<uint64_t>(std::strtoull(limit, nullptr, 10), 1, device)) : device;
+}
+
 class DpsvMethod final : public ShadowMethod {
  public:
   explicit DpsvMethod(const MethodSetup& setup)
@@ -113,6 +127,10 @@ class DpsvMethod final : public ShadowMethod {
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
     build_ = context_.createBuffer(buildStateBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                    Memory::DeviceLocal, "dpsv build state");
+    rounds_ = context_.createBuffer(roundsBytes(scene_.triangleCount()),
+                                    vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
+                                        vk::BufferUsageFlagBits::eTransferDst,
+                                    Memory::DeviceLocal, "dpsv build rounds");
     crossings_ = context_.createBuffer(crossingBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                        Memory::DeviceLocal, "dpsv crossing ranges");
     nodes_ = createTexelTable(context_, nodeImageTexels(scene_.triangleCount()), glsl::kNodeImageWidth);
@@ -125,6 +143,7 @@ class DpsvMethod final : public ShadowMethod {
     constants_.triangleCount = scene_.triangleCount();
     constants_.scale = scene_.coordinateScale();
     constants_.indexBits = std::max(1, int(std::bit_width(constants_.triangleCount)));
+    constants_.maxGroups = maxGroups(context_);
     createPipelines();
   }
 
@@ -153,11 +172,30 @@ class DpsvMethod final : public ShadowMethod {
       cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
     };
     const uint32_t triangleGroups = (constants.triangleCount + 64) / 64;  // and the root's record
-    // The previous light's traversal is done with the tree.
+    // The previous light's build is done with the round lists, its traversal with the tree.
+    memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader, Access::eIndirectCommandRead | Access::eShaderStorageRead,
+                  Stage::eTransfer, Access::eTransferWrite);
+    cmd.fillBuffer(*rounds_.buffer, 0, sizeof(glsl::RoundList) * glsl::kListedRounds, 0);
+    memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                  Access::eShaderStorageRead | Access::eShaderStorageWrite);
     computeToCompute();
     run(frustaPipeline_);
     ComputeStage::dispatchRows(cmd, triangleGroups);
     frame.mark(stage::kFrusta);
+    const auto roundToRound = [&] {
+      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageWrite,
+                    Stage::eDrawIndirect | Stage::eComputeShader,
+                    Access::eIndirectCommandRead | Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    };
+    // The build: a dispatch per listed round, as many work groups as its list needs, then one work
+    // group for the rounds left (dpsv_build.comp.glsl).
+    for (uint32_t round = 0; round < glsl::kListedRounds; ++round) {
+      constants.round = round;
+      roundToRound();
+      run(buildPipeline_);
+      cmd.dispatchIndirect(*rounds_.buffer, sizeof(glsl::RoundList) * round + sizeof(glsl::uint));
+    }
+    constants.round = glsl::kListedRounds;
     computeToCompute();
     run(buildPipeline_);
     cmd.dispatch(1, 1, 1);
@@ -205,7 +243,7 @@ class DpsvMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return tree_.size + build_.size + crossings_.size + nodes_.bytes + careful_.size + counters_.memoryBytes();
+    return tree_.size + build_.size + rounds_.size + crossings_.size + nodes_.bytes + careful_.size + counters_.memoryBytes();
   }
 
   // The tree is built from the positions in every frame: only the coordinate scale moves.
@@ -224,7 +262,7 @@ class DpsvMethod final : public ShadowMethod {
     const GBufferTargets& t = gbuffer_.targets();
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
-                                 &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view, &careful_},
+                                 &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view, &careful_, &rounds_},
                                 sizeof(Constants));
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
@@ -262,6 +300,7 @@ class DpsvMethod final : public ShadowMethod {
   Constants constants_{};
   Buffer tree_;
   Buffer build_;
+  Buffer rounds_;
   Buffer crossings_;
   Image nodes_;
   Buffer careful_;

@@ -20,12 +20,21 @@ struct TreeTriangle {
 
 // What only the build uses, per triangle and for the root.
 struct BuildState {
-  uint candidates[7];  // the least order key asking for each slot
-  uint state;
+  uint candidates[7];  // the least order key asking for each slot, the round's parity in bit 31
+  uint state;    // kAbsent, kPending, kAsking, kInserted or kCovered (dpsv_common.glslh)
   uint cursor;   // the slot it goes on from
   float depth;   // a lower bound of lightDepth() over the triangle
   uint rewound;  // shadowFrustum()'s, 2 where the light's side is not known (lightSide())
   uint order;    // the insertion order's key, unique
+};
+
+// The build's first kListedRounds rounds (dpsv_build.comp.glsl) go over lists of the
+// triangles pending in them: per round a RoundList, then two lists of triangle indices, round r's
+// at (r % 2) * triangleCount. 22 rounds build the anchor scene's tree, 26 Sponza's, 36 the dragon's.
+SOMBRA_CONST uint kListedRounds = 32u;
+struct RoundList {
+  uint count;
+  uint groups[3];  // the work groups that take the list: a VkDispatchIndirectCommand
 };
 
 // The crossings buffer: per triangle kCrossingsPerTriangle uints, floatBitsToUint of -low and
@@ -38,6 +47,7 @@ static_assert(offsetof(TreeTriangle, outer) == 64 && offsetof(TreeTriangle, subt
               sizeof(TreeTriangle) == 128);
 static_assert(offsetof(BuildState, state) == 28 && offsetof(BuildState, depth) == 36 &&
               offsetof(BuildState, order) == 44 && sizeof(BuildState) == 48);
+static_assert(offsetof(RoundList, groups) == 4 && sizeof(RoundList) == 16);
 #endif
 
 SOMBRA_GLSL_END
