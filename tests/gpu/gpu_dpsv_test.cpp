@@ -2,7 +2,9 @@
 // in one order, so a view gives the same mask every frame and in every renderer; the mask of a
 // sample depends on the sample alone, not on the camera; the three traversals give the same mask;
 // the memory estimate is what the method allocates, and a budget below it is refused.
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -93,6 +95,35 @@ TEST(GpuDpsv, TraversalsGiveTheSameMask) {
         SCOPED_TRACE(testing::Message() << traversal << (coherent ? " coherent" : " alone"));
         expectSameMasks(stack, renderer.render(scene, kWidth, kHeight, dpsv(traversal, coherent), view));
       }
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// The most work groups of an indirect dispatch forced to 1 (SOMBRA_DPSV_MAX_GROUPS,
+// dpsv_method.cpp): the build's listed rounds and the careful pass stride over lists longer than
+// one work group (at twice the size some hundred samples go to the careful pass). The same mask,
+// and the same counts: the same tree (a round that left triangles to the last dispatch could build
+// another, with the same mask). The limited frames first, so that no
+// pixel they would leave unwritten could hold the other's verdict in reused memory.
+TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  const uint32_t width = 2 * kWidth, height = 2 * kHeight;
+  gpu::MethodOptions counting = dpsv("stack", false);
+  counting.workCounters = true;
+  const auto frame = [&] {
+    return std::make_pair(renderer.render(scene, width, height, dpsv("stack", false), view),
+                          renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1).frameCounts.at(0));
+  };
+  setenv("SOMBRA_DPSV_MAX_GROUPS", "1", 1);
+  const auto [one, oneCounts] = frame();
+  unsetenv("SOMBRA_DPSV_MAX_GROUPS");
+  const auto [wide, wideCounts] = frame();
+  expectSameMasks(wide, one);
+  for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
+    EXPECT_GT(wideCounts.count(count) ? wideCounts.at(count) : 0.0, 0.0) << count;
+    EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, wideCounts.at(count)) << count;
   }
   test::expectNoValidationErrors(renderer);
 }

@@ -78,7 +78,7 @@ uint ownTriangle;     // the sample's
 vec3 boxLo, boxHi;    // sampleBounds()
 float sampleDepth;    // sampleLightDepth(): at least the exact sample's lightDepth()
 float nearestDepth;   // at most the exact sample's lightDepth(), 0 where not known
-uint enteredNodes = 0u;  // kCountWork
+uint enteredNodes;  // kCountWork, per sample
 
 // A node as the traversal reads it (dpsv_nodes.glslh).
 struct Node {
@@ -452,7 +452,8 @@ void loadSample(ivec2 pixel, uint own) {
   nearestDepth = position.w <= 3.4e38 ? lightDepth(position.xyz) - move - pc.depthMargin : 0.0;
 }
 
-// Lists the samples `careful` for the careful pass, a subgroup's at once.
+// Lists the samples `careful` for the careful pass, a subgroup's at once: its work groups of 64
+// grow with the list, up to pc.maxGroups (the groups then stride over it).
 void listCareful(bool careful, ivec2 pixel) {
   uvec4 ballot = subgroupBallot(careful);
   uint total = subgroupBallotBitCount(ballot);
@@ -460,7 +461,7 @@ void listCareful(bool careful, ivec2 pixel) {
   uint first = 0u;
   if (subgroupElect()) {
     first = atomicAdd(carefulCount, total);
-    atomicMax(carefulGroups[0], (first + total + 63u) / 64u);
+    atomicMax(carefulGroups[0], min((first + total + 63u) / 64u, pc.maxGroups));
     carefulGroups[1] = 1u;
     carefulGroups[2] = 1u;
   }
@@ -468,18 +469,10 @@ void listCareful(bool careful, ivec2 pixel) {
   if (careful) carefulPixels[first + subgroupBallotExclusiveBitCount(ballot)] = uint(pixel.x) | uint(pixel.y) << 16u;
 }
 
-void main() {
-  ivec2 pixel;
-  bool inside;
-  if (kPass == kCarefulPass) {
-    uint i = gl_GlobalInvocationID.x;
-    inside = i < carefulCount;
-    uint listed = inside ? carefulPixels[i] : 0u;
-    pixel = ivec2(listed & 0xffffu, listed >> 16u);
-  } else {
-    pixel = tilePixel();
-    inside = all(lessThan(uvec2(pixel), pc.size));
-  }
+// The sample at `pixel` decided by this pass and its mask written; `inside`: the pixel is in the
+// image.
+void decide(ivec2 pixel, bool inside) {
+  enteredNodes = 0u;
   uint own = inside ? imageLoad(triangles, pixel).r : kNoHit;
   bool has = own != kNoHit;
   if (has) loadSample(pixel, own);
@@ -501,4 +494,17 @@ void main() {
   if (inside && !careful)
     imageStore(mask, ivec3(pixel, pc.maskLayer),
                vec4(verdict == kShadow ? kMaskShadow : (verdict == kDoubt ? kMaskDoubt : kMaskLit)));
+}
+
+// The careful pass strides over its list (at most pc.maxGroups work groups, listCareful()), the
+// others take their pixel; one call of decide(), which lavapipe would compile once per call.
+void main() {
+  bool listed = kPass == kCarefulPass;
+  uint end = listed ? carefulCount : 1u;
+  uint stride = listed ? gl_NumWorkGroups.x * gl_WorkGroupSize.x : 1u;
+  for (uint i = listed ? gl_GlobalInvocationID.x : 0u; i < end; i += stride) {
+    uint at = listed ? carefulPixels[i] : 0u;
+    ivec2 pixel = listed ? ivec2(at & 0xffffu, at >> 16u) : tilePixel();
+    decide(pixel, listed || all(lessThan(uvec2(pixel), pc.size)));
+  }
 }
