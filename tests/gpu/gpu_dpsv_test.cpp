@@ -131,9 +131,12 @@ TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
 TEST(GpuDpsv, MemoryEstimateIsWhatItAllocatesAndABudgetBelowIsRefused) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, dpsv());
+  // The estimate is the default traversal's (the two passes), the others' at most it: they leave
+  // out the list of samples for the careful pass.
   const gpu::WorkloadSize size{scene.triangles.size(), scene.positions.size(), kWidth, kHeight};
-  EXPECT_EQ(r.memoryBytes.at("dpsv"), gpu::findMethod("dpsv").memoryEstimate(size));
+  const uint64_t estimate = gpu::findMethod("dpsv").memoryEstimate(size);
+  EXPECT_EQ(renderer.render(scene, kWidth, kHeight, dpsv("stack", false)).memoryBytes.at("dpsv"), estimate);
+  EXPECT_LT(renderer.render(scene, kWidth, kHeight, dpsv()).memoryBytes.at("dpsv"), estimate);
   // spheres:6x6 holds more than 1 MiB of tree.
   gpu::MethodOptions budget = dpsv();
   budget.memoryBudgetMiB = 1;

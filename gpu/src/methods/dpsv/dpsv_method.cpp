@@ -135,7 +135,8 @@ class DpsvMethod final : public ShadowMethod {
                                        Memory::DeviceLocal, "dpsv crossing ranges");
     nodes_ = createTexelTable(context_, nodeImageTexels(scene_.triangleCount()), glsl::kNodeImageWidth);
     const GBufferTargets& t = gbuffer_.targets();
-    careful_ = context_.createBuffer(carefulBytes(uint64_t(t.width) * t.height),
+    // Only the two passes list samples; the other traversals bind the list's header alone.
+    careful_ = context_.createBuffer(carefulBytes(filtered() ? uint64_t(t.width) * t.height : 0),
                                      vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eIndirectBuffer |
                                          vk::BufferUsageFlagBits::eTransferDst,
                                      Memory::DeviceLocal, "dpsv careful samples");
