@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // The TOP tree of every present triangle in rounds (dpsv_insert.glslh), a dispatch per listed
-// round (pc.round below kListedRounds) and one for the rest. A listed round goes over its list of
+// round (pc.round below pc.listedRounds) and one for the rest. A listed round goes over its list of
 // triangles in as many work groups as the list needs: each claims the slot it asked for in the
 // round before, if it did, and, not inserted, asks again; those that ask are listed for the next
 // round. The last dispatch, in one work group, goes on over every triangle the same way, a round
@@ -21,7 +21,7 @@ layout(local_size_x = 64) in;  // kRoundGroupSize
 shared uint asking[2];  // of the last dispatch's rounds, by parity
 
 void main() {
-  bool listed = pc.round < kListedRounds;
+  bool listed = pc.round < pc.listedRounds;
   uint lane = gl_LocalInvocationID.x;
   if (!listed) {
     if (lane == 0u) asking[0] = asking[1] = 0u;
@@ -37,7 +37,7 @@ void main() {
       if (state != kAsking && state != kPending) continue;
       if (!ask(t, round)) continue;
       if (!listed) atomicAdd(asking[round % 2u], 1u);
-      else if (round + 1u < kListedRounds) listPending(t, round + 1u);
+      else if (round + 1u < pc.listedRounds) listPending(t, round + 1u);
     }
     if (listed) return;
     memoryBarrierBuffer();

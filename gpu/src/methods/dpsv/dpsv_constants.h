@@ -26,6 +26,7 @@ SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   uint indexBits;
   uint round;      // the listed round a dispatch of dpsv_build.comp.glsl takes
   uint maxGroups;  // the most work groups of an indirect dispatch: maxComputeWorkGroupCount[0] or fewer
+  uint listedRounds;  // the build's rounds that take a dispatch each: kListedRounds, or 0 for a small scene
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
@@ -33,6 +34,7 @@ static_assert(offsetof(DpsvConstants, size) == 48 && offsetof(DpsvConstants, tri
               offsetof(DpsvConstants, maskLayer) == 60 && offsetof(DpsvConstants, scale) == 64 &&
               offsetof(DpsvConstants, depthMargin) == 68 && offsetof(DpsvConstants, indexBits) == 72 &&
               offsetof(DpsvConstants, round) == 76 && offsetof(DpsvConstants, maxGroups) == 80 &&
+              offsetof(DpsvConstants, listedRounds) == 84 &&
               sizeof(DpsvConstants) == 96);
 #endif
 

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Per triangle, its shadow frustum, a lower bound of its depth from the light, its key in the
 // insertion order and an empty place in the tree; triangles whose plane holds the light exactly
-// (lightSide() 0) and degenerate ones are absent; the others are listed for the build's round 0.
+// (lightSide() 0) and degenerate ones are absent; the others are listed for the build's round 0
+// where it has listed rounds.
 // One more invocation empties the root.
 layout(local_size_x = 64) in;
 
@@ -62,5 +63,5 @@ void main() {
   build[t].depth = depth;
   build[t].order = orderKey(t);
   build[t].state = kPending;
-  listPending(t, 0u);
+  if (pc.listedRounds > 0u) listPending(t, 0u);
 }

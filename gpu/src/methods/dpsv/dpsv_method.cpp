@@ -145,6 +145,7 @@ class DpsvMethod final : public ShadowMethod {
     constants_.scale = scene_.coordinateScale();
     constants_.indexBits = std::max(1, int(std::bit_width(constants_.triangleCount)));
     constants_.maxGroups = maxGroups(context_);
+    constants_.listedRounds = constants_.triangleCount >= glsl::kListedMinTriangles ? glsl::kListedRounds : 0;
     createPipelines();
   }
 
@@ -173,12 +174,15 @@ class DpsvMethod final : public ShadowMethod {
       cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
     };
     const uint32_t triangleGroups = (constants.triangleCount + 64) / 64;  // and the root's record
-    // The previous light's build is done with the round lists, its traversal with the tree.
-    memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader, Access::eIndirectCommandRead | Access::eShaderStorageRead,
-                  Stage::eTransfer, Access::eTransferWrite);
-    cmd.fillBuffer(*rounds_.buffer, 0, sizeof(glsl::RoundList) * glsl::kListedRounds, 0);
-    memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
-                  Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    if (constants.listedRounds > 0) {
+      // The previous light's build is done with the round lists.
+      memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader,
+                    Access::eIndirectCommandRead | Access::eShaderStorageRead, Stage::eTransfer, Access::eTransferWrite);
+      cmd.fillBuffer(*rounds_.buffer, 0, sizeof(glsl::RoundList) * glsl::kListedRounds, 0);
+      memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
+    }
+    // The previous light's traversal is done with the tree.
     computeToCompute();
     run(frustaPipeline_);
     ComputeStage::dispatchRows(cmd, triangleGroups);
@@ -190,13 +194,13 @@ class DpsvMethod final : public ShadowMethod {
     };
     // The build: a dispatch per listed round, as many work groups as its list needs, then one work
     // group for the rounds left (dpsv_build.comp.glsl).
-    for (uint32_t round = 0; round < glsl::kListedRounds; ++round) {
+    for (uint32_t round = 0; round < constants.listedRounds; ++round) {
       constants.round = round;
       roundToRound();
       run(buildPipeline_);
       cmd.dispatchIndirect(*rounds_.buffer, sizeof(glsl::RoundList) * round + sizeof(glsl::uint));
     }
-    constants.round = glsl::kListedRounds;
+    constants.round = constants.listedRounds;
     computeToCompute();
     run(buildPipeline_);
     cmd.dispatch(1, 1, 1);

@@ -31,7 +31,12 @@ struct BuildState {
 // The build's first kListedRounds rounds (dpsv_build.comp.glsl) go over lists of the
 // triangles pending in them: per round a RoundList, then two lists of triangle indices, round r's
 // at (r % 2) * triangleCount. 22 rounds build the anchor scene's tree, 26 Sponza's, 36 the dragon's.
+// A scene of fewer than kListedMinTriangles takes every round in one work group: its lists would
+// fill few work groups, and each dispatch costs (most under the validation layer: the tests'
+// scenes of a few dozen triangles and many lights took 1.45x main's time with 32 dispatches a
+// light).
 SOMBRA_CONST uint kListedRounds = 32u;
+SOMBRA_CONST uint kListedMinTriangles = 1024u;
 struct RoundList {
   uint count;
   uint groups[3];  // the work groups that take the list: a VkDispatchIndirectCommand
