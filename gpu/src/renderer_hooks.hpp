@@ -20,4 +20,9 @@ struct RendererHooks {
 // The process's hooks.
 RendererHooks& rendererHooks();
 
+// `deviceLimit`, or less where the environment variable `variable` holds a smaller whole number
+// (at least 1): how tests make a method split or stride its work on a small scene, as it would
+// past the device's limit on a large one.
+uint64_t limitFromEnvironment(const char* variable, uint64_t deviceLimit);
+
 }  // namespace sombra::gpu

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,6 +15,7 @@
 #include "sombra/gpu/stages.hpp"
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
+#include "renderer_hooks.hpp"
 #include "texel_image_rows.hpp"
 #include "texel_table_image.hpp"
 #include "work_counters/work_counters.hpp"
@@ -111,9 +111,8 @@ uint64_t checkedTreeBytes(const MethodSetup& setup) {
 // invocations then stride over their list: maxComputeWorkGroupCount[0], or fewer where the
 // environment's SOMBRA_DPSV_MAX_GROUPS says (gpu_dpsv_test makes them stride with it).
 uint32_t maxGroups(const Context& context) {
-  const uint32_t device = context.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0];
-  const char* limit = std::getenv("SOMBRA_DPSV_MAX_GROUPS");
-  return limit ? uint32_t(std::clamp<uint64_t>(std::strtoull(limit, nullptr, 10), 1, device)) : device;
+  return uint32_t(limitFromEnvironment("SOMBRA_DPSV_MAX_GROUPS",
+                                       context.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0]));
 }
 
 class DpsvMethod final : public ShadowMethod {

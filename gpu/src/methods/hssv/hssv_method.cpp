@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <optional>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "methods/hssv/hssv_octree_buffers.hpp"
 #include "methods/hssv/hssv_ranges_constants.h"
 #include "methods/hssv/hssv_silhouette_constants.h"
+#include "renderer_hooks.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
 #include "sombra/octree/geometry.hpp"
@@ -254,17 +254,15 @@ class HssvMethod final : public ShadowMethod {
   // The most bytes of one ID buffer: maxStorageBufferRange, or less where the environment's
   // SOMBRA_HSSV_ID_BUFFER_BYTES says (gpu_hssv_test splits a small scene's IDs with it).
   static uint64_t idBufferBytes(const Context& context) {
-    const uint64_t range = context.physicalDevice().getProperties().limits.maxStorageBufferRange;
-    const char* limit = std::getenv("SOMBRA_HSSV_ID_BUFFER_BYTES");
-    return limit ? std::min<uint64_t>(std::strtoull(limit, nullptr, 10), range) : range;
+    return limitFromEnvironment("SOMBRA_HSSV_ID_BUFFER_BYTES",
+                                context.physicalDevice().getProperties().limits.maxStorageBufferRange);
   }
 
   // The most work groups of the clusters' second kernel: maxComputeWorkGroupCount[0], or fewer
   // where the environment's SOMBRA_HSSV_CLUSTER_GROUPS says (gpu_hssv_test makes its work groups
   // stride over the list with it).
   static uint32_t maxClusterGroups(uint32_t maxWorkGroups) {
-    const char* limit = std::getenv("SOMBRA_HSSV_CLUSTER_GROUPS");
-    return limit ? uint32_t(std::clamp<uint64_t>(std::strtoull(limit, nullptr, 10), 1, maxWorkGroups)) : maxWorkGroups;
+    return uint32_t(limitFromEnvironment("SOMBRA_HSSV_CLUSTER_GROUPS", maxWorkGroups));
   }
 
   // The outside hierarchy is left out where the IDs with it would need more ID buffers than there
