@@ -23,6 +23,13 @@ namespace {
 constexpr uint32_t kWidth = 128;
 constexpr uint32_t kHeight = 96;
 
+// Every light's mask of `cptsv` equals `ptsv`'s, pixel for pixel.
+void expectPtsvsMasks(const gpu::Rendering& ptsv, const gpu::Rendering& cptsv) {
+  ASSERT_EQ(cptsv.masks.size(), ptsv.masks.size());
+  for (size_t light = 0; light < ptsv.masks.size(); ++light)
+    EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
+}
+
 gpu::MethodOptions options(const std::string& method, uint32_t branching, const std::string& reduction = "auto",
                            uint32_t queuePairs = 0) {
   gpu::MethodOptions o = test::singleFrame(method);
@@ -47,15 +54,13 @@ TEST(GpuCptsv, MaskIsPtsvsWhateverTheBranchingAndClusterLayout) {
       for (const char* reduction : {"off", "on"}) {
         SCOPED_TRACE(testing::Message() << "B " << branching << ", memory reduction " << reduction);
         const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, options("cptsv", branching, reduction), view);
-        for (size_t light = 0; light < view.lights.size(); ++light)
-          EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
+        expectPtsvsMasks(ptsv, cptsv);
       }
     gpu::MethodOptions small = options("cptsv", 16, "on");
     small.testHooks.cptsvPoolClusters = 64;
     for (const gpu::MethodOptions& o : {small, options("cptsv", 16, "off", 1)}) {
       const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, o, view);
-      for (size_t light = 0; light < view.lights.size(); ++light)
-        EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
+      expectPtsvsMasks(ptsv, cptsv);
     }
   }
   test::expectNoValidationErrors(renderer);
@@ -78,8 +83,7 @@ TEST(GpuCptsv, MortonHierarchyMaskIsPtsvs) {
       gpu::MethodOptions o = options("cptsv", branching, "auto", queuePairs);
       gpu::setOptionValue(o, gpu::MethodOption::CptsvHierarchy, "morton");
       const gpu::Rendering cptsv = renderer.render(scene, kWidth, kHeight, o, view);
-      for (size_t light = 0; light < view.lights.size(); ++light)
-        EXPECT_EQ(compareMasks(kWidth, kHeight, ptsv.masks[light], cptsv.masks[light]).differing, 0u) << light;
+      expectPtsvsMasks(ptsv, cptsv);
     }
   }
   test::expectNoValidationErrors(renderer);
