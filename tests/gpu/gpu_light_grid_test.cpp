@@ -304,6 +304,65 @@ TEST(GpuLightGrid, OftsReprojectionRectanglesGiveTheSameMask) {
   test::expectNoValidationErrors(renderer);
 }
 
+// The cube face whose pyramid holds light-relative d (the largest component, the lowest axis on
+// ties), 2 axis + (negative).
+int cubeFace(const glm::vec3& d) {
+  const glm::vec3 m = glm::abs(d);
+  const int a = m.x >= m.y && m.x >= m.z ? 0 : (m.y >= m.z ? 1 : 2);
+  return 2 * a + (d[a] < 0.0f ? 1 : 0);
+}
+
+// A sample whose float point is on one cube face and its exact point on the next: the light at
+// the origin, the wall x = 4, and a quad at x = 1.5 over y / x in [0.9, 0.9835] (z / x
+// in [-0.3, 0.3]) whose shadow on the wall x = 4 lies in the +x face's pyramid, and whose coverage
+// of the +y face (32 texels a side, margin a quarter texel) lies past the face. A caller's G-buffer
+// of the wall seen near that edge, each sample moved kShift off its plane towards the camera (its
+// error then kShift and a little): the wall's samples with y in (4 - kShift, 3.934) have float
+// points on the +y face and exact points on the +x face in the quad's shadow. Their error boxes
+// (14 texels a side) reach past the +y face, so they are listed there and on the +x face (a pool
+// with room for every sample's nodes), where the quad covers them; the masks are the
+// every-triangle mask, also with reprojection (no sample in
+// view is listed on its own face alone, so the heat map is empty: the faces of those listed on
+// several faces must not be skipped).
+TEST(GpuLightGrid, OftsSamplesAcrossFaceEdgesAreListedOnBothFaces) {
+  constexpr float kShift = 0.08f;
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene;
+  scene.name = "light-grid-face-edge";
+  addQuad(scene, glm::vec3(4.0f, 0.0f, 0.0f), glm::vec3(0.0f, 4.0f, 0.0f), glm::vec3(0.0f, 0.0f, 4.0f));
+  addQuad(scene, glm::vec3(1.5f, 1.5f * 0.94175f, 0.0f), glm::vec3(0.0f, 1.5f * 0.04175f, 0.0f),
+          glm::vec3(0.0f, 0.0f, 0.45f));
+  scene.meshes.push_back({"all", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
+  scene.light = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  scene.camera.position = glm::vec3(2.8f, 3.2f, 0.0f);
+  scene.camera.direction = glm::vec3(4.0f, 3.927f, 0.0f) - scene.camera.position;
+  scene.camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
+  scene.camera.fovYDegrees = 9.0f;
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  GBuffer given = renderer.render(scene, kSize, kSize, everyTriangle(), view).gbuffer;
+  for (size_t i = 0; i < given.triangle.size(); ++i)
+    if (given.triangle[i] != GBuffer::kNoHit) given.position[i] += kShift * given.normal[i];
+  gpu::Session referee = renderer.open(scene, kSize, kSize, everyTriangle());
+  const std::vector<uint8_t> all = referee.render(view, given).masks.front();
+  uint64_t crossing = 0;
+  for (size_t i = 0; i < all.size(); ++i)
+    crossing += given.triangle[i] != GBuffer::kNoHit && all[i] == 0 &&
+                cubeFace(given.position[i]) != cubeFace(given.position[i] - kShift * given.normal[i]);
+  EXPECT_GT(crossing, 100u);
+  for (const OftsVariant& v : {kOftsVariants[1], kOftsReprojectionVariants[0]}) {
+    SCOPED_TRACE(v.name);
+    gpu::MethodOptions options = ofts(v, 32);
+    options.testHooks.oftsPoolNodes = uint64_t(kSize) * kSize * 512;
+    gpu::Session session = renderer.open(scene, kSize, kSize, options);
+    const std::vector<uint8_t> mask = session.render(view, given).masks.front();
+    ASSERT_EQ(mask.size(), all.size());
+    uint64_t differing = 0;
+    for (size_t i = 0; i < all.size(); ++i) differing += mask[i] != all[i];
+    EXPECT_EQ(differing, 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // The rasterization path has no reprojected layer: the combination is refused, not run without it.
 TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnOptionError) {
   const OftsVariant raster{"raster, reprojection", true, "raster", true, 1};

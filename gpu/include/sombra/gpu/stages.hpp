@@ -108,7 +108,8 @@ inline constexpr const char* kDpmEveryTriangleSamples = "dpm_every_triangle_samp
 inline constexpr const char* kDpmTriangleTestsPerSample = "dpm_triangle_tests_per_sample";
 inline constexpr const char* kDpmListLengthPerSample = "dpm_list_length_per_sample";
 // ofts (compute coverage): samples, triangle-sample tests, texels visited, list lengths, the list
-// pool's nodes taken and the samples it had no room for
+// pool's nodes taken and the samples it had no room for, the samples listed on several faces and
+// those whose box spans more than 4 texels a side
 inline constexpr const char* kOftsSamples = "ofts_samples";
 inline constexpr const char* kOftsTriangleSampleTests = "ofts_triangle_sample_tests";
 inline constexpr const char* kOftsTexelVisits = "ofts_texel_visits";
@@ -116,6 +117,8 @@ inline constexpr const char* kOftsListLength = "ofts_list_length";  // also a hi
 inline constexpr const char* kOftsEveryTriangleSamples = "ofts_every_triangle_samples";
 inline constexpr const char* kOftsPoolNodes = "ofts_pool_nodes";
 inline constexpr const char* kOftsPoolFullSamples = "ofts_pool_full_samples";
+inline constexpr const char* kOftsFaceCrossingSamples = "ofts_face_crossing_samples";
+inline constexpr const char* kOftsWideBoxSamples = "ofts_wide_box_samples";
 inline constexpr const char* kOftsTriangleSampleTestsPerSample = "ofts_triangle_sample_tests_per_sample";
 inline constexpr const char* kOftsListLengthMean = "ofts_list_length_mean";
 // ptsv and cptsv: "<method>_" + each of these, the per-level ones + "_level<k>" (k >= 1)

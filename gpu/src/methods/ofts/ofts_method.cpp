@@ -48,6 +48,7 @@ struct OftsConstants {
   VkBool32 countWork;
   uint32_t tileCapacity;
   uint32_t split;
+  uint32_t mostNodes;
 };
 
 uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height; }
@@ -56,9 +57,10 @@ uint64_t pixelsOf(const GBufferTargets& t) { return uint64_t(t.width) * t.height
 constexpr vk::DeviceSize kPoolHeaderBytes = 8;
 constexpr vk::DeviceSize kPoolNodeBytes = 8;
 
-// The pool's nodes unless told otherwise: one per two samples (the anchor's frames take 0.09 per
-// sample: a tenth of the samples grazing, over one to a few more texels each).
-uint64_t poolNodesFor(uint64_t pixels) { return pixels / 2 + 1; }
+// The pool's nodes unless told otherwise: two per pixel (the anchor's frames take 0.09 per sample;
+// the dragon's orbit frame at 640x360 0.34 per pixel, 27 per sample of its error boxes up to 16
+// texels a side; Sponza's first 0.18).
+uint64_t poolNodesFor(uint64_t pixels) { return 2 * pixels + 1; }
 
 // The tile queue (ofts_common.glslh: Tiles): its indirect dispatch and count, then a uvec4 per
 // tile of kTileSide x kTileSide texels. Unless told otherwise it holds every tile of every layer
@@ -89,7 +91,7 @@ class OftsMethod final : public ShadowMethod {
         counters_(setup.context, setup.options.workCounters && coverage_ == OftsCoverage::Compute,
                   {count::kOftsSamples, count::kOftsTriangleSampleTests, count::kOftsTexelVisits,
                    count::kOftsListLength, count::kOftsEveryTriangleSamples, count::kOftsPoolNodes,
-                   count::kOftsPoolFullSamples},
+                   count::kOftsPoolFullSamples, count::kOftsFaceCrossingSamples, count::kOftsWideBoxSamples},
                   {count::kOftsListLength}) {
     if (threshold_ > 0 && coverage_ != OftsCoverage::Compute)
       throw OptionError(MethodOption::OftsReprojectionThreshold,
@@ -279,13 +281,15 @@ class OftsMethod final : public ShadowMethod {
                                  &counters_.buffer(), &pool_, &tiles_},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE,
-                                  std::max<uint32_t>(tileCapacity_, 1), splitOf(rectangles_)};
+                                  std::max<uint32_t>(tileCapacity_, 1), splitOf(rectangles_),
+                                  uint32_t(0xffffffffu / std::max<uint64_t>(pixelsOf(gbuffer_.targets()), 1))};
     const std::array entries = {vk::SpecializationMapEntry(0, offsetof(OftsConstants, depthBound), sizeof(VkBool32)),
                                 vk::SpecializationMapEntry(3, offsetof(OftsConstants, heatSize), sizeof(uint32_t)),
                                 vk::SpecializationMapEntry(4, offsetof(OftsConstants, threshold), sizeof(uint32_t)),
                                 vk::SpecializationMapEntry(5, offsetof(OftsConstants, countWork), sizeof(VkBool32)),
                                 vk::SpecializationMapEntry(6, offsetof(OftsConstants, tileCapacity), sizeof(uint32_t)),
-                                vk::SpecializationMapEntry(7, offsetof(OftsConstants, split), sizeof(uint32_t))};
+                                vk::SpecializationMapEntry(7, offsetof(OftsConstants, split), sizeof(uint32_t)),
+                                vk::SpecializationMapEntry(8, offsetof(OftsConstants, mostNodes), sizeof(uint32_t))};
     const vk::SpecializationInfo specialization(uint32_t(entries.size()), entries.data(), sizeof(constants),
                                                 &constants);
     if (threshold_ > 0) {

@@ -5,10 +5,11 @@
 // bitmask of cube's efc), the irregular z-buffer of the G-buffer samples on the light-space grid
 // of light_grids/light_grid.hpp (options.lightGrid.oftsSize texels per face) with a window of the
 // texels holding samples per face (the tight fit), a sample whose texel is not known to within the
-// grid's margin in the lists of every texel its error box meets (up to 4 a side; the nodes beyond
-// a sample's first from a pool of one per two samples, testHooks.oftsPoolNodes in tests; a sample
-// whose nodes do not fit, or whose box is wider, joins the list of samples every triangle tests,
-// one invocation per triangle), and a traversal of every triangle over the texels its
+// grid's margin in the lists of every texel its error box meets (up to 16 a side, on its face and
+// on the neighbours across the face edges the box reaches; the nodes beyond a sample's first from
+// a pool of two per pixel, testHooks.oftsPoolNodes in tests; a sample whose nodes do not fit, or
+// whose box is wider, has no bound or meets a culled face, joins the list of samples every
+// triangle tests, one invocation per triangle), and a traversal of every triangle over the texels its
 // conservative coverage meets within those windows, testing their samples with the reference's
 // decision (rt's), already shadowed samples skipped, and with oftsDepthBound texels whose samples
 // are all certainly nearer the light than the triangle skipped. The coverage is walked by a
@@ -30,8 +31,10 @@
 // (decisions, of the lists' samples not yet shadowed and of the samples that test every
 // triangle), "ofts_every_triangle_samples", "ofts_texel_visits" (texels whose list a triangle
 // walks, not skipped by the depth bound), "ofts_list_length" (the samples of the lists walked),
-// "ofts_pool_nodes" (the pool's nodes taken) and "ofts_pool_full_samples" (samples that test
-// every triangle because their nodes did not fit the pool), with
+// "ofts_pool_nodes" (the pool's nodes taken), "ofts_pool_full_samples" (samples that test
+// every triangle because their nodes did not fit the pool), "ofts_face_crossing_samples" (samples
+// listed on several faces) and "ofts_wide_box_samples" (listed samples whose box spans more than 4
+// texels a side on a face), with
 // "ofts_triangle_sample_tests_per_sample", "ofts_list_length_mean" (per visit) and
 // "ofts_list_length_p99" (over the visits).
 #include <memory>
