@@ -232,8 +232,10 @@ TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
 // An ofts sample whose texel is not known to within half the grid's margin joins the lists of
 // every texel its error box meets, the nodes beyond its first from the pool (ofts_samples.comp.glsl):
 // on a 256-texel grid the spheres' grazing samples take pool nodes and none tests every triangle,
-// while the mask stays the 16-texel grid's bit for bit. With a pool of one node the samples whose
-// nodes do not fit test every triangle instead, counted, to the same mask.
+// while the mask stays the 16-texel grid's bit for bit; on a 1024-texel grid some boxes span more
+// than 4 texels a side (ofts_wide_box_samples), still listed. With a pool of one node the samples
+// whose nodes do not fit test every triangle instead, counted, to the same mask (none of them
+// counted wide: only listed samples are).
 TEST(GpuWorkCounters, OftsSamplesOfSmallErrorBoxesJoinTheirTexelsLists) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
@@ -256,6 +258,17 @@ TEST(GpuWorkCounters, OftsSamplesOfSmallErrorBoxesJoinTheirTexelsLists) {
     EXPECT_GT(countOf(counts, "ofts_pool_nodes"), 0.0);
   }
   {
+    SCOPED_TRACE("a 1024-texel grid");
+    gpu::MethodOptions finer = options;
+    finer.lightGrid.oftsSize = 1024;
+    const gpu::Rendering wide = renderer.render(scene, kWidth, kHeight, finer, view);
+    ASSERT_EQ(wide.masks.size(), 1u);
+    EXPECT_EQ(coarse.masks[0], wide.masks[0]);
+    const auto counts = countsOf(renderer, scene, finer, view);
+    EXPECT_GT(countOf(counts, "ofts_wide_box_samples"), 0.0);
+    EXPECT_EQ(countOf(counts, "ofts_every_triangle_samples"), 0.0);
+  }
+  {
     SCOPED_TRACE("a pool of one node");
     options.testHooks.oftsPoolNodes = 1;
     const gpu::Rendering full = renderer.render(scene, kWidth, kHeight, options, view);
@@ -265,6 +278,7 @@ TEST(GpuWorkCounters, OftsSamplesOfSmallErrorBoxesJoinTheirTexelsLists) {
     EXPECT_GT(countOf(counts, "ofts_pool_full_samples"), 0.0);
     EXPECT_EQ(countOf(counts, "ofts_every_triangle_samples"), countOf(counts, "ofts_pool_full_samples"));
     EXPECT_LE(countOf(counts, "ofts_pool_nodes"), 1.0);
+    EXPECT_EQ(countOf(counts, "ofts_wide_box_samples"), 0.0);
   }
   test::expectNoValidationErrors(renderer);
 }
