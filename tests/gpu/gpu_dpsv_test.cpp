@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_renderer.hpp"
+#include "reference/hand_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
@@ -124,6 +125,45 @@ TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
   for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
     EXPECT_GT(wideCounts.count(count) ? wideCounts.at(count) : 0.0, 0.0) << count;
     EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, wideCounts.at(count)) << count;
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// A sliver whose samples' error is unknown (its angle of 1e-5 at its first corner: the G-buffer's
+// bound fails, gbuffer_sample.glslh), a quad in its plane beside it and, in the second scene, a
+// triangle above it. With only its plane's triangles no sample is in doubt; with the triangle above
+// every sample of the sliver is (dpsv_traverse.comp.glsl's unknownSampleInDoubt() decides these
+// without a traversal where the root's triangle is off the sliver's plane).
+TEST(GpuDpsv, SamplesOfUnknownErrorAreInDoubtOnlyBesideATriangleOffTheirPlane) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const float far = 2.0e5f;
+  for (const bool above : {false, true}) {
+    SCOPED_TRACE(above ? "a triangle above" : "the plane's triangles alone");
+    // The first triangle is the tree's root (the insertion order's key 0): the one above where
+    // there is one, else the quad's, the sliver last.
+    Scene scene;
+    if (above) {
+      scene.positions = {{far - 2, 0.5f, -0.3f}, {far - 2, 0.5f, 0.3f}, {far - 1.5f, 0.5f, 0}};
+      scene.triangles = {{0, 1, 2}};
+      scene.meshes.push_back({"above", 0, 1, glm::vec3(0.8f)});
+    }
+    test::addQuad(scene, "beside", {far - 3, 0, 1.5f}, {far - 3, 0, 3}, {far, 0, 3}, {far, 0, 1.5f});
+    const auto base = uint32_t(scene.positions.size()), sliverIndex = uint32_t(scene.triangles.size());
+    scene.positions.insert(scene.positions.end(), {{0, 0, 0}, {far, 0, -1}, {far, 0, 1}});
+    scene.triangles.push_back({base, base + 1, base + 2});
+    scene.meshes.push_back({"sliver", sliverIndex, 1, glm::vec3(0.8f)});
+    scene.light = {far - 1, 10, 0, 1};
+    scene.camera = test::lookingAt({far - 3, 2, 0}, {far - 1, 0, 0.5f});
+    const gpu::FrameView view{scene.camera, {scene.light}};
+    // The two passes, and the subgroups' traversal.
+    for (const auto& [traversal, coherent] : {std::pair{"stack", false}, std::pair{"hybrid", true}}) {
+      SCOPED_TRACE(testing::Message() << traversal << (coherent ? " coherent" : " alone"));
+      const gpu::Rendering r = renderer.render(scene, kWidth, kHeight, dpsv(traversal, coherent), view);
+      uint64_t sliver = 0;
+      for (const uint32_t t : r.gbuffer.triangle) sliver += t == sliverIndex;
+      ASSERT_GT(sliver, 100u);
+      EXPECT_EQ(r.redecidedPixels.at(0), above ? sliver : 0u);
+    }
   }
   test::expectNoValidationErrors(renderer);
 }

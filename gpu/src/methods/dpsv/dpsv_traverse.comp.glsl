@@ -44,8 +44,9 @@ layout(local_size_x = 64) in;
 layout(constant_id = 0) const int kStackSize = 8;
 layout(constant_id = 1) const bool kCoherent = true;
 // With MethodOptions::workCounters: per sample, the nodes its traversal enters (one skipped by
-// depth included; a stackless climb back to a parent enters nothing new) into sum kNodesSum and
-// histogram 0, and the sample into sum kSamplesSum (dpsv_method.hpp's keys).
+// depth included; a stackless climb back to a parent enters nothing new; none where
+// unknownSampleInDoubt() decides) into sum kNodesSum and histogram 0, and the sample into sum
+// kSamplesSum (dpsv_method.hpp's keys).
 layout(constant_id = 2) const bool kCountWork = false;
 const uint kSamplesSum = 0u, kNodesSum = 1u, kWorkSums = 2u;
 // The samples this dispatch decides (dpsv_method.cpp): kEverySample, each by the careful
@@ -433,6 +434,24 @@ uint filterVerdict() {
   return doubt ? kFilterCareful : kLit;
 }
 
+// Whether the sample, whose error is unknown (delta above 3.4e38, infinite or NaN), is in doubt by
+// the root's triangle `root`, without a traversal. Its box is infinite and nothing is skipped by
+// depth, so every traversal reaches the root's capping node and every other one (on Sponza at
+// 1280x720 each of the whole tree's 66,454 triangles, for a few such samples a frame); its exact
+// decisions are all structural (segment_decision.glslh: without delta no corner of O is certainly
+// inside it, so a condition's sign is known only where its plane holds O's three corners, 0
+// there): no triangle shadows it, and one whose plane misses a corner of O leaves it in doubt. A
+// corner of O (a scene vertex, in the bounds' region) beyond the bound of the root's capping
+// plane is off that plane (so the root is not O).
+bool unknownSampleInDoubt(uint root) {
+  uint cap = kNodesPerRecord * root + 3u;
+  vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(cap, 0u)));
+  float bound = uintBitsToFloat(imageLoad(nodes, nodeTexel(cap, 1u)).x);
+  bool off = false;
+  for (uint k = 0u; k < 3u; ++k) off = off || abs(planeValue(plane, corner(ownTriangle, k))) > bound;
+  return off;
+}
+
 // The pixel of this invocation: a work group takes an 8x8 tile, its invocations in Morton order,
 // so that a subgroup of any power-of-two width up to 64 takes a compact block (8 lanes: 4x2),
 // whose samples visit more of the same nodes than a row's.
@@ -478,12 +497,15 @@ void decide(ivec2 pixel, bool inside) {
   if (has) loadSample(pixel, own);
   uint verdict = kLit;
   uint root = tree[pc.triangleCount].slots[0];
+  bool doubted = has && !(position.w <= 3.4e38) && root != kEmpty && unknownSampleInDoubt(root);
+  bool traverses = has && !doubted;
   if (kPass == kFilterPass) {
-    if (has) verdict = filterVerdict();
+    if (traverses) verdict = filterVerdict();
   } else if (kCoherent && kStackSize > 0)
-    verdict = coherentVerdict(has);
-  else if (has && root != kEmpty)
+    verdict = coherentVerdict(traverses);
+  else if (traverses && root != kEmpty)
     verdict = verdictUnder(kNodesPerRecord * root);
+  if (doubted) verdict = kDoubt;
   bool careful = verdict == kFilterCareful;
   if (kPass == kFilterPass) listCareful(careful, pixel);
   if (kCountWork && has && !careful) {
