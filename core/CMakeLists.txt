@@ -32,7 +32,7 @@ endfunction()
 sombra_module(util DEPS glm::glm fmt::fmt spdlog::spdlog Threads::Threads)
 sombra_module(image DEPS sombra::util TBB::tbb hwy::hwy)
 sombra_module(scene DEPS sombra::util assimp::assimp)
-sombra_module(topology DEPS sombra::scene TBB::tbb)
+sombra_module(topology DEPS sombra::scene TBB::tbb CGAL::CGAL)
 sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb OpenCL::OpenCL)
 # The OpenCL kernel's source, embedded at build time as sombra::kernels::kReferenceEdgeClSource.
 set(opencl_source ${CMAKE_CURRENT_SOURCE_DIR}/src/silhouette/reference_edge.cl)
