@@ -32,7 +32,9 @@ endfunction()
 sombra_module(util DEPS glm::glm fmt::fmt spdlog::spdlog Threads::Threads)
 sombra_module(image DEPS sombra::util TBB::tbb hwy::hwy)
 sombra_module(scene DEPS sombra::util assimp::assimp)
-sombra_module(topology DEPS sombra::scene TBB::tbb CGAL::CGAL)
+sombra_module(topology DEPS sombra::scene TBB::tbb)
+# closed_parts.cpp's exact predicates; private, so that -frounding-math stays out of the modules above.
+target_link_libraries(sombra_topology PRIVATE CGAL::CGAL)
 sombra_module(silhouette DEPS sombra::topology hwy::hwy TBB::tbb OpenCL::OpenCL)
 # The OpenCL kernel's source, embedded at build time as sombra::kernels::kReferenceEdgeClSource.
 set(opencl_source ${CMAKE_CURRENT_SOURCE_DIR}/src/silhouette/reference_edge.cl)

@@ -1,11 +1,14 @@
+#include <algorithm>
+#include <map>
+
 #include <fmt/core.h>
 
 #include "commands.hpp"
 #include "options.hpp"
-#include "sombra/scene/ground.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/topology/adjacency.hpp"
 #include "sombra/topology/analyze.hpp"
+#include "sombra/topology/closed_parts.hpp"
 #include "sombra/topology/precision.hpp"
 #include "sombra/util/timer.hpp"
 
@@ -15,15 +18,57 @@ namespace {
 struct InfoOptions {
   std::string scene;
   ImportOptions import;
+  ViewOptions view;  // --light, --lights and --ground
   uint32_t maxOpposite = 2;
   bool json = false;
-  bool ground = false;
+  bool closedParts = false;
 };
+
+// The closed parts (sombra/topology/closed_parts.hpp) and what each light drops of them.
+struct ClosedPartsReport {
+  uint64_t parts = 0, eligibleParts = 0, eligibleTriangles = 0;
+  std::map<std::string, uint64_t> notEligible;  // by reason
+  struct PerLight {
+    glm::vec4 light;
+    uint64_t dropped = 0, lightFacing = 0, facingAway = 0, all = 0;  // triangles; parts by rule
+  };
+  std::vector<PerLight> lights;
+  double analysisMs = 0.0, lightsMs = 0.0;
+};
+
+ClosedPartsReport reportClosedParts(const Scene& scene, const std::vector<glm::vec4>& lights) {
+  ClosedPartsReport r;
+  Timer timer;
+  const ClosedParts parts(scene);
+  r.analysisMs = timer.milliseconds();
+  r.parts = parts.parts().size();
+  for (const ClosedPart& part : parts.parts()) {
+    if (part.status == ClosedPartStatus::eligible) ++r.eligibleParts;
+    else ++r.notEligible[closedPartStatusName(part.status)];
+  }
+  r.eligibleTriangles = parts.eligibleTriangleCount();
+  timer.reset();
+  for (const glm::vec4& light : lights) {
+    ClosedPartsReport::PerLight l{light};
+    const std::vector<uint8_t> dropped = parts.dropped(light);
+    l.dropped = uint64_t(std::count(dropped.begin(), dropped.end(), uint8_t(1)));
+    const std::vector<ClosedPartKeep> keep = parts.keep(light);
+    for (uint32_t p = 0; p < keep.size(); ++p) {
+      if (parts.parts()[p].status != ClosedPartStatus::eligible) continue;
+      ++(keep[p] == ClosedPartKeep::lightFacing  ? l.lightFacing
+         : keep[p] == ClosedPartKeep::facingAway ? l.facingAway
+                                                 : l.all);
+    }
+    r.lights.push_back(l);
+  }
+  r.lightsMs = timer.milliseconds();
+  return r;
+}
 
 void runInfo(const InfoOptions& o) {
   Timer timer;
   Scene scene = loadScene(o.scene, o.import);
-  if (o.ground) addGroundUnder(scene);
+  const std::vector<glm::vec4> lights = applyView(o.view, scene);
   const double loadMs = timer.milliseconds();
   timer.reset();
   const EdgeAdjacency adjacency = buildAdjacency(scene, {o.maxOpposite});
@@ -38,9 +83,10 @@ void runInfo(const InfoOptions& o) {
                         precision.stepsAcrossShortestEdge)
           : "";
   if (!precisionWarning.empty()) fmt::print(stderr, "{}\n", precisionWarning);
+  const ClosedPartsReport closed = o.closedParts ? reportClosedParts(scene, lights) : ClosedPartsReport{};
 
   if (o.json) {
-    const nlohmann::json j = {
+    nlohmann::json j = {
         {"scene", scene.name},
         {"meshes", scene.meshes.size()},
         {"triangles", r.triangles},
@@ -64,6 +110,21 @@ void runInfo(const InfoOptions& o) {
           {"loses_precision", precision.losesPrecision}}},
         {"time_ms", {{"load", loadMs}, {"adjacency", adjacencyMs}}},
     };
+    if (o.closedParts) {
+      nlohmann::json perLight = nlohmann::json::array();
+      for (const auto& l : closed.lights)
+        perLight.push_back({{"light", toJson(l.light)},
+                            {"dropped_triangles", l.dropped},
+                            {"parts_keeping_light_facing", l.lightFacing},
+                            {"parts_keeping_facing_away", l.facingAway},
+                            {"eligible_parts_keeping_all", l.all}});
+      j["closed_parts"] = {{"parts", closed.parts},
+                           {"eligible_parts", closed.eligibleParts},
+                           {"eligible_triangles", closed.eligibleTriangles},
+                           {"not_eligible", closed.notEligible},
+                           {"lights", perLight},
+                           {"time_ms", {{"analysis", closed.analysisMs}, {"lights", closed.lightsMs}}}};
+    }
     fmt::print("{}\n", j.dump(2));
     return;
   }
@@ -82,6 +143,13 @@ void runInfo(const InfoOptions& o) {
   fmt::print("float steps            {} at the largest coordinate {}; shortest edge {}\n", precision.spacing,
              precision.largestCoordinate, precision.shortestEdge);
   fmt::print("time                   load {:.1f} ms, adjacency {:.1f} ms\n", loadMs, adjacencyMs);
+  if (!o.closedParts) return;
+  fmt::print("closed parts           {} of {} eligible, {} triangles ({:.1f} ms)\n", closed.eligibleParts, closed.parts,
+             closed.eligibleTriangles, closed.analysisMs);
+  for (const auto& [reason, count] : closed.notEligible) fmt::print("  not eligible: {:<14} {}\n", reason, count);
+  for (const auto& l : closed.lights)
+    fmt::print("light ({}, {}, {}, {})  drops {} triangles; parts keeping light-facing {}, facing away {}, all {}\n",
+               l.light.x, l.light.y, l.light.z, l.light.w, l.dropped, l.lightFacing, l.facingAway, l.all);
 }
 
 }  // namespace
@@ -92,10 +160,13 @@ void addInfoCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "Scene file or procedural spec (spheres:NxM, cube-edge, default, ...)")
       ->required();
   addImportOptions(*cmd, options->import);
-  addGroundOption(*cmd, options->ground);
+  addGroundOption(*cmd, options->view.ground);
+  addLightOption(*cmd, options->view);
   cmd->add_option("--max-opposite", options->maxOpposite, "Split edges into instances of at most N opposite vertices")
       ->check(CLI::Range(1u, 1024u));
   cmd->add_flag("--json", options->json, "Print JSON");
+  cmd->add_flag("--closed-parts", options->closedParts,
+                "Also the closed parts whose back faces are proven redundant, and what each light drops of them");
   cmd->callback([options] { runInfo(*options); });
 }
 

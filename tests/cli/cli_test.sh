@@ -194,6 +194,13 @@ else fail "octree analyze"; fi
 
 # Exact counts for the default scene: 3x3 spheres of 960 triangles, fin, open box, ground.
 if [ "$(json_field "$tmp/default.info.json" triangles)" = 8658 ]; then pass; else fail "default triangles"; fi
+# Its closed parts: the 9 spheres are eligible; the fin, the open box and the ground are open. A
+# directional light drops exactly half of each sphere's 960 triangles.
+if "$sombra" info default --closed-parts --light 0.3,1,0.2,0 --json > "$tmp/closed.json" &&
+   [ "$(/usr/bin/python3 -c 'import json,sys; c = json.load(open(sys.argv[1]))["closed_parts"]
+print(c["eligible_parts"], c["eligible_triangles"], c["not_eligible"]["open-edge"], c["lights"][0]["dropped_triangles"])' \
+     "$tmp/closed.json")" = "9 8640 3 4320" ]; then pass
+else fail "info --closed-parts"; fi
 if [ -f "$scenes/utah-teapot/teapot.obj" ]; then
   if [ "$(json_field "$tmp/teapot.obj.info.json" unique_edges)" = 1520 ]; then pass; else fail "teapot edges"; fi
 fi
