@@ -214,6 +214,11 @@ std::vector<OptionRow> dpsvTable() {
             "dpsv: the samples of a subgroup traverse the top of the tree together, node by node, while the "
             "traversal's stack lasts, each deciding only the nodes it visits alone (off, the default: each sample "
             "alone, the faster on lavapipe); the mask is the same for each"),
+      onOff(O::DpsvClosedParts, "dpsv-closed-parts", SOMBRA_MEMBER(dpsv.closedParts),
+            "dpsv: leave out of the tree the triangles of each closed part that the light provably does not need "
+            "(on, the default: a closed, consistently wound, embedded part keeps only its triangles facing the "
+            "light, or only those facing away where the light is inside it; docs/EXACTNESS.md, \"Closed parts\"); "
+            "off keeps every triangle; the mask is the same for each"),
   };
 }
 

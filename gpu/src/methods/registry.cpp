@@ -168,7 +168,7 @@ const std::vector<MethodEntry>& methodRegistry() {
        createCptsvMethod},
       {deviceTraits(Method::Mtsv, "mtsv", MethodFamily::ShadowVolume, {}, {}, mtsvMemoryEstimate), createMtsvMethod},
       {deviceTraits(Method::Dpsv, "dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot},
-                    {O::DpsvTraversal, O::DpsvCoherent, O::MemoryBudget}, dpsvMemoryEstimate),
+                    {O::DpsvTraversal, O::DpsvCoherent, O::DpsvClosedParts, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
       {deviceTraits(Method::Dpm, "dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
       {deviceTraits(Method::Ofts, "ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold, O::OftsReprojectionRectangles}, oftsMemoryEstimate), createOftsMethod},

@@ -71,6 +71,7 @@ enum class MethodOption : uint32_t {
   MemoryBudget,
   DpsvTraversal,
   DpsvCoherent,
+  DpsvClosedParts,
   DpmSize,
   OftsSize,
   HssvIds,
@@ -155,6 +156,9 @@ struct DpsvOptions {
 
   Traversal traversal = Traversal::Stack;
   bool coherent = false;  // --dpsv-coherent: the samples of a subgroup traverse the tree's top together
+  // --dpsv-closed-parts: leave out of the tree the triangles of the closed parts the light
+  // provably does not need (sombra/topology/closed_parts.hpp); the mask is the same either way.
+  bool closedParts = true;
 };
 
 // The light-space grids (dpm, ofts).

@@ -2,14 +2,28 @@
 #extension GL_GOOGLE_include_directive : require
 // Per triangle, its shadow frustum, a lower bound of its depth from the light, its key in the
 // insertion order and an empty place in the tree; triangles whose plane holds the light exactly
-// (lightSide() 0) and degenerate ones are absent; the others are listed for the build's round 0
-// where it has listed rounds.
+// (lightSide() 0) and degenerate ones are absent, and so are those the closed parts' rules drop
+// (the triangle's exact side opposite to the one its part keeps; an unknown side keeps it); the
+// others are listed for the build's round 0 where it has listed rounds.
 // One more invocation empties the root.
 layout(local_size_x = 64) in;
 
 #include "dpsv_common.glslh"
 #include "linear_invocation.glslh"
 #include "dpsv_rounds.glslh"
+
+// Per triangle its closed part (kNoClosedPart: none), and per part the light's rule, kRulesPerWord
+// a word (sombra/topology/closed_parts.hpp: ClosedPartKeep).
+layout(set = 0, binding = 12, std430) readonly buffer ClosedPartOf { uint closedPartOf[]; };
+layout(set = 0, binding = 13, std430) readonly buffer ClosedPartRules { uint closedPartRules[]; };
+
+bool closedPartDrops(uint t, int side) {
+  if (pc.closedParts == 0u || side == kOrientationUnknown) return false;
+  uint part = closedPartOf[t];
+  if (part == kNoClosedPart) return false;
+  uint rule = (closedPartRules[part / kRulesPerWord] >> (2u * (part % kRulesPerWord))) & 3u;
+  return (rule == kKeepLightFacing && side < 0) || (rule == kKeepFacingAway && side > 0);
+}
 
 // The distance from q to segment [a, b].
 float segmentDistance(vec3 q, vec3 a, vec3 b) {
@@ -50,7 +64,7 @@ void main() {
   for (uint k = 0u; k < kCrossingsPerTriangle; ++k) crossings[kCrossingsPerTriangle * t + k] = 0u;
   build[t].cursor = rootSlot();
   int side = t == pc.triangleCount ? 0 : lightSide(t);
-  if (side == 0) {
+  if (side == 0 || closedPartDrops(t, side)) {
     build[t].state = kAbsent;
     return;
   }
