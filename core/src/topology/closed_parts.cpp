@@ -36,8 +36,7 @@ void fail(ClosedPart& part, ClosedPartStatus status) {
   if (part.status == ClosedPartStatus::eligible || status < part.status) part.status = status;
 }
 
-// Sign of the sum of det(a - o, b - o, c - o) over the part's triangles (six times its signed
-// volume), exact: in intervals, again in rationals when the interval holds 0.
+// The sum of det(a - o, b - o, c - o) over the part's triangles: six times its signed volume.
 template <typename Number>
 Number volumeSum(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                  const std::vector<uint32_t>& part) {
@@ -53,6 +52,7 @@ Number volumeSum(const std::vector<glm::vec3>& positions, const std::vector<glm:
   return sum;
 }
 
+// Its exact sign: in intervals, again in rationals when the interval holds 0.
 int volumeSign(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                const std::vector<uint32_t>& part) {
   {
