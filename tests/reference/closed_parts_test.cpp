@@ -361,7 +361,7 @@ TEST(ClosedParts, LightInsideASphereNeedsItsSide) {
   EXPECT_EQ(expectDroppingExact(scene, parts, {{lights[0], 1.0f}}, 200), 0u);
 }
 
-// Without the edge condition: a box without its top, lit from inside.
+// Without the edge condition: a box without its top, lit from inside and from above beside it.
 TEST(ClosedParts, OpenBoxIsRefused) {
   Scene scene;
   std::vector<glm::uvec3> t = boxTriangles();
@@ -369,11 +369,13 @@ TEST(ClosedParts, OpenBoxIsRefused) {
   addMesh(scene, "open-box", boxCorners({-1.0f, 0.0f, -1.0f}, {1.0f, 2.0f, 1.0f}), t);
   addGround(scene, 0.0f, 6.0f);
   scene = framed(scene, "open-box", {4.0f, 6.0f, 5.0f}, {0.0f, 0.5f, 0.0f});
-  const std::vector<glm::vec3> lights = {{0.2f, 1.0f, 0.3f}};
-  EXPECT_GT(naiveDifferences(scene, 0, 10, lights, ClosedPartKeep::lightFacing), 0u);
+  // Inside it, and above beside it, looking in over the rim at the far wall's inside.
+  const std::vector<glm::vec3> lights = {{0.2f, 1.0f, 0.3f}, {-3.0f, 4.0f, 0.1f}};
+  for (const glm::vec3& light : lights)
+    EXPECT_GT(naiveDifferences(scene, 0, 10, {light}, ClosedPartKeep::lightFacing), 0u) << lightText({light, 1.0f});
   const ClosedParts parts(scene);
   EXPECT_EQ(parts.parts()[0].status, ClosedPartStatus::openEdge);
-  EXPECT_EQ(expectDroppingExact(scene, parts, {{lights[0], 1.0f}}), 0u);
+  EXPECT_EQ(expectDroppingExact(scene, parts, {{lights[0], 1.0f}, {lights[1], 1.0f}}), 0u);
 }
 
 // Without the winding condition: a box with one triangle turned over.
