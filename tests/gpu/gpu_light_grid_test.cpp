@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -380,6 +381,37 @@ TEST(GpuLightGrid, OftsConservativeRasterizationGivesTheSameMask) {
   if (test::validatedRenderer().oftsCoverage(gpu::LightGridOptions::Coverage::Raster) != kExtensionPath)
     GTEST_SKIP() << "this device lacks VK_EXT_conservative_rasterization";
   expectEveryTriangleMask(kOftsExtensionVariants);
+}
+
+// ofts traverses none of the triangles a light's closed parts drop: the mask of traversing every
+// triangle, with fewer triangle-sample tests and texel visits, for a point light outside the
+// spheres, one inside a sphere (its part keeps the triangles facing away) and a directional light.
+TEST(GpuLightGrid, OftsClosedPartsKeepTheMaskWithFewerTests) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  Bounds sphere;
+  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
+    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
+  gpu::MethodOptions off = test::singleFrame("ofts");
+  off.lightGrid.oftsClosedParts = false;
+  const gpu::MethodOptions on = test::singleFrame("ofts");
+  ASSERT_TRUE(on.lightGrid.oftsClosedParts);
+  for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
+                                 glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+    SCOPED_TRACE(testing::Message() << "light " << light.x << "," << light.y << "," << light.z << "," << light.w);
+    const gpu::FrameView view{scene.camera, {light}};
+    const gpu::Rendering all = renderer.render(scene, kSize, kSize, off, view);
+    EXPECT_GT(shadowedSamples(all), 0u);
+    EXPECT_EQ(renderer.render(scene, kSize, kSize, on, view).masks.front(), all.masks.front());
+    const auto counts = [&](gpu::MethodOptions options) {
+      options.workCounters = true;
+      return renderer.renderPath(scene, kSize, kSize, options, {view}, 1).frameCounts.at(0);
+    };
+    const std::map<std::string, double> dropped = counts(on), kept = counts(off);
+    EXPECT_LT(dropped.at("ofts_triangle_sample_tests"), kept.at("ofts_triangle_sample_tests"));
+    EXPECT_LT(dropped.at("ofts_texel_visits"), kept.at("ofts_texel_visits"));
+  }
+  test::expectNoValidationErrors(renderer);
 }
 
 TEST(GpuLightGrid, SizeOutOfRangeIsAnInputError) {

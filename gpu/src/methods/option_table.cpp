@@ -258,6 +258,11 @@ std::vector<OptionRow> lightGridTable() {
                        "part's heat texels over the threshold bounded by a rectangle of its own with its own list "
                        "head layer of --ofts-size texels (lists far apart on a face each get fine texels); a sample "
                        "joins the first rectangle holding it; the mask is the same for each"),
+      onOff(O::OftsClosedParts, "ofts-closed-parts", SOMBRA_MEMBER(lightGrid.oftsClosedParts),
+            "ofts: no traversal for the triangles of each closed part that the light provably does not need "
+            "(on, the default: a closed, consistently wound, embedded part keeps only its triangles facing the "
+            "light, or only those facing away where the light is inside it; docs/EXACTNESS.md, \"Closed parts\"); "
+            "off traverses every triangle; the mask is the same for each"),
   };
 }
 

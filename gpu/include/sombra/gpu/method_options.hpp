@@ -85,6 +85,7 @@ enum class MethodOption : uint32_t {
   OftsHeatSize,
   OftsReprojectionThreshold,
   OftsReprojectionRectangles,
+  OftsClosedParts,
 };
 
 // The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
@@ -174,6 +175,9 @@ struct LightGridOptions {
   uint32_t oftsHeatSize = 512;             // --ofts-heat-size: texels per side of each face of the heat map
   uint32_t oftsReprojectionThreshold = 0;  // --ofts-reprojection-threshold: samples per heat texel; 0: off
   uint32_t oftsReprojectionRectangles = 1;  // --ofts-reprojection-rectangles: reprojected rectangles per face, a square
+  // --ofts-closed-parts: no traversal for the triangles of the closed parts the light provably
+  // does not need (sombra/topology/closed_parts.hpp); the mask is the same either way.
+  bool oftsClosedParts = true;
 };
 
 struct HssvOptions {

@@ -13,12 +13,6 @@ SOMBRA_CONST uint kNodeImageWidth = 4096u;
 SOMBRA_CONST uint kTexelsPerNode = 3u;
 // Nodes per record of the TOP tree: node 4 t + k is record t's edge k (k < 3) or its cap (k = 3).
 SOMBRA_CONST uint kNodesPerRecord = 4u;
-// The closed parts' rules (dpsv_frusta.comp.glsl): 2 bits per part, kRulesPerWord parts a word.
-SOMBRA_CONST uint kRulesPerWord = 16u;
-SOMBRA_CONST uint kKeepAll = 0u;
-SOMBRA_CONST uint kKeepLightFacing = 1u;
-SOMBRA_CONST uint kKeepFacingAway = 2u;
-SOMBRA_CONST uint kNoClosedPart = 0xffffffffu;
 
 SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   SOMBRA_LIGHT_CONSTANTS
@@ -33,7 +27,6 @@ SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   uint round;      // the listed round a dispatch of dpsv_build.comp.glsl takes
   uint maxGroups;  // the most work groups of an indirect dispatch: maxComputeWorkGroupCount[0] or fewer
   uint listedRounds;  // the build's rounds that take a dispatch each: kListedRounds, or 0 for a small scene
-  uint closedParts;   // 1: the frusta leave out what the closed parts' rules drop (dpsv_frusta.comp.glsl)
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
@@ -41,7 +34,7 @@ static_assert(offsetof(DpsvConstants, size) == 48 && offsetof(DpsvConstants, tri
               offsetof(DpsvConstants, maskLayer) == 60 && offsetof(DpsvConstants, scale) == 64 &&
               offsetof(DpsvConstants, depthMargin) == 68 && offsetof(DpsvConstants, indexBits) == 72 &&
               offsetof(DpsvConstants, round) == 76 && offsetof(DpsvConstants, maxGroups) == 80 &&
-              offsetof(DpsvConstants, listedRounds) == 84 && offsetof(DpsvConstants, closedParts) == 88 &&
+              offsetof(DpsvConstants, listedRounds) == 84 &&
               sizeof(DpsvConstants) == 96);
 #endif
 

@@ -12,18 +12,8 @@ layout(local_size_x = 64) in;
 #include "linear_invocation.glslh"
 #include "dpsv_rounds.glslh"
 
-// Per triangle its closed part (kNoClosedPart: none), and per part the light's rule, kRulesPerWord
-// a word (sombra/topology/closed_parts.hpp: ClosedPartKeep).
-layout(set = 0, binding = 12, std430) readonly buffer ClosedPartOf { uint closedPartOf[]; };
-layout(set = 0, binding = 13, std430) readonly buffer ClosedPartRules { uint closedPartRules[]; };
-
-bool closedPartDrops(uint t, int side) {
-  if (pc.closedParts == 0u || side == kOrientationUnknown) return false;
-  uint part = closedPartOf[t];
-  if (part == kNoClosedPart) return false;
-  uint rule = (closedPartRules[part / kRulesPerWord] >> (2u * (part % kRulesPerWord))) & 3u;
-  return (rule == kKeepLightFacing && side < 0) || (rule == kKeepFacingAway && side > 0);
-}
+#define kClosedPartsBinding 12
+#include "closed_part_rules.glslh"
 
 // The distance from q to segment [a, b].
 float segmentDistance(vec3 q, vec3 a, vec3 b) {

@@ -3,19 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <deque>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "closed_part_rules.hpp"
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
-#include "sombra/topology/closed_parts.hpp"
 #include "sombra/util/error.hpp"
 #include "light_constants.hpp"
 #include "renderer_hooks.hpp"
@@ -41,7 +39,6 @@ constexpr int kHybridStack = 8;
 constexpr int kFullStack = 64;
 
 using Constants = glsl::DpsvConstants;
-static_assert(ClosedParts::kNoPart == glsl::kNoClosedPart);
 
 uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); }
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
@@ -59,22 +56,9 @@ uint64_t nodeImageBytes(uint64_t triangles) { return texelImageBytes(nodeImageTe
 // dpsv_traverse.comp.glsl's Careful: a count and a VkDispatchIndirectCommand, then a pixel per sample.
 constexpr uint64_t kCarefulHeaderBytes = 4 * sizeof(glsl::uint);
 uint64_t carefulBytes(uint64_t pixels) { return kCarefulHeaderBytes + sizeof(glsl::uint) * pixels; }
-// dpsv_frusta.comp.glsl's closed parts: a part per triangle, and room for the rules of as many
-// parts (kRulesPerWord a word), whether the option is on or not, so that the estimate is exact.
-uint64_t closedPartOfBytes(uint64_t triangles) { return sizeof(glsl::uint) * std::max<uint64_t>(triangles, 1); }
-uint64_t closedPartRuleWords(uint64_t parts) { return std::max<uint64_t>((parts + glsl::kRulesPerWord - 1) / glsl::kRulesPerWord, 1); }
 uint64_t totalBytes(uint64_t triangles, uint64_t pixels) {
   return treeBytes(triangles) + buildStateBytes(triangles) + roundsBytes(triangles) + crossingBytes(triangles) +
-         nodeImageBytes(triangles) + carefulBytes(pixels) + closedPartOfBytes(triangles) +
-         sizeof(glsl::uint) * closedPartRuleWords(triangles);
-}
-
-// The scene's world positions (the local frame's subtraction is exact, so is adding it back): the
-// closed parts are decided for the world light, as the referee decides.
-Scene worldScene(const SceneResources& resources) {
-  Scene world = resources.scene();
-  for (glm::vec3& p : world.positions) p = resources.frame().toWorld(p);
-  return world;
+         nodeImageBytes(triangles) + carefulBytes(pixels) + ClosedPartRules::memoryEstimate(triangles);
 }
 
 int stackSize(DpsvOptions::Traversal traversal) {
@@ -138,7 +122,8 @@ class DpsvMethod final : public ShadowMethod {
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         stackSize_(stackSize(setup.options.dpsv.traversal)), coherent_(setup.options.dpsv.coherent),
         counters_(setup.context, setup.options.workCounters, {count::kDpsvSamples, count::kDpsvNodes},
-                  {count::kDpsvNodes}) {
+                  {count::kDpsvNodes}),
+        closedParts_(setup.context, setup.scene, setup.options.dpsv.closedParts) {
     const uint64_t bytes = checkedTreeBytes(setup);
     tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
     build_ = context_.createBuffer(buildStateBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
@@ -162,19 +147,6 @@ class DpsvMethod final : public ShadowMethod {
     constants_.indexBits = std::max(1, int(std::bit_width(constants_.triangleCount)));
     constants_.maxGroups = maxGroups(context_);
     constants_.listedRounds = constants_.triangleCount >= glsl::kListedMinTriangles ? glsl::kListedRounds : 0;
-    std::vector<uint32_t> partOf(std::max<size_t>(scene_.triangleCount(), 1), glsl::kNoClosedPart);
-    if (setup.options.dpsv.closedParts) {
-      closedParts_.emplace(worldScene(scene_));
-      const std::vector<uint32_t>& parts = closedParts_->partOf();
-      if (closedParts_->eligibleTriangleCount() > 0) std::copy(parts.begin(), parts.end(), partOf.begin());
-      else closedParts_.reset();
-    }
-    closedPartOf_ = context_.uploadBuffer(partOf.data(), sizeof(uint32_t) * partOf.size(),
-                                          vk::BufferUsageFlagBits::eStorageBuffer, "dpsv closed parts");
-    closedPartRules_ = context_.createBuffer(sizeof(uint32_t) * closedPartRuleWords(scene_.triangleCount()),
-                                             vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
-                                             Memory::DeviceLocal, "dpsv closed-part rules");
-    constants_.closedParts = closedParts_ ? 1u : 0u;
     createPipelines();
   }
 
@@ -213,17 +185,7 @@ class DpsvMethod final : public ShadowMethod {
     }
     // The previous light's traversal is done with the tree.
     computeToCompute();
-    if (constants.closedParts != 0) {
-      // The previous light's frusta are done with the rules.
-      memoryBarrier(cmd, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eTransfer, Access::eTransferWrite);
-      const std::vector<uint32_t>& words = closedPartRules(frame.worldLight);
-      constexpr size_t kUpdateWords = 65536 / sizeof(uint32_t);  // vkCmdUpdateBuffer's limit
-      for (size_t first = 0; first < words.size(); first += kUpdateWords)
-        cmd.updateBuffer<uint32_t>(*closedPartRules_.buffer, sizeof(uint32_t) * first,
-                                   vk::ArrayProxy<const uint32_t>(uint32_t(std::min(kUpdateWords, words.size() - first)),
-                                                                  words.data() + first));
-      memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader, Access::eShaderStorageRead);
-    }
+    closedParts_.record(cmd, frame.worldLight, Stage::eComputeShader);
     run(frustaPipeline_);
     ComputeStage::dispatchRows(cmd, triangleGroups);
     frame.mark(stage::kFrusta);
@@ -288,8 +250,8 @@ class DpsvMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return tree_.size + build_.size + rounds_.size + crossings_.size + nodes_.bytes + careful_.size + closedPartOf_.size +
-           closedPartRules_.size + counters_.memoryBytes();
+    return tree_.size + build_.size + rounds_.size + crossings_.size + nodes_.bytes + careful_.size +
+           closedParts_.memoryBytes() + counters_.memoryBytes();
   }
 
   // The tree is built from the positions in every frame: only the coordinate scale moves. Moved
@@ -297,9 +259,7 @@ class DpsvMethod final : public ShadowMethod {
   bool updatesOnMove() const override { return true; }
   bool positionsMoved() override {
     constants_.scale = scene_.coordinateScale();
-    constants_.closedParts = 0;
-    closedParts_.reset();
-    ruleCache_.clear();
+    closedParts_.positionsMoved();
     return true;
   }
 
@@ -313,7 +273,7 @@ class DpsvMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
                                  &tree_, &build_, &crossings_, &counters_.buffer(), *nodes_.view, &careful_, &rounds_,
-                                 &closedPartOf_, &closedPartRules_},
+                                 &closedParts_.partOf(), &closedParts_.rules()},
                                 sizeof(Constants));
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
@@ -325,25 +285,6 @@ class DpsvMethod final : public ShadowMethod {
     } else
       traversePipeline_ = traversePipeline(kEverySample);
   }
-
-  // The rules of the closed parts for a world light, packed as dpsv_frusta.comp.glsl reads them; the
-  // last few lights' are kept (a frame's lights are decided once).
-  const std::vector<uint32_t>& closedPartRules(const glm::vec4& light) {
-    for (const auto& [cached, words] : ruleCache_)
-      if (cached == light) return words;
-    const std::vector<ClosedPartKeep> keep = closedParts_->keep(light);
-    std::vector<uint32_t> words(closedPartRuleWords(keep.size()), 0);
-    for (size_t p = 0; p < keep.size(); ++p) {
-      const uint32_t rule = keep[p] == ClosedPartKeep::lightFacing  ? glsl::kKeepLightFacing
-                            : keep[p] == ClosedPartKeep::facingAway ? glsl::kKeepFacingAway
-                                                                    : glsl::kKeepAll;
-      words[p / glsl::kRulesPerWord] |= rule << (2 * (p % glsl::kRulesPerWord));
-    }
-    if (ruleCache_.size() == kCachedLights) ruleCache_.pop_front();
-    ruleCache_.emplace_back(light, std::move(words));
-    return ruleCache_.back().second;
-  }
-  static constexpr size_t kCachedLights = 8;
 
   // dpsv_traverse.comp.glsl's kPass.
   static constexpr int32_t kEverySample = 0, kFilterPass = 1, kCarefulPass = 2;
@@ -367,6 +308,7 @@ class DpsvMethod final : public ShadowMethod {
   int stackSize_;
   bool coherent_;
   WorkCounters counters_;
+  ClosedPartRules closedParts_;
   Constants constants_{};
   Buffer tree_;
   Buffer build_;
@@ -374,10 +316,6 @@ class DpsvMethod final : public ShadowMethod {
   Buffer crossings_;
   Image nodes_;
   Buffer careful_;
-  std::optional<ClosedParts> closedParts_;  // none when off, without eligible parts, or moved
-  Buffer closedPartOf_;
-  Buffer closedPartRules_;
-  std::deque<std::pair<glm::vec4, std::vector<uint32_t>>> ruleCache_;
   ComputeBindings bindings_;
   SharedPipeline frustaPipeline_{nullptr};
   SharedPipeline buildPipeline_{nullptr};

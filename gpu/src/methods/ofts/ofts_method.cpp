@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "closed_part_rules.hpp"
 #include "compute_stage.hpp"
 #include "light_grids/light_grid.hpp"
 #include "methods/ofts/ofts_coverage.hpp"
@@ -88,6 +89,7 @@ class OftsMethod final : public ShadowMethod {
         stages_(coverage_ == OftsCoverage::Compute ? vk::ShaderStageFlags(vk::ShaderStageFlagBits::eCompute)
                                                    : kOftsStages),
         culling_(setup.scene.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum), sides_(setup.context, setup.scene),
+        closedParts_(setup.context, setup.scene, setup.options.lightGrid.oftsClosedParts),
         counters_(setup.context, setup.options.workCounters && coverage_ == OftsCoverage::Compute,
                   {count::kOftsSamples, count::kOftsTriangleSampleTests, count::kOftsTexelVisits,
                    count::kOftsListLength, count::kOftsEveryTriangleSamples, count::kOftsPoolNodes,
@@ -195,6 +197,7 @@ class OftsMethod final : public ShadowMethod {
     memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
                   Access::eShaderStorageRead | Access::eShaderStorageWrite);
     sides_.record(cmd, constants.light, listStages);
+    closedParts_.record(cmd, frame.worldLight, listStages);
     if (frame.lightIndex == 0) counters_.recordSlot(cmd, frame.slot);
     frame.mark(stage::kOftsClear);
     const GBufferTargets& t = gbuffer_.targets();
@@ -262,11 +265,12 @@ class OftsMethod final : public ShadowMethod {
   bool updatesOnMove() const override { return true; }
   bool positionsMoved() override {
     culling_ = LayerCulling(scene_.scene(), ShadowMapKind::Cube, ShadowMapCulling::Frustum);
+    closedParts_.positionsMoved();
     return true;
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.bytes + windows_.size +
+    return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.bytes + windows_.size +
            heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
   }
 
@@ -278,7 +282,7 @@ class OftsMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *heads_.view, *next_.view, *shadowed_.view,
                                  &windows_, *t.position.view, *t.triangle.view, *t.mask.view, &heat_, &projections_,
-                                 &counters_.buffer(), &pool_, &tiles_},
+                                 &counters_.buffer(), &pool_, &tiles_, &closedParts_.partOf(), &closedParts_.rules()},
                                 sizeof(LightGridFrame), stages_);
     const OftsConstants constants{depthBound_, heatSize_, threshold_, counters_.counting() ? VK_TRUE : VK_FALSE,
                                   std::max<uint32_t>(tileCapacity_, 1), splitOf(rectangles_),
@@ -320,6 +324,7 @@ class OftsMethod final : public ShadowMethod {
   vk::ShaderStageFlags stages_;
   LayerCulling culling_;
   LightSides sides_;
+  ClosedPartRules closedParts_;
   WorkCounters counters_;
   Image heads_;
   Image next_;
@@ -350,9 +355,9 @@ std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { retur
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
-  // A light side per triangle, heads and farthest depths per texel, a next index and a shadow and a
+  // A light side and the closed parts per triangle, heads and farthest depths per texel, a next index and a shadow and a
   // doubt bit per sample, the pool, the tile queue.
-  return 4 * size.triangles + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + windowBytes(1) + 4 +
+  return 4 * size.triangles + ClosedPartRules::memoryEstimate(size.triangles) + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + windowBytes(1) + 4 +
          kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels) + kTileHeaderBytes +
          kTileBytes * tilesFor(uint32_t(texels), 1);
 }

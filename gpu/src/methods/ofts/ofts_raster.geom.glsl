@@ -9,7 +9,8 @@
 // inside or outside it). The caller sizes kGrowPixels (with the device's extra overestimation
 // under VK_EXT_conservative_rasterization, or half a pixel's diagonal more where texel centres
 // decide) so that every texel holding a point within kTriangleError plus half the margin of the
-// triangle is drawn.
+// triangle is drawn. A triangle whose plane holds the light or that its closed part drops
+// (closed_part_rules.glslh) emits nothing.
 layout(points) in;
 layout(triangle_strip, max_vertices = 24) out;
 
@@ -24,6 +25,9 @@ uvec4 texelWindow(uint face) {
 }
 #include "light_grid_coverage_bounds.glslh"
 #include "ofts_depth.glslh"
+#include "exact_orientation.glslh"
+#define kClosedPartsBinding 15
+#include "closed_part_rules.glslh"
 
 layout(location = 0) flat out uvec4 cover;  // triangle, face, wedge, nearest depth (bits)
 layout(location = 1) flat out uvec4 range;  // the texels first.xy to last.xy
@@ -64,7 +68,7 @@ bool grownTriangle(vec3 w[3], out vec2 q[3]) {
 
 void main() {
   uint triangle = uint(gl_PrimitiveIDIn);
-  if (triangle >= pc.triangleCount || sides[triangle] == 0) return;
+  if (triangle >= pc.triangleCount || sides[triangle] == 0 || closedPartDrops(triangle, sides[triangle])) return;
   vec3 d[3] = vec3[3](lightRelative(corner(triangle, 0u)), lightRelative(corner(triangle, 1u)),
                       lightRelative(corner(triangle, 2u)));
   for (uint face = 0u; face < pc.faceCount; ++face) {

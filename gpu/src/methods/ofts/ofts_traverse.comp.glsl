@@ -5,7 +5,7 @@
 // each of its reprojected layers') and tests the samples of their lists (testTexelSamples()); a coverage
 // of more than a tile's texels goes to the tile queue instead, tile by tile (ofts_common.glslh:
 // load balance), walked here only where the queue is full. With reprojection the faces without
-// samples are skipped.
+// samples are skipped. A triangle its closed part drops (loadListTriangle()) is not traversed.
 layout(local_size_x = 64) in;
 
 #include "ofts_common.glslh"
