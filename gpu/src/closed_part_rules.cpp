@@ -15,21 +15,13 @@ constexpr size_t kCachedLights = 8;  // a frame's lights are decided once
 uint64_t partOfBytes(uint64_t triangles) { return sizeof(uint32_t) * std::max<uint64_t>(triangles, 1); }
 uint64_t ruleWords(uint64_t parts) { return std::max<uint64_t>((parts + glsl::kRulesPerWord - 1) / glsl::kRulesPerWord, 1); }
 
-// The scene's world positions (the local frame's subtraction is exact, so is adding it back).
-Scene worldScene(const SceneResources& resources) {
-  Scene world = resources.scene();
-  for (glm::vec3& p : world.positions) p = resources.frame().toWorld(p);
-  return world;
-}
-
 }  // namespace
 
-ClosedPartRules::ClosedPartRules(const Context& context, const SceneResources& scene, bool enabled) {
+ClosedPartRules::ClosedPartRules(const Context& context, SceneResources& scene, bool enabled) {
   std::vector<uint32_t> partOf(std::max<size_t>(scene.triangleCount(), 1), glsl::kNoClosedPart);
-  if (enabled) {
-    parts_.emplace(worldScene(scene));
-    if (parts_->eligibleTriangleCount() > 0) std::copy(parts_->partOf().begin(), parts_->partOf().end(), partOf.begin());
-    else parts_.reset();
+  if (enabled && scene.closedParts().eligibleTriangleCount() > 0) {
+    parts_ = &scene.closedParts();
+    std::copy(parts_->partOf().begin(), parts_->partOf().end(), partOf.begin());
   }
   partOf_ = context.uploadBuffer(partOf.data(), sizeof(uint32_t) * partOf.size(), vk::BufferUsageFlagBits::eStorageBuffer,
                                  "closed parts");
@@ -64,7 +56,7 @@ void ClosedPartRules::record(vk::CommandBuffer cmd, const glm::vec4& worldLight,
 }
 
 void ClosedPartRules::positionsMoved() {
-  parts_.reset();
+  parts_ = nullptr;
   cache_.clear();
 }
 

@@ -5,7 +5,6 @@
 // each part's rule for the current light, written by record(). Decided on the world positions for
 // the world light, as the referee decides.
 #include <deque>
-#include <optional>
 #include <utility>
 #include <vector>
 
@@ -19,18 +18,18 @@ namespace sombra::gpu {
 
 class ClosedPartRules {
  public:
-  // For `scene`'s triangles (both must outlive it); without `enabled`, or where the scene has no
-  // eligible part, no triangle has a part and nothing is ever dropped.
-  ClosedPartRules(const Context& context, const SceneResources& scene, bool enabled);
+  // For `scene`'s triangles, from its shared analysis (SceneResources::closedParts(); context and
+  // scene must outlive this); without `enabled`, or where the scene has no eligible part, no
+  // triangle has a part and nothing is ever dropped.
+  ClosedPartRules(const Context& context, SceneResources& scene, bool enabled);
 
   // Records the rules for `worldLight`, ordered after earlier reads of them by `readers`; on exit
   // they are visible to those stages. The last few lights' rules are kept on the host.
   void record(vk::CommandBuffer cmd, const glm::vec4& worldLight, vk::PipelineStageFlags2 readers);
-  // The positions moved: the parts may intersect themselves, so from the next record() on every
-  // triangle stays.
+  // The positions moved (the scene's analysis is dropped): the parts may intersect themselves, so
+  // from the next record() on every triangle stays.
   void positionsMoved();
 
-  bool active() const { return parts_.has_value(); }
   const Buffer& partOf() const { return partOf_; }
   const Buffer& rules() const { return rules_; }
   uint64_t memoryBytes() const { return partOf_.size + rules_.size; }
@@ -40,7 +39,7 @@ class ClosedPartRules {
  private:
   const std::vector<uint32_t>& rulesFor(const glm::vec4& light);
 
-  std::optional<ClosedParts> parts_;  // none when off, without eligible parts, or moved
+  const ClosedParts* parts_ = nullptr;  // the scene's; none when off, without eligible parts, or moved
   bool cleared_ = true;               // no rule drops a triangle
   Buffer partOf_;
   Buffer rules_;

@@ -94,6 +94,7 @@ void SceneResources::updatePositions(std::span<const glm::vec3> world) {
   octrees_.clear();
   overlapBounds_.clear();
   referee_.reset();
+  closedParts_.reset();
   if (triangleTree_) triangleTree_ = std::make_unique<TriangleTree>(frame_.scene);
 }
 
@@ -120,15 +121,22 @@ const Octree& SceneResources::octree(const OctreeParameters& p) {
   return *o;
 }
 
+Scene SceneResources::worldScene() const {
+  Scene world;
+  world.positions.reserve(frame_.scene.positions.size());
+  for (const glm::vec3& p : frame_.scene.positions) world.positions.push_back(frame_.toWorld(p));
+  world.triangles = frame_.scene.triangles;
+  return world;
+}
+
 const ExactReferee& SceneResources::referee() {
-  if (!referee_) {
-    Scene world;
-    world.positions.reserve(frame_.scene.positions.size());
-    for (const glm::vec3& p : frame_.scene.positions) world.positions.push_back(frame_.toWorld(p));
-    world.triangles = frame_.scene.triangles;
-    referee_ = std::make_unique<ExactReferee>(world);
-  }
+  if (!referee_) referee_ = std::make_unique<ExactReferee>(worldScene());
   return *referee_;
+}
+
+const ClosedParts& SceneResources::closedParts() {
+  if (!closedParts_) closedParts_ = std::make_unique<ClosedParts>(worldScene());
+  return *closedParts_;
 }
 
 uint32_t SceneResources::volumeOverlapBound(const glm::vec4& light) {

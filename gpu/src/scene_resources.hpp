@@ -1,8 +1,8 @@
 #pragma once
 // Everything that depends only on the scene, made once and shared by every method and frame: the
-// edge adjacency (per opposite-vertex limit), its GPU buffers, HSSV octrees, and the uploaded
-// positions, triangles and triangle colours. Methods ask for what they need; the first ask builds
-// it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
+// edge adjacency (per opposite-vertex limit), its GPU buffers, HSSV octrees, the closed parts, the
+// exact referee, and the uploaded positions, triangles and triangle colours. Methods ask for what
+// they need; the first ask builds it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
 // builds the adjacency once for all its methods.
 //
 // Everything here is in the scene's local frame (toLocalFrame(), local_frame.hpp): a model far
@@ -26,6 +26,7 @@
 #include "sombra/scene/scene.hpp"
 #include "sombra/scene/triangle_tree.hpp"
 #include "sombra/topology/adjacency.hpp"
+#include "sombra/topology/closed_parts.hpp"
 
 namespace sombra::gpu {
 
@@ -45,9 +46,10 @@ class SceneResources {
   // triangle tree rebuilt if it was built; every adjacency built so far is built again in place
   // (its welded order follows the positions: the references to it stay valid) and its buffers
   // rewritten in place where the new one has their counts (AdjacencyBuffers::rewrite(), else made
-  // again into the same object, new handles: adjacencyInPlace() says which); the octrees, overlap bounds and the referee are
-  // dropped, built again on their next ask, so whatever holds an octree, or adjacency buffers
-  // when !adjacencyInPlace(), must be gone first or built again (a method is made again). The
+  // again into the same object, new handles: adjacencyInPlace() says which); the octrees, overlap
+  // bounds, the referee and the closed parts are dropped, built again on their next ask, so
+  // whatever holds an octree or the closed parts, or adjacency buffers when !adjacencyInPlace(),
+  // must let go of them (positionsMoved()) or be built again (a method is made again). The
   // caller must have waited for every frame using these resources. Throws std::invalid_argument
   // as checkPositions().
   void updatePositions(std::span<const glm::vec3> world);
@@ -76,6 +78,9 @@ class SceneResources {
   // The exact referee of the scene as given, in world coordinates (the local positions moved
   // back, which is exact), built on first use: it re-decides the pixels a method doubts.
   const ExactReferee& referee();
+  // The closed parts of the scene in world coordinates (as the referee decides), built on first use
+  // and dropped by updatePositions().
+  const ClosedParts& closedParts();
 
   // vec3 per stored position; uvec3 per triangle (vertex, index and storage buffer; inputs of
   // acceleration structure builds where the device has them).
@@ -88,6 +93,9 @@ class SceneResources {
 
  private:
   using OctreeKey = std::tuple<uint32_t, float, int, uint32_t, uint32_t, float>;
+
+  // The scene with its local positions moved back to world coordinates (exact).
+  Scene worldScene() const;
 
   const Context& context_;
   uint64_t fingerprint_;
@@ -104,6 +112,7 @@ class SceneResources {
   std::unique_ptr<TriangleTree> triangleTree_;
   std::vector<std::pair<glm::vec4, uint32_t>> overlapBounds_;  // most recent last
   std::unique_ptr<ExactReferee> referee_;
+  std::unique_ptr<ClosedParts> closedParts_;
 };
 
 }  // namespace sombra::gpu

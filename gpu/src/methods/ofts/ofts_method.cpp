@@ -270,8 +270,8 @@ class OftsMethod final : public ShadowMethod {
   }
 
   uint64_t memoryBytes() const override {
-    return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size + shadowed_.bytes + windows_.size +
-           heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
+    return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.bytes + next_.bytes + pool_.size +
+           shadowed_.bytes + windows_.size + heat_.size + projections_.size + tiles_.size + counters_.memoryBytes();
   }
 
  private:
@@ -355,11 +355,11 @@ std::unique_ptr<ShadowMethod> createOftsMethod(const MethodSetup& setup) { retur
 uint64_t oftsMemoryEstimate(const WorkloadSize& size) {
   const uint64_t texels = LightGridOptions{}.oftsSize;
   const uint64_t pixels = uint64_t(size.width) * size.height;
-  // A light side and the closed parts per triangle, heads and farthest depths per texel, a next index and a shadow and a
-  // doubt bit per sample, the pool, the tile queue.
-  return 4 * size.triangles + ClosedPartRules::memoryEstimate(size.triangles) + 2 * 4 * kFaces * texels * texels + 4 * pixels + 2 * (pixels / 8 + 4) + windowBytes(1) + 4 +
-         kProjectionBytes + kPoolHeaderBytes + kPoolNodeBytes * poolNodesFor(pixels) + kTileHeaderBytes +
-         kTileBytes * tilesFor(uint32_t(texels), 1);
+  // A light side and the closed parts per triangle, heads and farthest depths per texel, a next
+  // index and a shadow and a doubt bit per sample, the pool, the tile queue.
+  return 4 * size.triangles + ClosedPartRules::memoryEstimate(size.triangles) + 2 * 4 * kFaces * texels * texels +
+         4 * pixels + 2 * (pixels / 8 + 4) + windowBytes(1) + 4 + kProjectionBytes + kPoolHeaderBytes +
+         kPoolNodeBytes * poolNodesFor(pixels) + kTileHeaderBytes + kTileBytes * tilesFor(uint32_t(texels), 1);
 }
 
 }  // namespace sombra::gpu
