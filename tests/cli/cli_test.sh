@@ -269,7 +269,7 @@ else fail "methods --json: $(cat "$tmp/methods.json")"; fi
 # The light-space grid methods: ofts' coverage paths are reported (auto and raster), a grid
 # size out of range and an unknown coverage are input errors.
 if "$sombra" methods --json > "$tmp/grid_methods.json" &&
-   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(d["dpm"]["family"], d["ofts"]["options"], d["dpm"]["runs"], j["ofts_coverage"].split(";")[0])' "$tmp/grid_methods.json")" = "light-space-grid ['--ofts-size', '--ofts-depth-bound', '--ofts-coverage', '--ofts-heat-size', '--ofts-reprojection-threshold', '--ofts-reprojection-rectangles', '--ofts-closed-parts', '--gbuffer-planes', '--shading-group'] True compute" ]; then pass
+   [ "$(/usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); d={m["method"]: m for m in j["methods"]}; print(d["dpm"]["family"], d["dpm"]["options"], d["ofts"]["options"], d["dpm"]["runs"], j["ofts_coverage"].split(";")[0])' "$tmp/grid_methods.json")" = "light-space-grid ['--dpm-size', '--dpm-closed-parts', '--gbuffer-planes', '--shading-group'] ['--ofts-size', '--ofts-depth-bound', '--ofts-coverage', '--ofts-heat-size', '--ofts-reprojection-threshold', '--ofts-reprojection-rectangles', '--ofts-closed-parts', '--gbuffer-planes', '--shading-group'] True compute" ]; then pass
 else fail "methods --json (light grids): $(cat "$tmp/grid_methods.json")"; fi
 expect_error "--dpm-size: 100 texels per face is not a power of two" render default --method dpm --dpm-size 100 --out "$tmp/baddpm"
 expect_error "--ofts-size: 8192 texels per face" render default --method ofts --ofts-size 8192 --out "$tmp/badofts"

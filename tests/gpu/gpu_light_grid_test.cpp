@@ -2,8 +2,8 @@
 // the grid's coverage is conservative, so dpm's and ofts' masks are bit for bit the one of testing
 // every triangle for every sample (dpm with lists that cannot hold one node), whatever the grid's
 // size; the seams between cube faces do not leak; identical inputs give identical masks; a size
-// that is not a power of two is an input error; ofts' depth bound and coverage paths do not change
-// its mask.
+// that is not a power of two is an input error; ofts' depth bound and coverage paths and both
+// methods' closed parts do not change their masks.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -410,6 +410,46 @@ TEST(GpuLightGrid, OftsClosedPartsKeepTheMaskWithFewerTests) {
     const std::map<std::string, double> dropped = counts(on), kept = counts(off);
     EXPECT_LT(dropped.at("ofts_triangle_sample_tests"), kept.at("ofts_triangle_sample_tests"));
     EXPECT_LT(dropped.at("ofts_texel_visits"), kept.at("ofts_texel_visits"));
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// dpm lists none of the triangles a light's closed parts drop and decides none of them where it
+// tests every triangle: the mask of listing every triangle, bit for bit, with or without the lists
+// (every list overflowed), and the referee's away from shadow boundaries, with fewer
+// triangle-sample decisions and shorter lists, for a point light outside the spheres, one inside a
+// sphere (its part keeps the triangles facing away) and a directional light.
+TEST(GpuLightGrid, DpmClosedPartsKeepTheMaskWithFewerTests) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const ExactReferee referee(scene);
+  Bounds sphere;
+  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
+    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
+  gpu::MethodOptions off = test::singleFrame("dpm"), everyOff = everyTriangle();
+  off.lightGrid.dpmClosedParts = everyOff.lightGrid.dpmClosedParts = false;
+  const gpu::MethodOptions on = test::singleFrame("dpm"), everyOn = everyTriangle();
+  ASSERT_TRUE(on.lightGrid.dpmClosedParts && everyOn.lightGrid.dpmClosedParts);
+  for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
+                                 glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+    SCOPED_TRACE(testing::Message() << "light " << light.x << "," << light.y << "," << light.z << "," << light.w);
+    const gpu::FrameView view{scene.camera, {light}};
+    const gpu::Rendering all = renderer.render(scene, kSize, kSize, off, view);
+    EXPECT_GT(shadowedSamples(all), 0u);
+    const gpu::Rendering r = renderer.render(scene, kSize, kSize, on, view);
+    EXPECT_EQ(r.masks.front(), all.masks.front());
+    const ReferenceComparison m = compareWithReference(referee, scene.camera, light, r.gbuffer, r.masks.front());
+    EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " samples differ away from a shadow boundary";
+    const gpu::Rendering every = renderer.render(scene, kSize, kSize, everyOff, view);
+    EXPECT_EQ(every.masks.front(), all.masks.front());
+    EXPECT_EQ(renderer.render(scene, kSize, kSize, everyOn, view).masks.front(), all.masks.front());
+    const auto counts = [&](gpu::MethodOptions options) {
+      options.workCounters = true;
+      return renderer.renderPath(scene, kSize, kSize, options, {view}, 1).frameCounts.at(0);
+    };
+    const std::map<std::string, double> dropped = counts(on), kept = counts(off);
+    EXPECT_LT(dropped.at("dpm_triangle_tests"), kept.at("dpm_triangle_tests"));
+    EXPECT_LT(dropped.at("dpm_list_length"), kept.at("dpm_list_length"));
   }
   test::expectNoValidationErrors(renderer);
 }

@@ -41,13 +41,14 @@ uint64_t LightGrid::nodesFor(uint64_t triangles, uint32_t size) {
 }
 
 uint64_t LightGrid::bytesFor(uint64_t triangles, uint32_t size, uint64_t nodes) {
-  return 4 * std::max<uint64_t>(triangles, 1) + 4 * lists(size) + kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4 +
-         triangleImageBytes(triangles);
+  return 4 * std::max<uint64_t>(triangles, 1) + ClosedPartRules::memoryEstimate(triangles) + 4 * lists(size) +
+         kNodeBytes * nodes + 4 + (lists(size) + 31) / 32 * 4 + triangleImageBytes(triangles);
 }
 
-LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes,
-                     MethodOption option)
-    : context_(context), scene_(scene), size_(checkedLightGridSize(size, option)), sides_(context, scene) {
+LightGrid::LightGrid(const Context& context, SceneResources& scene, uint32_t size, uint64_t nodes, MethodOption option,
+                     bool closedParts)
+    : context_(context), scene_(scene), size_(checkedLightGridSize(size, option)), sides_(context, scene),
+      closedParts_(context, scene, closedParts) {
   const uint64_t range = context_.physicalDevice().getProperties().limits.maxStorageBufferRange;
   const uint64_t wanted = nodes > 0 ? nodes : nodesFor(scene_.triangleCount(), size_);
   capacity_ = uint32_t(std::min<uint64_t>({wanted, range / kNodeBytes, std::numeric_limits<uint32_t>::max() - 1}));
@@ -59,10 +60,15 @@ LightGrid::LightGrid(const Context& context, const SceneResources& scene, uint32
   overflowed_ = context_.createBuffer((lists(size_) + 31) / 32 * 4, storage, Memory::DeviceLocal,
                                       "light grid overflow bits");
   triangles_ = createTriangleImage(context_, scene_.triangleCount());
-  bin_ = computeStage(context_, shader_light_grid_bin_comp(), buffers(), sizeof(LightGridFrame));
-  triangleBindings_ =
-      computeBindings(context_, {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *triangles_.view},
+  const std::array<const Buffer*, 7> lists = buffers();
+  bin_ = computeStage(context_, shader_light_grid_bin_comp(),
+                      std::array{lists[0], lists[1], lists[2], lists[3], lists[4], lists[5], lists[6],
+                                 &closedParts_.partOf(), &closedParts_.rules()},
                       sizeof(LightGridFrame));
+  triangleBindings_ = computeBindings(context_,
+                                      {&scene_.positions(), &scene_.triangles(), &sides_.sides(), *triangles_.view,
+                                       &closedParts_.partOf(), &closedParts_.rules()},
+                                      sizeof(LightGridFrame));
   trianglePipeline_ = triangleBindings_.pipeline(context_, shader_light_grid_triangles_comp());
 }
 
@@ -71,7 +77,7 @@ std::array<const Buffer*, 7> LightGrid::buffers() const {
 }
 
 uint64_t LightGrid::memoryBytes() const {
-  return sides_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size + triangles_.bytes;
+  return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size + triangles_.bytes;
 }
 
 LightGridFrame LightGrid::frame(const LightConstants& light, uint32_t maskLayer) const {
@@ -129,10 +135,11 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
   return f;
 }
 
-void LightGrid::record(vk::CommandBuffer cmd, const LightGridFrame& frame) const {
+void LightGrid::record(vk::CommandBuffer cmd, const LightGridFrame& frame, const glm::vec4& worldLight) {
   using Stage = vk::PipelineStageFlagBits2;
   using Access = vk::AccessFlagBits2;
   sides_.record(cmd, frame.light);
+  closedParts_.record(cmd, worldLight, Stage::eComputeShader);
   // The previous light's (or frame's) lookups are done with the image and the lists; every texel
   // the lookups read is written anew.
   imageBarrier(cmd, *triangles_.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,

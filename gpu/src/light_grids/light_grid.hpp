@@ -9,13 +9,15 @@
 // (texel coordinates span [-1, 1] per face) of a texel, by exact arithmetic, is in the texel's
 // list, or, where it spans many texels of the face, in the face's list (light_grid.glslh,
 // light_grid_coverage.glslh, light_grid_bin.comp.glsl). Triangles whose plane holds the light
-// exactly (light_sides.hpp), which shadow nothing, are in no list. A list whose nodes did not fit
+// exactly (light_sides.hpp), which shadow nothing, are in no list, nor are those the light's
+// closed-part rules drop (closed_part_rules.hpp), where they are on. A list whose nodes did not fit
 // is marked overflowed; lookups must then decide its samples without it. The grid is rebuilt per
 // light.
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
+#include "closed_part_rules.hpp"
 #include "compute_stage.hpp"
 #include "glsl/light_grid_frame.h"
 #include "light_constants.hpp"
@@ -41,14 +43,17 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
                               uint32_t maskLayer);
 
 // dpm's lists: per texel, the triangles that cover it (light_grid_lists.glslh), and the lookups'
-// copy of the triangles' corners and sides (triangle_image.glslh).
+// copy of the triangles' corners and sides (triangle_image.glslh), side 0 for a triangle its
+// closed part drops (it then shadows nothing the definition needs).
 class LightGrid {
  public:
   // A grid of `size` x `size` texels per face (a power of two in [16, 4096]) with room for `nodes`
-  // (triangle, texel) pairs (0: nodesFor(triangles, size)); throws OptionError(option, ...) for a
-  // size out of range, OptionError(MemoryBudget, ...) for a triangle image over the device's
+  // (triangle, texel) pairs (0: nodesFor(triangles, size)), leaving out the triangles the closed
+  // parts drop where `closedParts` (ClosedPartRules); throws OptionError(option, ...) for a size out
+  // of range, OptionError(MemoryBudget, ...) for a triangle image over the device's
   // maxImageDimension2D, and the limit errors of Context::createBuffer().
-  LightGrid(const Context& context, const SceneResources& scene, uint32_t size, uint64_t nodes, MethodOption option);
+  LightGrid(const Context& context, SceneResources& scene, uint32_t size, uint64_t nodes, MethodOption option,
+            bool closedParts);
 
   // Pairs a grid of `size` allocates for a scene of `triangles` unless told otherwise: eight per
   // triangle, and one per texel of every face for the few large triangles near the light.
@@ -58,10 +63,14 @@ class LightGrid {
   // The constants for `light` (lightConstants()) writing mask layer `maskLayer`.
   LightGridFrame frame(const LightConstants& light, uint32_t maskLayer) const;
 
-  // Computes the light's sides, writes the triangle image, clears the lists and bins every
-  // triangle for `frame`; ends with the sides, the image and the lists visible to compute shaders.
-  // Orders itself after earlier compute reads of the grid.
-  void record(vk::CommandBuffer cmd, const LightGridFrame& frame) const;
+  // Computes the light's sides and closed-part rules (those for `worldLight`, the world light of
+  // `frame`'s), writes the triangle image, clears the lists and bins every triangle for `frame`;
+  // ends with the sides, the image and the lists visible to compute shaders. Orders itself after
+  // earlier compute reads of the grid.
+  void record(vk::CommandBuffer cmd, const LightGridFrame& frame, const glm::vec4& worldLight);
+  // The scene's positions moved: from the next record() on no closed part drops a triangle
+  // (ClosedPartRules::positionsMoved()).
+  void positionsMoved() { closedParts_.positionsMoved(); }
 
   // Bindings 0-6 of light_grid.glslh and light_grid_lists.glslh, in order.
   std::array<const Buffer*, 7> buffers() const;
@@ -75,6 +84,7 @@ class LightGrid {
   uint32_t size_;
   uint32_t capacity_;
   LightSides sides_;
+  ClosedPartRules closedParts_;
   Buffer heads_;
   Buffer nodes_;
   Buffer control_;

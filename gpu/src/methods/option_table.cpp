@@ -228,6 +228,11 @@ std::vector<OptionRow> lightGridTable() {
       wholeNumber(O::DpmSize, "dpm-size", SOMBRA_MEMBER(lightGrid.dpmSize), "N", 9, "texels",
                   "dpm: texels per side of each light-space face (six for a point light, one orthographic face for "
                   "a directional light), a power of two from 16 to 4096; the mask is the same for each"),
+      onOff(O::DpmClosedParts, "dpm-closed-parts", SOMBRA_MEMBER(lightGrid.dpmClosedParts),
+            "dpm: the triangles of each closed part that the light provably does not need are in no texel's list "
+            "and decide no sample (on, the default: a closed, consistently wound, embedded part keeps only its "
+            "triangles facing the light, or only those facing away where the light is inside it; "
+            "docs/EXACTNESS.md, \"Closed parts\"); off lists every triangle; the mask is the same for each"),
       wholeNumber(O::OftsSize, "ofts-size", SOMBRA_MEMBER(lightGrid.oftsSize), "N", 9, "texels",
                   "ofts: texels per side of each face of the irregular z-buffer's heads (six for a point light, one "
                   "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same "

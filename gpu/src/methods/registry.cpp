@@ -170,7 +170,7 @@ const std::vector<MethodEntry>& methodRegistry() {
       {deviceTraits(Method::Dpsv, "dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot},
                     {O::DpsvTraversal, O::DpsvCoherent, O::DpsvClosedParts, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
-      {deviceTraits(Method::Dpm, "dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize}, dpmMemoryEstimate), createDpmMethod},
+      {deviceTraits(Method::Dpm, "dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize, O::DpmClosedParts}, dpmMemoryEstimate), createDpmMethod},
       {deviceTraits(Method::Ofts, "ofts", MethodFamily::LightSpaceGrid, {}, {O::OftsSize, O::OftsDepthBound, O::OftsCoverage, O::OftsHeatSize, O::OftsReprojectionThreshold, O::OftsReprojectionRectangles, O::OftsClosedParts}, oftsMemoryEstimate), createOftsMethod},
   });
   return entries;

@@ -86,6 +86,7 @@ enum class MethodOption : uint32_t {
   OftsReprojectionThreshold,
   OftsReprojectionRectangles,
   OftsClosedParts,
+  DpmClosedParts,
 };
 
 // The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
@@ -169,6 +170,9 @@ struct LightGridOptions {
   enum class Coverage { Auto, Compute, Raster };
 
   uint32_t dpmSize = 512;    // --dpm-size: texels per side of each light-space face
+  // --dpm-closed-parts: the triangles of the closed parts the light provably does not need
+  // (sombra/topology/closed_parts.hpp) are in no list and tested as lit; the mask is the same.
+  bool dpmClosedParts = true;
   uint32_t oftsSize = 512;   // --ofts-size: texels per side of each face of the IZB heads
   bool oftsDepthBound = true;  // --ofts-depth-bound: skip texels nearer the light than the triangle
   Coverage oftsCoverage = Coverage::Auto;

@@ -17,7 +17,7 @@ class DpmMethod final : public ShadowMethod {
   explicit DpmMethod(const MethodSetup& setup)
       : context_(setup.context), scene_(setup.scene), gbuffer_(setup.gbuffer),
         grid_(setup.context, setup.scene, setup.options.lightGrid.dpmSize, setup.options.testHooks.lightGridNodes,
-              MethodOption::DpmSize),
+              MethodOption::DpmSize, setup.options.lightGrid.dpmClosedParts),
         counters_(setup.context, setup.options.workCounters,
                   {count::kDpmSamples, count::kDpmTriangleTests, count::kDpmListLength,
                    count::kDpmEveryTriangleSamples},
@@ -29,7 +29,7 @@ class DpmMethod final : public ShadowMethod {
     const vk::CommandBuffer cmd = frame.cmd;
     const LightGridFrame constants =
         grid_.frame(lightConstants(scene_, frame.light, frame.worldLight), frame.lightIndex);
-    grid_.record(cmd, constants);
+    grid_.record(cmd, constants, frame.worldLight);
     frame.mark(stage::kDpmBin);
     if (frame.lightIndex == 0) counters_.recordSlot(cmd, frame.slot);
     cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline_);
@@ -52,8 +52,13 @@ class DpmMethod final : public ShadowMethod {
   uint64_t memoryBytes() const override { return grid_.memoryBytes() + counters_.memoryBytes(); }
 
   // The grid is binned from the positions in every frame, and its constants follow the scene's
-  // bounds and scale there too: nothing to redo.
+  // bounds and scale there too: only the closed parts' rules go (moved parts may intersect
+  // themselves).
   bool updatesOnMove() const override { return true; }
+  bool positionsMoved() override {
+    grid_.positionsMoved();
+    return true;
+  }
 
  private:
   void createPipeline() {

@@ -3,7 +3,9 @@
 // light-space grid of light_grids/light_grid.hpp (six cube faces, or one orthographic face for a
 // directional light, options.lightGrid.dpmSize texels per side) lists the triangles that may shadow each
 // texel; each G-buffer sample then tests its texel's triangles with the reference's segment test
-// and filters (rt's), so the mask is the reference's whatever the grid's size. Stages: "dpm_bin",
+// and filters (rt's), so the mask is the reference's whatever the grid's size. With
+// options.lightGrid.dpmClosedParts the triangles the light's closed parts drop (closed_part_rules.hpp)
+// are in no list and decide no sample (their side 0 in the grid's image). Stages: "dpm_bin",
 // "dpm_lookup". With options.workCounters it counts, summed over the frame's lights:
 // "dpm_samples", "dpm_triangle_tests" (triangle-sample decisions), "dpm_list_length" (per sample
 // the length of its texels' and its face's lists, 0 for a sample that tests every triangle) and
