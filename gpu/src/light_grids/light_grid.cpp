@@ -60,9 +60,9 @@ LightGrid::LightGrid(const Context& context, SceneResources& scene, uint32_t siz
   overflowed_ = context_.createBuffer((lists(size_) + 31) / 32 * 4, storage, Memory::DeviceLocal,
                                       "light grid overflow bits");
   triangles_ = createTriangleImage(context_, scene_.triangleCount());
-  const std::array<const Buffer*, 7> lists = buffers();
+  const std::array<const Buffer*, 7> grid = buffers();
   bin_ = computeStage(context_, shader_light_grid_bin_comp(),
-                      std::array{lists[0], lists[1], lists[2], lists[3], lists[4], lists[5], lists[6],
+                      std::array{grid[0], grid[1], grid[2], grid[3], grid[4], grid[5], grid[6],
                                  &closedParts_.partOf(), &closedParts_.rules()},
                       sizeof(LightGridFrame));
   triangleBindings_ = computeBindings(context_,
@@ -77,7 +77,8 @@ std::array<const Buffer*, 7> LightGrid::buffers() const {
 }
 
 uint64_t LightGrid::memoryBytes() const {
-  return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.size + nodes_.size + control_.size + overflowed_.size + triangles_.bytes;
+  return sides_.memoryBytes() + closedParts_.memoryBytes() + heads_.size + nodes_.size + control_.size +
+         overflowed_.size + triangles_.bytes;
 }
 
 LightGridFrame LightGrid::frame(const LightConstants& light, uint32_t maskLayer) const {
