@@ -364,6 +364,60 @@ TEST(GpuLightGrid, OftsSamplesAcrossFaceEdgesAreListedOnBothFaces) {
   test::expectNoValidationErrors(renderer);
 }
 
+// Samples whose boxes (projectionError(), light_grid.glslh) span a few texels inside their face,
+// where most of the box is needed: the light at the origin, a wall through (4, 0, 0) at 45 degrees
+// (normal (-1, 1, 0) / sqrt 2) and a small quad at x = 2 (y / x in [-0.02, 0.02], z / x in
+// [-0.05, 0.05]: few texels, so in the texels' lists, not the face's). A caller's G-buffer of the
+// wall, each sample moved kShift off its plane towards the light (its error then kShift and a
+// little): its texel coordinates move by about 0.7 of the bound, past a texel boundary of the
+// 256-texel grid for every sample. The masks are the every-triangle mask; with a bound a quarter of
+// this one dpm's differs in 16 pixels.
+TEST(GpuLightGrid, SamplesOffTheirPlanesNeedMostOfTheirBoxes) {
+  constexpr float kShift = 0.1f;
+  constexpr uint32_t kGrid = 256;
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene;
+  scene.name = "light-grid-tilted-wall";
+  const float r = std::sqrt(0.5f);
+  addQuad(scene, glm::vec3(4.0f, 0.0f, 0.0f), glm::vec3(2.0f * r, 2.0f * r, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f));
+  addQuad(scene, glm::vec3(2.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.04f, 0.0f), glm::vec3(0.0f, 0.0f, 0.1f));
+  scene.meshes.push_back({"all", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
+  scene.light = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  scene.camera.position = glm::vec3(1.0f, 1.5f, 0.0f);
+  scene.camera.direction = glm::vec3(4.0f, 0.0f, 0.0f) - scene.camera.position;
+  scene.camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
+  scene.camera.fovYDegrees = 50.0f;
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  GBuffer given = renderer.render(scene, kSize, kSize, everyTriangle(), view).gbuffer;
+  const glm::vec3 towardsLight(-r, r, 0.0f);
+  const auto texel = [&](const glm::vec3& d) {
+    return glm::ivec2(glm::floor((glm::vec2(d.y, d.z) / d.x + 1.0f) * 0.5f * float(kGrid)));
+  };
+  uint64_t moved = 0;
+  for (size_t i = 0; i < given.triangle.size(); ++i) {
+    if (given.triangle[i] == GBuffer::kNoHit || given.triangle[i] >= 2) continue;
+    const glm::vec3 exact = given.position[i];
+    given.position[i] += kShift * towardsLight;
+    moved += texel(exact) != texel(given.position[i]);
+  }
+  gpu::Session referee = renderer.open(scene, kSize, kSize, everyTriangle());
+  const std::vector<uint8_t> all = referee.render(view, given).masks.front();
+  uint64_t shadowed = 0;
+  for (size_t i = 0; i < all.size(); ++i) shadowed += given.triangle[i] < 2 && all[i] == 0;
+  EXPECT_GT(moved, 8000u);
+  EXPECT_GT(shadowed, 64u);
+  for (const char* method : kMethods) {
+    SCOPED_TRACE(method);
+    gpu::Session session = renderer.open(scene, kSize, kSize, grid(method, kGrid));
+    const std::vector<uint8_t> mask = session.render(view, given).masks.front();
+    ASSERT_EQ(mask.size(), all.size());
+    uint64_t differing = 0;
+    for (size_t i = 0; i < all.size(); ++i) differing += mask[i] != all[i];
+    EXPECT_EQ(differing, 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // The rasterization path has no reprojected layer: the combination is refused, not run without it.
 TEST(GpuLightGrid, OftsReprojectionWithRasterIsAnOptionError) {
   const OftsVariant raster{"raster, reprojection", true, "raster", true, 1};

@@ -12,6 +12,7 @@
 #include "reference/hand_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
+#include "sombra/scene/scene.hpp"
 
 namespace sombra {
 namespace {
@@ -202,16 +203,32 @@ TEST(GpuWorkCounters, CountingLeavesTheDpsvMaskTheSame) {
   test::expectNoValidationErrors(renderer);
 }
 
+// The spheres' camera moved `back` back along its direction, its field narrowed to the same view
+// of the spheres' centre: the camera's rounding into the local frame (an ulp of |o|,
+// gbuffer_sample.glslh) then gives every sample a G-buffer error that grows with `back`. (From the
+// spheres' own camera no sample's box is wider than its texel since projectionError() is tight.)
+Camera farCamera(const Scene& scene, float back) {
+  Bounds bounds;
+  for (const glm::vec3& p : scene.positions) bounds.extend(p);
+  Camera c = scene.camera;
+  const float near = glm::length(bounds.center() - c.position);
+  c.position -= back * glm::normalize(c.direction);
+  const float half = std::tan(glm::radians(0.5f * c.fovYDegrees)) * near / (near + back);
+  c.fovYDegrees = 2.0f * glm::degrees(std::atan(half));
+  return c;
+}
+
 // A dpm sample whose texel is not known to within half the grid's margin tests the lists of the
-// texels its error box meets, not every triangle (dpm_shadow.comp.glsl): on a 256-texel grid 8 of
-// the spheres' samples are such (grazing ones, whose G-buffer error is large), and none tests every
-// triangle, so every decision is of a listed triangle (about 5,600 of them on lavapipe, against
-// 15,881 when those 8 test all 2,018), while the mask stays the 16-texel grid's bit for bit.
+// texels its error box meets, not every triangle (dpm_shadow.comp.glsl): on a 256-texel grid, the
+// spheres seen from 100 units back, one sample is such on lavapipe (sending the box samples to
+// every triangle makes this test fail), and none tests every triangle, so every decision is of a
+// listed triangle, while the mask stays the 16-texel grid's bit for bit (from 300 back one box
+// reaches past its face, which dpm sends to every triangle).
 constexpr uint32_t kFineGridSize = 256;
 TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::FrameView view{scene.camera, {scene.light}};
+  const gpu::FrameView view{farCamera(scene, 100.0f), {scene.light}};
   gpu::MethodOptions options = test::singleFrame("dpm");
   options.lightGrid.dpmSize = 16;
   const gpu::Rendering coarse = renderer.render(scene, kWidth, kHeight, options, view);
@@ -231,15 +248,15 @@ TEST(GpuWorkCounters, DpmSamplesOfSmallErrorBoxesTestTheirTexelsLists) {
 
 // An ofts sample whose texel is not known to within half the grid's margin joins the lists of
 // every texel its error box meets, the nodes beyond its first from the pool (ofts_samples.comp.glsl):
-// on a 256-texel grid the spheres' grazing samples take pool nodes and none tests every triangle,
-// while the mask stays the 16-texel grid's bit for bit; on a 1024-texel grid some boxes span more
-// than 4 texels a side (ofts_wide_box_samples), still listed. With a pool of one node the samples
-// whose nodes do not fit test every triangle instead, counted, to the same mask (none of them
-// counted wide: only listed samples are).
+// the spheres seen from 300 units back, on a 256-texel grid such samples take pool nodes (37 on
+// lavapipe) and none tests every triangle, while the mask stays the 16-texel grid's bit for bit;
+// on a 1024-texel grid a box spans more than 4 texels a side (ofts_wide_box_samples), still
+// listed. With a pool of one node the samples whose nodes do not fit test every triangle instead,
+// counted, to the same mask (none of them counted wide: only listed samples are).
 TEST(GpuWorkCounters, OftsSamplesOfSmallErrorBoxesJoinTheirTexelsLists) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::FrameView view{scene.camera, {scene.light}};
+  const gpu::FrameView view{farCamera(scene, 300.0f), {scene.light}};
   gpu::MethodOptions options = test::singleFrame("ofts");
   options.lightGrid.oftsSize = 16;
   const gpu::Rendering coarse = renderer.render(scene, kWidth, kHeight, options, view);
