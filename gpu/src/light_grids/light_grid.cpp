@@ -132,13 +132,13 @@ LightGridFrame lightGridFrame(const SceneResources& scene, const LightConstants&
   // the frame's origin, over lengths up to 2 sqrt(3) scale) stray from the direction: 6 scale^2 /
   // (distance - 2 scale), over h.
   f.errorW = 8.0f * eps * scale / radius;
+  if (far) f.errorW += float(8.0 * double(scale) * double(scale) / ((distance - 2.0 * double(scale)) * double(radius)));
   // S and T are orthogonal to the light's direction D only to rounding: along a ray's chord of the
   // sphere (at most 2 h long) w.x drifts by 2 h |D.S| times the float 1 / h, w.y by 2 h |D.T| times
-  // it (in double from the exact D, then a 0.5% of slack).
+  // it (in double from the exact D, with 0.5% of slack).
   const glm::dvec3 exact = glm::normalize(glm::dvec3(glm::vec3(l)));
   const double drift = std::max(std::abs(glm::dot(exact, glm::dvec3(s))), std::abs(glm::dot(exact, glm::dvec3(t))));
   f.errorW += float(2.01 * double(radius) * double(f.axisS.w) * drift);
-  if (far) f.errorW += float(8.0 * double(scale) * double(scale) / ((distance - 2.0 * double(scale)) * double(radius)));
   return f;
 }
 
