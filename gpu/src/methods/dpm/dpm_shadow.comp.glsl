@@ -9,11 +9,10 @@
 // within its error) are known to within pc.margin / 2. A sample known less well tests the lists
 // of every texel its error box meets instead (errorBoxTexels() of light_grid.glslh). A box over
 // more than kSpannedTexels texels a side, past the face, of unknown error, or a list that
-// overflowed, tests every triangle instead. kSpannedTexels is 16 (ofts keeps 4, a pool node a
-// texel): a texel costs a list of a few triangles, every triangle thousands (on the anchor's first
-// three frames 4 left 32-54 samples a frame testing all 8,450 triangles, some 30% of the
-// decisions; 16 leaves 18-35). Either way the mask is the every-triangle mask,
-// whatever the grid.
+// overflowed, tests every triangle instead. kSpannedTexels is 16, as ofts': a texel costs a list
+// of a few triangles, every triangle thousands (on the anchor's first three frames 4 left 32-54
+// samples a frame testing all 8,450 triangles, some 30% of the decisions; 16 leaves 18-35).
+// Either way the mask is the every-triangle mask, whatever the grid.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 // With MethodOptions::workCounters: per sample, the triangles it decides into sum kTestsSum and
