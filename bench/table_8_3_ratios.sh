@@ -7,8 +7,8 @@
 # the goal and whether it is met. Every JSON is kept in OUT.
 #   bench/table_8_3_ratios.sh [SOMBRA]
 # Environment: SCENES (sponza conference dragon), METHODS (ptsv,cptsv,dpsv,ofts: those of Table
-# 8.3 with a CSSV ratio), SIZE (1280x720), FRAMES (3), OUT (out/table_8_3_ratios),
-# SOMBRA_SCENES (../shared/scenes).
+# 8.3 with a CSSV ratio; dpm and mtsv, not in it, get their ratio without a goal), SIZE
+# (1280x720), FRAMES (3), OUT (out/table_8_3_ratios), SOMBRA_SCENES (../shared/scenes).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sombra="${1:-$root/build/bin/sombra}"
@@ -47,8 +47,12 @@ shadow = {c["label"]: c["stage_mean_ms"]["shadow"] for c in json.load(open(path)
 for label, ms in shadow.items():
     if label == "cssv":
         continue
-    ratio, goal = ms / shadow["cssv"], 2 * thesis[label] / thesis["cssv"]
-    print(f"| {scene} (load {before} / {after}) | {label} | {ms:.1f} | {shadow['cssv']:.1f} | {ratio:.2f} | "
-          f"{thesis[label] / thesis['cssv']:.2f} | {goal:.2f} | {'met' if ratio <= goal else 'not met'} |")
+    ratio = ms / shadow["cssv"]
+    row = f"| {scene} (load {before} / {after}) | {label} | {ms:.1f} | {shadow['cssv']:.1f} | {ratio:.2f} | "
+    if label not in thesis:  # dpm, mtsv: not in Table 8.3, so no goal
+        print(row + "– | – | – |")
+        continue
+    goal = 2 * thesis[label] / thesis["cssv"]
+    print(row + f"{thesis[label] / thesis['cssv']:.2f} | {goal:.2f} | {'met' if ratio <= goal else 'not met'} |")
 PY
 done
