@@ -54,11 +54,12 @@ done
 if cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_cpusv/mask.png"; then pass; else fail "cssv and cpusv masks differ"; fi
 if "$sombra" render default --method cssv --counting zfail --size 96x64 --out "$tmp/gpu_zfail" > /dev/null &&
    cmp -s "$tmp/gpu_cssv/mask.png" "$tmp/gpu_zfail/mask.png"; then pass; else fail "cssv --counting zfail mask differs"; fi
-# The per-sample methods' flags reach them from the command line: cptsv with its options is
-# ptsv's mask, and dpsv gives one mask in two processes. (That each option keeps the mask, in one
-# process, is GpuPtsv's, GpuCptsv's, GpuMtsv's and GpuDpsv's, and the option matrix's.)
+# The per-sample methods' flags reach them from the command line: cptsv with its options (every
+# triangle traversed) is ptsv's mask (the closed parts' back faces dropped), and dpsv gives one
+# mask in two processes. (That each option keeps the mask, in one process, is GpuPtsv's,
+# GpuCptsv's, GpuMtsv's and GpuDpsv's, and the option matrix's.)
 if "$sombra" render default --method ptsv --ptsv-branching 8 --size 96x64 --out "$tmp/ptsv8" > /dev/null &&
-   "$sombra" render default --method cptsv --cptsv-memory-reduction off --ptsv-branching 16 --size 96x64 --out "$tmp/cptsv-off" > /dev/null &&
+   "$sombra" render default --method cptsv --cptsv-memory-reduction off --ptsv-branching 16 --ptsv-closed-parts off --size 96x64 --out "$tmp/cptsv-off" > /dev/null &&
    cmp -s "$tmp/ptsv8/mask.png" "$tmp/cptsv-off/mask.png"; then pass
 else fail "cptsv's mask differs from ptsv's"; fi
 if "$sombra" render default --method dpsv --size 96x64 --out "$tmp/dpsv1" > /dev/null &&

@@ -1,6 +1,8 @@
 // ptsv's own contracts besides exactness (the exactness suites cover that): the mask does not
 // depend on the branching factor of the view-sample hierarchy, on the size of its queues, nor on
-// how many lights share its frame, and a branching factor it does not have is an input error.
+// how many lights share its frame, and a branching factor it does not have is an input error;
+// ptsv and cptsv leave out the triangles a light's closed parts drop, with the same mask.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,8 @@
 
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
+#include "sombra/reference/exact_referee.hpp"
+#include "sombra/reference/reference_comparison.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/util/error.hpp"
 
@@ -51,6 +55,57 @@ TEST(GpuPtsv, MaskDoesNotDependOnTheBranchingFactor) {
     const gpu::Rendering alone =
         renderer.render(scene, kWidth, kHeight, ptsv(32), gpu::FrameView{scene.camera, {view.lights[1]}});
     EXPECT_EQ(compareMasks(kWidth, kHeight, first.masks[1], alone.masks.front()).differing, 0u);
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// The (triangle, cell) classifications of every level, the root's included.
+double cellTests(const std::map<std::string, double>& counts, const std::string& method) {
+  double n = 0;
+  for (const auto& [key, value] : counts)
+    if (key.rfind(method + "_cell_tests_level", 0) == 0) n += value;
+  return n;
+}
+
+// ptsv and cptsv make no frustum for a triangle its closed part drops: the referee's mask away from
+// shadow boundaries and, bit for bit, the mask of traversing every triangle, with fewer
+// triangle-cell tests, for a point light outside the spheres, one inside a sphere (its part keeps
+// the triangles facing away) and a directional light.
+TEST(GpuPtsv, ClosedPartsKeepTheMaskWithFewerTests) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const ExactReferee referee(scene);
+  Bounds sphere;
+  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
+    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
+  for (const char* method : {"ptsv", "cptsv"}) {
+    gpu::MethodOptions off = test::singleFrame(method);
+    off.viewSamples.closedParts = false;
+    const gpu::MethodOptions on = test::singleFrame(method);
+    ASSERT_TRUE(on.viewSamples.closedParts);
+    for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
+                                   glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+      SCOPED_TRACE(testing::Message() << method << ", light " << light.x << "," << light.y << "," << light.z << ","
+                                      << light.w);
+      const gpu::FrameView view{scene.camera, {light}};
+      const gpu::Rendering all = renderer.render(scene, kWidth, kHeight, off, view);
+      const gpu::Rendering dropped = renderer.render(scene, kWidth, kHeight, on, view);
+      uint64_t shadowed = 0;
+      for (size_t i = 0; i < all.masks.front().size(); ++i)
+        shadowed += all.gbuffer.triangle[i] != GBuffer::kNoHit && !all.masks.front()[i];
+      EXPECT_GT(shadowed, 0u);
+      EXPECT_EQ(compareMasks(kWidth, kHeight, all.masks.front(), dropped.masks.front()).differing, 0u);
+      const ReferenceComparison m =
+          compareWithReference(referee, scene.camera, light, dropped.gbuffer, dropped.masks.front());
+      EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " samples differ away from a shadow boundary";
+      const auto counts = [&](gpu::MethodOptions options) {
+        options.workCounters = true;
+        return renderer.renderPath(scene, kWidth, kHeight, options, {view}, 1).frameCounts.at(0);
+      };
+      const std::map<std::string, double> fewer = counts(on), every = counts(off);
+      EXPECT_GT(cellTests(fewer, method), 0.0);
+      EXPECT_LT(cellTests(fewer, method), cellTests(every, method));
+    }
   }
   test::expectNoValidationErrors(renderer);
 }

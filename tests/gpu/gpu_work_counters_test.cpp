@@ -13,6 +13,7 @@
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/scene/load.hpp"
 #include "sombra/scene/scene.hpp"
+#include "sombra/topology/closed_parts.hpp"
 
 namespace sombra {
 namespace {
@@ -144,7 +145,7 @@ TEST(GpuWorkCounters, MtsvBallsAndTrianglesOnAHandTree) {
 }
 
 // The other counting methods: the same masks with counting, and every sample counted once per
-// light. ptsv's root is tested once per triangle and light.
+// light. ptsv's root is tested once per triangle and light that the light's closed parts keep.
 TEST(GpuWorkCounters, CountingLeavesTheOtherMasksTheSame) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
@@ -170,7 +171,14 @@ TEST(GpuWorkCounters, CountingLeavesTheOtherMasksTheSame) {
           top = std::stoi(key.substr(prefix.size()));
           root = value;
         }
-      EXPECT_EQ(root, double(2 * scene.triangles.size()));
+      const ClosedParts parts(scene);
+      double kept = 0.0;
+      for (const glm::vec4& light : view.lights) {
+        const std::vector<uint8_t> dropped = parts.dropped(light);
+        kept += double(std::count(dropped.begin(), dropped.end(), uint8_t(0)));
+      }
+      EXPECT_LT(kept, double(2 * scene.triangles.size()));
+      EXPECT_EQ(root, kept);
     } else {
       EXPECT_EQ(countOf(counts, method + "_samples"), double(2 * hits));
     }

@@ -198,6 +198,11 @@ std::vector<OptionRow> viewSampleTable() {
           "cptsv: the view-sample hierarchy: screen tiles with depth clusters under the lowest ones, or the "
           "thesis' (Sintorn et al. 2014), the clusters sorted by the Morton key of tile and depth slice and grouped "
           "B at a time in that order, so that every level separates depths (the mask is the same for each)"),
+      onOff(O::PtsvClosedParts, "ptsv-closed-parts", SOMBRA_MEMBER(viewSamples.closedParts),
+            "ptsv, cptsv: no shadow frustum and no traversal for the triangles of each closed part that the light "
+            "provably does not need (on, the default: a closed, consistently wound, embedded part keeps only its "
+            "triangles facing the light, or only those facing away where the light is inside it; docs/EXACTNESS.md, "
+            "\"Closed parts\"); off traverses every triangle; the mask is the same for each"),
   };
 }
 

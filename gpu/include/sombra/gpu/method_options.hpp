@@ -87,6 +87,7 @@ enum class MethodOption : uint32_t {
   OftsReprojectionRectangles,
   OftsClosedParts,
   DpmClosedParts,
+  PtsvClosedParts,
 };
 
 // The stencil shadow-volume methods (cssv, cpusv, hssv, gssv, vssv, tssv, tssv-triangle-*).
@@ -149,6 +150,9 @@ struct ViewSampleOptions {
   uint32_t branching = 32;  // --ptsv-branching: 8, 16, 32 or 64 children per hierarchy cell
   MemoryReduction memoryReduction = MemoryReduction::Auto;
   Hierarchy hierarchy = Hierarchy::Tiles;
+  // --ptsv-closed-parts: no frustum and no traversal for the triangles of the closed parts the
+  // light provably does not need (sombra/topology/closed_parts.hpp); the mask is the same either way.
+  bool closedParts = true;
 };
 
 // dpsv's traversal of the TOP tree.

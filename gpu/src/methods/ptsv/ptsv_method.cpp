@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "closed_part_rules.hpp"
 #include "compute_stage.hpp"
 #include "shaders.hpp"
 #include "sombra/gpu/stages.hpp"
@@ -207,6 +208,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
         branching_(setup.options.viewSamples.branching), clustered_(clustered),
         keyed_(clustered && setup.options.viewSamples.hierarchy == ViewSampleOptions::Hierarchy::Morton),
         plan_(checkedPlan(setup, clustered, keyed_, branching_)),
+        closedParts_(setup.context, setup.scene, setup.options.viewSamples.closedParts),
         counters_(setup.context, setup.options.workCounters, counterNames(clustered, plan_.topLevel), {}) {
     SOMBRA_CHECK_LT(plan_.topLevel, kMaxLevels);
     using Usage = vk::BufferUsageFlagBits;
@@ -262,6 +264,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
       imageBarrier(cmd, *image->image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
                    vk::ImageLayout::eGeneral, Stage::eComputeShader, Access::eShaderStorageRead, Stage::eComputeShader,
                    Access::eShaderStorageWrite);
+    closedParts_.record(cmd, frame.worldLight, Stage::eComputeShader);
     Constants constants = constants_;
     constants.light = lightConstants(scene_, frame.light, frame.worldLight);
     constants.maskLayer = frame.lightIndex;
@@ -306,6 +309,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
     else
       tileHierarchy_->setScale(constants_.scale);
     if (clusters_) clusters_->setScale(constants_.scale);
+    closedParts_.positionsMoved();
     return true;
   }
 
@@ -316,7 +320,8 @@ class FrustumTraversalMethod final : public ShadowMethod {
   uint64_t memoryBytes() const override {
     return (keyHierarchy_ ? keyHierarchy_->memoryBytes() : tileHierarchy_->memoryBytes()) + frusta_.bytes +
            triangleImage_.bytes + queue_.size + control_.size + marks_.size +
-           (clusters_ ? clusters_->memoryBytes() : 0) + placeholder_.size + counters_.memoryBytes();
+           (clusters_ ? clusters_->memoryBytes() : 0) + placeholder_.size + closedParts_.memoryBytes() +
+           counters_.memoryBytes();
   }
 
  private:
@@ -349,7 +354,8 @@ class FrustumTraversalMethod final : public ShadowMethod {
     bindings_ = computeBindings(context_,
                                 {*t.position.view, *t.triangle.view, *t.mask.view, &scene_.positions(), &scene_.triangles(),
                                  &levelBuffer, boxes, &marks_, *frusta_.view, &queue_, &control_, &cellClusters,
-                                 &clusters, &counters_.buffer(), *triangleImage_.view, &keyClusters, pixelSlots, &places},
+                                 &clusters, &counters_.buffer(), *triangleImage_.view, &keyClusters, pixelSlots, &places,
+                                 &closedParts_.partOf(), &closedParts_.rules()},
                                 sizeof(Constants));
     // Specialisation constants 0 to 3: kClusteredLeaves, kCountWork, kWedgeCulling and
     // kKeyedHierarchy (ptsv_common.glslh); cptsv culls with the wedges, ptsv does not.
@@ -373,6 +379,7 @@ class FrustumTraversalMethod final : public ShadowMethod {
   bool clustered_;
   bool keyed_;
   MemoryPlan plan_;
+  ClosedPartRules closedParts_;
   WorkCounters counters_;
   std::optional<ViewSampleHierarchy> tileHierarchy_;
   std::optional<ViewSampleKeyHierarchy> keyHierarchy_;
@@ -405,11 +412,13 @@ std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup) {
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
   // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell and
   // a doubt bit for every sample;
-  // boxes of two 16-byte texels, two per level-1 cell: at most pixels / 3; the triangle image.
+  // boxes of two 16-byte texels, two per level-1 cell: at most pixels / 3; the triangle image and
+  // the closed parts.
   const uint64_t pixels = uint64_t(size.width) * size.height;
   const uint64_t cells = pixels / 7 + 1;
   return frustumImageBytes(size.triangles) + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
-         hierarchyBoxImageBytes(pixels / 3 + 2) + (2 * pixels + cells) / 8 + 4 + triangleImageBytes(size.triangles);
+         hierarchyBoxImageBytes(pixels / 3 + 2) + (2 * pixels + cells) / 8 + 4 + triangleImageBytes(size.triangles) +
+         ClosedPartRules::memoryEstimate(size.triangles);
 }
 
 uint64_t cptsvMemoryEstimate(const WorkloadSize& size) {

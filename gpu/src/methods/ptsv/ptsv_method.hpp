@@ -12,7 +12,8 @@ namespace sombra::gpu {
 
 // Per frame: the view-sample hierarchy with options.viewSamples.branching children per cell (stage
 // "hierarchy", once for all lights); per light the triangles' shadow frusta, classified against
-// the root ("frusta"), a breadth-first traversal, one queue of (triangle, cell) pairs per level,
+// the root ("frusta"; none for the triangles the light's closed parts drop, ClosedPartRules, with
+// options.viewSamples.closedParts), a breadth-first traversal, one queue of (triangle, cell) pairs per level,
 // an invocation per pair, so that a large triangle's work spreads over the whole device
 // ("traversal"), and the mask from the marked cells and samples ("resolve"). Throws
 // OptionError(MemoryBudget, ...), naming the bytes it would need and what for, before allocating
