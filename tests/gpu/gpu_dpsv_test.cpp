@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_part_views.hpp"
 #include "gpu_test_renderer.hpp"
 #include "reference/hand_scenes.hpp"
 #include "sombra/image/mask_metrics.hpp"
@@ -181,18 +182,14 @@ TEST(GpuDpsv, ClosedPartsKeepTheMaskWithFewerNodes) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
   gpu::FrameView view = twoLights(scene);
-  Bounds sphere;
-  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
-    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
-  view.lights.push_back(glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f));
+  view.lights.push_back(test::lightInsideFirstMesh(scene));
   gpu::MethodOptions off = dpsv("stack", false);
   off.dpsv.closedParts = false;
   const gpu::MethodOptions on = dpsv("stack", false);
   ASSERT_TRUE(on.dpsv.closedParts);
   expectSameMasks(renderer.render(scene, kWidth, kHeight, off, view), renderer.render(scene, kWidth, kHeight, on, view));
-  const auto nodes = [&](gpu::MethodOptions options) {
-    options.workCounters = true;
-    return renderer.renderPath(scene, kWidth, kHeight, options, {view}, 1).frameCounts.at(0).at("dpsv_nodes");
+  const auto nodes = [&](const gpu::MethodOptions& options) {
+    return test::frameWorkCounts(renderer, scene, kWidth, kHeight, options, view).at("dpsv_nodes");
   };
   EXPECT_LT(nodes(on), nodes(off));
   test::expectNoValidationErrors(renderer);

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_part_views.hpp"
 #include "gpu_test_renderer.hpp"
 #include "sombra/reference/exact_referee.hpp"
 #include "sombra/reference/reference_comparison.hpp"
@@ -443,25 +444,18 @@ TEST(GpuLightGrid, OftsConservativeRasterizationGivesTheSameMask) {
 TEST(GpuLightGrid, OftsClosedPartsKeepTheMaskWithFewerTests) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
-  Bounds sphere;
-  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
-    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
   gpu::MethodOptions off = test::singleFrame("ofts");
   off.lightGrid.oftsClosedParts = false;
   const gpu::MethodOptions on = test::singleFrame("ofts");
   ASSERT_TRUE(on.lightGrid.oftsClosedParts);
-  for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
-                                 glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+  for (const glm::vec4& light : test::closedPartLights(scene)) {
     SCOPED_TRACE(testing::Message() << "light " << light.x << "," << light.y << "," << light.z << "," << light.w);
     const gpu::FrameView view{scene.camera, {light}};
     const gpu::Rendering all = renderer.render(scene, kSize, kSize, off, view);
     EXPECT_GT(shadowedSamples(all), 0u);
     EXPECT_EQ(renderer.render(scene, kSize, kSize, on, view).masks.front(), all.masks.front());
-    const auto counts = [&](gpu::MethodOptions options) {
-      options.workCounters = true;
-      return renderer.renderPath(scene, kSize, kSize, options, {view}, 1).frameCounts.at(0);
-    };
-    const std::map<std::string, double> dropped = counts(on), kept = counts(off);
+    const std::map<std::string, double> dropped = test::frameWorkCounts(renderer, scene, kSize, kSize, on, view),
+                                        kept = test::frameWorkCounts(renderer, scene, kSize, kSize, off, view);
     EXPECT_LT(dropped.at("ofts_triangle_sample_tests"), kept.at("ofts_triangle_sample_tests"));
     EXPECT_LT(dropped.at("ofts_texel_visits"), kept.at("ofts_texel_visits"));
   }
@@ -477,15 +471,11 @@ TEST(GpuLightGrid, DpmClosedPartsKeepTheMaskWithFewerTests) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
   const ExactReferee referee(scene);
-  Bounds sphere;
-  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
-    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
   gpu::MethodOptions off = test::singleFrame("dpm"), everyOff = everyTriangle();
   off.lightGrid.dpmClosedParts = everyOff.lightGrid.dpmClosedParts = false;
   const gpu::MethodOptions on = test::singleFrame("dpm"), everyOn = everyTriangle();
   ASSERT_TRUE(on.lightGrid.dpmClosedParts && everyOn.lightGrid.dpmClosedParts);
-  for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
-                                 glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+  for (const glm::vec4& light : test::closedPartLights(scene)) {
     SCOPED_TRACE(testing::Message() << "light " << light.x << "," << light.y << "," << light.z << "," << light.w);
     const gpu::FrameView view{scene.camera, {light}};
     const gpu::Rendering all = renderer.render(scene, kSize, kSize, off, view);
@@ -497,11 +487,8 @@ TEST(GpuLightGrid, DpmClosedPartsKeepTheMaskWithFewerTests) {
     const gpu::Rendering every = renderer.render(scene, kSize, kSize, everyOff, view);
     EXPECT_EQ(every.masks.front(), all.masks.front());
     EXPECT_EQ(renderer.render(scene, kSize, kSize, everyOn, view).masks.front(), all.masks.front());
-    const auto counts = [&](gpu::MethodOptions options) {
-      options.workCounters = true;
-      return renderer.renderPath(scene, kSize, kSize, options, {view}, 1).frameCounts.at(0);
-    };
-    const std::map<std::string, double> dropped = counts(on), kept = counts(off);
+    const std::map<std::string, double> dropped = test::frameWorkCounts(renderer, scene, kSize, kSize, on, view),
+                                        kept = test::frameWorkCounts(renderer, scene, kSize, kSize, off, view);
     EXPECT_LT(dropped.at("dpm_triangle_tests"), kept.at("dpm_triangle_tests"));
     EXPECT_LT(dropped.at("dpm_list_length"), kept.at("dpm_list_length"));
   }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_part_views.hpp"
 #include "gpu_test_renderer.hpp"
 #include "sombra/image/mask_metrics.hpp"
 #include "sombra/reference/exact_referee.hpp"
@@ -75,16 +76,12 @@ TEST(GpuPtsv, ClosedPartsKeepTheMaskWithFewerTests) {
   gpu::Renderer& renderer = test::validatedRenderer();
   const Scene scene = loadScene("spheres:3x3:segments=16");
   const ExactReferee referee(scene);
-  Bounds sphere;
-  for (uint32_t t = 0; t < scene.meshes[0].triangleCount; ++t)
-    for (int c = 0; c < 3; ++c) sphere.extend(scene.positions[scene.triangles[scene.meshes[0].firstTriangle + t][c]]);
   for (const char* method : {"ptsv", "cptsv"}) {
     gpu::MethodOptions off = test::singleFrame(method);
     off.viewSamples.closedParts = false;
     const gpu::MethodOptions on = test::singleFrame(method);
     ASSERT_TRUE(on.viewSamples.closedParts);
-    for (const glm::vec4& light : {scene.light, glm::vec4(sphere.center() + glm::vec3(0.1f, 0.2f, 0.05f), 1.0f),
-                                   glm::vec4(0.4f, 1.0f, 0.3f, 0.0f)}) {
+    for (const glm::vec4& light : test::closedPartLights(scene)) {
       SCOPED_TRACE(testing::Message() << method << ", light " << light.x << "," << light.y << "," << light.z << ","
                                       << light.w);
       const gpu::FrameView view{scene.camera, {light}};
@@ -98,11 +95,8 @@ TEST(GpuPtsv, ClosedPartsKeepTheMaskWithFewerTests) {
       const ReferenceComparison m =
           compareWithReference(referee, scene.camera, light, dropped.gbuffer, dropped.masks.front());
       EXPECT_TRUE(m.elsewhere.empty()) << m.elsewhere.size() << " samples differ away from a shadow boundary";
-      const auto counts = [&](gpu::MethodOptions options) {
-        options.workCounters = true;
-        return renderer.renderPath(scene, kWidth, kHeight, options, {view}, 1).frameCounts.at(0);
-      };
-      const std::map<std::string, double> fewer = counts(on), every = counts(off);
+      const std::map<std::string, double> fewer = test::frameWorkCounts(renderer, scene, kWidth, kHeight, on, view),
+                                          every = test::frameWorkCounts(renderer, scene, kWidth, kHeight, off, view);
       EXPECT_GT(cellTests(fewer, method), 0.0);
       EXPECT_LT(cellTests(fewer, method), cellTests(every, method));
     }
