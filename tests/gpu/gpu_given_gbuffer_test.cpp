@@ -1,6 +1,7 @@
 // Masks for the caller's own G-buffer (Session::render(view, gbuffer)): the sample-testing methods
-// shade the given samples exactly, even ones another camera saw; the stencil methods keep the
-// depth they rasterize; bad G-buffers are refused.
+// shade the given samples exactly, even ones another camera saw (but for the pixels they doubt,
+// re-decided for the view's own rays); the stencil methods keep the depth they rasterize; bad
+// G-buffers are refused.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -42,7 +43,12 @@ TEST(GpuGivenGBuffer, SampleMethodsShadeTheGivenSamples) {
   other.position += glm::vec3(3.0f, 2.0f, -2.0f);
   other.direction = scene.bounds().center() - other.position;
   const GBuffer given = traceGBuffer(embree, scene, other, kSize, kSize);
-  for (const std::string method : {"rt", "ptsv", "cube"}) {
+  // A pixel the method doubts is re-decided for view.camera's ray on its given triangle
+  // (Session::render's contract), so it may hold that sample's bit instead of the other camera's.
+  const std::vector<uint8_t> ownRays =
+      referee.decideImage(scene.camera, kSize, kSize, scene.light, given.triangle).mask;
+  const std::vector<uint8_t> otherRays = referee.decideImage(other, kSize, kSize, scene.light, given.triangle).mask;
+  for (const std::string method : {"rt", "ptsv", "cptsv", "dpsv", "ofts", "dpm", "cube"}) {
     SCOPED_TRACE(method);
     gpu::Session session = renderer.open(scene, kSize, kSize, test::singleFrame(method));
     const gpu::Rendering own = session.render(gpu::FrameView{scene.camera, {scene.light}});
@@ -50,7 +56,17 @@ TEST(GpuGivenGBuffer, SampleMethodsShadeTheGivenSamples) {
     EXPECT_EQ(r.gbuffer.triangle, given.triangle);
     EXPECT_EQ(r.gbuffer.position, given.position);
     EXPECT_NE(r.masks.front(), own.masks.front());
-    if (gpu::findMethod(method).precise) expectExact(referee, scene, other, given, r.masks.front());
+    if (gpu::findMethod(method).precise) {
+      std::vector<uint8_t> mask = r.masks.front();
+      uint64_t redecidedThere = 0;
+      for (size_t i = 0; i < mask.size(); ++i)
+        if (mask[i] != otherRays[i] && mask[i] == ownRays[i]) {
+          mask[i] = otherRays[i];
+          ++redecidedThere;
+        }
+      EXPECT_LE(redecidedThere, r.redecidedPixels.at(0));
+      expectExact(referee, scene, other, given, mask);
+    }
     // The next frame without it is the session's own G-buffer again.
     EXPECT_EQ(session.render(gpu::FrameView{scene.camera, {scene.light}}).masks, own.masks);
   }
