@@ -46,6 +46,29 @@ void addQuad(Scene& scene, const glm::vec3& centre, const glm::vec3& a, const gl
   scene.triangles.emplace_back(first, first + 2, first + 3);
 }
 
+// Closes `scene`'s quads into one mesh lit from the origin and seen from `eye` towards `target`
+// (up +z, vertical field `fovY`): the set-up of the tests that move given samples off their planes.
+gpu::FrameView originLitView(Scene& scene, const glm::vec3& eye, const glm::vec3& target, float fovY) {
+  scene.meshes.push_back({"all", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
+  scene.light = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  scene.camera.position = eye;
+  scene.camera.direction = target - eye;
+  scene.camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
+  scene.camera.fovYDegrees = fovY;
+  return gpu::FrameView{scene.camera, {scene.light}};
+}
+
+// The pixels where the mask of `options` on the samples `given` differs from `expected`.
+uint64_t differingOnGiven(gpu::Renderer& renderer, const Scene& scene, const gpu::MethodOptions& options,
+                          const gpu::FrameView& view, const GBuffer& given, const std::vector<uint8_t>& expected) {
+  gpu::Session session = renderer.open(scene, kSize, kSize, options);
+  const std::vector<uint8_t> mask = session.render(view, given).masks.front();
+  EXPECT_EQ(mask.size(), expected.size());
+  uint64_t differing = 0;
+  for (size_t i = 0; i < std::min(mask.size(), expected.size()); ++i) differing += mask[i] != expected[i];
+  return differing;
+}
+
 // A closed box of half size 4 around `light` (its walls receive the shadows), and occluders:
 // quads facing the light centred on the directions of the 12 cube-face edges and 8 corners, each
 // straddling the faces it meets, at distance 1.5, plus `random` random triangles within distance
@@ -334,13 +357,8 @@ TEST(GpuLightGrid, OftsSamplesAcrossFaceEdgesAreListedOnBothFaces) {
   addQuad(scene, glm::vec3(4.0f, 0.0f, 0.0f), glm::vec3(0.0f, 4.0f, 0.0f), glm::vec3(0.0f, 0.0f, 4.0f));
   addQuad(scene, glm::vec3(1.5f, 1.5f * 0.94175f, 0.0f), glm::vec3(0.0f, 1.5f * 0.04175f, 0.0f),
           glm::vec3(0.0f, 0.0f, 0.45f));
-  scene.meshes.push_back({"all", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
-  scene.light = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  scene.camera.position = glm::vec3(2.8f, 3.2f, 0.0f);
-  scene.camera.direction = glm::vec3(4.0f, 3.927f, 0.0f) - scene.camera.position;
-  scene.camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
-  scene.camera.fovYDegrees = 9.0f;
-  const gpu::FrameView view{scene.camera, {scene.light}};
+  const gpu::FrameView view =
+      originLitView(scene, glm::vec3(2.8f, 3.2f, 0.0f), glm::vec3(4.0f, 3.927f, 0.0f), 9.0f);
   GBuffer given = renderer.render(scene, kSize, kSize, everyTriangle(), view).gbuffer;
   for (size_t i = 0; i < given.triangle.size(); ++i)
     if (given.triangle[i] != GBuffer::kNoHit) given.position[i] += kShift * given.normal[i];
@@ -355,12 +373,7 @@ TEST(GpuLightGrid, OftsSamplesAcrossFaceEdgesAreListedOnBothFaces) {
     SCOPED_TRACE(v.name);
     gpu::MethodOptions options = ofts(v, 32);
     options.testHooks.oftsPoolNodes = uint64_t(kSize) * kSize * 512;
-    gpu::Session session = renderer.open(scene, kSize, kSize, options);
-    const std::vector<uint8_t> mask = session.render(view, given).masks.front();
-    ASSERT_EQ(mask.size(), all.size());
-    uint64_t differing = 0;
-    for (size_t i = 0; i < all.size(); ++i) differing += mask[i] != all[i];
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(differingOnGiven(renderer, scene, options, view, given, all), 0u);
   }
   test::expectNoValidationErrors(renderer);
 }
@@ -382,13 +395,7 @@ TEST(GpuLightGrid, SamplesOffTheirPlanesNeedMostOfTheirBoxes) {
   const float r = std::sqrt(0.5f);
   addQuad(scene, glm::vec3(4.0f, 0.0f, 0.0f), glm::vec3(2.0f * r, 2.0f * r, 0.0f), glm::vec3(0.0f, 0.0f, 2.0f));
   addQuad(scene, glm::vec3(2.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.04f, 0.0f), glm::vec3(0.0f, 0.0f, 0.1f));
-  scene.meshes.push_back({"all", 0, uint32_t(scene.triangles.size()), glm::vec3(0.8f)});
-  scene.light = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  scene.camera.position = glm::vec3(1.0f, 1.5f, 0.0f);
-  scene.camera.direction = glm::vec3(4.0f, 0.0f, 0.0f) - scene.camera.position;
-  scene.camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
-  scene.camera.fovYDegrees = 50.0f;
-  const gpu::FrameView view{scene.camera, {scene.light}};
+  const gpu::FrameView view = originLitView(scene, glm::vec3(1.0f, 1.5f, 0.0f), glm::vec3(4.0f, 0.0f, 0.0f), 50.0f);
   GBuffer given = renderer.render(scene, kSize, kSize, everyTriangle(), view).gbuffer;
   const glm::vec3 towardsLight(-r, r, 0.0f);
   const auto texel = [&](const glm::vec3& d) {
@@ -409,12 +416,7 @@ TEST(GpuLightGrid, SamplesOffTheirPlanesNeedMostOfTheirBoxes) {
   EXPECT_GT(shadowed, 64u);
   for (const char* method : kMethods) {
     SCOPED_TRACE(method);
-    gpu::Session session = renderer.open(scene, kSize, kSize, grid(method, kGrid));
-    const std::vector<uint8_t> mask = session.render(view, given).masks.front();
-    ASSERT_EQ(mask.size(), all.size());
-    uint64_t differing = 0;
-    for (size_t i = 0; i < all.size(); ++i) differing += mask[i] != all[i];
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(differingOnGiven(renderer, scene, grid(method, kGrid), view, given, all), 0u);
   }
   test::expectNoValidationErrors(renderer);
 }
