@@ -21,7 +21,11 @@ option(SOMBRA_PYTHON "Build the Python module (python/) where Python 3 with its 
 # threads); contraction into FMA would make the scalar and vector paths round differently.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(SOMBRA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 with the sanitizers reports maybe-uninitialized inside CGAL's Epic_converter (a
+  # std::pair of a default Ray_3), which the same code without them does not: the Release build
+  # keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
