@@ -73,6 +73,18 @@ OptionRow onOff(MethodOption option, const char* name, Member member, const char
   return choice<bool>(option, name, member, {{true, "on"}, {false, "off"}}, help);
 }
 
+// A method's --*-closed-parts switch (on by default; docs/EXACTNESS.md, "Closed parts"): `what` the
+// method does with the triangles a light's closed parts drop, `off` what it does instead.
+template <class Member>
+OptionRow closedParts(MethodOption option, const char* name, Member member, const char* what, const char* off) {
+  const std::string help = fmt::format(
+      "{} (on, the default: a closed, consistently wound, embedded part keeps only its triangles facing the light, "
+      "or only those facing away where the light is inside it; docs/EXACTNESS.md, \"Closed parts\"); {}; the mask "
+      "is the same for each",
+      what, off);
+  return onOff(option, name, member, help.c_str());
+}
+
 // A whole number of at most `digits` decimal digits (so that it fits its member), counting `unit`.
 template <class Member>
 OptionRow wholeNumber(MethodOption option, const char* name, Member member, const char* valueName, size_t digits,
@@ -198,11 +210,10 @@ std::vector<OptionRow> viewSampleTable() {
           "cptsv: the view-sample hierarchy: screen tiles with depth clusters under the lowest ones, or the "
           "thesis' (Sintorn et al. 2014), the clusters sorted by the Morton key of tile and depth slice and grouped "
           "B at a time in that order, so that every level separates depths (the mask is the same for each)"),
-      onOff(O::PtsvClosedParts, "ptsv-closed-parts", SOMBRA_MEMBER(viewSamples.closedParts),
-            "ptsv, cptsv: no shadow frustum and no traversal for the triangles of each closed part that the light "
-            "provably does not need (on, the default: a closed, consistently wound, embedded part keeps only its "
-            "triangles facing the light, or only those facing away where the light is inside it; docs/EXACTNESS.md, "
-            "\"Closed parts\"); off traverses every triangle; the mask is the same for each"),
+      closedParts(O::PtsvClosedParts, "ptsv-closed-parts", SOMBRA_MEMBER(viewSamples.closedParts),
+                  "ptsv, cptsv: no shadow frustum and no traversal for the triangles of each closed part that the "
+                  "light provably does not need",
+                  "off traverses every triangle"),
   };
 }
 
@@ -219,11 +230,10 @@ std::vector<OptionRow> dpsvTable() {
             "dpsv: the samples of a subgroup traverse the top of the tree together, node by node, while the "
             "traversal's stack lasts, each deciding only the nodes it visits alone (off, the default: each sample "
             "alone, the faster on lavapipe); the mask is the same for each"),
-      onOff(O::DpsvClosedParts, "dpsv-closed-parts", SOMBRA_MEMBER(dpsv.closedParts),
-            "dpsv: leave out of the tree the triangles of each closed part that the light provably does not need "
-            "(on, the default: a closed, consistently wound, embedded part keeps only its triangles facing the "
-            "light, or only those facing away where the light is inside it; docs/EXACTNESS.md, \"Closed parts\"); "
-            "off keeps every triangle; the mask is the same for each"),
+      closedParts(O::DpsvClosedParts, "dpsv-closed-parts", SOMBRA_MEMBER(dpsv.closedParts),
+                  "dpsv: leave out of the tree the triangles of each closed part that the light provably does not "
+                  "need",
+                  "off keeps every triangle"),
   };
 }
 
@@ -233,11 +243,10 @@ std::vector<OptionRow> lightGridTable() {
       wholeNumber(O::DpmSize, "dpm-size", SOMBRA_MEMBER(lightGrid.dpmSize), "N", 9, "texels",
                   "dpm: texels per side of each light-space face (six for a point light, one orthographic face for "
                   "a directional light), a power of two from 16 to 4096; the mask is the same for each"),
-      onOff(O::DpmClosedParts, "dpm-closed-parts", SOMBRA_MEMBER(lightGrid.dpmClosedParts),
-            "dpm: the triangles of each closed part that the light provably does not need are in no texel's list "
-            "and decide no sample (on, the default: a closed, consistently wound, embedded part keeps only its "
-            "triangles facing the light, or only those facing away where the light is inside it; "
-            "docs/EXACTNESS.md, \"Closed parts\"); off lists every triangle; the mask is the same for each"),
+      closedParts(O::DpmClosedParts, "dpm-closed-parts", SOMBRA_MEMBER(lightGrid.dpmClosedParts),
+                  "dpm: the triangles of each closed part that the light provably does not need are in no texel's "
+                  "list and decide no sample",
+                  "off lists every triangle"),
       wholeNumber(O::OftsSize, "ofts-size", SOMBRA_MEMBER(lightGrid.oftsSize), "N", 9, "texels",
                   "ofts: texels per side of each face of the irregular z-buffer's heads (six for a point light, one "
                   "orthographic face for a directional light), a power of two from 16 to 4096; the mask is the same "
@@ -268,11 +277,9 @@ std::vector<OptionRow> lightGridTable() {
                        "part's heat texels over the threshold bounded by a rectangle of its own with its own list "
                        "head layer of --ofts-size texels (lists far apart on a face each get fine texels); a sample "
                        "joins the first rectangle holding it; the mask is the same for each"),
-      onOff(O::OftsClosedParts, "ofts-closed-parts", SOMBRA_MEMBER(lightGrid.oftsClosedParts),
-            "ofts: no traversal for the triangles of each closed part that the light provably does not need "
-            "(on, the default: a closed, consistently wound, embedded part keeps only its triangles facing the "
-            "light, or only those facing away where the light is inside it; docs/EXACTNESS.md, \"Closed parts\"); "
-            "off traverses every triangle; the mask is the same for each"),
+      closedParts(O::OftsClosedParts, "ofts-closed-parts", SOMBRA_MEMBER(lightGrid.oftsClosedParts),
+                  "ofts: no traversal for the triangles of each closed part that the light provably does not need",
+                  "off traverses every triangle"),
   };
 }
 
