@@ -2,8 +2,8 @@
 // Everything that depends only on the scene, made once and shared by every method and frame: the
 // edge adjacency (per opposite-vertex limit), its GPU buffers, HSSV octrees, the closed parts, the
 // exact referee, and the uploaded positions, triangles and triangle colours. Methods ask for what
-// they need; the first ask builds it. The renderer keeps one SceneResources while the scene's content stays the same, so `compare`
-// builds the adjacency once for all its methods.
+// they need; the first ask builds it. The renderer keeps one SceneResources while the scene's
+// content stays the same, so `compare` builds the adjacency once for all its methods.
 //
 // Everything here is in the scene's local frame (toLocalFrame(), local_frame.hpp): a model far
 // from the origin (CAD coordinates of 10^5..10^7) renders with the precision of one at the origin,
