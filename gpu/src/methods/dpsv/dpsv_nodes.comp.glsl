@@ -20,8 +20,8 @@ void main() {
   uint t = node / kNodesPerRecord, k = node % kNodesPerRecord;
   if (t >= pc.triangleCount || build[t].state != kInserted) return;
   uint plane = k == 3u ? 0u : k + 1u;
-  uvec4 range = k == 3u ? uvec4(build[t].rewound, 0u, 0u, 0u)
-                        : uvec4(crossings[kCrossingsPerTriangle * t + 2u * k], crossings[kCrossingsPerTriangle * t + 2u * k + 1u], 0u, 0u);
+  uvec2 range = k == 3u ? uvec2(build[t].rewound, 0u)
+                        : uvec2(crossings[kCrossingsPerTriangle * t + 2u * k], crossings[kCrossingsPerTriangle * t + 2u * k + 1u]);
   uint above = node - 1u, kind = 2u;
   if (k == 0u) {
     uint slot = tree[t].parent, record = slot / kSlotsPerTriangle, s = slot % kSlotsPerTriangle;
@@ -30,8 +30,8 @@ void main() {
   }
   uvec2 children = k == 3u ? uvec2(slotNode(t, kFrontSlot), kEmpty)
                            : uvec2(slotNode(t, 2u * k), slotNode(t, 2u * k + 1u));
-  imageStore(nodes, nodeTexel(node, 0u), floatBitsToUint(tree[t].planes[plane]));
-  imageStore(nodes, nodeTexel(node, 1u),
-             uvec4(floatBitsToUint(tree[t].outer[plane]), range.x, range.y, tree[t].subtreeDepth[k]));
-  imageStore(nodes, nodeTexel(node, 2u), uvec4(children, above, kind));
+  imageStore(nodes, nodeTexel(node, 0u),
+             uvec4(tree[t].subtreeDepth[k], floatBitsToUint(tree[t].outer[plane]), children));
+  imageStore(nodes, nodeTexel(node, 1u), floatBitsToUint(tree[t].planes[plane]));
+  imageStore(nodes, nodeTexel(node, 2u), uvec4(range, above, kind));
 }

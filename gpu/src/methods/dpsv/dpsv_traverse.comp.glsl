@@ -25,8 +25,8 @@
 // (filterVerdict()), the same visits with nothing of the exact decisions, the list or the climb in
 // its loop, decides the samples that no straddled triangle leaves in doubt; the careful traversal
 // (verdictUnder()) takes the others, about 1% on the anchor scene. lavapipe makes the careful
-// traversal 17,045 x86 instructions, 4,431 of them naming the stack, the filter 1,952 and 339
-// (docs/PERFORMANCE.md).
+// pass's shader 16,988 x86 instructions, 4,499 of them naming the stack pointer, the filter's
+// 3,885 and 606 (docs/PERFORMANCE.md).
 //
 // Stack, stackless and hybrid traversals (Mora et al. 2016) visit the same nodes in other orders:
 // a node whose children all fit on the stack hands them over to it (each a subtree done alone);
@@ -81,6 +81,10 @@ float sampleDepth;    // sampleLightDepth(): at least the exact sample's lightDe
 float nearestDepth;   // at most the exact sample's lightDepth(), 0 where not known
 uint enteredNodes;  // kCountWork, per sample
 
+// Node `node`'s plane and its bound, from texels 1 and 0.
+vec4 nodePlane(uint node) { return uintBitsToFloat(imageLoad(nodes, nodeTexel(node, 1u))); }
+float nodeBound(uint node) { return uintBitsToFloat(imageLoad(nodes, nodeTexel(node, 0u)).y); }
+
 // A node as the traversal reads it (dpsv_nodes.glslh).
 struct Node {
   uint id;
@@ -93,21 +97,22 @@ struct Node {
   uint above, kind;  // the node above it and the kind of child this is of it
 };
 
-// Only the depth of `id` until loadNode(); a node's texels are read once per visit.
+// Only the depth, bound and children of `id` until loadNode(); a node's texels are read once per
+// visit.
 Node nodeDepth(uint id) {
   Node n;
   n.id = id;
   n.edgesInside = false;
-  uvec4 t1 = imageLoad(nodes, nodeTexel(id, 1u));
-  n.bound = uintBitsToFloat(t1.x);
-  n.range = t1.yz;
-  n.depth = uintBitsToFloat(t1.w);
+  uvec4 t0 = imageLoad(nodes, nodeTexel(id, 0u));
+  n.depth = uintBitsToFloat(t0.x);
+  n.bound = uintBitsToFloat(t0.y);
+  n.children = t0.zw;
   return n;
 }
 void loadNode(inout Node n) {
-  n.plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(n.id, 0u)));
+  n.plane = nodePlane(n.id);
   uvec4 t2 = imageLoad(nodes, nodeTexel(n.id, 2u));
-  n.children = t2.xy;
+  n.range = t2.xy;
   n.above = t2.z;
   n.kind = t2.w;
 }
@@ -172,9 +177,8 @@ Node entryDepth(uint entry) {
 bool edgesInsideBefore(uint id) {
   bool inside = true;
   for (uint edge = id - id % kNodesPerRecord; edge < id; ++edge) {
-    vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 0u)));
-    float bound = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 1u)).x);
-    inside = inside && planeValue(plane, lowCorner(plane, boxLo, boxHi)) > bound;
+    vec4 plane = nodePlane(edge);
+    inside = inside && planeValue(plane, lowCorner(plane, boxLo, boxHi)) > nodeBound(edge);
   }
   return inside;
 }
@@ -197,8 +201,8 @@ Frustum frustumAt(Node cap) {
   f.outer[0] = cap.bound;
   for (uint k = 0u; k < 3u; ++k) {
     uint edge = cap.id - 3u + k;
-    f.planes[k + 1u] = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 0u)));
-    f.outer[k + 1u] = uintBitsToFloat(imageLoad(nodes, nodeTexel(edge, 1u)).x);
+    f.planes[k + 1u] = nodePlane(edge);
+    f.outer[k + 1u] = nodeBound(edge);
   }
   uint rewound = cap.range.x;
   f.side = rewound == 2u ? kOrientationUnknown : (rewound == 1u ? -1 : 1);
@@ -394,22 +398,28 @@ const uint kFilterCareful = 3u;
 // does a record entered without room on the stack for its children, where the careful traversal
 // would go on stacklessly.
 uint filterVerdict() {
-  uint stack[kStackSize > 0 ? kStackSize : 1];
+  uint stack[kStackSize + 1];  // one more: a node writes two entries, the second unused where it pushes one
   int top = 0;
   uint root = tree[pc.triangleCount].slots[0];
   if (root == kEmpty) return kLit;
   uint id = kNodesPerRecord * root;
+  bool edgesInside = true;  // vacuous at a record's first edge node
   bool doubt = false;
+  // A node an iteration, so that the lanes of a SIMD group at nodes of different records load
+  // their texels together. The entries a node pushes are written at one place, unused ones too:
+  // lavapipe writes an array's entry lane by lane, each behind a test of the lane's mask.
   while (true) {
-    if (top > kStackSize - kRecordChildren) return kFilterCareful;
-    bool edgesInside = true;  // vacuous at the record's first edge node
-    for (uint k = 0u; k < kNodesPerRecord; ++k, ++id) {
-      if (kCountWork) ++enteredNodes;
-      uvec4 t1 = imageLoad(nodes, nodeTexel(id, 1u));
-      if (sampleDepth < uintBitsToFloat(t1.w)) break;
-      vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(id, 0u)));
-      uvec2 children = imageLoad(nodes, nodeTexel(id, 2u)).xy;
-      float bound = uintBitsToFloat(t1.x);
+    uint k = id % kNodesPerRecord;
+    if (k == 0u && top > kStackSize - kRecordChildren) return kFilterCareful;
+    if (kCountWork) ++enteredNodes;
+    uvec4 t0 = imageLoad(nodes, nodeTexel(id, 0u));
+    bool inside = false;  // goes on to the record's next node
+    uvec2 pushed = uvec2(kEmpty);  // the entries it pushes, in their order
+    int pushes = 0;
+    if (!(sampleDepth < uintBitsToFloat(t0.x))) {
+      vec4 plane = nodePlane(id);
+      float bound = uintBitsToFloat(t0.y);
+      uvec2 children = t0.zw;
       float low = planeValue(plane, lowCorner(plane, boxLo, boxHi));
       float high = planeValue(plane, highCorner(plane, boxLo, boxHi));
       if (k == 3u) {
@@ -420,16 +430,28 @@ uint filterVerdict() {
           }
           if (id / kNodesPerRecord != ownTriangle) doubt = true;
         }
-        if (children.x != kEmpty) stack[top++] = children.x;
-        break;
+        pushed.x = children.x;
+        pushes = children.x != kEmpty ? 1 : 0;
+      } else {
+        bool crossing = children.x != kEmpty &&
+                        crossesWithin(imageLoad(nodes, nodeTexel(id, 2u)).xy, low - bound, high + bound);
+        bool outside = !(low > bound) && children.y != kEmpty;
+        pushed = uvec2(crossing ? children.x : children.y, children.y);
+        pushes = (crossing ? 1 : 0) + (outside ? 1 : 0);
+        inside = !(high < -bound);
+        edgesInside = edgesInside && low > bound;
       }
-      if (children.x != kEmpty && crossesWithin(uvec2(t1.yz), low - bound, high + bound)) stack[top++] = children.x;
-      if (!(low > bound) && children.y != kEmpty) stack[top++] = children.y;
-      if (high < -bound) break;
-      edgesInside = edgesInside && low > bound;
+    }
+    stack[top] = pushed.x;
+    stack[top + 1] = pushed.y;
+    top += pushes;
+    if (inside) {
+      ++id;
+      continue;
     }
     if (top == 0) break;
     id = stack[--top];
+    edgesInside = true;
   }
   return doubt ? kFilterCareful : kLit;
 }
@@ -445,8 +467,8 @@ uint filterVerdict() {
 // plane is off that plane (so the root is not O).
 bool unknownSampleInDoubt(uint root) {
   uint cap = kNodesPerRecord * root + 3u;
-  vec4 plane = uintBitsToFloat(imageLoad(nodes, nodeTexel(cap, 0u)));
-  float bound = uintBitsToFloat(imageLoad(nodes, nodeTexel(cap, 1u)).x);
+  vec4 plane = nodePlane(cap);
+  float bound = nodeBound(cap);
   bool off = false;
   for (uint k = 0u; k < 3u; ++k) off = off || abs(planeValue(plane, corner(ownTriangle, k))) > bound;
   return off;
