@@ -48,9 +48,11 @@ SceneResources::SceneResources(const Context& context, const Scene& scene)
     coordinateScale_ = std::max({coordinateScale_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   using Usage = vk::BufferUsageFlagBits;
   const auto features = context.features();
-  const auto geometryUsage = features.has(DeviceFeature::AccelerationStructure)
-                                 ? Usage::eShaderDeviceAddress | Usage::eAccelerationStructureBuildInputReadOnlyKHR
-                                 : vk::BufferUsageFlags();
+  // Device addresses for rt's acceleration structures and dpsv's build (dpsv_insert.glslh).
+  const auto geometryUsage =
+      (features.has(DeviceFeature::BufferDeviceAddress) ? Usage::eShaderDeviceAddress : vk::BufferUsageFlags()) |
+      (features.has(DeviceFeature::AccelerationStructure) ? Usage::eAccelerationStructureBuildInputReadOnlyKHR
+                                                          : vk::BufferUsageFlags());
   positions_ = uploadStorage(context, frame_.scene.positions, Usage::eVertexBuffer | geometryUsage);
   triangles_ = uploadStorage(context, frame_.scene.triangles, Usage::eIndexBuffer | geometryUsage);
   std::vector<uint32_t> colors(frame_.scene.triangles.size(), packLinear(glm::vec3(0.8f)));

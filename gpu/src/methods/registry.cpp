@@ -167,7 +167,7 @@ const std::vector<MethodEntry>& methodRegistry() {
                     cptsvMemoryEstimate),
        createCptsvMethod},
       {deviceTraits(Method::Mtsv, "mtsv", MethodFamily::ShadowVolume, {}, {}, mtsvMemoryEstimate), createMtsvMethod},
-      {deviceTraits(Method::Dpsv, "dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot},
+      {deviceTraits(Method::Dpsv, "dpsv", MethodFamily::ShadowPlaneTree, {F::SubgroupBallot, F::BufferDeviceAddress},
                     {O::DpsvTraversal, O::DpsvCoherent, O::DpsvClosedParts, O::MemoryBudget}, dpsvMemoryEstimate),
        createDpsvMethod},
       {deviceTraits(Method::Dpm, "dpm", MethodFamily::LightSpaceGrid, {}, {O::DpmSize, O::DpmClosedParts}, dpmMemoryEstimate), createDpmMethod},

@@ -27,6 +27,11 @@ SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   uint round;      // the listed round a dispatch of dpsv_build.comp.glsl takes
   uint maxGroups;  // the most work groups of an indirect dispatch: maxComputeWorkGroupCount[0] or fewer
   uint listedRounds;  // the build's rounds that take a dispatch each: kListedRounds, or 0 for a small scene
+  // Device addresses (low word, high word) of the tree, the scene's positions and its triangles'
+  // indices, which the build reads as gathers (dpsv_insert.glslh).
+  uvec2 treeAddress;
+  uvec2 positionsAddress;
+  uvec2 indicesAddress;
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
@@ -34,8 +39,9 @@ static_assert(offsetof(DpsvConstants, size) == 48 && offsetof(DpsvConstants, tri
               offsetof(DpsvConstants, maskLayer) == 60 && offsetof(DpsvConstants, scale) == 64 &&
               offsetof(DpsvConstants, depthMargin) == 68 && offsetof(DpsvConstants, indexBits) == 72 &&
               offsetof(DpsvConstants, round) == 76 && offsetof(DpsvConstants, maxGroups) == 80 &&
-              offsetof(DpsvConstants, listedRounds) == 84 &&
-              sizeof(DpsvConstants) == 96);
+              offsetof(DpsvConstants, listedRounds) == 84 && offsetof(DpsvConstants, treeAddress) == 88 &&
+              offsetof(DpsvConstants, positionsAddress) == 96 && offsetof(DpsvConstants, indicesAddress) == 104 &&
+              sizeof(DpsvConstants) == 112);
 #endif
 
 SOMBRA_GLSL_END

@@ -1,10 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // Per triangle, its shadow frustum, a lower bound of its depth from the light, its key in the
 // insertion order and an empty place in the tree; triangles whose plane holds the light exactly
 // (lightSide() 0) and degenerate ones are absent, and so are those the closed parts' rules drop
 // (the triangle's exact side opposite to the one its part keeps; an unknown side keeps it); the
-// others are listed for the build's round 0 where it has listed rounds.
+// others are listed for the build's round 0.
 // One more invocation empties the root.
 layout(local_size_x = 64) in;
 
@@ -67,5 +68,5 @@ void main() {
   build[t].depth = depth;
   build[t].order = orderKey(t);
   build[t].state = kPending;
-  if (pc.listedRounds > 0u) listPending(t, 0u);
+  listPending(t, 0u);
 }

@@ -43,9 +43,10 @@ using Constants = glsl::DpsvConstants;
 uint64_t treeBytes(uint64_t triangles) { return kRecordBytes * (triangles + 1); }
 uint64_t buildStateBytes(uint64_t triangles) { return kBuildStateBytes * (triangles + 1); }
 uint64_t crossingBytes(uint64_t triangles) { return kCrossingBytes * (triangles + 1); }
-// dpsv_rounds.glslh: a RoundList per listed round, then two lists of triangle indices.
+// dpsv_rounds.glslh: a RoundList per listed round and one for the last dispatch's first round, then
+// two lists of triangle indices.
 uint64_t roundsBytes(uint64_t triangles) {
-  return sizeof(glsl::RoundList) * glsl::kListedRounds + 2 * sizeof(glsl::uint) * triangles;
+  return sizeof(glsl::RoundList) * (glsl::kListedRounds + 1) + 2 * sizeof(glsl::uint) * triangles;
 }
 // dpsv_nodes.glslh: the traversal's copy of the tree, kTexelsPerNode texels of 16 bytes per node,
 // in rows of kNodeImageWidth (texel_image_rows.hpp), so that memoryEstimate() is what lavapipe
@@ -60,6 +61,9 @@ uint64_t totalBytes(uint64_t triangles, uint64_t pixels) {
   return treeBytes(triangles) + buildStateBytes(triangles) + roundsBytes(triangles) + crossingBytes(triangles) +
          nodeImageBytes(triangles) + carefulBytes(pixels) + ClosedPartRules::memoryEstimate(triangles);
 }
+
+// A device address as GL_EXT_buffer_reference_uvec2 takes it: low word, high word.
+glm::uvec2 addressWords(vk::DeviceAddress address) { return glm::uvec2(uint32_t(address), uint32_t(address >> 32)); }
 
 int stackSize(DpsvOptions::Traversal traversal) {
   switch (traversal) {
@@ -125,7 +129,10 @@ class DpsvMethod final : public ShadowMethod {
                   {count::kDpsvNodes}),
         closedParts_(setup.context, setup.scene, setup.options.dpsv.closedParts) {
     const uint64_t bytes = checkedTreeBytes(setup);
-    tree_ = context_.createBuffer(bytes, vk::BufferUsageFlagBits::eStorageBuffer, Memory::DeviceLocal, "dpsv tree");
+    // The build reads the frusta and the corners by device address (dpsv_insert.glslh).
+    tree_ = context_.createBuffer(
+        bytes, vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eShaderDeviceAddress,
+        Memory::DeviceLocal, "dpsv tree");
     build_ = context_.createBuffer(buildStateBytes(scene_.triangleCount()), vk::BufferUsageFlagBits::eStorageBuffer,
                                    Memory::DeviceLocal, "dpsv build state");
     rounds_ = context_.createBuffer(roundsBytes(scene_.triangleCount()),
@@ -146,6 +153,9 @@ class DpsvMethod final : public ShadowMethod {
     constants_.scale = scene_.coordinateScale();
     constants_.indexBits = std::max(1, int(std::bit_width(constants_.triangleCount)));
     constants_.maxGroups = maxGroups(context_);
+    constants_.treeAddress = addressWords(tree_.address);
+    constants_.positionsAddress = addressWords(scene_.positions().address);
+    constants_.indicesAddress = addressWords(scene_.triangles().address);
     constants_.listedRounds = constants_.triangleCount >= glsl::kListedMinTriangles ? glsl::kListedRounds : 0;
     createPipelines();
   }
@@ -175,14 +185,12 @@ class DpsvMethod final : public ShadowMethod {
       cmd.pushConstants<Constants>(*bindings_.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
     };
     const uint32_t triangleGroups = (constants.triangleCount + 64) / 64;  // and the root's record
-    if (constants.listedRounds > 0) {
-      // The previous light's build is done with the round lists.
-      memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader,
-                    Access::eIndirectCommandRead | Access::eShaderStorageRead, Stage::eTransfer, Access::eTransferWrite);
-      cmd.fillBuffer(*rounds_.buffer, 0, sizeof(glsl::RoundList) * glsl::kListedRounds, 0);
-      memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
-                    Access::eShaderStorageRead | Access::eShaderStorageWrite);
-    }
+    // The previous light's build is done with the round lists.
+    memoryBarrier(cmd, Stage::eDrawIndirect | Stage::eComputeShader,
+                  Access::eIndirectCommandRead | Access::eShaderStorageRead, Stage::eTransfer, Access::eTransferWrite);
+    cmd.fillBuffer(*rounds_.buffer, 0, sizeof(glsl::RoundList) * (glsl::kListedRounds + 1), 0);
+    memoryBarrier(cmd, Stage::eTransfer, Access::eTransferWrite, Stage::eComputeShader,
+                  Access::eShaderStorageRead | Access::eShaderStorageWrite);
     // The previous light's traversal is done with the tree.
     computeToCompute();
     closedParts_.record(cmd, frame.worldLight, Stage::eComputeShader);
@@ -195,7 +203,7 @@ class DpsvMethod final : public ShadowMethod {
                     Access::eIndirectCommandRead | Access::eShaderStorageRead | Access::eShaderStorageWrite);
     };
     // The build: a dispatch per listed round, as many work groups as its list needs, then one work
-    // group for the rounds left (dpsv_build.comp.glsl).
+    // group for the rounds left, over the lists too (dpsv_build.comp.glsl).
     for (uint32_t round = 0; round < constants.listedRounds; ++round) {
       constants.round = round;
       roundToRound();

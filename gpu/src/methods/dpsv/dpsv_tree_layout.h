@@ -28,9 +28,10 @@ struct BuildState {
   uint order;    // the insertion order's key, unique
 };
 
-// The build's first kListedRounds rounds (dpsv_build.comp.glsl) go over lists of the
-// triangles pending in them: per round a RoundList, then two lists of triangle indices, round r's
-// at (r % 2) * triangleCount. 22 rounds build the anchor scene's tree, 26 Sponza's, 36 the dragon's.
+// The build's rounds (dpsv_build.comp.glsl) go over lists of the triangles pending in them: a
+// RoundList per listed round and one more, the count of the last dispatch's first round, then two
+// lists of triangle indices, round r's at (r % 2) * triangleCount. 22 rounds build the anchor
+// scene's tree, 26 Sponza's, 36-42 the dragon's, 147 the Conference room's (docs/PERFORMANCE.md).
 // A scene of fewer than kListedMinTriangles takes every round in one work group: its lists would
 // fill few work groups, and each dispatch costs (most under the validation layer: the tests'
 // scenes of a few dozen triangles and many lights took 1.45x main's time with 32 dispatches a
