@@ -1,6 +1,7 @@
 // dpsv's own contracts besides exactness (the exactness suites cover that): the TOP tree is built
-// in one order, so a view gives the same mask every frame and in every renderer; the mask of a
-// sample depends on the sample alone, not on the camera; the three traversals give the same mask;
+// in one order, so a view gives the same mask every frame and in every renderer, and the same tree
+// however its rounds are split between dispatches; the mask of a sample depends on the sample
+// alone, not on the camera; the three traversals give the same mask;
 // leaving out what the closed parts do not need keeps the mask; the memory estimate is what the
 // method allocates, and a budget below it is refused.
 #include <cstdlib>
@@ -132,6 +133,33 @@ TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
   for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
     EXPECT_GT(wideCounts.count(count) ? wideCounts.at(count) : 0.0, 0.0) << count;
     EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, wideCounts.at(count)) << count;
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
+// The listed rounds forced to 1 (SOMBRA_DPSV_LISTED_ROUNDS, dpsv_method.cpp): round 0's dispatch
+// lists the triangles pending in round 1 for the last dispatch, which takes every round after it
+// over its lists, as it takes those after the 32 listed on the Conference room. The same mask and
+// the same counts as with every round listed: the same tree (had round 0 not listed them, round
+// 1 would find none pending and most triangles would be left out of the tree).
+TEST(GpuDpsv, TheLastDispatchGoesOnFromTheListedRoundsLists) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  gpu::MethodOptions counting = dpsv("stack", false);
+  counting.workCounters = true;
+  const auto frame = [&] {
+    return std::make_pair(renderer.render(scene, kWidth, kHeight, dpsv("stack", false), view),
+                          renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1).frameCounts.at(0));
+  };
+  setenv("SOMBRA_DPSV_LISTED_ROUNDS", "1", 1);
+  const auto [one, oneCounts] = frame();
+  unsetenv("SOMBRA_DPSV_LISTED_ROUNDS");
+  const auto [listed, listedCounts] = frame();
+  expectSameMasks(listed, one);
+  for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
+    EXPECT_GT(listedCounts.count(count) ? listedCounts.at(count) : 0.0, 0.0) << count;
+    EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, listedCounts.at(count)) << count;
   }
   test::expectNoValidationErrors(renderer);
 }

@@ -120,6 +120,14 @@ uint32_t maxGroups(const Context& context) {
                                        context.physicalDevice().getProperties().limits.maxComputeWorkGroupCount[0]));
 }
 
+// The build's listed rounds: none for a small scene, else kListedRounds, or fewer where the
+// environment's SOMBRA_DPSV_LISTED_ROUNDS says (gpu_dpsv_test hands the rounds to the last
+// dispatch early with it, as a scene of more rounds than kListedRounds does).
+uint32_t listedRounds(uint32_t triangles) {
+  if (triangles < glsl::kListedMinTriangles) return 0;
+  return uint32_t(limitFromEnvironment("SOMBRA_DPSV_LISTED_ROUNDS", glsl::kListedRounds));
+}
+
 class DpsvMethod final : public ShadowMethod {
  public:
   explicit DpsvMethod(const MethodSetup& setup)
@@ -156,7 +164,7 @@ class DpsvMethod final : public ShadowMethod {
     constants_.treeAddress = addressWords(tree_.address);
     constants_.positionsAddress = addressWords(scene_.positions().address);
     constants_.indicesAddress = addressWords(scene_.triangles().address);
-    constants_.listedRounds = constants_.triangleCount >= glsl::kListedMinTriangles ? glsl::kListedRounds : 0;
+    constants_.listedRounds = listedRounds(constants_.triangleCount);
     createPipelines();
   }
 
