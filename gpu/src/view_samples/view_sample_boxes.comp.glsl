@@ -23,6 +23,14 @@ layout(set = 0, binding = 2, std430) readonly buffer Levels { HierarchyLevel lev
 
 const vec3 kEmptyLo = vec3(3.4e38), kEmptyHi = vec3(-3.4e38);
 
+// [lo, hi] grown by box b unless it is empty or, with split, its centre is not on the side `near`
+// of `axis` (near: < middle).
+void grow(HierarchyBox b, bool split, int axis, float middle, bool near, inout vec3 lo, inout vec3 hi) {
+  if (b.lo.x > b.hi.x || (split && (0.5 * (b.lo[axis] + b.hi[axis]) < middle) != near)) return;
+  lo = min(lo, b.lo.xyz);
+  hi = max(hi, b.hi.xyz);
+}
+
 // The union of a cell's children: its samples at level 1 (background left out), else its
 // children's boxes. With split, only those on one side (near: < middle) of `axis`, a box by its
 // centre.
@@ -42,13 +50,10 @@ void bound(HierarchyLevel cells, HierarchyLevel children, uvec2 first, uvec2 end
         hi = max(hi, sampleHi);
         continue;
       }
-      uint child = y * children.size.x + x;
-      for (uint k = 0; k < kBoxesPerCell; ++k) {
-        HierarchyBox b = loadBox(children.boxOffset + kBoxesPerCell * child + k);
-        if (b.lo.x > b.hi.x || (split && (0.5 * (b.lo[axis] + b.hi[axis]) < middle) != near)) continue;
-        lo = min(lo, b.lo.xyz);
-        hi = max(hi, b.hi.xyz);
-      }
+      HierarchyBox nearBox, farBox;
+      loadCell(children.boxOffset + kBoxesPerCell * (y * children.size.x + x), nearBox, farBox);
+      grow(nearBox, split, axis, middle, near, lo, hi);
+      grow(farBox, split, axis, middle, near, lo, hi);
     }
 }
 
@@ -65,8 +70,8 @@ void main() {
   vec3 extent = hi - lo;
   int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
   float middle = 0.5 * (lo[axis] + hi[axis]);
-  for (uint k = 0; k < kBoxesPerCell; ++k) {
-    bound(cells, children, first, end, true, axis, middle, k == 0, lo, hi);
-    storeBox(cells.boxOffset + kBoxesPerCell * i + k, lo, hi);
-  }
+  vec3 nearLo, nearHi, farLo, farHi;
+  bound(cells, children, first, end, true, axis, middle, true, nearLo, nearHi);
+  bound(cells, children, first, end, true, axis, middle, false, farLo, farHi);
+  storeCell(cells.boxOffset + kBoxesPerCell * i, nearLo, nearHi, farLo, farHi);
 }

@@ -61,11 +61,14 @@ uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels) {
   return levels.back().markOffset + words(levels.back().size);
 }
 
+uint64_t hierarchyBoxTexels(uint64_t boxes) {
+  return glsl::kTexelsPerCell * ((boxes + kBoxesPerCell - 1) / kBoxesPerCell);
+}
 uint64_t hierarchyBoxImageRows(uint64_t boxes) {
-  return texelImageRows(glsl::kTexelsPerBox * boxes, glsl::kBoxImageWidth);
+  return texelImageRows(hierarchyBoxTexels(boxes), glsl::kBoxImageWidth);
 }
 uint64_t hierarchyBoxImageBytes(uint64_t boxes) {
-  return texelImageBytes(glsl::kTexelsPerBox * boxes, glsl::kBoxImageWidth);
+  return texelImageBytes(hierarchyBoxTexels(boxes), glsl::kBoxImageWidth);
 }
 
 ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPass& gbuffer, uint32_t branching,
@@ -73,7 +76,7 @@ ViewSampleHierarchy::ViewSampleHierarchy(const Context& context, const GBufferPa
     : context_(context), scale_(scale),
       levels_(hierarchyLevels(gbuffer.targets().width, gbuffer.targets().height, branching)) {
   levelBuffer_ = uploadStorage(context_, levels_, {}, "hierarchy levels");
-  boxes_ = createTexelTable(context_, uint64_t{glsl::kTexelsPerBox} * hierarchyBoxCount(levels_), glsl::kBoxImageWidth);
+  boxes_ = createTexelTable(context_, hierarchyBoxTexels(hierarchyBoxCount(levels_)), glsl::kBoxImageWidth);
 
   const auto& device = context_.device();
   const auto compute = vk::ShaderStageFlagBits::eCompute;

@@ -30,7 +30,8 @@ std::vector<HierarchyLevel> hierarchyLevels(uint32_t width, uint32_t height, uin
 // Boxes (HierarchyBox) of every level >= 1; words of one bit per cell of every level.
 uint32_t hierarchyBoxCount(const std::vector<HierarchyLevel>& levels);
 uint32_t hierarchyMarkWords(const std::vector<HierarchyLevel>& levels);
-// The rows and bytes of the box image (view_sample_hierarchy.glslh) for `boxes` boxes.
+// The texels, rows and bytes of the box image (view_sample_hierarchy.glslh) for `boxes` boxes.
+uint64_t hierarchyBoxTexels(uint64_t boxes);
 uint64_t hierarchyBoxImageRows(uint64_t boxes);
 uint64_t hierarchyBoxImageBytes(uint64_t boxes);
 

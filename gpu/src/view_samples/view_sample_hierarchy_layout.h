@@ -28,11 +28,13 @@ struct HierarchyBox {
 
 SOMBRA_CONST uint kBoxesPerCell = 2u;
 
-// The boxes live in an rgba32ui image kBoxImageWidth texels wide (view_sample_hierarchy.glslh):
-// box b's lo at texel j = 2 b and its hi at j + 1, (j % kBoxImageWidth, j / kBoxImageWidth), as
-// float bits.
+// The boxes live in an rgba32ui image kBoxImageWidth texels wide (view_sample_hierarchy.glslh),
+// a cell's two in kTexelsPerCell texels: the cell whose first box is b has texels j = 3 b / 2 to
+// j + 2 at (j % kBoxImageWidth, j / kBoxImageWidth), the float bits of the near box's lo and hi,
+// then the far one's, twelve coordinates in a row (a cell test is three texel loads, not the four
+// of a texel per lo and hi).
 SOMBRA_CONST uint kBoxImageWidth = 4096u;
-SOMBRA_CONST uint kTexelsPerBox = 2u;
+SOMBRA_CONST uint kTexelsPerCell = 3u;
 
 #ifdef __cplusplus
 static_assert(offsetof(HierarchyLevel, tile) == 8 && offsetof(HierarchyLevel, footprintShift) == 16 &&

@@ -99,11 +99,11 @@ void main() {
     vec3 extent = hi - lo;
     int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
     float middle = 0.5 * (lo[axis] + hi[axis]);
-    for (uint b = 0u; b < kBoxesPerCell; ++b) {
-      bound(start, end, true, axis, middle, b == 0u, lo, hi);
-      imageStore(slotImage, slotTexel(slot, 1u + 2u * b), uvec4(floatBitsToUint(lo), 0u));
-      imageStore(slotImage, slotTexel(slot, 2u + 2u * b), uvec4(floatBitsToUint(hi), 0u));
-    }
+    vec3 nearLo, nearHi, farLo, farHi;
+    bound(start, end, true, axis, middle, true, nearLo, nearHi);
+    bound(start, end, true, axis, middle, false, farLo, farHi);
+    uvec4 texels[kTexelsPerCell] = cellTexels(nearLo, nearHi, farLo, farHi);
+    for (uint j = 0u; j < kTexelsPerCell; ++j) imageStore(slotImage, slotTexel(slot, 1u + j), texels[j]);
     imageStore(sortImage, sortTexel(slot), uvec4(mortonKey(uvec3(t, s)), slot, 0u));
   }
 }

@@ -71,7 +71,7 @@ ViewSampleKeyHierarchy::ViewSampleKeyHierarchy(const Context& context, const GBu
   tiles_ = ((t.width + tile.x - 1) / tile.x) * ((t.height + tile.y - 1) / tile.y);
   const uint64_t slots = capacity(levels_);
   levelBuffer_ = uploadStorage(context, levels_, {}, "key hierarchy levels");
-  boxes_ = createTexelTable(context, uint64_t{glsl::kTexelsPerBox} * hierarchyBoxCount(levels_), glsl::kBoxImageWidth);
+  boxes_ = createTexelTable(context, hierarchyBoxTexels(hierarchyBoxCount(levels_)), glsl::kBoxImageWidth);
   const auto storage = [&](uint64_t bytes, const char* what, vk::BufferUsageFlags extra = {}) {
     return context.createBuffer(bytes, Usage::eStorageBuffer | extra, Memory::DeviceLocal, what);
   };

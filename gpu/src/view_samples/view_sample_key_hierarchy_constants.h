@@ -15,7 +15,7 @@ SOMBRA_CONST uint kKeyDigitBits = 8u;
 SOMBRA_CONST uint kKeyDigits = 256u;
 // The slot image (view_sample_key_build.glslh): kTexelsPerKeySlot rgba32ui texels per cluster slot
 // in rows of kKeySlotImageWidth.
-SOMBRA_CONST uint kTexelsPerKeySlot = 5u;
+SOMBRA_CONST uint kTexelsPerKeySlot = 4u;
 SOMBRA_CONST uint kKeySlotImageWidth = 4096u;
 
 SOMBRA_PUSH_CONSTANTS(KeyConstants)

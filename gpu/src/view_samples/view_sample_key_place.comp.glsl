@@ -15,6 +15,6 @@ void main() {
   places[slot] = place;
   uvec4 c = imageLoad(slotImage, slotTexel(slot, 0u));
   sortedClusters[place] = KeyCluster(c.x, 0u, c.zw);
-  for (uint i = 0u; i < kBoxesPerCell * kTexelsPerBox; ++i)
-    imageStore(boxImage, boxTexel(cells.boxOffset + kBoxesPerCell * place, i), imageLoad(slotImage, slotTexel(slot, 1u + i)));
+  for (uint i = 0u; i < kTexelsPerCell; ++i)
+    imageStore(boxImage, cellTexel(cells.boxOffset + kBoxesPerCell * place, i), imageLoad(slotImage, slotTexel(slot, 1u + i)));
 }

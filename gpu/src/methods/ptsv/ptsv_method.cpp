@@ -412,8 +412,8 @@ std::unique_ptr<ShadowMethod> createCptsvMethod(const MethodSetup& setup) {
 uint64_t ptsvMemoryEstimate(const WorkloadSize& size) {
   // At most pixels / 7 cells above the samples (B >= 8), a mark bit for every sample and cell and
   // a doubt bit for every sample;
-  // boxes of two 16-byte texels, two per level-1 cell: at most pixels / 3; the triangle image and
-  // the closed parts.
+  // boxes of one and a half 16-byte texels, two per level-1 cell: at most pixels / 3; the triangle
+  // image and the closed parts.
   const uint64_t pixels = uint64_t(size.width) * size.height;
   const uint64_t cells = pixels / 7 + 1;
   return frustumImageBytes(size.triangles) + 2 * kPairBytes * queuePairs(size.triangles) + kControlBytes +
