@@ -33,14 +33,12 @@ void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last)
       }
     }
 }
-// coverTriangle()'s window: the face's own layer (main() covers the layers itself).
-uvec4 texelWindow(uint face) { return texelWindow(face, 0u); }
 
 #include "light_grid_coverage.glslh"
 
 void main() {
   uint triangle = linearInvocation();
-  // coverTriangle(triangle, pc.faces), with the face's nearest depth set for coveredTexel().
+  // Every face of pc.faces, with the face's nearest depth set for coveredTexel().
   if (triangle >= pc.triangleCount) return;
   loadListTriangle(triangle);
   if (listSide == 0) return;
