@@ -108,6 +108,30 @@ TEST(GpuDpsv, TraversalsGiveTheSameMask) {
   test::expectNoValidationErrors(renderer);
 }
 
+// The mask at width x height and the dpsv counts at kWidth x kHeight of a small spheres scene with
+// the environment's `variable` set to `value`, then without it: the same mask and the same counts.
+void expectSameTreeWithAndWithout(const char* variable, const char* value, uint32_t width, uint32_t height) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  const Scene scene = loadScene("spheres:3x3:segments=16");
+  const gpu::FrameView view{scene.camera, {scene.light}};
+  gpu::MethodOptions counting = dpsv("stack", false);
+  counting.workCounters = true;
+  const auto frame = [&] {
+    return std::make_pair(renderer.render(scene, width, height, dpsv("stack", false), view),
+                          renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1).frameCounts.at(0));
+  };
+  setenv(variable, value, 1);
+  const auto [with, withCounts] = frame();
+  unsetenv(variable);
+  const auto [without, withoutCounts] = frame();
+  expectSameMasks(without, with);
+  for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
+    EXPECT_GT(withoutCounts.count(count) ? withoutCounts.at(count) : 0.0, 0.0) << count;
+    EXPECT_EQ(withCounts.count(count) ? withCounts.at(count) : -1.0, withoutCounts.at(count)) << count;
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // The most work groups of an indirect dispatch forced to 1 (SOMBRA_DPSV_MAX_GROUPS,
 // dpsv_method.cpp): the build's listed rounds and the careful pass stride over lists longer than
 // one work group (at twice the size some hundred samples go to the careful pass). The same mask,
@@ -115,27 +139,9 @@ TEST(GpuDpsv, TraversalsGiveTheSameMask) {
 // another, with the same mask). The limited frames first, so that no
 // pixel they would leave unwritten could hold the other's verdict in reused memory.
 TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
-  gpu::Renderer& renderer = test::validatedRenderer();
-  const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::FrameView view{scene.camera, {scene.light}};
-  const uint32_t width = 2 * kWidth, height = 2 * kHeight;
-  gpu::MethodOptions counting = dpsv("stack", false);
-  counting.workCounters = true;
-  const auto frame = [&] {
-    return std::make_pair(renderer.render(scene, width, height, dpsv("stack", false), view),
-                          renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1).frameCounts.at(0));
-  };
-  setenv("SOMBRA_DPSV_MAX_GROUPS", "1", 1);
-  const auto [one, oneCounts] = frame();
-  unsetenv("SOMBRA_DPSV_MAX_GROUPS");
-  const auto [wide, wideCounts] = frame();
-  expectSameMasks(wide, one);
-  for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
-    EXPECT_GT(wideCounts.count(count) ? wideCounts.at(count) : 0.0, 0.0) << count;
-    EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, wideCounts.at(count)) << count;
-  }
-  test::expectNoValidationErrors(renderer);
+  expectSameTreeWithAndWithout("SOMBRA_DPSV_MAX_GROUPS", "1", 2 * kWidth, 2 * kHeight);
 }
+
 
 // The listed rounds forced to 1 (SOMBRA_DPSV_LISTED_ROUNDS, dpsv_method.cpp): round 0's dispatch
 // lists the triangles pending in round 1 for the last dispatch, which takes every round after it
@@ -143,26 +149,9 @@ TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
 // the same counts as with every round listed: the same tree (had round 0 not listed them, round
 // 1 would find none pending and most triangles would be left out of the tree).
 TEST(GpuDpsv, TheLastDispatchGoesOnFromTheListedRoundsLists) {
-  gpu::Renderer& renderer = test::validatedRenderer();
-  const Scene scene = loadScene("spheres:3x3:segments=16");
-  const gpu::FrameView view{scene.camera, {scene.light}};
-  gpu::MethodOptions counting = dpsv("stack", false);
-  counting.workCounters = true;
-  const auto frame = [&] {
-    return std::make_pair(renderer.render(scene, kWidth, kHeight, dpsv("stack", false), view),
-                          renderer.renderPath(scene, kWidth, kHeight, counting, {view}, 1).frameCounts.at(0));
-  };
-  setenv("SOMBRA_DPSV_LISTED_ROUNDS", "1", 1);
-  const auto [one, oneCounts] = frame();
-  unsetenv("SOMBRA_DPSV_LISTED_ROUNDS");
-  const auto [listed, listedCounts] = frame();
-  expectSameMasks(listed, one);
-  for (const char* count : {"dpsv_samples", "dpsv_nodes"}) {
-    EXPECT_GT(listedCounts.count(count) ? listedCounts.at(count) : 0.0, 0.0) << count;
-    EXPECT_EQ(oneCounts.count(count) ? oneCounts.at(count) : -1.0, listedCounts.at(count)) << count;
-  }
-  test::expectNoValidationErrors(renderer);
+  expectSameTreeWithAndWithout("SOMBRA_DPSV_LISTED_ROUNDS", "1", kWidth, kHeight);
 }
+
 
 // A sliver whose samples' error is unknown (its angle of 1e-5 at its first corner: the G-buffer's
 // bound fails, gbuffer_sample.glslh), a quad in its plane beside it and, in the second scene, a
