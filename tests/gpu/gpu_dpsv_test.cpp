@@ -152,6 +152,15 @@ TEST(GpuDpsv, TheLastDispatchGoesOnFromTheListedRoundsLists) {
   expectSameTreeWithAndWithout("SOMBRA_DPSV_LISTED_ROUNDS", "1", kWidth, kHeight);
 }
 
+// The build's first phase forced to 1 key (SOMBRA_DPSV_PHASE_KEYS, dpsv_method.cpp): the phases
+// ending at keys 1, 4, 16, ..., 1,024 list their triangles in rounds 0, 6, ..., 30 and the rest in
+// the last dispatch's first round (32), where the scene's 2,018 triangles otherwise all start in
+// round 0. The same mask and the same counts: the same tree (with the last phase never listed, 1,140
+// pixels differ; with every phase listing the keys before it again, the build never ends).
+TEST(GpuDpsv, TrianglesListedInPhasesBuildTheSameTree) {
+  expectSameTreeWithAndWithout("SOMBRA_DPSV_PHASE_KEYS", "1", kWidth, kHeight);
+}
+
 
 // A sliver whose samples' error is unknown (its angle of 1e-5 at its first corner: the G-buffer's
 // bound fails, gbuffer_sample.glslh), a quad in its plane beside it and, in the second scene, a

@@ -32,6 +32,9 @@ SOMBRA_PUSH_CONSTANTS(DpsvConstants)
   uvec2 treeAddress;
   uvec2 positionsAddress;
   uvec2 indicesAddress;
+  // The insertion order's keys [x, y) that the frusta pass (x = 0) or a phase's listing lists for
+  // the build (dpsv_phase.comp.glsl).
+  uvec2 keys;
 SOMBRA_END_PUSH_CONSTANTS(pc)
 
 #ifdef __cplusplus
@@ -41,7 +44,7 @@ static_assert(offsetof(DpsvConstants, size) == 48 && offsetof(DpsvConstants, tri
               offsetof(DpsvConstants, round) == 76 && offsetof(DpsvConstants, maxGroups) == 80 &&
               offsetof(DpsvConstants, listedRounds) == 84 && offsetof(DpsvConstants, treeAddress) == 88 &&
               offsetof(DpsvConstants, positionsAddress) == 96 && offsetof(DpsvConstants, indicesAddress) == 104 &&
-              sizeof(DpsvConstants) == 112);
+              offsetof(DpsvConstants, keys) == 112 && sizeof(DpsvConstants) == 128);
 #endif
 
 SOMBRA_GLSL_END

@@ -5,7 +5,8 @@
 // insertion order and an empty place in the tree; triangles whose plane holds the light exactly
 // (lightSide() 0) and degenerate ones are absent, and so are those the closed parts' rules drop
 // (the triangle's exact side opposite to the one its part keeps; an unknown side keeps it); the
-// others are listed for the build's round 0.
+// others are kPending, and those of the build's first phase (keys below pc.keys.y) are listed for
+// its round 0 (dpsv_phase.comp.glsl lists the others later).
 // One more invocation empties the root.
 layout(local_size_x = 64) in;
 
@@ -68,5 +69,5 @@ void main() {
   build[t].depth = depth;
   build[t].order = orderKey(t);
   build[t].state = kPending;
-  listPending(t, 0u);
+  if (build[t].order < pc.keys.y) listPending(t, 0u);
 }

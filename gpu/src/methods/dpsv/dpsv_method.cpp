@@ -128,6 +128,39 @@ uint32_t listedRounds(uint32_t triangles) {
   return uint32_t(limitFromEnvironment("SOMBRA_DPSV_LISTED_ROUNDS", glsl::kListedRounds));
 }
 
+// The build's phases (dpsv_insert.glslh): round 0 lists the keys below kPhaseFirstKeys (or fewer
+// where the environment's SOMBRA_DPSV_PHASE_KEYS says: gpu_dpsv_test makes a small scene's build
+// take several phases with it), each later phase kPhaseGrowth times as many keys kPhaseRounds rounds
+// after the one before, at the latest in the last dispatch's first round; a small scene lists every
+// key in round 0. An early round settles few triangles (as many as there are slots asked for): a
+// triangle listed later leaves out the walks it would lose there (on the dragon 1.8 M walks
+// against 14.4 M). The last phase enters in round 24, below kListedRounds, so that the rounds do
+// not grow (docs/PERFORMANCE.md).
+constexpr uint64_t kPhaseFirstKeys = 4096;
+constexpr uint64_t kPhaseGrowth = 4;
+constexpr uint32_t kPhaseRounds = 6;
+
+struct Phase {
+  uint32_t round;
+  uint32_t keysEnd;  // its keys from the previous phase's end
+};
+
+std::vector<Phase> buildPhases(uint32_t indexBits, uint32_t listedRounds) {
+  const uint64_t keys = uint64_t(1) << indexBits;
+  uint64_t end =
+      listedRounds == 0 ? keys : std::min(limitFromEnvironment("SOMBRA_DPSV_PHASE_KEYS", kPhaseFirstKeys), keys);
+  std::vector<Phase> phases = {{0, uint32_t(end)}};
+  for (uint32_t j = 1; end < keys; ++j) {
+    end = std::min(end * kPhaseGrowth, keys);
+    const uint32_t round = std::min(j * kPhaseRounds, listedRounds);
+    if (phases.back().round == round)
+      phases.back().keysEnd = uint32_t(end);
+    else
+      phases.push_back({round, uint32_t(end)});
+  }
+  return phases;
+}
+
 class DpsvMethod final : public ShadowMethod {
  public:
   explicit DpsvMethod(const MethodSetup& setup)
@@ -165,6 +198,8 @@ class DpsvMethod final : public ShadowMethod {
     constants_.positionsAddress = addressWords(scene_.positions().address);
     constants_.indicesAddress = addressWords(scene_.triangles().address);
     constants_.listedRounds = listedRounds(constants_.triangleCount);
+    phases_ = buildPhases(constants_.indexBits, constants_.listedRounds);
+    constants_.keys = glm::uvec2(0, phases_.front().keysEnd);
     createPipelines();
   }
 
@@ -211,17 +246,25 @@ class DpsvMethod final : public ShadowMethod {
                     Access::eIndirectCommandRead | Access::eShaderStorageRead | Access::eShaderStorageWrite);
     };
     // The build: a dispatch per listed round, as many work groups as its list needs, then one work
-    // group for the rounds left, over the lists too (dpsv_build.comp.glsl).
-    for (uint32_t round = 0; round < constants.listedRounds; ++round) {
+    // group for the rounds left, over the lists too (dpsv_build.comp.glsl); before the round of a
+    // later phase, a dispatch over its keys lists its triangles (dpsv_phase.comp.glsl).
+    auto phase = phases_.begin() + 1;
+    for (uint32_t round = 0; round <= constants.listedRounds; ++round) {
       constants.round = round;
+      if (phase != phases_.end() && phase->round == round) {
+        constants.keys = glm::uvec2(phase[-1].keysEnd, phase->keysEnd);
+        roundToRound();
+        run(phasePipeline_);
+        ComputeStage::dispatchRows(cmd, (constants.keys.y - constants.keys.x + 63) / 64);
+        ++phase;
+      }
       roundToRound();
       run(buildPipeline_);
-      cmd.dispatchIndirect(*rounds_.buffer, sizeof(glsl::RoundList) * round + sizeof(glsl::uint));
+      if (round < constants.listedRounds)
+        cmd.dispatchIndirect(*rounds_.buffer, sizeof(glsl::RoundList) * round + sizeof(glsl::uint));
+      else
+        cmd.dispatch(1, 1, 1);
     }
-    constants.round = constants.listedRounds;
-    computeToCompute();
-    run(buildPipeline_);
-    cmd.dispatch(1, 1, 1);
     computeToCompute();
     run(depthsPipeline_);
     ComputeStage::dispatchRows(cmd, triangleGroups);
@@ -292,6 +335,7 @@ class DpsvMethod final : public ShadowMethod {
                                  &closedParts_.partOf(), &closedParts_.rules()},
                                 sizeof(Constants));
     frustaPipeline_ = bindings_.pipeline(context_, shader_dpsv_frusta_comp());
+    phasePipeline_ = bindings_.pipeline(context_, shader_dpsv_phase_comp());
     buildPipeline_ = bindings_.pipeline(context_, shader_dpsv_build_comp());
     depthsPipeline_ = bindings_.pipeline(context_, shader_dpsv_depths_comp());
     nodesPipeline_ = bindings_.pipeline(context_, shader_dpsv_nodes_comp());
@@ -326,6 +370,7 @@ class DpsvMethod final : public ShadowMethod {
   WorkCounters counters_;
   ClosedPartRules closedParts_;
   Constants constants_{};
+  std::vector<Phase> phases_;
   Buffer tree_;
   Buffer build_;
   Buffer rounds_;
@@ -334,6 +379,7 @@ class DpsvMethod final : public ShadowMethod {
   Buffer careful_;
   ComputeBindings bindings_;
   SharedPipeline frustaPipeline_{nullptr};
+  SharedPipeline phasePipeline_{nullptr};
   SharedPipeline buildPipeline_{nullptr};
   SharedPipeline depthsPipeline_{nullptr};
   SharedPipeline nodesPipeline_{nullptr};
