@@ -142,7 +142,6 @@ TEST(GpuDpsv, ListsLongerThanTheirDispatchGiveTheSameMaskAndTree) {
   expectSameTreeWithAndWithout("SOMBRA_DPSV_MAX_GROUPS", "1", 2 * kWidth, 2 * kHeight);
 }
 
-
 // The listed rounds forced to 1 (SOMBRA_DPSV_LISTED_ROUNDS, dpsv_method.cpp): round 0's dispatch
 // lists the triangles pending in round 1 for the last dispatch, which takes every round after it
 // over its lists, as it takes those after the 32 listed on the Conference room. The same mask and
@@ -160,7 +159,6 @@ TEST(GpuDpsv, TheLastDispatchGoesOnFromTheListedRoundsLists) {
 TEST(GpuDpsv, TrianglesListedInPhasesBuildTheSameTree) {
   expectSameTreeWithAndWithout("SOMBRA_DPSV_PHASE_KEYS", "1", kWidth, kHeight);
 }
-
 
 // A sliver whose samples' error is unknown (its angle of 1e-5 at its first corner: the G-buffer's
 // bound fails, gbuffer_sample.glslh), a quad in its plane beside it and, in the second scene, a
