@@ -185,6 +185,34 @@ TEST(GpuLightGrid, CoverageIsConservativeForRandomTriangles) {
   test::expectNoValidationErrors(renderer);
 }
 
+// Slivers a texel thin and about 60 texels long on a 512-texel grid, along both axes of the light's
+// +z face, in front of a receiver just behind them: their coverage's rows are wider than the 32
+// texels that coverFace() tests at a time (light_grid_coverage.glslh), yet below the whole-face
+// rule's 256 texels, so each row takes two runs. Every texel of both runs keeps the sliver: the
+// masks equal the every-triangle mask (with each run's 32nd texel left out, dpm's and ofts' masks
+// lose shadowed samples).
+TEST(GpuLightGrid, RowsWiderThanOneRunOfTexelsKeepTheirTriangles) {
+  gpu::Renderer& renderer = test::validatedRenderer();
+  Scene scene;
+  scene.name = "light-grid-slivers";
+  addQuad(scene, glm::vec3(0.0f, 0.0f, 1.05f), glm::vec3(0.3f, 0.0f, 0.0f), glm::vec3(0.0f, 0.3f, 0.0f));
+  for (int i = -6; i <= 6; ++i) {
+    const float offset = 0.02f * float(i);
+    addQuad(scene, glm::vec3(0.0f, offset, 1.0f), glm::vec3(0.12f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0015f, 0.0f));
+    addQuad(scene, glm::vec3(offset + 0.01f, 0.0f, 1.0f), glm::vec3(0.0015f, 0.0f, 0.0f), glm::vec3(0.0f, 0.12f, 0.0f));
+  }
+  const gpu::FrameView view = originLitView(scene, glm::vec3(0.25f, 0.2f, 0.3f), glm::vec3(0.0f, 0.0f, 1.05f), 30.0f);
+  const gpu::Rendering all = renderer.render(scene, kSize, kSize, everyTriangle(), view);
+  EXPECT_GT(shadowedSamples(all), 500u);
+  for (const char* method : kMethods) {
+    SCOPED_TRACE(method);
+    const gpu::Rendering r = renderer.render(scene, kSize, kSize, grid(method, 512), view);
+    ASSERT_EQ(r.gbuffer.triangle, all.gbuffer.triangle);
+    EXPECT_EQ(r.masks.front(), all.masks.front());
+  }
+  test::expectNoValidationErrors(renderer);
+}
+
 // The lists' order depends on the device's scheduling, the mask does not: the same input twice,
 // over several frames, by both methods, and with a small node pool that overflows some of dpm's
 // lists, give the same mask.

@@ -16,7 +16,9 @@ layout(local_size_x = 64) in;
 // The triangle's least corner depth on the face being covered.
 float faceNearest = 0.0;
 
-void coveredTexel(uint triangle, uint cell) { testTexelSamples(triangle, cell, faceNearest); }
+void coveredTexels(uint triangle, uint cell, uint kept) {
+  for (uint k = kept; k != 0u; k &= k - 1u) testTexelSamples(triangle, cell + uint(findLSB(k)), faceNearest);
+}
 
 const uint kWholeFaceTexels = kTileSide * kTileSide;
 void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last) {
@@ -38,7 +40,7 @@ void coveredFace(uint triangle, uint face, GridLayer g, uvec2 first, uvec2 last)
 
 void main() {
   uint triangle = linearInvocation();
-  // Every face of pc.faces, with the face's nearest depth set for coveredTexel().
+  // Every face of pc.faces, with the face's nearest depth set for coveredTexels().
   if (triangle >= pc.triangleCount) return;
   loadListTriangle(triangle);
   if (listSide == 0) return;
